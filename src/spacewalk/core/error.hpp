@@ -1,0 +1,52 @@
+#pragma once
+/// \file error.hpp
+/// Typed exceptions of spacewalk. Every error a user can cause carries enough context
+/// to be printed as `file:line: what is wrong` (see ParseError::what()).
+#include <stdexcept>
+#include <string>
+
+namespace sw {
+
+/// Base of all spacewalk errors.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A file (or text) that cannot be read: names the file and 1-based line (0 = unknown).
+class ParseError : public Error {
+ public:
+  ParseError(std::string file, long line, std::string message)
+      : Error(format(file, line, message)), file_(std::move(file)), line_(line), message_(std::move(message)) {}
+  const std::string& file() const { return file_; }
+  long line() const { return line_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  static std::string format(const std::string& f, long l, const std::string& m) {
+    return l > 0 ? f + ":" + std::to_string(l) + ": " + m : f + ": " + m;
+  }
+  std::string file_;
+  long line_;
+  std::string message_;
+};
+
+/// A mesh that violates an invariant or cannot be used for the requested operation.
+class MeshError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A bad argument (shape parameter, start point, option value).
+class ArgumentError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Failure writing a file (exists without --force, I/O error).
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace sw

@@ -1,0 +1,380 @@
+// Building the simplicial complex and its facet adjacency (the generalised winged structure
+// of the paper, §3). The adjacency is built in bulk with one pre-sized open-addressing hash
+// table keyed by the sorted facet vertices: no allocation per facet, linear time.
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/core/tolerances.hpp>
+#include <spacewalk/mesh/complex.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
+
+namespace sw {
+namespace {
+
+constexpr Index kUnset = std::numeric_limits<Index>::min();
+constexpr int kMaxAmbientDimension = 1024;
+
+struct FacetKey {
+  Index v[3];
+  bool operator==(const FacetKey& o) const { return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2]; }
+};
+
+inline std::uint64_t hash_key(const FacetKey& k) {
+  // splitmix64-style mixing of the three indices.
+  std::uint64_t h = std::uint32_t(k.v[0]) * 0x9E3779B97F4A7C15ull;
+  h ^= (std::uint64_t(std::uint32_t(k.v[1])) + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull;
+  h ^= (std::uint64_t(std::uint32_t(k.v[2])) + 0x2545F4914F6CDD1Dull) * 0x94D049BB133111EBull;
+  h ^= h >> 31;
+  h *= 0xD6E8FEB86659FD93ull;
+  h ^= h >> 32;
+  return h;
+}
+
+inline FacetKey make_key(const Index* simplex, int K, int f) {
+  FacetKey k{{-1, -1, -1}};
+  int j = 0;
+  for (int i = 0; i <= K; ++i)
+    if (i != f) k.v[j++] = simplex[i];
+  std::sort(k.v, k.v + j);
+  return k;
+}
+
+// Welding: vertices closer than `tol` are merged (union–find over a grid of cell size tol on
+// the first min(N,3) coordinates, comparing full N-D distances). Returns the new index of
+// every old vertex and the number of kept vertices.
+std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
+  const Index nV = d.num_vertices();
+  const int N = d.N;
+  const int G = std::min(N, 3);
+  std::vector<Index> parent(nV);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](Index a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  struct Cell { long long c[3]; };
+  auto cell_of = [&](Index v) {
+    Cell c{{0, 0, 0}};
+    for (int i = 0; i < G; ++i) c.c[i] = (long long)std::floor(d.positions[size_t(v) * N + i] / tol);
+    return c;
+  };
+  auto cell_hash = [](const Cell& c) {
+    return std::uint64_t(c.c[0]) * 73856093ull ^ std::uint64_t(c.c[1]) * 19349663ull ^
+           std::uint64_t(c.c[2]) * 83492791ull;
+  };
+  std::unordered_multimap<std::uint64_t, Index> grid;
+  grid.reserve(size_t(nV) * 2);
+  for (Index v = 0; v < nV; ++v) {
+    Cell c = cell_of(v);
+    grid.emplace(cell_hash(c), v);
+  }
+  const double tol2 = tol * tol;
+  for (Index v = 0; v < nV; ++v) {
+    Cell c = cell_of(v);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = (G > 1 ? -1 : 0); dy <= (G > 1 ? 1 : 0); ++dy)
+        for (int dz = (G > 2 ? -1 : 0); dz <= (G > 2 ? 1 : 0); ++dz) {
+          Cell n{{c.c[0] + dx, c.c[1] + dy, c.c[2] + dz}};
+          auto range = grid.equal_range(cell_hash(n));
+          for (auto it = range.first; it != range.second; ++it) {
+            Index u = it->second;
+            if (u <= v) continue;
+            double d2 = 0;
+            for (int i = 0; i < N; ++i) {
+              double t = d.positions[size_t(u) * N + i] - d.positions[size_t(v) * N + i];
+              d2 += t * t;
+            }
+            if (d2 <= tol2) {
+              Index a = find(u), b = find(v);
+              if (a != b) parent[std::max(a, b)] = std::min(a, b);
+            }
+          }
+        }
+  }
+  // Representatives keep their relative order; the smallest index of a cluster represents it.
+  std::vector<Index> newidx(nV, -1);
+  kept = 0;
+  for (Index v = 0; v < nV; ++v)
+    if (find(v) == v) newidx[v] = kept++;
+  for (Index v = 0; v < nV; ++v) newidx[v] = newidx[find(v)];
+  return newidx;
+}
+
+}  // namespace
+
+SimplicialComplex SimplicialComplex::build(MeshData d, const BuildOptions& opts) {
+  const std::string& nm = d.name.empty() ? std::string("<mesh>") : d.name;
+  if (d.K < 1 || d.K > 3)
+    throw MeshError(fmt::format("{}: simplex dimension K={} is not supported (1, 2 or 3)", nm, d.K));
+  if (d.N < d.K || d.N > kMaxAmbientDimension)
+    throw MeshError(fmt::format("{}: ambient dimension N={} is out of range [{}, {}]", nm, d.N, d.K,
+                                kMaxAmbientDimension));
+  if (d.positions.size() % size_t(d.N) != 0)
+    throw MeshError(fmt::format("{}: {} coordinates is not a multiple of N={}", nm, d.positions.size(), d.N));
+  const int vps = d.K + 1;
+  if (d.simplices.size() % size_t(vps) != 0)
+    throw MeshError(fmt::format("{}: {} indices is not a multiple of K+1={}", nm, d.simplices.size(), vps));
+  if (d.num_vertices() == std::numeric_limits<Index>::max() ||
+      d.simplices.size() / vps >= size_t(std::numeric_limits<Index>::max() / vps))
+    throw MeshError(fmt::format("{}: too many elements", nm));
+  const Index nV = d.num_vertices();
+  for (size_t i = 0; i < d.positions.size(); ++i)
+    if (!std::isfinite(d.positions[i]))
+      throw MeshError(fmt::format("{}: vertex {} has a non-finite coordinate", nm, i / d.N));
+  for (size_t i = 0; i < d.simplices.size(); ++i)
+    if (d.simplices[i] < 0 || d.simplices[i] >= nV)
+      throw MeshError(fmt::format("{}: simplex {} refers to vertex {} (the mesh has {} vertices)", nm,
+                                  i / vps, d.simplices[i], nV));
+  if (!d.vertex_colors.empty() && d.vertex_colors.size() != size_t(nV) * 4)
+    throw MeshError(fmt::format("{}: vertex colour count does not match vertex count", nm));
+  if (!d.simplex_colors.empty() && d.simplex_colors.size() != d.simplices.size() / vps * 4)
+    throw MeshError(fmt::format("{}: simplex colour count does not match simplex count", nm));
+
+  auto repeats = [vps](const Index* s) {
+    for (int i = 0; i < vps; ++i)
+      for (int j = i + 1; j < vps; ++j)
+        if (s[i] == s[j]) return true;
+    return false;
+  };
+  for (size_t s = 0; s < d.simplices.size() / vps; ++s)
+    if (repeats(&d.simplices[s * vps]))
+      throw MeshError(fmt::format("{}: simplex {} repeats a vertex (degenerate)", nm, s));
+
+  SimplicialComplex c;
+  c.N_ = d.N;
+  c.K_ = d.K;
+  c.name_ = d.name;
+
+  if (opts.weld && nV > 0) {
+    double tol = opts.weld_tolerance;
+    if (tol <= 0) {
+      Vec lo = Vec::Constant(d.N, std::numeric_limits<double>::infinity()), hi = -lo;
+      for (Index v = 0; v < nV; ++v)
+        for (int i = 0; i < d.N; ++i) {
+          lo[i] = std::min(lo[i], d.positions[size_t(v) * d.N + i]);
+          hi[i] = std::max(hi[i], d.positions[size_t(v) * d.N + i]);
+        }
+      tol = tol::kWeldRelative * std::max((hi - lo).norm(), 1e-300);
+    }
+    Index kept = 0;
+    std::vector<Index> map = weld_map(d, tol, kept);
+    std::vector<double> pos(size_t(kept) * d.N);
+    std::vector<float> vcol(d.vertex_colors.empty() ? 0 : size_t(kept) * 4);
+    std::vector<char> seen(kept, 0);
+    for (Index v = 0; v < nV; ++v) {
+      Index n = map[v];
+      if (seen[n]) continue;
+      seen[n] = 1;
+      std::copy_n(&d.positions[size_t(v) * d.N], d.N, &pos[size_t(n) * d.N]);
+      if (!vcol.empty()) std::copy_n(&d.vertex_colors[size_t(v) * 4], 4, &vcol[size_t(n) * 4]);
+    }
+    std::vector<Index> simp;
+    std::vector<float> scol;
+    simp.reserve(d.simplices.size());
+    const size_t nS0 = d.simplices.size() / vps;
+    for (size_t s = 0; s < nS0; ++s) {
+      Index tmp[4];
+      for (int i = 0; i < vps; ++i) tmp[i] = map[d.simplices[s * vps + i]];
+      if (repeats(tmp)) {
+        ++c.nCollapsed_;
+        continue;
+      }
+      simp.insert(simp.end(), tmp, tmp + vps);
+      if (!d.simplex_colors.empty())
+        scol.insert(scol.end(), &d.simplex_colors[s * 4], &d.simplex_colors[s * 4] + 4);
+    }
+    c.nWelded_ = nV - kept;
+    d.positions = std::move(pos);
+    d.vertex_colors = std::move(vcol);
+    d.simplices = std::move(simp);
+    d.simplex_colors = std::move(scol);
+  }
+
+  c.positions_ = std::move(d.positions);
+  c.simplices_ = std::move(d.simplices);
+  c.vertex_colors_ = std::move(d.vertex_colors);
+  c.simplex_colors_ = std::move(d.simplex_colors);
+  c.nV_ = static_cast<Index>(c.positions_.size() / c.N_);
+  c.nS_ = static_cast<Index>(c.simplices_.size() / vps);
+  c.build_adjacency();
+  return c;
+}
+
+void SimplicialComplex::build_adjacency() {
+  const int vps = K_ + 1;
+  const size_t nHF = size_t(nS_) * vps;
+  neighbor_.assign(nHF, kUnset);
+  neighbor_facet_.assign(nHF, -1);
+  fan_offsets_.clear();
+  fan_half_facets_.clear();
+  nBoundary_ = 0;
+  if (nHF == 0) return;
+
+  // Capacity: a power of two >= 1.25 × half-facets, so the load stays <= 0.8 even when every
+  // facet is distinct (all boundary) and ~0.4 for a closed manifold (2 half-facets per facet).
+  size_t cap = std::bit_ceil(std::max<size_t>(16, nHF + nHF / 4));
+  struct Slot { FacetKey key; Index hf; };
+  std::vector<Slot> table(cap, Slot{{{0, 0, 0}}, -1});
+  const size_t mask = cap - 1;
+  struct Extra { size_t slot; Index hf; };
+  std::vector<Extra> extras;
+
+  for (Index s = 0; s < nS_; ++s) {
+    const Index* sv = &simplices_[size_t(s) * vps];
+    for (int f = 0; f < vps; ++f) {
+      const FacetKey key = make_key(sv, K_, f);
+      const Index hf = Index(size_t(s) * vps + f);
+      size_t i = hash_key(key) & mask;
+      while (true) {
+        Slot& sl = table[i];
+        if (sl.hf < 0) {
+          sl.key = key;
+          sl.hf = hf;
+          break;
+        }
+        if (sl.key == key) {
+          const Index other = sl.hf;
+          if (neighbor_[other] == kUnset) {
+            neighbor_[other] = s;
+            neighbor_facet_[other] = std::int8_t(f);
+            neighbor_[hf] = other / vps;
+            neighbor_facet_[hf] = std::int8_t(other % vps);
+          } else {
+            extras.push_back({i, hf});
+          }
+          break;
+        }
+        i = (i + 1) & mask;
+      }
+    }
+  }
+
+  if (!extras.empty()) {
+    std::sort(extras.begin(), extras.end(), [](const Extra& a, const Extra& b) {
+      return a.slot != b.slot ? a.slot < b.slot : a.hf < b.hf;
+    });
+    fan_offsets_.push_back(0);
+    for (size_t a = 0; a < extras.size();) {
+      size_t b = a;
+      while (b < extras.size() && extras[b].slot == extras[a].slot) ++b;
+      const Index h1 = table[extras[a].slot].hf;
+      const Index h2 = Index(size_t(neighbor_[h1]) * vps + neighbor_facet_[h1]);
+      const Index fan = Index(fan_offsets_.size() - 1);
+      auto add = [&](Index h) {
+        fan_half_facets_.push_back(h);
+        neighbor_[h] = kNonManifoldBase - fan;
+        neighbor_facet_[h] = -1;
+      };
+      add(h1);
+      add(h2);
+      for (size_t e = a; e < b; ++e) add(extras[e].hf);
+      std::sort(fan_half_facets_.begin() + fan_offsets_.back(), fan_half_facets_.end());
+      fan_offsets_.push_back(Index(fan_half_facets_.size()));
+      a = b;
+    }
+  }
+  for (size_t h = 0; h < nHF; ++h)
+    if (neighbor_[h] == kUnset) {
+      neighbor_[h] = kBoundary;
+      ++nBoundary_;
+    }
+}
+
+MeshData SimplicialComplex::to_data() const {
+  MeshData d;
+  d.N = N_;
+  d.K = K_;
+  d.positions = positions_;
+  d.simplices = simplices_;
+  d.vertex_colors = vertex_colors_;
+  d.simplex_colors = simplex_colors_;
+  d.name = name_;
+  return d;
+}
+
+size_t SimplicialComplex::memory_bytes() const {
+  return positions_.capacity() * sizeof(double) + simplices_.capacity() * sizeof(Index) +
+         neighbor_.capacity() * sizeof(Index) + neighbor_facet_.capacity() +
+         fan_offsets_.capacity() * sizeof(Index) + fan_half_facets_.capacity() * sizeof(HalfFacet);
+}
+
+std::vector<std::string> validate(const SimplicialComplex& c) {
+  std::vector<std::string> problems;
+  auto report = [&](std::string s) {
+    if (problems.size() < 50) problems.push_back(std::move(s));
+  };
+  const int K = c.simplex_dimension(), N = c.ambient_dimension(), vps = K + 1;
+  if (K < 1 || K > 3) report(fmt::format("simplex dimension {} out of range", K));
+  if (N < K) report(fmt::format("ambient dimension {} below simplex dimension {}", N, K));
+  if (c.positions().size() != size_t(c.num_vertices()) * N) report("positions size mismatch");
+  if (c.simplices().size() != size_t(c.num_simplices()) * vps) report("simplices size mismatch");
+  if (!problems.empty()) return problems;
+  for (double x : c.positions())
+    if (!std::isfinite(x)) {
+      report("non-finite coordinate");
+      break;
+    }
+  Index boundary = 0;
+  std::vector<char> fan_seen(c.num_nonmanifold_facets(), 0);
+  for (Index s = 0; s < c.num_simplices(); ++s) {
+    auto sv = c.simplex(s);
+    for (int i = 0; i < vps; ++i) {
+      if (sv[i] < 0 || sv[i] >= c.num_vertices()) report(fmt::format("simplex {} index out of range", s));
+      for (int j = i + 1; j < vps; ++j)
+        if (sv[i] == sv[j]) report(fmt::format("simplex {} repeats vertex {}", s, sv[i]));
+    }
+    for (int f = 0; f < vps; ++f) {
+      const FacetKey key = make_key(sv.data(), K, f);
+      const Index n = c.neighbor(s, f);
+      if (n == kBoundary) {
+        ++boundary;
+      } else if (n >= 0) {
+        if (n >= c.num_simplices()) {
+          report(fmt::format("simplex {} facet {}: neighbour {} out of range", s, f, n));
+          continue;
+        }
+        const int g = c.neighbor_facet(s, f);
+        if (g < 0 || g > K) {
+          report(fmt::format("simplex {} facet {}: bad neighbour facet {}", s, f, g));
+          continue;
+        }
+        if (c.neighbor(n, g) != s || c.neighbor_facet(n, g) != f)
+          report(fmt::format("simplex {} facet {}: adjacency not symmetric", s, f));
+        if (!(make_key(c.simplex(n).data(), K, g) == key))
+          report(fmt::format("simplex {} facet {}: neighbour {} does not share the facet", s, f, n));
+        if (n == s) report(fmt::format("simplex {} is its own neighbour", s));
+      } else {
+        const Index fan = kNonManifoldBase - n;
+        if (fan < 0 || fan >= c.num_nonmanifold_facets()) {
+          report(fmt::format("simplex {} facet {}: bad fan {}", s, f, fan));
+          continue;
+        }
+        auto members = c.fan(fan);
+        if (members.size() < 3) report(fmt::format("non-manifold fan {} has {} members", fan, members.size()));
+        bool self = false;
+        for (HalfFacet h : members) {
+          const Index ms = Index(h / vps);
+          const int mf = int(h % vps);
+          if (ms == s && mf == f) self = true;
+          if (!(make_key(c.simplex(ms).data(), K, mf) == key))
+            report(fmt::format("non-manifold fan {}: member {} has another facet", fan, ms));
+        }
+        if (!self) report(fmt::format("simplex {} facet {}: not listed in its fan {}", s, f, fan));
+        fan_seen[fan] = 1;
+      }
+    }
+  }
+  if (boundary != c.num_boundary_facets())
+    report(fmt::format("boundary count {} != stored {}", boundary, c.num_boundary_facets()));
+  for (size_t i = 0; i < fan_seen.size(); ++i)
+    if (!fan_seen[i]) report(fmt::format("non-manifold fan {} is referenced by no facet", i));
+  return problems;
+}
+
+}  // namespace sw

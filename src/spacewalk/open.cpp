@@ -1,0 +1,31 @@
+#include <spacewalk/core/error.hpp>
+
+#include <filesystem>
+
+// TEMPORARY while io/ and shapes/ are being written in parallel: compiled only once both exist.
+#if __has_include(<spacewalk/shapes/shapes.hpp>) && __has_include(<spacewalk/io/io.hpp>)
+#include <spacewalk/open.hpp>
+#include <spacewalk/shapes/shapes.hpp>
+#define SW_OPEN_READY 1
+#endif
+#ifdef SW_OPEN_READY
+
+namespace sw {
+
+MeshData open_mesh_data(const std::string& spec, const io::ReadOptions& read) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(spec, ec)) return io::read_mesh(spec, read);
+  if (std::filesystem::exists(spec, ec))
+    throw ArgumentError(spec + ": not a regular file");
+  if (shapes::is_shape_spec(spec)) return shapes::make_shape(spec);
+  throw ArgumentError(spec + ": no such file, and not a built-in shape (see `spacewalk shapes`)");
+}
+
+SimplicialComplex open_mesh(const std::string& spec, const OpenOptions& opts) {
+  MeshData d = open_mesh_data(spec, opts.read);
+  if (d.name.empty()) d.name = spec;
+  return SimplicialComplex::build(std::move(d), opts.build);
+}
+
+}  // namespace sw
+#endif

@@ -1,0 +1,77 @@
+// PNG output through stb_image_write (libstb from Debian provides the implementation),
+// written to a temporary sibling file and renamed so no half-written image is ever visible.
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/render/image.hpp>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <system_error>
+
+namespace sw::render {
+
+namespace fs = std::filesystem;
+
+void write_png(const fs::path& path, const Image& img, bool force) {
+  if (img.width <= 0 || img.height <= 0 || img.rgba.size() != size_t(img.width) * img.height * 4)
+    throw IoError(fmt::format("{}: refusing to write an empty or inconsistent image", path.string()));
+  std::error_code ec;
+  if (!force && fs::exists(path, ec))
+    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
+  fs::path dir = path.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw IoError(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
+  fs::path tmp = path;
+  tmp += fmt::format(".tmp{}", ::getpid());
+  if (!stbi_write_png(tmp.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4)) {
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("{}: cannot write PNG", path.string()));
+  }
+  if (!force && fs::exists(path, ec)) {  // appeared meanwhile: still never overwrite
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("{}: cannot rename temporary file: {}", path.string(), ec.message()));
+  }
+}
+
+Image read_png(const fs::path& path) {
+  int w = 0, h = 0, c = 0;
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &c, 4);
+  if (!data) throw IoError(fmt::format("{}: cannot read image: {}", path.string(), stbi_failure_reason()));
+  Image img(w, h);
+  std::copy(data, data + size_t(w) * h * 4, img.rgba.begin());
+  stbi_image_free(data);
+  return img;
+}
+
+fs::path next_numbered_path(const fs::path& dir, const std::string& prefix, int start,
+                            const std::string& ext) {
+  std::error_code ec;
+  for (int i = std::max(start, 0); i < 100000000; ++i) {
+    fs::path p = dir / fmt::format("{}-{:04d}{}", prefix, i, ext);
+    if (!fs::exists(p, ec)) return p;
+  }
+  throw IoError(fmt::format("{}: no free file name for {}-NNNN{}", dir.string(), prefix, ext));
+}
+
+void parse_size(const std::string& s, int& w, int& h) {
+  auto x = s.find_first_of("xX");
+  auto bad = [&] { return ArgumentError(fmt::format("size '{}': expected WxH, e.g. 1024x768 (1..16384)", s)); };
+  if (x == std::string::npos) throw bad();
+  auto parse = [&](const char* b, const char* e, int& v) {
+    auto r = std::from_chars(b, e, v);
+    if (r.ec != std::errc() || r.ptr != e || v < 1 || v > 16384) throw bad();
+  };
+  parse(s.data(), s.data() + x, w);
+  parse(s.data() + x + 1, s.data() + s.size(), h);
+}
+
+}  // namespace sw::render

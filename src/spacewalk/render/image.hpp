@@ -1,0 +1,44 @@
+#pragma once
+/// \file image.hpp
+/// RGBA8 images read back from the renderer, and safe PNG output (stb_image_write):
+/// never overwrite an existing file unless asked, always write to a temporary file in the
+/// same folder and rename it into place so an interrupted run leaves no half file.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sw::render {
+
+/// Row-major RGBA8 image, row 0 at the TOP (as PNG stores it).
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  ///< 4 bytes per pixel
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), rgba(size_t(w) * size_t(h) * 4, 0) {}
+  const std::uint8_t* pixel(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
+  std::uint8_t* pixel(int x, int y) { return &rgba[(size_t(y) * width + x) * 4]; }
+};
+
+/// Write `img` as PNG.
+/// \param path   destination
+/// \param force  replace an existing file
+/// \throw IoError when the file exists and !force, or writing/renaming fails
+void write_png(const std::filesystem::path& path, const Image& img, bool force);
+
+/// Read a PNG (or any stb_image format) as RGBA8.
+/// \throw IoError when it cannot be read
+Image read_png(const std::filesystem::path& path);
+
+/// First `dir/prefix-NNNN.png` (NNNN from `start`, 4+ digits) that does not exist yet:
+/// auto-numbered screenshots that never overwrite.
+std::filesystem::path next_numbered_path(const std::filesystem::path& dir, const std::string& prefix,
+                                         int start = 1, const std::string& ext = ".png");
+
+/// Parse "WxH" (e.g. "1280x800").
+/// \throw ArgumentError when malformed or outside 1..16384
+void parse_size(const std::string& s, int& w, int& h);
+
+}  // namespace sw::render

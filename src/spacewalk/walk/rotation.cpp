@@ -1,0 +1,185 @@
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/rotation.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sw::walk {
+
+namespace {
+
+// G R for one plane, G = I + (c−1)(uuᵀ+vvᵀ) + s(vuᵀ − uvᵀ): two rank-one updates.
+void left_plane(Mat& r, const RotationPlane& p, double t) {
+  const double th = t * p.angle, c1 = std::cos(th) - 1.0, s = std::sin(th);
+  const Eigen::RowVectorXd ru = p.u.transpose() * r, rv = p.v.transpose() * r;
+  r.noalias() += p.u * (c1 * ru - s * rv);
+  r.noalias() += p.v * (c1 * rv + s * ru);
+}
+
+// R G for one plane.
+void right_plane(Mat& r, const RotationPlane& p, double t) {
+  const double th = t * p.angle, c1 = std::cos(th) - 1.0, s = std::sin(th);
+  const Vec ru = r * p.u, rv = r * p.v;
+  r.noalias() += (c1 * ru + s * rv) * p.u.transpose();
+  r.noalias() += (c1 * rv - s * ru) * p.v.transpose();
+}
+
+void check_finite_unit(const Vec& v, const char* what) {
+  if (!v.allFinite() || v.norm() == 0.0) throw ArgumentError(std::string(what) + ": not a finite nonzero vector");
+}
+
+}  // namespace
+
+void plane_rotation(Mat& frame, const Vec& a_hat, const Vec& c_hat, double theta) {
+  // Eq. (1): components along â, ĉ mix by [[cos, sin], [−sin, cos]]: ĉ turns towards â.
+  left_plane(frame, RotationPlane{c_hat, a_hat, theta}, 1.0);
+}
+
+double Rotation::total_angle() const {
+  double s = 0;
+  for (const auto& p : planes) s += std::abs(p.angle);
+  return s;
+}
+
+Vec Rotation::apply(const Vec& x, double t) const {
+  Vec y = x;
+  for (const auto& p : planes) {
+    const double th = t * p.angle, c = std::cos(th), s = std::sin(th);
+    const double xu = p.u.dot(y), xv = p.v.dot(y);
+    y += ((c - 1.0) * xu - s * xv) * p.u + ((c - 1.0) * xv + s * xu) * p.v;
+  }
+  return y;
+}
+
+Mat Rotation::matrix(int n, double t) const {
+  Mat m = Mat::Identity(n, n);
+  apply_left(m, t);
+  return m;
+}
+
+void Rotation::apply_left(Mat& frame, double t) const {
+  for (const auto& p : planes) left_plane(frame, p, t);
+}
+
+void Rotation::apply_right(Mat& frame, double t) const {
+  // R G1 G2 … must equal (… G2ᵀ G1ᵀ Rᵀ)ᵀ; applying the planes in order to the right means
+  // the *first* plane acts last on an ambient vector, so reverse to keep "planes[0] first".
+  for (auto it = planes.rbegin(); it != planes.rend(); ++it) right_plane(frame, *it, t);
+}
+
+Rotation Rotation::inverse() const {
+  Rotation r;
+  r.planes.assign(planes.rbegin(), planes.rend());
+  for (auto& p : r.planes) p.angle = -p.angle;
+  return r;
+}
+
+Rotation hinge_rotation(const Vec& from, const Vec& to, const Vec& fallback) {
+  if (from.size() != to.size()) throw ArgumentError("hinge_rotation: vector sizes differ");
+  check_finite_unit(from, "hinge_rotation");
+  check_finite_unit(to, "hinge_rotation");
+  const double cos_t = from.dot(to);
+  Vec w = from - cos_t * to;  // Gram–Schmidt: Ĉ ∝ from − Â cos θ (Â = to)
+  const double sin_t = w.norm();
+  Rotation r;
+  if (sin_t <= tol::kParallel) {
+    if (cos_t > 0) return r;  // parallel: no rotation (§3)
+    // Anti-parallel: rotate by π in a plane containing `from` (hinge folded flat).
+    Vec f = fallback.size() == from.size() ? Vec(fallback - fallback.dot(from) * from) : Vec();
+    if (f.size() == 0 || f.norm() < 1e-8) {
+      int k = 0;
+      from.cwiseAbs().minCoeff(&k);
+      f = Vec::Unit(from.size(), k);
+      f -= f.dot(from) * from;
+    }
+    f.normalize();
+    r.planes.push_back({from, f, M_PI});
+    return r;
+  }
+  // Eq. (1) with Â = to, Ĉ = w/|w|, θ = atan2(sin, cos) (accurate for small angles): it turns
+  // Ĉ towards Â, taking from = Â cos θ + Ĉ sin θ onto Â.
+  r.planes.push_back({w / sin_t, to, std::atan2(sin_t, cos_t)});
+  return r;
+}
+
+Rotation minimal_rotation(const Mat& from, const Mat& to, Vec* principal_angles) {
+  if (from.rows() != to.rows() || from.cols() != to.cols())
+    throw ArgumentError("minimal_rotation: plane bases have different sizes");
+  const int k = static_cast<int>(from.cols());
+  Eigen::JacobiSVD<Mat> svd(from.transpose() * to, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Mat u = from * svd.matrixU(), v = to * svd.matrixV();
+  Rotation r;
+  if (principal_angles) principal_angles->resize(k);
+  // Singular values come in decreasing order = increasing angles.
+  for (int i = 0; i < k; ++i) {
+    const Vec ui = u.col(i), vi = v.col(i);
+    const double c = ui.dot(vi);
+    Vec w = vi - c * ui;
+    const double s = w.norm();
+    const double th = std::atan2(s, c);
+    if (principal_angles) (*principal_angles)(i) = th;
+    if (s <= tol::kParallel) continue;
+    r.planes.push_back({ui, w / s, th});  // turns u_i towards v_i by θ_i: u_i → v_i
+  }
+  return r;
+}
+
+Rotation rotation_between(const Mat& from, const Mat& to) {
+  if (from.rows() != to.rows() || from.cols() != to.cols() || from.rows() != from.cols())
+    throw ArgumentError("rotation_between: frames must be square and of equal size");
+  const int n = static_cast<int>(from.rows());
+  const Mat q = to * from.transpose();  // to = Q from
+  if (q.determinant() < 0) throw ArgumentError("rotation_between: frames have opposite orientation");
+  // Q is orthogonal, hence normal: its real Schur form T = UᵀQU is block diagonal with 2×2
+  // rotation blocks (the invariant planes), +1 (fixed axes) and −1 (paired into π-planes).
+  Eigen::RealSchur<Mat> schur(q);
+  const Mat& t = schur.matrixT();
+  const Mat& u = schur.matrixU();
+  Rotation r;
+  std::vector<int> minus_one;
+  for (int i = 0; i < n;) {
+    if (i + 1 < n && t(i + 1, i) != 0.0) {
+      // Q u1 = T(i,i) u1 + T(i+1,i) u2: u1 turns towards u2 by φ.
+      const double phi = std::atan2(t(i + 1, i) - t(i, i + 1), t(i, i) + t(i + 1, i + 1));
+      if (std::abs(phi) > tol::kParallel) r.planes.push_back({u.col(i), u.col(i + 1), phi});
+      i += 2;
+    } else {
+      if (t(i, i) < 0) minus_one.push_back(i);
+      i += 1;
+    }
+  }
+  if (minus_one.size() % 2 != 0) throw ArgumentError("rotation_between: frames have opposite orientation");
+  for (size_t j = 0; j + 1 < minus_one.size(); j += 2)
+    r.planes.push_back({u.col(minus_one[j]), u.col(minus_one[j + 1]), M_PI});
+  return r;
+}
+
+FrameGeodesic::FrameGeodesic(Mat from, Mat to)
+    : from_(std::move(from)), to_(std::move(to)), rot_(rotation_between(from_, to_)) {}
+
+Mat FrameGeodesic::frame_at(double t) const {
+  t = std::clamp(t, 0.0, 1.0);
+  if (t == 0.0) return from_;
+  if (t == 1.0) return to_;
+  Mat f = from_;
+  rot_.apply_left(f, t);
+  return f;
+}
+
+double FrameGeodesic::angle() const {
+  double s = 0;
+  for (const auto& p : rot_.planes) s += p.angle * p.angle;
+  return std::sqrt(s);
+}
+
+bool keep_orthonormal(Mat& frame, int& rotations_since) {
+  if (++rotations_since < kReorthonormalizeEvery) return false;
+  rotations_since = 0;
+  orthonormalize_rows(frame);
+  return true;
+}
+
+}  // namespace sw::walk

@@ -41,7 +41,12 @@ inline FacetKey make_key(const Index* simplex, int K, int f) {
   int j = 0;
   for (int i = 0; i <= K; ++i)
     if (i != f) k.v[j++] = simplex[i];
-  std::sort(k.v, k.v + j);
+  // sorting network for the <= 3 facet vertices (padding -1 stays last: j counts real ones)
+  auto cswap = [&](int a, int b) {
+    if (k.v[a] > k.v[b]) std::swap(k.v[a], k.v[b]);
+  };
+  if (j >= 2) cswap(0, 1);
+  if (j == 3) cswap(1, 2), cswap(0, 1);
   return k;
 }
 

@@ -1,0 +1,222 @@
+// Tests of the mesh model: adjacency, boundary / non-manifold detection, welding, validate(),
+// and the topology summary, on small complexes whose topology is known by hand.
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/mesh/topology.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+using namespace sw;
+
+namespace {
+
+MeshData make(int N, int K, std::vector<double> p, std::vector<Index> s) {
+  MeshData d;
+  d.N = N, d.K = K, d.positions = std::move(p), d.simplices = std::move(s), d.name = "test";
+  return d;
+}
+
+// Boundary of a tetrahedron: a sphere, chi = 2.
+MeshData tetra_surface() {
+  return make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3});
+}
+
+// A flat grid m×n of squares split into triangles, optionally glued into a torus or a
+// Klein bottle (seam (1,v) ~ (0,1-v)) purely through indices.
+MeshData grid(int m, int n, int glue /*0 none, 1 torus, 2 klein*/) {
+  MeshData d;
+  d.N = 3, d.K = 2;
+  const int cols = glue ? m : m + 1, rows = glue ? n : n + 1;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) d.positions.insert(d.positions.end(), {double(i), double(j), 0.0});
+  auto id = [&](int i, int j) {
+    if (glue) {
+      if (i == m) {
+        i = 0;
+        if (glue == 2) j = (n - j) % n;
+      }
+      j %= n;
+    }
+    return Index(j * cols + i);
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) {
+      d.simplices.insert(d.simplices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      d.simplices.insert(d.simplices.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return d;
+}
+
+}  // namespace
+
+TEST(Mesh, TetrahedronSurfaceIsASphere) {
+  auto c = SimplicialComplex::build(tetra_surface());
+  EXPECT_TRUE(validate(c).empty());
+  auto t = compute_topology(c);
+  EXPECT_EQ(t.vertices, 4);
+  EXPECT_EQ(t.edges, 6);
+  EXPECT_EQ(t.faces, 4);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_EQ(t.boundary_facets, 0);
+  EXPECT_TRUE(t.orientable);
+  EXPECT_TRUE(t.manifold);
+  ASSERT_TRUE(t.genus.has_value());
+  EXPECT_EQ(*t.genus, 0);
+  // Gauss–Bonnet holds exactly for polyhedra (Descartes): total deficit 4π.
+  EXPECT_NEAR(t.total_angle_deficit, 4 * std::numbers::pi, 1e-12);
+}
+
+TEST(Mesh, AdjacencyIsSymmetricAndSharesTheFacet) {
+  auto c = SimplicialComplex::build(grid(7, 5, 1));
+  ASSERT_TRUE(validate(c).empty());
+  for (Index s = 0; s < c.num_simplices(); ++s)
+    for (int f = 0; f < 3; ++f) {
+      Index n = c.neighbor(s, f);
+      ASSERT_GE(n, 0);
+      int g = c.neighbor_facet(s, f);
+      EXPECT_EQ(c.neighbor(n, g), s);
+      EXPECT_EQ(c.neighbor_facet(n, g), f);
+      // the opposite vertices differ and the shared ones agree as sets
+      auto a = c.simplex(s), b = c.simplex(n);
+      EXPECT_EQ(std::count(b.begin(), b.end(), a[f]), 0);
+    }
+}
+
+TEST(Mesh, TorusKleinAndPlaneTopology) {
+  auto torus = compute_topology(SimplicialComplex::build(grid(8, 6, 1)));
+  EXPECT_EQ(torus.euler_characteristic, 0);
+  EXPECT_TRUE(torus.orientable);
+  EXPECT_EQ(*torus.genus, 1);
+  auto klein = compute_topology(SimplicialComplex::build(grid(8, 6, 2)));
+  EXPECT_EQ(klein.euler_characteristic, 0);
+  EXPECT_FALSE(klein.orientable);
+  EXPECT_EQ(*klein.genus, 2);  // demigenus
+  auto disk = compute_topology(SimplicialComplex::build(grid(4, 3, 0)));
+  EXPECT_EQ(disk.euler_characteristic, 1);
+  EXPECT_EQ(disk.boundary_components, 1);
+  EXPECT_EQ(disk.boundary_facets, 2 * (4 + 3));
+  EXPECT_FALSE(disk.genus.has_value());
+  // With boundary, Gauss–Bonnet uses the boundary turning π − θ: flat disk, 2π·1.
+  EXPECT_NEAR(disk.total_angle_deficit, 2 * std::numbers::pi, 1e-12);
+}
+
+TEST(Mesh, MobiusStripHasOneBoundaryAndIsNonOrientable) {
+  // A strip of m squares glued with a half twist: (m, 0) ~ (0, 1), (m, 1) ~ (0, 0).
+  const int m = 6;
+  MeshData d;
+  d.N = 3, d.K = 2;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < m; ++i) d.positions.insert(d.positions.end(), {double(i), double(j), 0.0});
+  auto id = [&](int i, int j) { return i == m ? Index((1 - j) * m) : Index(j * m + i); };
+  for (int i = 0; i < m; ++i) {
+    d.simplices.insert(d.simplices.end(), {id(i, 0), id(i + 1, 0), id(i + 1, 1)});
+    d.simplices.insert(d.simplices.end(), {id(i, 0), id(i + 1, 1), id(i, 1)});
+  }
+  auto t = compute_topology(SimplicialComplex::build(d));
+  EXPECT_EQ(t.euler_characteristic, 0);
+  EXPECT_FALSE(t.orientable);
+  EXPECT_EQ(t.boundary_components, 1);
+}
+
+TEST(Mesh, NonManifoldEdgeIsDetectedAndFanned) {
+  // Three triangles around edge (0,1) — a "book" with three pages.
+  auto c = SimplicialComplex::build(
+      make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1}, {0, 1, 2, 0, 1, 3, 1, 0, 4}));
+  EXPECT_TRUE(validate(c).empty());
+  EXPECT_EQ(c.num_nonmanifold_facets(), 1);
+  EXPECT_EQ(c.fan(0).size(), 3u);
+  EXPECT_TRUE(SimplicialComplex::is_nonmanifold(c.neighbor(0, 2)));
+  auto t = compute_topology(c);
+  EXPECT_FALSE(t.manifold);
+  EXPECT_EQ(t.nonmanifold_facets, 1);
+  EXPECT_EQ(t.boundary_facets, 6);
+}
+
+TEST(Mesh, WeldingMergesCoincidentVerticesAndDropsCollapsedSimplices) {
+  // Two triangles listed with separate copies of the shared edge, plus a sliver that
+  // collapses once welded.
+  MeshData d = make(3, 2,
+                    {0, 0, 0, 1, 0, 0, 0, 1, 0,            //
+                     1, 0, 0, 0, 1, 0, 1, 1, 0,            //
+                     1, 0, 1e-13, 1, 0, -1e-13, 2, 0, 0},  // sliver: two copies of (1,0,0)
+                    {0, 1, 2, 3, 5, 4, 6, 7, 8});
+  auto unwelded = SimplicialComplex::build(d);
+  EXPECT_EQ(unwelded.num_boundary_facets(), 9);
+  BuildOptions opt;
+  opt.weld = true;
+  opt.weld_tolerance = 1e-9;
+  auto c = SimplicialComplex::build(d, opt);
+  EXPECT_TRUE(validate(c).empty());
+  EXPECT_EQ(c.num_vertices(), 5);  // 9 − 3 copies of (1,0,0) − 1 copy of (0,1,0)
+  EXPECT_EQ(c.num_collapsed_simplices(), 1);
+  EXPECT_EQ(c.num_simplices(), 2);
+  EXPECT_EQ(c.num_boundary_facets(), 4);
+}
+
+TEST(Mesh, CurvesAndTetrahedra) {
+  // A closed polygon with 5 segments in R^4: a circle, chi = 0, no boundary.
+  MeshData loop;
+  loop.N = 4, loop.K = 1;
+  for (int i = 0; i < 5; ++i) {
+    double a = 2 * std::numbers::pi * i / 5;
+    loop.positions.insert(loop.positions.end(), {std::cos(a), std::sin(a), 0, 0});
+    loop.simplices.insert(loop.simplices.end(), {Index(i), Index((i + 1) % 5)});
+  }
+  auto lc = SimplicialComplex::build(loop);
+  EXPECT_TRUE(validate(lc).empty());
+  auto lt = compute_topology(lc);
+  EXPECT_EQ(lt.euler_characteristic, 0);
+  EXPECT_EQ(lt.boundary_facets, 0);
+  EXPECT_TRUE(lt.orientable);
+  // Two tetrahedra sharing a face: a ball, chi = 1, 6 boundary triangles, one boundary sphere.
+  auto tc = SimplicialComplex::build(make(3, 3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1},
+                                          {0, 1, 2, 3, 1, 2, 3, 4}));
+  EXPECT_TRUE(validate(tc).empty());
+  auto tt = compute_topology(tc);
+  EXPECT_EQ(tt.euler_characteristic, 1);
+  EXPECT_EQ(tt.boundary_facets, 6);
+  EXPECT_EQ(tt.boundary_components, 1);
+  EXPECT_EQ(tt.faces, 7);
+}
+
+TEST(Mesh, BadInputIsRejectedWithAReason) {
+  EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, 0}, {0, 0, 0})), MeshError);
+  EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 3})), MeshError);
+  EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, NAN, 1, 0, 0, 0, 1, 0}, {0, 1, 2})), MeshError);
+  EXPECT_THROW(SimplicialComplex::build(make(3, 4, {}, {})), MeshError);
+  EXPECT_THROW(SimplicialComplex::build(make(1, 2, {0, 1, 2}, {0, 1, 2})), MeshError);
+  try {
+    SimplicialComplex::build(make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, -5}));
+    FAIL();
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex -5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Mesh, ShuffledSimplexOrderGivesTheSameTopology) {
+  // Invariance check: a random permutation of triangles and of vertex order within each
+  // triangle must not change any topological number.
+  MeshData d = grid(9, 7, 2);
+  auto ref = compute_topology(SimplicialComplex::build(d));
+  std::mt19937 rng(7);
+  const size_t nS = d.simplices.size() / 3;
+  std::vector<size_t> perm(nS);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  MeshData e = d;
+  for (size_t s = 0; s < nS; ++s) {
+    Index t[3] = {d.simplices[perm[s] * 3], d.simplices[perm[s] * 3 + 1], d.simplices[perm[s] * 3 + 2]};
+    std::shuffle(t, t + 3, rng);
+    std::copy(t, t + 3, &e.simplices[s * 3]);
+  }
+  auto c = SimplicialComplex::build(e);
+  EXPECT_TRUE(validate(c).empty());
+  auto got = compute_topology(c);
+  EXPECT_EQ(got.euler_characteristic, ref.euler_characteristic);
+  EXPECT_EQ(got.orientable, ref.orientable);
+  EXPECT_EQ(got.edges, ref.edges);
+}

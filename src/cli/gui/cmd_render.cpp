@@ -1,0 +1,77 @@
+// `spacewalk render MESH -o OUT.png`: one headless image through EGL, with the same renderer
+// as the viewer (issue 5, "Headless").
+#include "../command.hpp"
+#include "render_options.hpp"
+
+#include <spacewalk/open.hpp>
+#include <spacewalk/render/context.hpp>
+#include <spacewalk/render/image.hpp>
+#include <spacewalk/render/renderer.hpp>
+#include <spacewalk/render/scene_io.hpp>
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+namespace {
+
+struct RenderArgs {
+  std::string mesh, paths, frame, out;
+  sw::Index face = -1;
+  bool force = false, weld = false, quiet = false;
+  sw::cli::RenderFlags flags;
+};
+
+SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)", 60, [](CLI::App& a) {
+  auto o = std::make_shared<RenderArgs>();
+  a.add_option("mesh", o->mesh, "mesh file or built-in shape spec (e.g. torus, spun-trefoil)")->required();
+  a.add_option("--paths", o->paths, "geodesics to draw: JSON of `spacewalk trace` or `family`");
+  a.add_option("--frame", o->frame,
+               "view frame JSON: {rotation, origin, face} or a trace JSON (its final frame); "
+               "default: the identity frame centred on the object");
+  a.add_option("--face", o->face, "simplex to highlight (default: the frame file's face)");
+  a.add_option("-o,--output", o->out, "output PNG")->required();
+  a.add_flag("-f,--force", o->force, "overwrite OUT.png if it exists");
+  a.add_flag("--weld", o->weld, "weld coincident vertices when loading");
+  a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
+  o->flags.add(a);
+  return [o]() -> int {
+    int w = 0, h = 0;
+    sw::render::parse_size(o->flags.size, w, h);
+    std::error_code ec;
+    if (!o->force && std::filesystem::exists(o->out, ec))
+      throw sw::IoError(fmt::format("{}: exists (use --force to overwrite)", o->out));
+    sw::OpenOptions oo;
+    oo.build.weld = o->weld;
+    sw::SimplicialComplex mesh = sw::open_mesh(o->mesh, oo);
+    auto ctx = sw::render::make_headless_context();
+    sw::render::Renderer r;
+    r.set_mesh(mesh);
+    sw::render::SceneState s;
+    sw::render::DrawOptions d = o->flags.draw();
+    if (!o->frame.empty()) {
+      s.frame = sw::render::read_frame_json(o->frame, s.face);
+      if (s.frame.dimension() != mesh.ambient_dimension())
+        throw sw::ArgumentError(fmt::format("{}: frame is {}x{} but the mesh lives in R^{}", o->frame,
+                                            s.frame.dimension(), s.frame.dimension(), mesh.ambient_dimension()));
+    } else {
+      s.frame = sw::ViewFrame::identity(mesh.ambient_dimension());
+      s.frame.origin = r.center();
+      d.marker = false;  // no walker: the centre of the object is not an interest point
+    }
+    if (o->face >= 0) s.face = o->face;
+    if (!o->paths.empty()) {
+      auto paths = sw::render::read_paths_json(o->paths);
+      if (!paths.empty() && paths.front().dimension != mesh.ambient_dimension())
+        throw sw::ArgumentError(fmt::format("{}: paths are in R^{} but the mesh lives in R^{}", o->paths,
+                                            paths.front().dimension, mesh.ambient_dimension()));
+      r.set_paths(paths);
+    }
+    sw::render::Image img = r.render_image(s, o->flags.view(), d, w, h);
+    sw::render::write_png(o->out, img, o->force);
+    if (!o->quiet) std::printf("wrote %s (%dx%d, %s)\n", o->out.c_str(), w, h, ctx->description().c_str());
+    return 0;
+  };
+});
+
+}  // namespace

@@ -1,0 +1,158 @@
+#pragma once
+/// \file renderer.hpp
+/// The OpenGL 3.3 core renderer shared by the viewer and the headless commands.
+///
+/// The mesh is uploaded ONCE: vertex coordinates (relative to the mesh centre, as floats)
+/// go to up to four vec4 attributes, so N ≤ 16 needs no CPU work per frame; each frame only
+/// the first four rows of the walker's N×N view frame (as four mat4 column blocks) and the
+/// origin are sent as uniforms, and the vertex shader computes v = R (V − P), the 4D→3D
+/// projection and the 3D camera (view.hpp has the same maths on the CPU). For N > 16 the
+/// documented fallback transforms the vertices on the CPU each frame (O(V·N)) into one vec4
+/// and draws with an identity frame.
+///
+/// What is drawn (issue 5): the surface (flat shading from screen-space derivatives, or
+/// smooth from per-vertex tangent planes carried through the projection's Jacobian),
+/// transparency, optional wireframe, the current face highlighted, 4D depth colour (blue
+/// near → red far along w) with a labelled colour bar, curves (K=1) as lines, 3-manifolds
+/// (K=3) as the translucent faces of the tetrahedra near the walker, the trail polyline,
+/// path families as lines or shaded tubes, and the interest-point marker.
+#include <spacewalk/core/frame.hpp>
+#include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/render/image.hpp>
+#include <spacewalk/render/view.hpp>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sw::render {
+
+using Rgba = std::array<float, 4>;
+
+enum class Shading { kFlat, kSmooth };
+
+/// A polyline in R^N (a trail, a traced geodesic).
+struct Polyline {
+  int dimension = 3;
+  std::vector<double> points;  ///< dimension per point
+  Rgba color{0.9f, 0.3f, 0.1f, 1.0f};
+  size_t size() const { return dimension > 0 ? points.size() / dimension : 0; }
+};
+
+struct DrawOptions {
+  bool surface = true;          ///< draw the simplices (surface / curve / tetrahedra)
+  bool wireframe = false;       ///< edges of the mesh
+  Shading shading = Shading::kFlat;
+  float opacity = 1.0f;         ///< surface alpha (1 = opaque)
+  bool depth_color = false;     ///< colour by 4D depth w (blue near → red far)
+  bool color_bar = true;        ///< with depth_color: draw the labelled bar
+  bool mesh_colors = true;      ///< use the file's vertex / simplex colours when present
+  bool highlight_face = true;   ///< current simplex in the highlight colour
+  bool marker = true;           ///< interest-point marker at P
+  bool trail = true;
+  bool paths = true;
+  bool tubes = false;           ///< paths as shaded tubes instead of thin lines
+  bool paths_depth_color = false;  ///< colour the paths by 4D depth too
+  float line_px = 2.0f;         ///< path / curve line width in pixels
+  float tube_px = 7.0f;         ///< tube width in pixels
+  /// 3-manifolds: tetrahedra farther than this (object radii, in view coordinates) from P fade out.
+  float near_radius = 0.45f;
+  /// Fixed 4D depth range for the colour map [lo, hi] (absolute w); lo >= hi = automatic
+  /// (the object's bounding sphere along the current w axis).
+  float depth_lo = 0.0f, depth_hi = 0.0f;
+  Rgba surface_color{0.78f, 0.76f, 0.68f, 1.0f};
+  Rgba back_color{0.60f, 0.68f, 0.80f, 1.0f};  ///< (unused by GL two-sided shading; kept for files)
+  Rgba highlight_color{1.0f, 0.85f, 0.1f, 1.0f};
+  Rgba wire_color{0.15f, 0.15f, 0.18f, 0.6f};
+  Rgba trail_color{0.95f, 0.45f, 0.05f, 1.0f};
+  Rgba marker_color{0.9f, 0.05f, 0.05f, 1.0f};
+  Rgba background{1.0f, 1.0f, 1.0f, 1.0f};
+  bool clear = true;            ///< clear the viewport first
+  std::string title;            ///< optional caption drawn at the top left
+};
+
+/// What the walker says about this frame.
+struct SceneState {
+  ViewFrame frame = ViewFrame::identity(3);
+  Index face = -1;   ///< current simplex (highlighted), -1 = none
+  bool marker_at_origin = true;  ///< marker at the frame's origin (the interest point)
+  Vec marker_point;  ///< otherwise this ambient point, when non-empty
+};
+
+/// Pixel rectangle of the target, origin at the BOTTOM left (GL convention).
+struct Viewport {
+  int x = 0, y = 0, width = 1, height = 1;
+};
+
+/// Offscreen colour+depth target (multisampled, resolved on read).
+class Framebuffer {
+ public:
+  /// \pre a current GL context
+  Framebuffer(int width, int height, int samples = 4);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+  void bind();
+  /// Resolve and read back as an Image (row 0 at the top).
+  Image read();
+  int width() const { return w_; }
+  int height() const { return h_; }
+
+ private:
+  unsigned fbo_ = 0, color_ = 0, depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
+  int w_, h_, samples_;
+};
+
+class Renderer {
+ public:
+  /// Compiles the shaders. \pre a current GL 3.3 core context \throw sw::Error on GL errors
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Upload the mesh once (positions, colours, edges; tangent planes lazily for smooth
+  /// shading). The complex must outlive the renderer or the next set_mesh.
+  void set_mesh(const SimplicialComplex& c);
+  bool has_mesh() const;
+  /// Path families (replaces the previous set).
+  void set_paths(const std::vector<Polyline>& paths);
+  /// The walker's trail (small; re-uploaded when it changes).
+  void set_trail(const Polyline& trail);
+
+  /// Draw into the current framebuffer's viewport `vp` (target_w/h = full framebuffer size).
+  void draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d, const Viewport& vp,
+            int target_w, int target_h);
+
+  /// Convenience for headless use: draw into an offscreen target and read it back.
+  Image render_image(const SceneState& s, const ViewOptions& v, const DrawOptions& d, int width, int height);
+
+  /// Bounding sphere of the mesh (centre in R^N, radius > 0).
+  const Vec& center() const { return center_; }
+  double radius() const { return radius_; }
+  /// The 4D depth range used for colouring at frame `f` (see DrawOptions::depth_lo).
+  std::pair<double, double> depth_range(const ViewFrame& f, const DrawOptions& d) const;
+
+  /// Pick the simplex under pixel (px, py) (origin top-left of viewport `vp`) by casting on
+  /// the CPU through the same projection; K=2 only. \return false when nothing is hit.
+  bool pick(const SceneState& s, const ViewOptions& v, const Viewport& vp, double px, double py,
+            Index& face, Vec& barycentric) const;
+
+  /// Text and 2D overlay helpers (pixel coordinates, origin top-left of the viewport).
+  void overlay_text(const Viewport& vp, float x, float y, const std::string& text, const Rgba& c,
+                    float scale = 1.0f);
+  void overlay_rect(const Viewport& vp, float x, float y, float w, float h, const Rgba& c);
+  void flush_overlay(const Viewport& vp);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Vec center_;
+  double radius_ = 1.0;
+};
+
+/// Blue (near) → white → red (far) colour of a 4D depth t in [0,1], as in Figures 9–10.
+Rgba depth_colormap(double t);
+
+}  // namespace sw::render

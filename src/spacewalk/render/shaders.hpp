@@ -1,0 +1,212 @@
+#pragma once
+/// \file shaders.hpp
+/// GLSL 3.30 core sources of the renderer (internal to render/). The view-transform prelude
+/// is shared by every vertex shader so mesh, lines and tubes go through identical maths
+/// (mirrored on the CPU in view.cpp).
+
+namespace sw::render::glsl {
+
+inline constexpr const char* kPrelude = R"(#version 330 core
+uniform mat4 uRot[4];   // column blocks j of the first four frame rows: v += uRot[j]*(a_j - uOrig[j])
+uniform vec4 uOrig[4];  // interest point P (minus the mesh centre), in blocks of four
+uniform int uBlocks;    // ceil(N/4), 1..4
+uniform int uPersp;     // 1: perspective from the 4D eye at w = -uEye4; 0: orthographic
+uniform float uEye4;
+uniform mat4 uView;     // projection volume -> eye
+uniform mat4 uProj;     // eye -> clip
+vec4 to_view4(vec4 a0, vec4 a1, vec4 a2, vec4 a3) {
+  vec4 v = uRot[0] * (a0 - uOrig[0]);
+  if (uBlocks > 1) v += uRot[1] * (a1 - uOrig[1]);
+  if (uBlocks > 2) v += uRot[2] * (a2 - uOrig[2]);
+  if (uBlocks > 3) v += uRot[3] * (a3 - uOrig[3]);
+  return v;
+}
+vec4 rot4(vec4 a0, vec4 a1, vec4 a2, vec4 a3) {
+  vec4 v = uRot[0] * a0;
+  if (uBlocks > 1) v += uRot[1] * a1;
+  if (uBlocks > 2) v += uRot[2] * a2;
+  if (uBlocks > 3) v += uRot[3] * a3;
+  return v;
+}
+float denom4(float w) { return max(uEye4 + w, 1e-3 * uEye4); }
+vec3 project3(vec4 v) { return uPersp == 1 ? v.xyz * (uEye4 / denom4(v.w)) : v.xyz; }
+// Jacobian of project3 at v applied to the tangent t (smooth shading through the projection).
+vec3 dproject3(vec4 v, vec4 t) {
+  if (uPersp == 0) return t.xyz;
+  float d = denom4(v.w);
+  return (uEye4 / d) * (t.xyz - v.xyz * (t.w / d));
+}
+)";
+
+inline constexpr const char* kColormap = R"(
+vec3 depth_colormap(float t) {
+  t = clamp(t, 0.0, 1.0);
+  vec3 near = vec3(0.23, 0.30, 0.75), mid = vec3(0.87, 0.87, 0.87), far = vec3(0.71, 0.016, 0.15);
+  return t < 0.5 ? mix(near, mid, t * 2.0) : mix(mid, far, t * 2.0 - 1.0);
+}
+)";
+
+inline constexpr const char* kMeshVS = R"(
+layout(location = 0) in vec4 aP0;
+layout(location = 1) in vec4 aP1;
+layout(location = 2) in vec4 aP2;
+layout(location = 3) in vec4 aP3;
+layout(location = 4) in vec4 aU0;
+layout(location = 5) in vec4 aU1;
+layout(location = 6) in vec4 aU2;
+layout(location = 7) in vec4 aU3;
+layout(location = 8) in vec4 aV0;
+layout(location = 9) in vec4 aV1;
+layout(location = 10) in vec4 aV2;
+layout(location = 11) in vec4 aV3;
+layout(location = 12) in vec4 aColor;
+uniform int uSmooth;
+out vec3 vEye;
+out vec3 vNormal;
+out vec4 vColor;
+out float vDepth;
+out float vDist;
+void main() {
+  vec4 v = to_view4(aP0, aP1, aP2, aP3);
+  vec4 e = uView * vec4(project3(v), 1.0);
+  vEye = e.xyz;
+  gl_Position = uProj * e;
+  vDepth = v.w;
+  vDist = length(v);
+  vColor = aColor;
+  vNormal = vec3(0.0, 0.0, 1.0);
+  if (uSmooth == 1) {
+    vec3 a = mat3(uView) * dproject3(v, rot4(aU0, aU1, aU2, aU3));
+    vec3 b = mat3(uView) * dproject3(v, rot4(aV0, aV1, aV2, aV3));
+    vNormal = cross(a, b);
+  }
+}
+)";
+
+inline constexpr const char* kMeshFS = R"(
+in vec3 vEye;
+in vec3 vNormal;
+in vec4 vColor;
+in float vDepth;
+in float vDist;
+uniform int uSmooth;
+uniform int uDepthColor;
+uniform int uVertexColor;
+uniform int uSimplexColor;
+uniform int uPrimDiv;
+uniform samplerBuffer uSimplexColors;
+uniform vec4 uColor;
+uniform float uOpacity;
+uniform float uFade;       // > 0: fade out beyond this view distance (3-manifolds near the walker)
+uniform vec2 uDepthRange;  // w of blue, w of red
+out vec4 oColor;
+void main() {
+  vec3 n = cross(dFdx(vEye), dFdy(vEye));
+  if (uSmooth == 1 && dot(vNormal, vNormal) > 1e-30) n = vNormal;
+  n = dot(n, n) > 1e-30 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+  vec4 base = uColor;
+  if (uVertexColor == 1) base = vColor;
+  if (uSimplexColor == 1) base = texelFetch(uSimplexColors, gl_PrimitiveID / uPrimDiv);
+  if (uDepthColor == 1)
+    base.rgb = depth_colormap((vDepth - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20));
+  vec3 to_eye = normalize(-vEye);
+  float diff = abs(dot(n, to_eye));  // two-sided headlight: one-sided surfaces have no back
+  float spec = pow(diff, 48.0) * 0.22;
+  float a = base.a * uOpacity;
+  if (uFade > 0.0) a *= 1.0 - smoothstep(0.55 * uFade, uFade, vDist);
+  if (a < 0.003) discard;
+  oColor = vec4(base.rgb * (0.30 + 0.70 * diff) + vec3(spec), a);
+}
+)";
+
+inline constexpr const char* kLineVS = R"(
+layout(location = 0) in vec4 aP0;
+layout(location = 1) in vec4 aP1;
+layout(location = 2) in vec4 aP2;
+layout(location = 3) in vec4 aP3;
+layout(location = 12) in vec4 aColor;
+out vec4 gColor;
+out float gDepth;
+void main() {
+  vec4 v = to_view4(aP0, aP1, aP2, aP3);
+  gl_Position = uProj * (uView * vec4(project3(v), 1.0));
+  gColor = aColor;
+  gDepth = v.w;
+}
+)";
+
+// Lines become screen-aligned quads of a fixed pixel width (core profile has no wide lines);
+// the `across` coordinate lets the fragment shader shade them as tubes.
+inline constexpr const char* kLineGS = R"(#version 330 core
+layout(lines) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 uViewportSize;
+uniform float uWidth;
+in vec4 gColor[];
+in float gDepth[];
+out vec4 fColor;
+out float fAcross;
+out float fDepth;
+void emit(vec4 p, vec2 off, float across, int i) {
+  gl_Position = vec4(p.xy + off * p.w / (0.5 * uViewportSize), p.z, p.w);
+  fColor = gColor[i];
+  fAcross = across;
+  fDepth = gDepth[i];
+  EmitVertex();
+}
+void main() {
+  vec4 p0 = gl_in[0].gl_Position, p1 = gl_in[1].gl_Position;
+  if (p0.w <= 0.0 || p1.w <= 0.0) return;
+  vec2 s0 = p0.xy / p0.w * 0.5 * uViewportSize, s1 = p1.xy / p1.w * 0.5 * uViewportSize;
+  vec2 d = s1 - s0;
+  d = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);
+  vec2 n = vec2(-d.y, d.x) * (0.5 * uWidth);
+  vec2 e = d * (0.5 * uWidth);  // overlap at joints
+  emit(p0, -n - e, -1.0, 0);
+  emit(p0, n - e, 1.0, 0);
+  emit(p1, -n + e, -1.0, 1);
+  emit(p1, n + e, 1.0, 1);
+  EndPrimitive();
+}
+)";
+
+inline constexpr const char* kLineFS = R"(
+in vec4 fColor;
+in float fAcross;
+in float fDepth;
+uniform int uTube;
+uniform int uDepthColor;
+uniform vec2 uDepthRange;
+uniform vec4 uColor;
+uniform int uVertexColor;
+out vec4 oColor;
+void main() {
+  vec4 c = uVertexColor == 1 ? fColor : uColor;
+  if (uDepthColor == 1)
+    c.rgb = depth_colormap((fDepth - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20));
+  if (uTube == 1) {
+    float z = sqrt(max(1.0 - fAcross * fAcross, 0.0));  // cylinder normal facing the eye
+    c.rgb = c.rgb * (0.25 + 0.75 * z) + vec3(pow(z, 24.0) * 0.35);
+  }
+  oColor = c;
+}
+)";
+
+inline constexpr const char* kOverlayVS = R"(#version 330 core
+layout(location = 0) in vec2 aPos;   // pixels, origin top-left
+layout(location = 1) in vec4 aColor;
+uniform vec2 uViewportSize;
+out vec4 vColor;
+void main() {
+  gl_Position = vec4(aPos.x / uViewportSize.x * 2.0 - 1.0, 1.0 - aPos.y / uViewportSize.y * 2.0, 0.0, 1.0);
+  vColor = aColor;
+}
+)";
+
+inline constexpr const char* kOverlayFS = R"(#version 330 core
+in vec4 vColor;
+out vec4 oColor;
+void main() { oColor = vColor; }
+)";
+
+}  // namespace sw::render::glsl

@@ -1,0 +1,66 @@
+#pragma once
+/// \file view.hpp
+/// From the walker's view frame to the screen (CPU mirror of the renderer's shaders).
+///
+/// The chain, per vertex V in R^N (paper §3, §5):
+///  1. view coordinates v = R (V − P) with the N×N frame R (rows x, y, z = gaze, w, …) and
+///     the interest point P (sw::ViewFrame). Only rows x, y, z, w are needed for display; the
+///     hidden axes beyond w are dropped (orthographic in them).
+///  2. 4D → 3D: perspective from a 4D eye on the −w axis at distance e (q = v_xyz · e/(e+w))
+///     or orthographic (q = v_xyz). "4D depth" is w: small = near (blue), large = far (red),
+///     the colouring of Figures 9–10.
+///  3. the 3D camera in the projection volume: in **screen** orientation the eye looks along
+///     the gaze z at the x–y plane that holds the current facet ("gravity pulling us in the
+///     gaze direction", §5); in **treadmill** orientation the x–y plane is the floor seen from
+///     above at a pitch angle, walking forward (+y) goes into the picture.
+#include <spacewalk/core/frame.hpp>
+#include <spacewalk/core/linalg.hpp>
+
+namespace sw::render {
+
+enum class Projection4D { kPerspective, kOrthographic };
+enum class Orientation { kScreen, kTreadmill };
+
+/// Smallest allowed e + w, relative to e, before a vertex counts as at the 4D eye (clamped:
+/// points behind the 4D eye are pushed to a huge but finite scale rather than flipped).
+inline constexpr double kMinEyeDenominator = 1e-3;
+
+struct ViewOptions {
+  Projection4D projection = Projection4D::kPerspective;
+  double eye4d = 4.0;           ///< 4D eye distance from P along −w, in object radii
+  double distance = 2.8;        ///< 3D camera distance from the interest point, in object radii
+  double fov_deg = 40.0;        ///< vertical field of view of the 3D camera
+  Orientation orientation = Orientation::kScreen;
+  double treadmill_pitch_deg = 55.0;  ///< treadmill: how far the camera looks down at the floor
+  Mat3 turn = Mat3::Identity();       ///< extra 3D rotation of the projection volume (rolling ball)
+};
+
+/// The 3D camera of a view, in absolute units (object radius applied).
+struct Camera {
+  Mat4 view = Mat4::Identity();  ///< projection-volume coordinates q → eye coordinates
+  Mat4 proj = Mat4::Identity();  ///< eye → clip
+  double eye4 = 4.0;             ///< absolute 4D eye distance
+  bool perspective4 = true;
+};
+
+/// \param radius  object radius (bounding sphere), > 0
+/// \param aspect  viewport width / height, > 0
+Camera make_camera(const ViewOptions& v, double radius, double aspect);
+
+/// Steps 1–2 for one ambient point: (q_x, q_y, q_z, w) — projected 3D point and 4D depth.
+Vec4 project_to_volume(const ViewFrame& f, const Camera& cam, const Eigen::Ref<const Vec>& p);
+
+/// Whole chain: normalised device coordinates (x, y in [−1,1] on screen, z depth) and clip w.
+/// \return false when the point is behind the 3D camera
+bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<const Vec>& p, Vec3& ndc);
+
+/// Rotation of a 4×4 (or N×N) frame by angle `a` in the plane of axes i and j (rows), the
+/// elementary move of the 4D rolling ball: new_row_i = cos a·row_i + sin a·row_j, etc.
+void rotate_rows(Mat& r, int i, int j, double a);
+
+/// Hanson's rolling ball (Graphics Gems III): a drag (dx, dy) in pixels on a ball of radius
+/// `ball_px` (dy > 0 = up) rotates the projection volume about the in-screen axis
+/// perpendicular to the drag by |d|/ball_px radians, the near side following the pointer.
+Mat3 rolling_ball(double dx, double dy, double ball_px);
+
+}  // namespace sw::render

@@ -2,13 +2,8 @@
 
 #include <filesystem>
 
-// TEMPORARY while io/ and shapes/ are being written in parallel: compiled only once both exist.
-#if __has_include(<spacewalk/shapes/shapes.hpp>) && __has_include(<spacewalk/io/io.hpp>)
 #include <spacewalk/open.hpp>
 #include <spacewalk/shapes/shapes.hpp>
-#define SW_OPEN_READY 1
-#endif
-#ifdef SW_OPEN_READY
 
 namespace sw {
 
@@ -28,4 +23,3 @@ SimplicialComplex open_mesh(const std::string& spec, const OpenOptions& opts) {
 }
 
 }  // namespace sw
-#endif

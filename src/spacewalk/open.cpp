@@ -1,9 +1,9 @@
+#include <spacewalk/open.hpp>
+
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/shapes/shapes.hpp>
 
 #include <filesystem>
-
-#include <spacewalk/open.hpp>
-#include <spacewalk/shapes/shapes.hpp>
 
 namespace sw {
 

@@ -36,6 +36,9 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/spacewalk/vers
 get_filename_component(SPACEWALK_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 add_subdirectory(src)
+if(SPACEWALK_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(SPACEWALK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

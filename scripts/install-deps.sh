@@ -10,10 +10,11 @@ PKGS=(
   libglfw3-dev libimgui-dev libepoxy-dev libstb-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libgbm1
   xvfb xauth
+  clang-14 libclang-rt-14-dev   # libFuzzer targets (./dev fuzz, issue 7)
 )
-# Optional extras (fuzzing with clang, MP4 export) are requested with SPACEWALK_EXTRAS=1.
+# Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.
 if [[ "${SPACEWALK_EXTRAS:-0}" == 1 ]]; then
-  PKGS+=(clang-14 libclang-rt-14-dev ffmpeg)
+  PKGS+=(ffmpeg)
 fi
 
 missing=()

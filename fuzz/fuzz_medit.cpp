@@ -1,0 +1,9 @@
+// libFuzzer target: MEDIT .mesh (Vertices, Edges, Triangles, Tetrahedra).
+// Input: the bytes of one file, read as "fuzz.mesh" (see fuzz_oracle.hpp for what is checked).
+#include "fuzz_oracle.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  sw::fuzz::check_reader_input(bytes, "fuzz.mesh");
+  return 0;
+}

@@ -1,0 +1,170 @@
+#pragma once
+/// \file session.hpp
+/// The viewer's state without any window: the mesh, the walker, the toggles, the history,
+/// the trail, the families, the 4D rolling ball and the animated transitions. The GLFW
+/// viewer (viewer.hpp) turns keys, mouse and gamepad into these calls; `spacewalk walk
+/// --script` runs the same calls headless (script.hpp), so both behave identically.
+#include <spacewalk/app/script.hpp>
+#include <spacewalk/core/frame.hpp>
+#include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/render/renderer.hpp>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sw::app {
+
+/// Everything a user can toggle (also the "settings" part of the view-state JSON).
+struct Settings {
+  bool push = false;          ///< push the manifold instead of walking forward on it (§5)
+  bool smooth_mode = false;   ///< smoothly interpolated control (§4) instead of facet-based
+  int strategy = 1;           ///< N-D transition alternative of §3 (1, 2, 3)
+  render::Orientation orientation = render::Orientation::kScreen;
+  render::Shading shading = render::Shading::kFlat;
+  render::Projection4D projection = render::Projection4D::kPerspective;
+  bool surface = true, trail = true, depth = false, wireframe = false, tubes = false;
+  bool inset = true, ui = true, marker = true;
+  double eye4 = 4.0;          ///< 4D eye distance, object radii
+  double distance = 1.2;      ///< walking-view camera distance, object radii
+  double anim_seconds = 0.25; ///< duration of one transition (0 = instant)
+  double speed = 0.25;        ///< keyboard walking speed, object radii per second
+  double opacity = 1.0;
+};
+
+/// A walker over any K (curves, surfaces; 3-manifolds are shown but not walked until the
+/// 3-manifold walker lands), behind one small interface.
+class Mover {
+ public:
+  virtual ~Mover() = default;
+  /// Controller step in screen units (arc length), dx.size() = 2 (or 3 for 3-manifolds).
+  virtual void step(const Vec& dx) = 0;
+  virtual const ViewFrame& frame() const = 0;
+  virtual Index face() const = 0;
+  virtual Vec point() const = 0;
+  /// Barycentrics of the interest point in face() (K+1 numbers).
+  virtual Vec bary() const = 0;
+  /// \throw ArgumentError when the face/barycentrics are invalid
+  virtual void place(Index face, const Vec& bary) = 0;
+  /// Turn the frame about the gaze by `radians` (the walking heading on screen).
+  virtual void turn_heading(double radians) = 0;
+  /// Replace the frame's rotation (pasted view state). \pre orthonormal, same N
+  virtual void set_rotation(const Mat& r) = 0;
+  virtual std::unique_ptr<Mover> clone() const = 0;
+  virtual void configure(const Settings& s) = 0;
+  /// Geodesics from the current point (surfaces only): directions at screen angles, or
+  /// parallel lines offset sideways. Empty for other K.
+  virtual std::vector<render::Polyline> family(bool fan, int count, double spread_or_spacing, double length) const = 0;
+  /// Ambient points passed by the last step (for the trail): start, crossings, end.
+  virtual const std::vector<Vec>& last_path() const = 0;
+  /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions, as the
+  /// walker animates them (θ(t) = tθ per plane rotation, or the SO(N) geodesic for strategy
+  /// 3; several crossings share t equally). \return false when the step had none.
+  virtual bool transition_frame(double t, Mat& out) const { return false; }
+};
+
+class Session {
+ public:
+  /// Open a mesh file or shape spec and place the walker at face 0's centre.
+  /// \throw as sw::open_mesh
+  explicit Session(const std::string& spec);
+  ~Session();
+
+  /// Replace the mesh (drop on the window, open from the panel). \throw as open_mesh
+  void open(const std::string& spec);
+  const SimplicialComplex& mesh() const { return *mesh_; }
+  const std::string& spec() const { return spec_; }
+  bool walkable() const { return mover_ != nullptr; }
+
+  Settings settings;
+  /// Apply changed settings to the walker (mode, strategy).
+  void apply_settings();
+
+  // ---- control (each records history for undo)
+  /// Walk by dx in screen units (size 2, or 3 for 3-manifolds); push mode negates it.
+  void step(const Vec& dx);
+  void place(Index face, const Vec& bary);
+  void heading(double degrees);
+  void undo();
+  void redo();
+  /// Back to the start position, no 4D rotation, default view.
+  void reset();
+  /// 4D rolling ball: rotate the displayed object in the plane of screen axis `axis`
+  /// (0 = x, 1 = y, 2 = z) and the hidden axis w, by `radians`.
+  void rotate4(int axis, double radians);
+  /// Snap the 4D orientation back to the walker's maximal projection.
+  void reset4() { view4_ = Mat(); }
+  /// Rolling ball of the global inset (3D), a drag of (dx, dy) pixels (dy up) on a ball of
+  /// radius ball_px.
+  void turn_global(double dx, double dy, double ball_px);
+  void set_family(bool fan, int count, double spread_or_spacing, double length);
+  void clear_family();
+
+  /// Advance animations by dt seconds. \return true while a transition is running.
+  bool update(double dt);
+  bool animating() const { return anim_t_ < 1.0; }
+
+  // ---- what to draw
+  render::SceneState walking_scene() const;
+  render::SceneState global_scene() const;
+  render::ViewOptions walking_view() const;
+  render::ViewOptions global_view() const;
+  render::DrawOptions walking_draw() const;
+  render::DrawOptions global_draw() const;
+  const render::Polyline& trail() const { return trail_; }
+  const std::vector<render::Polyline>& family_paths() const { return family_; }
+  /// Incremented whenever the trail or the family changed (renderer re-uploads then).
+  unsigned long trail_version() const { return trail_version_; }
+  unsigned long family_version() const { return family_version_; }
+  unsigned long mesh_version() const { return mesh_version_; }
+
+  // ---- view state as JSON (copy/paste)
+  nlohmann::json state_json() const;
+  /// \throw ParseError("view state", 0, why) on a malformed state
+  void apply_state_json(const nlohmann::json& j);
+  std::string state_string() const;
+  void apply_state_string(const std::string& s);
+
+  /// Run one script command. Commands that need the display (screenshot) call `screenshot`.
+  /// \return number of frames the command asks to be shown (walk: STEPS; frames: N; else 1)
+  /// \throw ParseError(file, line, ...) for out-of-range values
+  int run(const ScriptCommand& c, const std::string& file,
+          const std::function<void(const std::string&)>& screenshot,
+          const std::function<void()>& frame_done);
+
+  /// One-line status (position, face, mode) for the panel and logs.
+  std::string status() const;
+
+ private:
+  void build_mover();
+  void push_history();
+  void restart_animation(const ViewFrame& before);
+  ViewFrame displayed_frame() const;
+
+  std::string spec_;
+  std::unique_ptr<SimplicialComplex> mesh_;
+  std::unique_ptr<Mover> mover_;
+  std::unique_ptr<Mover> start_;
+  std::vector<std::unique_ptr<Mover>> undo_, redo_;
+  render::Polyline trail_;
+  std::vector<render::Polyline> family_;
+  unsigned long trail_version_ = 0, family_version_ = 0, mesh_version_ = 0;
+  Mat view4_;  ///< 4D rolling ball (view coordinates, applied left); empty = identity
+  Mat3 global_turn_ = Mat3::Identity();
+  ViewFrame static_frame_;  ///< for meshes without a walker
+  // animation of the last transition
+  ViewFrame anim_from_;
+  double anim_t_ = 1.0;
+  bool anim_walker_ = false;  ///< animate with the walker's own transitions
+  Vec center_;
+  double radius_ = 1.0;
+};
+
+/// Maximum undo history length.
+inline constexpr size_t kMaxHistory = 512;
+
+}  // namespace sw::app

@@ -1,14 +1,14 @@
 // Building the simplicial complex and its facet adjacency (the generalised winged structure
-// of the paper, §3). The adjacency is built in bulk with one pre-sized open-addressing hash
-// table keyed by the sorted facet vertices: no allocation per facet, linear time.
+// of the paper, §3). The adjacency is built in bulk by a counting sort of the half-facets on
+// the smallest vertex of their facet: no hashing, no allocation per facet, linear time.
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/tolerances.hpp>
 #include <spacewalk/mesh/complex.hpp>
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -17,24 +17,12 @@
 namespace sw {
 namespace {
 
-constexpr Index kUnset = std::numeric_limits<Index>::min();
 constexpr int kMaxAmbientDimension = 1024;
 
 struct FacetKey {
   Index v[3];
   bool operator==(const FacetKey& o) const { return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2]; }
 };
-
-inline std::uint64_t hash_key(const FacetKey& k) {
-  // splitmix64-style mixing of the three indices.
-  std::uint64_t h = std::uint32_t(k.v[0]) * 0x9E3779B97F4A7C15ull;
-  h ^= (std::uint64_t(std::uint32_t(k.v[1])) + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull;
-  h ^= (std::uint64_t(std::uint32_t(k.v[2])) + 0x2545F4914F6CDD1Dull) * 0x94D049BB133111EBull;
-  h ^= h >> 31;
-  h *= 0xD6E8FEB86659FD93ull;
-  h ^= h >> 32;
-  return h;
-}
 
 inline FacetKey make_key(const Index* simplex, int K, int f) {
   FacetKey k{{-1, -1, -1}};
@@ -211,84 +199,162 @@ SimplicialComplex SimplicialComplex::build(MeshData d, const BuildOptions& opts)
   return c;
 }
 
-void SimplicialComplex::build_adjacency() {
-  const int vps = K_ + 1;
+namespace {
+
+// Half-facets grouped by the smallest vertex of their facet: the rest of the sorted facet
+// key (K-1 vertices) and the half-facet number.
+template <int K>
+struct BucketEntry {
+  Index rest[K > 1 ? K - 1 : 1];
+  Index hf;
+  bool same_facet(const BucketEntry& o) const {
+    for (int i = 0; i < K - 1; ++i)
+      if (rest[i] != o.rest[i]) return false;
+    return true;
+  }
+  bool operator<(const BucketEntry& o) const {
+    for (int i = 0; i < K - 1; ++i)
+      if (rest[i] != o.rest[i]) return rest[i] < o.rest[i];
+    return hf < o.hf;
+  }
+};
+
+// Buckets up to this size are grouped by a quadratic scan (a vertex of a surface carries
+// ~6 half-facets in its bucket); larger ones are sorted.
+constexpr int kQuadraticBucket = 32;
+
+}  // namespace
+
+// Bulk facet adjacency by a counting sort of the half-facets on the smallest vertex of their
+// facet (linear time, two sequential passes over the simplices, no hashing): a facet's
+// half-facets all land in one small bucket, and on meshes whose vertices are numbered
+// coherently (every generator and most files) the buckets touched by consecutive simplices
+// are close in memory, so the passes stream through the cache. All large arrays are placed
+// on huge pages (core/memory.hpp) because first-touch page faults dominated the old
+// hash-table build (0.34 s per million triangles, of which ~0.2 s were faults).
+template <int K>
+void SimplicialComplex::build_adjacency_k() {
+  constexpr int vps = K + 1;
   const size_t nHF = size_t(nS_) * vps;
-  neighbor_.assign(nHF, kUnset);
-  neighbor_facet_.assign(nHF, -1);
+  neighbor_ = make_huge_vector<Index>(nHF, kBoundary);
+  neighbor_facet_ = make_huge_vector<std::int8_t>(nHF, -1);
   fan_offsets_.clear();
   fan_half_facets_.clear();
   nBoundary_ = 0;
   if (nHF == 0) return;
 
-  // Capacity: a power of two >= 1.25 × half-facets, so the load stays <= 0.8 even when every
-  // facet is distinct (all boundary) and ~0.4 for a closed manifold (2 half-facets per facet).
-  size_t cap = std::bit_ceil(std::max<size_t>(16, nHF + nHF / 4));
-  struct Slot { FacetKey key; Index hf; };
-  std::vector<Slot> table(cap, Slot{{{0, 0, 0}}, -1});
-  const size_t mask = cap - 1;
-  struct Extra { size_t slot; Index hf; };
-  std::vector<Extra> extras;
+  // Pass 1: bucket sizes. start[a + 1] counts the half-facets whose smallest vertex is a.
+  std::vector<Index> start = make_huge_vector<Index>(size_t(nV_) + 2, 0);
+  const Index* sv = simplices_.data();
+  for (Index s = 0; s < nS_; ++s, sv += vps)
+    for (int f = 0; f < vps; ++f) ++start[size_t(make_key(sv, K, f).v[0]) + 2];
+  for (size_t a = 2; a < start.size(); ++a) start[a] += start[a - 1];
 
-  for (Index s = 0; s < nS_; ++s) {
-    const Index* sv = &simplices_[size_t(s) * vps];
-    for (int f = 0; f < vps; ++f) {
-      const FacetKey key = make_key(sv, K_, f);
-      const Index hf = Index(size_t(s) * vps + f);
-      size_t i = hash_key(key) & mask;
-      while (true) {
-        Slot& sl = table[i];
-        if (sl.hf < 0) {
-          sl.key = key;
-          sl.hf = hf;
-          break;
+  // Pass 2: scatter; afterwards bucket a is [start[a], start[a+1]), in increasing half-facet
+  // order (simplices are visited in order).
+  std::vector<BucketEntry<K>> entries;
+  reserve_huge(entries, nHF);
+  entries.resize(nHF);
+  sv = simplices_.data();
+  Index hf = 0;
+  for (Index s = 0; s < nS_; ++s, sv += vps)
+    for (int f = 0; f < vps; ++f, ++hf) {
+      const FacetKey key = make_key(sv, K, f);
+      BucketEntry<K>& e = entries[size_t(start[size_t(key.v[0]) + 1]++)];
+      for (int i = 0; i < K - 1; ++i) e.rest[i] = key.v[i + 1];
+      e.hf = hf;
+    }
+
+  // Pass 3: group equal facets inside each bucket. Pairs become neighbours; singletons stay
+  // boundary; groups of 3+ are non-manifold fans, collected and numbered afterwards.
+  std::vector<HalfFacet> fan_members;   // members of every fan, fan by fan, each sorted
+  std::vector<Index> fan_starts;        // where each fan begins in fan_members
+  Index boundary = 0;
+  auto pair = [&](Index h1, Index h2) {
+    neighbor_[h1] = h2 / vps;
+    neighbor_facet_[h1] = std::int8_t(h2 % vps);
+    neighbor_[h2] = h1 / vps;
+    neighbor_facet_[h2] = std::int8_t(h1 % vps);
+  };
+  for (Index a = 0; a < nV_; ++a) {
+    BucketEntry<K>* b = entries.data() + start[a];
+    const int m = int(start[size_t(a) + 1] - start[a]);
+    if (m == 0) continue;
+    if (m <= kQuadraticBucket) {
+      std::uint32_t used = 0;
+      for (int i = 0; i < m; ++i) {
+        if (used >> i & 1u) continue;
+        int j = i + 1;
+        while (j < m && ((used >> j & 1u) || !b[j].same_facet(b[i]))) ++j;
+        if (j == m) {
+          ++boundary;  // neighbor_ already says kBoundary
+          continue;
         }
-        if (sl.key == key) {
-          const Index other = sl.hf;
-          if (neighbor_[other] == kUnset) {
-            neighbor_[other] = s;
-            neighbor_facet_[other] = std::int8_t(f);
-            neighbor_[hf] = other / vps;
-            neighbor_facet_[hf] = std::int8_t(other % vps);
-          } else {
-            extras.push_back({i, hf});
+        used |= 1u << j;
+        int k = j + 1;
+        while (k < m && ((used >> k & 1u) || !b[k].same_facet(b[i]))) ++k;
+        if (k == m) {
+          pair(b[i].hf, b[j].hf);
+          continue;
+        }
+        fan_starts.push_back(Index(fan_members.size()));
+        fan_members.insert(fan_members.end(), {b[i].hf, b[j].hf});
+        for (; k < m; ++k)
+          if (!(used >> k & 1u) && b[k].same_facet(b[i])) {
+            used |= 1u << k;
+            fan_members.push_back(b[k].hf);
           }
-          break;
+      }
+    } else {
+      std::sort(b, b + m);  // by facet, then half-facet
+      for (int i = 0; i < m;) {
+        int j = i + 1;
+        while (j < m && b[j].same_facet(b[i])) ++j;
+        if (j - i == 1) {
+          ++boundary;
+        } else if (j - i == 2) {
+          pair(b[i].hf, b[i + 1].hf);
+        } else {
+          fan_starts.push_back(Index(fan_members.size()));
+          for (int k = i; k < j; ++k) fan_members.push_back(b[k].hf);
         }
-        i = (i + 1) & mask;
+        i = j;
       }
     }
   }
+  nBoundary_ = boundary;
 
-  if (!extras.empty()) {
-    std::sort(extras.begin(), extras.end(), [](const Extra& a, const Extra& b) {
-      return a.slot != b.slot ? a.slot < b.slot : a.hf < b.hf;
+  // Fans are numbered in increasing order of their smallest half-facet (members are already
+  // in increasing order), independent of the bucket layout.
+  if (!fan_starts.empty()) {
+    fan_starts.push_back(Index(fan_members.size()));
+    std::vector<Index> order(fan_starts.size() - 1);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](Index x, Index y) {
+      return fan_members[fan_starts[x]] < fan_members[fan_starts[y]];
     });
+    fan_offsets_.reserve(order.size() + 1);
+    fan_half_facets_.reserve(fan_members.size());
     fan_offsets_.push_back(0);
-    for (size_t a = 0; a < extras.size();) {
-      size_t b = a;
-      while (b < extras.size() && extras[b].slot == extras[a].slot) ++b;
-      const Index h1 = table[extras[a].slot].hf;
-      const Index h2 = Index(size_t(neighbor_[h1]) * vps + neighbor_facet_[h1]);
+    for (Index g : order) {
       const Index fan = Index(fan_offsets_.size() - 1);
-      auto add = [&](Index h) {
+      for (Index i = fan_starts[g]; i < fan_starts[g + 1]; ++i) {
+        const HalfFacet h = fan_members[i];
         fan_half_facets_.push_back(h);
         neighbor_[h] = kNonManifoldBase - fan;
         neighbor_facet_[h] = -1;
-      };
-      add(h1);
-      add(h2);
-      for (size_t e = a; e < b; ++e) add(extras[e].hf);
-      std::sort(fan_half_facets_.begin() + fan_offsets_.back(), fan_half_facets_.end());
+      }
       fan_offsets_.push_back(Index(fan_half_facets_.size()));
-      a = b;
     }
   }
-  for (size_t h = 0; h < nHF; ++h)
-    if (neighbor_[h] == kUnset) {
-      neighbor_[h] = kBoundary;
-      ++nBoundary_;
-    }
+}
+
+void SimplicialComplex::build_adjacency() {
+  switch (K_) {
+    case 1: return build_adjacency_k<1>();
+    case 2: return build_adjacency_k<2>();
+    default: return build_adjacency_k<3>();
+  }
 }
 
 MeshData SimplicialComplex::to_data() const {

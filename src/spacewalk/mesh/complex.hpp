@@ -55,8 +55,9 @@ class SimplicialComplex {
  public:
   SimplicialComplex() = default;
 
-  /// Build the complex and its facet adjacency (bulk, pre-sized hash table; no allocation
-  /// per facet).
+  /// Build the complex and its facet adjacency (bulk counting sort of the half-facets on the
+  /// smallest vertex of their facet; linear time, no allocation per facet). Non-manifold
+  /// fans are numbered in increasing order of their smallest half-facet.
   /// \param data  raw mesh; moved from
   /// \pre 1 <= K <= 3, N >= K, every index in range
   /// \throw MeshError on out-of-range indices, a simplex repeating a vertex (unless it
@@ -118,6 +119,8 @@ class SimplicialComplex {
 
  private:
   void build_adjacency();
+  template <int K>
+  void build_adjacency_k();
 
   int N_ = 0, K_ = 0;
   Index nV_ = 0, nS_ = 0;

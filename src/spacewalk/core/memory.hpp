@@ -1,0 +1,57 @@
+#pragma once
+/// \file memory.hpp
+/// Large flat arrays backed by transparent huge pages (issue 6).
+///
+/// Why: on the VMs spacewalk is measured on, the first touch of a fresh 4 KiB page costs
+/// about 10 µs (a trap through the hypervisor), so filling a fresh 100 MB array takes
+/// ~250 ms while rewriting it takes ~3 ms; the page faults, not the arithmetic, dominated
+/// mesh loading and adjacency building. Advising the range as huge pages (2 MiB) before
+/// the first touch makes it ~20× cheaper (measured in docs/BENCHMARKS.md). The advice is a
+/// hint: where transparent huge pages are off, or on other systems, nothing changes.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace sw {
+
+/// Ranges smaller than this are not advised: they hold less than two huge pages.
+inline constexpr std::size_t kHugePageAdviceMinBytes = std::size_t(4) << 20;
+
+/// Ask the kernel to back [p, p+bytes) with huge pages when it is first touched.
+/// Harmless on memory already touched, and a no-op where unsupported.
+inline void advise_huge_pages(const void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes < kHugePageAdviceMinBytes || p == nullptr) return;
+  constexpr std::uintptr_t kPage = 4096;
+  std::uintptr_t a = (reinterpret_cast<std::uintptr_t>(p) + kPage - 1) & ~(kPage - 1);
+  std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kPage - 1);
+  if (b > a) (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+/// v.reserve(n), with the new storage advised as huge pages before anything touches it.
+/// Call it on an empty vector, before the first element is written, for the full effect.
+template <class T>
+void reserve_huge(std::vector<T>& v, std::size_t n) {
+  if (n <= v.capacity()) return;
+  v.reserve(n);
+  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+
+/// A vector of n copies of `value` on huge pages (see reserve_huge).
+template <class T>
+std::vector<T> make_huge_vector(std::size_t n, const T& value = T()) {
+  std::vector<T> v;
+  reserve_huge(v, n);
+  v.assign(n, value);
+  return v;
+}
+
+}  // namespace sw

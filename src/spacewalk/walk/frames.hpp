@@ -1,0 +1,124 @@
+#pragma once
+/// \file frames.hpp
+/// The view frame of a surface walk (paper §3–§5): maximal projection of the current facet
+/// (or, in smooth mode, of the interpolated tangent plane of §4), the three N-dimensional
+/// alternatives of §3 (Figure 7), animation of each transition, walk/push and screen/treadmill.
+///
+/// How the three N-D alternatives differ. All three end in the SAME frame: the new facet in
+/// the x–y plane with the crossed edge fixed and the old facet's normal B̂ → Â (so the
+/// controller direction is continuous on screen), and both facets of the crossed edge (the
+/// winged edge's 3-space) inside x–y–z; they rotate only inside the 4-space x, y, z, ŵ spanned
+/// by the five vertices of Figure 7 (ŵ = the Gram–Schmidt residue of B̂ against x̂, ŷ, ẑ).
+/// They differ in the PATH from old frame to new, i.e. what an animation shows:
+///  1. `z_w_first`: rotate B̂ in the z–ŵ plane onto ±ẑ (the old facet stays on screen; the
+///     new facet swings into the projection volume), then the 3D hinge rotation of Eq. (1).
+///  2. `hinge_first`: the hinge rotation of Eq. (1) first (the new facet lands on screen at
+///     once while the old one swings out of the projection volume into ŵ), then a rotation
+///     that fixes the screen plane and brings the old facet back: the paper says "x–w"; the
+///     plane that works is span(ẑ, ŵ′) with ŵ′ the hidden residue of the old facet's image
+///     (a rotation involving x̂ would move the new facet off the screen).
+///  3. `geodesic`: the single constant-speed geodesic of SO(N) from the old frame to the new
+///     one (invariant planes of the relative rotation), constructed directly from the old
+///     and new winged-edge 3-simplices.
+/// In R^3 there is no ŵ and all three are the hinge rotation.
+#include <spacewalk/core/frame.hpp>
+#include <spacewalk/walk/rotation.hpp>
+#include <spacewalk/walk/surface.hpp>
+
+#include <vector>
+
+namespace sw::walk {
+
+/// Which plane the frame keeps in x–y: the facet (§3) or the interpolated tangent plane (§4).
+enum class FrameMode { facet, smooth };
+/// The N-D alternatives of §3 (numbered as in the paper and the CLI's --strategy).
+enum class NdStrategy { z_w_first = 1, hinge_first = 2, geodesic = 3 };
+/// Walk forward (P moves with the controller) or push the manifold (P moves against it), §5.
+enum class Control { walk, push };
+/// Orientation of the maximal-projection plane in the 3D graphics space, §5.
+enum class Orientation { screen, treadmill };
+
+/// One change of the view frame (rotation part), animatable.
+struct FrameTransition {
+  Mat before, after;  ///< frames (rows x, y, z, …)
+  Rotation path;      ///< planes in `before`'s view coordinates, applied in order
+  /// The frame at t ∈ [0,1]: every plane angle scaled by t (θ(t) = tθ, §3); t = 1 gives
+  /// `after` exactly. For the geodesic strategy this is the SO(N) geodesic.
+  Mat frame_at(double t) const;
+};
+
+/// The frame transition for crossing from face f (edge opposite local i) into face g (edge
+/// opposite local j), starting from `frame` in which f lies in the x–y plane.
+/// \pre frame orthonormal, f in its x–y plane
+FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, int i, Index g,
+                                 int j, NdStrategy strategy);
+
+/// Maximal-projection frame of a face: rows e_x (first edge), e_y (towards the third vertex),
+/// then the completion (R^3: the normal e_x × e_y; R^N: Gram–Schmidt of the axes, det +1).
+Mat face_frame(const WalkMesh& wm, Index face);
+
+/// Complete an orthonormal N×2 basis (columns) to an N×N frame with those as rows x, y,
+/// det +1.
+Mat complete_frame(const Mat& plane);
+
+/// Per-vertex tangent planes for smooth control (§4), interpolated across faces.
+/// R^3: plane ⟂ angle-weighted vertex normal (face normals sign-aligned, so inconsistent
+/// winding and one-sided surfaces still work). R^N: angle-weighted average of the incident
+/// face-plane projectors, top two eigenvectors. Inside a face the plane at barycentrics b is
+/// the top two eigenvectors of Σ b_i T_i T_iᵀ (continuous across edges, as it only uses the
+/// edge's two vertices there).
+class TangentField {
+ public:
+  explicit TangentField(const WalkMesh& wm);
+  /// Orthonormal basis (N×2) of the vertex's tangent plane.
+  Mat vertex_plane(Index v) const;
+  /// Orthonormal basis (N×2) of the interpolated tangent plane at p.
+  Mat plane_at(const SurfacePoint& p) const;
+
+ private:
+  const WalkMesh* wm_;
+  int n_;
+  std::vector<double> basis_;  // 2N per vertex
+};
+
+/// Follows a walk and keeps the view frame (WalkObserver): facet mode applies
+/// facet_transition at every crossing; smooth mode applies the minimal rotation taking the
+/// interpolated tangent plane at each new path point into x–y (Eq. (1) with tangent planes).
+/// Re-orthonormalises per rotation.hpp's policy.
+class FrameTracker : public WalkObserver {
+ public:
+  /// \param tangents  required for smooth mode (throws ArgumentError if null)
+  FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, NdStrategy strategy,
+               const TangentField* tangents = nullptr);
+  void crossed(Index f, int i, Index g, int j, const Vec3& at) override;
+  void reached(const SurfacePoint& p) override;
+
+  const ViewFrame& frame() const { return frame_; }
+  /// Keep every transition (for animation) / the frame after every crossing.
+  void record_transitions(bool on) { keep_transitions_ = on; }
+  void record_frames(bool on) { keep_frames_ = on; }
+  std::vector<FrameTransition>& transitions() { return transitions_; }
+  std::vector<Mat>& frames() { return frames_; }
+
+ private:
+  const WalkMesh* wm_;
+  ViewFrame frame_;
+  FrameMode mode_;
+  NdStrategy strategy_;
+  const TangentField* tangents_;
+  int since_ = 0;
+  bool keep_transitions_ = false, keep_frames_ = false;
+  std::vector<FrameTransition> transitions_;
+  std::vector<Mat> frames_;
+};
+
+/// The 3D graphics basis of the projection volume (§5): column k is where view axis k
+/// (x, y, z) goes in camera coordinates (x right, y up, −z into the screen). `screen`: the
+/// maximal-projection plane is the screen (identity; gravity along the gaze). `treadmill`:
+/// it is the floor: x → x, y → −z (ahead, into the screen), z → y (up).
+Mat3 projection_volume_basis(Orientation o);
+
+/// Sign of the controller for walk (+1) or push (−1), §5.
+inline double control_sign(Control c) { return c == Control::walk ? 1.0 : -1.0; }
+
+}  // namespace sw::walk

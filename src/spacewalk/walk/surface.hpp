@@ -1,0 +1,176 @@
+#pragma once
+/// \file surface.hpp
+/// Straightest geodesics on triangulated surfaces (K = 2) with vertices in R^N (paper §3).
+///
+/// The engine works intrinsically: every face gets a 2D layout once (WalkMesh), a walk is a
+/// point (face, barycentric) plus a unit 2D direction in that face's layout, and crossing an
+/// edge maps the direction into the neighbour's layout through the shared edge (its two
+/// vertices identify the edge in both faces, so reflections of non-orientable surfaces come
+/// for free). This is exactly the paper's "clip, rotate, repeat" of Figure 5 with the hinge
+/// rotation (Eq. (1)) expressed in 2D: a step costs O(edges crossed), independent of the mesh
+/// size, and the vertex array is never rotated. The view frame (the accumulated hinge
+/// rotations, §3) is only computed when asked for (frames.hpp, FrameTracker).
+///
+/// Vertices: a path that reaches a vertex (within tol::kVertexHit × edge length along the
+/// edge it would cross) continues by the Polthier–Schmies straightest rule: the outgoing
+/// direction leaves half the vertex's total angle θ on each side (cones θ < 2π and saddles
+/// θ > 2π alike). Boundary vertices stop the walk (reason `boundary`).
+#include <spacewalk/core/linalg.hpp>
+#include <spacewalk/mesh/complex.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sw::walk {
+
+/// A point on a surface: face index and barycentric coordinates (sum 1, each in [0,1]).
+struct SurfacePoint {
+  Index face = 0;
+  Vec3 bary = Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
+};
+
+/// Why a walk stopped.
+enum class StopReason { length, boundary, non_manifold, degenerate };
+/// "length", "boundary", "non-manifold", "degenerate".
+const char* to_string(StopReason r);
+
+/// What a walk does on a boundary edge: stop there (default) or reflect like a billiard.
+enum class BoundaryPolicy { stop, reflect };
+/// What a walk does on a non-manifold edge (3+ faces): continue into the face that bends
+/// least (largest cos of the hinge angle; ties by lowest face index), or stop.
+enum class NonManifoldPolicy { least_bend, stop };
+
+/// Relative tolerance below which a direction counts as running along an edge (|sin| of the
+/// angle between them): it slides along the edge instead of crossing it at its start.
+inline constexpr double kAlongEdge = 1e-13;
+
+/// Per-mesh precomputation: the intrinsic 2D layout of every face (24 bytes per face) over
+/// the SimplicialComplex's connectivity. Layout of face (v0, v1, v2): v0 = (0,0),
+/// v1 = (l, 0), v2 = (x2, y2) with y2 > 0. The ambient basis of a face is e_x = (v1−v0)/l,
+/// e_y = (v2 − v0 − x2 e_x)/y2 (computed on demand).
+class WalkMesh {
+ public:
+  /// \param mesh  a surface; must outlive the WalkMesh
+  /// \throw MeshError if mesh.simplex_dimension() != 2
+  explicit WalkMesh(const SimplicialComplex& mesh);
+
+  const SimplicialComplex& mesh() const { return *mesh_; }
+  int dimension() const { return mesh_->ambient_dimension(); }
+  Index num_faces() const { return mesh_->num_simplices(); }
+
+  /// Layout position of local vertex i of face f.
+  Vec2 layout(Index f, int i) const {
+    const L& l = layout_[size_t(f)];
+    return i == 0 ? Vec2(0, 0) : i == 1 ? Vec2(l.l, 0) : Vec2(l.x2, l.y2);
+  }
+  /// True when the face has (relative) zero area: walks entering it stop as `degenerate`.
+  bool degenerate(Index f) const { return layout_[size_t(f)].y2 <= 0; }
+  /// Ambient orthonormal basis (N×2, columns e_x, e_y) of face f's layout.
+  Mat face_basis(Index f) const;
+  /// Ambient vector of a layout vector of face f (O(N)).
+  Vec lift(Index f, const Vec2& v) const;
+  /// Ambient point of a surface point (O(N)).
+  Vec point(const SurfacePoint& p) const;
+  /// Layout point of barycentric coordinates in face f.
+  Vec2 layout_point(Index f, const Vec3& bary) const;
+  /// Barycentric derivative of a layout direction (sums to 0).
+  Vec3 bary_direction(Index f, const Vec2& d) const;
+  /// Project an ambient direction onto face f's plane, in layout coordinates (not normalised).
+  Vec2 project(Index f, const Vec& ambient) const;
+  /// Direction at angle `radians` from the face's first edge (v0→v1) towards v2.
+  static Vec2 direction_at_angle(double radians);
+  /// Interior angle of face f at local vertex i.
+  double corner_angle(Index f, int i) const;
+  /// Unit outward normal (layout) of the edge opposite local vertex i.
+  Vec2 edge_outward(Index f, int i) const;
+  /// Bytes used by the precomputation (layouts only; the complex is counted separately).
+  size_t memory_bytes() const { return layout_.capacity() * sizeof(L); }
+
+ private:
+  struct L {
+    double l, x2, y2;
+  };
+  const SimplicialComplex* mesh_;
+  std::vector<L> layout_;
+};
+
+/// The nearest point of the mesh to an ambient point (brute force over faces, O(F N)).
+/// \throw ArgumentError on dimension mismatch
+SurfacePoint nearest_point(const WalkMesh& wm, const Vec& x);
+
+/// Renormalise barycentrics (clamp negatives, divide by the sum).
+/// \throw ArgumentError if all are <= 0 or non-finite
+Vec3 normalized_bary(const Vec3& b);
+
+/// One record per vertex the walk passed through.
+struct VertexHit {
+  Index vertex = -1;
+  double total_angle = 0;  ///< θ: sum of the corner angles around the vertex
+  double left_angle = 0;   ///< angle between incoming and outgoing rays on one side (= θ/2)
+  double right_angle = 0;  ///< on the other side (= θ − left)
+};
+
+/// Events reported to an observer while walking (for view frames, path recording).
+struct WalkObserver {
+  virtual ~WalkObserver() = default;
+  /// The walk crosses from face f (edge opposite local vertex i) into face g (edge opposite
+  /// local vertex j), at barycentrics `at` of face g. Also called for every edge of a vertex
+  /// fan traversed by the straightest rule (then `at` is the vertex).
+  virtual void crossed(Index f, int i, Index g, int j, const Vec3& at) {}
+  /// A segment of the path ends at `p` (crossing point, vertex, reflection, or end).
+  virtual void reached(const SurfacePoint& p) {}
+};
+
+/// Options of trace_geodesic (the engine itself; frames are an observer, see frames.hpp).
+struct WalkOptions {
+  BoundaryPolicy boundary = BoundaryPolicy::stop;
+  NonManifoldPolicy non_manifold = NonManifoldPolicy::least_bend;
+  /// Upper bound on edge crossings of one walk (a guard against pathological meshes).
+  long long max_crossings = 2'000'000'000LL;
+};
+
+/// State of a walk: where, which way, and the parallel-transported reference vector used
+/// for the holonomy readout. Copyable (undo = keep a copy).
+struct WalkState {
+  SurfacePoint at;
+  Vec2 direction = Vec2(1, 0);  ///< unit, in the layout of at.face
+  Vec2 reference = Vec2(1, 0);  ///< transported vector (unit), same layout
+};
+
+/// Counters of a walk.
+struct WalkStats {
+  double walked = 0;
+  long long crossings = 0;      ///< edges crossed (vertex fans count each edge)
+  long long vertex_hits = 0;
+  long long reflections = 0;
+  long long non_manifold_crossings = 0;  ///< least-bend choices made
+  std::vector<VertexHit> hits;           ///< first 1000 vertex hits (details)
+  StopReason stopped = StopReason::length;
+};
+
+/// Walk `length` along the straightest geodesic from `state` (updated in place).
+/// \param wm        precomputed mesh
+/// \param state     start; on return the end (direction = the transported direction)
+/// \param length    arc length to walk (>= 0)
+/// \param opt       policies
+/// \param observer  optional event sink
+/// \param stats     counters, accumulated (not reset)
+/// \pre state.direction is a unit vector in state.at.face's layout
+void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions& opt,
+          WalkObserver* observer, WalkStats& stats);
+
+/// Reference implementation for cross-checking (issue 6): the same walk done in ambient R^N,
+/// unfolding each new face with the hinge rotation of Eq. (1) applied to the ambient
+/// direction, barycentrics by least squares. Vertex hits use the ambient fan angles. Slow
+/// (O(N) per crossing with several allocations); meant for tests.
+/// \return the end state, converted to the fast engine's representation
+WalkState walk_reference(const WalkMesh& wm, const WalkState& start, double length,
+                         const WalkOptions& opt, WalkStats& stats,
+                         std::vector<Vec>* path = nullptr);
+
+/// Signed angle from a to b (2D), in (−π, π].
+double signed_angle(const Vec2& a, const Vec2& b);
+
+}  // namespace sw::walk

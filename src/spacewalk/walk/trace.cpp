@@ -1,0 +1,163 @@
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/trace.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace sw::walk {
+
+namespace {
+
+/// Records path points and faces, and forwards to the frame tracker.
+struct Recorder : WalkObserver {
+  const WalkMesh* wm = nullptr;
+  TraceResult* out = nullptr;
+  FrameTracker* frames = nullptr;
+  bool record_path = true;
+  void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
+    if (frames) frames->crossed(f, i, g, j, at);
+  }
+  void reached(const SurfacePoint& p) override {
+    if (record_path) {
+      out->path.push_back(wm->point(p));
+      out->path_faces.push_back(p.face);
+    }
+    if (frames) frames->reached(p);
+  }
+};
+
+}  // namespace
+
+TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                           const TraceOptions& opt, const TangentField* tangents) {
+  if (start.face < 0 || start.face >= wm.num_faces())
+    throw ArgumentError("start face " + std::to_string(start.face) + " out of range (mesh has " +
+                        std::to_string(wm.num_faces()) + " faces)");
+  if (!(opt.length >= 0) || !std::isfinite(opt.length)) throw ArgumentError("--length must be finite and >= 0");
+  if (!direction.allFinite() || direction.norm() == 0) throw ArgumentError("direction must be finite and nonzero");
+  TraceResult r;
+  r.dimension = wm.dimension();
+  r.requested_length = opt.length;
+  WalkState st;
+  st.at = SurfacePoint{start.face, normalized_bary(start.bary)};
+  st.direction = direction.normalized();
+  st.reference = st.direction;
+  r.start = st.at;
+  r.start_point = wm.point(st.at);
+  r.start_direction = wm.lift(st.at.face, st.direction);
+
+  std::optional<FrameTracker> tracker;
+  if (opt.compute_frame || opt.record_frames) {
+    ViewFrame vf{face_frame(wm, st.at.face), r.start_point};
+    tracker.emplace(wm, vf, opt.mode, opt.strategy, tangents);
+    tracker->record_frames(opt.record_frames);
+    if (opt.mode == FrameMode::smooth) tracker->reached(st.at);  // start on the tangent plane
+  }
+  Recorder rec;
+  rec.wm = &wm;
+  rec.out = &r;
+  rec.frames = tracker ? &*tracker : nullptr;
+  rec.record_path = opt.record_path;
+  if (opt.record_path) r.path.push_back(r.start_point);
+
+  WalkStats stats;
+  const Vec2 start_dir = st.direction;
+  walk(wm, st, opt.length, opt.walk, &rec, stats);
+  // walk() reports every segment end; keep the arrays consistent if it stopped early.
+  if (opt.record_path && r.path_faces.size() + 1 != r.path.size()) r.path_faces.resize(r.path.size() - 1);
+
+  r.end = st.at;
+  r.end_point = wm.point(st.at);
+  r.end_direction = wm.lift(st.at.face, st.direction);
+  r.length = stats.walked;
+  r.crossings = stats.crossings;
+  r.vertex_hits = stats.vertex_hits;
+  r.reflections = stats.reflections;
+  r.non_manifold_crossings = stats.non_manifold_crossings;
+  r.stopped = stats.stopped;
+  r.hits = std::move(stats.hits);
+  if (st.at.face == r.start.face) r.holonomy_angle = signed_angle(start_dir, st.reference);
+  if (tracker) {
+    r.has_frame = true;
+    r.frame = tracker->frame();
+    r.frame.origin = r.end_point;
+    r.frames = std::move(tracker->frames());
+  }
+  return r;
+}
+
+FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                          const FamilyOptions& opt, const TangentField* tangents) {
+  if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
+  if (opt.kind == FamilyOptions::Kind::parallel && !(opt.spacing > 0)) throw ArgumentError("family: --spacing must be > 0");
+  if (!direction.allFinite() || direction.norm() == 0) throw ArgumentError("family: direction must be nonzero");
+  const Vec2 d0 = direction.normalized();
+  struct Seed {
+    SurfacePoint at;
+    Vec2 dir;
+    bool ok = true;
+  };
+  std::vector<Seed> seeds(size_t(opt.count));
+  const int n = opt.count;
+  for (int k = 0; k < n; ++k) {
+    if (opt.kind == FamilyOptions::Kind::fan) {
+      const bool full = std::abs(opt.spread_deg) >= 360.0 - 1e-9;
+      const double a = full ? 2 * M_PI * k / n
+                            : (n == 1 ? 0.0 : opt.spread_deg * M_PI / 180.0 * (double(k) / (n - 1) - 0.5));
+      const double c = std::cos(a), s = std::sin(a);
+      seeds[size_t(k)] = {start, Vec2(c * d0.x() - s * d0.y(), s * d0.x() + c * d0.y())};
+    } else {
+      const double off = (k - (n - 1) / 2.0) * opt.spacing;
+      WalkState st;
+      st.at = SurfacePoint{start.face, normalized_bary(start.bary)};
+      // Perpendicular (left of d0), walked for |off|; the family direction is the end
+      // direction turned back by 90° (parallel transport of d0 along the perpendicular).
+      const Vec2 perp(-d0.y(), d0.x());
+      st.direction = off >= 0 ? perp : Vec2(-perp);
+      st.reference = d0;
+      WalkStats ws;
+      walk(wm, st, std::abs(off), opt.trace.walk, nullptr, ws);
+      seeds[size_t(k)] = {st.at, st.reference, ws.stopped == StopReason::length};
+    }
+  }
+  FamilyResult fr;
+  fr.paths.resize(size_t(n));
+  int threads = opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::clamp(threads, 1, n);
+  fr.threads = threads;
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&](int id) {
+    try {
+      for (int k; (k = next.fetch_add(1)) < n;) {
+        const Seed& s = seeds[size_t(k)];
+        if (s.ok) {
+          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, opt.trace, tangents);
+        } else {  // the offset walk hit the boundary: an empty member that says so
+          TraceOptions zero = opt.trace;
+          zero.length = 0;
+          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, zero, tangents);
+          fr.paths[size_t(k)].requested_length = opt.trace.length;
+          fr.paths[size_t(k)].stopped = StopReason::boundary;
+        }
+      }
+    } catch (...) {
+      errors[size_t(id)] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& th : pool) th.join();
+  fr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (const auto& p : fr.paths) fr.crossings += p.crossings;
+  return fr;
+}
+
+}  // namespace sw::walk

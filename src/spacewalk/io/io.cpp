@@ -1,0 +1,182 @@
+#include <spacewalk/io/common.hpp>
+#include <spacewalk/io/geomview.hpp>
+#include <spacewalk/io/io.hpp>
+#include <spacewalk/io/medit.hpp>
+#include <spacewalk/io/obj.hpp>
+#include <spacewalk/io/ply.hpp>
+#include <spacewalk/io/swc.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace sw::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool starts_with_line(std::string_view text, std::string_view word) {
+  if (text.substr(0, word.size()) != word) return false;
+  return text.size() == word.size() || text[word.size()] == '\n' || text[word.size()] == '\r' ||
+         text[word.size()] == ' ';
+}
+
+/// First token of the text after blanks and '#' comments.
+std::string_view first_token(std::string_view text) {
+  detail::Scanner sc(text, "");
+  return sc.at_end() ? std::string_view{} : sc.next("");
+}
+
+}  // namespace
+
+MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
+                               const ReadOptions& opts) {
+  if (starts_with_line(text, "ply")) return read_ply(text, name, opts);
+  auto first = first_token(text);
+  if (first == kSwcMagic) return read_swc(text, name, opts);
+  if (first == "MeshVersionFormatted") return read_medit(text, name, opts);
+  if (lower_extension(name) == ".obj") return read_obj(text, name, opts);
+  if (looks_like_geomview(text)) return read_geomview(text, name, opts);
+  static constexpr std::string_view kObjStarts[] = {"v", "f", "l", "vt", "vn", "o", "g",
+                                                    "mtllib", "usemtl", "s"};
+  for (auto s : kObjStarts)
+    if (first == s) return read_obj(text, name, opts);
+  if (first.empty()) throw ParseError(name, 0, "empty file");
+  // Report the line of the first token.
+  detail::Scanner sc(text, name);
+  sc.at_end();
+  sc.fail("unrecognised file format: first token " + detail::quote(first) +
+          " is not a known keyword (OFF/MESH/SKEL/VECT/LIST, ply, OBJ, MeshVersionFormatted, " +
+          std::string(kSwcMagic) + ")");
+}
+
+MeshData read_mesh(const std::string& path, const ReadOptions& opts) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ParseError(path, 0, "is a directory, not a mesh file");
+  std::string text = detail::read_file(path);
+  return read_mesh_from_memory(text, path, opts);
+}
+
+Format format_from_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".off") return Format::OFF;
+  if (ext == ".obj") return Format::OBJ;
+  if (ext == ".ply") return Format::PLY_BINARY;
+  if (ext == ".vect") return Format::VECT;
+  if (ext == ".mesh") return Format::MEDIT;
+  if (ext == ".swc") return Format::SIMPLEX;
+  return Format::Auto;
+}
+
+Format parse_format(std::string_view name) {
+  std::string n(name);
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (n == "auto") return Format::Auto;
+  if (n == "off") return Format::OFF;
+  if (n == "noff") return Format::NOFF;
+  if (n == "obj") return Format::OBJ;
+  if (n == "ply" || n == "ply-binary") return Format::PLY_BINARY;
+  if (n == "ply-ascii") return Format::PLY_ASCII;
+  if (n == "vect") return Format::VECT;
+  if (n == "medit" || n == "mesh") return Format::MEDIT;
+  if (n == "swc" || n == "simplex") return Format::SIMPLEX;
+  throw ArgumentError("unknown format '" + std::string(name) +
+                      "' (expected off, noff, obj, ply, ply-ascii, ply-binary, vect, medit, swc)");
+}
+
+std::string format_name(Format f) {
+  switch (f) {
+    case Format::Auto: return "auto";
+    case Format::OFF: return "off";
+    case Format::NOFF: return "noff";
+    case Format::OBJ: return "obj";
+    case Format::PLY_ASCII: return "ply-ascii";
+    case Format::PLY_BINARY: return "ply-binary";
+    case Format::VECT: return "vect";
+    case Format::MEDIT: return "medit";
+    case Format::SIMPLEX: return "swc";
+  }
+  return "?";
+}
+
+std::string write_mesh_to_string(const MeshData& m, Format format) {
+  switch (format) {
+    case Format::OFF: return write_off(m, false);
+    case Format::NOFF: return write_off(m, true);
+    case Format::OBJ: return write_obj(m);
+    case Format::PLY_ASCII: return write_ply(m, false);
+    case Format::PLY_BINARY: return write_ply(m, true);
+    case Format::VECT: return write_vect(m);
+    case Format::MEDIT: return write_medit(m);
+    case Format::SIMPLEX: return write_swc(m);
+    case Format::Auto: break;
+  }
+  throw IoError("write_mesh_to_string needs an explicit format");
+}
+
+void write_mesh(const MeshData& m, const std::string& path, const WriteOptions& opts) {
+  Format f = opts.format == Format::Auto ? format_from_extension(path) : opts.format;
+  if (f == Format::Auto)
+    throw IoError(path + ": cannot tell the output format from the extension '" +
+                  fs::path(path).extension().string() +
+                  "' (use .off .obj .ply .vect .mesh .swc or --format)");
+  std::error_code ec;
+  if (!opts.force && fs::exists(fs::symlink_status(path, ec)))
+    throw IoError(path + ": file exists (use --force to overwrite)");
+  if (fs::is_directory(path, ec)) throw IoError(path + ": is a directory");
+  const std::string data = write_mesh_to_string(m, f);  // may throw before touching disk
+
+  // Temp file in the same folder, then rename: readers never see a half-written file.
+  fs::path target(path);
+  fs::path dir = target.parent_path();
+  std::string tmpl = (dir.empty() ? fs::path(".") : dir).string() + "/." +
+                     target.filename().string() + ".tmp.XXXXXX";
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  int fd = mkstemp(name.data());
+  if (fd < 0) throw IoError(path + ": cannot create a temporary file: " + std::strerror(errno));
+  auto fail = [&](const std::string& what) {
+    int err = errno;
+    ::close(fd);
+    ::unlink(name.data());
+    throw IoError(path + ": " + what + ": " + std::strerror(err));
+  };
+  size_t done = 0;
+  while (done < data.size()) {
+    ssize_t w = ::write(fd, data.data() + done, data.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      fail("write failed");
+    }
+    done += size_t(w);
+  }
+  ::fchmod(fd, 0644);
+  if (::close(fd) != 0) {
+    int err = errno;
+    ::unlink(name.data());
+    throw IoError(path + ": close failed: " + std::strerror(err));
+  }
+  if (!opts.force && fs::exists(fs::symlink_status(path, ec))) {
+    ::unlink(name.data());
+    throw IoError(path + ": file exists (use --force to overwrite)");
+  }
+  if (std::rename(name.data(), path.c_str()) != 0) {
+    int err = errno;
+    ::unlink(name.data());
+    throw IoError(path + ": rename failed: " + std::strerror(err));
+  }
+}
+
+}  // namespace sw::io

@@ -1,0 +1,80 @@
+#pragma once
+/// \file io.hpp
+/// Reading and writing meshes: one entry point for every supported file format.
+///
+/// Readers produce pure simplicial complexes (sw::MeshData). Polygons are fan-triangulated
+/// from their first vertex in file order: a polygon of m vertices (v0 v1 ... v_{m-1}) gives
+/// the m-2 consecutive triangles (v0 v1 v2), (v0 v2 v3), ...; start points given on the CLI
+/// refer to these triangle numbers. Per-face colours are copied to each triangle of the
+/// polygon. Formats and policies are documented in docs/formats.md.
+#include <spacewalk/mesh/complex.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sw::io {
+
+/// Options of read_mesh.
+struct ReadOptions {
+  /// 4OFF / 4MESH / 4SKEL / 4VECT: read the 4th coordinate as a homogeneous divisor (giving
+  /// points of R^3) instead of a 4th Euclidean coordinate (the default).
+  bool homogeneous_4off = false;
+  /// When set, readers append notes on data they dropped (e.g. a LIST child of lower simplex
+  /// dimension, OBJ `l` lines next to faces, MEDIT sections not used).
+  std::vector<std::string>* warnings = nullptr;
+};
+
+/// Read any supported file, choosing the format from its content (keyword / magic line) and,
+/// for OBJ, its extension.
+/// \param path  file to read
+/// \return the mesh; name = path
+/// \throw ParseError "file:line: problem" for unreadable, malformed or unsupported files
+MeshData read_mesh(const std::string& path, const ReadOptions& opts = {});
+
+/// Parse a buffer already in memory as if it were the file `name` (used by tests and fuzzers;
+/// Geomview `{ < file }` includes are resolved relative to `name`).
+/// \throw ParseError as read_mesh
+MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
+                               const ReadOptions& opts = {});
+
+/// Output formats.
+enum class Format {
+  Auto,        ///< from the extension (.off .obj .ply .vect .mesh .swc)
+  OFF,         ///< Geomview OFF (K=2); 4OFF for N=4, nOFF for other N
+  NOFF,        ///< Geomview nOFF with explicit dimension (K=2, any N)
+  OBJ,         ///< Wavefront OBJ, N=3 or 4; faces (K=2) or `l` segments (K=1)
+  PLY_ASCII,   ///< PLY ascii 1.0; faces (K=2) or edges (K=1)
+  PLY_BINARY,  ///< PLY binary_little_endian 1.0, double coordinates
+  VECT,        ///< Geomview VECT / 4VECT / nVECT for curves (K=1)
+  MEDIT,       ///< MEDIT .mesh: Edges / Triangles / Tetrahedra
+  SIMPLEX      ///< spacewalk's .swc text format: K-simplices in R^N
+};
+
+/// Options of write_mesh.
+struct WriteOptions {
+  Format format = Format::Auto;
+  bool force = false;  ///< overwrite an existing file
+};
+
+/// Write a mesh, choosing the format from the extension when Auto. Refuses to overwrite an
+/// existing file unless force; writes a temporary file in the same folder, then renames it.
+/// Coordinates are written with the shortest decimal text that reads back exactly.
+/// \pre m is consistent (positions a multiple of N, indices in range)
+/// \throw IoError when the file exists, the format cannot hold the mesh (e.g. OFF for K=3),
+///        the extension is unknown, or writing fails
+void write_mesh(const MeshData& m, const std::string& path, const WriteOptions& opts = {});
+
+/// Serialise to a string in the given format (not Auto).
+/// \throw IoError when the format cannot hold the mesh
+std::string write_mesh_to_string(const MeshData& m, Format format);
+
+/// Format for a file name's extension; Auto when unknown.
+Format format_from_extension(const std::string& path);
+/// Format from its CLI name: off, noff, obj, ply (= ply-binary), ply-ascii, ply-binary, vect,
+/// medit, swc. \throw ArgumentError on an unknown name
+Format parse_format(std::string_view name);
+/// CLI name of a format.
+std::string format_name(Format f);
+
+}  // namespace sw::io

@@ -1,0 +1,226 @@
+#include <spacewalk/io/scanner.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+namespace sw::io::detail {
+
+std::string read_file(const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
+  std::string data;
+  if (std::fseek(f.get(), 0, SEEK_END) == 0) {
+    long size = std::ftell(f.get());
+    if (size > 0) data.reserve(static_cast<size_t>(size));
+    std::fseek(f.get(), 0, SEEK_SET);
+  }
+  char buf[1 << 16];
+  size_t got;
+  while ((got = std::fread(buf, 1, sizeof buf, f.get())) > 0) data.append(buf, got);
+  if (std::ferror(f.get())) throw ParseError(path, 0, "read error");
+  return data;
+}
+
+bool parse_double(std::string_view tok, double& out) {
+  if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);
+  if (tok.empty()) return false;
+  auto r = std::from_chars(tok.data(), tok.data() + tok.size(), out);
+  return r.ec == std::errc() && r.ptr == tok.data() + tok.size();
+}
+
+bool parse_int(std::string_view tok, long long& out) {
+  if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);
+  if (tok.empty()) return false;
+  auto r = std::from_chars(tok.data(), tok.data() + tok.size(), out);
+  return r.ec == std::errc() && r.ptr == tok.data() + tok.size();
+}
+
+bool is_integer_literal(std::string_view tok) {
+  if (!tok.empty() && (tok[0] == '+' || tok[0] == '-')) tok.remove_prefix(1);
+  if (tok.empty()) return false;
+  for (char c : tok)
+    if (c < '0' || c > '9') return false;
+  return true;
+}
+
+std::string quote(std::string_view tok) {
+  if (tok.size() > 40) return "'" + std::string(tok.substr(0, 37)) + "...'";
+  return "'" + std::string(tok) + "'";
+}
+
+void append_double(std::string& out, double x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+void append_int(std::string& out, long long x) {
+  char buf[24];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+void Scanner::skip_blanks(bool stop_at_newline) {
+  const size_t n = text_.size();
+  while (pos_ < n) {
+    char c = text_[pos_];
+    if (c == '\n') {
+      if (stop_at_newline) return;
+      ++line_;
+      ++pos_;
+    } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      ++pos_;
+    } else if (comments_ && c == '#') {
+      const void* nl = std::memchr(text_.data() + pos_, '\n', n - pos_);
+      pos_ = nl ? static_cast<size_t>(static_cast<const char*>(nl) - text_.data()) : n;
+    } else {
+      return;
+    }
+  }
+}
+
+bool Scanner::at_end() {
+  skip_blanks(false);
+  return pos_ >= text_.size();
+}
+
+std::string_view Scanner::next(std::string_view what) {
+  skip_blanks(false);
+  const size_t n = text_.size();
+  if (pos_ >= n) fail("unexpected end of file (expected " + std::string(what) + ")");
+  size_t start = pos_;
+  char c = text_[pos_];
+  if (punct_ && (c == '{' || c == '}' || c == '<')) {
+    ++pos_;
+  } else {
+    while (pos_ < n && !is_delim(text_[pos_])) ++pos_;
+  }
+  return text_.substr(start, pos_ - start);
+}
+
+std::string_view Scanner::peek() {
+  if (at_end()) return {};
+  size_t p = pos_;
+  long l = line_;
+  auto t = next("token");
+  pos_ = p;
+  line_ = l;
+  return t;
+}
+
+bool Scanner::token_on_line() {
+  skip_blanks(true);
+  return pos_ < text_.size() && text_[pos_] != '\n';
+}
+
+void Scanner::skip_line() {
+  const size_t n = text_.size();
+  const void* nl = pos_ < n ? std::memchr(text_.data() + pos_, '\n', n - pos_) : nullptr;
+  if (nl) {
+    pos_ = static_cast<size_t>(static_cast<const char*>(nl) - text_.data()) + 1;
+    ++line_;
+  } else {
+    pos_ = n;
+  }
+}
+
+double Scanner::number(std::string_view what) {
+  auto t = next(what);
+  double v;
+  if (!parse_double(t, v)) fail("bad number " + quote(t) + " (expected " + std::string(what) + ")");
+  if (!std::isfinite(v)) fail("non-finite " + std::string(what) + " " + quote(t));
+  return v;
+}
+
+long long Scanner::integer(std::string_view what) {
+  auto t = next(what);
+  long long v;
+  if (!parse_int(t, v)) fail("bad integer " + quote(t) + " (expected " + std::string(what) + ")");
+  return v;
+}
+
+void Scanner::check_count(long long n, std::string_view what, double min_bytes_each,
+                          long line) const {
+  if (n < 0) fail_at(line, "negative " + std::string(what) + " count " + std::to_string(n));
+  if (n > kMaxCount)
+    fail_at(line, std::string(what) + " count " + std::to_string(n) + " exceeds 2^31-1");
+  double need = static_cast<double>(n) * min_bytes_each;
+  if (need > static_cast<double>(remaining()))
+    fail_at(line, "header announces " + std::to_string(n) + " " + std::string(what) +
+                      " but only " + std::to_string(remaining()) +
+                      " bytes remain (truncated file?)");
+}
+
+long long Scanner::count(std::string_view what, double min_bytes_each) {
+  long long n = integer(std::string(what) + " count");
+  check_count(n, what, min_bytes_each, line_);
+  return n;
+}
+
+Index Scanner::index(Index n, std::string_view what) {
+  long long v = integer(what);
+  if (v < 0 || v >= n)
+    fail(std::string(what) + " " + std::to_string(v) + " out of range [0, " + std::to_string(n) +
+         ")");
+  return static_cast<Index>(v);
+}
+
+void BinReader::fail(const std::string& msg) const {
+  throw ParseError(file_, line_, "binary data at byte " + std::to_string(pos_) + ": " + msg);
+}
+
+void BinReader::need(size_t n, std::string_view what) {
+  if (remaining() < n) fail("unexpected end of data (expected " + std::string(what) + ")");
+}
+
+std::uint64_t BinReader::raw(int size) {
+  std::uint64_t v = 0;
+  const auto* p = reinterpret_cast<const unsigned char*>(data_.data() + pos_);
+  if (big_)
+    for (int i = 0; i < size; ++i) v = (v << 8) | p[i];
+  else
+    for (int i = size - 1; i >= 0; --i) v = (v << 8) | p[i];
+  pos_ += size;
+  return v;
+}
+
+std::int32_t BinReader::i32(std::string_view what) {
+  need(4, what);
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(raw(4)));
+}
+
+float BinReader::f32(std::string_view what) {
+  need(4, what);
+  std::uint32_t u = static_cast<std::uint32_t>(raw(4));
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+
+double BinReader::scalar(int size, bool is_float, bool is_signed, std::string_view what) {
+  need(size, what);
+  std::uint64_t u = raw(size);
+  if (is_float) {
+    if (size == 4) {
+      std::uint32_t u32 = static_cast<std::uint32_t>(u);
+      float f;
+      std::memcpy(&f, &u32, 4);
+      return f;
+    }
+    double d;
+    std::memcpy(&d, &u, 8);
+    return d;
+  }
+  if (!is_signed) return static_cast<double>(u);
+  switch (size) {
+    case 1: return static_cast<std::int8_t>(u);
+    case 2: return static_cast<std::int16_t>(u);
+    case 4: return static_cast<std::int32_t>(u);
+    default: return static_cast<double>(static_cast<std::int64_t>(u));
+  }
+}
+
+}  // namespace sw::io::detail

@@ -1,0 +1,58 @@
+#pragma once
+/// \file grid.hpp
+/// Parameter-grid generators shared by the built-in shapes. Identifications (periodic and
+/// twisted seams, poles) are made in the index structure: every identified grid point maps
+/// to one canonical vertex, whose position is evaluated once, so no welding is needed.
+#include <spacewalk/mesh/complex.hpp>
+
+#include <functional>
+
+namespace sw::shapes {
+
+/// How the u = 1 edge of a surface grid is glued to u = 0.
+enum class Seam {
+  kOpen,      ///< not glued (boundary)
+  kPeriodic,  ///< (1, t) ~ (0, t)          (cylinder, torus)
+  kTwisted,   ///< (1, t) ~ (0, 1 - t)       (Möbius strip, Klein bottle)
+};
+
+/// A nu × nv grid over (s, t) ∈ [0,1]².
+struct SurfaceGrid {
+  int nu = 1, nv = 1;            ///< cells along s and t
+  Seam u_seam = Seam::kOpen;     ///< identification of s = 1 with s = 0
+  bool v_periodic = false;       ///< (s, 1) ~ (s, 0)
+  bool pole_v0 = false;          ///< the row t = 0 is one point: cells touching it become fans
+  bool pole_v1 = false;          ///< the row t = 1 is one point
+};
+
+/// Position of a grid point: f(s, t, out) writes N coordinates. It is called once per
+/// canonical vertex (at a pole with s = 0).
+using SurfaceMap = std::function<void(double s, double t, double* out)>;
+
+/// Triangulate a surface grid. Each quad is split along its shorter diagonal (in R^N), which
+/// keeps triangles as close to isotropic as the grid allows.
+/// \pre nu >= 3 when u_seam != kOpen, nv >= 3 when v_periodic, nv >= 2 with both poles;
+///      the map must be consistent with the identifications
+MeshData grid_surface(const SurfaceGrid& g, int N, const SurfaceMap& f);
+
+/// A closed curve (periodic) or open curve of n segments over s ∈ [0,1].
+/// \pre n >= 3 when closed
+MeshData grid_curve(int n, bool closed, int N, const std::function<void(double s, double* out)>& f);
+
+/// A periodic n0 × n1 × n2 cube grid over [0,1)³ (a 3-torus), each cube split into the 6
+/// Kuhn (Freudenthal) tetrahedra; the split is translation invariant, so neighbouring cubes
+/// and the periodic seams agree.
+/// \pre every n >= 3
+MeshData periodic_cube_grid(int n0, int n1, int n2, int N,
+                            const std::function<void(double, double, double, double*)>& f);
+
+/// The 6 Kuhn tetrahedra of a cube whose corners are c[bits] (bit 0: +x, bit 1: +y,
+/// bit 2: +z), appended to out: one per permutation of the axes, along the main diagonal.
+void kuhn_tetrahedra(const Index c[8], std::vector<Index>& out);
+
+/// Re-parametrise [t0, t1] by arc length of the curve g (N coordinates): returns n+1
+/// parameters whose images are equally spaced in length (trapezoid rule on a fine sampling).
+std::vector<double> arclength_parameters(double t0, double t1, int n, int N,
+                                         const std::function<void(double t, double* out)>& g);
+
+}  // namespace sw::shapes

@@ -148,4 +148,28 @@ inline SimplicialComplex star(int k, double h) {
   return SimplicialComplex::build(d);
 }
 
+/// Klein bottle in R^4: ((a + b cos v) cos u, (a + b cos v) sin u, b sin v cos(u/2),
+/// b sin v sin(u/2)), seam (2π, v) ~ (0, −v) glued in the index structure (non-orientable).
+inline SimplicialComplex klein(double a, double b, int nu, int nv) {
+  MeshData d;
+  d.N = 4;
+  d.K = 2;
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+      d.positions.insert(d.positions.end(), {(a + b * std::cos(v)) * std::cos(u), (a + b * std::cos(v)) * std::sin(u),
+                                             b * std::sin(v) * std::cos(u / 2), b * std::sin(v) * std::sin(u / 2)});
+    }
+  auto id = [&](int i, int j) {
+    if (i == nu) return Index(((nv - j % nv) % nv) * nu);
+    return Index((j % nv) * nu + i);
+  };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const Index p = id(i, j), q = id(i + 1, j), r = id(i + 1, j + 1), e = id(i, j + 1);
+      d.simplices.insert(d.simplices.end(), {p, q, r, p, r, e});
+    }
+  return SimplicialComplex::build(d);
+}
+
 }  // namespace walktest

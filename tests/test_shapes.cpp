@@ -137,6 +137,8 @@ double mean_edge(const SimplicialComplex& c) {
   return sum / n;
 }
 
+void PrintTo(const Expect& e, std::ostream* os) { *os << e.spec; }
+
 class ShapeCase : public ::testing::TestWithParam<Expect> {};
 
 TEST_P(ShapeCase, ValidWithExpectedTopology) {
@@ -214,6 +216,28 @@ TEST(Shapes, DefaultsAreInteractiveSized) {
       EXPECT_GE(d.num_simplices(), 4000) << s.name;
     }
     EXPECT_LE(d.num_simplices(), 40000) << s.name;
+  }
+}
+
+TEST(Shapes, SeamsAgreeWithTheGeometry) {
+  // Identifications are made in the indices; if one disagreed with the parametrisation
+  // (a wrong seam twist, a wrong Fermat patch), the glued edges would span the whole shape.
+  std::vector<std::string> specs;
+  for (const auto& s : shapes::list_shapes()) specs.push_back(s.name);
+  for (int n = 2; n <= 6; ++n) specs.push_back("fermat:n=" + std::to_string(n));
+  for (const auto& spec : specs) {
+    const SimplicialComplex c = build(spec);
+    double longest = 0;
+    for (Index s = 0; s < c.num_simplices(); ++s) {
+      auto sv = c.simplex(s);
+      for (int i = 0; i <= c.simplex_dimension(); ++i)
+        for (int j = i + 1; j <= c.simplex_dimension(); ++j)
+          longest = std::max(longest, (c.position(sv[i]) - c.position(sv[j])).norm());
+    }
+    // Fermat patches stretch near the branch points (z ~ ξ^{2/n}): edges there grow like
+    // h^{2/n}, so n >= 4 gets a looser bound (a wrong gluing gives ratios above 25).
+    const double bound = spec.rfind("fermat", 0) == 0 ? 7.0 : 3.0;
+    EXPECT_LT(longest, bound * mean_edge(c)) << spec;
   }
 }
 

@@ -30,6 +30,25 @@ nlohmann::json shapes_json() {
   return all;
 }
 
+// Word-wrap `text` to lines of at most `width` columns, each starting with `indent`.
+void print_wrapped(const std::string& text, const std::string& indent, size_t width) {
+  std::string line = indent;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find(' ', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(pos, end - pos);
+    if (line.size() > indent.size() && line.size() + 1 + word.size() > width) {
+      fmt::print("{}\n", line);
+      line = indent;
+    }
+    if (line.size() > indent.size()) line += ' ';
+    line += word;
+    pos = end + 1;
+  }
+  if (line.size() > indent.size()) fmt::print("{}\n", line);
+}
+
 void print_text() {
   static const char* kKind[] = {"", "curve", "surface", "3-manifold"};
   fmt::print("Built-in shapes: use NAME or NAME:key=value,... wherever a mesh file is accepted\n"
@@ -38,7 +57,7 @@ void print_text() {
   for (const auto& s : sw::shapes::list_shapes()) {
     fmt::print("\n{}  ({} in R^{}, {}, chi={}, {})\n", s.name, kKind[s.K], s.N, s.closed ? "closed" : "with boundary",
                s.expected_euler, s.orientable ? "orientable" : "non-orientable");
-    fmt::print("    {}\n", s.description);
+    print_wrapped(s.description, "    ", 96);
     for (const auto& p : s.params) fmt::print("    {:<8} = {:<10} {}\n", p.name, p.default_value, p.doc);
   }
 }

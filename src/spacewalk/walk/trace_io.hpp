@@ -1,0 +1,38 @@
+#pragma once
+/// \file trace_io.hpp
+/// Serialisation of surface traces (the `spacewalk trace` / `family` outputs, documented in
+/// docs/walk.md): JSON (stable keys), CSV (one row per path point), OBJ (polylines) and
+/// Geomview VECT / 4VECT.
+#include <spacewalk/walk/trace.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace sw::walk {
+
+/// The JSON object of one trace: dimension, start/end {face, barycentric, point, direction},
+/// length, requested_length, crossings, vertex_hits, reflections, non_manifold_crossings,
+/// stopped, path, path_faces, holonomy_angle (null unless the walk ends in its start face),
+/// frame (N rows; null without a frame) and, when recorded, frames (one N×N per crossing).
+nlohmann::json trace_to_json(const TraceResult& r);
+
+/// CSV: header `path,index,face,x1,...,xN`, one row per path point (face = the face of the
+/// segment that starts there; the last point repeats the end face).
+std::string traces_to_csv(const std::vector<const TraceResult*>& rs);
+
+/// Wavefront OBJ: `v` lines (x y z, or x y z w for N = 4) and one `l` polyline per path.
+/// \throw ArgumentError for N > 4
+std::string traces_to_obj(const std::vector<const TraceResult*>& rs);
+
+/// Geomview VECT (N = 3) / 4VECT (N = 4): one polyline per path.
+/// \throw ArgumentError for other N
+std::string traces_to_vect(const std::vector<const TraceResult*>& rs);
+
+/// Write text to `path` ("" or "-" = stdout). Refuses to overwrite an existing file unless
+/// `force`; writes `path.tmp.<pid>` in the same folder, then renames it over `path`.
+/// \throw IoError when the file exists (without force) or writing fails
+void write_text_output(const std::string& path, const std::string& text, bool force);
+
+}  // namespace sw::walk

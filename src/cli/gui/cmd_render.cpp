@@ -22,7 +22,7 @@ struct RenderArgs {
   sw::cli::RenderFlags flags;
 };
 
-SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)", 60, [](CLI::App& a) {
+SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)", 60, ([](CLI::App& a) {
   auto o = std::make_shared<RenderArgs>();
   a.add_option("mesh", o->mesh, "mesh file or built-in shape spec (e.g. torus, spun-trefoil)")->required();
   a.add_option("--paths", o->paths, "geodesics to draw: JSON of `spacewalk trace` or `family`");
@@ -72,6 +72,6 @@ SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)
     if (!o->quiet) std::printf("wrote %s (%dx%d, %s)\n", o->out.c_str(), w, h, ctx->description().c_str());
     return 0;
   };
-});
+}));
 
 }  // namespace

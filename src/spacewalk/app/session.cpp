@@ -351,6 +351,22 @@ void Session::place(Index face, const Vec& bary) {
   anim_t_ = 1.0;
 }
 
+void Session::place_near(const Vec& x) {
+  if (!mover_ || mesh_->simplex_dimension() != 2) return;
+  walk::WalkMesh wm(*mesh_);
+  walk::SurfacePoint p = walk::nearest_point(wm, x);
+  place(p.face, p.bary);
+}
+
+void Session::aim(const Vec& dir) {
+  if (!mover_ || dir.size() != mesh_->ambient_dimension()) return;
+  const Mat& r = mover_->frame().rotation;
+  const double a = r.row(0).dot(dir), b = r.row(1).dot(dir);
+  if (std::hypot(a, b) <= 0) return;
+  heading(std::atan2(-a, b) * 180.0 / M_PI);  // rotate_rows(0, 1, θ) takes row 1 to -sinθ row0 + cosθ row1
+  anim_t_ = 1.0;
+}
+
 void Session::heading(double degrees) {
   if (!mover_) return;
   push_history();

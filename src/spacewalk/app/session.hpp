@@ -88,7 +88,12 @@ class Session {
   /// Walk by dx in screen units (size 2, or 3 for 3-manifolds); push mode negates it.
   void step(const Vec& dx);
   void place(Index face, const Vec& bary);
+  /// Place the walker at the point of the surface nearest to ambient x (K = 2).
+  void place_near(const Vec& x);
   void heading(double degrees);
+  /// Turn the heading so that screen up points along the ambient direction `dir` (its
+  /// projection on the current facet). No-op when dir has no component there.
+  void aim(const Vec& dir);
   void undo();
   void redo();
   /// Back to the start position, no 4D rotation, default view.

@@ -1,0 +1,559 @@
+// The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
+#include <spacewalk/app/controls.hpp>
+#include <spacewalk/app/session.hpp>
+#include <spacewalk/app/viewer.hpp>
+#include <spacewalk/app/window.hpp>
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/render/image.hpp>
+#include <spacewalk/render/renderer.hpp>
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+namespace sw::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Pixels of mouse drag that make one radian of the 4D rolling ball.
+constexpr double kBall4Pixels = 250.0;
+/// A press and release closer than this (pixels) is a click (pick), not a drag.
+constexpr double kClickSlop = 3.0;
+/// Gamepad stick dead zone.
+constexpr float kDeadZone = 0.15f;
+
+struct Viewer {
+  ViewerOptions opts;
+  std::unique_ptr<Window> win;
+  std::unique_ptr<Session> session;
+  std::unique_ptr<render::Renderer> renderer;
+  unsigned long mesh_v = 0, trail_v = 0, family_v = 0;
+  bool help = false, paused = false, recording = false, quit = false;
+  long frames = 0;
+  std::string message;
+  double message_until = 0;
+  // mouse
+  bool dragging = false, drag_in_inset = false, drag_moved = false;
+  double press_x = 0, press_y = 0, last_x = 0, last_y = 0;
+  // screenshots requested for the end of this frame
+  struct Shot {
+    fs::path path;
+    bool with_ui;
+    bool force;
+  };
+  std::vector<Shot> shots;
+  char open_buf[512] = "";
+  int family_count = 9;
+  float family_spread = 60.0f, family_length = 3.0f, family_spacing = 0.1f;
+  bool family_parallel = false;
+  double last_time = 0, frame_ms = 0;
+
+  void say(const std::string& m) {
+    message = m;
+    message_until = glfwGetTime() + 4.0;
+    std::fprintf(stderr, "spacewalk view: %s\n", m.c_str());
+  }
+
+  // Layout: walking view = whole framebuffer; inset = bottom-right quarter.
+  void viewports(int fw, int fh, render::Viewport& main, render::Viewport& inset) const {
+    main = {0, 0, fw, fh};
+    const int iw = std::max(120, fw * 3 / 10), ih = std::max(90, fh * 3 / 10);
+    inset = {fw - iw - 10, 10, iw, ih};
+  }
+  bool in_inset(double x, double y) const {
+    if (!session->settings.inset) return false;
+    int fw, fh, ww, wh;
+    win->framebuffer_size(fw, fh);
+    glfwGetWindowSize(win->handle(), &ww, &wh);
+    const double sx = double(fw) / std::max(ww, 1), sy = double(fh) / std::max(wh, 1);
+    render::Viewport m, in;
+    viewports(fw, fh, m, in);
+    const double px = x * sx, py = fh - y * sy;  // GL coordinates
+    return px >= in.x && px < in.x + in.width && py >= in.y && py < in.y + in.height;
+  }
+  /// Mesh units per pixel at the interest point in the walking view.
+  double units_per_pixel() const {
+    int fw, fh;
+    win->framebuffer_size(fw, fh);
+    auto v = session->walking_view();
+    return 2.0 * v.distance * renderer->radius() * std::tan(v.fov_deg * M_PI / 360.0) / std::max(fh, 1);
+  }
+
+  void sync_uploads() {
+    if (mesh_v != session->mesh_version()) {
+      renderer->set_mesh(session->mesh());
+      mesh_v = session->mesh_version();
+      trail_v = family_v = ~0ul;
+    }
+    if (trail_v != session->trail_version()) {
+      renderer->set_trail(session->trail());
+      trail_v = session->trail_version();
+    }
+    if (family_v != session->family_version()) {
+      renderer->set_paths(session->family_paths());
+      family_v = session->family_version();
+    }
+  }
+
+  void screenshot(const std::string& file, bool with_ui) {
+    fs::path p = file.empty() ? render::next_numbered_path(opts.shot_dir, "spacewalk") : fs::path(file);
+    shots.push_back({p, with_ui, !file.empty() && opts.force});
+  }
+
+  void capture(bool with_ui) {
+    for (auto it = shots.begin(); it != shots.end();) {
+      if (it->with_ui != with_ui) {
+        ++it;
+        continue;
+      }
+      int fw, fh;
+      win->framebuffer_size(fw, fh);
+      render::Image img(fw, fh);
+      std::vector<std::uint8_t> tmp(img.rgba.size());
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glReadBuffer(GL_BACK);
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, tmp.data());
+      for (int y = 0; y < fh; ++y)
+        std::memcpy(&img.rgba[size_t(y) * fw * 4], &tmp[size_t(fh - 1 - y) * fw * 4], size_t(fw) * 4);
+      for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+      try {
+        render::write_png(it->path, img, it->force);
+        if (!recording) say("wrote " + it->path.string());
+      } catch (const Error& e) {
+        say(e.what());
+      }
+      it = shots.erase(it);
+    }
+  }
+
+  void draw_scene(int fw, int fh) {
+    sync_uploads();
+    render::Viewport main, inset;
+    viewports(fw, fh, main, inset);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    auto d = session->walking_draw();
+    renderer->draw(session->walking_scene(), session->walking_view(), d, main, fw, fh);
+    if (session->settings.inset && fw > 300 && fh > 200) {
+      auto gd = session->global_draw();
+      renderer->draw(session->global_scene(), session->global_view(), gd, inset, fw, fh);
+    }
+  }
+
+  void panels() {
+    Session& s = *session;
+    Settings& st = s.settings;
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("spacewalk");
+    ImGui::TextWrapped("%s", s.status().c_str());
+    ImGui::Text("%.1f ms/frame%s", frame_ms, paused ? "  [paused]" : "");
+    ImGui::Separator();
+    int orient = st.orientation == render::Orientation::kScreen ? 0 : 1;
+    bool changed = false;
+    changed |= ImGui::Checkbox("push (P)", &st.push);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("smooth control (F)", &st.smooth_mode);
+    if (ImGui::RadioButton("screen", orient == 0)) orient = 0;
+    ImGui::SameLine();
+    if (ImGui::RadioButton("treadmill (T)", orient == 1)) orient = 1;
+    st.orientation = orient ? render::Orientation::kTreadmill : render::Orientation::kScreen;
+    changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
+    ImGui::Checkbox("surface (G)", &st.surface);
+    ImGui::SameLine();
+    ImGui::Checkbox("trail (L)", &st.trail);
+    ImGui::SameLine();
+    ImGui::Checkbox("depth (C)", &st.depth);
+    ImGui::Checkbox("wireframe (X)", &st.wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("tubes (B)", &st.tubes);
+    ImGui::SameLine();
+    ImGui::Checkbox("inset (I)", &st.inset);
+    bool smooth_shade = st.shading == render::Shading::kSmooth;
+    ImGui::Checkbox("smooth shading (M)", &smooth_shade);
+    st.shading = smooth_shade ? render::Shading::kSmooth : render::Shading::kFlat;
+    ImGui::SameLine();
+    bool ortho = st.projection == render::Projection4D::kOrthographic;
+    ImGui::Checkbox("4D orthographic", &ortho);
+    st.projection = ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+    float speed = float(st.speed), anim = float(st.anim_seconds), eye4 = float(st.eye4), dist = float(st.distance),
+          op = float(st.opacity);
+    if (ImGui::SliderFloat("speed", &speed, 0.01f, 2.0f, "%.2f radii/s", ImGuiSliderFlags_Logarithmic)) st.speed = speed;
+    if (ImGui::SliderFloat("transition", &anim, 0.0f, 2.0f, "%.2f s")) st.anim_seconds = anim;
+    if (ImGui::SliderFloat("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii", ImGuiSliderFlags_Logarithmic)) st.eye4 = eye4;
+    if (ImGui::SliderFloat("distance", &dist, 0.05f, 10.0f, "%.2f radii", ImGuiSliderFlags_Logarithmic)) st.distance = dist;
+    if (ImGui::SliderFloat("opacity", &op, 0.05f, 1.0f)) st.opacity = op;
+    if (changed) s.apply_settings();
+    if (ImGui::Button("undo")) s.undo();
+    ImGui::SameLine();
+    if (ImGui::Button("redo")) s.redo();
+    ImGui::SameLine();
+    if (ImGui::Button("reset (R)")) s.reset();
+    ImGui::SameLine();
+    if (ImGui::Button("reset 4D (0)")) s.reset4();
+    if (ImGui::Button("screenshot")) screenshot("", true);
+    ImGui::SameLine();
+    if (ImGui::Button("no UI")) screenshot("", false);
+    ImGui::SameLine();
+    if (ImGui::Button(recording ? "stop rec" : "record")) toggle_recording();
+    if (ImGui::Button("copy view")) glfwSetClipboardString(win->handle(), s.state_string().c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("paste view")) paste();
+    ImGui::SameLine();
+    if (ImGui::Button("help (H)")) help = !help;
+    if (ImGui::CollapsingHeader("geodesic family")) {
+      ImGui::Checkbox("parallel (else fan)", &family_parallel);
+      ImGui::SliderInt("count", &family_count, 1, 64);
+      if (family_parallel)
+        ImGui::SliderFloat("spacing", &family_spacing, 0.005f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+      else
+        ImGui::SliderFloat("spread", &family_spread, 1.0f, 360.0f, "%.0f deg");
+      ImGui::SliderFloat("length", &family_length, 0.1f, 50.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+      if (ImGui::Button("trace")) make_family();
+      ImGui::SameLine();
+      if (ImGui::Button("clear")) s.clear_family();
+    }
+    if (ImGui::CollapsingHeader("open")) {
+      ImGui::InputText("file or shape", open_buf, sizeof open_buf);
+      if (ImGui::Button("open")) open(open_buf);
+      ImGui::TextWrapped("e.g. torus, spun-trefoil, projective-plane, klein-bottle, a .off/.obj/.ply file, "
+                         "or drop a file on the window");
+    }
+    if (glfwGetTime() < message_until) ImGui::TextWrapped("%s", message.c_str());
+    ImGui::End();
+    if (help) {
+      ImGui::SetNextWindowPos(ImVec2(360, 10), ImGuiCond_FirstUseEver);
+      ImGui::Begin("help: controls (H / ? / F1)", &help);
+      if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
+        for (auto& c : kControls) {
+          ImGui::TableNextRow();
+          ImGui::TableSetColumnIndex(0);
+          ImGui::TextUnformatted(c.keys);
+          ImGui::TableSetColumnIndex(1);
+          ImGui::TextUnformatted(c.action);
+        }
+        ImGui::EndTable();
+      }
+      ImGui::End();
+    }
+  }
+
+  void make_family() {
+    const double r = renderer->radius();
+    session->set_family(!family_parallel, family_count, family_parallel ? family_spacing * r : family_spread,
+                        family_length * r);
+  }
+  void open(const std::string& spec) {
+    try {
+      session->open(spec);
+      say("opened " + spec);
+    } catch (const Error& e) {
+      say(e.what());
+    }
+  }
+  void paste() {
+    const char* t = glfwGetClipboardString(win->handle());
+    try {
+      session->apply_state_string(t ? t : "");
+      say("view state pasted");
+    } catch (const Error& e) {
+      say(e.what());
+    }
+  }
+  void toggle_recording() {
+    recording = !recording;
+    say(recording ? "recording frames to " + opts.shot_dir : "recording stopped");
+  }
+
+  void on_key(int key, int mods) {
+    Session& s = *session;
+    Settings& st = s.settings;
+    const bool ctrl = mods & GLFW_MOD_CONTROL;
+    auto flip = [](bool& b) { b = !b; };
+    if (ctrl) {
+      if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) s.redo();
+      else if (key == GLFW_KEY_Z) s.undo();
+      else if (key == GLFW_KEY_Y) s.redo();
+      else if (key == GLFW_KEY_C) glfwSetClipboardString(win->handle(), s.state_string().c_str()), say("view state copied");
+      else if (key == GLFW_KEY_V) paste();
+      return;
+    }
+    switch (key) {
+      case GLFW_KEY_ESCAPE: quit = true; break;
+      case GLFW_KEY_H: case GLFW_KEY_F1: help = !help; break;
+      case GLFW_KEY_SLASH: if (mods & GLFW_MOD_SHIFT) help = !help; break;
+      case GLFW_KEY_R: s.reset(); break;
+      case GLFW_KEY_SPACE: paused = !paused; say(paused ? "paused" : "running"); break;
+      case GLFW_KEY_P: flip(st.push); break;
+      case GLFW_KEY_T:
+        st.orientation = st.orientation == render::Orientation::kScreen ? render::Orientation::kTreadmill
+                                                                        : render::Orientation::kScreen;
+        break;
+      case GLFW_KEY_F: flip(st.smooth_mode); s.apply_settings(); break;
+      case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3:
+        st.strategy = key - GLFW_KEY_0;
+        s.apply_settings();
+        say(fmt::format("N-D strategy {}", st.strategy));
+        break;
+      case GLFW_KEY_0: s.reset4(); break;
+      case GLFW_KEY_G: flip(st.surface); break;
+      case GLFW_KEY_L: flip(st.trail); break;
+      case GLFW_KEY_C: flip(st.depth); break;
+      case GLFW_KEY_X: flip(st.wireframe); break;
+      case GLFW_KEY_B: flip(st.tubes); break;
+      case GLFW_KEY_I: flip(st.inset); break;
+      case GLFW_KEY_M:
+        st.shading = st.shading == render::Shading::kFlat ? render::Shading::kSmooth : render::Shading::kFlat;
+        break;
+      case GLFW_KEY_N:
+        if (s.family_paths().empty()) make_family();
+        else s.clear_family();
+        break;
+      case GLFW_KEY_TAB: flip(st.ui); break;
+      case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: st.speed = std::min(st.speed * 1.25, 100.0); break;
+      case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: st.speed = std::max(st.speed / 1.25, 1e-4); break;
+      case GLFW_KEY_LEFT_BRACKET: st.distance = std::max(st.distance / 1.15, 0.02); break;
+      case GLFW_KEY_RIGHT_BRACKET: st.distance = std::min(st.distance * 1.15, 50.0); break;
+      case GLFW_KEY_F2: screenshot("", true); break;
+      case GLFW_KEY_F3: screenshot("", false); break;
+      case GLFW_KEY_F5: toggle_recording(); break;
+      default: break;
+    }
+  }
+
+  void on_button(int button, int action, int mods) {
+    double x, y;
+    glfwGetCursorPos(win->handle(), &x, &y);
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    if (action == GLFW_PRESS) {
+      dragging = true;
+      drag_moved = false;
+      drag_in_inset = in_inset(x, y);
+      press_x = last_x = x, press_y = last_y = y;
+    } else if (action == GLFW_RELEASE && dragging) {
+      dragging = false;
+      if (!drag_moved) pick(x, y);
+    }
+  }
+
+  void pick(double x, double y) {
+    int fw, fh, ww, wh;
+    win->framebuffer_size(fw, fh);
+    glfwGetWindowSize(win->handle(), &ww, &wh);
+    const double sx = double(fw) / std::max(ww, 1), sy = double(fh) / std::max(wh, 1);
+    render::Viewport main, inset;
+    viewports(fw, fh, main, inset);
+    const bool ins = in_inset(x, y);
+    const render::Viewport& vp = ins ? inset : main;
+    const double px = x * sx - vp.x, py = y * sy - (fh - vp.y - vp.height);  // top-left of vp
+    Index face;
+    Vec bary;
+    if (renderer->pick(ins ? session->global_scene() : session->walking_scene(),
+                       ins ? session->global_view() : session->walking_view(), vp, px, py, face, bary)) {
+      try {
+        session->place(face, bary);
+        say(fmt::format("start: face {} barycentric ({:.3f}, {:.3f}, {:.3f})", face, bary[0], bary[1], bary[2]));
+      } catch (const Error& e) {
+        say(e.what());
+      }
+    }
+  }
+
+  void on_move(double x, double y) {
+    if (!dragging) return;
+    const double dx = x - last_x, dy = y - last_y;
+    last_x = x, last_y = y;
+    if (std::hypot(x - press_x, y - press_y) > kClickSlop) drag_moved = true;
+    if (!drag_moved || paused) return;
+    const bool shift = glfwGetKey(win->handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                       glfwGetKey(win->handle(), GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    const bool ctrl = glfwGetKey(win->handle(), GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                      glfwGetKey(win->handle(), GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    if (shift) {  // 4D rolling ball
+      if (ctrl) {
+        session->rotate4(2, (dx - dy) / kBall4Pixels);
+      } else {
+        session->rotate4(0, dx / kBall4Pixels);
+        session->rotate4(1, -dy / kBall4Pixels);
+      }
+    } else if (drag_in_inset) {
+      session->turn_global(dx, -dy, 150.0);
+    } else {
+      const double u = units_per_pixel();
+      session->step(Vec2(dx * u, -dy * u));
+    }
+  }
+
+  void poll_controls(double dt) {
+    if (paused) return;
+    ImGuiIO& io = ImGui::GetIO();
+    GLFWwindow* w = win->handle();
+    Vec d = Vec::Zero(3);
+    if (!io.WantCaptureKeyboard) {
+      auto down = [&](int k) { return glfwGetKey(w, k) == GLFW_PRESS; };
+      const bool ctrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
+      if (!ctrl) {
+        if (down(GLFW_KEY_UP) || down(GLFW_KEY_W)) d[1] += 1;
+        if (down(GLFW_KEY_DOWN) || down(GLFW_KEY_S)) d[1] -= 1;
+        if (down(GLFW_KEY_RIGHT) || down(GLFW_KEY_D)) d[0] += 1;
+        if (down(GLFW_KEY_LEFT) || down(GLFW_KEY_A)) d[0] -= 1;
+        if (down(GLFW_KEY_E)) d[2] += 1;
+        if (down(GLFW_KEY_Q)) d[2] -= 1;
+      }
+    }
+    // Gamepad (GLFW's mapping database); a lost pad simply stops contributing.
+    for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+      GLFWgamepadstate g;
+      if (!glfwJoystickIsGamepad(j) || !glfwGetGamepadState(j, &g)) continue;
+      auto ax = [&](int a) { float v = g.axes[a]; return std::abs(v) < kDeadZone ? 0.0f : v; };
+      d[0] += ax(GLFW_GAMEPAD_AXIS_LEFT_X);
+      d[1] -= ax(GLFW_GAMEPAD_AXIS_LEFT_Y);
+      d[2] -= ax(GLFW_GAMEPAD_AXIS_RIGHT_Y);
+      const float turn = ax(GLFW_GAMEPAD_AXIS_RIGHT_X);
+      if (turn != 0) session->heading(-turn * 90.0 * dt);
+      static bool a_was = false;
+      const bool a_now = g.buttons[GLFW_GAMEPAD_BUTTON_A] == GLFW_PRESS;
+      if (a_now && !a_was) session->settings.push = !session->settings.push;
+      a_was = a_now;
+      break;
+    }
+    if (d.head(2).norm() > 0 || d[2] != 0) {
+      const double len = session->settings.speed * renderer->radius() * dt;
+      Vec step = session->mesh().simplex_dimension() == 3 ? Vec(d * len) : Vec(d.head(2) * len);
+      session->step(step);
+    }
+  }
+
+  void frame() {
+    glfwPollEvents();
+    if (win->should_close()) quit = true;
+    const double now = glfwGetTime();
+    const double dt = std::clamp(now - last_time, 0.0, 0.1);
+    frame_ms = 0.9 * frame_ms + 0.1 * (now - last_time) * 1000.0;
+    last_time = now;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    poll_controls(dt);
+    if (!paused) session->update(dt);
+    int fw, fh;
+    win->framebuffer_size(fw, fh);
+    if (fw > 0 && fh > 0) {  // minimised windows have a 0×0 framebuffer
+      draw_scene(fw, fh);
+      capture(false);
+      if (session->settings.ui) panels();
+    }
+    ImGui::Render();
+    if (fw > 0 && fh > 0) {
+      glViewport(0, 0, fw, fh);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (recording) screenshot(render::next_numbered_path(opts.shot_dir, "record").string(), true);
+      capture(true);
+    }
+    win->swap();
+    ++frames;
+    if (opts.exit_after >= 0 && frames >= opts.exit_after) quit = true;
+  }
+};
+
+Viewer* g_viewer = nullptr;
+
+void key_cb(GLFWwindow*, int key, int, int action, int mods) {
+  if (!g_viewer || action != GLFW_PRESS) return;
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+  g_viewer->on_key(key, mods);
+}
+void button_cb(GLFWwindow*, int b, int action, int mods) {
+  if (!g_viewer) return;
+  if (action == GLFW_PRESS && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+  g_viewer->on_button(b, action, mods);
+}
+void move_cb(GLFWwindow*, double x, double y) {
+  if (g_viewer) g_viewer->on_move(x, y);
+}
+void scroll_cb(GLFWwindow*, double, double dy) {
+  if (!g_viewer || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse)) return;
+  auto& d = g_viewer->session->settings.distance;
+  d = std::clamp(d * std::pow(1.1, -dy), 0.02, 50.0);
+}
+void drop_cb(GLFWwindow*, int count, const char** paths) {
+  if (g_viewer && count > 0) g_viewer->open(paths[0]);
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& opts) {
+  std::string why;
+  if (!display_available(why)) {
+    std::fprintf(stderr,
+                 "spacewalk view: %s.\n"
+                 "  The viewer needs a display. Without one, make images headless (EGL):\n"
+                 "    spacewalk render %s -o walk.png\n"
+                 "    spacewalk figure all -o figures/\n"
+                 "    spacewalk walk %s --script walk.txt -o frames/\n"
+                 "  or run the viewer under a virtual display: xvfb-run -a spacewalk view\n",
+                 why.c_str(), opts.mesh.c_str(), opts.mesh.c_str());
+    return kNoDisplayExit;
+  }
+  Viewer v;
+  v.opts = opts;
+  std::vector<ScriptCommand> script;
+  if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
+  v.session = std::make_unique<Session>(opts.mesh);
+  v.win = std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
+  v.renderer = std::make_unique<render::Renderer>();
+  g_viewer = &v;
+  struct Reset {
+    ~Reset() { g_viewer = nullptr; }
+  } reset_global;
+  GLFWwindow* w = v.win->handle();
+  // Our callbacks first: ImGui's GLFW backend chains to them.
+  glfwSetKeyCallback(w, key_cb);
+  glfwSetMouseButtonCallback(w, button_cb);
+  glfwSetCursorPosCallback(w, move_cb);
+  glfwSetScrollCallback(w, scroll_cb);
+  glfwSetDropCallback(w, drop_cb);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the working folder
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(w, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  struct ImGuiDown {
+    ~ImGuiDown() {
+      ImGui_ImplOpenGL3_Shutdown();
+      ImGui_ImplGlfw_Shutdown();
+      ImGui::DestroyContext();
+    }
+  } imgui_down;
+  std::fprintf(stderr, "spacewalk view: %s; %s\n", v.win->description().c_str(), v.session->status().c_str());
+  v.last_time = glfwGetTime();
+  for (auto& c : script) {
+    if (v.quit) break;
+    while (v.paused && !v.quit) v.frame();
+    v.session->run(c, opts.script, [&](const std::string& f) { v.screenshot(f, v.session->settings.ui); },
+                   [&] { v.frame(); });
+  }
+  while (!v.quit) v.frame();
+  if (!opts.screenshot.empty()) {
+    v.shots.push_back({opts.screenshot, v.session->settings.ui, opts.force});
+    v.frames = 0;
+    v.opts.exit_after = -1;
+    v.quit = false;
+    v.frame();  // the shot is taken from this last frame
+  }
+  return 0;
+}
+
+}  // namespace sw::app

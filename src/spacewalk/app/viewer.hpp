@@ -1,0 +1,30 @@
+#pragma once
+/// \file viewer.hpp
+/// `spacewalk view [MESH]`: the interactive viewer (GLFW window, OpenGL 3.3 core, Dear ImGui
+/// panels) around a Session: the walking view with the interest point at the centre, the
+/// global-context inset, panels, help overlay, screenshots and recording. Controls are in
+/// controls.hpp.
+#include <string>
+
+namespace sw::app {
+
+struct ViewerOptions {
+  std::string mesh = "torus";
+  std::string script;           ///< controller script run at start (script.hpp)
+  std::string screenshot;       ///< write this PNG after the last frame (tests)
+  long exit_after = -1;         ///< quit after this many frames (-1 = run until closed)
+  std::string shot_dir = ".";   ///< where F2/F3/F5 write numbered PNGs
+  int width = 1280, height = 800;
+  bool force = false;           ///< --screenshot may overwrite
+  bool hidden = false;          ///< invisible window (benchmarks)
+};
+
+/// Run the viewer. \return the process exit code: 0, or 3 when there is no display (after
+/// printing where headless images can be made instead).
+/// \throw sw::Error for a bad mesh or script
+int run_viewer(const ViewerOptions& opts);
+
+/// Exit code when no display is available.
+inline constexpr int kNoDisplayExit = 3;
+
+}  // namespace sw::app

@@ -1,0 +1,179 @@
+// The viewer under a virtual X display (xvfb-run) and the headless commands, end to end
+// through the built `spacewalk` executable; images checked pixel by pixel.
+#include <spacewalk/render/image.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using sw::render::Image;
+
+namespace {
+
+fs::path dir() {
+  fs::path d = fs::temp_directory_path() / ("sw_viewer_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+int run(const std::string& cmd) {
+  int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string bin() { return SPACEWALK_BIN; }
+bool have_xvfb() { return run("command -v xvfb-run >/dev/null 2>&1") == 0; }
+bool have_egl() {
+  static int ok = -1;
+  if (ok < 0) ok = run(bin() + " render torus:res=8x4 -q -f -o " + (dir() / "probe.png").string() + " >/dev/null 2>&1") == 0;
+  return ok == 1;
+}
+
+bool background(const std::uint8_t* p) { return p[0] > 245 && p[1] > 245 && p[2] > 245; }
+bool marker_red(const std::uint8_t* p) { return p[0] > 170 && p[1] < 90 && p[2] < 90; }
+
+// Pixels of the interest-point marker (red cross) within r pixels of the centre.
+int marker_pixels_near_centre(const Image& img, int r) {
+  int n = 0;
+  for (int y = img.height / 2 - r; y <= img.height / 2 + r; ++y)
+    for (int x = img.width / 2 - r; x <= img.width / 2 + r; ++x) n += marker_red(img.pixel(x, y));
+  return n;
+}
+
+double object_fraction(const Image& img) {
+  size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) n += !background(img.pixel(x, y));
+  return double(n) / (double(img.width) * img.height);
+}
+
+// Fraction of dark pixels (the ImGui panel's dark window background) in a rectangle.
+double dark_fraction(const Image& img, int x0, int y0, int x1, int y1) {
+  size_t n = 0, all = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x, ++all) {
+      auto p = img.pixel(x, y);
+      n += p[0] < 60 && p[1] < 60 && p[2] < 60;
+    }
+  return double(n) / double(all);
+}
+
+}  // namespace
+
+TEST(Viewer, ScriptedSessionUnderXvfbWalksTogglesAndWritesScreenshots) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  fs::path d = dir();
+  for (auto f : {"ui.png", "noui.png", "final.png"}) fs::remove(d / f);
+  std::ofstream(d / "session.txt") << "anim 0\n"
+                                      "walk 90 0.8 8\n"
+                                      "orientation treadmill\n"
+                                      "shading smooth\n"
+                                      "walk 0 0.5 5\n"
+                                      "screenshot " << (d / "ui.png").string() << "\n"
+                                      "ui off\n"
+                                      "orientation screen\n"
+                                      "screenshot " << (d / "noui.png").string() << "\n"
+                                      "ui on\n";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " + bin() + " view torus --script " +
+                          (d / "session.txt").string() + " --screenshot " + (d / "final.png").string() +
+                          " --exit-after 3 --width 800 --height 600 --shots " + d.string() + " 2>" +
+                          (d / "viewer.log").string();
+  ASSERT_EQ(run(cmd), 0) << "viewer failed; log in " << (d / "viewer.log");
+  for (auto f : {"ui.png", "noui.png", "final.png"}) {
+    ASSERT_TRUE(fs::exists(d / f)) << f;
+    Image img = sw::render::read_png(d / f);
+    EXPECT_EQ(img.width, 800) << f;
+    EXPECT_EQ(img.height, 600) << f;
+    EXPECT_GT(object_fraction(img), 0.15) << f << ": object pixels present";
+    EXPECT_GE(marker_pixels_near_centre(img, 14), 20) << f << ": marker at the centre";
+  }
+  // The panel (top left) is visible with the UI and absent without it.
+  Image ui = sw::render::read_png(d / "ui.png"), noui = sw::render::read_png(d / "noui.png");
+  EXPECT_GT(dark_fraction(ui, 15, 40, 300, 200), 0.5) << "UI panel visible";
+  EXPECT_LT(dark_fraction(noui, 15, 40, 300, 200), 0.1) << "no UI panel";
+}
+
+TEST(Viewer, WithoutADisplayExplainsAndPointsToRender) {
+  fs::path d = dir();
+  const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin() + " view torus 2>" + (d / "nodisplay.log").string());
+  EXPECT_EQ(rc, 3);
+  std::ifstream in(d / "nodisplay.log");
+  std::string log((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(log.find("no display"), std::string::npos) << log;
+  EXPECT_NE(log.find("spacewalk render"), std::string::npos) << log;
+}
+
+TEST(Headless, RenderCommandWritesAnImageAndNeverOverwrites) {
+  if (!have_egl()) GTEST_SKIP() << "no headless OpenGL (EGL) here";
+  fs::path d = dir(), out = d / "torus.png";
+  fs::remove(out);
+  ASSERT_EQ(run(bin() + " render torus --size 320x240 -q -o " + out.string()), 0);
+  Image img = sw::render::read_png(out);
+  EXPECT_EQ(img.width, 320);
+  EXPECT_GT(object_fraction(img), 0.1);
+  EXPECT_NE(run(bin() + " render torus -q -o " + out.string() + " 2>/dev/null"), 0) << "must refuse to overwrite";
+  EXPECT_EQ(run(bin() + " render torus -q -f -o " + out.string()), 0);
+  EXPECT_NE(run(bin() + " render torus --size 0x5 -q -f -o " + out.string() + " 2>/dev/null"), 0);
+  EXPECT_NE(run(bin() + " render no-such-shape-or-file -q -f -o " + out.string() + " 2>/dev/null"), 0);
+}
+
+TEST(Headless, AllSixFiguresAreProduced) {
+  if (!have_egl()) GTEST_SKIP() << "no headless OpenGL (EGL) here";
+  fs::path d = dir() / "figures";
+  fs::remove_all(d);
+  ASSERT_EQ(run(bin() + " figure all --size 480x360 -q -o " + d.string()), 0);
+  for (auto id : {"8a", "8b", "9a", "9b", "10a", "10b"}) {
+    fs::path p = d / (std::string("figure-") + id + ".png");
+    ASSERT_TRUE(fs::exists(p)) << p;
+    Image img = sw::render::read_png(p);
+    const double f = object_fraction(img);
+    const bool surface = std::string(id).back() == 'a';
+    // Panels a show the surface; panels b only the paths (far fewer pixels).
+    if (surface) EXPECT_GT(f, 0.08) << id;
+    else EXPECT_GT(f, 0.005) << id;
+    if (surface) EXPECT_LT(f, 0.95) << id;
+  }
+  // Panel b has far fewer object pixels than panel a (the surface is gone).
+  EXPECT_LT(object_fraction(sw::render::read_png(d / "figure-8b.png")),
+            0.6 * object_fraction(sw::render::read_png(d / "figure-8a.png")));
+  // 9a is coloured by 4D depth: both blue (near) and red (far) surface pixels are present.
+  Image f9 = sw::render::read_png(d / "figure-9a.png");
+  int blue = 0, red = 0;
+  for (int y = 0; y < f9.height; ++y)
+    for (int x = 0; x < f9.width * 3 / 4; ++x) {
+      auto p = f9.pixel(x, y);
+      blue += p[2] > p[0] + 50;
+      red += p[0] > p[2] + 50 && p[1] < 120;
+    }
+  EXPECT_GT(blue, 200);
+  EXPECT_GT(red, 200);
+}
+
+TEST(Headless, WalkScriptWritesNumberedFrames) {
+  if (!have_egl()) GTEST_SKIP() << "no headless OpenGL (EGL) here";
+  fs::path d = dir() / "walk";
+  fs::remove_all(d);
+  std::ofstream(dir() / "walk.txt") << "walk 90 0.4 4\nmode smooth\nwalk 0 0.2 2\ndepth on\nframes 1\n";
+  ASSERT_EQ(run(bin() + " walk torus --script " + (dir() / "walk.txt").string() + " --size 200x150 --no-mp4 -q -o " +
+                d.string()),
+            0);
+  int frames = 0;
+  for (auto& e : fs::directory_iterator(d)) frames += e.path().extension() == ".png";
+  EXPECT_GE(frames, 8);
+  Image last = sw::render::read_png(d / "frame-0000.png");
+  EXPECT_GE(marker_pixels_near_centre(last, 8), 8);
+  // A bad script fails with file:line before anything is written.
+  std::ofstream(dir() / "bad.txt") << "walk 90 0.4\njump\n";
+  EXPECT_NE(run(bin() + " walk torus --script " + (dir() / "bad.txt").string() + " -q -o " + (dir() / "walk2").string() +
+                " 2>" + (dir() / "bad.log").string()),
+            0);
+  std::ifstream in(dir() / "bad.log");
+  std::string log((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(log.find("bad.txt:2:"), std::string::npos) << log;
+}

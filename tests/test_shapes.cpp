@@ -15,6 +15,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <set>
 #include <string>
@@ -369,12 +370,32 @@ TEST(ShapesGeometry, SpunTrefoilArcEndsOnTheSpinPlane) {
   EXPECT_NEAR(c(2.2), 0.0, 1e-12);
   EXPECT_NEAR(c(-2.2), 0.0, 1e-12);
   for (int i = 1; i < 1000; ++i) EXPECT_GT(c(-2.2 + 4.4 * i / 1000), 0.0);
-  // Exactly two vertices (the poles) lie on the spin plane x3 = x4 = 0.
-  const MeshData d = shapes::make_shape("spun-trefoil");
+  // Exactly two vertices (the poles) lie on the spin plane x3 = x4 = 0, and every other
+  // vertex lies on a spun circle: rows of equal (x1, x2) = (a, b) have one radius c(t), with
+  // a = t³ - 3t giving t back on the arc (checked through b and c).
+  const MeshData d = shapes::make_shape("spun-trefoil:res=32x80");
   int on_plane = 0;
-  for (Index v = 0; v < d.num_vertices(); ++v)
-    if (d.positions[4 * size_t(v) + 2] == 0.0 && d.positions[4 * size_t(v) + 3] == 0.0) ++on_plane;
+  std::map<std::pair<double, double>, std::vector<double>> rings;
+  for (Index v = 0; v < d.num_vertices(); ++v) {
+    const double* p = &d.positions[4 * size_t(v)];
+    if (p[2] == 0.0 && p[3] == 0.0) ++on_plane;
+    rings[{p[0], p[1]}].push_back(std::hypot(p[2], p[3]));
+  }
   EXPECT_EQ(on_plane, 2);
+  EXPECT_EQ(rings.size(), 81u);  // 79 circles and 2 poles
+  for (const auto& [ab, radii] : rings) {
+    EXPECT_TRUE(radii.size() == 32 || radii.size() == 1);
+    for (double r : radii) EXPECT_NEAR(r, radii[0], kGeomTol);
+    // Recover t: the real root of t³ - 3t - a nearest to satisfying b(t) = b.
+    double best = INFINITY, tb = 0;
+    for (int i = 0; i <= 44000; ++i) {
+      const double t = -2.2 + 4.4 * i / 44000;
+      const double err = std::abs(t * t * t - 3 * t - ab.first) + std::abs((std::pow(t, 5) - 10 * t) / 5 - ab.second);
+      if (err < best) best = err, tb = t;
+    }
+    EXPECT_LT(best, 1e-2);
+    EXPECT_NEAR(radii[0], c(tb), 2e-2);
+  }
 }
 
 TEST(ShapesGeometry, FermatVerticesSolveTheEquation) {

@@ -127,7 +127,7 @@ void read_vertex(const VertexLayout& L, NextNumber&& num, Fail&& fail, double u,
     if (colors) colors->insert(colors->end(), rgba.begin(), rgba.end());
   }
   if (L.divisor < 0) {
-    pos.insert(pos.end(), c, c + L.stored);
+    for (int i = 0; i < L.stored; ++i) pos.push_back(c[i]);
     return;
   }
   double w = c[L.divisor];
@@ -166,18 +166,26 @@ std::optional<Rgba> trailing_color(Scanner& sc, const char* what) {
           " (expected nothing, a colour index, RGB or RGBA)");
 }
 
-/// Per-element colours collected while reading; materialised only when one was given.
+/// Per-element colours collected while reading; nothing is stored until the first colour
+/// appears (then earlier elements get the default), so colourless files cost nothing.
 struct ColorCollector {
-  std::vector<Rgba> colors;
+  std::vector<float> colors;
+  size_t count = 0;
   bool any = false;
   void add(const std::optional<Rgba>& c, int copies) {
-    for (int i = 0; i < copies; ++i) colors.push_back(c ? *c : detail::kDefaultColor);
-    any = any || c.has_value();
-  }
-  void store(std::vector<float>& out) const {
+    if (c && !any) {
+      any = true;
+      colors.reserve((count + size_t(copies)) * 4);
+      for (size_t i = 0; i < count; ++i)
+        colors.insert(colors.end(), detail::kDefaultColor.begin(), detail::kDefaultColor.end());
+    }
+    count += size_t(copies);
     if (!any) return;
-    out.reserve(colors.size() * 4);
-    for (auto& c : colors) out.insert(out.end(), c.begin(), c.end());
+    const Rgba& v = c ? *c : detail::kDefaultColor;
+    for (int i = 0; i < copies; ++i) colors.insert(colors.end(), v.begin(), v.end());
+  }
+  void store(std::vector<float>& out) {
+    if (any) out = std::move(colors);
   }
 };
 

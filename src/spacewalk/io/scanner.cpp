@@ -12,10 +12,16 @@ std::string read_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
   std::string data;
+  // Read straight into the buffer (one copy); fall back to chunks when the size is unknown.
+  long size = -1;
   if (std::fseek(f.get(), 0, SEEK_END) == 0) {
-    long size = std::ftell(f.get());
-    if (size > 0) data.reserve(static_cast<size_t>(size));
+    size = std::ftell(f.get());
     std::fseek(f.get(), 0, SEEK_SET);
+  }
+  if (size > 0) {
+    data.resize(static_cast<size_t>(size));
+    size_t got = std::fread(data.data(), 1, data.size(), f.get());
+    data.resize(got);
   }
   char buf[1 << 16];
   size_t got;
@@ -128,16 +134,33 @@ void Scanner::skip_line() {
 }
 
 double Scanner::number(std::string_view what) {
-  auto t = next(what);
+  // Fast path: parse straight from the buffer; anything unusual takes the token path below.
+  skip_blanks(false);
+  const char* b = text_.data() + pos_;
+  const char* e = text_.data() + text_.size();
   double v;
+  auto r = std::from_chars(b, e, v);
+  if (r.ec == std::errc() && (r.ptr == e || is_delim(*r.ptr)) && std::isfinite(v)) {
+    pos_ = size_t(r.ptr - text_.data());
+    return v;
+  }
+  auto t = next(what);
   if (!parse_double(t, v)) fail("bad number " + quote(t) + " (expected " + std::string(what) + ")");
   if (!std::isfinite(v)) fail("non-finite " + std::string(what) + " " + quote(t));
   return v;
 }
 
 long long Scanner::integer(std::string_view what) {
-  auto t = next(what);
+  skip_blanks(false);
+  const char* b = text_.data() + pos_;
+  const char* e = text_.data() + text_.size();
   long long v;
+  auto r = std::from_chars(b, e, v);
+  if (r.ec == std::errc() && r.ptr != b && (r.ptr == e || is_delim(*r.ptr))) {
+    pos_ = size_t(r.ptr - text_.data());
+    return v;
+  }
+  auto t = next(what);
   if (!parse_int(t, v)) fail("bad integer " + quote(t) + " (expected " + std::string(what) + ")");
   return v;
 }

@@ -1,0 +1,92 @@
+// `spacewalk family MESH --start ... (--fan COUNT [--spread DEG] | --parallel COUNT --spacing D)
+// --length L [--threads T] [--stats]`: families of straightest geodesics (paper Figures 8-10),
+// traced in parallel.
+#include "command.hpp"
+#include "trace_surface.hpp"
+
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/trace_io.hpp>
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+namespace {
+
+struct FamilyArgs {
+  std::optional<int> fan, parallel;
+  double spread = 360;
+  std::optional<double> spacing;
+  int threads = 0;
+  bool stats = false;
+};
+
+std::function<int()> family_setup(CLI::App& sub) {
+  auto args = std::make_shared<sw::cli::TraceArgs>();
+  auto fam = std::make_shared<FamilyArgs>();
+  sw::cli::add_trace_flags(sub, args);
+  sub.add_option("--fan", fam->fan, "COUNT geodesics fanning out from the start");
+  sub.add_option("--spread", fam->spread, "fan: total angle in degrees (360 = evenly all round)");
+  sub.add_option("--parallel", fam->parallel, "COUNT parallel geodesics, side by side");
+  sub.add_option("--spacing", fam->spacing, "parallel: geodesic distance between neighbours");
+  sub.add_option("--threads", fam->threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  sub.add_flag("--stats", fam->stats, "print crossings, ns/crossing, seconds and threads to stderr");
+  return [args, fam]() -> int {
+    using namespace sw;
+    if (fam->fan.has_value() == fam->parallel.has_value()) throw ArgumentError("family: give exactly one of --fan COUNT or --parallel COUNT");
+    walk::FamilyOptions fo;
+    if (fam->fan) {
+      if (*fam->fan < 1 || *fam->fan > 1000000) throw ArgumentError("--fan COUNT must be in 1..1000000");
+      if (!std::isfinite(fam->spread)) throw ArgumentError("--spread must be finite");
+      fo.kind = walk::FamilyOptions::Kind::fan;
+      fo.count = *fam->fan;
+      fo.spread_deg = fam->spread;
+    } else {
+      if (*fam->parallel < 1 || *fam->parallel > 1000000) throw ArgumentError("--parallel COUNT must be in 1..1000000");
+      if (!fam->spacing || !(*fam->spacing > 0) || !std::isfinite(*fam->spacing))
+        throw ArgumentError("--parallel needs --spacing D > 0");
+      fo.kind = walk::FamilyOptions::Kind::parallel;
+      fo.count = *fam->parallel;
+      fo.spacing = *fam->spacing;
+    }
+    fo.threads = fam->threads;
+    if (!args->output.empty() && args->output != "-" && !args->force && std::filesystem::exists(args->output))
+      throw IoError(args->output + ": file exists (use --force to overwrite)");
+    const SimplicialComplex mesh = cli::open_trace_mesh(*args);
+    if (mesh.simplex_dimension() != 2)
+      throw ArgumentError(fmt::format("family: {} is not a surface (simplex dimension {}); families walk triangle meshes",
+                                      args->mesh, mesh.simplex_dimension()));
+    const walk::WalkMesh wm(mesh);
+    walk::SurfacePoint at;
+    Vec2 dir;
+    cli::resolve_surface_start(*args, wm, at, dir);
+    fo.trace = cli::surface_trace_options(*args);
+    std::unique_ptr<walk::TangentField> tf;
+    if (fo.trace.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
+    const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get());
+    std::string text;
+    if (args->format == "json") {
+      nlohmann::json j;
+      j["paths"] = nlohmann::json::array();
+      for (const auto& p : fr.paths) j["paths"].push_back(walk::trace_to_json(p));
+      j["stats"] = {{"crossings", fr.crossings}, {"seconds", fr.seconds}, {"threads", fr.threads}};
+      text = j.dump(2) + "\n";
+    } else {
+      std::vector<const walk::TraceResult*> rs;
+      for (const auto& p : fr.paths) rs.push_back(&p);
+      text = cli::surface_traces_text(*args, rs);
+    }
+    walk::write_text_output(args->output, text, args->force);
+    if (fam->stats)
+      std::fprintf(stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d\n", fr.crossings,
+                   fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds, fr.threads);
+    return 0;
+  };
+}
+
+}  // namespace
+
+SW_COMMAND("family", "Trace a fan or a parallel family of geodesics on a surface (in parallel)", 31, family_setup);

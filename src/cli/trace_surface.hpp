@@ -1,0 +1,33 @@
+#pragma once
+/// \file trace_surface.hpp
+/// Shared by `spacewalk trace` (K = 2) and `spacewalk family`: trace flags, start resolution
+/// and output for surface walks.
+#include "trace_dispatch.hpp"
+
+#include <spacewalk/walk/trace.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+
+namespace sw::cli {
+
+/// Add the trace flags shared by `trace` and `family` to `sub`, storing into `a`.
+void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a);
+
+/// Open the mesh named by args (file or shape spec) with --homogeneous / --weld.
+SimplicialComplex open_trace_mesh(const TraceArgs& args);
+
+/// The start point and layout direction of a surface walk from --start / --start-point and
+/// --direction / --angle. \throw ArgumentError with a message naming the flag
+void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk::SurfacePoint& at,
+                           Vec2& direction);
+
+/// TraceOptions from the flags. \throw ArgumentError on bad values
+walk::TraceOptions surface_trace_options(const TraceArgs& args);
+
+/// Serialise traces in args.format (json handled by the caller for families).
+std::string surface_traces_text(const TraceArgs& args, const std::vector<const walk::TraceResult*>& rs);
+
+}  // namespace sw::cli

@@ -488,3 +488,51 @@ TEST(WalkSurface, RejectsBadInput) {
   EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(NAN, 0), basic(1)), ArgumentError);
   EXPECT_THROW(nearest_point(wm, Vec::Zero(4)), ArgumentError);
 }
+
+TEST(WalkSurface, NonManifoldLeastBendOrStop) {
+  // Three pages on the edge (0,0,0)–(0,1,0): A (x < 0, flat), B (x > 0, flat, the straight
+  // continuation) and C (bent up out of the plane).
+  MeshData d;
+  d.N = 3;
+  d.K = 2;
+  d.positions = {0, 0, 0, 0, 1, 0, -1, 0.5, 0, 1, 0.5, 0, 0.5, 0.5, 0.8};
+  d.simplices = {0, 1, 2, 0, 1, 4, 0, 1, 3};  // A, C, B (C has the lower index)
+  const auto mesh = SimplicialComplex::build(d);
+  const WalkMesh wm(mesh);
+  const SurfacePoint sp{0, Vec3(0.25, 0.25, 0.5)};
+  const Vec x0 = wm.point(sp);
+  TraceResult r = trace_geodesic(wm, sp, wm.project(0, Vec3(1, 0, 0)), basic(0.9));
+  EXPECT_EQ(r.stopped, StopReason::length);
+  EXPECT_EQ(r.non_manifold_crossings, 1);
+  EXPECT_EQ(r.end.face, 2);  // B: no bend
+  EXPECT_LT((r.end_point - (x0 + 0.9 * Vec3(1, 0, 0))).norm(), 1e-13);
+  TraceOptions o = basic(0.9);
+  o.walk.non_manifold = NonManifoldPolicy::stop;
+  r = trace_geodesic(wm, sp, wm.project(0, Vec3(1, 0, 0)), o);
+  EXPECT_EQ(r.stopped, StopReason::non_manifold);
+  EXPECT_NEAR(r.end_point(0), 0.0, 1e-14);
+}
+
+TEST(WalkSurface, BoundaryCornerAndDegenerateFace) {
+  const auto mesh = walktest::plane(4, 4, 0.25);
+  const WalkMesh wm(mesh);
+  // Aimed exactly at the corner (1, 1): a boundary vertex stops the walk there.
+  const Vec x0 = (Vec(3) << 0.6, 0.6, 0).finished();
+  const SurfacePoint sp = nearest_point(wm, x0);
+  const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, Vec3(1, 1, 0)), basic(3));
+  EXPECT_EQ(r.stopped, StopReason::boundary);
+  EXPECT_LT((r.end_point - Vec3(1, 1, 0)).norm(), 1e-12);
+  EXPECT_NEAR(r.length, 0.4 * std::sqrt(2.0), 1e-12);
+  // A zero-area face next to a good one: entering it stops the walk as degenerate.
+  MeshData d;
+  d.N = 3;
+  d.K = 2;
+  d.positions = {0, 0, 0, 1, 0, 0, 0.5, 1, 0, 2, 0, 0};
+  d.simplices = {0, 1, 2, 0, 3, 1};
+  const auto bad = SimplicialComplex::build(d);
+  const WalkMesh wb(bad);
+  EXPECT_TRUE(wb.degenerate(1));
+  const TraceResult s = trace_geodesic(wb, SurfacePoint{0, Vec3(0.3, 0.3, 0.4)}, wb.project(0, Vec3(0, -1, 0)), basic(2));
+  EXPECT_EQ(s.stopped, StopReason::degenerate);
+  EXPECT_NEAR(s.end_point(1), 0.0, 1e-14);
+}

@@ -1,0 +1,554 @@
+// 3-manifold walker (Hanson & Ma §3 remark, §5). See volume.hpp for the rules.
+#include <spacewalk/walk/volume.hpp>
+
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/core/tolerances.hpp>
+#include <spacewalk/walk/rotation.hpp>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sw::walk {
+
+namespace {
+
+/// |Â − (Â·B̂)B̂| (unit vectors) below which a facet is flat: no bending direction ŵ.
+constexpr double kBend = 1e-12;
+/// A projected cone at a vertex contains the direction when its normalised smallest
+/// coefficient is above −kVertexCone.
+constexpr double kVertexCone = 1e-9;
+/// Largest star / edge fan walked at a special point (a corrupt complex cannot loop forever).
+constexpr int kMaxFan = 1 << 16;
+
+/// Rows r ← G r for the ambient plane rotation p. O(N²).
+void rotate_rows(Mat& f, const RotationPlane& p) {
+  const double c = std::cos(p.angle), s = std::sin(p.angle);
+  const Vec cu = f * p.u, cv = f * p.v;
+  f.noalias() += ((c - 1.0) * cu - s * cv) * p.u.transpose();
+  f.noalias() += ((c - 1.0) * cv + s * cu) * p.v.transpose();
+}
+
+void rotate_rows(Mat& f, const Rotation& r) {
+  for (const auto& p : r.planes) rotate_rows(f, p);
+}
+
+/// Modified Gram–Schmidt (twice) of rows [0, k) only.
+void orthonormalize_first(Mat& f, int k) {
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < i; ++j) f.row(i) -= f.row(i).dot(f.row(j)) * f.row(j);
+      f.row(i).normalize();
+    }
+}
+
+/// Unit axis with the largest residual after removing rows [0, k) of f.
+Vec axis_completion(const Mat& f, int k) {
+  const int n = static_cast<int>(f.cols());
+  Vec best;
+  double bn = -1;
+  for (int j = 0; j < n; ++j) {
+    Vec e = Vec::Unit(n, j);
+    for (int i = 0; i < k; ++i) e -= e.dot(f.row(i).transpose()) * f.row(i).transpose();
+    if (e.norm() > bn) bn = e.norm(), best = e / e.norm();
+  }
+  return best;
+}
+
+int local_index(std::span<const Index> s, Index v) {
+  for (int i = 0; i < 4; ++i)
+    if (s[i] == v) return i;
+  return -1;
+}
+
+}  // namespace
+
+std::string to_string(VolumeStop s) {
+  switch (s) {
+    case VolumeStop::Length: return "length";
+    case VolumeStop::Boundary: return "boundary";
+    case VolumeStop::NonManifold: return "non-manifold";
+    case VolumeStop::Degenerate: return "degenerate";
+    case VolumeStop::MaxCrossings: return "max-crossings";
+  }
+  return "?";
+}
+
+VolumeWalker::VolumeWalker(const SimplicialComplex& c) : c_(&c), N_(c.ambient_dimension()) {
+  if (c.simplex_dimension() != 3)
+    throw ArgumentError(c.name() + ": the volume walker needs tetrahedra (K=3), got K=" +
+                        std::to_string(c.simplex_dimension()));
+  if (N_ < 3) throw ArgumentError(c.name() + ": tetrahedra need N >= 3");
+  const Index nt = c.num_simplices();
+  basis_.assign(size_t(nt) * N_ * 3, 0.0);
+  binv_.assign(size_t(nt) * 9, 0.0);
+  degenerate_.assign(size_t(nt), 0);
+  Mat m(N_, 3);
+  for (Index t = 0; t < nt; ++t) {
+    auto s = c.simplex(t);
+    const Vec v0 = c.position(s[0]);
+    double mean = 0;
+    for (int j = 0; j < 3; ++j) {
+      m.col(j) = c.position(s[j + 1]) - v0;
+      mean += m.col(j).norm() / 3;
+    }
+    Eigen::HouseholderQR<Mat> qr(m);
+    Mat q = qr.householderQ() * Mat::Identity(N_, 3);
+    Mat3 r = q.transpose() * m;
+    const double det = r.determinant();
+    Eigen::Map<Mat> qb(&basis_[size_t(t) * N_ * 3], N_, 3);
+    qb = q;
+    if (!(std::abs(det) > tol::kDegenerate * mean * mean * mean)) {
+      degenerate_[t] = 1;
+      continue;
+    }
+    Eigen::Map<Mat3> bi(&binv_[size_t(t) * 9]);
+    bi = r.inverse();
+  }
+}
+
+Mat VolumeWalker::basis(Index t) const {
+  return Eigen::Map<const Mat>(&basis_[size_t(t) * N_ * 3], N_, 3);
+}
+
+Vec VolumeWalker::point(Index t, const Vec4& b) const {
+  auto s = c_->simplex(t);
+  Vec p = Vec::Zero(N_);
+  for (int i = 0; i < 4; ++i) p += b(i) * c_->position(s[i]);
+  return p;
+}
+
+Vec4 VolumeWalker::rates(Index t, const Vec& d) const {
+  Eigen::Map<const Mat> q(&basis_[size_t(t) * N_ * 3], N_, 3);
+  Eigen::Map<const Mat3> bi(&binv_[size_t(t) * 9]);
+  const Vec3 l = bi * (q.transpose() * d);
+  return Vec4(-l.sum(), l(0), l(1), l(2));
+}
+
+Vec VolumeWalker::outward_normal(Index t, int f) const {
+  Eigen::Map<const Mat> q(&basis_[size_t(t) * N_ * 3], N_, 3);
+  Eigen::Map<const Mat3> bi(&binv_[size_t(t) * 9]);
+  // b_i = row (i−1) of bi applied to local coordinates: its gradient points inward.
+  Vec3 g = f == 0 ? Vec3(-(bi.row(0) + bi.row(1) + bi.row(2)).transpose())
+                  : Vec3(bi.row(f - 1).transpose());
+  return -(q * g.normalized());
+}
+
+VolumeState VolumeWalker::start(const VolumeStart& st) const {
+  if (st.tet < 0 || st.tet >= c_->num_simplices())
+    throw ArgumentError("--start: tetrahedron " + std::to_string(st.tet) + " out of range [0," +
+                        std::to_string(c_->num_simplices()) + ")");
+  if (degenerate(st.tet))
+    throw ArgumentError("--start: tetrahedron " + std::to_string(st.tet) + " is degenerate");
+  Vec4 b = st.barycentric;
+  if (!b.allFinite() || b.minCoeff() < -tol::kBarycentricEps || !(b.sum() > 0))
+    throw ArgumentError("--start: barycentric coordinates must be >= 0 with a positive sum");
+  b = b.cwiseMax(0.0);
+  b /= b.sum();
+  if (st.direction.size() != N_)
+    throw ArgumentError("--direction: expected " + std::to_string(N_) + " components, got " +
+                        std::to_string(st.direction.size()));
+  if (!st.direction.allFinite()) throw ArgumentError("--direction: not finite");
+  const Mat q = basis(st.tet);
+  Vec d = q * (q.transpose() * st.direction);
+  if (!(d.norm() > 1e-12 * st.direction.norm()))
+    throw ArgumentError("--direction has no component in tetrahedron " + std::to_string(st.tet));
+  d.normalize();
+  VolumeState s;
+  s.tet = st.tet;
+  s.bary = b;
+  s.direction = d;
+  Mat f(N_, N_);
+  f.row(0) = d.transpose();
+  for (int k = 1; k < 3; ++k) {  // complete x inside the tetrahedron's 3-space
+    Vec best;
+    double bn = -1;
+    for (int j = 0; j < 3; ++j) {
+      Vec e = q.col(j);
+      for (int i = 0; i < k; ++i) e -= e.dot(f.row(i).transpose()) * f.row(i).transpose();
+      if (e.norm() > bn) bn = e.norm(), best = e / e.norm();
+    }
+    f.row(k) = best.transpose();
+  }
+  for (int k = 3; k < N_; ++k) f.row(k) = axis_completion(f, k).transpose();
+  orthonormalize_rows(f);
+  if (f.determinant() < 0) f.row(N_ - 1) *= -1.0;
+  s.frame.rotation = f;
+  s.frame.origin = point(s.tet, s.bary);
+  return s;
+}
+
+void VolumeWalker::carry_hidden_rows(Mat& f, const Mat& old) const {
+  orthonormalize_first(f, 3);
+  for (int i = 3; i < N_; ++i) {
+    Vec r = old.row(i).transpose();
+    for (int j = 0; j < i; ++j) r -= r.dot(f.row(j).transpose()) * f.row(j).transpose();
+    if (r.norm() < 1e-6) r = axis_completion(f, i);
+    f.row(i) = r.normalized().transpose();
+  }
+  orthonormalize_first(f, N_);
+  if (N_ >= 4 && (f.determinant() < 0) != (old.determinant() < 0)) f.row(N_ - 1) *= -1.0;
+}
+
+void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g,
+                               const VolumeWalkOptions& o) const {
+  const Vec A = outward_normal(s.tet, f);   // Â: leaves the old tetrahedron
+  const Vec B = -outward_normal(nb, g);     // B̂: enters the new one
+  // Eq. (1) one dimension up: the plane of Â and B̂ (both orthogonal to the shared triangle).
+  const Rotation hinge = hinge_rotation(A, B, s.direction);
+  Vec d = hinge.apply(s.direction);
+  Mat& F = s.frame.rotation;
+  rotate_rows(F, hinge);
+  // Barycentrics: the shared triangle's vertices keep their weights.
+  auto so = c_->simplex(s.tet);
+  auto sn = c_->simplex(nb);
+  Vec4 b = Vec4::Zero();
+  for (int j = 0; j < 4; ++j) {
+    if (j == g) continue;
+    const int k = local_index(so, sn[j]);
+    if (k >= 0) b(j) = s.bary(k);
+  }
+  b = b.cwiseMax(0.0);
+  b /= b.sum();
+  s.tet = nb;
+  s.bary = b;
+  if (!hinge.is_identity()) {
+    // Keep the invariants exact against round-off: the direction and rows 0..2 lie in the
+    // new tetrahedron's 3-space. (A flat crossing leaves them untouched, bit for bit.)
+    const Mat q = basis(nb);
+    d = q * (q.transpose() * d);
+    s.direction = d.normalized();
+    for (int i = 0; i < 3; ++i)
+      F.row(i) = (q * (q.transpose() * F.row(i).transpose())).transpose();
+  }
+  if (o.align_hidden && N_ >= 4) {
+    Vec w = A - A.dot(B) * B;
+    if (w.norm() > kBend) {
+      for (int i = 0; i < 3; ++i) w -= w.dot(F.row(i).transpose()) * F.row(i).transpose();
+      w.normalize();
+      const Vec r3 = F.row(3).transpose();
+      const Vec target = r3.dot(w) >= 0 ? w : Vec(-w);
+      rotate_rows(F, hinge_rotation(r3, target, N_ >= 5 ? Vec(F.row(4).transpose()) : Vec()));
+      if (N_ >= 5 && s.prev_w.size() == N_) {
+        // Fifth axis: the previous winged facet's bending direction, outside x,y,z,w.
+        Vec x = s.prev_w;
+        for (int i = 0; i < 4; ++i) x -= x.dot(F.row(i).transpose()) * F.row(i).transpose();
+        if (x.norm() > kBend) {
+          x.normalize();
+          const Vec r4 = F.row(4).transpose();
+          const Vec t4 = r4.dot(x) >= 0 ? x : Vec(-x);
+          rotate_rows(F, hinge_rotation(r4, t4, N_ >= 6 ? Vec(F.row(5).transpose()) : Vec()));
+        }
+      }
+      s.prev_w = w;
+    }
+  }
+  keep_orthonormal(F, s.rotations_since);
+}
+
+bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], VolumeStop* why) const {
+  const Index t0 = s.tet;
+  auto sv = c_->simplex(t0);
+  int pq[2], n = 0;
+  for (int i = 0; i < 4; ++i)
+    if (i != zero[0] && i != zero[1]) pq[n++] = i;
+  const Index gp = sv[pq[0]], gq = sv[pq[1]];
+  const Vec vp = c_->position(gp);
+  const Vec e = (c_->position(gq) - vp).normalized();
+  auto perp = [&](const Vec& x) {
+    Vec y = x - x.dot(e) * e;
+    return Vec(y.normalized());
+  };
+  struct Wedge {
+    Index tet;
+    Vec ra, rperp;
+    double angle;
+  };
+  std::vector<Wedge> fan;
+  Index cur = t0, va = sv[zero[0]], vb = sv[zero[1]];
+  bool closed = false;
+  for (int it = 0; it < kMaxFan; ++it) {
+    const Vec ra = perp(c_->position(va) - vp), rb = perp(c_->position(vb) - vp);
+    Vec rp = rb - rb.dot(ra) * ra;
+    const double ang = std::atan2(rp.norm(), std::clamp(ra.dot(rb), -1.0, 1.0));
+    fan.push_back({cur, ra, rp.normalized(), ang});
+    // Cross the facet (p, q, vb): it is opposite va.
+    auto sc = c_->simplex(cur);
+    const Index nb = c_->neighbor(cur, local_index(sc, va));
+    if (nb == kBoundary) {
+      *why = VolumeStop::Boundary;
+      return false;
+    }
+    if (nb < 0) {
+      *why = VolumeStop::NonManifold;
+      return false;
+    }
+    if (nb == t0) {
+      closed = true;
+      break;
+    }
+    auto sn = c_->simplex(nb);
+    Index other = -1;
+    for (int j = 0; j < 4; ++j)
+      if (sn[j] != gp && sn[j] != gq && sn[j] != vb) other = sn[j];
+    va = vb;
+    vb = other;
+    cur = nb;
+  }
+  if (!closed) {
+    *why = VolumeStop::Degenerate;
+    return false;
+  }
+  double theta = 0;
+  for (const auto& w : fan) theta += w.angle;
+  const Vec d = s.direction;
+  const double dpar = d.dot(e);
+  const Vec dperp = d - dpar * e;
+  const double m = dperp.norm();
+  if (m <= kBend) return true;  // sliding along the edge: carry on to its end vertex
+  const Vec u0 = dperp / m;
+  const Vec inc = -u0;  // the ray back into the incoming wedge
+  const double phi0 =
+      std::clamp(std::atan2(inc.dot(fan[0].rperp), inc.dot(fan[0].ra)), 0.0, fan[0].angle);
+  // Polthier–Schmies in the cross-section: Θ/2 of dihedral angle on each side.
+  double phi = phi0 + 0.5 * theta;
+  if (phi >= theta) phi -= theta;
+  size_t k = 0;
+  double cum = 0;
+  while (k + 1 < fan.size() && phi > cum + fan[k].angle) cum += fan[k++].angle;
+  const double psi = std::clamp(phi - cum, 0.0, fan[k].angle);
+  const Wedge& w = fan[k];
+  const Vec u1 = std::cos(psi) * w.ra + std::sin(psi) * w.rperp;
+  // Carry rows 0..2: (ê, u0, v0) in the old tetrahedron → (ê, u1, v1) in the new one, with
+  // v = the velocity turned by +90° in the cross-section orientation given by the fan order.
+  const Vec v0 = u0.dot(fan[0].ra) * fan[0].rperp - u0.dot(fan[0].rperp) * fan[0].ra;
+  const Vec v1 = u1.dot(w.ra) * w.rperp - u1.dot(w.rperp) * w.ra;
+  Mat& F = s.frame.rotation;
+  const Mat old = F;
+  for (int i = 0; i < 3; ++i) {
+    const Vec r = old.row(i).transpose();
+    F.row(i) = (r.dot(e) * e + r.dot(u0) * u1 + r.dot(v0) * v1).transpose();
+  }
+  carry_hidden_rows(F, old);
+  // New state: on the edge, in the wedge's tetrahedron.
+  auto sn = c_->simplex(w.tet);
+  Vec4 b = Vec4::Zero();
+  b(local_index(sn, gp)) = s.bary(pq[0]);
+  b(local_index(sn, gq)) = s.bary(pq[1]);
+  b /= b.sum();
+  s.tet = w.tet;
+  s.bary = b;
+  const Mat q = basis(w.tet);
+  Vec dn = dpar * e + m * u1;
+  dn = q * (q.transpose() * dn);
+  s.direction = dn.normalized();
+  return true;
+}
+
+bool VolumeWalker::vertex_hit(VolumeState& s, int lv, VolumeStop* why) const {
+  const Index v = c_->simplex(s.tet)[lv];
+  const Vec pv = c_->position(v);
+  // The star of v, through the facets that contain v.
+  std::vector<Index> star{s.tet};
+  bool has_boundary = false, has_nm = false;
+  for (size_t i = 0; i < star.size() && star.size() < size_t(kMaxFan); ++i) {
+    auto st = c_->simplex(star[i]);
+    for (int j = 0; j < 4; ++j) {
+      if (st[j] == v) continue;
+      const Index nb = c_->neighbor(star[i], j);
+      if (nb == kBoundary) has_boundary = true;
+      else if (nb < 0) has_nm = true;
+      else if (std::find(star.begin(), star.end(), nb) == star.end()) star.push_back(nb);
+    }
+  }
+  // Vertex tangent 3-space T_v.
+  Mat U;
+  if (N_ == 3) {
+    U = Mat::Identity(3, 3);
+  } else {
+    Mat M = Mat::Zero(N_, N_);
+    for (Index t : star) {
+      const Mat q = basis(t);
+      M += q * q.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Mat> es(M);
+    U = es.eigenvectors().rightCols(3);
+  }
+  const Vec3 dv = U.transpose() * s.direction;
+  if (!(dv.norm() > kBend)) {
+    *why = VolumeStop::Degenerate;
+    return false;
+  }
+  Index best_t = -1;
+  double best = -std::numeric_limits<double>::infinity();
+  Vec3 best_l;
+  int best_loc[3] = {0, 0, 0};
+  for (Index t : star) {
+    if (degenerate(t)) continue;
+    auto st = c_->simplex(t);
+    Mat3 W;
+    int loc[3], n = 0;
+    for (int j = 0; j < 4; ++j)
+      if (st[j] != v) {
+        W.col(n) = U.transpose() * (c_->position(st[j]) - pv);
+        loc[n++] = j;
+      }
+    const Vec3 l = W.colPivHouseholderQr().solve(dv);
+    const double score = l.minCoeff() / l.cwiseAbs().sum();
+    if (score > best) {
+      best = score, best_t = t, best_l = l;
+      std::copy(loc, loc + 3, best_loc);
+    }
+  }
+  if (best_t < 0 || best < -kVertexCone) {
+    *why = has_boundary ? VolumeStop::Boundary
+                        : (has_nm ? VolumeStop::NonManifold : VolumeStop::Degenerate);
+    return false;
+  }
+  auto st = c_->simplex(best_t);
+  Vec dn = Vec::Zero(N_);
+  const Vec3 l = best_l.cwiseMax(0.0);
+  for (int j = 0; j < 3; ++j) dn += l(j) * (c_->position(st[best_loc[j]]) - pv);
+  // Rows 0..2: through T_v into the new tetrahedron (the inverse of its projection).
+  const Mat q = basis(best_t);
+  const Mat3 L = U.transpose() * q;
+  const Mat3 Li = L.inverse();
+  Mat& F = s.frame.rotation;
+  const Mat old = F;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 x = U.transpose() * old.row(i).transpose();
+    F.row(i) = (q * (Li * x)).transpose();
+  }
+  carry_hidden_rows(F, old);
+  Vec4 b = Vec4::Zero();
+  b(local_index(st, v)) = 1.0;
+  s.tet = best_t;
+  s.bary = b;
+  s.direction = dn.normalized();
+  return true;
+}
+
+VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
+                                       const VolumeWalkOptions& o) const {
+  if (!std::isfinite(length) || length < 0)
+    throw ArgumentError("--length: a 3-manifold walk needs a finite length >= 0 (reverse the "
+                        "direction to walk backwards)");
+  VolumeWalkResult res;
+  res.requested_length = length;
+  res.start_tet = s.tet;
+  res.start_bary = s.bary;
+  res.start_point = point(s.tet, s.bary);
+  res.start_direction = s.direction;
+  s.frame.origin = res.start_point;
+  res.start_frame = s.frame;
+  if (o.record_path) res.path.push_back(res.start_point);
+  double remaining = length, travelled = 0;
+  int stalls = 0;
+  res.stopped = VolumeStop::Length;
+  while (remaining > 0) {
+    const Index t = s.tet;
+    if (degenerate(t)) {
+      res.stopped = VolumeStop::Degenerate;
+      break;
+    }
+    const Vec4 db = rates(t, s.direction);
+    const double maxr = db.cwiseAbs().maxCoeff();
+    double tmin = std::numeric_limits<double>::infinity();
+    int fmin = -1;
+    for (int i = 0; i < 4; ++i)
+      if (db(i) < -kExitRate * maxr) {
+        const double ti = std::max(s.bary(i), 0.0) / -db(i);
+        if (ti < tmin) tmin = ti, fmin = i;
+      }
+    if (fmin < 0 || !(maxr > 0)) {
+      res.stopped = VolumeStop::Degenerate;
+      break;
+    }
+    if (tmin >= remaining) {
+      Vec4 b = (s.bary + remaining * db).cwiseMax(0.0);
+      s.bary = b / b.sum();
+      travelled += remaining;
+      remaining = 0;
+      break;
+    }
+    Vec4 b = s.bary + tmin * db;
+    b(fmin) = 0;
+    travelled += tmin;
+    remaining -= tmin;
+    stalls = tmin > 0 ? 0 : stalls + 1;
+    if (stalls > kMaxStalls) {
+      res.stopped = VolumeStop::Degenerate;
+      break;
+    }
+    int zeros[4], nz = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i == fmin || (b(i) <= tol::kVertexHit && db(i) <= kExitRate * maxr)) {
+        b(i) = 0;
+        zeros[nz++] = i;
+      }
+    b = b.cwiseMax(0.0);
+    s.bary = b / b.sum();
+    if (res.crossings + res.edge_hits + res.vertex_hits >= o.max_crossings) {
+      res.stopped = VolumeStop::MaxCrossings;
+      break;
+    }
+    bool ok = true;
+    VolumeStop why = VolumeStop::Length;
+    if (nz == 1) {
+      const Index nb = c_->neighbor(t, fmin);
+      if (nb == kBoundary) {
+        ok = false, why = VolumeStop::Boundary;
+      } else if (nb < 0) {
+        ok = false, why = VolumeStop::NonManifold;
+      } else {
+        cross_facet(s, fmin, nb, c_->neighbor_facet(t, fmin), o);
+        ++res.crossings;
+      }
+    } else if (nz == 2) {
+      ok = edge_hit(s, zeros, &why);
+      if (ok) ++res.edge_hits;
+    } else if (nz == 3) {
+      int lv = 0;
+      for (int i = 0; i < 4; ++i)
+        if (b(i) > 0) lv = i;
+      ok = vertex_hit(s, lv, &why);
+      if (ok) ++res.vertex_hits;
+    } else {
+      ok = false, why = VolumeStop::Degenerate;
+    }
+    if (o.record_path) {
+      res.path_tets.push_back(t);
+      res.path.push_back(point(s.tet, s.bary));
+      res.events.push_back(!ok ? VolumeEvent::Stop
+                               : nz == 1 ? VolumeEvent::Facet
+                                         : nz == 2 ? VolumeEvent::Edge : VolumeEvent::Vertex);
+    }
+    if (!ok) {
+      res.stopped = why;
+      break;
+    }
+    if (o.record_frames) res.frames.push_back(s.frame.rotation);
+  }
+  res.length = travelled;
+  res.end_tet = s.tet;
+  res.end_bary = s.bary;
+  res.end_point = point(s.tet, s.bary);
+  res.end_direction = s.direction;
+  s.frame.origin = res.end_point;
+  res.frame = s.frame;
+  if (o.record_path) {
+    res.path_tets.push_back(s.tet);
+    res.path.push_back(res.end_point);
+  }
+  return res;
+}
+
+VolumeWalkResult VolumeWalker::walk(const VolumeStart& st, double length,
+                                    const VolumeWalkOptions& o) const {
+  VolumeState s = start(st);
+  return advance(s, length, o);
+}
+
+}  // namespace sw::walk

@@ -1,0 +1,153 @@
+#pragma once
+/// \file volume.hpp
+/// Walking a 3-manifold (K = 3 complex: tetrahedra with vertices in R^N, N >= 3), Hanson &
+/// Ma §3 (remark on K-manifolds) and §5 ("three-manifolds and wands"). The walker lives in a
+/// tetrahedron with a 3D direction (a 3-DOF controller); it moves on straight lines inside
+/// each tetrahedron and, crossing a triangular facet, unfolds the next tetrahedron by the
+/// hinge rotation of Eq. (1) one dimension up: the rotation in the plane of the two unit
+/// vectors Â (old tetrahedron) and B̂ (new one) perpendicular to the shared triangle.
+///
+/// Frame (rows of sw::ViewFrame::rotation), an insider's view:
+///  - rows 0,1,2 (x, y, z) span the current tetrahedron's 3-space (the projection volume *is*
+///    the local neighbourhood); the controller direction keeps its view coordinates across
+///    facets;
+///  - N >= 4: row 3 (w) takes the bending direction ŵ ∝ Â − (Â·B̂)B̂ of the facet just crossed,
+///    so the winged facet (both tetrahedra, a 4-space) lies in x,y,z,w;
+///  - N >= 5: following the paper's remark that K-manifolds need (K+2)-dimensional subspaces,
+///    row 4 takes the component of the *previous* winged facet's bending direction ŵ_prev
+///    orthogonal to span(x,y,z,w): the two consecutive winged facets (a 5-space, the 3-manifold
+///    analogue of the Frenet binormal / the surface walker's 4-simplex) lie in rows 0..4;
+///  - rows 5…: hidden, changed only by the rotations above (minimal, continuous).
+/// Each alignment is a plane rotation among the hidden rows, so rows 0..2 are untouched.
+///
+/// Special points (the paper assumes they never happen; ours must):
+///  - **edge hits** (two barycentrics vanish): the neighbourhood of an edge is a product of the
+///    edge line with a 2D cone of total dihedral angle Θ (2π when flat). Straightest rule:
+///    keep the component along the edge and apply the Polthier–Schmies rule in the
+///    cross-section — leave with Θ/2 of dihedral angle on each side. Unique, symmetric, and
+///    exactly straight where the complex is flat (Θ = 2π). Edges on the boundary (open fan) or
+///    in a non-manifold fan stop the walk.
+///  - **vertex hits** (three barycentrics vanish): equal solid-angle splits are not unique, so
+///    we use the *tangent-space rule*: project the incoming direction onto the vertex tangent
+///    3-space T_v (top three eigenvectors of the sum of the star's tetrahedron projectors; all
+///    of R^3 when N = 3) and leave into the tetrahedron of the star whose projected cone
+///    contains it, along the direction projecting onto it. It is equivariant under every
+///    isometry of the star that fixes the incoming direction (so symmetric configurations
+///    leave symmetrically), and exactly straight where the star is flat.
+/// At edge and vertex hits rows 0..2 are carried to the new tetrahedron by the same map that
+/// carries the direction (cross-section rotation / T_v lift), hidden rows by Gram–Schmidt.
+///
+/// Cost: per-tetrahedron orthonormal bases and barycentric maps are precomputed once
+/// (VolumeWalker's constructor); a step costs O(events × N²), independent of the mesh size.
+#include <spacewalk/core/frame.hpp>
+#include <spacewalk/core/linalg.hpp>
+#include <spacewalk/mesh/complex.hpp>
+
+#include <string>
+#include <vector>
+
+namespace sw::walk {
+
+/// Why a volume walk stopped.
+enum class VolumeStop {
+  Length,       ///< walked the requested length
+  Boundary,     ///< reached a boundary triangle (or a boundary edge / vertex with no way on)
+  NonManifold,  ///< reached a triangle shared by 3 or more tetrahedra
+  Degenerate,   ///< a degenerate tetrahedron, or no progress possible
+  MaxCrossings  ///< VolumeWalkOptions::max_crossings reached
+};
+std::string to_string(VolumeStop s);
+
+/// A facet is not being approached when its barycentric rate is above −kExitRate × (largest
+/// |rate|): directions tangent to a facet (to round-off) slide along it instead of
+/// ping-ponging across it.
+inline constexpr double kExitRate = 1e-12;
+/// Consecutive zero-length events (crossings at the same point) allowed before "degenerate".
+inline constexpr int kMaxStalls = 64;
+
+struct VolumeWalkOptions {
+  bool record_path = true;     ///< the point of every event (facet, edge, vertex)
+  bool record_frames = false;  ///< the frame after every event
+  bool align_hidden = true;    ///< N >= 4: the w (and fifth-axis) alignment described above
+  long long max_crossings = (1LL << 62);
+};
+
+/// Start: tetrahedron `tet`, barycentrics (renormalised; each >= 0 up to round-off), and an
+/// ambient direction projected onto the tetrahedron's 3-space ("T:b0,b1,b2,b3").
+struct VolumeStart {
+  Index tet = 0;
+  Vec4 barycentric = Vec4::Constant(0.25);
+  Vec direction;
+};
+
+/// The walker's state; advance() continues from it (a viewer steps it repeatedly).
+struct VolumeState {
+  Index tet = 0;
+  Vec4 bary;
+  Vec direction;   ///< ambient unit vector in the tetrahedron's 3-space
+  ViewFrame frame;
+  Vec prev_w;      ///< bending direction of the last winged facet (empty: none yet)
+  int rotations_since = 0;
+};
+
+/// What happened at a path point.
+enum class VolumeEvent : char { Facet = 'f', Edge = 'e', Vertex = 'v', Stop = 's' };
+
+struct VolumeWalkResult {
+  VolumeStop stopped = VolumeStop::Length;
+  double requested_length = 0, length = 0;
+  Index start_tet = 0, end_tet = 0;
+  Vec4 start_bary, end_bary;
+  Vec start_point, end_point, start_direction, end_direction;
+  long long crossings = 0;    ///< facets crossed (plus the facets passed at edge/vertex hits)
+  long long edge_hits = 0, vertex_hits = 0;
+  std::vector<Vec> path;          ///< start, every event point, end
+  std::vector<Index> path_tets;   ///< tetrahedron of each piece (size path.size()-1)
+  std::vector<VolumeEvent> events;  ///< kind of path[k+1], k < path.size()-2 (record_path)
+  std::vector<Mat> frames;        ///< after every event (record_frames)
+  ViewFrame start_frame, frame;
+};
+
+class VolumeWalker {
+ public:
+  /// Precompute per-tetrahedron bases and barycentric maps: O(T N).
+  /// \throw ArgumentError if the complex is not a 3-manifold complex (K = 3, N >= 3)
+  explicit VolumeWalker(const SimplicialComplex& c);
+
+  /// \throw ArgumentError: tetrahedron out of range or degenerate, bad barycentrics, a
+  ///        direction of the wrong size or with no component in the tetrahedron
+  VolumeState start(const VolumeStart& s) const;
+
+  /// Walk `length` (>= 0; the 3D direction carries the sense) from `state`, updating it.
+  VolumeWalkResult advance(VolumeState& state, double length,
+                           const VolumeWalkOptions& opts = {}) const;
+
+  /// start() + advance().
+  VolumeWalkResult walk(const VolumeStart& s, double length,
+                        const VolumeWalkOptions& opts = {}) const;
+
+  /// Orthonormal basis (N×3 columns) of tetrahedron t's 3-space.
+  Mat basis(Index t) const;
+  /// Point of barycentrics b in tetrahedron t.
+  Vec point(Index t, const Vec4& b) const;
+  /// Outward unit normal (ambient, in t's 3-space) of the facet opposite local vertex f.
+  Vec outward_normal(Index t, int f) const;
+  bool degenerate(Index t) const { return degenerate_[t] != 0; }
+  const SimplicialComplex& complex() const { return *c_; }
+
+ private:
+  Vec4 rates(Index t, const Vec& d) const;  ///< barycentric rate of ambient direction d
+  void cross_facet(VolumeState& s, int f, Index nb, int g, const VolumeWalkOptions& o) const;
+  /// Edge rule; returns false (and sets *why) when the walk must stop.
+  bool edge_hit(VolumeState& s, const int zero[2], VolumeStop* why) const;
+  bool vertex_hit(VolumeState& s, int local_v, VolumeStop* why) const;
+  void carry_hidden_rows(Mat& f, const Mat& old) const;
+
+  const SimplicialComplex* c_;
+  int N_;
+  std::vector<double> basis_;   ///< N×3 per tet, column-major
+  std::vector<double> binv_;    ///< 3×3 per tet: local coords → (b1,b2,b3) rates
+  std::vector<char> degenerate_;
+};
+
+}  // namespace sw::walk

@@ -1,8 +1,10 @@
 # libFuzzer targets of spacewalk (issue 7). Configure a separate build folder with clang:
-#   cmake -S . -B build-fuzz -DSPACEWALK_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
-#         -DCMAKE_C_COMPILER=clang-14 -DSPACEWALK_BUILD_GUI=OFF
-#   cmake --build build-fuzz -j2 --target fuzz_all
+#   cmake -S . -B build-asan -DSPACEWALK_FUZZ=ON -DSPACEWALK_SANITIZE=ON \
+#         -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DSPACEWALK_BUILD_GUI=OFF
+#   cmake --build build-asan -j2 --target fuzz_all
 #   ./dev fuzz 30          # every target for 30 s, regressions replayed first
+# (./dev sanitize and ./dev fuzz share that one clang build: the test suite runs under ASan +
+# UBSan and the fuzzers link the same instrumented library.)
 # The spacewalk library itself is compiled with coverage instrumentation
 # (-fsanitize=fuzzer-no-link) plus ASan and UBSan so that findings inside io/ and mesh/ are
 # caught where they happen. Seed corpora are assembled at configure time from tests/ and
@@ -12,14 +14,20 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
 endif()
 
-set(SW_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined
-                     -fno-omit-frame-pointer)
+# With SPACEWALK_SANITIZE=ON (one build for `./dev sanitize` and `./dev fuzz`) the top level
+# already adds ASan + UBSan to everything; otherwise only the library and the targets get them.
+if(SPACEWALK_SANITIZE)
+  set(SW_FUZZ_SANITIZE)
+else()
+  set(SW_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                       -fno-omit-frame-pointer)
+  target_link_options(spacewalk INTERFACE -fsanitize=address,undefined)
+endif()
 target_compile_options(spacewalk PRIVATE -fsanitize=fuzzer-no-link ${SW_FUZZ_SANITIZE})
-target_link_options(spacewalk INTERFACE -fsanitize=address,undefined)
 
 # name -> seed selection. Each target gets the files whose name matches SEED_NAME_<t> or
 # whose first 4 KB match SEED_HEAD_<t> (content, for extension-less Geomview files).
-set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc build)
+set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc build trace)
 set(SEED_NAME_off "\\.off$")
 set(SEED_HEAD_off "(^|\n)[ \t]*(ST)?C?N?4?n?OFF")
 set(SEED_NAME_gv_mesh "^$")
@@ -40,6 +48,8 @@ set(SEED_NAME_swc "\\.swc$")
 set(SEED_HEAD_swc "^SPACEWALK")
 set(SEED_NAME_build "^$")
 set(SEED_HEAD_build "^$")
+set(SEED_NAME_trace "^$")
+set(SEED_HEAD_trace "^$")
 
 # Candidate seed files: the project's test inputs, the hostile corpus, our own small seeds,
 # and the real-world files of ../shared/data (when present).

@@ -138,6 +138,30 @@ double mean_edge(const SimplicialComplex& c) {
   return sum / n;
 }
 
+// Orientation that simplex s induces on its facet f, relative to the sorted facet vertices:
+// (-1)^f times the parity of sorting them. Coherently oriented neighbours induce opposite ones.
+int facet_sign(const SimplicialComplex& c, Index s, int f) {
+  auto sv = c.simplex(s);
+  std::vector<Index> fv;
+  for (int i = 0; i <= c.simplex_dimension(); ++i)
+    if (i != f) fv.push_back(sv[i]);
+  int parity = 0;
+  for (size_t i = 0; i < fv.size(); ++i)
+    for (size_t j = i + 1; j < fv.size(); ++j) parity ^= fv[i] > fv[j];
+  return ((f & 1) ^ parity) ? -1 : 1;
+}
+
+// Number of interior facets across which the two simplices are not coherently oriented.
+long incoherent_facets(const SimplicialComplex& c) {
+  long bad = 0;
+  for (Index s = 0; s < c.num_simplices(); ++s)
+    for (int f = 0; f <= c.simplex_dimension(); ++f) {
+      const Index n = c.neighbor(s, f);
+      if (n >= 0 && facet_sign(c, s, f) != -facet_sign(c, n, c.neighbor_facet(s, f))) ++bad;
+    }
+  return bad;
+}
+
 void PrintTo(const Expect& e, std::ostream* os) { *os << e.spec; }
 
 class ShapeCase : public ::testing::TestWithParam<Expect> {};
@@ -180,6 +204,10 @@ TEST_P(ShapeCase, ValidWithExpectedTopology) {
     EXPECT_EQ(t.boundary_components, e.boundary_components) << e.spec;
   }
   EXPECT_EQ(e.closed, info->closed) << e.spec;
+  // Orientable shapes come coherently oriented (renderers and walkers may rely on it).
+  if (e.orientable) {
+    EXPECT_EQ(incoherent_facets(c), 0) << e.spec;
+  }
   if (c.simplex_dimension() == 2) {  // Gauss–Bonnet for polyhedral surfaces (Descartes)
     EXPECT_NEAR(t.total_angle_deficit, 2 * kPi * double(e.euler), 1e-6) << e.spec;
   }
@@ -280,6 +308,48 @@ TEST(ShapesGeometry, SpheresHaveTheirRadius) {
   EXPECT_EQ(ico.num_vertices(), 10 * 49 + 2);
   EXPECT_EQ(ico.num_simplices(), 20 * 49);
   EXPECT_EQ(build("icosphere:subdiv=3").num_simplices(), 20 * 64);
+}
+
+// Signed volume enclosed by a closed surface in R^3 (divergence theorem).
+double signed_volume(const SimplicialComplex& c) {
+  double v = 0;
+  for (Index s = 0; s < c.num_simplices(); ++s) {
+    auto sv = c.simplex(s);
+    Mat3 m;
+    for (int i = 0; i < 3; ++i) m.col(i) = c.position(sv[i]);
+    v += m.determinant() / 6;
+  }
+  return v;
+}
+
+TEST(ShapesGeometry, ClosedSurfacesFaceOutwards) {
+  EXPECT_NEAR(signed_volume(build("sphere")), 4 * kPi / 3, 0.01);
+  EXPECT_NEAR(signed_volume(build("icosphere:r=2")), 32 * kPi / 3, 0.05);
+  EXPECT_NEAR(signed_volume(build("torus")), 2 * kPi * kPi * 1 * 0.4 * 0.4, 0.03);  // chordal: -0.3%
+  // Open surfaces of revolution: normals point away from the axis.
+  for (const char* spec : {"cylinder", "cone"}) {
+    const SimplicialComplex c = build(spec);
+    for (Index s = 0; s < c.num_simplices(); ++s) {
+      auto sv = c.simplex(s);
+      const Vec3 a = c.position(sv[0]), b = c.position(sv[1]), d = c.position(sv[2]);
+      const Vec3 n = (b - a).cross(d - a), m = (a + b + d) / 3;
+      EXPECT_GT(n.x() * m.x() + n.y() * m.y(), 0) << spec << " triangle " << s;
+    }
+  }
+}
+
+TEST(ShapesGeometry, ThreeSpheresAreOrientedOutwards) {
+  // det[v0, v1, v2, v3] > 0 for every tetrahedron, also for the pieces of a subdivision.
+  for (const char* spec : {"s3", "s3:res=2", "600-cell", "600-cell:res=3", "16-cell:res=2,sphere=1",
+                           "boundary-4-simplex:res=4"}) {
+    const SimplicialComplex c = build(spec);
+    for (Index s = 0; s < c.num_simplices(); ++s) {
+      auto sv = c.simplex(s);
+      Mat4 m;
+      for (int i = 0; i < 4; ++i) m.col(i) = c.position(sv[i]);
+      EXPECT_GT(m.determinant(), 0) << spec << " tetrahedron " << s;
+    }
+  }
 }
 
 TEST(ShapesGeometry, IcosphereTrianglesAreWellShaped) {

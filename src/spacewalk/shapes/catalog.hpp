@@ -47,7 +47,7 @@ MeshData flat_3_torus(const Params& p);
 MeshData spun_3_torus(const Params& p);
 
 /// The regular icosahedron with vertices (0, ±1, ±φ) and cyclic permutations (edge 2):
-/// vertex positions, the 20 faces, and the antipodal vertex of each vertex.
+/// vertex positions, the 20 faces (oriented outwards), and the antipodal vertex of each vertex.
 void icosahedron(std::vector<Vec3>& vertices, std::vector<Index>& faces, std::vector<Index>& antipode);
 
 /// One face of each antipodal pair of `faces` (10 of the icosahedron's 20): a fundamental

@@ -23,6 +23,9 @@ struct SurfaceGrid {
   bool v_periodic = false;       ///< (s, 1) ~ (s, 0)
   bool pole_v0 = false;          ///< the row t = 0 is one point: cells touching it become fans
   bool pole_v1 = false;          ///< the row t = 1 is one point
+  /// Triangles are counter-clockwise in (s, t), so oriented by ∂s × ∂t; flip reverses that
+  /// (used to make closed surfaces in R^3 face outwards).
+  bool flip = false;
 };
 
 /// Position of a grid point: f(s, t, out) writes N coordinates. It is called once per
@@ -47,7 +50,8 @@ MeshData periodic_cube_grid(int n0, int n1, int n2, int N,
                             const std::function<void(double, double, double, double*)>& f);
 
 /// The 6 Kuhn tetrahedra of a cube whose corners are c[bits] (bit 0: +x, bit 1: +y,
-/// bit 2: +z), appended to out: one per permutation of the axes, along the main diagonal.
+/// bit 2: +z), appended to out: one per permutation of the axes, along the main diagonal,
+/// all with the orientation of the axes (x, y, z).
 void kuhn_tetrahedra(const Index c[8], std::vector<Index>& out);
 
 /// Re-parametrise [t0, t1] by arc length of the curve g (N coordinates): returns n+1

@@ -16,12 +16,26 @@ constexpr double kPi = std::numbers::pi;
 // Squared-distance tolerance for recognising edges of the exactly known polytopes.
 constexpr double kEdgeMatch = 1e-9;
 
+// Orient every tetrahedron of a triangulated region of S³ (vertices near the unit sphere)
+// alike: det[v0, v1, v2, v3] > 0, i.e. (v1-v0, v2-v0, v3-v0) positively oriented with respect
+// to the outward normal at v0.
+void orient_on_s3(const std::vector<double>& pos, std::vector<Index>& tets) {
+  for (size_t t = 0; t < tets.size(); t += 4) {
+    Mat4 m;
+    for (int i = 0; i < 4; ++i) m.col(i) = Eigen::Map<const Vec4>(&pos[4 * size_t(tets[t + i])]);
+    if (m.determinant() < 0) std::swap(tets[t], tets[t + 1]);
+  }
+}
+
 // A 3-dimensional boundary of a 4-polytope, optionally subdivided edgewise (res = k: k³
 // tetrahedra per cell) and optionally pushed radially onto the unit sphere S³.
 MeshData polytope(const Params& p, const std::vector<Vec4>& verts, std::vector<Index> tets) {
   const int k = p.res(1, {1})[0];
   const bool to_sphere = p.integer("sphere", 0, 1) == 1;
   p.check_budget(double(tets.size() / 4) * k * k * k);
+  std::vector<double> flat;
+  for (const Vec4& v : verts) flat.insert(flat.end(), v.data(), v.data() + 4);
+  orient_on_s3(flat, tets);  // the pieces inherit the orientation of their cell
   SubdivisionInput in;
   in.K = 3, in.N = 4, in.level = k, in.simplices = std::move(tets);
   in.position = [&](Barycentric b, double* o) {
@@ -98,6 +112,7 @@ MeshData s3(const Params& p) {
             kuhn_tetrahedra(corner, d.simplices);
           }
     }
+  orient_on_s3(d.positions, d.simplices);
   return d;
 }
 

@@ -12,6 +12,8 @@
 ///  - seams, poles and identifications are glued in the index structure (shared vertex
 ///    indices) — no welding is needed or wanted;
 ///  - no simplex repeats a vertex and none is degenerate (poles use fans);
+///  - orientable shapes are coherently oriented (closed surfaces in R^3 face outwards,
+///    tetrahedra of the 3-spheres have det[v0, v1, v2, v3] > 0);
 ///  - after SimplicialComplex::build it passes validate(), closed shapes have no boundary,
 ///    and compute_topology gives the Euler characteristic and orientability of its topology.
 #include <spacewalk/mesh/complex.hpp>

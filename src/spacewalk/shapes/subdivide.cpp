@@ -50,6 +50,13 @@ const std::vector<std::array<int, 3>>& permutations(int K) {
   return K == 1 ? p1 : K == 2 ? p2 : p3;
 }
 
+// Parity of the permutations above (the Kuhn simplex of π has orientation sign(π)).
+bool odd_permutation(int K, int index) {
+  static constexpr bool k2[2] = {false, true};
+  static constexpr bool k3[6] = {false, true, true, false, false, true};
+  return K == 2 ? k2[index] : K == 3 ? k3[index] : false;
+}
+
 }  // namespace
 
 MeshData edgewise_subdivide(const SubdivisionInput& in) {
@@ -92,6 +99,10 @@ MeshData edgewise_subdivide(const SubdivisionInput& in) {
   for (size_t s = 0; s < nbase; ++s) {
     Index base[4];
     std::copy_n(&in.simplices[s * vps], vps, base);
+    // Parity of the sort, so the pieces keep the orientation of the base simplex as given.
+    bool sort_odd = false;
+    for (int i = 0; i < vps; ++i)
+      for (int j = i + 1; j < vps; ++j) sort_odd ^= base[i] > base[j];
     insertion_sort(base, vps);  // global order: shared faces subdivide alike
     // Cells c with k > c0 >= c1 >= c2 >= 0 cover the region k >= y0 >= y1 >= y2 >= 0.
     int c[3] = {0, 0, 0};
@@ -99,7 +110,8 @@ MeshData edgewise_subdivide(const SubdivisionInput& in) {
     for (c[0] = 0; c[0] < k; ++c[0])
       for (c[1] = 0; c[1] <= (lim1 ? c[0] : 0); ++c[1])
         for (c[2] = 0; c[2] <= (lim2 ? c[1] : 0); ++c[2])
-          for (const auto& perm : permutations(K)) {
+          for (size_t pi = 0; pi < permutations(K).size(); ++pi) {
+            const auto& perm = permutations(K)[pi];
             int y[4][3];
             bool inside = true;
             for (int m = 0; m <= K && inside; ++m) {
@@ -110,7 +122,9 @@ MeshData edgewise_subdivide(const SubdivisionInput& in) {
               if (y[m][0] > k) inside = false;
             }
             if (!inside) continue;
+            const size_t first = d.simplices.size();
             for (int m = 0; m <= K; ++m) d.simplices.push_back(vertex_of(base, y[m]));
+            if (odd_permutation(K, int(pi)) != sort_odd) std::swap(d.simplices[first], d.simplices[first + 1]);
           }
   }
   return d;

@@ -36,7 +36,7 @@ struct SubdivisionInput {
 /// \pre level >= 1, base vertex ids < 2^24, level < 2^16, the base simplices do not repeat
 ///      vertices; when identify is set, position must be invariant under it
 /// \return the subdivided complex (K, N as given); simplices are ordered base simplex by
-///         base simplex
+///         base simplex, each with the orientation of its base simplex as given
 MeshData edgewise_subdivide(const SubdivisionInput& in);
 
 }  // namespace sw::shapes

@@ -60,7 +60,10 @@ void icosahedron(std::vector<Vec3>& V, std::vector<Index>& F, std::vector<Index>
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       for (int k = j + 1; k < n; ++k)
-        if (adjacent(i, j) && adjacent(j, k) && adjacent(i, k)) F.insert(F.end(), {i, j, k});
+        if (adjacent(i, j) && adjacent(j, k) && adjacent(i, k)) {
+          const bool outward = (V[j] - V[i]).cross(V[k] - V[i]).dot(V[i]) > 0;
+          F.insert(F.end(), {i, outward ? j : k, outward ? k : j});
+        }
   antipode.assign(n, -1);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
@@ -83,7 +86,7 @@ MeshData sphere(const Params& p) {
   const double r = p.num("r");
   p.require(r > 0, "r", "must be > 0");
   auto res = grid_res(p, 3, 2);
-  return grid_surface({res[0], res[1], Seam::kPeriodic, false, true, true}, 3,
+  return grid_surface({res[0], res[1], Seam::kPeriodic, false, true, true, /*flip=*/true}, 3,
                       [&](double s, double t, double* o) {
                         const double phi = 2 * kPi * s, theta = kPi * t;
                         o[0] = r * std::sin(theta) * std::cos(phi);
@@ -134,7 +137,7 @@ MeshData cone(const Params& p) {
   p.require(r > 0, "r", "must be > 0");
   p.require(h > 0, "h", "must be > 0");
   auto res = grid_res(p, 3, 1);
-  return grid_surface({res[0], res[1], Seam::kPeriodic, false, true, false}, 3,
+  return grid_surface({res[0], res[1], Seam::kPeriodic, false, true, false, /*flip=*/true}, 3,
                       [&](double s, double t, double* o) {
                         const double u = 2 * kPi * s;
                         o[0] = r * t * std::cos(u), o[1] = r * t * std::sin(u), o[2] = h * (1 - t);

@@ -302,8 +302,9 @@ TEST(VolumeWalk, S3GeodesicsCloseUpWithShrinkingError) {
     check_frames(w, r);
     err.push_back((r.end_point - r.start_point).norm());
   }
-  EXPECT_LT(err[1], err[0]);
-  EXPECT_LT(err[2], err[1] * 0.75);
+  // Measured 0.33, 0.11, 0.028: about 3-4x per halving of the edge length.
+  EXPECT_LT(err[1], err[0] / 2);
+  EXPECT_LT(err[2], err[1] / 2);
   EXPECT_LT(err[2], 0.05);
 }
 

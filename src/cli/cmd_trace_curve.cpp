@@ -1,10 +1,201 @@
-// Placeholder until the curve walker lands (issue 4): refuses clearly instead of guessing.
+// `spacewalk trace` on a curve (K = 1): parses the curve start, runs walk::CurveWalker and
+// prints the trace (JSON keys as the surface trace, see docs/curves-and-volumes.md).
 #include "trace_dispatch.hpp"
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/curve.hpp>
+#include <spacewalk/walk/trace_io.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <sstream>
 
 namespace sw::cli {
-int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
-  throw ArgumentError(args.mesh + ": walking curves is not implemented yet");
+
+// Shared with cmd_trace_volume.cpp (declared there).
+nlohmann::json vec_json(const Vec& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
 }
+
+nlohmann::json mat_json(const Mat& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(vec_json(m.row(i).transpose()));
+  return a;
+}
+
+double parse_start_number(const std::string& s, const std::string& what) {
+  const char* b = s.data();
+  const char* e = b + s.size();
+  while (b < e && *b == ' ') ++b;
+  double v = 0;
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || p != e || !std::isfinite(v))
+    throw ArgumentError(what + ": '" + s + "' is not a finite number");
+  return v;
+}
+
+/// "S:x0,x1,..." -> simplex index S and the numbers after the colon.
+Index parse_start_spec(const std::string& spec, Index count, const std::string& syntax,
+                       std::vector<double>& numbers) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos)
+    throw ArgumentError("--start: expected " + syntax + ", got '" + spec + "'");
+  const double s = parse_start_number(spec.substr(0, colon), "--start simplex");
+  if (s != std::floor(s) || s < 0 || s >= count)
+    throw ArgumentError("--start: simplex " + spec.substr(0, colon) + " out of range (the mesh has " +
+                        std::to_string(count) + ", numbered from 0)");
+  numbers.clear();
+  const std::string rest = spec.substr(colon + 1);
+  size_t pos = 0;
+  while (true) {
+    const size_t comma = rest.find(',', pos);
+    numbers.push_back(parse_start_number(
+        rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos),
+        "--start coordinate"));
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return static_cast<Index>(s);
+}
+
+/// Path text for --format csv | obj | vect (one path).
+std::string path_text(const std::string& format, const std::vector<Vec>& path,
+                      const std::vector<Index>& faces, int n) {
+  std::ostringstream os;
+  os.precision(17);
+  if (format == "csv") {
+    os << "path,index,face";
+    for (int i = 1; i <= n; ++i) os << ",x" << i;
+    os << "\n";
+    for (size_t k = 0; k < path.size(); ++k) {
+      os << 0 << "," << k << "," << (faces.empty() ? -1 : faces[std::min(k, faces.size() - 1)]);
+      for (int i = 0; i < n; ++i) os << "," << path[k](i);
+      os << "\n";
+    }
+  } else if (format == "obj") {
+    if (n > 4) throw ArgumentError("--format obj needs N <= 4, the path lives in R^" + std::to_string(n));
+    for (const Vec& p : path) {
+      os << "v";
+      for (int i = 0; i < std::max(n, 3); ++i) os << " " << (i < n ? p(i) : 0.0);
+      os << "\n";
+    }
+    os << "l";
+    for (size_t k = 0; k < path.size(); ++k) os << " " << k + 1;
+    os << "\n";
+  } else if (format == "vect") {
+    if (n != 3 && n != 4)
+      throw ArgumentError("--format vect needs N = 3 or 4, the path lives in R^" + std::to_string(n));
+    os << (n == 4 ? "4VECT\n" : "VECT\n") << 1 << " " << path.size() << " 0\n"
+       << path.size() << "\n0\n";
+    for (const Vec& p : path) {
+      for (int i = 0; i < n; ++i) os << (i ? " " : "") << p(i);
+      os << "\n";
+    }
+  } else if (format != "json") {
+    throw ArgumentError("unknown --format " + format);
+  }
+  return os.str();
+}
+
+/// Nearest point of the curve to x: (segment, t).
+static std::pair<Index, double> nearest_on_curve(const SimplicialComplex& c, const Vec& x) {
+  double best = std::numeric_limits<double>::infinity();
+  std::pair<Index, double> at{0, 0.0};
+  for (Index s = 0; s < c.num_simplices(); ++s) {
+    const Vec a = c.position(c.simplex(s)[0]), b = c.position(c.simplex(s)[1]);
+    const Vec e = b - a;
+    const double ee = e.squaredNorm();
+    const double t = ee > 0 ? std::clamp((x - a).dot(e) / ee, 0.0, 1.0) : 0.0;
+    const double d = (a + t * e - x).norm();
+    if (d < best) best = d, at = {s, t};
+  }
+  return at;
+}
+
+int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
+  const int n = mesh.ambient_dimension();
+  walk::CurveWalkOptions o;
+  o.mode = walk::parse_curve_mode(args.curve_mode);
+  o.frenet = args.frenet;
+  o.nd_choice = args.nd_choice;
+  o.record_frames = args.frames;
+  if (args.angle_deg) throw ArgumentError("--angle is for surfaces; a curve has one direction");
+  if (!std::isfinite(args.length)) throw ArgumentError("--length must be finite");
+  walk::CurveStart st;
+  if (!args.start.empty() && !args.start_point.empty())
+    throw ArgumentError("give either --start or --start-point, not both");
+  if (!args.start.empty()) {
+    std::vector<double> nums;
+    st.segment = parse_start_spec(args.start, mesh.num_simplices(), "SEG:t (segment, parameter in [0,1])", nums);
+    if (nums.size() != 1)
+      throw ArgumentError("--start: a curve start is SEG:t with one parameter, got " +
+                          std::to_string(nums.size()) + " numbers");
+    st.t = nums[0];
+  } else if (!args.start_point.empty()) {
+    if (int(args.start_point.size()) != n)
+      throw ArgumentError("--start-point has " + std::to_string(args.start_point.size()) +
+                          " coordinates, the curve lives in R^" + std::to_string(n));
+    auto [s, t] = nearest_on_curve(mesh, Eigen::Map<const Vec>(args.start_point.data(), n));
+    st.segment = s;
+    st.t = t;
+  } else {
+    throw ArgumentError("give a start: --start SEG:t or --start-point x1,...,xN");
+  }
+  if (!args.direction.empty()) {
+    if (int(args.direction.size()) != n)
+      throw ArgumentError("--direction has " + std::to_string(args.direction.size()) +
+                          " components, the curve lives in R^" + std::to_string(n));
+    st.up = Eigen::Map<const Vec>(args.direction.data(), n);  // spans the projection plane with T
+  }
+  walk::CurveWalker w(mesh, o);
+  w.reset(st);
+  const walk::CurveWalkResult r = w.walk(args.length);
+  std::string text;
+  if (args.format == "json") {
+    nlohmann::json j;
+    j["dimension"] = n;
+    j["simplex_dimension"] = 1;
+    j["start"] = {{"face", r.start_segment},
+                  {"barycentric", {1.0 - r.start_t, r.start_t}},
+                  {"point", vec_json(r.start_point)},
+                  {"direction", vec_json(r.start_direction)}};
+    j["end"] = {{"face", r.end_segment},
+                {"barycentric", {1.0 - r.end_t, r.end_t}},
+                {"point", vec_json(r.end_point)},
+                {"direction", vec_json(r.end_direction)}};
+    j["length"] = r.length;
+    j["requested_length"] = r.requested_length;
+    j["crossings"] = r.crossings;
+    j["vertex_hits"] = 0;
+    j["branch_choices"] = r.branch_choices;
+    j["stopped"] = walk::to_string(r.stopped);
+    nlohmann::json path = nlohmann::json::array();
+    for (const Vec& p : r.path) path.push_back(vec_json(p));
+    j["path"] = path;
+    j["path_faces"] = r.path_segments;
+    j["holonomy_angle"] = nullptr;
+    j["turning_angle"] = r.turning_angle;
+    j["curve_mode"] = walk::to_string(o.mode);
+    j["frenet"] = o.frenet;
+    j["nd_choice"] = o.nd_choice;
+    j["frame"] = mat_json(r.frame.rotation);
+    if (args.frames) {
+      nlohmann::json fr = nlohmann::json::array();
+      for (const Mat& f : r.frames) fr.push_back(mat_json(f));
+      j["frames"] = fr;
+    }
+    text = j.dump(2) + "\n";
+  } else {
+    text = path_text(args.format, r.path, r.path_segments, n);
+  }
+  walk::write_text_output(args.output, text, args.force);
+  return 0;
+}
+
 }  // namespace sw::cli

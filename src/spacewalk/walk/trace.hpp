@@ -17,7 +17,9 @@ struct TraceOptions {
   WalkOptions walk;                   ///< boundary / non-manifold policies
   FrameMode mode = FrameMode::facet;  ///< which plane the view frame keeps in x–y
   NdStrategy strategy = NdStrategy::z_w_first;  ///< N ≥ 4 frame alternative (§3)
-  bool compute_frame = true;          ///< accumulate the view frame (final frame in result)
+  /// Accumulate the view frame (final frame in the result). Off by default so bulk traces
+  /// stay pure 2D arithmetic; the CLI turns it on (its JSON always has "frame").
+  bool compute_frame = false;
   bool record_frames = false;         ///< the frame after every crossing (--frames)
   bool record_path = true;            ///< path points and faces
 };

@@ -6,11 +6,18 @@
 #include <cstring>
 #include <memory>
 
+#include <sys/stat.h>
+
 namespace sw::io::detail {
 
 std::string read_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
+  // Only regular files: a folder reports a size of LONG_MAX (reserve -> bad_alloc) and a
+  // device or FIFO (`{ < /dev/zero }`) never ends (found by tests/hostile, issue 7).
+  struct stat st {};
+  if (::fstat(::fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
+    throw ParseError(path, 0, "not a regular file");
   std::string data;
   // Read straight into the buffer (one copy); fall back to chunks when the size is unknown.
   long size = -1;
@@ -133,12 +140,57 @@ void Scanner::skip_line() {
   }
 }
 
+namespace {
+
+/// Clinger's fast path: "[-]digits[.digits]" with at most 15 significant digits and at most
+/// 22 decimals is the correctly rounded quotient of two exactly representable doubles.
+/// Returns the end of the number, or nullptr when the text needs the general parser.
+const char* fast_decimal(const char* p, const char* e, double& out) {
+  bool neg = false;
+  if (p < e && *p == '-') neg = true, ++p;
+  std::uint64_t mant = 0;
+  int digits = 0, frac = 0;
+  const char* start = p;
+  while (p < e && unsigned(*p - '0') < 10) {
+    mant = mant * 10 + unsigned(*p - '0');
+    if (mant) ++digits;
+    ++p;
+  }
+  bool any = p != start;
+  if (p < e && *p == '.') {
+    ++p;
+    const char* fs = p;
+    while (p < e && unsigned(*p - '0') < 10) {
+      mant = mant * 10 + unsigned(*p - '0');
+      if (mant) ++digits;
+      ++p;
+    }
+    frac = int(p - fs);
+    any = any || frac > 0;
+  }
+  if (!any || digits > 15 || frac > 22) return nullptr;
+  if (p < e && (*p == 'e' || *p == 'E' || *p == 'n' || *p == 'i' || *p == 'x' || *p == 'X'))
+    return nullptr;
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  double v = double(mant) / kPow10[frac];
+  out = neg ? -v : v;
+  return p;
+}
+
+}  // namespace
+
 double Scanner::number(std::string_view what) {
-  // Fast path: parse straight from the buffer; anything unusual takes the token path below.
+  // Fast paths: parse straight from the buffer; anything unusual takes the token path below.
   skip_blanks(false);
   const char* b = text_.data() + pos_;
   const char* e = text_.data() + text_.size();
   double v;
+  if (const char* p = fast_decimal(b, e, v); p && (p == e || is_delim(*p))) {
+    pos_ = size_t(p - text_.data());
+    return v;
+  }
   auto r = std::from_chars(b, e, v);
   if (r.ec == std::errc() && (r.ptr == e || is_delim(*r.ptr)) && std::isfinite(v)) {
     pos_ = size_t(r.ptr - text_.data());
@@ -154,12 +206,19 @@ long long Scanner::integer(std::string_view what) {
   skip_blanks(false);
   const char* b = text_.data() + pos_;
   const char* e = text_.data() + text_.size();
-  long long v;
-  auto r = std::from_chars(b, e, v);
-  if (r.ec == std::errc() && r.ptr != b && (r.ptr == e || is_delim(*r.ptr))) {
-    pos_ = size_t(r.ptr - text_.data());
-    return v;
+  {
+    const char* p = b;
+    bool neg = p < e && *p == '-';
+    if (neg) ++p;
+    const char* ds = p;
+    long long v = 0;
+    while (p < e && unsigned(*p - '0') < 10 && p - ds < 18) v = v * 10 + (*p++ - '0');
+    if (p != ds && (p == e || is_delim(*p))) {
+      pos_ = size_t(p - text_.data());
+      return neg ? -v : v;
+    }
   }
+  long long v;
   auto t = next(what);
   if (!parse_int(t, v)) fail("bad integer " + quote(t) + " (expected " + std::string(what) + ")");
   return v;

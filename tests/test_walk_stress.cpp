@@ -63,4 +63,5 @@ void run(const SimplicialComplex& mesh, NdStrategy s, long long target) {
 
 TEST(WalkStress, TenMillionCrossingsTorusR3) { run(walktest::torus(2.0, 0.7, 64, 32), NdStrategy::z_w_first, 10'000'000); }
 
-TEST(WalkStress, MillionCrossingsKleinR4Geodesic) { run(walktest::klein(2.0, 1.0, 48, 24), NdStrategy::geodesic, 1'000'000); }
+// Strategy 3 does a real Schur decomposition per crossing (O(N^3)); 3·10^5 keeps the file fast.
+TEST(WalkStress, ManyCrossingsKleinR4Geodesic) { run(walktest::klein(2.0, 1.0, 48, 24), NdStrategy::geodesic, 300'000); }

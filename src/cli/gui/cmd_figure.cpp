@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -37,6 +38,7 @@ struct Figure {
   sw::Mat3 turn;             ///< 3D tilt of the projection volume
   double eye4 = 4.0;
   float opacity = 1.0f;
+  double distance = 2.7;  ///< camera distance, object radii
 };
 
 sw::Mat3 tilt(double about_x_deg, double about_y_deg) {
@@ -65,10 +67,13 @@ std::vector<Figure> figures() {
   t.id = "8b", t.caption = "Figure 8b: the same paths, surface removed", t.surface = false;
   f.push_back(t);
   // Figure 9: selected geodesics on the spun trefoil knotted sphere in R^4, projected to R^3
-  // (x, y, z = a, b, c cos θ; the hidden w = c sin θ is the 4D depth colour).
+  // (screen x = a, screen y = c cos θ, gaze = b: the knotted arc's "curtain", seen from a
+  // little above; the hidden w = c sin θ is the 4D depth colour, and the 4D perspective
+  // swells the near half so the curtain opens into the sphere it comes from).
+  Mat spun = Mat::Zero(4, 4);
+  spun(0, 0) = 1, spun(1, 2) = 1, spun(2, 1) = 1, spun(3, 3) = 1;
   Figure s{"9a", "Figure 9a: geodesics on the spun trefoil (4D depth: blue near, red far)", "spun-trefoil", true,
-           true, {0.0, 0.0, 0.5, 0.1}, {1, 0, 0, 0}, true, 5, 150.0, 6.0, Mat::Identity(4, 4), tilt(-35, 25), 2.5,
-           0.85f};
+           true, {0.0, 0.0, 0.5, 0.1}, {1, 0, 0, 0}, true, 5, 150.0, 6.0, spun, tilt(-25, 20), 2.5, 0.8f, 3.3};
   f.push_back(s);
   s.id = "9b", s.caption = "Figure 9b: the same paths without the surface", s.surface = false;
   f.push_back(s);
@@ -76,7 +81,7 @@ std::vector<Figure> figures() {
   // Steiner's Roman surface (α = 0) and the cross-cap (α = π/2).
   Figure p{"10a", "Figure 10a: geodesic family on the projective plane (alpha = pi/4)", "projective-plane", true,
            true, {0.3, 0.3, 0.3, 0.3}, {0, 0, 1, 0}, false, 9, 0.04, 4.0, projective_frame(M_PI / 4), tilt(-25, 30),
-           3.0};
+           3.0, 0.55f};
   f.push_back(p);
   p.id = "10b", p.caption = "Figure 10b: the same paths without the surface", p.surface = false;
   f.push_back(p);
@@ -104,7 +109,7 @@ sw::render::Image render_figure(const Figure& fig, int w, int h) {
   sw::render::ViewOptions v;
   v.turn = fig.turn;
   v.eye4d = fig.eye4;
-  v.distance = 2.7;
+  v.distance = fig.distance;
   sw::render::DrawOptions d;
   d.surface = fig.surface;
   d.depth_color = fig.depth && fig.surface;
@@ -116,6 +121,14 @@ sw::render::Image render_figure(const Figure& fig, int w, int h) {
   d.shading = sw::render::Shading::kSmooth;
   d.title = fig.caption;
   d.highlight_face = false;
+  if (fig.depth && n >= 4) {  // colour bar spans the object's actual 4D depth in this view
+    double lo = 1e300, hi = -1e300;
+    for (sw::Index i = 0; i < m.num_vertices(); ++i) {
+      const double w = fig.rotation.row(3).dot(m.position(i) - sc.frame.origin);
+      lo = std::min(lo, w), hi = std::max(hi, w);
+    }
+    d.depth_lo = float(lo), d.depth_hi = float(hi);
+  }
   return r.render_image(sc, v, d, w, h);
 }
 

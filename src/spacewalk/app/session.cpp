@@ -41,7 +41,13 @@ struct TrackAndRecord : walk::WalkObserver {
 
 class SurfaceMover : public Mover {
  public:
-  explicit SurfaceMover(std::shared_ptr<const walk::WalkMesh> wm) : wm_(std::move(wm)) { place(0, Vec3::Constant(1.0 / 3)); }
+  explicit SurfaceMover(std::shared_ptr<const walk::WalkMesh> wm) : wm_(std::move(wm)) {
+    const auto& c = wm_->mesh();
+    centroid_ = Vec::Zero(c.ambient_dimension());
+    for (Index v = 0; v < c.num_vertices(); ++v) centroid_ += c.position(v);
+    centroid_ /= std::max<Index>(c.num_vertices(), 1);
+    place(0, Vec3::Constant(1.0 / 3));
+  }
   void step(const Vec& dx) override {
     last_.clear();
     transitions_.clear();
@@ -74,6 +80,13 @@ class SurfaceMover : public Mover {
     st_.at = {f, walk::normalized_bary(Vec3(b[0], b[1], b[2]))};
     frame_.rotation = walk::face_frame(*wm_, f);
     frame_.origin = point();
+    // In R^3 look at the start facet from outside: the gaze z (the camera sits at −z) should
+    // point towards the body of the object, else the camera starts inside it. Turning by π
+    // about x keeps the frame a rotation; the walk then carries this side along.
+    if (wm_->dimension() == 3 && frame_.rotation.row(2).dot(centroid_ - frame_.origin) < 0) {
+      frame_.rotation.row(1) *= -1;
+      frame_.rotation.row(2) *= -1;
+    }
     if (mode_ == walk::FrameMode::smooth) {  // start in the interpolated tangent plane (§4)
       const Mat plane = frame_.rotation * tangents()->plane_at(st_.at);
       walk::minimal_rotation(plane, Mat::Identity(wm_->dimension(), 2)).apply_left(frame_.rotation);
@@ -149,6 +162,7 @@ class SurfaceMover : public Mover {
   }
   std::shared_ptr<const walk::WalkMesh> wm_;
   std::shared_ptr<const walk::TangentField> tangents_;
+  Vec centroid_;
   walk::WalkState st_;
   walk::WalkOptions opt_;
   walk::FrameMode mode_ = walk::FrameMode::facet;

@@ -542,8 +542,14 @@ int run_viewer(const ViewerOptions& opts) {
   for (auto& c : script) {
     if (v.quit) break;
     while (v.paused && !v.quit) v.frame();
-    v.session->run(c, opts.script, [&](const std::string& f) { v.screenshot(f, v.session->settings.ui); },
-                   [&] { v.frame(); });
+    // A screenshot is taken from a frame drawn right away, before later commands change it.
+    v.session->run(
+        c, opts.script,
+        [&](const std::string& f) {
+          v.screenshot(f, v.session->settings.ui);
+          v.frame();
+        },
+        [&] { v.frame(); });
   }
   while (!v.quit) v.frame();
   if (!opts.screenshot.empty()) {

@@ -4,6 +4,7 @@
 #include <spacewalk/walk/curve.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/shapes/shapes.hpp>
 
 #include <gtest/gtest.h>
 
@@ -394,4 +395,25 @@ TEST(CurveWalk, RejectsBadInput) {
   o.nd_choice = 4;
   EXPECT_THROW(CurveWalker(curve, o), ArgumentError);
   EXPECT_THROW(parse_curve_mode("3d"), ArgumentError);
+}
+
+TEST(CurveWalk, BuiltInCurvesInEveryMode) {
+  for (const char* spec : {"trefoil", "torus-knot", "helix", "s3-curve", "hopf-fiber",
+                           "figure8-curve", "trochoid"}) {
+    auto c = SimplicialComplex::build(shapes::make_shape(spec));
+    for (CurveMode m : {CurveMode::Tangent2D, CurveMode::Tangent3DAdjust2D,
+                        CurveMode::Tangent3DAdjust3D, CurveMode::Screen2D})
+      for (int choice : {1, 2, 3}) {
+        CurveWalkOptions o;
+        o.mode = m;
+        o.frenet = m != CurveMode::Tangent2D;
+        o.nd_choice = choice;
+        o.record_path = false;
+        auto r = walk_curve(c, {1, 0.5}, 3 * total_length(c), o);
+        const bool open = c.num_boundary_facets() > 0;
+        EXPECT_EQ(r.stopped, open ? CurveStop::End : CurveStop::Length) << spec;
+        EXPECT_TRUE(r.frame.rotation.allFinite()) << spec;
+        EXPECT_LT(orthonormality_error(r.frame.rotation), 1e-12) << spec;
+      }
+  }
 }

@@ -6,6 +6,7 @@
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/open.hpp>
+#include <spacewalk/shapes/shapes.hpp>
 
 #include <gtest/gtest.h>
 
@@ -471,4 +472,24 @@ TEST(VolumeWalk, RejectsBadStarts) {
   EXPECT_THROW(w.walk({0, Vec4(-0.5, 0.5, 0.5, 0.5), Vec3(1, 0, 0)}, 1.0), ArgumentError);
   EXPECT_THROW(w.walk({0, Vec4::Constant(0.25), Vec(2)}, 1.0), ArgumentError);
   EXPECT_THROW(w.walk({0, Vec4::Constant(0.25), Vec3(1, 0, 0)}, -1.0), ArgumentError);
+}
+
+TEST(VolumeWalk, BuiltInThreeManifoldsKeepTheFrameInvariants) {
+  for (const char* spec : {"s3", "boundary-4-simplex", "16-cell", "600-cell", "flat-3-torus",
+                           "spun-3-torus"}) {
+    auto c = SimplicialComplex::build(shapes::make_shape(spec));
+    VolumeWalker w(c);
+    Index t0 = 0;
+    while (t0 < c.num_simplices() && w.degenerate(t0)) ++t0;
+    ASSERT_LT(t0, c.num_simplices()) << spec;
+    Vec dir = Vec::LinSpaced(c.ambient_dimension(), 0.3, -0.9);
+    dir(0) += 0.17;
+    VolumeWalkOptions o;
+    o.record_frames = true;
+    o.max_crossings = 3000;
+    auto r = w.walk({t0, Vec4(0.3, 0.25, 0.24, 0.21), dir}, 1e9, o);
+    EXPECT_EQ(r.stopped, VolumeStop::MaxCrossings) << spec << ": " << to_string(r.stopped);
+    EXPECT_TRUE(r.frame.rotation.allFinite()) << spec;
+    check_frames(w, r);
+  }
 }

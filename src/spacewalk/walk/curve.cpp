@@ -34,6 +34,14 @@ Vec best_axis_completion(const Mat& rows, int k) {
   return best;
 }
 
+/// x with its components along the first k rows of f removed (two Gram–Schmidt passes, so the
+/// result is orthogonal to round-off even when x is nearly in their span).
+Vec perp_to_rows(Vec x, const Mat& f, int k) {
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < k; ++i) x -= x.dot(f.row(i).transpose()) * f.row(i).transpose();
+  return x;
+}
+
 }  // namespace
 
 CurveMode parse_curve_mode(const std::string& s) {
@@ -210,7 +218,11 @@ void CurveWalker::roll_normal_into_plane(const Vec& n, bool force_positive,
   if (N_ < 3) return;  // in R^2 the projection plane is everything
   const Vec r1 = frame_.rotation.row(1).transpose();
   const Vec r2 = frame_.rotation.row(2).transpose();
-  const Vec target = (force_positive || r1.dot(n) >= 0) ? n : Vec(-n);
+  // Exactly ⟂ the screen line, so the roll cannot move row 0.
+  Vec np = perp_to_rows(n, frame_.rotation, 1);
+  if (!(np.norm() > 0.5)) return;
+  np.normalize();
+  const Vec target = (force_positive || r1.dot(np) >= 0) ? np : Vec(-np);
   // Both r1 and target are ⟂ row 0, so the plane of the hinge fixes the tangent.
   Rotation g = hinge_rotation(r1, target, r2);
   for (const auto& p : g.planes) apply_stage(p, stages);
@@ -255,7 +267,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
   };
   auto align_2d = [&] {  // "3D tangent, 2D adjustment" (Figure 3): rock about x2 − x1, then
                          // rotate in the projection plane.
-    Vec c = b - b.dot(a) * a;
+    Vec c = perp_to_rows(b, f, 1);  // b ⟂ the current line (row 0 = a)
     if (c.norm() > kCollinear && N_ >= 3) {
       c.normalize();
       const Vec row1 = f.row(1).transpose();
@@ -277,6 +289,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
     // the forward orientation) made orthogonal to b; collinear: keep the previous normal.
     const Vec kv = sigma * (b - a);
     Vec nvec = kv - kv.dot(b) * b;
+    nvec -= nvec.dot(b) * b;
     Vec normal;
     if (nvec.norm() > kCollinear) {
       normal = nvec.normalized();
@@ -299,10 +312,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
     if (opts_.mode == CurveMode::Screen2D && N_ >= 4 && prev_tangent_.size() == N_) {
       // Generalised Frenet third vector of the 3-simplex x0..x3: the component of the
       // segment two back (walking order) orthogonal to span(a, b); positive torsion sign.
-      Vec bg = prev_tangent_;
-      const Vec r0 = f.row(0).transpose(), r1n = f.row(1).transpose();
-      bg -= bg.dot(r0) * r0;
-      bg -= bg.dot(r1n) * r1n;
+      Vec bg = perp_to_rows(prev_tangent_, f, 2);
       if (bg.norm() > kCollinear) {
         bg.normalize();
         Rotation g = hinge_rotation(Vec(f.row(2).transpose()), bg, Vec(f.row(3).transpose()));

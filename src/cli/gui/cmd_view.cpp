@@ -13,7 +13,7 @@ SW_COMMAND("view", "Interactive viewer: walk a mesh with keyboard, mouse or game
              a.add_option("mesh", o->mesh, "mesh file or built-in shape spec")->capture_default_str();
              a.add_option("--script", o->script, "controller script to run first (see docs/user-guide.md)");
              a.add_option("--screenshot", o->screenshot, "write this PNG after the last frame");
-             a.add_option("--exit-after", o->exit_after, "quit after N frames (tests)");
+             a.add_option("--exit-after", o->exit_after, "quit N frames after the script ends (tests)");
              a.add_option("--shots", o->shot_dir, "folder for numbered screenshots and recordings")->capture_default_str();
              a.add_option("--width", o->width, "window width")->check(CLI::Range(64, 16384))->capture_default_str();
              a.add_option("--height", o->height, "window height")->check(CLI::Range(64, 16384))->capture_default_str();

@@ -40,6 +40,7 @@ struct Viewer {
   std::unique_ptr<render::Renderer> renderer;
   unsigned long mesh_v = 0, trail_v = 0, family_v = 0;
   bool help = false, paused = false, recording = false, quit = false;
+  bool in_script = false;  ///< --exit-after counts the frames after the script
   long frames = 0;
   std::string message;
   double message_until = 0;
@@ -463,7 +464,7 @@ struct Viewer {
     }
     win->swap();
     ++frames;
-    if (opts.exit_after >= 0 && frames >= opts.exit_after) quit = true;
+    if (opts.exit_after >= 0 && frames >= opts.exit_after && !in_script) quit = true;
   }
 };
 
@@ -539,6 +540,7 @@ int run_viewer(const ViewerOptions& opts) {
   } imgui_down;
   std::fprintf(stderr, "spacewalk view: %s; %s\n", v.win->description().c_str(), v.session->status().c_str());
   v.last_time = glfwGetTime();
+  v.in_script = true;
   for (auto& c : script) {
     if (v.quit) break;
     while (v.paused && !v.quit) v.frame();
@@ -551,6 +553,8 @@ int run_viewer(const ViewerOptions& opts) {
         },
         [&] { v.frame(); });
   }
+  v.in_script = false;
+  v.frames = 0;
   while (!v.quit) v.frame();
   if (!opts.screenshot.empty()) {
     v.shots.push_back({opts.screenshot, v.session->settings.ui, opts.force});

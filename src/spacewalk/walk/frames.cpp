@@ -64,7 +64,7 @@ Mat FrameTransition::frame_at(double t) const {
 }
 
 FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, int i, Index g,
-                                 int j, NdStrategy strategy) {
+                                 int j, NdStrategy strategy, bool with_path) {
   const int n = int(frame.rows());
   FrameTransition t;
   t.before = frame;
@@ -92,7 +92,7 @@ FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, 
     if (hidden_part(a1, zw, az, beta)) append(t.path, hinge_rotation(zw, -sgn(bz) * ez));
   } else {
     t.after = geodesic_target(frame, a, b);
-    t.path = rotation_between(frame, t.after);
+    if (with_path) t.path = rotation_between(frame, t.after);
     return t;
   }
   t.after = frame;
@@ -208,7 +208,7 @@ FrameTracker::FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, 
 
 void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
   if (mode_ == FrameMode::facet) {
-    FrameTransition t = facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_);
+    FrameTransition t = facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
     frame_.rotation = t.after;
     if (keep_transitions_) transitions_.push_back(std::move(t));
     keep_orthonormal(frame_.rotation, since_);

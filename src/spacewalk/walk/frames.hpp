@@ -49,9 +49,11 @@ struct FrameTransition {
 
 /// The frame transition for crossing from face f (edge opposite local i) into face g (edge
 /// opposite local j), starting from `frame` in which f lies in the x–y plane.
+/// \param with_path  false: skip computing `path` where it is not needed for `after` (the
+///                   geodesic strategy's Schur decomposition), when no animation is wanted
 /// \pre frame orthonormal, f in its x–y plane
 FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, int i, Index g,
-                                 int j, NdStrategy strategy);
+                                 int j, NdStrategy strategy, bool with_path = true);
 
 /// Maximal-projection frame of a face: rows e_x (first edge), e_y (towards the third vertex),
 /// then the completion (R^3: the normal e_x × e_y; R^N: Gram–Schmidt of the axes, det +1).

@@ -80,7 +80,8 @@ inline void check_topology(const SimplicialComplex& c, const TopologyInfo& t,
     fail(who + ": no component in a non-empty complex");
   if (t.boundary_facets == 0 && t.boundary_components != 0)
     fail(who + ": boundary components without boundary");
-  if (!std::isfinite(t.mean_edge_length) || t.mean_edge_length < 0)
+  // (+inf is honest for finite coordinates near DBL_MAX whose differences overflow.)
+  if (!(t.mean_edge_length >= 0))
     fail(who + ": bad mean edge length");
 }
 

@@ -54,7 +54,13 @@ std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
   struct Cell { long long c[3]; };
   auto cell_of = [&](Index v) {
     Cell c{{0, 0, 0}};
-    for (int i = 0; i < G; ++i) c.c[i] = (long long)std::floor(d.positions[size_t(v) * N + i] / tol);
+    for (int i = 0; i < G; ++i) {
+      // Clamped: a huge coordinate over a tiny tol (or tol = 0 when all vertices coincide)
+      // would overflow the cast (UB, found by fuzz_build). Clamping only puts more vertices
+      // in one cell; the full distance test below still decides.
+      const double q = std::floor(d.positions[size_t(v) * N + i] / tol);
+      c.c[i] = q >= 0x1p62 ? (1LL << 62) : q <= -0x1p62 ? -(1LL << 62) : q == q ? (long long)q : 0;
+    }
     return c;
   };
   auto cell_hash = [](const Cell& c) {

@@ -18,7 +18,7 @@ namespace {
 struct RenderArgs {
   std::string mesh, paths, frame, out;
   sw::Index face = -1;
-  bool force = false, weld = false, quiet = false;
+  bool force = false, weld = false, quiet = false, keep_side = false;
   sw::cli::RenderFlags flags;
 };
 
@@ -33,6 +33,7 @@ SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)
   a.add_option("-o,--output", o->out, "output PNG")->required();
   a.add_flag("-f,--force", o->force, "overwrite OUT.png if it exists");
   a.add_flag("--weld", o->weld, "weld coincident vertices when loading");
+  a.add_flag("--keep-side", o->keep_side, "R^3: keep the frame's gaze sign (default: look from outside)");
   a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
   o->flags.add(a);
   return [o]() -> int {
@@ -58,6 +59,13 @@ SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)
       s.frame = sw::ViewFrame::identity(mesh.ambient_dimension());
       s.frame.origin = r.center();
       d.marker = false;  // no walker: the centre of the object is not an interest point
+    }
+    // A walker's frame may have its gaze pointing out of the object (the sign of a facet
+    // normal is arbitrary); in R^3 look from outside, as the viewer does, unless asked not to.
+    if (!o->frame.empty() && !o->keep_side && s.frame.dimension() == 3 &&
+        s.frame.rotation.row(2).dot(r.center() - s.frame.origin) < 0) {
+      s.frame.rotation.row(1) *= -1;
+      s.frame.rotation.row(2) *= -1;
     }
     if (o->face >= 0) s.face = o->face;
     if (!o->paths.empty()) {

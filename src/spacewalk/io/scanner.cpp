@@ -47,6 +47,20 @@ bool parse_double(std::string_view tok, double& out) {
 bool parse_int(std::string_view tok, long long& out) {
   if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);
   if (tok.empty()) return false;
+  // Fast path for up to 18 digits (cannot overflow); longer tokens go to from_chars.
+  {
+    size_t i = tok[0] == '-' ? 1 : 0;
+    if (tok.size() > i && tok.size() - i <= 18) {
+      long long v = 0;
+      size_t j = i;
+      for (; j < tok.size() && unsigned(tok[j] - '0') < 10; ++j) v = v * 10 + (tok[j] - '0');
+      if (j == tok.size()) {
+        out = i ? -v : v;
+        return true;
+      }
+      return false;
+    }
+  }
   auto r = std::from_chars(tok.data(), tok.data() + tok.size(), out);
   return r.ec == std::errc() && r.ptr == tok.data() + tok.size();
 }

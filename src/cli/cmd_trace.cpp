@@ -54,8 +54,8 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a) {
   sub.add_flag("--force", a->force, "overwrite an existing output file");
   sub.add_flag("--homogeneous", a->homogeneous, "read 4OFF coordinates as homogeneous");
   sub.add_flag("--weld", a->weld, "merge coincident vertices when reading");
-  sub.add_option("--curve-mode", a->curve_mode, "curves: 2d-tangent | 3d-2d | 3d-3d")
-      ->check(CLI::IsMember({"2d-tangent", "3d-2d", "3d-3d"}));
+  sub.add_option("--curve-mode", a->curve_mode, "curves: 2d-tangent | 3d-2d | 3d-3d | screen-2d")
+      ->check(CLI::IsMember({"2d-tangent", "3d-2d", "3d-3d", "screen-2d"}));
   sub.add_option("--nd-choice", a->nd_choice, "curves: N-D alternative 1, 2 or 3")->check(CLI::Range(1, 3));
   sub.add_flag("--frenet", a->frenet, "curves: orient by the Frenet frame");
 }

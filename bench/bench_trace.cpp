@@ -1,0 +1,74 @@
+// Trace throughput (issue 6): nanoseconds per edge crossing, single thread, on tori of 10k,
+// 100k, 1M and 4M faces (R=1, r=0.4, grids 2:1 like 1000×500), 10,000 traces from random
+// starts in random directions, each 200 mean edge lengths long.
+//
+//  BM_TraceEngine   walk::walk() with no observer: the engine alone.
+//  BM_TraceGeodesic walk::trace_geodesic() without path or frame: the public one-call API
+//                   (adds the per-trace result set-up).
+// Counter ns_per_crossing is thread CPU time / crossings (CPU time, not wall time: the
+// machine is shared while the benchmarks run).
+#include "bench_common.hpp"
+
+#include <spacewalk/walk/trace.hpp>
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+constexpr int kTraces = 10'000;
+constexpr double kLengthInEdges = 200;
+
+void report(benchmark::State& state, long long crossings, double cpu, const swbench::Surface& s) {
+  state.counters["faces"] = double(s.complex->num_simplices());
+  state.counters["crossings_per_iter"] = double(crossings) / double(state.iterations());
+  state.counters["ns_per_crossing"] = cpu * 1e9 / double(crossings);
+}
+
+void BM_TraceEngine(benchmark::State& state) {
+  const swbench::Surface& s = swbench::surface(swbench::torus_spec(state.range(0)));
+  const auto starts = swbench::random_starts(*s.wm, kTraces, 42);
+  const double length = kLengthInEdges * s.mean_edge;
+  sw::walk::WalkOptions opt;
+  long long crossings = 0;
+  double cpu = 0;
+  for (auto _ : state) {
+    const double c0 = swbench::thread_cpu_seconds();
+    for (const auto& st0 : starts) {
+      sw::walk::WalkState st;
+      st.at = st0.at;
+      st.direction = st0.dir;
+      st.reference = st0.dir;
+      sw::walk::WalkStats stats;
+      sw::walk::walk(*s.wm, st, length, opt, nullptr, stats);
+      crossings += stats.crossings;
+      benchmark::DoNotOptimize(st.at.bary.data());
+    }
+    cpu += swbench::thread_cpu_seconds() - c0;
+  }
+  report(state, crossings, cpu, s);
+}
+BENCHMARK(BM_TraceEngine)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond);
+
+void BM_TraceGeodesic(benchmark::State& state) {
+  const swbench::Surface& s = swbench::surface(swbench::torus_spec(state.range(0)));
+  const auto starts = swbench::random_starts(*s.wm, kTraces, 42);
+  sw::walk::TraceOptions opt;
+  opt.length = kLengthInEdges * s.mean_edge;
+  opt.compute_frame = false;
+  opt.record_path = false;
+  long long crossings = 0;
+  double cpu = 0;
+  for (auto _ : state) {
+    const double c0 = swbench::thread_cpu_seconds();
+    for (const auto& st0 : starts) {
+      const sw::walk::TraceResult r = sw::walk::trace_geodesic(*s.wm, st0.at, st0.dir, opt);
+      crossings += r.crossings;
+      benchmark::DoNotOptimize(r.end.bary.data());
+    }
+    cpu += swbench::thread_cpu_seconds() - c0;
+  }
+  report(state, crossings, cpu, s);
+}
+BENCHMARK(BM_TraceGeodesic)->Arg(10'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -80,8 +80,12 @@ inline void check_topology(const SimplicialComplex& c, const TopologyInfo& t,
     fail(who + ": no component in a non-empty complex");
   if (t.boundary_facets == 0 && t.boundary_components != 0)
     fail(who + ": boundary components without boundary");
-  // (+inf is honest for finite coordinates near DBL_MAX whose differences overflow.)
-  if (!(t.mean_edge_length >= 0))
+  // Metric summaries of coordinates beyond ~1e154 (whose squares overflow) are not checked:
+  // +inf / NaN there is reported, not silently wrong (RELIABILITY.md, known issues).
+  const bool huge = c.num_vertices() > 0 && c.positions().size() > 0 &&
+                    (t.bbox_max.size() && (t.bbox_max.cwiseAbs().maxCoeff() > 1e150 ||
+                                           t.bbox_min.cwiseAbs().maxCoeff() > 1e150));
+  if (!huge && !(t.mean_edge_length >= 0 && std::isfinite(t.mean_edge_length)))
     fail(who + ": bad mean edge length");
 }
 

@@ -193,10 +193,14 @@ EdgeMap edge_map(const WalkMesh& wm, Index f, int i, Index g, int j) {
   const int fj = (i + 1) % 3, fk = (i + 2) % 3;
   e.ja = local_of(m, g, sf[fj]);
   e.kb = local_of(m, g, sf[fk]);
+  // Layouts are counter-clockwise (y2 > 0), so the outward normal of the edge run from
+  // local (i+1) to (i+2) is its unit direction turned clockwise: bit for bit what
+  // edge_outward() returns, without normalising each edge twice (issue 6 profile).
   e.ef = (wm.layout(f, fk) - wm.layout(f, fj)).normalized();
-  e.nf = wm.edge_outward(f, i);
+  e.nf = Vec2(e.ef.y(), -e.ef.x());
   e.eg = (wm.layout(g, e.kb) - wm.layout(g, e.ja)).normalized();
-  e.ng = -wm.edge_outward(g, j);
+  const Vec2 tg = e.ja == (j + 1) % 3 ? e.eg : Vec2(-e.eg);  // edge_outward(g, j)'s direction
+  e.ng = Vec2(-tg.y(), tg.x());
   return e;
 }
 

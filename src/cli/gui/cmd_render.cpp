@@ -59,6 +59,7 @@ SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)
       s.frame = sw::ViewFrame::identity(mesh.ambient_dimension());
       s.frame.origin = r.center();
       d.marker = false;  // no walker: the centre of the object is not an interest point
+      d.near_radius = 0;  // and a 3-manifold is shown whole
     }
     // A walker's frame may have its gaze pointing out of the object (the sign of a facet
     // normal is arbitrary); in R^3 look from outside, as the viewer does, unless asked not to.

@@ -177,6 +177,11 @@ class SurfaceMover : public Mover {
 class CurveMover : public Mover {
  public:
   explicit CurveMover(const SimplicialComplex& c) : w_(c, opts()) { place(0, Vec2(0.5, 0.5)); }
+  // The displayed frame's origin is always the interest point P on the curve.
+  void sync() {
+    frame_ = w_.frame();
+    frame_.origin = w_.point();
+  }
   static walk::CurveWalkOptions opts() {
     walk::CurveWalkOptions o;
     o.mode = walk::CurveMode::Screen2D;  // §2 1D screen on the x axis, osculating plane on screen
@@ -187,8 +192,9 @@ class CurveMover : public Mover {
     // The curve's controller is the 1D slider of §2: screen x moves along the tangent.
     auto r = w_.walk(dx[0]);
     last_ = r.path;
+    sync();
   }
-  const ViewFrame& frame() const override { return w_.frame(); }
+  const ViewFrame& frame() const override { return frame_; }
   Index face() const override { return w_.segment(); }
   Vec point() const override { return w_.point(); }
   Vec bary() const override { return Vec2(1 - w_.parameter(), w_.parameter()); }
@@ -200,6 +206,7 @@ class CurveMover : public Mover {
     st.segment = f;
     st.t = std::clamp(b[1] / s, 0.0, 1.0);
     w_.reset(st);
+    sync();
   }
   void turn_heading(double) override {}
   void set_rotation(const Mat&) override {}
@@ -210,6 +217,7 @@ class CurveMover : public Mover {
 
  private:
   walk::CurveWalker w_;
+  ViewFrame frame_;
   std::vector<Vec> last_;
 };
 
@@ -309,14 +317,12 @@ ViewFrame Session::displayed_frame() const {
   ViewFrame f = mover_ ? mover_->frame() : static_frame_;
   Mat walker_frame;
   if (anim_t_ < 1.0 && anim_walker_ && mover_ && mover_->transition_frame(anim_t_, walker_frame)) {
-    f.origin = anim_from_.origin + anim_t_ * (f.origin - anim_from_.origin);
-    f.rotation = walker_frame;
+    f.rotation = walker_frame;  // P' is translated to the centre at once (§3); the rotation eases
   } else if (anim_t_ < 1.0 && anim_from_.dimension() == f.dimension()) {
     try {
       walk::FrameGeodesic g(anim_from_.rotation, f.rotation);
       const double t = anim_t_;
-      ViewFrame a{g.frame_at(t), anim_from_.origin + t * (f.origin - anim_from_.origin)};
-      f = a;
+      f.rotation = g.frame_at(t);
     } catch (const Error&) {
     }
   }
@@ -500,6 +506,7 @@ render::DrawOptions Session::walking_draw() const {
   d.marker = settings.marker;
   d.opacity = float(settings.opacity);
   d.paths_depth_color = settings.depth && !settings.surface;
+  if (!mover_) d.near_radius = 0;  // nothing walks: show the whole 3-manifold
   return d;
 }
 
@@ -508,6 +515,7 @@ render::DrawOptions Session::global_draw() const {
   d.color_bar = false;
   d.background = {0.93f, 0.94f, 0.97f, 1.0f};
   d.line_px = 1.5f;
+  d.near_radius = 0;  // the overall view shows every tetrahedron
   return d;
 }
 

@@ -593,7 +593,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.surface_color.data());
     const bool translucent = d.opacity < 1.0f || m.K == 3;
     glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"), m.K == 3 ? std::min(d.opacity, 0.35f) : d.opacity);
-    glUniform1f(glGetUniformLocation(m.mesh_prog, "uFade"), m.K == 3 ? float(d.near_radius * radius_) : 0.0f);
+    glUniform1f(glGetUniformLocation(m.mesh_prog, "uFade"), m.K == 3 && d.near_radius > 0 ? float(d.near_radius * radius_) : 0.0f);
     if (m.simplex_colors) {
       glActiveTexture(GL_TEXTURE0);
       glBindTexture(GL_TEXTURE_BUFFER, m.simplex_tex);
@@ -651,7 +651,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   }
   if ((d.depth_color || d.paths_depth_color) && d.color_bar && vp.width >= 120 && vp.height >= 120) {
     const float bw = std::max(12.0f, vp.width / 50.0f), bh = vp.height * 0.45f;
-    const float bx = vp.width - bw - std::max(60.0f, vp.width * 0.09f), by = vp.height * 0.27f;
+    const float bx = vp.width - bw - std::max(60.0f, vp.width * 0.09f), by = vp.height * 0.12f;
     const int steps = 48;
     overlay_rect(vp, bx - 1, by - 1, bw + 2, bh + 2, {0.1f, 0.1f, 0.1f, 1});
     for (int i = 0; i < steps; ++i) {  // far (red) at the top, near (blue) at the bottom

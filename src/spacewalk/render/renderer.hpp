@@ -56,7 +56,8 @@ struct DrawOptions {
   bool paths_depth_color = false;  ///< colour the paths by 4D depth too
   float line_px = 2.0f;         ///< path / curve line width in pixels
   float tube_px = 7.0f;         ///< tube width in pixels
-  /// 3-manifolds: tetrahedra farther than this (object radii, in view coordinates) from P fade out.
+  /// 3-manifolds: tetrahedra farther than this (object radii, in view coordinates) from P fade
+  /// out; <= 0 draws every tetrahedron (whole-object views).
   float near_radius = 0.45f;
   /// Fixed 4D depth range for the colour map [lo, hi] (absolute w); lo >= hi = automatic
   /// (the object's bounding sphere along the current w axis).

@@ -1,6 +1,7 @@
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/geomview.hpp>
 #include <spacewalk/io/scanner.hpp>
+#include <spacewalk/core/memory.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -396,12 +397,12 @@ class GeomviewReader {
     const long long nv = sc.count("vertex", min_vertex_bytes(L));
     const long long nf = sc.count("face", 8.0);  // "3 0 1 2\n" at the very least
     sc.integer("edge count");
-    m.positions.reserve(size_t(nv) * L.N);
+    reserve_huge(m.positions, size_t(nv) * L.N);
     if (L.color) m.vertex_colors.reserve(size_t(nv) * 4);
     auto num = text_num(sc);
     auto fail = text_fail(sc);
     for (long long i = 0; i < nv; ++i) read_vertex(L, num, fail, 0, 0, m.positions, &m.vertex_colors);
-    m.simplices.reserve(size_t(nf) * 3);
+    reserve_huge(m.simplices, size_t(nf) * 3);
     ColorCollector fc;
     std::vector<Index> poly;
     const Index NV = Index(nv);
@@ -448,9 +449,9 @@ class GeomviewReader {
     Scanner rest(sc.text(), sc.file(), br.pos(), kwline);
     rest.check_count(nv, "vertex", 2.0 * min_vertex_bytes(L), kwline);  // 4 bytes per float
     rest.check_count(nf, "face", 20.0, kwline);  // count + 3 indices + colour count
-    m.positions.reserve(size_t(nv) * L.N);
+    reserve_huge(m.positions, size_t(nv) * L.N);
     for (long long i = 0; i < nv; ++i) read_vertex(L, num, fail, 0, 0, m.positions, &m.vertex_colors);
-    m.simplices.reserve(size_t(nf) * 3);
+    reserve_huge(m.simplices, size_t(nf) * 3);
     ColorCollector fc;
     std::vector<Index> poly;
     for (long long f = 0; f < nf; ++f) {

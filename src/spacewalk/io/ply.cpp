@@ -1,5 +1,6 @@
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/ply.hpp>
+#include <spacewalk/core/memory.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -206,6 +207,7 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
       if (N < 2) sc.fail_at(e.line, "vertex element has no x and y properties");
       m.N = N;
       nv = Index(e.count);
+      reserve_huge(m.positions, size_t(nv) * N);  // before the first touch (core/memory.hpp)
       m.positions.resize(size_t(nv) * N);
       if (has_color) m.vertex_colors.assign(size_t(nv) * 4, 1.0f);
       for (Index v = 0; v < nv; ++v)
@@ -240,7 +242,7 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
         sc.fail_at(e.line, "edge element needs vertex1 and vertex2 properties");
       auto& out = is_face ? faces : edges;
       auto& cols = is_face ? face_colors : edge_colors;
-      out.reserve(size_t(e.count) * (is_face ? 3 : 2));
+      reserve_huge(out, size_t(e.count) * (is_face ? 3 : 2));
       for (long long f = 0; f < e.count; ++f) {
         float rgba[4] = {1, 1, 1, 1};
         Index a = -1, b = -1;

@@ -1,5 +1,7 @@
 #include <spacewalk/io/scanner.hpp>
 
+#include <spacewalk/core/memory.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +28,10 @@ std::string read_file(const std::string& path) {
     std::fseek(f.get(), 0, SEEK_SET);
   }
   if (size > 0) {
+    // Huge pages before the first touch: fresh 4 KiB pages cost more than the parse here
+    // (core/memory.hpp; 52 MB OFF: 228 -> 14 ms, docs/BENCHMARKS.md).
+    data.reserve(static_cast<size_t>(size));
+    advise_huge_pages(data.data(), data.capacity());
     data.resize(static_cast<size_t>(size));
     size_t got = std::fread(data.data(), 1, data.size(), f.get());
     data.resize(got);

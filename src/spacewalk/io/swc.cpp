@@ -1,6 +1,8 @@
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/swc.hpp>
 
+#include <cmath>
+
 namespace sw::io {
 
 using detail::Scanner;
@@ -45,7 +47,13 @@ MeshData read_swc(std::string_view text, const std::string& name, const ReadOpti
     if (!dst->empty()) sc.fail("repeated section " + quote(t));
     sc.check_count(count, "colour", 8.0, sc.line());
     dst->reserve(size_t(count) * 4);
-    for (long long i = 0; i < count * 4; ++i) dst->push_back(float(sc.number("colour component")));
+    for (long long i = 0; i < count * 4; ++i) {
+      // A finite double can still overflow float (1e39): refuse it here, or the writer
+      // would emit 'inf' that no reader accepts (found by fuzz_swc).
+      const float c = float(sc.number("colour component"));
+      if (!std::isfinite(c)) sc.fail("colour component out of float range");
+      dst->push_back(c);
+    }
   }
   return m;
 }

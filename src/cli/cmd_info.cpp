@@ -18,7 +18,8 @@ struct InfoArgs {
   std::string mesh;
   bool json = false;
   bool homogeneous = false;
-  double weld = -1;  // < 0: no welding; 0: default tolerance
+  bool weld_flag = false;
+  double weld = -1;  // > 0: explicit weld distance
 };
 
 std::vector<double> to_std(const sw::Vec& v) { return {v.data(), v.data() + v.size()}; }
@@ -79,9 +80,10 @@ void print_text(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
   if (t.genus)
     fmt::print("  {}  {}\n", t.orientable ? "genus               " : "demigenus (crosscaps)", *t.genus);
   if (t.simplex_dimension == 2)
-    fmt::print("  total angle deficit   {:.12g}  (Gauss–Bonnet 2πχ = {:.12g}, difference {:.2e})\n",
+    fmt::print("  total angle deficit   {:.12g}  (Gauss–Bonnet 2πχ = {:.12g}, difference {:.2e}{})\n",
                t.total_angle_deficit, t.gauss_bonnet_expected,
-               std::abs(t.total_angle_deficit - t.gauss_bonnet_expected));
+               std::abs(t.total_angle_deficit - t.gauss_bonnet_expected),
+               t.manifold ? "" : "; not expected to hold on a non-manifold mesh");
   fmt::print("  bounding box          {} .. {}\n", vec_str(t.bbox_min), vec_str(t.bbox_max));
   fmt::print("  mean edge length      {:.6g}\n", t.mean_edge_length);
   if (c.num_welded_vertices() || c.num_collapsed_simplices())
@@ -97,16 +99,15 @@ SW_COMMAND("info", "Describe a mesh: counts, Euler characteristic, boundary, ori
              sub.add_option("mesh", a->mesh, "file or built-in shape (NAME or NAME:key=value,...)")->required();
              sub.add_flag("--json", a->json, "print JSON (keys documented in the README)");
              sub.add_flag("--homogeneous", a->homogeneous, "4OFF: read the 4th coordinate as a homogeneous divisor");
-             sub.add_option("--weld", a->weld, "merge vertices closer than this distance (0 = 1e-9 × bbox diagonal)")
-                 ->expected(0, 1)
-                 ->default_str("off")
-                 ->check(CLI::NonNegativeNumber);
+             sub.add_flag("--weld", a->weld_flag, "merge coincident vertices (within 1e-9 × bbox diagonal)");
+             sub.add_option("--weld-tolerance", a->weld, "merge vertices closer than this distance (implies --weld)")
+                 ->check(CLI::PositiveNumber);
              return [a, &sub]() -> int {
                sw::OpenOptions opt;
                opt.read.homogeneous_4off = a->homogeneous;
-               if (sub.count("--weld")) {
+               if (a->weld_flag || a->weld > 0) {
                  opt.build.weld = true;
-                 opt.build.weld_tolerance = a->weld < 0 ? 0 : a->weld;
+                 opt.build.weld_tolerance = a->weld > 0 ? a->weld : 0;
                }
                auto c = sw::open_mesh(a->mesh, opt);
                auto t = sw::compute_topology(c);

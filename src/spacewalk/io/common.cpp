@@ -1,6 +1,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/io/common.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace sw::io::detail {
@@ -46,6 +47,11 @@ Index repeated_vertex(const Index* poly, int m) {
     for (int j = i + 1; j < m; ++j)
       if (poly[i] == poly[j]) return poly[i];
   return -1;
+}
+
+void clamp_colors(MeshData& m) {
+  for (auto* c : {&m.vertex_colors, &m.simplex_colors})
+    for (float& x : *c) x = std::isfinite(x) ? std::clamp(x, 0.0f, 1.0f) : 1.0f;
 }
 
 void complete_colors(MeshData& m) {

@@ -39,6 +39,9 @@ inline void fan_triangulate(const Index* poly, int m, std::vector<Index>& simpli
 /// simplex that SimplicialComplex::build rejects; the reader reports it with its line).
 Index repeated_vertex(const Index* poly, int m);
 
+/// Clamp every colour component of m to [0, 1]; non-finite components become 1.
+void clamp_colors(MeshData& m);
+
 /// Make the colour arrays of m either empty or complete (4 floats per vertex / simplex),
 /// filling missing entries with kDefaultColor.
 void complete_colors(MeshData& m);

@@ -39,10 +39,7 @@ std::string_view first_token(std::string_view text) {
   return sc.at_end() ? std::string_view{} : sc.next("");
 }
 
-}  // namespace
-
-MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
-                               const ReadOptions& opts) {
+MeshData dispatch(std::string_view text, const std::string& name, const ReadOptions& opts) {
   if (starts_with_line(text, "ply")) return read_ply(text, name, opts);
   auto first = first_token(text);
   if (first == kSwcMagic) return read_swc(text, name, opts);
@@ -60,6 +57,17 @@ MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
   sc.fail("unrecognised file format: first token " + detail::quote(first) +
           " is not a known keyword (OFF/MESH/SKEL/VECT/LIST, ply, OBJ, MeshVersionFormatted, " +
           std::string(kSwcMagic) + ")");
+}
+
+}  // namespace
+
+MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
+                               const ReadOptions& opts) {
+  MeshData m = dispatch(text, name, opts);
+  // One policy for every reader: colour components are clamped to [0, 1], so a colour that
+  // does not fit a float (1e39 -> inf) or is out of range cannot reach a writer or the GPU.
+  detail::clamp_colors(m);
+  return m;
 }
 
 MeshData read_mesh(const std::string& path, const ReadOptions& opts) {

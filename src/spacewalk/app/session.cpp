@@ -1,5 +1,6 @@
 // The viewer's state machine (see session.hpp). Surfaces are walked with the walker engine
-// (walk/surface.hpp) and curves with the curve walker (walk/curve.hpp); the view frame is
+// (walk/surface.hpp), curves with the curve walker (walk/curve.hpp) and 3-manifolds with the
+// volume walker (walk/volume.hpp); the view frame is
 // the accumulated hinge rotation of §3 and each transition is animated along the SO(N)
 // geodesic between the frames before and after the step (θ(t) = tθ, walk/rotation.hpp).
 #include <spacewalk/app/session.hpp>
@@ -10,6 +11,7 @@
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/volume.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -221,6 +223,72 @@ class CurveMover : public Mover {
   std::vector<Vec> last_;
 };
 
+
+// ------------------------------------------------------------------ 3-manifolds
+
+// A 3-DOF controller (§5, "three-manifolds and wands"): the controller displacement dx is in
+// view coordinates x, y, z, and rows x, y, z of the volume walker's frame span the current
+// tetrahedron, so dx maps straight to a direction in it. The walker itself carries the frame
+// across facets (Eq. (1) one dimension up) and keeps the direction's view coordinates.
+class VolumeMover : public Mover {
+ public:
+  explicit VolumeMover(std::shared_ptr<const walk::VolumeWalker> w) : w_(std::move(w)) {
+    opt_.record_path = true;
+    place(first_good_tet(), Vec4::Constant(0.25));
+  }
+  Index first_good_tet() const {
+    for (Index t = 0; t < w_->complex().num_simplices(); ++t)
+      if (!w_->degenerate(t)) return t;
+    throw MeshError("every tetrahedron is degenerate");
+  }
+  void step(const Vec& dx) override {
+    last_.clear();
+    last_.push_back(point());
+    Vec3 d = Vec3::Zero();
+    for (int i = 0; i < 3 && i < dx.size(); ++i) d[i] = dx[i];
+    const double len = d.norm();
+    if (!(len > 0)) return;
+    const Mat& r = st_.frame.rotation;
+    Vec amb = d[0] * r.row(0).transpose() + d[1] * r.row(1).transpose() + d[2] * r.row(2).transpose();
+    // Rows 0..2 span the tetrahedron; re-project anyway so round-off never leaves it.
+    const Mat q = w_->basis(st_.tet);
+    amb = q * (q.transpose() * amb);
+    if (!(amb.norm() > 0)) return;
+    st_.direction = amb.normalized();
+    auto res = w_->advance(st_, len, opt_);
+    for (size_t i = 1; i < res.path.size(); ++i) last_.push_back(res.path[i]);
+    st_.frame.origin = point();
+  }
+  const ViewFrame& frame() const override { return st_.frame; }
+  Index face() const override { return st_.tet; }
+  Vec point() const override { return w_->point(st_.tet, st_.bary); }
+  Vec bary() const override { return st_.bary; }
+  void place(Index f, const Vec& b) override {
+    const auto& c = w_->complex();
+    if (f < 0 || f >= c.num_simplices()) throw ArgumentError(fmt::format("tetrahedron {} out of range 0..{}", f, c.num_simplices() - 1));
+    if (b.size() != 4) throw ArgumentError("a 3-manifold point needs 4 barycentrics");
+    walk::VolumeStart s;
+    s.tet = f;
+    s.barycentric = Vec4(b[0], b[1], b[2], b[3]);
+    s.direction = w_->basis(f).col(0);
+    st_ = w_->start(s);
+    // start() puts the direction in row x; the viewer walks forward along screen up (row y).
+    render::rotate_rows(st_.frame.rotation, 0, 1, -M_PI / 2);
+  }
+  void turn_heading(double a) override { render::rotate_rows(st_.frame.rotation, 0, 1, a); }
+  void set_rotation(const Mat& r) override { st_.frame.rotation = r; }
+  std::unique_ptr<Mover> clone() const override { return std::make_unique<VolumeMover>(*this); }
+  void configure(const Settings&) override {}
+  const std::vector<Vec>& last_path() const override { return last_; }
+  std::vector<render::Polyline> family(bool, int, double, double) const override { return {}; }
+
+ private:
+  std::shared_ptr<const walk::VolumeWalker> w_;
+  walk::VolumeState st_;
+  walk::VolumeWalkOptions opt_;
+  std::vector<Vec> last_;
+};
+
 json mat_json(const Mat& m) {
   json rows = json::array();
   for (int r = 0; r < m.rows(); ++r) {
@@ -291,6 +359,7 @@ void Session::build_mover() {
   try {
     if (K == 2) mover_ = std::make_unique<SurfaceMover>(std::make_shared<const walk::WalkMesh>(*mesh_));
     if (K == 1) mover_ = std::make_unique<CurveMover>(*mesh_);
+    if (K == 3) mover_ = std::make_unique<VolumeMover>(std::make_shared<const walk::VolumeWalker>(*mesh_));
   } catch (const Error&) {
     mover_.reset();  // shown, not walked (e.g. a degenerate first simplex)
   }

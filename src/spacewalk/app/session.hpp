@@ -36,8 +36,8 @@ struct Settings {
   double opacity = 1.0;
 };
 
-/// A walker over any K (curves, surfaces; 3-manifolds are shown but not walked until the
-/// 3-manifold walker lands), behind one small interface.
+/// A walker over any K (curves: walk/curve.hpp; surfaces: walk/surface.hpp; 3-manifolds:
+/// walk/volume.hpp with a 3-DOF controller), behind one small interface.
 class Mover {
  public:
   virtual ~Mover() = default;

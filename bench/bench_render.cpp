@@ -16,7 +16,10 @@ namespace {
 
 std::unique_ptr<sw::render::Context> g_ctx;
 
-void frame_time(benchmark::State& state, const char* spec, bool smooth, bool depth, bool tubes_family) {
+// samples: MSAA of the target (the viewer uses 0 on software GL); reduced: draw the
+// interaction level of detail (decimated to sw::render::kDefaultTriangleBudget triangles).
+void frame_time(benchmark::State& state, const char* spec, bool smooth, bool depth, bool tubes_family,
+                int samples = 4, bool reduced = false) {
   if (!g_ctx) {
     try {
       g_ctx = sw::render::make_headless_context();
@@ -29,7 +32,7 @@ void frame_time(benchmark::State& state, const char* spec, bool smooth, bool dep
   sw::render::Renderer r;
   r.set_mesh(mesh);
   const int w = 1280, h = 800;
-  sw::render::Framebuffer fb(w, h, 4);
+  sw::render::Framebuffer fb(w, h, samples);
   sw::render::SceneState s;
   const int n = mesh.ambient_dimension();
   s.frame = sw::ViewFrame::identity(n);
@@ -37,6 +40,7 @@ void frame_time(benchmark::State& state, const char* spec, bool smooth, bool dep
   sw::render::DrawOptions d;
   d.shading = smooth ? sw::render::Shading::kSmooth : sw::render::Shading::kFlat;
   d.depth_color = depth;
+  d.reduced = reduced;
   sw::render::ViewOptions v;
   double a = 0;
   fb.bind();
@@ -50,7 +54,7 @@ void frame_time(benchmark::State& state, const char* spec, bool smooth, bool dep
     r.draw(s, v, d, {0, 0, w, h}, w, h);
     glFinish();
   }
-  state.counters["triangles"] = double(mesh.num_simplices());
+  state.counters["triangles"] = double(r.drawn_triangles(reduced));
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(g_ctx->description());
 }
@@ -62,3 +66,7 @@ BENCHMARK_CAPTURE(frame_time, torus_100k_flat, "torus:res=250x200", false, false
 BENCHMARK_CAPTURE(frame_time, torus_100k_smooth, "torus:res=250x200", true, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(frame_time, torus_1M_flat, "torus:res=1000x500", false, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(frame_time, clifford_100k_depth, "clifford-torus:res=250x200", false, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The viewer's frame budget on software GL: MSAA off, then the decimated mesh while walking.
+BENCHMARK_CAPTURE(frame_time, torus_100k_flat_nomsaa, "torus:res=250x200", false, false, false, 0, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_100k_flat_nomsaa_lod, "torus:res=250x200", false, false, false, 0, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_1M_flat_nomsaa_lod, "torus:res=1000x500", false, false, false, 0, true)->Unit(benchmark::kMillisecond)->UseRealTime();

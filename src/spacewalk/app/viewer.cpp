@@ -32,6 +32,15 @@ constexpr double kBall4Pixels = 250.0;
 constexpr double kClickSlop = 3.0;
 /// Gamepad stick dead zone.
 constexpr float kDeadZone = 0.15f;
+/// Frame budget: after the last input, keep the decimated mesh this long (seconds) before the
+/// full one is drawn again (renderer.hpp, DrawOptions::reduced), so a walk does not flicker
+/// between the two levels of detail at every key repeat.
+constexpr double kIdleSeconds = 0.35;
+/// Frames slower than this (ms) while interacting switch to the decimated mesh on any GL.
+constexpr double kFrameBudgetMs = 40.0;
+/// While the inset's content changes, redraw it at most this often (seconds); it is cached
+/// in an offscreen target and copied into each frame otherwise (single-sample windows only).
+constexpr double kInsetPeriod = 0.25;
 
 struct Viewer {
   ViewerOptions opts;
@@ -59,6 +68,39 @@ struct Viewer {
   float family_spread = 60.0f, family_length = 3.0f, family_spacing = 0.1f;
   bool family_parallel = false;
   double last_time = 0, frame_ms = 0;
+  // frame budget / level of detail
+  bool software = false;        ///< Mesa llvmpipe & co: no MSAA, decimate while interacting
+  bool cache_inset = false;     ///< window is single-sampled: the inset can be blitted
+  double last_input = -1e9;     ///< time of the last walking / dragging input
+  std::unique_ptr<render::Framebuffer> inset_fb;
+  std::vector<double> inset_key;
+  double inset_drawn_at = -1e9;
+  long inset_redraws = 0, total_frames = 0, reduced_frames = 0;
+  bool reduced_now = false, inset_was_reduced_ = false;
+
+  void touched() { last_input = glfwGetTime(); }
+  /// Draw the decimated mesh this frame? Never for screenshots (they are the full mesh).
+  bool want_reduced() const {
+    if (!shots.empty()) return false;
+    const bool active = glfwGetTime() - last_input < kIdleSeconds || session->animating();
+    return active && (software || frame_ms > kFrameBudgetMs);
+  }
+  /// Everything the global inset depends on; it is redrawn only when this changes.
+  std::vector<double> inset_inputs(int iw, int ih) const {
+    const Session& s = *session;
+    std::vector<double> k{double(iw), double(ih), double(s.mesh_version()), double(s.trail_version()),
+                          double(s.family_version())};
+    const auto sc = s.global_scene();
+    k.push_back(double(sc.face));
+    k.insert(k.end(), sc.marker_point.data(), sc.marker_point.data() + sc.marker_point.size());
+    k.insert(k.end(), sc.frame.rotation.data(), sc.frame.rotation.data() + sc.frame.rotation.size());
+    const auto v = s.global_view();
+    k.insert(k.end(), v.turn.data(), v.turn.data() + 9);
+    const Settings& t = s.settings;
+    k.insert(k.end(), {double(t.surface), double(t.trail), double(t.depth), double(t.wireframe), double(t.tubes),
+                       double(t.shading), double(t.projection), t.eye4, t.opacity, double(t.marker)});
+    return k;
+  }
 
   void say(const std::string& m) {
     message = m;
@@ -145,10 +187,36 @@ struct Viewer {
     viewports(fw, fh, main, inset);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     auto d = session->walking_draw();
+    reduced_now = want_reduced();
+    d.reduced = reduced_now;
     renderer->draw(session->walking_scene(), session->walking_view(), d, main, fw, fh);
     if (session->settings.inset && fw > 300 && fh > 200) {
       auto gd = session->global_draw();
-      renderer->draw(session->global_scene(), session->global_view(), gd, inset, fw, fh);
+      gd.reduced = reduced_now;
+      if (!cache_inset) {
+        renderer->draw(session->global_scene(), session->global_view(), gd, inset, fw, fh);
+        ++inset_redraws;
+      } else {
+        // Redraw the cached inset only when what it shows changed, and while that keeps
+        // changing (walking) at most every kInsetPeriod; full detail once input stops.
+        const double now = glfwGetTime();
+        auto key = inset_inputs(inset.width, inset.height);
+        const bool changed = key != inset_key, stale = !inset_fb || inset_fb->width() != inset.width ||
+                                                         inset_fb->height() != inset.height;
+        const bool idle_upgrade = inset_was_reduced_ && !reduced_now;
+        if (stale || idle_upgrade || (changed && (now - inset_drawn_at >= kInsetPeriod || !reduced_now))) {
+          if (stale) inset_fb = std::make_unique<render::Framebuffer>(inset.width, inset.height, 0);
+          inset_fb->bind();
+          renderer->draw(session->global_scene(), session->global_view(), gd, {0, 0, inset.width, inset.height},
+                         inset.width, inset.height);
+          inset_key = std::move(key);
+          inset_drawn_at = now;
+          inset_was_reduced_ = reduced_now;
+          ++inset_redraws;
+        }
+        inset_fb->blit_to(0, inset.x, inset.y);
+        glViewport(0, 0, fw, fh);
+      }
     }
   }
 
@@ -160,6 +228,8 @@ struct Viewer {
     ImGui::Begin("spacewalk");
     ImGui::TextWrapped("%s", s.status().c_str());
     ImGui::Text("%.1f ms/frame%s", frame_ms, paused ? "  [paused]" : "");
+    ImGui::Text("%zu triangles%s%s", renderer->drawn_triangles(reduced_now), reduced_now ? " (decimated while moving)" : "",
+                software ? " | software GL: no MSAA" : "");
     ImGui::Separator();
     int orient = st.orientation == render::Orientation::kScreen ? 0 : 1;
     bool changed = false;
@@ -377,6 +447,7 @@ struct Viewer {
     last_x = x, last_y = y;
     if (std::hypot(x - press_x, y - press_y) > kClickSlop) drag_moved = true;
     if (!drag_moved || paused) return;
+    touched();
     const bool shift = glfwGetKey(win->handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                        glfwGetKey(win->handle(), GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
     const bool ctrl = glfwGetKey(win->handle(), GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
@@ -409,8 +480,8 @@ struct Viewer {
         if (down(GLFW_KEY_DOWN) || down(GLFW_KEY_S)) d[1] -= 1;
         if (down(GLFW_KEY_RIGHT) || down(GLFW_KEY_D)) d[0] += 1;
         if (down(GLFW_KEY_LEFT) || down(GLFW_KEY_A)) d[0] -= 1;
-        if (down(GLFW_KEY_E)) d[2] += 1;
-        if (down(GLFW_KEY_Q)) d[2] -= 1;
+        if (down(GLFW_KEY_E) || down(GLFW_KEY_PAGE_UP)) d[2] += 1;
+        if (down(GLFW_KEY_Q) || down(GLFW_KEY_PAGE_DOWN)) d[2] -= 1;
       }
     }
     // Gamepad (GLFW's mapping database); a lost pad simply stops contributing.
@@ -421,8 +492,11 @@ struct Viewer {
       d[0] += ax(GLFW_GAMEPAD_AXIS_LEFT_X);
       d[1] -= ax(GLFW_GAMEPAD_AXIS_LEFT_Y);
       d[2] -= ax(GLFW_GAMEPAD_AXIS_RIGHT_Y);
+      // Triggers rest at -1 and go to +1: right trigger = +z (into the screen), left = -z.
+      auto trig = [&](int a) { float v = 0.5f * (g.axes[a] + 1.0f); return v < kDeadZone ? 0.0f : v; };
+      d[2] += trig(GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER) - trig(GLFW_GAMEPAD_AXIS_LEFT_TRIGGER);
       const float turn = ax(GLFW_GAMEPAD_AXIS_RIGHT_X);
-      if (turn != 0) session->heading(-turn * 90.0 * dt);
+      if (turn != 0) session->heading(-turn * 90.0 * dt), touched();
       static bool a_was = false;
       const bool a_now = g.buttons[GLFW_GAMEPAD_BUTTON_A] == GLFW_PRESS;
       if (a_now && !a_was) session->settings.push = !session->settings.push;
@@ -430,6 +504,7 @@ struct Viewer {
       break;
     }
     if (d.head(2).norm() > 0 || d[2] != 0) {
+      touched();
       const double len = session->settings.speed * renderer->radius() * dt;
       Vec step = session->mesh().simplex_dimension() == 3 ? Vec(d * len) : Vec(d.head(2) * len);
       session->step(step);
@@ -464,6 +539,8 @@ struct Viewer {
     }
     win->swap();
     ++frames;
+    ++total_frames;
+    reduced_frames += reduced_now;
     if (opts.exit_after >= 0 && frames >= opts.exit_after && !in_script) quit = true;
   }
 };
@@ -513,6 +590,18 @@ int run_viewer(const ViewerOptions& opts) {
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
   v.session = std::make_unique<Session>(opts.mesh);
   v.win = std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
+  // Software GL (Mesa llvmpipe) pays for every MSAA sample on the CPU: reopen without it.
+  v.software = render::software_gl();
+  const char* msaa_env = std::getenv("SPACEWALK_MSAA");  // force: 0 = off, N = samples
+  const int samples = msaa_env ? std::clamp(std::atoi(msaa_env), 0, 16) : v.software ? 0 : 4;
+  if (samples != 4) {
+    v.win.reset();
+    v.win = std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden, samples);
+  }
+  GLint win_samples = 0;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glGetIntegerv(GL_SAMPLES, &win_samples);
+  v.cache_inset = win_samples == 0;
   v.renderer = std::make_unique<render::Renderer>();
   g_viewer = &v;
   struct Reset {
@@ -540,6 +629,17 @@ int run_viewer(const ViewerOptions& opts) {
   } imgui_down;
   std::fprintf(stderr, "spacewalk view: %s; %s\n", v.win->description().c_str(), v.session->status().c_str());
   v.last_time = glfwGetTime();
+  const double t_start = v.last_time;
+  struct Stats {  // one line at exit, for timed runs (e.g. under xvfb-run)
+    Viewer& v;
+    double t0;
+    ~Stats() {
+      const double s = glfwGetTime() - t0;
+      std::fprintf(stderr, "spacewalk view: %ld frames in %.2f s (%.1f ms/frame), %ld decimated, inset drawn %ld times\n",
+                   v.total_frames, s, v.total_frames ? 1000.0 * s / double(v.total_frames) : 0.0, v.reduced_frames,
+                   v.inset_redraws);
+    }
+  } stats{v, t_start};
   v.in_script = true;
   for (auto& c : script) {
     if (v.quit) break;

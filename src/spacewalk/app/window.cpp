@@ -33,7 +33,7 @@ bool display_available(std::string& why) {
   return init_glfw(why);
 }
 
-Window::Window(int width, int height, const std::string& title, bool visible) {
+Window::Window(int width, int height, const std::string& title, bool visible, int samples) {
   std::string why;
   if (!init_glfw(why)) throw Error("cannot open a window: " + why);
   glfwDefaultWindowHints();
@@ -41,7 +41,7 @@ Window::Window(int width, int height, const std::string& title, bool visible) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, samples);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
   win_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!win_) throw Error("cannot open a GL 3.3 core window: " + g_last_error);

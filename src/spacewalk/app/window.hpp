@@ -16,8 +16,9 @@ bool display_available(std::string& why);
 
 class Window : public render::Context {
  public:
+  /// \param samples MSAA samples of the window's framebuffer (0 = none)
   /// \throw sw::Error when there is no display or no GL 3.3 core context
-  Window(int width, int height, const std::string& title, bool visible = true);
+  Window(int width, int height, const std::string& title, bool visible = true, int samples = 4);
   ~Window() override;
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;

@@ -172,6 +172,16 @@ Image Framebuffer::read() {
   return img;
 }
 
+void Framebuffer::blit_to(unsigned target, int x, int y) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer(0, 0, w_, h_, x, y, x + w_, y + h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
 // ---------------------------------------------------------------- Renderer
 
 struct Renderer::Impl {
@@ -183,6 +193,12 @@ struct Renderer::Impl {
   GLuint vao = 0, pos_vbo = 0, tan_vbo = 0, col_vbo = 0, tri_ebo = 0, edge_ebo = 0;
   GLuint simplex_tbo = 0, simplex_tex = 0;
   GLsizei tri_count = 0, edge_count = 0;  // index counts
+  // interaction level of detail: every lod_stride-th simplex's triangles
+  GLuint lod_ebo = 0;
+  GLsizei lod_count = 0;
+  int lod_stride = 1;
+  size_t budget = kDefaultTriangleBudget;
+  void build_lod();
   bool vertex_colors = false, simplex_colors = false, tangents = false;
   std::vector<double> tangent_ambient;  // CPU path: 2 × N per vertex
   // lines
@@ -218,7 +234,8 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
 Renderer::~Renderer() {
   auto& m = *impl_;
   GLuint bufs[] = {m.pos_vbo, m.tan_vbo, m.col_vbo, m.tri_ebo, m.edge_ebo, m.simplex_tbo, m.ovbo,
-                   m.paths.vbo, m.paths.cbo, m.paths.ebo, m.trail.vbo, m.trail.cbo, m.trail.ebo};
+                   m.paths.vbo, m.paths.cbo, m.paths.ebo, m.trail.vbo, m.trail.cbo, m.trail.ebo,
+                   m.lod_ebo};
   glDeleteBuffers(GLsizei(std::size(bufs)), bufs);
   GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao};
   glDeleteVertexArrays(4, vaos);
@@ -229,6 +246,58 @@ Renderer::~Renderer() {
 }
 
 bool Renderer::has_mesh() const { return impl_->mesh != nullptr; }
+
+// Decimated triangles for interaction: every k-th simplex (all its triangles, so K = 3 keeps
+// whole tetrahedra and per-simplex colours stay indexable: simplex = (primitive / div) · k),
+// with k the smallest stride that meets the budget. Uploaded through GL_COPY_WRITE_BUFFER so
+// the mesh VAO's element binding is untouched.
+void Renderer::Impl::build_lod() {
+  lod_count = 0;
+  lod_stride = 1;
+  if (!mesh || K < 2 || budget == 0) return;
+  const size_t per_simplex = K == 3 ? 4 : 1;
+  const size_t ns = size_t(mesh->num_simplices());
+  const size_t total = ns * per_simplex;
+  if (total <= budget) return;
+  const size_t k = (total + budget - 1) / budget;
+  const int tri_verts = int(per_simplex) * 3;
+  std::vector<GLuint> idx;
+  idx.reserve((ns / k + 1) * size_t(tri_verts));
+  const int f[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (size_t s = 0; s < ns; s += k) {
+    auto t = mesh->simplex(Index(s));
+    if (K == 2) {
+      for (int i = 0; i < 3; ++i) idx.push_back(GLuint(t[i]));
+    } else {
+      for (auto& fv : f)
+        for (int i : fv) idx.push_back(GLuint(t[i]));
+    }
+  }
+  if (!lod_ebo) glGenBuffers(1, &lod_ebo);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, lod_ebo);
+  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(idx.size() * 4), idx.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+  lod_count = GLsizei(idx.size());
+  lod_stride = int(k);
+}
+
+void Renderer::set_triangle_budget(size_t triangles) {
+  impl_->budget = triangles;
+  impl_->build_lod();
+}
+size_t Renderer::triangle_budget() const { return impl_->budget; }
+size_t Renderer::drawn_triangles(bool reduced) const {
+  const auto& m = *impl_;
+  return size_t(reduced && m.lod_count ? m.lod_count : m.tri_count) / 3;
+}
+
+bool software_gl() {
+  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (!r) return false;
+  const std::string s(r);
+  return s.find("llvmpipe") != std::string::npos || s.find("softpipe") != std::string::npos ||
+         s.find("swrast") != std::string::npos;
+}
 
 void Renderer::set_mesh(const SimplicialComplex& c) {
   auto& m = *impl_;
@@ -299,6 +368,8 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(tris.size() * 4), tris.data(), GL_STATIC_DRAW);
   m.tri_count = GLsizei(tris.size());
+  m.build_lod();
+  glBindVertexArray(m.vao);
   // Edges: the curve's segments in order (K=1, so segment s is at 2s), else unique edges.
   std::vector<GLuint> edges;
   if (m.K == 1) {
@@ -588,6 +659,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"), d.mesh_colors && m.vertex_colors ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"), d.mesh_colors && m.simplex_colors ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimDiv"), m.K == 3 ? 4 : 1);
+    const bool lod = d.reduced && m.lod_count > 0;
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimStride"), lod ? m.lod_stride : 1);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColors"), 0);
     glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
     glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.surface_color.data());
@@ -602,8 +675,9 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glPolygonOffset(1.0f, 2.0f);
     glDepthMask(translucent ? GL_FALSE : GL_TRUE);
     glBindVertexArray(m.vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lod ? m.lod_ebo : m.tri_ebo);
+    glDrawElements(GL_TRIANGLES, lod ? m.lod_count : m.tri_count, GL_UNSIGNED_INT, nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
-    glDrawElements(GL_TRIANGLES, m.tri_count, GL_UNSIGNED_INT, nullptr);
     if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
       const GLsizei per = m.K == 3 ? 12 : 3;
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), 0);
@@ -625,7 +699,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   if (have && m.K == 1 && d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices())
     line_pass(m.paths, d.highlight_color, false, d.line_px + 4.0f, true, false, m.edge_ebo, 2,
               reinterpret_cast<void*>(size_t(s.face) * 8));
-  if (have && d.wireframe && m.K >= 2)
+  if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0))
     line_pass(m.paths, d.wire_color, false, 1.0f, false, false, m.edge_ebo, m.edge_count, nullptr);
   if (d.paths && m.paths.count && m.paths.N == f.dimension())
     line_pass(m.paths, {1, 1, 1, 1}, true, d.tubes ? d.tube_px : d.line_px, d.tubes, d.paths_depth_color, 0,

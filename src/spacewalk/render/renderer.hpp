@@ -62,6 +62,11 @@ struct DrawOptions {
   /// Fixed 4D depth range for the colour map [lo, hi] (absolute w); lo >= hi = automatic
   /// (the object's bounding sphere along the current w axis).
   float depth_lo = 0.0f, depth_hi = 0.0f;
+  /// Interaction level of detail: draw the decimated index buffer (every k-th simplex, k
+  /// chosen at upload to meet Renderer::triangle_budget()) instead of the whole mesh, and no
+  /// wireframe, when the mesh is over the budget. The viewer sets it while the user walks or
+  /// drags and draws the full mesh when idle.
+  bool reduced = false;
   Rgba surface_color{0.78f, 0.76f, 0.68f, 1.0f};
   Rgba back_color{0.60f, 0.68f, 0.80f, 1.0f};  ///< (unused by GL two-sided shading; kept for files)
   Rgba highlight_color{1.0f, 0.85f, 0.1f, 1.0f};
@@ -97,6 +102,10 @@ class Framebuffer {
   void bind();
   /// Resolve and read back as an Image (row 0 at the top).
   Image read();
+  /// Resolve and copy the whole target into framebuffer `target` (0 = the window) with its
+  /// lower-left corner at (x, y). \pre `target` is single-sampled (GL forbids blitting into
+  /// a multisampled framebuffer)
+  void blit_to(unsigned target, int x, int y);
   int width() const { return w_; }
   int height() const { return h_; }
 
@@ -117,6 +126,12 @@ class Renderer {
   /// shading). The complex must outlive the renderer or the next set_mesh.
   void set_mesh(const SimplicialComplex& c);
   bool has_mesh() const;
+  /// Triangle budget of the interaction level of detail (DrawOptions::reduced); rebuilds the
+  /// decimated index buffer of the current mesh. 0 = no decimation.
+  void set_triangle_budget(size_t triangles);
+  size_t triangle_budget() const;
+  /// Triangles drawn for the surface with / without DrawOptions::reduced (K = 3: 4 per tet).
+  size_t drawn_triangles(bool reduced) const;
   /// Path families (replaces the previous set).
   void set_paths(const std::vector<Polyline>& paths);
   /// The walker's trail (small; re-uploaded when it changes).
@@ -152,6 +167,15 @@ class Renderer {
   Vec center_;
   double radius_ = 1.0;
 };
+
+/// Default interaction budget: on Mesa llvmpipe (software GL) 100k triangles take ~0.1 s a
+/// frame at 1280×800, 20k keep walking interactive (see docs/BENCHMARKS.md).
+inline constexpr size_t kDefaultTriangleBudget = 20000;
+
+/// True when the current GL context is a software rasterizer (Mesa llvmpipe / softpipe /
+/// swrast), where the viewer turns MSAA off and relies on the level of detail.
+/// \pre a current GL context
+bool software_gl();
 
 /// Blue (near) → white → red (far) colour of a 4D depth t in [0,1], as in Figures 9–10.
 Rgba depth_colormap(double t);

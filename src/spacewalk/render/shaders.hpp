@@ -94,6 +94,7 @@ uniform int uDepthColor;
 uniform int uVertexColor;
 uniform int uSimplexColor;
 uniform int uPrimDiv;
+uniform int uPrimStride;  // decimated index buffer: simplex = (primitive / div) * stride
 uniform samplerBuffer uSimplexColors;
 uniform vec4 uColor;
 uniform float uOpacity;
@@ -106,7 +107,7 @@ void main() {
   n = dot(n, n) > 1e-30 ? normalize(n) : vec3(0.0, 0.0, 1.0);
   vec4 base = uColor;
   if (uVertexColor == 1) base = vColor;
-  if (uSimplexColor == 1) base = texelFetch(uSimplexColors, gl_PrimitiveID / uPrimDiv);
+  if (uSimplexColor == 1) base = texelFetch(uSimplexColors, (gl_PrimitiveID / uPrimDiv) * uPrimStride);
   if (uDepthColor == 1)
     base.rgb = depth_colormap((vDepth - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20));
   vec3 to_eye = normalize(-vEye);

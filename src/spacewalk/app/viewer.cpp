@@ -540,7 +540,7 @@ struct Viewer {
     win->swap();
     ++frames;
     ++total_frames;
-    reduced_frames += reduced_now;
+    reduced_frames += reduced_now && renderer->drawn_triangles(true) < renderer->drawn_triangles(false);
     if (opts.exit_after >= 0 && frames >= opts.exit_after && !in_script) quit = true;
   }
 };
@@ -603,6 +603,8 @@ int run_viewer(const ViewerOptions& opts) {
   glGetIntegerv(GL_SAMPLES, &win_samples);
   v.cache_inset = win_samples == 0;
   v.renderer = std::make_unique<render::Renderer>();
+  if (const char* b = std::getenv("SPACEWALK_TRIANGLE_BUDGET"))  // 0 = never decimate
+    v.renderer->set_triangle_budget(size_t(std::max(0L, std::atol(b))));
   g_viewer = &v;
   struct Reset {
     ~Reset() { g_viewer = nullptr; }
@@ -651,7 +653,10 @@ int run_viewer(const ViewerOptions& opts) {
           v.screenshot(f, v.session->settings.ui);
           v.frame();
         },
-        [&] { v.frame(); });
+        [&] {
+          v.touched();  // scripted steps are input: they get the interactive frame budget
+          v.frame();
+        });
   }
   v.in_script = false;
   v.frames = 0;

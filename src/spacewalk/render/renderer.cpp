@@ -199,6 +199,13 @@ struct Renderer::Impl {
   int lod_stride = 1;
   size_t budget = kDefaultTriangleBudget;
   void build_lod();
+  // 3-manifolds near the walker: tetrahedra whose bounding sphere reaches into the fade
+  // radius, selected on the CPU per frame (O(T·N)), so the faded-out ones cost no fill.
+  std::vector<double> tet_center, tet_radius;  // N per tet, 1 per tet (relative to mesh centre)
+  GLuint near_ebo = 0;
+  GLsizei near_count = 0;
+  std::vector<GLuint> near_idx;
+  void select_near(const ViewFrame& f, const Vec& center, double fade);
   bool vertex_colors = false, simplex_colors = false, tangents = false;
   std::vector<double> tangent_ambient;  // CPU path: 2 × N per vertex
   // lines
@@ -235,7 +242,7 @@ Renderer::~Renderer() {
   auto& m = *impl_;
   GLuint bufs[] = {m.pos_vbo, m.tan_vbo, m.col_vbo, m.tri_ebo, m.edge_ebo, m.simplex_tbo, m.ovbo,
                    m.paths.vbo, m.paths.cbo, m.paths.ebo, m.trail.vbo, m.trail.cbo, m.trail.ebo,
-                   m.lod_ebo};
+                   m.lod_ebo, m.near_ebo};
   glDeleteBuffers(GLsizei(std::size(bufs)), bufs);
   GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao};
   glDeleteVertexArrays(4, vaos);
@@ -279,6 +286,29 @@ void Renderer::Impl::build_lod() {
   glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
   lod_count = GLsizei(idx.size());
   lod_stride = int(k);
+}
+
+void Renderer::Impl::select_near(const ViewFrame& f, const Vec& center, double fade) {
+  // View distance in the shader: |rows 0..3 of R (V − P)|; for a point x of a tet with centre c
+  // and radius r it is >= |R4 (c − P)| − r, so a tet is drawn when that bound is below fade.
+  const int rows = std::min(4, N);
+  const Mat r4 = f.rotation.topRows(rows);
+  const Vec p = f.origin - center;
+  const Index nt = mesh->num_simplices();
+  near_idx.clear();
+  const int fv[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (Index t = 0; t < nt; ++t) {
+    const Eigen::Map<const Vec> c(&tet_center[size_t(t) * N], N);
+    if ((r4 * (c - p)).norm() - tet_radius[size_t(t)] >= fade) continue;
+    auto tv = mesh->simplex(t);
+    for (auto& face : fv)
+      for (int i : face) near_idx.push_back(GLuint(tv[i]));
+  }
+  if (!near_ebo) glGenBuffers(1, &near_ebo);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, near_ebo);
+  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(near_idx.size() * 4), near_idx.data(), GL_STREAM_DRAW);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+  near_count = GLsizei(near_idx.size());
 }
 
 void Renderer::set_triangle_budget(size_t triangles) {
@@ -369,6 +399,23 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(tris.size() * 4), tris.data(), GL_STATIC_DRAW);
   m.tri_count = GLsizei(tris.size());
   m.build_lod();
+  m.tet_center.clear();
+  m.tet_radius.clear();
+  if (m.K == 3) {
+    m.tet_center.resize(size_t(ns) * m.N);
+    m.tet_radius.resize(size_t(ns));
+    for (Index t = 0; t < ns; ++t) {
+      auto tv = c.simplex(t);
+      Vec cc = Vec::Zero(m.N);
+      for (int i = 0; i < 4; ++i) cc += c.position(tv[i]);
+      cc /= 4.0;
+      double rr = 0;
+      for (int i = 0; i < 4; ++i) rr = std::max(rr, (c.position(tv[i]) - cc).norm());
+      cc -= center_;
+      std::copy(cc.data(), cc.data() + m.N, &m.tet_center[size_t(t) * m.N]);
+      m.tet_radius[size_t(t)] = rr;
+    }
+  }
   glBindVertexArray(m.vao);
   // Edges: the curve's segments in order (K=1, so segment s is at 2s), else unique edges.
   std::vector<GLuint> edges;
@@ -659,7 +706,11 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"), d.mesh_colors && m.vertex_colors ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"), d.mesh_colors && m.simplex_colors ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimDiv"), m.K == 3 ? 4 : 1);
-    const bool lod = d.reduced && m.lod_count > 0;
+    // Near-walker selection (K = 3 walking views) unless per-simplex colours need the
+    // primitive -> simplex map of the full or decimated buffers.
+    const bool near = m.K == 3 && d.near_radius > 0 && !m.simplex_colors && !m.cpu_path;
+    if (near) m.select_near(f, center_, double(d.near_radius) * radius_);
+    const bool lod = !near && d.reduced && m.lod_count > 0;
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimStride"), lod ? m.lod_stride : 1);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColors"), 0);
     glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
@@ -675,8 +726,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glPolygonOffset(1.0f, 2.0f);
     glDepthMask(translucent ? GL_FALSE : GL_TRUE);
     glBindVertexArray(m.vao);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lod ? m.lod_ebo : m.tri_ebo);
-    glDrawElements(GL_TRIANGLES, lod ? m.lod_count : m.tri_count, GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, near ? m.near_ebo : lod ? m.lod_ebo : m.tri_ebo);
+    glDrawElements(GL_TRIANGLES, near ? m.near_count : lod ? m.lod_count : m.tri_count, GL_UNSIGNED_INT, nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
     if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
       const GLsizei per = m.K == 3 ? 12 : 3;

@@ -41,6 +41,10 @@ constexpr double kFrameBudgetMs = 40.0;
 /// While the inset's content changes, redraw it at most this often (seconds); it is cached
 /// in an offscreen target and copied into each frame otherwise (single-sample windows only).
 constexpr double kInsetPeriod = 0.25;
+/// When even the decimated frame is over kFrameBudgetMs (fill-bound: e.g. the translucent
+/// tetrahedra right in front of the camera when walking a 3-manifold), the walking view is
+/// drawn at this fraction of the window's resolution while moving and scaled up.
+constexpr int kReducedScale = 2;
 
 struct Viewer {
   ViewerOptions opts;
@@ -73,9 +77,11 @@ struct Viewer {
   bool cache_inset = false;     ///< window is single-sampled: the inset can be blitted
   double last_input = -1e9;     ///< time of the last walking / dragging input
   std::unique_ptr<render::Framebuffer> inset_fb;
+  std::unique_ptr<render::Framebuffer> low_fb;  ///< reduced-resolution walking view
+  bool low_res = false;
   std::vector<double> inset_key;
   double inset_drawn_at = -1e9;
-  long inset_redraws = 0, total_frames = 0, reduced_frames = 0;
+  long inset_redraws = 0, total_frames = 0, reduced_frames = 0, low_res_frames = 0;
   bool reduced_now = false, inset_was_reduced_ = false;
 
   void touched() { last_input = glfwGetTime(); }
@@ -189,7 +195,21 @@ struct Viewer {
     auto d = session->walking_draw();
     reduced_now = want_reduced();
     d.reduced = reduced_now;
-    renderer->draw(session->walking_scene(), session->walking_view(), d, main, fw, fh);
+    // Hysteresis: go low-res when a reduced frame is over budget, back when well under it.
+    if (!reduced_now || !cache_inset) low_res = false;
+    else if (frame_ms > kFrameBudgetMs) low_res = true;
+    else if (frame_ms < 0.25 * kFrameBudgetMs) low_res = false;
+    if (low_res) {
+      const int lw = std::max(1, fw / kReducedScale), lh = std::max(1, fh / kReducedScale);
+      if (!low_fb || low_fb->width() != lw || low_fb->height() != lh)
+        low_fb = std::make_unique<render::Framebuffer>(lw, lh, 0);
+      low_fb->bind();
+      renderer->draw(session->walking_scene(), session->walking_view(), d, {0, 0, lw, lh}, lw, lh);
+      low_fb->blit_to(0, 0, 0, fw, fh);
+      glViewport(0, 0, fw, fh);
+    } else {
+      renderer->draw(session->walking_scene(), session->walking_view(), d, main, fw, fh);
+    }
     if (session->settings.inset && fw > 300 && fh > 200) {
       auto gd = session->global_draw();
       gd.reduced = reduced_now;
@@ -541,6 +561,7 @@ struct Viewer {
     ++frames;
     ++total_frames;
     reduced_frames += reduced_now && renderer->drawn_triangles(true) < renderer->drawn_triangles(false);
+    low_res_frames += low_res;
     if (opts.exit_after >= 0 && frames >= opts.exit_after && !in_script) quit = true;
   }
 };
@@ -637,9 +658,9 @@ int run_viewer(const ViewerOptions& opts) {
     double t0;
     ~Stats() {
       const double s = glfwGetTime() - t0;
-      std::fprintf(stderr, "spacewalk view: %ld frames in %.2f s (%.1f ms/frame), %ld decimated, inset drawn %ld times\n",
+      std::fprintf(stderr, "spacewalk view: %ld frames in %.2f s (%.1f ms/frame), %ld decimated, %ld half resolution, inset drawn %ld times\n",
                    v.total_frames, s, v.total_frames ? 1000.0 * s / double(v.total_frames) : 0.0, v.reduced_frames,
-                   v.inset_redraws);
+                   v.low_res_frames, v.inset_redraws);
     }
   } stats{v, t_start};
   v.in_script = true;

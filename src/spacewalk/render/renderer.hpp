@@ -106,6 +106,8 @@ class Framebuffer {
   /// lower-left corner at (x, y). \pre `target` is single-sampled (GL forbids blitting into
   /// a multisampled framebuffer)
   void blit_to(unsigned target, int x, int y);
+  /// The same, scaled (linear filtering) into the rectangle (x, y, w, h) of `target`.
+  void blit_to(unsigned target, int x, int y, int w, int h);
   int width() const { return w_; }
   int height() const { return h_; }
 

@@ -1,6 +1,7 @@
 // Walking 3-manifolds through the viewer's Session (3-DOF controller, walk/volume.hpp) and
 // drawing the walk headless: the frame invariant of the volume walker — rows x, y, z span the
 // current tetrahedron — is the oracle, plus object pixels in the render.
+#include <spacewalk/app/controls.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/context.hpp>
@@ -10,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -234,4 +237,18 @@ TEST(RenderLod, DecimatedDrawMeetsTheBudgetAndKeepsSimplexColours) {
   // Under budget: nothing to decimate, the reduced draw is the full one.
   r.set_triangle_budget(ns);
   EXPECT_EQ(r.drawn_triangles(true), ns);
+}
+
+// docs/user-guide.md's controls table is a copy of app/controls.hpp (the help overlay).
+TEST(RenderDocs, UserGuideControlsTableMatchesControlsHpp) {
+  const fs::path guide = fs::path(SPACEWALK_TEST_DIR) / ".." / "docs" / "user-guide.md";
+  std::ifstream in(guide);
+  ASSERT_TRUE(in) << guide;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  for (const auto& c : app::kControls) {
+    const std::string row = std::string("| ") + c.keys + " | " + c.action + " |";
+    EXPECT_NE(text.find(row), std::string::npos) << "missing in the user guide: " << row;
+  }
 }

@@ -99,6 +99,30 @@ TEST(Viewer, ScriptedSessionUnderXvfbWalksTogglesAndWritesScreenshots) {
   EXPECT_LT(dark_fraction(noui, 15, 40, 300, 200), 0.1) << "no UI panel";
 }
 
+// §2, Figure 1: a walked curve also shows its 1D-screen scanline strip along the bottom: the
+// walker's segment (yellow) and the interest point (red) at its centre, nearby segments in blue.
+TEST(Viewer, CurveShowsTheOneDimensionalScanline) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  fs::path d = dir();
+  fs::remove(d / "curve.png");
+  std::ofstream(d / "curve.txt") << "anim 0\nwalk 0 0.5 5\nscreenshot " << (d / "curve.png").string() << "\n";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " + bin() + " view torus-knot --script " +
+                          (d / "curve.txt").string() + " --exit-after 2 --width 800 --height 600 2>" +
+                          (d / "curve.log").string();
+  ASSERT_EQ(run(cmd), 0) << "viewer failed; log in " << (d / "curve.log");
+  Image img = sw::render::read_png(d / "curve.png");
+  const int y = img.height - 23;  // middle of the strip (26 px high, 10 px above the bottom)
+  int yellow = 0, blue = 0;
+  for (int x = 0; x < img.width; ++x) {
+    auto p = img.pixel(x, y);
+    const bool is_yellow = p[0] > 200 && p[1] > 170 && p[2] < 90;
+    yellow += is_yellow && std::abs(x - img.width / 2) <= 12;
+    blue += p[2] > 150 && p[0] < p[2] && !is_yellow;
+  }
+  EXPECT_GT(yellow, 0) << "the walker's segment sits at the centre of the scanline";
+  EXPECT_GT(blue, 20) << "neighbouring segments projected on the scanline";
+}
+
 TEST(Viewer, WithoutADisplayExplainsAndPointsToRender) {
   fs::path d = dir();
   const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin() + " view torus 2>" + (d / "nodisplay.log").string());

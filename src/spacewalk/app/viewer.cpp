@@ -74,6 +74,7 @@ struct Viewer {
   double last_time = 0, frame_ms = 0;
   // frame budget / level of detail
   bool software = false;        ///< Mesa llvmpipe & co: no MSAA, decimate while interacting
+  double strip_half_width = 0;  ///< scanline strip scale (mesh units), set on first use
   bool cache_inset = false;     ///< window is single-sampled: the inset can be blitted
   double last_input = -1e9;     ///< time of the last walking / dragging input
   std::unique_ptr<render::Framebuffer> inset_fb;
@@ -240,6 +241,56 @@ struct Viewer {
     }
   }
 
+  // §2, Figure 1: a curve walked on a 1D screen. The strip shows what a single scanline sees:
+  // every segment projected on the screen line (view row x), the interest point at the centre,
+  // the current segment in yellow, other segments fading with their distance r = sqrt(y² + z²)
+  // from the line (the "tube" y² + z² = r² of §5 through which the curve is pulled).
+  void scanline_strip() {
+    const SimplicialComplex& m = session->mesh();
+    if (m.simplex_dimension() != 1 || m.num_simplices() == 0) return;
+    if (strip_half_width <= 0) {
+      Vec lo = m.position(0), hi = lo;
+      for (Index v = 1; v < m.num_vertices(); ++v) {
+        lo = lo.cwiseMin(m.position(v));
+        hi = hi.cwiseMax(m.position(v));
+      }
+      strip_half_width = std::max(0.5 * (hi - lo).norm(), 1e-12);
+    }
+    const render::SceneState scene = session->walking_scene();
+    const ViewFrame& f = scene.frame;
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    const float x0 = size.x * 0.08f, x1 = size.x * 0.92f, y1 = size.y - 10.0f, y0 = y1 - 26.0f;
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    dl->AddRectFilled({x0, y0}, {x1, y1}, IM_COL32(20, 20, 28, 220));
+    const double scale = (x1 - x0) * 0.5 / strip_half_width;
+    const float xc = 0.5f * (x0 + x1);
+    auto view = [&](Index v) { return f.rotation * (m.position(v) - f.origin); };
+    for (Index s = 0; s < m.num_simplices(); ++s) {
+      auto sv = m.simplex(s);
+      const Vec a = view(sv[0]), b = view(sv[1]);
+      const double r = 0.5 * (std::hypot(a[1], a.size() > 2 ? a[2] : 0.0) +
+                              std::hypot(b[1], b.size() > 2 ? b[2] : 0.0));
+      const float fade = float(std::exp(-r / (0.05 * strip_half_width)));
+      if (fade < 0.02f || s == scene.face) continue;
+      float xa = xc + float(a[0] * scale), xb = xc + float(b[0] * scale);
+      if (xa > xb) std::swap(xa, xb);
+      if (xb < x0 || xa > x1) continue;
+      xa = std::max(xa, x0), xb = std::min(xb, x1);
+      dl->AddRectFilled({xa, y0 + 5}, {std::max(xb, xa + 1.0f), y1 - 5},
+                        IM_COL32(140, 190, 255, int(20 + 220 * fade)));
+    }
+    if (scene.face >= 0 && scene.face < m.num_simplices()) {  // the walker's segment, on top
+      auto sv = m.simplex(scene.face);
+      float xa = xc + float(view(sv[0])[0] * scale), xb = xc + float(view(sv[1])[0] * scale);
+      if (xa > xb) std::swap(xa, xb);
+      xa = std::clamp(xa, x0, x1), xb = std::clamp(xb, x0, x1);
+      dl->AddRectFilled({std::min(xa, xc - 2), y0 + 2}, {std::max(xb, xc + 2), y1 - 2},
+                        IM_COL32(255, 220, 40, 255));
+    }
+    dl->AddLine({xc, y0 - 3}, {xc, y1 + 3}, IM_COL32(230, 40, 40, 255), 2.0f);
+    dl->AddText({x0, y0 - 16}, IM_COL32(220, 220, 220, 255), "1D screen (scanline, Sec. 2)");
+  }
+
   void panels() {
     Session& s = *session;
     Settings& st = s.settings;
@@ -348,6 +399,7 @@ struct Viewer {
   void open(const std::string& spec) {
     try {
       session->open(spec);
+      strip_half_width = 0;
       say("opened " + spec);
     } catch (const Error& e) {
       say(e.what());
@@ -549,6 +601,7 @@ struct Viewer {
       draw_scene(fw, fh);
       capture(false);
       if (session->settings.ui) panels();
+      scanline_strip();
     }
     ImGui::Render();
     if (fw > 0 && fh > 0) {

@@ -6,6 +6,7 @@
 #include <spacewalk/shapes/params.hpp>
 #include <spacewalk/shapes/subdivide.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace sw::shapes::gen {
@@ -56,5 +57,11 @@ std::vector<Index> antipodal_half(const std::vector<Index>& faces, const std::ve
 
 /// The unit-sphere point over a barycentric combination of icosahedron vertices.
 Vec3 sphere_point(const std::vector<Vec3>& ico, Barycentric b);
+
+/// RP² as the image of an even map of the unit sphere (f(−x) = f(x)): the icosahedron's
+/// antipodal half, subdivided `res` times with antipodes identified, each vertex placed at
+/// map(unit sphere point) in R^N. Used by `boy` (R^3) and `projective-plane` (R^4).
+MeshData antipodal_sphere_image(const Params& p, int N,
+                                const std::function<void(const Vec3&, double*)>& map);
 
 }  // namespace sw::shapes::gen

@@ -178,21 +178,26 @@ MeshData klein_figure8(const Params& p) {
                       });
 }
 
-MeshData boy(const Params& p) {
+MeshData antipodal_sphere_image(const Params& p, int N,
+                                const std::function<void(const Vec3&, double*)>& map) {
   const int k = p.res(1, {1})[0];
   p.check_budget(10.0 * k * k);
   std::vector<Vec3> ico;
   std::vector<Index> faces, anti;
   icosahedron(ico, faces, anti);
   SubdivisionInput in;
-  in.K = 2, in.N = 3, in.level = k;
+  in.K = 2, in.N = N, in.level = k;
   in.simplices = antipodal_half(faces, anti);
   in.identify = [&](Index v) { return anti[v]; };
-  in.position = [&](Barycentric b, double* o) {
-    const Vec3 q = boy_point(sphere_point(ico, b));
-    o[0] = q.x(), o[1] = q.y(), o[2] = q.z();
-  };
+  in.position = [&](Barycentric b, double* o) { map(sphere_point(ico, b), o); };
   return edgewise_subdivide(in);
+}
+
+MeshData boy(const Params& p) {
+  return antipodal_sphere_image(p, 3, [](const Vec3& x, double* o) {
+    const Vec3 q = boy_point(x);
+    o[0] = q.x(), o[1] = q.y(), o[2] = q.z();
+  });
 }
 
 MeshData mobius(const Params& p) {

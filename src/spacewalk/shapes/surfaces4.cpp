@@ -57,20 +57,10 @@ MeshData klein_bottle(const Params& p) {
 }
 
 MeshData projective_plane(const Params& p) {
-  const int k = p.res(1, {1})[0];
-  p.check_budget(10.0 * k * k);
-  std::vector<Vec3> ico;
-  std::vector<Index> faces, anti;
-  icosahedron(ico, faces, anti);
-  SubdivisionInput in;
-  in.K = 2, in.N = 4, in.level = k;
-  in.simplices = antipodal_half(faces, anti);
-  in.identify = [&](Index v) { return anti[v]; };
-  in.position = [&](Barycentric b, double* o) {
-    const Vec4 q = projective_plane_point(sphere_point(ico, b));
+  return antipodal_sphere_image(p, 4, [](const Vec3& x, double* o) {
+    const Vec4 q = projective_plane_point(x);
     for (int i = 0; i < 4; ++i) o[i] = q[i];
-  };
-  return edgewise_subdivide(in);
+  });
 }
 
 MeshData spun_trefoil(const Params& p) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <optional>
 
@@ -298,7 +299,9 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
         for (auto& p : e.props) {
           if (p.is_list) {
             double n = src.get(p.count_type, "list count");
-            if (n < 0) src.fail("negative list count");
+            // A float count (or a huge one) must not reach the integer cast: that is UB.
+            if (!(n >= 0) || n > double(std::numeric_limits<int>::max()))
+              src.fail("list count out of range");
             for (long long j = 0; j < (long long)n; ++j) src.get(p.type, "list item");
           } else {
             src.get(p.type, "property");

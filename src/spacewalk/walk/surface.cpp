@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/tolerances.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
@@ -31,18 +32,27 @@ inline Vec2 rotate2(const Vec2& v, double a) {
 }
 }  // namespace
 
+namespace {
+/// Local index of global vertex v in face g (or -1).
+inline int local_of(const SimplicialComplex& m, Index g, Index v) {
+  const auto s = m.simplex(g);
+  return s[0] == v ? 0 : s[1] == v ? 1 : s[2] == v ? 2 : -1;
+}
+}  // namespace
+
 WalkMesh::WalkMesh(const SimplicialComplex& mesh) : mesh_(&mesh) {
   if (mesh.simplex_dimension() != 2) throw MeshError("walk: the surface walker needs a triangle mesh (K = 2)");
   const int n = mesh.ambient_dimension();
   const Index nf = mesh.num_simplices();
-  layout_.resize(size_t(nf));
+  // 40 MB at 1M faces: huge pages before the first touch (page faults, TLB; core/memory.hpp).
+  rec_ = make_huge_vector(size_t(nf), Record{});
   for (Index f = 0; f < nf; ++f) {
     const auto s = mesh.simplex(f);
     const Eigen::Map<const Vec> v0(mesh.position_ptr(s[0]), n), v1(mesh.position_ptr(s[1]), n),
         v2(mesh.position_ptr(s[2]), n);
     const Vec e1 = v1 - v0, e2 = v2 - v0;
     const double l = e1.norm();
-    L& o = layout_[size_t(f)];
+    Record& o = rec_[size_t(f)];
     o.l = l;
     if (!(l > 0)) {
       o.x2 = 0;
@@ -54,6 +64,23 @@ WalkMesh::WalkMesh(const SimplicialComplex& mesh) : mesh_(&mesh) {
     const double h = std::max({l, e2.norm(), (v2 - v1).norm()});
     if (!(o.y2 * l > tol::kDegenerate * h * h) || !std::isfinite(o.y2)) o.y2 = 0;  // degenerate
   }
+  // The crossing table: which neighbour a plain crossing enters and how its vertices line up
+  // (replaces two local_of scans of the neighbour's simplex per crossing).
+  for (Index f = 0; f < nf; ++f) {
+    Record& o = rec_[size_t(f)];
+    const auto s = mesh.simplex(f);
+    for (int i = 0; i < 3; ++i) {
+      o.next[i] = -1;
+      o.across[i] = 0;
+      const Index g = mesh.neighbor(f, i);
+      if (g < 0 || degenerate(g) || degenerate(f)) continue;
+      const int j = mesh.neighbor_facet(f, i);
+      const int ja = local_of(mesh, g, s[(i + 1) % 3]), kb = local_of(mesh, g, s[(i + 2) % 3]);
+      if (j < 0 || j > 2 || ja < 0 || kb < 0 || ja == j || kb == j || ja == kb) continue;
+      o.next[i] = g;
+      o.across[i] = std::uint8_t(j | (ja == (j + 1) % 3 ? 4 : 0));
+    }
+  }
 }
 
 Mat WalkMesh::face_basis(Index f) const {
@@ -61,7 +88,7 @@ Mat WalkMesh::face_basis(Index f) const {
   const auto s = mesh_->simplex(f);
   const Eigen::Map<const Vec> v0(mesh_->position_ptr(s[0]), n), v1(mesh_->position_ptr(s[1]), n),
       v2(mesh_->position_ptr(s[2]), n);
-  const L& l = layout_[size_t(f)];
+  const Record& l = rec_[size_t(f)];
   Mat b(n, 2);
   b.col(0) = (v1 - v0) / l.l;
   b.col(1) = (v2 - v0 - l.x2 * b.col(0)) / l.y2;
@@ -82,12 +109,12 @@ Vec WalkMesh::point(const SurfacePoint& p) const {
 }
 
 Vec2 WalkMesh::layout_point(Index f, const Vec3& b) const {
-  const L& l = layout_[size_t(f)];
+  const Record& l = rec_[size_t(f)];
   return {b[1] * l.l + b[2] * l.x2, b[2] * l.y2};
 }
 
 Vec3 WalkMesh::bary_direction(Index f, const Vec2& d) const {
-  const L& l = layout_[size_t(f)];
+  const Record& l = rec_[size_t(f)];
   const double db2 = d.y() / l.y2;
   const double db1 = (d.x() - db2 * l.x2) / l.l;
   return {-db1 - db2, db1, db2};
@@ -168,12 +195,6 @@ SurfacePoint nearest_point(const WalkMesh& wm, const Vec& x) {
 }
 
 namespace {
-
-/// Local index of global vertex v in face g (or -1).
-inline int local_of(const SimplicialComplex& m, Index g, Index v) {
-  const auto s = m.simplex(g);
-  return s[0] == v ? 0 : s[1] == v ? 1 : s[2] == v ? 2 : -1;
-}
 
 /// The 2D transition through edge i of f into face g (edge opposite local j of g): the
 /// direction's components along the shared edge and across it are kept (the unfolding of
@@ -390,8 +411,107 @@ inline void renormalize(Vec3& b) {
 
 }  // namespace
 
-void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& opt,
-          WalkObserver* obs, WalkStats& stats) {
+namespace {
+
+constexpr int kNext3[3] = {1, 2, 0}, kPrev3[3] = {2, 0, 1};
+
+/// The common crossing, without observer (issue 6): manifold interior edge, non-degenerate
+/// neighbour, no vertex within tol::kVertexHit, not the last segment. `entry` is the local
+/// edge of st.at.face the walk has just come in through (its barycentric is 0; the other two
+/// are >= tol::kVertexHit). Runs crossings until one is not of that kind and returns with the
+/// state at the start of that segment, untouched, for the general code to handle; the
+/// decisions are the general code's (same exit edge, same vertex test) with round-off only
+/// in the last bits. Per crossing:
+///  - barycentric derivative scaled by l·y2 (no division): db_2 = d_y l, db_1 = d_x y2 − d_y x2;
+///  - exit edge among the two other edges by one cross-multiplied comparison, one division;
+///  - direction (and reference) mapped through the shared edge with unnormalised edge
+///    vectors of both layouts and one division by |F|², corrected to unit length by a
+///    Newton step (1.5 − |d|²/2) instead of a sqrt;
+///  - barycentrics renormalised by the first-order factor 2 − (b_j + b_k) (their sum is
+///    1 up to round-off), the neighbour's local order from Record::across.
+/// \return the number of crossings made
+long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, double& remaining,
+                   WalkStats& stats, long long crossing_limit) {
+  const WalkMesh::Record* r = recs + st.at.face;
+  double b[3] = {st.at.bary[0], st.at.bary[1], st.at.bary[2]};
+  double dx = st.direction.x(), dy = st.direction.y();
+  double rx = st.reference.x(), ry = st.reference.y();
+  double rem = remaining, walked = stats.walked;
+  const long long n0 = stats.crossings;
+  long long n = n0;
+  int e = entry;
+  for (;;) {
+    const int a = kNext3[e], c = kPrev3[e];
+    // The next face is one of these two: start loading both while this one computes.
+    __builtin_prefetch(recs + std::max(r->next[a], 0));
+    __builtin_prefetch(recs + std::max(r->next[c], 0));
+    const double l = r->l, x2 = r->x2, y2 = r->y2;
+    double db[3];
+    db[2] = dy * l;
+    db[1] = dx * y2 - dy * x2;
+    db[0] = -(db[1] + db[2]);
+    if (db[e] < 0) break;  // heading back out through the entry edge (grazing): general code
+    // Exit edge: the smaller of b_a/(−db_a), b_c/(−db_c) over those with db < 0 (b_a, b_c > 0;
+    // at least one db is < 0 since they sum to 0 and db_e >= 0).
+    const int x = b[a] * -db[c] < b[c] * -db[a] ? a : c;
+    const double tp = b[x] / -db[x];
+    const double t = tp * (l * y2);  // arc length (|d| = 1)
+    if (!(t > 0) || !(t < rem)) break;  // last segment, zero length, or not finite
+    const int j = kNext3[x], k = kPrev3[x];
+    double bj = b[j] + tp * db[j], bk = b[k] + tp * db[k];
+    if (!(std::min(bj, bk) >= tol::kVertexHit)) break;  // vertex hit: straightest rule
+    const Index g = r->next[x];
+    if (g < 0 || n + 1 >= crossing_limit) break;
+    const double corr = 2 - (bj + bk);
+    bj *= corr;
+    bk *= corr;
+    const std::uint8_t tr = r->across[x];
+    const int gj = tr & 3;
+    const WalkMesh::Record* q = recs + g;
+    // F: edge x of f run from local j to k; G: edge gj of g run from local gj+1 to gj+2
+    // (both counter-clockwise in their layouts). The map keeps the components along the
+    // edge and across it (EdgeMap): d' = (d·F) E_g + (d·N_f) N_g over |F|², with
+    // N_f = F turned clockwise (outward), N_g = G turned counter-clockwise (inward) and
+    // E_g = ±G, the same edge direction as F (sign from Record::across bit 2).
+    const double fx[3] = {x2 - l, -x2, l}, fy[3] = {y2, -y2, 0};
+    const double gx[3] = {q->x2 - q->l, -q->x2, q->l}, gy[3] = {q->y2, -q->y2, 0};
+    const double Fx = fx[x], Fy = fy[x];
+    const double sg = (tr & 4) ? 1.0 : -1.0;
+    const double Gx = gx[gj], Gy = gy[gj];
+    const double inv = 1.0 / (Fx * Fx + Fy * Fy);
+    const double kd = inv * (1.5 - 0.5 * (dx * dx + dy * dy));
+    const double kr = inv * (1.5 - 0.5 * (rx * rx + ry * ry));
+    const double da = (dx * Fx + dy * Fy) * sg, dn = dx * Fy - dy * Fx;
+    const double ra = (rx * Fx + ry * Fy) * sg, rn = rx * Fy - ry * Fx;
+    dx = (da * Gx - dn * Gy) * kd;
+    dy = (da * Gy + dn * Gx) * kd;
+    rx = (ra * Gx - rn * Gy) * kr;
+    ry = (ra * Gy + rn * Gx) * kr;
+    const int ja = (tr & 4) ? kNext3[gj] : kPrev3[gj];
+    b[gj] = 0;
+    b[ja] = bj;
+    b[3 - gj - ja] = bk;
+    rem -= t;
+    walked += t;
+    ++n;
+    r = q;
+    e = gj;
+  }
+  st.at.face = Index(r - recs);
+  st.at.bary = Vec3(b[0], b[1], b[2]);
+  st.direction = Vec2(dx, dy);
+  st.reference = Vec2(rx, ry);
+  remaining = rem;
+  stats.walked = walked;
+  stats.crossings = n;
+  return n - n0;
+}
+
+/// The walk loop. kFast (no observer): plain crossings go through fast_run; everything
+/// else, and every walk with an observer, runs the general code below unchanged.
+template <bool kFast>
+void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& opt,
+               WalkObserver* obs, WalkStats& stats) {
   const SimplicialComplex& m = wm.mesh();
   stats.stopped = StopReason::length;
   if (!(length >= 0) || !std::isfinite(length)) throw ArgumentError("walk length must be finite and >= 0");
@@ -408,7 +528,13 @@ void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& o
   double remaining = length;
   int zero_run = 0;
   const long long crossing_limit = stats.crossings + opt.max_crossings;
+  int entry = -1;  // local edge of st.at.face the walk just came in through (fast path)
+  (void)entry;
   for (;;) {
+    if constexpr (kFast) {
+      if (entry >= 0 && fast_run(wm.records(), st, entry, remaining, stats, crossing_limit) > 0) zero_run = 0;
+      entry = -1;
+    }
     const Index f = st.at.face;
     if (remaining <= 0) {
       if (obs) obs->reached(st.at);
@@ -502,6 +628,7 @@ void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& o
     st.reference = em.map(st.reference).normalized();
     st.at.face = g;
     st.at.bary = nb;
+    entry = gj;
     ++stats.crossings;
     if (obs) obs->crossed(f, bi, g, gj, nb);
     if (stats.crossings >= crossing_limit) {
@@ -509,6 +636,16 @@ void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& o
       return;
     }
   }
+}
+
+}  // namespace
+
+void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& opt,
+          WalkObserver* obs, WalkStats& stats) {
+  if (obs)
+    walk_impl<false>(wm, st, length, opt, obs, stats);
+  else
+    walk_impl<true>(wm, st, length, opt, nullptr, stats);
 }
 
 }  // namespace sw::walk

@@ -46,12 +46,31 @@ enum class NonManifoldPolicy { least_bend, stop };
 /// angle between them): it slides along the edge instead of crossing it at its start.
 inline constexpr double kAlongEdge = 1e-13;
 
-/// Per-mesh precomputation: the intrinsic 2D layout of every face (24 bytes per face) over
-/// the SimplicialComplex's connectivity. Layout of face (v0, v1, v2): v0 = (0,0),
-/// v1 = (l, 0), v2 = (x2, y2) with y2 > 0. The ambient basis of a face is e_x = (v1−v0)/l,
-/// e_y = (v2 − v0 − x2 e_x)/y2 (computed on demand).
+/// Per-mesh precomputation: the intrinsic 2D layout of every face over the SimplicialComplex's
+/// connectivity, packed with what a plain edge crossing reads into one 40-byte record per
+/// face (issue 6). Layout of face (v0, v1, v2): v0 = (0,0), v1 = (l, 0), v2 = (x2, y2) with
+/// y2 > 0. The ambient basis of a face is e_x = (v1−v0)/l, e_y = (v2 − v0 − x2 e_x)/y2
+/// (computed on demand).
 class WalkMesh {
  public:
+  /// What the walk's inner loop reads for one face: its layout, and per edge i (opposite
+  /// local vertex i) the neighbour across it and how the neighbour's vertices line up, so a
+  /// crossing touches no other array (no `simplex()` scans, no adjacency lookups).
+  struct Record {
+    double l, x2, y2;  ///< the layout (see above); y2 = 0 marks a degenerate face
+    /// Neighbour across edge i when a plain crossing can enter it (manifold interior edge,
+    /// non-degenerate neighbour), else −1 (boundary, non-manifold, degenerate: the walk's
+    /// general code decides).
+    Index next[3];
+    /// Bits 0–1: neighbor_facet(f, i) (the edge's local index j in the neighbour). Bit 2 set
+    /// when local (i+1)%3 of this face is local (j+1)%3 of the neighbour, i.e. the two
+    /// layouts run the shared edge the same way round: the edge map is a reflection
+    /// (non-orientable surface, or inconsistently oriented input).
+    std::uint8_t across[3];
+    std::uint8_t unused = 0;
+  };
+  static_assert(sizeof(Record) == 40, "one record per face, 40 bytes (issue 6 memory budget)");
+
   /// \param mesh  a surface; must outlive the WalkMesh
   /// \throw MeshError if mesh.simplex_dimension() != 2
   explicit WalkMesh(const SimplicialComplex& mesh);
@@ -62,11 +81,15 @@ class WalkMesh {
 
   /// Layout position of local vertex i of face f.
   Vec2 layout(Index f, int i) const {
-    const L& l = layout_[size_t(f)];
+    const Record& l = rec_[size_t(f)];
     return i == 0 ? Vec2(0, 0) : i == 1 ? Vec2(l.l, 0) : Vec2(l.x2, l.y2);
   }
   /// True when the face has (relative) zero area: walks entering it stop as `degenerate`.
-  bool degenerate(Index f) const { return layout_[size_t(f)].y2 <= 0; }
+  bool degenerate(Index f) const { return rec_[size_t(f)].y2 <= 0; }
+  /// The inner-loop record of face f.
+  const Record& record(Index f) const { return rec_[size_t(f)]; }
+  /// All records, indexed by face.
+  const Record* records() const { return rec_.data(); }
   /// Ambient orthonormal basis (N×2, columns e_x, e_y) of face f's layout.
   Mat face_basis(Index f) const;
   /// Ambient vector of a layout vector of face f (O(N)).
@@ -85,15 +108,12 @@ class WalkMesh {
   double corner_angle(Index f, int i) const;
   /// Unit outward normal (layout) of the edge opposite local vertex i.
   Vec2 edge_outward(Index f, int i) const;
-  /// Bytes used by the precomputation (layouts only; the complex is counted separately).
-  size_t memory_bytes() const { return layout_.capacity() * sizeof(L); }
+  /// Bytes used by the precomputation (the records; the complex is counted separately).
+  size_t memory_bytes() const { return rec_.capacity() * sizeof(Record); }
 
  private:
-  struct L {
-    double l, x2, y2;
-  };
   const SimplicialComplex* mesh_;
-  std::vector<L> layout_;
+  std::vector<Record> rec_;
 };
 
 /// The nearest point of the mesh to an ambient point (brute force over faces, O(F N)).

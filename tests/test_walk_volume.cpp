@@ -10,9 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -284,6 +286,83 @@ TEST(VolumeWalk, FlatThreeTorusInR6GeodesicsAreStraightInParameters) {
   }
   EXPECT_GT(bends, 100);
   EXPECT_GT(fifth, 100);
+}
+
+TEST(VolumeWalk, BuiltInFlatThreeTorusGeodesicsAreStraightInTheAngles) {
+  // The built-in shape itself: vertices (cos u1, sin u1, cos u2, sin u2, cos u3, sin u3)/√3 at
+  // u_i = 2π·a_i/n. Each coordinate plane carries a regular n-gon, so the complex is the
+  // product of three n-gons: intrinsically a cube grid of side c = 2 sin(π/n)/√3 even in
+  // floating point (a vertex's coordinates in plane i depend on a_i alone), and a geodesic is
+  // a straight line in u. A point's u_i is read off its projection to plane i, which lies on
+  // the chord [P_a, P_a+1]: u_i = 2π (a + |q − P_a| / c) / n.
+  //
+  // Oracle bounds: on the default grid (16) and every grid from 8 up, the figure —
+  // ≤ 1e-12 in the angles after 1000 crossings. On the coarsest grids (3–6 cubes around,
+  // bends of 120°–60° at every cube face, a few hundred tetrahedra whose round-off the path
+  // revisits) it is 1–3e-12; what holds on every grid is the floating-point floor: the
+  // deviation stays below 32 ε of the distance walked.
+  const double k = 1 / std::sqrt(3.0);
+  for (int n : {3, 4, 6, 8, 12, 16, 24}) {
+    const std::string spec = n == 16 ? std::string("flat-3-torus")  // the default grid
+                                     : "flat-3-torus:res=" + std::to_string(n) + "x" +
+                                           std::to_string(n) + "x" + std::to_string(n);
+    auto c = SimplicialComplex::build(shapes::make_shape(spec));
+    ASSERT_EQ(c.num_simplices(), 6 * n * n * n) << spec;
+    VolumeWalker w(c);
+    auto P = [&](int a) {
+      const double u = 2 * kPi * (((a % n) + n) % n) / n;
+      return Vec2(k * std::cos(u), k * std::sin(u));
+    };
+    const double side = (P(1) - P(0)).norm();
+    auto chord = [&](const Vec2& q) {  // the n-gon edge the projection q lies on
+      int best = 0;
+      double bd = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < n; ++a) {
+        const Vec2 A = P(a), B = P(a + 1);
+        const double t = std::clamp((q - A).dot(B - A) / (B - A).squaredNorm(), 0.0, 1.0);
+        const double d = (A + t * (B - A) - q).norm();
+        if (d < bd) bd = d, best = a;
+      }
+      return best;
+    };
+    auto grid_param = [&](const Vec& x, int i) {  // u_i in grid units (one step = 2π/n)
+      const Vec2 q(x(2 * i), x(2 * i + 1));
+      const int a = chord(q);
+      return a + (q - P(a)).norm() / side;
+    };
+    const Index t0 = 37;
+    const Vec4 b0(0.31, 0.27, 0.23, 0.19);
+    const Vec x0 = w.point(t0, b0);
+    // Irrational slopes in u: no exact edge or vertex hits.
+    const Vec3 slope = Vec3(1.0, std::sqrt(2.0), std::sqrt(3.0) - 0.5).normalized();
+    Vec dir(6);
+    for (int i = 0; i < 3; ++i) {
+      const Vec2 q(x0(2 * i), x0(2 * i + 1));
+      const int a = chord(q);
+      const Vec2 e = (P(a + 1) - P(a)).normalized();
+      dir(2 * i) = slope(i) * e.x(), dir(2 * i + 1) = slope(i) * e.y();
+    }
+    const double L = 500 * side;  // 500 grid steps, about 1050 crossings
+    auto r = w.walk({t0, b0, dir}, L);
+    ASSERT_EQ(r.stopped, VolumeStop::Length) << spec;
+    EXPECT_GE(r.crossings, 1000) << spec;
+    EXPECT_EQ(r.edge_hits + r.vertex_hits, 0) << spec;
+    double worst = 0, s = 0;
+    for (size_t j = 1; j < r.path.size(); ++j) {
+      s += (r.path[j] - r.path[j - 1]).norm();
+      for (int i = 0; i < 3; ++i) {
+        double e = grid_param(x0, i) + s * slope(i) / side - grid_param(r.path[j], i);
+        e -= n * std::round(e / n);
+        worst = std::max(worst, std::abs(e));
+      }
+    }
+    if (n >= 8) EXPECT_LT(worst * 2 * kPi / n, 1e-12) << spec << ", " << r.crossings << " crossings";
+    EXPECT_LT(worst * side / L, 32 * std::numeric_limits<double>::epsilon()) << spec;
+    // The speed in each coordinate plane is conserved (rotations act plane by plane).
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(std::hypot(r.end_direction(2 * i), r.end_direction(2 * i + 1)), slope(i), 1e-13)
+          << spec << ", plane " << i;
+  }
 }
 
 TEST(VolumeWalk, S3GeodesicsCloseUpWithShrinkingError) {

@@ -85,27 +85,45 @@ VolumeWalker::VolumeWalker(const SimplicialComplex& c) : c_(&c), N_(c.ambient_di
   basis_.assign(size_t(nt) * N_ * 3, 0.0);
   binv_.assign(size_t(nt) * 9, 0.0);
   degenerate_.assign(size_t(nt), 0);
-  Mat m(N_, 3);
+  using LMat = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  using LMat3 = Eigen::Matrix<long double, 3, 3>;
+  LMat m(N_, 3);
   for (Index t = 0; t < nt; ++t) {
     auto s = c.simplex(t);
-    const Vec v0 = c.position(s[0]);
-    double mean = 0;
+    const double* v0 = c.position_ptr(s[0]);
+    long double mean = 0;
     for (int j = 0; j < 3; ++j) {
-      m.col(j) = c.position(s[j + 1]) - v0;
+      const double* vj = c.position_ptr(s[j + 1]);
+      for (int a = 0; a < N_; ++a) m(a, j) = (long double)vj[a] - (long double)v0[a];
       mean += m.col(j).norm() / 3;
     }
-    Eigen::HouseholderQR<Mat> qr(m);
-    Mat q = qr.householderQ() * Mat::Identity(N_, 3);
-    Mat3 r = q.transpose() * m;
-    const double det = r.determinant();
+    // Modified Gram–Schmidt (twice) in extended precision, so the stored basis and barycentric
+    // map are correctly rounded. A double-precision QR leaves each tetrahedron a fixed error
+    // of a few ulps that a long walk revisits: on flat-3-torus the direction then drifted
+    // linearly (1e-14 per 1000 crossings, position error growing as L²); now it is round-off.
+    LMat q = m;
+    LMat3 r = LMat3::Zero();
+    for (int j = 0; j < 3; ++j) {
+      for (int pass = 0; pass < 2; ++pass)
+        for (int i = 0; i < j; ++i) {
+          const long double d = q.col(i).dot(q.col(j));
+          q.col(j) -= d * q.col(i);
+        }
+      const long double nn = q.col(j).norm();
+      if (nn > 0) q.col(j) /= nn;
+    }
+    r = q.transpose() * m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < i; ++j) r(i, j) = 0;
+    const long double det = r(0, 0) * r(1, 1) * r(2, 2);
     Eigen::Map<Mat> qb(&basis_[size_t(t) * N_ * 3], N_, 3);
-    qb = q;
+    qb = q.cast<double>();
     if (!(std::abs(det) > tol::kDegenerate * mean * mean * mean)) {
       degenerate_[t] = 1;
       continue;
     }
     Eigen::Map<Mat3> bi(&binv_[size_t(t) * 9]);
-    bi = r.inverse();
+    bi = LMat3(r.inverse()).cast<double>();
   }
 }
 
@@ -131,9 +149,18 @@ Vec VolumeWalker::outward_normal(Index t, int f) const {
   Eigen::Map<const Mat> q(&basis_[size_t(t) * N_ * 3], N_, 3);
   Eigen::Map<const Mat3> bi(&binv_[size_t(t) * 9]);
   // b_i = row (i−1) of bi applied to local coordinates: its gradient points inward.
-  Vec3 g = f == 0 ? Vec3(-(bi.row(0) + bi.row(1) + bi.row(2)).transpose())
-                  : Vec3(bi.row(f - 1).transpose());
-  return -(q * g.normalized());
+  // Extended precision for the same reason as the constructor: Â and B̂ of Eq. (1) are
+  // computed at every crossing, and a biased normal would bend straight lines.
+  using LVec3 = Eigen::Matrix<long double, 3, 1>;
+  LVec3 g;
+  for (int a = 0; a < 3; ++a)
+    g(a) = f == 0 ? -((long double)bi(0, a) + (long double)bi(1, a) + (long double)bi(2, a))
+                  : (long double)bi(f - 1, a);
+  g /= g.norm();
+  Vec n(N_);
+  for (int r = 0; r < N_; ++r)
+    n(r) = -double((long double)q(r, 0) * g(0) + (long double)q(r, 1) * g(1) + (long double)q(r, 2) * g(2));
+  return n;
 }
 
 VolumeState VolumeWalker::start(const VolumeStart& st) const {

@@ -11,6 +11,7 @@
 /// self-consistent compute_topology(), and the lossless .swc writer must read back exactly.
 /// Anything else — a crash, a sanitizer report, another exception type, an allocation
 /// beyond libFuzzer's -malloc_limit_mb — is a finding.
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -75,17 +76,20 @@ inline void check_topology(const SimplicialComplex& c, const TopologyInfo& t,
   if (t.boundary_facets != c.num_boundary_facets()) fail(who + ": boundary facet count differs");
   if (t.nonmanifold_facets != c.num_nonmanifold_facets())
     fail(who + ": non-manifold count differs");
-  if (t.manifold != (t.nonmanifold_facets == 0)) fail(who + ": manifold flag inconsistent");
+  if (t.manifold != (t.nonmanifold_facets == 0 && t.nonmanifold_vertices == 0))
+    fail(who + ": manifold flag inconsistent");
+  if (t.nonmanifold_vertices < 0 || t.nonmanifold_vertices > t.vertices)
+    fail(who + ": non-manifold vertex count out of range");
   if (c.num_simplices() > 0 && t.components < 1)
     fail(who + ": no component in a non-empty complex");
   if (t.boundary_facets == 0 && t.boundary_components != 0)
     fail(who + ": boundary components without boundary");
-  // Metric summaries of coordinates beyond ~1e154 (whose squares overflow) are not checked:
-  // +inf / NaN there is reported, not silently wrong (RELIABILITY.md, known issues).
-  const bool huge = c.num_vertices() > 0 && c.positions().size() > 0 &&
-                    (t.bbox_max.size() && (t.bbox_max.cwiseAbs().maxCoeff() > 1e150 ||
-                                           t.bbox_min.cwiseAbs().maxCoeff() > 1e150));
-  if (!huge && !(t.mean_edge_length >= 0 && std::isfinite(t.mean_edge_length)))
+  // The mean edge length is overflow-safe: never NaN, and finite unless the true mean
+  // exceeds DBL_MAX, which needs coordinates beyond DBL_MAX / 4.
+  if (!(t.mean_edge_length >= 0)) fail(who + ": mean edge length NaN or negative");
+  const bool huge = t.bbox_max.size() && (t.bbox_max.cwiseAbs().maxCoeff() > 0.25 * DBL_MAX ||
+                                          t.bbox_min.cwiseAbs().maxCoeff() > 0.25 * DBL_MAX);
+  if (!huge && !std::isfinite(t.mean_edge_length))
     fail(who + ": bad mean edge length");
 }
 

@@ -136,6 +136,55 @@ TEST(Mesh, NonManifoldEdgeIsDetectedAndFanned) {
   EXPECT_EQ(t.boundary_facets, 6);
 }
 
+
+TEST(Mesh, PinchedVerticesMakeTheComplexNonManifold) {
+  // The book's edge (0,1) is a non-manifold facet, but its vertices are not pinched: the
+  // three pages are joined through that facet.
+  {
+    auto t = compute_topology(SimplicialComplex::build(
+        make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1}, {0, 1, 2, 0, 1, 3, 1, 0, 4})));
+    EXPECT_EQ(t.nonmanifold_vertices, 0);
+  }
+  // Bow-tie: two triangles sharing vertex 0 only. Every edge is manifold (boundary).
+  {
+    auto t = compute_topology(SimplicialComplex::build(
+        make(3, 2, {0, 0, 0, 1, 0, 0, 1, 1, 0, -1, 0, 0, -1, -1, 0}, {0, 1, 2, 0, 3, 4})));
+    EXPECT_EQ(t.nonmanifold_facets, 0);
+    EXPECT_EQ(t.nonmanifold_vertices, 1);
+    EXPECT_FALSE(t.manifold);
+  }
+  // Two tetrahedra surfaces (closed spheres) glued at one vertex: χ = 2 + 2 − 1 = 3, and the
+  // shared vertex is pinched.
+  {
+    auto t = compute_topology(SimplicialComplex::build(
+        make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0, -1},
+             {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3, 0, 4, 5, 0, 5, 6, 0, 6, 4, 4, 6, 5})));
+    EXPECT_EQ(t.euler_characteristic, 3);
+    EXPECT_EQ(t.nonmanifold_vertices, 1);
+    EXPECT_FALSE(t.manifold);
+    EXPECT_FALSE(t.genus.has_value());
+  }
+  // K = 3: two tetrahedra sharing only edge (0,1) pinch both of its vertices; sharing a
+  // triangle pinches none; sharing one vertex pinches that one.
+  const std::vector<double> p{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, -1, 0, 0};
+  EXPECT_EQ(compute_topology(SimplicialComplex::build(make(3, 3, p, {0, 1, 2, 3, 0, 1, 4, 5})))
+                .nonmanifold_vertices, 2);
+  EXPECT_EQ(compute_topology(SimplicialComplex::build(make(3, 3, p, {0, 1, 2, 3, 0, 1, 2, 5})))
+                .nonmanifold_vertices, 0);
+  EXPECT_EQ(compute_topology(SimplicialComplex::build(make(3, 3, p, {0, 1, 2, 3, 0, 4, 5, 6})))
+                .nonmanifold_vertices, 1);
+  // Every built-in closed surface of the sweep in test_shapes is free of them (manifold).
+  auto torus = compute_topology(SimplicialComplex::build(grid(6, 5, 1)));
+  EXPECT_EQ(torus.nonmanifold_vertices, 0);
+  EXPECT_TRUE(torus.manifold);
+}
+
+TEST(Mesh, MeanEdgeLengthDoesNotOverflowNearDblMax) {
+  // Edges 2e308 (beyond DBL_MAX itself), √2·1e308 twice: the mean (2 + 2√2)/3 · 1e308 fits.
+  auto t = compute_topology(SimplicialComplex::build(
+      make(3, 2, {1e308, 0, 0, -1e308, 0, 0, 0, 1e308, 0}, {0, 1, 2})));
+  EXPECT_NEAR(t.mean_edge_length / 1e308, (2 + 2 * std::sqrt(2.0)) / 3, 1e-12);
+}
 TEST(Mesh, WeldingMergesCoincidentVerticesAndDropsCollapsedSimplices) {
   // Two triangles listed with separate copies of the shared edge, plus a sliver that
   // collapses once welded.

@@ -42,6 +42,7 @@ nlohmann::json to_json(const sw::SimplicialComplex& c, const sw::TopologyInfo& t
   j["orientable"] = t.orientable;
   j["manifold"] = t.manifold;
   j["nonmanifold_facets"] = t.nonmanifold_facets;
+  j["nonmanifold_vertices"] = t.nonmanifold_vertices;
   j["genus"] = t.genus ? nlohmann::json(*t.genus) : nlohmann::json(nullptr);
   if (t.simplex_dimension == 2) {
     j["total_angle_deficit"] = t.total_angle_deficit;
@@ -76,7 +77,9 @@ void print_text(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
   fmt::print("  boundary              {} facets in {} components\n", t.boundary_facets, t.boundary_components);
   fmt::print("  orientable            {}\n", t.orientable ? "yes" : "no");
   fmt::print("  manifold              {}\n",
-             t.manifold ? std::string("yes") : fmt::format("no ({} non-manifold facets)", t.nonmanifold_facets));
+             t.manifold ? std::string("yes")
+                        : fmt::format("no ({} non-manifold facets, {} pinched vertices)",
+                                      t.nonmanifold_facets, t.nonmanifold_vertices));
   if (t.genus)
     fmt::print("  {}  {}\n", t.orientable ? "genus               " : "demigenus (crosscaps)", *t.genus);
   if (t.simplex_dimension == 2)

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <queue>
@@ -68,6 +70,62 @@ void vertex_angle_sums(const SimplicialComplex& c, std::vector<double>& angle_su
   }
 }
 
+namespace {
+
+/// Vertices whose corners (simplex, local vertex) fall into more than one class when corners
+/// are joined across every facet containing the vertex (manifold neighbours and the
+/// half-facets of a non-manifold fan alike). O(simplices · K²), 4 bytes per corner.
+Index count_pinched_vertices(const SimplicialComplex& c) {
+  const int K = c.simplex_dimension(), vps = K + 1;
+  const Index nV = c.num_vertices(), nS = c.num_simplices();
+  if (K < 2 || nS == 0) return 0;
+  const size_t corners = size_t(nS) * vps;
+  // Corner ids are 32-bit: simplex counts are capped at 2^31 − 1 by the readers, so only a
+  // K = 3 complex above 2^30 tetrahedra could exceed them; such a mesh is not checked.
+  if (corners > std::numeric_limits<std::uint32_t>::max()) return 0;
+  std::vector<std::uint32_t> parent(corners);
+  std::iota(parent.begin(), parent.end(), std::uint32_t(0));
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto unite = [&](std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  // Join the corners of simplex s (facet f) with those of simplex n at the same vertices.
+  auto join = [&](Index s, int f, Index n) {
+    const auto sv = c.simplex(s), nv = c.simplex(n);
+    for (int i = 0; i < vps; ++i) {
+      if (i == f) continue;
+      for (int j = 0; j < vps; ++j)
+        if (nv[j] == sv[i]) unite(std::uint32_t(size_t(s) * vps + i), std::uint32_t(size_t(n) * vps + j));
+    }
+  };
+  for (Index s = 0; s < nS; ++s)
+    for (int f = 0; f < vps; ++f) {
+      const Index n = c.neighbor(s, f);
+      if (n > s) join(s, f, n);
+    }
+  for (Index fan = 0; fan < c.num_nonmanifold_facets(); ++fan) {
+    const auto hf = c.fan(fan);
+    for (size_t k = 1; k < hf.size(); ++k)
+      join(Index(hf[0] / vps), int(hf[0] % vps), Index(hf[k] / vps));
+  }
+  constexpr std::uint32_t kUnseen = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> root(nV, kUnseen);
+  std::vector<char> pinched(nV, 0);
+  for (size_t k = 0; k < corners; ++k) {
+    const Index v = c.simplices()[k];
+    const std::uint32_t r = find(std::uint32_t(k));
+    if (root[v] == kUnseen) root[v] = r;
+    else if (root[v] != r) pinched[v] = 1;
+  }
+  return Index(std::count(pinched.begin(), pinched.end(), 1));
+}
+
+}  // namespace
+
 TopologyInfo compute_topology(const SimplicialComplex& c) {
   TopologyInfo r;
   const int K = c.simplex_dimension(), N = c.ambient_dimension(), vps = K + 1;
@@ -77,12 +135,14 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
   r.simplices = nS;
   r.boundary_facets = c.num_boundary_facets();
   r.nonmanifold_facets = c.num_nonmanifold_facets();
-  r.manifold = r.nonmanifold_facets == 0;
 
   std::vector<char> used(nV, 0);
   for (Index v : c.simplices()) used[v] = 1;
   r.vertices = Index(std::count(used.begin(), used.end(), 1));
   r.isolated_vertices = nV - r.vertices;
+
+  r.nonmanifold_vertices = count_pinched_vertices(c);
+  r.manifold = r.nonmanifold_facets == 0 && r.nonmanifold_vertices == 0;
 
   // Distinct facets from the adjacency: boundary 1 each, manifold pairs 1/2 each, fans 1 each.
   long long manifold_hf = 0;
@@ -104,9 +164,15 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   r.edges = (long long)edges.size();
-  double total = 0;
-  for (std::uint64_t e : edges) total += (c.position(Index(e >> 32)) - c.position(Index(e & 0xffffffffu))).norm();
-  r.mean_edge_length = edges.empty() ? 0.0 : total / double(edges.size());
+  // Overflow-safe for any finite coordinates: halve before subtracting (|a/2 − b/2| <= DBL_MAX),
+  // stableNorm (no overflowing squares), average the halves; only a true mean above DBL_MAX
+  // gives +inf.
+  double half_mean = 0;
+  const double inv_e = edges.empty() ? 0.0 : 1.0 / double(edges.size());
+  for (std::uint64_t e : edges)
+    half_mean += (0.5 * c.position(Index(e >> 32)) - 0.5 * c.position(Index(e & 0xffffffffu)))
+                     .stableNorm() * inv_e;
+  r.mean_edge_length = 2 * half_mean;
 
   if (K == 2) r.faces = nS;  // the triangles are the simplices
   if (K == 3) {

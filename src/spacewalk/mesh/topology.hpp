@@ -21,7 +21,12 @@ struct TopologyInfo {
   Index boundary_facets = 0;
   Index boundary_components = 0;       ///< components of the boundary (K >= 2: via shared (K-2)-faces; K=1: end points)
   Index nonmanifold_facets = 0;
-  bool manifold = true;                ///< no non-manifold facets
+  /// Vertices whose star falls apart into several pieces joined only at the vertex (a
+  /// bow-tie / pinch point: the simplices around it are not connected through facets that
+  /// contain it). K >= 2; a curve's branch points are non-manifold facets instead. For K = 3
+  /// this detects a disconnected link, not a connected link other than a sphere or disk.
+  Index nonmanifold_vertices = 0;
+  bool manifold = true;                ///< no non-manifold facets and no non-manifold vertices
   bool orientable = true;              ///< consistent orientation exists across manifold facets
   std::optional<long long> genus;      ///< closed connected orientable surface: (2-χ)/2; non-orientable: demigenus 2-χ
   // Surfaces only (K == 2):

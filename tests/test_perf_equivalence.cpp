@@ -5,6 +5,14 @@
 // curved surfaces in R^3, the flat Clifford torus in R^4 and a torus turned into R^6 by a
 // random rotation. Agreement: same stop reason, crossings and end face; end point and end
 // direction within 1e-12 (relative to the mesh size, which is O(1) here).
+//
+// The fast path (no observer: one record per face, scaled barycentric derivative, Newton
+// renormalisation; walk/surface.cpp fast_run) hands every uncommon segment back to the general
+// code, so the cases below also drive those hand-overs: boundaries with billiard reflection,
+// non-orientable surfaces (edge maps that are reflections), traces aimed exactly at vertices
+// and lattice directions through many vertices of a flat grid. The transported reference
+// vector (not computed by walk_reference) is checked against the observer path, which runs the
+// general code only.
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 #include <spacewalk/walk/surface.hpp>
@@ -12,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <random>
 
@@ -48,14 +57,26 @@ double mean_edge(const SimplicialComplex& c) {
   return s / (3.0 * c.num_simplices());
 }
 
-void check_random_traces(const MeshData& data, int traces, unsigned seed) {
+/// How the starts of check_random_traces are drawn.
+enum class Starts {
+  random,    ///< uniform face, point, direction (the benchmark's)
+  vertices,  ///< every other trace aimed exactly at a vertex of its start face
+  lattice,   ///< from a vertex along lattice directions of a flat grid (many vertex hits)
+};
+
+/// An observer that records nothing: it makes walk() take the general code only.
+struct NullObserver : WalkObserver {};
+
+void check_random_traces(const MeshData& data, int traces, unsigned seed, const WalkOptions& opt = {},
+                         Starts starts = Starts::random, double edges = 200) {
   const SimplicialComplex c = SimplicialComplex::build(data);
   const WalkMesh wm(c);
-  const double length = 200 * mean_edge(c);
+  const double length = edges * mean_edge(c);
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<Index> face(0, wm.num_faces() - 1);
   std::uniform_real_distribution<double> u(0, 1);
-  long long total = 0;
+  std::mt19937_64 rng_ref(seed + 1000);  // own stream: the starts are those of the first version
+  long long total = 0, hits = 0, reflections = 0;
   double worst_point = 0, worst_dir = 0;
   for (int t = 0; t < traces; ++t) {
     double a = u(rng), b = u(rng);
@@ -63,15 +84,39 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed) {
     WalkState s;
     s.at = SurfacePoint{face(rng), Vec3(1 - a - b, a, b)};
     s.direction = WalkMesh::direction_at_angle(2 * std::numbers::pi * u(rng));
-    s.reference = s.direction;
-    WalkState fast = s;
-    WalkStats fs, rs;
-    sw::walk::walk(wm, fast, length, {}, nullptr, fs);
-    const WalkState ref = walk_reference(wm, s, length, {}, rs);
+    if (starts == Starts::vertices && t % 2 == 1)
+      s.direction = (wm.layout(s.at.face, t % 3) - wm.layout_point(s.at.face, s.at.bary)).normalized();
+    if (starts == Starts::lattice) {
+      // Just off vertex 0 of a face, on the lattice line through it (so the path runs through
+      // lattice vertices ahead; the reference has no start-at-vertex rule, hence not on it).
+      const double dirs[4][2] = {{2, 1}, {1, 2}, {3, -1}, {-1, 3}};
+      Vec amb = Vec::Zero(c.ambient_dimension());
+      amb[0] = dirs[t % 4][0];
+      amb[1] = dirs[t % 4][1];
+      for (int tries = 0; tries < 1000; ++tries) {
+        const Index f = face(rng);
+        const Vec2 d = wm.project(f, amb).normalized();
+        const Vec2 p = 0.1 * wm.layout(f, 1).norm() * d;  // layout(f, 0) = origin
+        const double b2 = p.y() / wm.layout(f, 2).y(), b1 = (p.x() - b2 * wm.layout(f, 2).x()) / wm.layout(f, 1).x();
+        if (std::min({b1, b2, 1 - b1 - b2}) > 1e-3) {
+          s.at = SurfacePoint{f, Vec3(1 - b1 - b2, b1, b2)};
+          s.direction = d;
+          break;
+        }
+      }
+    }
+    s.reference = WalkMesh::direction_at_angle(2 * std::numbers::pi * u(rng_ref));
+    WalkState fast = s, general = s;
+    WalkStats fs, rs, gs;
+    NullObserver none;
+    sw::walk::walk(wm, fast, length, opt, nullptr, fs);
+    sw::walk::walk(wm, general, length, opt, &none, gs);
+    const WalkState ref = walk_reference(wm, s, length, opt, rs);
     SCOPED_TRACE(testing::Message() << data.name << " trace " << t);
     ASSERT_EQ(fs.stopped, rs.stopped);
     ASSERT_EQ(fs.crossings, rs.crossings);
     ASSERT_EQ(fs.vertex_hits, rs.vertex_hits);
+    ASSERT_EQ(fs.reflections, rs.reflections);
     ASSERT_EQ(fast.at.face, ref.at.face);
     const double dp = (wm.point(fast.at) - wm.point(ref.at)).norm();
     const double dd = (wm.lift(fast.at.face, fast.direction) - wm.lift(ref.at.face, ref.direction)).norm();
@@ -81,20 +126,42 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed) {
     worst_point = std::max(worst_point, dp);
     worst_dir = std::max(worst_dir, dd);
     total += fs.crossings;
+    hits += fs.vertex_hits;
+    reflections += fs.reflections;
+
+    // Fast path against the general code (observer present): same walk, same transported
+    // reference vector (parallel transport, mirrored by reflecting edge maps), unit length.
+    ASSERT_EQ(fs.crossings, gs.crossings);
+    ASSERT_EQ(fast.at.face, general.at.face);
+    EXPECT_LT((fast.reference - general.reference).norm(), kAgree);
+    EXPECT_LT(std::abs(fast.reference.norm() - 1), kAgree);
+    EXPECT_LT(std::abs(fast.direction.norm() - 1), kAgree);
 
     // The one-call API takes the same fast path: same end.
-    TraceOptions opt;
-    opt.length = length;
-    opt.compute_frame = false;
-    opt.record_path = false;
-    const TraceResult r = trace_geodesic(wm, s.at, s.direction, opt);
+    TraceOptions topt;
+    topt.length = length;
+    topt.compute_frame = false;
+    topt.record_path = false;
+    topt.walk = opt;
+    const TraceResult r = trace_geodesic(wm, s.at, s.direction, topt);
     EXPECT_EQ(r.crossings, fs.crossings);
     EXPECT_LT((r.end_point - wm.point(fast.at)).norm(), kAgree);
   }
   // the traces really are long (about 2.5 crossings per mean edge length on these grids)
-  EXPECT_GT(total, 100LL * traces);
+  EXPECT_GT(total, (starts == Starts::random ? 100LL : 20LL) * traces);
+  if (starts != Starts::random) EXPECT_GE(hits, traces / 4);
+  if (starts == Starts::lattice) EXPECT_GE(hits, 5LL * traces);  // many hits per trace
+  if (opt.boundary == BoundaryPolicy::reflect) EXPECT_GT(reflections, traces);
   testing::Test::RecordProperty("worst_point_" + data.name, testing::PrintToString(worst_point));
   testing::Test::RecordProperty("worst_direction_" + data.name, testing::PrintToString(worst_dir));
+  testing::Test::RecordProperty("vertex_hits_" + data.name, testing::PrintToString(hits));
+  testing::Test::RecordProperty("reflections_" + data.name, testing::PrintToString(reflections));
+}
+
+WalkOptions reflecting() {
+  WalkOptions o;
+  o.boundary = BoundaryPolicy::reflect;
+  return o;
 }
 
 }  // namespace
@@ -110,3 +177,32 @@ TEST(PerfEquivalence, CliffordTorusR4) {
 TEST(PerfEquivalence, TorusRotatedIntoR6) {
   check_random_traces(rotated(shapes::make_shape("torus:R=1,r=0.4,res=80x40"), 6, 4), 40, 4);
 }
+
+// Paths the fast path hands to the general code (issue 6, trace engine speed).
+TEST(PerfEquivalence, TorusVertexAimed) {
+  check_random_traces(shapes::make_shape("torus:R=1,r=0.4,res=100x50"), 40, 5, {}, Starts::vertices);
+}
+
+TEST(PerfEquivalence, PlaneBilliardLatticeVertexHits) {
+  check_random_traces(shapes::make_shape("plane"), 40, 6, reflecting(), Starts::lattice);
+}
+
+// Billiards amplify round-off at every reflection (the general code and the reference part by
+// ~2e-12 after 200 edge lengths on the cone): 100 edge lengths keep the 1e-12 check meaningful.
+TEST(PerfEquivalence, ConeBilliard) {
+  check_random_traces(shapes::make_shape("cone"), 30, 7, reflecting(), Starts::vertices, 100);
+}
+
+TEST(PerfEquivalence, MobiusBilliard) {
+  check_random_traces(shapes::make_shape("mobius"), 40, 8, reflecting(), Starts::vertices);
+}
+
+TEST(PerfEquivalence, KleinBottleR4) {
+  check_random_traces(shapes::make_shape("klein-bottle"), 40, 9, {}, Starts::vertices);
+}
+
+TEST(PerfEquivalence, ProjectivePlaneR4) {
+  check_random_traces(shapes::make_shape("projective-plane"), 40, 10, {}, Starts::vertices);
+}
+
+TEST(PerfEquivalence, BoyR3) { check_random_traces(shapes::make_shape("boy"), 30, 11, {}, Starts::vertices); }

@@ -16,18 +16,8 @@
 
 namespace sw::cli {
 
-// Shared with cmd_trace_volume.cpp (declared there).
-nlohmann::json vec_json(const Vec& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-
-nlohmann::json mat_json(const Mat& m) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(vec_json(m.row(i).transpose()));
-  return a;
-}
+using walk::mat_json;
+using walk::vec_json;
 
 double parse_start_number(const std::string& s, const std::string& what) {
   const char* b = s.data();
@@ -62,45 +52,6 @@ Index parse_start_spec(const std::string& spec, Index count, const std::string& 
     pos = comma + 1;
   }
   return static_cast<Index>(s);
-}
-
-/// Path text for --format csv | obj | vect (one path).
-std::string path_text(const std::string& format, const std::vector<Vec>& path,
-                      const std::vector<Index>& faces, int n) {
-  std::ostringstream os;
-  os.precision(17);
-  if (format == "csv") {
-    os << "path,index,face";
-    for (int i = 1; i <= n; ++i) os << ",x" << i;
-    os << "\n";
-    for (size_t k = 0; k < path.size(); ++k) {
-      os << 0 << "," << k << "," << (faces.empty() ? -1 : faces[std::min(k, faces.size() - 1)]);
-      for (int i = 0; i < n; ++i) os << "," << path[k](i);
-      os << "\n";
-    }
-  } else if (format == "obj") {
-    if (n > 4) throw ArgumentError("--format obj needs N <= 4, the path lives in R^" + std::to_string(n));
-    for (const Vec& p : path) {
-      os << "v";
-      for (int i = 0; i < std::max(n, 3); ++i) os << " " << (i < n ? p(i) : 0.0);
-      os << "\n";
-    }
-    os << "l";
-    for (size_t k = 0; k < path.size(); ++k) os << " " << k + 1;
-    os << "\n";
-  } else if (format == "vect") {
-    if (n != 3 && n != 4)
-      throw ArgumentError("--format vect needs N = 3 or 4, the path lives in R^" + std::to_string(n));
-    os << (n == 4 ? "4VECT\n" : "VECT\n") << 1 << " " << path.size() << " 0\n"
-       << path.size() << "\n0\n";
-    for (const Vec& p : path) {
-      for (int i = 0; i < n; ++i) os << (i ? " " : "") << p(i);
-      os << "\n";
-    }
-  } else if (format != "json") {
-    throw ArgumentError("unknown --format " + format);
-  }
-  return os.str();
 }
 
 /// Nearest point of the curve to x: (segment, t).
@@ -175,24 +126,15 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     j["vertex_hits"] = 0;
     j["branch_choices"] = r.branch_choices;
     j["stopped"] = walk::to_string(r.stopped);
-    nlohmann::json path = nlohmann::json::array();
-    for (const Vec& p : r.path) path.push_back(vec_json(p));
-    j["path"] = path;
-    j["path_faces"] = r.path_segments;
     j["holonomy_angle"] = nullptr;
     j["turning_angle"] = r.turning_angle;
     j["curve_mode"] = walk::to_string(o.mode);
     j["frenet"] = o.frenet;
     j["nd_choice"] = o.nd_choice;
-    j["frame"] = mat_json(r.frame.rotation);
-    if (args.frames) {
-      nlohmann::json fr = nlohmann::json::array();
-      for (const Mat& f : r.frames) fr.push_back(mat_json(f));
-      j["frames"] = fr;
-    }
+    walk::put_path_and_frames(j, r.path, r.path_segments, &r.frame.rotation, r.frames);
     text = j.dump(2) + "\n";
   } else {
-    text = path_text(args.format, r.path, r.path_segments, n);
+    text = walk::paths_to_text(args.format, {{n, &r.path, &r.path_segments, r.end_segment}});
   }
   walk::write_text_output(args.output, text, args.force);
   return 0;

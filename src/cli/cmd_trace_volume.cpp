@@ -11,13 +11,12 @@
 
 namespace sw::cli {
 
+using walk::mat_json;
+using walk::vec_json;
+
 // Defined in cmd_trace_curve.cpp.
-nlohmann::json vec_json(const Vec& v);
-nlohmann::json mat_json(const Mat& m);
 Index parse_start_spec(const std::string& spec, Index count, const std::string& syntax,
                        std::vector<double>& numbers);
-std::string path_text(const std::string& format, const std::vector<Vec>& path,
-                      const std::vector<Index>& faces, int n);
 
 int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   const int n = mesh.ambient_dimension();
@@ -82,23 +81,14 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     j["vertex_hits"] = r.vertex_hits;
     j["edge_hits"] = r.edge_hits;
     j["stopped"] = walk::to_string(r.stopped);
-    nlohmann::json path = nlohmann::json::array();
-    for (const Vec& p : r.path) path.push_back(vec_json(p));
-    j["path"] = path;
-    j["path_faces"] = r.path_tets;
     std::string ev;
     for (auto e : r.events) ev.push_back(static_cast<char>(e));
     j["events"] = ev;
     j["holonomy_angle"] = nullptr;
-    j["frame"] = mat_json(r.frame.rotation);
-    if (args.frames) {
-      nlohmann::json fr = nlohmann::json::array();
-      for (const Mat& f : r.frames) fr.push_back(mat_json(f));
-      j["frames"] = fr;
-    }
+    walk::put_path_and_frames(j, r.path, r.path_tets, &r.frame.rotation, r.frames);
     text = j.dump(2) + "\n";
   } else {
-    text = path_text(args.format, r.path, r.path_tets, n);
+    text = walk::paths_to_text(args.format, {{n, &r.path, &r.path_tets, r.end_tet}});
   }
   walk::write_text_output(args.output, text, args.force);
   return 0;

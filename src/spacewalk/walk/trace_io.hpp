@@ -18,11 +18,35 @@ namespace sw::walk {
 /// frame (N rows; null without a frame) and, when recorded, frames (one N×N per crossing).
 nlohmann::json trace_to_json(const TraceResult& r);
 
+/// JSON array of a vector's coordinates; of a matrix's rows.
+nlohmann::json vec_json(const Vec& v);
+nlohmann::json mat_json(const Mat& m);
+
+/// One path of any walker (surface, curve, 3-manifold) for the text formats: its points, the
+/// simplex of the segment starting at each point, and the simplex it ends in.
+struct PathView {
+  int dimension = 3;
+  const std::vector<Vec>* path = nullptr;
+  const std::vector<Index>* faces = nullptr;
+  Index end_face = -1;
+};
+
+/// `format` = csv | obj | vect for the paths (the functions below).
+/// 	hrow ArgumentError for another format, or a dimension the format cannot hold
+std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths);
+
+/// The keys every trace's JSON ends with: path, path_faces, frame (null without one) and,
+/// when recorded, frames.
+void put_path_and_frames(nlohmann::json& j, const std::vector<Vec>& path,
+                         const std::vector<Index>& faces, const Mat* frame,
+                         const std::vector<Mat>& frames);
+
 /// CSV: header `path,index,face,x1,...,xN`, one row per path point (face = the face of the
 /// segment that starts there; the last point repeats the end face).
 std::string traces_to_csv(const std::vector<const TraceResult*>& rs);
 
-/// Wavefront OBJ: `v` lines (x y z, or x y z w for N = 4) and one `l` polyline per path.
+/// Wavefront OBJ: `v` lines (x y z — zeros added below N = 3 — or x y z w for N = 4) and one
+/// `l` polyline per path.
 /// \throw ArgumentError for N > 4
 std::string traces_to_obj(const std::vector<const TraceResult*>& rs);
 

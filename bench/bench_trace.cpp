@@ -5,6 +5,10 @@
 //  BM_TraceEngine   walk::walk() with no observer: the engine alone.
 //  BM_TraceGeodesic walk::trace_geodesic() without path or frame: the public one-call API
 //                   (adds the per-trace result set-up).
+//  BM_TraceMany     walk::walk_many() on the same 10,000 starts: the bulk API that advances
+//                   eight walks in lockstep so their cache misses overlap (same results as
+//                   BM_TraceEngine's walks, bit for bit; its own row, BM_TraceEngine is
+//                   one walk after another).
 // Counter ns_per_crossing is thread CPU time / crossings (CPU time, not wall time: the
 // machine is shared while the benchmarks run).
 #include "bench_common.hpp"
@@ -48,6 +52,32 @@ void BM_TraceEngine(benchmark::State& state) {
   report(state, crossings, cpu, s);
 }
 BENCHMARK(BM_TraceEngine)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond);
+
+void BM_TraceMany(benchmark::State& state) {
+  const swbench::Surface& s = swbench::surface(swbench::torus_spec(state.range(0)));
+  const auto starts = swbench::random_starts(*s.wm, kTraces, 42);
+  const double length = kLengthInEdges * s.mean_edge;
+  sw::walk::WalkOptions opt;
+  std::vector<sw::walk::WalkState> states(starts.size());
+  std::vector<sw::walk::WalkStats> stats(starts.size());
+  long long crossings = 0;
+  double cpu = 0;
+  for (auto _ : state) {
+    for (size_t i = 0; i < starts.size(); ++i) {
+      states[i].at = starts[i].at;
+      states[i].direction = starts[i].dir;
+      states[i].reference = starts[i].dir;
+      stats[i] = sw::walk::WalkStats{};
+    }
+    const double c0 = swbench::thread_cpu_seconds();
+    sw::walk::walk_many(*s.wm, states, length, opt, stats);
+    cpu += swbench::thread_cpu_seconds() - c0;
+    for (const auto& st : stats) crossings += st.crossings;
+    benchmark::DoNotOptimize(states.data());
+  }
+  report(state, crossings, cpu, s);
+}
+BENCHMARK(BM_TraceMany)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond);
 
 void BM_TraceGeodesic(benchmark::State& state) {
   const swbench::Surface& s = swbench::surface(swbench::torus_spec(state.range(0)));

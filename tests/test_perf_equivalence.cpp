@@ -13,6 +13,7 @@
 // and lattice directions through many vertices of a flat grid. The transported reference
 // vector (not computed by walk_reference) is checked against the observer path, which runs the
 // general code only.
+#include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 #include <spacewalk/walk/surface.hpp>
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <numbers>
 #include <random>
+#include <vector>
 
 using namespace sw;
 using namespace sw::walk;
@@ -206,3 +208,53 @@ TEST(PerfEquivalence, ProjectivePlaneR4) {
 }
 
 TEST(PerfEquivalence, BoyR3) { check_random_traces(shapes::make_shape("boy"), 30, 11, {}, Starts::vertices); }
+
+// The bulk API (walk_many: eight walks in lockstep) is the same computation interleaved: every
+// end state and counter equals walk()'s bit for bit, on a closed surface, on a billiard with
+// vertex hits and on a non-orientable surface.
+TEST(PerfEquivalence, WalkManyEqualsWalk) {
+  for (const char* spec : {"torus:R=1,r=0.4,res=100x50", "mobius", "klein-bottle"}) {
+    const SimplicialComplex c = SimplicialComplex::build(shapes::make_shape(spec));
+    const WalkMesh wm(c);
+    WalkOptions opt;
+    opt.boundary = BoundaryPolicy::reflect;
+    const double length = 200 * mean_edge(c);
+    std::mt19937_64 rng(12);
+    std::uniform_int_distribution<Index> face(0, wm.num_faces() - 1);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<WalkState> many(53);  // not a multiple of the lane count
+    for (size_t t = 0; t < many.size(); ++t) {
+      double a = u(rng), b = u(rng);
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      many[t].at = SurfacePoint{face(rng), Vec3(1 - a - b, a, b)};
+      many[t].direction = WalkMesh::direction_at_angle(2 * std::numbers::pi * u(rng));
+      if (t % 3 == 0) many[t].direction = (wm.layout(many[t].at.face, t % 3) - wm.layout_point(many[t].at.face, many[t].at.bary)).normalized();
+      many[t].reference = many[t].direction;
+    }
+    std::vector<WalkState> one = many;
+    std::vector<WalkStats> ms(many.size()), os(many.size());
+    walk_many(wm, many, length, opt, ms);
+    long long total = 0, hits = 0;
+    for (size_t t = 0; t < one.size(); ++t) {
+      sw::walk::walk(wm, one[t], length, opt, nullptr, os[t]);
+      SCOPED_TRACE(testing::Message() << spec << " trace " << t);
+      EXPECT_EQ(many[t].at.face, one[t].at.face);
+      EXPECT_EQ(many[t].at.bary, one[t].at.bary);
+      EXPECT_EQ(many[t].direction, one[t].direction);
+      EXPECT_EQ(many[t].reference, one[t].reference);
+      EXPECT_EQ(ms[t].crossings, os[t].crossings);
+      EXPECT_EQ(ms[t].vertex_hits, os[t].vertex_hits);
+      EXPECT_EQ(ms[t].reflections, os[t].reflections);
+      EXPECT_EQ(ms[t].walked, os[t].walked);
+      EXPECT_EQ(ms[t].stopped, os[t].stopped);
+      total += os[t].crossings;
+      hits += os[t].vertex_hits;
+    }
+    EXPECT_GT(total, 100LL * 53);
+    EXPECT_GT(hits, 0);
+  }
+  std::vector<WalkState> two(2);
+  std::vector<WalkStats> one_stats(1);
+  const SimplicialComplex c = SimplicialComplex::build(shapes::make_shape("torus"));
+  EXPECT_THROW(walk_many(WalkMesh(c), two, 1.0, {}, one_stats), ArgumentError);
+}

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace sw::walk {
 
@@ -416,129 +417,187 @@ namespace {
 constexpr int kNext3[3] = {1, 2, 0}, kPrev3[3] = {2, 0, 1};
 
 /// The common crossing, without observer (issue 6): manifold interior edge, non-degenerate
-/// neighbour, no vertex within tol::kVertexHit, not the last segment. `entry` is the local
-/// edge of st.at.face the walk has just come in through (its barycentric is 0; the other two
-/// are >= tol::kVertexHit). Runs crossings until one is not of that kind and returns with the
-/// state at the start of that segment, untouched, for the general code to handle; the
-/// decisions are the general code's (same exit edge, same vertex test) with round-off only
-/// in the last bits. Per crossing:
+/// neighbour, no vertex within tol::kVertexHit, not the last segment. A lane is entered with
+/// a state that has just come in through local edge `entry` (its barycentric is 0; the other
+/// two are >= tol::kVertexHit) and makes crossings until one is not of that kind; then it
+/// leaves the state at the start of that segment, untouched, for the general code. The
+/// decisions are the general code's (same exit edge, same vertex test), the arithmetic
+/// differs in the last bits only. Per crossing:
 ///  - barycentric derivative scaled by l·y2 (no division): db_2 = d_y l, db_1 = d_x y2 − d_y x2;
 ///  - exit edge among the two other edges by one cross-multiplied comparison, one division;
 ///  - direction (and reference) mapped through the shared edge with unnormalised edge
-///    vectors of both layouts and one division by |F|², corrected to unit length by a
-///    Newton step (1.5 − |d|²/2) instead of a sqrt;
-///  - barycentrics renormalised by the first-order factor 2 − (b_j + b_k) (their sum is
-///    1 up to round-off), the neighbour's local order from Record::across.
-/// \return the number of crossings made
-long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, double& remaining,
-                   WalkStats& stats, long long crossing_limit) {
-  const WalkMesh::Record* r = recs + st.at.face;
-  double b[3] = {st.at.bary[0], st.at.bary[1], st.at.bary[2]};
-  double dx = st.direction.x(), dy = st.direction.y();
-  double rx = st.reference.x(), ry = st.reference.y();
-  double rem = remaining, walked = stats.walked;
-  const long long n0 = stats.crossings;
-  long long n = n0;
-  int e = entry;
-  for (;;) {
+///    vectors of both layouts and one division by |F|², kept at unit length by a Newton
+///    factor (1.5 − |d|²/2) instead of a sqrt;
+///  - barycentrics renormalised by the first-order factor 2 − (b_j + b_k) (their sum is 1 up
+///    to round-off); the neighbour's local vertex order from Record::across.
+/// A crossing is done in two halves: `leave` decides the exit and the next face and requests
+/// its record (prefetch), `enter` reads that record and finishes the edge map. walk() runs
+/// them back to back; walk_many() runs `enter` one round later, so the record's cache miss
+/// overlaps the other lanes' work.
+inline void prefetch_record(const WalkMesh::Record* p) {
+  __builtin_prefetch(p);
+  __builtin_prefetch(reinterpret_cast<const char*>(p) + sizeof(WalkMesh::Record) - 1);
+}
+
+struct FastLane {
+  const WalkMesh::Record* recs = nullptr;
+  const WalkMesh::Record* r = nullptr;  // current face
+  double b[3] = {0, 0, 0};
+  double dx = 1, dy = 0, rx = 1, ry = 0;
+  double rem = 0, walked = 0;
+  long long n = 0, limit = 0;
+  int e = 0;  // entry edge of r
+  // The crossing `leave` has decided and `enter` completes.
+  bool pending = false;
+  const WalkMesh::Record* q = nullptr;
+  int gj = 0, ja = 0;
+  double sg = 0, da = 0, dn = 0, kd = 0, ra = 0, rn = 0, kr = 0, bj = 0, bk = 0;
+
+  void load(const WalkMesh::Record* records, const WalkState& st, int entry, double remaining,
+            const WalkStats& stats, long long crossing_limit) {
+    recs = records;
+    r = recs + st.at.face;
+    b[0] = st.at.bary[0], b[1] = st.at.bary[1], b[2] = st.at.bary[2];
+    dx = st.direction.x(), dy = st.direction.y();
+    rx = st.reference.x(), ry = st.reference.y();
+    rem = remaining;
+    walked = stats.walked;
+    n = stats.crossings;
+    limit = crossing_limit;
+    e = entry;
+    pending = false;
+  }
+  /// \pre !pending
+  void store(WalkState& st, double& remaining, WalkStats& stats) const {
+    st.at.face = Index(r - recs);
+    st.at.bary = Vec3(b[0], b[1], b[2]);
+    st.direction = Vec2(dx, dy);
+    st.reference = Vec2(rx, ry);
+    remaining = rem;
+    stats.walked = walked;
+    stats.crossings = n;
+  }
+  /// Decide the crossing out of r; false (nothing changed) if it is not a plain one.
+  bool leave() {
     const int a = kNext3[e], c = kPrev3[e];
-    // The next face is one of these two: start loading both while this one computes.
-    __builtin_prefetch(recs + std::max(r->next[a], 0));
-    __builtin_prefetch(recs + std::max(r->next[c], 0));
+    // The next face is one of these two: start loading both while this one computes (both
+    // ends of each record: a 40-byte record can straddle two cache lines).
+    prefetch_record(recs + std::max(r->next[a], 0));
+    prefetch_record(recs + std::max(r->next[c], 0));
     const double l = r->l, x2 = r->x2, y2 = r->y2;
     double db[3];
     db[2] = dy * l;
     db[1] = dx * y2 - dy * x2;
     db[0] = -(db[1] + db[2]);
-    if (db[e] < 0) break;  // heading back out through the entry edge (grazing): general code
+    if (db[e] < 0) return false;  // heading back out through the entry edge (grazing)
     // Exit edge: the smaller of b_a/(−db_a), b_c/(−db_c) over those with db < 0 (b_a, b_c > 0;
     // at least one db is < 0 since they sum to 0 and db_e >= 0).
     const int x = b[a] * -db[c] < b[c] * -db[a] ? a : c;
     const double tp = b[x] / -db[x];
     const double t = tp * (l * y2);  // arc length (|d| = 1)
-    if (!(t > 0) || !(t < rem)) break;  // last segment, zero length, or not finite
+    if (!(t > 0) || !(t < rem)) return false;  // last segment, zero length, or not finite
     const int j = kNext3[x], k = kPrev3[x];
-    double bj = b[j] + tp * db[j], bk = b[k] + tp * db[k];
-    if (!(std::min(bj, bk) >= tol::kVertexHit)) break;  // vertex hit: straightest rule
+    const double nbj = b[j] + tp * db[j], nbk = b[k] + tp * db[k];
+    if (!(std::min(nbj, nbk) >= tol::kVertexHit)) return false;  // vertex: straightest rule
     const Index g = r->next[x];
-    if (g < 0 || n + 1 >= crossing_limit) break;
-    const double corr = 2 - (bj + bk);
-    bj *= corr;
-    bk *= corr;
+    if (g < 0 || n + 1 >= limit) return false;
+    const double corr = 2 - (nbj + nbk);
+    bj = nbj * corr;
+    bk = nbk * corr;
     const std::uint8_t tr = r->across[x];
-    const int gj = tr & 3;
-    const WalkMesh::Record* q = recs + g;
-    // F: edge x of f run from local j to k; G: edge gj of g run from local gj+1 to gj+2
-    // (both counter-clockwise in their layouts). The map keeps the components along the
-    // edge and across it (EdgeMap): d' = (d·F) E_g + (d·N_f) N_g over |F|², with
-    // N_f = F turned clockwise (outward), N_g = G turned counter-clockwise (inward) and
-    // E_g = ±G, the same edge direction as F (sign from Record::across bit 2).
+    gj = tr & 3;
+    ja = (tr & 4) ? kNext3[gj] : kPrev3[gj];
+    sg = (tr & 4) ? 1.0 : -1.0;
+    q = recs + g;
+    // F: edge x of r run from local j to k (counter-clockwise). The map keeps the components
+    // along the edge and across it (EdgeMap): d' = (d·F) E_g + (d·N_f) N_g over |F|², with
+    // N_f = F turned clockwise (outward), N_g = G turned counter-clockwise (inward), G the
+    // neighbour's edge run counter-clockwise, E_g = sg·G the same edge direction as F.
     const double fx[3] = {x2 - l, -x2, l}, fy[3] = {y2, -y2, 0};
-    const double gx[3] = {q->x2 - q->l, -q->x2, q->l}, gy[3] = {q->y2, -q->y2, 0};
     const double Fx = fx[x], Fy = fy[x];
-    const double sg = (tr & 4) ? 1.0 : -1.0;
-    const double Gx = gx[gj], Gy = gy[gj];
     const double inv = 1.0 / (Fx * Fx + Fy * Fy);
-    const double kd = inv * (1.5 - 0.5 * (dx * dx + dy * dy));
-    const double kr = inv * (1.5 - 0.5 * (rx * rx + ry * ry));
-    const double da = (dx * Fx + dy * Fy) * sg, dn = dx * Fy - dy * Fx;
-    const double ra = (rx * Fx + ry * Fy) * sg, rn = rx * Fy - ry * Fx;
+    kd = inv * (1.5 - 0.5 * (dx * dx + dy * dy));
+    kr = inv * (1.5 - 0.5 * (rx * rx + ry * ry));
+    da = (dx * Fx + dy * Fy) * sg, dn = dx * Fy - dy * Fx;
+    ra = (rx * Fx + ry * Fy) * sg, rn = rx * Fy - ry * Fx;
+    rem -= t;
+    walked += t;
+    ++n;
+    pending = true;
+    return true;
+  }
+  /// Finish the pending crossing: read the new face's record.
+  void enter() {
+    const double gx[3] = {q->x2 - q->l, -q->x2, q->l}, gy[3] = {q->y2, -q->y2, 0};
+    const double Gx = gx[gj], Gy = gy[gj];
     dx = (da * Gx - dn * Gy) * kd;
     dy = (da * Gy + dn * Gx) * kd;
     rx = (ra * Gx - rn * Gy) * kr;
     ry = (ra * Gy + rn * Gx) * kr;
-    const int ja = (tr & 4) ? kNext3[gj] : kPrev3[gj];
     b[gj] = 0;
     b[ja] = bj;
     b[3 - gj - ja] = bk;
-    rem -= t;
-    walked += t;
-    ++n;
     r = q;
     e = gj;
+    pending = false;
   }
-  st.at.face = Index(r - recs);
-  st.at.bary = Vec3(b[0], b[1], b[2]);
-  st.direction = Vec2(dx, dy);
-  st.reference = Vec2(rx, ry);
-  remaining = rem;
-  stats.walked = walked;
-  stats.crossings = n;
-  return n - n0;
+};
+
+/// Plain crossings from `st` (entered through `entry`) until one is not; returns how many.
+long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, double& remaining,
+                   WalkStats& stats, long long crossing_limit) {
+  FastLane lane;
+  lane.load(recs, st, entry, remaining, stats, crossing_limit);
+  const long long n0 = lane.n;
+  while (lane.leave()) lane.enter();
+  lane.store(st, remaining, stats);
+  return lane.n - n0;
 }
 
-/// The walk loop. kFast (no observer): plain crossings go through fast_run; everything
-/// else, and every walk with an observer, runs the general code below unchanged.
+/// One walk as a resumable loop (issue 6): start() validates and settles the start,
+/// segment() is one pass of the general loop (one segment: a crossing, a vertex, a
+/// reflection or the end). walk() alternates fast_run and segment(); walk_many() interleaves
+/// several of these. With an observer (kFast = false) this is the walk loop as it was.
 template <bool kFast>
-void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& opt,
-               WalkObserver* obs, WalkStats& stats) {
-  const SimplicialComplex& m = wm.mesh();
-  stats.stopped = StopReason::length;
-  if (!(length >= 0) || !std::isfinite(length)) throw ArgumentError("walk length must be finite and >= 0");
-  if (st.at.face < 0 || st.at.face >= wm.num_faces()) throw ArgumentError("start face out of range");
-  if (!st.direction.allFinite() || st.direction.norm() == 0) throw ArgumentError("walk direction must be finite and nonzero");
-  st.direction.normalize();
-  if (!st.reference.allFinite() || st.reference.norm() == 0) st.reference = st.direction;
-  st.reference.normalize();
-  if (wm.degenerate(st.at.face)) {
-    stats.stopped = StopReason::degenerate;
-    return;
-  }
-  if (!settle_at_vertex(wm, st, obs, stats)) return;
-  double remaining = length;
+struct WalkRun {
+  const WalkMesh& wm;
+  WalkState& st;
+  const WalkOptions& opt;
+  WalkObserver* obs;
+  WalkStats& stats;
+  double remaining = 0;
   int zero_run = 0;
-  const long long crossing_limit = stats.crossings + opt.max_crossings;
+  long long crossing_limit = 0;
   int entry = -1;  // local edge of st.at.face the walk just came in through (fast path)
-  (void)entry;
-  for (;;) {
-    if constexpr (kFast) {
-      if (entry >= 0 && fast_run(wm.records(), st, entry, remaining, stats, crossing_limit) > 0) zero_run = 0;
-      entry = -1;
+
+  /// \return false when the walk is already over
+  bool start(double length) {
+    stats.stopped = StopReason::length;
+    if (!(length >= 0) || !std::isfinite(length)) throw ArgumentError("walk length must be finite and >= 0");
+    if (st.at.face < 0 || st.at.face >= wm.num_faces()) throw ArgumentError("start face out of range");
+    if (!st.direction.allFinite() || st.direction.norm() == 0) throw ArgumentError("walk direction must be finite and nonzero");
+    st.direction.normalize();
+    if (!st.reference.allFinite() || st.reference.norm() == 0) st.reference = st.direction;
+    st.reference.normalize();
+    if (wm.degenerate(st.at.face)) {
+      stats.stopped = StopReason::degenerate;
+      return false;
     }
+    if (!settle_at_vertex(wm, st, obs, stats)) return false;
+    remaining = length;
+    zero_run = 0;
+    crossing_limit = stats.crossings + opt.max_crossings;
+    entry = -1;
+    return true;
+  }
+
+  /// One segment of the general code. \return false when the walk is over
+  bool segment() {
+    const SimplicialComplex& m = wm.mesh();
     const Index f = st.at.face;
     if (remaining <= 0) {
       if (obs) obs->reached(st.at);
-      return;
+      return false;
     }
     const Vec3 db = wm.bary_direction(f, st.direction);
     Vec3& b = st.at.bary;
@@ -562,14 +621,14 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
     if (bi < 0 || !std::isfinite(best)) {
       stats.stopped = StopReason::degenerate;
       if (obs) obs->reached(st.at);
-      return;
+      return false;
     }
     if (best >= remaining) {
       b += remaining * db;
       renormalize(b);
       stats.walked += remaining;
       if (obs) obs->reached(st.at);
-      return;
+      return false;
     }
     b += best * db;
     b[bi] = 0;
@@ -580,7 +639,7 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
     if (zero_run > 64) {
       stats.stopped = StopReason::degenerate;
       if (obs) obs->reached(st.at);
-      return;
+      return false;
     }
     const int j = (bi + 1) % 3, k = (bi + 2) % 3;
     if (std::min(b[j], b[k]) < tol::kVertexHit) {
@@ -588,12 +647,12 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
       b = Vec3::Zero();
       b[lv] = 1;
       if (obs) obs->reached(st.at);
-      if (!vertex_rule(wm, st, lv, obs, stats)) return;
+      if (!vertex_rule(wm, st, lv, obs, stats)) return false;
       if (stats.crossings >= crossing_limit) {
         stats.stopped = StopReason::degenerate;
-        return;
+        return false;
       }
-      continue;
+      return true;
     }
     if (obs) obs->reached(st.at);
     Index g = m.neighbor(f, bi);
@@ -604,21 +663,21 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
         st.direction -= 2 * st.direction.dot(n) * n;
         st.direction.normalize();
         ++stats.reflections;
-        continue;
+        return true;
       }
       stats.stopped = StopReason::boundary;
-      return;
+      return false;
     }
     if (SimplicialComplex::is_nonmanifold(g)) {
       if (opt.non_manifold == NonManifoldPolicy::stop || !least_bend(wm, f, bi, g, g, gj)) {
         stats.stopped = StopReason::non_manifold;
-        return;
+        return false;
       }
       ++stats.non_manifold_crossings;
     }
     if (wm.degenerate(g)) {
       stats.stopped = StopReason::degenerate;
-      return;
+      return false;
     }
     const EdgeMap em = edge_map(wm, f, bi, g, gj);
     Vec3 nb = Vec3::Zero();
@@ -633,8 +692,24 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
     if (obs) obs->crossed(f, bi, g, gj, nb);
     if (stats.crossings >= crossing_limit) {
       stats.stopped = StopReason::degenerate;
-      return;
+      return false;
     }
+    return true;
+  }
+};
+
+template <bool kFast>
+void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& opt,
+               WalkObserver* obs, WalkStats& stats) {
+  WalkRun<kFast> run{wm, st, opt, obs, stats};
+  if (!run.start(length)) return;
+  for (;;) {
+    if constexpr (kFast) {
+      if (run.entry >= 0 && fast_run(wm.records(), st, run.entry, run.remaining, stats, run.crossing_limit) > 0)
+        run.zero_run = 0;
+      run.entry = -1;
+    }
+    if (!run.segment()) return;
   }
 }
 
@@ -646,6 +721,58 @@ void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& o
     walk_impl<false>(wm, st, length, opt, obs, stats);
   else
     walk_impl<true>(wm, st, length, opt, nullptr, stats);
+}
+
+void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length, const WalkOptions& opt,
+               std::span<WalkStats> stats) {
+  if (states.size() != stats.size()) throw ArgumentError("walk_many: one WalkStats per WalkState");
+  // Eight walks in flight: each round a lane finishes the crossing it decided last round (its
+  // record was prefetched then) and decides the next, so up to eight misses overlap.
+  constexpr int kLanes = 8;
+  struct Slot {
+    std::optional<WalkRun<true>> run;
+    FastLane lane;
+    long long n0 = 0;
+    bool fast = false;
+  };
+  Slot slots[kLanes];
+  size_t next = 0;
+  auto fill = [&](Slot& s) {
+    s.run.reset();
+    s.fast = false;
+    while (next < states.size()) {
+      const size_t i = next++;
+      s.run.emplace(WalkRun<true>{wm, states[i], opt, nullptr, stats[i]});
+      if (s.run->start(length)) return;
+      s.run.reset();
+    }
+  };
+  for (Slot& s : slots) fill(s);
+  for (bool any = true; any;) {
+    any = false;
+    for (Slot& s : slots) {
+      if (!s.run) continue;
+      any = true;
+      WalkRun<true>& run = *s.run;
+      if (s.fast) {
+        if (s.lane.pending) s.lane.enter();
+        if (s.lane.leave()) continue;
+        s.lane.store(run.st, run.remaining, run.stats);
+        if (s.lane.n > s.n0) run.zero_run = 0;
+        run.entry = -1;
+        s.fast = false;
+      }
+      if (!run.segment()) {
+        fill(s);
+        continue;
+      }
+      if (run.entry >= 0) {
+        s.lane.load(wm.records(), run.st, run.entry, run.remaining, run.stats, run.crossing_limit);
+        s.n0 = s.lane.n;
+        s.fast = true;
+      }
+    }
+  }
 }
 
 }  // namespace sw::walk

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -180,6 +181,18 @@ struct WalkStats {
 /// \pre state.direction is a unit vector in state.at.face's layout
 void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions& opt,
           WalkObserver* observer, WalkStats& stats);
+
+/// Several independent walks without observer, advanced in lockstep (issue 6: throughput of
+/// bulk traces). The result is exactly that of walk(wm, states[i], length, opt, nullptr,
+/// stats[i]) for every i (bit for bit: the same arithmetic, interleaved); it is faster on
+/// meshes larger than the cache because the walks' cache misses overlap, where one walk's
+/// chain face → neighbour → next face is a sequence of dependent loads.
+/// \param states  starts; on return the ends (each as in walk())
+/// \param stats   one per state, accumulated (not reset)
+/// \throw ArgumentError if the spans differ in size, or as walk() for an invalid start (the
+///        walks before it are done, the others untouched or partly done)
+void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length, const WalkOptions& opt,
+               std::span<WalkStats> stats);
 
 /// Reference implementation for cross-checking (issue 6): the same walk done in ambient R^N,
 /// unfolding each new face with the hinge rotation of Eq. (1) applied to the ambient

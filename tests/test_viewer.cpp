@@ -123,6 +123,75 @@ TEST(Viewer, CurveShowsTheOneDimensionalScanline) {
   EXPECT_GT(blue, 20) << "neighbouring segments projected on the scanline";
 }
 
+// Issue 7: the viewer survives resizes (tiny and large), minimise / restore, a gamepad that
+// is lost mid-walk, an empty mesh and a million-triangle mesh. The pad is the script's
+// `gamepad` command, read through the same mapping as a real pad (Xvfb has no joystick).
+TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  fs::path d = dir() / "survive";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  auto shot = [&](const char* f) { return (d / f).string(); };
+  std::ofstream(d / "s.txt") << "anim 0\nui off\n"
+                             << "screenshot " << shot("pad0.png") << "\n"
+                             << "gamepad 0.9 0 0 0\nframes 20\n"  // left stick right: walk
+                             << "gamepad none\nframes 10\n"       // the pad is lost
+                             << "screenshot " << shot("pad1.png") << "\nframes 10\n"
+                             << "screenshot " << shot("pad2.png") << "\n"
+                             << "window 320 200\nscreenshot " << shot("small.png") << "\n"
+                             << "window 1500 900\nscreenshot " << shot("big.png") << "\n"
+                             << "iconify\nframes 5\nrestore\nframes 5\n"
+                             << "window 640 480\nscreenshot " << shot("back.png") << "\n"
+                             << "gamepad 0 0 0 0 -1 -1 1\nframes 3\ngamepad none\nframes 2\n";  // A: push
+  const std::string xvfb = "xvfb-run -a -s '-screen 0 1280x800x24' ";
+  ASSERT_EQ(run(xvfb + bin() + " view torus --script " + (d / "s.txt").string() +
+                " --exit-after 2 --width 640 --height 480 2>" + (d / "log").string()),
+            0)
+      << "log in " << d / "log";
+  const struct {
+    const char* file;
+    int w, h;
+  } sizes[] = {{"pad0.png", 640, 480}, {"pad1.png", 640, 480}, {"small.png", 320, 200},
+               {"big.png", 1500, 900}, {"back.png", 640, 480}};
+  for (const auto& s : sizes) {
+    ASSERT_TRUE(fs::exists(d / s.file)) << s.file;
+    Image img = sw::render::read_png(d / s.file);
+    EXPECT_EQ(img.width, s.w) << s.file;
+    EXPECT_EQ(img.height, s.h) << s.file;
+    EXPECT_GT(object_fraction(img), 0.15) << s.file;
+    EXPECT_GE(marker_pixels_near_centre(img, 14), 20) << s.file << ": marker at the centre";
+  }
+  // The pad walked the torus (the trail and the view changed), then, lost, moved nothing.
+  Image p0 = sw::render::read_png(d / "pad0.png"), p1 = sw::render::read_png(d / "pad1.png"),
+        p2 = sw::render::read_png(d / "pad2.png");
+  size_t changed = 0;
+  for (size_t i = 0; i < p0.rgba.size(); ++i) changed += p0.rgba[i] != p1.rgba[i];
+  EXPECT_GT(changed, 1000u) << "the gamepad moved the walker";
+  EXPECT_EQ(p1.rgba, p2.rgba) << "nothing moves once the pad is lost";
+  std::ifstream log(d / "log");
+  std::string all((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(all.find("end: torus | K=2 N=3 | face"), std::string::npos) << all;
+  EXPECT_NE(all.find("| push facet"), std::string::npos) << "the A button toggles push: " << all;
+
+  // An empty mesh: a clear message naming the file, exit 1, no window left behind.
+  std::ofstream(d / "empty.off") << "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(run(xvfb + bin() + " view " + (d / "empty.off").string() + " --exit-after 1 2>" +
+                (d / "empty.log").string()),
+            1);
+  std::ifstream elog(d / "empty.log");
+  std::string emsg((std::istreambuf_iterator<char>(elog)), std::istreambuf_iterator<char>());
+  EXPECT_NE(emsg.find((d / "empty.off").string() + ": the mesh has no simplices"), std::string::npos) << emsg;
+
+  // A million triangles: it walks (on the decimated mesh while moving) and the shot is whole.
+  std::ofstream(d / "big.txt") << "anim 0\nui off\nwalk 0 0.3 6\nscreenshot " << shot("huge.png") << "\n";
+  ASSERT_EQ(run(xvfb + bin() + " view torus:res=1000x500 --script " + (d / "big.txt").string() +
+                " --exit-after 2 --width 640 --height 480 2>" + (d / "big.log").string()),
+            0);
+  Image huge = sw::render::read_png(d / "huge.png");
+  EXPECT_GT(object_fraction(huge), 0.15);
+  EXPECT_GE(marker_pixels_near_centre(huge, 14), 20);
+}
+
 TEST(Viewer, WithoutADisplayExplainsAndPointsToRender) {
   fs::path d = dir();
   const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin() + " view torus 2>" + (d / "nodisplay.log").string());

@@ -28,6 +28,8 @@ const std::map<std::string, Arity>& commands() {
       {"distance", {1, 1}},   {"rotate4", {2, 2}},     {"turn", {2, 2}},       {"family", {1, 4}},
       {"anim", {1, 1}},       {"speed", {1, 1}},       {"undo", {0, 0}},       {"redo", {0, 0}},
       {"reset", {0, 0}},      {"screenshot", {0, 1}},
+      // viewer only (window and input devices):
+      {"window", {2, 2}},     {"iconify", {0, 0}},     {"restore", {0, 0}},    {"gamepad", {1, 7}},
   };
   return m;
 }
@@ -86,7 +88,7 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
                                                    it->second.min, it->second.max, n));
     // Types checked now so a long scripted render fails before it starts.
     static const char* numeric[] = {"step", "walk", "frames", "start", "heading", "strategy", "eye4",
-                                    "distance", "turn", "anim", "speed"};
+                                    "distance", "turn", "anim", "speed", "window"};
     if (std::find(std::begin(numeric), std::end(numeric), c.name) != std::end(numeric))
       for (size_t i = 0; i < c.args.size(); ++i) arg_number(c, i, file);
     static const char* toggles[] = {"push", "surface", "trail", "depth", "wireframe", "tubes", "inset", "ui", "marker"};
@@ -104,6 +106,19 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
       throw ParseError(file, no, "frames: expected 0..1000000");
     if (c.name == "walk" && c.args.size() == 3 && (arg_number(c, 2, file) < 1 || arg_number(c, 2, file) > 1e6))
       throw ParseError(file, no, "walk: STEPS must be 1..1000000");
+    if (c.name == "window")
+      for (size_t i = 0; i < 2; ++i)
+        if (arg_number(c, i, file) < 1 || arg_number(c, i, file) > 16384 ||
+            arg_number(c, i, file) != std::floor(arg_number(c, i, file)))
+          throw ParseError(file, no, "window: W and H must be whole numbers 1..16384");
+    if (c.name == "gamepad") {
+      if (c.args[0] == "none" ? c.args.size() != 1 : c.args.size() < 4)
+        throw ParseError(file, no, "gamepad: expected 'LX LY RX RY [LT RT [A]]' or 'none'");
+      if (c.args[0] != "none")
+        for (size_t i = 0; i < c.args.size(); ++i)
+          if (std::abs(arg_number(c, i, file)) > 1)
+            throw ParseError(file, no, "gamepad: axes and the A button are in -1..1");
+    }
     if (c.name == "family") {
       check_enum(c, file, {"fan", "parallel", "clear"});
       if (c.args[0] == "clear" ? c.args.size() != 1 : c.args.size() != 4)

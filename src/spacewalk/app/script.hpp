@@ -29,6 +29,9 @@
 /// | `speed S`                      | keyboard speed, object radii per second                           |
 /// | `undo` / `redo` / `reset`      | walker history; reset = start position and default view         |
 /// | `screenshot [FILE]`            | write a screenshot (auto-numbered when FILE is omitted)           |
+/// | `window W H`                   | viewer: resize the window (waits until the framebuffer follows)  |
+/// | `iconify` / `restore`          | viewer: minimise / restore the window                             |
+/// | `gamepad LX LY RX RY [LT RT [A]]` | viewer: a scripted pad (axes in −1..1, triggers rest at −1, A pressed ≥ 0.5), read through the same mapping as a real one until `gamepad none` (the pad is lost) |
 #include <filesystem>
 #include <string>
 #include <vector>

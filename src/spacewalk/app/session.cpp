@@ -796,6 +796,8 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       frame();
     } else if (n == "screenshot") {
       if (screenshot) screenshot(c.args.empty() ? std::string() : c.args[0]);
+    } else if (n == "window" || n == "iconify" || n == "restore" || n == "gamepad") {
+      throw fail("only the interactive viewer (spacewalk view) has a window and input devices");
     } else {
       throw fail("not implemented");
     }

@@ -84,6 +84,10 @@ struct Viewer {
   double inset_drawn_at = -1e9;
   long inset_redraws = 0, total_frames = 0, reduced_frames = 0, low_res_frames = 0;
   bool reduced_now = false, inset_was_reduced_ = false;
+  // gamepad: a real one (GLFW's mapping database) or the script's `gamepad` command
+  bool scripted_pad = false;
+  GLFWgamepadstate pad_state{};
+  bool pad_a_was = false;  ///< A button edge detection (reset when the pad is lost)
 
   void touched() { last_input = glfwGetTime(); }
   /// Draw the decimated mesh this frame? Never for screenshots (they are the full mesh).
@@ -539,6 +543,49 @@ struct Viewer {
     }
   }
 
+  /// The script commands that act on the window and input devices (script.hpp); false for
+  /// the others (the session runs those).
+  bool window_command(const ScriptCommand& c, const std::string& file) {
+    GLFWwindow* w = win->handle();
+    if (c.name == "window") {
+      const int ww = int(arg_number(c, 0, file)), wh = int(arg_number(c, 1, file));
+      glfwSetWindowSize(w, ww, wh);
+      // The X server answers asynchronously: let frames pass until the framebuffer follows
+      // (or give up after a second: a window manager may refuse the size).
+      for (int i = 0; i < 60; ++i) {
+        frame();
+        int fw, fh;
+        win->framebuffer_size(fw, fh);
+        if (fw == ww && fh == wh) break;
+      }
+      int fw, fh;
+      win->framebuffer_size(fw, fh);
+      say(fmt::format("window {}×{} (framebuffer {}×{})", ww, wh, fw, fh));
+      return true;
+    }
+    if (c.name == "iconify" || c.name == "restore") {
+      c.name == "iconify" ? glfwIconifyWindow(w) : glfwRestoreWindow(w);
+      frame();
+      return true;
+    }
+    if (c.name == "gamepad") {
+      scripted_pad = c.args[0] != "none";
+      pad_state = {};
+      if (scripted_pad) {
+        static constexpr int kAxes[6] = {GLFW_GAMEPAD_AXIS_LEFT_X, GLFW_GAMEPAD_AXIS_LEFT_Y,
+                                         GLFW_GAMEPAD_AXIS_RIGHT_X, GLFW_GAMEPAD_AXIS_RIGHT_Y,
+                                         GLFW_GAMEPAD_AXIS_LEFT_TRIGGER, GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER};
+        pad_state.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER] = pad_state.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER] = -1;
+        for (size_t i = 0; i < std::min<size_t>(c.args.size(), 6); ++i)
+          pad_state.axes[kAxes[i]] = float(arg_number(c, i, file));
+        if (c.args.size() == 7 && arg_number(c, 6, file) >= 0.5)
+          pad_state.buttons[GLFW_GAMEPAD_BUTTON_A] = GLFW_PRESS;
+      }
+      return true;
+    }
+    return false;
+  }
+
   void poll_controls(double dt) {
     if (paused) return;
     ImGuiIO& io = ImGui::GetIO();
@@ -556,10 +603,12 @@ struct Viewer {
         if (down(GLFW_KEY_Q) || down(GLFW_KEY_PAGE_DOWN)) d[2] -= 1;
       }
     }
-    // Gamepad (GLFW's mapping database); a lost pad simply stops contributing.
-    for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
-      GLFWgamepadstate g;
-      if (!glfwJoystickIsGamepad(j) || !glfwGetGamepadState(j, &g)) continue;
+    // Gamepad: the first pad GLFW maps, or the script's; a lost pad simply stops contributing.
+    bool have_pad = scripted_pad;
+    GLFWgamepadstate g = pad_state;
+    for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST && !have_pad; ++j)
+      have_pad = glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &g);
+    if (have_pad) {
       auto ax = [&](int a) { float v = g.axes[a]; return std::abs(v) < kDeadZone ? 0.0f : v; };
       d[0] += ax(GLFW_GAMEPAD_AXIS_LEFT_X);
       d[1] -= ax(GLFW_GAMEPAD_AXIS_LEFT_Y);
@@ -569,11 +618,11 @@ struct Viewer {
       d[2] += trig(GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER) - trig(GLFW_GAMEPAD_AXIS_LEFT_TRIGGER);
       const float turn = ax(GLFW_GAMEPAD_AXIS_RIGHT_X);
       if (turn != 0) session->heading(-turn * 90.0 * dt), touched();
-      static bool a_was = false;
       const bool a_now = g.buttons[GLFW_GAMEPAD_BUTTON_A] == GLFW_PRESS;
-      if (a_now && !a_was) session->settings.push = !session->settings.push;
-      a_was = a_now;
-      break;
+      if (a_now && !pad_a_was) session->settings.push = !session->settings.push;
+      pad_a_was = a_now;
+    } else {
+      pad_a_was = false;  // a pad that comes back with A held does not toggle push
     }
     if (d.head(2).norm() > 0 || d[2] != 0) {
       touched();
@@ -597,7 +646,10 @@ struct Viewer {
     if (!paused) session->update(dt);
     int fw, fh;
     win->framebuffer_size(fw, fh);
-    if (fw > 0 && fh > 0) {  // minimised windows have a 0×0 framebuffer
+    // Minimised windows have a 0×0 framebuffer (or report GLFW_ICONIFIED): nothing is drawn,
+    // input and animations go on.
+    if (glfwGetWindowAttrib(win->handle(), GLFW_ICONIFIED)) fw = fh = 0;
+    if (fw > 0 && fh > 0) {
       draw_scene(fw, fh);
       capture(false);
       if (session->settings.ui) panels();
@@ -714,12 +766,14 @@ int run_viewer(const ViewerOptions& opts) {
       std::fprintf(stderr, "spacewalk view: %ld frames in %.2f s (%.1f ms/frame), %ld decimated, %ld half resolution, inset drawn %ld times\n",
                    v.total_frames, s, v.total_frames ? 1000.0 * s / double(v.total_frames) : 0.0, v.reduced_frames,
                    v.low_res_frames, v.inset_redraws);
+      std::fprintf(stderr, "spacewalk view: end: %s\n", v.session->status().c_str());
     }
   } stats{v, t_start};
   v.in_script = true;
   for (auto& c : script) {
     if (v.quit) break;
     while (v.paused && !v.quit) v.frame();
+    if (v.window_command(c, opts.script)) continue;
     // A screenshot is taken from a frame drawn right away, before later commands change it.
     v.session->run(
         c, opts.script,

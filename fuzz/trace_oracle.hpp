@@ -14,6 +14,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <memory>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/shapes/shapes.hpp>
@@ -45,6 +47,53 @@ inline constexpr Index kMaxTraceSimplices = 5000;
 /// Tolerance of the trace oracle's geometric checks (relative to the shape's size ~1).
 inline constexpr double kTraceCheckTol = 1e-7;
 
+/// A generated surface with its walking structures, built and checked once per spec: the
+/// fuzzer mostly mutates the start and flags of line 2, and rebuilding the shape and its
+/// tangent field for each of those inputs made the target run at ~1 input per second.
+struct Prepared {
+  SimplicialComplex complex;
+  std::unique_ptr<walk::WalkMesh> wm;
+  std::unique_ptr<walk::TangentField> tangents;
+};
+
+/// Specs kept at most (then the cache starts over): bounds the memory of a long campaign.
+inline constexpr size_t kMaxPreparedShapes = 64;
+
+/// The prepared surface of `spec`, or nullptr when the spec is refused (ArgumentError), is
+/// too large, or is not a surface. Checks the generated data and complex the first time.
+inline const Prepared* prepared_shape(const std::string& spec) {
+  static std::map<std::string, std::unique_ptr<Prepared>> cache;
+  if (auto it = cache.find(spec); it != cache.end()) return it->second.get();
+  if (cache.size() >= kMaxPreparedShapes) cache.clear();
+  std::unique_ptr<Prepared>& slot = cache[spec];
+  MeshData data;
+  try {
+    data = shapes::make_shape(spec);
+  } catch (const ArgumentError&) {
+    return nullptr;
+  }
+  const std::string who = "trace on '" + spec + "'";
+  check_mesh_data(data, who);
+  if (data.num_simplices() > kMaxTraceSimplices) return nullptr;
+  auto p = std::make_unique<Prepared>();
+  try {
+    p->complex = SimplicialComplex::build(std::move(data));
+  } catch (const MeshError& e) {
+    fail(who + ": a built-in shape does not build: " + e.what());
+  }
+  if (auto problems = validate(p->complex); !problems.empty())
+    fail(who + ": validate: " + problems.front());
+  if (p->complex.simplex_dimension() != 2) return nullptr;
+  p->wm = std::make_unique<walk::WalkMesh>(p->complex);
+  try {
+    p->tangents = std::make_unique<walk::TangentField>(*p->wm);
+  } catch (const ArgumentError&) {
+    // no tangent field: smooth-mode inputs are then refused by trace_geodesic
+  }
+  slot = std::move(p);
+  return slot.get();
+}
+
 inline void check_trace_input(std::string_view bytes) {
   const auto nl = bytes.find('\n');
   if (nl == std::string_view::npos) return;
@@ -57,25 +106,11 @@ inline void check_trace_input(std::string_view bytes) {
   if (!(args >> face >> b0 >> b1 >> b2 >> angle >> length >> flags)) return;
   if (std::isfinite(length) && std::abs(length) > kMaxTraceLength) return;
 
-  MeshData data;
-  try {
-    data = shapes::make_shape(spec);
-  } catch (const ArgumentError&) {
-    return;
-  }
+  const Prepared* prep = prepared_shape(spec);
+  if (!prep) return;
   const std::string who = "trace on '" + spec + "'";
-  check_mesh_data(data, who);
-  if (data.num_simplices() > kMaxTraceSimplices) return;
-  SimplicialComplex c;
-  try {
-    c = SimplicialComplex::build(std::move(data));
-  } catch (const MeshError& e) {
-    fail(who + ": a built-in shape does not build: " + e.what());
-  }
-  if (auto problems = validate(c); !problems.empty())
-    fail(who + ": validate: " + problems.front());
-  if (c.simplex_dimension() != 2) return;
-  walk::WalkMesh wm(c);
+  const SimplicialComplex& c = prep->complex;
+  const walk::WalkMesh& wm = *prep->wm;
   walk::SurfacePoint start;
   if (face < -(1LL << 31) || face >= (1LL << 31)) return;
   start.face = Index(face);  // out-of-range faces must be refused with ArgumentError
@@ -89,8 +124,7 @@ inline void check_trace_input(std::string_view bytes) {
   walk::TraceResult r;
   try {
     const double a = angle * M_PI / 180.0;
-    walk::TangentField tangents(wm);
-    r = walk::trace_geodesic(wm, start, walk::WalkMesh::direction_at_angle(a), opt, &tangents);
+    r = walk::trace_geodesic(wm, start, walk::WalkMesh::direction_at_angle(a), opt, prep->tangents.get());
   } catch (const ArgumentError&) {
     return;
   }

@@ -3,7 +3,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace sw::walk {
 
@@ -186,17 +188,105 @@ Mat TangentField::vertex_plane(Index v) const {
 }
 
 Mat TangentField::plane_at(const SurfacePoint& p) const {
-  const auto s = wm_->mesh().simplex(p.face);
-  Mat acc = Mat::Zero(n_, n_);
-  for (int i = 0; i < 3; ++i) {
-    const Mat t = vertex_plane(s[i]);
-    acc += p.bary[i] * (t * t.transpose());
-  }
-  Eigen::SelfAdjointEigenSolver<Mat> es(acc);
   Mat out(n_, 2);
-  out.col(0) = es.eigenvectors().col(n_ - 1);
-  out.col(1) = es.eigenvectors().col(n_ - 2);
+  plane_at(p, out);
   return out;
+}
+
+namespace {
+
+/// Subspace iteration for the top-2 eigenspace of A = Σ b_i T_i T_iᵀ (applied as
+/// Σ b_i T_i (T_iᵀ X): O(N) per sweep, no N×N matrix), from the plane of the heaviest vertex.
+/// On a fine mesh the vertex planes differ by small angles, so λ_3/λ_2 is tiny and 2–4 sweeps
+/// converge. Accepted only when the Davis–Kahan bound ‖AX − XH‖_F / δ on the sine of the angle
+/// to the true eigenspace is ≤ kPlaneIterationTol, with H = XᵀAX and the separation
+/// δ ≥ λ_min(H) − (tr A − tr H) (Ky Fan: λ_1 + λ_2 ≥ tr H, and A ⪰ 0 so λ_3 ≤ tr A − λ_1 − λ_2);
+/// otherwise (coarse meshes, nearly equal λ_2, λ_3) the caller solves the eigenproblem.
+template <int MaxN>
+bool plane_by_iteration(const double* const t[3], const Vec3& b, int n, Eigen::Ref<Mat> out) {
+  using Cols2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::ColMajor, MaxN, 2>;
+  using Map2 = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2>>;
+  if (!(b[0] >= 0 && b[1] >= 0 && b[2] >= 0)) return false;  // A ⪰ 0 is needed below
+  int heavy = 0;
+  for (int i = 1; i < 3; ++i)
+    if (b[i] > b[heavy]) heavy = i;
+  Cols2 x = Map2(t[heavy], n, 2), ax(n, 2);
+  const double tr_a = 2.0 * (b[0] + b[1] + b[2]);
+  for (int sweep = 0; sweep < kPlaneIterationSweeps; ++sweep) {
+    ax.setZero();
+    for (int i = 0; i < 3; ++i) {
+      if (b[i] == 0) continue;
+      const Map2 ti(t[i], n, 2);
+      const Eigen::Matrix2d c = b[i] * (ti.transpose() * x);
+      ax.noalias() += ti * c;
+    }
+    const Eigen::Matrix2d h = x.transpose() * ax;
+    const double tr_h = h(0, 0) + h(1, 1);
+    const double disc = std::hypot(h(0, 0) - h(1, 1), h(0, 1) + h(1, 0));
+    const double sep = 0.5 * (tr_h - disc) - (tr_a - tr_h);
+    const double resid = (ax - x * h).norm();
+    if (sep > 0 && resid <= kPlaneIterationTol * sep) {
+      out = x;
+      return true;
+    }
+    // X ← orthonormal basis of AX (Gram–Schmidt, the second column twice).
+    x = ax;
+    x.col(0).normalize();
+    for (int pass = 0; pass < 2; ++pass) x.col(1) -= x.col(1).dot(x.col(0)) * x.col(0);
+    x.col(1).normalize();
+    if (!x.allFinite()) return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+void TangentField::plane_at(const SurfacePoint& p, Eigen::Ref<Mat> out) const {
+  const auto s = wm_->mesh().simplex(p.face);
+  const int n = n_;
+  const double* t[3];  // vertex planes, N×2 column-major each
+  for (int i = 0; i < 3; ++i) t[i] = &basis_[size_t(s[i]) * 2 * n];
+  if (n > 3 && (n <= kStackDimension ? plane_by_iteration<kStackDimension>(t, p.bary, n, out)
+                                     : plane_by_iteration<Eigen::Dynamic>(t, p.bary, n, out)))
+    return;
+  if (n <= 6) {
+    // Σ b_i T_i T_iᵀ itself, in fixed-capacity storage (N = 3: fully fixed-size).
+    auto solve = [&](auto& acc) {
+      acc.setZero(n, n);
+      for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < n; ++c)
+          for (int r = 0; r < n; ++r)
+            acc(r, c) += p.bary[i] * (t[i][r] * t[i][c] + t[i][n + r] * t[i][n + c]);
+      using M = std::decay_t<decltype(acc)>;
+      const Eigen::SelfAdjointEigenSolver<M> es(acc);
+      out.col(0) = es.eigenvectors().col(n - 1);
+      out.col(1) = es.eigenvectors().col(n - 2);
+    };
+    if (n == 3) {
+      Mat3 acc;
+      solve(acc);
+    } else {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, 6> acc;
+      solve(acc);
+    }
+    return;
+  }
+  // N > 6: the 6×6 Gram matrix G = BᵀB of B = [√b_0 T_0, √b_1 T_1, √b_2 T_2]; B Bᵀ has the
+  // same nonzero eigenvalues, with eigenvectors B y / |B y|.
+  double sb[3];
+  for (int i = 0; i < 3; ++i) sb[i] = std::sqrt(std::max(p.bary[i], 0.0));
+  auto col = [&](int i, int k) { return Eigen::Map<const Vec>(t[i] + k * n, n); };
+  Eigen::Matrix<double, 6, 6> g;
+  for (int a = 0; a < 6; ++a)
+    for (int b = a; b < 6; ++b) g(a, b) = g(b, a) = sb[a / 2] * sb[b / 2] * col(a / 2, a % 2).dot(col(b / 2, b % 2));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(g);
+  for (int k = 0; k < 2; ++k) {
+    const auto y = es.eigenvectors().col(5 - k);
+    out.col(k).setZero();
+    for (int a = 0; a < 6; ++a) out.col(k) += (sb[a / 2] * y(a)) * col(a / 2, a % 2);
+    if (k == 1) out.col(1) -= out.col(1).dot(out.col(0)) * out.col(0);  // ⟂ up to round-off
+    out.col(k).normalize();
+  }
 }
 
 FrameTracker::FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, NdStrategy strategy,
@@ -204,6 +294,39 @@ FrameTracker::FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, 
     : wm_(&wm), frame_(std::move(start)), mode_(mode), strategy_(strategy), tangents_(tangents) {
   if (mode == FrameMode::smooth && !tangents) throw ArgumentError("smooth mode needs a TangentField");
   if (frame_.rotation.rows() != wm.dimension()) throw ArgumentError("frame dimension does not match the mesh");
+}
+
+namespace {
+
+/// out ← the ambient point of barycentrics b in face f, in place (WalkMesh::point's sum).
+void set_point(const WalkMesh& wm, Index f, const Vec3& b, Vec& out) {
+  const int n = wm.dimension();
+  const auto s = wm.mesh().simplex(f);
+  out.setZero(n);
+  for (int i = 0; i < 3; ++i) out += b[i] * Eigen::Map<const Vec>(wm.mesh().position_ptr(s[i]), n);
+}
+
+/// Smooth mode (§4): rotate `frame` so the interpolated tangent plane at p lies in x–y, with
+/// the N×2 temporaries in stack storage of capacity MaxN (Eigen::Dynamic: heap).
+template <int MaxN>
+bool follow_tangent_plane(const TangentField& tf, const SurfacePoint& p, Mat& frame, Rotation* record) {
+  using Cols2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::ColMajor, MaxN, 2>;
+  const Eigen::Index n = frame.rows();
+  Cols2 ambient(n, 2), view(n, 2);
+  tf.plane_at(p, ambient);
+  for (int k = 0; k < 2; ++k)  // view = frame · ambient (view coordinates)
+    for (Eigen::Index r = 0; r < n; ++r) view(r, k) = frame.row(r).dot(ambient.col(k));
+  return rotate_plane_to_xy(frame, view, record);
+}
+
+}  // namespace
+
+void FrameTracker::restart(const ViewFrame& start) {
+  if (start.rotation.rows() != wm_->dimension()) throw ArgumentError("frame dimension does not match the mesh");
+  frame_.rotation = start.rotation;  // same size: no reallocation
+  frame_.origin = start.origin;
+  transitions_.clear();
+  frames_.clear();
 }
 
 void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
@@ -215,24 +338,25 @@ void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
   }
   // Smooth mode already followed the tangent plane in reached() at this point (the
   // interpolated plane is continuous across the edge, so nothing changes here).
-  frame_.origin = wm_->point(SurfacePoint{g, at});
+  set_point(*wm_, g, at, frame_.origin);
   if (keep_frames_) frames_.push_back(frame_.rotation);
 }
 
 void FrameTracker::reached(const SurfacePoint& p) {
-  frame_.origin = wm_->point(p);
+  set_point(*wm_, p.face, p.bary, frame_.origin);
   if (mode_ != FrameMode::smooth) return;
-  const int n = wm_->dimension();
-  const Mat plane = frame_.rotation * tangents_->plane_at(p);  // view coordinates
-  const Rotation r = minimal_rotation(plane, Mat::Identity(n, 2));
-  if (r.is_identity()) return;
+  // The minimal rotation taking the interpolated tangent plane into x–y (Eq. (1) with tangent
+  // planes), applied in place: no heap allocation per path point unless transitions are kept.
   FrameTransition t;
   if (keep_transitions_) t.before = frame_.rotation;
-  r.apply_left(frame_.rotation);
+  Rotation* record = keep_transitions_ ? &t.path : nullptr;
+  const bool moved = wm_->dimension() <= kStackDimension
+                         ? follow_tangent_plane<kStackDimension>(*tangents_, p, frame_.rotation, record)
+                         : follow_tangent_plane<Eigen::Dynamic>(*tangents_, p, frame_.rotation, record);
+  if (!moved) return;
   keep_orthonormal(frame_.rotation, since_);
   if (keep_transitions_) {
     t.after = frame_.rotation;
-    t.path = r;
     transitions_.push_back(std::move(t));
   }
 }

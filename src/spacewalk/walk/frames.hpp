@@ -63,12 +63,28 @@ Mat face_frame(const WalkMesh& wm, Index face);
 /// det +1.
 Mat complete_frame(const Mat& plane);
 
+/// TangentField::plane_at accepts a subspace-iteration plane when the Davis–Kahan bound on
+/// the sine of its angle to the exact top-2 eigenspace is at most this (far below the 1e-12
+/// agreement promised against the plain eigen-solve, issue 6) ...
+inline constexpr double kPlaneIterationTol = 1e-14;
+/// ... within this many sweeps (else it solves the eigenproblem).
+inline constexpr int kPlaneIterationSweeps = 8;
+
 /// Per-vertex tangent planes for smooth control (§4), interpolated across faces.
 /// R^3: plane ⟂ angle-weighted vertex normal (face normals sign-aligned, so inconsistent
 /// winding and one-sided surfaces still work). R^N: angle-weighted average of the incident
 /// face-plane projectors, top two eigenvectors. Inside a face the plane at barycentrics b is
 /// the top two eigenvectors of Σ b_i T_i T_iᵀ (continuous across edges, as it only uses the
 /// edge's two vertices there).
+///
+/// How plane_at solves that eigenproblem without an N×N dynamic solve (issue 6): with
+/// B = [√b_0 T_0, √b_1 T_1, √b_2 T_2] (N×6), Σ b_i T_i T_iᵀ = B Bᵀ, whose eigenvectors of
+/// nonzero eigenvalue are B y / |B y| for the eigenvectors y of the 6×6 Gram matrix BᵀB (same
+/// eigenvalues). N = 3 solves the 3×3 matrix itself, 4 ≤ N ≤ 6 the N×N one in fixed-capacity
+/// storage (no larger than 6×6), N > 6 the 6×6 Gram matrix: no heap allocation for any N.
+/// The plane is unique when λ_2 > λ_3 (the usual case); only its span is used downstream.
+/// For N ≥ 4 a few sweeps of subspace iteration usually come first (O(N) each; see
+/// kPlaneIterationTol), the eigenproblem only when they cannot certify their answer.
 class TangentField {
  public:
   explicit TangentField(const WalkMesh& wm);
@@ -76,6 +92,9 @@ class TangentField {
   Mat vertex_plane(Index v) const;
   /// Orthonormal basis (N×2) of the interpolated tangent plane at p.
   Mat plane_at(const SurfacePoint& p) const;
+  /// The same, written into `out` (no allocation).
+  /// \pre out is N×2 (N = the mesh's dimension)
+  void plane_at(const SurfacePoint& p, Eigen::Ref<Mat> out) const;
 
  private:
   const WalkMesh* wm_;
@@ -96,6 +115,13 @@ class FrameTracker : public WalkObserver {
   void reached(const SurfacePoint& p) override;
 
   const ViewFrame& frame() const { return frame_; }
+  FrameMode mode() const { return mode_; }
+  NdStrategy strategy() const { return strategy_; }
+  /// Start following a new walk from `start` (keeps the storage and the re-orthonormalisation
+  /// count, so a long interactive walk re-orthonormalises every kReorthonormalizeEvery
+  /// rotations however it is cut into steps); drops kept transitions and frames.
+  /// \throw ArgumentError if the dimension differs
+  void restart(const ViewFrame& start);
   /// Keep every transition (for animation) / the frame after every crossing.
   void record_transitions(bool on) { keep_transitions_ = on; }
   void record_frames(bool on) { keep_frames_ = on; }

@@ -11,12 +11,22 @@ namespace sw::walk {
 
 namespace {
 
-// G R for one plane, G = I + (c−1)(uuᵀ+vvᵀ) + s(vuᵀ − uvᵀ): two rank-one updates.
+// G R for one plane, G = I + (c−1)(uuᵀ+vvᵀ) + s(vuᵀ − uvᵀ): two rank-one updates. The row
+// temporaries live on the stack up to MaxN columns (Eigen::Dynamic: heap); the products are the
+// same Eigen kernels whatever the storage, so the result does not depend on MaxN.
+template <int MaxN>
+void left_plane_n(Mat& r, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v, double th) {
+  using Row = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, MaxN>;
+  const double c1 = std::cos(th) - 1.0, s = std::sin(th);
+  Row ru(r.cols()), rv(r.cols());
+  ru.noalias() = u.transpose() * r;
+  rv.noalias() = v.transpose() * r;
+  r.noalias() += u * (c1 * ru - s * rv);
+  r.noalias() += v * (c1 * rv + s * ru);
+}
+
 void left_plane(Mat& r, const RotationPlane& p, double t) {
-  const double th = t * p.angle, c1 = std::cos(th) - 1.0, s = std::sin(th);
-  const Eigen::RowVectorXd ru = p.u.transpose() * r, rv = p.v.transpose() * r;
-  r.noalias() += p.u * (c1 * ru - s * rv);
-  r.noalias() += p.v * (c1 * rv + s * ru);
+  rotate_plane_left(r, p.u, p.v, t * p.angle);
 }
 
 // R G for one plane.
@@ -32,6 +42,14 @@ void check_finite_unit(const Vec& v, const char* what) {
 }
 
 }  // namespace
+
+void rotate_plane_left(Mat& frame, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
+                       double angle) {
+  if (frame.cols() <= kStackDimension)
+    left_plane_n<kStackDimension>(frame, u, v, angle);
+  else
+    left_plane_n<Eigen::Dynamic>(frame, u, v, angle);
+}
 
 void plane_rotation(Mat& frame, const Vec& a_hat, const Vec& c_hat, double theta) {
   // Eq. (1): components along â, ĉ mix by [[cos, sin], [−sin, cos]]: ĉ turns towards â.
@@ -125,6 +143,54 @@ Rotation minimal_rotation(const Mat& from, const Mat& to, Vec* principal_angles)
     r.planes.push_back({ui, w / s, th});  // turns u_i towards v_i by θ_i: u_i → v_i
   }
   return r;
+}
+
+namespace {
+
+/// rotate_plane_to_xy with N-sized temporaries of at most MaxN rows on the stack (MaxN =
+/// Eigen::Dynamic: on the heap). The arithmetic is minimal_rotation(plane, I_{N×2}) followed
+/// by Rotation::apply_left, specialised to `to` = (e_x, e_y).
+template <int MaxN>
+bool plane_to_xy(Mat& frame, const Eigen::Ref<const Mat>& y, Rotation* record) {
+  using Col = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxN, 1>;
+  // fromᵀ to with to = (e_x, e_y) is the transpose of the plane's first two rows.
+  const Eigen::Matrix2d m = y.topRows<2>().transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix2d& uu = svd.matrixU();
+  const Eigen::Matrix2d& vv = svd.matrixV();
+  Col u[2], w[2];
+  double angle[2];
+  int planes = 0;
+  for (int i = 0; i < 2; ++i) {
+    Col& ui = u[planes];
+    Col& wi = w[planes];
+    ui.noalias() = y.col(0) * uu(0, i) + y.col(1) * uu(1, i);  // principal vector of span(y)
+    // v_i = (e_x, e_y)·V_i: V's column in the first two coordinates, zero below.
+    const double c = ui(0) * vv(0, i) + ui(1) * vv(1, i);
+    wi.noalias() = -c * ui;
+    wi(0) += vv(0, i);
+    wi(1) += vv(1, i);
+    const double s = wi.norm();
+    if (s <= tol::kParallel) continue;
+    wi /= s;
+    angle[planes++] = std::atan2(s, c);
+  }
+  if (planes == 0) return false;
+  for (int k = 0; k < planes; ++k) {
+    rotate_plane_left(frame, u[k], w[k], angle[k]);
+    if (record) record->planes.push_back({u[k], w[k], angle[k]});
+  }
+  return true;
+}
+
+}  // namespace
+
+bool rotate_plane_to_xy(Mat& frame, const Eigen::Ref<const Mat>& plane, Rotation* record) {
+  const Eigen::Index n = frame.rows();
+  if (frame.cols() != n || plane.rows() != n || plane.cols() != 2 || n < 2)
+    throw ArgumentError("rotate_plane_to_xy: need an N×N frame and an N×2 plane (N >= 2)");
+  return n <= kStackDimension ? plane_to_xy<kStackDimension>(frame, plane, record)
+                              : plane_to_xy<Eigen::Dynamic>(frame, plane, record);
 }
 
 Rotation rotation_between(const Mat& from, const Mat& to) {

@@ -25,6 +25,11 @@
 
 namespace sw::walk {
 
+/// Largest N for which the frame updates (rotate_plane_left, rotate_plane_to_xy, the
+/// smooth-mode FrameTracker) keep their N-sized temporaries on the stack; larger N uses heap
+/// temporaries (same arithmetic).
+inline constexpr int kStackDimension = 16;
+
 /// Apply Eq. (1) to the accumulated frame: the displayed object is rotated in the plane of
 /// the orthonormal view-space vectors (â, ĉ) by θ, turning ĉ towards â (B̂ = â cos θ + ĉ sin θ
 /// goes onto â). Implemented as R ← G R with G from Eq. (1), two rank-one updates: O(N²).
@@ -34,6 +39,13 @@ namespace sw::walk {
 /// \param theta  rotation angle (radians); pass t·θ to animate
 /// \pre a_hat ⟂ c_hat, both unit, sizes equal frame.rows()
 void plane_rotation(Mat& frame, const Vec& a_hat, const Vec& c_hat, double theta);
+
+/// frame ← G frame for the plane rotation turning u towards v by `angle` (orthonormal
+/// N-vectors, N = frame.rows()): the two rank-one updates of plane_rotation(), with their
+/// temporaries on the stack for N ≤ kStackDimension, so nothing is allocated (the frame update
+/// runs it at every crossing / path point, issue 6). Rotation::apply_left uses it.
+void rotate_plane_left(Mat& frame, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
+                       double angle);
 
 /// One plane of a rotation: turns `u` towards `v` (orthonormal) by `angle`.
 struct RotationPlane {
@@ -90,6 +102,17 @@ Rotation hinge_rotation(const Vec& from, const Vec& to, const Vec& fallback = Ve
 ///         if non-null receives θ_1..θ_k (ascending)
 /// \throw ArgumentError on size mismatch
 Rotation minimal_rotation(const Mat& from, const Mat& to, Vec* principal_angles = nullptr);
+
+/// Apply to `frame` the minimal rotation (as minimal_rotation(plane, I_{N×2})) that takes the
+/// 2-plane span(plane) onto the view's x–y plane: R ← G R. This is Eq. (1) with tangent planes
+/// (§4), the smooth-mode frame update, written without heap allocation for N ≤
+/// kStackDimension: the principal vectors come from the 2×2 SVD of plane's first two rows.
+/// \param frame   N×N, rows orthonormal; updated in place
+/// \param plane   N×2, orthonormal columns, in view coordinates of `frame`
+/// \param record  if non-null, receives the rotation's planes (for animation)
+/// \return false (frame untouched) when the planes already agree (every sin θ_i ≤ kParallel)
+/// \throw ArgumentError on size mismatch
+bool rotate_plane_to_xy(Mat& frame, const Eigen::Ref<const Mat>& plane, Rotation* record = nullptr);
 
 /// The rotation G with G `from` = `to` along the geodesic of SO(N): Q = to fromᵀ
 /// (row frames: to = Q from) decomposed by the real Schur form into mutually orthogonal

@@ -37,11 +37,11 @@ Vec2 Walker::screen_direction() const {
 
 void Walker::set_direction(const Vec2& screen_dir) {
   if (!screen_dir.allFinite() || screen_dir.norm() == 0) return;
-  const int n = wm_->dimension();
-  Vec v = Vec::Zero(n);
-  v(0) = screen_dir.x();
-  v(1) = screen_dir.y();
-  const Vec2 d = wm_->project(s_.walk.at.face, s_.frame.rotation.transpose() * v);
+  // Ambient direction Rᵀ (dx, dy, 0, …): the first two frame rows (scratch_ is reused).
+  const Mat& r = s_.frame.rotation;
+  scratch_.resize(r.cols());
+  scratch_.noalias() = screen_dir.x() * r.row(0).transpose() + screen_dir.y() * r.row(1).transpose();
+  const Vec2 d = wm_->project(s_.walk.at.face, scratch_);
   if (d.norm() > 1e-14) s_.walk.direction = d.normalized();
 }
 
@@ -52,14 +52,21 @@ StopReason Walker::step(const Vec2& dx_in) {
   if (!std::isfinite(len)) throw ArgumentError("walker: step must be finite");
   if (len == 0) return StopReason::length;
   set_direction(dx);
-  FrameTracker tracker(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
+  if (!tracker_ || tracker_->mode() != opt_.mode || tracker_->strategy() != opt_.strategy)
+    tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
+  else
+    tracker_->restart(s_.frame);
+  FrameTracker& tracker = *tracker_;
   tracker.record_transitions(opt_.record_transitions);
   WalkOptions wo;
   wo.boundary = opt_.boundary;
   wo.non_manifold = opt_.non_manifold;
   walk(*wm_, s_.walk, len, wo, &tracker, s_.stats);
-  s_.frame = tracker.frame();
-  s_.frame.origin = wm_->point(s_.walk.at);
+  s_.frame.rotation = tracker.frame().rotation;  // same sizes: copies, no allocation
+  // P = the end point (WalkMesh::point's sum, in place).
+  const auto sx = wm_->mesh().simplex(s_.walk.at.face);
+  s_.frame.origin.setZero(wm_->dimension());
+  for (int i = 0; i < 3; ++i) s_.frame.origin += s_.walk.at.bary[i] * wm_->mesh().position(sx[i]);
   if (opt_.record_transitions) last_ = std::move(tracker.transitions());
   return s_.stats.stopped;
 }

@@ -22,6 +22,7 @@
 #include <spacewalk/walk/surface.hpp>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace sw::walk {
@@ -91,6 +92,10 @@ class Walker {
   WalkerOptions opt_;
   State s_;
   std::vector<FrameTransition> last_;
+  // Kept between steps so a step allocates nothing (issue 6: step latency); not part of the
+  // state: restart() reloads the frame from s_ at every step.
+  std::optional<FrameTracker> tracker_;
+  Vec scratch_;  // ambient controller direction
 };
 
 }  // namespace sw::walk

@@ -1,8 +1,11 @@
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/obj.hpp>
 
+#include <spacewalk/core/memory.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace sw::io {
 namespace {
@@ -33,6 +36,26 @@ Index corner_index(const Scanner& sc, std::string_view tok, Index nv) {
   return Index(v);
 }
 
+/// Reservation hint (issue 6): how many lines start with "v " / "f " (or a tab), found with
+/// memchr (~20 ms per 50 MB, less than the page faults of growing the arrays); the parse
+/// checks every line. Each count is capped at size / 7 (the shortest valid `v x y z` /
+/// `f a b c` line), so a hostile file cannot make the reservation much exceed its own size.
+void count_statements(std::string_view text, size_t& nv, size_t& nf) {
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  size_t v = 0, f = 0;
+  auto at = [&](const char* q) {
+    if (end - q >= 2 && (q[1] == ' ' || q[1] == '\t')) {
+      v += q[0] == 'v';
+      f += q[0] == 'f';
+    }
+  };
+  at(p);
+  for (const char* q = p; (q = static_cast<const char*>(std::memchr(q, '\n', size_t(end - q))));) at(++q);
+  nv = std::min(v, text.size() / 7);
+  nf = std::min(f, text.size() / 7);
+}
+
 }  // namespace
 
 MeshData read_obj(std::string_view text, const std::string& name, const ReadOptions& opts) {
@@ -45,8 +68,12 @@ MeshData read_obj(std::string_view text, const std::string& name, const ReadOpti
   std::vector<Index> faces, lines;
   std::vector<Index> poly;
   long first_line_stmt = 0;
-  // Rough reservation from the file size (a "v ..." line is at least ~8 bytes).
-  m.positions.reserve(std::min<size_t>(text.size() / 8, size_t(1) << 24));
+  // Exact reservations from a counting pass, advised as huge pages before the first touch
+  // (core/memory.hpp): growing by push_back touched ~2x the final arrays in fresh 4 KiB pages,
+  // whose faults cost more than the parse here (docs/BENCHMARKS.md).
+  size_t nv_hint = 0, nf_hint = 0;
+  count_statements(text, nv_hint, nf_hint);
+  reserve_huge(faces, nf_hint * 3);
   while (!sc.at_end()) {
     auto t = sc.next("statement");
     if (t == "v") {
@@ -63,6 +90,8 @@ MeshData read_obj(std::string_view text, const std::string& name, const ReadOpti
         per_line = n;
         m.N = n == 4 ? 4 : 3;
         colors = n == 6;
+        reserve_huge(m.positions, nv_hint * size_t(m.N));
+        if (colors) reserve_huge(m.vertex_colors, nv_hint * 4);
       } else if (n != per_line) {
         sc.fail("v line has " + std::to_string(n) + " values but the first one had " +
                 std::to_string(per_line));

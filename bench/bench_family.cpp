@@ -3,12 +3,16 @@
 // like `spacewalk family ... --stats` would trace them), on 1, 2 and all hardware threads.
 // Wall time (threads run in parallel); counter Mcrossings_per_s is the throughput, and the
 // speedup is the ratio of two rows (docs/BENCHMARKS.md). Arg 0 = all hardware threads.
+// worker_cpu_ms (CPU summed over the workers), trace_wall_ms (trace_family's own clock) and
+// free_ms (destroying the result) split the wall time per call.
 #include "bench_common.hpp"
 
 #include <spacewalk/walk/trace.hpp>
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <memory>
 #include <thread>
 
 namespace {
@@ -26,13 +30,28 @@ void BM_Family(benchmark::State& state) {
   opt.trace.record_path = true;
   long long crossings = 0;
   int threads = 1;
+  double cpu = 0, traced = 0, freed = 0;
   for (auto _ : state) {
-    const sw::walk::FamilyResult r = sw::walk::trace_family(*s.wm, start.at, start.dir, opt);
-    crossings += r.crossings;
-    threads = r.threads;
-    benchmark::DoNotOptimize(r.paths.data());
+    auto r = std::make_unique<sw::walk::FamilyResult>(
+        sw::walk::trace_family(*s.wm, start.at, start.dir, opt));
+    crossings += r->crossings;
+    threads = r->threads;
+    cpu += r->cpu_seconds;
+    traced += r->seconds;
+    benchmark::DoNotOptimize(r->paths.data());
+    // Freeing the result (one heap block per path point) stays inside the timed loop: it is
+    // part of what a caller pays, and it runs on one thread.
+    const auto f0 = std::chrono::steady_clock::now();
+    r.reset();
+    freed += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
   }
+  const double it = double(state.iterations());
   state.counters["threads"] = threads;
+  // Sum of the workers' thread CPU time per call: flat across rows when the work divides
+  // without overhead (independent of the machine's load, unlike the wall time).
+  state.counters["worker_cpu_ms"] = 1e3 * cpu / it;
+  state.counters["trace_wall_ms"] = 1e3 * traced / it;  // FamilyResult::seconds (as --stats)
+  state.counters["free_ms"] = 1e3 * freed / it;
   state.counters["Mcrossings_per_s"] = benchmark::Counter(double(crossings) * 1e-6, benchmark::Counter::kIsRate);
   state.counters["hw_threads"] = std::thread::hardware_concurrency();
 }

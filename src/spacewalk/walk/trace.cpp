@@ -5,11 +5,18 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <thread>
 
 namespace sw::walk {
 
 namespace {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 /// Records path points and faces, and forwards to the frame tracker.
 struct Recorder : WalkObserver {
@@ -130,8 +137,14 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
   fr.threads = threads;
   std::atomic<int> next{0};
   std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
+  // Per-worker CPU time, each in its own cache line (no false sharing with the neighbour).
+  struct alignas(64) Cpu {
+    double seconds = 0;
+  };
+  std::vector<Cpu> cpu(static_cast<size_t>(threads));
   const auto t0 = std::chrono::steady_clock::now();
   auto worker = [&](int id) {
+    const double c0 = thread_cpu_seconds();
     try {
       for (int k; (k = next.fetch_add(1)) < n;) {
         const Seed& s = seeds[size_t(k)];
@@ -148,12 +161,14 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
     } catch (...) {
       errors[size_t(id)] = std::current_exception();
     }
+    cpu[size_t(id)].seconds = thread_cpu_seconds() - c0;
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
   worker(0);
   for (auto& th : pool) th.join();
   fr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const Cpu& c : cpu) fr.cpu_seconds += c.seconds;
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   for (const auto& p : fr.paths) fr.crossings += p.crossings;

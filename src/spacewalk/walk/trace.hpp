@@ -70,6 +70,9 @@ struct FamilyResult {
   std::vector<TraceResult> paths;
   long long crossings = 0;  ///< total over all paths
   double seconds = 0;       ///< wall-clock time of the tracing (reported, never asserted)
+  /// CPU time of the tracing summed over the worker threads (CLOCK_THREAD_CPUTIME_ID): equal
+  /// to the 1-thread figure when the work itself scales, whatever the machine's load.
+  double cpu_seconds = 0;
   int threads = 1;
 };
 

@@ -151,7 +151,8 @@ TEST_P(FramesReference, RotatePlaneToXyMatchesMinimalRotation) {
     const SurfacePoint p = random_point(*fx.wm, rng);
     if (k % 4 == 0) {
       frame = complete_frame(fx.tf->plane_at(p));
-      const Rotation tilt = hinge_rotation(Vec::Unit(n, 0), (Vec::Unit(n, 0) + 1e-3 * Vec::Unit(n, 2)).normalized());
+      const Vec tilted = (Vec::Unit(n, 0) + 1e-3 * Vec::Unit(n, 2)).normalized();
+      const Rotation tilt = hinge_rotation(Vec::Unit(n, 0), tilted);
       tilt.apply_left(frame);
     }
     const Mat plane = frame * fx.tf->plane_at(p);
@@ -241,7 +242,8 @@ TEST(FramesReference, RotatePlaneLeftIsEquationOne) {
     u.normalize();
     v = (v - v.dot(u) * u).normalized();
     const double th = 0.7;
-    const Mat gm = Mat::Identity(n, n) + (std::cos(th) - 1) * (u * u.transpose() + v * v.transpose()) +
+    const Mat gm = Mat::Identity(n, n) +
+                   (std::cos(th) - 1) * (u * u.transpose() + v * v.transpose()) +
                    std::sin(th) * (v * u.transpose() - u * v.transpose());
     Mat fast = frame;
     rotate_plane_left(fast, u, v, th);

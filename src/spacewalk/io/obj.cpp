@@ -51,7 +51,8 @@ void count_statements(std::string_view text, size_t& nv, size_t& nf) {
     }
   };
   at(p);
-  for (const char* q = p; (q = static_cast<const char*>(std::memchr(q, '\n', size_t(end - q))));) at(++q);
+  for (const char* q = p; (q = static_cast<const char*>(std::memchr(q, '\n', size_t(end - q))));)
+    at(++q);
   nv = std::min(v, text.size() / 7);
   nf = std::min(f, text.size() / 7);
 }

@@ -278,7 +278,8 @@ void TangentField::plane_at(const SurfacePoint& p, Eigen::Ref<Mat> out) const {
   auto col = [&](int i, int k) { return Eigen::Map<const Vec>(t[i] + k * n, n); };
   Eigen::Matrix<double, 6, 6> g;
   for (int a = 0; a < 6; ++a)
-    for (int b = a; b < 6; ++b) g(a, b) = g(b, a) = sb[a / 2] * sb[b / 2] * col(a / 2, a % 2).dot(col(b / 2, b % 2));
+    for (int b = a; b < 6; ++b)
+      g(a, b) = g(b, a) = sb[a / 2] * sb[b / 2] * col(a / 2, a % 2).dot(col(b / 2, b % 2));
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(g);
   for (int k = 0; k < 2; ++k) {
     const auto y = es.eigenvectors().col(5 - k);
@@ -309,7 +310,8 @@ void set_point(const WalkMesh& wm, Index f, const Vec3& b, Vec& out) {
 /// Smooth mode (§4): rotate `frame` so the interpolated tangent plane at p lies in x–y, with
 /// the N×2 temporaries in stack storage of capacity MaxN (Eigen::Dynamic: heap).
 template <int MaxN>
-bool follow_tangent_plane(const TangentField& tf, const SurfacePoint& p, Mat& frame, Rotation* record) {
+bool follow_tangent_plane(const TangentField& tf, const SurfacePoint& p, Mat& frame,
+                          Rotation* record) {
   using Cols2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::ColMajor, MaxN, 2>;
   const Eigen::Index n = frame.rows();
   Cols2 ambient(n, 2), view(n, 2);
@@ -322,7 +324,8 @@ bool follow_tangent_plane(const TangentField& tf, const SurfacePoint& p, Mat& fr
 }  // namespace
 
 void FrameTracker::restart(const ViewFrame& start) {
-  if (start.rotation.rows() != wm_->dimension()) throw ArgumentError("frame dimension does not match the mesh");
+  if (start.rotation.rows() != wm_->dimension())
+    throw ArgumentError("frame dimension does not match the mesh");
   frame_.rotation = start.rotation;  // same size: no reallocation
   frame_.origin = start.origin;
   transitions_.clear();
@@ -350,9 +353,10 @@ void FrameTracker::reached(const SurfacePoint& p) {
   FrameTransition t;
   if (keep_transitions_) t.before = frame_.rotation;
   Rotation* record = keep_transitions_ ? &t.path : nullptr;
+  Mat& r = frame_.rotation;
   const bool moved = wm_->dimension() <= kStackDimension
-                         ? follow_tangent_plane<kStackDimension>(*tangents_, p, frame_.rotation, record)
-                         : follow_tangent_plane<Eigen::Dynamic>(*tangents_, p, frame_.rotation, record);
+                         ? follow_tangent_plane<kStackDimension>(*tangents_, p, r, record)
+                         : follow_tangent_plane<Eigen::Dynamic>(*tangents_, p, r, record);
   if (!moved) return;
   keep_orthonormal(frame_.rotation, since_);
   if (keep_transitions_) {

@@ -15,7 +15,8 @@ namespace {
 // temporaries live on the stack up to MaxN columns (Eigen::Dynamic: heap); the products are the
 // same Eigen kernels whatever the storage, so the result does not depend on MaxN.
 template <int MaxN>
-void left_plane_n(Mat& r, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v, double th) {
+void left_plane_n(Mat& r, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
+                  double th) {
   using Row = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, MaxN>;
   const double c1 = std::cos(th) - 1.0, s = std::sin(th);
   Row ru(r.cols()), rv(r.cols());

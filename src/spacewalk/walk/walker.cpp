@@ -40,7 +40,8 @@ void Walker::set_direction(const Vec2& screen_dir) {
   // Ambient direction Rᵀ (dx, dy, 0, …): the first two frame rows (scratch_ is reused).
   const Mat& r = s_.frame.rotation;
   scratch_.resize(r.cols());
-  scratch_.noalias() = screen_dir.x() * r.row(0).transpose() + screen_dir.y() * r.row(1).transpose();
+  scratch_.noalias() =
+      screen_dir.x() * r.row(0).transpose() + screen_dir.y() * r.row(1).transpose();
   const Vec2 d = wm_->project(s_.walk.at.face, scratch_);
   if (d.norm() > 1e-14) s_.walk.direction = d.normalized();
 }

@@ -69,8 +69,9 @@ enum class Starts {
 /// An observer that records nothing: it makes walk() take the general code only.
 struct NullObserver : WalkObserver {};
 
-void check_random_traces(const MeshData& data, int traces, unsigned seed, const WalkOptions& opt = {},
-                         Starts starts = Starts::random, double edges = 200) {
+void check_random_traces(const MeshData& data, int traces, unsigned seed,
+                         const WalkOptions& opt = {}, Starts starts = Starts::random,
+                         double edges = 200) {
   const SimplicialComplex c = SimplicialComplex::build(data);
   const WalkMesh wm(c);
   const double length = edges * mean_edge(c);
@@ -87,7 +88,8 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed, const 
     s.at = SurfacePoint{face(rng), Vec3(1 - a - b, a, b)};
     s.direction = WalkMesh::direction_at_angle(2 * std::numbers::pi * u(rng));
     if (starts == Starts::vertices && t % 2 == 1)
-      s.direction = (wm.layout(s.at.face, t % 3) - wm.layout_point(s.at.face, s.at.bary)).normalized();
+      s.direction =
+          (wm.layout(s.at.face, t % 3) - wm.layout_point(s.at.face, s.at.bary)).normalized();
     if (starts == Starts::lattice) {
       // Just off vertex 0 of a face, on the lattice line through it (so the path runs through
       // lattice vertices ahead; the reference has no start-at-vertex rule, hence not on it).
@@ -99,7 +101,8 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed, const 
         const Index f = face(rng);
         const Vec2 d = wm.project(f, amb).normalized();
         const Vec2 p = 0.1 * wm.layout(f, 1).norm() * d;  // layout(f, 0) = origin
-        const double b2 = p.y() / wm.layout(f, 2).y(), b1 = (p.x() - b2 * wm.layout(f, 2).x()) / wm.layout(f, 1).x();
+        const Vec2 v1 = wm.layout(f, 1), v2 = wm.layout(f, 2);
+        const double b2 = p.y() / v2.y(), b1 = (p.x() - b2 * v2.x()) / v1.x();
         if (std::min({b1, b2, 1 - b1 - b2}) > 1e-3) {
           s.at = SurfacePoint{f, Vec3(1 - b1 - b2, b1, b2)};
           s.direction = d;
@@ -182,7 +185,8 @@ TEST(PerfEquivalence, TorusRotatedIntoR6) {
 
 // Paths the fast path hands to the general code (issue 6, trace engine speed).
 TEST(PerfEquivalence, TorusVertexAimed) {
-  check_random_traces(shapes::make_shape("torus:R=1,r=0.4,res=100x50"), 40, 5, {}, Starts::vertices);
+  check_random_traces(shapes::make_shape("torus:R=1,r=0.4,res=100x50"), 40, 5, {},
+                      Starts::vertices);
 }
 
 TEST(PerfEquivalence, PlaneBilliardLatticeVertexHits) {
@@ -207,7 +211,9 @@ TEST(PerfEquivalence, ProjectivePlaneR4) {
   check_random_traces(shapes::make_shape("projective-plane"), 40, 10, {}, Starts::vertices);
 }
 
-TEST(PerfEquivalence, BoyR3) { check_random_traces(shapes::make_shape("boy"), 30, 11, {}, Starts::vertices); }
+TEST(PerfEquivalence, BoyR3) {
+  check_random_traces(shapes::make_shape("boy"), 30, 11, {}, Starts::vertices);
+}
 
 // The bulk API (walk_many: eight walks in lockstep) is the same computation interleaved: every
 // end state and counter equals walk()'s bit for bit, on a closed surface, on a billiard with
@@ -228,7 +234,10 @@ TEST(PerfEquivalence, WalkManyEqualsWalk) {
       if (a + b > 1) a = 1 - a, b = 1 - b;
       many[t].at = SurfacePoint{face(rng), Vec3(1 - a - b, a, b)};
       many[t].direction = WalkMesh::direction_at_angle(2 * std::numbers::pi * u(rng));
-      if (t % 3 == 0) many[t].direction = (wm.layout(many[t].at.face, t % 3) - wm.layout_point(many[t].at.face, many[t].at.bary)).normalized();
+      if (t % 3 == 0)  // aimed at a vertex
+        many[t].direction =
+            (wm.layout(many[t].at.face, 0) - wm.layout_point(many[t].at.face, many[t].at.bary))
+                .normalized();
       many[t].reference = many[t].direction;
     }
     std::vector<WalkState> one = many;

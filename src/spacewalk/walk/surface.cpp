@@ -705,7 +705,8 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
   if (!run.start(length)) return;
   for (;;) {
     if constexpr (kFast) {
-      if (run.entry >= 0 && fast_run(wm.records(), st, run.entry, run.remaining, stats, run.crossing_limit) > 0)
+      if (run.entry >= 0 &&
+          fast_run(wm.records(), st, run.entry, run.remaining, stats, run.crossing_limit) > 0)
         run.zero_run = 0;
       run.entry = -1;
     }
@@ -723,8 +724,8 @@ void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& o
     walk_impl<true>(wm, st, length, opt, nullptr, stats);
 }
 
-void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length, const WalkOptions& opt,
-               std::span<WalkStats> stats) {
+void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
+               const WalkOptions& opt, std::span<WalkStats> stats) {
   if (states.size() != stats.size()) throw ArgumentError("walk_many: one WalkStats per WalkState");
   // Eight walks in flight: each round a lane finishes the crossing it decided last round (its
   // record was prefetched then) and decides the next, so up to eight misses overlap.

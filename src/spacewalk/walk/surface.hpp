@@ -191,8 +191,8 @@ void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions
 /// \param stats   one per state, accumulated (not reset)
 /// \throw ArgumentError if the spans differ in size, or as walk() for an invalid start (the
 ///        walks before it are done, the others untouched or partly done)
-void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length, const WalkOptions& opt,
-               std::span<WalkStats> stats);
+void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
+               const WalkOptions& opt, std::span<WalkStats> stats);
 
 /// Reference implementation for cross-checking (issue 6): the same walk done in ambient R^N,
 /// unfolding each new face with the hinge rotation of Eq. (1) applied to the ambient

@@ -6,7 +6,7 @@
 //  BM_TraceGeodesic walk::trace_geodesic() without path or frame: the public one-call API
 //                   (adds the per-trace result set-up).
 //  BM_TraceMany     walk::walk_many() on the same 10,000 starts: the bulk API that advances
-//                   eight walks in lockstep so their cache misses overlap (same results as
+//                   sixteen walks in lockstep so their cache misses overlap (same results as
 //                   BM_TraceEngine's walks, bit for bit; its own row, BM_TraceEngine is
 //                   one walk after another).
 // Counter ns_per_crossing is thread CPU time / crossings (CPU time, not wall time: the

@@ -215,7 +215,7 @@ TEST(PerfEquivalence, BoyR3) {
   check_random_traces(shapes::make_shape("boy"), 30, 11, {}, Starts::vertices);
 }
 
-// The bulk API (walk_many: eight walks in lockstep) is the same computation interleaved: every
+// The bulk API (walk_many: sixteen walks in lockstep) is the same computation interleaved: every
 // end state and counter equals walk()'s bit for bit, on a closed surface, on a billiard with
 // vertex hits and on a non-orientable surface.
 TEST(PerfEquivalence, WalkManyEqualsWalk) {

@@ -727,9 +727,10 @@ void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& o
 void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
                const WalkOptions& opt, std::span<WalkStats> stats) {
   if (states.size() != stats.size()) throw ArgumentError("walk_many: one WalkStats per WalkState");
-  // Eight walks in flight: each round a lane finishes the crossing it decided last round (its
-  // record was prefetched then) and decides the next, so up to eight misses overlap.
-  constexpr int kLanes = 8;
+  // Sixteen walks in flight (measured: 8 lanes 27.9, 16 lanes 25.1, 32 lanes 27.5 ns per crossing
+  // at 1M faces): each round a lane finishes the crossing it decided last round (its
+  // record was prefetched then) and decides the next, so up to sixteen misses overlap.
+  constexpr int kLanes = 16;
   struct Slot {
     std::optional<WalkRun<true>> run;
     FastLane lane;

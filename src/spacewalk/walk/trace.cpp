@@ -72,7 +72,10 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
 
   WalkStats stats;
   const Vec2 start_dir = st.direction;
-  walk(wm, st, opt.length, opt.walk, &rec, stats);
+  // Without path or frame there is nothing to observe: the engine's fast loop runs only
+  // without an observer (surface.hpp), 4x faster per crossing.
+  const bool observe = opt.record_path || rec.frames;
+  walk(wm, st, opt.length, opt.walk, observe ? &rec : nullptr, stats);
   // walk() reports every segment end; keep the arrays consistent if it stopped early.
   if (opt.record_path && r.path_faces.size() + 1 != r.path.size()) r.path_faces.resize(r.path.size() - 1);
 

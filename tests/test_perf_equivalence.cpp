@@ -21,6 +21,8 @@
 
 #include <gtest/gtest.h>
 
+#include "walk_meshes.hpp"
+
 #include <algorithm>
 #include <numbers>
 #include <random>
@@ -33,24 +35,7 @@ namespace {
 
 constexpr double kAgree = 1e-12;
 
-// The torus (N=3) embedded in R^n by a random orthogonal map: every coordinate generic.
-MeshData rotated(MeshData d, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g;
-  Mat a(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) a(i, j) = g(rng);
-  const Mat q = Eigen::HouseholderQR<Mat>(a).householderQ();
-  std::vector<double> p(size_t(d.num_vertices()) * n);
-  for (Index v = 0; v < d.num_vertices(); ++v) {
-    Vec x = Vec::Zero(n);
-    for (int i = 0; i < d.N; ++i) x[i] = d.positions[size_t(v) * d.N + i];
-    Eigen::Map<Vec>(&p[size_t(v) * n], n) = q * x;
-  }
-  d.positions = std::move(p);
-  d.N = n;
-  return d;
-}
+using walktest::rotated;
 
 double mean_edge(const SimplicialComplex& c) {
   double s = 0;

@@ -20,6 +20,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "walk_meshes.hpp"
+
 #include <numbers>
 #include <random>
 
@@ -30,23 +32,7 @@ namespace {
 
 constexpr double kAgree = 1e-12;
 
-MeshData rotated(MeshData d, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g;
-  Mat a(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) a(i, j) = g(rng);
-  const Mat q = Eigen::HouseholderQR<Mat>(a).householderQ();
-  std::vector<double> p(size_t(d.num_vertices()) * n);
-  for (Index v = 0; v < d.num_vertices(); ++v) {
-    Vec x = Vec::Zero(n);
-    for (int i = 0; i < d.N; ++i) x[i] = d.positions[size_t(v) * d.N + i];
-    Eigen::Map<Vec>(&p[size_t(v) * n], n) = q * x;
-  }
-  d.positions = std::move(p);
-  d.N = n;
-  return d;
-}
+using walktest::rotated;
 
 /// The plain plane_at this replaced: top two eigenvectors of the N×N matrix Σ b_i T_i T_iᵀ.
 Mat plane_reference(const WalkMesh& wm, const TangentField& tf, const SurfacePoint& p) {

@@ -1,11 +1,15 @@
 #pragma once
 // Small meshes with exactly known geometry for the walker tests (generated here so the walk
 // tests do not depend on the shapes module's parametrisations).
+#include <spacewalk/core/linalg.hpp>
 #include <spacewalk/mesh/complex.hpp>
+
+#include <Eigen/QR>
 
 #include <cmath>
 #include <functional>
 #include <map>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -170,6 +174,26 @@ inline SimplicialComplex klein(double a, double b, int nu, int nv) {
       d.simplices.insert(d.simplices.end(), {p, q, r, p, r, e});
     }
   return SimplicialComplex::build(d);
+}
+
+/// A mesh embedded in R^n (n >= d.N) by a random orthogonal map (seeded): every coordinate
+/// generic, the intrinsic geometry unchanged.
+inline MeshData rotated(MeshData d, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  sw::Mat a(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) a(i, j) = g(rng);
+  const sw::Mat q = Eigen::HouseholderQR<sw::Mat>(a).householderQ();
+  std::vector<double> p(size_t(d.num_vertices()) * n);
+  for (Index v = 0; v < d.num_vertices(); ++v) {
+    sw::Vec x = sw::Vec::Zero(n);
+    for (int i = 0; i < d.N; ++i) x[i] = d.positions[size_t(v) * d.N + i];
+    Eigen::Map<sw::Vec>(&p[size_t(v) * n], n) = q * x;
+  }
+  d.positions = std::move(p);
+  d.N = n;
+  return d;
 }
 
 }  // namespace walktest

@@ -356,7 +356,9 @@ TEST(VolumeWalk, BuiltInFlatThreeTorusGeodesicsAreStraightInTheAngles) {
         worst = std::max(worst, std::abs(e));
       }
     }
-    if (n >= 8) EXPECT_LT(worst * 2 * kPi / n, 1e-12) << spec << ", " << r.crossings << " crossings";
+    if (n >= 8) {
+      EXPECT_LT(worst * 2 * kPi / n, 1e-12) << spec << ", " << r.crossings << " crossings";
+    }
     EXPECT_LT(worst * side / L, 32 * std::numeric_limits<double>::epsilon()) << spec;
     // The speed in each coordinate plane is conserved (rotations act plane by plane).
     for (int i = 0; i < 3; ++i)

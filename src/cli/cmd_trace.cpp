@@ -10,26 +10,11 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <filesystem>
 #include <cmath>
 #include <memory>
 
 namespace sw::cli {
-
-namespace {
-
-double parse_number(const std::string& s, const std::string& what) {
-  const char* b = s.data();
-  const char* e = b + s.size();
-  while (b < e && *b == ' ') ++b;
-  double v = 0;
-  auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || p != e || !std::isfinite(v)) throw ArgumentError(what + ": '" + s + "' is not a finite number");
-  return v;
-}
-
-}  // namespace
 
 void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a) {
   sub.add_option("MESH", a->mesh, "mesh file or built-in shape spec (e.g. torus:R=1,r=0.4)")->required();
@@ -72,25 +57,13 @@ void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk
   const int n = wm.dimension();
   if (!args.start.empty() && !args.start_point.empty()) throw ArgumentError("give either --start or --start-point, not both");
   if (!args.start.empty()) {
-    const auto colon = args.start.find(':');
-    if (colon == std::string::npos) throw ArgumentError("--start: expected F:b0,b1,b2 (triangle number, barycentrics), got '" + args.start + "'");
-    const double f = parse_number(args.start.substr(0, colon), "--start triangle");
-    if (f != std::floor(f) || f < 0 || f >= wm.num_faces())
-      throw ArgumentError(fmt::format("--start: triangle {} out of range (the mesh has {} triangles, numbered from 0)",
-                                      args.start.substr(0, colon), wm.num_faces()));
     std::vector<double> b;
-    std::string rest = args.start.substr(colon + 1);
-    size_t pos = 0;
-    while (true) {
-      const size_t comma = rest.find(',', pos);
-      b.push_back(parse_number(rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos), "--start barycentric"));
-      if (comma == std::string::npos) break;
-      pos = comma + 1;
-    }
+    const Index f = parse_start_spec(args.start, wm.num_faces(), "F:b0,b1,b2 (triangle number, barycentrics)",
+                                     "triangle", "barycentric", b);
     if (b.size() != 3) throw ArgumentError(fmt::format("--start: a triangle needs 3 barycentrics, got {}", b.size()));
     for (double x : b)
       if (x < 0) throw ArgumentError("--start: barycentrics must be >= 0");
-    at.face = Index(f);
+    at.face = f;
     at.bary = walk::normalized_bary(Vec3(b[0], b[1], b[2]));
   } else if (!args.start_point.empty()) {
     if (int(args.start_point.size()) != n)

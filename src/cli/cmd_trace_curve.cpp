@@ -19,7 +19,7 @@ namespace sw::cli {
 using walk::mat_json;
 using walk::vec_json;
 
-double parse_start_number(const std::string& s, const std::string& what) {
+static double parse_start_number(const std::string& s, const std::string& what) {
   const char* b = s.data();
   const char* e = b + s.size();
   while (b < e && *b == ' ') ++b;
@@ -30,16 +30,16 @@ double parse_start_number(const std::string& s, const std::string& what) {
   return v;
 }
 
-/// "S:x0,x1,..." -> simplex index S and the numbers after the colon.
 Index parse_start_spec(const std::string& spec, Index count, const std::string& syntax,
+                       const std::string& noun, const std::string& coords,
                        std::vector<double>& numbers) {
   const auto colon = spec.find(':');
   if (colon == std::string::npos)
     throw ArgumentError("--start: expected " + syntax + ", got '" + spec + "'");
-  const double s = parse_start_number(spec.substr(0, colon), "--start simplex");
+  const double s = parse_start_number(spec.substr(0, colon), "--start " + noun);
   if (s != std::floor(s) || s < 0 || s >= count)
-    throw ArgumentError("--start: simplex " + spec.substr(0, colon) + " out of range (the mesh has " +
-                        std::to_string(count) + ", numbered from 0)");
+    throw ArgumentError("--start: " + noun + " " + spec.substr(0, colon) + " out of range (the mesh has " +
+                        std::to_string(count) + " " + noun + "s, numbered from 0)");
   numbers.clear();
   const std::string rest = spec.substr(colon + 1);
   size_t pos = 0;
@@ -47,7 +47,7 @@ Index parse_start_spec(const std::string& spec, Index count, const std::string& 
     const size_t comma = rest.find(',', pos);
     numbers.push_back(parse_start_number(
         rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos),
-        "--start coordinate"));
+        "--start " + coords));
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }
@@ -83,7 +83,8 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     throw ArgumentError("give either --start or --start-point, not both");
   if (!args.start.empty()) {
     std::vector<double> nums;
-    st.segment = parse_start_spec(args.start, mesh.num_simplices(), "SEG:t (segment, parameter in [0,1])", nums);
+    st.segment = parse_start_spec(args.start, mesh.num_simplices(), "SEG:t (segment, parameter in [0,1])",
+                                  "segment", "parameter", nums);
     if (nums.size() != 1)
       throw ArgumentError("--start: a curve start is SEG:t with one parameter, got " +
                           std::to_string(nums.size()) + " numbers");

@@ -14,9 +14,6 @@ namespace sw::cli {
 using walk::mat_json;
 using walk::vec_json;
 
-// Defined in cmd_trace_curve.cpp.
-Index parse_start_spec(const std::string& spec, Index count, const std::string& syntax,
-                       std::vector<double>& numbers);
 
 int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   const int n = mesh.ambient_dimension();
@@ -29,7 +26,8 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     throw ArgumentError("give either --start or --start-point, not both");
   if (!args.start.empty()) {
     std::vector<double> b;
-    st.tet = parse_start_spec(args.start, mesh.num_simplices(), "T:b0,b1,b2,b3 (tetrahedron, barycentrics)", b);
+    st.tet = parse_start_spec(args.start, mesh.num_simplices(), "T:b0,b1,b2,b3 (tetrahedron, barycentrics)",
+                              "tetrahedron", "barycentric", b);
     if (b.size() != 4)
       throw ArgumentError("--start: a tetrahedron needs 4 barycentrics, got " + std::to_string(b.size()));
     st.barycentric = Vec4(b[0], b[1], b[2], b[3]);

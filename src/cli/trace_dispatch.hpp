@@ -33,6 +33,15 @@ struct TraceArgs {
   bool frenet = false;                   ///< --frenet
 };
 
+/// "S:x0,x1,..." (the --start of every walker) -> simplex index S, checked against `count`,
+/// and the numbers after the colon. `syntax` is shown when the colon is missing; `noun`
+/// ("triangle", "segment", "tetrahedron") and `coords` ("barycentric", "parameter") name
+/// the parts in the messages. Implemented in cmd_trace_curve.cpp.
+/// \throw ArgumentError for a missing colon, a non-number, or S out of range
+Index parse_start_spec(const std::string& spec, Index count, const std::string& syntax,
+                       const std::string& noun, const std::string& coords,
+                       std::vector<double>& numbers);
+
 /// Implemented in cmd_trace_curve.cpp / cmd_trace_volume.cpp. Return the exit code.
 int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh);
 int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh);

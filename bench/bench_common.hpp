@@ -5,6 +5,8 @@
 #include <spacewalk/shapes/shapes.hpp>
 #include <spacewalk/walk/surface.hpp>
 
+#include "../tests/walk_meshes.hpp"  // rotated(): the same embedding the tests use
+
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -36,26 +38,6 @@ inline double mean_edge_length(const sw::SimplicialComplex& c) {
   return sum / (3.0 * c.num_simplices());
 }
 
-/// Embed an N=3 mesh in R^n (n >= 3) by a random rotation (seeded), so that every coordinate
-/// is generic: the walker must not profit from zeros.
-inline sw::MeshData rotate_into(sw::MeshData d, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g;
-  sw::Mat a(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) a(i, j) = g(rng);
-  const sw::Mat q = Eigen::HouseholderQR<sw::Mat>(a).householderQ();
-  const sw::Index nv = d.num_vertices();
-  std::vector<double> p(size_t(nv) * n);
-  for (sw::Index v = 0; v < nv; ++v) {
-    sw::Vec x = sw::Vec::Zero(n);
-    for (int i = 0; i < d.N; ++i) x[i] = d.positions[size_t(v) * d.N + i];
-    Eigen::Map<sw::Vec>(&p[size_t(v) * n], n) = q * x;
-  }
-  d.positions = std::move(p);
-  d.N = n;
-  return d;
-}
 
 /// Build (once per process) the surface of a shape spec, optionally rotated into R^n.
 inline const Surface& surface(const std::string& spec, int rotate_to_n = 0) {
@@ -64,7 +46,7 @@ inline const Surface& surface(const std::string& spec, int rotate_to_n = 0) {
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   sw::MeshData d = sw::shapes::make_shape(spec);
-  if (rotate_to_n > 0) d = rotate_into(std::move(d), rotate_to_n, 17);
+  if (rotate_to_n > 0) d = walktest::rotated(std::move(d), rotate_to_n, 17);  // no zeros to profit from
   Surface s;
   s.complex = std::make_unique<sw::SimplicialComplex>(sw::SimplicialComplex::build(std::move(d)));
   s.wm = std::make_unique<sw::walk::WalkMesh>(*s.complex);

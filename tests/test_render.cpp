@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "render_support.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -22,24 +24,7 @@ using namespace sw::render;
 
 namespace {
 
-std::unique_ptr<Context> g_ctx;
-std::string g_ctx_error;
-
-Context* context() {
-  if (!g_ctx && g_ctx_error.empty()) {
-    try {
-      g_ctx = make_headless_context();
-    } catch (const Error& e) {
-      g_ctx_error = e.what();
-    }
-  }
-  return g_ctx.get();
-}
-
-#define NEED_GL()                                                                  \
-  do {                                                                             \
-    if (!context()) GTEST_SKIP() << "no headless OpenGL on this machine: " << g_ctx_error; \
-  } while (0)
+using rendertest::context;
 
 bool is_background(const std::uint8_t* p) { return p[0] > 250 && p[1] > 250 && p[2] > 250; }
 

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "render_support.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,24 +22,7 @@ using namespace sw;
 
 namespace {
 
-std::unique_ptr<render::Context> g_ctx;
-std::string g_ctx_error;
-
-render::Context* context() {
-  if (!g_ctx && g_ctx_error.empty()) {
-    try {
-      g_ctx = render::make_headless_context();
-    } catch (const Error& e) {
-      g_ctx_error = e.what();
-    }
-  }
-  return g_ctx.get();
-}
-
-#define NEED_GL()                                                                          \
-  do {                                                                                     \
-    if (!context()) GTEST_SKIP() << "no headless OpenGL on this machine: " << g_ctx_error; \
-  } while (0)
+using rendertest::context;
 
 /// Largest distance (relative to the edge length) of a tetrahedron edge from span(rows 0..2).
 double span_residual(const app::Session& s) {

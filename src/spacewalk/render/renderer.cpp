@@ -187,6 +187,20 @@ void Framebuffer::blit_to(unsigned target, int x, int y, int w, int h) {
 
 // ---------------------------------------------------------------- Renderer
 
+namespace {
+
+/// (Re)fill an index buffer, creating it on first use; returns the index count. Bound through
+/// GL_COPY_WRITE_BUFFER so the VAO's element binding is left alone.
+GLsizei upload_indices(GLuint& ebo, const std::vector<GLuint>& idx, GLenum usage) {
+  if (!ebo) glGenBuffers(1, &ebo);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, ebo);
+  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), usage);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+  return GLsizei(idx.size());
+}
+
+}  // namespace
+
 struct Renderer::Impl {
   GLuint mesh_prog = 0, line_prog = 0, overlay_prog = 0;
   // mesh
@@ -283,11 +297,7 @@ void Renderer::Impl::build_lod() {
         for (int i : fv) idx.push_back(GLuint(t[i]));
     }
   }
-  if (!lod_ebo) glGenBuffers(1, &lod_ebo);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, lod_ebo);
-  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(idx.size() * 4), idx.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
-  lod_count = GLsizei(idx.size());
+  lod_count = upload_indices(lod_ebo, idx, GL_STATIC_DRAW);
   lod_stride = int(k);
 }
 
@@ -307,11 +317,7 @@ void Renderer::Impl::select_near(const ViewFrame& f, const Vec& center, double f
     for (auto& face : fv)
       for (int i : face) near_idx.push_back(GLuint(tv[i]));
   }
-  if (!near_ebo) glGenBuffers(1, &near_ebo);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, near_ebo);
-  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(near_idx.size() * 4), near_idx.data(), GL_STREAM_DRAW);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
-  near_count = GLsizei(near_idx.size());
+  near_count = upload_indices(near_ebo, near_idx, GL_STREAM_DRAW);
 }
 
 void Renderer::set_triangle_budget(size_t triangles) {

@@ -39,7 +39,7 @@ void BM_Family(benchmark::State& state) {
     cpu += r->cpu_seconds;
     traced += r->seconds;
     benchmark::DoNotOptimize(r->paths.data());
-    // Freeing the result (one heap block per path point) stays inside the timed loop: it is
+    // Freeing the result (a few heap blocks per path since paths are flat) stays timed: it is
     // part of what a caller pays, and it runs on one thread.
     const auto f0 = std::chrono::steady_clock::now();
     r.reset();

@@ -136,7 +136,7 @@ inline void check_trace_input(std::string_view bytes) {
   if (!((r.end_point - wm.point(r.end)).norm() < kTraceCheckTol))
     fail(who + ": end point is not the end surface point");
   if (!r.end_point.allFinite() || !r.end_direction.allFinite()) fail(who + ": non-finite end");
-  for (const Vec& p : r.path)
+  for (const auto& p : r.path)
     if (!p.allFinite()) fail(who + ": non-finite path point");
   if (!(r.length <= r.requested_length * (1 + kTraceCheckTol) + kTraceCheckTol))
     fail(who + ": walked more than requested");

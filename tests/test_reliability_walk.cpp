@@ -69,7 +69,7 @@ void expect_on_mesh(const walk::WalkMesh& wm, const walk::TraceResult& r) {
   EXPECT_TRUE(r.end_point.allFinite());
   EXPECT_TRUE(r.end_direction.allFinite());
   EXPECT_LT((r.end_point - wm.point(r.end)).norm(), 1e-9);
-  for (const Vec& p : r.path) ASSERT_TRUE(p.allFinite());
+  for (const auto& p : r.path) ASSERT_TRUE(p.allFinite());
 }
 
 /// On a flat plane the straightest geodesic is the straight segment start + s·direction.

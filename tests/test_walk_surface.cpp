@@ -129,7 +129,7 @@ TEST(WalkSurface, PlaneIsExact) {
     EXPECT_GT(r.crossings, 5);
     EXPECT_EQ(r.path.size(), r.path_faces.size() + 1);
     // All path points are on the straight line.
-    for (const Vec& p : r.path) {
+    for (const auto& p : r.path) {
       const Vec q = p - x0;
       EXPECT_LT(std::abs(q(0) * d(1) - q(1) * d(0)), 1e-13);
     }
@@ -317,7 +317,7 @@ TEST(WalkSurface, IcosphereGreatCirclesConverge) {
       const TraceResult r = trace_geodesic(wm, sp, d2, o);
       ASSERT_EQ(r.stopped, StopReason::length);
       double worst = 0;
-      for (const Vec& x : r.path) worst = std::max(worst, std::abs(nrm.dot(Vec3(x).normalized())));
+      for (const auto& x : r.path) worst = std::max(worst, std::abs(nrm.dot(Vec3(x).normalized())));
       sum_plane += worst;
       sum_close += (r.end_point - p).norm();
     }

@@ -501,7 +501,7 @@ TEST(VolumeWalk, FlatSolidEdgeAndVertexHitsGoStraight) {
     EXPECT_GE(cs.vertex ? r.vertex_hits : r.edge_hits, 1);
     EXPECT_LT((r.end_point - (cs.start + cs.length * dir)).norm(), 1e-12);
     EXPECT_LT((r.end_direction - dir).norm(), 1e-12);
-    for (const Vec& p : r.path) {
+    for (const auto& p : r.path) {
       const Vec q = p - Vec(cs.start);
       EXPECT_LT((q - q.dot(dir) * dir).norm(), 1e-12);
     }

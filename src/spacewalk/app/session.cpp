@@ -193,7 +193,7 @@ class CurveMover : public Mover {
   void step(const Vec& dx) override {
     // The curve's controller is the 1D slider of §2: screen x moves along the tangent.
     auto r = w_.walk(dx[0]);
-    last_ = r.path;
+    last_ = r.path.to_vectors();
     sync();
   }
   const ViewFrame& frame() const override { return frame_; }

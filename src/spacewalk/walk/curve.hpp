@@ -20,6 +20,7 @@
 /// a negative length walks backwards along −T, and row 0 stays the forward tangent.
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/walk/rotation.hpp>
 
@@ -128,7 +129,7 @@ struct CurveWalkResult {
   /// plane before the vertex (positive when the tangent turns towards +row1). For a planar
   /// curve this is the total turning: 2π × turning number around a closed curve.
   double turning_angle = 0;
-  std::vector<Vec> path;               ///< R^N points: start, each vertex crossed, end
+  PointArray path;                     ///< R^N points: start, each vertex crossed, end
   std::vector<Index> path_segments;    ///< segment of each path piece (size path.size()-1)
   std::vector<Index> crossed_vertices;
   std::vector<Mat> frames;             ///< after every crossing (record_frames)

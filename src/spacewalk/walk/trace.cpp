@@ -29,7 +29,11 @@ struct Recorder : WalkObserver {
   }
   void reached(const SurfacePoint& p) override {
     if (record_path) {
-      out->path.push_back(wm->point(p));
+      // wm->point(p) written straight into the flat path (no Vec per point).
+      const SimplicialComplex& m = wm->mesh();
+      const auto s = m.simplex(p.face);
+      auto x = out->path.emplace_back();
+      for (int i = 0; i < 3; ++i) x += p.bary[i] * Eigen::Map<const Vec>(m.position_ptr(s[i]), x.size());
       out->path_faces.push_back(p.face);
     }
     if (frames) frames->reached(p);
@@ -47,6 +51,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   if (!direction.allFinite() || direction.norm() == 0) throw ArgumentError("direction must be finite and nonzero");
   TraceResult r;
   r.dimension = wm.dimension();
+  r.path = PointArray(r.dimension);
   r.requested_length = opt.length;
   WalkState st;
   st.at = SurfacePoint{start.face, normalized_bary(start.bary)};

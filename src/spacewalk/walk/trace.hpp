@@ -3,6 +3,7 @@
 /// The library entry points for whole geodesics on surfaces: one trace (options in, result
 /// out) and families of traces (Figures 8–10 of the paper), traced in parallel.
 #include <spacewalk/core/frame.hpp>
+#include <spacewalk/core/point_array.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
 
@@ -33,7 +34,7 @@ struct TraceResult {
   double length = 0, requested_length = 0;
   long long crossings = 0, vertex_hits = 0, reflections = 0, non_manifold_crossings = 0;
   StopReason stopped = StopReason::length;
-  std::vector<Vec> path;             ///< start, every crossing / vertex / reflection, end
+  PointArray path;                   ///< start, every crossing / vertex / reflection, end
   std::vector<Index> path_faces;     ///< face of segment k (path[k] → path[k+1])
   /// When the walk ends in its start face: signed angle (radians, in the start face's layout
   /// orientation) from the start direction to the parallel-transported start direction;

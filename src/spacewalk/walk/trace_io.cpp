@@ -12,7 +12,7 @@
 
 namespace sw::walk {
 
-nlohmann::json vec_json(const Vec& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+nlohmann::json vec_json(const Eigen::Ref<const Vec>& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 nlohmann::json mat_json(const Mat& m) {
   nlohmann::json rows = nlohmann::json::array();
@@ -33,11 +33,11 @@ std::string num(double x) { return fmt::format("{}", x); }  // shortest round-tr
 
 }  // namespace
 
-void put_path_and_frames(nlohmann::json& j, const std::vector<Vec>& path,
+void put_path_and_frames(nlohmann::json& j, const PointArray& path,
                          const std::vector<Index>& faces, const Mat* frame,
                          const std::vector<Mat>& frames) {
   nlohmann::json p = nlohmann::json::array();
-  for (const Vec& x : path) p.push_back(vec_json(x));
+  for (const auto& x : path) p.push_back(vec_json(x));
   j["path"] = std::move(p);
   j["path_faces"] = faces;
   j["frame"] = frame ? mat_json(*frame) : nlohmann::json(nullptr);
@@ -73,7 +73,7 @@ std::string csv_text(const std::vector<PathView>& rs) {
   for (int k = 1; k <= n; ++k) out += fmt::format(",x{}", k);
   out += '\n';
   for (size_t p = 0; p < rs.size(); ++p) {
-    const std::vector<Vec>& path = *rs[p].path;
+    const PointArray& path = *rs[p].path;
     const std::vector<Index>& faces = *rs[p].faces;
     for (size_t i = 0; i < path.size(); ++i) {
       const Index face = i < faces.size() ? faces[i] : rs[p].end_face;
@@ -90,7 +90,7 @@ std::string obj_text(const std::vector<PathView>& rs) {
   if (n > 4) throw ArgumentError("obj output holds at most 4 coordinates; this mesh lives in R^" + std::to_string(n));
   std::string out = "# spacewalk geodesic paths\n";
   for (const PathView& r : rs)
-    for (const Vec& p : *r.path) {
+    for (const auto& p : *r.path) {
       out += "v";
       for (int k = 0; k < std::max(n, 3); ++k) out += " " + (k < n ? num(p(k)) : std::string("0"));
       out += '\n';
@@ -119,7 +119,7 @@ std::string vect_text(const std::vector<PathView>& rs) {
   for (size_t i = 0; i < rs.size(); ++i) out += "1 ";
   out += "\n";
   for (const PathView& r : rs)
-    for (const Vec& p : *r.path) {
+    for (const auto& p : *r.path) {
       for (int k = 0; k < n; ++k) out += (k ? " " : "") + num(p(k));
       out += '\n';
     }

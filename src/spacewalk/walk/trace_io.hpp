@@ -19,14 +19,14 @@ namespace sw::walk {
 nlohmann::json trace_to_json(const TraceResult& r);
 
 /// JSON array of a vector's coordinates; of a matrix's rows.
-nlohmann::json vec_json(const Vec& v);
+nlohmann::json vec_json(const Eigen::Ref<const Vec>& v);
 nlohmann::json mat_json(const Mat& m);
 
 /// One path of any walker (surface, curve, 3-manifold) for the text formats: its points, the
 /// simplex of the segment starting at each point, and the simplex it ends in.
 struct PathView {
   int dimension = 3;
-  const std::vector<Vec>* path = nullptr;
+  const PointArray* path = nullptr;
   const std::vector<Index>* faces = nullptr;
   Index end_face = -1;
 };
@@ -37,7 +37,7 @@ std::string paths_to_text(const std::string& format, const std::vector<PathView>
 
 /// The keys every trace's JSON ends with: path, path_faces, frame (null without one) and,
 /// when recorded, frames.
-void put_path_and_frames(nlohmann::json& j, const std::vector<Vec>& path,
+void put_path_and_frames(nlohmann::json& j, const PointArray& path,
                          const std::vector<Index>& faces, const Mat* frame,
                          const std::vector<Mat>& frames);
 

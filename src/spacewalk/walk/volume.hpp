@@ -41,6 +41,7 @@
 /// (VolumeWalker's constructor); a step costs O(events × N²), independent of the mesh size.
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
 
 #include <string>
@@ -101,7 +102,7 @@ struct VolumeWalkResult {
   Vec start_point, end_point, start_direction, end_direction;
   long long crossings = 0;    ///< facets crossed (plus the facets passed at edge/vertex hits)
   long long edge_hits = 0, vertex_hits = 0;
-  std::vector<Vec> path;          ///< start, every event point, end
+  PointArray path;                ///< start, every event point, end
   std::vector<Index> path_tets;   ///< tetrahedron of each piece (size path.size()-1)
   std::vector<VolumeEvent> events;  ///< kind of path[k+1], k < path.size()-2 (record_path)
   std::vector<Mat> frames;        ///< after every event (record_frames)

@@ -415,6 +415,7 @@ inline void renormalize(Vec3& b) {
 namespace {
 
 constexpr int kNext3[3] = {1, 2, 0}, kPrev3[3] = {2, 0, 1};
+constexpr double kSign[2] = {-1.0, 1.0};
 
 /// The common crossing, without observer (issue 6): manifold interior edge, non-degenerate
 /// neighbour, no vertex within tol::kVertexHit, not the last segment. A lane is entered with
@@ -433,51 +434,65 @@ constexpr int kNext3[3] = {1, 2, 0}, kPrev3[3] = {2, 0, 1};
 /// A crossing is done in two halves: `leave` decides the exit and the next face and requests
 /// its record (prefetch), `enter` reads that record and finishes the edge map. walk() runs
 /// them back to back; walk_many() runs `enter` one round later, so the record's cache miss
-/// overlaps the other lanes' work.
+/// overlaps the other lanes' work. The lane keeps only the two barycentrics that are not
+/// the entry edge's (that one is 0), in an order relative to the entry edge, and makes every
+/// choice between the two candidate exit edges an index, not a branch: the choice is a coin
+/// toss for the branch predictor (callgrind --branch-sim: 0.6 mispredictions per crossing
+/// when g++ made the ternary `xa ? a : c` a branch, 0.0 as an index).
 inline void prefetch_record(const WalkMesh::Record* p) {
   __builtin_prefetch(p);
   __builtin_prefetch(reinterpret_cast<const char*>(p) + sizeof(WalkMesh::Record) - 1);
 }
 
+/// Two doubles as one value (GCC/Clang vector extension; SSE2 on x86-64, plain scalar code
+/// elsewhere): the direction and the transported reference go through the same edge map, so
+/// their x components travel together and their y components together. Element-wise
+/// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
+typedef double Pair __attribute__((vector_size(16)));
+
 struct FastLane {
   const WalkMesh::Record* recs = nullptr;
   const WalkMesh::Record* r = nullptr;  // current face
-  double b[3] = {0, 0, 0};
-  double dx = 1, dy = 0, rx = 1, ry = 0;
+  int e = 0;                            // entry edge of r: its barycentric is exactly 0
+  // Barycentrics of local vertices (e+2)%3 and (e+1)%3 (index 1 = the one after e): every
+  // choice below between the two is an index, not a branch (random, so unpredictable).
+  double bw[2] = {0, 0};
+  Pair vx = {1, 1}, vy = {0, 0};        // {direction, reference}: x components, y components
   double rem = 0, walked = 0;
   long long n = 0, limit = 0;
-  int e = 0;  // entry edge of r
-  // The crossing `leave` has decided and `enter` completes.
-  bool pending = false;
-  const WalkMesh::Record* q = nullptr;
-  int gj = 0, ja = 0;
-  double sg = 0, da = 0, dn = 0, kd = 0, ra = 0, rn = 0, kr = 0, bj = 0, bk = 0;
+  // What `leave` leaves for `enter`: the components along and across the shared edge and the
+  // scale (per vector of the pair). Everything else `leave` has already moved to the new face.
+  Pair va = {0, 0}, vn = {0, 0}, vk = {0, 0};
 
+  /// \pre st.at.bary[entry] == 0 (the walk has just crossed edge `entry`)
   void load(const WalkMesh::Record* records, const WalkState& st, int entry, double remaining,
             const WalkStats& stats, long long crossing_limit) {
     recs = records;
     r = recs + st.at.face;
-    b[0] = st.at.bary[0], b[1] = st.at.bary[1], b[2] = st.at.bary[2];
-    dx = st.direction.x(), dy = st.direction.y();
-    rx = st.reference.x(), ry = st.reference.y();
+    e = entry;
+    bw[1] = st.at.bary[kNext3[e]];
+    bw[0] = st.at.bary[kPrev3[e]];
+    vx = Pair{st.direction.x(), st.reference.x()};
+    vy = Pair{st.direction.y(), st.reference.y()};
     rem = remaining;
     walked = stats.walked;
     n = stats.crossings;
     limit = crossing_limit;
-    e = entry;
-    pending = false;
   }
-  /// \pre !pending
+  /// \pre no crossing pending (leave() false, or enter() done)
   void store(WalkState& st, double& remaining, WalkStats& stats) const {
     st.at.face = Index(r - recs);
-    st.at.bary = Vec3(b[0], b[1], b[2]);
-    st.direction = Vec2(dx, dy);
-    st.reference = Vec2(rx, ry);
+    st.at.bary[e] = 0;
+    st.at.bary[kNext3[e]] = bw[1];
+    st.at.bary[kPrev3[e]] = bw[0];
+    st.direction = Vec2(vx[0], vy[0]);
+    st.reference = Vec2(vx[1], vy[1]);
     remaining = rem;
     stats.walked = walked;
     stats.crossings = n;
   }
-  /// Decide the crossing out of r; false (nothing changed) if it is not a plain one.
+  /// Decide the crossing out of r and move to the next face (position, barycentrics); false
+  /// (nothing changed) if it is not a plain one.
   bool leave() {
     const int a = kNext3[e], c = kPrev3[e];
     // The next face is one of these two: start loading both while this one computes (both
@@ -485,61 +500,60 @@ struct FastLane {
     prefetch_record(recs + std::max(r->next[a], 0));
     prefetch_record(recs + std::max(r->next[c], 0));
     const double l = r->l, x2 = r->x2, y2 = r->y2;
+    const double dx = vx[0], dy = vy[0];
     double db[3];
     db[2] = dy * l;
     db[1] = dx * y2 - dy * x2;
     db[0] = -(db[1] + db[2]);
-    if (db[e] < 0) return false;  // heading back out through the entry edge (grazing)
+    const double dbe = db[e];
+    if (dbe < 0) return false;  // heading back out through the entry edge (grazing)
     // Exit edge: the smaller of b_a/(−db_a), b_c/(−db_c) over those with db < 0 (b_a, b_c > 0;
     // at least one db is < 0 since they sum to 0 and db_e >= 0).
-    const int x = b[a] * -db[c] < b[c] * -db[a] ? a : c;
-    const double tp = b[x] / -db[x];
+    const int xa = bw[1] * -db[c] < bw[0] * -db[a];
+    const int x = c ^ ((a ^ c) & -xa), o = a ^ c ^ x;  // xa ? a : c, without a branch
+    const double tp = bw[xa] / -db[x];
     const double t = tp * (l * y2);  // arc length (|d| = 1)
     if (!(t > 0) || !(t < rem)) return false;  // last segment, zero length, or not finite
-    const int j = kNext3[x], k = kPrev3[x];
-    const double nbj = b[j] + tp * db[j], nbk = b[k] + tp * db[k];
-    if (!(std::min(nbj, nbk) >= tol::kVertexHit)) return false;  // vertex: straightest rule
+    // The new barycentrics of the exit edge's ends: o, the entry-side candidate not taken, and
+    // e (b_e = 0; `0 +` keeps the general code's arithmetic exactly, signed zeros included).
+    const double nbo = bw[xa ^ 1] + tp * db[o], nbe = 0.0 + tp * dbe;
+    if (!(nbo >= tol::kVertexHit && nbe >= tol::kVertexHit)) return false;  // vertex: straightest rule
     const Index g = r->next[x];
     if (g < 0 || n + 1 >= limit) return false;
-    const double corr = 2 - (nbj + nbk);
-    bj = nbj * corr;
-    bk = nbk * corr;
+    const double corr = 2 - (nbo + nbe);
+    const double po = nbo * corr, pe = nbe * corr;
     const std::uint8_t tr = r->across[x];
-    gj = tr & 3;
-    ja = (tr & 4) ? kNext3[gj] : kPrev3[gj];
-    sg = (tr & 4) ? 1.0 : -1.0;
-    q = recs + g;
-    // F: edge x of r run from local j to k (counter-clockwise). The map keeps the components
-    // along the edge and across it (EdgeMap): d' = (d·F) E_g + (d·N_f) N_g over |F|², with
-    // N_f = F turned clockwise (outward), N_g = G turned counter-clockwise (inward), G the
-    // neighbour's edge run counter-clockwise, E_g = sg·G the same edge direction as F.
+    const int same = (tr >> 2) & 1;
+    const double sg = kSign[same];
+    // F: edge x of r run from local j = x+1 to k = x+2 (counter-clockwise). The map keeps the
+    // components along the edge and across it (EdgeMap): d' = (d·F) E_g + (d·N_f) N_g over
+    // |F|², with N_f = F turned clockwise (outward), N_g = G turned counter-clockwise (inward),
+    // G the neighbour's edge run counter-clockwise, E_g = sg·G the same edge direction as F.
     const double fx[3] = {x2 - l, -x2, l}, fy[3] = {y2, -y2, 0};
     const double Fx = fx[x], Fy = fy[x];
     const double inv = 1.0 / (Fx * Fx + Fy * Fy);
-    kd = inv * (1.5 - 0.5 * (dx * dx + dy * dy));
-    kr = inv * (1.5 - 0.5 * (rx * rx + ry * ry));
-    da = (dx * Fx + dy * Fy) * sg, dn = dx * Fy - dy * Fx;
-    ra = (rx * Fx + ry * Fy) * sg, rn = rx * Fy - ry * Fx;
+    vk = inv * (1.5 - 0.5 * (vx * vx + vy * vy));
+    va = (vx * Fx + vy * Fy) * sg;
+    vn = vx * Fy - vy * Fx;
     rem -= t;
     walked += t;
     ++n;
-    pending = true;
+    // Into the neighbour: its entry edge gj = tr & 3; j (o if x = a, else e) lands on
+    // (gj+1)%3 when the layouts run the edge the same way round, else on (gj+2)%3.
+    const int flip = xa ^ same;
+    bw[flip] = pe;
+    bw[flip ^ 1] = po;
+    e = tr & 3;
+    r = recs + g;
     return true;
   }
-  /// Finish the pending crossing: read the new face's record.
+  /// Finish the pending crossing: the direction and reference in the new face's layout (its
+  /// record was prefetched by `leave`).
   void enter() {
-    const double gx[3] = {q->x2 - q->l, -q->x2, q->l}, gy[3] = {q->y2, -q->y2, 0};
-    const double Gx = gx[gj], Gy = gy[gj];
-    dx = (da * Gx - dn * Gy) * kd;
-    dy = (da * Gy + dn * Gx) * kd;
-    rx = (ra * Gx - rn * Gy) * kr;
-    ry = (ra * Gy + rn * Gx) * kr;
-    b[gj] = 0;
-    b[ja] = bj;
-    b[3 - gj - ja] = bk;
-    r = q;
-    e = gj;
-    pending = false;
+    const double gx[3] = {r->x2 - r->l, -r->x2, r->l}, gy[3] = {r->y2, -r->y2, 0};
+    const double Gx = gx[e], Gy = gy[e];
+    vx = (va * Gx - vn * Gy) * vk;
+    vy = (va * Gy + vn * Gx) * vk;
   }
 };
 
@@ -731,48 +745,63 @@ void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
   // at 1M faces): each round a lane finishes the crossing it decided last round (its
   // record was prefetched then) and decides the next, so up to sixteen misses overlap.
   constexpr int kLanes = 16;
-  struct Slot {
-    std::optional<WalkRun<true>> run;
-    FastLane lane;
-    long long n0 = 0;
-    bool fast = false;
-  };
-  Slot slots[kLanes];
+  const WalkMesh::Record* recs = wm.records();
+  std::optional<WalkRun<true>> runs[kLanes];
+  FastLane lanes[kLanes];
+  long long n0[kLanes] = {};
+  // The lanes in fast mode, each with a crossing pending (decided, its record prefetched):
+  // the inner loop runs over these only; the rest of a walk (start, vertices, reflections,
+  // the end) runs out of line in `advance`.
+  int fast[kLanes];
+  int nfast = 0;
   size_t next = 0;
-  auto fill = [&](Slot& s) {
-    s.run.reset();
-    s.fast = false;
+  // The next walk into slot k; false when there is none.
+  auto fill = [&](int k) {
+    runs[k].reset();
     while (next < states.size()) {
       const size_t i = next++;
-      s.run.emplace(WalkRun<true>{wm, states[i], opt, nullptr, stats[i]});
-      if (s.run->start(length)) return;
-      s.run.reset();
+      runs[k].emplace(WalkRun<true>{wm, states[i], opt, nullptr, stats[i]});
+      if (runs[k]->start(length)) return true;
+      runs[k].reset();
     }
+    return false;
   };
-  for (Slot& s : slots) fill(s);
-  for (bool any = true; any;) {
-    any = false;
-    for (Slot& s : slots) {
-      if (!s.run) continue;
-      any = true;
-      WalkRun<true>& run = *s.run;
-      if (s.fast) {
-        if (s.lane.pending) s.lane.enter();
-        if (s.lane.leave()) continue;
-        s.lane.store(run.st, run.remaining, run.stats);
-        if (s.lane.n > s.n0) run.zero_run = 0;
-        run.entry = -1;
-        s.fast = false;
-      }
+  // General code for slot k until its walk can go on in fast mode (then true: the lane has a
+  // pending crossing) or no walk is left for it.
+  auto advance = [&](int k) {
+    for (;;) {
+      WalkRun<true>& run = *runs[k];
       if (!run.segment()) {
-        fill(s);
+        if (!fill(k)) return false;
         continue;
       }
-      if (run.entry >= 0) {
-        s.lane.load(wm.records(), run.st, run.entry, run.remaining, run.stats, run.crossing_limit);
-        s.n0 = s.lane.n;
-        s.fast = true;
+      if (run.entry < 0) continue;
+      FastLane& lane = lanes[k];
+      lane.load(recs, run.st, run.entry, run.remaining, run.stats, run.crossing_limit);
+      n0[k] = lane.n;
+      if (lane.leave()) return true;
+      run.entry = -1;  // not a plain crossing: the state is untouched, the general code goes on
+    }
+  };
+  for (int k = 0; k < kLanes; ++k)
+    if (fill(k) && advance(k)) fast[nfast++] = k;
+  while (nfast > 0) {
+    for (int i = 0; i < nfast;) {
+      const int k = fast[i];
+      FastLane& lane = lanes[k];
+      lane.enter();
+      if (lane.leave()) {
+        ++i;
+        continue;
       }
+      WalkRun<true>& run = *runs[k];
+      lane.store(run.st, run.remaining, run.stats);
+      if (lane.n > n0[k]) run.zero_run = 0;
+      run.entry = -1;
+      if (advance(k))
+        ++i;
+      else
+        fast[i] = fast[--nfast];
     }
   }
 }

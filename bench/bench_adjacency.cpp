@@ -3,9 +3,27 @@
 // Mesh generation is outside the timed region; the MeshData copy handed to build() is made
 // with the timer paused, so the figure is validation + adjacency (+ the page faults of the
 // neighbour arrays, which a real load pays too).
+//
+// Why the 1M row costs more per triangle than the 10M row (measured 15:40, load ~2, this
+// machine class): page faults, not the algorithm. A fresh 4 KiB page costs ~10 us here, a
+// huge page 0.1 ms when the kernel has a free 2 MiB page and 2-3 ms when it must compact
+// memory first (THP defrag = madvise stalls the faulting thread). Every build touches a
+// roughly constant ~1,000-2,900 fresh 4 KiB pages: the ends of the huge-page-advised arrays
+// (malloc's mmap does not align them to 2 MiB) and, at 1M only, the arrays under
+// core/memory.hpp's 4 MiB advice threshold (neighbour facets 3 MB, vertex starts 2 MB).
+// 1M: 2,856 faults, sys 21 ms, user 44 ns per triangle; 10M: 1,006-1,600 faults, sys 27-36
+// ms, user 28 ns per triangle (the user-time gap is not pinned down: this VM exposes no
+// hardware counters; 4 KiB-paged arrays, i.e. TLB misses, are the suspect). And the 10M
+// row runs one or two iterations per repetition: when its ~190 huge-page faults must
+// compact memory, that iteration takes 0.4-0.6 s more system time, and a median over
+// repetitions hides it (mean 513 ms, median 296 ms in one run). The counters
+// user_ns_per_simplex, sys_ms and page_faults (per iteration, getrusage around the timed
+// build only) show which case a row measured.
 #include <spacewalk/mesh/complex.hpp>
 
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 #include <cmath>
 #include <map>
@@ -58,13 +76,22 @@ sw::MeshData cube_torus(int a) {
   return d;
 }
 
+double seconds(const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); }
+
 void run_build(benchmark::State& state, const sw::MeshData& base) {
   size_t bytes = 0;
+  double user = 0, sys = 0, faults = 0;
   for (auto _ : state) {
     state.PauseTiming();
     sw::MeshData d = base;
     state.ResumeTiming();
+    rusage u0, u1;
+    getrusage(RUSAGE_SELF, &u0);
     auto c = sw::SimplicialComplex::build(std::move(d));
+    getrusage(RUSAGE_SELF, &u1);
+    user += seconds(u1.ru_utime) - seconds(u0.ru_utime);
+    sys += seconds(u1.ru_stime) - seconds(u0.ru_stime);
+    faults += double(u1.ru_minflt - u0.ru_minflt + u1.ru_majflt - u0.ru_majflt);
     benchmark::DoNotOptimize(c.neighbors().data());
     bytes = c.memory_bytes();
     state.PauseTiming();
@@ -74,6 +101,10 @@ void run_build(benchmark::State& state, const sw::MeshData& base) {
   const double ns = double(base.num_simplices());
   state.counters["simplices"] = ns;
   state.counters["bytes_per_simplex"] = double(bytes) / ns;
+  const double it = double(state.iterations());
+  state.counters["user_ns_per_simplex"] = user * 1e9 / (ns * it);
+  state.counters["sys_ms"] = sys * 1e3 / it;
+  state.counters["page_faults"] = faults / it;  // 4 KiB and 2 MiB alike
   // seconds per million simplices (the unit)
   state.counters["s_per_M"] = benchmark::Counter(ns / 1e6, benchmark::Counter::kIsIterationInvariantRate |
                                                                benchmark::Counter::kInvert);

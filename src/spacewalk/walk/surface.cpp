@@ -439,9 +439,14 @@ constexpr double kSign[2] = {-1.0, 1.0};
 /// choice between the two candidate exit edges an index, not a branch: the choice is a coin
 /// toss for the branch predictor (callgrind --branch-sim: 0.6 mispredictions per crossing
 /// when g++ made the ternary `xa ? a : c` a branch, 0.0 as an index).
-inline void prefetch_record(const WalkMesh::Record* p) {
-  __builtin_prefetch(p);
-  __builtin_prefetch(reinterpret_cast<const char*>(p) + sizeof(WalkMesh::Record) - 1);
+/// Prefetch record g (both ends: a 40-byte record can straddle two cache lines). g = −1 (no
+/// plain neighbour) prefetches the 40 bytes before the array: harmless (a prefetch never
+/// faults), and cheaper than clamping g. Integer arithmetic: no out-of-range pointer.
+inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
+  const std::uintptr_t p = reinterpret_cast<std::uintptr_t>(recs) +
+                           std::uintptr_t(std::intptr_t(g) * std::intptr_t(sizeof(WalkMesh::Record)));
+  __builtin_prefetch(reinterpret_cast<const void*>(p));
+  __builtin_prefetch(reinterpret_cast<const void*>(p + sizeof(WalkMesh::Record) - 1));
 }
 
 /// Two doubles as one value (GCC/Clang vector extension; SSE2 on x86-64, plain scalar code
@@ -497,8 +502,8 @@ struct FastLane {
     const int a = kNext3[e], c = kPrev3[e];
     // The next face is one of these two: start loading both while this one computes (both
     // ends of each record: a 40-byte record can straddle two cache lines).
-    prefetch_record(recs + std::max(r->next[a], 0));
-    prefetch_record(recs + std::max(r->next[c], 0));
+    prefetch_record(recs, r->next[a]);
+    prefetch_record(recs, r->next[c]);
     const double l = r->l, x2 = r->x2, y2 = r->y2;
     const double dx = vx[0], dy = vy[0];
     double db[3];

@@ -417,6 +417,22 @@ namespace {
 constexpr int kNext3[3] = {1, 2, 0}, kPrev3[3] = {2, 0, 1};
 constexpr double kSign[2] = {-1.0, 1.0};
 
+/// Prefetch record g (both ends: a 40-byte record can straddle two cache lines). g = −1 (no
+/// plain neighbour) prefetches the 40 bytes before the array: harmless (a prefetch never
+/// faults), and cheaper than clamping g. Integer arithmetic: no out-of-range pointer.
+inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
+  const std::intptr_t offset = std::intptr_t(g) * std::intptr_t(sizeof(WalkMesh::Record));
+  const std::uintptr_t p = reinterpret_cast<std::uintptr_t>(recs) + std::uintptr_t(offset);
+  __builtin_prefetch(reinterpret_cast<const void*>(p));
+  __builtin_prefetch(reinterpret_cast<const void*>(p + sizeof(WalkMesh::Record) - 1));
+}
+
+/// Two doubles as one value (GCC/Clang vector extension; SSE2 on x86-64, plain scalar code
+/// elsewhere): the direction and the transported reference go through the same edge map, so
+/// their x components travel together and their y components together. Element-wise
+/// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
+typedef double Pair __attribute__((vector_size(16)));
+
 /// The common crossing, without observer (issue 6): manifold interior edge, non-degenerate
 /// neighbour, no vertex within tol::kVertexHit, not the last segment. A lane is entered with
 /// a state that has just come in through local edge `entry` (its barycentric is 0; the other
@@ -439,22 +455,6 @@ constexpr double kSign[2] = {-1.0, 1.0};
 /// choice between the two candidate exit edges an index, not a branch: the choice is a coin
 /// toss for the branch predictor (callgrind --branch-sim: 0.6 mispredictions per crossing
 /// when g++ made the ternary `xa ? a : c` a branch, 0.0 as an index).
-/// Prefetch record g (both ends: a 40-byte record can straddle two cache lines). g = −1 (no
-/// plain neighbour) prefetches the 40 bytes before the array: harmless (a prefetch never
-/// faults), and cheaper than clamping g. Integer arithmetic: no out-of-range pointer.
-inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
-  const std::uintptr_t p = reinterpret_cast<std::uintptr_t>(recs) +
-                           std::uintptr_t(std::intptr_t(g) * std::intptr_t(sizeof(WalkMesh::Record)));
-  __builtin_prefetch(reinterpret_cast<const void*>(p));
-  __builtin_prefetch(reinterpret_cast<const void*>(p + sizeof(WalkMesh::Record) - 1));
-}
-
-/// Two doubles as one value (GCC/Clang vector extension; SSE2 on x86-64, plain scalar code
-/// elsewhere): the direction and the transported reference go through the same edge map, so
-/// their x components travel together and their y components together. Element-wise
-/// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
-typedef double Pair __attribute__((vector_size(16)));
-
 struct FastLane {
   const WalkMesh::Record* recs = nullptr;
   const WalkMesh::Record* r = nullptr;  // current face
@@ -522,7 +522,8 @@ struct FastLane {
     // The new barycentrics of the exit edge's ends: o, the entry-side candidate not taken, and
     // e (b_e = 0; `0 +` keeps the general code's arithmetic exactly, signed zeros included).
     const double nbo = bw[xa ^ 1] + tp * db[o], nbe = 0.0 + tp * dbe;
-    if (!(nbo >= tol::kVertexHit && nbe >= tol::kVertexHit)) return false;  // vertex: straightest rule
+    // A vertex: the straightest rule (general code).
+    if (!(nbo >= tol::kVertexHit && nbe >= tol::kVertexHit)) return false;
     const Index g = r->next[x];
     if (g < 0 || n + 1 >= limit) return false;
     const double corr = 2 - (nbo + nbe);
@@ -747,8 +748,10 @@ void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
                const WalkOptions& opt, std::span<WalkStats> stats) {
   if (states.size() != stats.size()) throw ArgumentError("walk_many: one WalkStats per WalkState");
   // Sixteen walks in flight (measured: 8 lanes 27.9, 16 lanes 25.1, 32 lanes 27.5 ns per crossing
-  // at 1M faces): each round a lane finishes the crossing it decided last round (its
-  // record was prefetched then) and decides the next, so up to sixteen misses overlap.
+  // at 1M faces; again after the fast-lane loop below, at load 4-5: 8 -> 24.8-30.3, 12 ->
+  // 22.8-29.1, 16 -> 22.3-23.5, 24 -> 22.6-23.5, 32 -> 22.2-35.0): each round a lane finishes
+  // the crossing it decided last round (its record was prefetched then) and decides the
+  // next, so up to sixteen misses overlap.
   constexpr int kLanes = 16;
   const WalkMesh::Record* recs = wm.records();
   std::optional<WalkRun<true>> runs[kLanes];

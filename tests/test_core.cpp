@@ -48,6 +48,13 @@ TEST(PointArray, EmplaceBackAppendsAZeroPointToFillIn) {
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[1], Vec::Constant(4, 2));
   EXPECT_EQ(a[0], Vec::Ones(4));
+  double* more = a.grow(3);  // three zero points to fill in, after the two
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(more, a.data() + 8);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(more[i], 0.0);
+  more[11] = 7;
+  EXPECT_EQ(a.back()(3), 7);
+  EXPECT_EQ(a[1], Vec::Constant(4, 2));  // earlier points kept
 }
 
 TEST(PointArray, RefusesAPointOfAnotherDimension) {

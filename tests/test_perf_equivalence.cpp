@@ -65,7 +65,7 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
   std::uniform_real_distribution<double> u(0, 1);
   std::mt19937_64 rng_ref(seed + 1000);  // own stream: the starts are those of the first version
   long long total = 0, hits = 0, reflections = 0;
-  double worst_point = 0, worst_dir = 0;
+  double worst_point = 0, worst_dir = 0, worst_path = 0;
   for (int t = 0; t < traces; ++t) {
     double a = u(rng), b = u(rng);
     if (a + b > 1) a = 1 - a, b = 1 - b;
@@ -101,7 +101,8 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
     NullObserver none;
     sw::walk::walk(wm, fast, length, opt, nullptr, fs);
     sw::walk::walk(wm, general, length, opt, &none, gs);
-    const WalkState ref = walk_reference(wm, s, length, opt, rs);
+    std::vector<Vec> ref_path;
+    const WalkState ref = walk_reference(wm, s, length, opt, rs, &ref_path);
     SCOPED_TRACE(testing::Message() << data.name << " trace " << t);
     ASSERT_EQ(fs.stopped, rs.stopped);
     ASSERT_EQ(fs.crossings, rs.crossings);
@@ -136,6 +137,27 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
     const TraceResult r = trace_geodesic(wm, s.at, s.direction, topt);
     EXPECT_EQ(r.crossings, fs.crossings);
     EXPECT_LT((r.end_point - wm.point(fast.at)).norm(), kAgree);
+
+    // A recorded path alone keeps the fast loop (Recorder::wants_crossings() is false); with
+    // a frame the general code records it. Same faces, same points, as many as the
+    // reference's (each crossing, vertex and reflection).
+    topt.record_path = true;
+    const TraceResult rp = trace_geodesic(wm, s.at, s.direction, topt);
+    topt.compute_frame = true;
+    const TraceResult gp = trace_geodesic(wm, s.at, s.direction, topt);
+    EXPECT_EQ(rp.crossings, fs.crossings);
+    ASSERT_EQ(rp.path.size(), gp.path.size());
+    ASSERT_EQ(rp.path_faces, gp.path_faces);
+    ASSERT_EQ(rp.path.size(), ref_path.size());
+    // Along the way (not only at the end) the two engines' last-bit differences are carried
+    // by geodesic deviation, which on the curved test surfaces peaks mid-path: the bound is
+    // kAgree per unit of distance walked (measured ≤ 3.6e-12 over lengths of ~10).
+    const double along = kAgree * std::max(1.0, length);
+    double worst_general = 0;
+    for (size_t k = 0; k < rp.path.size(); ++k)
+      worst_general = std::max(worst_general, (rp.path[k] - gp.path[k]).norm());
+    EXPECT_LT(worst_general, along);
+    worst_path = std::max(worst_path, worst_general / along);
   }
   // the traces really are long (about 2.5 crossings per mean edge length on these grids)
   EXPECT_GT(total, (starts == Starts::random ? 100LL : 20LL) * traces);
@@ -144,6 +166,7 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
   if (opt.boundary == BoundaryPolicy::reflect) EXPECT_GT(reflections, traces);
   testing::Test::RecordProperty("worst_point_" + data.name, testing::PrintToString(worst_point));
   testing::Test::RecordProperty("worst_direction_" + data.name, testing::PrintToString(worst_dir));
+  testing::Test::RecordProperty("worst_path_fraction_" + data.name, testing::PrintToString(worst_path));
   testing::Test::RecordProperty("vertex_hits_" + data.name, testing::PrintToString(hits));
   testing::Test::RecordProperty("reflections_" + data.name, testing::PrintToString(reflections));
 }

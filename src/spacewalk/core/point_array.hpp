@@ -49,6 +49,14 @@ class PointArray {
     return Point(data_.data() + data_.size() - size_t(dim_), dim_);
   }
 
+  /// Append `points` zero points; returns their coordinates (points · dimension() doubles)
+  /// for filling in. \pre dimension() >= 1
+  double* grow(size_t points) {
+    const size_t old = data_.size();
+    data_.resize(old + points * size_t(dim_), 0.0);
+    return data_.data() + old;
+  }
+
   ConstPoint operator[](size_t k) const { return ConstPoint(data_.data() + k * size_t(dim_), dim_); }
   Point operator[](size_t k) { return Point(data_.data() + k * size_t(dim_), dim_); }
   ConstPoint front() const { return (*this)[0]; }

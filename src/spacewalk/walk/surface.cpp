@@ -433,8 +433,9 @@ inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
 /// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
 typedef double Pair __attribute__((vector_size(16)));
 
-/// The common crossing, without observer (issue 6): manifold interior edge, non-degenerate
-/// neighbour, no vertex within tol::kVertexHit, not the last segment. A lane is entered with
+/// The common crossing, without an observer or with one that wants only reached() (issue 6;
+/// it is told each crossing point): manifold interior edge, non-degenerate neighbour, no
+/// vertex within tol::kVertexHit, not the last segment. A lane is entered with
 /// a state that has just come in through local edge `entry` (its barycentric is 0; the other
 /// two are >= tol::kVertexHit) and makes crossings until one is not of that kind; then it
 /// leaves the state at the start of that segment, untouched, for the general code. The
@@ -468,6 +469,7 @@ struct FastLane {
   // What `leave` leaves for `enter`: the components along and across the shared edge and the
   // scale (per vector of the pair). Everything else `leave` has already moved to the new face.
   Pair va = {0, 0}, vn = {0, 0}, vk = {0, 0};
+  WalkObserver* obs = nullptr;  // told reached() at each crossing (wants_crossings() false)
 
   /// \pre st.at.bary[entry] == 0 (the walk has just crossed edge `entry`)
   void load(const WalkMesh::Record* records, const WalkState& st, int entry, double remaining,
@@ -528,6 +530,12 @@ struct FastLane {
     if (g < 0 || n + 1 >= limit) return false;
     const double corr = 2 - (nbo + nbe);
     const double po = nbo * corr, pe = nbe * corr;
+    if (obs) {  // the crossing point, in face r (as the general code reports it)
+      SurfacePoint p{Index(r - recs), Vec3::Zero()};
+      p.bary[o] = po;
+      p.bary[e] = pe;
+      obs->reached(p);
+    }
     const std::uint8_t tr = r->across[x];
     const int same = (tr >> 2) & 1;
     const double sg = kSign[same];
@@ -565,9 +573,10 @@ struct FastLane {
 
 /// Plain crossings from `st` (entered through `entry`) until one is not; returns how many.
 long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, double& remaining,
-                   WalkStats& stats, long long crossing_limit) {
+                   WalkStats& stats, long long crossing_limit, WalkObserver* obs) {
   FastLane lane;
   lane.load(recs, st, entry, remaining, stats, crossing_limit);
+  lane.obs = obs;
   const long long n0 = lane.n;
   while (lane.leave()) lane.enter();
   lane.store(st, remaining, stats);
@@ -577,7 +586,8 @@ long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, doubl
 /// One walk as a resumable loop (issue 6): start() validates and settles the start,
 /// segment() is one pass of the general loop (one segment: a crossing, a vertex, a
 /// reflection or the end). walk() alternates fast_run and segment(); walk_many() interleaves
-/// several of these. With an observer (kFast = false) this is the walk loop as it was.
+/// several of these. With an observer that wants crossed() (kFast = false: view frames) this
+/// is the walk loop as it was.
 template <bool kFast>
 struct WalkRun {
   const WalkMesh& wm;
@@ -726,7 +736,7 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
   for (;;) {
     if constexpr (kFast) {
       if (run.entry >= 0 &&
-          fast_run(wm.records(), st, run.entry, run.remaining, stats, run.crossing_limit) > 0)
+          fast_run(wm.records(), st, run.entry, run.remaining, stats, run.crossing_limit, obs) > 0)
         run.zero_run = 0;
       run.entry = -1;
     }
@@ -738,10 +748,10 @@ void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptio
 
 void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& opt,
           WalkObserver* obs, WalkStats& stats) {
-  if (obs)
+  if (obs && obs->wants_crossings())
     walk_impl<false>(wm, st, length, opt, obs, stats);
   else
-    walk_impl<true>(wm, st, length, opt, nullptr, stats);
+    walk_impl<true>(wm, st, length, opt, obs, stats);
 }
 
 void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,

@@ -142,6 +142,10 @@ struct WalkObserver {
   virtual void crossed(Index f, int i, Index g, int j, const Vec3& at) {}
   /// A segment of the path ends at `p` (crossing point, vertex, reflection, or end).
   virtual void reached(const SurfacePoint& p) {}
+  /// False when crossed() is not needed (a path recorder without frames): walk() then keeps
+  /// its fast loop for plain crossings and reports only reached(), with `p` the crossing
+  /// point in the face being left (issue 6: `trace` and `family` record paths).
+  virtual bool wants_crossings() const { return true; }
 };
 
 /// Options of trace_geodesic (the engine itself; frames are an observer, see frames.hpp).
@@ -176,7 +180,8 @@ struct WalkStats {
 /// \param state     start; on return the end (direction = the transported direction)
 /// \param length    arc length to walk (>= 0)
 /// \param opt       policies
-/// \param observer  optional event sink
+/// \param observer  optional event sink (plain crossings take the fast loop unless it
+///                  wants_crossings())
 /// \param stats     counters, accumulated (not reset)
 /// \pre state.direction is a unit vector in state.at.face's layout
 void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions& opt,

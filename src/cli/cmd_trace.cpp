@@ -99,7 +99,9 @@ walk::TraceOptions surface_trace_options(const TraceArgs& args) {
   o.strategy = static_cast<walk::NdStrategy>(args.strategy);
   o.walk.boundary = args.boundary == "reflect" ? walk::BoundaryPolicy::reflect : walk::BoundaryPolicy::stop;
   o.record_frames = args.frames;
-  o.compute_frame = true;
+  // Only JSON holds the view frame; without it a recorded path keeps the engine's fast loop
+  // (the frame tracker needs every crossing: about 0.5 µs each on the 1M torus).
+  o.compute_frame = args.format == "json" || args.frames;
   return o;
 }
 

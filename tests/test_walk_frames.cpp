@@ -273,3 +273,48 @@ TEST(WalkFrames, WalkerHolonomyAroundAVertex) {
   ASSERT_EQ(w.position().face, f);
   EXPECT_NEAR(std::abs(w.holonomy_angle()), M_PI / 3, 1e-12);
 }
+
+// The R^3 facet transition without heap temporaries (frames.cpp facet_transition3, used when
+// no transitions are kept: `trace`/`family` JSON, the viewer) against the general
+// facet_transition (transitions kept), fed the same walk: same frame to 1e-12 after every
+// crossing, and the frame keeps the face under the walker in the x–y plane (§3).
+TEST(WalkFrames, FacetFrameInR3WithoutTransitionsMatchesGeneralTransition) {
+  struct Both : WalkObserver {
+    FrameTracker fast, general;
+    const WalkMesh* wm;
+    double worst_diff = 0, worst_plane = 0;
+    long long n = 0;
+    Both(const WalkMesh& m, const ViewFrame& f)
+        : fast(m, f, FrameMode::facet, NdStrategy::z_w_first),
+          general(m, f, FrameMode::facet, NdStrategy::z_w_first), wm(&m) {
+      general.record_transitions(true);
+    }
+    void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
+      fast.crossed(f, i, g, j, at);
+      general.crossed(f, i, g, j, at);
+      worst_diff = std::max(worst_diff, (fast.frame().rotation - general.frame().rotation).cwiseAbs().maxCoeff());
+      worst_plane = std::max(worst_plane, off_plane(*wm, fast.frame(), g, 2));
+      ++n;
+    }
+    void reached(const SurfacePoint& p) override {
+      fast.reached(p);
+      general.reached(p);
+    }
+  };
+  for (const SimplicialComplex& mesh : {walktest::torus(2.0, 0.7, 60, 30), walktest::icosphere(3)}) {
+    const WalkMesh wm(mesh);
+    for (int t = 0; t < 6; ++t) {
+      WalkState st;
+      st.at = SurfacePoint{Index(37 * t % wm.num_faces()), Vec3(0.2, 0.3, 0.5)};
+      st.direction = WalkMesh::direction_at_angle(0.9 * t + 0.1);
+      st.reference = st.direction;
+      Both both(wm, ViewFrame{face_frame(wm, st.at.face), wm.point(st.at)});
+      WalkStats ws;
+      sw::walk::walk(wm, st, 40.0, WalkOptions{}, &both, ws);
+      EXPECT_GT(both.n, 300);
+      EXPECT_LT(both.worst_diff, 1e-12);
+      EXPECT_LT(both.worst_plane, 1e-12);
+      EXPECT_LT(orthonormality_error(both.fast.frame().rotation), 1e-13);
+    }
+  }
+}

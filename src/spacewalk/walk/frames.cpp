@@ -307,6 +307,34 @@ void set_point(const WalkMesh& wm, Index f, const Vec3& b, Vec& out) {
   for (int i = 0; i < 3; ++i) out += b[i] * Eigen::Map<const Vec>(wm.mesh().position_ptr(s[i]), n);
 }
 
+/// Ambient (R^3) vector of layout vector v of face f: WalkMesh::lift with fixed-size storage.
+Vec3 lift3(const WalkMesh& wm, Index f, const Vec2& v) {
+  const auto s = wm.mesh().simplex(f);
+  const Eigen::Map<const Vec3> v0(wm.mesh().position_ptr(s[0])), v1(wm.mesh().position_ptr(s[1])),
+      v2(wm.mesh().position_ptr(s[2]));
+  const WalkMesh::Record& l = wm.record(f);
+  const Vec3 ex = (v1 - v0) / l.l;
+  const Vec3 ey = (v2 - v0 - l.x2 * ex) / l.y2;
+  return ex * v.x() + ey * v.y();
+}
+
+/// The facet transition of §3 in R^3 (facet_transition for N = 3: the hinge rotation taking
+/// g's inward edge normal B̂ onto f's outward one Â, Eq. (1)) applied to `frame` in place,
+/// with no heap temporaries: `trace` and `family` run it at every crossing when the output
+/// holds a view frame (issue 6). \return false for the anti-parallel case (hinge folded
+/// flat), which the general code handles.
+bool facet_transition3(const WalkMesh& wm, Mat& frame, Index f, int i, Index g, int j) {
+  const Eigen::Map<const Mat3> r(frame.data());
+  const Vec3 a = r * lift3(wm, f, wm.edge_outward(f, i));
+  const Vec3 b = r * lift3(wm, g, -wm.edge_outward(g, j));
+  const double cos_t = b.dot(a);
+  const Vec3 w = b - cos_t * a;
+  const double sin_t = w.norm();
+  if (sin_t <= tol::kParallel) return cos_t > 0;  // parallel: no rotation (hinge_rotation)
+  rotate_plane_left(frame, w / sin_t, a, std::atan2(sin_t, cos_t));
+  return true;
+}
+
 /// Smooth mode (§4): rotate `frame` so the interpolated tangent plane at p lies in x–y, with
 /// the N×2 temporaries in stack storage of capacity MaxN (Eigen::Dynamic: heap).
 template <int MaxN>
@@ -333,7 +361,10 @@ void FrameTracker::restart(const ViewFrame& start) {
 }
 
 void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
-  if (mode_ == FrameMode::facet) {
+  if (mode_ == FrameMode::facet && !keep_transitions_ && wm_->dimension() == 3 &&
+      facet_transition3(*wm_, frame_.rotation, f, i, g, j)) {
+    keep_orthonormal(frame_.rotation, since_);
+  } else if (mode_ == FrameMode::facet) {
     FrameTransition t = facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
     frame_.rotation = t.after;
     if (keep_transitions_) transitions_.push_back(std::move(t));

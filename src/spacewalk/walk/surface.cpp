@@ -10,6 +10,13 @@
 #include <optional>
 
 namespace sw::walk {
+// No SLP vectorisation in this file (g++ only; results unchanged, it only packs scalar ops):
+// it packed the walk's direction {dx, dy} with an unaligned load across the two 16-byte
+// stores of the previous crossing, which the CPU cannot forward — perf annotate put 13 % of
+// walk() on that one load. 10k torus 33 → 24 ns per crossing, 1M 50 → 46 (issue 6).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("no-tree-slp-vectorize")
+#endif
 
 const char* to_string(StopReason r) {
   switch (r) {

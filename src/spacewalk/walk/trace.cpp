@@ -45,7 +45,16 @@ struct Recorder : WalkObserver {
     const int n = m.ambient_dimension();
     double* x = out->path.grow(points.size());
     out->path_faces.reserve(out->path_faces.size() + points.size());
-    for (const SurfacePoint& p : points) {
+    // Two-stage prefetch (perf: lifting was 30 % of a family on the 1M torus, waiting on the
+    // simplex and then the vertex rows): the simplex kAhead points ahead, the vertex rows of
+    // the one kAhead/2 ahead, whose simplex is in cache by then.
+    constexpr size_t kAhead = 16;
+    const size_t np = points.size();
+    for (size_t q = 0; q < np; ++q) {
+      if (q + kAhead < np) __builtin_prefetch(m.simplex(points[q + kAhead].face).data());
+      if (q + kAhead / 2 < np)
+        for (Index v : m.simplex(points[q + kAhead / 2].face)) __builtin_prefetch(m.position_ptr(v));
+      const SurfacePoint& p = points[q];
       const auto s = m.simplex(p.face);
       const double *a = m.position_ptr(s[0]), *b = m.position_ptr(s[1]), *c = m.position_ptr(s[2]);
       for (int k = 0; k < n; ++k) x[k] = p.bary[0] * a[k] + p.bary[1] * b[k] + p.bary[2] * c[k];

@@ -275,7 +275,7 @@ TEST(WalkFrames, WalkerHolonomyAroundAVertex) {
 }
 
 // The R^3 facet transition without heap temporaries (frames.cpp facet_transition3, used when
-// no transitions are kept: `trace`/`family` JSON, the viewer) against the general
+// no transitions are kept: `trace`/`family` JSON, Walker steps) against the general
 // facet_transition (transitions kept), fed the same walk: same frame to 1e-12 after every
 // crossing, and the frame keeps the face under the walker in the x–y plane (§3).
 TEST(WalkFrames, FacetFrameInR3WithoutTransitionsMatchesGeneralTransition) {

@@ -27,8 +27,15 @@ struct Recorder : WalkObserver {
   /// The path as surface points; lifted to R^N after the walk (finish()). Lifting reads the
   /// face's vertices: done inside the walk, those cache misses would sit on the walk's own
   /// chain of dependent loads; afterwards they are independent and overlap (bench_family,
-  /// 1 thread: 15.3 → 14.3 ms).
-  std::vector<SurfacePoint> points;
+  /// 1 thread: 15.3 → 14.3 ms). The buffer is the thread's own and keeps its capacity from
+  /// trace to trace instead of growing a fresh one per trace (ten reallocations for 500
+  /// points), and the path is then allocated once, start point included (bench_family on 2
+  /// threads: call 4.5–4.9 → 3.8–3.9 ms; one thread unchanged).
+  std::vector<SurfacePoint>& points = scratch();
+  static std::vector<SurfacePoint>& scratch() {
+    thread_local std::vector<SurfacePoint> buffer;
+    return buffer;
+  }
   void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
     if (frames) frames->crossed(f, i, g, j, at);
   }
@@ -38,11 +45,13 @@ struct Recorder : WalkObserver {
     if (record_path) points.push_back(p);
     if (frames) frames->reached(p);
   }
-  /// Append the recorded points (wm->point(p), written straight into the flat path) and
-  /// their faces to the result.
-  void finish() {
+  /// The path: `start`, then the recorded points (wm->point(p), written straight into the
+  /// flat path, one allocation), and their faces.
+  void finish(const Vec& start) {
     const SimplicialComplex& m = wm->mesh();
     const int n = m.ambient_dimension();
+    out->path.reserve(points.size() + 1);
+    out->path.push_back(start);
     double* x = out->path.grow(points.size());
     out->path_faces.reserve(out->path_faces.size() + points.size());
     // Two-stage prefetch (perf: lifting was 30 % of a family on the 1M torus, waiting on the
@@ -61,6 +70,8 @@ struct Recorder : WalkObserver {
       x += n;
       out->path_faces.push_back(p.face);
     }
+    // Keep the capacity for the next trace, unless one path was huge (more than 1M points).
+    if (points.capacity() > (size_t(1) << 20)) std::vector<SurfacePoint>().swap(points);
     points.clear();
   }
 };
@@ -98,7 +109,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   rec.out = &r;
   rec.frames = tracker ? &*tracker : nullptr;
   rec.record_path = opt.record_path;
-  if (opt.record_path) r.path.push_back(r.start_point);
+  rec.points.clear();
 
   WalkStats stats;
   const Vec2 start_dir = st.direction;
@@ -106,7 +117,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   // loop too (Recorder::wants_crossings); only frames need every crossed() event.
   const bool observe = opt.record_path || rec.frames;
   walk(wm, st, opt.length, opt.walk, observe ? &rec : nullptr, stats);
-  rec.finish();
+  if (opt.record_path) rec.finish(r.start_point);
   // walk() reports every segment end; keep the arrays consistent if it stopped early.
   if (opt.record_path && r.path_faces.size() + 1 != r.path.size()) r.path_faces.resize(r.path.size() - 1);
 

@@ -70,8 +70,8 @@ struct Recorder : WalkObserver {
       x += n;
       out->path_faces.push_back(p.face);
     }
-    // Keep the capacity for the next trace, unless one path was huge (more than 1M points).
-    if (points.capacity() > (size_t(1) << 20)) std::vector<SurfacePoint>().swap(points);
+    // Keep the capacity for the next trace, at most 64 k points (2 MB) per thread.
+    if (points.capacity() > (size_t(1) << 16)) std::vector<SurfacePoint>().swap(points);
     points.clear();
   }
 };

@@ -158,3 +158,44 @@ TEST(WalkCli, FamilyFanAndParallel) {
     EXPECT_NEAR(std::sqrt(s), 0.1, 1e-12);
   }
 }
+
+// CSV/OBJ/VECT record the path alone (the engine's fast loop; no view frame), JSON also
+// tracks the frame (every crossing through the general code): the two outputs of one
+// family are the same paths — same faces, points within 1e-12 per unit walked (the
+// engines differ in the last bits; see test_perf_equivalence) — and JSON keeps its frame.
+TEST(WalkCli, FamilyCsvAndJsonAreTheSamePaths) {
+  const std::string args = "family 'torus:R=1,r=0.4,res=80x40' --start 17:1,2,3 --angle 20 --fan 6 --length 6";
+  const CliRun js = run(args);
+  const CliRun cs = run(args + " --format csv");
+  ASSERT_EQ(js.code, 0) << js.err;
+  ASSERT_EQ(cs.code, 0) << cs.err;
+  const auto j = nlohmann::json::parse(js.out);
+  std::istringstream in(cs.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "path,index,face,x1,x2,x3");
+  size_t rows = 0;
+  double worst = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
+    ASSERT_EQ(f.size(), 6u) << line;
+    const auto& p = j["paths"][std::stoul(f[0])];
+    const size_t i = std::stoul(f[1]);
+    ASSERT_LT(i, p["path"].size());
+    const long long face = i < p["path_faces"].size() ? p["path_faces"][i].get<long long>()
+                                                       : p["end"]["face"].get<long long>();
+    EXPECT_EQ(std::stoll(f[2]), face) << line;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(std::stod(f[3 + c]) - p["path"][i][c].get<double>()));
+    ++rows;
+  }
+  size_t points = 0;
+  for (const auto& p : j["paths"]) {
+    points += p["path"].size();
+    EXPECT_EQ(p["frame"].size(), 3u);  // JSON holds the final view frame
+    EXPECT_GT(p["crossings"].get<long long>(), 50);
+  }
+  EXPECT_EQ(rows, points);
+  EXPECT_LT(worst, 1e-12 * 6);
+}

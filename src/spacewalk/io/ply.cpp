@@ -2,6 +2,8 @@
 #include <spacewalk/io/ply.hpp>
 #include <spacewalk/core/memory.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -32,6 +34,10 @@ std::optional<Type> parse_type(std::string_view t) {
   if (t == "double" || t == "float64") return Type{8, true, true};
   return std::nullopt;
 }
+
+/// A vertex index as read, for messages: any double (huge, fractional, not a number) is
+/// printed as it is; converting it to an integer first would be undefined behaviour.
+std::string index_text(double x) { return fmt::format("{}", x); }
 
 struct Property {
   std::string name;
@@ -252,18 +258,21 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
           const Property& p = e.props[i];
           if (p.is_list) {
             double n = src.get(p.count_type, "list count");
-            if (n < 0) src.fail("negative list count");
+            if (!(n >= 0)) src.fail(std::isnan(n) ? "list count is not a number" : "negative list count");
+            // Every entry takes at least one byte: a count beyond the rest of the file is a
+            // truncation (and never reaches the integer conversion of the loop below).
+            const bool past_end = n > double(fmt == ASCII ? sc.remaining() : br->remaining());
             if (int(i) == list_prop) {
               if (n < 3) src.fail("face " + std::to_string(f) + " has " + std::to_string(long(n)) +
                                   " vertices (a polygon needs at least 3)");
-              if (n * 1 > double(fmt == ASCII ? sc.remaining() : br->remaining()))
-                src.fail("face " + std::to_string(f) + " is truncated");
+              if (past_end) src.fail("face " + std::to_string(f) + " is truncated");
             }
+            if (past_end) src.fail("list property '" + p.name + "' is truncated");
             for (long long j = 0; j < (long long)n; ++j) {
               double x = src.get(p.type, "vertex index");
               if (int(i) != list_prop) continue;
               if (x < 0 || x >= nv || x != std::floor(x))
-                src.fail("vertex index " + std::to_string((long long)x) + " out of range [0, " +
+                src.fail("vertex index " + index_text(x) + " out of range [0, " +
                          std::to_string(nv) + ")");
               poly.push_back(Index(x));
             }
@@ -272,7 +281,7 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
           double x = src.get(p.type, "property");
           if (int(i) == v1 || int(i) == v2) {
             if (x < 0 || x >= nv || x != std::floor(x))
-              src.fail("vertex index " + std::to_string((long long)x) + " out of range [0, " +
+              src.fail("vertex index " + index_text(x) + " out of range [0, " +
                        std::to_string(nv) + ")");
             (int(i) == v1 ? a : b) = Index(x);
           } else if (int c = color_slot(p.name); c >= 0) {

@@ -44,10 +44,7 @@ class PointArray {
 
   /// Append a zero point and return it for filling in (no temporary Vec).
   /// \pre dimension() >= 1
-  Point emplace_back() {
-    data_.resize(data_.size() + size_t(dim_), 0.0);
-    return Point(data_.data() + data_.size() - size_t(dim_), dim_);
-  }
+  Point emplace_back() { return Point(grow(1), dim_); }
 
   /// Append `points` zero points; returns their coordinates (points · dimension() doubles)
   /// for filling in. \pre dimension() >= 1

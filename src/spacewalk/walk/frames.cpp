@@ -301,10 +301,8 @@ namespace {
 
 /// out ← the ambient point of barycentrics b in face f, in place (WalkMesh::point's sum).
 void set_point(const WalkMesh& wm, Index f, const Vec3& b, Vec& out) {
-  const int n = wm.dimension();
-  const auto s = wm.mesh().simplex(f);
-  out.setZero(n);
-  for (int i = 0; i < 3; ++i) out += b[i] * Eigen::Map<const Vec>(wm.mesh().position_ptr(s[i]), n);
+  out.resize(wm.dimension());
+  wm.point_into(SurfacePoint{f, b}, out.data());
 }
 
 /// Ambient (R^3) vector of layout vector v of face f: WalkMesh::lift with fixed-size storage.

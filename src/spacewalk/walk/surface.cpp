@@ -108,6 +108,14 @@ Vec WalkMesh::lift(Index f, const Vec2& v) const {
   return b.col(0) * v.x() + b.col(1) * v.y();
 }
 
+void WalkMesh::point_into(const SurfacePoint& p, double* out) const {
+  const int n = dimension();
+  const auto s = mesh_->simplex(p.face);
+  const double *a = mesh_->position_ptr(s[0]), *b = mesh_->position_ptr(s[1]), *c = mesh_->position_ptr(s[2]);
+  // point()'s sum, same order: ((b0 a + b1 b) + b2 c)
+  for (int k = 0; k < n; ++k) out[k] = p.bary[0] * a[k] + p.bary[1] * b[k] + p.bary[2] * c[k];
+}
+
 Vec WalkMesh::point(const SurfacePoint& p) const {
   const int n = dimension();
   const auto s = mesh_->simplex(p.face);

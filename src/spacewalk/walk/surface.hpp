@@ -97,6 +97,8 @@ class WalkMesh {
   Vec lift(Index f, const Vec2& v) const;
   /// Ambient point of a surface point (O(N)).
   Vec point(const SurfacePoint& p) const;
+  /// The same point written to out[0..N) (no allocation).
+  void point_into(const SurfacePoint& p, double* out) const;
   /// Layout point of barycentric coordinates in face f.
   Vec2 layout_point(Index f, const Vec3& bary) const;
   /// Barycentric derivative of a layout direction (sums to 0).

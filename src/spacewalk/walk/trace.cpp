@@ -63,12 +63,9 @@ struct Recorder : WalkObserver {
       if (q + kAhead < np) __builtin_prefetch(m.simplex(points[q + kAhead].face).data());
       if (q + kAhead / 2 < np)
         for (Index v : m.simplex(points[q + kAhead / 2].face)) __builtin_prefetch(m.position_ptr(v));
-      const SurfacePoint& p = points[q];
-      const auto s = m.simplex(p.face);
-      const double *a = m.position_ptr(s[0]), *b = m.position_ptr(s[1]), *c = m.position_ptr(s[2]);
-      for (int k = 0; k < n; ++k) x[k] = p.bary[0] * a[k] + p.bary[1] * b[k] + p.bary[2] * c[k];
+      wm->point_into(points[q], x);
       x += n;
-      out->path_faces.push_back(p.face);
+      out->path_faces.push_back(points[q].face);
     }
     // Keep the capacity for the next trace, at most 64 k points (2 MB) per thread.
     if (points.capacity() > (size_t(1) << 16)) std::vector<SurfacePoint>().swap(points);

@@ -1,9 +1,16 @@
-// core/: the flat point list the walkers return their paths in (PointArray).
+// core/: the flat point list the walkers return their paths in (PointArray), and the kept
+// worker threads families run on (parallel_run).
+#include <spacewalk/core/parallel.hpp>
 #include <spacewalk/core/point_array.hpp>
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <mutex>
 #include <numeric>
+#include <set>
+#include <stdexcept>
+#include <thread>
 
 using sw::ArgumentError;
 using sw::PointArray;
@@ -66,4 +73,84 @@ TEST(PointArray, RefusesAPointOfAnotherDimension) {
   a.clear();
   EXPECT_TRUE(a.empty());
   EXPECT_EQ(a.dimension(), 3);
+}
+
+// Every id runs exactly once, each on its own thread, id 0 on the caller; over many calls
+// with growing and shrinking thread counts (kept workers are reused and skipped correctly).
+TEST(ParallelRun, EachIdRunsOnceOnItsOwnThreadCallerIsIdZero) {
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int call = 0; call < 300; ++call) {
+    const int threads = 1 + (call * 7) % 9;  // 1 … 9, not monotone
+    std::vector<std::atomic<int>> runs(static_cast<size_t>(threads));
+    std::vector<std::thread::id> who(static_cast<size_t>(threads));
+    sw::parallel_run(threads, [&](int id) {
+      ASSERT_GE(id, 0);
+      ASSERT_LT(id, threads);
+      runs[size_t(id)].fetch_add(1);
+      who[size_t(id)] = std::this_thread::get_id();
+    });
+    std::set<std::thread::id> distinct(who.begin(), who.end());
+    ASSERT_EQ(distinct.size(), size_t(threads)) << "call " << call;
+    ASSERT_EQ(who[0], caller) << "call " << call;
+    for (int id = 0; id < threads; ++id) ASSERT_EQ(runs[size_t(id)].load(), 1) << "call " << call << " id " << id;
+  }
+}
+
+// The ids really run at the same time: each waits until all have arrived (a barrier), which
+// would hang if the pool ran them one after another.
+TEST(ParallelRun, IdsRunConcurrently) {
+  for (int threads : {2, 4, 8}) {
+    std::atomic<int> arrived{0};
+    sw::parallel_run(threads, [&](int) {
+      arrived.fetch_add(1);
+      while (arrived.load() < threads) std::this_thread::yield();
+    });
+    EXPECT_EQ(arrived.load(), threads);
+  }
+}
+
+TEST(ParallelRun, RethrowsTheLowestIdsExceptionAfterAllIdsReturn) {
+  std::atomic<int> done{0};
+  try {
+    sw::parallel_run(4, [&](int id) {
+      done.fetch_add(1);
+      if (id == 3) throw std::runtime_error("three");
+      if (id == 1) throw std::runtime_error("one");
+    });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "one");
+  }
+  EXPECT_EQ(done.load(), 4);
+  // The pool is usable afterwards.
+  std::atomic<int> again{0};
+  sw::parallel_run(3, [&](int) { again.fetch_add(1); });
+  EXPECT_EQ(again.load(), 3);
+}
+
+// A job that itself calls parallel_run, and two callers at once: neither waits for the
+// other (the busy pool falls back to fresh threads), so neither deadlocks.
+TEST(ParallelRun, NestedAndConcurrentCallsComplete) {
+  std::atomic<int> inner{0};
+  sw::parallel_run(3, [&](int) { sw::parallel_run(2, [&](int) { inner.fetch_add(1); }); });
+  EXPECT_EQ(inner.load(), 6);
+
+  std::atomic<int> total{0};
+  auto caller = [&] {
+    for (int i = 0; i < 200; ++i) sw::parallel_run(2, [&](int) { total.fetch_add(1); });
+  };
+  std::thread a(caller), b(caller);
+  a.join();
+  b.join();
+  EXPECT_EQ(total.load(), 800);
+}
+
+TEST(ParallelRun, ClampsTheThreadCount) {
+  std::atomic<int> runs{0};
+  sw::parallel_run(0, [&](int id) {
+    EXPECT_EQ(id, 0);
+    runs.fetch_add(1);
+  });
+  sw::parallel_run(-5, [&](int) { runs.fetch_add(1); });
+  EXPECT_EQ(runs.load(), 2);
 }

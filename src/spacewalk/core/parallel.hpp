@@ -1,0 +1,24 @@
+#pragma once
+/// \file parallel.hpp
+/// Run one job on several threads, with worker threads kept alive from call to call.
+///
+/// Why not a fresh std::thread per call: on the 2-vCPU VM of docs/BENCHMARKS.md creating and
+/// joining the second thread of a family cost 70–80 µs each way (the main thread started its
+/// own share 75 µs late and waited 80 µs after the last member), 3 % of a 256-geodesic family
+/// on the 1M torus and most of a small one (issue 6). Kept workers sleep on a condition
+/// variable between calls; the caller does not wait for them to wake, it starts as worker 0.
+#include <functional>
+
+namespace sw {
+
+/// Call job(id) for id = 0 … threads−1, each on its own thread, and return when all are done.
+/// The calling thread runs id 0; the others run on kept worker threads (created the first
+/// time they are needed, at most 1023 of them). When the kept workers are busy (a call from
+/// another thread, or a nested call from inside a job) the call runs on fresh threads, so it
+/// never waits for another call and never deadlocks.
+/// \param threads  number of ids (clamped to [1, 1024])
+/// \param job      called once per id
+/// \throw whatever job threw: the exception of the lowest id, after every id has returned
+void parallel_run(int threads, const std::function<void(int)>& job);
+
+}  // namespace sw

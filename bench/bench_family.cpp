@@ -1,6 +1,7 @@
 // Family throughput against thread count (issue 6): walk::trace_family() on the 1M-face
 // torus, a fan of 256 geodesics of 200 mean edge lengths each (paths recorded, frames off,
-// like `spacewalk family ... --stats` would trace them), on 1, 2 and all hardware threads.
+// like `spacewalk family ... --stats` would trace them), on 1, 2 and all hardware threads;
+// BM_FamilySmall the same with 16 geodesics.
 // Wall time (threads run in parallel); counter Mcrossings_per_s is the throughput, and the
 // speedup is the ratio of two rows (docs/BENCHMARKS.md). Arg 0 = all hardware threads.
 // worker_cpu_ms (CPU summed over the workers), trace_wall_ms (trace_family's own clock) and
@@ -17,12 +18,12 @@
 
 namespace {
 
-void BM_Family(benchmark::State& state) {
+void family(benchmark::State& state, int count) {
   const swbench::Surface& s = swbench::surface("torus:R=1,r=0.4,res=1000x500");
   const auto start = swbench::random_starts(*s.wm, 1, 5).front();
   sw::walk::FamilyOptions opt;
   opt.kind = sw::walk::FamilyOptions::Kind::fan;
-  opt.count = 256;
+  opt.count = count;
   opt.spread_deg = 360;
   opt.threads = int(state.range(0));
   opt.trace.length = 200 * s.mean_edge;
@@ -55,6 +56,11 @@ void BM_Family(benchmark::State& state) {
   state.counters["Mcrossings_per_s"] = benchmark::Counter(double(crossings) * 1e-6, benchmark::Counter::kIsRate);
   state.counters["hw_threads"] = std::thread::hardware_concurrency();
 }
+void BM_Family(benchmark::State& state) { family(state, 256); }
+// A fan of 16 (`spacewalk family --fan 16`, or a caller tracing a small family per frame):
+// 0.5 ms of tracing, where the cost of starting and stopping threads shows.
+void BM_FamilySmall(benchmark::State& state) { family(state, 16); }
 BENCHMARK(BM_Family)->Arg(1)->Arg(2)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
+BENCHMARK(BM_FamilySmall)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);

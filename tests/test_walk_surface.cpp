@@ -536,3 +536,109 @@ TEST(WalkSurface, BoundaryCornerAndDegenerateFace) {
   EXPECT_EQ(s.stopped, StopReason::degenerate);
   EXPECT_NEAR(s.end_point(1), 0.0, 1e-14);
 }
+
+// Families (trace_family, paper Figures 8–10) on a plane, where geodesics are straight:
+// a fan is rays from the start at the stated angles, a parallel family is evenly spaced
+// parallel segments, and a member whose offset walk leaves the plane says so.
+TEST(WalkFamily, OnAPlaneFansAreRaysAndParallelsAreEvenlySpaced) {
+  const auto mesh = walktest::plane(20, 20, 0.1);  // [0, 2]²
+  const WalkMesh wm(mesh);
+  const Vec x0 = (Vec(3) << 0.93, 1.07, 0).finished();
+  const SurfacePoint sp = nearest_point(wm, x0);
+  const double a0 = 0.3, L = 0.7;
+  const Vec2 d0 = wm.project(sp.face, (Vec(3) << std::cos(a0), std::sin(a0), 0).finished());
+  FamilyOptions fo;
+  fo.trace = basic(L);
+  fo.threads = 3;
+  struct Fan {
+    int count;
+    double spread_deg;
+    std::function<double(int)> angle;  // of member k, from the start direction
+  };
+  for (const Fan& fan : {Fan{24, 360, [](int k) { return 2 * M_PI * k / 24; }},
+                         Fan{5, 90, [](int k) { return M_PI / 2 * (k / 4.0 - 0.5); }},
+                         Fan{1, 90, [](int) { return 0.0; }}}) {
+    fo.kind = FamilyOptions::Kind::fan;
+    fo.count = fan.count;
+    fo.spread_deg = fan.spread_deg;
+    const FamilyResult fr = trace_family(wm, sp, d0, fo);
+    ASSERT_EQ(fr.paths.size(), size_t(fan.count));
+    for (int k = 0; k < fan.count; ++k) {
+      const double a = a0 + fan.angle(k);
+      const Vec d = (Vec(3) << std::cos(a), std::sin(a), 0).finished();
+      const TraceResult& p = fr.paths[size_t(k)];
+      EXPECT_LT((p.start_point - x0).norm(), 1e-14) << k;
+      EXPECT_LT((p.end_point - (x0 + L * d)).norm(), 1e-13) << "fan of " << fan.count << ", member " << k;
+    }
+  }
+  fo.kind = FamilyOptions::Kind::parallel;
+  fo.count = 7;
+  fo.spacing = 0.15;
+  const Vec d = (Vec(3) << std::cos(a0), std::sin(a0), 0).finished();
+  const Vec left = (Vec(3) << -std::sin(a0), std::cos(a0), 0).finished();
+  FamilyResult fr = trace_family(wm, sp, d0, fo);
+  ASSERT_EQ(fr.paths.size(), 7u);
+  for (int k = 0; k < 7; ++k) {
+    const Vec s = x0 + (k - 3) * 0.15 * left;
+    EXPECT_LT((fr.paths[size_t(k)].start_point - s).norm(), 1e-13) << k;
+    EXPECT_LT((fr.paths[size_t(k)].end_point - (s + L * d)).norm(), 1e-13) << k;
+  }
+  // Spacing 0.4: the outer members' starts lie outside [0, 2]²; their offset walk meets the
+  // edge and they are empty members that say so. Of the others, those whose segment leaves
+  // the square stop at its edge.
+  fo.spacing = 0.4;
+  fr = trace_family(wm, sp, d0, fo);
+  const auto inside = [](const Vec& x) { return x(0) > 0 && x(0) < 2 && x(1) > 0 && x(1) < 2; };
+  int cut = 0;
+  for (int k = 0; k < 7; ++k) {
+    const Vec s = x0 + (k - 3) * 0.4 * left;
+    const TraceResult& p = fr.paths[size_t(k)];
+    if (inside(s)) {
+      EXPECT_LT((p.start_point - s).norm(), 1e-13) << k;
+      EXPECT_EQ(p.stopped, inside(s + L * d) ? StopReason::length : StopReason::boundary) << k;
+      EXPECT_GT(p.length, 0.0) << k;
+    } else {
+      ++cut;
+      EXPECT_EQ(p.stopped, StopReason::boundary) << k;
+      EXPECT_EQ(p.length, 0.0) << k;
+      EXPECT_EQ(p.requested_length, L) << k;
+    }
+  }
+  EXPECT_GT(cut, 0);
+  EXPECT_LT(cut, 7);
+}
+
+// The threads share the members out in runs (trace_family's guided hand-out on kept
+// workers): any thread count must trace every member exactly once, into its own slot, so the
+// result is bit-identical to one thread's.
+TEST(WalkFamily, EveryThreadCountTracesTheSameMembers) {
+  const auto mesh = walktest::torus(1, 0.4, 60, 30);
+  const WalkMesh wm(mesh);
+  const SurfacePoint sp{17, Vec3(0.2, 0.3, 0.5)};
+  FamilyOptions fo;
+  fo.count = 37;
+  fo.trace = basic(3);
+  fo.threads = 1;
+  const FamilyResult one = trace_family(wm, sp, Vec2(1, 0.4), fo);
+  EXPECT_EQ(one.threads, 1);
+  long long sum = 0;
+  for (const auto& p : one.paths) {
+    EXPECT_GT(p.crossings, 10);
+    sum += p.crossings;
+  }
+  EXPECT_EQ(one.crossings, sum);
+  for (int threads : {2, 3, 8, 100}) {
+    fo.threads = threads;
+    const FamilyResult many = trace_family(wm, sp, Vec2(1, 0.4), fo);
+    EXPECT_EQ(many.threads, std::min(threads, 37));
+    EXPECT_EQ(many.crossings, one.crossings) << threads;
+    ASSERT_EQ(many.paths.size(), one.paths.size());
+    for (size_t k = 0; k < one.paths.size(); ++k) {
+      const TraceResult &a = one.paths[k], &b = many.paths[k];
+      ASSERT_EQ(a.path.size(), b.path.size()) << threads << " threads, member " << k;
+      EXPECT_EQ(a.path_faces, b.path_faces) << threads << " threads, member " << k;
+      EXPECT_EQ(a.end_point, b.end_point) << threads << " threads, member " << k;
+      EXPECT_TRUE(std::equal(a.path.data(), a.path.data() + 3 * a.path.size(), b.path.data()));
+    }
+  }
+}

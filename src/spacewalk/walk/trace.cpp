@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/parallel.hpp>
 #include <spacewalk/walk/trace.hpp>
 
 #include <algorithm>
@@ -6,7 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <thread>
+#include <thread>  // hardware_concurrency
 
 namespace sw::walk {
 
@@ -180,46 +181,47 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
   std::atomic<int> next{0};
   // Neighbouring members of a family start at (or near) one point and run close together,
   // so each reuses cache lines the previous one loaded: hand them out in runs of consecutive
-  // members, 8 runs per thread (load balance). bench_family, 2 threads, alternating runs:
-  // one at a time 1.49–1.83×, runs of 16 1.65–1.93× (median 1.67 → 1.84), and the summed
-  // worker CPU time 2–24 % → −8–11 % over one thread's.
-  const int chunk = std::max(1, n / (8 * threads));
-  std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
+  // members (bench_family, 2 threads, alternating runs: one at a time 1.49–1.83×, runs of 16
+  // 1.65–1.93×; the summed worker CPU time 2–24 % → −8–11 % over one thread's). The runs
+  // shrink as the family is used up ("guided": a quarter of what is left per thread, down to
+  // one member), so no thread idles at the end while the other finishes a long run.
+  const auto grab = [&](int& k0, int& k1) {
+    int k = next.load(std::memory_order_relaxed);
+    for (;;) {
+      if (k >= n) return false;
+      const int run = std::max(1, (n - k) / (4 * threads));
+      if (next.compare_exchange_weak(k, k + run, std::memory_order_relaxed)) {
+        k0 = k;
+        k1 = k + run;
+        return true;
+      }
+    }
+  };
   // Per-worker CPU time, each in its own cache line (no false sharing with the neighbour).
   struct alignas(64) Cpu {
     double seconds = 0;
   };
   std::vector<Cpu> cpu(static_cast<size_t>(threads));
   const auto t0 = std::chrono::steady_clock::now();
-  auto worker = [&](int id) {
+  parallel_run(threads, [&](int id) {
     const double c0 = thread_cpu_seconds();
-    try {
-      for (int k0; (k0 = next.fetch_add(chunk)) < n;)
-        for (int k = k0; k < std::min(k0 + chunk, n); ++k) {
-          const Seed& s = seeds[size_t(k)];
-          if (s.ok) {
-            fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, opt.trace, tangents);
-          } else {  // the offset walk hit the boundary: an empty member that says so
-            TraceOptions zero = opt.trace;
-            zero.length = 0;
-            fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, zero, tangents);
-            fr.paths[size_t(k)].requested_length = opt.trace.length;
-            fr.paths[size_t(k)].stopped = StopReason::boundary;
-          }
+    for (int k0, k1; grab(k0, k1);)
+      for (int k = k0; k < k1; ++k) {
+        const Seed& s = seeds[size_t(k)];
+        if (s.ok) {
+          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, opt.trace, tangents);
+        } else {  // the offset walk hit the boundary: an empty member that says so
+          TraceOptions zero = opt.trace;
+          zero.length = 0;
+          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, zero, tangents);
+          fr.paths[size_t(k)].requested_length = opt.trace.length;
+          fr.paths[size_t(k)].stopped = StopReason::boundary;
         }
-    } catch (...) {
-      errors[size_t(id)] = std::current_exception();
-    }
+      }
     cpu[size_t(id)].seconds = thread_cpu_seconds() - c0;
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& th : pool) th.join();
+  });
   fr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const Cpu& c : cpu) fr.cpu_seconds += c.seconds;
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
   for (const auto& p : fr.paths) fr.crossings += p.crossings;
   return fr;
 }

@@ -67,19 +67,17 @@ std::function<int()> family_setup(CLI::App& sub) {
     std::unique_ptr<walk::TangentField> tf;
     if (fo.trace.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
     const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get());
-    std::string text;
     if (args->format == "json") {
       nlohmann::json j;
       j["paths"] = nlohmann::json::array();
       for (const auto& p : fr.paths) j["paths"].push_back(walk::trace_to_json(p));
       j["stats"] = {{"crossings", fr.crossings}, {"seconds", fr.seconds}, {"threads", fr.threads}};
-      text = j.dump(2) + "\n";
+      walk::write_text_output(args->output, j.dump(2) + "\n", args->force);
     } else {
       std::vector<const walk::TraceResult*> rs;
       for (const auto& p : fr.paths) rs.push_back(&p);
-      text = cli::surface_traces_text(*args, rs);
+      cli::write_surface_traces(*args, rs);
     }
-    walk::write_text_output(args->output, text, args->force);
     if (fam->stats)
       std::fprintf(stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d\n", fr.crossings,
                    fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds, fr.threads);

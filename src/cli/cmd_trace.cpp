@@ -105,11 +105,8 @@ walk::TraceOptions surface_trace_options(const TraceArgs& args) {
   return o;
 }
 
-std::string surface_traces_text(const TraceArgs& args, const std::vector<const walk::TraceResult*>& rs) {
-  if (args.format == "csv") return walk::traces_to_csv(rs);
-  if (args.format == "obj") return walk::traces_to_obj(rs);
-  if (args.format == "vect") return walk::traces_to_vect(rs);
-  throw ArgumentError("unknown --format " + args.format);
+void write_surface_traces(const TraceArgs& args, const std::vector<const walk::TraceResult*>& rs) {
+  walk::write_paths_output(args.output, args.format, walk::trace_views(rs), args.force);
 }
 
 namespace {
@@ -123,8 +120,10 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
   std::unique_ptr<walk::TangentField> tf;
   if (opt.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
   const walk::TraceResult r = walk::trace_geodesic(wm, at, dir, opt, tf.get());
-  std::string text = args.format == "json" ? walk::trace_to_json(r).dump(2) + "\n" : surface_traces_text(args, {&r});
-  walk::write_text_output(args.output, text, args.force);
+  if (args.format == "json")
+    walk::write_text_output(args.output, walk::trace_to_json(r).dump(2) + "\n", args.force);
+  else
+    write_surface_traces(args, {&r});
   return 0;
 }
 

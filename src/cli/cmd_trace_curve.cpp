@@ -108,7 +108,6 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   walk::CurveWalker w(mesh, o);
   w.reset(st);
   const walk::CurveWalkResult r = w.walk(args.length);
-  std::string text;
   if (args.format == "json") {
     nlohmann::json j;
     j["dimension"] = n;
@@ -133,11 +132,10 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     j["frenet"] = o.frenet;
     j["nd_choice"] = o.nd_choice;
     walk::put_path_and_frames(j, r.path, r.path_segments, &r.frame.rotation, r.frames);
-    text = j.dump(2) + "\n";
+    walk::write_text_output(args.output, j.dump(2) + "\n", args.force);
   } else {
-    text = walk::paths_to_text(args.format, {{n, &r.path, &r.path_segments, r.end_segment}});
+    walk::write_paths_output(args.output, args.format, {{n, &r.path, &r.path_segments, r.end_segment}}, args.force);
   }
-  walk::write_text_output(args.output, text, args.force);
   return 0;
 }
 

@@ -60,7 +60,6 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   walk::VolumeWalkOptions o;
   o.record_frames = args.frames;
   const walk::VolumeWalkResult r = w.walk(st, args.length, o);
-  std::string text;
   if (args.format == "json") {
     nlohmann::json j;
     j["dimension"] = n;
@@ -84,11 +83,10 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     j["events"] = ev;
     j["holonomy_angle"] = nullptr;
     walk::put_path_and_frames(j, r.path, r.path_tets, &r.frame.rotation, r.frames);
-    text = j.dump(2) + "\n";
+    walk::write_text_output(args.output, j.dump(2) + "\n", args.force);
   } else {
-    text = walk::paths_to_text(args.format, {{n, &r.path, &r.path_tets, r.end_tet}});
+    walk::write_paths_output(args.output, args.format, {{n, &r.path, &r.path_tets, r.end_tet}}, args.force);
   }
-  walk::write_text_output(args.output, text, args.force);
   return 0;
 }
 

@@ -27,7 +27,7 @@ void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk
 /// TraceOptions from the flags. \throw ArgumentError on bad values
 walk::TraceOptions surface_trace_options(const TraceArgs& args);
 
-/// Serialise traces in args.format (json handled by the caller for families).
-std::string surface_traces_text(const TraceArgs& args, const std::vector<const walk::TraceResult*>& rs);
+/// Write traces to args.output in args.format = csv | obj | vect (json is the caller's).
+void write_surface_traces(const TraceArgs& args, const std::vector<const walk::TraceResult*>& rs);
 
 }  // namespace sw::cli

@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <string_view>
+#include <utility>
 #include <unistd.h>
 
 namespace sw::walk {
@@ -29,7 +32,6 @@ nlohmann::json where_json(const SurfacePoint& p, const Vec& point, const Vec& di
           {"direction", vec_json(dir)}};
 }
 
-std::string num(double x) { return fmt::format("{}", x); }  // shortest round-trip text
 
 }  // namespace
 
@@ -67,88 +69,160 @@ nlohmann::json trace_to_json(const TraceResult& r) {
 
 namespace {
 
-std::string csv_text(const std::vector<PathView>& rs) {
+/// The text formats are written through a sink: numbers are formatted straight into a
+/// buffer ("{}": shortest round-trip text) that is handed on whenever it holds 1 MiB, so a
+/// large output (a 2560-geodesic family on the 1M torus: 85 MB of CSV, 3.4 M numbers) never
+/// exists as one string and no string is made per number.
+class Sink {
+ public:
+  explicit Sink(const TextPut& put) : put_(put) {}
+  template <class... A>
+  void format(fmt::format_string<A...> f, A&&... a) {
+    fmt::format_to(fmt::appender(buf_), f, std::forward<A>(a)...);
+  }
+  void text(std::string_view t) { buf_.append(t.data(), t.data() + t.size()); }
+  void number(double x) { fmt::format_to(fmt::appender(buf_), "{}", x); }
+  /// End of a row: pass the buffer on once it is full.
+  void row() {
+    buf_.push_back('\n');
+    if (buf_.size() >= kChunk) flush();
+  }
+  void flush() {
+    if (buf_.size()) put_(std::string_view(buf_.data(), buf_.size()));
+    buf_.clear();
+  }
+
+ private:
+  static constexpr size_t kChunk = size_t(1) << 20;
+  const TextPut& put_;
+  fmt::memory_buffer buf_;
+};
+
+size_t total_points(const std::vector<PathView>& rs) {
+  size_t total = 0;
+  for (const PathView& r : rs) total += r.path->size();
+  return total;
+}
+
+void csv_text(const std::vector<PathView>& rs, Sink& out) {
   const int n = rs.empty() ? 3 : rs.front().dimension;
-  std::string out = "path,index,face";
-  for (int k = 1; k <= n; ++k) out += fmt::format(",x{}", k);
-  out += '\n';
+  out.text("path,index,face");
+  for (int k = 1; k <= n; ++k) out.format(",x{}", k);
+  out.row();
   for (size_t p = 0; p < rs.size(); ++p) {
     const PointArray& path = *rs[p].path;
     const std::vector<Index>& faces = *rs[p].faces;
     for (size_t i = 0; i < path.size(); ++i) {
       const Index face = i < faces.size() ? faces[i] : rs[p].end_face;
-      out += fmt::format("{},{},{}", p, i, face);
-      for (int k = 0; k < path[i].size(); ++k) out += "," + num(path[i](k));
-      out += '\n';
+      out.format("{},{},{}", p, i, face);
+      const double* x = path.data() + i * size_t(path.dimension());
+      for (int k = 0; k < path.dimension(); ++k) {
+        out.text(",");
+        out.number(x[k]);
+      }
+      out.row();
     }
   }
-  return out;
 }
 
-std::string obj_text(const std::vector<PathView>& rs) {
-  const int n = rs.empty() ? 3 : rs.front().dimension;
+void check_obj(int n) {
   if (n > 4) throw ArgumentError("obj output holds at most 4 coordinates; this mesh lives in R^" + std::to_string(n));
-  std::string out = "# spacewalk geodesic paths\n";
+}
+
+void obj_text(const std::vector<PathView>& rs, Sink& out) {
+  const int n = rs.empty() ? 3 : rs.front().dimension;
+  check_obj(n);
+  out.text("# spacewalk geodesic paths");
+  out.row();
   for (const PathView& r : rs)
-    for (const auto& p : *r.path) {
-      out += "v";
-      for (int k = 0; k < std::max(n, 3); ++k) out += " " + (k < n ? num(p(k)) : std::string("0"));
-      out += '\n';
+    for (size_t i = 0; i < r.path->size(); ++i) {
+      const double* x = r.path->data() + i * size_t(n);
+      out.text("v");
+      for (int k = 0; k < std::max(n, 3); ++k) {
+        out.text(" ");
+        if (k < n)
+          out.number(x[k]);
+        else
+          out.text("0");
+      }
+      out.row();
     }
   long long base = 1;
   for (const PathView& r : rs) {
     if (r.path->size() >= 2) {
-      out += "l";
-      for (size_t i = 0; i < r.path->size(); ++i) out += fmt::format(" {}", base + (long long)i);
-      out += '\n';
+      out.text("l");
+      for (size_t i = 0; i < r.path->size(); ++i) out.format(" {}", base + (long long)i);
+      out.row();
     }
     base += (long long)r.path->size();
   }
-  return out;
 }
 
-std::string vect_text(const std::vector<PathView>& rs) {
-  const int n = rs.empty() ? 3 : rs.front().dimension;
+void check_vect(int n) {
   if (n != 3 && n != 4) throw ArgumentError("vect output needs R^3 (VECT) or R^4 (4VECT); this mesh lives in R^" + std::to_string(n));
-  size_t total = 0;
-  for (const PathView& r : rs) total += r.path->size();
-  std::string out = n == 4 ? "4VECT\n" : "VECT\n";
-  out += fmt::format("{} {} {}\n", rs.size(), total, rs.size());
-  for (const PathView& r : rs) out += fmt::format("{} ", r.path->size());
-  out += "\n";
-  for (size_t i = 0; i < rs.size(); ++i) out += "1 ";
-  out += "\n";
-  for (const PathView& r : rs)
-    for (const auto& p : *r.path) {
-      for (int k = 0; k < n; ++k) out += (k ? " " : "") + num(p(k));
-      out += '\n';
-    }
-  for (size_t i = 0; i < rs.size(); ++i) out += "1 0.8 0.2 1\n";
-  return out;
 }
 
-std::vector<PathView> views(const std::vector<const TraceResult*>& rs) {
-  std::vector<PathView> v;
-  for (const TraceResult* r : rs) v.push_back({r->dimension, &r->path, &r->path_faces, r->end.face});
-  return v;
+void vect_text(const std::vector<PathView>& rs, Sink& out) {
+  const int n = rs.empty() ? 3 : rs.front().dimension;
+  check_vect(n);
+  out.text(n == 4 ? "4VECT" : "VECT");
+  out.row();
+  out.format("{} {} {}", rs.size(), total_points(rs), rs.size());
+  out.row();
+  for (const PathView& r : rs) out.format("{} ", r.path->size());
+  out.row();
+  for (size_t i = 0; i < rs.size(); ++i) out.text("1 ");
+  out.row();
+  for (const PathView& r : rs)
+    for (size_t i = 0; i < r.path->size(); ++i) {
+      const double* x = r.path->data() + i * size_t(n);
+      for (int k = 0; k < n; ++k) {
+        if (k) out.text(" ");
+        out.number(x[k]);
+      }
+      out.row();
+    }
+  for (size_t i = 0; i < rs.size(); ++i) {
+    out.text("1 0.8 0.2 1");
+    out.row();
+  }
 }
 
 }  // namespace
 
-std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths) {
-  if (format == "csv") return csv_text(paths);
-  if (format == "obj") return obj_text(paths);
-  if (format == "vect") return vect_text(paths);
-  throw ArgumentError("unknown --format " + format + " (json, csv, obj, vect)");
+void write_paths(const std::string& format, const std::vector<PathView>& paths, const TextPut& put) {
+  Sink sink(put);
+  if (format == "csv")
+    csv_text(paths, sink);
+  else if (format == "obj")
+    obj_text(paths, sink);
+  else if (format == "vect")
+    vect_text(paths, sink);
+  else
+    throw ArgumentError("unknown --format " + format + " (json, csv, obj, vect)");
+  sink.flush();
 }
 
-std::string traces_to_csv(const std::vector<const TraceResult*>& rs) { return csv_text(views(rs)); }
-std::string traces_to_obj(const std::vector<const TraceResult*>& rs) { return obj_text(views(rs)); }
-std::string traces_to_vect(const std::vector<const TraceResult*>& rs) { return vect_text(views(rs)); }
+std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths) {
+  std::string out;
+  write_paths(format, paths, [&](std::string_view t) { out.append(t); });
+  return out;
+}
 
-void write_text_output(const std::string& path, const std::string& text, bool force) {
+std::vector<PathView> trace_views(const std::vector<const TraceResult*>& rs) {
+  std::vector<PathView> v;
+  v.reserve(rs.size());
+  for (const TraceResult* r : rs) v.push_back({r->dimension, &r->path, &r->path_faces, r->end.face});
+  return v;
+}
+
+std::string traces_to_csv(const std::vector<const TraceResult*>& rs) { return paths_to_text("csv", trace_views(rs)); }
+std::string traces_to_obj(const std::vector<const TraceResult*>& rs) { return paths_to_text("obj", trace_views(rs)); }
+std::string traces_to_vect(const std::vector<const TraceResult*>& rs) { return paths_to_text("vect", trace_views(rs)); }
+
+void write_output(const std::string& path, bool force, const std::function<void(const TextPut&)>& produce) {
   if (path.empty() || path == "-") {
-    std::cout << text;
+    produce([](std::string_view t) { std::cout.write(t.data(), std::streamsize(t.size())); });
     std::cout.flush();
     if (!std::cout) throw IoError("writing to standard output failed");
     return;
@@ -160,12 +234,17 @@ void write_text_output(const std::string& path, const std::string& text, bool fo
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw IoError(tmp + ": cannot open for writing");
-    f.write(text.data(), std::streamsize(text.size()));
-    f.flush();
-    if (!f) {
+    try {
+      produce([&](std::string_view t) {
+        f.write(t.data(), std::streamsize(t.size()));
+        if (!f) throw IoError(tmp + ": write failed");
+      });
+      f.flush();
+      if (!f) throw IoError(tmp + ": write failed");
+    } catch (...) {  // nothing half-written is left behind, and `path` is untouched
       f.close();
       fs::remove(tmp, ec);
-      throw IoError(tmp + ": write failed");
+      throw;
     }
   }
   fs::rename(tmp, path, ec);
@@ -173,6 +252,15 @@ void write_text_output(const std::string& path, const std::string& text, bool fo
     fs::remove(tmp, ec);
     throw IoError(path + ": cannot rename temporary file into place");
   }
+}
+
+void write_text_output(const std::string& path, const std::string& text, bool force) {
+  write_output(path, force, [&](const TextPut& put) { put(text); });
+}
+
+void write_paths_output(const std::string& path, const std::string& format, const std::vector<PathView>& paths,
+                        bool force) {
+  write_output(path, force, [&](const TextPut& put) { write_paths(format, paths, put); });
 }
 
 }  // namespace sw::walk

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sw::walk {
@@ -31,9 +33,21 @@ struct PathView {
   Index end_face = -1;
 };
 
-/// `format` = csv | obj | vect for the paths (the functions below).
-/// 	hrow ArgumentError for another format, or a dimension the format cannot hold
+/// Where text output goes, a piece at a time (write_paths, write_output).
+using TextPut = std::function<void(std::string_view)>;
+
+/// Write the paths as `format` = csv | obj | vect (the formats below), handing the text to
+/// `put` in pieces of about 1 MiB: the whole text is never held at once.
+/// \throw ArgumentError for another format, or a dimension the format cannot hold (before
+///        any text is put)
+void write_paths(const std::string& format, const std::vector<PathView>& paths, const TextPut& put);
+
+/// write_paths() into one string.
+/// \throw ArgumentError as write_paths()
 std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths);
+
+/// The path views of surface traces.
+std::vector<PathView> trace_views(const std::vector<const TraceResult*>& rs);
 
 /// The keys every trace's JSON ends with: path, path_faces, frame (null without one) and,
 /// when recorded, frames.
@@ -54,9 +68,18 @@ std::string traces_to_obj(const std::vector<const TraceResult*>& rs);
 /// \throw ArgumentError for other N
 std::string traces_to_vect(const std::vector<const TraceResult*>& rs);
 
-/// Write text to `path` ("" or "-" = stdout). Refuses to overwrite an existing file unless
-/// `force`; writes `path.tmp.<pid>` in the same folder, then renames it over `path`.
-/// \throw IoError when the file exists (without force) or writing fails
+/// Write what `produce` puts to `path` ("" or "-" = stdout). Refuses to overwrite an existing
+/// file unless `force`; writes `path.tmp.<pid>` in the same folder, then renames it over
+/// `path`; if `produce` or a write throws, the temporary file is removed and `path` is left
+/// as it was.
+/// \throw IoError when the file exists (without force) or writing fails; whatever `produce` throws
+void write_output(const std::string& path, bool force, const std::function<void(const TextPut&)>& produce);
+
+/// write_output() of one text.
 void write_text_output(const std::string& path, const std::string& text, bool force);
+
+/// write_output() of write_paths() (the CLI's csv / obj / vect outputs).
+void write_paths_output(const std::string& path, const std::string& format, const std::vector<PathView>& paths,
+                        bool force);
 
 }  // namespace sw::walk

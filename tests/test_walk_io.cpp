@@ -176,3 +176,29 @@ TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   fs::remove_all(dir);
 }
+
+// JSON is serialised through the same pieces (a family's JSON can be 150 MB): the file holds
+// exactly j.dump(2) and a newline, for a document of several MiB.
+TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
+  const Paths p = random_paths(3, 4, 20000, 9);
+  nlohmann::json j;
+  j["paths"] = nlohmann::json::array();
+  for (const PathView& v : p.views) {
+    nlohmann::json one;
+    put_path_and_frames(one, *v.path, *v.faces, nullptr, {});
+    one["name"] = "a \"quoted\" name\n";
+    j["paths"].push_back(std::move(one));
+  }
+  const std::string want = j.dump(2) + "\n";
+  ASSERT_GT(want.size(), size_t(4) << 20);
+  namespace fs = std::filesystem;
+  const fs::path file = fs::temp_directory_path() / ("sw_walk_io_" + std::to_string(::getpid()) + ".json");
+  fs::remove(file);
+  write_json_output(file.string(), j, false);
+  std::ifstream in(file, std::ios::binary);
+  const std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(got.size(), want.size());
+  EXPECT_TRUE(got == want);
+  EXPECT_THROW(write_json_output(file.string(), j, false), IoError);  // exists, no force
+  fs::remove(file);
+}

@@ -72,7 +72,7 @@ std::function<int()> family_setup(CLI::App& sub) {
       j["paths"] = nlohmann::json::array();
       for (const auto& p : fr.paths) j["paths"].push_back(walk::trace_to_json(p));
       j["stats"] = {{"crossings", fr.crossings}, {"seconds", fr.seconds}, {"threads", fr.threads}};
-      walk::write_text_output(args->output, j.dump(2) + "\n", args->force);
+      walk::write_json_output(args->output, j, args->force);
     } else {
       std::vector<const walk::TraceResult*> rs;
       for (const auto& p : fr.paths) rs.push_back(&p);

@@ -121,7 +121,7 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
   if (opt.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
   const walk::TraceResult r = walk::trace_geodesic(wm, at, dir, opt, tf.get());
   if (args.format == "json")
-    walk::write_text_output(args.output, walk::trace_to_json(r).dump(2) + "\n", args.force);
+    walk::write_json_output(args.output, walk::trace_to_json(r), args.force);
   else
     write_surface_traces(args, {&r});
   return 0;

@@ -132,7 +132,7 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     j["frenet"] = o.frenet;
     j["nd_choice"] = o.nd_choice;
     walk::put_path_and_frames(j, r.path, r.path_segments, &r.frame.rotation, r.frames);
-    walk::write_text_output(args.output, j.dump(2) + "\n", args.force);
+    walk::write_json_output(args.output, j, args.force);
   } else {
     walk::write_paths_output(args.output, args.format, {{n, &r.path, &r.path_segments, r.end_segment}}, args.force);
   }

@@ -83,7 +83,7 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     j["events"] = ev;
     j["holonomy_angle"] = nullptr;
     walk::put_path_and_frames(j, r.path, r.path_tets, &r.frame.rotation, r.frames);
-    walk::write_text_output(args.output, j.dump(2) + "\n", args.force);
+    walk::write_json_output(args.output, j, args.force);
   } else {
     walk::write_paths_output(args.output, args.format, {{n, &r.path, &r.path_tets, r.end_tet}}, args.force);
   }

@@ -8,9 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <iostream>
+#include <ostream>
+#include <streambuf>
 #include <string_view>
 #include <utility>
+#include <vector>
 #include <unistd.h>
 
 namespace sw::walk {
@@ -252,6 +256,46 @@ void write_output(const std::string& path, bool force, const std::function<void(
     fs::remove(tmp, ec);
     throw IoError(path + ": cannot rename temporary file into place");
   }
+}
+
+namespace {
+
+/// A stream buffer that hands its text on in pieces of about 1 MiB (nlohmann's operator<<
+/// serialises into an std::ostream, so a large document is never one string).
+class PutBuf : public std::streambuf {
+ public:
+  explicit PutBuf(const TextPut& put) : put_(put), buf_(size_t(1) << 20) { setp(buf_.data(), buf_.data() + buf_.size()); }
+  void drain() {
+    if (pptr() > pbase()) put_(std::string_view(pbase(), size_t(pptr() - pbase())));
+    setp(buf_.data(), buf_.data() + buf_.size());
+  }
+
+ protected:
+  int_type overflow(int_type c) override {
+    drain();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) sputc(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    drain();
+    return 0;
+  }
+
+ private:
+  const TextPut& put_;
+  std::vector<char> buf_;
+};
+
+}  // namespace
+
+void write_json_output(const std::string& path, const nlohmann::json& j, bool force) {
+  write_output(path, force, [&](const TextPut& put) {
+    PutBuf buf(put);
+    std::ostream os(&buf);
+    os.exceptions(std::ios::badbit);  // a failed put (IoError) reaches write_output
+    os << std::setw(2) << j << '\n';  // the bytes of j.dump(2) + "\n"
+    buf.drain();
+  });
 }
 
 void write_text_output(const std::string& path, const std::string& text, bool force) {

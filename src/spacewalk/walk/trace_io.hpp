@@ -78,6 +78,10 @@ void write_output(const std::string& path, bool force, const std::function<void(
 /// write_output() of one text.
 void write_text_output(const std::string& path, const std::string& text, bool force);
 
+/// write_output() of `j` as `j.dump(2)` and a newline, serialised in pieces (not first
+/// into one string: a family's JSON can be 150 MB).
+void write_json_output(const std::string& path, const nlohmann::json& j, bool force);
+
 /// write_output() of write_paths() (the CLI's csv / obj / vect outputs).
 void write_paths_output(const std::string& path, const std::string& format, const std::vector<PathView>& paths,
                         bool force);

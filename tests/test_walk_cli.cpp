@@ -140,6 +140,12 @@ TEST(WalkCli, FamilyFanAndParallel) {
   for (const auto& p : j["paths"]) sum += p["crossings"].get<long long>();
   EXPECT_EQ(j["stats"]["crossings"].get<long long>(), sum);
   EXPECT_NE(r.err.find("ns/crossing"), std::string::npos);
+  // The CPU summed over the workers: positive, and at most the threads' share of the wall
+  // time (plus the clocks' granularity).
+  const double cpu = j["stats"]["worker_cpu_seconds"].get<double>();
+  EXPECT_GT(cpu, 0.0);
+  EXPECT_LE(cpu, 2 * j["stats"]["seconds"].get<double>() + 1e-3);
+  EXPECT_NE(r.err.find("worker_cpu "), std::string::npos) << r.err;
   // Fan directions: evenly spaced all round, at the start point.
   for (size_t k = 0; k < 12; ++k)
     EXPECT_EQ(j["paths"][k]["start"]["face"], 0);

@@ -33,7 +33,7 @@ std::function<int()> family_setup(CLI::App& sub) {
   sub.add_option("--parallel", fam->parallel, "COUNT parallel geodesics, side by side");
   sub.add_option("--spacing", fam->spacing, "parallel: geodesic distance between neighbours");
   sub.add_option("--threads", fam->threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
-  sub.add_flag("--stats", fam->stats, "print crossings, ns/crossing, seconds and threads to stderr");
+  sub.add_flag("--stats", fam->stats, "print crossings, ns/crossing, seconds, threads and the workers' summed CPU time to stderr");
   return [args, fam]() -> int {
     using namespace sw;
     if (fam->fan.has_value() == fam->parallel.has_value()) throw ArgumentError("family: give exactly one of --fan COUNT or --parallel COUNT");
@@ -71,7 +71,10 @@ std::function<int()> family_setup(CLI::App& sub) {
       nlohmann::json j;
       j["paths"] = nlohmann::json::array();
       for (const auto& p : fr.paths) j["paths"].push_back(walk::trace_to_json(p));
-      j["stats"] = {{"crossings", fr.crossings}, {"seconds", fr.seconds}, {"threads", fr.threads}};
+      j["stats"] = {{"crossings", fr.crossings},
+                    {"seconds", fr.seconds},
+                    {"threads", fr.threads},
+                    {"worker_cpu_seconds", fr.cpu_seconds}};
       walk::write_json_output(args->output, j, args->force);
     } else {
       std::vector<const walk::TraceResult*> rs;
@@ -79,8 +82,9 @@ std::function<int()> family_setup(CLI::App& sub) {
       cli::write_surface_traces(*args, rs);
     }
     if (fam->stats)
-      std::fprintf(stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d\n", fr.crossings,
-                   fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds, fr.threads);
+      std::fprintf(stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
+                   fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds, fr.threads,
+                   fr.cpu_seconds);
     return 0;
   };
 }

@@ -145,6 +145,15 @@ TEST(ParallelRun, NestedAndConcurrentCallsComplete) {
   EXPECT_EQ(total.load(), 800);
 }
 
+// More threads than the pool keeps: fresh threads, the same contract.
+TEST(ParallelRun, ManyThreadsRunOnFreshThreads) {
+  const int threads = 200;
+  std::vector<std::thread::id> who(static_cast<size_t>(threads));
+  sw::parallel_run(threads, [&](int id) { who[size_t(id)] = std::this_thread::get_id(); });
+  EXPECT_EQ(std::set<std::thread::id>(who.begin(), who.end()).size(), size_t(threads));
+  EXPECT_EQ(who[0], std::this_thread::get_id());
+}
+
 TEST(ParallelRun, ClampsTheThreadCount) {
   std::atomic<int> runs{0};
   sw::parallel_run(0, [&](int id) {

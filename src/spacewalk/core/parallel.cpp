@@ -39,9 +39,10 @@ class Pool {
     for (auto& t : workers_) t.join();
   }
 
-  /// false: the pool is in use (or this is a forked child, whose workers do not exist).
+  /// false: the pool is in use, the call wants more threads than are kept, or this is a
+  /// forked child (whose workers do not exist).
   bool try_run(int threads, const std::function<void(int)>& job) {
-    if (getpid() != pid_) return false;
+    if (threads - 1 > kept_limit_ || getpid() != pid_) return false;
     std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
     if (!busy) return false;
     {
@@ -94,6 +95,9 @@ class Pool {
   }
 
   const pid_t pid_ = getpid();
+  // At most this many workers stay asleep for the life of the process (a library caller who
+  // asked once for 1000 threads should not keep 999); bigger calls get fresh threads.
+  const int kept_limit_ = std::max(8, 4 * int(std::thread::hardware_concurrency()));
   std::mutex busy_;  // held for a whole call
   std::mutex m_;     // guards the fields below but pending_
   std::condition_variable wake_, done_;

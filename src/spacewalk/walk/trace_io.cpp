@@ -36,7 +36,6 @@ nlohmann::json where_json(const SurfacePoint& p, const Vec& point, const Vec& di
           {"direction", vec_json(dir)}};
 }
 
-
 }  // namespace
 
 void put_path_and_frames(nlohmann::json& j, const PointArray& path,
@@ -129,13 +128,9 @@ void csv_text(const std::vector<PathView>& rs, Sink& out) {
   }
 }
 
-void check_obj(int n) {
-  if (n > 4) throw ArgumentError("obj output holds at most 4 coordinates; this mesh lives in R^" + std::to_string(n));
-}
-
 void obj_text(const std::vector<PathView>& rs, Sink& out) {
   const int n = rs.empty() ? 3 : rs.front().dimension;
-  check_obj(n);
+  if (n > 4) throw ArgumentError("obj output holds at most 4 coordinates; this mesh lives in R^" + std::to_string(n));
   out.text("# spacewalk geodesic paths");
   out.row();
   for (const PathView& r : rs)
@@ -162,13 +157,9 @@ void obj_text(const std::vector<PathView>& rs, Sink& out) {
   }
 }
 
-void check_vect(int n) {
-  if (n != 3 && n != 4) throw ArgumentError("vect output needs R^3 (VECT) or R^4 (4VECT); this mesh lives in R^" + std::to_string(n));
-}
-
 void vect_text(const std::vector<PathView>& rs, Sink& out) {
   const int n = rs.empty() ? 3 : rs.front().dimension;
-  check_vect(n);
+  if (n != 3 && n != 4) throw ArgumentError("vect output needs R^3 (VECT) or R^4 (4VECT); this mesh lives in R^" + std::to_string(n));
   out.text(n == 4 ? "4VECT" : "VECT");
   out.row();
   out.format("{} {} {}", rs.size(), total_points(rs), rs.size());

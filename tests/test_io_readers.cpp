@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstring>
 #include <string>
 
@@ -175,6 +177,19 @@ TEST(IoOff, BinaryBigEndian) {
   EXPECT_FLOAT_EQ(m.simplex_colors[4], 0.5f);
   // Truncated: drop the last 8 bytes.
   expect_error(s.substr(0, s.size() - 8), "bin.off", 1, "unexpected end of data");
+  // One colour value is a colour-map index: a whole number, else refused with its value
+  // (1e35 once reached an undefined float-to-integer conversion: CI fuzz run, fuzz_off).
+  const std::string head = s.substr(0, s.size() - 4 * 9);  // up to the second face
+  for (const auto& [index, ok] : std::vector<std::pair<float, bool>>{
+           {7.0f, true}, {-2.0f, true}, {1e35f, false}, {2.5f, false}, {NAN, false}, {INFINITY, false}}) {
+    s = head;
+    i32(3), i32(0), i32(2), i32(3), i32(1), f32(index);
+    if (ok) {
+      EXPECT_EQ(parse(s, "bin.off").simplex_colors.size(), 8u) << index;
+    } else {
+      expect_error(s, "bin.off", 1, "is not a whole number in range");
+    }
+  }
 }
 
 TEST(IoOff, Errors) {

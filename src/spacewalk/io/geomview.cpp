@@ -3,6 +3,8 @@
 #include <spacewalk/io/scanner.hpp>
 #include <spacewalk/core/memory.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -473,7 +475,14 @@ class GeomviewReader {
       int nc = br.i32("face colour count");
       std::optional<Rgba> c;
       if (nc == 1) {
-        c = detail::palette_color(static_cast<long long>(br.f32("colour index")));
+        // A colour-map index, stored as a float: a whole number (as the text form requires),
+        // checked before any conversion to an integer (a float out of its range is undefined
+        // behaviour: found by the CI fuzz run, fuzz_off).
+        const float x = br.f32("colour index");
+        if (!(x == std::floor(x) && std::abs(x) < 2147483648.0f))
+          br.fail("face " + std::to_string(f) + ": colour index " + fmt::format("{}", x) +
+                  " is not a whole number in range");
+        c = detail::palette_color(static_cast<long long>(x));
       } else if (nc == 3 || nc == 4) {
         Rgba rgba{0, 0, 0, 1};
         for (int i = 0; i < nc; ++i) rgba[i] = float(num("face colour"));

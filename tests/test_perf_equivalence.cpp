@@ -161,9 +161,15 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
   }
   // the traces really are long (about 2.5 crossings per mean edge length on these grids)
   EXPECT_GT(total, (starts == Starts::random ? 100LL : 20LL) * traces);
-  if (starts != Starts::random) EXPECT_GE(hits, traces / 4);
-  if (starts == Starts::lattice) EXPECT_GE(hits, 5LL * traces);  // many hits per trace
-  if (opt.boundary == BoundaryPolicy::reflect) EXPECT_GT(reflections, traces);
+  if (starts != Starts::random) {
+    EXPECT_GE(hits, traces / 4);
+  }
+  if (starts == Starts::lattice) {
+    EXPECT_GE(hits, 5LL * traces);  // many hits per trace
+  }
+  if (opt.boundary == BoundaryPolicy::reflect) {
+    EXPECT_GT(reflections, traces);
+  }
   testing::Test::RecordProperty("worst_point_" + data.name, testing::PrintToString(worst_point));
   testing::Test::RecordProperty("worst_direction_" + data.name, testing::PrintToString(worst_dir));
   testing::Test::RecordProperty("worst_path_fraction_" + data.name, testing::PrintToString(worst_path));

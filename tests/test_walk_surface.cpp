@@ -451,7 +451,6 @@ TEST(WalkSurface, HolonomyEqualsEnclosedDeficit) {
     st.reference = Vec2(1, 0);
     const Vec2 ref0 = st.reference;
     WalkStats stats;
-    double turned = 0;
     bool left_start = false;
     for (int step = 0; step < 20000; ++step) {
       const Index f = st.at.face;
@@ -461,7 +460,6 @@ TEST(WalkSurface, HolonomyEqualsEnclosedDeficit) {
       Vec2 want(-tv.y(), tv.x());
       want.normalize();
       if (want.dot(st.direction) < 0) want = -want;  // keep circling the same way
-      turned += signed_angle(st.direction, want);
       st.direction = want;
       sw::walk::walk(wm, st, 0.002, WalkOptions{}, nullptr, stats);
       ASSERT_EQ(stats.stopped, StopReason::length);
@@ -639,6 +637,65 @@ TEST(WalkFamily, EveryThreadCountTracesTheSameMembers) {
       EXPECT_EQ(a.path_faces, b.path_faces) << threads << " threads, member " << k;
       EXPECT_EQ(a.end_point, b.end_point) << threads << " threads, member " << k;
       EXPECT_TRUE(std::equal(a.path.data(), a.path.data() + 3 * a.path.size(), b.path.data()));
+    }
+  }
+}
+
+// Each member of a family (traced on two threads, handed out in runs) is exactly the
+// trace_geodesic of its start and direction (fan directions: the start direction turned by
+// 2πk/count, the formula of trace.hpp), paths and counters bit for bit, through reflections
+// and vertex hits as well as plain crossings, with and without paths.
+TEST(WalkFamily, EachMemberIsItsOwnTraceExactly) {
+  struct Case {
+    SimplicialComplex mesh;
+    SurfacePoint start;
+    double length;
+    BoundaryPolicy boundary;
+  };
+  std::vector<Case> cases;
+  cases.push_back({walktest::torus(1, 0.4, 60, 30), SurfacePoint{17, Vec3(0.2, 0.3, 0.5)}, 3, BoundaryPolicy::stop});
+  // A square billiard through lattice vertices: reflections and vertex hits in the lanes.
+  cases.push_back({walktest::plane(8, 8, 0.25), SurfacePoint{0, Vec3(1, 0, 0)}, 9, BoundaryPolicy::reflect});
+  cases.push_back({walktest::plane(8, 8, 0.25), SurfacePoint{40, Vec3(0.3, 0.3, 0.4)}, 4, BoundaryPolicy::stop});
+  for (size_t c = 0; c < cases.size(); ++c) {
+    const WalkMesh wm(cases[c].mesh);
+    for (bool path : {true, false}) {
+      FamilyOptions fo;
+      fo.count = 150;
+      fo.threads = 2;
+      fo.trace = basic(cases[c].length);
+      fo.trace.record_path = path;
+      fo.trace.walk.boundary = cases[c].boundary;
+      const Vec2 d0 = Vec2(1, 0.4).normalized();
+      const FamilyResult fr = trace_family(wm, cases[c].start, Vec2(1, 0.4), fo);
+      long long hits = 0, reflections = 0;
+      for (int k = 0; k < fo.count; ++k) {
+        const double a = 2 * M_PI * k / fo.count;
+        const double co = std::cos(a), si = std::sin(a);
+        const Vec2 dir(co * d0.x() - si * d0.y(), si * d0.x() + co * d0.y());
+        const TraceResult want = trace_geodesic(wm, cases[c].start, dir, fo.trace);
+        const TraceResult& got = fr.paths[size_t(k)];
+        const std::string at = "case " + std::to_string(c) + (path ? " path" : " no path") + ", member " + std::to_string(k);
+        ASSERT_EQ(got.path.size(), want.path.size()) << at;
+        EXPECT_TRUE(std::equal(want.path.data(), want.path.data() + 3 * want.path.size(), got.path.data())) << at;
+        EXPECT_EQ(got.path_faces, want.path_faces) << at;
+        EXPECT_EQ(got.end.face, want.end.face) << at;
+        EXPECT_EQ(got.end.bary, want.end.bary) << at;
+        EXPECT_EQ(got.end_point, want.end_point) << at;
+        EXPECT_EQ(got.end_direction, want.end_direction) << at;
+        EXPECT_EQ(got.length, want.length) << at;
+        EXPECT_EQ(got.crossings, want.crossings) << at;
+        EXPECT_EQ(got.vertex_hits, want.vertex_hits) << at;
+        EXPECT_EQ(got.reflections, want.reflections) << at;
+        EXPECT_EQ(got.stopped, want.stopped) << at;
+        EXPECT_EQ(got.holonomy_angle, want.holonomy_angle) << at;
+        hits += got.vertex_hits;
+        reflections += got.reflections;
+      }
+      if (c == 1) {
+        EXPECT_GT(hits, 0) << "the billiard case should meet vertices";
+        EXPECT_GT(reflections, 100);
+      }
     }
   }
 }

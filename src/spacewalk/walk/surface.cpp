@@ -112,15 +112,13 @@ void WalkMesh::point_into(const SurfacePoint& p, double* out) const {
   const int n = dimension();
   const auto s = mesh_->simplex(p.face);
   const double *a = mesh_->position_ptr(s[0]), *b = mesh_->position_ptr(s[1]), *c = mesh_->position_ptr(s[2]);
-  // point()'s sum, same order: ((b0 a + b1 b) + b2 c)
+  // ((b0 a + b1 b) + b2 c): the one sum for every lifted point (path, ends, frame origin)
   for (int k = 0; k < n; ++k) out[k] = p.bary[0] * a[k] + p.bary[1] * b[k] + p.bary[2] * c[k];
 }
 
 Vec WalkMesh::point(const SurfacePoint& p) const {
-  const int n = dimension();
-  const auto s = mesh_->simplex(p.face);
-  Vec x = Vec::Zero(n);
-  for (int i = 0; i < 3; ++i) x += p.bary[i] * Eigen::Map<const Vec>(mesh_->position_ptr(s[i]), n);
+  Vec x(dimension());
+  point_into(p, x.data());
   return x;
 }
 

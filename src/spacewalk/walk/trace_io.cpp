@@ -211,9 +211,6 @@ std::vector<PathView> trace_views(const std::vector<const TraceResult*>& rs) {
   return v;
 }
 
-std::string traces_to_csv(const std::vector<const TraceResult*>& rs) { return paths_to_text("csv", trace_views(rs)); }
-std::string traces_to_obj(const std::vector<const TraceResult*>& rs) { return paths_to_text("obj", trace_views(rs)); }
-std::string traces_to_vect(const std::vector<const TraceResult*>& rs) { return paths_to_text("vect", trace_views(rs)); }
 
 void write_output(const std::string& path, bool force, const std::function<void(const TextPut&)>& produce) {
   if (path.empty() || path == "-") {
@@ -287,10 +284,6 @@ void write_json_output(const std::string& path, const nlohmann::json& j, bool fo
     os << std::setw(2) << j << '\n';  // the bytes of j.dump(2) + "\n"
     buf.drain();
   });
-}
-
-void write_text_output(const std::string& path, const std::string& text, bool force) {
-  write_output(path, force, [&](const TextPut& put) { put(text); });
 }
 
 void write_paths_output(const std::string& path, const std::string& format, const std::vector<PathView>& paths,

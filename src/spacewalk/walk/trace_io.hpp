@@ -36,8 +36,13 @@ struct PathView {
 /// Where text output goes, a piece at a time (write_paths, write_output).
 using TextPut = std::function<void(std::string_view)>;
 
-/// Write the paths as `format` = csv | obj | vect (the formats below), handing the text to
-/// `put` in pieces of about 1 MiB: the whole text is never held at once.
+/// Write the paths as `format`, handing the text to `put` in pieces of about 1 MiB: the whole
+/// text is never held at once. The formats:
+/// - csv: header `path,index,face,x1,...,xN`, one row per path point (face = the face of the
+///   segment that starts there; the last point repeats the end face);
+/// - obj: Wavefront `v` lines (x y z — zeros added below N = 3 — or x y z w for N = 4) and one
+///   `l` polyline per path (N ≤ 4);
+/// - vect: Geomview VECT (N = 3) / 4VECT (N = 4), one polyline per path.
 /// \throw ArgumentError for another format, or a dimension the format cannot hold (before
 ///        any text is put)
 void write_paths(const std::string& format, const std::vector<PathView>& paths, const TextPut& put);
@@ -55,28 +60,12 @@ void put_path_and_frames(nlohmann::json& j, const PointArray& path,
                          const std::vector<Index>& faces, const Mat* frame,
                          const std::vector<Mat>& frames);
 
-/// CSV: header `path,index,face,x1,...,xN`, one row per path point (face = the face of the
-/// segment that starts there; the last point repeats the end face).
-std::string traces_to_csv(const std::vector<const TraceResult*>& rs);
-
-/// Wavefront OBJ: `v` lines (x y z — zeros added below N = 3 — or x y z w for N = 4) and one
-/// `l` polyline per path.
-/// \throw ArgumentError for N > 4
-std::string traces_to_obj(const std::vector<const TraceResult*>& rs);
-
-/// Geomview VECT (N = 3) / 4VECT (N = 4): one polyline per path.
-/// \throw ArgumentError for other N
-std::string traces_to_vect(const std::vector<const TraceResult*>& rs);
-
 /// Write what `produce` puts to `path` ("" or "-" = stdout). Refuses to overwrite an existing
 /// file unless `force`; writes `path.tmp.<pid>` in the same folder, then renames it over
 /// `path`; if `produce` or a write throws, the temporary file is removed and `path` is left
 /// as it was.
 /// \throw IoError when the file exists (without force) or writing fails; whatever `produce` throws
 void write_output(const std::string& path, bool force, const std::function<void(const TextPut&)>& produce);
-
-/// write_output() of one text.
-void write_text_output(const std::string& path, const std::string& text, bool force);
 
 /// write_output() of `j` as `j.dump(2)` and a newline, serialised in pieces (not first
 /// into one string: a family's JSON can be 150 MB).

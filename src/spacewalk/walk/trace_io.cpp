@@ -72,8 +72,11 @@ nlohmann::json trace_to_json(const TraceResult& r) {
 
 namespace {
 
+/// Output is handed on in pieces of this size (a large text is never held whole).
+constexpr size_t kPiece = size_t(1) << 20;
+
 /// The text formats are written through a sink: numbers are formatted straight into a
-/// buffer ("{}": shortest round-trip text) that is handed on whenever it holds 1 MiB, so a
+/// buffer ("{}": shortest round-trip text) that is handed on whenever it holds kPiece, so a
 /// large output (a 2560-geodesic family on the 1M torus: 85 MB of CSV, 3.4 M numbers) never
 /// exists as one string and no string is made per number.
 class Sink {
@@ -88,7 +91,7 @@ class Sink {
   /// End of a row: pass the buffer on once it is full.
   void row() {
     buf_.push_back('\n');
-    if (buf_.size() >= kChunk) flush();
+    if (buf_.size() >= kPiece) flush();
   }
   void flush() {
     if (buf_.size()) put_(std::string_view(buf_.data(), buf_.size()));
@@ -96,9 +99,34 @@ class Sink {
   }
 
  private:
-  static constexpr size_t kChunk = size_t(1) << 20;
   const TextPut& put_;
   fmt::memory_buffer buf_;
+};
+
+/// A stream buffer that hands its text on in pieces of kPiece (nlohmann's operator<<
+/// serialises into an std::ostream, so a large document is never one string).
+class PutBuf : public std::streambuf {
+ public:
+  explicit PutBuf(const TextPut& put) : put_(put), buf_(kPiece) { setp(buf_.data(), buf_.data() + buf_.size()); }
+  void drain() {
+    if (pptr() > pbase()) put_(std::string_view(pbase(), size_t(pptr() - pbase())));
+    setp(buf_.data(), buf_.data() + buf_.size());
+  }
+
+ protected:
+  int_type overflow(int_type c) override {
+    drain();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) sputc(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    drain();
+    return 0;
+  }
+
+ private:
+  const TextPut& put_;
+  std::vector<char> buf_;
 };
 
 size_t total_points(const std::vector<PathView>& rs) {
@@ -211,7 +239,6 @@ std::vector<PathView> trace_views(const std::vector<const TraceResult*>& rs) {
   return v;
 }
 
-
 void write_output(const std::string& path, bool force, const std::function<void(const TextPut&)>& produce) {
   if (path.empty() || path == "-") {
     produce([](std::string_view t) { std::cout.write(t.data(), std::streamsize(t.size())); });
@@ -245,36 +272,6 @@ void write_output(const std::string& path, bool force, const std::function<void(
     throw IoError(path + ": cannot rename temporary file into place");
   }
 }
-
-namespace {
-
-/// A stream buffer that hands its text on in pieces of about 1 MiB (nlohmann's operator<<
-/// serialises into an std::ostream, so a large document is never one string).
-class PutBuf : public std::streambuf {
- public:
-  explicit PutBuf(const TextPut& put) : put_(put), buf_(size_t(1) << 20) { setp(buf_.data(), buf_.data() + buf_.size()); }
-  void drain() {
-    if (pptr() > pbase()) put_(std::string_view(pbase(), size_t(pptr() - pbase())));
-    setp(buf_.data(), buf_.data() + buf_.size());
-  }
-
- protected:
-  int_type overflow(int_type c) override {
-    drain();
-    if (!traits_type::eq_int_type(c, traits_type::eof())) sputc(traits_type::to_char_type(c));
-    return traits_type::not_eof(c);
-  }
-  int sync() override {
-    drain();
-    return 0;
-  }
-
- private:
-  const TextPut& put_;
-  std::vector<char> buf_;
-};
-
-}  // namespace
 
 void write_json_output(const std::string& path, const nlohmann::json& j, bool force) {
   write_output(path, force, [&](const TextPut& put) {

@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# A compiler cache, when one is installed, makes rebuilds across build folders cheap.
+find_program(SPACEWALK_CCACHE ccache)
+if(SPACEWALK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SPACEWALK_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${SPACEWALK_CCACHE})
+endif()
+
 option(SPACEWALK_BUILD_TESTS "Build the unit tests" ON)
 option(SPACEWALK_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(SPACEWALK_BUILD_GUI "Build the OpenGL renderer and viewer" ON)

@@ -39,9 +39,9 @@ sw::MeshData torus_grid(int m, int n) {
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < m; ++i) {
       const double u = 2 * std::numbers::pi * i / m, v = 2 * std::numbers::pi * j / n;
-      d.positions.insert(d.positions.end(), {(1 + 0.4 * std::cos(v)) * std::cos(u),
-                                             (1 + 0.4 * std::cos(v)) * std::sin(u),
-                                             0.4 * std::sin(v)});
+      d.positions.insert(d.positions.end(),
+                         {(1 + 0.4 * std::cos(v)) * std::cos(u),
+                          (1 + 0.4 * std::cos(v)) * std::sin(u), 0.4 * std::sin(v)});
     }
   auto id = [&](int i, int j) { return sw::Index((j % n) * m + (i % m)); };
   d.simplices.reserve(size_t(m) * n * 6);
@@ -59,7 +59,8 @@ sw::MeshData cube_torus(int a) {
   d.N = 3, d.K = 3, d.name = "cube-torus";
   for (int k = 0; k < a; ++k)
     for (int j = 0; j < a; ++j)
-      for (int i = 0; i < a; ++i) d.positions.insert(d.positions.end(), {double(i), double(j), double(k)});
+      for (int i = 0; i < a; ++i)
+        d.positions.insert(d.positions.end(), {double(i), double(j), double(k)});
   auto id = [&](int i, int j, int k) { return sw::Index(((k % a) * a + (j % a)) * a + (i % a)); };
   const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   for (int k = 0; k < a; ++k)
@@ -76,7 +77,9 @@ sw::MeshData cube_torus(int a) {
   return d;
 }
 
-double seconds(const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); }
+double seconds(const timeval& t) {
+  return double(t.tv_sec) + 1e-6 * double(t.tv_usec);
+}
 
 void run_build(benchmark::State& state, const sw::MeshData& base) {
   size_t bytes = 0;
@@ -106,8 +109,8 @@ void run_build(benchmark::State& state, const sw::MeshData& base) {
   state.counters["sys_ms"] = sys * 1e3 / it;
   state.counters["page_faults"] = faults / it;  // 4 KiB and 2 MiB alike
   // seconds per million simplices (the unit)
-  state.counters["s_per_M"] = benchmark::Counter(ns / 1e6, benchmark::Counter::kIsIterationInvariantRate |
-                                                               benchmark::Counter::kInvert);
+  state.counters["s_per_M"] = benchmark::Counter(
+      ns / 1e6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_BuildTorus(benchmark::State& state) {

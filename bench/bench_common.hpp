@@ -8,8 +8,8 @@
 #include "../tests/walk_meshes.hpp"  // rotated(): the same embedding the tests use
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -38,7 +38,6 @@ inline double mean_edge_length(const sw::SimplicialComplex& c) {
   return sum / (3.0 * c.num_simplices());
 }
 
-
 /// Build (once per process) the surface of a shape spec, optionally rotated into R^n.
 inline const Surface& surface(const std::string& spec, int rotate_to_n = 0) {
   static std::map<std::string, Surface> cache;
@@ -46,7 +45,8 @@ inline const Surface& surface(const std::string& spec, int rotate_to_n = 0) {
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   sw::MeshData d = sw::shapes::make_shape(spec);
-  if (rotate_to_n > 0) d = walktest::rotated(std::move(d), rotate_to_n, 17);  // no zeros to profit from
+  if (rotate_to_n > 0)
+    d = walktest::rotated(std::move(d), rotate_to_n, 17);  // no zeros to profit from
   Surface s;
   s.complex = std::make_unique<sw::SimplicialComplex>(sw::SimplicialComplex::build(std::move(d)));
   s.wm = std::make_unique<sw::walk::WalkMesh>(*s.complex);

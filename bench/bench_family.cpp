@@ -53,13 +53,18 @@ void family(benchmark::State& state, int count) {
   state.counters["worker_cpu_ms"] = 1e3 * cpu / it;
   state.counters["trace_wall_ms"] = 1e3 * traced / it;  // FamilyResult::seconds (as --stats)
   state.counters["free_ms"] = 1e3 * freed / it;
-  state.counters["Mcrossings_per_s"] = benchmark::Counter(double(crossings) * 1e-6, benchmark::Counter::kIsRate);
+  state.counters["Mcrossings_per_s"] =
+      benchmark::Counter(double(crossings) * 1e-6, benchmark::Counter::kIsRate);
   state.counters["hw_threads"] = std::thread::hardware_concurrency();
 }
-void BM_Family(benchmark::State& state) { family(state, 256); }
+void BM_Family(benchmark::State& state) {
+  family(state, 256);
+}
 // A fan of 16 (`spacewalk family --fan 16`, or a caller tracing a small family per frame):
 // 0.5 ms of tracing, where the cost of starting and stopping threads shows.
-void BM_FamilySmall(benchmark::State& state) { family(state, 16); }
+void BM_FamilySmall(benchmark::State& state) {
+  family(state, 16);
+}
 BENCHMARK(BM_Family)->Arg(1)->Arg(2)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -18,8 +18,8 @@ std::unique_ptr<sw::render::Context> g_ctx;
 
 // samples: MSAA of the target (the viewer uses 0 on software GL); reduced: draw the
 // interaction level of detail (decimated to sw::render::kDefaultTriangleBudget triangles).
-void frame_time(benchmark::State& state, const char* spec, bool smooth, bool depth, bool tubes_family,
-                int samples = 4, bool reduced = false) {
+void frame_time(benchmark::State& state, const char* spec, bool smooth, bool depth,
+                bool tubes_family, int samples = 4, bool reduced = false) {
   if (!g_ctx) {
     try {
       g_ctx = sw::render::make_headless_context();
@@ -55,18 +55,36 @@ void frame_time(benchmark::State& state, const char* spec, bool smooth, bool dep
     glFinish();
   }
   state.counters["triangles"] = double(r.drawn_triangles(reduced));
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(g_ctx->description());
 }
 
 }  // namespace
 
 // torus res=UxV gives 2·U·V triangles.
-BENCHMARK_CAPTURE(frame_time, torus_100k_flat, "torus:res=250x200", false, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame_time, torus_100k_smooth, "torus:res=250x200", true, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame_time, torus_1M_flat, "torus:res=1000x500", false, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame_time, clifford_100k_depth, "clifford-torus:res=250x200", false, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_100k_flat, "torus:res=250x200", false, false, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_100k_smooth, "torus:res=250x200", true, false, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_1M_flat, "torus:res=1000x500", false, false, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, clifford_100k_depth, "clifford-torus:res=250x200", false, true, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // The viewer's frame budget on software GL: MSAA off, then the decimated mesh while walking.
-BENCHMARK_CAPTURE(frame_time, torus_100k_flat_nomsaa, "torus:res=250x200", false, false, false, 0, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame_time, torus_100k_flat_nomsaa_lod, "torus:res=250x200", false, false, false, 0, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame_time, torus_1M_flat_nomsaa_lod, "torus:res=1000x500", false, false, false, 0, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_100k_flat_nomsaa, "torus:res=250x200", false, false, false, 0,
+                  false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_100k_flat_nomsaa_lod, "torus:res=250x200", false, false, false,
+                  0, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame_time, torus_1M_flat_nomsaa_lod, "torus:res=1000x500", false, false, false,
+                  0, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

@@ -28,9 +28,12 @@ void generate_and_build(benchmark::State& state, const char* spec) {
 
 BENCHMARK_CAPTURE(generate, torus_1M, "torus:res=1000x500")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(generate, icosphere_1M, "icosphere:res=224")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(generate, projective_plane_1M, "projective-plane:res=316")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(generate, projective_plane_1M, "projective-plane:res=316")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(generate, s3_1M, "s3:res=28")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(generate, flat_3_torus_1M, "flat-3-torus:res=55x55x55")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(generate_and_build, torus_1M, "torus:res=1000x500")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(generate, flat_3_torus_1M, "flat-3-torus:res=55x55x55")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(generate_and_build, torus_1M, "torus:res=1000x500")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -65,8 +65,8 @@ void BM_Step(benchmark::State& state) {
   state.counters["p50_us"] = swbench::quantile(us, 0.50);
   state.counters["p99_us"] = swbench::quantile(us, 0.99);
   state.counters["max_us"] = us.empty() ? 0 : us.back();
-  state.SetLabel(std::string(smooth ? "smooth " : "facet ") + "N=" +
-                 std::to_string(s.complex->ambient_dimension()));
+  state.SetLabel(std::string(smooth ? "smooth " : "facet ") +
+                 "N=" + std::to_string(s.complex->ambient_dimension()));
 }
 BENCHMARK(BM_Step)
     ->ArgsProduct({{0, 1, 2}, {0, 1}})

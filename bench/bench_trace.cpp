@@ -51,7 +51,12 @@ void BM_TraceEngine(benchmark::State& state) {
   }
   report(state, crossings, cpu, s);
 }
-BENCHMARK(BM_TraceEngine)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TraceEngine)
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Arg(4'000'000)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_TraceMany(benchmark::State& state) {
   const swbench::Surface& s = swbench::surface(swbench::torus_spec(state.range(0)));
@@ -77,7 +82,12 @@ void BM_TraceMany(benchmark::State& state) {
   }
   report(state, crossings, cpu, s);
 }
-BENCHMARK(BM_TraceMany)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TraceMany)
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Arg(4'000'000)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_TraceGeodesic(benchmark::State& state) {
   const swbench::Surface& s = swbench::surface(swbench::torus_spec(state.range(0)));

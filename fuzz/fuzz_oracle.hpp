@@ -89,8 +89,7 @@ inline void check_topology(const SimplicialComplex& c, const TopologyInfo& t,
   if (!(t.mean_edge_length >= 0)) fail(who + ": mean edge length NaN or negative");
   const bool huge = t.bbox_max.size() && (t.bbox_max.cwiseAbs().maxCoeff() > 0.25 * DBL_MAX ||
                                           t.bbox_min.cwiseAbs().maxCoeff() > 0.25 * DBL_MAX);
-  if (!huge && !std::isfinite(t.mean_edge_length))
-    fail(who + ": bad mean edge length");
+  if (!huge && !std::isfinite(t.mean_edge_length)) fail(who + ": bad mean edge length");
 }
 
 /// Build (with and without welding), validate, summarise.

@@ -124,7 +124,8 @@ inline void check_trace_input(std::string_view bytes) {
   walk::TraceResult r;
   try {
     const double a = angle * M_PI / 180.0;
-    r = walk::trace_geodesic(wm, start, walk::WalkMesh::direction_at_angle(a), opt, prep->tangents.get());
+    r = walk::trace_geodesic(wm, start, walk::WalkMesh::direction_at_angle(a), opt,
+                             prep->tangents.get());
   } catch (const ArgumentError&) {
     return;
   }

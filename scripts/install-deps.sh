@@ -10,7 +10,12 @@ PKGS=(
   libglfw3-dev libimgui-dev libepoxy-dev libstb-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libgbm1
   xvfb xauth
-  clang-14 libclang-rt-14-dev   # libFuzzer targets (./dev fuzz, issue 7)
+  clang-14 libclang-rt-14-dev   # libFuzzer targets (./dev fuzz)
+  clang-format-14               # ./dev format (checked by .ci/run)
+  pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module
+  libspnav-dev libsdl2-dev      # 3D mouse (spacenavd) and force-feedback devices
+  libteem-dev zlib1g-dev        # NRRD volumes (scalar fields)
+  fonts-dejavu-core             # titles and labels of rendered figures
 )
 # Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.
 if [[ "${SPACEWALK_EXTRAS:-0}" == 1 ]]; then

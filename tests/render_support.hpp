@@ -32,8 +32,8 @@ inline sw::render::Context* context() {
 
 }  // namespace rendertest
 
-#define NEED_GL()                                                                   \
-  do {                                                                              \
-    if (!rendertest::context())                                                     \
+#define NEED_GL()                                                                            \
+  do {                                                                                       \
+    if (!rendertest::context())                                                              \
       GTEST_SKIP() << "no headless OpenGL on this machine: " << rendertest::context_error(); \
   } while (0)

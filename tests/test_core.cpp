@@ -92,7 +92,8 @@ TEST(ParallelRun, EachIdRunsOnceOnItsOwnThreadCallerIsIdZero) {
     std::set<std::thread::id> distinct(who.begin(), who.end());
     ASSERT_EQ(distinct.size(), size_t(threads)) << "call " << call;
     ASSERT_EQ(who[0], caller) << "call " << call;
-    for (int id = 0; id < threads; ++id) ASSERT_EQ(runs[size_t(id)].load(), 1) << "call " << call << " id " << id;
+    for (int id = 0; id < threads; ++id)
+      ASSERT_EQ(runs[size_t(id)].load(), 1) << "call " << call << " id " << id;
   }
 }
 

@@ -29,8 +29,8 @@ TEST(IoColors, PlyFloatColourTooLargeForAFloatIsClamped) {
 }
 
 TEST(IoColors, OffFaceColourAboveOneIsClamped) {
-  MeshData m = io::read_mesh_from_memory("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 2.5 0.25 0.5 1\n",
-                                         "c.off");
+  MeshData m = io::read_mesh_from_memory(
+      "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 2.5 0.25 0.5 1\n", "c.off");
   expect_in_unit_range(m.simplex_colors);
   EXPECT_FLOAT_EQ(m.simplex_colors[0], 1.0f);
   EXPECT_FLOAT_EQ(m.simplex_colors[1], 0.25f);

@@ -40,8 +40,12 @@ void expect_error(const std::string& text, const std::string& name, long line,
   }
 }
 
-double P(const MeshData& m, int v, int i) { return m.positions[size_t(v) * m.N + i]; }
-int S(const MeshData& m, int s, int i) { return m.simplices[size_t(s) * (m.K + 1) + i]; }
+double P(const MeshData& m, int v, int i) {
+  return m.positions[size_t(v) * m.N + i];
+}
+int S(const MeshData& m, int s, int i) {
+  return m.simplices[size_t(s) * (m.K + 1) + i];
+}
 
 }  // namespace
 
@@ -74,8 +78,9 @@ TEST(IoOff, QuadIsFanTriangulatedAndColourScaled) {
 
 TEST(IoOff, PolygonNumberingIsFileOrder) {
   // pentagon (3 triangles) then triangle (1) then quad (2): 6 triangles in that order.
-  MeshData m = parse("OFF\n7 3 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n5 5 0\n6 6 0\n"
-                     "5 0 1 2 3 4\n3 4 5 6\n4 0 4 6 5\n");
+  MeshData m = parse(
+      "OFF\n7 3 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n5 5 0\n6 6 0\n"
+      "5 0 1 2 3 4\n3 4 5 6\n4 0 4 6 5\n");
   ASSERT_EQ(m.num_simplices(), 6);
   EXPECT_EQ(S(m, 2, 0), 0);
   EXPECT_EQ(S(m, 2, 1), 3);
@@ -87,8 +92,9 @@ TEST(IoOff, PolygonNumberingIsFileOrder) {
 }
 
 TEST(IoOff, CommentsAndFloatColoursAndIndexColours) {
-  MeshData m = parse("# header comment\nOFF # trailing\n3 2 0\n0 0 0 # v0\n1 0 0\n0 1 0\n"
-                     "3 0 1 2 0.5 0.25 0 1\n3 0 2 1 7\n");
+  MeshData m = parse(
+      "# header comment\nOFF # trailing\n3 2 0\n0 0 0 # v0\n1 0 0\n0 1 0\n"
+      "3 0 1 2 0.5 0.25 0 1\n3 0 2 1 7\n");
   ASSERT_EQ(m.num_simplices(), 2);
   ASSERT_EQ(m.simplex_colors.size(), 8u);
   EXPECT_FLOAT_EQ(m.simplex_colors[0], 0.5f);
@@ -110,8 +116,9 @@ TEST(IoOff, CoffNoffStoffCnoffVertexLayouts) {
   EXPECT_EQ(P(n, 1, 0), 2.0);
   EXPECT_EQ(P(n, 2, 1), 3.0);
   // CNOFF: position, normal, colour
-  MeshData cn = parse("CNOFF\n3 1 0\n0 0 0 0 0 1 1 0 0 1\n2 0 0 0 0 1 0 1 0 1\n"
-                      "0 3 0 0 0 1 0 0 1 0.25\n3 0 1 2\n");
+  MeshData cn = parse(
+      "CNOFF\n3 1 0\n0 0 0 0 0 1 1 0 0 1\n2 0 0 0 0 1 0 1 0 1\n"
+      "0 3 0 0 0 1 0 0 1 0.25\n3 0 1 2\n");
   EXPECT_EQ(P(cn, 2, 1), 3.0);
   EXPECT_FLOAT_EQ(cn.vertex_colors[11], 0.25f);
   // STOFF: position then s t
@@ -180,8 +187,12 @@ TEST(IoOff, BinaryBigEndian) {
   // One colour value is a colour-map index: a whole number, else refused with its value
   // (1e35 once reached an undefined float-to-integer conversion: CI fuzz run, fuzz_off).
   const std::string head = s.substr(0, s.size() - 4 * 9);  // up to the second face
-  for (const auto& [index, ok] : std::vector<std::pair<float, bool>>{
-           {7.0f, true}, {-2.0f, true}, {1e35f, false}, {2.5f, false}, {NAN, false}, {INFINITY, false}}) {
+  for (const auto& [index, ok] : std::vector<std::pair<float, bool>>{{7.0f, true},
+                                                                     {-2.0f, true},
+                                                                     {1e35f, false},
+                                                                     {2.5f, false},
+                                                                     {NAN, false},
+                                                                     {INFINITY, false}}) {
     s = head;
     i32(3), i32(0), i32(2), i32(3), i32(1), f32(index);
     if (ok) {
@@ -197,12 +208,17 @@ TEST(IoOff, Errors) {
   expect_error("OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n", "t.off", 4, "bad number 'x'");
   expect_error("OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "t.off", 4, "non-finite");
   expect_error("OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n", "t.off", 4, "non-finite");
-  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "t.off", 6, "vertex index 3 out of range");
-  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "t.off", 6, "vertex index -1 out of range");
-  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "t.off", 6, "a polygon needs at least 3");
+  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "t.off", 6,
+               "vertex index 3 out of range");
+  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "t.off", 6,
+               "vertex index -1 out of range");
+  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "t.off", 6,
+               "a polygon needs at least 3");
   expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n", "t.off", 6, "repeats vertex 1");
-  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0.5 0.5\n", "t.off", 6, "2 values after the face");
-  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "t.off", 7, "after the end of the object");
+  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0.5 0.5\n", "t.off", 6,
+               "2 values after the face");
+  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "t.off", 7,
+               "after the end of the object");
   expect_error("OFFF\n", "t.off", 1, "unrecognised file format: first token 'OFFF'");
   expect_error("LIST OFFF\n", "t.off", 1, "unknown keyword 'OFFF'");
   expect_error("nOFF\n99\n3 1 0\n", "t.off", 2, "dimension 99 out of range");
@@ -211,7 +227,8 @@ TEST(IoOff, Errors) {
   expect_error("OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "big.off", 2, "face");
   expect_error("OFF\n3000000000 1 0\n", "big.off", 2, "exceeds 2^31-1");
   expect_error("OFF\n-3 1 0\n", "big.off", 2, "negative vertex count");
-  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n", "t.off", 6, "file ends first");
+  expect_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n", "t.off", 6,
+               "file ends first");
   expect_error("", "empty.off", 0, "empty file");
   expect_error("OFF BINARY\n\x00\x00", "b.off", 1, "unexpected end of data");
 }
@@ -251,8 +268,8 @@ TEST(IoMesh, ZColourFourAndNVariants) {
   EXPECT_EQ(P(z, 1, 0), 1.0);
   EXPECT_EQ(P(z, 1, 1), 0.0);
   // CMESH keeps per-vertex RGBA.
-  MeshData c = parse("CMESH\n2 2\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n1 1 0 1 1 1 0.5\n",
-                     "c.mesh");
+  MeshData c =
+      parse("CMESH\n2 2\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n1 1 0 1 1 1 0.5\n", "c.mesh");
   ASSERT_EQ(c.vertex_colors.size(), 16u);
   EXPECT_FLOAT_EQ(c.vertex_colors[15], 0.5f);
   // 4MESH: 4 Euclidean coordinates.
@@ -263,11 +280,14 @@ TEST(IoMesh, ZColourFourAndNVariants) {
   MeshData n = parse("nMESH 5\n2 2\n1 2 3 4 5\n0 0 0 0 0\n0 0 0 0 1\n0 0 0 1 0\n", "n.mesh");
   EXPECT_EQ(n.N, 5);
   EXPECT_EQ(P(n, 0, 4), 5.0);
-  MeshData c4 = parse("C4MESH\n2 2\n0 0 0 1 1 0 0 1\n1 0 0 1 1 0 0 1\n0 1 0 1 1 0 0 1\n"
-                      "1 1 0 1 0 0 1 1\n", "c4.mesh");
+  MeshData c4 = parse(
+      "C4MESH\n2 2\n0 0 0 1 1 0 0 1\n1 0 0 1 1 0 0 1\n0 1 0 1 1 0 0 1\n"
+      "1 1 0 1 0 0 1 1\n",
+      "c4.mesh");
   EXPECT_EQ(c4.N, 4);
   EXPECT_FLOAT_EQ(c4.vertex_colors[14], 1.0f);
-  expect_error("MESH\n2 2\n0.5 0.5 0.5\n1.5 0.5 0.5\n0.5 1.5 0.5\n", "t.mesh", 6, "unexpected end of file");
+  expect_error("MESH\n2 2\n0.5 0.5 0.5\n1.5 0.5 0.5\n0.5 1.5 0.5\n", "t.mesh", 6,
+               "unexpected end of file");
   expect_error("MESH\n100000 100000\n0 0 0\n", "t.mesh", 2, "exceeds 2^31-1");
   expect_error("MESH\n1000 1000\n0 0 0\n", "t.mesh", 2, "header announces 1000000 MESH vertex");
   expect_error("MESH BINARY\n", "t.mesh", 1, "binary MESH is not supported");
@@ -295,11 +315,13 @@ TEST(IoSkelVect, SkelPolylinesBecomeSegments) {
 
 TEST(IoSkelVect, VectOpenClosedAndColours) {
   // Polyline A open with 3 vertices (2 segments), B closed with 3 (3 segments), C a point.
-  MeshData m = parse("VECT\n3 7 2\n3 -3 1\n1 0 1\n"
-                     "0 0 0  1 0 0  2 0 0\n"
-                     "0 1 0  1 1 0  0 2 0\n"
-                     "5 5 5\n"
-                     "1 0 0 1\n0 0 1 1\n", "v.vect");
+  MeshData m = parse(
+      "VECT\n3 7 2\n3 -3 1\n1 0 1\n"
+      "0 0 0  1 0 0  2 0 0\n"
+      "0 1 0  1 1 0  0 2 0\n"
+      "5 5 5\n"
+      "1 0 0 1\n0 0 1 1\n",
+      "v.vect");
   EXPECT_EQ(m.K, 1);
   EXPECT_EQ(m.num_vertices(), 7);
   ASSERT_EQ(m.num_simplices(), 5);
@@ -314,7 +336,8 @@ TEST(IoSkelVect, VectOpenClosedAndColours) {
   EXPECT_EQ(f.N, 4);
   EXPECT_EQ(f.num_simplices(), 3);
   expect_error("VECT\n1 3 0\n2\n0\n0 0 0 1 0 0 0 1 0\n", "v.vect", 3, "add up to 2, header says 3");
-  expect_error("VECT\n1 2 3\n2\n3\n0 0 0 1 0 0\n1 0 0 1\n1 0 0 1\n1 0 0 1\n", "v.vect", 4, "has 3 colours");
+  expect_error("VECT\n1 2 3\n2\n3\n0 0 0 1 0 0\n1 0 0 1\n1 0 0 1\n1 0 0 1\n", "v.vect", 4,
+               "has 3 colours");
   expect_error("VECT\n1 2 0\n0\n0\n0 0 0 1 0 0\n", "v.vect", 3, "vertex count 0");
 }
 
@@ -358,11 +381,13 @@ TEST(IoList, MixedDimensionsPolicy) {
   EXPECT_EQ(P(m, 2, 3), 0.0);      // square padded with zeros
   EXPECT_EQ(P(m, 5, 3), 1.0);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("dropped 1 simplices of dimension 1"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("dropped 1 simplices of dimension 1"), std::string::npos)
+      << warnings[0];
 }
 
 TEST(IoList, Errors) {
-  expect_error("LIST\n{ < no-such-file.off }\n", "/tmp/x.list", 2, "cannot include 'no-such-file.off'");
+  expect_error("LIST\n{ < no-such-file.off }\n", "/tmp/x.list", 2,
+               "cannot include 'no-such-file.off'");
   expect_error("{ OFF 3 1 0 0 0 0 1 0 0 0 1 0 3 0 1 2 \n", "b.off", 2, "'}' closing the object");
   expect_error("appearance { shading smooth\nOFF\n", "a.off", 1, "unterminated appearance");
   expect_error("INST transform { 1 0 0 0 }\n", "i.off", 1, "INST' is not supported");
@@ -393,9 +418,12 @@ TEST(IoObj, CornerFormsNegativeIndicesAndLines) {
 }
 
 TEST(IoObj, Errors) {
-  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "e.obj", 4, "vertex reference 4 out of range");
-  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", "e.obj", 4, "vertex reference 0 out of range");
-  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 -4 2\n", "e.obj", 4, "vertex reference -4 out of range");
+  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "e.obj", 4,
+               "vertex reference 4 out of range");
+  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", "e.obj", 4,
+               "vertex reference 0 out of range");
+  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 -4 2\n", "e.obj", 4,
+               "vertex reference -4 out of range");
   expect_error("v 0 0 0\nv 1 0 0\nf 1 2\n", "e.obj", 3, "a polygon needs at least 3");
   expect_error("v 0 0 0\nv 1 0\n", "e.obj", 2, "but the first one had 3");
   expect_error("v 0 0 0\nv 1 0 nan\n", "e.obj", 2, "non-finite");
@@ -419,9 +447,10 @@ TEST(IoPly, AsciiWithColoursAndSkippedProperty) {
 }
 
 TEST(IoPly, BinaryBigEndianFourDimensionsAndListTypes) {
-  std::string s = "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\n"
-                  "property double y\nproperty double z\nproperty double w\nproperty short tag\n"
-                  "element face 1\nproperty list ushort uint vertex_indices\nend_header\n";
+  std::string s =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\n"
+      "property double y\nproperty double z\nproperty double w\nproperty short tag\n"
+      "element face 1\nproperty list ushort uint vertex_indices\nend_header\n";
   auto be = [&](const void* p, int n) {
     const unsigned char* b = static_cast<const unsigned char*>(p);
     for (int i = n - 1; i >= 0; --i) s.push_back(char(b[i]));  // host is little-endian
@@ -445,16 +474,21 @@ TEST(IoPly, BinaryBigEndianFourDimensionsAndListTypes) {
 }
 
 TEST(IoPly, Errors) {
-  const std::string h = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                        "end_header\n";
+  const std::string h =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n";
   expect_error(h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n", "e.ply", 13, "vertex index 5 out of range");
   expect_error(h + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "e.ply", 13, "a polygon needs at least 3");
   expect_error(h + "0.5 0.5 0.5\n1.5 0.5 0.5\n", "e.ply", 12, "unexpected end of file");
-  expect_error("ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
-               "end_header\n0 0\n", "e.ply", 3, "header announces 1000000000");
-  expect_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float z\n"
-               "end_header\n0 0\n", "e.ply", 3, "property 1 missing");
+  expect_error(
+      "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+      "end_header\n0 0\n",
+      "e.ply", 3, "header announces 1000000000");
+  expect_error(
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float z\n"
+      "end_header\n0 0\n",
+      "e.ply", 3, "property 1 missing");
   expect_error("ply\nformat ascii 2.0\n", "e.ply", 2, "unsupported PLY version");
   expect_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty float64x x\n", "e.ply", 4,
                "unknown property type");
@@ -475,7 +509,8 @@ TEST(IoMedit, TetrahedraKeptTrianglesSkipped) {
   EXPECT_EQ(S(m, 1, 3), 4);
   EXPECT_EQ(P(m, 4, 2), 1.0);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("skipped 1 simplices of dimension 2"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("skipped 1 simplices of dimension 2"), std::string::npos)
+      << warnings[0];
 }
 
 TEST(IoMedit, Errors) {
@@ -491,9 +526,10 @@ TEST(IoMedit, Errors) {
 // ---------------------------------------------------------------- .swc
 
 TEST(IoSwc, ReadsTetrahedraInR4) {
-  MeshData m = parse("SPACEWALK-COMPLEX 1\n4 3\n5 2\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n"
-                     "-1 -1 -1 -1\n0 1 2 3\n0 1 2 4\n",
-                     "t.swc");
+  MeshData m = parse(
+      "SPACEWALK-COMPLEX 1\n4 3\n5 2\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n"
+      "-1 -1 -1 -1\n0 1 2 3\n0 1 2 4\n",
+      "t.swc");
   EXPECT_EQ(m.N, 4);
   EXPECT_EQ(m.K, 3);
   EXPECT_EQ(m.num_simplices(), 2);
@@ -501,8 +537,10 @@ TEST(IoSwc, ReadsTetrahedraInR4) {
   EXPECT_EQ(P(m, 4, 3), -1.0);
   expect_error("SPACEWALK-COMPLEX 1\n4 4\n", "t.swc", 2, "K=4 out of range");
   expect_error("SPACEWALK-COMPLEX 2\n", "t.swc", 1, "version 2");
-  expect_error("SPACEWALK-COMPLEX 1\n3 1\n2 1\n0 0 0\n1 1 1\n0 2\n", "t.swc", 6, "vertex index 2 out of range");
-  expect_error("SPACEWALK-COMPLEX 1\n3 1\n2 1\n0 0 0\n1 1 1\n0 1\nFOO\n", "t.swc", 7, "unknown section 'FOO'");
+  expect_error("SPACEWALK-COMPLEX 1\n3 1\n2 1\n0 0 0\n1 1 1\n0 2\n", "t.swc", 6,
+               "vertex index 2 out of range");
+  expect_error("SPACEWALK-COMPLEX 1\n3 1\n2 1\n0 0 0\n1 1 1\n0 1\nFOO\n", "t.swc", 7,
+               "unknown section 'FOO'");
   expect_error("SPACEWALK-COMPLEX 1\n3 1\n200000000 1\n0 0 0\n", "t.swc", 3, "header announces");
 }
 
@@ -512,7 +550,8 @@ TEST(IoDispatch, UnknownFormatAndMissingFile) {
     read_mesh("/nonexistent/dir/file.off");
     ADD_FAILURE();
   } catch (const ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/file.off: cannot open"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/file.off: cannot open"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -59,7 +59,8 @@ TEST(IoRobust, EveryTruncationLoadsOrFailsCleanly) {
   int errors = 0;
   for (auto& f : inputs()) {
     const std::string text = slurp(f);
-    for (size_t n = 0; n < text.size(); ++n) errors += attempt(text.substr(0, n), f.filename().string());
+    for (size_t n = 0; n < text.size(); ++n)
+      errors += attempt(text.substr(0, n), f.filename().string());
   }
   EXPECT_GT(errors, 100);  // most truncations must be refused
 }
@@ -74,8 +75,10 @@ TEST(IoRobust, RandomByteCorruptionLoadsOrFailsCleanly) {
       int edits = 1 + int(rng() % 4);
       for (int k = 0; k < edits; ++k) {
         size_t at = rng() % t.size();
-        if (rng() % 2) t[at] = alphabet[rng() % (sizeof alphabet - 1)];
-        else t[at] = char(rng() % 256);
+        if (rng() % 2)
+          t[at] = alphabet[rng() % (sizeof alphabet - 1)];
+        else
+          t[at] = char(rng() % 256);
       }
       attempt(t, f.filename().string());
     }
@@ -91,7 +94,8 @@ TEST(IoRobust, HugeCountsAreRefusedBeforeAllocating) {
       {"VECT\n2000000000 2000000000 0\n", "c.vect"},
       {"SKEL\n5 2147483647\n", "c.skel"},
       {"ply\nformat binary_little_endian 1.0\nelement vertex 2147483647\nproperty double x\n"
-       "property double y\nend_header\n", "c.ply"},
+       "property double y\nend_header\n",
+       "c.ply"},
       {"SPACEWALK-COMPLEX 1\n64 3\n2147483647 2147483647\n", "c.swc"},
       {"MeshVersionFormatted 1\nDimension 3\nVertices\n2147483647\n", "c.mesh"},
   };
@@ -117,7 +121,8 @@ TEST(IoScanner, FastNumbersMatchFromChars) {
     for (int k = 0; k < int_digits; ++k) s += char('0' + rng() % 10);
     if (frac_digits || int_digits == 0) {
       s += '.';
-      for (int k = 0; k < std::max(frac_digits, int_digits == 0 ? 1 : 0); ++k) s += char('0' + rng() % 10);
+      for (int k = 0; k < std::max(frac_digits, int_digits == 0 ? 1 : 0); ++k)
+        s += char('0' + rng() % 10);
     }
     if (rng() % 8 == 0) s += "e" + std::to_string(int(rng() % 40) - 20);
     double want;

@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using sw::MeshData;
@@ -44,9 +44,11 @@ MeshData make(int N, int K, bool colors) {
   if (colors) {
     // multiples of 1/255 survive PLY's byte colours exactly
     for (int v = 0; v < nv; ++v)
-      for (int c = 0; c < 4; ++c) m.vertex_colors.push_back(float((v * 37 + c * 91) % 256) / 255.0f);
+      for (int c = 0; c < 4; ++c)
+        m.vertex_colors.push_back(float((v * 37 + c * 91) % 256) / 255.0f);
     for (int s = 0; s < m.num_simplices(); ++s)
-      for (int c = 0; c < 4; ++c) m.simplex_colors.push_back(float((s * 53 + c * 29) % 256) / 255.0f);
+      for (int c = 0; c < 4; ++c)
+        m.simplex_colors.push_back(float((s * 53 + c * 29) % 256) / 255.0f);
   }
   return m;
 }
@@ -54,27 +56,40 @@ MeshData make(int N, int K, bool colors) {
 bool can_hold(Format f, int N, int K) {
   switch (f) {
     case Format::OFF:
-    case Format::NOFF: return K == 2;
-    case Format::OBJ: return (N == 3 || N == 4) && K <= 2;
+    case Format::NOFF:
+      return K == 2;
+    case Format::OBJ:
+      return (N == 3 || N == 4) && K <= 2;
     case Format::PLY_ASCII:
-    case Format::PLY_BINARY: return K <= 2;
-    case Format::VECT: return K == 1;
-    case Format::MEDIT: return N == 2 || N == 3;
-    case Format::SIMPLEX: return true;
-    default: return false;
+    case Format::PLY_BINARY:
+      return K <= 2;
+    case Format::VECT:
+      return K == 1;
+    case Format::MEDIT:
+      return N == 2 || N == 3;
+    case Format::SIMPLEX:
+      return true;
+    default:
+      return false;
   }
 }
 
 const char* extension(Format f) {
   switch (f) {
     case Format::OFF:
-    case Format::NOFF: return ".off";
-    case Format::OBJ: return ".obj";
+    case Format::NOFF:
+      return ".off";
+    case Format::OBJ:
+      return ".obj";
     case Format::PLY_ASCII:
-    case Format::PLY_BINARY: return ".ply";
-    case Format::VECT: return ".vect";
-    case Format::MEDIT: return ".mesh";
-    default: return ".swc";
+    case Format::PLY_BINARY:
+      return ".ply";
+    case Format::VECT:
+      return ".vect";
+    case Format::MEDIT:
+      return ".mesh";
+    default:
+      return ".swc";
   }
 }
 
@@ -108,7 +123,7 @@ class TempDir {
 }  // namespace
 
 TEST(IoRoundTrip, EveryWriterEveryShape) {
-  const Format formats[] = {Format::OFF,       Format::NOFF,  Format::OBJ,   Format::PLY_ASCII,
+  const Format formats[] = {Format::OFF,        Format::NOFF, Format::OBJ,   Format::PLY_ASCII,
                             Format::PLY_BINARY, Format::VECT, Format::MEDIT, Format::SIMPLEX};
   int tried = 0, refused = 0;
   for (Format f : formats)
@@ -117,8 +132,8 @@ TEST(IoRoundTrip, EveryWriterEveryShape) {
         for (bool colors : {false, true}) {
           if (K >= N + 1 && K > 1) continue;
           MeshData m = make(N, K, colors);
-          SCOPED_TRACE(sw::io::format_name(f) + " N=" + std::to_string(N) + " K=" +
-                       std::to_string(K) + (colors ? " coloured" : ""));
+          SCOPED_TRACE(sw::io::format_name(f) + " N=" + std::to_string(N) +
+                       " K=" + std::to_string(K) + (colors ? " coloured" : ""));
           if (!can_hold(f, N, K)) {
             EXPECT_THROW(sw::io::write_mesh_to_string(m, f), sw::IoError);
             ++refused;
@@ -155,7 +170,8 @@ TEST(IoRoundTrip, HeaderNamesDimension) {
   EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, false), Format::OFF).rfind("OFF\n", 0), 0u);
   EXPECT_EQ(sw::io::write_mesh_to_string(make(4, 2, false), Format::OFF).rfind("4OFF\n", 0), 0u);
   EXPECT_EQ(sw::io::write_mesh_to_string(make(5, 2, false), Format::OFF).rfind("nOFF\n5\n", 0), 0u);
-  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, false), Format::NOFF).rfind("nOFF\n3\n", 0), 0u);
+  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, false), Format::NOFF).rfind("nOFF\n3\n", 0),
+            0u);
   EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, true), Format::OFF).rfind("COFF\n", 0), 0u);
   EXPECT_EQ(sw::io::write_mesh_to_string(make(4, 1, false), Format::VECT).rfind("4VECT\n", 0), 0u);
   // The closed loop is written as one closed polyline (negative count).

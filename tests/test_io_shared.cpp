@@ -136,8 +136,8 @@ TEST(IoShared, BuildsAndValidatesWithAndWithoutWelding) {
       sw::SimplicialComplex c;
       ASSERT_NO_THROW(c = sw::SimplicialComplex::build(m, b));
       auto problems = sw::validate(c);
-      EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: "
-                                    << (problems.empty() ? "" : problems.front());
+      EXPECT_TRUE(problems.empty())
+          << problems.size() << " problems, first: " << (problems.empty() ? "" : problems.front());
       if (!weld) EXPECT_EQ(c.num_simplices(), e.simplices);
     }
   }
@@ -163,9 +163,9 @@ TEST(IoShared, WeldingRevealsTheDocumentedTopology) {
   EXPECT_EQ(tp.num_nonmanifold_facets(), 720);
   EXPECT_EQ(tp.num_boundary_facets(), 0);
   // Closed surfaces have no boundary facets.
-  for (const char* closed : {"libigl-tutorial-data/bunny.off", "geomview/geom/mushroom.off",
-                             "keenan-crane-spot/spot_triangulated.obj",
-                             "geomview/geom/spherical/flattorus.mesh"}) {
+  for (const char* closed :
+       {"libigl-tutorial-data/bunny.off", "geomview/geom/mushroom.off",
+        "keenan-crane-spot/spot_triangulated.obj", "geomview/geom/spherical/flattorus.mesh"}) {
     SCOPED_TRACE(closed);
     auto c = welded(closed);
     EXPECT_EQ(c.num_boundary_facets(), 0);

@@ -32,7 +32,8 @@ MeshData grid(int m, int n, int glue /*0 none, 1 torus, 2 klein*/) {
   d.N = 3, d.K = 2;
   const int cols = glue ? m : m + 1, rows = glue ? n : n + 1;
   for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i) d.positions.insert(d.positions.end(), {double(i), double(j), 0.0});
+    for (int i = 0; i < cols; ++i)
+      d.positions.insert(d.positions.end(), {double(i), double(j), 0.0});
   auto id = [&](int i, int j) {
     if (glue) {
       if (i == m) {
@@ -136,7 +137,6 @@ TEST(Mesh, NonManifoldEdgeIsDetectedAndFanned) {
   EXPECT_EQ(t.boundary_facets, 6);
 }
 
-
 TEST(Mesh, PinchedVerticesMakeTheComplexNonManifold) {
   // The book's edge (0,1) is a non-manifold facet, but its vertices are not pinched: the
   // three pages are joined through that facet.
@@ -168,11 +168,14 @@ TEST(Mesh, PinchedVerticesMakeTheComplexNonManifold) {
   // triangle pinches none; sharing one vertex pinches that one.
   const std::vector<double> p{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, -1, 0, 0};
   EXPECT_EQ(compute_topology(SimplicialComplex::build(make(3, 3, p, {0, 1, 2, 3, 0, 1, 4, 5})))
-                .nonmanifold_vertices, 2);
+                .nonmanifold_vertices,
+            2);
   EXPECT_EQ(compute_topology(SimplicialComplex::build(make(3, 3, p, {0, 1, 2, 3, 0, 1, 2, 5})))
-                .nonmanifold_vertices, 0);
+                .nonmanifold_vertices,
+            0);
   EXPECT_EQ(compute_topology(SimplicialComplex::build(make(3, 3, p, {0, 1, 2, 3, 0, 4, 5, 6})))
-                .nonmanifold_vertices, 1);
+                .nonmanifold_vertices,
+            1);
   // Every built-in closed surface of the sweep in test_shapes is free of them (manifold).
   auto torus = compute_topology(SimplicialComplex::build(grid(6, 5, 1)));
   EXPECT_EQ(torus.nonmanifold_vertices, 0);
@@ -181,17 +184,16 @@ TEST(Mesh, PinchedVerticesMakeTheComplexNonManifold) {
 
 TEST(Mesh, MeanEdgeLengthDoesNotOverflowNearDblMax) {
   // Edges 2e308 (beyond DBL_MAX itself), √2·1e308 twice: the mean (2 + 2√2)/3 · 1e308 fits.
-  auto t = compute_topology(SimplicialComplex::build(
-      make(3, 2, {1e308, 0, 0, -1e308, 0, 0, 0, 1e308, 0}, {0, 1, 2})));
+  auto t = compute_topology(
+      SimplicialComplex::build(make(3, 2, {1e308, 0, 0, -1e308, 0, 0, 0, 1e308, 0}, {0, 1, 2})));
   EXPECT_NEAR(t.mean_edge_length / 1e308, (2 + 2 * std::sqrt(2.0)) / 3, 1e-12);
 }
 TEST(Mesh, WeldingMergesCoincidentVerticesAndDropsCollapsedSimplices) {
   // Two triangles listed with separate copies of the shared edge, plus a sliver that
   // collapses once welded.
-  MeshData d = make(3, 2,
-                    {0, 0, 0, 1, 0, 0, 0, 1, 0,            //
-                     1, 0, 0, 0, 1, 0, 1, 1, 0,            //
-                     1, 0, 1e-13, 1, 0, -1e-13, 2, 0, 0},  // sliver: two copies of (1,0,0)
+  MeshData d = make(3, 2, {0, 0, 0,     1, 0, 0,      0, 1, 0,   //
+                           1, 0, 0,     0, 1, 0,      1, 1, 0,   //
+                           1, 0, 1e-13, 1, 0, -1e-13, 2, 0, 0},  // sliver: two copies of (1,0,0)
                     {0, 1, 2, 3, 5, 4, 6, 7, 8});
   auto unwelded = SimplicialComplex::build(d);
   EXPECT_EQ(unwelded.num_boundary_facets(), 9);
@@ -222,8 +224,8 @@ TEST(Mesh, CurvesAndTetrahedra) {
   EXPECT_EQ(lt.boundary_facets, 0);
   EXPECT_TRUE(lt.orientable);
   // Two tetrahedra sharing a face: a ball, chi = 1, 6 boundary triangles, one boundary sphere.
-  auto tc = SimplicialComplex::build(make(3, 3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1},
-                                          {0, 1, 2, 3, 1, 2, 3, 4}));
+  auto tc = SimplicialComplex::build(
+      make(3, 3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1}, {0, 1, 2, 3, 1, 2, 3, 4}));
   EXPECT_TRUE(validate(tc).empty());
   auto tt = compute_topology(tc);
   EXPECT_EQ(tt.euler_characteristic, 1);
@@ -234,8 +236,10 @@ TEST(Mesh, CurvesAndTetrahedra) {
 
 TEST(Mesh, BadInputIsRejectedWithAReason) {
   EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, 0}, {0, 0, 0})), MeshError);
-  EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 3})), MeshError);
-  EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, NAN, 1, 0, 0, 0, 1, 0}, {0, 1, 2})), MeshError);
+  EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 3})),
+               MeshError);
+  EXPECT_THROW(SimplicialComplex::build(make(3, 2, {0, 0, NAN, 1, 0, 0, 0, 1, 0}, {0, 1, 2})),
+               MeshError);
   EXPECT_THROW(SimplicialComplex::build(make(3, 4, {}, {})), MeshError);
   EXPECT_THROW(SimplicialComplex::build(make(1, 2, {0, 1, 2}, {0, 1, 2})), MeshError);
   try {
@@ -258,7 +262,8 @@ TEST(Mesh, ShuffledSimplexOrderGivesTheSameTopology) {
   std::shuffle(perm.begin(), perm.end(), rng);
   MeshData e = d;
   for (size_t s = 0; s < nS; ++s) {
-    Index t[3] = {d.simplices[perm[s] * 3], d.simplices[perm[s] * 3 + 1], d.simplices[perm[s] * 3 + 2]};
+    Index t[3] = {d.simplices[perm[s] * 3], d.simplices[perm[s] * 3 + 1],
+                  d.simplices[perm[s] * 3 + 2]};
     std::shuffle(t, t + 3, rng);
     std::copy(t, t + 3, &e.simplices[s * 3]);
   }

@@ -52,7 +52,8 @@ void check_against_reference(const MeshData& d) {
   for (Index fan = 0; fan < Index(fans.size()); ++fan) {
     auto got = c.fan(fan);
     EXPECT_EQ(std::vector<HalfFacet>(got.begin(), got.end()), fans[fan]);
-    for (HalfFacet h : fans[fan]) EXPECT_EQ(c.neighbor(Index(h / vps), int(h % vps)), kNonManifoldBase - fan);
+    for (HalfFacet h : fans[fan])
+      EXPECT_EQ(c.neighbor(Index(h / vps), int(h % vps)), kNonManifoldBase - fan);
   }
 }
 
@@ -93,11 +94,14 @@ TEST(MeshAdjacency, HighValenceVertexUsesTheSortedBucket) {
   MeshData d;
   d.N = 3, d.K = 2, d.name = "fan";
   d.positions.insert(d.positions.end(), {0, 0, 0});
-  for (int i = 0; i < 200; ++i) d.positions.insert(d.positions.end(), {std::cos(i * 0.0314), std::sin(i * 0.0314), 0});
+  for (int i = 0; i < 200; ++i)
+    d.positions.insert(d.positions.end(), {std::cos(i * 0.0314), std::sin(i * 0.0314), 0});
   d.positions.insert(d.positions.end(), {0, 0, 1});
-  for (int i = 0; i < 199; ++i) d.simplices.insert(d.simplices.end(), {0, Index(1 + i), Index(2 + i)});
+  for (int i = 0; i < 199; ++i)
+    d.simplices.insert(d.simplices.end(), {0, Index(1 + i), Index(2 + i)});
   d.simplices.insert(d.simplices.end(), {0, 200, 1});  // closes the fan around vertex 0
-  for (int i = 0; i < 50; ++i) d.simplices.insert(d.simplices.end(), {201, Index(1 + 4 * i), Index(1 + (4 * i + 4) % 200)});
+  for (int i = 0; i < 50; ++i)
+    d.simplices.insert(d.simplices.end(), {201, Index(1 + 4 * i), Index(1 + (4 * i + 4) % 200)});
   // a third page on edge (0,1); it also gives edge (1,201), already shared by the cone's
   // first and last triangles, a third page
   d.simplices.insert(d.simplices.end(), {0, 1, 201});

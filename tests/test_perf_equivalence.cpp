@@ -40,7 +40,8 @@ using walktest::rotated;
 double mean_edge(const SimplicialComplex& c) {
   double s = 0;
   for (Index f = 0; f < c.num_simplices(); ++f)
-    for (int i = 0; i < 3; ++i) s += (c.position(c.simplex(f)[i]) - c.position(c.simplex(f)[(i + 1) % 3])).norm();
+    for (int i = 0; i < 3; ++i)
+      s += (c.position(c.simplex(f)[i]) - c.position(c.simplex(f)[(i + 1) % 3])).norm();
   return s / (3.0 * c.num_simplices());
 }
 
@@ -110,7 +111,8 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
     ASSERT_EQ(fs.reflections, rs.reflections);
     ASSERT_EQ(fast.at.face, ref.at.face);
     const double dp = (wm.point(fast.at) - wm.point(ref.at)).norm();
-    const double dd = (wm.lift(fast.at.face, fast.direction) - wm.lift(ref.at.face, ref.direction)).norm();
+    const double dd =
+        (wm.lift(fast.at.face, fast.direction) - wm.lift(ref.at.face, ref.direction)).norm();
     EXPECT_LT(dp, kAgree);
     EXPECT_LT(dd, kAgree);
     EXPECT_NEAR(fs.walked, rs.walked, kAgree * length);
@@ -172,7 +174,8 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
   }
   testing::Test::RecordProperty("worst_point_" + data.name, testing::PrintToString(worst_point));
   testing::Test::RecordProperty("worst_direction_" + data.name, testing::PrintToString(worst_dir));
-  testing::Test::RecordProperty("worst_path_fraction_" + data.name, testing::PrintToString(worst_path));
+  testing::Test::RecordProperty("worst_path_fraction_" + data.name,
+                                testing::PrintToString(worst_path));
   testing::Test::RecordProperty("vertex_hits_" + data.name, testing::PrintToString(hits));
   testing::Test::RecordProperty("reflections_" + data.name, testing::PrintToString(reflections));
 }
@@ -185,9 +188,13 @@ WalkOptions reflecting() {
 
 }  // namespace
 
-TEST(PerfEquivalence, TorusR3) { check_random_traces(shapes::make_shape("torus:R=1,r=0.4,res=100x50"), 60, 1); }
+TEST(PerfEquivalence, TorusR3) {
+  check_random_traces(shapes::make_shape("torus:R=1,r=0.4,res=100x50"), 60, 1);
+}
 
-TEST(PerfEquivalence, SphereR3) { check_random_traces(shapes::make_shape("icosphere:subdiv=3"), 40, 2); }
+TEST(PerfEquivalence, SphereR3) {
+  check_random_traces(shapes::make_shape("icosphere:subdiv=3"), 40, 2);
+}
 
 TEST(PerfEquivalence, CliffordTorusR4) {
   check_random_traces(shapes::make_shape("clifford-torus:res=60x60"), 40, 3);

@@ -59,7 +59,9 @@ sw::MeshData grid(int n, int N = 3) {
   return m;
 }
 
-Index lower_face(int n, int i, int j) { return Index(2 * (j * n + i)); }
+Index lower_face(int n, int i, int j) {
+  return Index(2 * (j * n + i));
+}
 
 void expect_on_mesh(const walk::WalkMesh& wm, const walk::TraceResult& r) {
   ASSERT_GE(r.end.face, 0);

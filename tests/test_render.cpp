@@ -26,7 +26,9 @@ namespace {
 
 using rendertest::context;
 
-bool is_background(const std::uint8_t* p) { return p[0] > 250 && p[1] > 250 && p[2] > 250; }
+bool is_background(const std::uint8_t* p) {
+  return p[0] > 250 && p[1] > 250 && p[2] > 250;
+}
 
 size_t count_object(const Image& img) {
   size_t n = 0;
@@ -77,7 +79,8 @@ TEST(RenderImage, PngNeverOverwritesWithoutForceAndRoundTrips) {
   EXPECT_EQ(back.rgba, img.rgba);
   // No temporary files left behind.
   int files = 0;
-  for (auto& e : fs::directory_iterator(p.parent_path())) files += e.path().filename().string().rfind("img.png", 0) == 0;
+  for (auto& e : fs::directory_iterator(p.parent_path()))
+    files += e.path().filename().string().rfind("img.png", 0) == 0;
   EXPECT_EQ(files, 1);
   EXPECT_THROW(write_png(temp_dir() / "no-such-dir" / "x.png", img, false), IoError);
 }
@@ -218,7 +221,8 @@ TEST(RenderPixels, GpuTransformMatchesCpuMirrorForManyDimensions) {
     e1 = 0.03 * e1.normalized(), e2 = 0.03 * e2.normalized();
     Vec far = Vec::Zero(n);  // a far vertex triangle so the bounding sphere has radius ~1
     far[0] = 1;
-    for (const Vec& q : {Vec(p - e1 - e2), Vec(p + e1 - e2), Vec(p + e2), Vec(far), Vec(far + e1), Vec(-far)})
+    for (const Vec& q :
+         {Vec(p - e1 - e2), Vec(p + e1 - e2), Vec(p + e2), Vec(far), Vec(far + e1), Vec(-far)})
       d.positions.insert(d.positions.end(), q.data(), q.data() + n);
     d.simplices = {0, 1, 2, 3, 4, 5};
     SimplicialComplex c = SimplicialComplex::build(std::move(d));
@@ -236,13 +240,15 @@ TEST(RenderPixels, GpuTransformMatchesCpuMirrorForManyDimensions) {
     // Move the camera so the small triangle is in view.
     Image img = r.render_image(s, ViewOptions{}, dr, 300, 300);
     Vec3 ndc;
-    ASSERT_TRUE(project_to_ndc(s.frame, make_camera(ViewOptions{}, r.radius(), 1.0), (p - e1 / 3), ndc));
+    ASSERT_TRUE(
+        project_to_ndc(s.frame, make_camera(ViewOptions{}, r.radius(), 1.0), (p - e1 / 3), ndc));
     if (std::abs(ndc.x()) > 0.95 || std::abs(ndc.y()) > 0.95) continue;  // off screen for this draw
     int px = int((ndc.x() + 1) * 150), py = int((1 - ndc.y()) * 150);
     // Within a 2-pixel neighbourhood (rasterisation rounding of a ~3-pixel triangle).
     bool hit = false;
     for (int dy = -2; dy <= 2; ++dy)
-      for (int dx = -2; dx <= 2; ++dx) hit |= !is_background(img.pixel(std::clamp(px + dx, 0, 299), std::clamp(py + dy, 0, 299)));
+      for (int dx = -2; dx <= 2; ++dx)
+        hit |= !is_background(img.pixel(std::clamp(px + dx, 0, 299), std::clamp(py + dy, 0, 299)));
     EXPECT_TRUE(hit) << "N=" << n << " pixel " << px << "," << py;
   }
 }
@@ -291,7 +297,8 @@ TEST(RenderScene, ReadsTraceAndFamilyJsonAndRejectsBadFrames) {
   fs::path d = temp_dir();
   std::ofstream(d / "trace.json") << R"({"path": [[0,0,0],[1,0,0],[1,1,0]],
     "frame": [[0,1,0],[1,0,0],[0,0,-1]], "end": {"face": 7, "point": [1,1,0]}})";
-  std::ofstream(d / "family.json") << R"({"paths": [{"path": [[0,0],[1,1]]}, {"path": [[2,0],[3,1],[4,4]]}]})";
+  std::ofstream(d / "family.json")
+      << R"({"paths": [{"path": [[0,0],[1,1]]}, {"path": [[2,0],[3,1],[4,4]]}]})";
   std::ofstream(d / "bad.json") << R"({"rotation": [[1,0,0],[1,0,0],[0,0,1]]})";
   std::ofstream(d / "mixed.json") << R"({"paths": [{"path": [[0,0],[1,1]]}, {"path": [[2,0,0]]}]})";
   std::ofstream(d / "broken.json") << R"({"paths": [)";
@@ -314,7 +321,8 @@ TEST(RenderScene, ReadsTraceAndFamilyJsonAndRejectsBadFrames) {
 }
 
 TEST(RenderScript, ParsesCommandsAndReportsTheLine) {
-  auto cmds = app::parse_script("# comment\nwalk 90 0.5 5\n\norientation treadmill  # x\nshading smooth\n", "s.txt");
+  auto cmds = app::parse_script(
+      "# comment\nwalk 90 0.5 5\n\norientation treadmill  # x\nshading smooth\n", "s.txt");
   ASSERT_EQ(cmds.size(), 3u);
   EXPECT_EQ(cmds[0].name, "walk");
   EXPECT_EQ(cmds[1].line, 4);
@@ -391,7 +399,8 @@ TEST(RenderSession, TransitionsAreAnimatedFromTheOldFrameToTheNew) {
   const Mat before = s.walking_scene().frame.rotation;
   s.step(Vec2(0.0, 0.6));  // crosses several edges: the frame rotates
   ASSERT_TRUE(s.animating());
-  EXPECT_LT((s.walking_scene().frame.rotation - before).norm(), 1e-9) << "t = 0 shows the old frame";
+  EXPECT_LT((s.walking_scene().frame.rotation - before).norm(), 1e-9)
+      << "t = 0 shows the old frame";
   s.update(0.5);
   const Mat mid = s.walking_scene().frame.rotation;
   EXPECT_LT(orthonormality_error(mid), 1e-12);

@@ -12,10 +12,10 @@
 
 #include "render_support.hpp"
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace sw;
@@ -66,7 +66,8 @@ TEST(RenderVolume, SessionWalksS3WithA3DofControllerKeepingTheTetInXYZ) {
   const Index t0 = s.walking_scene().face;
   std::vector<Index> tets{t0};
   // A walk using all three controller axes (x, y and the gaze z).
-  const Vec3 steps[] = {{0, 0.15, 0}, {0.1, 0.05, 0}, {0, 0, 0.12}, {-0.05, 0.1, -0.08}, {0.0, 0.2, 0.0}};
+  const Vec3 steps[] = {
+      {0, 0.15, 0}, {0.1, 0.05, 0}, {0, 0, 0.12}, {-0.05, 0.1, -0.08}, {0.0, 0.2, 0.0}};
   for (int rep = 0; rep < 4; ++rep)
     for (const Vec3& d : steps) {
       s.step(d);
@@ -122,7 +123,8 @@ TEST(RenderVolume, ScriptStepAndStartDriveTheVolumeWalker) {
   app::Session s("16-cell");
   s.settings.anim_seconds = 0;
   auto run = [&](const std::string& text) {
-    for (auto& c : app::parse_script(text, "volume.script")) s.run(c, "volume.script", nullptr, nullptr);
+    for (auto& c : app::parse_script(text, "volume.script"))
+      s.run(c, "volume.script", nullptr, nullptr);
   };
   run("start 1 0.1 0.2 0.3 0.4\nstep 0 0.3 0.1\nstep 0.2 0 -0.1\n");
   EXPECT_LT(span_residual(s), 1e-9);
@@ -147,7 +149,8 @@ TEST(RenderVolume, HeadlessRenderOfAnS3WalkHasObjectPixels) {
     }
   EXPECT_GT(object, size_t(w * h / 20)) << "the tetrahedra near the walker are drawn";
   // Keep a copy to look at when asked (SW_KEEP_RENDER=dir).
-  if (const char* keep = std::getenv("SW_KEEP_RENDER")) render::write_png(fs::path(keep) / "s3-walk.png", img, true);
+  if (const char* keep = std::getenv("SW_KEEP_RENDER"))
+    render::write_png(fs::path(keep) / "s3-walk.png", img, true);
 }
 
 TEST(RenderVolume, OctopusTetMeshFromLibiglIsWalkable) {
@@ -178,7 +181,8 @@ TEST(RenderLod, DecimatedDrawMeetsTheBudgetAndKeepsSimplexColours) {
   d.K = 2;
   const int g = 40;  // 2·g² = 3200 triangles
   for (int j = 0; j <= g; ++j)
-    for (int i = 0; i <= g; ++i) d.positions.insert(d.positions.end(), {-1 + 2.0 * i / g, -1 + 2.0 * j / g, 0.0});
+    for (int i = 0; i <= g; ++i)
+      d.positions.insert(d.positions.end(), {-1 + 2.0 * i / g, -1 + 2.0 * j / g, 0.0});
   for (int j = 0; j < g; ++j)
     for (int i = 0; i < g; ++i) {
       int a = j * (g + 1) + i, b = a + 1, c = a + g + 1, e = c + 1;
@@ -188,7 +192,8 @@ TEST(RenderLod, DecimatedDrawMeetsTheBudgetAndKeepsSimplexColours) {
   const size_t ns = d.simplices.size() / 3;
   for (size_t s = 0; s < ns; ++s) {
     const bool red = s % k == 0;
-    d.simplex_colors.insert(d.simplex_colors.end(), {red ? 1.0f : 0.0f, 0.0f, red ? 0.0f : 1.0f, 1.0f});
+    d.simplex_colors.insert(d.simplex_colors.end(),
+                            {red ? 1.0f : 0.0f, 0.0f, red ? 0.0f : 1.0f, 1.0f});
   }
   SimplicialComplex c = SimplicialComplex::build(std::move(d));
   render::Renderer r;

@@ -115,7 +115,9 @@ const std::vector<Expect>& cases() {
   return c;
 }
 
-SimplicialComplex build(const std::string& spec) { return SimplicialComplex::build(shapes::make_shape(spec)); }
+SimplicialComplex build(const std::string& spec) {
+  return SimplicialComplex::build(shapes::make_shape(spec));
+}
 
 // K-volume of a simplex from the Gram determinant of its edge vectors.
 double simplex_volume(const SimplicialComplex& c, Index s) {
@@ -133,7 +135,8 @@ double mean_edge(const SimplicialComplex& c) {
   for (Index s = 0; s < c.num_simplices(); ++s) {
     auto sv = c.simplex(s);
     for (int i = 0; i <= c.simplex_dimension(); ++i)
-      for (int j = i + 1; j <= c.simplex_dimension(); ++j, ++n) sum += (c.position(sv[i]) - c.position(sv[j])).norm();
+      for (int j = i + 1; j <= c.simplex_dimension(); ++j, ++n)
+        sum += (c.position(sv[i]) - c.position(sv[j])).norm();
   }
   return sum / n;
 }
@@ -162,7 +165,9 @@ long incoherent_facets(const SimplicialComplex& c) {
   return bad;
 }
 
-void PrintTo(const Expect& e, std::ostream* os) { *os << e.spec; }
+void PrintTo(const Expect& e, std::ostream* os) {
+  *os << e.spec;
+}
 
 class ShapeCase : public ::testing::TestWithParam<Expect> {};
 
@@ -226,7 +231,8 @@ TEST(Shapes, EveryShapeIsTestedAtDefaultAndAnotherResolution) {
     for (const auto& e : cases()) {
       if (e.spec == s.name) {
         ++with_default;
-        EXPECT_EQ(e.euler, s.expected_euler) << s.name << ": documented chi disagrees with the test";
+        EXPECT_EQ(e.euler, s.expected_euler)
+            << s.name << ": documented chi disagrees with the test";
         EXPECT_EQ(e.orientable, s.orientable) << s.name;
       } else if (e.spec.rfind(s.name + ":", 0) == 0) {
         ++other;
@@ -240,7 +246,8 @@ TEST(Shapes, EveryShapeIsTestedAtDefaultAndAnotherResolution) {
 TEST(Shapes, DefaultsAreInteractiveSized) {
   for (const auto& s : shapes::list_shapes()) {
     const MeshData d = shapes::make_shape(s.name);
-    const bool polytope = s.name == "boundary-4-simplex" || s.name == "16-cell" || s.name == "600-cell";
+    const bool polytope =
+        s.name == "boundary-4-simplex" || s.name == "16-cell" || s.name == "600-cell";
     if (!polytope) {
       EXPECT_GE(d.num_simplices(), 4000) << s.name;
     }
@@ -288,7 +295,8 @@ TEST(Shapes, ParamsHaveDocsAndEveryShapeTakesRes) {
 // ---- geometry: the vertices lie on the analytic object ---------------------------------
 
 TEST(ShapesGeometry, TorusImplicitEquation) {
-  for (auto [spec, R, r] : {std::tuple{"torus", 1.0, 0.4}, std::tuple{"torus:R=2,r=0.5,res=64x32", 2.0, 0.5}}) {
+  for (auto [spec, R, r] :
+       {std::tuple{"torus", 1.0, 0.4}, std::tuple{"torus:R=2,r=0.5,res=64x32", 2.0, 0.5}}) {
     const MeshData d = shapes::make_shape(spec);
     for (Index v = 0; v < d.num_vertices(); ++v) {
       const double* p = &d.positions[3 * size_t(v)];
@@ -299,9 +307,11 @@ TEST(ShapesGeometry, TorusImplicitEquation) {
 }
 
 TEST(ShapesGeometry, SpheresHaveTheirRadius) {
-  for (auto [spec, r] : {std::pair{"sphere", 1.0}, std::pair{"sphere:r=2.5", 2.5}, std::pair{"icosphere:r=3", 3.0}}) {
+  for (auto [spec, r] : {std::pair{"sphere", 1.0}, std::pair{"sphere:r=2.5", 2.5},
+                         std::pair{"icosphere:r=3", 3.0}}) {
     const SimplicialComplex c = build(spec);
-    for (Index v = 0; v < c.num_vertices(); ++v) EXPECT_NEAR(c.position(v).norm(), r, kGeomTol) << spec;
+    for (Index v = 0; v < c.num_vertices(); ++v)
+      EXPECT_NEAR(c.position(v).norm(), r, kGeomTol) << spec;
   }
   // Icosphere counts: 10 k^2 + 2 vertices, 20 k^2 triangles.
   const SimplicialComplex ico = build("icosphere:res=7");
@@ -325,7 +335,8 @@ double signed_volume(const SimplicialComplex& c) {
 TEST(ShapesGeometry, ClosedSurfacesFaceOutwards) {
   EXPECT_NEAR(signed_volume(build("sphere")), 4 * kPi / 3, 0.01);
   EXPECT_NEAR(signed_volume(build("icosphere:r=2")), 32 * kPi / 3, 0.05);
-  EXPECT_NEAR(signed_volume(build("torus")), 2 * kPi * kPi * 1 * 0.4 * 0.4, 0.03);  // chordal: -0.3%
+  EXPECT_NEAR(signed_volume(build("torus")), 2 * kPi * kPi * 1 * 0.4 * 0.4,
+              0.03);  // chordal: -0.3%
   // Open surfaces of revolution: normals point away from the axis.
   for (const char* spec : {"cylinder", "cone"}) {
     const SimplicialComplex c = build(spec);
@@ -403,7 +414,8 @@ TEST(ShapesGeometry, ProjectivePlaneProjectsOntoSteinerRomanSurface) {
   }
   // At alpha = π/2 the third coordinate is x² - y².
   const Vec3 p = Vec3(1, 2, 2) / 3;
-  const Vec q = shapes::projective_plane_projection(Vec(shapes::projective_plane_point(p)), kPi / 2);
+  const Vec q =
+      shapes::projective_plane_projection(Vec(shapes::projective_plane_point(p)), kPi / 2);
   EXPECT_NEAR(q[2], p.x() * p.x() - p.y() * p.y(), kGeomTol);
   EXPECT_NEAR(q[0], p.y() * p.z(), kGeomTol);
   EXPECT_NEAR(q[1], p.x() * p.y(), kGeomTol);
@@ -460,7 +472,8 @@ TEST(ShapesGeometry, SpunTrefoilArcEndsOnTheSpinPlane) {
     double best = INFINITY, tb = 0;
     for (int i = 0; i <= 44000; ++i) {
       const double t = -2.2 + 4.4 * i / 44000;
-      const double err = std::abs(t * t * t - 3 * t - ab.first) + std::abs((std::pow(t, 5) - 10 * t) / 5 - ab.second);
+      const double err = std::abs(t * t * t - 3 * t - ab.first) +
+                         std::abs((std::pow(t, 5) - 10 * t) / 5 - ab.second);
       if (err < best) best = err, tb = t;
     }
     EXPECT_LT(best, 1e-2);
@@ -481,18 +494,24 @@ TEST(ShapesGeometry, FermatVerticesSolveTheEquation) {
 }
 
 TEST(ShapesGeometry, ThreeSphereVerticesHaveUnitNorm) {
-  for (const char* spec : {"s3", "s3:res=3", "600-cell", "16-cell", "boundary-4-simplex",
-                           "600-cell:res=2,sphere=1"}) {
+  for (const char* spec :
+       {"s3", "s3:res=3", "600-cell", "16-cell", "boundary-4-simplex", "600-cell:res=2,sphere=1"}) {
     const SimplicialComplex c = build(spec);
-    for (Index v = 0; v < c.num_vertices(); ++v) EXPECT_NEAR(c.position(v).norm(), 1.0, kGeomTol) << spec;
+    for (Index v = 0; v < c.num_vertices(); ++v)
+      EXPECT_NEAR(c.position(v).norm(), 1.0, kGeomTol) << spec;
   }
 }
 
 TEST(ShapesGeometry, RegularPolytopesHaveEqualEdges) {
-  struct P { const char* spec; int V, E, F, T; double edge; };
+  struct P {
+    const char* spec;
+    int V, E, F, T;
+    double edge;
+  };
   const double phi = std::numbers::phi;
-  for (const P& p : {P{"600-cell", 120, 720, 1200, 600, 1 / phi}, P{"16-cell", 8, 24, 32, 16, std::sqrt(2.0)},
-                     P{"boundary-4-simplex", 5, 10, 10, 5, std::sqrt(2.5)}}) {
+  for (const P& p :
+       {P{"600-cell", 120, 720, 1200, 600, 1 / phi}, P{"16-cell", 8, 24, 32, 16, std::sqrt(2.0)},
+        P{"boundary-4-simplex", 5, 10, 10, 5, std::sqrt(2.5)}}) {
     const SimplicialComplex c = build(p.spec);
     const TopologyInfo t = compute_topology(c);
     EXPECT_EQ(t.vertices, p.V) << p.spec;
@@ -566,7 +585,8 @@ void expect_rejected(const std::string& spec, const std::vector<std::string>& fr
     ADD_FAILURE() << spec << " was accepted";
   } catch (const ArgumentError& e) {
     const std::string msg = e.what();
-    for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << spec << ": '" << msg << "' lacks '" << f << "'";
+    for (const auto& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << spec << ": '" << msg << "' lacks '" << f << "'";
   }
 }
 

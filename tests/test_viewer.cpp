@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using sw::render::Image;
@@ -27,16 +27,26 @@ int run(const std::string& cmd) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::string bin() { return SPACEWALK_BIN; }
-bool have_xvfb() { return run("command -v xvfb-run >/dev/null 2>&1") == 0; }
+std::string bin() {
+  return SPACEWALK_BIN;
+}
+bool have_xvfb() {
+  return run("command -v xvfb-run >/dev/null 2>&1") == 0;
+}
 bool have_egl() {
   static int ok = -1;
-  if (ok < 0) ok = run(bin() + " render torus:res=8x4 -q -f -o " + (dir() / "probe.png").string() + " >/dev/null 2>&1") == 0;
+  if (ok < 0)
+    ok = run(bin() + " render torus:res=8x4 -q -f -o " + (dir() / "probe.png").string() +
+             " >/dev/null 2>&1") == 0;
   return ok == 1;
 }
 
-bool background(const std::uint8_t* p) { return p[0] > 245 && p[1] > 245 && p[2] > 245; }
-bool marker_red(const std::uint8_t* p) { return p[0] > 170 && p[1] < 90 && p[2] < 90; }
+bool background(const std::uint8_t* p) {
+  return p[0] > 245 && p[1] > 245 && p[2] > 245;
+}
+bool marker_red(const std::uint8_t* p) {
+  return p[0] > 170 && p[1] < 90 && p[2] < 90;
+}
 
 // Pixels of the interest-point marker (red cross) within r pixels of the centre.
 int marker_pixels_near_centre(const Image& img, int r) {
@@ -67,7 +77,8 @@ double dark_fraction(const Image& img, int x0, int y0, int x1, int y1) {
 }  // namespace
 
 TEST(Viewer, ScriptedSessionUnderXvfbWalksTogglesAndWritesScreenshots) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  if (!have_xvfb())
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
   fs::path d = dir();
   for (auto f : {"ui.png", "noui.png", "final.png"}) fs::remove(d / f);
   std::ofstream(d / "session.txt") << "anim 0\n"
@@ -75,13 +86,18 @@ TEST(Viewer, ScriptedSessionUnderXvfbWalksTogglesAndWritesScreenshots) {
                                       "orientation treadmill\n"
                                       "shading smooth\n"
                                       "walk 0 0.5 5\n"
-                                      "screenshot " << (d / "ui.png").string() << "\n"
+                                      "screenshot "
+                                   << (d / "ui.png").string()
+                                   << "\n"
                                       "ui off\n"
                                       "orientation screen\n"
-                                      "screenshot " << (d / "noui.png").string() << "\n"
+                                      "screenshot "
+                                   << (d / "noui.png").string()
+                                   << "\n"
                                       "ui on\n";
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " + bin() + " view torus --script " +
-                          (d / "session.txt").string() + " --screenshot " + (d / "final.png").string() +
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " + bin() +
+                          " view torus --script " + (d / "session.txt").string() +
+                          " --screenshot " + (d / "final.png").string() +
                           " --exit-after 3 --width 800 --height 600 --shots " + d.string() + " 2>" +
                           (d / "viewer.log").string();
   ASSERT_EQ(run(cmd), 0) << "viewer failed; log in " << (d / "viewer.log");
@@ -102,12 +118,15 @@ TEST(Viewer, ScriptedSessionUnderXvfbWalksTogglesAndWritesScreenshots) {
 // §2, Figure 1: a walked curve also shows its 1D-screen scanline strip along the bottom: the
 // walker's segment (yellow) and the interest point (red) at its centre, nearby segments in blue.
 TEST(Viewer, CurveShowsTheOneDimensionalScanline) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  if (!have_xvfb())
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
   fs::path d = dir();
   fs::remove(d / "curve.png");
-  std::ofstream(d / "curve.txt") << "anim 0\nwalk 0 0.5 5\nscreenshot " << (d / "curve.png").string() << "\n";
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " + bin() + " view torus-knot --script " +
-                          (d / "curve.txt").string() + " --exit-after 2 --width 800 --height 600 2>" +
+  std::ofstream(d / "curve.txt") << "anim 0\nwalk 0 0.5 5\nscreenshot "
+                                 << (d / "curve.png").string() << "\n";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " + bin() +
+                          " view torus-knot --script " + (d / "curve.txt").string() +
+                          " --exit-after 2 --width 800 --height 600 2>" +
                           (d / "curve.log").string();
   ASSERT_EQ(run(cmd), 0) << "viewer failed; log in " << (d / "curve.log");
   Image img = sw::render::read_png(d / "curve.png");
@@ -127,22 +146,24 @@ TEST(Viewer, CurveShowsTheOneDimensionalScanline) {
 // is lost mid-walk, an empty mesh and a million-triangle mesh. The pad is the script's
 // `gamepad` command, read through the same mapping as a real pad (Xvfb has no joystick).
 TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  if (!have_xvfb())
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
   fs::path d = dir() / "survive";
   fs::remove_all(d);
   fs::create_directories(d);
   auto shot = [&](const char* f) { return (d / f).string(); };
-  std::ofstream(d / "s.txt") << "anim 0\nui off\n"
-                             << "screenshot " << shot("pad0.png") << "\n"
-                             << "gamepad 0.9 0 0 0\nframes 20\n"  // left stick right: walk
-                             << "gamepad none\nframes 10\n"       // the pad is lost
-                             << "screenshot " << shot("pad1.png") << "\nframes 10\n"
-                             << "screenshot " << shot("pad2.png") << "\n"
-                             << "window 320 200\nscreenshot " << shot("small.png") << "\n"
-                             << "window 1500 900\nscreenshot " << shot("big.png") << "\n"
-                             << "iconify\nframes 5\nrestore\nframes 5\n"
-                             << "window 640 480\nscreenshot " << shot("back.png") << "\n"
-                             << "gamepad 0 0 0 0 -1 -1 1\nframes 3\ngamepad none\nframes 2\n";  // A: push
+  std::ofstream(d / "s.txt")
+      << "anim 0\nui off\n"
+      << "screenshot " << shot("pad0.png") << "\n"
+      << "gamepad 0.9 0 0 0\nframes 20\n"  // left stick right: walk
+      << "gamepad none\nframes 10\n"       // the pad is lost
+      << "screenshot " << shot("pad1.png") << "\nframes 10\n"
+      << "screenshot " << shot("pad2.png") << "\n"
+      << "window 320 200\nscreenshot " << shot("small.png") << "\n"
+      << "window 1500 900\nscreenshot " << shot("big.png") << "\n"
+      << "iconify\nframes 5\nrestore\nframes 5\n"
+      << "window 640 480\nscreenshot " << shot("back.png") << "\n"
+      << "gamepad 0 0 0 0 -1 -1 1\nframes 3\ngamepad none\nframes 2\n";  // A: push
   const std::string xvfb = "xvfb-run -a -s '-screen 0 1280x800x24' ";
   ASSERT_EQ(run(xvfb + bin() + " view torus --script " + (d / "s.txt").string() +
                 " --exit-after 2 --width 640 --height 480 2>" + (d / "log").string()),
@@ -151,8 +172,11 @@ TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {
   const struct {
     const char* file;
     int w, h;
-  } sizes[] = {{"pad0.png", 640, 480}, {"pad1.png", 640, 480}, {"small.png", 320, 200},
-               {"big.png", 1500, 900}, {"back.png", 640, 480}};
+  } sizes[] = {{"pad0.png", 640, 480},
+               {"pad1.png", 640, 480},
+               {"small.png", 320, 200},
+               {"big.png", 1500, 900},
+               {"back.png", 640, 480}};
   for (const auto& s : sizes) {
     ASSERT_TRUE(fs::exists(d / s.file)) << s.file;
     Image img = sw::render::read_png(d / s.file);
@@ -180,10 +204,13 @@ TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {
             1);
   std::ifstream elog(d / "empty.log");
   std::string emsg((std::istreambuf_iterator<char>(elog)), std::istreambuf_iterator<char>());
-  EXPECT_NE(emsg.find((d / "empty.off").string() + ": the mesh has no simplices"), std::string::npos) << emsg;
+  EXPECT_NE(emsg.find((d / "empty.off").string() + ": the mesh has no simplices"),
+            std::string::npos)
+      << emsg;
 
   // A million triangles: it walks (on the decimated mesh while moving) and the shot is whole.
-  std::ofstream(d / "big.txt") << "anim 0\nui off\nwalk 0 0.3 6\nscreenshot " << shot("huge.png") << "\n";
+  std::ofstream(d / "big.txt") << "anim 0\nui off\nwalk 0 0.3 6\nscreenshot " << shot("huge.png")
+                               << "\n";
   ASSERT_EQ(run(xvfb + bin() + " view torus:res=1000x500 --script " + (d / "big.txt").string() +
                 " --exit-after 2 --width 640 --height 480 2>" + (d / "big.log").string()),
             0);
@@ -194,7 +221,8 @@ TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {
 
 TEST(Viewer, WithoutADisplayExplainsAndPointsToRender) {
   fs::path d = dir();
-  const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin() + " view torus 2>" + (d / "nodisplay.log").string());
+  const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + bin() + " view torus 2>" +
+                     (d / "nodisplay.log").string());
   EXPECT_EQ(rc, 3);
   std::ifstream in(d / "nodisplay.log");
   std::string log((std::istreambuf_iterator<char>(in)), {});
@@ -210,10 +238,12 @@ TEST(Headless, RenderCommandWritesAnImageAndNeverOverwrites) {
   Image img = sw::render::read_png(out);
   EXPECT_EQ(img.width, 320);
   EXPECT_GT(object_fraction(img), 0.1);
-  EXPECT_NE(run(bin() + " render torus -q -o " + out.string() + " 2>/dev/null"), 0) << "must refuse to overwrite";
+  EXPECT_NE(run(bin() + " render torus -q -o " + out.string() + " 2>/dev/null"), 0)
+      << "must refuse to overwrite";
   EXPECT_EQ(run(bin() + " render torus -q -f -o " + out.string()), 0);
   EXPECT_NE(run(bin() + " render torus --size 0x5 -q -f -o " + out.string() + " 2>/dev/null"), 0);
-  EXPECT_NE(run(bin() + " render no-such-shape-or-file -q -f -o " + out.string() + " 2>/dev/null"), 0);
+  EXPECT_NE(run(bin() + " render no-such-shape-or-file -q -f -o " + out.string() + " 2>/dev/null"),
+            0);
 }
 
 TEST(Headless, AllSixFiguresAreProduced) {
@@ -228,8 +258,10 @@ TEST(Headless, AllSixFiguresAreProduced) {
     const double f = object_fraction(img);
     const bool surface = std::string(id).back() == 'a';
     // Panels a show the surface; panels b only the paths (far fewer pixels).
-    if (surface) EXPECT_GT(f, 0.08) << id;
-    else EXPECT_GT(f, 0.005) << id;
+    if (surface)
+      EXPECT_GT(f, 0.08) << id;
+    else
+      EXPECT_GT(f, 0.005) << id;
     if (surface) EXPECT_LT(f, 0.95) << id;
   }
   // Panel b has far fewer object pixels than panel a (the surface is gone).
@@ -252,9 +284,10 @@ TEST(Headless, WalkScriptWritesNumberedFrames) {
   if (!have_egl()) GTEST_SKIP() << "no headless OpenGL (EGL) here";
   fs::path d = dir() / "walk";
   fs::remove_all(d);
-  std::ofstream(dir() / "walk.txt") << "walk 90 0.4 4\nmode smooth\nwalk 0 0.2 2\ndepth on\nframes 1\n";
-  ASSERT_EQ(run(bin() + " walk torus --script " + (dir() / "walk.txt").string() + " --size 200x150 --no-mp4 -q -o " +
-                d.string()),
+  std::ofstream(dir() / "walk.txt")
+      << "walk 90 0.4 4\nmode smooth\nwalk 0 0.2 2\ndepth on\nframes 1\n";
+  ASSERT_EQ(run(bin() + " walk torus --script " + (dir() / "walk.txt").string() +
+                " --size 200x150 --no-mp4 -q -o " + d.string()),
             0);
   int frames = 0;
   for (auto& e : fs::directory_iterator(d)) frames += e.path().extension() == ".png";
@@ -263,8 +296,8 @@ TEST(Headless, WalkScriptWritesNumberedFrames) {
   EXPECT_GE(marker_pixels_near_centre(last, 8), 8);
   // A bad script fails with file:line before anything is written.
   std::ofstream(dir() / "bad.txt") << "walk 90 0.4\njump\n";
-  EXPECT_NE(run(bin() + " walk torus --script " + (dir() / "bad.txt").string() + " -q -o " + (dir() / "walk2").string() +
-                " 2>" + (dir() / "bad.log").string()),
+  EXPECT_NE(run(bin() + " walk torus --script " + (dir() / "bad.txt").string() + " -q -o " +
+                (dir() / "walk2").string() + " 2>" + (dir() / "bad.log").string()),
             0);
   std::ifstream in(dir() / "bad.log");
   std::string log((std::istreambuf_iterator<char>(in)), {});

@@ -45,7 +45,9 @@ double total_length(const SimplicialComplex& c) {
   return L;
 }
 
-Vec helix(double s, double r, double c) { return Vec3(r * std::cos(s), r * std::sin(s), c * s); }
+Vec helix(double s, double r, double c) {
+  return Vec3(r * std::cos(s), r * std::sin(s), c * s);
+}
 
 Vec torus_knot3(double t) {  // (2,3) torus knot in R^3
   const double r = 2 + std::cos(3 * t);
@@ -69,7 +71,8 @@ Vec curve5(double t) {  // a closed curve in R^5 with all curvatures non-zero
 void helix_kappa_tau(int n, double* kappa_err, double* tau_err) {
   const double r = 1.0, c = 0.5;
   const double kappa = r / (r * r + c * c), tau = c / (r * r + c * c);
-  auto curve = make_curve(3, 3 * n, 0, 3 * 2 * kPi, false, [&](double s) { return helix(s, r, c); });
+  auto curve =
+      make_curve(3, 3 * n, 0, 3 * 2 * kPi, false, [&](double s) { return helix(s, r, c); });
   const double h = (curve.position(1) - curve.position(0)).norm();
   CurveWalkOptions o;
   o.mode = CurveMode::Screen2D;
@@ -367,7 +370,10 @@ TEST(CurveWalk, SelfIntersectingProjectionIsWalkedByContinuity) {
     d.positions.push_back(std::sin(t));
     d.positions.push_back(std::sin(t) * std::cos(t));
   }
-  auto idx = [&](int k) { k %= n; return k == n / 2 ? 0 : (k < n / 2 ? k : k - 1); };
+  auto idx = [&](int k) {
+    k %= n;
+    return k == n / 2 ? 0 : (k < n / 2 ? k : k - 1);
+  };
   for (int k = 0; k < n; ++k) {
     d.simplices.push_back(idx(k));
     d.simplices.push_back(idx(k + 1));
@@ -398,8 +404,8 @@ TEST(CurveWalk, RejectsBadInput) {
 }
 
 TEST(CurveWalk, BuiltInCurvesInEveryMode) {
-  for (const char* spec : {"trefoil", "torus-knot", "helix", "s3-curve", "hopf-fiber",
-                           "figure8-curve", "trochoid"}) {
+  for (const char* spec :
+       {"trefoil", "torus-knot", "helix", "s3-curve", "hopf-fiber", "figure8-curve", "trochoid"}) {
     auto c = SimplicialComplex::build(shapes::make_shape(spec));
     for (CurveMode m : {CurveMode::Tangent2D, CurveMode::Tangent3DAdjust2D,
                         CurveMode::Tangent3DAdjust3D, CurveMode::Screen2D})

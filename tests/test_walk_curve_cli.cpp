@@ -73,12 +73,13 @@ TEST(TraceCurveCli, BackwardsStopsAtTheOpenEnd) {
 }
 
 TEST(TraceCurveCli, BadInputIsATypedErrorWithNonZeroExit) {
-  for (const char* a : {"trace helix --start 0:1.5 --length 1", "trace helix --start 99999:0.5 --length 1",
-                        "trace helix --start 0:0.5,0.5 --length 1",
-                        "trace helix --start 0:0.5 --length 1 --curve-mode 2d-tangent --frenet",
-                        "trace s3 --start 0:0.25,0.25,0.25 --direction 1,0,0,0 --length 1",
-                        "trace s3 --start 0:0.25,0.25,0.25,0.25 --length 1",
-                        "trace s3 --start 0:0.25,0.25,0.25,0.25 --direction 1,0,0 --length 1"}) {
+  for (const char* a :
+       {"trace helix --start 0:1.5 --length 1", "trace helix --start 99999:0.5 --length 1",
+        "trace helix --start 0:0.5,0.5 --length 1",
+        "trace helix --start 0:0.5 --length 1 --curve-mode 2d-tangent --frenet",
+        "trace s3 --start 0:0.25,0.25,0.25 --direction 1,0,0,0 --length 1",
+        "trace s3 --start 0:0.25,0.25,0.25,0.25 --length 1",
+        "trace s3 --start 0:0.25,0.25,0.25,0.25 --direction 1,0,0 --length 1"}) {
     auto r = run(a);
     EXPECT_NE(r.rc, 0) << a;
     EXPECT_NE(r.out.find("error"), std::string::npos) << a << ": " << r.out;
@@ -110,7 +111,10 @@ TEST(TraceVolumeCli, OutputFileIsNotOverwrittenWithoutForce) {
   auto r = run("trace helix --start 0:0.5 --length 1 -o " + path.string());
   EXPECT_NE(r.rc, 0);
   std::string content;
-  { std::ifstream in(path); std::getline(in, content); }
+  {
+    std::ifstream in(path);
+    std::getline(in, content);
+  }
   EXPECT_EQ(content, "keep");
   r = run("trace helix --start 0:0.5 --length 1 --force -o " + path.string());
   EXPECT_EQ(r.rc, 0) << r.out;

@@ -78,7 +78,8 @@ TEST(WalkFrames, CliffordTorusStraightLinesAllStrategies) {
   };
   const SurfacePoint start{Index(2 * (5 * n + 7)), Vec3(0.2, 0.5, 0.3)};
   Eigen::Matrix2d P, D;
-  P << wm.layout(start.face, 1) - wm.layout(start.face, 0), wm.layout(start.face, 2) - wm.layout(start.face, 0);
+  P << wm.layout(start.face, 1) - wm.layout(start.face, 0),
+      wm.layout(start.face, 2) - wm.layout(start.face, 0);
   D << dev(start.face, 1) - dev(start.face, 0), dev(start.face, 2) - dev(start.face, 0);
   const Eigen::Matrix2d to_dev = D * P.inverse();
   const Vec2 dd = Vec2(std::cos(0.61), std::sin(0.61));
@@ -268,7 +269,8 @@ TEST(WalkFrames, WalkerHolonomyAroundAVertex) {
   for (int s = 0; s < k; ++s) {
     w.step(side * heading);
     const Vec2 sd = w.screen_direction();
-    heading = Vec2(std::cos(turn) * sd.x() - std::sin(turn) * sd.y(), std::sin(turn) * sd.x() + std::cos(turn) * sd.y());
+    heading = Vec2(std::cos(turn) * sd.x() - std::sin(turn) * sd.y(),
+                   std::sin(turn) * sd.x() + std::cos(turn) * sd.y());
   }
   ASSERT_EQ(w.position().face, f);
   EXPECT_NEAR(std::abs(w.holonomy_angle()), M_PI / 3, 1e-12);
@@ -286,13 +288,15 @@ TEST(WalkFrames, FacetFrameInR3WithoutTransitionsMatchesGeneralTransition) {
     long long n = 0;
     Both(const WalkMesh& m, const ViewFrame& f)
         : fast(m, f, FrameMode::facet, NdStrategy::z_w_first),
-          general(m, f, FrameMode::facet, NdStrategy::z_w_first), wm(&m) {
+          general(m, f, FrameMode::facet, NdStrategy::z_w_first),
+          wm(&m) {
       general.record_transitions(true);
     }
     void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
       fast.crossed(f, i, g, j, at);
       general.crossed(f, i, g, j, at);
-      worst_diff = std::max(worst_diff, (fast.frame().rotation - general.frame().rotation).cwiseAbs().maxCoeff());
+      worst_diff = std::max(
+          worst_diff, (fast.frame().rotation - general.frame().rotation).cwiseAbs().maxCoeff());
       worst_plane = std::max(worst_plane, off_plane(*wm, fast.frame(), g, 2));
       ++n;
     }
@@ -301,7 +305,8 @@ TEST(WalkFrames, FacetFrameInR3WithoutTransitionsMatchesGeneralTransition) {
       general.reached(p);
     }
   };
-  for (const SimplicialComplex& mesh : {walktest::torus(2.0, 0.7, 60, 30), walktest::icosphere(3)}) {
+  for (const SimplicialComplex& mesh :
+       {walktest::torus(2.0, 0.7, 60, 30), walktest::icosphere(3)}) {
     const WalkMesh wm(mesh);
     for (int t = 0; t < 6; ++t) {
       WalkState st;

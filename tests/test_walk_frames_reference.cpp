@@ -17,8 +17,8 @@
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "walk_meshes.hpp"
 
@@ -78,13 +78,18 @@ struct Fixture {
 
 MeshData case_mesh(int which) {
   switch (which) {
-    case 0: return shapes::make_shape("torus:R=1,r=0.4,res=60x30");
-    case 1: return shapes::make_shape("clifford-torus:res=40x40");
-    case 2: return rotated(shapes::make_shape("torus:R=1,r=0.4,res=60x30"), 6, 5);
-    case 3: return rotated(shapes::make_shape("torus:R=1,r=0.4,res=60x30"), 9, 6);
+    case 0:
+      return shapes::make_shape("torus:R=1,r=0.4,res=60x30");
+    case 1:
+      return shapes::make_shape("clifford-torus:res=40x40");
+    case 2:
+      return rotated(shapes::make_shape("torus:R=1,r=0.4,res=60x30"), 6, 5);
+    case 3:
+      return rotated(shapes::make_shape("torus:R=1,r=0.4,res=60x30"), 9, 6);
     // Coarse: neighbouring vertex planes ~40° apart, so subspace iteration often cannot certify
     // its plane in kPlaneIterationSweeps sweeps and plane_at falls back to the eigen-solve.
-    default: return rotated(shapes::make_shape("torus:R=1,r=0.4,res=8x4"), 5, 7);
+    default:
+      return rotated(shapes::make_shape("torus:R=1,r=0.4,res=8x4"), 5, 7);
   }
 }
 
@@ -96,7 +101,9 @@ SurfacePoint random_point(const WalkMesh& wm, std::mt19937_64& rng) {
   return {face(rng), Vec3(1 - a - b, a, b)};
 }
 
-double max_abs(const Mat& m) { return m.cwiseAbs().maxCoeff(); }
+double max_abs(const Mat& m) {
+  return m.cwiseAbs().maxCoeff();
+}
 
 class FramesReference : public ::testing::TestWithParam<int> {};
 

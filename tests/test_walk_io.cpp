@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
 using namespace sw;
 using namespace sw::walk;
@@ -42,7 +42,8 @@ Paths random_paths(int n, int count, size_t len, unsigned seed) {
       if (i + 1 < len) p.faces.back().push_back(Index(rng() % 1000000));
     }
   }
-  for (int c = 0; c < count; ++c) p.views.push_back({n, &p.points[size_t(c)], &p.faces[size_t(c)], Index(7 + c)});
+  for (int c = 0; c < count; ++c)
+    p.views.push_back({n, &p.points[size_t(c)], &p.faces[size_t(c)], Index(7 + c)});
   return p;
 }
 
@@ -76,7 +77,8 @@ TEST(WalkIo, CsvReadsBackEveryDoubleExactly) {
         // The face of the segment starting here; the last point repeats the end face.
         EXPECT_EQ(std::stol(f[2]), i + 1 < 20000 ? p.faces[size_t(c)][i] : 7 + c);
         for (int k = 0; k < n; ++k)
-          ASSERT_EQ(std::strtod(f[size_t(3 + k)].c_str(), nullptr), p.points[size_t(c)][i](k)) << line;
+          ASSERT_EQ(std::strtod(f[size_t(3 + k)].c_str(), nullptr), p.points[size_t(c)][i](k))
+              << line;
       }
     EXPECT_FALSE(std::getline(in, line)) << "extra row: " << line;
   }
@@ -147,7 +149,8 @@ TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
   const Paths p = random_paths(5, 1, 3, 7);
   for (const char* format : {"obj", "vect"}) {
     bool put = false;
-    EXPECT_THROW(write_paths(format, p.views, [&](std::string_view) { put = true; }), ArgumentError) << format;
+    EXPECT_THROW(write_paths(format, p.views, [&](std::string_view) { put = true; }), ArgumentError)
+        << format;
     EXPECT_FALSE(put) << format;
   }
   EXPECT_THROW(write_paths("ply", p.views, [](std::string_view) {}), ArgumentError);
@@ -162,7 +165,8 @@ TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
   std::string kept;
   std::getline(in, kept);
   EXPECT_EQ(kept, "the user's file");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()),
+            1);  // no temporary
   // A failure in the middle of the output (after text was written) also leaves no trace.
   EXPECT_THROW(write_output(target.string(), true,
                             [](const TextPut& put) {
@@ -192,7 +196,8 @@ TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
   const std::string want = j.dump(2) + "\n";
   ASSERT_GT(want.size(), size_t(4) << 20);
   namespace fs = std::filesystem;
-  const fs::path file = fs::temp_directory_path() / ("sw_walk_io_" + std::to_string(::getpid()) + ".json");
+  const fs::path file =
+      fs::temp_directory_path() / ("sw_walk_io_" + std::to_string(::getpid()) + ".json");
   fs::remove(file);
   write_json_output(file.string(), j, false);
   std::ifstream in(file, std::ios::binary);

@@ -11,8 +11,8 @@ using namespace sw;
 using namespace sw::walk;
 
 namespace {
-void compare(const SimplicialComplex& mesh, double length, int trials, double tol_pt, long long min_cross,
-             const WalkOptions& opt = {}) {
+void compare(const SimplicialComplex& mesh, double length, int trials, double tol_pt,
+             long long min_cross, const WalkOptions& opt = {}) {
   const WalkMesh wm(mesh);
   long long total = 0;
   for (int t = 0; t < trials; ++t) {
@@ -38,9 +38,15 @@ void compare(const SimplicialComplex& mesh, double length, int trials, double to
 }
 }  // namespace
 
-TEST(WalkReference, TorusR3) { compare(walktest::torus(2.0, 0.7, 60, 30), 6.0, 10, 1e-12, 500); }
-TEST(WalkReference, CliffordR4) { compare(walktest::clifford(40, 30), 20.0, 6, 1e-12, 1000); }
-TEST(WalkReference, KleinR4) { compare(walktest::klein(2.0, 1.0, 48, 24), 6.0, 8, 1e-12, 300); }
+TEST(WalkReference, TorusR3) {
+  compare(walktest::torus(2.0, 0.7, 60, 30), 6.0, 10, 1e-12, 500);
+}
+TEST(WalkReference, CliffordR4) {
+  compare(walktest::clifford(40, 30), 20.0, 6, 1e-12, 1000);
+}
+TEST(WalkReference, KleinR4) {
+  compare(walktest::klein(2.0, 1.0, 48, 24), 6.0, 8, 1e-12, 300);
+}
 TEST(WalkReference, BilliardAndVertexHits) {
   WalkOptions o;
   o.boundary = BoundaryPolicy::reflect;

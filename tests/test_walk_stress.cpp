@@ -38,7 +38,8 @@ struct Checker : WalkObserver {
 void run(const SimplicialComplex& mesh, NdStrategy s, long long target) {
   const WalkMesh wm(mesh);
   const SurfacePoint start{3, Vec3(0.2, 0.3, 0.5)};
-  Checker chk(FrameTracker(wm, ViewFrame{face_frame(wm, start.face), wm.point(start)}, FrameMode::facet, s));
+  Checker chk(FrameTracker(wm, ViewFrame{face_frame(wm, start.face), wm.point(start)},
+                           FrameMode::facet, s));
   WalkState st;
   st.at = start;
   st.direction = WalkMesh::direction_at_angle(0.737);
@@ -56,12 +57,17 @@ void run(const SimplicialComplex& mesh, NdStrategy s, long long target) {
   EXPECT_TRUE(chk.finite);
   EXPECT_TRUE(st.direction.allFinite());
   EXPECT_NEAR(st.direction.norm(), 1.0, 1e-14);
-  std::printf("%lld crossings, %lld vertex hits, max |RR^T-I| = %.2e\n", stats.crossings, stats.vertex_hits, worst_orth);
+  std::printf("%lld crossings, %lld vertex hits, max |RR^T-I| = %.2e\n", stats.crossings,
+              stats.vertex_hits, worst_orth);
 }
 
 }  // namespace
 
-TEST(WalkStress, TenMillionCrossingsTorusR3) { run(walktest::torus(2.0, 0.7, 64, 32), NdStrategy::z_w_first, 10'000'000); }
+TEST(WalkStress, TenMillionCrossingsTorusR3) {
+  run(walktest::torus(2.0, 0.7, 64, 32), NdStrategy::z_w_first, 10'000'000);
+}
 
 // Strategy 3 does a real Schur decomposition per crossing (O(N^3)); 3·10^5 keeps the file fast.
-TEST(WalkStress, ManyCrossingsKleinR4Geodesic) { run(walktest::klein(2.0, 1.0, 48, 24), NdStrategy::geodesic, 300'000); }
+TEST(WalkStress, ManyCrossingsKleinR4Geodesic) {
+  run(walktest::klein(2.0, 1.0, 48, 24), NdStrategy::geodesic, 300'000);
+}

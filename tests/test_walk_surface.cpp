@@ -51,12 +51,14 @@ double wrap(double x, double period) {
 struct FanGeometry {
   const SimplicialComplex* m;
   Index v;
-  std::vector<Index> faces;  // cyclic order
-  std::vector<Index> first;  // the rim vertex at which each face's corner starts
-  std::vector<double> start; // cumulative angle
+  std::vector<Index> faces;   // cyclic order
+  std::vector<Index> first;   // the rim vertex at which each face's corner starts
+  std::vector<double> start;  // cumulative angle
   double total = 0;
 
-  static double angle(const Vec& a, const Vec& b) { return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)); }
+  static double angle(const Vec& a, const Vec& b) {
+    return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+  }
 
   FanGeometry(const SimplicialComplex& mesh, Index vertex) : m(&mesh), v(vertex) {
     std::vector<Index> inc;
@@ -146,7 +148,8 @@ TEST(WalkSurface, SquareBilliardFoldsTheLine) {
   const SurfacePoint sp = nearest_point(wm, x0);
   TraceOptions o = basic(7.5);
   o.walk.boundary = BoundaryPolicy::reflect;
-  const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, Vec3(std::cos(ang), std::sin(ang), 0)), o);
+  const TraceResult r =
+      trace_geodesic(wm, sp, wm.project(sp.face, Vec3(std::cos(ang), std::sin(ang), 0)), o);
   auto fold = [&](double x) {
     x = std::fmod(x, 2 * W);
     if (x < 0) x += 2 * W;
@@ -175,8 +178,9 @@ TEST(WalkSurface, GridVertexHitsAndAlongEdge) {
   };
   // (1,0): along edges; (1,1): along the diagonals (also edges); (1,2), (2,-1), (-3,1):
   // through a lattice vertex every |d|·h, crossing edges in between.
-  for (const Case& c : {Case{{1, 0}, 1.45}, Case{{1, 1}, 1.8}, Case{{1, 2}, 2.0}, Case{{2, -1}, 1.0}, Case{{-3, 1}, 0.9},
-                        Case{{-1, -1}, 0.6}, Case{{0, -1}, 0.43}}) {
+  for (const Case& c :
+       {Case{{1, 0}, 1.45}, Case{{1, 1}, 1.8}, Case{{1, 2}, 2.0}, Case{{2, -1}, 1.0},
+        Case{{-3, 1}, 0.9}, Case{{-1, -1}, 0.6}, Case{{0, -1}, 0.43}}) {
     const Vec d = (Vec(3) << c.d.x(), c.d.y(), 0).finished().normalized();
     const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, d), basic(c.L));
     ASSERT_EQ(r.stopped, StopReason::length) << c.d.transpose();
@@ -265,7 +269,8 @@ TEST(WalkSurface, ConeUnrolls) {
   const WalkMesh wm(mesh);
   // Adjacent generators g_i, g_{i+1} make the angle γ; the development maps vertex (i, k)
   // to rho_k (cos iγ, sin iγ), total angle Γ = nγ < 2π.
-  const double gamma = std::acos(std::sin(a) * std::sin(a) * std::cos(2 * M_PI / n) + std::cos(a) * std::cos(a));
+  const double gamma =
+      std::acos(std::sin(a) * std::sin(a) * std::cos(2 * M_PI / n) + std::cos(a) * std::cos(a));
   const double Gamma = n * gamma;
   Dev dev;
   dev.face_vertex = [&](const SimplicialComplex& mm, Index f, int local) {
@@ -284,9 +289,11 @@ TEST(WalkSurface, ConeUnrolls) {
     const Vec2 p0 = dev.point(mesh, sp);
     const Vec2 tangential = Vec2(-p0.y(), p0.x()).normalized();
     const double tilt = 0.05 * (trial - 6);
-    const Vec2 dd = (std::cos(tilt) * tangential + std::sin(tilt) * p0.normalized()) * (trial % 2 ? -1.0 : 1.0);
+    const Vec2 dd =
+        (std::cos(tilt) * tangential + std::sin(tilt) * p0.normalized()) * (trial % 2 ? -1.0 : 1.0);
     const double L = 1.9;
-    const TraceResult r = trace_geodesic(wm, sp, dev.layout_to_dev(wm, sp.face).inverse() * dd, basic(L));
+    const TraceResult r =
+        trace_geodesic(wm, sp, dev.layout_to_dev(wm, sp.face).inverse() * dd, basic(L));
     ASSERT_EQ(r.stopped, StopReason::length) << trial;
     EXPECT_GT(r.crossings, 5);
     const Vec2 expect = p0 + L * dd, p1 = dev.point(mesh, r.end);
@@ -325,7 +332,8 @@ TEST(WalkSurface, IcosphereGreatCirclesConverge) {
     close_err.push_back(sum_close / trials);
   }
   for (size_t k = 0; k < plane_err.size(); ++k)
-    std::printf("icosphere level %zu: mean max |n·x| = %.3e, mean |end-start| = %.3e\n", k + 2, plane_err[k], close_err[k]);
+    std::printf("icosphere level %zu: mean max |n·x| = %.3e, mean |end-start| = %.3e\n", k + 2,
+                plane_err[k], close_err[k]);
   for (size_t k = 1; k < plane_err.size(); ++k) {
     EXPECT_LT(plane_err[k], plane_err[k - 1] / 1.8) << k;
     EXPECT_LT(close_err[k], close_err[k - 1] / 1.8) << k;
@@ -360,7 +368,8 @@ TEST(WalkSurface, TorusClairaut) {
       worst = std::max(worst, std::abs(c - c0) / c0);
     }
     dev_err.push_back(worst);
-    std::printf("torus res %d: Clairaut relative deviation %.3e over %lld crossings\n", res, worst, r.crossings);
+    std::printf("torus res %d: Clairaut relative deviation %.3e over %lld crossings\n", res, worst,
+                r.crossings);
   }
   EXPECT_LT(dev_err[1], dev_err[0] * 0.7);
   EXPECT_LT(dev_err[2], dev_err[1] * 0.7);
@@ -427,7 +436,8 @@ TEST(WalkSurface, SaddleVertexRule) {
     const TraceResult r = trace_geodesic(wm, rim, along, basic(2.5));
     EXPECT_EQ(r.stopped, StopReason::boundary);
     EXPECT_LT((r.end_point - mesh.position(Index(1 + k / 2))).norm(), 1e-12) << k;
-    EXPECT_NEAR(r.length, (mesh.position(1)).norm() + mesh.position(Index(1 + k / 2)).norm(), 1e-12);
+    EXPECT_NEAR(r.length, (mesh.position(1)).norm() + mesh.position(Index(1 + k / 2)).norm(),
+                1e-12);
   }
 }
 
@@ -479,11 +489,16 @@ TEST(WalkSurface, HolonomyEqualsEnclosedDeficit) {
 TEST(WalkSurface, RejectsBadInput) {
   const auto mesh = walktest::plane(3, 3, 1.0);
   const WalkMesh wm(mesh);
-  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{99, Vec3(1, 0, 0)}, Vec2(1, 0), basic(1)), ArgumentError);
-  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(0, 0, 0)}, Vec2(1, 0), basic(1)), ArgumentError);
-  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(0, 0), basic(1)), ArgumentError);
-  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(1, 0), basic(-1)), ArgumentError);
-  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(NAN, 0), basic(1)), ArgumentError);
+  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{99, Vec3(1, 0, 0)}, Vec2(1, 0), basic(1)),
+               ArgumentError);
+  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(0, 0, 0)}, Vec2(1, 0), basic(1)),
+               ArgumentError);
+  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(0, 0), basic(1)),
+               ArgumentError);
+  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(1, 0), basic(-1)),
+               ArgumentError);
+  EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(NAN, 0), basic(1)),
+               ArgumentError);
   EXPECT_THROW(nearest_point(wm, Vec::Zero(4)), ArgumentError);
 }
 
@@ -530,7 +545,8 @@ TEST(WalkSurface, BoundaryCornerAndDegenerateFace) {
   const auto bad = SimplicialComplex::build(d);
   const WalkMesh wb(bad);
   EXPECT_TRUE(wb.degenerate(1));
-  const TraceResult s = trace_geodesic(wb, SurfacePoint{0, Vec3(0.3, 0.3, 0.4)}, wb.project(0, Vec3(0, -1, 0)), basic(2));
+  const TraceResult s = trace_geodesic(wb, SurfacePoint{0, Vec3(0.3, 0.3, 0.4)},
+                                       wb.project(0, Vec3(0, -1, 0)), basic(2));
   EXPECT_EQ(s.stopped, StopReason::degenerate);
   EXPECT_NEAR(s.end_point(1), 0.0, 1e-14);
 }
@@ -566,7 +582,8 @@ TEST(WalkFamily, OnAPlaneFansAreRaysAndParallelsAreEvenlySpaced) {
       const Vec d = (Vec(3) << std::cos(a), std::sin(a), 0).finished();
       const TraceResult& p = fr.paths[size_t(k)];
       EXPECT_LT((p.start_point - x0).norm(), 1e-14) << k;
-      EXPECT_LT((p.end_point - (x0 + L * d)).norm(), 1e-13) << "fan of " << fan.count << ", member " << k;
+      EXPECT_LT((p.end_point - (x0 + L * d)).norm(), 1e-13)
+          << "fan of " << fan.count << ", member " << k;
     }
   }
   fo.kind = FamilyOptions::Kind::parallel;
@@ -653,10 +670,13 @@ TEST(WalkFamily, EachMemberIsItsOwnTraceExactly) {
     BoundaryPolicy boundary;
   };
   std::vector<Case> cases;
-  cases.push_back({walktest::torus(1, 0.4, 60, 30), SurfacePoint{17, Vec3(0.2, 0.3, 0.5)}, 3, BoundaryPolicy::stop});
+  cases.push_back({walktest::torus(1, 0.4, 60, 30), SurfacePoint{17, Vec3(0.2, 0.3, 0.5)}, 3,
+                   BoundaryPolicy::stop});
   // A square billiard through lattice vertices: reflections and vertex hits in the lanes.
-  cases.push_back({walktest::plane(8, 8, 0.25), SurfacePoint{0, Vec3(1, 0, 0)}, 9, BoundaryPolicy::reflect});
-  cases.push_back({walktest::plane(8, 8, 0.25), SurfacePoint{40, Vec3(0.3, 0.3, 0.4)}, 4, BoundaryPolicy::stop});
+  cases.push_back(
+      {walktest::plane(8, 8, 0.25), SurfacePoint{0, Vec3(1, 0, 0)}, 9, BoundaryPolicy::reflect});
+  cases.push_back({walktest::plane(8, 8, 0.25), SurfacePoint{40, Vec3(0.3, 0.3, 0.4)}, 4,
+                   BoundaryPolicy::stop});
   for (size_t c = 0; c < cases.size(); ++c) {
     const WalkMesh wm(cases[c].mesh);
     for (bool path : {true, false}) {
@@ -675,9 +695,12 @@ TEST(WalkFamily, EachMemberIsItsOwnTraceExactly) {
         const Vec2 dir(co * d0.x() - si * d0.y(), si * d0.x() + co * d0.y());
         const TraceResult want = trace_geodesic(wm, cases[c].start, dir, fo.trace);
         const TraceResult& got = fr.paths[size_t(k)];
-        const std::string at = "case " + std::to_string(c) + (path ? " path" : " no path") + ", member " + std::to_string(k);
+        const std::string at = "case " + std::to_string(c) + (path ? " path" : " no path") +
+                               ", member " + std::to_string(k);
         ASSERT_EQ(got.path.size(), want.path.size()) << at;
-        EXPECT_TRUE(std::equal(want.path.data(), want.path.data() + 3 * want.path.size(), got.path.data())) << at;
+        EXPECT_TRUE(
+            std::equal(want.path.data(), want.path.data() + 3 * want.path.size(), got.path.data()))
+            << at;
         EXPECT_EQ(got.path_faces, want.path_faces) << at;
         EXPECT_EQ(got.end.face, want.end.face) << at;
         EXPECT_EQ(got.end.bary, want.end.bary) << at;

@@ -30,7 +30,7 @@ constexpr double kPi = std::numbers::pi;
 struct Grid {
   int n[3];
   bool periodic;
-  std::vector<std::array<int, 3>> tet_corner;          // cube corner of each tet
+  std::vector<std::array<int, 3>> tet_corner;                  // cube corner of each tet
   std::vector<std::array<std::array<int, 3>, 4>> tet_offsets;  // unwrapped vertex offsets
 };
 
@@ -90,8 +90,8 @@ SimplicialComplex cell600() {
       v.push_back(x);
     }
   for (int m = 0; m < 16; ++m)
-    v.push_back(Vec4(m & 1 ? -0.5 : 0.5, m & 2 ? -0.5 : 0.5, m & 4 ? -0.5 : 0.5,
-                     m & 8 ? -0.5 : 0.5));
+    v.push_back(
+        Vec4(m & 1 ? -0.5 : 0.5, m & 2 ? -0.5 : 0.5, m & 4 ? -0.5 : 0.5, m & 8 ? -0.5 : 0.5));
   const int even[12][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 0, 3, 2},
                            {1, 2, 0, 3}, {1, 3, 2, 0}, {2, 0, 1, 3}, {2, 1, 3, 0},
                            {2, 3, 0, 1}, {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 2, 1, 0}};
@@ -151,8 +151,8 @@ SimplicialComplex s3(int levels) {
     std::vector<std::array<int, 4>> next;
     for (const auto& t : tets) {
       const int x0 = t[0], x1 = t[1], x2 = t[2], x3 = t[3];
-      const int m01 = M(x0, x1), m02 = M(x0, x2), m03 = M(x0, x3), m12 = M(x1, x2),
-                m13 = M(x1, x3), m23 = M(x2, x3);
+      const int m01 = M(x0, x1), m02 = M(x0, x2), m03 = M(x0, x3), m12 = M(x1, x2), m13 = M(x1, x3),
+                m23 = M(x2, x3);
       next.push_back({x0, m01, m02, m03});
       next.push_back({m01, x1, m12, m13});
       next.push_back({m02, m12, x2, m23});
@@ -229,8 +229,7 @@ TEST(VolumeWalk, FlatThreeTorusInR6GeodesicsAreStraightInParameters) {
     Mat P(3, 3);
     for (int j = 0; j < 3; ++j) {
       J.col(j) = c.position(s[j + 1]) - c.position(s[0]);
-      for (int a = 0; a < 3; ++a)
-        P(a, j) = g.tet_offsets[t0][j + 1][a] - g.tet_offsets[t0][0][a];
+      for (int a = 0; a < 3; ++a) P(a, j) = g.tet_offsets[t0][j + 1][a] - g.tet_offsets[t0][0][a];
     }
     dir = J * P.inverse() * wdir;
   }
@@ -395,12 +394,12 @@ TEST(VolumeWalk, Cell600WalksSymmetrically) {
   ASSERT_EQ(c.num_simplices(), 600);
   ASSERT_EQ(c.num_boundary_facets(), 0);
   VolumeWalker w(c);
-  const double a = 2 / (1 + std::sqrt(5.0));     // edge length 1/φ
-  const double h = a * std::sqrt(2.0 / 3.0);      // height of the regular tetrahedron
+  const double a = 2 / (1 + std::sqrt(5.0));  // edge length 1/φ
+  const double h = a * std::sqrt(2.0 / 3.0);  // height of the regular tetrahedron
   // From the centre of tetrahedron 0 towards the centre of its facet 0.
   auto s = c.simplex(0);
-  const Vec centre = (c.position(s[0]) + c.position(s[1]) + c.position(s[2]) +
-                      c.position(s[3])) / 4;
+  const Vec centre =
+      (c.position(s[0]) + c.position(s[1]) + c.position(s[2]) + c.position(s[3])) / 4;
   const Vec fc = (c.position(s[1]) + c.position(s[2]) + c.position(s[3])) / 3;
   VolumeWalkOptions o;
   o.record_frames = true;
@@ -419,7 +418,11 @@ TEST(VolumeWalk, Cell600WalksSymmetrically) {
     if (k % 2 == 0) {
       ASSERT_EQ(r.events[k], VolumeEvent::Facet) << k;
       const Vec4 b = bary_of(c, r.path_tets[k], p);
-      const Vec4 sorted = [&] { Vec4 x = b; std::sort(x.data(), x.data() + 4); return x; }();
+      const Vec4 sorted = [&] {
+        Vec4 x = b;
+        std::sort(x.data(), x.data() + 4);
+        return x;
+      }();
       EXPECT_NEAR(sorted(0), 0.0, 1e-9) << k;
       for (int i = 1; i < 4; ++i) EXPECT_NEAR(sorted(i), 1.0 / 3, 1e-9) << k;
     } else {
@@ -556,8 +559,8 @@ TEST(VolumeWalk, RejectsBadStarts) {
 }
 
 TEST(VolumeWalk, BuiltInThreeManifoldsKeepTheFrameInvariants) {
-  for (const char* spec : {"s3", "boundary-4-simplex", "16-cell", "600-cell", "flat-3-torus",
-                           "spun-3-torus"}) {
+  for (const char* spec :
+       {"s3", "boundary-4-simplex", "16-cell", "600-cell", "flat-3-torus", "spun-3-torus"}) {
     auto c = SimplicialComplex::build(shapes::make_shape(spec));
     VolumeWalker w(c);
     Index t0 = 0;

@@ -75,7 +75,8 @@ inline SimplicialComplex cylinder(int n, int m, double H) {
 inline SimplicialComplex cone(int n, int m, double a, double rho0, double drho) {
   return SimplicialComplex::build(grid(n, m, true, false, 3, [&](int i, int k) {
     const double u = 2 * M_PI * i / n, rho = rho0 + k * drho;
-    return std::vector<double>{rho * std::sin(a) * std::cos(u), rho * std::sin(a) * std::sin(u), rho * std::cos(a)};
+    return std::vector<double>{rho * std::sin(a) * std::cos(u), rho * std::sin(a) * std::sin(u),
+                               rho * std::cos(a)};
   }));
 }
 
@@ -83,15 +84,16 @@ inline SimplicialComplex cone(int n, int m, double a, double rho0, double drho) 
 inline SimplicialComplex torus(double R, double r, int nu, int nv) {
   return SimplicialComplex::build(grid(nu, nv, true, true, 3, [&](int i, int j) {
     const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-    return std::vector<double>{(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)};
+    return std::vector<double>{(R + r * std::cos(v)) * std::cos(u),
+                               (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)};
   }));
 }
 
 /// Regular icosahedron (vertices on the unit sphere), consistently oriented outward.
 inline MeshData icosahedron_data() {
   const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<double> v = {-1, t, 0, 1, t, 0, -1, -t, 0, 1, -t, 0, 0, -1, t, 0, 1, t,
-                           0, -1, -t, 0, 1, -t, t, 0, -1, t, 0, 1, -t, 0, -1, -t, 0, 1};
+  std::vector<double> v = {-1, t,  0,  1, t, 0,  -1, -t, 0,  1, -t, 0, 0,  -1, t,  0,  1, t,
+                           0,  -1, -t, 0, 1, -t, t,  0,  -1, t, 0,  1, -t, 0,  -1, -t, 0, 1};
   for (size_t i = 0; i < v.size(); i += 3) {
     const double l = std::sqrt(v[i] * v[i] + v[i + 1] * v[i + 1] + v[i + 2] * v[i + 2]);
     for (int k = 0; k < 3; ++k) v[i + k] /= l;
@@ -100,9 +102,9 @@ inline MeshData icosahedron_data() {
   d.N = 3;
   d.K = 2;
   d.positions = v;
-  d.simplices = {0, 11, 5, 0, 5, 1,  0, 1, 7,   0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2,
-                 10, 7, 6, 7, 1, 8,  3, 9, 4,   3, 4, 2,  3, 2, 6,   3, 6, 8, 3, 8, 9,  4, 9, 5,
-                 2, 4, 11, 6, 2, 10, 8, 6, 7,   9, 8, 1};
+  d.simplices = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                 6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
   return d;
 }
 
@@ -148,7 +150,8 @@ inline SimplicialComplex star(int k, double h) {
     const double u = 2 * M_PI * i / k;
     d.positions.insert(d.positions.end(), {std::cos(u), std::sin(u), (i % 2 ? -h : h)});
   }
-  for (int i = 0; i < k; ++i) d.simplices.insert(d.simplices.end(), {0, Index(1 + i), Index(1 + (i + 1) % k)});
+  for (int i = 0; i < k; ++i)
+    d.simplices.insert(d.simplices.end(), {0, Index(1 + i), Index(1 + (i + 1) % k)});
   return SimplicialComplex::build(d);
 }
 
@@ -161,8 +164,9 @@ inline SimplicialComplex klein(double a, double b, int nu, int nv) {
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-      d.positions.insert(d.positions.end(), {(a + b * std::cos(v)) * std::cos(u), (a + b * std::cos(v)) * std::sin(u),
-                                             b * std::sin(v) * std::cos(u / 2), b * std::sin(v) * std::sin(u / 2)});
+      d.positions.insert(d.positions.end(),
+                         {(a + b * std::cos(v)) * std::cos(u), (a + b * std::cos(v)) * std::sin(u),
+                          b * std::sin(v) * std::cos(u / 2), b * std::sin(v) * std::sin(u / 2)});
     }
   auto id = [&](int i, int j) {
     if (i == nu) return Index(((nv - j % nv) % nv) * nu);

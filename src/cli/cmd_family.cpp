@@ -32,20 +32,26 @@ std::function<int()> family_setup(CLI::App& sub) {
   sub.add_option("--spread", fam->spread, "fan: total angle in degrees (360 = evenly all round)");
   sub.add_option("--parallel", fam->parallel, "COUNT parallel geodesics, side by side");
   sub.add_option("--spacing", fam->spacing, "parallel: geodesic distance between neighbours");
-  sub.add_option("--threads", fam->threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
-  sub.add_flag("--stats", fam->stats, "print crossings, ns/crossing, seconds, threads and the workers' summed CPU time to stderr");
+  sub.add_option("--threads", fam->threads, "worker threads (0 = all cores)")
+      ->check(CLI::Range(0, 1024));
+  sub.add_flag(
+      "--stats", fam->stats,
+      "print crossings, ns/crossing, seconds, threads and the workers' summed CPU time to stderr");
   return [args, fam]() -> int {
     using namespace sw;
-    if (fam->fan.has_value() == fam->parallel.has_value()) throw ArgumentError("family: give exactly one of --fan COUNT or --parallel COUNT");
+    if (fam->fan.has_value() == fam->parallel.has_value())
+      throw ArgumentError("family: give exactly one of --fan COUNT or --parallel COUNT");
     walk::FamilyOptions fo;
     if (fam->fan) {
-      if (*fam->fan < 1 || *fam->fan > 1000000) throw ArgumentError("--fan COUNT must be in 1..1000000");
+      if (*fam->fan < 1 || *fam->fan > 1000000)
+        throw ArgumentError("--fan COUNT must be in 1..1000000");
       if (!std::isfinite(fam->spread)) throw ArgumentError("--spread must be finite");
       fo.kind = walk::FamilyOptions::Kind::fan;
       fo.count = *fam->fan;
       fo.spread_deg = fam->spread;
     } else {
-      if (*fam->parallel < 1 || *fam->parallel > 1000000) throw ArgumentError("--parallel COUNT must be in 1..1000000");
+      if (*fam->parallel < 1 || *fam->parallel > 1000000)
+        throw ArgumentError("--parallel COUNT must be in 1..1000000");
       if (!fam->spacing || !(*fam->spacing > 0) || !std::isfinite(*fam->spacing))
         throw ArgumentError("--parallel needs --spacing D > 0");
       fo.kind = walk::FamilyOptions::Kind::parallel;
@@ -53,12 +59,14 @@ std::function<int()> family_setup(CLI::App& sub) {
       fo.spacing = *fam->spacing;
     }
     fo.threads = fam->threads;
-    if (!args->output.empty() && args->output != "-" && !args->force && std::filesystem::exists(args->output))
+    if (!args->output.empty() && args->output != "-" && !args->force &&
+        std::filesystem::exists(args->output))
       throw IoError(args->output + ": file exists (use --force to overwrite)");
     const SimplicialComplex mesh = cli::open_trace_mesh(*args);
     if (mesh.simplex_dimension() != 2)
-      throw ArgumentError(fmt::format("family: {} is not a surface (simplex dimension {}); families walk triangle meshes",
-                                      args->mesh, mesh.simplex_dimension()));
+      throw ArgumentError(fmt::format(
+          "family: {} is not a surface (simplex dimension {}); families walk triangle meshes",
+          args->mesh, mesh.simplex_dimension()));
     const walk::WalkMesh wm(mesh);
     walk::SurfacePoint at;
     Vec2 dir;
@@ -82,13 +90,15 @@ std::function<int()> family_setup(CLI::App& sub) {
       cli::write_surface_traces(*args, rs);
     }
     if (fam->stats)
-      std::fprintf(stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
-                   fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds, fr.threads,
-                   fr.cpu_seconds);
+      std::fprintf(stderr,
+                   "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
+                   fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0,
+                   fr.seconds, fr.threads, fr.cpu_seconds);
     return 0;
   };
 }
 
 }  // namespace
 
-SW_COMMAND("family", "Trace a fan or a parallel family of geodesics on a surface (in parallel)", 31, family_setup);
+SW_COMMAND("family", "Trace a fan or a parallel family of geodesics on a surface (in parallel)", 31,
+           family_setup);

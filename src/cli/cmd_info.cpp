@@ -22,7 +22,9 @@ struct InfoArgs {
   double weld = -1;  // > 0: explicit weld distance
 };
 
-std::vector<double> to_std(const sw::Vec& v) { return {v.data(), v.data() + v.size()}; }
+std::vector<double> to_std(const sw::Vec& v) {
+  return {v.data(), v.data() + v.size()};
+}
 
 nlohmann::json to_json(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
   nlohmann::json j;
@@ -66,27 +68,32 @@ std::string vec_str(const sw::Vec& v) {
 void print_text(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
   static const char* kind[] = {"", "curve", "surface", "3-manifold"};
   fmt::print("{}\n", c.name());
-  fmt::print("  {} ({}-simplices) in R^{}\n", kind[t.simplex_dimension], t.simplex_dimension, t.dimension);
-  fmt::print("  vertices     {}{}\n", t.vertices,
-             t.isolated_vertices ? fmt::format(" (+{} isolated, ignored)", t.isolated_vertices) : "");
+  fmt::print("  {} ({}-simplices) in R^{}\n", kind[t.simplex_dimension], t.simplex_dimension,
+             t.dimension);
+  fmt::print(
+      "  vertices     {}{}\n", t.vertices,
+      t.isolated_vertices ? fmt::format(" (+{} isolated, ignored)", t.isolated_vertices) : "");
   fmt::print("  edges        {}\n", t.edges);
   if (t.simplex_dimension >= 2) fmt::print("  triangles    {}\n", t.faces);
   if (t.simplex_dimension == 3) fmt::print("  tetrahedra   {}\n", t.tetrahedra);
   fmt::print("  Euler characteristic  {}\n", t.euler_characteristic);
   fmt::print("  components            {}\n", t.components);
-  fmt::print("  boundary              {} facets in {} components\n", t.boundary_facets, t.boundary_components);
+  fmt::print("  boundary              {} facets in {} components\n", t.boundary_facets,
+             t.boundary_components);
   fmt::print("  orientable            {}\n", t.orientable ? "yes" : "no");
   fmt::print("  manifold              {}\n",
              t.manifold ? std::string("yes")
                         : fmt::format("no ({} non-manifold facets, {} pinched vertices)",
                                       t.nonmanifold_facets, t.nonmanifold_vertices));
   if (t.genus)
-    fmt::print("  {}  {}\n", t.orientable ? "genus               " : "demigenus (crosscaps)", *t.genus);
+    fmt::print("  {}  {}\n", t.orientable ? "genus               " : "demigenus (crosscaps)",
+               *t.genus);
   if (t.simplex_dimension == 2)
-    fmt::print("  total angle deficit   {:.12g}  (Gauss–Bonnet 2πχ = {:.12g}, difference {:.2e}{})\n",
-               t.total_angle_deficit, t.gauss_bonnet_expected,
-               std::abs(t.total_angle_deficit - t.gauss_bonnet_expected),
-               t.manifold ? "" : "; not expected to hold on a non-manifold mesh");
+    fmt::print(
+        "  total angle deficit   {:.12g}  (Gauss–Bonnet 2πχ = {:.12g}, difference {:.2e}{})\n",
+        t.total_angle_deficit, t.gauss_bonnet_expected,
+        std::abs(t.total_angle_deficit - t.gauss_bonnet_expected),
+        t.manifold ? "" : "; not expected to hold on a non-manifold mesh");
   fmt::print("  bounding box          {} .. {}\n", vec_str(t.bbox_min), vec_str(t.bbox_max));
   fmt::print("  mean edge length      {:.6g}\n", t.mean_edge_length);
   if (c.num_welded_vertices() || c.num_collapsed_simplices())
@@ -96,14 +103,19 @@ void print_text(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
 
 }  // namespace
 
-SW_COMMAND("info", "Describe a mesh: counts, Euler characteristic, boundary, orientability, Gauss–Bonnet", 10,
-           [](CLI::App& sub) {
+SW_COMMAND("info",
+           "Describe a mesh: counts, Euler characteristic, boundary, orientability, Gauss–Bonnet",
+           10, [](CLI::App& sub) {
              auto a = std::make_shared<InfoArgs>();
-             sub.add_option("mesh", a->mesh, "file or built-in shape (NAME or NAME:key=value,...)")->required();
+             sub.add_option("mesh", a->mesh, "file or built-in shape (NAME or NAME:key=value,...)")
+                 ->required();
              sub.add_flag("--json", a->json, "print JSON (keys documented in the README)");
-             sub.add_flag("--homogeneous", a->homogeneous, "4OFF: read the 4th coordinate as a homogeneous divisor");
-             sub.add_flag("--weld", a->weld_flag, "merge coincident vertices (within 1e-9 × bbox diagonal)");
-             sub.add_option("--weld-tolerance", a->weld, "merge vertices closer than this distance (implies --weld)")
+             sub.add_flag("--homogeneous", a->homogeneous,
+                          "4OFF: read the 4th coordinate as a homogeneous divisor");
+             sub.add_flag("--weld", a->weld_flag,
+                          "merge coincident vertices (within 1e-9 × bbox diagonal)");
+             sub.add_option("--weld-tolerance", a->weld,
+                            "merge vertices closer than this distance (implies --weld)")
                  ->check(CLI::PositiveNumber);
              return [a, &sub]() -> int {
                sw::OpenOptions opt;

@@ -23,7 +23,8 @@ nlohmann::json shapes_json() {
     j["euler_characteristic"] = s.expected_euler;
     j["orientable"] = s.orientable;
     nlohmann::json params = nlohmann::json::array();
-    for (const auto& p : s.params) params.push_back({{"name", p.name}, {"default", p.default_value}, {"doc", p.doc}});
+    for (const auto& p : s.params)
+      params.push_back({{"name", p.name}, {"default", p.default_value}, {"doc", p.doc}});
     j["params"] = params;
     all.push_back(j);
   }
@@ -51,28 +52,33 @@ void print_wrapped(const std::string& text, const std::string& indent, size_t wi
 
 void print_text() {
   static const char* kKind[] = {"", "curve", "surface", "3-manifold"};
-  fmt::print("Built-in shapes: use NAME or NAME:key=value,... wherever a mesh file is accepted\n"
-             "(a file of that name wins). Every shape takes res=; chi and orientability are at\n"
-             "the defaults.\n");
+  fmt::print(
+      "Built-in shapes: use NAME or NAME:key=value,... wherever a mesh file is accepted\n"
+      "(a file of that name wins). Every shape takes res=; chi and orientability are at\n"
+      "the defaults.\n");
   for (const auto& s : sw::shapes::list_shapes()) {
-    fmt::print("\n{}  ({} in R^{}, {}, chi={}, {})\n", s.name, kKind[s.K], s.N, s.closed ? "closed" : "with boundary",
-               s.expected_euler, s.orientable ? "orientable" : "non-orientable");
+    fmt::print("\n{}  ({} in R^{}, {}, chi={}, {})\n", s.name, kKind[s.K], s.N,
+               s.closed ? "closed" : "with boundary", s.expected_euler,
+               s.orientable ? "orientable" : "non-orientable");
     print_wrapped(s.description, "    ", 96);
-    for (const auto& p : s.params) fmt::print("    {:<8} = {:<10} {}\n", p.name, p.default_value, p.doc);
+    for (const auto& p : s.params)
+      fmt::print("    {:<8} = {:<10} {}\n", p.name, p.default_value, p.doc);
   }
 }
 
-SW_COMMAND("shapes", "List the built-in shapes with their parameters and defaults", 30, [](CLI::App& sub) {
-  auto json = std::make_shared<bool>(false);
-  sub.add_flag("--json", *json, "print a JSON array (name, description, dimension, simplex_dimension, "
-                                "closed, euler_characteristic, orientable, params[name, default, doc])");
-  return [json]() -> int {
-    if (*json)
-      std::cout << shapes_json().dump(2) << "\n";
-    else
-      print_text();
-    return 0;
-  };
-});
+SW_COMMAND("shapes", "List the built-in shapes with their parameters and defaults", 30,
+           [](CLI::App& sub) {
+             auto json = std::make_shared<bool>(false);
+             sub.add_flag("--json", *json,
+                          "print a JSON array (name, description, dimension, simplex_dimension, "
+                          "closed, euler_characteristic, orientable, params[name, default, doc])");
+             return [json]() -> int {
+               if (*json)
+                 std::cout << shapes_json().dump(2) << "\n";
+               else
+                 print_text();
+               return 0;
+             };
+           });
 
 }  // namespace

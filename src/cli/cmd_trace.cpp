@@ -10,38 +10,48 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 namespace sw::cli {
 
 void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a) {
-  sub.add_option("MESH", a->mesh, "mesh file or built-in shape spec (e.g. torus:R=1,r=0.4)")->required();
-  sub.add_option("--start", a->start,
-                 "start: F:b0,b1,b2 (surface: triangle F, barycentrics, renormalised), SEG:t (curve), "
-                 "T:b0,b1,b2,b3 (3-manifold)");
-  sub.add_option("--start-point", a->start_point, "start at the mesh point nearest to x1,...,xN")->delimiter(',');
+  sub.add_option("MESH", a->mesh, "mesh file or built-in shape spec (e.g. torus:R=1,r=0.4)")
+      ->required();
+  sub.add_option(
+      "--start", a->start,
+      "start: F:b0,b1,b2 (surface: triangle F, barycentrics, renormalised), SEG:t (curve), "
+      "T:b0,b1,b2,b3 (3-manifold)");
+  sub.add_option("--start-point", a->start_point, "start at the mesh point nearest to x1,...,xN")
+      ->delimiter(',');
   sub.add_option("--direction", a->direction,
-                 "ambient direction v1,...,vN, projected onto the start simplex")->delimiter(',');
-  sub.add_option("--angle", a->angle_deg,
-                 "direction in degrees, in the start triangle from its first towards its second vertex, "
-                 "turning towards the third");
+                 "ambient direction v1,...,vN, projected onto the start simplex")
+      ->delimiter(',');
+  sub.add_option(
+      "--angle", a->angle_deg,
+      "direction in degrees, in the start triangle from its first towards its second vertex, "
+      "turning towards the third");
   sub.add_option("--length", a->length, "arc length to walk")->required();
-  sub.add_option("--mode", a->mode, "facet | smooth (view frame follows the facet or the interpolated tangent plane)")
+  sub.add_option("--mode", a->mode,
+                 "facet | smooth (view frame follows the facet or the interpolated tangent plane)")
       ->check(CLI::IsMember({"facet", "smooth"}));
-  sub.add_option("--strategy", a->strategy, "N-D frame alternative of the paper's Section 3: 1, 2 or 3")
+  sub.add_option("--strategy", a->strategy,
+                 "N-D frame alternative of the paper's Section 3: 1, 2 or 3")
       ->check(CLI::Range(1, 3));
-  sub.add_option("--boundary", a->boundary, "stop | reflect at boundary edges")->check(CLI::IsMember({"stop", "reflect"}));
+  sub.add_option("--boundary", a->boundary, "stop | reflect at boundary edges")
+      ->check(CLI::IsMember({"stop", "reflect"}));
   sub.add_flag("--frames", a->frames, "also output the view frame after every crossing");
-  sub.add_option("--format", a->format, "json | csv | obj | vect")->check(CLI::IsMember({"json", "csv", "obj", "vect"}));
+  sub.add_option("--format", a->format, "json | csv | obj | vect")
+      ->check(CLI::IsMember({"json", "csv", "obj", "vect"}));
   sub.add_option("-o,--output", a->output, "output file (default: standard output)");
   sub.add_flag("--force", a->force, "overwrite an existing output file");
   sub.add_flag("--homogeneous", a->homogeneous, "read 4OFF coordinates as homogeneous");
   sub.add_flag("--weld", a->weld, "merge coincident vertices when reading");
   sub.add_option("--curve-mode", a->curve_mode, "curves: 2d-tangent | 3d-2d | 3d-3d | screen-2d")
       ->check(CLI::IsMember({"2d-tangent", "3d-2d", "3d-3d", "screen-2d"}));
-  sub.add_option("--nd-choice", a->nd_choice, "curves: N-D alternative 1, 2 or 3")->check(CLI::Range(1, 3));
+  sub.add_option("--nd-choice", a->nd_choice, "curves: N-D alternative 1, 2 or 3")
+      ->check(CLI::Range(1, 3));
   sub.add_flag("--frenet", a->frenet, "curves: orient by the Frenet frame");
 }
 
@@ -55,33 +65,43 @@ SimplicialComplex open_trace_mesh(const TraceArgs& args) {
 void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk::SurfacePoint& at,
                            Vec2& direction) {
   const int n = wm.dimension();
-  if (!args.start.empty() && !args.start_point.empty()) throw ArgumentError("give either --start or --start-point, not both");
+  if (!args.start.empty() && !args.start_point.empty())
+    throw ArgumentError("give either --start or --start-point, not both");
   if (!args.start.empty()) {
     std::vector<double> b;
-    const Index f = parse_start_spec(args.start, wm.num_faces(), "F:b0,b1,b2 (triangle number, barycentrics)",
-                                     "triangle", "barycentric", b);
-    if (b.size() != 3) throw ArgumentError(fmt::format("--start: a triangle needs 3 barycentrics, got {}", b.size()));
+    const Index f =
+        parse_start_spec(args.start, wm.num_faces(), "F:b0,b1,b2 (triangle number, barycentrics)",
+                         "triangle", "barycentric", b);
+    if (b.size() != 3)
+      throw ArgumentError(
+          fmt::format("--start: a triangle needs 3 barycentrics, got {}", b.size()));
     for (double x : b)
       if (x < 0) throw ArgumentError("--start: barycentrics must be >= 0");
     at.face = f;
     at.bary = walk::normalized_bary(Vec3(b[0], b[1], b[2]));
   } else if (!args.start_point.empty()) {
     if (int(args.start_point.size()) != n)
-      throw ArgumentError(fmt::format("--start-point has {} coordinates, the mesh lives in R^{}", args.start_point.size(), n));
+      throw ArgumentError(fmt::format("--start-point has {} coordinates, the mesh lives in R^{}",
+                                      args.start_point.size(), n));
     at = walk::nearest_point(wm, Eigen::Map<const Vec>(args.start_point.data(), n));
   } else {
     throw ArgumentError("give a start: --start F:b0,b1,b2 or --start-point x1,...,xN");
   }
-  if (wm.degenerate(at.face)) throw ArgumentError(fmt::format("--start: triangle {} is degenerate (zero area)", at.face));
-  if (!args.direction.empty() && args.angle_deg) throw ArgumentError("give either --direction or --angle, not both");
+  if (wm.degenerate(at.face))
+    throw ArgumentError(fmt::format("--start: triangle {} is degenerate (zero area)", at.face));
+  if (!args.direction.empty() && args.angle_deg)
+    throw ArgumentError("give either --direction or --angle, not both");
   if (!args.direction.empty()) {
     if (int(args.direction.size()) != n)
-      throw ArgumentError(fmt::format("--direction has {} components, the mesh lives in R^{}", args.direction.size(), n));
+      throw ArgumentError(fmt::format("--direction has {} components, the mesh lives in R^{}",
+                                      args.direction.size(), n));
     const Vec v = Eigen::Map<const Vec>(args.direction.data(), n);
-    if (!v.allFinite() || v.norm() == 0) throw ArgumentError("--direction must be a finite nonzero vector");
+    if (!v.allFinite() || v.norm() == 0)
+      throw ArgumentError("--direction must be a finite nonzero vector");
     direction = wm.project(at.face, v);
     if (direction.norm() <= 1e-12 * v.norm())
-      throw ArgumentError(fmt::format("--direction is perpendicular to start triangle {}: no component in its plane", at.face));
+      throw ArgumentError(fmt::format(
+          "--direction is perpendicular to start triangle {}: no component in its plane", at.face));
     direction.normalize();
   } else if (args.angle_deg) {
     if (!std::isfinite(*args.angle_deg)) throw ArgumentError("--angle must be finite");
@@ -93,11 +113,13 @@ void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk
 
 walk::TraceOptions surface_trace_options(const TraceArgs& args) {
   walk::TraceOptions o;
-  if (!std::isfinite(args.length) || args.length < 0) throw ArgumentError("--length must be finite and >= 0 on a surface");
+  if (!std::isfinite(args.length) || args.length < 0)
+    throw ArgumentError("--length must be finite and >= 0 on a surface");
   o.length = args.length;
   o.mode = args.mode == "smooth" ? walk::FrameMode::smooth : walk::FrameMode::facet;
   o.strategy = static_cast<walk::NdStrategy>(args.strategy);
-  o.walk.boundary = args.boundary == "reflect" ? walk::BoundaryPolicy::reflect : walk::BoundaryPolicy::stop;
+  o.walk.boundary =
+      args.boundary == "reflect" ? walk::BoundaryPolicy::reflect : walk::BoundaryPolicy::stop;
   o.record_frames = args.frames;
   // Only JSON holds the view frame; without it a recorded path keeps the engine's fast loop
   // (the frame tracker needs every crossing: about 0.5 µs each on the 1M torus).
@@ -131,18 +153,24 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
 
 }  // namespace sw::cli
 
-SW_COMMAND("trace", "Walk one straightest geodesic on a curve, surface or 3-manifold", 30, [](CLI::App& sub) {
-  auto args = std::make_shared<sw::cli::TraceArgs>();
-  sw::cli::add_trace_flags(sub, args);
-  return [args]() -> int {
-    if (!args->output.empty() && args->output != "-" && !args->force && std::filesystem::exists(args->output))
-      throw sw::IoError(args->output + ": file exists (use --force to overwrite)");
-    const sw::SimplicialComplex mesh = sw::cli::open_trace_mesh(*args);
-    switch (mesh.simplex_dimension()) {
-      case 1: return sw::cli::trace_curve_command(*args, mesh);
-      case 2: return sw::cli::trace_surface(*args, mesh);
-      case 3: return sw::cli::trace_volume_command(*args, mesh);
-      default: throw sw::ArgumentError("trace: unsupported simplex dimension");
-    }
-  };
-});
+SW_COMMAND("trace", "Walk one straightest geodesic on a curve, surface or 3-manifold", 30,
+           [](CLI::App& sub) {
+             auto args = std::make_shared<sw::cli::TraceArgs>();
+             sw::cli::add_trace_flags(sub, args);
+             return [args]() -> int {
+               if (!args->output.empty() && args->output != "-" && !args->force &&
+                   std::filesystem::exists(args->output))
+                 throw sw::IoError(args->output + ": file exists (use --force to overwrite)");
+               const sw::SimplicialComplex mesh = sw::cli::open_trace_mesh(*args);
+               switch (mesh.simplex_dimension()) {
+                 case 1:
+                   return sw::cli::trace_curve_command(*args, mesh);
+                 case 2:
+                   return sw::cli::trace_surface(*args, mesh);
+                 case 3:
+                   return sw::cli::trace_volume_command(*args, mesh);
+                 default:
+                   throw sw::ArgumentError("trace: unsupported simplex dimension");
+               }
+             };
+           });

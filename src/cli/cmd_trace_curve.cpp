@@ -38,8 +38,9 @@ Index parse_start_spec(const std::string& spec, Index count, const std::string& 
     throw ArgumentError("--start: expected " + syntax + ", got '" + spec + "'");
   const double s = parse_start_number(spec.substr(0, colon), "--start " + noun);
   if (s != std::floor(s) || s < 0 || s >= count)
-    throw ArgumentError("--start: " + noun + " " + spec.substr(0, colon) + " out of range (the mesh has " +
-                        std::to_string(count) + " " + noun + "s, numbered from 0)");
+    throw ArgumentError("--start: " + noun + " " + spec.substr(0, colon) +
+                        " out of range (the mesh has " + std::to_string(count) + " " + noun +
+                        "s, numbered from 0)");
   numbers.clear();
   const std::string rest = spec.substr(colon + 1);
   size_t pos = 0;
@@ -83,8 +84,9 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     throw ArgumentError("give either --start or --start-point, not both");
   if (!args.start.empty()) {
     std::vector<double> nums;
-    st.segment = parse_start_spec(args.start, mesh.num_simplices(), "SEG:t (segment, parameter in [0,1])",
-                                  "segment", "parameter", nums);
+    st.segment =
+        parse_start_spec(args.start, mesh.num_simplices(), "SEG:t (segment, parameter in [0,1])",
+                         "segment", "parameter", nums);
     if (nums.size() != 1)
       throw ArgumentError("--start: a curve start is SEG:t with one parameter, got " +
                           std::to_string(nums.size()) + " numbers");
@@ -134,7 +136,8 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     walk::put_path_and_frames(j, r.path, r.path_segments, &r.frame.rotation, r.frames);
     walk::write_json_output(args.output, j, args.force);
   } else {
-    walk::write_paths_output(args.output, args.format, {{n, &r.path, &r.path_segments, r.end_segment}}, args.force);
+    walk::write_paths_output(args.output, args.format,
+                             {{n, &r.path, &r.path_segments, r.end_segment}}, args.force);
   }
   return 0;
 }

@@ -14,22 +14,24 @@ namespace sw::cli {
 using walk::mat_json;
 using walk::vec_json;
 
-
 int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   const int n = mesh.ambient_dimension();
   if (args.angle_deg) throw ArgumentError("--angle is for surfaces; give --direction v1,...,vN");
   if (!std::isfinite(args.length) || args.length < 0)
-    throw ArgumentError("--length must be finite and >= 0 on a 3-manifold (reverse --direction to go back)");
+    throw ArgumentError(
+        "--length must be finite and >= 0 on a 3-manifold (reverse --direction to go back)");
   const walk::VolumeWalker w(mesh);
   walk::VolumeStart st;
   if (!args.start.empty() && !args.start_point.empty())
     throw ArgumentError("give either --start or --start-point, not both");
   if (!args.start.empty()) {
     std::vector<double> b;
-    st.tet = parse_start_spec(args.start, mesh.num_simplices(), "T:b0,b1,b2,b3 (tetrahedron, barycentrics)",
-                              "tetrahedron", "barycentric", b);
+    st.tet = parse_start_spec(args.start, mesh.num_simplices(),
+                              "T:b0,b1,b2,b3 (tetrahedron, barycentrics)", "tetrahedron",
+                              "barycentric", b);
     if (b.size() != 4)
-      throw ArgumentError("--start: a tetrahedron needs 4 barycentrics, got " + std::to_string(b.size()));
+      throw ArgumentError("--start: a tetrahedron needs 4 barycentrics, got " +
+                          std::to_string(b.size()));
     st.barycentric = Vec4(b[0], b[1], b[2], b[3]);
   } else if (!args.start_point.empty()) {
     if (int(args.start_point.size()) != n)
@@ -85,7 +87,8 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     walk::put_path_and_frames(j, r.path, r.path_tets, &r.frame.rotation, r.frames);
     walk::write_json_output(args.output, j, args.force);
   } else {
-    walk::write_paths_output(args.output, args.format, {{n, &r.path, &r.path_tets, r.end_tet}}, args.force);
+    walk::write_paths_output(args.output, args.format, {{n, &r.path, &r.path_tets, r.end_tet}},
+                             args.force);
   }
   return 0;
 }

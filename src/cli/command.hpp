@@ -35,5 +35,7 @@ struct Registrar {
 #define SW_CONCAT(a, b) SW_CONCAT2(a, b)
 /// Register a subcommand: SW_COMMAND("info", "Describe a mesh", 10, [](CLI::App& a) {...})
 /// Variadic so that commas inside the setup lambda (capture lists like [a, &sub]) are fine.
-#define SW_COMMAND(name, desc, order, ...) \
-  static ::sw::cli::Registrar SW_CONCAT(sw_cmd_, __LINE__){name, desc, order, __VA_ARGS__}
+#define SW_COMMAND(name, desc, order, ...)                   \
+  static ::sw::cli::Registrar SW_CONCAT(sw_cmd_, __LINE__) { \
+    name, desc, order, __VA_ARGS__                           \
+  }

@@ -16,8 +16,9 @@ std::vector<CommandSpec>& registry() {
 }  // namespace sw::cli
 
 int main(int argc, char** argv) {
-  CLI::App app{"spacewalk: walk curves, surfaces and 3-manifolds in R^3, R^4 and beyond\n"
-               "(Hanson & Ma, \"Space Walking\")."};
+  CLI::App app{
+      "spacewalk: walk curves, surfaces and 3-manifolds in R^3, R^4 and beyond\n"
+      "(Hanson & Ma, \"Space Walking\")."};
   app.set_version_flag("--version", std::string("spacewalk ") + sw::kVersion);
   app.require_subcommand(1);
   auto& reg = sw::cli::registry();

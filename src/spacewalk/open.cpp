@@ -10,8 +10,7 @@ namespace sw {
 MeshData open_mesh_data(const std::string& spec, const io::ReadOptions& read) {
   std::error_code ec;
   if (std::filesystem::is_regular_file(spec, ec)) return io::read_mesh(spec, read);
-  if (std::filesystem::exists(spec, ec))
-    throw ArgumentError(spec + ": not a regular file");
+  if (std::filesystem::exists(spec, ec)) throw ArgumentError(spec + ": not a regular file");
   if (shapes::is_shape_spec(spec)) return shapes::make_shape(spec);
   throw ArgumentError(spec + ": no such file, and not a built-in shape (see `spacewalk shapes`)");
 }

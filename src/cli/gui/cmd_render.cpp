@@ -22,65 +22,71 @@ struct RenderArgs {
   sw::cli::RenderFlags flags;
 };
 
-SW_COMMAND("render", "Render a mesh (and paths) to a PNG without a display (EGL)", 60, ([](CLI::App& a) {
-  auto o = std::make_shared<RenderArgs>();
-  a.add_option("mesh", o->mesh, "mesh file or built-in shape spec (e.g. torus, spun-trefoil)")->required();
-  a.add_option("--paths", o->paths, "geodesics to draw: JSON of `spacewalk trace` or `family`");
-  a.add_option("--frame", o->frame,
-               "view frame JSON: {rotation, origin, face} or a trace JSON (its final frame); "
-               "default: the identity frame centred on the object");
-  a.add_option("--face", o->face, "simplex to highlight (default: the frame file's face)");
-  a.add_option("-o,--output", o->out, "output PNG")->required();
-  a.add_flag("-f,--force", o->force, "overwrite OUT.png if it exists");
-  a.add_flag("--weld", o->weld, "weld coincident vertices when loading");
-  a.add_flag("--keep-side", o->keep_side, "R^3: keep the frame's gaze sign (default: look from outside)");
-  a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
-  o->flags.add(a);
-  return [o]() -> int {
-    int w = 0, h = 0;
-    sw::render::parse_size(o->flags.size, w, h);
-    std::error_code ec;
-    if (!o->force && std::filesystem::exists(o->out, ec))
-      throw sw::IoError(fmt::format("{}: exists (use --force to overwrite)", o->out));
-    sw::OpenOptions oo;
-    oo.build.weld = o->weld;
-    sw::SimplicialComplex mesh = sw::open_mesh(o->mesh, oo);
-    auto ctx = sw::render::make_headless_context();
-    sw::render::Renderer r;
-    r.set_mesh(mesh);
-    sw::render::SceneState s;
-    sw::render::DrawOptions d = o->flags.draw();
-    if (!o->frame.empty()) {
-      s.frame = sw::render::read_frame_json(o->frame, s.face);
-      if (s.frame.dimension() != mesh.ambient_dimension())
-        throw sw::ArgumentError(fmt::format("{}: frame is {}x{} but the mesh lives in R^{}", o->frame,
-                                            s.frame.dimension(), s.frame.dimension(), mesh.ambient_dimension()));
-    } else {
-      s.frame = sw::ViewFrame::identity(mesh.ambient_dimension());
-      s.frame.origin = r.center();
-      d.marker = false;  // no walker: the centre of the object is not an interest point
-      d.near_radius = 0;  // and a 3-manifold is shown whole
-    }
-    // A walker's frame may have its gaze pointing out of the object (the sign of a facet
-    // normal is arbitrary); in R^3 look from outside, as the viewer does, unless asked not to.
-    if (!o->frame.empty() && !o->keep_side && s.frame.dimension() == 3 &&
-        s.frame.rotation.row(2).dot(r.center() - s.frame.origin) < 0) {
-      s.frame.rotation.row(1) *= -1;
-      s.frame.rotation.row(2) *= -1;
-    }
-    if (o->face >= 0) s.face = o->face;
-    if (!o->paths.empty()) {
-      auto paths = sw::render::read_paths_json(o->paths);
-      if (!paths.empty() && paths.front().dimension != mesh.ambient_dimension())
-        throw sw::ArgumentError(fmt::format("{}: paths are in R^{} but the mesh lives in R^{}", o->paths,
-                                            paths.front().dimension, mesh.ambient_dimension()));
-      r.set_paths(paths);
-    }
-    sw::render::Image img = r.render_image(s, o->flags.view(), d, w, h);
-    sw::render::write_png(o->out, img, o->force);
-    if (!o->quiet) std::printf("wrote %s (%dx%d, %s)\n", o->out.c_str(), w, h, ctx->description().c_str());
-    return 0;
-  };
-}));
+SW_COMMAND(
+    "render", "Render a mesh (and paths) to a PNG without a display (EGL)", 60, ([](CLI::App& a) {
+      auto o = std::make_shared<RenderArgs>();
+      a.add_option("mesh", o->mesh, "mesh file or built-in shape spec (e.g. torus, spun-trefoil)")
+          ->required();
+      a.add_option("--paths", o->paths, "geodesics to draw: JSON of `spacewalk trace` or `family`");
+      a.add_option("--frame", o->frame,
+                   "view frame JSON: {rotation, origin, face} or a trace JSON (its final frame); "
+                   "default: the identity frame centred on the object");
+      a.add_option("--face", o->face, "simplex to highlight (default: the frame file's face)");
+      a.add_option("-o,--output", o->out, "output PNG")->required();
+      a.add_flag("-f,--force", o->force, "overwrite OUT.png if it exists");
+      a.add_flag("--weld", o->weld, "weld coincident vertices when loading");
+      a.add_flag("--keep-side", o->keep_side,
+                 "R^3: keep the frame's gaze sign (default: look from outside)");
+      a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
+      o->flags.add(a);
+      return [o]() -> int {
+        int w = 0, h = 0;
+        sw::render::parse_size(o->flags.size, w, h);
+        std::error_code ec;
+        if (!o->force && std::filesystem::exists(o->out, ec))
+          throw sw::IoError(fmt::format("{}: exists (use --force to overwrite)", o->out));
+        sw::OpenOptions oo;
+        oo.build.weld = o->weld;
+        sw::SimplicialComplex mesh = sw::open_mesh(o->mesh, oo);
+        auto ctx = sw::render::make_headless_context();
+        sw::render::Renderer r;
+        r.set_mesh(mesh);
+        sw::render::SceneState s;
+        sw::render::DrawOptions d = o->flags.draw();
+        if (!o->frame.empty()) {
+          s.frame = sw::render::read_frame_json(o->frame, s.face);
+          if (s.frame.dimension() != mesh.ambient_dimension())
+            throw sw::ArgumentError(fmt::format("{}: frame is {}x{} but the mesh lives in R^{}",
+                                                o->frame, s.frame.dimension(), s.frame.dimension(),
+                                                mesh.ambient_dimension()));
+        } else {
+          s.frame = sw::ViewFrame::identity(mesh.ambient_dimension());
+          s.frame.origin = r.center();
+          d.marker = false;   // no walker: the centre of the object is not an interest point
+          d.near_radius = 0;  // and a 3-manifold is shown whole
+        }
+        // A walker's frame may have its gaze pointing out of the object (the sign of a facet
+        // normal is arbitrary); in R^3 look from outside, as the viewer does, unless asked not to.
+        if (!o->frame.empty() && !o->keep_side && s.frame.dimension() == 3 &&
+            s.frame.rotation.row(2).dot(r.center() - s.frame.origin) < 0) {
+          s.frame.rotation.row(1) *= -1;
+          s.frame.rotation.row(2) *= -1;
+        }
+        if (o->face >= 0) s.face = o->face;
+        if (!o->paths.empty()) {
+          auto paths = sw::render::read_paths_json(o->paths);
+          if (!paths.empty() && paths.front().dimension != mesh.ambient_dimension())
+            throw sw::ArgumentError(fmt::format("{}: paths are in R^{} but the mesh lives in R^{}",
+                                                o->paths, paths.front().dimension,
+                                                mesh.ambient_dimension()));
+          r.set_paths(paths);
+        }
+        sw::render::Image img = r.render_image(s, o->flags.view(), d, w, h);
+        sw::render::write_png(o->out, img, o->force);
+        if (!o->quiet)
+          std::printf("wrote %s (%dx%d, %s)\n", o->out.c_str(), w, h, ctx->description().c_str());
+        return 0;
+      };
+    }));
 
 }  // namespace

@@ -7,18 +7,25 @@
 
 namespace {
 
-SW_COMMAND("view", "Interactive viewer: walk a mesh with keyboard, mouse or gamepad (needs a display)", 5,
-           ([](CLI::App& a) {
-             auto o = std::make_shared<sw::app::ViewerOptions>();
-             a.add_option("mesh", o->mesh, "mesh file or built-in shape spec")->capture_default_str();
-             a.add_option("--script", o->script, "controller script to run first (see docs/user-guide.md)");
-             a.add_option("--screenshot", o->screenshot, "write this PNG after the last frame");
-             a.add_option("--exit-after", o->exit_after, "quit N frames after the script ends (tests)");
-             a.add_option("--shots", o->shot_dir, "folder for numbered screenshots and recordings")->capture_default_str();
-             a.add_option("--width", o->width, "window width")->check(CLI::Range(64, 16384))->capture_default_str();
-             a.add_option("--height", o->height, "window height")->check(CLI::Range(64, 16384))->capture_default_str();
-             a.add_flag("-f,--force", o->force, "let --screenshot overwrite an existing file");
-             return [o]() -> int { return sw::app::run_viewer(*o); };
-           }));
+SW_COMMAND(
+    "view", "Interactive viewer: walk a mesh with keyboard, mouse or gamepad (needs a display)", 5,
+    ([](CLI::App& a) {
+      auto o = std::make_shared<sw::app::ViewerOptions>();
+      a.add_option("mesh", o->mesh, "mesh file or built-in shape spec")->capture_default_str();
+      a.add_option("--script", o->script,
+                   "controller script to run first (see docs/user-guide.md)");
+      a.add_option("--screenshot", o->screenshot, "write this PNG after the last frame");
+      a.add_option("--exit-after", o->exit_after, "quit N frames after the script ends (tests)");
+      a.add_option("--shots", o->shot_dir, "folder for numbered screenshots and recordings")
+          ->capture_default_str();
+      a.add_option("--width", o->width, "window width")
+          ->check(CLI::Range(64, 16384))
+          ->capture_default_str();
+      a.add_option("--height", o->height, "window height")
+          ->check(CLI::Range(64, 16384))
+          ->capture_default_str();
+      a.add_flag("-f,--force", o->force, "let --screenshot overwrite an existing file");
+      return [o]() -> int { return sw::app::run_viewer(*o); };
+    }));
 
 }  // namespace

@@ -26,76 +26,96 @@ struct WalkArgs {
   int fps = 30;
 };
 
-SW_COMMAND("walk", "Run a controller script headless and write numbered PNG frames (and an MP4)", 62, ([](CLI::App& a) {
-  auto o = std::make_shared<WalkArgs>();
-  a.add_option("mesh", o->mesh, "mesh file or built-in shape spec")->required();
-  a.add_option("--script", o->script, "controller script (format: docs/user-guide.md)")->required();
-  a.add_option("-o,--output", o->out, "output folder (created if missing)")->required();
-  a.add_option("--size", o->size, "frame size WxH")->capture_default_str();
-  a.add_option("--fps", o->fps, "MP4 frame rate")->check(CLI::Range(1, 240))->capture_default_str();
-  a.add_flag("--no-mp4", o->no_mp4, "do not run ffmpeg");
-  a.add_flag("-f,--force", o->force, "overwrite existing frames in the folder");
-  a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
-  return [o]() -> int {
-    int w = 0, h = 0;
-    sw::render::parse_size(o->size, w, h);
-    auto script = sw::app::read_script(o->script);
-    std::error_code ec;
-    fs::create_directories(o->out, ec);
-    if (!fs::is_directory(o->out)) throw sw::IoError(fmt::format("{}: cannot create the folder", o->out));
-    if (!o->force && fs::exists(fs::path(o->out) / "frame-0000.png"))
-      throw sw::IoError(fmt::format("{}: already holds frames (use --force to overwrite)", o->out));
-    sw::app::Session session(o->mesh);
-    auto ctx = sw::render::make_headless_context();
-    sw::render::Renderer r;
-    r.set_mesh(session.mesh());
-    unsigned long tv = ~0ul, fv = ~0ul;
-    sw::render::Framebuffer fb(w, h, 4);
-    int frame_no = 0;
-    auto draw = [&]() -> sw::render::Image {
-      if (tv != session.trail_version()) r.set_trail(session.trail()), tv = session.trail_version();
-      if (fv != session.family_version()) r.set_paths(session.family_paths()), fv = session.family_version();
-      fb.bind();
-      r.draw(session.walking_scene(), session.walking_view(), session.walking_draw(), {0, 0, w, h}, w, h);
-      if (session.settings.inset && w > 300 && h > 200) {
-        const int iw = w * 3 / 10, ih = h * 3 / 10;
-        r.draw(session.global_scene(), session.global_view(), session.global_draw(), {w - iw - 8, 8, iw, ih}, w, h);
-      }
-      return fb.read();
-    };
-    auto frame_done = [&] {
-      session.update(1.0 / o->fps);
-      auto img = draw();
-      sw::render::write_png(fs::path(o->out) / fmt::format("frame-{:04d}.png", frame_no++), img, o->force);
-    };
-    auto shot = [&](const std::string& f) {
-      fs::path p = f.empty() ? sw::render::next_numbered_path(o->out, "shot") : fs::path(f);
-      sw::render::write_png(p, draw(), o->force);
-    };
-    for (auto& c : script) session.run(c, o->script, shot, frame_done);
-    // Let a running transition finish on screen.
-    for (int i = 0; session.animating() && i < 10 * o->fps; ++i) frame_done();
-    if (!o->quiet) std::printf("wrote %d frames to %s (%s)\n", frame_no, o->out.c_str(), ctx->description().c_str());
-    const bool quotable = o->out.find('\'') == std::string::npos;
-    if (!quotable && !o->no_mp4) std::fprintf(stderr, "spacewalk walk: folder name has a quote; no MP4\n");
-    if (quotable && !o->no_mp4 && frame_no > 0 && std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-      fs::path mp4 = fs::path(o->out) / "walk.mp4";
-      if (fs::exists(mp4) && !o->force) {
-        std::fprintf(stderr, "spacewalk walk: %s exists; not overwritten (use --force)\n", mp4.c_str());
-      } else {
-        const std::string cmd = fmt::format(
-            "ffmpeg -loglevel error -y -framerate {} -i '{}/frame-%04d.png' -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
-            "-pix_fmt yuv420p '{}' </dev/null",
-            o->fps, o->out, mp4.string());
-        if (std::system(cmd.c_str()) == 0) {
-          if (!o->quiet) std::printf("wrote %s\n", mp4.c_str());
-        } else {
-          std::fprintf(stderr, "spacewalk walk: ffmpeg failed; the PNG frames are complete\n");
-        }
-      }
-    }
-    return 0;
-  };
-}));
+SW_COMMAND("walk", "Run a controller script headless and write numbered PNG frames (and an MP4)",
+           62, ([](CLI::App& a) {
+             auto o = std::make_shared<WalkArgs>();
+             a.add_option("mesh", o->mesh, "mesh file or built-in shape spec")->required();
+             a.add_option("--script", o->script, "controller script (format: docs/user-guide.md)")
+                 ->required();
+             a.add_option("-o,--output", o->out, "output folder (created if missing)")->required();
+             a.add_option("--size", o->size, "frame size WxH")->capture_default_str();
+             a.add_option("--fps", o->fps, "MP4 frame rate")
+                 ->check(CLI::Range(1, 240))
+                 ->capture_default_str();
+             a.add_flag("--no-mp4", o->no_mp4, "do not run ffmpeg");
+             a.add_flag("-f,--force", o->force, "overwrite existing frames in the folder");
+             a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
+             return [o]() -> int {
+               int w = 0, h = 0;
+               sw::render::parse_size(o->size, w, h);
+               auto script = sw::app::read_script(o->script);
+               std::error_code ec;
+               fs::create_directories(o->out, ec);
+               if (!fs::is_directory(o->out))
+                 throw sw::IoError(fmt::format("{}: cannot create the folder", o->out));
+               if (!o->force && fs::exists(fs::path(o->out) / "frame-0000.png"))
+                 throw sw::IoError(
+                     fmt::format("{}: already holds frames (use --force to overwrite)", o->out));
+               sw::app::Session session(o->mesh);
+               auto ctx = sw::render::make_headless_context();
+               sw::render::Renderer r;
+               r.set_mesh(session.mesh());
+               unsigned long tv = ~0ul, fv = ~0ul;
+               sw::render::Framebuffer fb(w, h, 4);
+               int frame_no = 0;
+               auto draw = [&]() -> sw::render::Image {
+                 if (tv != session.trail_version())
+                   r.set_trail(session.trail()), tv = session.trail_version();
+                 if (fv != session.family_version())
+                   r.set_paths(session.family_paths()), fv = session.family_version();
+                 fb.bind();
+                 r.draw(session.walking_scene(), session.walking_view(), session.walking_draw(),
+                        {0, 0, w, h}, w, h);
+                 if (session.settings.inset && w > 300 && h > 200) {
+                   const int iw = w * 3 / 10, ih = h * 3 / 10;
+                   r.draw(session.global_scene(), session.global_view(), session.global_draw(),
+                          {w - iw - 8, 8, iw, ih}, w, h);
+                 }
+                 return fb.read();
+               };
+               auto frame_done = [&] {
+                 session.update(1.0 / o->fps);
+                 auto img = draw();
+                 sw::render::write_png(
+                     fs::path(o->out) / fmt::format("frame-{:04d}.png", frame_no++), img, o->force);
+               };
+               auto shot = [&](const std::string& f) {
+                 fs::path p =
+                     f.empty() ? sw::render::next_numbered_path(o->out, "shot") : fs::path(f);
+                 sw::render::write_png(p, draw(), o->force);
+               };
+               for (auto& c : script) session.run(c, o->script, shot, frame_done);
+               // Let a running transition finish on screen.
+               for (int i = 0; session.animating() && i < 10 * o->fps; ++i) frame_done();
+               if (!o->quiet)
+                 std::printf("wrote %d frames to %s (%s)\n", frame_no, o->out.c_str(),
+                             ctx->description().c_str());
+               const bool quotable = o->out.find('\'') == std::string::npos;
+               if (!quotable && !o->no_mp4)
+                 std::fprintf(stderr, "spacewalk walk: folder name has a quote; no MP4\n");
+               if (quotable && !o->no_mp4 && frame_no > 0 &&
+                   std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+                 fs::path mp4 = fs::path(o->out) / "walk.mp4";
+                 if (fs::exists(mp4) && !o->force) {
+                   std::fprintf(stderr,
+                                "spacewalk walk: %s exists; not overwritten (use --force)\n",
+                                mp4.c_str());
+                 } else {
+                   const std::string cmd = fmt::format(
+                       "ffmpeg -loglevel error -y -framerate {} -i '{}/frame-%04d.png' -vf "
+                       "'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
+                       "-pix_fmt yuv420p '{}' </dev/null",
+                       o->fps, o->out, mp4.string());
+                   if (std::system(cmd.c_str()) == 0) {
+                     if (!o->quiet) std::printf("wrote %s\n", mp4.c_str());
+                   } else {
+                     std::fprintf(stderr,
+                                  "spacewalk walk: ffmpeg failed; the PNG frames are complete\n");
+                   }
+                 }
+               }
+               return 0;
+             };
+           }));
 
 }  // namespace

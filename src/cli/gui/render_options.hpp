@@ -24,23 +24,34 @@ struct RenderFlags {
     a.add_flag("--smooth", smooth, "smooth shading (per-vertex tangent planes)");
     a.add_flag("--wireframe", wireframe, "draw the mesh edges");
     a.add_flag("--no-surface", no_surface, "paths only (panels b of Figures 8-10)");
-    a.add_flag("--depth-color", depth, "colour by 4D depth w: blue near -> red far, with a colour bar");
+    a.add_flag("--depth-color", depth,
+               "colour by 4D depth w: blue near -> red far, with a colour bar");
     a.add_flag("--tubes", tubes, "paths as shaded tubes instead of lines");
     a.add_flag("--no-marker", no_marker, "hide the interest-point marker");
     a.add_flag("--no-colorbar", no_bar, "hide the depth colour bar");
-    a.add_flag("--treadmill", treadmill, "treadmill orientation (facet plane = floor), else screen");
+    a.add_flag("--treadmill", treadmill,
+               "treadmill orientation (facet plane = floor), else screen");
     a.add_option("--projection", projection, "4D->3D projection: perspective|orthographic")
         ->check(CLI::IsMember({"perspective", "orthographic"}))
         ->capture_default_str();
-    a.add_option("--eye4", eye4, "4D eye distance (object radii)")->check(CLI::Range(0.05, 1e6))->capture_default_str();
-    a.add_option("--distance", distance, "3D camera distance (object radii)")->check(CLI::Range(0.01, 1e6))->capture_default_str();
-    a.add_option("--fov", fov, "vertical field of view, degrees")->check(CLI::Range(1.0, 170.0))->capture_default_str();
-    a.add_option("--opacity", opacity, "surface opacity 0..1")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+    a.add_option("--eye4", eye4, "4D eye distance (object radii)")
+        ->check(CLI::Range(0.05, 1e6))
+        ->capture_default_str();
+    a.add_option("--distance", distance, "3D camera distance (object radii)")
+        ->check(CLI::Range(0.01, 1e6))
+        ->capture_default_str();
+    a.add_option("--fov", fov, "vertical field of view, degrees")
+        ->check(CLI::Range(1.0, 170.0))
+        ->capture_default_str();
+    a.add_option("--opacity", opacity, "surface opacity 0..1")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
     a.add_option("--title", title, "caption at the top left");
   }
   render::ViewOptions view() const {
     render::ViewOptions v;
-    v.projection = projection == "orthographic" ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+    v.projection = projection == "orthographic" ? render::Projection4D::kOrthographic
+                                                : render::Projection4D::kPerspective;
     v.eye4d = eye4;
     v.distance = distance;
     v.fov_deg = fov;

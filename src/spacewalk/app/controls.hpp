@@ -13,7 +13,8 @@ struct Control {
 
 inline constexpr std::array kControls = {
     Control{"arrows / WASD", "walk (screen up = forward); hold for continuous walking"},
-    Control{"Q / E or PageDown / PageUp", "3-manifolds: 3rd controller axis, back / forward along the gaze z"},
+    Control{"Q / E or PageDown / PageUp",
+            "3-manifolds: 3rd controller axis, back / forward along the gaze z"},
     Control{"left drag (walking view)", "walk: the drag is the controller displacement dx"},
     Control{"left drag (global inset)", "turn the overall view (rolling ball, Graphics Gems III)"},
     Control{"shift + drag", "4D rolling ball: horizontal = x-w plane, vertical = y-w plane"},
@@ -22,7 +23,9 @@ inline constexpr std::array kControls = {
     Control{"click (no drag)", "pick the start point on the surface (face + barycentric)"},
     Control{"wheel / [ ]", "zoom the walking view"},
     Control{"+ / -", "walking speed"},
-    Control{"gamepad", "left stick: walk x, y; right stick y or triggers (R +, L -): gaze axis z (3-manifolds); right stick x: heading; A: walk/push"},
+    Control{"gamepad",
+            "left stick: walk x, y; right stick y or triggers (R +, L -): gaze axis z "
+            "(3-manifolds); right stick x: heading; A: walk/push"},
     Control{"P", "walk / push the manifold (section 5)"},
     Control{"T", "screen / treadmill orientation (section 5)"},
     Control{"F", "facet / smooth control (section 4)"},

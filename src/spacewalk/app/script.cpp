@@ -20,16 +20,41 @@ struct Arity {
 
 const std::map<std::string, Arity>& commands() {
   static const std::map<std::string, Arity> m = {
-      {"step", {2, 3}},       {"walk", {2, 3}},        {"frames", {1, 1}},     {"start", {3, 5}},
-      {"heading", {1, 1}},    {"mode", {1, 1}},        {"strategy", {1, 1}},   {"orientation", {1, 1}},
-      {"push", {1, 1}},       {"shading", {1, 1}},     {"surface", {1, 1}},    {"trail", {1, 1}},
-      {"depth", {1, 1}},      {"wireframe", {1, 1}},   {"tubes", {1, 1}},      {"inset", {1, 1}},
-      {"ui", {1, 1}},         {"marker", {1, 1}},      {"projection", {1, 1}}, {"eye4", {1, 1}},
-      {"distance", {1, 1}},   {"rotate4", {2, 2}},     {"turn", {2, 2}},       {"family", {1, 4}},
-      {"anim", {1, 1}},       {"speed", {1, 1}},       {"undo", {0, 0}},       {"redo", {0, 0}},
-      {"reset", {0, 0}},      {"screenshot", {0, 1}},
+      {"step", {2, 3}},
+      {"walk", {2, 3}},
+      {"frames", {1, 1}},
+      {"start", {3, 5}},
+      {"heading", {1, 1}},
+      {"mode", {1, 1}},
+      {"strategy", {1, 1}},
+      {"orientation", {1, 1}},
+      {"push", {1, 1}},
+      {"shading", {1, 1}},
+      {"surface", {1, 1}},
+      {"trail", {1, 1}},
+      {"depth", {1, 1}},
+      {"wireframe", {1, 1}},
+      {"tubes", {1, 1}},
+      {"inset", {1, 1}},
+      {"ui", {1, 1}},
+      {"marker", {1, 1}},
+      {"projection", {1, 1}},
+      {"eye4", {1, 1}},
+      {"distance", {1, 1}},
+      {"rotate4", {2, 2}},
+      {"turn", {2, 2}},
+      {"family", {1, 4}},
+      {"anim", {1, 1}},
+      {"speed", {1, 1}},
+      {"undo", {0, 0}},
+      {"redo", {0, 0}},
+      {"reset", {0, 0}},
+      {"screenshot", {0, 1}},
       // viewer only (window and input devices):
-      {"window", {2, 2}},     {"iconify", {0, 0}},     {"restore", {0, 0}},    {"gamepad", {1, 7}},
+      {"window", {2, 2}},
+      {"iconify", {0, 0}},
+      {"restore", {0, 0}},
+      {"gamepad", {1, 7}},
   };
   return m;
 }
@@ -40,7 +65,8 @@ bool is_number(const std::string& s) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
 }
 
-void check_enum(const ScriptCommand& c, const std::string& file, std::initializer_list<const char*> allowed) {
+void check_enum(const ScriptCommand& c, const std::string& file,
+                std::initializer_list<const char*> allowed) {
   for (auto a : allowed)
     if (c.args[0] == a) return;
   std::string list;
@@ -59,8 +85,10 @@ double arg_number(const ScriptCommand& c, size_t i, const std::string& file) {
 }
 
 bool arg_on_off(const ScriptCommand& c, size_t i, const std::string& file) {
-  if (i < c.args.size() && (c.args[i] == "on" || c.args[i] == "1" || c.args[i] == "true")) return true;
-  if (i < c.args.size() && (c.args[i] == "off" || c.args[i] == "0" || c.args[i] == "false")) return false;
+  if (i < c.args.size() && (c.args[i] == "on" || c.args[i] == "1" || c.args[i] == "true"))
+    return true;
+  if (i < c.args.size() && (c.args[i] == "off" || c.args[i] == "0" || c.args[i] == "false"))
+    return false;
   throw ParseError(file, c.line, fmt::format("{}: expected on|off", c.name));
 }
 
@@ -76,23 +104,29 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     ScriptCommand c;
     c.line = no;
     if (!(ws >> c.name)) continue;
-    std::transform(c.name.begin(), c.name.end(), c.name.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    std::transform(c.name.begin(), c.name.end(), c.name.begin(),
+                   [](unsigned char ch) { return std::tolower(ch); });
     for (std::string a; ws >> a;) c.args.push_back(a);
     auto it = commands().find(c.name);
-    if (it == commands().end()) throw ParseError(file, no, fmt::format("unknown command '{}'", c.name));
+    if (it == commands().end())
+      throw ParseError(file, no, fmt::format("unknown command '{}'", c.name));
     const int n = int(c.args.size());
     if (n < it->second.min || n > it->second.max)
-      throw ParseError(file, no, it->second.min == it->second.max
-                                     ? fmt::format("{}: expected {} argument(s), got {}", c.name, it->second.min, n)
-                                     : fmt::format("{}: expected {} to {} arguments, got {}", c.name,
-                                                   it->second.min, it->second.max, n));
+      throw ParseError(
+          file, no,
+          it->second.min == it->second.max
+              ? fmt::format("{}: expected {} argument(s), got {}", c.name, it->second.min, n)
+              : fmt::format("{}: expected {} to {} arguments, got {}", c.name, it->second.min,
+                            it->second.max, n));
     // Types checked now so a long scripted render fails before it starts.
-    static const char* numeric[] = {"step", "walk", "frames", "start", "heading", "strategy", "eye4",
-                                    "distance", "turn", "anim", "speed", "window"};
+    static const char* numeric[] = {"step", "walk",     "frames", "start", "heading", "strategy",
+                                    "eye4", "distance", "turn",   "anim",  "speed",   "window"};
     if (std::find(std::begin(numeric), std::end(numeric), c.name) != std::end(numeric))
       for (size_t i = 0; i < c.args.size(); ++i) arg_number(c, i, file);
-    static const char* toggles[] = {"push", "surface", "trail", "depth", "wireframe", "tubes", "inset", "ui", "marker"};
-    if (std::find(std::begin(toggles), std::end(toggles), c.name) != std::end(toggles)) arg_on_off(c, 0, file);
+    static const char* toggles[] = {"push",  "surface", "trail", "depth", "wireframe",
+                                    "tubes", "inset",   "ui",    "marker"};
+    if (std::find(std::begin(toggles), std::end(toggles), c.name) != std::end(toggles))
+      arg_on_off(c, 0, file);
     if (c.name == "mode") check_enum(c, file, {"facet", "smooth"});
     if (c.name == "shading") check_enum(c, file, {"flat", "smooth"});
     if (c.name == "orientation") check_enum(c, file, {"screen", "treadmill"});
@@ -104,7 +138,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     }
     if (c.name == "frames" && (arg_number(c, 0, file) < 0 || arg_number(c, 0, file) > 1e6))
       throw ParseError(file, no, "frames: expected 0..1000000");
-    if (c.name == "walk" && c.args.size() == 3 && (arg_number(c, 2, file) < 1 || arg_number(c, 2, file) > 1e6))
+    if (c.name == "walk" && c.args.size() == 3 &&
+        (arg_number(c, 2, file) < 1 || arg_number(c, 2, file) > 1e6))
       throw ParseError(file, no, "walk: STEPS must be 1..1000000");
     if (c.name == "window")
       for (size_t i = 0; i < 2; ++i)
@@ -122,7 +157,9 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     if (c.name == "family") {
       check_enum(c, file, {"fan", "parallel", "clear"});
       if (c.args[0] == "clear" ? c.args.size() != 1 : c.args.size() != 4)
-        throw ParseError(file, no, "family: expected 'fan COUNT SPREAD LENGTH', 'parallel COUNT SPACING LENGTH' or 'clear'");
+        throw ParseError(file, no,
+                         "family: expected 'fan COUNT SPREAD LENGTH', 'parallel COUNT SPACING "
+                         "LENGTH' or 'clear'");
       for (size_t i = 1; i < c.args.size(); ++i) arg_number(c, i, file);
       if (c.args[0] != "clear" && (arg_number(c, 1, file) < 1 || arg_number(c, 1, file) > 10000))
         throw ParseError(file, no, "family: COUNT must be 1..10000");

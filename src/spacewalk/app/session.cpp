@@ -34,7 +34,9 @@ struct TrackAndRecord : walk::WalkObserver {
   walk::FrameTracker* tracker;
   const walk::WalkMesh* wm;
   std::vector<Vec>* path;
-  void crossed(Index f, int i, Index g, int j, const Vec3& at) override { tracker->crossed(f, i, g, j, at); }
+  void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
+    tracker->crossed(f, i, g, j, at);
+  }
   void reached(const walk::SurfacePoint& p) override {
     tracker->reached(p);
     if (path) path->push_back(wm->point(p));
@@ -58,11 +60,13 @@ class SurfaceMover : public Mover {
     if (len <= 0) return;
     // The controller displacement is in screen units: rows x, y of the frame span the
     // current facet (maximal projection), so it maps to a direction on the facet directly.
-    Vec amb = dx[0] * frame_.rotation.row(0).transpose() + dx[1] * frame_.rotation.row(1).transpose();
+    Vec amb =
+        dx[0] * frame_.rotation.row(0).transpose() + dx[1] * frame_.rotation.row(1).transpose();
     Vec2 d = wm_->project(st_.at.face, amb);
     if (d.norm() <= 0) return;
     st_.direction = d.normalized();
-    walk::FrameTracker tracker(*wm_, frame_, mode_, strategy_, mode_ == walk::FrameMode::smooth ? tangents().get() : nullptr);
+    walk::FrameTracker tracker(*wm_, frame_, mode_, strategy_,
+                               mode_ == walk::FrameMode::smooth ? tangents().get() : nullptr);
     tracker.record_transitions(true);
     TrackAndRecord obs;
     obs.tracker = &tracker, obs.wm = wm_.get(), obs.path = &last_;
@@ -77,7 +81,8 @@ class SurfaceMover : public Mover {
   Vec point() const override { return wm_->point(st_.at); }
   Vec bary() const override { return st_.at.bary; }
   void place(Index f, const Vec& b) override {
-    if (f < 0 || f >= wm_->num_faces()) throw ArgumentError(fmt::format("face {} out of range 0..{}", f, wm_->num_faces() - 1));
+    if (f < 0 || f >= wm_->num_faces())
+      throw ArgumentError(fmt::format("face {} out of range 0..{}", f, wm_->num_faces() - 1));
     if (b.size() != 3) throw ArgumentError("a surface point needs 3 barycentrics");
     st_.at = {f, walk::normalized_bary(Vec3(b[0], b[1], b[2]))};
     frame_.rotation = walk::face_frame(*wm_, f);
@@ -112,7 +117,8 @@ class SurfaceMover : public Mover {
     return true;
   }
 
-  std::vector<render::Polyline> family(bool fan, int count, double p, double length) const override {
+  std::vector<render::Polyline> family(bool fan, int count, double p,
+                                       double length) const override {
     std::vector<render::Polyline> out;
     for (int k = 0; k < count; ++k) {
       walk::WalkState s = st_;
@@ -120,7 +126,8 @@ class SurfaceMover : public Mover {
       const Mat& fr = frame_.rotation;
       walk::WalkStats stats;
       auto dir_of = [&](double screen_angle) {
-        Vec amb = std::cos(screen_angle) * fr.row(0).transpose() + std::sin(screen_angle) * fr.row(1).transpose();
+        Vec amb = std::cos(screen_angle) * fr.row(0).transpose() +
+                  std::sin(screen_angle) * fr.row(1).transpose();
         return wm_->project(s.at.face, amb).normalized();
       };
       struct Rec : walk::WalkObserver {
@@ -133,7 +140,8 @@ class SurfaceMover : public Mover {
       rec.wm = wm_.get(), rec.pts = &pts;
       if (fan) {
         const double spread = p * M_PI / 180.0;
-        s.direction = dir_of(M_PI / 2 + (count > 1 ? spread * (double(k) / (count - 1) - 0.5) : 0.0));
+        s.direction =
+            dir_of(M_PI / 2 + (count > 1 ? spread * (double(k) / (count - 1) - 0.5) : 0.0));
       } else {
         // Parallel family: walk sideways (screen x) by the offset, carrying "up" along as the
         // transported reference vector, then walk up from there.
@@ -223,7 +231,6 @@ class CurveMover : public Mover {
   std::vector<Vec> last_;
 };
 
-
 // ------------------------------------------------------------------ 3-manifolds
 
 // A 3-DOF controller (§5, "three-manifolds and wands"): the controller displacement dx is in
@@ -249,7 +256,8 @@ class VolumeMover : public Mover {
     const double len = d.norm();
     if (!(len > 0)) return;
     const Mat& r = st_.frame.rotation;
-    Vec amb = d[0] * r.row(0).transpose() + d[1] * r.row(1).transpose() + d[2] * r.row(2).transpose();
+    Vec amb =
+        d[0] * r.row(0).transpose() + d[1] * r.row(1).transpose() + d[2] * r.row(2).transpose();
     // Rows 0..2 span the tetrahedron; re-project anyway so round-off never leaves it.
     const Mat q = w_->basis(st_.tet);
     amb = q * (q.transpose() * amb);
@@ -265,7 +273,9 @@ class VolumeMover : public Mover {
   Vec bary() const override { return st_.bary; }
   void place(Index f, const Vec& b) override {
     const auto& c = w_->complex();
-    if (f < 0 || f >= c.num_simplices()) throw ArgumentError(fmt::format("tetrahedron {} out of range 0..{}", f, c.num_simplices() - 1));
+    if (f < 0 || f >= c.num_simplices())
+      throw ArgumentError(
+          fmt::format("tetrahedron {} out of range 0..{}", f, c.num_simplices() - 1));
     if (b.size() != 4) throw ArgumentError("a 3-manifold point needs 4 barycentrics");
     walk::VolumeStart s;
     s.tet = f;
@@ -300,13 +310,15 @@ json mat_json(const Mat& m) {
 }
 
 Mat json_mat(const json& j, int n, const char* what) {
-  if (!j.is_array() || int(j.size()) != n) throw ParseError("view state", 0, fmt::format("{} must have {} rows", what, n));
+  if (!j.is_array() || int(j.size()) != n)
+    throw ParseError("view state", 0, fmt::format("{} must have {} rows", what, n));
   Mat m(n, n);
   for (int r = 0; r < n; ++r) {
     if (!j[r].is_array() || int(j[r].size()) != n)
       throw ParseError("view state", 0, fmt::format("{} row {} must have {} numbers", what, r, n));
     for (int c = 0; c < n; ++c) {
-      if (!j[r][c].is_number()) throw ParseError("view state", 0, fmt::format("{} has a non-number", what));
+      if (!j[r][c].is_number())
+        throw ParseError("view state", 0, fmt::format("{} has a non-number", what));
       m(r, c) = j[r][c].get<double>();
     }
   }
@@ -318,7 +330,9 @@ Mat json_mat(const json& j, int n, const char* what) {
 
 }  // namespace
 
-Session::Session(const std::string& spec) { open(spec); }
+Session::Session(const std::string& spec) {
+  open(spec);
+}
 Session::~Session() = default;
 
 void Session::open(const std::string& spec) {
@@ -329,10 +343,12 @@ void Session::open(const std::string& spec) {
   ++mesh_version_;
   const int n = mesh_->ambient_dimension();
   Vec lo = mesh_->position(0), hi = lo;
-  for (Index v = 1; v < mesh_->num_vertices(); ++v) lo = lo.cwiseMin(mesh_->position(v)), hi = hi.cwiseMax(mesh_->position(v));
+  for (Index v = 1; v < mesh_->num_vertices(); ++v)
+    lo = lo.cwiseMin(mesh_->position(v)), hi = hi.cwiseMax(mesh_->position(v));
   center_ = 0.5 * (lo + hi);
   radius_ = 0;
-  for (Index v = 0; v < mesh_->num_vertices(); ++v) radius_ = std::max(radius_, (mesh_->position(v) - center_).norm());
+  for (Index v = 0; v < mesh_->num_vertices(); ++v)
+    radius_ = std::max(radius_, (mesh_->position(v) - center_).norm());
   if (!(radius_ > 0)) radius_ = 1;
   static_frame_ = ViewFrame::identity(n);
   static_frame_.origin = center_;
@@ -357,9 +373,11 @@ void Session::build_mover() {
   mover_.reset();
   const int K = mesh_->simplex_dimension();
   try {
-    if (K == 2) mover_ = std::make_unique<SurfaceMover>(std::make_shared<const walk::WalkMesh>(*mesh_));
+    if (K == 2)
+      mover_ = std::make_unique<SurfaceMover>(std::make_shared<const walk::WalkMesh>(*mesh_));
     if (K == 1) mover_ = std::make_unique<CurveMover>(*mesh_);
-    if (K == 3) mover_ = std::make_unique<VolumeMover>(std::make_shared<const walk::VolumeWalker>(*mesh_));
+    if (K == 3)
+      mover_ = std::make_unique<VolumeMover>(std::make_shared<const walk::VolumeWalker>(*mesh_));
   } catch (const Error&) {
     mover_.reset();  // shown, not walked (e.g. a degenerate first simplex)
   }
@@ -413,7 +431,7 @@ void Session::step(const Vec& dx) {
   push_history();
   ViewFrame before = mover_->frame();
   anim_walker_ = anim_t_ >= 1.0;  // mid-animation: ease from what is shown instead
-  if (anim_t_ < 1.0) {  // start from what is on screen now
+  if (anim_t_ < 1.0) {            // start from what is on screen now
     ViewFrame shown = displayed_frame();
     if (view4_.size()) shown.rotation = view4_.transpose() * shown.rotation;
     before = shown;
@@ -421,13 +439,16 @@ void Session::step(const Vec& dx) {
   Vec d = settings.push ? Vec(-dx) : dx;
   mover_->step(d);
   const auto& p = mover_->last_path();
-  for (size_t i = 1; i < p.size(); ++i) trail_.points.insert(trail_.points.end(), p[i].data(), p[i].data() + p[i].size());
+  for (size_t i = 1; i < p.size(); ++i)
+    trail_.points.insert(trail_.points.end(), p[i].data(), p[i].data() + p[i].size());
   const size_t n = size_t(std::max(trail_.dimension, 1));
   if (trail_.points.size() / n > kMaxTrailPoints)
-    trail_.points.erase(trail_.points.begin(), trail_.points.begin() + long(trail_.points.size() - kMaxTrailPoints * n));
+    trail_.points.erase(trail_.points.begin(),
+                        trail_.points.begin() + long(trail_.points.size() - kMaxTrailPoints * n));
   ++trail_version_;
   // Only a transition that rotates is animated; a plain translation follows at once.
-  if (walk::FrameGeodesic(before.rotation, mover_->frame().rotation).angle() > 1e-9) restart_animation(before);
+  if (walk::FrameGeodesic(before.rotation, mover_->frame().rotation).angle() > 1e-9)
+    restart_animation(before);
 }
 
 void Session::place(Index face, const Vec& bary) {
@@ -452,7 +473,8 @@ void Session::aim(const Vec& dir) {
   const Mat& r = mover_->frame().rotation;
   const double a = r.row(0).dot(dir), b = r.row(1).dot(dir);
   if (std::hypot(a, b) <= 0) return;
-  heading(std::atan2(-a, b) * 180.0 / M_PI);  // rotate_rows(0, 1, θ) takes row 1 to -sinθ row0 + cosθ row1
+  heading(std::atan2(-a, b) * 180.0 /
+          M_PI);  // rotate_rows(0, 1, θ) takes row 1 to -sinθ row0 + cosθ row1
   anim_t_ = 1.0;
 }
 
@@ -603,23 +625,36 @@ json Session::state_json() const {
   if (view4_.size()) j["rotation4"] = mat_json(view4_);
   j["global_turn"] = mat_json(global_turn_);
   const Settings& s = settings;
-  j["settings"] = {{"push", s.push},
-                   {"mode", s.smooth_mode ? "smooth" : "facet"},
-                   {"strategy", s.strategy},
-                   {"orientation", s.orientation == render::Orientation::kScreen ? "screen" : "treadmill"},
-                   {"shading", s.shading == render::Shading::kFlat ? "flat" : "smooth"},
-                   {"projection", s.projection == render::Projection4D::kPerspective ? "perspective" : "orthographic"},
-                   {"surface", s.surface}, {"trail", s.trail}, {"depth", s.depth}, {"wireframe", s.wireframe},
-                   {"tubes", s.tubes}, {"inset", s.inset}, {"ui", s.ui}, {"marker", s.marker},
-                   {"eye4", s.eye4}, {"distance", s.distance}, {"anim_seconds", s.anim_seconds},
-                   {"speed", s.speed}, {"opacity", s.opacity}};
+  j["settings"] = {
+      {"push", s.push},
+      {"mode", s.smooth_mode ? "smooth" : "facet"},
+      {"strategy", s.strategy},
+      {"orientation", s.orientation == render::Orientation::kScreen ? "screen" : "treadmill"},
+      {"shading", s.shading == render::Shading::kFlat ? "flat" : "smooth"},
+      {"projection",
+       s.projection == render::Projection4D::kPerspective ? "perspective" : "orthographic"},
+      {"surface", s.surface},
+      {"trail", s.trail},
+      {"depth", s.depth},
+      {"wireframe", s.wireframe},
+      {"tubes", s.tubes},
+      {"inset", s.inset},
+      {"ui", s.ui},
+      {"marker", s.marker},
+      {"eye4", s.eye4},
+      {"distance", s.distance},
+      {"anim_seconds", s.anim_seconds},
+      {"speed", s.speed},
+      {"opacity", s.opacity}};
   return j;
 }
 
 void Session::apply_state_json(const json& j) {
   if (!j.is_object() || !j.contains("spacewalk_view_state"))
-    throw ParseError("view state", 0, "not a spacewalk view state (no \"spacewalk_view_state\" key)");
-  if (j.contains("mesh") && j["mesh"].is_string() && j["mesh"].get<std::string>() != spec_) open(j["mesh"].get<std::string>());
+    throw ParseError("view state", 0,
+                     "not a spacewalk view state (no \"spacewalk_view_state\" key)");
+  if (j.contains("mesh") && j["mesh"].is_string() && j["mesh"].get<std::string>() != spec_)
+    open(j["mesh"].get<std::string>());
   const int n = mesh_->ambient_dimension();
   auto get_bool = [](const json& o, const char* k, bool& v) {
     if (o.contains(k) && o[k].is_boolean()) v = o[k].get<bool>();
@@ -632,13 +667,16 @@ void Session::apply_state_json(const json& j) {
     Settings& t = settings;
     get_bool(s, "push", t.push);
     if (s.contains("mode") && s["mode"].is_string()) t.smooth_mode = s["mode"] == "smooth";
-    if (s.contains("strategy") && s["strategy"].is_number_integer()) t.strategy = std::clamp(s["strategy"].get<int>(), 1, 3);
+    if (s.contains("strategy") && s["strategy"].is_number_integer())
+      t.strategy = std::clamp(s["strategy"].get<int>(), 1, 3);
     if (s.contains("orientation") && s["orientation"].is_string())
-      t.orientation = s["orientation"] == "treadmill" ? render::Orientation::kTreadmill : render::Orientation::kScreen;
+      t.orientation = s["orientation"] == "treadmill" ? render::Orientation::kTreadmill
+                                                      : render::Orientation::kScreen;
     if (s.contains("shading") && s["shading"].is_string())
       t.shading = s["shading"] == "smooth" ? render::Shading::kSmooth : render::Shading::kFlat;
     if (s.contains("projection") && s["projection"].is_string())
-      t.projection = s["projection"] == "orthographic" ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+      t.projection = s["projection"] == "orthographic" ? render::Projection4D::kOrthographic
+                                                       : render::Projection4D::kPerspective;
     get_bool(s, "surface", t.surface);
     get_bool(s, "trail", t.trail);
     get_bool(s, "depth", t.depth);
@@ -677,7 +715,9 @@ void Session::apply_state_json(const json& j) {
   anim_t_ = 1.0;
 }
 
-std::string Session::state_string() const { return state_json().dump(2); }
+std::string Session::state_string() const {
+  return state_json().dump(2);
+}
 
 void Session::apply_state_string(const std::string& s) {
   json j;
@@ -703,10 +743,13 @@ std::string Session::status() const {
 }
 
 int Session::run(const ScriptCommand& c, const std::string& file,
-                 const std::function<void(const std::string&)>& screenshot, const std::function<void()>& frame_done) {
+                 const std::function<void(const std::string&)>& screenshot,
+                 const std::function<void()>& frame_done) {
   auto num = [&](size_t i) { return arg_number(c, i, file); };
   auto on = [&](size_t i) { return arg_on_off(c, i, file); };
-  auto fail = [&](const std::string& m) { return ParseError(file, c.line, fmt::format("{}: {}", c.name, m)); };
+  auto fail = [&](const std::string& m) {
+    return ParseError(file, c.line, fmt::format("{}: {}", c.name, m));
+  };
   const std::string& n = c.name;
   auto frame = [&] {
     if (frame_done) frame_done();
@@ -742,22 +785,30 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       settings.strategy = int(num(0));
       apply_settings();
     } else if (n == "orientation") {
-      settings.orientation = c.args[0] == "treadmill" ? render::Orientation::kTreadmill : render::Orientation::kScreen;
+      settings.orientation =
+          c.args[0] == "treadmill" ? render::Orientation::kTreadmill : render::Orientation::kScreen;
       frame();
     } else if (n == "push") {
       settings.push = on(0);
     } else if (n == "shading") {
       settings.shading = c.args[0] == "smooth" ? render::Shading::kSmooth : render::Shading::kFlat;
       frame();
-    } else if (n == "surface" || n == "trail" || n == "depth" || n == "wireframe" || n == "tubes" || n == "inset" ||
-               n == "ui" || n == "marker") {
+    } else if (n == "surface" || n == "trail" || n == "depth" || n == "wireframe" || n == "tubes" ||
+               n == "inset" || n == "ui" || n == "marker") {
       bool v = on(0);
       Settings& s = settings;
-      (n == "surface" ? s.surface : n == "trail" ? s.trail : n == "depth" ? s.depth : n == "wireframe" ? s.wireframe
-       : n == "tubes" ? s.tubes : n == "inset" ? s.inset : n == "ui" ? s.ui : s.marker) = v;
+      (n == "surface"     ? s.surface
+       : n == "trail"     ? s.trail
+       : n == "depth"     ? s.depth
+       : n == "wireframe" ? s.wireframe
+       : n == "tubes"     ? s.tubes
+       : n == "inset"     ? s.inset
+       : n == "ui"        ? s.ui
+                          : s.marker) = v;
       frame();
     } else if (n == "projection") {
-      settings.projection = c.args[0] == "orthographic" ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+      settings.projection = c.args[0] == "orthographic" ? render::Projection4D::kOrthographic
+                                                        : render::Projection4D::kPerspective;
       frame();
     } else if (n == "eye4" || n == "distance") {
       const double v = num(0);

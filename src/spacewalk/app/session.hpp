@@ -21,18 +21,18 @@ namespace sw::app {
 
 /// Everything a user can toggle (also the "settings" part of the view-state JSON).
 struct Settings {
-  bool push = false;          ///< push the manifold instead of walking forward on it (§5)
-  bool smooth_mode = false;   ///< smoothly interpolated control (§4) instead of facet-based
-  int strategy = 1;           ///< N-D transition alternative of §3 (1, 2, 3)
+  bool push = false;         ///< push the manifold instead of walking forward on it (§5)
+  bool smooth_mode = false;  ///< smoothly interpolated control (§4) instead of facet-based
+  int strategy = 1;          ///< N-D transition alternative of §3 (1, 2, 3)
   render::Orientation orientation = render::Orientation::kScreen;
   render::Shading shading = render::Shading::kFlat;
   render::Projection4D projection = render::Projection4D::kPerspective;
   bool surface = true, trail = true, depth = false, wireframe = false, tubes = false;
   bool inset = true, ui = true, marker = true;
-  double eye4 = 4.0;          ///< 4D eye distance, object radii
-  double distance = 1.2;      ///< walking-view camera distance, object radii
-  double anim_seconds = 0.25; ///< duration of one transition (0 = instant)
-  double speed = 0.25;        ///< keyboard walking speed, object radii per second
+  double eye4 = 4.0;           ///< 4D eye distance, object radii
+  double distance = 1.2;       ///< walking-view camera distance, object radii
+  double anim_seconds = 0.25;  ///< duration of one transition (0 = instant)
+  double speed = 0.25;         ///< keyboard walking speed, object radii per second
   double opacity = 1.0;
 };
 
@@ -58,7 +58,8 @@ class Mover {
   virtual void configure(const Settings& s) = 0;
   /// Geodesics from the current point (surfaces only): directions at screen angles, or
   /// parallel lines offset sideways. Empty for other K.
-  virtual std::vector<render::Polyline> family(bool fan, int count, double spread_or_spacing, double length) const = 0;
+  virtual std::vector<render::Polyline> family(bool fan, int count, double spread_or_spacing,
+                                               double length) const = 0;
   /// Ambient points passed by the last step (for the trail): start, crossings, end.
   virtual const std::vector<Vec>& last_path() const = 0;
   /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions, as the

@@ -7,12 +7,12 @@
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
 
-#include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <epoxy/gl.h>
 #include <fmt/format.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
@@ -99,17 +99,19 @@ struct Viewer {
   /// Everything the global inset depends on; it is redrawn only when this changes.
   std::vector<double> inset_inputs(int iw, int ih) const {
     const Session& s = *session;
-    std::vector<double> k{double(iw), double(ih), double(s.mesh_version()), double(s.trail_version()),
-                          double(s.family_version())};
+    std::vector<double> k{double(iw), double(ih), double(s.mesh_version()),
+                          double(s.trail_version()), double(s.family_version())};
     const auto sc = s.global_scene();
     k.push_back(double(sc.face));
     k.insert(k.end(), sc.marker_point.data(), sc.marker_point.data() + sc.marker_point.size());
-    k.insert(k.end(), sc.frame.rotation.data(), sc.frame.rotation.data() + sc.frame.rotation.size());
+    k.insert(k.end(), sc.frame.rotation.data(),
+             sc.frame.rotation.data() + sc.frame.rotation.size());
     const auto v = s.global_view();
     k.insert(k.end(), v.turn.data(), v.turn.data() + 9);
     const Settings& t = s.settings;
-    k.insert(k.end(), {double(t.surface), double(t.trail), double(t.depth), double(t.wireframe), double(t.tubes),
-                       double(t.shading), double(t.projection), t.eye4, t.opacity, double(t.marker)});
+    k.insert(k.end(), {double(t.surface), double(t.trail), double(t.depth), double(t.wireframe),
+                       double(t.tubes), double(t.shading), double(t.projection), t.eye4, t.opacity,
+                       double(t.marker)});
     return k;
   }
 
@@ -141,7 +143,8 @@ struct Viewer {
     int fw, fh;
     win->framebuffer_size(fw, fh);
     auto v = session->walking_view();
-    return 2.0 * v.distance * renderer->radius() * std::tan(v.fov_deg * M_PI / 360.0) / std::max(fh, 1);
+    return 2.0 * v.distance * renderer->radius() * std::tan(v.fov_deg * M_PI / 360.0) /
+           std::max(fh, 1);
   }
 
   void sync_uploads() {
@@ -161,7 +164,8 @@ struct Viewer {
   }
 
   void screenshot(const std::string& file, bool with_ui) {
-    fs::path p = file.empty() ? render::next_numbered_path(opts.shot_dir, "spacewalk") : fs::path(file);
+    fs::path p =
+        file.empty() ? render::next_numbered_path(opts.shot_dir, "spacewalk") : fs::path(file);
     shots.push_back({p, with_ui, !file.empty() && opts.force});
   }
 
@@ -180,7 +184,8 @@ struct Viewer {
       glPixelStorei(GL_PACK_ALIGNMENT, 1);
       glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, tmp.data());
       for (int y = 0; y < fh; ++y)
-        std::memcpy(&img.rgba[size_t(y) * fw * 4], &tmp[size_t(fh - 1 - y) * fw * 4], size_t(fw) * 4);
+        std::memcpy(&img.rgba[size_t(y) * fw * 4], &tmp[size_t(fh - 1 - y) * fw * 4],
+                    size_t(fw) * 4);
       for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
       try {
         render::write_png(it->path, img, it->force);
@@ -201,9 +206,12 @@ struct Viewer {
     reduced_now = want_reduced();
     d.reduced = reduced_now;
     // Hysteresis: go low-res when a reduced frame is over budget, back when well under it.
-    if (!reduced_now || !cache_inset) low_res = false;
-    else if (frame_ms > kFrameBudgetMs) low_res = true;
-    else if (frame_ms < 0.25 * kFrameBudgetMs) low_res = false;
+    if (!reduced_now || !cache_inset)
+      low_res = false;
+    else if (frame_ms > kFrameBudgetMs)
+      low_res = true;
+    else if (frame_ms < 0.25 * kFrameBudgetMs)
+      low_res = false;
     if (low_res) {
       const int lw = std::max(1, fw / kReducedScale), lh = std::max(1, fh / kReducedScale);
       if (!low_fb || low_fb->width() != lw || low_fb->height() != lh)
@@ -226,14 +234,16 @@ struct Viewer {
         // changing (walking) at most every kInsetPeriod; full detail once input stops.
         const double now = glfwGetTime();
         auto key = inset_inputs(inset.width, inset.height);
-        const bool changed = key != inset_key, stale = !inset_fb || inset_fb->width() != inset.width ||
-                                                         inset_fb->height() != inset.height;
+        const bool changed = key != inset_key, stale = !inset_fb ||
+                                                       inset_fb->width() != inset.width ||
+                                                       inset_fb->height() != inset.height;
         const bool idle_upgrade = inset_was_reduced_ && !reduced_now;
-        if (stale || idle_upgrade || (changed && (now - inset_drawn_at >= kInsetPeriod || !reduced_now))) {
+        if (stale || idle_upgrade ||
+            (changed && (now - inset_drawn_at >= kInsetPeriod || !reduced_now))) {
           if (stale) inset_fb = std::make_unique<render::Framebuffer>(inset.width, inset.height, 0);
           inset_fb->bind();
-          renderer->draw(session->global_scene(), session->global_view(), gd, {0, 0, inset.width, inset.height},
-                         inset.width, inset.height);
+          renderer->draw(session->global_scene(), session->global_view(), gd,
+                         {0, 0, inset.width, inset.height}, inset.width, inset.height);
           inset_key = std::move(key);
           inset_drawn_at = now;
           inset_was_reduced_ = reduced_now;
@@ -303,7 +313,8 @@ struct Viewer {
     ImGui::Begin("spacewalk");
     ImGui::TextWrapped("%s", s.status().c_str());
     ImGui::Text("%.1f ms/frame%s", frame_ms, paused ? "  [paused]" : "");
-    ImGui::Text("%zu triangles%s%s", renderer->drawn_triangles(reduced_now), reduced_now ? " (decimated while moving)" : "",
+    ImGui::Text("%zu triangles%s%s", renderer->drawn_triangles(reduced_now),
+                reduced_now ? " (decimated while moving)" : "",
                 software ? " | software GL: no MSAA" : "");
     ImGui::Separator();
     int orient = st.orientation == render::Orientation::kScreen ? 0 : 1;
@@ -332,13 +343,20 @@ struct Viewer {
     ImGui::SameLine();
     bool ortho = st.projection == render::Projection4D::kOrthographic;
     ImGui::Checkbox("4D orthographic", &ortho);
-    st.projection = ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
-    float speed = float(st.speed), anim = float(st.anim_seconds), eye4 = float(st.eye4), dist = float(st.distance),
-          op = float(st.opacity);
-    if (ImGui::SliderFloat("speed", &speed, 0.01f, 2.0f, "%.2f radii/s", ImGuiSliderFlags_Logarithmic)) st.speed = speed;
+    st.projection =
+        ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+    float speed = float(st.speed), anim = float(st.anim_seconds), eye4 = float(st.eye4),
+          dist = float(st.distance), op = float(st.opacity);
+    if (ImGui::SliderFloat("speed", &speed, 0.01f, 2.0f, "%.2f radii/s",
+                           ImGuiSliderFlags_Logarithmic))
+      st.speed = speed;
     if (ImGui::SliderFloat("transition", &anim, 0.0f, 2.0f, "%.2f s")) st.anim_seconds = anim;
-    if (ImGui::SliderFloat("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii", ImGuiSliderFlags_Logarithmic)) st.eye4 = eye4;
-    if (ImGui::SliderFloat("distance", &dist, 0.05f, 10.0f, "%.2f radii", ImGuiSliderFlags_Logarithmic)) st.distance = dist;
+    if (ImGui::SliderFloat("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii",
+                           ImGuiSliderFlags_Logarithmic))
+      st.eye4 = eye4;
+    if (ImGui::SliderFloat("distance", &dist, 0.05f, 10.0f, "%.2f radii",
+                           ImGuiSliderFlags_Logarithmic))
+      st.distance = dist;
     if (ImGui::SliderFloat("opacity", &op, 0.05f, 1.0f)) st.opacity = op;
     if (changed) s.apply_settings();
     if (ImGui::Button("undo")) s.undo();
@@ -362,10 +380,12 @@ struct Viewer {
       ImGui::Checkbox("parallel (else fan)", &family_parallel);
       ImGui::SliderInt("count", &family_count, 1, 64);
       if (family_parallel)
-        ImGui::SliderFloat("spacing", &family_spacing, 0.005f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        ImGui::SliderFloat("spacing", &family_spacing, 0.005f, 1.0f, "%.3f",
+                           ImGuiSliderFlags_Logarithmic);
       else
         ImGui::SliderFloat("spread", &family_spread, 1.0f, 360.0f, "%.0f deg");
-      ImGui::SliderFloat("length", &family_length, 0.1f, 50.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+      ImGui::SliderFloat("length", &family_length, 0.1f, 50.0f, "%.2f",
+                         ImGuiSliderFlags_Logarithmic);
       if (ImGui::Button("trace")) make_family();
       ImGui::SameLine();
       if (ImGui::Button("clear")) s.clear_family();
@@ -373,8 +393,9 @@ struct Viewer {
     if (ImGui::CollapsingHeader("open")) {
       ImGui::InputText("file or shape", open_buf, sizeof open_buf);
       if (ImGui::Button("open")) open(open_buf);
-      ImGui::TextWrapped("e.g. torus, spun-trefoil, projective-plane, klein-bottle, a .off/.obj/.ply file, "
-                         "or drop a file on the window");
+      ImGui::TextWrapped(
+          "e.g. torus, spun-trefoil, projective-plane, klein-bottle, a .off/.obj/.ply file, "
+          "or drop a file on the window");
     }
     if (glfwGetTime() < message_until) ImGui::TextWrapped("%s", message.c_str());
     ImGui::End();
@@ -397,8 +418,8 @@ struct Viewer {
 
   void make_family() {
     const double r = renderer->radius();
-    session->set_family(!family_parallel, family_count, family_parallel ? family_spacing * r : family_spread,
-                        family_length * r);
+    session->set_family(!family_parallel, family_count,
+                        family_parallel ? family_spacing * r : family_spread, family_length * r);
   }
   void open(const std::string& spec) {
     try {
@@ -429,53 +450,114 @@ struct Viewer {
     const bool ctrl = mods & GLFW_MOD_CONTROL;
     auto flip = [](bool& b) { b = !b; };
     if (ctrl) {
-      if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) s.redo();
-      else if (key == GLFW_KEY_Z) s.undo();
-      else if (key == GLFW_KEY_Y) s.redo();
-      else if (key == GLFW_KEY_C) glfwSetClipboardString(win->handle(), s.state_string().c_str()), say("view state copied");
-      else if (key == GLFW_KEY_V) paste();
+      if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT))
+        s.redo();
+      else if (key == GLFW_KEY_Z)
+        s.undo();
+      else if (key == GLFW_KEY_Y)
+        s.redo();
+      else if (key == GLFW_KEY_C)
+        glfwSetClipboardString(win->handle(), s.state_string().c_str()), say("view state copied");
+      else if (key == GLFW_KEY_V)
+        paste();
       return;
     }
     switch (key) {
-      case GLFW_KEY_ESCAPE: quit = true; break;
-      case GLFW_KEY_H: case GLFW_KEY_F1: help = !help; break;
-      case GLFW_KEY_SLASH: if (mods & GLFW_MOD_SHIFT) help = !help; break;
-      case GLFW_KEY_R: s.reset(); break;
-      case GLFW_KEY_SPACE: paused = !paused; say(paused ? "paused" : "running"); break;
-      case GLFW_KEY_P: flip(st.push); break;
-      case GLFW_KEY_T:
-        st.orientation = st.orientation == render::Orientation::kScreen ? render::Orientation::kTreadmill
-                                                                        : render::Orientation::kScreen;
+      case GLFW_KEY_ESCAPE:
+        quit = true;
         break;
-      case GLFW_KEY_F: flip(st.smooth_mode); s.apply_settings(); break;
-      case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3:
+      case GLFW_KEY_H:
+      case GLFW_KEY_F1:
+        help = !help;
+        break;
+      case GLFW_KEY_SLASH:
+        if (mods & GLFW_MOD_SHIFT) help = !help;
+        break;
+      case GLFW_KEY_R:
+        s.reset();
+        break;
+      case GLFW_KEY_SPACE:
+        paused = !paused;
+        say(paused ? "paused" : "running");
+        break;
+      case GLFW_KEY_P:
+        flip(st.push);
+        break;
+      case GLFW_KEY_T:
+        st.orientation = st.orientation == render::Orientation::kScreen
+                             ? render::Orientation::kTreadmill
+                             : render::Orientation::kScreen;
+        break;
+      case GLFW_KEY_F:
+        flip(st.smooth_mode);
+        s.apply_settings();
+        break;
+      case GLFW_KEY_1:
+      case GLFW_KEY_2:
+      case GLFW_KEY_3:
         st.strategy = key - GLFW_KEY_0;
         s.apply_settings();
         say(fmt::format("N-D strategy {}", st.strategy));
         break;
-      case GLFW_KEY_0: s.reset4(); break;
-      case GLFW_KEY_G: flip(st.surface); break;
-      case GLFW_KEY_L: flip(st.trail); break;
-      case GLFW_KEY_C: flip(st.depth); break;
-      case GLFW_KEY_X: flip(st.wireframe); break;
-      case GLFW_KEY_B: flip(st.tubes); break;
-      case GLFW_KEY_I: flip(st.inset); break;
+      case GLFW_KEY_0:
+        s.reset4();
+        break;
+      case GLFW_KEY_G:
+        flip(st.surface);
+        break;
+      case GLFW_KEY_L:
+        flip(st.trail);
+        break;
+      case GLFW_KEY_C:
+        flip(st.depth);
+        break;
+      case GLFW_KEY_X:
+        flip(st.wireframe);
+        break;
+      case GLFW_KEY_B:
+        flip(st.tubes);
+        break;
+      case GLFW_KEY_I:
+        flip(st.inset);
+        break;
       case GLFW_KEY_M:
-        st.shading = st.shading == render::Shading::kFlat ? render::Shading::kSmooth : render::Shading::kFlat;
+        st.shading = st.shading == render::Shading::kFlat ? render::Shading::kSmooth
+                                                          : render::Shading::kFlat;
         break;
       case GLFW_KEY_N:
-        if (s.family_paths().empty()) make_family();
-        else s.clear_family();
+        if (s.family_paths().empty())
+          make_family();
+        else
+          s.clear_family();
         break;
-      case GLFW_KEY_TAB: flip(st.ui); break;
-      case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: st.speed = std::min(st.speed * 1.25, 100.0); break;
-      case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: st.speed = std::max(st.speed / 1.25, 1e-4); break;
-      case GLFW_KEY_LEFT_BRACKET: st.distance = std::max(st.distance / 1.15, 0.02); break;
-      case GLFW_KEY_RIGHT_BRACKET: st.distance = std::min(st.distance * 1.15, 50.0); break;
-      case GLFW_KEY_F2: screenshot("", true); break;
-      case GLFW_KEY_F3: screenshot("", false); break;
-      case GLFW_KEY_F5: toggle_recording(); break;
-      default: break;
+      case GLFW_KEY_TAB:
+        flip(st.ui);
+        break;
+      case GLFW_KEY_EQUAL:
+      case GLFW_KEY_KP_ADD:
+        st.speed = std::min(st.speed * 1.25, 100.0);
+        break;
+      case GLFW_KEY_MINUS:
+      case GLFW_KEY_KP_SUBTRACT:
+        st.speed = std::max(st.speed / 1.25, 1e-4);
+        break;
+      case GLFW_KEY_LEFT_BRACKET:
+        st.distance = std::max(st.distance / 1.15, 0.02);
+        break;
+      case GLFW_KEY_RIGHT_BRACKET:
+        st.distance = std::min(st.distance * 1.15, 50.0);
+        break;
+      case GLFW_KEY_F2:
+        screenshot("", true);
+        break;
+      case GLFW_KEY_F3:
+        screenshot("", false);
+        break;
+      case GLFW_KEY_F5:
+        toggle_recording();
+        break;
+      default:
+        break;
     }
   }
 
@@ -507,10 +589,12 @@ struct Viewer {
     Index face;
     Vec bary;
     if (renderer->pick(ins ? session->global_scene() : session->walking_scene(),
-                       ins ? session->global_view() : session->walking_view(), vp, px, py, face, bary)) {
+                       ins ? session->global_view() : session->walking_view(), vp, px, py, face,
+                       bary)) {
       try {
         session->place(face, bary);
-        say(fmt::format("start: face {} barycentric ({:.3f}, {:.3f}, {:.3f})", face, bary[0], bary[1], bary[2]));
+        say(fmt::format("start: face {} barycentric ({:.3f}, {:.3f}, {:.3f})", face, bary[0],
+                        bary[1], bary[2]));
       } catch (const Error& e) {
         say(e.what());
       }
@@ -572,10 +656,12 @@ struct Viewer {
       scripted_pad = c.args[0] != "none";
       pad_state = {};
       if (scripted_pad) {
-        static constexpr int kAxes[6] = {GLFW_GAMEPAD_AXIS_LEFT_X, GLFW_GAMEPAD_AXIS_LEFT_Y,
-                                         GLFW_GAMEPAD_AXIS_RIGHT_X, GLFW_GAMEPAD_AXIS_RIGHT_Y,
-                                         GLFW_GAMEPAD_AXIS_LEFT_TRIGGER, GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER};
-        pad_state.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER] = pad_state.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER] = -1;
+        static constexpr int kAxes[6] = {
+            GLFW_GAMEPAD_AXIS_LEFT_X,       GLFW_GAMEPAD_AXIS_LEFT_Y,
+            GLFW_GAMEPAD_AXIS_RIGHT_X,      GLFW_GAMEPAD_AXIS_RIGHT_Y,
+            GLFW_GAMEPAD_AXIS_LEFT_TRIGGER, GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER};
+        pad_state.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER] =
+            pad_state.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER] = -1;
         for (size_t i = 0; i < std::min<size_t>(c.args.size(), 6); ++i)
           pad_state.axes[kAxes[i]] = float(arg_number(c, i, file));
         if (c.args.size() == 7 && arg_number(c, 6, file) >= 0.5)
@@ -609,12 +695,18 @@ struct Viewer {
     for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST && !have_pad; ++j)
       have_pad = glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &g);
     if (have_pad) {
-      auto ax = [&](int a) { float v = g.axes[a]; return std::abs(v) < kDeadZone ? 0.0f : v; };
+      auto ax = [&](int a) {
+        float v = g.axes[a];
+        return std::abs(v) < kDeadZone ? 0.0f : v;
+      };
       d[0] += ax(GLFW_GAMEPAD_AXIS_LEFT_X);
       d[1] -= ax(GLFW_GAMEPAD_AXIS_LEFT_Y);
       d[2] -= ax(GLFW_GAMEPAD_AXIS_RIGHT_Y);
       // Triggers rest at -1 and go to +1: right trigger = +z (into the screen), left = -z.
-      auto trig = [&](int a) { float v = 0.5f * (g.axes[a] + 1.0f); return v < kDeadZone ? 0.0f : v; };
+      auto trig = [&](int a) {
+        float v = 0.5f * (g.axes[a] + 1.0f);
+        return v < kDeadZone ? 0.0f : v;
+      };
       d[2] += trig(GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER) - trig(GLFW_GAMEPAD_AXIS_LEFT_TRIGGER);
       const float turn = ax(GLFW_GAMEPAD_AXIS_RIGHT_X);
       if (turn != 0) session->heading(-turn * 90.0 * dt), touched();
@@ -665,7 +757,8 @@ struct Viewer {
     win->swap();
     ++frames;
     ++total_frames;
-    reduced_frames += reduced_now && renderer->drawn_triangles(true) < renderer->drawn_triangles(false);
+    reduced_frames +=
+        reduced_now && renderer->drawn_triangles(true) < renderer->drawn_triangles(false);
     low_res_frames += low_res;
     if (opts.exit_after >= 0 && frames >= opts.exit_after && !in_script) quit = true;
   }
@@ -715,14 +808,16 @@ int run_viewer(const ViewerOptions& opts) {
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
   v.session = std::make_unique<Session>(opts.mesh);
-  v.win = std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
+  v.win =
+      std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
   // Software GL (Mesa llvmpipe) pays for every MSAA sample on the CPU: reopen without it.
   v.software = render::software_gl();
   const char* msaa_env = std::getenv("SPACEWALK_MSAA");  // force: 0 = off, N = samples
   const int samples = msaa_env ? std::clamp(std::atoi(msaa_env), 0, 16) : v.software ? 0 : 4;
   if (samples != 4) {
     v.win.reset();
-    v.win = std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden, samples);
+    v.win = std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh,
+                                     !opts.hidden, samples);
   }
   GLint win_samples = 0;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -755,7 +850,8 @@ int run_viewer(const ViewerOptions& opts) {
       ImGui::DestroyContext();
     }
   } imgui_down;
-  std::fprintf(stderr, "spacewalk view: %s; %s\n", v.win->description().c_str(), v.session->status().c_str());
+  std::fprintf(stderr, "spacewalk view: %s; %s\n", v.win->description().c_str(),
+               v.session->status().c_str());
   v.last_time = glfwGetTime();
   const double t_start = v.last_time;
   struct Stats {  // one line at exit, for timed runs (e.g. under xvfb-run)
@@ -763,9 +859,11 @@ int run_viewer(const ViewerOptions& opts) {
     double t0;
     ~Stats() {
       const double s = glfwGetTime() - t0;
-      std::fprintf(stderr, "spacewalk view: %ld frames in %.2f s (%.1f ms/frame), %ld decimated, %ld half resolution, inset drawn %ld times\n",
-                   v.total_frames, s, v.total_frames ? 1000.0 * s / double(v.total_frames) : 0.0, v.reduced_frames,
-                   v.low_res_frames, v.inset_redraws);
+      std::fprintf(stderr,
+                   "spacewalk view: %ld frames in %.2f s (%.1f ms/frame), %ld decimated, %ld half "
+                   "resolution, inset drawn %ld times\n",
+                   v.total_frames, s, v.total_frames ? 1000.0 * s / double(v.total_frames) : 0.0,
+                   v.reduced_frames, v.low_res_frames, v.inset_redraws);
       std::fprintf(stderr, "spacewalk view: end: %s\n", v.session->status().c_str());
     }
   } stats{v, t_start};

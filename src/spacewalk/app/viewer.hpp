@@ -10,13 +10,13 @@ namespace sw::app {
 
 struct ViewerOptions {
   std::string mesh = "torus";
-  std::string script;           ///< controller script run at start (script.hpp)
-  std::string screenshot;       ///< write this PNG after the last frame (tests)
-  long exit_after = -1;         ///< quit this many frames after the script (-1 = run until closed)
-  std::string shot_dir = ".";   ///< where F2/F3/F5 write numbered PNGs
+  std::string script;          ///< controller script run at start (script.hpp)
+  std::string screenshot;      ///< write this PNG after the last frame (tests)
+  long exit_after = -1;        ///< quit this many frames after the script (-1 = run until closed)
+  std::string shot_dir = ".";  ///< where F2/F3/F5 write numbered PNGs
   int width = 1280, height = 800;
-  bool force = false;           ///< --screenshot may overwrite
-  bool hidden = false;          ///< invisible window (benchmarks)
+  bool force = false;   ///< --screenshot may overwrite
+  bool hidden = false;  ///< invisible window (benchmarks)
 };
 
 /// Run the viewer. \return the process exit code: 0, or 3 when there is no display (after

@@ -1,15 +1,17 @@
 #include <spacewalk/app/window.hpp>
 #include <spacewalk/core/error.hpp>
 
-#include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
+#include <epoxy/gl.h>
 #include <fmt/format.h>
 
 namespace sw::app {
 namespace {
 
 std::string g_last_error;
-void on_error(int code, const char* msg) { g_last_error = fmt::format("GLFW error 0x{:x}: {}", code, msg); }
+void on_error(int code, const char* msg) {
+  g_last_error = fmt::format("GLFW error 0x{:x}: {}", code, msg);
+}
 
 // GLFW is initialised once per process and terminated at exit.
 bool init_glfw(std::string& why) {
@@ -53,10 +55,20 @@ Window::~Window() {
   if (win_) glfwDestroyWindow(win_);
 }
 
-void Window::make_current() { glfwMakeContextCurrent(win_); }
-std::string Window::description() const { return render::gl_description() + " via GLFW"; }
-bool Window::should_close() const { return glfwWindowShouldClose(win_); }
-void Window::swap() { glfwSwapBuffers(win_); }
-void Window::framebuffer_size(int& w, int& h) const { glfwGetFramebufferSize(win_, &w, &h); }
+void Window::make_current() {
+  glfwMakeContextCurrent(win_);
+}
+std::string Window::description() const {
+  return render::gl_description() + " via GLFW";
+}
+bool Window::should_close() const {
+  return glfwWindowShouldClose(win_);
+}
+void Window::swap() {
+  glfwSwapBuffers(win_);
+}
+void Window::framebuffer_size(int& w, int& h) const {
+  glfwGetFramebufferSize(win_, &w, &h);
+}
 
 }  // namespace sw::app

@@ -17,7 +17,10 @@ class Error : public std::runtime_error {
 class ParseError : public Error {
  public:
   ParseError(std::string file, long line, std::string message)
-      : Error(format(file, line, message)), file_(std::move(file)), line_(line), message_(std::move(message)) {}
+      : Error(format(file, line, message)),
+        file_(std::move(file)),
+        line_(line),
+        message_(std::move(message)) {}
   const std::string& file() const { return file_; }
   long line() const { return line_; }
   const std::string& message() const { return message_; }

@@ -5,14 +5,14 @@
 
 namespace sw {
 
-using Vec = Eigen::VectorXd;          ///< a point or vector in R^N
-using Mat = Eigen::MatrixXd;          ///< N×N (or general) matrix
+using Vec = Eigen::VectorXd;  ///< a point or vector in R^N
+using Mat = Eigen::MatrixXd;  ///< N×N (or general) matrix
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Vec4 = Eigen::Vector4d;
 using Mat3 = Eigen::Matrix3d;
 using Mat4 = Eigen::Matrix4d;
-using Index = int;                    ///< vertex / simplex index (meshes up to 2^31-1 simplices)
+using Index = int;  ///< vertex / simplex index (meshes up to 2^31-1 simplices)
 
 /// Largest |Q Qᵀ - I| entry: how far Q is from orthonormal.
 inline double orthonormality_error(const Mat& q) {

@@ -76,7 +76,8 @@ class Pool {
 
  private:
   void loop(int id) {
-    std::uint64_t seen = 0;  // the pool's generation starts above 0: a new worker runs the call it was made for
+    std::uint64_t seen =
+        0;  // the pool's generation starts above 0: a new worker runs the call it was made for
     for (;;) {
       const std::function<void(int)>* job = nullptr;
       {

@@ -54,7 +54,9 @@ class PointArray {
     return data_.data() + old;
   }
 
-  ConstPoint operator[](size_t k) const { return ConstPoint(data_.data() + k * size_t(dim_), dim_); }
+  ConstPoint operator[](size_t k) const {
+    return ConstPoint(data_.data() + k * size_t(dim_), dim_);
+  }
   Point operator[](size_t k) { return Point(data_.data() + k * size_t(dim_), dim_); }
   ConstPoint front() const { return (*this)[0]; }
   ConstPoint back() const { return (*this)[size() - 1]; }
@@ -90,7 +92,9 @@ class PointArray {
       p_ += dim_;
       return old;
     }
-    difference_type operator-(const const_iterator& o) const { return dim_ ? (p_ - o.p_) / dim_ : 0; }
+    difference_type operator-(const const_iterator& o) const {
+      return dim_ ? (p_ - o.p_) / dim_ : 0;
+    }
     bool operator==(const const_iterator& o) const { return p_ == o.p_; }
     bool operator!=(const const_iterator& o) const { return p_ != o.p_; }
 

@@ -16,12 +16,24 @@ Rgba palette_color(long long index) {
   double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r = 0, g = 0, b = 0;
   switch (i) {
-    case 0: r = v, g = t, b = p; break;
-    case 1: r = q, g = v, b = p; break;
-    case 2: r = p, g = v, b = t; break;
-    case 3: r = p, g = q, b = v; break;
-    case 4: r = t, g = p, b = v; break;
-    default: r = v, g = p, b = q; break;
+    case 0:
+      r = v, g = t, b = p;
+      break;
+    case 1:
+      r = q, g = v, b = p;
+      break;
+    case 2:
+      r = p, g = v, b = t;
+      break;
+    case 3:
+      r = p, g = q, b = v;
+      break;
+    case 4:
+      r = t, g = p, b = v;
+      break;
+    default:
+      r = v, g = p, b = q;
+      break;
   }
   return {float(r), float(g), float(b), 1.0f};
 }
@@ -75,8 +87,9 @@ void check_mesh_for_writing(const MeshData& m) {
     throw IoError("mesh simplex indices are not a multiple of K+1=" + std::to_string(m.K + 1));
   const Index nv = m.num_vertices();
   for (Index v : m.simplices)
-    if (v < 0 || v >= nv) throw IoError("mesh has vertex index " + std::to_string(v) +
-                                        " out of range [0, " + std::to_string(nv) + ")");
+    if (v < 0 || v >= nv)
+      throw IoError("mesh has vertex index " + std::to_string(v) + " out of range [0, " +
+                    std::to_string(nv) + ")");
   if (!m.vertex_colors.empty() && m.vertex_colors.size() != 4 * size_t(nv))
     throw IoError("mesh vertex colours are not 4 per vertex");
   if (!m.simplex_colors.empty() && m.simplex_colors.size() != 4 * size_t(m.num_simplices()))

@@ -1,7 +1,7 @@
+#include <spacewalk/core/memory.hpp>
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/geomview.hpp>
 #include <spacewalk/io/scanner.hpp>
-#include <spacewalk/core/memory.hpp>
 
 #include <fmt/format.h>
 
@@ -14,15 +14,15 @@ namespace sw::io {
 namespace {
 
 using detail::BinReader;
+using detail::quote;
 using detail::Rgba;
 using detail::Scanner;
-using detail::quote;
 namespace fs = std::filesystem;
 
 /// Geomview objects and commands that spacewalk does not read (reported by name).
-constexpr const char* kUnsupportedObjects[] = {"INST", "TLIST", "GROUP", "COMMENT", "BEZ",
-                                               "BBP", "SPHERE", "QUAD", "POLY", "NDMESH",
-                                               "BOX", "define", ":", "geom", "camera", "window"};
+constexpr const char* kUnsupportedObjects[] = {
+    "INST", "TLIST",  "GROUP", "COMMENT", "BEZ", "BBP",  "SPHERE", "QUAD",
+    "POLY", "NDMESH", "BOX",   "define",  ":",   "geom", "camera", "window"};
 
 /// A parsed Geomview header keyword such as "CNOFF", "4uvMESH", "nSKEL" or "OFF BINARY".
 struct Keyword {
@@ -62,15 +62,32 @@ std::optional<Keyword> parse_keyword(std::string_view tok) {
         ++i;
         flag = &kw.texture_st;
         break;
-      case 'U': flag = &kw.texture_u; break;
-      case 'C': flag = &kw.color; break;
-      case 'N': flag = &kw.normals; break;
-      case 'Z': flag = &kw.z_only; break;
-      case '4': flag = &kw.four; break;
-      case 'u': flag = &kw.wrap_u; break;
-      case 'v': flag = &kw.wrap_v; break;
-      case 'n': flag = &kw.ndim; break;
-      default: return std::nullopt;
+      case 'U':
+        flag = &kw.texture_u;
+        break;
+      case 'C':
+        flag = &kw.color;
+        break;
+      case 'N':
+        flag = &kw.normals;
+        break;
+      case 'Z':
+        flag = &kw.z_only;
+        break;
+      case '4':
+        flag = &kw.four;
+        break;
+      case 'u':
+        flag = &kw.wrap_u;
+        break;
+      case 'v':
+        flag = &kw.wrap_v;
+        break;
+      case 'n':
+        flag = &kw.ndim;
+        break;
+      default:
+        return std::nullopt;
     }
     if (*flag) return std::nullopt;  // repeated prefix letter
     *flag = true;
@@ -80,12 +97,12 @@ std::optional<Keyword> parse_keyword(std::string_view tok) {
 
 /// How the numbers of one vertex map to a point of R^N.
 struct VertexLayout {
-  int stored = 3;     ///< position components in the file (before Z elision)
-  int N = 3;          ///< resulting dimension
-  int divisor = -1;   ///< index of the homogeneous component, or -1 (Euclidean)
+  int stored = 3;    ///< position components in the file (before Z elision)
+  int N = 3;         ///< resulting dimension
+  int divisor = -1;  ///< index of the homogeneous component, or -1 (Euclidean)
   bool z_only = false;
-  int extra = 0;      ///< numbers after the position that are skipped (normals, texture)
-  bool color = false; ///< 4 colour numbers after the normals
+  int extra = 0;       ///< numbers after the position that are skipped (normals, texture)
+  bool color = false;  ///< 4 colour numbers after the normals
 };
 
 VertexLayout make_layout(const Keyword& kw, int ndim, const ReadOptions& opts) {
@@ -241,7 +258,8 @@ class GeomviewReader {
       sc.skip_line();
     }
     switch (kw->base) {
-      case Keyword::OFF: return kw->binary ? off_binary(sc, *kw, kwline) : off_text(sc, *kw);
+      case Keyword::OFF:
+        return kw->binary ? off_binary(sc, *kw, kwline) : off_text(sc, *kw);
       case Keyword::MESH:
         if (kw->binary) sc.fail_at(kwline, "binary MESH is not supported (only binary OFF)");
         return mesh(sc, *kw);
@@ -301,10 +319,10 @@ class GeomviewReader {
     };
     auto warn = [&](const MeshData& dropped) {
       if (opts_.warnings && dropped.num_simplices() > 0)
-        opts_.warnings->push_back(sc.file() + ": LIST: dropped " +
-                                  std::to_string(dropped.num_simplices()) +
-                                  " simplices of dimension " + std::to_string(dropped.K) +
-                                  " (kept dimension " + std::to_string(std::max(acc.K, dropped.K)) + ")");
+        opts_.warnings->push_back(
+            sc.file() + ": LIST: dropped " + std::to_string(dropped.num_simplices()) +
+            " simplices of dimension " + std::to_string(dropped.K) + " (kept dimension " +
+            std::to_string(std::max(acc.K, dropped.K)) + ")");
     };
     const int N = std::max(acc.N, child.N);
     pad(acc, N);
@@ -403,7 +421,8 @@ class GeomviewReader {
     if (L.color) m.vertex_colors.reserve(size_t(nv) * 4);
     auto num = text_num(sc);
     auto fail = text_fail(sc);
-    for (long long i = 0; i < nv; ++i) read_vertex(L, num, fail, 0, 0, m.positions, &m.vertex_colors);
+    for (long long i = 0; i < nv; ++i)
+      read_vertex(L, num, fail, 0, 0, m.positions, &m.vertex_colors);
     reserve_huge(m.simplices, size_t(nf) * 3);
     ColorCollector fc;
     std::vector<Index> poly;
@@ -452,7 +471,8 @@ class GeomviewReader {
     rest.check_count(nv, "vertex", 2.0 * min_vertex_bytes(L), kwline);  // 4 bytes per float
     rest.check_count(nf, "face", 20.0, kwline);  // count + 3 indices + colour count
     reserve_huge(m.positions, size_t(nv) * L.N);
-    for (long long i = 0; i < nv; ++i) read_vertex(L, num, fail, 0, 0, m.positions, &m.vertex_colors);
+    for (long long i = 0; i < nv; ++i)
+      read_vertex(L, num, fail, 0, 0, m.positions, &m.vertex_colors);
     reserve_huge(m.simplices, size_t(nf) * 3);
     ColorCollector fc;
     std::vector<Index> poly;
@@ -466,7 +486,8 @@ class GeomviewReader {
       for (int j = 0; j < k; ++j) {
         int v = br.i32("vertex index");
         if (v < 0 || v >= nv)
-          br.fail("vertex index " + std::to_string(v) + " out of range [0, " + std::to_string(nv) + ")");
+          br.fail("vertex index " + std::to_string(v) + " out of range [0, " + std::to_string(nv) +
+                  ")");
         poly[j] = v;
       }
       if (Index r = detail::repeated_vertex(poly.data(), k); r >= 0)
@@ -508,10 +529,10 @@ class GeomviewReader {
     m.N = L.N;
     long long nu = sc.integer("MESH u count"), nvv = sc.integer("MESH v count");
     long line = sc.line();
-    if (nu < 1 || nvv < 1) sc.fail("MESH size " + std::to_string(nu) + "x" + std::to_string(nvv) +
-                                   " (both must be at least 1)");
-    if (nu > detail::kMaxCount || nvv > detail::kMaxCount)
-      sc.fail("MESH size exceeds 2^31-1");
+    if (nu < 1 || nvv < 1)
+      sc.fail("MESH size " + std::to_string(nu) + "x" + std::to_string(nvv) +
+              " (both must be at least 1)");
+    if (nu > detail::kMaxCount || nvv > detail::kMaxCount) sc.fail("MESH size exceeds 2^31-1");
     sc.check_count(nu * nvv, "MESH vertex", min_vertex_bytes(L), line);
     if (kw.wrap_u && nu < 3) sc.fail("u-wrapped MESH needs at least 3 columns");
     if (kw.wrap_v && nvv < 3) sc.fail("v-wrapped MESH needs at least 3 rows");
@@ -552,7 +573,8 @@ class GeomviewReader {
     std::vector<Index> poly;
     for (long long p = 0; p < npl; ++p) {
       long long k = sc.integer("polyline vertex count");
-      if (k < 1) sc.fail("polyline " + std::to_string(p) + " has " + std::to_string(k) + " vertices");
+      if (k < 1)
+        sc.fail("polyline " + std::to_string(p) + " has " + std::to_string(k) + " vertices");
       if (double(k) * 2 > double(sc.remaining()))
         sc.fail("polyline " + std::to_string(p) + " announces " + std::to_string(k) +
                 " vertices but the file ends first");
@@ -563,7 +585,8 @@ class GeomviewReader {
           sc.fail("polyline " + std::to_string(p) + " repeats vertex " + std::to_string(poly[j]) +
                   " in consecutive positions");
       }
-      for (long long j = 0; j + 1 < k; ++j) m.simplices.insert(m.simplices.end(), {poly[j], poly[j + 1]});
+      for (long long j = 0; j + 1 < k; ++j)
+        m.simplices.insert(m.simplices.end(), {poly[j], poly[j + 1]});
       sc_colors.add(trailing_color(sc, "polyline"), int(k - 1));
     }
     sc_colors.store(m.simplex_colors);
@@ -755,9 +778,12 @@ std::string write_vect(const MeshData& m) {
     if (!vused[v]) polys.push_back({{v}, false, -1});
   const bool vc = !m.vertex_colors.empty(), scol = !m.simplex_colors.empty();
   std::string out;
-  if (m.N == 3) out = "VECT\n";
-  else if (m.N == 4) out = "4VECT\n";
-  else out = "nVECT\n" + std::to_string(m.N) + "\n";
+  if (m.N == 3)
+    out = "VECT\n";
+  else if (m.N == 4)
+    out = "4VECT\n";
+  else
+    out = "nVECT\n" + std::to_string(m.N) + "\n";
   long long nv = 0, nc = 0;
   for (auto& p : polys) {
     nv += long(p.v.size());
@@ -771,7 +797,8 @@ std::string write_vect(const MeshData& m) {
   out += "\n";
   for (size_t i = 0; i < polys.size(); ++i) {
     out += (i ? " " : "");
-    detail::append_int(out, vc ? long(polys[i].v.size()) : (scol && polys[i].first_seg >= 0 ? 1 : 0));
+    detail::append_int(out,
+                       vc ? long(polys[i].v.size()) : (scol && polys[i].first_seg >= 0 ? 1 : 0));
   }
   out += "\n";
   for (auto& p : polys)

@@ -6,15 +6,15 @@
 #include <spacewalk/io/ply.hpp>
 #include <spacewalk/io/swc.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace sw::io {
 namespace fs = std::filesystem;
@@ -23,7 +23,8 @@ namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -46,8 +47,8 @@ MeshData dispatch(std::string_view text, const std::string& name, const ReadOpti
   if (first == "MeshVersionFormatted") return read_medit(text, name, opts);
   if (lower_extension(name) == ".obj") return read_obj(text, name, opts);
   if (looks_like_geomview(text)) return read_geomview(text, name, opts);
-  static constexpr std::string_view kObjStarts[] = {"v", "f", "l", "vt", "vn", "o", "g",
-                                                    "mtllib", "usemtl", "s"};
+  static constexpr std::string_view kObjStarts[] = {"v", "f", "l",      "vt",     "vn",
+                                                    "o", "g", "mtllib", "usemtl", "s"};
   for (auto s : kObjStarts)
     if (first == s) return read_obj(text, name, opts);
   if (first.empty()) throw ParseError(name, 0, "empty file");
@@ -106,30 +107,48 @@ Format parse_format(std::string_view name) {
 
 std::string format_name(Format f) {
   switch (f) {
-    case Format::Auto: return "auto";
-    case Format::OFF: return "off";
-    case Format::NOFF: return "noff";
-    case Format::OBJ: return "obj";
-    case Format::PLY_ASCII: return "ply-ascii";
-    case Format::PLY_BINARY: return "ply-binary";
-    case Format::VECT: return "vect";
-    case Format::MEDIT: return "medit";
-    case Format::SIMPLEX: return "swc";
+    case Format::Auto:
+      return "auto";
+    case Format::OFF:
+      return "off";
+    case Format::NOFF:
+      return "noff";
+    case Format::OBJ:
+      return "obj";
+    case Format::PLY_ASCII:
+      return "ply-ascii";
+    case Format::PLY_BINARY:
+      return "ply-binary";
+    case Format::VECT:
+      return "vect";
+    case Format::MEDIT:
+      return "medit";
+    case Format::SIMPLEX:
+      return "swc";
   }
   return "?";
 }
 
 std::string write_mesh_to_string(const MeshData& m, Format format) {
   switch (format) {
-    case Format::OFF: return write_off(m, false);
-    case Format::NOFF: return write_off(m, true);
-    case Format::OBJ: return write_obj(m);
-    case Format::PLY_ASCII: return write_ply(m, false);
-    case Format::PLY_BINARY: return write_ply(m, true);
-    case Format::VECT: return write_vect(m);
-    case Format::MEDIT: return write_medit(m);
-    case Format::SIMPLEX: return write_swc(m);
-    case Format::Auto: break;
+    case Format::OFF:
+      return write_off(m, false);
+    case Format::NOFF:
+      return write_off(m, true);
+    case Format::OBJ:
+      return write_obj(m);
+    case Format::PLY_ASCII:
+      return write_ply(m, false);
+    case Format::PLY_BINARY:
+      return write_ply(m, true);
+    case Format::VECT:
+      return write_vect(m);
+    case Format::MEDIT:
+      return write_medit(m);
+    case Format::SIMPLEX:
+      return write_swc(m);
+    case Format::Auto:
+      break;
   }
   throw IoError("write_mesh_to_string needs an explicit format");
 }

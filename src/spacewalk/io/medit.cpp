@@ -6,8 +6,8 @@
 namespace sw::io {
 namespace {
 
-using detail::Scanner;
 using detail::quote;
+using detail::Scanner;
 
 /// Sections that are skipped: name and integers per entry (a negative value means
 /// "Dimension reals per entry").
@@ -15,13 +15,23 @@ struct SkipSection {
   std::string_view name;
   int ints;
 };
-constexpr SkipSection kSkipped[] = {
-    {"Hexahedra", 9},        {"Prisms", 7},           {"Pyramids", 6},
-    {"Corners", 1},          {"Ridges", 1},           {"RequiredVertices", 1},
-    {"RequiredEdges", 1},    {"RequiredTriangles", 1}, {"RequiredQuadrilaterals", 1},
-    {"RequiredTetrahedra", 1}, {"NormalAtVertices", 2}, {"TangentAtVertices", 2},
-    {"NormalAtTriangleVertices", 3}, {"Normals", -1},  {"Tangents", -1},
-    {"Identifier", 0},       {"Geometry", 0}};
+constexpr SkipSection kSkipped[] = {{"Hexahedra", 9},
+                                    {"Prisms", 7},
+                                    {"Pyramids", 6},
+                                    {"Corners", 1},
+                                    {"Ridges", 1},
+                                    {"RequiredVertices", 1},
+                                    {"RequiredEdges", 1},
+                                    {"RequiredTriangles", 1},
+                                    {"RequiredQuadrilaterals", 1},
+                                    {"RequiredTetrahedra", 1},
+                                    {"NormalAtVertices", 2},
+                                    {"TangentAtVertices", 2},
+                                    {"NormalAtTriangleVertices", 3},
+                                    {"Normals", -1},
+                                    {"Tangents", -1},
+                                    {"Identifier", 0},
+                                    {"Geometry", 0}};
 
 }  // namespace
 
@@ -81,8 +91,10 @@ MeshData read_medit(std::string_view text, const std::string& name, const ReadOp
         if (Index r = detail::repeated_vertex(c, per); r >= 0)
           sc.fail(std::string(kw) + " entry " + std::to_string(i + 1) + " repeats vertex " +
                   std::to_string(r + 1));
-        if (per == 4 && k == 2) detail::fan_triangulate(c, 4, cells[2]);
-        else cells[k].insert(cells[k].end(), c, c + per);
+        if (per == 4 && k == 2)
+          detail::fan_triangulate(c, 4, cells[2]);
+        else
+          cells[k].insert(cells[k].end(), c, c + per);
       }
     } else if (kw == "End") {
       ended = true;
@@ -99,7 +111,8 @@ MeshData read_medit(std::string_view text, const std::string& name, const ReadOp
       long long n = sc.count(std::string(kw), 2.0 * per);
       for (long long i = 0; i < n * per; ++i) sc.next("value");
       if (opts.warnings && n > 0)
-        opts.warnings->push_back(name + ":" + std::to_string(line) + ": skipped " + std::string(kw));
+        opts.warnings->push_back(name + ":" + std::to_string(line) + ": skipped " +
+                                 std::string(kw));
     }
   }
   if (!have_vertices) sc.fail("no Vertices section");
@@ -114,8 +127,9 @@ MeshData read_medit(std::string_view text, const std::string& name, const ReadOp
   for (int k = 1; k <= 3; ++k)
     if (k != K && !cells[k].empty() && opts.warnings)
       opts.warnings->push_back(name + ":" + std::to_string(cell_line[k]) + ": skipped " +
-                               std::to_string(cells[k].size() / (k + 1)) + " simplices of dimension " +
-                               std::to_string(k) + " (kept dimension " + std::to_string(K) + ")");
+                               std::to_string(cells[k].size() / (k + 1)) +
+                               " simplices of dimension " + std::to_string(k) +
+                               " (kept dimension " + std::to_string(K) + ")");
   return m;
 }
 

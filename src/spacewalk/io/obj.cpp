@@ -10,16 +10,17 @@
 namespace sw::io {
 namespace {
 
-using detail::Scanner;
 using detail::quote;
+using detail::Scanner;
 
 /// Statements of the OBJ specification that carry nothing spacewalk uses.
 bool ignorable(std::string_view t) {
   static constexpr std::string_view kIgnored[] = {
-      "vt",  "vn",       "vp",       "o",    "g",     "s",     "mg",    "usemtl", "mtllib",
-      "usemap", "maplib", "lod",     "bevel", "c_interp", "d_interp", "shadow_obj",
-      "trace_obj", "ctech", "stech", "cstype", "deg",  "bmat",  "step",  "curv",  "curv2",
-      "surf", "parm",    "trim",     "hole", "scrv",  "sp",    "end",   "con",   "p"};
+      "vt",       "vn",         "vp",        "o",      "g",     "s",      "mg",
+      "usemtl",   "mtllib",     "usemap",    "maplib", "lod",   "bevel",  "c_interp",
+      "d_interp", "shadow_obj", "trace_obj", "ctech",  "stech", "cstype", "deg",
+      "bmat",     "step",       "curv",      "curv2",  "surf",  "parm",   "trim",
+      "hole",     "scrv",       "sp",        "end",    "con",   "p"};
   return std::find(std::begin(kIgnored), std::end(kIgnored), t) != std::end(kIgnored);
 }
 
@@ -116,7 +117,8 @@ MeshData read_obj(std::string_view text, const std::string& name, const ReadOpti
           sc.fail("l line has " + std::to_string(poly.size()) + " vertices (needs at least 2)");
         if (!first_line_stmt) first_line_stmt = sc.line();
         for (size_t j = 0; j + 1 < poly.size(); ++j) {
-          if (poly[j] == poly[j + 1]) sc.fail("l line repeats vertex " + std::to_string(poly[j] + 1));
+          if (poly[j] == poly[j + 1])
+            sc.fail("l line repeats vertex " + std::to_string(poly[j] + 1));
           lines.push_back(poly[j]);
           lines.push_back(poly[j + 1]);
         }

@@ -1,22 +1,22 @@
+#include <spacewalk/core/memory.hpp>
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/ply.hpp>
-#include <spacewalk/core/memory.hpp>
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <limits>
 #include <cstring>
+#include <limits>
 #include <optional>
 
 namespace sw::io {
 namespace {
 
 using detail::BinReader;
-using detail::Scanner;
 using detail::quote;
+using detail::Scanner;
 
 struct Type {
   int size = 0;
@@ -37,7 +37,9 @@ std::optional<Type> parse_type(std::string_view t) {
 
 /// A vertex index as read, for messages: any double (huge, fractional, not a number) is
 /// printed as it is; converting it to an integer first would be undefined behaviour.
-std::string index_text(double x) { return fmt::format("{}", x); }
+std::string index_text(double x) {
+  return fmt::format("{}", x);
+}
 
 struct Property {
   std::string name;
@@ -113,10 +115,14 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
     auto kw = hs.next("end_header");
     if (kw == "format") {
       auto f = hs.next("format name");
-      if (f == "ascii") fmt = ASCII;
-      else if (f == "binary_little_endian") fmt = LE;
-      else if (f == "binary_big_endian") fmt = BE;
-      else hs.fail("unknown PLY format " + quote(f));
+      if (f == "ascii")
+        fmt = ASCII;
+      else if (f == "binary_little_endian")
+        fmt = LE;
+      else if (f == "binary_big_endian")
+        fmt = BE;
+      else
+        hs.fail("unknown PLY format " + quote(f));
       auto ver = hs.next("format version");
       if (ver != "1.0" && ver != "1") hs.fail("unsupported PLY version " + quote(ver));
       have_format = true;
@@ -209,8 +215,10 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
         if (s >= 0) seen[s]++;
       for (int i = 0; i < N; ++i)
         if (seen[i] != 1)
-          sc.fail_at(e.line, "vertex coordinate property " + std::to_string(i) +
-                                 (seen[i] ? " given twice" : " missing (coordinates are x y z w x4 x5 ..., consecutively)"));
+          sc.fail_at(e.line,
+                     "vertex coordinate property " + std::to_string(i) +
+                         (seen[i] ? " given twice"
+                                  : " missing (coordinates are x y z w x4 x5 ..., consecutively)"));
       if (N < 2) sc.fail_at(e.line, "vertex element has no x and y properties");
       m.N = N;
       nv = Index(e.count);
@@ -226,13 +234,15 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
             continue;
           }
           double x = src.get(p.type, "vertex property");
-          if (slot[i] >= 0) m.positions[size_t(v) * N + slot[i]] = x;
+          if (slot[i] >= 0)
+            m.positions[size_t(v) * N + slot[i]] = x;
           else if (cslot[i] >= 0)
             m.vertex_colors[size_t(v) * 4 + cslot[i]] = float(p.type.is_float ? x : x / 255.0);
         }
     } else if (e.name == "face" || e.name == "edge") {
       const bool is_face = e.name == "face";
-      if (!vertices_seen) sc.fail_at(e.line, "element " + quote(e.name) + " before the vertex element");
+      if (!vertices_seen)
+        sc.fail_at(e.line, "element " + quote(e.name) + " before the vertex element");
       int list_prop = -1, v1 = -1, v2 = -1;
       bool has_color = false;
       for (size_t i = 0; i < e.props.size(); ++i) {
@@ -243,8 +253,7 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
         if (!p.is_list && p.name == "vertex2") v2 = int(i);
         if (!p.is_list && color_slot(p.name) >= 0) has_color = true;
       }
-      if (is_face && list_prop < 0)
-        sc.fail_at(e.line, "face element has no vertex_indices list");
+      if (is_face && list_prop < 0) sc.fail_at(e.line, "face element has no vertex_indices list");
       if (!is_face && (v1 < 0 || v2 < 0))
         sc.fail_at(e.line, "edge element needs vertex1 and vertex2 properties");
       auto& out = is_face ? faces : edges;
@@ -258,13 +267,15 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
           const Property& p = e.props[i];
           if (p.is_list) {
             double n = src.get(p.count_type, "list count");
-            if (!(n >= 0)) src.fail(std::isnan(n) ? "list count is not a number" : "negative list count");
+            if (!(n >= 0))
+              src.fail(std::isnan(n) ? "list count is not a number" : "negative list count");
             // Every entry takes at least one byte: a count beyond the rest of the file is a
             // truncation (and never reaches the integer conversion of the loop below).
             const bool past_end = n > double(fmt == ASCII ? sc.remaining() : br->remaining());
             if (int(i) == list_prop) {
-              if (n < 3) src.fail("face " + std::to_string(f) + " has " + std::to_string(long(n)) +
-                                  " vertices (a polygon needs at least 3)");
+              if (n < 3)
+                src.fail("face " + std::to_string(f) + " has " + std::to_string(long(n)) +
+                         " vertices (a polygon needs at least 3)");
               if (past_end) src.fail("face " + std::to_string(f) + " is truncated");
             }
             if (past_end) src.fail("list property '" + p.name + "' is truncated");
@@ -281,8 +292,8 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
           double x = src.get(p.type, "property");
           if (int(i) == v1 || int(i) == v2) {
             if (x < 0 || x >= nv || x != std::floor(x))
-              src.fail("vertex index " + index_text(x) + " out of range [0, " +
-                       std::to_string(nv) + ")");
+              src.fail("vertex index " + index_text(x) + " out of range [0, " + std::to_string(nv) +
+                       ")");
             (int(i) == v1 ? a : b) = Index(x);
           } else if (int c = color_slot(p.name); c >= 0) {
             rgba[c] = float(p.type.is_float ? x : x / 255.0);
@@ -295,7 +306,8 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
           detail::fan_triangulate(poly.data(), int(poly.size()), out);
           copies = int(poly.size()) - 2;
         } else {
-          if (a == b) src.fail("edge " + std::to_string(f) + " repeats vertex " + std::to_string(a));
+          if (a == b)
+            src.fail("edge " + std::to_string(f) + " repeats vertex " + std::to_string(a));
           out.push_back(a);
           out.push_back(b);
         }
@@ -320,7 +332,8 @@ MeshData read_ply(std::string_view data, const std::string& name, const ReadOpti
         opts.warnings->push_back(name + ": skipped PLY element " + quote(e.name));
     }
   }
-  if (fmt == ASCII && !sc.at_end()) sc.fail("unexpected " + quote(sc.peek()) + " after the last element");
+  if (fmt == ASCII && !sc.at_end())
+    sc.fail("unexpected " + quote(sc.peek()) + " after the last element");
   if (!vertices_seen) hs.fail("PLY file has no vertex element");
   if (!faces.empty() || edges.empty()) {
     m.K = 2;
@@ -363,15 +376,19 @@ void put_i32(std::string& out, bool binary, std::int32_t x) {
   std::memcpy(b, &x, 4);
   out.append(b, 4);
 }
-int to_byte(float c) { return std::clamp(int(std::lround(double(c) * 255.0)), 0, 255); }
+int to_byte(float c) {
+  return std::clamp(int(std::lround(double(c) * 255.0)), 0, 255);
+}
 
 }  // namespace
 
 std::string write_ply(const MeshData& m, bool binary) {
   detail::check_mesh_for_writing(m);
-  static_assert(std::endian::native == std::endian::little, "binary PLY writer assumes little-endian");
+  static_assert(std::endian::native == std::endian::little,
+                "binary PLY writer assumes little-endian");
   if (m.K != 1 && m.K != 2)
-    throw IoError("PLY holds curves or surfaces, not K=" + std::to_string(m.K) + "; use .swc or .mesh");
+    throw IoError("PLY holds curves or surfaces, not K=" + std::to_string(m.K) +
+                  "; use .swc or .mesh");
   if (m.N < 2) throw IoError("PLY needs at least x and y coordinates");
   static const char* kNames[] = {"x", "y", "z", "w"};
   const bool vc = !m.vertex_colors.empty(), scol = !m.simplex_colors.empty();
@@ -381,11 +398,14 @@ std::string write_ply(const MeshData& m, bool binary) {
   out += "element vertex " + std::to_string(m.num_vertices()) + "\n";
   for (int i = 0; i < m.N; ++i) {
     out += "property double ";
-    if (i < 4) out += kNames[i];
-    else out += 'x', out += std::to_string(i);
+    if (i < 4)
+      out += kNames[i];
+    else
+      out += 'x', out += std::to_string(i);
     out += '\n';
   }
-  if (vc) out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+  if (vc)
+    out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
   if (m.K == 2) {
     out += "element face " + std::to_string(m.num_simplices()) + "\n";
     out += "property list uchar int vertex_indices\n";
@@ -393,7 +413,8 @@ std::string write_ply(const MeshData& m, bool binary) {
     out += "element edge " + std::to_string(m.num_simplices()) + "\n";
     out += "property int vertex1\nproperty int vertex2\n";
   }
-  if (scol) out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+  if (scol)
+    out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
   out += "end_header\n";
   out.reserve(out.size() + m.positions.size() * (binary ? 8 : 12) + m.simplices.size() * 6);
   for (Index v = 0; v < m.num_vertices(); ++v) {

@@ -251,9 +251,8 @@ void Scanner::check_count(long long n, std::string_view what, double min_bytes_e
     fail_at(line, std::string(what) + " count " + std::to_string(n) + " exceeds 2^31-1");
   double need = static_cast<double>(n) * min_bytes_each;
   if (need > static_cast<double>(remaining()))
-    fail_at(line, "header announces " + std::to_string(n) + " " + std::string(what) +
-                      " but only " + std::to_string(remaining()) +
-                      " bytes remain (truncated file?)");
+    fail_at(line, "header announces " + std::to_string(n) + " " + std::string(what) + " but only " +
+                      std::to_string(remaining()) + " bytes remain (truncated file?)");
 }
 
 long long Scanner::count(std::string_view what, double min_bytes_each) {
@@ -318,10 +317,14 @@ double BinReader::scalar(int size, bool is_float, bool is_signed, std::string_vi
   }
   if (!is_signed) return static_cast<double>(u);
   switch (size) {
-    case 1: return static_cast<std::int8_t>(u);
-    case 2: return static_cast<std::int16_t>(u);
-    case 4: return static_cast<std::int32_t>(u);
-    default: return static_cast<double>(static_cast<std::int64_t>(u));
+    case 1:
+      return static_cast<std::int8_t>(u);
+    case 2:
+      return static_cast<std::int16_t>(u);
+    case 4:
+      return static_cast<std::int32_t>(u);
+    default:
+      return static_cast<double>(static_cast<std::int64_t>(u));
   }
 }
 

@@ -78,7 +78,10 @@ class Scanner {
 
   size_t pos() const { return pos_; }
   long line() const { return line_; }
-  void set_pos(size_t pos, long line) { pos_ = pos; line_ = line; }
+  void set_pos(size_t pos, long line) {
+    pos_ = pos;
+    line_ = line;
+  }
   size_t remaining() const { return pos_ < text_.size() ? text_.size() - pos_ : 0; }
   std::string_view text() const { return text_; }
   const std::string& file() const { return file_; }

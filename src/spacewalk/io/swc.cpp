@@ -5,15 +5,17 @@
 
 namespace sw::io {
 
-using detail::Scanner;
 using detail::quote;
+using detail::Scanner;
 
 MeshData read_swc(std::string_view text, const std::string& name, const ReadOptions&) {
   Scanner sc(text, name);
   auto magic = sc.next(std::string(kSwcMagic));
-  if (magic != kSwcMagic) sc.fail("not a spacewalk complex (expected " + std::string(kSwcMagic) + ")");
+  if (magic != kSwcMagic)
+    sc.fail("not a spacewalk complex (expected " + std::string(kSwcMagic) + ")");
   long long version = sc.integer("format version");
-  if (version != 1) sc.fail("unsupported " + std::string(kSwcMagic) + " version " + std::to_string(version));
+  if (version != 1)
+    sc.fail("unsupported " + std::string(kSwcMagic) + " version " + std::to_string(version));
   MeshData m;
   m.name = name;
   long long N = sc.integer("dimension N"), K = sc.integer("simplex dimension K");
@@ -41,9 +43,12 @@ MeshData read_swc(std::string_view text, const std::string& name, const ReadOpti
     auto t = sc.next("section");
     std::vector<float>* dst = nullptr;
     long long count = 0;
-    if (t == "VERTEX-COLORS") dst = &m.vertex_colors, count = nv;
-    else if (t == "SIMPLEX-COLORS") dst = &m.simplex_colors, count = ns;
-    else sc.fail("unknown section " + quote(t) + " (expected VERTEX-COLORS or SIMPLEX-COLORS)");
+    if (t == "VERTEX-COLORS")
+      dst = &m.vertex_colors, count = nv;
+    else if (t == "SIMPLEX-COLORS")
+      dst = &m.simplex_colors, count = ns;
+    else
+      sc.fail("unknown section " + quote(t) + " (expected VERTEX-COLORS or SIMPLEX-COLORS)");
     if (!dst->empty()) sc.fail("repeated section " + quote(t));
     sc.check_count(count, "colour", 8.0, sc.line());
     dst->reserve(size_t(count) * 4);

@@ -21,7 +21,9 @@ constexpr int kMaxAmbientDimension = 1024;
 
 struct FacetKey {
   Index v[3];
-  bool operator==(const FacetKey& o) const { return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2]; }
+  bool operator==(const FacetKey& o) const {
+    return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2];
+  }
 };
 
 inline FacetKey make_key(const Index* simplex, int K, int f) {
@@ -51,7 +53,9 @@ std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  struct Cell { long long c[3]; };
+  struct Cell {
+    long long c[3];
+  };
   auto cell_of = [&](Index v) {
     Cell c{{0, 0, 0}};
     for (int i = 0; i < G; ++i) {
@@ -110,15 +114,18 @@ std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
 SimplicialComplex SimplicialComplex::build(MeshData d, const BuildOptions& opts) {
   const std::string& nm = d.name.empty() ? std::string("<mesh>") : d.name;
   if (d.K < 1 || d.K > 3)
-    throw MeshError(fmt::format("{}: simplex dimension K={} is not supported (1, 2 or 3)", nm, d.K));
+    throw MeshError(
+        fmt::format("{}: simplex dimension K={} is not supported (1, 2 or 3)", nm, d.K));
   if (d.N < d.K || d.N > kMaxAmbientDimension)
     throw MeshError(fmt::format("{}: ambient dimension N={} is out of range [{}, {}]", nm, d.N, d.K,
                                 kMaxAmbientDimension));
   if (d.positions.size() % size_t(d.N) != 0)
-    throw MeshError(fmt::format("{}: {} coordinates is not a multiple of N={}", nm, d.positions.size(), d.N));
+    throw MeshError(
+        fmt::format("{}: {} coordinates is not a multiple of N={}", nm, d.positions.size(), d.N));
   const int vps = d.K + 1;
   if (d.simplices.size() % size_t(vps) != 0)
-    throw MeshError(fmt::format("{}: {} indices is not a multiple of K+1={}", nm, d.simplices.size(), vps));
+    throw MeshError(
+        fmt::format("{}: {} indices is not a multiple of K+1={}", nm, d.simplices.size(), vps));
   if (d.num_vertices() == std::numeric_limits<Index>::max() ||
       d.simplices.size() / vps >= size_t(std::numeric_limits<Index>::max() / vps))
     throw MeshError(fmt::format("{}: too many elements", nm));
@@ -128,8 +135,8 @@ SimplicialComplex SimplicialComplex::build(MeshData d, const BuildOptions& opts)
       throw MeshError(fmt::format("{}: vertex {} has a non-finite coordinate", nm, i / d.N));
   for (size_t i = 0; i < d.simplices.size(); ++i)
     if (d.simplices[i] < 0 || d.simplices[i] >= nV)
-      throw MeshError(fmt::format("{}: simplex {} refers to vertex {} (the mesh has {} vertices)", nm,
-                                  i / vps, d.simplices[i], nV));
+      throw MeshError(fmt::format("{}: simplex {} refers to vertex {} (the mesh has {} vertices)",
+                                  nm, i / vps, d.simplices[i], nV));
   if (!d.vertex_colors.empty() && d.vertex_colors.size() != size_t(nV) * 4)
     throw MeshError(fmt::format("{}: vertex colour count does not match vertex count", nm));
   if (!d.simplex_colors.empty() && d.simplex_colors.size() != d.simplices.size() / vps * 4)
@@ -273,8 +280,8 @@ void SimplicialComplex::build_adjacency_k() {
 
   // Pass 3: group equal facets inside each bucket. Pairs become neighbours; singletons stay
   // boundary; groups of 3+ are non-manifold fans, collected and numbered afterwards.
-  std::vector<HalfFacet> fan_members;   // members of every fan, fan by fan, each sorted
-  std::vector<Index> fan_starts;        // where each fan begins in fan_members
+  std::vector<HalfFacet> fan_members;  // members of every fan, fan by fan, each sorted
+  std::vector<Index> fan_starts;       // where each fan begins in fan_members
   Index boundary = 0;
   auto pair = [&](Index h1, Index h2) {
     neighbor_[h1] = h2 / vps;
@@ -357,9 +364,12 @@ void SimplicialComplex::build_adjacency_k() {
 
 void SimplicialComplex::build_adjacency() {
   switch (K_) {
-    case 1: return build_adjacency_k<1>();
-    case 2: return build_adjacency_k<2>();
-    default: return build_adjacency_k<3>();
+    case 1:
+      return build_adjacency_k<1>();
+    case 2:
+      return build_adjacency_k<2>();
+    default:
+      return build_adjacency_k<3>();
   }
 }
 
@@ -402,7 +412,8 @@ std::vector<std::string> validate(const SimplicialComplex& c) {
   for (Index s = 0; s < c.num_simplices(); ++s) {
     auto sv = c.simplex(s);
     for (int i = 0; i < vps; ++i) {
-      if (sv[i] < 0 || sv[i] >= c.num_vertices()) report(fmt::format("simplex {} index out of range", s));
+      if (sv[i] < 0 || sv[i] >= c.num_vertices())
+        report(fmt::format("simplex {} index out of range", s));
       for (int j = i + 1; j < vps; ++j)
         if (sv[i] == sv[j]) report(fmt::format("simplex {} repeats vertex {}", s, sv[i]));
     }
@@ -424,7 +435,8 @@ std::vector<std::string> validate(const SimplicialComplex& c) {
         if (c.neighbor(n, g) != s || c.neighbor_facet(n, g) != f)
           report(fmt::format("simplex {} facet {}: adjacency not symmetric", s, f));
         if (!(make_key(c.simplex(n).data(), K, g) == key))
-          report(fmt::format("simplex {} facet {}: neighbour {} does not share the facet", s, f, n));
+          report(
+              fmt::format("simplex {} facet {}: neighbour {} does not share the facet", s, f, n));
         if (n == s) report(fmt::format("simplex {} is its own neighbour", s));
       } else {
         const Index fan = kNonManifoldBase - n;
@@ -433,7 +445,8 @@ std::vector<std::string> validate(const SimplicialComplex& c) {
           continue;
         }
         auto members = c.fan(fan);
-        if (members.size() < 3) report(fmt::format("non-manifold fan {} has {} members", fan, members.size()));
+        if (members.size() < 3)
+          report(fmt::format("non-manifold fan {} has {} members", fan, members.size()));
         bool self = false;
         for (HalfFacet h : members) {
           const Index ms = Index(h / vps);

@@ -65,8 +65,8 @@ class SimplicialComplex {
   ///        bad dimensions.
   static SimplicialComplex build(MeshData data, const BuildOptions& opts = {});
 
-  int ambient_dimension() const { return N_; }   ///< N
-  int simplex_dimension() const { return K_; }   ///< K
+  int ambient_dimension() const { return N_; }  ///< N
+  int simplex_dimension() const { return K_; }  ///< K
   int verts_per_simplex() const { return K_ + 1; }
   Index num_vertices() const { return nV_; }
   Index num_simplices() const { return nS_; }
@@ -77,7 +77,9 @@ class SimplicialComplex {
   const std::vector<double>& positions() const { return positions_; }
 
   /// The K+1 vertex indices of simplex s.
-  std::span<const Index> simplex(Index s) const { return {&simplices_[size_t(s) * (K_ + 1)], size_t(K_ + 1)}; }
+  std::span<const Index> simplex(Index s) const {
+    return {&simplices_[size_t(s) * (K_ + 1)], size_t(K_ + 1)};
+  }
   const std::vector<Index>& simplices() const { return simplices_; }
 
   /// Neighbour across local facet f of s: >= 0 a simplex, kBoundary, or <= kNonManifoldBase.
@@ -91,9 +93,12 @@ class SimplicialComplex {
   static bool is_nonmanifold(Index n) { return n <= kNonManifoldBase; }
   /// All half-facets (s*(K+1)+f) sharing non-manifold facet number `fan`.
   std::span<const HalfFacet> fan(Index fan) const {
-    return {&fan_half_facets_[fan_offsets_[fan]], size_t(fan_offsets_[fan + 1] - fan_offsets_[fan])};
+    return {&fan_half_facets_[fan_offsets_[fan]],
+            size_t(fan_offsets_[fan + 1] - fan_offsets_[fan])};
   }
-  Index num_nonmanifold_facets() const { return fan_offsets_.empty() ? 0 : Index(fan_offsets_.size() - 1); }
+  Index num_nonmanifold_facets() const {
+    return fan_offsets_.empty() ? 0 : Index(fan_offsets_.size() - 1);
+  }
   Index num_boundary_facets() const { return nBoundary_; }
   /// Simplices removed by welding (collapsed); 0 when welding was off.
   Index num_collapsed_simplices() const { return nCollapsed_; }

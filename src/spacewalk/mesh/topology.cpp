@@ -99,7 +99,8 @@ Index count_pinched_vertices(const SimplicialComplex& c) {
     for (int i = 0; i < vps; ++i) {
       if (i == f) continue;
       for (int j = 0; j < vps; ++j)
-        if (nv[j] == sv[i]) unite(std::uint32_t(size_t(s) * vps + i), std::uint32_t(size_t(n) * vps + j));
+        if (nv[j] == sv[i])
+          unite(std::uint32_t(size_t(s) * vps + i), std::uint32_t(size_t(n) * vps + j));
     }
   };
   for (Index s = 0; s < nS; ++s)
@@ -118,8 +119,10 @@ Index count_pinched_vertices(const SimplicialComplex& c) {
   for (size_t k = 0; k < corners; ++k) {
     const Index v = c.simplices()[k];
     const std::uint32_t r = find(std::uint32_t(k));
-    if (root[v] == kUnseen) root[v] = r;
-    else if (root[v] != r) pinched[v] = 1;
+    if (root[v] == kUnseen)
+      root[v] = r;
+    else if (root[v] != r)
+      pinched[v] = 1;
   }
   return Index(std::count(pinched.begin(), pinched.end(), 1));
 }
@@ -157,7 +160,8 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
     auto sv = c.simplex(s);
     for (int i = 0; i < vps; ++i)
       for (int j = i + 1; j < vps; ++j) {
-        std::uint64_t a = std::uint32_t(std::min(sv[i], sv[j])), b = std::uint32_t(std::max(sv[i], sv[j]));
+        std::uint64_t a = std::uint32_t(std::min(sv[i], sv[j])),
+                      b = std::uint32_t(std::max(sv[i], sv[j]));
         edges.push_back(a << 32 | b);
       }
   }
@@ -170,8 +174,9 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
   double half_mean = 0;
   const double inv_e = edges.empty() ? 0.0 : 1.0 / double(edges.size());
   for (std::uint64_t e : edges)
-    half_mean += (0.5 * c.position(Index(e >> 32)) - 0.5 * c.position(Index(e & 0xffffffffu)))
-                     .stableNorm() * inv_e;
+    half_mean +=
+        (0.5 * c.position(Index(e >> 32)) - 0.5 * c.position(Index(e & 0xffffffffu))).stableNorm() *
+        inv_e;
   r.mean_edge_length = 2 * half_mean;
 
   if (K == 2) r.faces = nS;  // the triangles are the simplices
@@ -204,8 +209,10 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
           for (int i = 0; i < vps; ++i)
             if (i != f) {
               on_b[sv[i]] = 1;
-              if (first < 0) first = sv[i];
-              else bf.unite(first, sv[i]);
+              if (first < 0)
+                first = sv[i];
+              else
+                bf.unite(first, sv[i]);
             }
         }
     for (Index v = 0; v < nV; ++v)
@@ -228,7 +235,8 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
         const Index n = c.neighbor(s, f);
         if (n < 0) continue;
         const int g = c.neighbor_facet(s, f);
-        const int want = -orient[s] * facet_sign(c.simplex(s), K, f) * facet_sign(c.simplex(n), K, g);
+        const int want =
+            -orient[s] * facet_sign(c.simplex(s), K, f) * facet_sign(c.simplex(n), K, g);
         if (!orient[n]) {
           orient[n] = static_cast<signed char>(want);
           queue.push_back(n);

@@ -37,13 +37,26 @@ bool try_display(EGLDisplay dpy, EGLDisplay& out_dpy, EGLContext& out_ctx, std::
     eglTerminate(dpy);
     return false;
   }
-  const EGLint cfg_attr[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                             EGL_BLUE_SIZE, 8, EGL_SURFACE_TYPE, 0, EGL_NONE};
+  const EGLint cfg_attr[] = {EGL_RENDERABLE_TYPE,
+                             EGL_OPENGL_BIT,
+                             EGL_RED_SIZE,
+                             8,
+                             EGL_GREEN_SIZE,
+                             8,
+                             EGL_BLUE_SIZE,
+                             8,
+                             EGL_SURFACE_TYPE,
+                             0,
+                             EGL_NONE};
   EGLConfig cfg = nullptr;
   EGLint n = 0;
   if (!eglChooseConfig(dpy, cfg_attr, &cfg, 1, &n) || n < 1) cfg = nullptr;  // no-config context
-  const EGLint ctx_attr[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                             EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+  const EGLint ctx_attr[] = {EGL_CONTEXT_MAJOR_VERSION,
+                             3,
+                             EGL_CONTEXT_MINOR_VERSION,
+                             3,
+                             EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                             EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                              EGL_NONE};
   EGLContext ctx = eglCreateContext(dpy, cfg, EGL_NO_CONTEXT, ctx_attr);
   if (ctx == EGL_NO_CONTEXT) {
@@ -72,8 +85,9 @@ EglContext::EglContext() {
   bool ok = false;
   if (has_extension(client_ext, "EGL_MESA_platform_surfaceless")) {
     why += "surfaceless: ";
-    ok = try_display(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
-                     dpy, ctx, why);
+    ok = try_display(
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), dpy,
+        ctx, why);
     if (ok) platform_ = "surfaceless";
   }
   if (!ok && has_extension(client_ext, "EGL_EXT_platform_device")) {
@@ -82,7 +96,8 @@ EglContext::EglContext() {
     EGLint nd = 0;
     if (eglQueryDevicesEXT(16, devs, &nd))
       for (EGLint i = 0; i < nd && !ok; ++i) {
-        ok = try_display(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devs[i], nullptr), dpy, ctx, why);
+        ok = try_display(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devs[i], nullptr), dpy,
+                         ctx, why);
         if (ok) platform_ = "device";
       }
   }
@@ -91,8 +106,9 @@ EglContext::EglContext() {
     ok = try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY), dpy, ctx, why);
     if (ok) platform_ = "default";
   }
-  if (!ok) throw Error("headless OpenGL unavailable (EGL): " + why +
-                       "install Mesa's EGL (scripts/install-deps.sh: libegl-mesa0 libgl1-mesa-dri)");
+  if (!ok)
+    throw Error("headless OpenGL unavailable (EGL): " + why +
+                "install Mesa's EGL (scripts/install-deps.sh: libegl-mesa0 libgl1-mesa-dri)");
   display_ = dpy;
   context_ = ctx;
 }
@@ -110,7 +126,9 @@ void EglContext::make_current() {
     throw Error(fmt::format("eglMakeCurrent failed (0x{:x})", eglGetError()));
 }
 
-std::string EglContext::description() const { return gl_description() + " via EGL " + platform_; }
+std::string EglContext::description() const {
+  return gl_description() + " via EGL " + platform_;
+}
 
 std::string gl_description() {
   const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -118,6 +136,8 @@ std::string gl_description() {
   return fmt::format("{}, GL {}", r ? r : "?", v ? v : "?");
 }
 
-std::unique_ptr<Context> make_headless_context() { return std::make_unique<EglContext>(); }
+std::unique_ptr<Context> make_headless_context() {
+  return std::make_unique<EglContext>();
+}
 
 }  // namespace sw::render

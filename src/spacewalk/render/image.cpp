@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 
 void write_png(const fs::path& path, const Image& img, bool force) {
   if (img.width <= 0 || img.height <= 0 || img.rgba.size() != size_t(img.width) * img.height * 4)
-    throw IoError(fmt::format("{}: refusing to write an empty or inconsistent image", path.string()));
+    throw IoError(
+        fmt::format("{}: refusing to write an empty or inconsistent image", path.string()));
   std::error_code ec;
   if (!force && fs::exists(path, ec))
     throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
@@ -45,7 +46,8 @@ void write_png(const fs::path& path, const Image& img, bool force) {
 Image read_png(const fs::path& path) {
   int w = 0, h = 0, c = 0;
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &c, 4);
-  if (!data) throw IoError(fmt::format("{}: cannot read image: {}", path.string(), stbi_failure_reason()));
+  if (!data)
+    throw IoError(fmt::format("{}: cannot read image: {}", path.string(), stbi_failure_reason()));
   Image img(w, h);
   std::copy(data, data + size_t(w) * h * 4, img.rgba.begin());
   stbi_image_free(data);
@@ -64,7 +66,9 @@ fs::path next_numbered_path(const fs::path& dir, const std::string& prefix, int 
 
 void parse_size(const std::string& s, int& w, int& h) {
   auto x = s.find_first_of("xX");
-  auto bad = [&] { return ArgumentError(fmt::format("size '{}': expected WxH, e.g. 1024x768 (1..16384)", s)); };
+  auto bad = [&] {
+    return ArgumentError(fmt::format("size '{}': expected WxH, e.g. 1024x768 (1..16384)", s));
+  };
   if (x == std::string::npos) throw bad();
   auto parse = [&](const char* b, const char* e, int& v) {
     auto r = std::from_chars(b, e, v);

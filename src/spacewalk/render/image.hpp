@@ -34,8 +34,9 @@ Image read_png(const std::filesystem::path& path);
 
 /// First `dir/prefix-NNNN.png` (NNNN from `start`, 4+ digits) that does not exist yet:
 /// auto-numbered screenshots that never overwrite.
-std::filesystem::path next_numbered_path(const std::filesystem::path& dir, const std::string& prefix,
-                                         int start = 1, const std::string& ext = ".png");
+std::filesystem::path next_numbered_path(const std::filesystem::path& dir,
+                                         const std::string& prefix, int start = 1,
+                                         const std::string& ext = ".png");
 
 /// Parse "WxH" (e.g. "1280x800").
 /// \throw ArgumentError when malformed or outside 1..16384

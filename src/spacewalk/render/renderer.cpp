@@ -62,10 +62,13 @@ GLuint link(const std::string& vs, const std::string& gs, const std::string& fs,
   return p;
 }
 
-int blocks_for(int n) { return std::max(1, (n + 3) / 4); }
+int blocks_for(int n) {
+  return std::max(1, (n + 3) / 4);
+}
 
 // Points (N doubles each) minus the centre, padded into `blocks` vec4s per point.
-std::vector<float> pack(const double* pts, size_t count, int N, int blocks, const Vec& center, bool sub) {
+std::vector<float> pack(const double* pts, size_t count, int N, int blocks, const Vec& center,
+                        bool sub) {
   std::vector<float> out(count * blocks * 4, 0.0f);
   for (size_t i = 0; i < count; ++i)
     for (int k = 0; k < N; ++k)
@@ -74,7 +77,8 @@ std::vector<float> pack(const double* pts, size_t count, int N, int blocks, cons
 }
 
 // CPU fallback for N > 16: first four view rows applied on the CPU.
-std::vector<float> cpu_view4(const double* pts, size_t count, int N, const Mat& R, const Vec& shift) {
+std::vector<float> cpu_view4(const double* pts, size_t count, int N, const Mat& R,
+                             const Vec& shift) {
   std::vector<float> out(count * 4, 0.0f);
   const int rows = std::min<int>(4, R.rows());
   for (size_t i = 0; i < count; ++i) {
@@ -84,14 +88,16 @@ std::vector<float> cpu_view4(const double* pts, size_t count, int N, const Mat& 
   return out;
 }
 
-void bind_blocks(GLuint vbo, int first_loc, int blocks, size_t offset_floats = 0, int stride_blocks = 0) {
+void bind_blocks(GLuint vbo, int first_loc, int blocks, size_t offset_floats = 0,
+                 int stride_blocks = 0) {
   if (!stride_blocks) stride_blocks = blocks;
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   for (int j = 0; j < kMaxGpuBlocks; ++j) {
     if (j < blocks) {
       glEnableVertexAttribArray(first_loc + j);
-      glVertexAttribPointer(first_loc + j, 4, GL_FLOAT, GL_FALSE, stride_blocks * 16,
-                            reinterpret_cast<void*>((offset_floats + size_t(j) * 4) * sizeof(float)));
+      glVertexAttribPointer(
+          first_loc + j, 4, GL_FLOAT, GL_FALSE, stride_blocks * 16,
+          reinterpret_cast<void*>((offset_floats + size_t(j) * 4) * sizeof(float)));
     } else {
       glDisableVertexAttribArray(first_loc + j);
       glVertexAttrib4f(first_loc + j, 0, 0, 0, 0);
@@ -119,7 +125,8 @@ Rgba depth_colormap(double t) {
 
 // ---------------------------------------------------------------- Framebuffer
 
-Framebuffer::Framebuffer(int width, int height, int samples) : w_(width), h_(height), samples_(samples) {
+Framebuffer::Framebuffer(int width, int height, int samples)
+    : w_(width), h_(height), samples_(samples) {
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = std::clamp(samples_, 0, int(max_samples));
@@ -134,7 +141,8 @@ Framebuffer::Framebuffer(int width, int height, int samples) : w_(width), h_(hei
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, w_, h_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error(fmt::format("offscreen framebuffer {}x{} ({} samples) is incomplete", w_, h_, samples_));
+    throw Error(
+        fmt::format("offscreen framebuffer {}x{} ({} samples) is incomplete", w_, h_, samples_));
   glGenFramebuffers(1, &resolve_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
   glGenRenderbuffers(1, &resolve_color_);
@@ -172,7 +180,9 @@ Image Framebuffer::read() {
   return img;
 }
 
-void Framebuffer::blit_to(unsigned target, int x, int y) { blit_to(target, x, y, w_, h_); }
+void Framebuffer::blit_to(unsigned target, int x, int y) {
+  blit_to(target, x, y, w_, h_);
+}
 
 void Framebuffer::blit_to(unsigned target, int x, int y, int w, int h) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
@@ -233,15 +243,17 @@ struct Renderer::Impl {
 
   void upload_tangents();
   void upload_lines(LineSet& ls, const std::vector<Polyline>& lines, const Vec& center);
-  void set_frame_uniforms(GLuint prog, const ViewFrame& f, const Camera& cam, const Vec& center, int blocks_used,
-                          bool identity);
+  void set_frame_uniforms(GLuint prog, const ViewFrame& f, const Camera& cam, const Vec& center,
+                          int blocks_used, bool identity);
 };
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   auto& m = *impl_;
   const std::string frag_head = std::string("#version 330 core\n") + glsl::kColormap;
-  m.mesh_prog = link(std::string(glsl::kPrelude) + glsl::kMeshVS, "", frag_head + glsl::kMeshFS, "mesh");
-  m.line_prog = link(std::string(glsl::kPrelude) + glsl::kLineVS, glsl::kLineGS, frag_head + glsl::kLineFS, "lines");
+  m.mesh_prog =
+      link(std::string(glsl::kPrelude) + glsl::kMeshVS, "", frag_head + glsl::kMeshFS, "mesh");
+  m.line_prog = link(std::string(glsl::kPrelude) + glsl::kLineVS, glsl::kLineGS,
+                     frag_head + glsl::kLineFS, "lines");
   m.overlay_prog = link(glsl::kOverlayVS, "", glsl::kOverlayFS, "overlay");
   glGenVertexArrays(1, &m.ovao);
   glGenBuffers(1, &m.ovbo);
@@ -257,9 +269,9 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
 
 Renderer::~Renderer() {
   auto& m = *impl_;
-  GLuint bufs[] = {m.pos_vbo, m.tan_vbo, m.col_vbo, m.tri_ebo, m.edge_ebo, m.simplex_tbo, m.ovbo,
-                   m.paths.vbo, m.paths.cbo, m.paths.ebo, m.trail.vbo, m.trail.cbo, m.trail.ebo,
-                   m.lod_ebo, m.near_ebo};
+  GLuint bufs[] = {m.pos_vbo,     m.tan_vbo,   m.col_vbo,   m.tri_ebo,   m.edge_ebo,
+                   m.simplex_tbo, m.ovbo,      m.paths.vbo, m.paths.cbo, m.paths.ebo,
+                   m.trail.vbo,   m.trail.cbo, m.trail.ebo, m.lod_ebo,   m.near_ebo};
   glDeleteBuffers(GLsizei(std::size(bufs)), bufs);
   GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao};
   glDeleteVertexArrays(4, vaos);
@@ -269,7 +281,9 @@ Renderer::~Renderer() {
   glDeleteProgram(m.overlay_prog);
 }
 
-bool Renderer::has_mesh() const { return impl_->mesh != nullptr; }
+bool Renderer::has_mesh() const {
+  return impl_->mesh != nullptr;
+}
 
 // Decimated triangles for interaction: every k-th simplex (all its triangles, so K = 3 keeps
 // whole tetrahedra and per-simplex colours stay indexable: simplex = (primitive / div) · k),
@@ -324,7 +338,9 @@ void Renderer::set_triangle_budget(size_t triangles) {
   impl_->budget = triangles;
   impl_->build_lod();
 }
-size_t Renderer::triangle_budget() const { return impl_->budget; }
+size_t Renderer::triangle_budget() const {
+  return impl_->budget;
+}
 size_t Renderer::drawn_triangles(bool reduced) const {
   const auto& m = *impl_;
   return size_t(reduced && m.lod_count ? m.lod_count : m.tri_count) / 3;
@@ -374,7 +390,8 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(nv) * 16, nullptr, GL_STREAM_DRAW);
   } else {
     auto data = pack(c.positions().data(), nv, m.N, m.blocks, center_, true);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
+                 GL_STATIC_DRAW);
   }
   bind_blocks(m.pos_vbo, 0, m.blocks);
   bind_blocks(m.tan_vbo, 4, 0);
@@ -382,8 +399,8 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   m.vertex_colors = c.vertex_colors().size() == size_t(nv) * 4 && nv > 0;
   if (m.vertex_colors) {
     glBindBuffer(GL_ARRAY_BUFFER, m.col_vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(c.vertex_colors().size() * sizeof(float)), c.vertex_colors().data(),
-                 GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(c.vertex_colors().size() * sizeof(float)),
+                 c.vertex_colors().data(), GL_STATIC_DRAW);
     glEnableVertexAttribArray(12);
     glVertexAttribPointer(12, 4, GL_FLOAT, GL_FALSE, 16, nullptr);
   } else {
@@ -506,7 +523,8 @@ void Renderer::Impl::upload_tangents() {
       for (Index k = off[v]; k < off[v + 1]; ++k) {
         auto t = c.simplex(inc[k]);
         int lv = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        Vec a = c.position(t[(lv + 1) % 3]) - c.position(v), b = c.position(t[(lv + 2) % 3]) - c.position(v);
+        Vec a = c.position(t[(lv + 1) % 3]) - c.position(v),
+            b = c.position(t[(lv + 2) % 3]) - c.position(v);
         double la = a.norm(), lb = b.norm();
         if (la <= 0 || lb <= 0) continue;
         Vec e1 = a / la, e2 = b - b.dot(e1) * e1;
@@ -517,7 +535,8 @@ void Renderer::Impl::upload_tangents() {
       }
       Eigen::SelfAdjointEigenSolver<Mat> es(P);
       Vec u = es.eigenvectors().col(N - 1), w = es.eigenvectors().col(N - 2);
-      for (int k = 0; k < N; ++k) tan[size_t(v) * 2 * N + k] = u[k], tan[size_t(v) * 2 * N + N + k] = w[k];
+      for (int k = 0; k < N; ++k)
+        tan[size_t(v) * 2 * N + k] = u[k], tan[size_t(v) * 2 * N + N + k] = w[k];
     }
   }
   glBindVertexArray(vao);
@@ -535,7 +554,8 @@ void Renderer::Impl::upload_tangents() {
         data[size_t(v) * blocks * 8 + k] = float(tan[size_t(v) * 2 * N + k]);
         data[size_t(v) * blocks * 8 + blocks * 4 + k] = float(tan[size_t(v) * 2 * N + N + k]);
       }
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
+                 GL_STATIC_DRAW);
     bind_blocks(tan_vbo, 4, blocks, 0, 2 * blocks);
     bind_blocks(tan_vbo, 8, blocks, size_t(blocks) * 4, 2 * blocks);
   }
@@ -543,7 +563,8 @@ void Renderer::Impl::upload_tangents() {
   tangents = true;
 }
 
-void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& lines, const Vec& center) {
+void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& lines,
+                                  const Vec& center) {
   if (!ls.vao) {
     glGenVertexArrays(1, &ls.vao);
     GLuint b[3];
@@ -552,7 +573,8 @@ void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& line
   }
   ls.N = lines.empty() ? (mesh ? N : 3) : lines.front().dimension;
   for (auto& l : lines)
-    if (l.dimension != ls.N) throw ArgumentError(fmt::format("paths of mixed dimension ({} and {})", ls.N, l.dimension));
+    if (l.dimension != ls.N)
+      throw ArgumentError(fmt::format("paths of mixed dimension ({} and {})", ls.N, l.dimension));
   const bool cpu = blocks_for(ls.N) > kMaxGpuBlocks;
   ls.blocks = cpu ? 1 : blocks_for(ls.N);
   ls.ambient.clear();
@@ -578,7 +600,8 @@ void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& line
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(ls.npts) * 16, nullptr, GL_STREAM_DRAW);
   } else {
     auto data = pack(ls.ambient.data(), ls.npts, ls.N, ls.blocks, c, true);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
+                 GL_STATIC_DRAW);
     ls.ambient.clear();
     ls.ambient.shrink_to_fit();
   }
@@ -593,11 +616,15 @@ void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& line
   glBindVertexArray(0);
 }
 
-void Renderer::set_paths(const std::vector<Polyline>& paths) { impl_->upload_lines(impl_->paths, paths, center_); }
-void Renderer::set_trail(const Polyline& trail) { impl_->upload_lines(impl_->trail, {trail}, center_); }
+void Renderer::set_paths(const std::vector<Polyline>& paths) {
+  impl_->upload_lines(impl_->paths, paths, center_);
+}
+void Renderer::set_trail(const Polyline& trail) {
+  impl_->upload_lines(impl_->trail, {trail}, center_);
+}
 
-void Renderer::Impl::set_frame_uniforms(GLuint prog, const ViewFrame& f, const Camera& cam, const Vec& center,
-                                        int blocks_used, bool identity) {
+void Renderer::Impl::set_frame_uniforms(GLuint prog, const ViewFrame& f, const Camera& cam,
+                                        const Vec& center, int blocks_used, bool identity) {
   float rot[4][16] = {};
   float orig[4][4] = {};
   if (identity) {
@@ -610,7 +637,8 @@ void Renderer::Impl::set_frame_uniforms(GLuint prog, const ViewFrame& f, const C
         const int k = 4 * j + col;
         if (k >= n) continue;
         orig[j][col] = float(o[k]);
-        for (int row = 0; row < std::min(n, 4); ++row) rot[j][col * 4 + row] = float(f.rotation(row, k));
+        for (int row = 0; row < std::min(n, 4); ++row)
+          rot[j][col * 4 + row] = float(f.rotation(row, k));
       }
   }
   glUniformMatrix4fv(glGetUniformLocation(prog, "uRot"), 4, GL_FALSE, &rot[0][0]);
@@ -626,12 +654,13 @@ void Renderer::Impl::set_frame_uniforms(GLuint prog, const ViewFrame& f, const C
 std::pair<double, double> Renderer::depth_range(const ViewFrame& f, const DrawOptions& d) const {
   if (d.depth_lo < d.depth_hi) return {d.depth_lo, d.depth_hi};
   double wc = 0;
-  if (f.dimension() >= 4 && center_.size() == f.dimension()) wc = f.rotation.row(3).dot(center_ - f.origin);
+  if (f.dimension() >= 4 && center_.size() == f.dimension())
+    wc = f.rotation.row(3).dot(center_ - f.origin);
   return {wc - radius_, wc + radius_};
 }
 
-void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d, const Viewport& vp,
-                    int target_w, int target_h) {
+void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
+                    const Viewport& vp, int target_w, int target_h) {
   auto& m = *impl_;
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
@@ -655,7 +684,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
 
   const bool have = m.mesh && f.dimension() == m.N;
   if (have && m.cpu_path) {  // N > 16: first four view rows on the CPU (documented fallback)
-    auto v4 = cpu_view4(m.mesh->positions().data(), m.mesh->num_vertices(), m.N, f.rotation, f.origin);
+    auto v4 =
+        cpu_view4(m.mesh->positions().data(), m.mesh->num_vertices(), m.N, f.rotation, f.origin);
     glBindBuffer(GL_ARRAY_BUFFER, m.pos_vbo);
     glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(v4.size() * 4), v4.data());
     if (d.shading == Shading::kSmooth) m.upload_tangents();
@@ -673,8 +703,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(t.size() * 4), t.data());
     }
   }
-  auto line_pass = [&](LineSet& ls, const Rgba& color, bool vertex_color, float width, bool tube, bool depth,
-                       GLuint ebo_override, GLsizei count, const void* offset) {
+  auto line_pass = [&](LineSet& ls, const Rgba& color, bool vertex_color, float width, bool tube,
+                       bool depth, GLuint ebo_override, GLsizei count, const void* offset) {
     if (!count) return;
     glUseProgram(m.line_prog);
     bool ident = false;
@@ -687,7 +717,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       ident = m.cpu_path;
     }
     m.set_frame_uniforms(m.line_prog, f, cam, center_, ebo_override ? m.blocks : ls.blocks, ident);
-    glUniform2f(glGetUniformLocation(m.line_prog, "uViewportSize"), float(vp.width), float(vp.height));
+    glUniform2f(glGetUniformLocation(m.line_prog, "uViewportSize"), float(vp.width),
+                float(vp.height));
     glUniform1f(glGetUniformLocation(m.line_prog, "uWidth"), width);
     glUniform1i(glGetUniformLocation(m.line_prog, "uTube"), tube ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.line_prog, "uDepthColor"), depth ? 1 : 0);
@@ -712,8 +743,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     m.set_frame_uniforms(m.mesh_prog, f, cam, center_, m.blocks, m.cpu_path);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSmooth"), smooth && m.tangents ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), d.depth_color ? 1 : 0);
-    glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"), d.mesh_colors && m.vertex_colors ? 1 : 0);
-    glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"), d.mesh_colors && m.simplex_colors ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"),
+                d.mesh_colors && m.vertex_colors ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"),
+                d.mesh_colors && m.simplex_colors ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimDiv"), m.K == 3 ? 4 : 1);
     // Near-walker selection (K = 3 walking views) unless per-simplex colours need the
     // primitive -> simplex map of the full or decimated buffers.
@@ -725,8 +758,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
     glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.surface_color.data());
     const bool translucent = d.opacity < 1.0f || m.K == 3;
-    glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"), m.K == 3 ? std::min(d.opacity, 0.35f) : d.opacity);
-    glUniform1f(glGetUniformLocation(m.mesh_prog, "uFade"), m.K == 3 && d.near_radius > 0 ? float(d.near_radius * radius_) : 0.0f);
+    glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"),
+                m.K == 3 ? std::min(d.opacity, 0.35f) : d.opacity);
+    glUniform1f(glGetUniformLocation(m.mesh_prog, "uFade"),
+                m.K == 3 && d.near_radius > 0 ? float(d.near_radius * radius_) : 0.0f);
     if (m.simplex_colors) {
       glActiveTexture(GL_TEXTURE0);
       glBindTexture(GL_TEXTURE_BUFFER, m.simplex_tex);
@@ -736,7 +771,11 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glDepthMask(translucent ? GL_FALSE : GL_TRUE);
     glBindVertexArray(m.vao);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, near ? m.near_ebo : lod ? m.lod_ebo : m.tri_ebo);
-    glDrawElements(GL_TRIANGLES, near ? m.near_count : lod ? m.lod_count : m.tri_count, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES,
+                   near  ? m.near_count
+                   : lod ? m.lod_count
+                         : m.tri_count,
+                   GL_UNSIGNED_INT, nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
     if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
       const GLsizei per = m.K == 3 ? 12 : 3;
@@ -747,33 +786,37 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"), m.K == 3 ? 0.45f : 1.0f);
       glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.highlight_color.data());
       glPolygonOffset(0.5f, 1.0f);
-      glDrawElements(GL_TRIANGLES, per, GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(s.face) * per * 4));
+      glDrawElements(GL_TRIANGLES, per, GL_UNSIGNED_INT,
+                     reinterpret_cast<void*>(size_t(s.face) * per * 4));
     }
     glBindVertexArray(0);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);
   }
   if (have && m.K == 1 && d.surface)  // curves are drawn as lines
-    line_pass(m.paths, d.surface_color, false, d.line_px + 1.0f, d.tubes, d.depth_color, m.edge_ebo, m.edge_count,
-              nullptr);
+    line_pass(m.paths, d.surface_color, false, d.line_px + 1.0f, d.tubes, d.depth_color, m.edge_ebo,
+              m.edge_count, nullptr);
   if (have && m.K == 1 && d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices())
     line_pass(m.paths, d.highlight_color, false, d.line_px + 4.0f, true, false, m.edge_ebo, 2,
               reinterpret_cast<void*>(size_t(s.face) * 8));
   if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0))
     line_pass(m.paths, d.wire_color, false, 1.0f, false, false, m.edge_ebo, m.edge_count, nullptr);
   if (d.paths && m.paths.count && m.paths.N == f.dimension())
-    line_pass(m.paths, {1, 1, 1, 1}, true, d.tubes ? d.tube_px : d.line_px, d.tubes, d.paths_depth_color, 0,
-              m.paths.count, nullptr);
+    line_pass(m.paths, {1, 1, 1, 1}, true, d.tubes ? d.tube_px : d.line_px, d.tubes,
+              d.paths_depth_color, 0, m.paths.count, nullptr);
   if (d.trail && m.trail.count && m.trail.N == f.dimension())
-    line_pass(m.trail, d.trail_color, false, d.line_px + 1.5f, true, false, 0, m.trail.count, nullptr);
+    line_pass(m.trail, d.trail_color, false, d.line_px + 1.5f, true, false, 0, m.trail.count,
+              nullptr);
 
   // 2D overlay: marker, colour bar, caption.
   glDisable(GL_DEPTH_TEST);
   if (d.marker) {
     Vec3 ndc;
-    Vec p = s.marker_at_origin || s.marker_point.size() != f.dimension() ? Vec(f.origin) : s.marker_point;
+    Vec p = s.marker_at_origin || s.marker_point.size() != f.dimension() ? Vec(f.origin)
+                                                                         : s.marker_point;
     if (project_to_ndc(f, cam, p, ndc)) {
-      const float cx = float((ndc.x() + 1) * 0.5 * vp.width), cy = float((1 - ndc.y()) * 0.5 * vp.height);
+      const float cx = float((ndc.x() + 1) * 0.5 * vp.width),
+                  cy = float((1 - ndc.y()) * 0.5 * vp.height);
       const float r = std::max(6.0f, std::min(vp.width, vp.height) / 60.0f);
       const Rgba& mc = d.marker_color;
       const Rgba white{1, 1, 1, 0.9f};
@@ -783,7 +826,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       overlay_rect(vp, cx - 1.5f, cy - r, 3, 2 * r, mc);
     }
   }
-  if ((d.depth_color || d.paths_depth_color) && d.color_bar && vp.width >= 120 && vp.height >= 120) {
+  if ((d.depth_color || d.paths_depth_color) && d.color_bar && vp.width >= 120 &&
+      vp.height >= 120) {
     const float bw = std::max(12.0f, vp.width / 50.0f), bh = vp.height * 0.45f;
     const float bx = vp.width - bw - std::max(60.0f, vp.width * 0.09f), by = vp.height * 0.12f;
     const int steps = 48;
@@ -809,7 +853,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   (void)target_h;
 }
 
-Image Renderer::render_image(const SceneState& s, const ViewOptions& v, const DrawOptions& d, int width, int height) {
+Image Renderer::render_image(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
+                             int width, int height) {
   Framebuffer fb(width, height, 4);
   fb.bind();
   draw(s, v, d, {0, 0, width, height}, width, height);
@@ -820,10 +865,12 @@ Image Renderer::render_image(const SceneState& s, const ViewOptions& v, const Dr
 
 void Renderer::overlay_rect(const Viewport&, float x, float y, float w, float h, const Rgba& c) {
   const float q[6][2] = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y}, {x + w, y + h}, {x, y + h}};
-  for (auto& p : q) impl_->overlay.insert(impl_->overlay.end(), {p[0], p[1], c[0], c[1], c[2], c[3]});
+  for (auto& p : q)
+    impl_->overlay.insert(impl_->overlay.end(), {p[0], p[1], c[0], c[1], c[2], c[3]});
 }
 
-void Renderer::overlay_text(const Viewport&, float x, float y, const std::string& text, const Rgba& c, float scale) {
+void Renderer::overlay_text(const Viewport&, float x, float y, const std::string& text,
+                            const Rgba& c, float scale) {
   // stb_easy_font emits quads (4 vertices of x, y, z, rgba8) at unit scale, ~7 px per line.
   static thread_local std::vector<char> buf(1 << 16);
   std::string t = text;
@@ -849,17 +896,19 @@ void Renderer::flush_overlay(const Viewport& vp) {
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   glUseProgram(m.overlay_prog);
-  glUniform2f(glGetUniformLocation(m.overlay_prog, "uViewportSize"), float(vp.width), float(vp.height));
+  glUniform2f(glGetUniformLocation(m.overlay_prog, "uViewportSize"), float(vp.width),
+              float(vp.height));
   glBindVertexArray(m.ovao);
   glBindBuffer(GL_ARRAY_BUFFER, m.ovbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.overlay.size() * sizeof(float)), m.overlay.data(), GL_STREAM_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.overlay.size() * sizeof(float)), m.overlay.data(),
+               GL_STREAM_DRAW);
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(m.overlay.size() / 6));
   glBindVertexArray(0);
   m.overlay.clear();
 }
 
-bool Renderer::pick(const SceneState& s, const ViewOptions& v, const Viewport& vp, double px, double py, Index& face,
-                    Vec& bary) const {
+bool Renderer::pick(const SceneState& s, const ViewOptions& v, const Viewport& vp, double px,
+                    double py, Index& face, Vec& bary) const {
   const auto& m = *impl_;
   if (!m.mesh || m.K != 2 || s.frame.dimension() != m.N) return false;
   const Camera cam = make_camera(v, radius_, double(vp.width) / std::max(vp.height, 1));
@@ -882,7 +931,8 @@ bool Renderer::pick(const SceneState& s, const ViewOptions& v, const Viewport& v
       cz[k] = clip[2] / clip[3];
     }
     if (!ok) continue;
-    const double det = (sp[1] - sp[0]).x() * (sp[2] - sp[0]).y() - (sp[1] - sp[0]).y() * (sp[2] - sp[0]).x();
+    const double det =
+        (sp[1] - sp[0]).x() * (sp[2] - sp[0]).y() - (sp[1] - sp[0]).y() * (sp[2] - sp[0]).x();
     if (std::abs(det) < 1e-300) continue;
     const Vec2 d(x - sp[0].x(), y - sp[0].y());
     const double b1 = (d.x() * (sp[2] - sp[0]).y() - d.y() * (sp[2] - sp[0]).x()) / det;

@@ -41,21 +41,21 @@ struct Polyline {
 };
 
 struct DrawOptions {
-  bool surface = true;          ///< draw the simplices (surface / curve / tetrahedra)
-  bool wireframe = false;       ///< edges of the mesh
+  bool surface = true;     ///< draw the simplices (surface / curve / tetrahedra)
+  bool wireframe = false;  ///< edges of the mesh
   Shading shading = Shading::kFlat;
-  float opacity = 1.0f;         ///< surface alpha (1 = opaque)
-  bool depth_color = false;     ///< colour by 4D depth w (blue near → red far)
-  bool color_bar = true;        ///< with depth_color: draw the labelled bar
-  bool mesh_colors = true;      ///< use the file's vertex / simplex colours when present
-  bool highlight_face = true;   ///< current simplex in the highlight colour
-  bool marker = true;           ///< interest-point marker at P
+  float opacity = 1.0f;        ///< surface alpha (1 = opaque)
+  bool depth_color = false;    ///< colour by 4D depth w (blue near → red far)
+  bool color_bar = true;       ///< with depth_color: draw the labelled bar
+  bool mesh_colors = true;     ///< use the file's vertex / simplex colours when present
+  bool highlight_face = true;  ///< current simplex in the highlight colour
+  bool marker = true;          ///< interest-point marker at P
   bool trail = true;
   bool paths = true;
-  bool tubes = false;           ///< paths as shaded tubes instead of thin lines
+  bool tubes = false;              ///< paths as shaded tubes instead of thin lines
   bool paths_depth_color = false;  ///< colour the paths by 4D depth too
-  float line_px = 2.0f;         ///< path / curve line width in pixels
-  float tube_px = 7.0f;         ///< tube width in pixels
+  float line_px = 2.0f;            ///< path / curve line width in pixels
+  float tube_px = 7.0f;            ///< tube width in pixels
   /// 3-manifolds: tetrahedra farther than this (object radii, in view coordinates) from P fade
   /// out; <= 0 draws every tetrahedron (whole-object views).
   float near_radius = 0.45f;
@@ -74,16 +74,16 @@ struct DrawOptions {
   Rgba trail_color{0.95f, 0.45f, 0.05f, 1.0f};
   Rgba marker_color{0.9f, 0.05f, 0.05f, 1.0f};
   Rgba background{1.0f, 1.0f, 1.0f, 1.0f};
-  bool clear = true;            ///< clear the viewport first
-  std::string title;            ///< optional caption drawn at the top left
+  bool clear = true;  ///< clear the viewport first
+  std::string title;  ///< optional caption drawn at the top left
 };
 
 /// What the walker says about this frame.
 struct SceneState {
   ViewFrame frame = ViewFrame::identity(3);
-  Index face = -1;   ///< current simplex (highlighted), -1 = none
+  Index face = -1;               ///< current simplex (highlighted), -1 = none
   bool marker_at_origin = true;  ///< marker at the frame's origin (the interest point)
-  Vec marker_point;  ///< otherwise this ambient point, when non-empty
+  Vec marker_point;              ///< otherwise this ambient point, when non-empty
 };
 
 /// Pixel rectangle of the target, origin at the BOTTOM left (GL convention).
@@ -144,7 +144,8 @@ class Renderer {
             int target_w, int target_h);
 
   /// Convenience for headless use: draw into an offscreen target and read it back.
-  Image render_image(const SceneState& s, const ViewOptions& v, const DrawOptions& d, int width, int height);
+  Image render_image(const SceneState& s, const ViewOptions& v, const DrawOptions& d, int width,
+                     int height);
 
   /// Bounding sphere of the mesh (centre in R^N, radius > 0).
   const Vec& center() const { return center_; }

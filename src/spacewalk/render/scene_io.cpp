@@ -26,10 +26,12 @@ Polyline to_polyline(const json& pts, const std::string& f, size_t& total) {
   if (!pts.is_array()) throw ParseError(f, 0, "a path must be an array of points");
   p.dimension = 0;
   for (auto& q : pts) {
-    if (!q.is_array() || q.empty()) throw ParseError(f, 0, "a path point must be a non-empty array of numbers");
+    if (!q.is_array() || q.empty())
+      throw ParseError(f, 0, "a path point must be a non-empty array of numbers");
     if (p.dimension == 0) p.dimension = int(q.size());
     if (int(q.size()) != p.dimension) throw ParseError(f, 0, "path points of different dimensions");
-    if (++total > kMaxPathPoints) throw ParseError(f, 0, fmt::format("more than {} path points", kMaxPathPoints));
+    if (++total > kMaxPathPoints)
+      throw ParseError(f, 0, fmt::format("more than {} path points", kMaxPathPoints));
     for (auto& x : q) {
       if (!x.is_number()) throw ParseError(f, 0, "a path coordinate is not a number");
       p.points.push_back(x.get<double>());
@@ -41,8 +43,9 @@ Polyline to_polyline(const json& pts, const std::string& f, size_t& total) {
 }  // namespace
 
 Rgba family_color(size_t i) {
-  static const Rgba kPalette[] = {{0.80f, 0.10f, 0.10f, 1}, {0.05f, 0.35f, 0.80f, 1}, {0.10f, 0.60f, 0.15f, 1},
-                                  {0.85f, 0.45f, 0.00f, 1}, {0.50f, 0.15f, 0.65f, 1}, {0.00f, 0.55f, 0.55f, 1},
+  static const Rgba kPalette[] = {{0.80f, 0.10f, 0.10f, 1}, {0.05f, 0.35f, 0.80f, 1},
+                                  {0.10f, 0.60f, 0.15f, 1}, {0.85f, 0.45f, 0.00f, 1},
+                                  {0.50f, 0.15f, 0.65f, 1}, {0.00f, 0.55f, 0.55f, 1},
                                   {0.65f, 0.35f, 0.15f, 1}, {0.85f, 0.20f, 0.55f, 1}};
   return kPalette[i % std::size(kPalette)];
 }
@@ -56,7 +59,8 @@ std::vector<Polyline> read_paths_json(const std::filesystem::path& file) {
     Polyline p = to_polyline(pts, f, total);
     if (p.size() == 0) return;
     p.color = family_color(out.size());
-    if (!out.empty() && out.front().dimension != p.dimension) throw ParseError(f, 0, "paths of different dimensions");
+    if (!out.empty() && out.front().dimension != p.dimension)
+      throw ParseError(f, 0, "paths of different dimensions");
     out.push_back(std::move(p));
   };
   if (j.is_object() && j.contains("paths")) {
@@ -74,7 +78,8 @@ std::vector<Polyline> read_paths_json(const std::filesystem::path& file) {
   } else if (j.is_array()) {
     for (auto& t : j) add(t);
   } else {
-    throw ParseError(f, 0, "expected a trace {\"path\": ...}, a family {\"paths\": [...]} or an array of paths");
+    throw ParseError(
+        f, 0, "expected a trace {\"path\": ...}, a family {\"paths\": [...]} or an array of paths");
   }
   return out;
 }
@@ -83,7 +88,8 @@ ViewFrame read_frame_json(const std::filesystem::path& file, Index& face) {
   const std::string f = file.string();
   json j = load(file);
   face = -1;
-  if (!j.is_object()) throw ParseError(f, 0, "expected a JSON object with \"rotation\"/\"origin\" or a trace");
+  if (!j.is_object())
+    throw ParseError(f, 0, "expected a JSON object with \"rotation\"/\"origin\" or a trace");
   const json* rows = nullptr;
   const json* origin = nullptr;
   if (j.contains("rotation")) {
@@ -94,17 +100,20 @@ ViewFrame read_frame_json(const std::filesystem::path& file, Index& face) {
     rows = &j["frame"];
     if (j.contains("end") && j["end"].is_object()) {
       if (j["end"].contains("point")) origin = &j["end"]["point"];
-      if (j["end"].contains("face") && j["end"]["face"].is_number_integer()) face = j["end"]["face"].get<Index>();
+      if (j["end"].contains("face") && j["end"]["face"].is_number_integer())
+        face = j["end"]["face"].get<Index>();
     }
   } else {
     throw ParseError(f, 0, "no \"rotation\" or \"frame\" in the file");
   }
-  if (!rows->is_array() || rows->empty() || rows->size() > 4096) throw ParseError(f, 0, "the rotation must be N rows");
+  if (!rows->is_array() || rows->empty() || rows->size() > 4096)
+    throw ParseError(f, 0, "the rotation must be N rows");
   const int n = int(rows->size());
   ViewFrame fr = ViewFrame::identity(n);
   for (int r = 0; r < n; ++r) {
     const json& row = (*rows)[r];
-    if (!row.is_array() || int(row.size()) != n) throw ParseError(f, 0, fmt::format("rotation row {} must have {} numbers", r, n));
+    if (!row.is_array() || int(row.size()) != n)
+      throw ParseError(f, 0, fmt::format("rotation row {} must have {} numbers", r, n));
     for (int c = 0; c < n; ++c) {
       if (!row[c].is_number()) throw ParseError(f, 0, "a rotation entry is not a number");
       fr.rotation(r, c) = row[c].get<double>();
@@ -113,7 +122,8 @@ ViewFrame read_frame_json(const std::filesystem::path& file, Index& face) {
   if (!fr.rotation.allFinite()) throw ParseError(f, 0, "the rotation is not finite");
   const double err = orthonormality_error(fr.rotation);
   if (err > kFrameFileOrthonormality)
-    throw ParseError(f, 0, fmt::format("the rotation is not orthonormal (max |R R^T - I| = {:.3g})", err));
+    throw ParseError(
+        f, 0, fmt::format("the rotation is not orthonormal (max |R R^T - I| = {:.3g})", err));
   orthonormalize_rows(fr.rotation);
   if (origin) {
     if (!origin->is_array() || int(origin->size()) != n)

@@ -54,7 +54,8 @@ Vec4 project_to_volume(const ViewFrame& f, const Camera& cam, const Eigen::Ref<c
   return {v[0] * s, v[1] * s, v[2] * s, v[3]};
 }
 
-bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<const Vec>& p, Vec3& ndc) {
+bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<const Vec>& p,
+                    Vec3& ndc) {
   Vec4 q = project_to_volume(f, cam, p);
   Vec4 clip = cam.proj * cam.view * Vec4(q[0], q[1], q[2], 1.0);
   if (clip[3] <= 0) return false;

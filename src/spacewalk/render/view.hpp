@@ -27,9 +27,9 @@ inline constexpr double kMinEyeDenominator = 1e-3;
 
 struct ViewOptions {
   Projection4D projection = Projection4D::kPerspective;
-  double eye4d = 4.0;           ///< 4D eye distance from P along −w, in object radii
-  double distance = 2.8;        ///< 3D camera distance from the interest point, in object radii
-  double fov_deg = 40.0;        ///< vertical field of view of the 3D camera
+  double eye4d = 4.0;     ///< 4D eye distance from P along −w, in object radii
+  double distance = 2.8;  ///< 3D camera distance from the interest point, in object radii
+  double fov_deg = 40.0;  ///< vertical field of view of the 3D camera
   Orientation orientation = Orientation::kScreen;
   double treadmill_pitch_deg = 55.0;  ///< treadmill: how far the camera looks down at the floor
   Mat3 turn = Mat3::Identity();       ///< extra 3D rotation of the projection volume (rolling ball)
@@ -52,7 +52,8 @@ Vec4 project_to_volume(const ViewFrame& f, const Camera& cam, const Eigen::Ref<c
 
 /// Whole chain: normalised device coordinates (x, y in [−1,1] on screen, z depth) and clip w.
 /// \return false when the point is behind the 3D camera
-bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<const Vec>& p, Vec3& ndc);
+bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<const Vec>& p,
+                    Vec3& ndc);
 
 /// Rotation of a 4×4 (or N×N) frame by angle `a` in the plane of axes i and j (rows), the
 /// elementary move of the 4D rolling ball: new_row_i = cos a·row_i + sin a·row_j, etc.

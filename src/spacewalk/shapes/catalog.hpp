@@ -49,11 +49,13 @@ MeshData spun_3_torus(const Params& p);
 
 /// The regular icosahedron with vertices (0, ±1, ±φ) and cyclic permutations (edge 2):
 /// vertex positions, the 20 faces (oriented outwards), and the antipodal vertex of each vertex.
-void icosahedron(std::vector<Vec3>& vertices, std::vector<Index>& faces, std::vector<Index>& antipode);
+void icosahedron(std::vector<Vec3>& vertices, std::vector<Index>& faces,
+                 std::vector<Index>& antipode);
 
 /// One face of each antipodal pair of `faces` (10 of the icosahedron's 20): a fundamental
 /// domain of RP² = S²/±, to be subdivided with the antipodal identification.
-std::vector<Index> antipodal_half(const std::vector<Index>& faces, const std::vector<Index>& antipode);
+std::vector<Index> antipodal_half(const std::vector<Index>& faces,
+                                  const std::vector<Index>& antipode);
 
 /// The unit-sphere point over a barycentric combination of icosahedron vertices.
 Vec3 sphere_point(const std::vector<Vec3>& ico, Barycentric b);

@@ -19,7 +19,9 @@ int curve_res(const Params& p, int min_n) {
 
 // Closed curves sample s = (i + 1/2)/n so self-intersection points of planar curves (which
 // sit at "round" parameters) are never two coincident vertices.
-double closed_param(double s, int n) { return s + 0.5 / n; }
+double closed_param(double s, int n) {
+  return s + 0.5 / n;
+}
 
 }  // namespace
 
@@ -27,7 +29,8 @@ MeshData trefoil(const Params& p) {
   const int n = curve_res(p, 3);
   return grid_curve(n, true, 3, [&](double s, double* o) {
     const double t = 2 * kPi * closed_param(s, n);
-    o[0] = std::sin(t) + 2 * std::sin(2 * t), o[1] = std::cos(t) - 2 * std::cos(2 * t), o[2] = -std::sin(3 * t);
+    o[0] = std::sin(t) + 2 * std::sin(2 * t), o[1] = std::cos(t) - 2 * std::cos(2 * t),
+    o[2] = -std::sin(3 * t);
   });
 }
 
@@ -62,7 +65,8 @@ MeshData s3_curve(const Params& p) {
   const double k = 1 / std::sqrt(2.0);
   return grid_curve(n, true, 4, [&](double s, double* o) {
     const double t = 2 * kPi * closed_param(s, n);
-    o[0] = k * std::cos(P * t), o[1] = k * std::sin(P * t), o[2] = k * std::cos(Q * t), o[3] = k * std::sin(Q * t);
+    o[0] = k * std::cos(P * t), o[1] = k * std::sin(P * t), o[2] = k * std::cos(Q * t),
+    o[3] = k * std::sin(Q * t);
   });
 }
 

@@ -52,25 +52,29 @@ MeshData grid_surface(const SurfaceGrid& g, int N, const SurfaceMap& f) {
   d.simplices.reserve(size_t(nu) * nv * 6);
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
-      const Index a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1), e = vertex(i, j + 1);
+      const Index a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1),
+                  e = vertex(i, j + 1);
       if (g.pole_v0 && j == 0) {
         d.simplices.insert(d.simplices.end(), {a, c, e});  // fan around the pole a == b
       } else if (g.pole_v1 && j == nv - 1) {
         d.simplices.insert(d.simplices.end(), {a, b, c});  // fan around the pole c == e
       } else {
         const double* P = d.positions.data();
-        if (dist2(P + size_t(a) * N, P + size_t(c) * N, N) <= dist2(P + size_t(b) * N, P + size_t(e) * N, N))
+        if (dist2(P + size_t(a) * N, P + size_t(c) * N, N) <=
+            dist2(P + size_t(b) * N, P + size_t(e) * N, N))
           d.simplices.insert(d.simplices.end(), {a, b, c, a, c, e});
         else
           d.simplices.insert(d.simplices.end(), {a, b, e, b, c, e});
       }
     }
   if (g.flip)
-    for (size_t t = 0; t < d.simplices.size(); t += 3) std::swap(d.simplices[t + 1], d.simplices[t + 2]);
+    for (size_t t = 0; t < d.simplices.size(); t += 3)
+      std::swap(d.simplices[t + 1], d.simplices[t + 2]);
   return d;
 }
 
-MeshData grid_curve(int n, bool closed, int N, const std::function<void(double s, double* out)>& f) {
+MeshData grid_curve(int n, bool closed, int N,
+                    const std::function<void(double s, double* out)>& f) {
   if (n < 1 || (closed && n < 3)) throw std::logic_error("grid_curve: too few segments");
   MeshData d;
   d.N = N, d.K = 1;
@@ -78,12 +82,14 @@ MeshData grid_curve(int n, bool closed, int N, const std::function<void(double s
   d.positions.resize(size_t(nv) * N);
   for (int i = 0; i < nv; ++i) f(double(i) / n, &d.positions[size_t(i) * N]);
   d.simplices.reserve(size_t(n) * 2);
-  for (int i = 0; i < n; ++i) d.simplices.insert(d.simplices.end(), {i, closed ? (i + 1) % n : i + 1});
+  for (int i = 0; i < n; ++i)
+    d.simplices.insert(d.simplices.end(), {i, closed ? (i + 1) % n : i + 1});
   return d;
 }
 
 void kuhn_tetrahedra(const Index c[8], std::vector<Index>& out) {
-  static constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  static constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                      {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   static constexpr bool kOdd[6] = {false, true, true, false, false, true};
   for (int i = 0; i < 6; ++i) {
     const auto& p = kPerm[i];
@@ -103,7 +109,9 @@ MeshData periodic_cube_grid(int n0, int n1, int n2, int N,
   MeshData d;
   d.N = N, d.K = 3;
   d.positions.resize(size_t(n0) * n1 * n2 * N);
-  auto id = [&](int i, int j, int k) -> Index { return Index((size_t(k % n2) * n1 + j % n1) * n0 + i % n0); };
+  auto id = [&](int i, int j, int k) -> Index {
+    return Index((size_t(k % n2) * n1 + j % n1) * n0 + i % n0);
+  };
   for (int k = 0; k < n2; ++k)
     for (int j = 0; j < n1; ++j)
       for (int i = 0; i < n0; ++i)

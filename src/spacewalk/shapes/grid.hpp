@@ -18,11 +18,11 @@ enum class Seam {
 
 /// A nu × nv grid over (s, t) ∈ [0,1]².
 struct SurfaceGrid {
-  int nu = 1, nv = 1;            ///< cells along s and t
-  Seam u_seam = Seam::kOpen;     ///< identification of s = 1 with s = 0
-  bool v_periodic = false;       ///< (s, 1) ~ (s, 0)
-  bool pole_v0 = false;          ///< the row t = 0 is one point: cells touching it become fans
-  bool pole_v1 = false;          ///< the row t = 1 is one point
+  int nu = 1, nv = 1;         ///< cells along s and t
+  Seam u_seam = Seam::kOpen;  ///< identification of s = 1 with s = 0
+  bool v_periodic = false;    ///< (s, 1) ~ (s, 0)
+  bool pole_v0 = false;       ///< the row t = 0 is one point: cells touching it become fans
+  bool pole_v1 = false;       ///< the row t = 1 is one point
   /// Triangles are counter-clockwise in (s, t), so oriented by ∂s × ∂t; flip reverses that
   /// (used to make closed surfaces in R^3 face outwards).
   bool flip = false;

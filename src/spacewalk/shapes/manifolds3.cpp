@@ -52,7 +52,8 @@ std::vector<Index> tetra_cliques(const std::vector<Vec4>& v, double e2) {
   const int n = int(v.size());
   std::vector<std::vector<char>> adj(n, std::vector<char>(n, 0));
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) adj[i][j] = i != j && std::abs((v[i] - v[j]).squaredNorm() - e2) < kEdgeMatch;
+    for (int j = 0; j < n; ++j)
+      adj[i][j] = i != j && std::abs((v[i] - v[j]).squaredNorm() - e2) < kEdgeMatch;
   std::vector<Index> out;
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b)
@@ -71,7 +72,9 @@ MeshData s3(const Params& p) {
   p.check_budget(48.0 * r * r * r);
   // Lattice points of the boundary of the tesseract [0, r]^4, numbered densely.
   const int m = r + 1;
-  auto lin = [&](const std::array<int, 4>& q) { return ((size_t(q[3]) * m + q[2]) * m + q[1]) * m + q[0]; };
+  auto lin = [&](const std::array<int, 4>& q) {
+    return ((size_t(q[3]) * m + q[2]) * m + q[1]) * m + q[0];
+  };
   std::vector<Index> id(size_t(m) * m * m * m, -1);
   MeshData d;
   d.N = 4, d.K = 3;
@@ -188,10 +191,12 @@ MeshData flat_3_torus(const Params& p) {
   auto res = p.res(3, {3, 3, 3});
   p.check_budget(6.0 * res[0] * res[1] * res[2]);
   const double k = 1 / std::sqrt(3.0);
-  return periodic_cube_grid(res[0], res[1], res[2], 6, [&](double a, double b, double c, double* o) {
-    const double u[3] = {2 * kPi * a, 2 * kPi * b, 2 * kPi * c};
-    for (int i = 0; i < 3; ++i) o[2 * i] = k * std::cos(u[i]), o[2 * i + 1] = k * std::sin(u[i]);
-  });
+  return periodic_cube_grid(res[0], res[1], res[2], 6,
+                            [&](double a, double b, double c, double* o) {
+                              const double u[3] = {2 * kPi * a, 2 * kPi * b, 2 * kPi * c};
+                              for (int i = 0; i < 3; ++i)
+                                o[2 * i] = k * std::cos(u[i]), o[2 * i + 1] = k * std::sin(u[i]);
+                            });
 }
 
 MeshData spun_3_torus(const Params& p) {
@@ -201,12 +206,13 @@ MeshData spun_3_torus(const Params& p) {
   p.require(dd > R + r, "d", "must be > R + r (the torus must lie in the half-space z > 0)");
   auto res = p.res(3, {3, 3, 3});
   p.check_budget(6.0 * res[0] * res[1] * res[2]);
-  return periodic_cube_grid(res[0], res[1], res[2], 4, [&](double a, double b, double c, double* o) {
-    const double u = 2 * kPi * a, v = 2 * kPi * b, th = 2 * kPi * c;
-    const double rho = R + r * std::cos(v);
-    const double x = rho * std::cos(u), y = r * std::sin(v), z = dd + rho * std::sin(u);
-    o[0] = x, o[1] = y, o[2] = z * std::cos(th), o[3] = z * std::sin(th);
-  });
+  return periodic_cube_grid(
+      res[0], res[1], res[2], 4, [&](double a, double b, double c, double* o) {
+        const double u = 2 * kPi * a, v = 2 * kPi * b, th = 2 * kPi * c;
+        const double rho = R + r * std::cos(v);
+        const double x = rho * std::cos(u), y = r * std::sin(v), z = dd + rho * std::sin(u);
+        o[0] = x, o[1] = y, o[2] = z * std::cos(th), o[3] = z * std::sin(th);
+      });
 }
 
 }  // namespace sw::shapes::gen

@@ -88,7 +88,8 @@ void Params::require(bool ok, const std::string& key, const std::string& why) co
 
 double Params::num(const std::string& key) const {
   double v = 0;
-  if (!parse_double(text(key), v)) fail(fmt::format("parameter {}={}: not a finite number", key, text(key)));
+  if (!parse_double(text(key), v))
+    fail(fmt::format("parameter {}={}: not a finite number", key, text(key)));
   return v;
 }
 
@@ -130,7 +131,8 @@ std::vector<int> Params::res(int dims, const std::vector<int>& min_each,
     const ParamInfo* p = param("res");
     parse_list(p ? p->default_value : std::string("1"), def);
   }
-  if (int(def.size()) != dims) throw std::logic_error("shape '" + info_.name + "': res default has wrong arity");
+  if (int(def.size()) != dims)
+    throw std::logic_error("shape '" + info_.name + "': res default has wrong arity");
   std::vector<long long> v;
   if (given("res")) {
     parse_list(text("res"), v);
@@ -152,9 +154,10 @@ std::vector<int> Params::res(int dims, const std::vector<int>& min_each,
   std::vector<int> out(dims);
   for (int i = 0; i < dims; ++i) {
     if (v[i] < min_each[i])
-      fail(fmt::format("parameter res={}: axis {} is {}, at least {} needed", text("res"), i + 1, v[i],
-                       min_each[i]));
-    if (v[i] > kMaxAxis) fail(fmt::format("parameter res={}: axis {} too large", text("res"), i + 1));
+      fail(fmt::format("parameter res={}: axis {} is {}, at least {} needed", text("res"), i + 1,
+                       v[i], min_each[i]));
+    if (v[i] > kMaxAxis)
+      fail(fmt::format("parameter res={}: axis {} too large", text("res"), i + 1));
     out[i] = int(v[i]);
   }
   return out;
@@ -162,8 +165,8 @@ std::vector<int> Params::res(int dims, const std::vector<int>& min_each,
 
 void Params::check_budget(double simplices) const {
   if (!(simplices <= kMaxSimplices))
-    fail(fmt::format("res={} would generate {:.3g} simplices (limit {:.0e})", text("res"), simplices,
-                     kMaxSimplices));
+    fail(fmt::format("res={} would generate {:.3g} simplices (limit {:.0e})", text("res"),
+                     simplices, kMaxSimplices));
 }
 
 }  // namespace sw::shapes

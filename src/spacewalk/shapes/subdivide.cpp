@@ -46,7 +46,7 @@ const std::vector<std::array<int, 3>>& permutations(int K) {
   static const std::vector<std::array<int, 3>> p1{{0, 0, 0}};
   static const std::vector<std::array<int, 3>> p2{{0, 1, 0}, {1, 0, 0}};
   static const std::vector<std::array<int, 3>> p3{{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                                   {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+                                                  {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   return K == 1 ? p1 : K == 2 ? p2 : p3;
 }
 
@@ -124,7 +124,8 @@ MeshData edgewise_subdivide(const SubdivisionInput& in) {
             if (!inside) continue;
             const size_t first = d.simplices.size();
             for (int m = 0; m <= K; ++m) d.simplices.push_back(vertex_of(base, y[m]));
-            if (odd_permutation(K, int(pi)) != sort_odd) std::swap(d.simplices[first], d.simplices[first + 1]);
+            if (odd_permutation(K, int(pi)) != sort_odd)
+              std::swap(d.simplices[first], d.simplices[first + 1]);
           }
   }
   return d;

@@ -23,10 +23,10 @@ namespace sw::shapes {
 using Barycentric = std::span<const std::pair<Index, double>>;
 
 struct SubdivisionInput {
-  int K = 2;                        ///< simplex dimension of the base complex (1..3)
-  int N = 3;                        ///< ambient dimension of the output
-  std::vector<Index> simplices;     ///< base simplices, K+1 base vertex ids each
-  int level = 1;                    ///< k >= 1: each simplex becomes k^K simplices
+  int K = 2;                     ///< simplex dimension of the base complex (1..3)
+  int N = 3;                     ///< ambient dimension of the output
+  std::vector<Index> simplices;  ///< base simplices, K+1 base vertex ids each
+  int level = 1;                 ///< k >= 1: each simplex becomes k^K simplices
   /// Optional involution of base vertex ids; a point and its image become one vertex.
   std::function<Index(Index)> identify;
   /// Position of a point (called once per output vertex, on one representative).

@@ -103,7 +103,8 @@ MeshData icosphere(const Params& p) {
   if (p.given("subdiv")) {
     const long long L = p.integer("subdiv", 0, 12);
     k = 1 << L;
-    if (p.given("res")) p.require(p.res(1, {1})[0] == k, "res", "disagrees with subdiv (res = 2^subdiv)");
+    if (p.given("res"))
+      p.require(p.res(1, {1})[0] == k, "res", "disagrees with subdiv (res = 2^subdiv)");
   } else {
     k = p.res(1, {1})[0];
   }
@@ -205,12 +206,12 @@ MeshData mobius(const Params& p) {
   p.require(R > 0, "R", "must be > 0");
   p.require(w > 0 && w < R, "w", "must be in (0, R)");
   auto res = grid_res(p, 3, 1);
-  return grid_surface({res[0], res[1], Seam::kTwisted, false, false, false}, 3,
-                      [&](double s, double t, double* o) {
-                        const double u = 2 * kPi * s, v = w * (2 * t - 1);
-                        const double rho = R + v * std::cos(u / 2);
-                        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u), o[2] = v * std::sin(u / 2);
-                      });
+  return grid_surface(
+      {res[0], res[1], Seam::kTwisted, false, false, false}, 3, [&](double s, double t, double* o) {
+        const double u = 2 * kPi * s, v = w * (2 * t - 1);
+        const double rho = R + v * std::cos(u / 2);
+        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u), o[2] = v * std::sin(u / 2);
+      });
 }
 
 }  // namespace sw::shapes::gen

@@ -38,7 +38,8 @@ MeshData clifford_torus(const Params& p) {
   return grid_surface({res[0], res[1], Seam::kPeriodic, true, false, false}, 4,
                       [&](double s, double t, double* o) {
                         const double u = 2 * kPi * s, v = 2 * kPi * t;
-                        o[0] = k * std::cos(u), o[1] = k * std::sin(u), o[2] = k * std::cos(v), o[3] = k * std::sin(v);
+                        o[0] = k * std::cos(u), o[1] = k * std::sin(u), o[2] = k * std::cos(v),
+                        o[3] = k * std::sin(v);
                       });
 }
 
@@ -48,12 +49,12 @@ MeshData klein_bottle(const Params& p) {
   p.require(a > b, "a", "must be > b (else the tube crosses the axis)");
   auto res = grid_res(p, 3, 3);
   // u = 2π identified with u = 0 and v -> -v: the twisted seam of the grid.
-  return grid_surface({res[0], res[1], Seam::kTwisted, true, false, false}, 4,
-                      [&](double s, double t, double* o) {
-                        const double u = 2 * kPi * s, v = 2 * kPi * t, rho = a + b * std::cos(v);
-                        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u);
-                        o[2] = b * std::sin(v) * std::cos(u / 2), o[3] = b * std::sin(v) * std::sin(u / 2);
-                      });
+  return grid_surface(
+      {res[0], res[1], Seam::kTwisted, true, false, false}, 4, [&](double s, double t, double* o) {
+        const double u = 2 * kPi * s, v = 2 * kPi * t, rho = a + b * std::cos(v);
+        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u);
+        o[2] = b * std::sin(v) * std::cos(u / 2), o[3] = b * std::sin(v) * std::sin(u / 2);
+      });
 }
 
 MeshData projective_plane(const Params& p) {
@@ -95,7 +96,9 @@ MeshData fermat(const Params& p) {
   //   x = 0,   y > 0 of (k1, k2)  ~  x = 0,   -y of (k1, k2 + 1)      [z1 = ω^k1 cosh(y)^(2/n)]
   //   x = π/2, y > 0 of (k1, k2)  ~  x = π/2, -y of (k1 - 1, k2)      [z2 = ω^k2 cosh(y)^(2/n)]
   //   x = 0,   y = 0: z = (ω^k1, 0) shared by all k2; x = π/2, y = 0: (0, ω^k2) by all k1.
-  struct G { int k1, k2, i, j; };
+  struct G {
+    int k1, k2, i, j;
+  };
   auto canonical = [&](G g) -> G {
     if (g.i == 0) {
       if (g.j == J) return {g.k1, 0, 0, J};
@@ -127,7 +130,8 @@ MeshData fermat(const Params& p) {
   };
   auto dist2 = [&](Index a, Index b) {
     double s = 0;
-    for (int q = 0; q < 4; ++q) s += std::pow(d.positions[4 * size_t(a) + q] - d.positions[4 * size_t(b) + q], 2);
+    for (int q = 0; q < 4; ++q)
+      s += std::pow(d.positions[4 * size_t(a) + q] - d.positions[4 * size_t(b) + q], 2);
     return s;
   };
   d.simplices.reserve(size_t(n) * n * nx * ny * 6);

@@ -55,20 +55,28 @@ CurveMode parse_curve_mode(const std::string& s) {
 
 std::string to_string(CurveMode m) {
   switch (m) {
-    case CurveMode::Tangent2D: return "2d-tangent";
-    case CurveMode::Tangent3DAdjust2D: return "3d-2d";
-    case CurveMode::Tangent3DAdjust3D: return "3d-3d";
-    case CurveMode::Screen2D: return "screen-2d";
+    case CurveMode::Tangent2D:
+      return "2d-tangent";
+    case CurveMode::Tangent3DAdjust2D:
+      return "3d-2d";
+    case CurveMode::Tangent3DAdjust3D:
+      return "3d-3d";
+    case CurveMode::Screen2D:
+      return "screen-2d";
   }
   return "?";
 }
 
 std::string to_string(CurveStop s) {
   switch (s) {
-    case CurveStop::Length: return "length";
-    case CurveStop::End: return "end";
-    case CurveStop::Degenerate: return "degenerate";
-    case CurveStop::MaxCrossings: return "max-crossings";
+    case CurveStop::Length:
+      return "length";
+    case CurveStop::End:
+      return "end";
+    case CurveStop::Degenerate:
+      return "degenerate";
+    case CurveStop::MaxCrossings:
+      return "max-crossings";
   }
   return "?";
 }
@@ -95,8 +103,9 @@ CurveWalker::CurveWalker(const SimplicialComplex& c, CurveWalkOptions opts)
   if (opts_.nd_choice < 1 || opts_.nd_choice > 3)
     throw ArgumentError("--nd-choice: expected 1, 2 or 3, got " + std::to_string(opts_.nd_choice));
   if (opts_.frenet && opts_.mode == CurveMode::Tangent2D)
-    throw ArgumentError("--frenet needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
-                        "projection plane is fixed");
+    throw ArgumentError(
+        "--frenet needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
+        "projection plane is fixed");
   if (opts_.mode == CurveMode::Screen2D) opts_.frenet = true;
 }
 
@@ -105,7 +114,9 @@ Vec CurveWalker::edge(Index s) const {
   return c_->position(v[1]) - c_->position(v[0]);
 }
 
-Vec CurveWalker::projected(const Vec& v) const { return plane_ * (plane_.transpose() * v); }
+Vec CurveWalker::projected(const Vec& v) const {
+  return plane_ * (plane_.transpose() * v);
+}
 
 double CurveWalker::metric_length(Index s) const {
   const Vec e = edge(s);
@@ -117,7 +128,9 @@ Vec CurveWalker::point() const {
   return (1.0 - u_) * c_->position(v[0]) + u_ * c_->position(v[1]);
 }
 
-Vec CurveWalker::tangent() const { return tangent_; }
+Vec CurveWalker::tangent() const {
+  return tangent_;
+}
 
 void CurveWalker::reset(const CurveStart& start) {
   if (start.segment < 0 || start.segment >= c_->num_simplices())

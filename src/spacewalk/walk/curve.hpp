@@ -77,9 +77,9 @@ struct CurveWalkOptions {
   ///      single plane rotation inside S: quaternion slerp in 3D, the same for any N).
   /// Ignored unless frenet (or Screen2D).
   int nd_choice = 1;
-  bool record_path = true;          ///< path points (start, every vertex crossed, end)
-  bool record_frames = false;       ///< the frame after every vertex crossing
-  bool record_transitions = false;  ///< CurveTransition per crossing (for animation)
+  bool record_path = true;                ///< path points (start, every vertex crossed, end)
+  bool record_frames = false;             ///< the frame after every vertex crossing
+  bool record_transitions = false;        ///< CurveTransition per crossing (for animation)
   long long max_crossings = (1LL << 62);  ///< safety stop
 };
 
@@ -104,11 +104,11 @@ struct CurveStart {
 /// rotations in ambient coordinates applied to the frame rows one after another; for
 /// nd_choice 3 it is the SO(N) geodesic instead.
 struct CurveTransition {
-  Index vertex = -1;          ///< vertex crossed
-  Mat before;                 ///< frame rows before the vertex
-  Mat after;                  ///< frame rows after (= frame_at(1))
+  Index vertex = -1;                  ///< vertex crossed
+  Mat before;                         ///< frame rows before the vertex
+  Mat after;                          ///< frame rows after (= frame_at(1))
   std::vector<RotationPlane> stages;  ///< ambient planes, rows r ← G r, in order
-  bool geodesic = false;      ///< nd_choice 3: interpolate by FrameGeodesic(before, after)
+  bool geodesic = false;              ///< nd_choice 3: interpolate by FrameGeodesic(before, after)
   /// Frame at t ∈ [0,1]: with m stages, stage k runs over t ∈ [k/m, (k+1)/m] with angle
   /// scaled linearly (θ(t) = tθ per stage); geodesic: constant-speed SO(N) geodesic.
   Mat frame_at(double t) const;
@@ -129,12 +129,12 @@ struct CurveWalkResult {
   /// plane before the vertex (positive when the tangent turns towards +row1). For a planar
   /// curve this is the total turning: 2π × turning number around a closed curve.
   double turning_angle = 0;
-  PointArray path;                     ///< R^N points: start, each vertex crossed, end
-  std::vector<Index> path_segments;    ///< segment of each path piece (size path.size()-1)
+  PointArray path;                   ///< R^N points: start, each vertex crossed, end
+  std::vector<Index> path_segments;  ///< segment of each path piece (size path.size()-1)
   std::vector<Index> crossed_vertices;
-  std::vector<Mat> frames;             ///< after every crossing (record_frames)
+  std::vector<Mat> frames;                   ///< after every crossing (record_frames)
   std::vector<CurveTransition> transitions;  ///< record_transitions
-  ViewFrame start_frame, frame;        ///< at start and at the end (origin = P)
+  ViewFrame start_frame, frame;              ///< at start and at the end (origin = P)
 };
 
 /// The curve walker. Holds the state (segment, parameter, orientation, frame) so a viewer
@@ -168,13 +168,12 @@ class CurveWalker {
   double metric_length(Index s) const;
 
  private:
-  Vec edge(Index s) const;  ///< V1 − V0 of segment s
+  Vec edge(Index s) const;            ///< V1 − V0 of segment s
   Vec projected(const Vec& v) const;  ///< onto the fixed plane (Tangent2D)
   void init_frame(const Vec& up, const Mat& plane);
   /// Rotate the frame at the vertex from forward tangent a to b; sigma = walk sign.
   /// Fills tr if non-null; returns the signed turning angle.
-  double transition(const Vec& a, const Vec& b, double sigma, Index vertex,
-                    CurveTransition* tr);
+  double transition(const Vec& a, const Vec& b, double sigma, Index vertex, CurveTransition* tr);
   void apply_stage(const RotationPlane& p, std::vector<RotationPlane>* stages);
   /// Roll about row 0 so that `n` (unit, ⟂ row 0) becomes ±row 1 (sign nearest, or + when
   /// force_positive).
@@ -185,8 +184,8 @@ class CurveWalker {
   CurveWalkOptions opts_;
   int N_ = 0;
   Index seg_ = 0;
-  double u_ = 0;      ///< parameter along seg_ from local vertex 0 to 1
-  int orient_ = 1;    ///< +1: forward = local 0 → 1
+  double u_ = 0;    ///< parameter along seg_ from local vertex 0 to 1
+  int orient_ = 1;  ///< +1: forward = local 0 → 1
   ViewFrame frame_;
   Mat plane_;         ///< N×2 orthonormal basis of the fixed projection plane (Tangent2D)
   Vec tangent_;       ///< forward unit tangent of seg_

@@ -10,9 +10,13 @@
 namespace sw::walk {
 
 namespace {
-inline double sgn(double x) { return x >= 0 ? 1.0 : -1.0; }
+inline double sgn(double x) {
+  return x >= 0 ? 1.0 : -1.0;
+}
 
-void append(Rotation& r, const Rotation& s) { r.planes.insert(r.planes.end(), s.planes.begin(), s.planes.end()); }
+void append(Rotation& r, const Rotation& s) {
+  r.planes.insert(r.planes.end(), s.planes.begin(), s.planes.end());
+}
 
 /// Unit vector along (the z, w, … components of) v; false if they vanish.
 bool hidden_part(const Vec& v, Vec& out, double& bz, double& beta) {
@@ -130,7 +134,9 @@ Mat complete_frame(const Mat& plane) {
   return r;
 }
 
-Mat face_frame(const WalkMesh& wm, Index face) { return complete_frame(wm.face_basis(face)); }
+Mat face_frame(const WalkMesh& wm, Index face) {
+  return complete_frame(wm.face_basis(face));
+}
 
 TangentField::TangentField(const WalkMesh& wm) : wm_(&wm), n_(wm.dimension()) {
   const SimplicialComplex& m = wm.mesh();
@@ -293,8 +299,10 @@ void TangentField::plane_at(const SurfacePoint& p, Eigen::Ref<Mat> out) const {
 FrameTracker::FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, NdStrategy strategy,
                            const TangentField* tangents)
     : wm_(&wm), frame_(std::move(start)), mode_(mode), strategy_(strategy), tangents_(tangents) {
-  if (mode == FrameMode::smooth && !tangents) throw ArgumentError("smooth mode needs a TangentField");
-  if (frame_.rotation.rows() != wm.dimension()) throw ArgumentError("frame dimension does not match the mesh");
+  if (mode == FrameMode::smooth && !tangents)
+    throw ArgumentError("smooth mode needs a TangentField");
+  if (frame_.rotation.rows() != wm.dimension())
+    throw ArgumentError("frame dimension does not match the mesh");
 }
 
 namespace {
@@ -363,7 +371,8 @@ void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
       facet_transition3(*wm_, frame_.rotation, f, i, g, j)) {
     keep_orthonormal(frame_.rotation, since_);
   } else if (mode_ == FrameMode::facet) {
-    FrameTransition t = facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
+    FrameTransition t =
+        facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
     frame_.rotation = t.after;
     if (keep_transitions_) transitions_.push_back(std::move(t));
     keep_orthonormal(frame_.rotation, since_);

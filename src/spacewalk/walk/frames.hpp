@@ -147,6 +147,8 @@ class FrameTracker : public WalkObserver {
 Mat3 projection_volume_basis(Orientation o);
 
 /// Sign of the controller for walk (+1) or push (−1), §5.
-inline double control_sign(Control c) { return c == Control::walk ? 1.0 : -1.0; }
+inline double control_sign(Control c) {
+  return c == Control::walk ? 1.0 : -1.0;
+}
 
 }  // namespace sw::walk

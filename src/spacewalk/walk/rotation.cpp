@@ -39,7 +39,8 @@ void right_plane(Mat& r, const RotationPlane& p, double t) {
 }
 
 void check_finite_unit(const Vec& v, const char* what) {
-  if (!v.allFinite() || v.norm() == 0.0) throw ArgumentError(std::string(what) + ": not a finite nonzero vector");
+  if (!v.allFinite() || v.norm() == 0.0)
+    throw ArgumentError(std::string(what) + ": not a finite nonzero vector");
 }
 
 }  // namespace
@@ -199,7 +200,8 @@ Rotation rotation_between(const Mat& from, const Mat& to) {
     throw ArgumentError("rotation_between: frames must be square and of equal size");
   const int n = static_cast<int>(from.rows());
   const Mat q = to * from.transpose();  // to = Q from
-  if (q.determinant() < 0) throw ArgumentError("rotation_between: frames have opposite orientation");
+  if (q.determinant() < 0)
+    throw ArgumentError("rotation_between: frames have opposite orientation");
   // Q is orthogonal, hence normal: its real Schur form T = UᵀQU is block diagonal with 2×2
   // rotation blocks (the invariant planes), +1 (fixed axes) and −1 (paired into π-planes).
   Eigen::RealSchur<Mat> schur(q);
@@ -218,7 +220,8 @@ Rotation rotation_between(const Mat& from, const Mat& to) {
       i += 1;
     }
   }
-  if (minus_one.size() % 2 != 0) throw ArgumentError("rotation_between: frames have opposite orientation");
+  if (minus_one.size() % 2 != 0)
+    throw ArgumentError("rotation_between: frames have opposite orientation");
   for (size_t j = 0; j + 1 < minus_one.size(); j += 2)
     r.planes.push_back({u.col(minus_one[j]), u.col(minus_one[j + 1]), M_PI});
   return r;

@@ -20,10 +20,14 @@ namespace sw::walk {
 
 const char* to_string(StopReason r) {
   switch (r) {
-    case StopReason::length: return "length";
-    case StopReason::boundary: return "boundary";
-    case StopReason::non_manifold: return "non-manifold";
-    case StopReason::degenerate: return "degenerate";
+    case StopReason::length:
+      return "length";
+    case StopReason::boundary:
+      return "boundary";
+    case StopReason::non_manifold:
+      return "non-manifold";
+    case StopReason::degenerate:
+      return "degenerate";
   }
   return "?";
 }
@@ -33,7 +37,9 @@ double signed_angle(const Vec2& a, const Vec2& b) {
 }
 
 namespace {
-inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 inline Vec2 rotate2(const Vec2& v, double a) {
   const double c = std::cos(a), s = std::sin(a);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
@@ -49,7 +55,8 @@ inline int local_of(const SimplicialComplex& m, Index g, Index v) {
 }  // namespace
 
 WalkMesh::WalkMesh(const SimplicialComplex& mesh) : mesh_(&mesh) {
-  if (mesh.simplex_dimension() != 2) throw MeshError("walk: the surface walker needs a triangle mesh (K = 2)");
+  if (mesh.simplex_dimension() != 2)
+    throw MeshError("walk: the surface walker needs a triangle mesh (K = 2)");
   const int n = mesh.ambient_dimension();
   const Index nf = mesh.num_simplices();
   // 40 MB at 1M faces: huge pages before the first touch (page faults, TLB; core/memory.hpp).
@@ -111,7 +118,8 @@ Vec WalkMesh::lift(Index f, const Vec2& v) const {
 void WalkMesh::point_into(const SurfacePoint& p, double* out) const {
   const int n = dimension();
   const auto s = mesh_->simplex(p.face);
-  const double *a = mesh_->position_ptr(s[0]), *b = mesh_->position_ptr(s[1]), *c = mesh_->position_ptr(s[2]);
+  const double *a = mesh_->position_ptr(s[0]), *b = mesh_->position_ptr(s[1]),
+               *c = mesh_->position_ptr(s[2]);
   // ((b0 a + b1 b) + b2 c): the one sum for every lifted point (path, ends, frame origin)
   for (int k = 0; k < n; ++k) out[k] = p.bary[0] * a[k] + p.bary[1] * b[k] + p.bary[2] * c[k];
 }
@@ -139,7 +147,9 @@ Vec2 WalkMesh::project(Index f, const Vec& ambient) const {
   return {b.col(0).dot(ambient), b.col(1).dot(ambient)};
 }
 
-Vec2 WalkMesh::direction_at_angle(double radians) { return {std::cos(radians), std::sin(radians)}; }
+Vec2 WalkMesh::direction_at_angle(double radians) {
+  return {std::cos(radians), std::sin(radians)};
+}
 
 double WalkMesh::corner_angle(Index f, int i) const {
   const Vec2 p = layout(f, i), a = layout(f, (i + 1) % 3) - p, b = layout(f, (i + 2) % 3) - p;
@@ -165,13 +175,16 @@ Vec3 normalized_bary(const Vec3& b) {
 SurfacePoint nearest_point(const WalkMesh& wm, const Vec& x) {
   const SimplicialComplex& m = wm.mesh();
   const int n = m.ambient_dimension();
-  if (x.size() != n) throw ArgumentError("start point has " + std::to_string(x.size()) + " coordinates, the mesh lives in R^" + std::to_string(n));
+  if (x.size() != n)
+    throw ArgumentError("start point has " + std::to_string(x.size()) +
+                        " coordinates, the mesh lives in R^" + std::to_string(n));
   if (!x.allFinite()) throw ArgumentError("start point is not finite");
   double best = std::numeric_limits<double>::infinity();
   SurfacePoint bp;
   for (Index f = 0; f < m.num_simplices(); ++f) {
     const auto s = m.simplex(f);
-    const Eigen::Map<const Vec> v0(m.position_ptr(s[0]), n), v1(m.position_ptr(s[1]), n), v2(m.position_ptr(s[2]), n);
+    const Eigen::Map<const Vec> v0(m.position_ptr(s[0]), n), v1(m.position_ptr(s[1]), n),
+        v2(m.position_ptr(s[2]), n);
     const Vec e1 = v1 - v0, e2 = v2 - v0, r = x - v0;
     const double a = e1.dot(e1), b = e1.dot(e2), c = e2.dot(e2), d = e1.dot(r), e = e2.dot(r);
     const double det = a * c - b * b;
@@ -265,7 +278,8 @@ FanEnd fan_advance(const WalkMesh& wm, Index face, int lv, int s1, int s2, doubl
     if (pos + psi <= alpha) {
       const double ang = std::max(0.0, pos + psi);
       const Vec2 p = wm.layout(face, lv);
-      const Vec2 e1 = (wm.layout(face, s1) - p).normalized(), e2 = (wm.layout(face, s2) - p).normalized();
+      const Vec2 e1 = (wm.layout(face, s1) - p).normalized(),
+                 e2 = (wm.layout(face, s2) - p).normalized();
       r.dir = ((std::sin(alpha - ang) * e1 + std::sin(ang) * e2) / std::sin(alpha)).normalized();
       r.ok = true;
       r.face = face;
@@ -359,7 +373,8 @@ bool vertex_rule(const WalkMesh& wm, WalkState& st, int lv, WalkObserver* obs, W
   st.at.bary[fe.lv] = 1;
   st.direction = fe.dir;
   st.reference = rotate2(fe.dir, fe.parity * ref_angle);
-  record_hit(stats, VertexHit{wm.mesh().simplex(fe.face)[fe.lv], theta, theta / 2, theta - theta / 2});
+  record_hit(stats,
+             VertexHit{wm.mesh().simplex(fe.face)[fe.lv], theta, theta / 2, theta - theta / 2});
   return true;
 }
 
@@ -476,7 +491,7 @@ struct FastLane {
   // Barycentrics of local vertices (e+2)%3 and (e+1)%3 (index 1 = the one after e): every
   // choice below between the two is an index, not a branch (random, so unpredictable).
   double bw[2] = {0, 0};
-  Pair vx = {1, 1}, vy = {0, 0};        // {direction, reference}: x components, y components
+  Pair vx = {1, 1}, vy = {0, 0};  // {direction, reference}: x components, y components
   double rem = 0, walked = 0;
   long long n = 0, limit = 0;
   // What `leave` leaves for `enter`: the components along and across the shared edge and the
@@ -532,7 +547,7 @@ struct FastLane {
     const int xa = bw[1] * -db[c] < bw[0] * -db[a];
     const int x = c ^ ((a ^ c) & -xa), o = a ^ c ^ x;  // xa ? a : c, without a branch
     const double tp = bw[xa] / -db[x];
-    const double t = tp * (l * y2);  // arc length (|d| = 1)
+    const double t = tp * (l * y2);            // arc length (|d| = 1)
     if (!(t > 0) || !(t < rem)) return false;  // last segment, zero length, or not finite
     // The new barycentrics of the exit edge's ends: o, the entry-side candidate not taken, and
     // e (b_e = 0; `0 +` keeps the general code's arithmetic exactly, signed zeros included).
@@ -616,9 +631,12 @@ struct WalkRun {
   /// \return false when the walk is already over
   bool start(double length) {
     stats.stopped = StopReason::length;
-    if (!(length >= 0) || !std::isfinite(length)) throw ArgumentError("walk length must be finite and >= 0");
-    if (st.at.face < 0 || st.at.face >= wm.num_faces()) throw ArgumentError("start face out of range");
-    if (!st.direction.allFinite() || st.direction.norm() == 0) throw ArgumentError("walk direction must be finite and nonzero");
+    if (!(length >= 0) || !std::isfinite(length))
+      throw ArgumentError("walk length must be finite and >= 0");
+    if (st.at.face < 0 || st.at.face >= wm.num_faces())
+      throw ArgumentError("start face out of range");
+    if (!st.direction.allFinite() || st.direction.norm() == 0)
+      throw ArgumentError("walk direction must be finite and nonzero");
     st.direction.normalize();
     if (!st.reference.allFinite() || st.reference.norm() == 0) st.reference = st.direction;
     st.reference.normalize();
@@ -877,14 +895,15 @@ Vec ambient_outward(const AmbientFace& a, int i) {
 }
 
 double ambient_corner(const AmbientFace& a, int i) {
-  const Vec p = (a.v[(i + 1) % 3] - a.v[i]).normalized(), q = (a.v[(i + 2) % 3] - a.v[i]).normalized();
+  const Vec p = (a.v[(i + 1) % 3] - a.v[i]).normalized(),
+            q = (a.v[(i + 2) % 3] - a.v[i]).normalized();
   return std::atan2((q - q.dot(p) * p).norm(), p.dot(q));
 }
 
 }  // namespace
 
-WalkState walk_reference(const WalkMesh& wm, const WalkState& start, double length, const WalkOptions& opt,
-                         WalkStats& stats, std::vector<Vec>* path) {
+WalkState walk_reference(const WalkMesh& wm, const WalkState& start, double length,
+                         const WalkOptions& opt, WalkStats& stats, std::vector<Vec>* path) {
   const SimplicialComplex& m = wm.mesh();
   Index f = start.at.face;
   Vec p = wm.point(start.at);

@@ -169,7 +169,7 @@ struct WalkState {
 /// Counters of a walk.
 struct WalkStats {
   double walked = 0;
-  long long crossings = 0;      ///< edges crossed (vertex fans count each edge)
+  long long crossings = 0;  ///< edges crossed (vertex fans count each edge)
   long long vertex_hits = 0;
   long long reflections = 0;
   long long non_manifold_crossings = 0;  ///< least-bend choices made

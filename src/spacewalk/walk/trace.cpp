@@ -63,7 +63,8 @@ struct Recorder : WalkObserver {
     for (size_t q = 0; q < np; ++q) {
       if (q + kAhead < np) __builtin_prefetch(m.simplex(points[q + kAhead].face).data());
       if (q + kAhead / 2 < np)
-        for (Index v : m.simplex(points[q + kAhead / 2].face)) __builtin_prefetch(m.position_ptr(v));
+        for (Index v : m.simplex(points[q + kAhead / 2].face))
+          __builtin_prefetch(m.position_ptr(v));
       wm->point_into(points[q], x);
       x += n;
       out->path_faces.push_back(points[q].face);
@@ -81,8 +82,10 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   if (start.face < 0 || start.face >= wm.num_faces())
     throw ArgumentError("start face " + std::to_string(start.face) + " out of range (mesh has " +
                         std::to_string(wm.num_faces()) + " faces)");
-  if (!(opt.length >= 0) || !std::isfinite(opt.length)) throw ArgumentError("--length must be finite and >= 0");
-  if (!direction.allFinite() || direction.norm() == 0) throw ArgumentError("direction must be finite and nonzero");
+  if (!(opt.length >= 0) || !std::isfinite(opt.length))
+    throw ArgumentError("--length must be finite and >= 0");
+  if (!direction.allFinite() || direction.norm() == 0)
+    throw ArgumentError("direction must be finite and nonzero");
   TraceResult r;
   r.dimension = wm.dimension();
   r.path = PointArray(r.dimension);
@@ -117,7 +120,8 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   walk(wm, st, opt.length, opt.walk, observe ? &rec : nullptr, stats);
   if (opt.record_path) rec.finish(r.start_point);
   // walk() reports every segment end; keep the arrays consistent if it stopped early.
-  if (opt.record_path && r.path_faces.size() + 1 != r.path.size()) r.path_faces.resize(r.path.size() - 1);
+  if (opt.record_path && r.path_faces.size() + 1 != r.path.size())
+    r.path_faces.resize(r.path.size() - 1);
 
   r.end = st.at;
   r.end_point = wm.point(st.at);
@@ -142,8 +146,10 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                           const FamilyOptions& opt, const TangentField* tangents) {
   if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
-  if (opt.kind == FamilyOptions::Kind::parallel && !(opt.spacing > 0)) throw ArgumentError("family: --spacing must be > 0");
-  if (!direction.allFinite() || direction.norm() == 0) throw ArgumentError("family: direction must be nonzero");
+  if (opt.kind == FamilyOptions::Kind::parallel && !(opt.spacing > 0))
+    throw ArgumentError("family: --spacing must be > 0");
+  if (!direction.allFinite() || direction.norm() == 0)
+    throw ArgumentError("family: direction must be nonzero");
   const Vec2 d0 = direction.normalized();
   struct Seed {
     SurfacePoint at;
@@ -155,8 +161,9 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
   for (int k = 0; k < n; ++k) {
     if (opt.kind == FamilyOptions::Kind::fan) {
       const bool full = std::abs(opt.spread_deg) >= 360.0 - 1e-9;
-      const double a = full ? 2 * M_PI * k / n
-                            : (n == 1 ? 0.0 : opt.spread_deg * M_PI / 180.0 * (double(k) / (n - 1) - 0.5));
+      const double a =
+          full ? 2 * M_PI * k / n
+               : (n == 1 ? 0.0 : opt.spread_deg * M_PI / 180.0 * (double(k) / (n - 1) - 0.5));
       const double c = std::cos(a), s = std::sin(a);
       seeds[size_t(k)] = {start, Vec2(c * d0.x() - s * d0.y(), s * d0.x() + c * d0.y())};
     } else {
@@ -175,7 +182,8 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
   }
   FamilyResult fr;
   fr.paths.resize(size_t(n));
-  int threads = opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  int threads =
+      opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::clamp(threads, 1, n);
   fr.threads = threads;
   std::atomic<int> next{0};

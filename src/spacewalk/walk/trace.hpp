@@ -14,15 +14,15 @@ namespace sw::walk {
 
 /// Options of trace_geodesic().
 struct TraceOptions {
-  double length = 1.0;                ///< arc length to walk
-  WalkOptions walk;                   ///< boundary / non-manifold policies
-  FrameMode mode = FrameMode::facet;  ///< which plane the view frame keeps in x–y
+  double length = 1.0;                          ///< arc length to walk
+  WalkOptions walk;                             ///< boundary / non-manifold policies
+  FrameMode mode = FrameMode::facet;            ///< which plane the view frame keeps in x–y
   NdStrategy strategy = NdStrategy::z_w_first;  ///< N ≥ 4 frame alternative (§3)
   /// Accumulate the view frame (final frame in the result). Off by default so bulk traces
   /// stay pure 2D arithmetic; the CLI turns it on (its JSON always has "frame").
   bool compute_frame = false;
-  bool record_frames = false;         ///< the frame after every crossing (--frames)
-  bool record_path = true;            ///< path points and faces
+  bool record_frames = false;  ///< the frame after every crossing (--frames)
+  bool record_path = true;     ///< path points and faces
 };
 
 /// Everything a trace reports (JSON keys in docs/walk.md).
@@ -34,16 +34,16 @@ struct TraceResult {
   double length = 0, requested_length = 0;
   long long crossings = 0, vertex_hits = 0, reflections = 0, non_manifold_crossings = 0;
   StopReason stopped = StopReason::length;
-  PointArray path;                   ///< start, every crossing / vertex / reflection, end
-  std::vector<Index> path_faces;     ///< face of segment k (path[k] → path[k+1])
+  PointArray path;                ///< start, every crossing / vertex / reflection, end
+  std::vector<Index> path_faces;  ///< face of segment k (path[k] → path[k+1])
   /// When the walk ends in its start face: signed angle (radians, in the start face's layout
   /// orientation) from the start direction to the parallel-transported start direction;
   /// by Gauss–Bonnet it is the enclosed angle deficit (mod 2π) for a closed loop.
   std::optional<double> holonomy_angle;
   bool has_frame = false;
-  ViewFrame frame;                   ///< final view frame (if compute_frame)
-  std::vector<Mat> frames;           ///< after every crossing (if record_frames)
-  std::vector<VertexHit> hits;       ///< details of the first 1000 vertex hits
+  ViewFrame frame;              ///< final view frame (if compute_frame)
+  std::vector<Mat> frames;      ///< after every crossing (if record_frames)
+  std::vector<VertexHit> hits;  ///< details of the first 1000 vertex hits
 };
 
 /// Trace one straightest geodesic.

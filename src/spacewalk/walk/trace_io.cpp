@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -15,11 +16,12 @@
 #include <string_view>
 #include <utility>
 #include <vector>
-#include <unistd.h>
 
 namespace sw::walk {
 
-nlohmann::json vec_json(const Eigen::Ref<const Vec>& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+nlohmann::json vec_json(const Eigen::Ref<const Vec>& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 nlohmann::json mat_json(const Mat& m) {
   nlohmann::json rows = nlohmann::json::array();
@@ -38,9 +40,8 @@ nlohmann::json where_json(const SurfacePoint& p, const Vec& point, const Vec& di
 
 }  // namespace
 
-void put_path_and_frames(nlohmann::json& j, const PointArray& path,
-                         const std::vector<Index>& faces, const Mat* frame,
-                         const std::vector<Mat>& frames) {
+void put_path_and_frames(nlohmann::json& j, const PointArray& path, const std::vector<Index>& faces,
+                         const Mat* frame, const std::vector<Mat>& frames) {
   nlohmann::json p = nlohmann::json::array();
   for (const auto& x : path) p.push_back(vec_json(x));
   j["path"] = std::move(p);
@@ -65,7 +66,8 @@ nlohmann::json trace_to_json(const TraceResult& r) {
   j["reflections"] = r.reflections;
   j["non_manifold_crossings"] = r.non_manifold_crossings;
   j["stopped"] = to_string(r.stopped);
-  j["holonomy_angle"] = r.holonomy_angle ? nlohmann::json(*r.holonomy_angle) : nlohmann::json(nullptr);
+  j["holonomy_angle"] =
+      r.holonomy_angle ? nlohmann::json(*r.holonomy_angle) : nlohmann::json(nullptr);
   put_path_and_frames(j, r.path, r.path_faces, r.has_frame ? &r.frame.rotation : nullptr, r.frames);
   return j;
 }
@@ -107,7 +109,9 @@ class Sink {
 /// serialises into an std::ostream, so a large document is never one string).
 class PutBuf : public std::streambuf {
  public:
-  explicit PutBuf(const TextPut& put) : put_(put), buf_(kPiece) { setp(buf_.data(), buf_.data() + buf_.size()); }
+  explicit PutBuf(const TextPut& put) : put_(put), buf_(kPiece) {
+    setp(buf_.data(), buf_.data() + buf_.size());
+  }
   void drain() {
     if (pptr() > pbase()) put_(std::string_view(pbase(), size_t(pptr() - pbase())));
     setp(buf_.data(), buf_.data() + buf_.size());
@@ -158,7 +162,9 @@ void csv_text(const std::vector<PathView>& rs, Sink& out) {
 
 void obj_text(const std::vector<PathView>& rs, Sink& out) {
   const int n = rs.empty() ? 3 : rs.front().dimension;
-  if (n > 4) throw ArgumentError("obj output holds at most 4 coordinates; this mesh lives in R^" + std::to_string(n));
+  if (n > 4)
+    throw ArgumentError("obj output holds at most 4 coordinates; this mesh lives in R^" +
+                        std::to_string(n));
   out.text("# spacewalk geodesic paths");
   out.row();
   for (const PathView& r : rs)
@@ -187,7 +193,9 @@ void obj_text(const std::vector<PathView>& rs, Sink& out) {
 
 void vect_text(const std::vector<PathView>& rs, Sink& out) {
   const int n = rs.empty() ? 3 : rs.front().dimension;
-  if (n != 3 && n != 4) throw ArgumentError("vect output needs R^3 (VECT) or R^4 (4VECT); this mesh lives in R^" + std::to_string(n));
+  if (n != 3 && n != 4)
+    throw ArgumentError("vect output needs R^3 (VECT) or R^4 (4VECT); this mesh lives in R^" +
+                        std::to_string(n));
   out.text(n == 4 ? "4VECT" : "VECT");
   out.row();
   out.format("{} {} {}", rs.size(), total_points(rs), rs.size());
@@ -213,7 +221,8 @@ void vect_text(const std::vector<PathView>& rs, Sink& out) {
 
 }  // namespace
 
-void write_paths(const std::string& format, const std::vector<PathView>& paths, const TextPut& put) {
+void write_paths(const std::string& format, const std::vector<PathView>& paths,
+                 const TextPut& put) {
   Sink sink(put);
   if (format == "csv")
     csv_text(paths, sink);
@@ -235,11 +244,13 @@ std::string paths_to_text(const std::string& format, const std::vector<PathView>
 std::vector<PathView> trace_views(const std::vector<const TraceResult*>& rs) {
   std::vector<PathView> v;
   v.reserve(rs.size());
-  for (const TraceResult* r : rs) v.push_back({r->dimension, &r->path, &r->path_faces, r->end.face});
+  for (const TraceResult* r : rs)
+    v.push_back({r->dimension, &r->path, &r->path_faces, r->end.face});
   return v;
 }
 
-void write_output(const std::string& path, bool force, const std::function<void(const TextPut&)>& produce) {
+void write_output(const std::string& path, bool force,
+                  const std::function<void(const TextPut&)>& produce) {
   if (path.empty() || path == "-") {
     produce([](std::string_view t) { std::cout.write(t.data(), std::streamsize(t.size())); });
     std::cout.flush();
@@ -248,7 +259,8 @@ void write_output(const std::string& path, bool force, const std::function<void(
   }
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(path, ec) && !force) throw IoError(path + ": file exists (use --force to overwrite)");
+  if (fs::exists(path, ec) && !force)
+    throw IoError(path + ": file exists (use --force to overwrite)");
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
@@ -283,8 +295,8 @@ void write_json_output(const std::string& path, const nlohmann::json& j, bool fo
   });
 }
 
-void write_paths_output(const std::string& path, const std::string& format, const std::vector<PathView>& paths,
-                        bool force) {
+void write_paths_output(const std::string& path, const std::string& format,
+                        const std::vector<PathView>& paths, bool force) {
   write_output(path, force, [&](const TextPut& put) { write_paths(format, paths, put); });
 }
 

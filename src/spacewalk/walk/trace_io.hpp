@@ -56,23 +56,23 @@ std::vector<PathView> trace_views(const std::vector<const TraceResult*>& rs);
 
 /// The keys every trace's JSON ends with: path, path_faces, frame (null without one) and,
 /// when recorded, frames.
-void put_path_and_frames(nlohmann::json& j, const PointArray& path,
-                         const std::vector<Index>& faces, const Mat* frame,
-                         const std::vector<Mat>& frames);
+void put_path_and_frames(nlohmann::json& j, const PointArray& path, const std::vector<Index>& faces,
+                         const Mat* frame, const std::vector<Mat>& frames);
 
 /// Write what `produce` puts to `path` ("" or "-" = stdout). Refuses to overwrite an existing
 /// file unless `force`; writes `path.tmp.<pid>` in the same folder, then renames it over
 /// `path`; if `produce` or a write throws, the temporary file is removed and `path` is left
 /// as it was.
 /// \throw IoError when the file exists (without force) or writing fails; whatever `produce` throws
-void write_output(const std::string& path, bool force, const std::function<void(const TextPut&)>& produce);
+void write_output(const std::string& path, bool force,
+                  const std::function<void(const TextPut&)>& produce);
 
 /// write_output() of `j` as `j.dump(2)` and a newline, serialised in pieces (not first
 /// into one string: a family's JSON can be 150 MB).
 void write_json_output(const std::string& path, const nlohmann::json& j, bool force);
 
 /// write_output() of write_paths() (the CLI's csv / obj / vect outputs).
-void write_paths_output(const std::string& path, const std::string& format, const std::vector<PathView>& paths,
-                        bool force);
+void write_paths_output(const std::string& path, const std::string& format,
+                        const std::vector<PathView>& paths, bool force);
 
 }  // namespace sw::walk

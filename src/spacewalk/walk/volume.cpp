@@ -67,11 +67,16 @@ int local_index(std::span<const Index> s, Index v) {
 
 std::string to_string(VolumeStop s) {
   switch (s) {
-    case VolumeStop::Length: return "length";
-    case VolumeStop::Boundary: return "boundary";
-    case VolumeStop::NonManifold: return "non-manifold";
-    case VolumeStop::Degenerate: return "degenerate";
-    case VolumeStop::MaxCrossings: return "max-crossings";
+    case VolumeStop::Length:
+      return "length";
+    case VolumeStop::Boundary:
+      return "boundary";
+    case VolumeStop::NonManifold:
+      return "non-manifold";
+    case VolumeStop::Degenerate:
+      return "degenerate";
+    case VolumeStop::MaxCrossings:
+      return "max-crossings";
   }
   return "?";
 }
@@ -159,7 +164,8 @@ Vec VolumeWalker::outward_normal(Index t, int f) const {
   g /= g.norm();
   Vec n(N_);
   for (int r = 0; r < N_; ++r)
-    n(r) = -double((long double)q(r, 0) * g(0) + (long double)q(r, 1) * g(1) + (long double)q(r, 2) * g(2));
+    n(r) = -double((long double)q(r, 0) * g(0) + (long double)q(r, 1) * g(1) +
+                   (long double)q(r, 2) * g(2));
   return n;
 }
 
@@ -221,8 +227,8 @@ void VolumeWalker::carry_hidden_rows(Mat& f, const Mat& old) const {
 
 void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g,
                                const VolumeWalkOptions& o) const {
-  const Vec A = outward_normal(s.tet, f);   // Â: leaves the old tetrahedron
-  const Vec B = -outward_normal(nb, g);     // B̂: enters the new one
+  const Vec A = outward_normal(s.tet, f);  // Â: leaves the old tetrahedron
+  const Vec B = -outward_normal(nb, g);    // B̂: enters the new one
   // Eq. (1) one dimension up: the plane of Â and B̂ (both orthogonal to the shared triangle).
   const Rotation hinge = hinge_rotation(A, B, s.direction);
   Vec d = hinge.apply(s.direction);
@@ -247,8 +253,7 @@ void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g,
     const Mat q = basis(nb);
     d = q * (q.transpose() * d);
     s.direction = d.normalized();
-    for (int i = 0; i < 3; ++i)
-      F.row(i) = (q * (q.transpose() * F.row(i).transpose())).transpose();
+    for (int i = 0; i < 3; ++i) F.row(i) = (q * (q.transpose() * F.row(i).transpose())).transpose();
   }
   if (o.align_hidden && N_ >= 4) {
     Vec w = A - A.dot(B) * B;
@@ -385,9 +390,12 @@ bool VolumeWalker::vertex_hit(VolumeState& s, int lv, VolumeStop* why) const {
     for (int j = 0; j < 4; ++j) {
       if (st[j] == v) continue;
       const Index nb = c_->neighbor(star[i], j);
-      if (nb == kBoundary) has_boundary = true;
-      else if (nb < 0) has_nm = true;
-      else if (std::find(star.begin(), star.end(), nb) == star.end()) star.push_back(nb);
+      if (nb == kBoundary)
+        has_boundary = true;
+      else if (nb < 0)
+        has_nm = true;
+      else if (std::find(star.begin(), star.end(), nb) == star.end())
+        star.push_back(nb);
     }
   }
   // Vertex tangent 3-space T_v.
@@ -460,8 +468,9 @@ bool VolumeWalker::vertex_hit(VolumeState& s, int lv, VolumeStop* why) const {
 VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
                                        const VolumeWalkOptions& o) const {
   if (!std::isfinite(length) || length < 0)
-    throw ArgumentError("--length: a 3-manifold walk needs a finite length >= 0 (reverse the "
-                        "direction to walk backwards)");
+    throw ArgumentError(
+        "--length: a 3-manifold walk needs a finite length >= 0 (reverse the "
+        "direction to walk backwards)");
   VolumeWalkResult res;
   res.requested_length = length;
   res.start_tet = s.tet;
@@ -548,9 +557,10 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     if (o.record_path) {
       res.path_tets.push_back(t);
       res.path.push_back(point(s.tet, s.bary));
-      res.events.push_back(!ok ? VolumeEvent::Stop
-                               : nz == 1 ? VolumeEvent::Facet
-                                         : nz == 2 ? VolumeEvent::Edge : VolumeEvent::Vertex);
+      res.events.push_back(!ok       ? VolumeEvent::Stop
+                           : nz == 1 ? VolumeEvent::Facet
+                           : nz == 2 ? VolumeEvent::Edge
+                                     : VolumeEvent::Vertex);
     }
     if (!ok) {
       res.stopped = why;

@@ -85,9 +85,9 @@ struct VolumeStart {
 struct VolumeState {
   Index tet = 0;
   Vec4 bary;
-  Vec direction;   ///< ambient unit vector in the tetrahedron's 3-space
+  Vec direction;  ///< ambient unit vector in the tetrahedron's 3-space
   ViewFrame frame;
-  Vec prev_w;      ///< bending direction of the last winged facet (empty: none yet)
+  Vec prev_w;  ///< bending direction of the last winged facet (empty: none yet)
   int rotations_since = 0;
 };
 
@@ -100,12 +100,12 @@ struct VolumeWalkResult {
   Index start_tet = 0, end_tet = 0;
   Vec4 start_bary, end_bary;
   Vec start_point, end_point, start_direction, end_direction;
-  long long crossings = 0;    ///< facets crossed (plus the facets passed at edge/vertex hits)
+  long long crossings = 0;  ///< facets crossed (plus the facets passed at edge/vertex hits)
   long long edge_hits = 0, vertex_hits = 0;
-  PointArray path;                ///< start, every event point, end
-  std::vector<Index> path_tets;   ///< tetrahedron of each piece (size path.size()-1)
+  PointArray path;                  ///< start, every event point, end
+  std::vector<Index> path_tets;     ///< tetrahedron of each piece (size path.size()-1)
   std::vector<VolumeEvent> events;  ///< kind of path[k+1], k < path.size()-2 (record_path)
-  std::vector<Mat> frames;        ///< after every event (record_frames)
+  std::vector<Mat> frames;          ///< after every event (record_frames)
   ViewFrame start_frame, frame;
 };
 
@@ -146,8 +146,8 @@ class VolumeWalker {
 
   const SimplicialComplex* c_;
   int N_;
-  std::vector<double> basis_;   ///< N×3 per tet, column-major
-  std::vector<double> binv_;    ///< 3×3 per tet: local coords → (b1,b2,b3) rates
+  std::vector<double> basis_;  ///< N×3 per tet, column-major
+  std::vector<double> binv_;   ///< 3×3 per tet: local coords → (b1,b2,b3) rates
   std::vector<char> degenerate_;
 };
 

@@ -6,12 +6,15 @@
 
 namespace sw::walk {
 
-Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading, WalkerOptions opt,
-               const TangentField* tangents)
+Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading,
+               WalkerOptions opt, const TangentField* tangents)
     : wm_(&wm), tangents_(tangents), opt_(opt) {
-  if (start.face < 0 || start.face >= wm.num_faces()) throw ArgumentError("walker: start face out of range");
-  if (!heading.allFinite() || heading.norm() == 0) throw ArgumentError("walker: heading must be nonzero");
-  if (opt.mode == FrameMode::smooth && !tangents) throw ArgumentError("walker: smooth mode needs tangent frames");
+  if (start.face < 0 || start.face >= wm.num_faces())
+    throw ArgumentError("walker: start face out of range");
+  if (!heading.allFinite() || heading.norm() == 0)
+    throw ArgumentError("walker: heading must be nonzero");
+  if (opt.mode == FrameMode::smooth && !tangents)
+    throw ArgumentError("walker: smooth mode needs tangent frames");
   s_.walk.at = SurfacePoint{start.face, normalized_bary(start.bary)};
   s_.walk.direction = heading.normalized();
   s_.walk.reference = Vec2(1, 0);
@@ -25,7 +28,8 @@ Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& headin
 }
 
 void Walker::set_options(const WalkerOptions& o) {
-  if (o.mode == FrameMode::smooth && !tangents_) throw ArgumentError("walker: smooth mode needs tangent frames");
+  if (o.mode == FrameMode::smooth && !tangents_)
+    throw ArgumentError("walker: smooth mode needs tangent frames");
   opt_ = o;
 }
 

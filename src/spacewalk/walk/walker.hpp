@@ -43,8 +43,8 @@ class Walker {
     WalkState walk;
     ViewFrame frame;
     WalkStats stats;
-    Index loop_face = 0;      ///< face where the holonomy reference was last reset
-    Vec2 loop_reference;      ///< the reference vector at that moment (that face's layout)
+    Index loop_face = 0;  ///< face where the holonomy reference was last reset
+    Vec2 loop_reference;  ///< the reference vector at that moment (that face's layout)
   };
 
   /// \param wm        mesh (must outlive the walker)
@@ -52,8 +52,8 @@ class Walker {
   /// \param heading   unit direction in start.face's layout
   /// \param tangents  required for smooth mode (must outlive the walker)
   /// \throw ArgumentError on a bad start, or smooth mode without tangents
-  Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading,
-         WalkerOptions opt = {}, const TangentField* tangents = nullptr);
+  Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading, WalkerOptions opt = {},
+         const TangentField* tangents = nullptr);
 
   /// Move by the controller displacement dx (screen x, y; arc length |dx|). With Control::push
   /// P moves by −dx. The heading becomes the walked direction.

@@ -1,5 +1,5 @@
 #pragma once
-// Shared fixtures of the benchmarks (issue 6): meshes built once per process, random walk
+// Shared fixtures of the benchmarks: meshes built once per process, random walk
 // starts, and percentile helpers. Header-only; each bench_*.cpp is its own executable.
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/shapes/shapes.hpp>

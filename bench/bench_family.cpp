@@ -1,4 +1,4 @@
-// Family throughput against thread count (issue 6): walk::trace_family() on the 1M-face
+// Family throughput against thread count: walk::trace_family() on the 1M-face
 // torus, a fan of 256 geodesics of 200 mean edge lengths each (paths recorded, frames off,
 // like `spacewalk family ... --stats` would trace them), on 1, 2 and all hardware threads;
 // BM_FamilySmall the same with 16 geodesics.

@@ -1,4 +1,4 @@
-// Mesh loading + adjacency build per million faces (issue 6): ASCII OFF, binary OFF, OBJ and
+// Mesh loading + adjacency build per million faces: ASCII OFF, binary OFF, OBJ and
 // binary PLY of the 1M-face torus (1000×500), written once to a temporary folder (and so read
 // from the page cache, not the disk). Each iteration is read_mesh() + SimplicialComplex::build;
 // `read_only` variants stop after read_mesh. Also: memory per face of the walking structure.

@@ -1,4 +1,4 @@
-// Interactive step latency (issue 6): one walk::Walker::step() of about one mean edge length,
+// Interactive step latency: one walk::Walker::step() of about one mean edge length,
 // including the view-frame update, in facet and smooth mode, for N = 3 (torus), 4 (Clifford
 // torus) and 6 (the torus embedded in R^6 by a random rotation), all about 1M faces.
 //

@@ -1,4 +1,4 @@
-// Trace throughput (issue 6): nanoseconds per edge crossing, single thread, on tori of 10k,
+// Trace throughput: nanoseconds per edge crossing, single thread, on tori of 10k,
 // 100k, 1M and 4M faces (R=1, r=0.4, grids 2:1 like 1000×500), 10,000 traces from random
 // starts in random directions, each 200 mean edge lengths long.
 //

@@ -1,4 +1,4 @@
-# libFuzzer targets of spacewalk (issue 7). Configure a separate build folder with clang:
+# libFuzzer targets of spacewalk. Configure a separate build folder with clang:
 #   cmake -S . -B build-asan -DSPACEWALK_FUZZ=ON -DSPACEWALK_SANITIZE=ON \
 #         -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DSPACEWALK_BUILD_GUI=OFF
 #   cmake --build build-asan -j2 --target fuzz_all

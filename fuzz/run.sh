@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Run every spacewalk libFuzzer target for a bounded time (issue 7). Called by `./dev fuzz S`.
+# Run every spacewalk libFuzzer target for a bounded time. Called by `./dev fuzz S`.
 #   fuzz/run.sh BUILD_DIR SECONDS [TARGET...]
 # First replays the committed regression inputs (fuzz/regressions/<target>/), then fuzzes each
 # target for SECONDS starting from its seed corpus (assembled by CMake from tests/ and

@@ -1,4 +1,4 @@
-// The bulk adjacency build (counting sort in complex.cpp, issue 6) against the plain
+// The bulk adjacency build (counting sort in complex.cpp) against the plain
 // definition: a std::map from the sorted facet vertices to the half-facets that use it.
 // Random complexes with boundary, non-manifold facets, duplicated simplices and vertices of
 // very high valence (buckets past the quadratic-scan limit) in K = 1, 2, 3.

@@ -1,4 +1,4 @@
-// Speed work must change no result (issue 6): the fast intrinsic engine (walk::walk, the path
+// Speed work must change no result: the fast intrinsic engine (walk::walk, the path
 // the benchmarks time) against the plain ambient reference (walk::walk_reference: Eq. (1)
 // applied to the R^N direction, barycentrics by least squares) on RANDOM traces like the
 // benchmark's (uniform face, uniform point, uniform direction, ~200 mean edge lengths), on
@@ -204,7 +204,7 @@ TEST(PerfEquivalence, TorusRotatedIntoR6) {
   check_random_traces(rotated(shapes::make_shape("torus:R=1,r=0.4,res=80x40"), 6, 4), 40, 4);
 }
 
-// Paths the fast path hands to the general code (issue 6, trace engine speed).
+// Paths the fast path hands to the general code (trace engine speed).
 TEST(PerfEquivalence, TorusVertexAimed) {
   check_random_traces(shapes::make_shape("torus:R=1,r=0.4,res=100x50"), 40, 5, {},
                       Starts::vertices);

@@ -1,4 +1,4 @@
-// Hostile and degenerate inputs (issue 7): every file of tests/hostile/ (and the non-manifold
+// Hostile and degenerate inputs: every file of tests/hostile/ (and the non-manifold
 // files of ../shared/data named in tests/hostile/EXPECTATIONS.tsv) is given to the real
 // `spacewalk info --json` binary. Each must either be refused with a non-zero exit and a
 // `file:line: problem` message containing the expected words, or load (exit 0) with the

@@ -1,4 +1,4 @@
-// Output safety (issue 7): no command overwrites an existing file without --force, a write
+// Output safety: no command overwrites an existing file without --force, a write
 // goes to a temporary file in the same folder that is renamed on success (so the target is
 // replaced atomically: a new inode, never a truncated old one), a refused or failed write
 // leaves neither the target nor a temporary behind, and a run killed in the middle of a

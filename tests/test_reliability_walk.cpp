@@ -1,4 +1,4 @@
-// Walker robustness (issue 7): degenerate triangles on the path (documented stop reason),
+// Walker robustness: degenerate triangles on the path (documented stop reason),
 // exact vertex hits and directions exactly along edges on a regular grid (a flat plane, where
 // the straightest geodesic is the straight line: the analytic oracle), starts on vertices and
 // edges, and very long walks in facet and smooth modes without drift (frame orthonormal to
@@ -29,7 +29,7 @@ namespace walk = sw::walk;
 #if defined(__SANITIZE_ADDRESS__) || !defined(NDEBUG)
 #define SW_REL_SLOW 1
 #endif
-/// Edge crossings of the long walks: issue 7 asks for 10^7; sanitizer and debug builds run
+/// Edge crossings of the long walks: the robustness target is 10^7; sanitizer and debug builds run
 /// 2·10^5 (the same code path; 10^6 was checked too: 94 s under ASan) to keep CI short.
 #ifdef SW_REL_SLOW
 constexpr long long kLongCrossings = 200'000;

@@ -142,7 +142,7 @@ TEST(Viewer, CurveShowsTheOneDimensionalScanline) {
   EXPECT_GT(blue, 20) << "neighbouring segments projected on the scanline";
 }
 
-// Issue 7: the viewer survives resizes (tiny and large), minimise / restore, a gamepad that
+// The viewer survives resizes (tiny and large), minimise / restore, a gamepad that
 // is lost mid-walk, an empty mesh and a million-triangle mesh. The pad is the script's
 // `gamepad` command, read through the same mapping as a real pad (Xvfb has no joystick).
 TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {

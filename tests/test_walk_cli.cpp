@@ -1,5 +1,5 @@
 // `spacewalk trace` / `spacewalk family` on surfaces, run as a user would (SPACEWALK_BIN):
-// JSON keys of issue 3, formats, refusal to overwrite, clear errors with non-zero exit.
+// The stable JSON keys, formats, refusal to overwrite, clear errors with non-zero exit.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-// Smooth-mode frame speed work must change no result (issue 6): the allocation-free paths of
+// Smooth-mode frame speed work must change no result: the allocation-free paths of
 // walk/frames.cpp and walk/rotation.cpp against the plain implementations they replaced, kept
 // here as the oracles:
 //  - TangentField::plane_at (3×3 / fixed-capacity N×N / 6×6 Gram eigenproblem) against the
@@ -50,7 +50,8 @@ Mat plane_reference(const WalkMesh& wm, const TangentField& tf, const SurfacePoi
   return out;
 }
 
-/// The plain smooth-mode tracker this replaced (FrameTracker::reached before issue 6).
+/// The plain smooth-mode tracker this replaced (FrameTracker::reached before the allocation-free
+/// rewrite).
 struct PlainSmoothTracker : WalkObserver {
   const WalkMesh* wm;
   const TangentField* tf;

@@ -1,6 +1,6 @@
 // The fast intrinsic engine (2D layouts and edge maps) against the plain reference
 // implementation (ambient R^N, Eq. (1) applied to the direction): same faces, same end
-// points to 1e-12 (issue 6).
+// points to 1e-12.
 #include "walk_meshes.hpp"
 
 #include <spacewalk/walk/surface.hpp>

@@ -1,4 +1,4 @@
-// 10^7 edge crossings with the view frame accumulated (issue 3): the frame stays orthonormal
+// 10^7 edge crossings with the view frame accumulated: the frame stays orthonormal
 // to 1e-12, nothing becomes NaN, barycentrics stay in [0,1]. Also in R^4 with strategy 3.
 #include "walk_meshes.hpp"
 

@@ -27,7 +27,7 @@ struct TraceArgs {
   bool force = false;               ///< --force overwrite
   bool homogeneous = false;         ///< --homogeneous (4OFF)
   bool weld = false;                ///< --weld
-  // curves (issue 4)
+  // curves
   std::string curve_mode = "3d-3d";  ///< --curve-mode 2d-tangent|3d-2d|3d-3d
   int nd_choice = 1;                 ///< --nd-choice 1|2|3
   bool frenet = false;               ///< --frenet

@@ -1,5 +1,5 @@
 // `spacewalk render MESH -o OUT.png`: one headless image through EGL, with the same renderer
-// as the viewer (issue 5, "Headless").
+// as the viewer ("Headless").
 #include "../command.hpp"
 #include "render_options.hpp"
 

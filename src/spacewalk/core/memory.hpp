@@ -1,6 +1,6 @@
 #pragma once
 /// \file memory.hpp
-/// Large flat arrays backed by transparent huge pages (issue 6).
+/// Large flat arrays backed by transparent huge pages.
 ///
 /// Why: on the VMs spacewalk is measured on, the first touch of a fresh 4 KiB page costs
 /// about 10 µs (a trap through the hypervisor), so filling a fresh 100 MB array takes

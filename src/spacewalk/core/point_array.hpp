@@ -4,7 +4,7 @@
 ///
 /// Why not std::vector<Vec>: every Vec is its own heap block. A family of 256 geodesics on
 /// the 1M torus holds ~140 k path points; allocating them inside the worker threads and
-/// freeing them afterwards (serially, ~3 ms) kept `trace_family` from scaling (issue 6).
+/// freeing them afterwards (serially, ~3 ms) kept `trace_family` from scaling.
 /// Here a path is one block, point k at data() + k·N; operator[] gives an Eigen view.
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/linalg.hpp>

@@ -37,7 +37,7 @@ Index corner_index(const Scanner& sc, std::string_view tok, Index nv) {
   return Index(v);
 }
 
-/// Reservation hint (issue 6): how many lines start with "v " / "f " (or a tab), found with
+/// Reservation hint: how many lines start with "v " / "f " (or a tab), found with
 /// memchr (~20 ms per 50 MB, less than the page faults of growing the arrays); the parse
 /// checks every line. Each count is capped at size / 7 (the shortest valid `v x y z` /
 /// `f a b c` line), so a hostile file cannot make the reservation much exceed its own size.

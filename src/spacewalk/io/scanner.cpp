@@ -16,7 +16,7 @@ std::string read_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
   // Only regular files: a folder reports a size of LONG_MAX (reserve -> bad_alloc) and a
-  // device or FIFO (`{ < /dev/zero }`) never ends (found by tests/hostile, issue 7).
+  // device or FIFO (`{ < /dev/zero }`) never ends (found by tests/hostile).
   struct stat st {};
   if (::fstat(::fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
     throw ParseError(path, 0, "not a regular file");

@@ -4,7 +4,7 @@
 ///
 /// Every reader loads its file into memory once and walks it with a Scanner: tokens are
 /// whitespace-delimited views into the buffer, numbers are parsed with std::from_chars (no
-/// iostream per token, issue 6), and the 1-based line number is tracked so every error can be
+/// iostream per token), and the 1-based line number is tracked so every error can be
 /// reported as `file:line: problem` (sw::ParseError). Counts announced by headers are checked
 /// against the bytes that remain BEFORE anything is reserved.
 #include <spacewalk/core/error.hpp>

@@ -10,7 +10,7 @@
 /// documented fallback transforms the vertices on the CPU each frame (O(V·N)) into one vec4
 /// and draws with an identity frame.
 ///
-/// What is drawn (issue 5): the surface (flat shading from screen-space derivatives, or
+/// What is drawn: the surface (flat shading from screen-space derivatives, or
 /// smooth from per-vertex tangent planes carried through the projection's Jacobian),
 /// transparency, optional wireframe, the current face highlighted, 4D depth colour (blue
 /// near → red far along w) with a labelled colour bar, curves (K=1) as lines, 3-manifolds

@@ -1,6 +1,6 @@
 #pragma once
 /// \file shapes.hpp
-/// Built-in manifolds (issue 2): the paper's examples (§6: torus, spun trefoil, projective
+/// Built-in manifolds: the paper's examples (§6: torus, spun trefoil, projective
 /// plane in R^4) and the usual test objects, generated in code as raw MeshData.
 ///
 /// A shape is named by a *spec*: `NAME` or `NAME:key=value,key=value`, e.g.

@@ -327,7 +327,7 @@ Vec3 lift3(const WalkMesh& wm, Index f, const Vec2& v) {
 /// The facet transition of §3 in R^3 (facet_transition for N = 3: the hinge rotation taking
 /// g's inward edge normal B̂ onto f's outward one Â, Eq. (1)) applied to `frame` in place,
 /// with no heap temporaries: `trace` and `family` run it at every crossing when the output
-/// holds a view frame (issue 6). \return false for the anti-parallel case (hinge folded
+/// holds a view frame. \return false for the anti-parallel case (hinge folded
 /// flat), which the general code handles.
 bool facet_transition3(const WalkMesh& wm, Mat& frame, Index f, int i, Index g, int j) {
   const Eigen::Map<const Mat3> r(frame.data());

@@ -65,7 +65,7 @@ Mat complete_frame(const Mat& plane);
 
 /// TangentField::plane_at accepts a subspace-iteration plane when the Davis–Kahan bound on
 /// the sine of its angle to the exact top-2 eigenspace is at most this (far below the 1e-12
-/// agreement promised against the plain eigen-solve, issue 6) ...
+/// agreement promised against the plain eigen-solve) ...
 inline constexpr double kPlaneIterationTol = 1e-14;
 /// ... within this many sweeps (else it solves the eigenproblem).
 inline constexpr int kPlaneIterationSweeps = 8;
@@ -77,7 +77,7 @@ inline constexpr int kPlaneIterationSweeps = 8;
 /// the top two eigenvectors of Σ b_i T_i T_iᵀ (continuous across edges, as it only uses the
 /// edge's two vertices there).
 ///
-/// How plane_at solves that eigenproblem without an N×N dynamic solve (issue 6): with
+/// How plane_at solves that eigenproblem without an N×N dynamic solve: with
 /// B = [√b_0 T_0, √b_1 T_1, √b_2 T_2] (N×6), Σ b_i T_i T_iᵀ = B Bᵀ, whose eigenvectors of
 /// nonzero eigenvalue are B y / |B y| for the eigenvectors y of the 6×6 Gram matrix BᵀB (same
 /// eigenvalues). N = 3 solves the 3×3 matrix itself, 4 ≤ N ≤ 6 the N×N one in fixed-capacity

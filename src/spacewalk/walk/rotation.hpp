@@ -43,7 +43,7 @@ void plane_rotation(Mat& frame, const Vec& a_hat, const Vec& c_hat, double theta
 /// frame ← G frame for the plane rotation turning u towards v by `angle` (orthonormal
 /// N-vectors, N = frame.rows()): the two rank-one updates of plane_rotation(), with their
 /// temporaries on the stack for N ≤ kStackDimension, so nothing is allocated (the frame update
-/// runs it at every crossing / path point, issue 6). Rotation::apply_left uses it.
+/// runs it at every crossing / path point). Rotation::apply_left uses it.
 void rotate_plane_left(Mat& frame, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
                        double angle);
 

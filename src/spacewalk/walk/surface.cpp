@@ -13,7 +13,7 @@ namespace sw::walk {
 // No SLP vectorisation in this file (g++ only; results unchanged, it only packs scalar ops):
 // it packed the walk's direction {dx, dy} with an unaligned load across the two 16-byte
 // stores of the previous crossing, which the CPU cannot forward — perf annotate put 13 % of
-// walk() on that one load. 10k torus 33 → 24 ns per crossing, 1M 50 → 46 (issue 6).
+// walk() on that one load. 10k torus 33 → 24 ns per crossing, 1M 50 → 46.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("no-tree-slp-vectorize")
 #endif
@@ -243,7 +243,7 @@ EdgeMap edge_map(const WalkMesh& wm, Index f, int i, Index g, int j) {
   e.kb = local_of(m, g, sf[fk]);
   // Layouts are counter-clockwise (y2 > 0), so the outward normal of the edge run from
   // local (i+1) to (i+2) is its unit direction turned clockwise: bit for bit what
-  // edge_outward() returns, without normalising each edge twice (issue 6 profile).
+  // edge_outward() returns, without normalising each edge twice (profile).
   e.ef = (wm.layout(f, fk) - wm.layout(f, fj)).normalized();
   e.nf = Vec2(e.ef.y(), -e.ef.x());
   e.eg = (wm.layout(g, e.kb) - wm.layout(g, e.ja)).normalized();
@@ -461,7 +461,7 @@ inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
 /// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
 typedef double Pair __attribute__((vector_size(16)));
 
-/// The common crossing, without an observer or with one that wants only reached() (issue 6;
+/// The common crossing, without an observer or with one that wants only reached() (
 /// it is told each crossing point): manifold interior edge, non-degenerate neighbour, no
 /// vertex within tol::kVertexHit, not the last segment. A lane is entered with
 /// a state that has just come in through local edge `entry` (its barycentric is 0; the other
@@ -611,7 +611,7 @@ long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, doubl
   return lane.n - n0;
 }
 
-/// One walk as a resumable loop (issue 6): start() validates and settles the start,
+/// One walk as a resumable loop: start() validates and settles the start,
 /// segment() is one pass of the general loop (one segment: a crossing, a vertex, a
 /// reflection or the end). walk() alternates fast_run and segment(); walk_many() interleaves
 /// several of these. With an observer that wants crossed() (kFast = false: view frames) this

@@ -49,7 +49,7 @@ inline constexpr double kAlongEdge = 1e-13;
 
 /// Per-mesh precomputation: the intrinsic 2D layout of every face over the SimplicialComplex's
 /// connectivity, packed with what a plain edge crossing reads into one 40-byte record per
-/// face (issue 6). Layout of face (v0, v1, v2): v0 = (0,0), v1 = (l, 0), v2 = (x2, y2) with
+/// face. Layout of face (v0, v1, v2): v0 = (0,0), v1 = (l, 0), v2 = (x2, y2) with
 /// y2 > 0. The ambient basis of a face is e_x = (v1−v0)/l, e_y = (v2 − v0 − x2 e_x)/y2
 /// (computed on demand).
 class WalkMesh {
@@ -70,7 +70,7 @@ class WalkMesh {
     std::uint8_t across[3];
     std::uint8_t unused = 0;
   };
-  static_assert(sizeof(Record) == 40, "one record per face, 40 bytes (issue 6 memory budget)");
+  static_assert(sizeof(Record) == 40, "one record per face, 40 bytes (memory budget)");
 
   /// \param mesh  a surface; must outlive the WalkMesh
   /// \throw MeshError if mesh.simplex_dimension() != 2
@@ -146,7 +146,7 @@ struct WalkObserver {
   virtual void reached(const SurfacePoint& p) {}
   /// False when crossed() is not needed (a path recorder without frames): walk() then keeps
   /// its fast loop for plain crossings and reports only reached(), with `p` the crossing
-  /// point in the face being left (issue 6: `trace` and `family` record paths).
+  /// point in the face being left (`trace` and `family` record paths).
   virtual bool wants_crossings() const { return true; }
 };
 
@@ -189,7 +189,7 @@ struct WalkStats {
 void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions& opt,
           WalkObserver* observer, WalkStats& stats);
 
-/// Several independent walks without observer, advanced in lockstep (issue 6: throughput of
+/// Several independent walks without observer, advanced in lockstep (throughput of
 /// bulk traces). The result is exactly that of walk(wm, states[i], length, opt, nullptr,
 /// stats[i]) for every i (bit for bit: the same arithmetic, interleaved); it is faster on
 /// meshes larger than the cache because the walks' cache misses overlap, where one walk's
@@ -201,7 +201,7 @@ void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions
 void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
                const WalkOptions& opt, std::span<WalkStats> stats);
 
-/// Reference implementation for cross-checking (issue 6): the same walk done in ambient R^N,
+/// Reference implementation for cross-checking: the same walk done in ambient R^N,
 /// unfolding each new face with the hinge rotation of Eq. (1) applied to the ambient
 /// direction, barycentrics by least squares. Vertex hits use the ambient fan angles. Slow
 /// (O(N) per crossing with several allocations); meant for tests.

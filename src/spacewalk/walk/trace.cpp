@@ -40,7 +40,7 @@ struct Recorder : WalkObserver {
   void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
     if (frames) frames->crossed(f, i, g, j, at);
   }
-  // A path alone needs only the segment ends: the engine keeps its fast loop (issue 6).
+  // A path alone needs only the segment ends: the engine keeps its fast loop.
   bool wants_crossings() const override { return frames != nullptr; }
   void reached(const SurfacePoint& p) override {
     if (record_path) points.push_back(p);

@@ -92,7 +92,7 @@ class Walker {
   WalkerOptions opt_;
   State s_;
   std::vector<FrameTransition> last_;
-  // Kept between steps so a step allocates nothing (issue 6: step latency); not part of the
+  // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.
   std::optional<FrameTracker> tracker_;
   Vec scratch_;  // ambient controller direction

@@ -108,7 +108,7 @@ void run_build(benchmark::State& state, const sw::MeshData& base) {
   state.counters["user_ns_per_simplex"] = user * 1e9 / (ns * it);
   state.counters["sys_ms"] = sys * 1e3 / it;
   state.counters["page_faults"] = faults / it;  // 4 KiB and 2 MiB alike
-  // seconds per million simplices (the unit)
+  // seconds per million simplices (the target's unit)
   state.counters["s_per_M"] = benchmark::Counter(
       ns / 1e6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }

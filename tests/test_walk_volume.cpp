@@ -295,7 +295,7 @@ TEST(VolumeWalk, BuiltInFlatThreeTorusGeodesicsAreStraightInTheAngles) {
   // a straight line in u. A point's u_i is read off its projection to plane i, which lies on
   // the chord [P_a, P_a+1]: u_i = 2π (a + |q − P_a| / c) / n.
   //
-  // Oracle bounds: on the default grid (16) and every grid from 8 up, the figure —
+  // Oracle bounds: on the default grid (16) and every grid from 8 up, the target figure —
   // ≤ 1e-12 in the angles after 1000 crossings. On the coarsest grids (3–6 cubes around,
   // bends of 120°–60° at every cube face, a few hundred tetrahedra whose round-off the path
   // revisits) it is 1–3e-12; what holds on every grid is the floating-point floor: the

@@ -6,8 +6,8 @@
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 
-#include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
+#include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <memory>

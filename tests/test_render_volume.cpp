@@ -12,10 +12,10 @@
 
 #include "render_support.hpp"
 
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace sw;

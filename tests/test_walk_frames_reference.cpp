@@ -17,8 +17,8 @@
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
 
-#include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
 
 #include "walk_meshes.hpp"
 

@@ -1,8 +1,8 @@
 #include <spacewalk/app/window.hpp>
 #include <spacewalk/core/error.hpp>
 
-#include <GLFW/glfw3.h>
 #include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
 namespace sw::app {

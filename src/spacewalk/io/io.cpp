@@ -6,15 +6,15 @@
 #include <spacewalk/io/ply.hpp>
 #include <spacewalk/io/swc.hpp>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace sw::io {
 namespace fs = std::filesystem;

@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <ostream>
 #include <streambuf>
 #include <string_view>
+#include <unistd.h>
 #include <utility>
 #include <vector>
 

@@ -21,6 +21,10 @@ option(SPACEWALK_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(SPACEWALK_BUILD_GUI "Build the OpenGL renderer and viewer" ON)
 option(SPACEWALK_SANITIZE "Build with ASan + UBSan" OFF)
 option(SPACEWALK_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(SPACEWALK_BUILD_PYTHON "Build the Python module (when pybind11 and NumPy are found)" ON)
+option(SPACEWALK_BUILD_EXAMPLES "Build the numbered examples (examples/)" ON)
+
+include(GNUInstallDirs)
 
 if(SPACEWALK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -39,6 +43,9 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Source of the version string printed by `spacewalk --version`.
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/spacewalk/version.hpp @ONLY)
 
+# Where the CMake package files are installed (cmake/spacewalkConfig.cmake.in).
+set(SPACEWALK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/spacewalk)
+
 # Where tests find ../shared/data (relative to the source tree).
 get_filename_component(SPACEWALK_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
@@ -53,3 +60,21 @@ endif()
 if(SPACEWALK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The Python module and the examples register their tests with ctest (after enable_testing).
+# An ASan build cannot be loaded into an uninstrumented Python interpreter.
+if(SPACEWALK_BUILD_PYTHON AND NOT SPACEWALK_SANITIZE)
+  add_subdirectory(python)
+endif()
+if(SPACEWALK_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# ---- The installed CMake package: find_package(spacewalk CONFIG [COMPONENTS GUI]). --------
+# The version comes from project(VERSION) above, like `spacewalk --version`.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/spacewalkConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/spacewalkConfig.cmake INSTALL_DESTINATION ${SPACEWALK_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/spacewalkConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/spacewalkConfig.cmake
+  ${CMAKE_BINARY_DIR}/spacewalkConfigVersion.cmake DESTINATION ${SPACEWALK_INSTALL_CMAKEDIR})

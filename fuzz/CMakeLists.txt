@@ -5,7 +5,7 @@
 #   ./dev fuzz 30          # every target for 30 s, regressions replayed first
 # (./dev sanitize and ./dev fuzz share that one clang build: the test suite runs under ASan +
 # UBSan and the fuzzers link the same instrumented library.)
-# The spacewalk library itself is compiled with coverage instrumentation
+# The spacewalk libraries themselves are compiled with coverage instrumentation
 # (-fsanitize=fuzzer-no-link) plus ASan and UBSan so that findings inside io/ and mesh/ are
 # caught where they happen. Seed corpora are assembled at configure time from tests/ and
 # ../shared/data (copied into the build folder, never committed here).
@@ -23,7 +23,10 @@ else()
                        -fno-omit-frame-pointer)
   target_link_options(spacewalk INTERFACE -fsanitize=address,undefined)
 endif()
-target_compile_options(spacewalk PRIVATE -fsanitize=fuzzer-no-link ${SW_FUZZ_SANITIZE})
+# Every geometry layer (src/CMakeLists.txt) and the umbrella library that joins them.
+foreach(lib ${SPACEWALK_EXPORTED_TARGETS})
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${SW_FUZZ_SANITIZE})
+endforeach()
 
 # name -> seed selection. Each target gets the files whose name matches SEED_NAME_<t> or
 # whose first 4 KB match SEED_HEAD_<t> (content, for extension-less Geomview files).

@@ -1,22 +1,46 @@
 # One library per layer; dependencies run one way:
 #   core <- mesh <- {io, shapes, walk} <- render <- app ; the CLI uses all but app.
-# Each module's sources are globbed so modules can grow without touching this file.
+# Each layer links only the layers below it (PUBLIC), so a layer that calls into a layer above
+# it fails to link. Each module's sources are globbed so modules can grow without touching
+# this file.
 function(sw_module_sources out dir)
   file(GLOB_RECURSE _s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/${dir}/*.cpp)
   set(${out} ${_s} PARENT_SCOPE)
 endfunction()
 
-sw_module_sources(CORE_SRC core)
-sw_module_sources(MESH_SRC mesh)
-sw_module_sources(IO_SRC io)
-sw_module_sources(SHAPES_SRC shapes)
-sw_module_sources(WALK_SRC walk)
+# sw_layer(NAME DIR LINKS...): library spacewalk_NAME from spacewalk/DIR/*.cpp, exported as
+# spacewalk::NAME, linking LINKS publicly. Position-independent: the layers below app also go
+# into the Python extension module (a shared object).
+function(sw_layer name dir)
+  sw_module_sources(_src ${dir})
+  add_library(spacewalk_${name} ${_src})
+  add_library(spacewalk::${name} ALIAS spacewalk_${name})
+  set_target_properties(spacewalk_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(spacewalk_${name} PUBLIC ${ARGN})
+endfunction()
 
-# The geometry library: no OpenGL below this line.
-add_library(spacewalk ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/open.cpp ${CORE_SRC} ${MESH_SRC} ${IO_SRC} ${SHAPES_SRC} ${WALK_SRC})
-target_include_directories(spacewalk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(spacewalk PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+# ---- The geometry layers: no OpenGL below this line. -------------------------------------
+sw_layer(core core Eigen3::Eigen fmt::fmt Threads::Threads)
+target_include_directories(spacewalk_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+sw_layer(mesh mesh spacewalk_core)
+sw_layer(io io spacewalk_mesh nlohmann_json::nlohmann_json)
+sw_layer(shapes shapes spacewalk_mesh)
+sw_layer(walk walk spacewalk_mesh nlohmann_json::nlohmann_json)
 
+# The umbrella: open_mesh (a file or a built-in shape, so above io and shapes) plus every
+# geometry layer, for `target_link_libraries(... spacewalk)`.
+add_library(spacewalk ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/open.cpp)
+add_library(spacewalk::spacewalk ALIAS spacewalk)
+set_target_properties(spacewalk PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(spacewalk PUBLIC spacewalk_core spacewalk_mesh spacewalk_io spacewalk_shapes
+  spacewalk_walk)
+set(SPACEWALK_EXPORTED_TARGETS spacewalk_core spacewalk_mesh spacewalk_io spacewalk_shapes
+  spacewalk_walk spacewalk)
+
+# ---- GUI layers (OpenGL): the `GUI` component of the installed package. --------------------
 if(SPACEWALK_BUILD_GUI)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
   pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -25,10 +49,15 @@ if(SPACEWALK_BUILD_GUI)
   sw_module_sources(RENDER_SRC render)
   sw_module_sources(APP_SRC app)
   add_library(spacewalk_render ${RENDER_SRC})
+  add_library(spacewalk::render ALIAS spacewalk_render)
+  set_target_properties(spacewalk_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(spacewalk_render PUBLIC spacewalk PkgConfig::EPOXY PkgConfig::EGL stb)
   target_include_directories(spacewalk_render PUBLIC /usr/include/stb)
   add_library(spacewalk_app ${APP_SRC})
+  add_library(spacewalk::app ALIAS spacewalk_app)
+  set_target_properties(spacewalk_app PROPERTIES EXPORT_NAME app)
   target_link_libraries(spacewalk_app PUBLIC spacewalk_render PkgConfig::GLFW PkgConfig::IMGUI)
+  set(SPACEWALK_GUI_TARGETS spacewalk_render spacewalk_app)
 endif()
 
 file(GLOB CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -41,3 +70,23 @@ if(SPACEWALK_BUILD_GUI)
   target_link_libraries(spacewalk_cli PRIVATE spacewalk_app)
   target_compile_definitions(spacewalk_cli PRIVATE SPACEWALK_HAVE_GUI=1)
 endif()
+
+# ---- Install: headers, libraries, the tool, and the CMake package (cmake/). ---------------
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_BINARY_DIR}/generated/spacewalk/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spacewalk)
+install(TARGETS ${SPACEWALK_EXPORTED_TARGETS} EXPORT spacewalkTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT spacewalkTargets NAMESPACE spacewalk:: FILE spacewalkTargets.cmake
+  DESTINATION ${SPACEWALK_INSTALL_CMAKEDIR})
+if(SPACEWALK_BUILD_GUI)
+  install(TARGETS ${SPACEWALK_GUI_TARGETS} EXPORT spacewalkGuiTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT spacewalkGuiTargets NAMESPACE spacewalk:: FILE spacewalkGuiTargets.cmake
+    DESTINATION ${SPACEWALK_INSTALL_CMAKEDIR})
+endif()
+install(TARGETS spacewalk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# fuzz/ instruments every geometry layer.
+set(SPACEWALK_EXPORTED_TARGETS ${SPACEWALK_EXPORTED_TARGETS} PARENT_SCOPE)

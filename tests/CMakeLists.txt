@@ -19,3 +19,17 @@ foreach(src ${TEST_SRC})
   add_dependencies(${name} spacewalk_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The installed package: install into a temporary prefix, then build and run a consumer
+# project with find_package(spacewalk CONFIG) against it. Not in an ASan build: the consumer
+# is an ordinary, uninstrumented program.
+if(NOT SPACEWALK_SANITIZE)
+  add_test(NAME install_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+            -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+            -DWITH_GUI=$<IF:$<BOOL:${SPACEWALK_BUILD_GUI}>,ON,OFF>
+            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+endif()

@@ -1,11 +1,11 @@
 // `spacewalk info MESH [--json]`: topology and metric summary of a file or built-in shape.
 #include "command.hpp"
 
+#include <spacewalk/io/info_json.hpp>
 #include <spacewalk/mesh/topology.hpp>
 #include <spacewalk/open.hpp>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <iostream>
@@ -21,43 +21,6 @@ struct InfoArgs {
   bool weld_flag = false;
   double weld = -1;  // > 0: explicit weld distance
 };
-
-std::vector<double> to_std(const sw::Vec& v) {
-  return {v.data(), v.data() + v.size()};
-}
-
-nlohmann::json to_json(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
-  nlohmann::json j;
-  j["name"] = c.name();
-  j["dimension"] = t.dimension;
-  j["simplex_dimension"] = t.simplex_dimension;
-  j["vertices"] = t.vertices;
-  j["isolated_vertices"] = t.isolated_vertices;
-  j["edges"] = t.edges;
-  j["faces"] = t.faces;
-  j["tetrahedra"] = t.tetrahedra;
-  j["simplices"] = t.simplices;
-  j["euler_characteristic"] = t.euler_characteristic;
-  j["components"] = t.components;
-  j["boundary_facets"] = t.boundary_facets;
-  j["boundary_components"] = t.boundary_components;
-  j["orientable"] = t.orientable;
-  j["manifold"] = t.manifold;
-  j["nonmanifold_facets"] = t.nonmanifold_facets;
-  j["nonmanifold_vertices"] = t.nonmanifold_vertices;
-  j["genus"] = t.genus ? nlohmann::json(*t.genus) : nlohmann::json(nullptr);
-  if (t.simplex_dimension == 2) {
-    j["total_angle_deficit"] = t.total_angle_deficit;
-    j["gauss_bonnet_expected"] = t.gauss_bonnet_expected;
-    j["gauss_bonnet_error"] = std::abs(t.total_angle_deficit - t.gauss_bonnet_expected);
-  }
-  j["bbox_min"] = to_std(t.bbox_min);
-  j["bbox_max"] = to_std(t.bbox_max);
-  j["mean_edge_length"] = t.mean_edge_length;
-  j["welded_vertices"] = c.num_welded_vertices();
-  j["collapsed_simplices"] = c.num_collapsed_simplices();
-  return j;
-}
 
 std::string vec_str(const sw::Vec& v) {
   std::string s = "(";
@@ -127,7 +90,7 @@ SW_COMMAND("info",
                auto c = sw::open_mesh(a->mesh, opt);
                auto t = sw::compute_topology(c);
                if (a->json)
-                 std::cout << to_json(c, t).dump(2) << "\n";
+                 std::cout << sw::io::info_to_json(c, t).dump(2) << "\n";
                else
                  print_text(c, t);
                return 0;

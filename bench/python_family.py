@@ -1,0 +1,31 @@
+"""Mesh.family from Python against the C++ call it wraps, on the 1M-face torus.
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_family.py [REPETITIONS]
+
+Prints, per repetition, the Python wall time of mesh.family(...) (argument parsing, the GIL
+release, the C++ trace_family call and the wrapping of its result) and the C++ call's own
+clock (Family.seconds), then the medians and their ratio. The fan is the one of
+docs/BENCHMARKS.md ("Families"): 2560 geodesics of length 1.3 (about 200 mean edge lengths)
+from 0:1,1,1 at angle 0, one thread, paths recorded, no view frame.
+"""
+import statistics
+import sys
+import time
+
+import spacewalk as sw
+
+reps = int(sys.argv[1]) if len(sys.argv) > 1 else 5
+mesh = sw.load("torus:R=1,r=0.4,res=1000x500")
+args = dict(start=(0, (1, 1, 1)), angle=0, fan=2560, length=1.3, threads=1)
+mesh.family(**args)  # builds the walking structure once, as the CLI does before its clock
+py, cpp = [], []
+for _ in range(reps):
+    t0 = time.perf_counter()
+    fam = mesh.family(**args)
+    py.append(time.perf_counter() - t0)
+    cpp.append(fam.seconds)
+    print(f"python {py[-1] * 1e3:8.2f} ms   C++ call {cpp[-1] * 1e3:8.2f} ms   "
+          f"crossings {fam.crossings}")
+    del fam
+mp, mc = statistics.median(py), statistics.median(cpp)
+print(f"median: python {mp * 1e3:.2f} ms, C++ call {mc * 1e3:.2f} ms, ratio {mp / mc:.3f}")

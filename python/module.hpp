@@ -1,0 +1,65 @@
+#pragma once
+// Shared by the translation units of the Python module: the Mesh object and array helpers.
+#include <spacewalk/core/frame.hpp>
+#include <spacewalk/core/linalg.hpp>
+#include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/frames.hpp>
+#include <spacewalk/walk/surface.hpp>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace sw::py_bind {
+
+namespace py = pybind11;
+
+/// A complex and what walking it needs, built on first use (a WalkMesh costs O(F)).
+struct Mesh {
+  SimplicialComplex complex;
+
+  /// The surface precomputation. \throw ArgumentError unless the mesh is a surface
+  const walk::WalkMesh& walk_mesh();
+  /// Interpolated tangent planes for smooth mode.
+  const walk::TangentField& tangents();
+
+ private:
+  std::once_flag wm_once_, tf_once_;
+  std::unique_ptr<walk::WalkMesh> wm_;
+  std::unique_ptr<walk::TangentField> tf_;
+};
+
+using MeshPtr = std::shared_ptr<Mesh>;
+
+/// A read-only NumPy view of `rows`×`cols` values at `data`, kept alive by `owner`.
+template <typename T>
+py::array readonly_view(const T* data, py::ssize_t rows, py::ssize_t cols, py::handle owner) {
+  py::array_t<T> a({rows, cols}, {py::ssize_t(sizeof(T)) * cols, py::ssize_t(sizeof(T))},
+                   const_cast<T*>(data), owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+/// A fresh (copied) 1-D float64 array of a vector.
+py::array_t<double> vec_array(const Eigen::Ref<const Vec>& v);
+/// A fresh (copied) 2-D float64 array of a matrix.
+py::array_t<double> mat_array(const Mat& m);
+/// A float64 vector from any 1-D sequence of numbers. \throw ValueError (name in the message)
+Vec to_vec(const py::handle& o, const char* name);
+
+/// Raise OSError subclass `type` (errno, message, path), as Python's own file errors do.
+[[noreturn]] void raise_os_error(PyObject* type, int err, const char* message,
+                                 const std::string& path);
+
+/// A Python view frame: rotation (N×N rows x, y, z, w…) and origin.
+py::object frame_object(const ViewFrame& f);
+
+void bind_mesh(py::module_& m);
+void bind_walk(py::module_& m);
+void bind_render(py::module_& m);
+
+}  // namespace sw::py_bind

@@ -1,0 +1,314 @@
+"""The Python module against the CLI and against geometry (run by ctest as python_pytest)."""
+import json
+import math
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import spacewalk as sw
+
+BIN = os.environ.get("SPACEWALK_BIN", "spacewalk")
+GUI = os.environ.get("SPACEWALK_GUI", "1") == "1"
+
+TORUS_START = (0, (0.3, 0.3, 0.4))
+
+
+def cli_json(*args):
+    out = subprocess.run([BIN, *args], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def corner_angle_sum(mesh, v):
+    """Sum of the triangle angles at vertex v, from the vertex coordinates alone."""
+    V, S = mesh.vertices, mesh.simplices
+    total = 0.0
+    for tri in S[(S == v).any(axis=1)]:
+        others = [V[u] - V[v] for u in tri if u != v]
+        c = np.dot(others[0], others[1]) / np.linalg.norm(others[0]) / np.linalg.norm(others[1])
+        total += math.acos(max(-1.0, min(1.0, c)))
+    return total
+
+
+# ---- meshes ---------------------------------------------------------------------------------
+
+
+def test_torus_genus_is_one():
+    assert sw.load("torus").info()["genus"] == 1
+
+
+@pytest.mark.parametrize("spec", ["torus", "icosphere:subdiv=0", "klein-bottle", "plane"])
+def test_info_equals_cli(spec):
+    assert sw.load(spec).info() == cli_json("info", spec, "--json")
+
+
+def test_shapes_equal_cli():
+    assert sw.shapes() == cli_json("shapes", "--json")
+
+
+def tetrahedron():
+    v = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], dtype=float)
+    f = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    return v, f
+
+
+def test_mesh_from_arrays_topology():
+    v, f = tetrahedron()
+    info = sw.Mesh(v, f, name="tet").info()
+    assert info["euler_characteristic"] == 2
+    assert info["genus"] == 0
+    assert info["orientable"] and info["manifold"]
+    # Gauss–Bonnet: the four corners each miss 2π − 3·60° = π.
+    assert info["total_angle_deficit"] == pytest.approx(4 * math.pi, abs=1e-12)
+
+
+def test_arrays_are_readonly_views():
+    v, f = tetrahedron()
+    m = sw.Mesh(v, f)
+    a, b = m.vertices, m.vertices
+    assert a.shape == (4, 3) and a.dtype == np.float64
+    assert np.array_equal(a, v)
+    assert np.shares_memory(a, b)  # the mesh's own storage, not a copy per access
+    assert a.base is m
+    assert not a.flags.writeable
+    with pytest.raises(ValueError):
+        a[0, 0] = 5.0
+    s = m.simplices
+    assert s.dtype == np.int32 and np.array_equal(s, f)
+    assert np.shares_memory(s, m.simplices) and not s.flags.writeable
+
+
+def test_save_roundtrip_and_force(tmp_path):
+    m = sw.load("icosphere:subdiv=1")
+    p = tmp_path / "ico.off"
+    m.save(p)
+    back = sw.load(p)
+    assert np.array_equal(back.vertices, m.vertices)
+    assert np.array_equal(back.simplices, m.simplices)
+    with pytest.raises(FileExistsError):
+        m.save(p)
+    m.save(str(p), force=True)
+
+
+def test_bad_inputs_raise(tmp_path):
+    v, f = tetrahedron()
+    with pytest.raises(ValueError, match="simplices"):
+        sw.Mesh(v, f + 1)  # index 4 does not exist
+    with pytest.raises(ValueError, match="integers"):
+        sw.Mesh(v, f.astype(float))
+    bad = v.copy()
+    bad[2, 1] = np.nan
+    with pytest.raises(ValueError, match="finite"):
+        sw.Mesh(bad, f)
+    with pytest.raises(ValueError, match="shape"):
+        sw.load("no-such-shape")
+    with pytest.raises(ValueError):
+        sw.load("torus:res=0x0")
+    with pytest.raises(FileNotFoundError):
+        sw.load(str(tmp_path / "missing.off"))
+
+
+def test_parse_error_names_file_and_line(tmp_path):
+    p = tmp_path / "broken.off"
+    p.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n")
+    with pytest.raises(sw.ParseError) as e:
+        sw.load(p)
+    assert isinstance(e.value, ValueError)
+    assert e.value.file == str(p)
+    assert str(e.value).startswith(f"{p}:")
+    assert e.value.line > 0 and str(e.value).startswith(f"{p}:{e.value.line}: ")
+
+
+# ---- traces ---------------------------------------------------------------------------------
+
+
+def test_trace_equals_cli():
+    t = sw.load("torus").trace(start=TORUS_START, angle=30, length=40)
+    cli = cli_json("trace", "torus", "--start", "0:0.3,0.3,0.4", "--angle", "30", "--length", "40")
+    assert json.loads(t.to_json()) == cli
+    assert t.stopped == "length" and t.length == pytest.approx(40, abs=1e-9)
+    assert t.path.shape == (len(cli["path"]), 3)
+    assert np.array_equal(t.path, np.array(cli["path"]))
+    assert np.array_equal(t.path_faces, cli["path_faces"])
+    assert t.crossings == cli["crossings"]
+    assert np.array_equal(t.frame.rotation, np.array(cli["frame"]))
+    assert np.shares_memory(t.path, t.path) and not t.path.flags.writeable
+
+
+def test_trace_by_point_and_direction_equals_cli():
+    t = sw.load("klein-bottle").trace(point=(0.5, 0.5, 0.5, 0.5), direction=(1, 0, 1, 0),
+                                      length=3, strategy=2)
+    cli = cli_json("trace", "klein-bottle", "--start-point", "0.5,0.5,0.5,0.5", "--direction",
+                   "1,0,1,0", "--length", "3", "--strategy", "2")
+    assert json.loads(t.to_json()) == cli
+    assert t.path.shape[1] == 4
+
+
+def test_geodesic_on_a_plane_is_a_straight_segment():
+    t = sw.load("plane").trace(start=(10, (0.2, 0.3, 0.5)), angle=17, length=0.3)
+    p = t.path - t.path[0]
+    # All points on one line: the second singular value vanishes; the length is the distance.
+    sv = np.linalg.svd(p, compute_uv=False)
+    assert sv[1] < 1e-12 * sv[0]
+    assert np.linalg.norm(p[-1]) == pytest.approx(t.length, abs=1e-12)
+    assert t.crossings > 0
+
+
+def test_trace_bad_arguments():
+    m = sw.load("torus")
+    with pytest.raises(ValueError, match="start"):
+        m.trace(angle=0, length=1)
+    with pytest.raises(ValueError, match="not both"):
+        m.trace(start=TORUS_START, angle=0, direction=(1, 0, 0), length=1)
+    with pytest.raises(ValueError, match="out of range"):
+        m.trace(start=(10**8, (1, 1, 1)), angle=0, length=1)
+    with pytest.raises(ValueError, match="length"):
+        m.trace(start=TORUS_START, angle=0, length=float("nan"))
+    with pytest.raises(ValueError, match="mode"):
+        m.trace(start=TORUS_START, angle=0, length=1, mode="wobbly")
+    with pytest.raises(ValueError, match="surface"):
+        sw.load("s3").trace(start=TORUS_START, angle=0, length=1)
+
+
+def test_family_equals_cli():
+    fam = sw.load("torus").family(start=TORUS_START, angle=10, length=6, fan=8, frame=True)
+    cli = cli_json("family", "torus", "--start", "0:0.3,0.3,0.4", "--angle", "10", "--length", "6",
+                   "--fan", "8")
+    assert json.loads(fam.to_json())["paths"] == cli["paths"]
+    assert len(fam) == 8 and len(fam.paths) == 8
+    for arr, tr, c in zip(fam.paths, fam.traces, cli["paths"]):
+        assert np.array_equal(arr, np.array(c["path"]))
+        assert np.shares_memory(arr, tr.path)
+    assert fam.crossings == sum(c["crossings"] for c in cli["paths"])
+
+
+def test_parallel_family_needs_spacing():
+    m = sw.load("torus")
+    with pytest.raises(ValueError, match="spacing"):
+        m.family(start=TORUS_START, angle=0, length=1, parallel=4)
+    with pytest.raises(ValueError, match="exactly one"):
+        m.family(start=TORUS_START, angle=0, length=1, parallel=4, fan=3, spacing=0.1)
+    fam = m.family(start=TORUS_START, angle=0, length=1, parallel=4, spacing=0.05)
+    assert len(fam) == 4
+
+
+def test_family_releases_the_gil():
+    """While one thread traces a family, another Python thread keeps running: its progress
+    marks leave no gap as long as half the call (holding the GIL would stop it for all of it)."""
+    m = sw.load("torus:res=100x50")
+    marks, stop = [], []
+
+    def ticker():
+        n = 0
+        while not stop:
+            n += 1
+            if n % 1000 == 0:
+                marks.append(time.perf_counter())
+
+    t = threading.Thread(target=ticker)
+    t.start()
+    begin = time.perf_counter()
+    fam = m.family(start=TORUS_START, angle=0, length=4000, fan=256, threads=1, path=False)
+    end = time.perf_counter()
+    stop.append(True)
+    t.join()
+    assert len(fam) == 256 and fam.crossings > 5_000_000
+    assert fam.traces[0].path.shape == (0, 3)  # path=False: ends and counters only
+    inside = [begin] + [x for x in marks if begin < x < end] + [end]
+    assert max(b - a for a, b in zip(inside, inside[1:])) < 0.5 * (end - begin)
+
+
+# ---- walker ---------------------------------------------------------------------------------
+
+
+def test_straight_drag_equals_trace():
+    m = sw.load("torus")
+    w = sw.Walker(m, start=TORUS_START, angle=30)
+    screen = w.screen_direction
+    for _ in range(50):
+        assert w.step(0.1 * screen) == "length"
+    t = m.trace(start=TORUS_START, angle=30, length=5)
+    assert np.allclose(w.point, t.end["point"], atol=1e-9, rtol=0)
+    assert w.position[0] == t.end["face"]
+    # Facet mode: P at the frame's origin, its face in the x–y plane.
+    f = w.frame
+    assert np.allclose(f.origin, w.point, atol=1e-12)
+    tri = m.vertices[m.simplices[w.position[0]]]
+    assert np.allclose((f.rotation @ (tri - w.point).T)[2], 0, atol=1e-9)
+
+
+def test_walker_state_restore():
+    w = sw.Walker(sw.load("torus"), start=TORUS_START, angle=0)
+    s = w.state()
+    p0 = w.point.copy()
+    w.step((0.5, 0.2))
+    assert not np.allclose(w.point, p0)
+    w.restore(s)
+    assert np.array_equal(w.point, p0)
+
+
+def loop_around_vertex(mesh, face, vertex_local, turn):
+    """Walk once round vertex S[face][vertex_local], steering by its screen position; returns
+    the walker's holonomy when it is back in the start face."""
+    v = mesh.simplices[face][vertex_local]
+    bary = [0.1, 0.1, 0.1]
+    bary[vertex_local] = 0.8
+    w = sw.Walker(mesh, start=(face, bary), angle=0)
+    w.reset_holonomy()
+    swept, prev = 0.0, None
+    for _ in range(5000):
+        u = (w.frame.rotation @ (mesh.vertices[v] - w.point))[:2]
+        a = math.atan2(u[1], u[0])
+        if prev is not None:
+            swept += (a - prev + math.pi) % (2 * math.pi) - math.pi
+        prev = a
+        if abs(swept) > math.pi and w.position[0] == face:
+            return w.holonomy_angle
+        assert w.step(0.004 * turn * np.array([-u[1], u[0]]) / np.linalg.norm(u)) == "length"
+    raise AssertionError("the loop did not close")
+
+
+def test_holonomy_around_a_vertex_equals_its_angle_deficit():
+    m = sw.load("icosphere:subdiv=0")
+    v = m.simplices[0][0]
+    deficit = 2 * math.pi - corner_angle_sum(m, v)
+    assert deficit == pytest.approx(math.pi / 3, abs=1e-9)  # icosahedron: 2π − 5·60°
+    h1 = loop_around_vertex(m, 0, 0, +1)
+    h2 = loop_around_vertex(m, 0, 0, -1)
+    assert abs(h1) == pytest.approx(deficit, abs=1e-9)
+    assert h2 == pytest.approx(-h1, abs=1e-9)
+
+
+def test_walker_bad_arguments():
+    m = sw.load("torus")
+    with pytest.raises(ValueError):
+        sw.Walker(m, start=TORUS_START, heading=(0, 0))
+    w = sw.Walker(m, start=TORUS_START)
+    with pytest.raises(ValueError):
+        w.step((1, 2, 3))
+    with pytest.raises(ValueError):
+        w.strategy = 7
+
+
+# ---- render ---------------------------------------------------------------------------------
+
+
+@pytest.mark.skipif(not GUI, reason="built without the renderer")
+def test_render_array():
+    m = sw.load("torus")
+    img = sw.render(m, size=(96, 64))
+    assert img.shape == (64, 96, 4) and img.dtype == np.uint8
+    white = (img[..., :3] == 255).all(axis=2)
+    assert 0.05 < 1 - white.mean() < 0.95  # the torus covers part of the picture
+    t = m.trace(start=TORUS_START, angle=30, length=40)
+    with_path = sw.render(m, paths=t, size=(96, 64))
+    assert (with_path != img).any()
+    at_end = sw.render(m, frame=t.frame, face=t.end["face"], size=(96, 64))
+    assert at_end.shape == (64, 96, 4) and (at_end != img).any()
+    with pytest.raises(ValueError, match="unknown option"):
+        sw.render(m, size=(8, 8), wirefram=True)
+    with pytest.raises(ValueError, match="R\\^4"):
+        sw.render(m, paths=np.zeros((2, 4)), size=(8, 8))

@@ -8,6 +8,7 @@
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/walk/trace.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
@@ -32,7 +33,9 @@ int main(int argc, char** argv) try {
   line.points.assign(t.path.data(), t.path.data() + t.path.size() * 3);
   r.set_paths({line});
   sw::render::SceneState s;
-  s.frame = sw::ViewFrame::identity(3);
+  s.frame = sw::ViewFrame::identity(3);  // tilted 55° about the screen's x axis
+  s.frame.rotation << 1, 0, 0, 0, std::cos(0.96), -std::sin(0.96), 0, std::sin(0.96),
+      std::cos(0.96);
   s.frame.origin = r.center();
   sw::render::DrawOptions d;
   d.marker = false;

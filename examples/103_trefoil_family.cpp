@@ -1,5 +1,5 @@
 // 103: a fan of geodesics on Artin's spun trefoil, a knotted 2-sphere in R^4 (paper Fig. 9),
-// coloured by 4D depth w (blue near, red far).
+// surface and paths coloured by 4D depth w (blue near, red far).
 //   103_trefoil_family [OUT_DIR] [--force]    writes OUT_DIR/103_trefoil_family.png
 #include "example_support.hpp"
 
@@ -29,7 +29,7 @@ int main(int argc, char** argv) try {
   sw::walk::FamilyOptions fo;
   fo.count = 5;
   fo.spread_deg = 150;
-  fo.trace.length = 6 * r.radius();
+  fo.trace.length = 3 * r.radius();
   const sw::walk::FamilyResult fam = sw::walk::trace_family(wm, start, dir, fo);
   std::printf("%zu geodesics, %lld edges crossed\n", fam.paths.size(), fam.crossings);
 
@@ -50,6 +50,7 @@ int main(int argc, char** argv) try {
   s.frame.origin = r.center();
   sw::render::DrawOptions d;
   d.depth_color = true;
+  d.paths_depth_color = true;
   d.tubes = true;
   d.marker = false;
   d.opacity = 0.7f;

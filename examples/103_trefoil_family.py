@@ -1,5 +1,5 @@
 """103: a fan of geodesics on Artin's spun trefoil, a knotted 2-sphere in R^4 (paper Fig. 9),
-coloured by 4D depth w (blue near, red far).
+surface and paths coloured by 4D depth w (blue near, red far).
 
     python3 103_trefoil_family.py [OUT_DIR] [--force]    writes OUT_DIR/103_trefoil_family.png
 """
@@ -16,15 +16,15 @@ centre, radius = (lo + hi) / 2, np.linalg.norm(hi - lo) / 2
 
 # Five geodesics over 150° from the point nearest centre + radius·(0, 0, 0.5, 0.1).
 fam = knot.family(point=centre + radius * np.array([0, 0, 0.5, 0.1]), direction=(1, 0, 0, 0),
-                  fan=5, spread=150, length=6 * radius)
+                  fan=5, spread=150, length=3 * radius)
 print(f"{len(fam)} geodesics, {fam.crossings} edges crossed")
 
 # Screen x = a, y = c cos θ, gaze = b; the hidden w = c sin θ is the depth colour.
 rotation = np.zeros((4, 4))
 rotation[0, 0] = rotation[1, 2] = rotation[2, 1] = rotation[3, 3] = 1
 frame = sw.Frame(rotation, centre)
-image = sw.render(knot, frame=frame, paths=fam, size=(900, 700), depth_color=True, tubes=True,
-                  marker=False, opacity=0.7)
+image = sw.render(knot, frame=frame, paths=fam, size=(900, 700), depth_color=True,
+                  paths_depth_color=True, tubes=True, marker=False, opacity=0.7)
 png = args.out / "103_trefoil_family.png"
 sw.write_png(png, image, force=args.force)
 print(f"wrote {png}")

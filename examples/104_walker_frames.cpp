@@ -35,6 +35,12 @@ int main(int argc, char** argv) try {
     sw::render::SceneState s;
     s.frame = walker.frame();
     s.face = walker.position().face;
+    // The sign of a facet's normal is arbitrary: look at the torus from outside, as
+    // `spacewalk render` does (the Python module's render does the same).
+    if (s.frame.rotation.row(2).dot(r.center() - s.frame.origin) < 0) {
+      s.frame.rotation.row(1) *= -1;
+      s.frame.rotation.row(2) *= -1;
+    }
     const auto png = args.out / ("104_walker_" + std::to_string(frame) + ".png");
     sw::render::write_png(png, r.render_image(s, {}, {}, 640, 480), args.force);
     std::printf("step %3d: face %d, walked %.2f -> %s\n", 25 * (frame + 1), s.face,

@@ -376,46 +376,46 @@ The interactive surface walker the viewer drives (paper §3–§5): an interest 
 heading, and the view frame that keeps P's face maximally projected (in the x–y plane,
 P at the origin). step(dx) walks |dx| of arc length in screen direction dx.
 
-Walker(mesh, start=(face, bary) | point=..., heading=(hx, hy) layout vector |
-direction=(v1..vN) | angle=DEG, mode='facet', strategy=1, boundary='stop',
-non_manifold='least-bend', control='walk'))doc")
-      .def(py::init([](const MeshPtr& mesh, const py::object& start, const py::object& point,
-                       const py::object& heading, const py::object& direction,
-                       const py::object& angle, const std::string& mode, int strategy,
-                       const std::string& boundary, const std::string& non_manifold,
-                       const std::string& control) {
-             const walk::WalkMesh& wm = mesh->walk_mesh();
-             const walk::SurfacePoint at = resolve_point(wm, start, point);
-             Vec2 h;
-             if (!heading.is_none()) {
-               if (!direction.is_none() || !angle.is_none())
-                 throw py::value_error("give one of heading=, direction= or angle=");
-               const Vec v = to_vec(heading, "heading");
-               if (v.size() != 2 || v.norm() == 0)
-                 throw py::value_error("heading: a nonzero 2-vector in the start face's layout");
-               h = Vec2(v[0], v[1]).normalized();
-             } else {
-               h = resolve_direction(wm, at, direction, angle, false);
-             }
-             walk::WalkerOptions o;
-             o.mode = parse_mode(mode);
-             o.strategy = parse_strategy(strategy);
-             o.boundary = parse_boundary(boundary);
-             o.non_manifold = parse_non_manifold(non_manifold);
-             o.control = parse_control(control);
-             const walk::TangentField* tf =
-                 o.mode == walk::FrameMode::smooth ? &mesh->tangents() : nullptr;
-             auto pw = std::make_unique<PyWalker>();
-             pw->mesh = mesh;
-             pw->smooth_ok = tf != nullptr;
-             pw->w.emplace(wm, at, h, o, tf);
-             return pw;
-           }),
-           py::arg("mesh"), py::kw_only(), py::arg("start") = py::none(),
-           py::arg("point") = py::none(), py::arg("heading") = py::none(),
-           py::arg("direction") = py::none(), py::arg("angle") = py::none(),
-           py::arg("mode") = "facet", py::arg("strategy") = 1, py::arg("boundary") = "stop",
-           py::arg("non_manifold") = "least-bend", py::arg("control") = "walk")
+Walker(mesh, start=(face, bary), heading=(hx, hy)) — or point=(x1..xN) instead of start, and
+direction=(v1..vN) (ambient) or angle=DEG instead of the layout heading — and the settings
+mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='walk'.)doc")
+      .def(
+          py::init([](const MeshPtr& mesh, const py::object& start, const py::object& heading,
+                      const py::object& point, const py::object& direction, const py::object& angle,
+                      const std::string& mode, int strategy, const std::string& boundary,
+                      const std::string& non_manifold, const std::string& control) {
+            const walk::WalkMesh& wm = mesh->walk_mesh();
+            const walk::SurfacePoint at = resolve_point(wm, start, point);
+            Vec2 h;
+            if (!heading.is_none()) {
+              if (!direction.is_none() || !angle.is_none())
+                throw py::value_error("give one of heading=, direction= or angle=");
+              const Vec v = to_vec(heading, "heading");
+              if (v.size() != 2 || v.norm() == 0)
+                throw py::value_error("heading: a nonzero 2-vector in the start face's layout");
+              h = Vec2(v[0], v[1]).normalized();
+            } else {
+              h = resolve_direction(wm, at, direction, angle, false);
+            }
+            walk::WalkerOptions o;
+            o.mode = parse_mode(mode);
+            o.strategy = parse_strategy(strategy);
+            o.boundary = parse_boundary(boundary);
+            o.non_manifold = parse_non_manifold(non_manifold);
+            o.control = parse_control(control);
+            const walk::TangentField* tf =
+                o.mode == walk::FrameMode::smooth ? &mesh->tangents() : nullptr;
+            auto pw = std::make_unique<PyWalker>();
+            pw->mesh = mesh;
+            pw->smooth_ok = tf != nullptr;
+            pw->w.emplace(wm, at, h, o, tf);
+            return pw;
+          }),
+          py::arg("mesh"), py::arg("start") = py::none(), py::arg("heading") = py::none(),
+          py::kw_only(), py::arg("point") = py::none(), py::arg("direction") = py::none(),
+          py::arg("angle") = py::none(), py::arg("mode") = "facet", py::arg("strategy") = 1,
+          py::arg("boundary") = "stop", py::arg("non_manifold") = "least-bend",
+          py::arg("control") = "walk")
       .def(
           "step",
           [](PyWalker& pw, const py::object& dx) {

@@ -17,9 +17,12 @@ GUI = os.environ.get("SPACEWALK_GUI", "1") == "1"
 TORUS_START = (0, (0.3, 0.3, 0.4))
 
 
+def cli_text(*args):
+    return subprocess.run([BIN, *args], check=True, capture_output=True, text=True).stdout
+
+
 def cli_json(*args):
-    out = subprocess.run([BIN, *args], check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+    return json.loads(cli_text(*args))
 
 
 def corner_angle_sum(mesh, v):
@@ -127,8 +130,9 @@ def test_parse_error_names_file_and_line(tmp_path):
 
 def test_trace_equals_cli():
     t = sw.load("torus").trace(start=TORUS_START, angle=30, length=40)
-    cli = cli_json("trace", "torus", "--start", "0:0.3,0.3,0.4", "--angle", "30", "--length", "40")
-    assert json.loads(t.to_json()) == cli
+    text = cli_text("trace", "torus", "--start", "0:0.3,0.3,0.4", "--angle", "30", "--length", "40")
+    assert t.to_json() + "\n" == text  # the CLI's output, byte for byte
+    cli = json.loads(text)
     assert t.stopped == "length" and t.length == pytest.approx(40, abs=1e-9)
     assert t.path.shape == (len(cli["path"]), 3)
     assert np.array_equal(t.path, np.array(cli["path"]))
@@ -241,7 +245,7 @@ def test_straight_drag_equals_trace():
 
 
 def test_walker_state_restore():
-    w = sw.Walker(sw.load("torus"), start=TORUS_START, angle=0)
+    w = sw.Walker(sw.load("torus"), TORUS_START, (1, 0))  # start and layout heading
     s = w.state()
     p0 = w.point.copy()
     w.step((0.5, 0.2))

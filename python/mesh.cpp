@@ -76,7 +76,7 @@ BuildOptions weld_options(const py::object& weld) {
     b.weld = weld.cast<bool>();
     return b;
   }
-  const double t = weld.cast<double>();
+  const double t = arg_as<double>(weld, "weld", "None, a bool or a number");
   if (!(t > 0) || !std::isfinite(t))
     throw py::value_error("weld: a tolerance must be a finite number > 0 (or True / None)");
   b.weld = true;

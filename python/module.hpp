@@ -44,6 +44,17 @@ py::array readonly_view(const T* data, py::ssize_t rows, py::ssize_t cols, py::h
   return a;
 }
 
+/// `o` as a T, or ValueError "name: expected what" (instead of pybind11's cast error).
+template <typename T>
+T arg_as(const py::handle& o, const char* name, const char* what) {
+  try {
+    return o.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(std::string(name) + ": expected " + what + ", got " +
+                          std::string(py::repr(o)));
+  }
+}
+
 /// A fresh (copied) 1-D float64 array of a vector.
 py::array_t<double> vec_array(const Eigen::Ref<const Vec>& v);
 /// A fresh (copied) 2-D float64 array of a matrix.

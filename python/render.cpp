@@ -55,14 +55,14 @@ void collect_paths(const py::handle& o, int n, std::vector<render::Polyline>& ou
 template <typename T>
 T take(py::dict& opts, const char* key, T fallback) {
   if (!opts.contains(key)) return fallback;
-  T v = opts[key].cast<T>();
+  T v = arg_as<T>(opts[key], key, "a value of the documented type");
   PyDict_DelItemString(opts.ptr(), key);
   return v;
 }
 
 py::array render_image(const MeshPtr& mesh, const py::object& frame, const py::object& paths,
                        const py::object& size, Index face, const py::kwargs& kwargs) {
-  const auto wh = size.cast<std::pair<int, int>>();
+  const auto wh = arg_as<std::pair<int, int>>(size, "size", "(width, height)");
   const int w = wh.first, h = wh.second;
   if (w < 1 || h < 1 || w > 16384 || h > 16384)
     throw py::value_error(fmt::format("size: ({}, {}) outside 1..16384", w, h));
@@ -112,7 +112,7 @@ py::array render_image(const MeshPtr& mesh, const py::object& frame, const py::o
 
   render::SceneState s;
   if (!frame.is_none()) {
-    s.frame = frame.cast<ViewFrame>();
+    s.frame = arg_as<ViewFrame>(frame, "frame", "a spacewalk.Frame");
     if (s.frame.dimension() != n)
       throw py::value_error(fmt::format("frame is {}x{} but the mesh lives in R^{}",
                                         s.frame.dimension(), s.frame.dimension(), n));

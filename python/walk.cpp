@@ -31,7 +31,7 @@ walk::SurfacePoint resolve_point(const walk::WalkMesh& wm, const py::object& sta
     if (!py::isinstance<py::sequence>(start) || py::len(start) != 2)
       throw py::value_error("start: expected (face, (b0, b1, b2))");
     const auto seq = start.cast<py::sequence>();
-    const long long f = seq[0].cast<long long>();
+    const long long f = arg_as<long long>(seq[0], "start", "an integer face first");
     if (f < 0 || f >= wm.num_faces())
       throw py::value_error(
           fmt::format("start: triangle {} out of range 0..{}", f, wm.num_faces() - 1));
@@ -74,7 +74,7 @@ Vec2 resolve_direction(const walk::WalkMesh& wm, const walk::SurfacePoint& at,
     return d.normalized();
   }
   if (!angle.is_none()) {
-    const double deg = angle.cast<double>();
+    const double deg = arg_as<double>(angle, "angle", "a number of degrees");
     if (!std::isfinite(deg)) throw py::value_error("angle must be finite");
     return walk::WalkMesh::direction_at_angle(deg * std::numbers::pi / 180.0);
   }

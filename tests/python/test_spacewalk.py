@@ -173,6 +173,8 @@ def test_trace_bad_arguments():
         m.trace(start=TORUS_START, angle=0, length=float("nan"))
     with pytest.raises(ValueError, match="mode"):
         m.trace(start=TORUS_START, angle=0, length=1, mode="wobbly")
+    with pytest.raises(ValueError, match="angle"):
+        m.trace(start=TORUS_START, angle="north", length=1)
     with pytest.raises(ValueError, match="surface"):
         sw.load("s3").trace(start=TORUS_START, angle=0, length=1)
 
@@ -312,6 +314,10 @@ def test_render_array():
     assert (with_path != img).any()
     at_end = sw.render(m, frame=t.frame, face=t.end["face"], size=(96, 64))
     assert at_end.shape == (64, 96, 4) and (at_end != img).any()
+    with pytest.raises(ValueError, match="size"):
+        sw.render(m, size=(8,))
+    with pytest.raises(ValueError, match="frame"):
+        sw.render(m, frame="identity", size=(8, 8))
     with pytest.raises(ValueError, match="unknown option"):
         sw.render(m, size=(8, 8), wirefram=True)
     with pytest.raises(ValueError, match="R\\^4"):

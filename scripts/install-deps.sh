@@ -13,7 +13,7 @@ PKGS=(
   clang-14 libclang-rt-14-dev   # libFuzzer targets (./dev fuzz)
   clang-format-14               # ./dev format (checked by .ci/run)
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module
-  libspnav-dev libsdl2-dev      # 3D mouse (spacenavd) and force-feedback devices
+  libspnav-dev libsdl2-dev libx11-dev   # 3D mouse (spacenavd; libspnav.a speaks X11 too), force feedback
   libteem-dev zlib1g-dev        # NRRD volumes (scalar fields)
   fonts-dejavu-core             # titles and labels of rendered figures
 )

@@ -41,3 +41,16 @@ if(SPACEWALK_BUILD_GUI)
   target_link_libraries(spacewalk_cli PRIVATE spacewalk_app)
   target_compile_definitions(spacewalk_cli PRIVATE SPACEWALK_HAVE_GUI=1)
 endif()
+
+# ---- haptics: force model, servo loop, devices (SDL2 force feedback, libspnav); no OpenGL ----
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)  # the Debian libspnav.a speaks X11 too
+find_library(SPNAV_LIBRARY spnav REQUIRED)
+sw_module_sources(HAPTICS_SRC haptics)
+add_library(spacewalk_haptics ${HAPTICS_SRC})
+target_link_libraries(spacewalk_haptics PUBLIC spacewalk PRIVATE PkgConfig::SDL2 ${SPNAV_LIBRARY} PkgConfig::X11)
+target_link_libraries(spacewalk_cli PRIVATE spacewalk_haptics)
+if(SPACEWALK_BUILD_GUI)
+  target_link_libraries(spacewalk_render PUBLIC spacewalk_haptics)
+endif()
+# ---- end haptics ----

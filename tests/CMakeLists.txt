@@ -12,6 +12,9 @@ foreach(src ${TEST_SRC})
   if(name MATCHES "^test_(render|viewer|app)")
     target_link_libraries(${name} PRIVATE spacewalk_app)
   endif()
+  if(name MATCHES "^test_haptics")
+    target_link_libraries(${name} PRIVATE spacewalk_haptics)
+  endif()
   target_compile_definitions(${name} PRIVATE
     SPACEWALK_SHARED_DATA="${SPACEWALK_SHARED_DATA}"
     SPACEWALK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

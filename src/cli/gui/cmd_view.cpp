@@ -24,6 +24,16 @@ SW_COMMAND(
       a.add_option("--height", o->height, "window height")
           ->check(CLI::Range(64, 16384))
           ->capture_default_str();
+      a.add_option("--haptic", o->haptic, "start haptic walking (Sec. 5): static or dynamic")
+          ->check(CLI::IsMember({"static", "dynamic"}));
+      a.add_option("--constraint", o->haptic_constraint, "haptics: barrier or cage")
+          ->check(CLI::IsMember({"barrier", "cage"}))
+          ->capture_default_str();
+      a.add_option("--probe", o->haptic_probe,
+                   "haptics: a simulated probe script (lines 't x y z') instead of the device");
+      a.add_option("--haptic-device", o->haptic_device, "haptics: mouse, joystick or spacemouse")
+          ->check(CLI::IsMember({"mouse", "joystick", "spacemouse"}))
+          ->capture_default_str();
       a.add_flag("-f,--force", o->force, "let --screenshot overwrite an existing file");
       return [o]() -> int { return sw::app::run_viewer(*o); };
     }));

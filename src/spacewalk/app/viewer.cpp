@@ -1,16 +1,20 @@
 // The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
 #include <spacewalk/app/controls.hpp>
+#include <spacewalk/app/haptics_panel.hpp>
 #include <spacewalk/app/session.hpp>
+#include <spacewalk/app/spacemouse_input.hpp>
 #include <spacewalk/app/viewer.hpp>
 #include <spacewalk/app/window.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
 
+// epoxy replaces the GL header GLFW would include, so it comes first.
+#include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-#include <epoxy/gl.h>
 #include <fmt/format.h>
 #include <imgui.h>
 
@@ -88,6 +92,24 @@ struct Viewer {
   bool scripted_pad = false;
   GLFWgamepadstate pad_state{};
   bool pad_a_was = false;  ///< A button edge detection (reset when the pad is lost)
+  // §5 haptics and the 3D mouse (haptics_panel.hpp, spacemouse_input.hpp)
+  std::unique_ptr<HapticsPanel> haptics;
+  SpaceMouseInput spacemouse;
+  render::SceneState walking_scene() const {
+    render::SceneState sc = session->walking_scene();
+    haptics->adjust(sc);
+    return sc;
+  }
+  void haptics_frame(double dt) {
+    auto tell = [this](const std::string& m) { say(m); };
+    spacemouse.open(tell);
+    const auto sm = spacemouse.poll(*session);
+    if (haptics->active() && opts.haptic_device == "spacemouse")
+      haptics->set_spacemouse(sm.translation);
+    else if (!paused)
+      apply_spacemouse(*session, sm, dt, renderer->radius());
+    haptics->frame(*session, win->handle(), units_per_pixel(), tell);
+  }
 
   void touched() { last_input = glfwGetTime(); }
   /// Draw the decimated mesh this frame? Never for screenshots (they are the full mesh).
@@ -217,11 +239,11 @@ struct Viewer {
       if (!low_fb || low_fb->width() != lw || low_fb->height() != lh)
         low_fb = std::make_unique<render::Framebuffer>(lw, lh, 0);
       low_fb->bind();
-      renderer->draw(session->walking_scene(), session->walking_view(), d, {0, 0, lw, lh}, lw, lh);
+      renderer->draw(walking_scene(), session->walking_view(), d, {0, 0, lw, lh}, lw, lh);
       low_fb->blit_to(0, 0, 0, fw, fh);
       glViewport(0, 0, fw, fh);
     } else {
-      renderer->draw(session->walking_scene(), session->walking_view(), d, main, fw, fh);
+      renderer->draw(walking_scene(), session->walking_view(), d, main, fw, fh);
     }
     if (session->settings.inset && fw > 300 && fh > 200) {
       auto gd = session->global_draw();
@@ -736,6 +758,7 @@ struct Viewer {
     ImGui::NewFrame();
     poll_controls(dt);
     if (!paused) session->update(dt);
+    haptics_frame(dt);
     int fw, fh;
     win->framebuffer_size(fw, fh);
     // Minimised windows have a 0×0 framebuffer (or report GLFW_ICONIFIED): nothing is drawn,
@@ -746,6 +769,8 @@ struct Viewer {
       capture(false);
       if (session->settings.ui) panels();
       scanline_strip();
+      if (session->settings.ui) haptics->panel(*session, [this](const std::string& m) { say(m); });
+      haptics->overlay(walking_scene(), session->walking_view(), renderer->radius());
     }
     ImGui::Render();
     if (fw > 0 && fh > 0) {
@@ -781,6 +806,7 @@ void move_cb(GLFWwindow*, double x, double y) {
 }
 void scroll_cb(GLFWwindow*, double, double dy) {
   if (!g_viewer || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse)) return;
+  if (g_viewer->haptics->scroll(dy)) return;  // haptics on: the wheel sets the probe depth
   auto& d = g_viewer->session->settings.distance;
   d = std::clamp(d * std::pow(1.1, -dy), 0.02, 50.0);
 }
@@ -808,6 +834,8 @@ int run_viewer(const ViewerOptions& opts) {
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
   v.session = std::make_unique<Session>(opts.mesh);
+  v.haptics = std::make_unique<HapticsPanel>(HapticsViewOptions{
+      opts.haptic, opts.haptic_constraint, opts.haptic_probe, opts.haptic_device});
   v.win =
       std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
   // Software GL (Mesa llvmpipe) pays for every MSAA sample on the CPU: reopen without it.
@@ -867,6 +895,7 @@ int run_viewer(const ViewerOptions& opts) {
       std::fprintf(stderr, "spacewalk view: end: %s\n", v.session->status().c_str());
     }
   } stats{v, t_start};
+  if (!opts.haptic.empty()) v.haptics->start(*v.session, [&](const std::string& m) { v.say(m); });
   v.in_script = true;
   for (auto& c : script) {
     if (v.quit) break;

@@ -17,6 +17,8 @@ struct ViewerOptions {
   int width = 1280, height = 800;
   bool force = false;   ///< --screenshot may overwrite
   bool hidden = false;  ///< invisible window (benchmarks)
+  // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
+  std::string haptic, haptic_constraint = "barrier", haptic_probe, haptic_device = "mouse";
 };
 
 /// Run the viewer. \return the process exit code: 0, or 3 when there is no display (after

@@ -1,8 +1,10 @@
 #include <spacewalk/app/window.hpp>
 #include <spacewalk/core/error.hpp>
 
-#include <GLFW/glfw3.h>
+// epoxy replaces the GL header GLFW would include, so it comes first.
 #include <epoxy/gl.h>
+
+#include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
 namespace sw::app {

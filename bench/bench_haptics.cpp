@@ -1,0 +1,98 @@
+// The haptic tick (§5): walk + proxy search + force, as the servo loop runs it, on the
+// 1M-face torus (R^3) and the spun trefoil (R^4), in static and dynamic mode; and the paced
+// loop itself (achieved rate and period jitter of a 1 kHz run).
+//
+// Tick benchmarks: each iteration is one ForceModel::tick, timed by hand; the probe follows
+// a Lissajous figure of ±0.05 laterally and ±0.02 in depth (dozens of facets from P on these
+// meshes), as a hand exploring the neighbourhood. Counters p50_us / p99_us / max_us are
+// percentiles over all ticks; the budget at 1 kHz is 1000 µs (target p99 <= 50 µs).
+#include "bench_common.hpp"
+
+#include <spacewalk/haptics/device.hpp>
+#include <spacewalk/haptics/force.hpp>
+#include <spacewalk/haptics/servo.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+namespace {
+
+const char* const kCases[] = {"torus:R=1,r=0.4,res=1000x500", "spun-trefoil"};
+
+sw::Vec3 lissajous(long long k) {
+  const double t = double(k) * 1e-3;
+  return {0.05 * std::sin(2.1 * t), 0.05 * std::sin(3.3 * t + 0.5), 0.02 * std::sin(5.0 * t)};
+}
+
+void BM_HapticTick(benchmark::State& state) {
+  const swbench::Surface& s = swbench::surface(kCases[state.range(0)]);
+  sw::haptics::ForceOptions o;
+  o.mode = state.range(1) ? sw::haptics::Mode::kDynamic : sw::haptics::Mode::kStatic;
+  o.constraint = sw::haptics::Constraint::kCage;
+  o.gain = 1.0;
+  const auto start = swbench::random_starts(*s.wm, 1, 11).front();
+  sw::haptics::ForceModel m(*s.wm, start.at, start.dir, o);
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  long long k = 0;
+  for (auto _ : state) {
+    const sw::Vec3 p = lissajous(k++);
+    const auto t0 = std::chrono::steady_clock::now();
+    const sw::haptics::Contact& c = m.tick(p, 1e-3);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(c.force);
+    const double dt = std::chrono::duration<double>(t1 - t0).count();
+    state.SetIterationTime(dt);
+    us.push_back(dt * 1e6);
+  }
+  state.counters["N"] = s.complex->ambient_dimension();
+  state.counters["faces"] = s.complex->num_simplices();
+  state.counters["p50_us"] = swbench::quantile(us, 0.50);
+  state.counters["p99_us"] = swbench::quantile(us, 0.99);
+  state.counters["max_us"] = us.empty() ? 0 : us.back();
+  state.SetLabel(std::string(o.mode == sw::haptics::Mode::kDynamic ? "dynamic " : "static ") +
+                 kCases[state.range(0)]);
+}
+BENCHMARK(BM_HapticTick)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"case", "dynamic"})
+    ->UseManualTime()
+    ->Iterations(20'000)
+    ->Unit(benchmark::kMicrosecond);
+
+/// A lateral circle of radius 0.05, pressed 0.01 behind the surface: the hand of the loop run.
+class CircleProbe : public sw::haptics::Device {
+ public:
+  std::string name() const override { return "circle"; }
+  sw::Vec3 position(double t, double) override {
+    return {0.05 * std::cos(t), 0.05 * std::sin(t), 0.01};
+  }
+  void apply(const sw::Vec3&) override {}
+};
+
+// The paced loop on the 1M-face torus: 2 s at 1 kHz, wall clock (one iteration).
+void BM_ServoLoop(benchmark::State& state) {
+  const swbench::Surface& s = swbench::surface(kCases[0]);
+  const auto start = swbench::random_starts(*s.wm, 1, 11).front();
+  sw::haptics::ForceModel m(*s.wm, start.at, start.dir, {});
+  CircleProbe probe;
+  sw::haptics::LoopStats st;
+  for (auto _ : state) {
+    sw::haptics::LoopOptions lo;
+    lo.rate_hz = double(state.range(0));
+    lo.seconds = 2.0;
+    sw::haptics::ServoLoop loop(m, probe, lo);
+    loop.start();
+    loop.wait();
+    st = loop.stats();
+  }
+  state.counters["achieved_hz"] = st.achieved_hz;
+  state.counters["jitter_us"] = st.period_jitter_us;
+  state.counters["period_max_us"] = st.period_max_us;
+  state.counters["late_ticks"] = double(st.late_ticks);
+  state.counters["work_p99_us"] = st.work_p99_us;
+}
+BENCHMARK(BM_ServoLoop)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace

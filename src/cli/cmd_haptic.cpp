@@ -1,0 +1,192 @@
+// `spacewalk haptic MESH --probe SCRIPT -o LOG`: the haptic servo loop (§5) with the simulated
+// probe, wall-clock paced; logs every tick and the loop's timing.
+#include "command.hpp"
+#include "trace_dispatch.hpp"
+#include "trace_surface.hpp"
+
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/haptics/device.hpp>
+#include <spacewalk/haptics/servo.hpp>
+#include <spacewalk/walk/trace_io.hpp>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace sw::cli {
+namespace {
+
+struct HapticArgs {
+  TraceArgs trace;  // mesh, start, direction / angle, --homogeneous, --weld
+  std::string mode = "static", constraint = "barrier", probe, format;
+  double rate = 1000, seconds = -1;
+  haptics::ForceOptions force;
+};
+
+nlohmann::json vec3(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+nlohmann::json stats_json(const haptics::LoopStats& s) {
+  return {{"ticks", s.ticks},
+          {"elapsed_s", s.elapsed_s},
+          {"achieved_hz", s.achieved_hz},
+          {"period_mean_us", s.period_mean_us},
+          {"period_jitter_us", s.period_jitter_us},
+          {"period_max_us", s.period_max_us},
+          {"work_p50_us", s.work_p50_us},
+          {"work_p99_us", s.work_p99_us},
+          {"work_max_us", s.work_max_us},
+          {"late_ticks", s.late_ticks},
+          {"realtime", s.realtime}};
+}
+
+int run_haptic(const HapticArgs& a) {
+  const std::string& out = a.trace.output;
+  if (out.empty()) throw ArgumentError("haptic: give a log file with -o LOG (.json or .csv)");
+  std::string format = a.format;
+  if (format.empty()) format = std::filesystem::path(out).extension() == ".csv" ? "csv" : "json";
+  if (format != "json" && format != "csv")
+    throw ArgumentError(fmt::format("haptic: --format '{}': expected json or csv", format));
+  if (out != "-" && !a.trace.force && std::filesystem::exists(out))
+    throw IoError(out + ": file exists (use --force to overwrite)");
+
+  haptics::ForceOptions fo = a.force;
+  fo.mode = haptics::parse_mode(a.mode);
+  fo.constraint = haptics::parse_constraint(a.constraint);
+  haptics::validate(fo);
+  haptics::ProbeScript script = haptics::read_probe_script(a.probe);
+  haptics::LoopOptions lo;
+  lo.rate_hz = a.rate;
+  lo.seconds = a.seconds >= 0 ? a.seconds : script.duration();
+  if (lo.seconds <= 0)
+    throw ArgumentError("haptic: the run is 0 s long (give --seconds or a later last waypoint)");
+  lo.record = true;
+  haptics::validate(lo);
+
+  const SimplicialComplex mesh = open_trace_mesh(a.trace);
+  if (mesh.simplex_dimension() != 2)
+    throw ArgumentError(fmt::format(
+        "haptic: {} is made of {}-simplices; the haptic walker needs a surface (2-simplices)",
+        a.trace.mesh, mesh.simplex_dimension()));
+  const walk::WalkMesh wm(mesh);
+  TraceArgs t = a.trace;
+  if (t.start.empty() && t.start_point.empty()) t.start = "0:1,1,1";
+  if (t.direction.empty() && !t.angle_deg) t.angle_deg = 0.0;
+  walk::SurfacePoint at;
+  Vec2 heading;
+  resolve_surface_start(t, wm, at, heading);
+
+  haptics::ForceModel model(wm, at, heading, fo);
+  haptics::SimulatedProbe probe(std::move(script));
+  haptics::ServoLoop loop(model, probe, lo);
+  loop.start();
+  loop.wait();
+  if (!loop.error().empty()) throw ArgumentError("haptic: " + loop.error());
+  const haptics::LoopStats st = loop.stats();
+  const auto& rec = loop.records();
+  const auto& pts = loop.record_points();
+  const int n = wm.dimension();
+
+  if (format == "json") {
+    nlohmann::json j;
+    j["mesh"] = a.trace.mesh;
+    j["dimension"] = n;
+    j["mode"] = to_string(fo.mode);
+    j["constraint"] = to_string(fo.constraint);
+    j["device"] = probe.name();
+    j["options"] = {{"rate_hz", lo.rate_hz},     {"seconds", lo.seconds},
+                    {"stiffness", fo.stiffness}, {"damping", fo.damping},
+                    {"max_force", fo.max_force}, {"radius", fo.radius},
+                    {"gain", fo.gain},           {"dead_zone", fo.dead_zone}};
+    j["stats"] = stats_json(st);
+    nlohmann::json ticks = nlohmann::json::array();
+    for (size_t k = 0; k < rec.size(); ++k) {
+      const auto& r = rec[k];
+      ticks.push_back(
+          {{"t", r.t},
+           {"probe", vec3(r.probe)},
+           {"proxy", vec3(r.proxy)},
+           {"force", vec3(r.force)},
+           {"touching", r.touching},
+           {"face", r.p.face},
+           {"bary", vec3(r.p.bary)},
+           {"point", std::vector<double>(pts.begin() + long(k) * n, pts.begin() + long(k + 1) * n)},
+           {"proxy_face", r.at.face}});
+    }
+    j["ticks"] = std::move(ticks);
+    walk::write_json_output(out, j, a.trace.force);
+  } else {
+    walk::write_output(out, a.trace.force, [&](const walk::TextPut& put) {
+      std::string s =
+          "t,probe_x,probe_y,probe_z,proxy_x,proxy_y,proxy_z,force_x,force_y,force_z,"
+          "touching,face,b0,b1,b2";
+      for (int i = 0; i < n; ++i) s += fmt::format(",p{}", i + 1);
+      s += ",proxy_face\n";
+      for (size_t k = 0; k < rec.size(); ++k) {
+        const auto& r = rec[k];
+        s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.t, r.probe.x(),
+                         r.probe.y(), r.probe.z(), r.proxy.x(), r.proxy.y(), r.proxy.z(),
+                         r.force.x(), r.force.y(), r.force.z(), int(r.touching), r.p.face,
+                         r.p.bary[0], r.p.bary[1], r.p.bary[2]);
+        for (int i = 0; i < n; ++i) s += fmt::format(",{}", pts[k * size_t(n) + size_t(i)]);
+        s += fmt::format(",{}\n", r.at.face);
+        if (s.size() > (1u << 20)) put(s), s.clear();
+      }
+      put(s);
+    });
+  }
+  std::cerr << fmt::format(
+      "haptic: {} ticks in {:.3f} s ({:.1f} Hz), period jitter {:.1f} us, tick work p50 {:.1f} "
+      "us, p99 {:.1f} us, max {:.1f} us{}\n",
+      st.ticks, st.elapsed_s, st.achieved_hz, st.period_jitter_us, st.work_p50_us, st.work_p99_us,
+      st.work_max_us, st.realtime ? " (real-time scheduling)" : "");
+  return 0;
+}
+
+}  // namespace
+}  // namespace sw::cli
+
+SW_COMMAND(
+    "haptic", "Feel a surface: the §5 haptic loop with a simulated probe, logged", 55,
+    [](CLI::App& sub) {
+      auto a = std::make_shared<sw::cli::HapticArgs>();
+      sub.add_option("MESH", a->trace.mesh, "mesh file or built-in shape spec")->required();
+      sub.add_option("--mode", a->mode, "static (object fixed) or dynamic (the probe drives)")
+          ->capture_default_str();
+      sub.add_option("--constraint", a->constraint,
+                     "barrier (one-sided) or cage (two-sided: probe held to the surface)")
+          ->capture_default_str();
+      sub.add_option("--probe", a->probe, "probe script: lines 't x y z' (s, view coordinates)")
+          ->required();
+      sub.add_option("--rate", a->rate, "servo rate in Hz")->capture_default_str();
+      sub.add_option("--seconds", a->seconds, "run length (default: the script's last time)");
+      sub.add_option("--stiffness", a->force.stiffness, "force per unit penetration")
+          ->capture_default_str();
+      sub.add_option("--damping", a->force.damping, "force per unit normal speed")
+          ->capture_default_str();
+      sub.add_option("--max-force", a->force.max_force, "force clamp (device maximum)")
+          ->capture_default_str();
+      sub.add_option("--radius", a->force.radius, "static: lateral neighbourhood radius")
+          ->capture_default_str();
+      sub.add_option("--gain", a->force.gain, "dynamic: walk speed per unit lateral offset (1/s)")
+          ->capture_default_str();
+      sub.add_option("--dead-zone", a->force.dead_zone, "dynamic: offset that does not walk")
+          ->capture_default_str();
+      sub.add_option("--start", a->trace.start, "P: F:b0,b1,b2 (default 0:1,1,1)");
+      sub.add_option("--start-point", a->trace.start_point, "P: mesh point nearest x1,...,xN")
+          ->delimiter(',');
+      sub.add_option("--direction", a->trace.direction, "heading v1,...,vN (ambient)")
+          ->delimiter(',');
+      sub.add_option("--angle", a->trace.angle_deg, "heading in degrees in the start triangle");
+      sub.add_option("-o,--output", a->trace.output, "log file (.json, or .csv)")->required();
+      sub.add_option("--format", a->format, "json or csv (default: by the log's extension)");
+      sub.add_flag("--force", a->trace.force, "overwrite an existing log");
+      sub.add_flag("--homogeneous", a->trace.homogeneous, "4OFF: homogeneous coordinates");
+      sub.add_flag("--weld", a->trace.weld, "merge coincident vertices");
+      return [a]() -> int { return sw::cli::run_haptic(*a); };
+    });

@@ -1,0 +1,297 @@
+#include <spacewalk/app/haptics_panel.hpp>
+
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/haptics/sdl_haptic.hpp>
+#include <spacewalk/haptics/spacemouse.hpp>
+
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sw::app {
+namespace {
+
+/// Probe depth per wheel notch, in object radii.
+constexpr double kDepthPerNotch = 0.01;
+/// Length of a force arrow at the force clamp, in object radii.
+constexpr double kArrowAtMax = 0.3;
+/// Joystick / 3D-mouse workspace (probe coordinates at full deflection), in object radii.
+constexpr double kWorkspace = 0.3;
+
+const char* const kDevices[] = {"mouse", "joystick", "spacemouse"};
+
+/// Barycentrics of an ambient point in face f (its projection onto the face's plane).
+Vec3 bary_of(const walk::WalkMesh& wm, Index f, const Vec& p) {
+  const auto s = wm.mesh().simplex(f);
+  const Mat b = wm.face_basis(f);
+  const Vec2 q = b.transpose() * (p - wm.mesh().position(s[0]));
+  const Vec2 a = wm.layout(f, 1), c = wm.layout(f, 2);
+  const double det = a.x() * c.y() - a.y() * c.x();
+  const double l1 = (q.x() * c.y() - q.y() * c.x()) / det,
+               l2 = (a.x() * q.y() - a.y() * q.x()) / det;
+  return walk::normalized_bary(Vec3(1 - l1 - l2, l1, l2));
+}
+
+}  // namespace
+
+HapticsPanel::HapticsPanel(HapticsViewOptions o) : vo_(std::move(o)) {
+  if (!vo_.mode.empty()) fo_.mode = haptics::parse_mode(vo_.mode);
+  fo_.constraint = haptics::parse_constraint(vo_.constraint);
+  if (std::find(std::begin(kDevices), std::end(kDevices), vo_.device) == std::end(kDevices))
+    throw ArgumentError(
+        fmt::format("--haptic-device '{}': expected mouse, joystick or spacemouse", vo_.device));
+  if (!vo_.probe.empty()) {
+    script_ = haptics::read_probe_script(vo_.probe);
+    have_script_ = true;
+  }
+  haptics::LoopOptions lo;
+  lo.rate_hz = vo_.rate;
+  haptics::validate(lo);
+}
+
+HapticsPanel::~HapticsPanel() {
+  loop_.reset();
+}
+
+void HapticsPanel::start(Session& s, const Say& say) {
+  loop_.reset();
+  if (!s.walkable() || s.mesh().simplex_dimension() != 2) {
+    say("haptics: needs a surface (this mesh is not made of triangles)");
+    return;
+  }
+  if (!mesh_ || mesh_version_ != s.mesh_version()) {
+    model_.reset();
+    wm_.reset();
+    mesh_ = std::make_unique<SimplicialComplex>(s.mesh());
+    wm_ = std::make_unique<walk::WalkMesh>(*mesh_);
+    mesh_version_ = s.mesh_version();
+    Vec lo = mesh_->position(0), hi = lo;
+    for (Index v = 1; v < mesh_->num_vertices(); ++v) {
+      lo = lo.cwiseMin(mesh_->position(v));
+      hi = hi.cwiseMax(mesh_->position(v));
+    }
+    object_radius_ = std::max(0.5 * (hi - lo).norm(), 1e-12);
+  }
+  if (!scaled_) {  // the first start: a neighbourhood of a quarter of the object
+    fo_.radius = 0.25 * object_radius_;
+    scaled_ = true;
+  }
+  const render::SceneState sc = s.walking_scene();
+  if (sc.face < 0 || sc.face >= wm_->num_faces()) return;
+  centre_face_ = sc.face;
+  centre_ = sc.frame.origin;
+  fo_.max_force = std::max(fo_.max_force, 1e-9);
+  model_ = std::make_unique<haptics::ForceModel>(
+      *wm_, walk::SurfacePoint{sc.face, bary_of(*wm_, sc.face, sc.frame.origin)}, Vec2(1, 0), fo_);
+  model_->set_frame(sc.frame);
+
+  device_.reset();
+  manual_ = nullptr;
+  if (have_script_) {
+    device_ = std::make_unique<haptics::SimulatedProbe>(script_);
+    device_status_ = "simulated probe (" + vo_.probe + ")";
+  } else if (vo_.device == "joystick") {
+    std::string why;
+    auto j = haptics::SdlHapticDevice::open(kWorkspace * object_radius_, fo_.max_force, &why);
+    if (j) {
+      device_status_ = j->name();
+      device_ = std::move(j);
+    } else {
+      device_status_ = why + "; using the mouse";
+      if (!sdl_reported_) say("haptics: " + device_status_);
+      sdl_reported_ = true;
+    }
+  } else if (vo_.device == "spacemouse") {
+    auto m = std::make_unique<haptics::SpaceMouseProbe>(kWorkspace * object_radius_);
+    manual_ = m.get();
+    device_ = std::move(m);
+    device_status_ = "3D mouse (translation = probe)";
+  }
+  if (!device_) {
+    auto m = std::make_unique<haptics::ManualProbe>("mouse");
+    manual_ = m.get();
+    device_ = std::move(m);
+    if (vo_.device == "mouse") device_status_ = "mouse: cursor = probe, wheel = depth";
+  }
+  haptics::LoopOptions lo;
+  lo.rate_hz = vo_.rate;
+  loop_ = std::make_unique<haptics::ServoLoop>(*model_, *device_, lo);
+  snap_ = {};
+  loop_->start();
+}
+
+void HapticsPanel::stop(Session& s) {
+  if (!loop_) return;
+  loop_.reset();  // joins the thread; the device was told zero force
+  if (fo_.mode == haptics::Mode::kDynamic && model_ && mesh_version_ == s.mesh_version()) {
+    const walk::SurfacePoint p = model_->walker().position();
+    Vec b(3);
+    b << p.bary[0], p.bary[1], p.bary[2];
+    s.place(p.face, b);
+  }
+}
+
+void HapticsPanel::restart(Session& s, const Say& say) {
+  if (!loop_) return;
+  stop(s);
+  start(s, say);
+}
+
+void HapticsPanel::frame(Session& s, GLFWwindow* w, double upp, const Say& say) {
+  if (!loop_) return;
+  upp_ = upp;
+  if (mesh_version_ != s.mesh_version()) {  // a new mesh was opened: start over on it
+    start(s, say);
+    if (!loop_) return;
+  }
+  {
+    // The session's P moved (keys, a pick, a script; never the haptic walker, which only
+    // hands P over at stop()): static mode re-centres, dynamic mode drives on from there.
+    const render::SceneState sc = s.walking_scene();
+    if (sc.face != centre_face_ || (sc.frame.origin - centre_).norm() > 0) start(s, say);
+  }
+  if (manual_ && w && vo_.device != "spacemouse") {
+    double cx, cy;
+    int ww, wh;
+    glfwGetCursorPos(w, &cx, &cy);
+    glfwGetWindowSize(w, &ww, &wh);
+    // Window pixels → framebuffer scale → view units at P (screen orientation: x right, y up).
+    int fw, fh;
+    glfwGetFramebufferSize(w, &fw, &fh);
+    const double sx = double(fw) / std::max(ww, 1), sy = double(fh) / std::max(wh, 1);
+    manual_->set_position(
+        Vec3((cx - 0.5 * ww) * sx * upp, -(cy - 0.5 * wh) * sy * upp, depth_ * object_radius_));
+  }
+  if (loop_) snap_ = loop_->snapshot();
+  if (loop_ && !loop_->running() && !loop_->error().empty()) {
+    say("haptics stopped: " + loop_->error());
+    loop_.reset();
+  }
+}
+
+void HapticsPanel::set_spacemouse(const Vec3& t) {
+  if (manual_ && vo_.device == "spacemouse") manual_->set_position(kWorkspace * object_radius_ * t);
+}
+
+bool HapticsPanel::scroll(double dy) {
+  if (!loop_) return false;
+  depth_ = std::clamp(depth_ - dy * kDepthPerNotch, -1.0, 1.0);  // wheel up: towards the viewer
+  return true;
+}
+
+void HapticsPanel::adjust(render::SceneState& sc) const {
+  if (!loop_ || fo_.mode != haptics::Mode::kDynamic || snap_.tick < 0) return;
+  const int n = snap_.dimension;
+  if (n > haptics::kSnapshotDim || n != sc.frame.dimension()) return;
+  for (int i = 0; i < n; ++i) {
+    sc.frame.origin[i] = snap_.origin[size_t(i)];
+    for (int j = 0; j < n; ++j) sc.frame.rotation(i, j) = snap_.rotation[size_t(i * n + j)];
+  }
+  sc.face = snap_.p.face;
+}
+
+void HapticsPanel::overlay(const render::SceneState& sc, const render::ViewOptions& view,
+                           double radius) {
+  if (!loop_ || snap_.tick < 0) return;
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  if (size.x <= 0 || size.y <= 0) return;
+  const render::Camera cam = render::make_camera(view, radius, double(size.x) / size.y);
+  const Mat r3t = sc.frame.rotation.topRows(3).transpose();
+  auto px = [&](const Vec3& q, ImVec2& out) {
+    const Vec p = sc.frame.origin + r3t * q;
+    Vec3 ndc;
+    if (!render::project_to_ndc(sc.frame, cam, p, ndc)) return false;
+    out = ImVec2(float((ndc.x() + 1) * 0.5 * size.x), float((1 - ndc.y()) * 0.5 * size.y));
+    return true;
+  };
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const haptics::Contact& c = snap_.contact;
+  const ImU32 ring = IM_COL32(120, 200, 255, 160), hot = IM_COL32(255, 70, 50, 255);
+  if (fo_.mode == haptics::Mode::kStatic) {  // the neighbourhood the probe can feel
+    ImVec2 prev, cur;
+    bool have = false;
+    for (int k = 0; k <= 64; ++k) {
+      const double a = 2 * M_PI * k / 64;
+      const bool ok = px(Vec3(fo_.radius * std::cos(a), fo_.radius * std::sin(a), 0), cur);
+      if (ok && have) dl->AddLine(prev, cur, ring, 1.5f);
+      prev = cur, have = ok;
+    }
+  } else {
+    ImVec2 o, p;  // the drive: from P towards the probe's lateral offset
+    if (px(Vec3::Zero(), o) && px(Vec3(c.probe.x(), c.probe.y(), 0), p))
+      dl->AddLine(o, p, IM_COL32(120, 255, 160, 200), 2.0f);
+  }
+  ImVec2 probe, proxy, tip;
+  const bool pv = px(c.probe, probe), xv = px(c.proxy, proxy);
+  if (pv) dl->AddCircle(probe, 7.0f, c.touching ? hot : IM_COL32(230, 230, 230, 255), 20, 2.0f);
+  if (xv) dl->AddCircleFilled(proxy, 5.0f, IM_COL32(255, 220, 40, 255), 20);
+  if (xv && pv && c.touching) dl->AddLine(probe, proxy, IM_COL32(230, 230, 230, 160), 1.0f);
+  const double fmag = c.force.norm();
+  if (xv && fmag > 0) {
+    const Vec3 end = c.proxy + c.force * (kArrowAtMax * radius / fo_.max_force);
+    if (px(end, tip)) {
+      dl->AddLine(proxy, tip, hot, 3.0f);
+      const ImVec2 d(tip.x - proxy.x, tip.y - proxy.y);
+      const float len = std::max(1.0f, std::sqrt(d.x * d.x + d.y * d.y));
+      const ImVec2 u(d.x / len, d.y / len), nrm(-u.y, u.x);
+      dl->AddTriangleFilled(tip, ImVec2(tip.x - 12 * u.x + 6 * nrm.x, tip.y - 12 * u.y + 6 * nrm.y),
+                            ImVec2(tip.x - 12 * u.x - 6 * nrm.x, tip.y - 12 * u.y - 6 * nrm.y),
+                            hot);
+    }
+  }
+}
+
+void HapticsPanel::panel(Session& s, const Say& say) {
+  // Top right: the main panel is top left, the inset bottom right.
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 340, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("haptics (Sec. 5)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  bool on = active();
+  bool changed = false;
+  if (ImGui::Checkbox("feel the surface", &on)) {
+    if (on)
+      start(s, say);
+    else
+      stop(s);
+  }
+  int mode = fo_.mode == haptics::Mode::kStatic ? 0 : 1;
+  changed |= ImGui::RadioButton("static", &mode, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("dynamic", &mode, 1);
+  int cons = fo_.constraint == haptics::Constraint::kBarrier ? 0 : 1;
+  changed |= ImGui::RadioButton("barrier", &cons, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("cage", &cons, 1);
+  float k = float(fo_.stiffness), b = float(fo_.damping), r = float(fo_.radius / object_radius_),
+        g = float(fo_.gain);
+  changed |= ImGui::SliderFloat("stiffness", &k, 10, 5000, "%.0f", ImGuiSliderFlags_Logarithmic);
+  changed |= ImGui::SliderFloat("damping", &b, 0, 20, "%.2f");
+  changed |= ImGui::SliderFloat("radius (obj. radii)", &r, 0.01f, 1.0f, "%.3f");
+  changed |= ImGui::SliderFloat("gain (1/s)", &g, 0, 5, "%.2f");
+  int dev =
+      int(std::find(std::begin(kDevices), std::end(kDevices), vo_.device) - std::begin(kDevices));
+  if (ImGui::Combo("device", &dev, kDevices, IM_ARRAYSIZE(kDevices))) {
+    vo_.device = kDevices[dev];
+    sdl_reported_ = false;
+    changed = true;
+  }
+  if (changed) {
+    fo_.mode = mode == 0 ? haptics::Mode::kStatic : haptics::Mode::kDynamic;
+    fo_.constraint = cons == 0 ? haptics::Constraint::kBarrier : haptics::Constraint::kCage;
+    fo_.stiffness = k, fo_.damping = b, fo_.radius = r * object_radius_, fo_.gain = g;
+    restart(s, say);
+  }
+  ImGui::TextWrapped("%s", device_status_.c_str());
+  if (active() && snap_.tick >= 0) {
+    const auto& c = snap_.contact;
+    ImGui::Text("loop %.0f Hz, tick work p99 %.1f us", snap_.achieved_hz, snap_.work_p99_us);
+    ImGui::Text("%s  depth %+.4f  |F| %.3f%s", c.touching ? "touching" : "free", c.depth,
+                c.force.norm(), c.clamped ? " (clamped)" : "");
+    if (fo_.mode == haptics::Mode::kDynamic) ImGui::Text("speed %.3f units/s", c.speed);
+  }
+  ImGui::End();
+}
+
+}  // namespace sw::app

@@ -1,0 +1,79 @@
+#pragma once
+/// \file haptics_panel.hpp
+/// Haptic walking in the viewer (§5): the servo loop (haptics/servo.hpp) on a copy of the
+/// session's surface, a device (the mouse as a 3D cursor — screen position laterally, wheel
+/// for depth —, a force-feedback joystick, the 3D mouse, or a simulated probe script), the
+/// probe, its proxy and the force arrow drawn over the walking view, and a panel with the
+/// mode, constraint, stiffness, damping, radius, gain, device and the loop's achieved rate.
+/// Static mode follows the session's P (the loop restarts when P moves); dynamic mode walks
+/// its own walker, whose frame the walking view then shows.
+#include <spacewalk/app/session.hpp>
+#include <spacewalk/haptics/device.hpp>
+#include <spacewalk/haptics/servo.hpp>
+#include <spacewalk/render/view.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+struct GLFWwindow;
+
+namespace sw::app {
+
+struct HapticsViewOptions {
+  std::string mode;                    ///< "" = off at start; "static" or "dynamic"
+  std::string constraint = "barrier";  ///< barrier or cage
+  std::string probe;                   ///< simulated probe script (instead of the device)
+  std::string device = "mouse";        ///< mouse, joystick or spacemouse
+  double rate = 1000;                  ///< servo rate (Hz)
+};
+
+class HapticsPanel {
+ public:
+  using Say = std::function<void(const std::string&)>;
+  /// \throw ArgumentError for a bad mode / constraint / device, ParseError for a bad script
+  explicit HapticsPanel(HapticsViewOptions o);
+  ~HapticsPanel();
+
+  bool active() const { return loop_ != nullptr; }
+  /// Start at the session's P with its walking frame (surfaces only; otherwise says why).
+  void start(Session& s, const Say& say);
+  /// Stop; dynamic mode leaves the session's walker where the haptic walker was.
+  void stop(Session& s);
+
+  /// Once per frame, before drawing: the cursor becomes the probe, static mode re-centres.
+  /// \param upp  mesh units per window pixel at P (the walking view's scale)
+  void frame(Session& s, GLFWwindow* w, double upp, const Say& say);
+  /// 3D-mouse translation as the probe (device spacemouse), each axis in [−1, 1].
+  void set_spacemouse(const Vec3& translation);
+  /// Mouse wheel: probe depth along the gaze. \return true when used (haptics on)
+  bool scroll(double dy);
+
+  /// Dynamic mode: show the haptic walker's P and frame in the walking view.
+  void adjust(render::SceneState& walking) const;
+  /// The probe, proxy, neighbourhood circle and force arrow (ImGui foreground, 2D).
+  void overlay(const render::SceneState& walking, const render::ViewOptions& view, double radius);
+  /// The panel window.
+  void panel(Session& s, const Say& say);
+
+ private:
+  void restart(Session& s, const Say& say);
+  HapticsViewOptions vo_;
+  haptics::ForceOptions fo_;
+  std::unique_ptr<SimplicialComplex> mesh_;  // the loop's own copy: the session may reopen
+  std::unique_ptr<walk::WalkMesh> wm_;
+  std::unique_ptr<haptics::ForceModel> model_;
+  std::unique_ptr<haptics::Device> device_;
+  haptics::ManualProbe* manual_ = nullptr;  // device_ when it is the mouse or 3D mouse
+  std::unique_ptr<haptics::ServoLoop> loop_;
+  haptics::Snapshot snap_;
+  haptics::ProbeScript script_;
+  bool have_script_ = false, sdl_reported_ = false, scaled_ = false;
+  std::string device_status_;
+  Index centre_face_ = -1;
+  Vec centre_;
+  unsigned long mesh_version_ = ~0ul;
+  double depth_ = 0, upp_ = 0.001, object_radius_ = 1;
+};
+
+}  // namespace sw::app

@@ -1,0 +1,148 @@
+#pragma once
+/// \file force.hpp
+/// The haptic force model of the paper's §5 ("Extension to haptic interfaces"): with a 3D
+/// haptic probe, the surface in the walker's view becomes an impenetrable **barrier** or a
+/// **cage** that constrains the probe to 2D.
+///
+/// Coordinates are the walker's view coordinates (sw::ViewFrame: rows x, y, z = gaze, w…;
+/// origin P). The probe lives in the projection volume (x, y, z). The viewer's eye sits on
+/// the −z side (the gaze points into the screen, "gravity pulling us in the gaze
+/// direction"), so the free side of the surface is −z and a probe is *behind* the surface
+/// when it is further along +z than the surface.
+///
+/// The surface under the probe is found by walking from P (so it follows the surface in R^N,
+/// not its 3D projection): the proxy's surface point is the end of a straightest geodesic
+/// from P whose end projects onto the probe's lateral (x, y) position (a few fixed-point
+/// corrections of the geodesic's screen vector), mapped to view coordinates with P's frame.
+/// The contact point is a god-object proxy (Zilles & Salisbury): the probe's projection onto
+/// the surface's tangent plane there; force = stiffness · (proxy − probe) − damping · (normal
+/// velocity), clamped to the device's maximum.
+///
+/// **Static mode**: the object stays fixed with P's facet maximally projected; the probe
+/// feels a neighbourhood of lateral radius `radius` around P (nothing beyond it).
+/// **Dynamic mode**: the probe's lateral displacement o sets the walk velocity
+/// gain · (|o| − dead zone) along o (the walker re-orients every tick, §3), and the force is
+/// that of the surface at the probe's offset, i.e. a short distance *ahead*, so slope and
+/// shape changes are felt before the walker arrives.
+///
+/// Cost of a tick: a few walks of length |o| (O(facets crossed) each) and O(N) per walk;
+/// nothing scales with the mesh.
+#include <spacewalk/core/frame.hpp>
+#include <spacewalk/core/linalg.hpp>
+#include <spacewalk/walk/walker.hpp>
+
+namespace sw::haptics {
+
+/// Static: the object is fixed, the probe feels P's neighbourhood. Dynamic: the probe drives.
+enum class Mode { kStatic, kDynamic };
+/// Barrier: one-sided (only a probe behind the surface is pushed out). Cage: two-sided (the
+/// probe is held to the surface from both sides, motion constrained to 2D).
+enum class Constraint { kBarrier, kCage };
+
+/// "static" / "dynamic", "barrier" / "cage".
+const char* to_string(Mode m);
+const char* to_string(Constraint c);
+/// \throw ArgumentError naming the accepted values
+Mode parse_mode(const std::string& s);
+Constraint parse_constraint(const std::string& s);
+
+/// Probe coordinates whose magnitude exceeds this (view units) are rejected as absurd: no
+/// haptic workspace is a million object radii wide, and squaring them would overflow forces.
+inline constexpr double kMaxProbeCoordinate = 1e6;
+/// Relative lateral mismatch (to the probe's lateral offset) at which the proxy search stops.
+inline constexpr double kProxyTolerance = 1e-10;
+/// Projected facet normals shorter than this (relative to the facet's squared edge scale)
+/// mean the facet is seen edge-on; the gaze axis is used as the normal instead.
+inline constexpr double kEdgeOnNormal = 1e-12;
+
+/// Parameters of the force model (view units: lengths in the mesh's units, forces in the
+/// device's units, time in seconds).
+struct ForceOptions {
+  Mode mode = Mode::kStatic;
+  Constraint constraint = Constraint::kBarrier;
+  double stiffness = 800.0;  ///< k: force per unit of penetration (> 0)
+  double damping = 2.0;      ///< b: force per unit of normal speed while in contact (>= 0)
+  double max_force = 8.0;    ///< clamp: the device's maximum force (> 0)
+  double radius = 0.5;       ///< static mode: lateral neighbourhood radius (> 0)
+  double gain = 1.0;         ///< dynamic mode: walk speed per unit lateral displacement (1/s)
+  double dead_zone = 0.01;   ///< dynamic mode: lateral displacement below which P stays
+  int proxy_iterations = 6;  ///< fixed-point corrections of the proxy search (>= 1)
+  walk::WalkerOptions walker;
+};
+
+/// \throw ArgumentError naming the first option out of range (or not finite)
+void validate(const ForceOptions& o);
+
+/// What one tick computed (all vectors in view coordinates of the frame at the tick's end).
+struct Contact {
+  Vec3 probe = Vec3::Zero();
+  Vec3 proxy = Vec3::Zero();    ///< god-object: on the surface's tangent plane when touching
+  Vec3 surface = Vec3::Zero();  ///< the surface point under the probe (first 3 view coords)
+  Vec3 normal = Vec3::UnitZ();  ///< unit surface normal there, oriented along +z (into it)
+  Vec3 force = Vec3::Zero();    ///< force to render on the probe (clamped)
+  double depth = 0;             ///< (probe − surface)·normal: > 0 behind the surface
+  bool in_range = false;        ///< a surface point exists under the probe (radius, boundary)
+  bool touching = false;        ///< the constraint is active (force may still be ~0)
+  bool clamped = false;         ///< |force| was limited to max_force
+  walk::SurfacePoint at;        ///< the proxy's surface point (face, barycentrics)
+  double speed = 0;             ///< dynamic mode: walk speed of this tick
+};
+
+/// The force model plus the walker it drives (its own copy: the caller's walker is untouched).
+class ForceModel {
+ public:
+  /// \param wm       surface (must outlive the model)
+  /// \param start    P at the start
+  /// \param heading  unit direction in start.face's layout
+  /// \throw ArgumentError on bad options or start
+  ForceModel(const walk::WalkMesh& wm, const walk::SurfacePoint& start, const Vec2& heading,
+             const ForceOptions& opt = {});
+
+  /// One servo tick: dynamic mode first moves P, then the force for `probe` is computed.
+  /// \param probe  probe position in view coordinates
+  /// \param dt     tick length in seconds (> 0): velocity for damping, distance walked
+  /// \throw ArgumentError when the probe is not finite or beyond kMaxProbeCoordinate (the
+  ///        model is unchanged; a device must then be told zero force)
+  /// \return the contact (valid until the next call)
+  const Contact& tick(const Vec3& probe, double dt);
+
+  /// The surface point under a lateral view offset (x, y) from P, walking from P.
+  /// \param lateral  screen offset
+  /// \param[out] surface  first three view coordinates of the surface point
+  /// \param[out] normal   unit normal (+z oriented) of the facet there, in the projection
+  /// \param[out] at       the surface point
+  /// \return false when the walk stopped early (boundary): no surface under that offset
+  bool surface_under(const Vec2& lateral, Vec3& surface, Vec3& normal, walk::SurfacePoint& at);
+
+  const walk::Walker& walker() const { return walker_; }
+  walk::Walker& walker() { return walker_; }
+  const ForceOptions& options() const { return opt_; }
+  /// Change options between ticks (validated; the walker keeps its state).
+  void set_options(const ForceOptions& o);
+  const Contact& last() const { return c_; }
+  /// Use `f` as P's view frame (e.g. the viewer's walking frame, so that the probe's view
+  /// coordinates are the ones on screen).
+  /// \pre f.origin is P and rows x, y span the tangent plane at P (the walker's invariant)
+  /// \throw ArgumentError when f's dimension differs from the mesh's
+  void set_frame(const ViewFrame& f);
+  /// Forget the probe's previous position (no damping spike after a jump or a reset).
+  void reset_velocity() { have_prev_ = false; }
+
+ private:
+  void refresh_frame();  // cache P's frame rows 0..2 and the screen → layout map
+  const walk::WalkMesh* wm_;
+  ForceOptions opt_;
+  walk::Walker walker_;
+  Contact c_;
+  Vec3 prev_probe_ = Vec3::Zero();
+  bool have_prev_ = false;
+  // Per-frame caches, reused every tick (no allocation on the servo path).
+  Mat view3_;  // 3×N: rows x, y, z of the frame
+  Vec origin_;
+  Eigen::Matrix2d to_layout_;  // screen (x, y) → P's face layout
+  Vec point_;                  // scratch: ambient point
+  Vec diff_;                   // scratch
+  walk::WalkStats stats_;
+};
+
+}  // namespace sw::haptics

@@ -1,0 +1,147 @@
+// `spacewalk haptic`, run as a user would (SPACEWALK_BIN): the log's content follows the
+// physics of the probe script; bad input gets one clear line and a non-zero exit; logs are
+// never overwritten without --force.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+std::string tmpfile(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("sw_haptic_cli_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+CliRun run(const std::string& args) {
+  static int counter = 0;
+  const std::string o = tmpfile("out" + std::to_string(counter)),
+                    e = tmpfile("err" + std::to_string(counter++));
+  const std::string cmd = std::string(SPACEWALK_BIN) + " " + args + " >" + o + " 2>" + e;
+  const int status = std::system(cmd.c_str());
+  CliRun r{WEXITSTATUS(status), slurp(o), slurp(e)};
+  std::filesystem::remove(o);
+  std::filesystem::remove(e);
+  return r;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string p = tmpfile(name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST(HapticCli, PressingIntoAPlaneLogsThePushBack) {
+  // Hold 0.1 in front of the plane, then press to 0.2 behind it (the gaze side) and stay;
+  // P in the middle of the plane (row 10, column 10: face 420).
+  const std::string probe = write("press.txt", "0 0.1 0 -0.1\n0.1 0.1 0 0.2\n0.3 0.1 0 0.2\n");
+  const std::string log = tmpfile("press.json");
+  std::filesystem::remove(log);
+  const CliRun r = run("haptic plane:size=4,res=20x20 --start 420:1,1,1 --probe " + probe +
+                       " --stiffness 1200 --damping 0 --max-force 1000 -o " + log);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(log));
+  EXPECT_EQ(j["mode"], "static");
+  EXPECT_EQ(j["constraint"], "barrier");
+  for (const char* k : {"ticks", "elapsed_s", "achieved_hz", "period_jitter_us", "work_p50_us",
+                        "work_p99_us", "work_max_us"})
+    EXPECT_TRUE(j["stats"].contains(k)) << k;
+  const auto& t = j["ticks"];
+  ASSERT_EQ(t.size(), 301u) << "0.3 s at 1 kHz, both ends";
+  EXPECT_EQ(t[0]["force"][2].get<double>(), 0.0) << "in front of the surface: free";
+  EXPECT_FALSE(t[0]["touching"].get<bool>());
+  // The simulated hand (spring 400 towards z = 0.2) against the barrier (1200) settles at
+  // 400·0.2/1600 = 0.05 behind the surface, pushed back by 1200·0.05 = 60.
+  const auto& last = t.back();
+  EXPECT_TRUE(last["touching"].get<bool>());
+  EXPECT_NEAR(last["probe"][2].get<double>(), 0.05, 2e-3);
+  EXPECT_NEAR(last["force"][2].get<double>(), -60, 3);
+  EXPECT_NEAR(last["proxy"][2].get<double>(), 0, 1e-12) << "the proxy stays on the surface";
+  EXPECT_EQ(last["point"].size(), 3u);
+  std::filesystem::remove(log);
+  std::filesystem::remove(probe);
+}
+
+TEST(HapticCli, CsvByExtensionAndNoOverwriteWithoutForce) {
+  const std::string probe = write("still.txt", "0 0 0 0\n0.05 0 0 0\n");
+  const std::string log = tmpfile("still.csv");
+  std::filesystem::remove(log);
+  CliRun r = run("haptic 'torus:res=40x20' --mode dynamic --constraint cage --probe " + probe +
+                 " -o " + log);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = slurp(log);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,probe_x,probe_y,probe_z,proxy_x,proxy_y,proxy_z,force_x,force_y,force_z,touching,"
+            "face,b0,b1,b2,p1,p2,p3,proxy_face");
+  EXPECT_EQ(lines(csv), 1 + 51);
+  r = run("haptic torus --probe " + probe + " -o " + log);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "spacewalk: error: " + log + ": file exists (use --force to overwrite)\n");
+  EXPECT_EQ(slurp(log), csv) << "left as it was";
+  r = run("haptic torus --probe " + probe + " -o " + log + " --force");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::filesystem::remove(log);
+  std::filesystem::remove(probe);
+}
+
+TEST(HapticCli, BadInputGetsOneClearLine) {
+  const std::string good = write("good.txt", "0 0 0 0\n0.01 0 0 0\n");
+  const std::string bad = write("bad.txt", "0 0 0 0\n0.5 0 nan 0\n");
+  const std::string log = tmpfile("bad.json");
+  std::filesystem::remove(log);
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"plane --probe " + bad + " -o " + log, bad + ":2: 'nan' is not finite"},
+      {"plane --probe " + good + " --mode fast -o " + log,
+       "haptic mode 'fast': expected static or dynamic"},
+      {"plane --probe " + good + " --constraint wall -o " + log,
+       "haptic constraint 'wall': expected barrier or cage"},
+      {"plane --probe " + good + " --rate 0 -o " + log,
+       "haptic rate must be in (0, 20000] Hz (got 0)"},
+      {"plane --probe " + good + " --stiffness -5 -o " + log,
+       "haptic stiffness must be a positive number (got -5)"},
+      {"s3 --probe " + good + " -o " + log,
+       "haptic: s3 is made of 3-simplices; the haptic walker needs a surface (2-simplices)"},
+      {"plane --probe /nonexistent/probe.txt -o " + log, ""},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run("haptic " + c.args);
+    EXPECT_EQ(r.code, 1) << c.args;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    if (!c.message.empty()) {
+      EXPECT_EQ(r.err, "spacewalk: error: " + c.message + "\n");
+    }
+    EXPECT_FALSE(std::filesystem::exists(log)) << "no log written";
+  }
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
+}

@@ -3,8 +3,8 @@
 // loop itself (achieved rate and period jitter of a 1 kHz run).
 //
 // Tick benchmarks: each iteration is one ForceModel::tick, timed by hand; the probe follows
-// a Lissajous figure of ±0.05 laterally and ±0.02 in depth (dozens of facets from P on these
-// meshes), as a hand exploring the neighbourhood. Counters p50_us / p99_us / max_us are
+// a Lissajous figure of ±10 mean edge lengths laterally and ±4 in depth (about ten facets
+// from P), as a hand exploring the neighbourhood. Counters p50_us / p99_us / max_us are
 // percentiles over all ticks; the budget at 1 kHz is 1000 µs (target p99 <= 50 µs).
 #include "bench_common.hpp"
 
@@ -20,9 +20,10 @@ namespace {
 
 const char* const kCases[] = {"torus:R=1,r=0.4,res=1000x500", "spun-trefoil"};
 
-sw::Vec3 lissajous(long long k) {
+sw::Vec3 lissajous(long long k, double edge) {
   const double t = double(k) * 1e-3;
-  return {0.05 * std::sin(2.1 * t), 0.05 * std::sin(3.3 * t + 0.5), 0.02 * std::sin(5.0 * t)};
+  return edge *
+         sw::Vec3(10 * std::sin(2.1 * t), 10 * std::sin(3.3 * t + 0.5), 4 * std::sin(5.0 * t));
 }
 
 void BM_HapticTick(benchmark::State& state) {
@@ -31,13 +32,14 @@ void BM_HapticTick(benchmark::State& state) {
   o.mode = state.range(1) ? sw::haptics::Mode::kDynamic : sw::haptics::Mode::kStatic;
   o.constraint = sw::haptics::Constraint::kCage;
   o.gain = 1.0;
+  o.radius = 20 * s.mean_edge;
   const auto start = swbench::random_starts(*s.wm, 1, 11).front();
   sw::haptics::ForceModel m(*s.wm, start.at, start.dir, o);
   std::vector<double> us;
   us.reserve(1 << 20);
   long long k = 0;
   for (auto _ : state) {
-    const sw::Vec3 p = lissajous(k++);
+    const sw::Vec3 p = lissajous(k++, s.mean_edge);
     const auto t0 = std::chrono::steady_clock::now();
     const sw::haptics::Contact& c = m.tick(p, 1e-3);
     const auto t1 = std::chrono::steady_clock::now();
@@ -48,6 +50,7 @@ void BM_HapticTick(benchmark::State& state) {
   }
   state.counters["N"] = s.complex->ambient_dimension();
   state.counters["faces"] = s.complex->num_simplices();
+  state.counters["walked"] = m.walker().stats().walked;
   state.counters["p50_us"] = swbench::quantile(us, 0.50);
   state.counters["p99_us"] = swbench::quantile(us, 0.99);
   state.counters["max_us"] = us.empty() ? 0 : us.back();

@@ -24,6 +24,7 @@ struct HapticArgs {
   TraceArgs trace;  // mesh, start, direction / angle, --homogeneous, --weld
   std::string mode = "static", constraint = "barrier", probe, format;
   double rate = 1000, seconds = -1;
+  bool no_realtime = false;
   haptics::ForceOptions force;
 };
 
@@ -66,6 +67,7 @@ int run_haptic(const HapticArgs& a) {
   if (lo.seconds <= 0)
     throw ArgumentError("haptic: the run is 0 s long (give --seconds or a later last waypoint)");
   lo.record = true;
+  lo.realtime = !a.no_realtime;
   haptics::validate(lo);
 
   const SimplicialComplex mesh = open_trace_mesh(a.trace);
@@ -165,6 +167,8 @@ SW_COMMAND(
           ->required();
       sub.add_option("--rate", a->rate, "servo rate in Hz")->capture_default_str();
       sub.add_option("--seconds", a->seconds, "run length (default: the script's last time)");
+      sub.add_flag("--no-realtime", a->no_realtime,
+                   "normal scheduling for the loop thread (default: SCHED_FIFO when permitted)");
       sub.add_option("--stiffness", a->force.stiffness, "force per unit penetration")
           ->capture_default_str();
       sub.add_option("--damping", a->force.damping, "force per unit normal speed")

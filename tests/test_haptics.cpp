@@ -333,6 +333,28 @@ TEST(HapticsDynamic, CliffordTorusWalkIsAStraightLineInUV) {
   EXPECT_NEAR((m.walker().point() - expected).norm(), 0, 5e-3);
 }
 
+// In R^4 the surface under the probe is found on the surface itself (walking from P), not on
+// its 3D projection: every proxy point lies on the analytic Clifford torus
+// x0² + x1² = x2² + x3² = 1/2 (to the mesh's chord error), under the probe laterally.
+TEST(HapticsStatic, CliffordTorusProxyLiesOnTheSurfaceInR4) {
+  Surface s("clifford-torus:res=200x200");
+  ForceModel m(s.wm, {5000, {1, 1, 1}}, Vec2(1, 0), opts(Mode::kStatic, Constraint::kCage));
+  const sw::ViewFrame f = m.walker().frame();
+  const double h = 2 * M_PI / 200 / std::sqrt(2.0);  // grid spacing on the torus
+  for (double a = 0; a < 6; a += 0.7) {
+    const Vec2 lat = 0.3 * Vec2(std::cos(a), std::sin(a));
+    const auto& k = m.tick(Vec3(lat.x(), lat.y(), 0), kDt);
+    ASSERT_TRUE(k.in_range);
+    const sw::Vec q = s.wm.point(k.at);
+    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1], 0.5, h * h) << "angle " << a;
+    EXPECT_NEAR(q[2] * q[2] + q[3] * q[3], 0.5, h * h) << "angle " << a;
+    const sw::Vec v = f.to_view(q);
+    // Six fixed-point corrections (the default) at an offset of 0.3 on this curved sheet.
+    EXPECT_NEAR((v.head<2>() - lat).norm(), 0, 1e-6);
+    EXPECT_NEAR(v[2], k.surface.z(), 1e-12) << "depth is the point's gaze coordinate";
+  }
+}
+
 // ---- servo loop and buffers ---------------------------------------------------------------
 
 TEST(HapticsServo, TripleBufferNeverTearsAndOnlyMovesForward) {

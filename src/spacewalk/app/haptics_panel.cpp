@@ -118,6 +118,10 @@ void HapticsPanel::start(Session& s, const Say& say) {
   }
   haptics::LoopOptions lo;
   lo.rate_hz = vo_.rate;
+  const render::ViewOptions view = s.walking_view();
+  orientation_ = view.orientation;
+  pitch_deg_ = view.treadmill_pitch_deg;
+  lo.device_to_view = render::device_to_view(orientation_);
   loop_ = std::make_unique<haptics::ServoLoop>(*model_, *device_, lo);
   snap_ = {};
   loop_->start();
@@ -151,19 +155,28 @@ void HapticsPanel::frame(Session& s, GLFWwindow* w, double upp, const Say& say) 
     // The session's P moved (keys, a pick, a script; never the haptic walker, which only
     // hands P over at stop()): static mode re-centres, dynamic mode drives on from there.
     const render::SceneState sc = s.walking_scene();
-    if (sc.face != centre_face_ || (sc.frame.origin - centre_).norm() > 0) start(s, say);
+    if (sc.face != centre_face_ || (sc.frame.origin - centre_).norm() > 0 ||
+        s.walking_view().orientation != orientation_)
+      start(s, say);
+    if (!loop_) return;
   }
   if (manual_ && w && vo_.device != "spacemouse") {
     double cx, cy;
     int ww, wh;
     glfwGetCursorPos(w, &cx, &cy);
     glfwGetWindowSize(w, &ww, &wh);
-    // Window pixels → framebuffer scale → view units at P (screen orientation: x right, y up).
+    // Window pixels → framebuffer scale → view units at P: the cursor moves over the
+    // maximal-projection plane (screen: x right, y up; treadmill: the floor, whose forward
+    // direction the pitched camera foreshortens by sin(pitch)), the wheel sets the depth.
     int fw, fh;
     glfwGetFramebufferSize(w, &fw, &fh);
     const double sx = double(fw) / std::max(ww, 1), sy = double(fh) / std::max(wh, 1);
-    manual_->set_position(
-        Vec3((cx - 0.5 * ww) * sx * upp, -(cy - 0.5 * wh) * sy * upp, depth_ * object_radius_));
+    double fore = 1;
+    if (orientation_ == render::Orientation::kTreadmill)
+      fore = 1 / std::max(std::sin(pitch_deg_ * M_PI / 180.0), 0.1);
+    const Vec3 view((cx - 0.5 * ww) * sx * upp, -(cy - 0.5 * wh) * sy * upp * fore,
+                    depth_ * object_radius_);
+    manual_->set_position(render::device_to_view(orientation_).transpose() * view);
   }
   if (loop_) snap_ = loop_->snapshot();
   if (loop_ && !loop_->running() && !loop_->error().empty()) {

@@ -5,6 +5,8 @@
 /// for depth —, a force-feedback joystick, the 3D mouse, or a simulated probe script), the
 /// probe, its proxy and the force arrow drawn over the walking view, and a panel with the
 /// mode, constraint, stiffness, damping, radius, gain, device and the loop's achieved rate.
+/// In treadmill orientation the device's axes go through the drawing's orientation
+/// (render::device_to_view): the surface is a floor the probe presses down on.
 /// Static mode follows the session's P (the loop restarts when P moves); dynamic mode walks
 /// its own walker, whose frame the walking view then shows.
 #include <spacewalk/app/session.hpp>
@@ -74,6 +76,8 @@ class HapticsPanel {
   Vec centre_;
   unsigned long mesh_version_ = ~0ul;
   double depth_ = 0, upp_ = 0.001, object_radius_ = 1;
+  render::Orientation orientation_ = render::Orientation::kScreen;  // of the running loop
+  double pitch_deg_ = 0;                                            // treadmill camera pitch
 };
 
 }  // namespace sw::app

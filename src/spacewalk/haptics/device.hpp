@@ -18,10 +18,11 @@ class Device {
   virtual ~Device() = default;
   /// Short name for logs and the viewer panel.
   virtual std::string name() const = 0;
-  /// Probe position in view coordinates at loop time t (seconds), one call per tick.
+  /// Probe position in device coordinates at loop time t (seconds), one call per tick; the
+  /// loop maps them to view coordinates (LoopOptions::device_to_view, identity by default).
   /// \param dt  the tick length (devices that integrate use it)
   virtual Vec3 position(double t, double dt) = 0;
-  /// The force (view coordinates) to render until the next call; zero releases the device.
+  /// The force (device coordinates) to render until the next call; zero releases the device.
   virtual void apply(const Vec3& force) = 0;
 };
 

@@ -49,6 +49,10 @@ void validate(const LoopOptions& o) {
   if (o.seconds * o.rate_hz > double(kMaxRecordedTicks))
     throw ArgumentError(fmt::format("haptic run of {:g} s at {:g} Hz is more than {} ticks",
                                     o.seconds, o.rate_hz, kMaxRecordedTicks));
+  const Mat3& r = o.device_to_view;
+  if (!r.allFinite() || !(r.transpose() * r).isApprox(Mat3::Identity(), 1e-9) ||
+      std::abs(r.determinant() - 1) > 1e-9)
+    throw ArgumentError("haptic device-to-view map must be a rotation");
 }
 
 ServoLoop::ServoLoop(ForceModel& model, Device& device, LoopOptions opt)
@@ -92,9 +96,9 @@ void ServoLoop::publish(long long k) {
 bool ServoLoop::tick_once(long long k) {
   const double t = double(k) * dt_;
   try {
-    const Vec3 probe = device_->position(t, dt_);
+    const Vec3 probe = opt_.device_to_view * device_->position(t, dt_);
     const Contact& c = model_->tick(probe, dt_);
-    device_->apply(c.force);
+    device_->apply(opt_.device_to_view.transpose() * c.force);
     if (opt_.record && records_.size() < records_.capacity()) {
       TickRecord r;
       r.t = t;

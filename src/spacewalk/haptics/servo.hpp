@@ -36,13 +36,16 @@ struct LoopOptions {
   /// loops do: a 1 kHz loop among busy processes otherwise waits for the scheduler. Falls back
   /// to normal scheduling silently when not permitted (LoopStats::realtime says which).
   bool realtime = true;
+  /// Device coordinates → view coordinates (a rotation: e.g. treadmill orientation, where the
+  /// device's "down" is the gaze z). The probe is mapped by it, the force by its transpose.
+  Mat3 device_to_view = Mat3::Identity();
 };
 
 /// SCHED_FIFO priority of the loop thread (low among real-time priorities: above every
 /// normal process, below the kernel's own threaded interrupts at 50).
 inline constexpr int kRealtimePriority = 10;
 
-/// \throw ArgumentError naming the bad option
+/// \throw ArgumentError naming the bad option (device_to_view not a rotation included)
 void validate(const LoopOptions& o);
 
 /// One tick as recorded (view coordinates of that tick's frame).

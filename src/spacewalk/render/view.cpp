@@ -5,22 +5,31 @@
 
 namespace sw::render {
 
+Mat3 orientation_matrix(Orientation o) {
+  // Screen keeps x right, y up and the gaze going into the screen (GL −z); treadmill maps the
+  // x–y plane to the floor (GL x–z), +y forward (into the screen), the gaze z pointing down.
+  Mat3 m;
+  if (o == Orientation::kScreen)
+    m << 1, 0, 0, 0, 1, 0, 0, 0, -1;
+  else
+    m << 1, 0, 0, 0, 0, -1, 0, -1, 0;
+  return m;
+}
+
+Mat3 device_to_view(Orientation o) {
+  // Device axes in the GL world are (x, y, −z); the inverse of the orientation brings them
+  // into the volume. Both factors are reflections, so the product is a rotation.
+  return orientation_matrix(o).transpose() * orientation_matrix(Orientation::kScreen);
+}
+
 Camera make_camera(const ViewOptions& v, double radius, double aspect) {
   Camera c;
   radius = radius > 0 ? radius : 1.0;
   c.perspective4 = v.projection == Projection4D::kPerspective;
   c.eye4 = std::max(v.eye4d, 0.05) * radius;
-  // Projection volume (x, y, z=gaze) → GL world: screen mode keeps x right, y up and the
-  // gaze going into the screen (GL −z); treadmill maps the x–y plane to the floor (GL x–z),
-  // +y forward (into the screen), the gaze z pointing down like gravity.
   Mat4 orient = Mat4::Identity();
-  if (v.orientation == Orientation::kScreen) {
-    orient(2, 2) = -1;
-  } else {
-    orient << 1, 0, 0, 0,  //
-        0, 0, -1, 0,       //
-        0, -1, 0, 0,       //
-        0, 0, 0, 1;
+  orient.topLeftCorner<3, 3>() = orientation_matrix(v.orientation);
+  if (v.orientation == Orientation::kTreadmill) {
     const double p = v.treadmill_pitch_deg * M_PI / 180.0;
     Mat4 pitch = Mat4::Identity();
     pitch(1, 1) = std::cos(p), pitch(1, 2) = -std::sin(p);

@@ -43,6 +43,19 @@ struct Camera {
   bool perspective4 = true;
 };
 
+/// The orientation's map of the projection volume (x, y, z = gaze) into the GL world (x right,
+/// y up, z towards the viewer), before the camera's pitch and the rolling ball. Screen: the
+/// gaze goes into the screen; treadmill: the x–y plane is the floor, +y forward, the gaze z
+/// pointing down like gravity (§5). A reflection (det −1): view coordinates are left-handed
+/// in GL's right-handed world.
+Mat3 orientation_matrix(Orientation o);
+
+/// Haptic device coordinates (x right, y up, z away from the user: the screen orientation's
+/// view axes, in the room rather than the tilted picture) → view coordinates of the
+/// orientation (§5: in treadmill orientation "down" on the device is the gaze z, into the
+/// floor). Always a rotation; forces go back to the device with its transpose.
+Mat3 device_to_view(Orientation o);
+
 /// \param radius  object radius (bounding sphere), > 0
 /// \param aspect  viewport width / height, > 0
 Camera make_camera(const ViewOptions& v, double radius, double aspect);

@@ -1,5 +1,5 @@
 # One library per layer; dependencies run one way:
-#   core <- mesh <- {io, shapes, walk} <- render <- app ; the CLI uses all but app.
+#   core <- mesh <- {io, shapes, walk} <- haptics <- render <- app ; the CLI uses all but app.
 # Each layer links only the layers below it (PUBLIC), so a layer that calls into a layer above
 # it fails to link. Each module's sources are globbed so modules can grow without touching
 # this file.
@@ -37,8 +37,16 @@ add_library(spacewalk::spacewalk ALIAS spacewalk)
 set_target_properties(spacewalk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(spacewalk PUBLIC spacewalk_core spacewalk_mesh spacewalk_io spacewalk_shapes
   spacewalk_walk)
+
+# ---- haptics: force model, servo loop, devices (SDL2 force feedback, libspnav); no OpenGL. ----
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)  # the Debian libspnav.a speaks X11 too
+find_library(SPNAV_LIBRARY spnav REQUIRED)
+sw_layer(haptics haptics spacewalk)
+target_link_libraries(spacewalk_haptics PRIVATE PkgConfig::SDL2 ${SPNAV_LIBRARY} PkgConfig::X11)
+
 set(SPACEWALK_EXPORTED_TARGETS spacewalk_core spacewalk_mesh spacewalk_io spacewalk_shapes
-  spacewalk_walk spacewalk)
+  spacewalk_walk spacewalk spacewalk_haptics)
 
 # ---- GUI layers (OpenGL): the `GUI` component of the installed package. --------------------
 if(SPACEWALK_BUILD_GUI)
@@ -51,7 +59,7 @@ if(SPACEWALK_BUILD_GUI)
   add_library(spacewalk_render ${RENDER_SRC})
   add_library(spacewalk::render ALIAS spacewalk_render)
   set_target_properties(spacewalk_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(spacewalk_render PUBLIC spacewalk PkgConfig::EPOXY PkgConfig::EGL stb)
+  target_link_libraries(spacewalk_render PUBLIC spacewalk spacewalk_haptics PkgConfig::EPOXY PkgConfig::EGL stb)
   target_include_directories(spacewalk_render PUBLIC /usr/include/stb)
   add_library(spacewalk_app ${APP_SRC})
   add_library(spacewalk::app ALIAS spacewalk_app)
@@ -63,7 +71,7 @@ endif()
 file(GLOB CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(spacewalk_cli ${CLI_SRC})
 set_target_properties(spacewalk_cli PROPERTIES OUTPUT_NAME spacewalk RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(spacewalk_cli PRIVATE spacewalk CLI11::CLI11)
+target_link_libraries(spacewalk_cli PRIVATE spacewalk spacewalk_haptics CLI11::CLI11)
 if(SPACEWALK_BUILD_GUI)
   file(GLOB CLI_GUI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/gui/*.cpp)
   target_sources(spacewalk_cli PRIVATE ${CLI_GUI_SRC})

@@ -139,6 +139,89 @@ TEST(CurveWalk, PlanarClosedCurveTurningNumber) {
   }
 }
 
+namespace {
+
+/// Point at arc length `s` (≥ 0 forwards, < 0 backwards) from parameter t of segment `seg`
+/// along a closed polyline whose segments chain in index order (segment k ends where k+1
+/// starts): the arc-length parametrisation, independent of the walker.
+Vec point_at_arc_length(const SimplicialComplex& c, Index seg, double t, double s) {
+  const Index n = c.num_simplices();
+  auto len = [&](Index k) {
+    return (c.position(c.simplex(k)[1]) - c.position(c.simplex(k)[0])).norm();
+  };
+  double u = t * len(seg);  // arc length from vertex 0 of seg
+  u += s;
+  while (u < 0) seg = (seg + n - 1) % n, u += len(seg);
+  while (u > len(seg)) u -= len(seg), seg = (seg + 1) % n;
+  const double f = u / len(seg);
+  return (1 - f) * c.position(c.simplex(seg)[0]) + f * c.position(c.simplex(seg)[1]);
+}
+
+/// Σ of the signed exterior angles (counter-clockwise positive) of a closed planar polyline
+/// chained in index order: 2π × its turning number.
+double total_exterior_angle(const SimplicialComplex& c) {
+  double sum = 0;
+  const Index n = c.num_simplices();
+  for (Index k = 0; k < n; ++k) {
+    const Index k1 = (k + 1) % n;
+    const Vec a = c.position(c.simplex(k)[1]) - c.position(c.simplex(k)[0]);
+    const Vec b = c.position(c.simplex(k1)[1]) - c.position(c.simplex(k1)[0]);
+    sum += std::atan2(a(0) * b(1) - a(1) * b(0), a.dot(b));
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEST(CurveWalk, PlanarFramesAreRightHandedForEveryStartAndDirection) {
+  // A clockwise circle and the right-turning starts of the built-in planar curves: a Frenet
+  // start frame there is a mirror image unless row 1 is J·T.
+  std::vector<SimplicialComplex> curves;
+  curves.push_back(make_curve(2, 97, 0, 2 * kPi, true,
+                              [](double t) { return Vec2(std::cos(-t), std::sin(-t)); }));
+  curves.push_back(SimplicialComplex::build(shapes::make_shape("figure8-curve")));
+  curves.push_back(SimplicialComplex::build(shapes::make_shape("trochoid")));
+  for (const auto& c : curves) {
+    const Index n = c.num_simplices();
+    for (Index k = 0; k < n; ++k)  // the oracles below assume index-ordered chaining
+      ASSERT_EQ(c.simplex(k)[1], c.simplex((k + 1) % n)[0]) << c.name();
+    double L = 0;
+    for (Index k = 0; k < n; ++k)
+      L += (c.position(c.simplex(k)[1]) - c.position(c.simplex(k)[0])).norm();
+    const double turning = total_exterior_angle(c);
+    for (CurveMode m : {CurveMode::Tangent2D, CurveMode::Tangent3DAdjust2D,
+                        CurveMode::Tangent3DAdjust3D, CurveMode::Screen2D})
+      for (Index start : {Index(0), n / 3, n / 2, (2 * n) / 3})
+        for (double sign : {1.0, -1.0}) {
+          CurveWalkOptions o;
+          o.mode = m;
+          o.record_frames = true;
+          CurveStart st;
+          st.segment = start;
+          st.t = 0.25;
+          auto r = walk_curve(c, st, sign * 1.3 * L, o);
+          const std::string what = c.name() + " " + to_string(m) + " start " +
+                                   std::to_string(start) + (sign > 0 ? " forwards" : " backwards");
+          ASSERT_EQ(r.stopped, CurveStop::Length) << what;
+          EXPECT_NEAR(r.start_frame.rotation.determinant(), 1.0, 1e-12) << what;
+          EXPECT_NEAR(r.frame.rotation.determinant(), 1.0, 1e-12) << what;
+          ASSERT_FALSE(r.frames.empty());
+          for (const Mat& f : r.frames) ASSERT_NEAR(f.determinant(), 1.0, 1e-12) << what;
+          // Row 1 is the left normal of the forward tangent.
+          const Vec t = r.frame.rotation.row(0).transpose();
+          EXPECT_NEAR(r.frame.rotation(1, 0), -t(1), 1e-12) << what;
+          EXPECT_NEAR(r.frame.rotation(1, 1), t(0), 1e-12) << what;
+          // The walk itself does not depend on the frame: arc-length parametrisation.
+          const Vec expect = point_at_arc_length(c, start, 0.25, sign * 1.3 * L);
+          EXPECT_LT((r.end_point - expect).norm(), 1e-9 * L) << what;
+          // One full loop forwards turns T by +2π × turning number, backwards by −; the
+          // extra 0.3 L is checked by walking exactly L from the same start.
+          auto loop = walk_curve(c, st, sign * L, o);
+          EXPECT_NEAR(loop.turning_angle, sign * turning, 1e-9) << what;
+        }
+  }
+}
+
 TEST(CurveWalk, TwoDTangentWalksTheDiagramOfASpaceCurve) {
   // The (2,3) torus knot's x–y diagram winds twice around the axis with monotone angle:
   // turning number 2. 2d-tangent walks the projection only (arc length of the diagram).

@@ -208,7 +208,9 @@ void CurveWalker::init_frame(const Vec& up, const Mat& plane) {
     for (int k = 2; k < N_; ++k) f.row(k) = best_axis_completion(f, k).transpose();
   }
   orthonormalize_rows(f);
-  if (N_ >= 4 && f.determinant() < 0) f.row(N_ - 1) *= -1.0;
+  // Right-handed frames only (det +1), or the screen shows the mirror image. In R^2 the frame is
+  // fixed by T alone, so row 1 becomes the left normal J·T whatever turn or `up` came first.
+  if (f.determinant() < 0) f.row(N_ == 2 ? 1 : N_ - 1) *= -1.0;
   frame_.rotation = f;
   frame_.origin = point();
   normal_ = f.row(1).transpose();

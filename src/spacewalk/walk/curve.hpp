@@ -18,6 +18,10 @@
 ///
 /// "Forward" is the orientation the walk started with (segment's local vertex 0 → 1);
 /// a negative length walks backwards along −T, and row 0 stays the forward tangent.
+///
+/// Every frame is right-handed (det +1): the start frame is made so and every vertex rotation
+/// keeps it. For N = 2 this fixes row 1 = J·T (T turned by +90°): the Frenet normal and `up`
+/// only choose a sign there, and both yield to the orientation.
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
@@ -42,7 +46,8 @@ enum class CurveMode {
   /// "3D tangent, 3D adjustment": one rotation in the plane of (P, P_edge, P').
   Tangent3DAdjust3D,
   /// 2D-screen variant: T along screen x, the Frenet normal N along +screen y (osculating
-  /// plane on screen), the binormal along the gaze (row 2); the rest hidden.
+  /// plane on screen), the binormal along the gaze (row 2); the rest hidden. For N = 2 row 1
+  /// stays J·T (right-handed), so N lies along ±screen y.
   Screen2D,
 };
 
@@ -89,7 +94,8 @@ struct CurveStart {
   Index segment = 0;
   double t = 0.0;
   /// Optional ambient vector whose component orthogonal to the start tangent gives row 1 of
-  /// the start frame (so span(T, up) is the projection plane). Empty: the discrete Frenet
+  /// the start frame (so span(T, up) is the projection plane; for N = 2 row 1 is J·T, which
+  /// keeps the frame right-handed). Empty: the discrete Frenet
   /// normal ahead of the start (or, on a straight run, the coordinate axis most orthogonal to
   /// T).
   Vec up;
@@ -126,8 +132,10 @@ struct CurveWalkResult {
   long long crossings = 0;             ///< vertices crossed
   long long branch_choices = 0;        ///< non-manifold vertices passed by tangent continuity
   /// Σ of the signed rotation angles θ at the vertices, each measured in the projection
-  /// plane before the vertex (positive when the tangent turns towards +row1). For a planar
-  /// curve this is the total turning: 2π × turning number around a closed curve.
+  /// plane before the vertex (positive when the tangent turns towards +row1). For N = 2,
+  /// where row 1 = J·T, that is the change of the polar angle of the forward tangent T in the
+  /// x–y plane, whatever the start: +2π × the turning number around a closed curve walked
+  /// forwards, −2π × it walked backwards (T turns back).
   double turning_angle = 0;
   PointArray path;                   ///< R^N points: start, each vertex crossed, end
   std::vector<Index> path_segments;  ///< segment of each path piece (size path.size()-1)

@@ -17,8 +17,10 @@ inline constexpr std::array kControls = {
             "3-manifolds: 3rd controller axis, back / forward along the gaze z"},
     Control{"left drag (walking view)", "walk: the drag is the controller displacement dx"},
     Control{"left drag (global inset)", "turn the overall view (rolling ball, Graphics Gems III)"},
-    Control{"shift + drag", "4D rolling ball: horizontal = x-w plane, vertical = y-w plane"},
-    Control{"shift + ctrl + drag", "4D rolling ball in the z-w plane"},
+    Control{
+        "shift + drag",
+        "N-D rolling ball: turns the plane of the drag and the hidden axis (w, or the panel's)"},
+    Control{"shift + ctrl + drag", "N-D rolling ball in the z-hidden plane"},
     Control{"0", "snap the 4D orientation back to the walker's maximal projection"},
     Control{"click (no drag)", "pick the start point on the surface (face + barycentric)"},
     Control{"wheel / [ ]", "zoom the walking view"},

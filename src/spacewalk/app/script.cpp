@@ -1,5 +1,6 @@
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/rolling_ball.hpp>
 
 #include <fmt/format.h>
 
@@ -133,7 +134,11 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     if (c.name == "projection") check_enum(c, file, {"perspective", "orthographic"});
     if (c.name == "strategy") check_enum(c, file, {"1", "2", "3"});
     if (c.name == "rotate4") {
-      check_enum(c, file, {"xw", "yw", "zw"});
+      try {
+        walk::parse_axis_pair(c.args[0]);
+      } catch (const ArgumentError& e) {
+        throw ParseError(file, no, std::string("rotate4: ") + e.what());
+      }
       arg_number(c, 1, file);
     }
     if (c.name == "frames" && (arg_number(c, 0, file) < 0 || arg_number(c, 0, file) > 1e6))

@@ -9,6 +9,7 @@
 #include <spacewalk/render/scene_io.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
+#include <spacewalk/walk/rolling_ball.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
 #include <spacewalk/walk/volume.hpp>
@@ -528,8 +529,26 @@ void Session::rotate4(int axis, double radians) {
   orthonormalize_rows(view4_);
 }
 
+void Session::rotate_axes(int a, int b, double radians) {
+  const int n = mesh_->ambient_dimension();
+  if (n < 4 || a < 0 || b < 0 || a >= n || b >= n || a == b || std::max(a, b) < 3) return;
+  if (!view4_.size()) view4_ = Mat::Identity(n, n);
+  view4_ = walk::axis_plane_rotation(n, a, b, radians) * view4_;
+  orthonormalize_rows(view4_);
+}
+
+void Session::roll4(const Vec& drag, double ball_px) {
+  const int n = mesh_->ambient_dimension();
+  const int h = std::clamp(hidden_axis_, 3, n - 1);
+  if (n < 4 || drag.size() < 1 || drag.size() > 3 || ball_px <= 0 || !drag.allFinite()) return;
+  if (!view4_.size()) view4_ = Mat::Identity(n, n);
+  view4_ = walk::rolling_ball_nd(n, drag, ball_px, h) * view4_;
+  orthonormalize_rows(view4_);
+}
+
 void Session::turn_global(double dx, double dy, double ball_px) {
-  global_turn_ = render::rolling_ball(dx, dy, ball_px) * global_turn_;
+  // Hanson's rolling ball; the inset's z is the gaze, into the screen.
+  global_turn_ = walk::rolling_ball(dx, dy, ball_px, false) * global_turn_;
   Eigen::JacobiSVD<Mat3> svd(global_turn_, Eigen::ComputeFullU | Eigen::ComputeFullV);
   global_turn_ = svd.matrixU() * svd.matrixV().transpose();  // keep it a rotation
 }
@@ -816,7 +835,11 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       (n == "eye4" ? settings.eye4 : settings.distance) = v;
       frame();
     } else if (n == "rotate4") {
-      rotate4(c.args[0] == "xw" ? 0 : c.args[0] == "yw" ? 1 : 2, num(1) * M_PI / 180.0);
+      const auto [a, b] = walk::parse_axis_pair(c.args[0]);
+      if (std::max(a, b) >= mesh_->ambient_dimension() || std::max(a, b) < 3)
+        throw fail("axes must lie below N = " + std::to_string(mesh_->ambient_dimension()) +
+                   " and include a hidden one (w, v, u, ...)");
+      rotate_axes(a, b, num(1) * M_PI / 180.0);
       frame();
     } else if (n == "turn") {
       turn_global(num(0), num(1), 200.0);

@@ -102,6 +102,16 @@ class Session {
   /// 4D rolling ball: rotate the displayed object in the plane of screen axis `axis`
   /// (0 = x, 1 = y, 2 = z) and the hidden axis w, by `radians`.
   void rotate4(int axis, double radians);
+  /// Rotate the displayed object in the view plane of axes a, b (turning a towards b) by
+  /// `radians` (`rotate4 AB DEG`; walk::parse_axis_pair names the axes). No-op unless
+  /// 0 ≤ a, b < N, a ≠ b, and one of them is hidden (≥ 3).
+  void rotate_axes(int a, int b, double radians);
+  /// N-D rolling ball (§5; walk::rolling_ball_nd): a drag on the screen axes (x, y[, z]) of
+  /// radius ball_px rolls the hidden axis hidden_axis() towards the drag direction.
+  void roll4(const Vec& drag, double ball_px);
+  /// The hidden axis of the N-D rolling ball: 3 (w) by default, any of 3..N−1.
+  int hidden_axis() const { return hidden_axis_; }
+  void set_hidden_axis(int k) { hidden_axis_ = k; }
   /// Snap the 4D orientation back to the walker's maximal projection.
   void reset4() { view4_ = Mat(); }
   /// Rolling ball of the global inset (3D), a drag of (dx, dy) pixels (dy up) on a ball of
@@ -161,6 +171,7 @@ class Session {
   unsigned long trail_version_ = 0, family_version_ = 0, mesh_version_ = 0;
   Mat view4_;  ///< 4D rolling ball (view coordinates, applied left); empty = identity
   Mat3 global_turn_ = Mat3::Identity();
+  int hidden_axis_ = 3;     ///< axis the N-D rolling ball rolls into view
   ViewFrame static_frame_;  ///< for meshes without a walker
   // animation of the last transition
   ViewFrame anim_from_;

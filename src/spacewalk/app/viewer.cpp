@@ -6,6 +6,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/walk/rolling_ball.hpp>
 
 // epoxy must come before any GL header (GLFW pulls in GL/gl.h).
 #include <epoxy/gl.h>
@@ -28,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Pixels of mouse drag that make one radian of the 4D rolling ball.
+/// Radius in pixels of the N-D rolling ball (a small drag of r pixels turns by r / radius).
 constexpr double kBall4Pixels = 250.0;
 /// A press and release closer than this (pixels) is a click (pick), not a drag.
 constexpr double kClickSlop = 3.0;
@@ -368,6 +369,12 @@ struct Viewer {
     if (ImGui::Button("reset (R)")) s.reset();
     ImGui::SameLine();
     if (ImGui::Button("reset 4D (0)")) s.reset4();
+    if (const int n = s.mesh().ambient_dimension(); n >= 5) {  // any hidden axis beyond w
+      int h = s.hidden_axis();
+      const std::string name = walk::axis_name(h);
+      ImGui::SameLine();
+      if (ImGui::SliderInt("ball axis", &h, 3, n - 1, name.c_str())) s.set_hidden_axis(h);
+    }
     if (ImGui::Button("screenshot")) screenshot("", true);
     ImGui::SameLine();
     if (ImGui::Button("no UI")) screenshot("", false);
@@ -614,13 +621,8 @@ struct Viewer {
                        glfwGetKey(win->handle(), GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
     const bool ctrl = glfwGetKey(win->handle(), GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
                       glfwGetKey(win->handle(), GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
-    if (shift) {  // 4D rolling ball
-      if (ctrl) {
-        session->rotate4(2, (dx - dy) / kBall4Pixels);
-      } else {
-        session->rotate4(0, dx / kBall4Pixels);
-        session->rotate4(1, -dy / kBall4Pixels);
-      }
+    if (shift) {  // N-D rolling ball (§5): the drag direction and the hidden axis
+      session->roll4(ctrl ? Vec(Vec3(0, 0, dx - dy)) : Vec(Vec2(dx, -dy)), kBall4Pixels);
     } else if (drag_in_inset) {
       session->turn_global(dx, -dy, 150.0);
     } else {

@@ -1,0 +1,103 @@
+// Hanson's rolling ball, 3D and N-D (see rolling_ball.hpp).
+#include <spacewalk/walk/rolling_ball.hpp>
+
+#include <spacewalk/core/error.hpp>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string_view>
+
+namespace sw::walk {
+
+namespace {
+
+constexpr std::string_view kAxisNames = "xyzwvutsrqponmlk";
+
+/// M = I + (c − 1)(u uᵀ + h hᵀ) + s (u hᵀ − h uᵀ) for orthonormal u, h (Graphics Gems form).
+Mat plane_roll(const Vec& u, const Vec& h, double c, double s) {
+  const int n = static_cast<int>(u.size());
+  Mat m = Mat::Identity(n, n);
+  m += (c - 1.0) * (u * u.transpose() + h * h.transpose());
+  m += s * (u * h.transpose() - h * u.transpose());
+  return m;
+}
+
+int parse_axis(std::string_view s, const std::string& whole) {
+  if (s.size() == 1) {
+    const auto k = kAxisNames.find(s[0]);
+    if (k != std::string_view::npos) return static_cast<int>(k);
+  } else if (s.size() >= 2 && s[0] == 'e') {
+    int k = 0;
+    for (char ch : s.substr(1)) {
+      if (ch < '0' || ch > '9' || k > 1000) k = -1;
+      if (k < 0) break;
+      k = 10 * k + (ch - '0');
+    }
+    if (k >= 0) return k;
+  }
+  throw ArgumentError("axis pair '" + whole +
+                      "': expected two of x y z w v u t s r q p o n m l k (or e<i>,e<j>)");
+}
+
+}  // namespace
+
+Mat3 rolling_ball(double dx, double dy, double radius, bool z_towards_viewer) {
+  Vec d(2);
+  d << dx, dy;
+  Mat3 m = rolling_ball_nd(3, d, radius, 2);
+  if (!z_towards_viewer) {  // S M S with S = diag(1, 1, −1)
+    m.row(2) *= -1.0;
+    m.col(2) *= -1.0;
+  }
+  return m;
+}
+
+Mat rolling_ball_nd(int n, const Vec& drag, double radius, int hidden) {
+  if (n < 2) throw ArgumentError("rolling ball: dimension must be >= 2");
+  const int k = static_cast<int>(drag.size());
+  if (k < 1 || hidden < k || hidden >= n)
+    throw ArgumentError("rolling ball: hidden axis " + std::to_string(hidden) +
+                        " must lie outside the drag axes 0.." + std::to_string(k - 1) +
+                        " and below the dimension " + std::to_string(n));
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw ArgumentError("rolling ball: radius must be positive and finite");
+  if (!drag.allFinite()) throw ArgumentError("rolling ball: drag must be finite");
+  const double r = drag.norm();
+  if (r == 0) return Mat::Identity(n, n);
+  const double big_d = std::hypot(radius, r);
+  Vec u = Vec::Zero(n);
+  u.head(k) = drag / r;
+  const Vec h = Vec::Unit(n, hidden);
+  return plane_roll(u, h, radius / big_d, r / big_d);
+}
+
+Mat axis_plane_rotation(int n, int a, int b, double radians) {
+  if (a < 0 || b < 0 || a >= n || b >= n || a == b)
+    throw ArgumentError("rotation plane " + axis_name(a) + axis_name(b) +
+                        ": needs two different axes below " + std::to_string(n));
+  // Rows r_a ← c r_a + s r_b: the plane roll that turns e_b towards e_a on columns.
+  return plane_roll(Vec::Unit(n, a), Vec::Unit(n, b), std::cos(radians), std::sin(radians));
+}
+
+std::string axis_name(int k) {
+  if (k >= 0 && k < static_cast<int>(kAxisNames.size())) return std::string(1, kAxisNames[k]);
+  return fmt::format("e{}", k);
+}
+
+std::pair<int, int> parse_axis_pair(const std::string& s) {
+  std::pair<int, int> p;
+  if (const auto comma = s.find(','); comma != std::string::npos) {
+    p = {parse_axis(std::string_view(s).substr(0, comma), s),
+         parse_axis(std::string_view(s).substr(comma + 1), s)};
+  } else if (s.size() == 2) {
+    p = {parse_axis(std::string_view(s).substr(0, 1), s),
+         parse_axis(std::string_view(s).substr(1, 1), s)};
+  } else {
+    parse_axis("", s);  // throws the message
+  }
+  if (p.first == p.second) throw ArgumentError("axis pair '" + s + "': the two axes must differ");
+  return p;
+}
+
+}  // namespace sw::walk

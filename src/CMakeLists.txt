@@ -16,6 +16,11 @@ sw_module_sources(WALK_SRC walk)
 add_library(spacewalk ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/open.cpp ${CORE_SRC} ${MESH_SRC} ${IO_SRC} ${SHAPES_SRC} ${WALK_SRC})
 target_include_directories(spacewalk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(spacewalk PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+# Scalar fields (io/field.cpp): PNG through stb_image (libstb), NRRD gzip through zlib.
+find_package(ZLIB REQUIRED)
+target_link_libraries(spacewalk PRIVATE stb ZLIB::ZLIB)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/io/field.cpp PROPERTIES
+                            INCLUDE_DIRECTORIES /usr/include/stb)
 
 if(SPACEWALK_BUILD_GUI)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)

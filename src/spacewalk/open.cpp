@@ -1,14 +1,57 @@
 #include <spacewalk/open.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/field.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 namespace sw {
 
+namespace {
+
+/// `field:PATH[,scale=S][,step=K]`: options are peeled off the end, so PATH may hold commas.
+MeshData open_field(const std::string& spec) {
+  std::string path = spec.substr(6);
+  io::FieldMeshOptions o;
+  for (;;) {
+    const size_t comma = path.rfind(',');
+    if (comma == std::string::npos) break;
+    const std::string opt = path.substr(comma + 1);
+    const size_t eq = opt.find('=');
+    const std::string key = opt.substr(0, eq),
+                      val = eq == std::string::npos ? "" : opt.substr(eq + 1);
+    if (key != "scale" && key != "step") break;
+    char* end = nullptr;
+    errno = 0;
+    if (key == "scale") {
+      o.scale = std::strtod(val.c_str(), &end);
+      if (val.empty() || *end || errno || !std::isfinite(o.scale))
+        throw ArgumentError(spec + ": scale= expects a finite number, got '" + val + "'");
+    } else {
+      const long k = std::strtol(val.c_str(), &end, 10);
+      if (val.empty() || *end || errno || k < 1 || k > 1000000)
+        throw ArgumentError(spec + ": step= expects an integer 1..1000000, got '" + val + "'");
+      o.step = static_cast<int>(k);
+    }
+    path.resize(comma);
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ArgumentError(spec + ": no such field file '" + path + "'");
+  MeshData d = io::field_mesh(io::read_field(path), o);
+  d.name = spec;
+  return d;
+}
+
+}  // namespace
+
 MeshData open_mesh_data(const std::string& spec, const io::ReadOptions& read) {
   std::error_code ec;
+  if (spec.rfind("field:", 0) == 0 && !std::filesystem::exists(spec, ec)) return open_field(spec);
   if (std::filesystem::is_regular_file(spec, ec)) return io::read_mesh(spec, read);
   if (std::filesystem::exists(spec, ec)) throw ArgumentError(spec + ": not a regular file");
   if (shapes::is_shape_spec(spec)) return shapes::make_shape(spec);

@@ -27,7 +27,7 @@ target_compile_options(spacewalk PRIVATE -fsanitize=fuzzer-no-link ${SW_FUZZ_SAN
 
 # name -> seed selection. Each target gets the files whose name matches SEED_NAME_<t> or
 # whose first 4 KB match SEED_HEAD_<t> (content, for extension-less Geomview files).
-set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc build trace)
+set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc build trace pgm nrrd vtk)
 set(SEED_NAME_off "\\.off$")
 set(SEED_HEAD_off "(^|\n)[ \t]*(ST)?C?N?4?n?OFF")
 set(SEED_NAME_gv_mesh "^$")
@@ -50,6 +50,12 @@ set(SEED_NAME_build "^$")
 set(SEED_HEAD_build "^$")
 set(SEED_NAME_trace "^$")
 set(SEED_HEAD_trace "^$")
+set(SEED_NAME_pgm "\\.(pgm|png)$")
+set(SEED_HEAD_pgm "^P[25]")
+set(SEED_NAME_nrrd "\\.nrrd$")
+set(SEED_HEAD_nrrd "^NRRD000")
+set(SEED_NAME_vtk "\\.vtk$")
+set(SEED_HEAD_vtk "^# vtk DataFile")
 
 # Candidate seed files: the project's test inputs, the hostile corpus, our own small seeds,
 # and the real-world files of ../shared/data (when present).

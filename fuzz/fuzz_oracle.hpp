@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/field.hpp>
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/mesh/topology.hpp>
@@ -157,6 +158,43 @@ inline void check_reader_input(std::string_view bytes, const std::string& name,
   check_mesh_data(m, name);
   SimplicialComplex c;
   if (check_build(m, name, &c)) check_swc_round_trip(c, name);
+}
+
+/// Largest field (samples) the oracle turns into a mesh and builds.
+inline constexpr long long kMaxFieldSamplesToMesh = 1 << 12;
+
+/// Oracle for one scalar-field input (PGM, PNG, NRRD, VTK): refusal only by ParseError; an
+/// accepted field has 2 or 3 axes, positive spacings and as many finite values as samples;
+/// small ones must mesh (field_mesh) into a complex that passes check_build.
+inline void check_field_input(std::string_view bytes, const std::string& name) {
+  io::ScalarField f;
+  try {
+    f = io::read_field_from_memory(bytes, name);
+  } catch (const ParseError& e) {
+    if (e.message().empty()) fail(name + ": ParseError without a message");
+    if (e.line() < 0) fail(name + ": ParseError with a negative line");
+    return;
+  } catch (const Error& e) {
+    fail(name + ": field reader threw a non-ParseError sw::Error: " + e.what());
+  }
+  if (f.dimension != 2 && f.dimension != 3) fail(name + ": field dimension not 2 or 3");
+  const long long n = f.size[0] * f.size[1] * f.size[2];
+  if (n != static_cast<long long>(f.values.size())) fail(name + ": field size/value mismatch");
+  for (int a = 0; a < 3; ++a)
+    if (f.size[a] < 1 || (a < f.dimension && f.size[a] < 2) || !(f.spacing[a] > 0))
+      fail(name + ": bad field axis");
+  for (double v : f.values)
+    if (!std::isfinite(v)) fail(name + ": non-finite field value");
+  if (n > kMaxFieldSamplesToMesh) return;
+  MeshData m;
+  try {
+    m = io::field_mesh(f);
+  } catch (const Error& e) {
+    fail(name + ": field_mesh refused an accepted field: " + e.what());
+  }
+  check_mesh_data(m, name);
+  SimplicialComplex c;
+  if (!check_build(m, name, &c)) fail(name + ": the graph of a field did not build");
 }
 
 }  // namespace sw::fuzz

@@ -321,3 +321,24 @@ TEST(Fields, OpenMeshFieldSpec) {
   EXPECT_THROW(open_mesh("field:/nonexistent.pgm"), ArgumentError);
   EXPECT_THROW(open_mesh("field:" + write("one.pgm", "P2 2 1 1\n0 1\n")), ParseError);
 }
+
+TEST(Fields, ExampleFilesOpenAsManifolds) {
+  const std::string d = std::string(SPACEWALK_TEST_DIR) + "/data/fields/";
+  const auto hills = open_mesh("field:" + d + "hills.pgm,scale=0.3");
+  EXPECT_EQ(hills.ambient_dimension(), 3);
+  EXPECT_EQ(compute_topology(hills).euler_characteristic, 1);
+  const auto blobs = open_mesh("field:" + d + "two-blobs.nrrd,scale=0.5,step=2");
+  EXPECT_EQ(blobs.ambient_dimension(), 4);
+  EXPECT_EQ(blobs.num_vertices(), 13 * 13 * 13);  // 0, 2, …, 22 and the last sample 23
+  const auto t = compute_topology(blobs);
+  EXPECT_EQ(t.euler_characteristic, 1);
+  EXPECT_TRUE(t.manifold);
+  EXPECT_EQ(boundary_euler(blobs.to_data()), 2);
+  walk::VolumeWalker w(blobs);
+  walk::VolumeStart st;
+  st.tet = blobs.num_simplices() / 2;
+  st.direction = Vec4(1, 0.2, 0.1, 0);
+  const auto r = w.walk(st, 0.3);
+  EXPECT_GT(r.crossings, 5);
+  EXPECT_NEAR(r.length, 0.3, 1e-12);
+}

@@ -50,14 +50,19 @@ std::string reader_name(const std::string& target) {
   return "";
 }
 
-const std::vector<std::string> kTargets = {"off", "gv_mesh", "skel", "vect",  "list", "obj",
-                                           "ply", "medit",   "swc",  "build", "trace"};
+const std::vector<std::string> kTargets = {"off",   "gv_mesh", "skel",  "vect", "list",
+                                           "obj",   "ply",     "medit", "swc",  "build",
+                                           "trace", "pgm",     "nrrd",  "vtk"};
 
 /// One input through the target's oracle; an OracleFailure becomes a test failure.
 void replay(const std::string& target, const fs::path& file) {
   SCOPED_TRACE(target + ": " + file.string());
   const std::string bytes = slurp(file);
   try {
+    if (target == "pgm" || target == "nrrd" || target == "vtk") {
+      sw::fuzz::check_field_input(bytes, "fuzz." + target);
+      return;
+    }
     if (target == "trace") {
       sw::fuzz::check_trace_input(bytes);
       return;

@@ -1,0 +1,9 @@
+// libFuzzer target: scalar fields, PGM P2 / P5 and PNG (the field readers' image formats).
+// Input: the bytes of one file, read as "fuzz.pgm" (check_field_input in fuzz_oracle.hpp).
+#include "fuzz_oracle.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  sw::fuzz::check_field_input(bytes, "fuzz.pgm");
+  return 0;
+}

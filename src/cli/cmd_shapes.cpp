@@ -64,6 +64,17 @@ void print_text() {
     for (const auto& p : s.params)
       fmt::print("    {:<8} = {:<10} {}\n", p.name, p.default_value, p.doc);
   }
+  fmt::print("\nfield:PATH[,scale=S][,step=K]  (scalar field as a manifold; docs/formats.md)\n");
+  print_wrapped(
+      "the graph of a scalar field read from PATH: a 2D image (PGM P2/P5, PNG) becomes the "
+      "height surface (x, y, S f) in R^3 (chi=1, a disk), a 3D volume (NRRD raw/ascii/gzip, VTK "
+      "STRUCTURED_POINTS) the tetrahedral 3-manifold (x, y, z, S f) in R^4 (chi=1, a 3-ball; "
+      "6 Kuhn tetrahedra per cube), Hanson and Heng's 4D terrain; the grid's longest side is 1, "
+      "images have f in [0, 1]",
+      "    ", 96);
+  fmt::print("    {:<8} = {:<10} {}\n", "scale", "1", "S, height factor");
+  fmt::print("    {:<8} = {:<10} {}\n", "step", "1",
+             "K, use every K-th sample per axis (and the last)");
 }
 
 SW_COMMAND("shapes", "List the built-in shapes with their parameters and defaults", 30,

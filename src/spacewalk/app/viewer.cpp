@@ -372,8 +372,7 @@ struct Viewer {
     if (const int n = s.mesh().ambient_dimension(); n >= 5) {  // any hidden axis beyond w
       int h = s.hidden_axis();
       const std::string name = walk::axis_name(h);
-      ImGui::SameLine();
-      if (ImGui::SliderInt("ball axis", &h, 3, n - 1, name.c_str())) s.set_hidden_axis(h);
+      if (ImGui::SliderInt("N-D ball axis", &h, 3, n - 1, name.c_str())) s.set_hidden_axis(h);
     }
     if (ImGui::Button("screenshot")) screenshot("", true);
     ImGui::SameLine();

@@ -27,7 +27,7 @@ struct FamilyArgs {
 std::function<int()> family_setup(CLI::App& sub) {
   auto args = std::make_shared<sw::cli::TraceArgs>();
   auto fam = std::make_shared<FamilyArgs>();
-  sw::cli::add_trace_flags(sub, args);
+  sw::cli::add_trace_flags(sub, args, false);
   sub.add_option("--fan", fam->fan, "COUNT geodesics fanning out from the start");
   sub.add_option("--spread", fam->spread, "fan: total angle in degrees (360 = evenly all round)");
   sub.add_option("--parallel", fam->parallel, "COUNT parallel geodesics, side by side");
@@ -37,8 +37,10 @@ std::function<int()> family_setup(CLI::App& sub) {
   sub.add_flag(
       "--stats", fam->stats,
       "print crossings, ns/crossing, seconds, threads and the workers' summed CPU time to stderr");
-  return [args, fam]() -> int {
+  return [args, fam, &sub]() -> int {
     using namespace sw;
+    cli::record_given_flags(sub, *args);
+    cli::resolve_output_format(*args);
     if (fam->fan.has_value() == fam->parallel.has_value())
       throw ArgumentError("family: give exactly one of --fan COUNT or --parallel COUNT");
     walk::FamilyOptions fo;
@@ -61,12 +63,13 @@ std::function<int()> family_setup(CLI::App& sub) {
     fo.threads = fam->threads;
     if (!args->output.empty() && args->output != "-" && !args->force &&
         std::filesystem::exists(args->output))
-      throw IoError(args->output + ": file exists (use --force to overwrite)");
+      throw FileExistsError(args->output);
     const SimplicialComplex mesh = cli::open_trace_mesh(*args);
     if (mesh.simplex_dimension() != 2)
       throw ArgumentError(fmt::format(
           "family: {} is not a surface (simplex dimension {}); families walk triangle meshes",
           args->mesh, mesh.simplex_dimension()));
+    cli::check_trace_flags(*args, 2);
     const walk::WalkMesh wm(mesh);
     walk::SurfacePoint at;
     Vec2 dir;
@@ -75,6 +78,13 @@ std::function<int()> family_setup(CLI::App& sub) {
     std::unique_ptr<walk::TangentField> tf;
     if (fo.trace.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
     const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get());
+    long long points = 0;
+    for (const auto& p : fr.paths) {
+      if (p.crossings >= args->max_crossings)
+        throw cli::max_crossings_error(*args, p.crossings, p.length);
+      points += (long long)p.path.size();
+    }
+    cli::warn_large_output(*args, points, wm.dimension());
     if (args->format == "json") {
       nlohmann::json j;
       j["paths"] = nlohmann::json::array();

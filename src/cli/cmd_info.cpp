@@ -1,4 +1,5 @@
-// `spacewalk info MESH [--json]`: topology and metric summary of a file or built-in shape.
+// `spacewalk info MESH [--json] [--weld [TOL]]`: topology and metric summary of a file or built-in
+// shape.
 #include "command.hpp"
 
 #include <spacewalk/mesh/topology.hpp>
@@ -18,15 +19,49 @@ struct InfoArgs {
   std::string mesh;
   bool json = false;
   bool homogeneous = false;
-  bool weld_flag = false;
-  double weld = -1;  // > 0: explicit weld distance
+  sw::cli::WeldOption weld;
 };
+
+std::string plural(long long n, const std::string& one, const std::string& many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
+/// The name of the topological type, when the invariants determine it: a connected
+/// manifold surface is fixed by orientability, χ and the number b of boundary circles
+/// (classification of compact surfaces; capping the circles gives χ + b); a connected
+/// manifold curve is a circle or an arc. Null otherwise.
+nlohmann::json surface_type(const sw::TopologyInfo& t) {
+  if (t.simplices == 0 || t.components != 1 || !t.manifold) return nullptr;
+  const long long b = t.boundary_components;
+  if (t.simplex_dimension == 1) return b == 0 ? "circle" : "arc";
+  if (t.simplex_dimension != 2) return nullptr;
+  const long long capped = t.euler_characteristic + b;  // χ of the closed surface
+  std::string name;
+  if (t.orientable) {
+    if ((2 - capped) % 2 != 0 || capped > 2) return nullptr;
+    const long long g = (2 - capped) / 2;
+    if (g == 0 && b == 0) return "sphere";
+    if (g == 1 && b == 0) return "torus";
+    if (g == 0 && b == 1) return "disk";
+    if (g == 0 && b == 2) return "annulus";
+    name = fmt::format("genus-{} orientable surface", g);
+  } else {
+    const long long k = 2 - capped;  // crosscaps
+    if (k < 1) return nullptr;
+    if (k == 1 && b == 0) return "RP^2 (projective plane)";
+    if (k == 2 && b == 0) return "Klein bottle";
+    if (k == 1 && b == 1) return "Möbius strip";
+    name = fmt::format("non-orientable surface with {}", plural(k, "crosscap", "crosscaps"));
+  }
+  if (b > 0) name += fmt::format(", {}", plural(b, "boundary circle", "boundary circles"));
+  return name;
+}
 
 std::vector<double> to_std(const sw::Vec& v) {
   return {v.data(), v.data() + v.size()};
 }
 
-nlohmann::json to_json(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
+nlohmann::json to_json(const sw::SimplicialComplex& c, const sw::TopologyInfo& t, long long near) {
   nlohmann::json j;
   j["name"] = c.name();
   j["dimension"] = t.dimension;
@@ -56,6 +91,8 @@ nlohmann::json to_json(const sw::SimplicialComplex& c, const sw::TopologyInfo& t
   j["mean_edge_length"] = t.mean_edge_length;
   j["welded_vertices"] = c.num_welded_vertices();
   j["collapsed_simplices"] = c.num_collapsed_simplices();
+  j["surface_type"] = surface_type(t);
+  j["near_coincident_vertices"] = near;
   return j;
 }
 
@@ -65,30 +102,44 @@ std::string vec_str(const sw::Vec& v) {
   return s + ")";
 }
 
-void print_text(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
+void print_text(const sw::SimplicialComplex& c, const sw::TopologyInfo& t, long long near) {
   static const char* kind[] = {"", "curve", "surface", "3-manifold"};
+  static const char* facet[][2] = {
+      {"", ""}, {"end point", "end points"}, {"edge", "edges"}, {"triangle", "triangles"}};
+  const int k = t.simplex_dimension;
   fmt::print("{}\n", c.name());
-  fmt::print("  {} ({}-simplices) in R^{}\n", kind[t.simplex_dimension], t.simplex_dimension,
-             t.dimension);
+  fmt::print("  {} ({}-simplices) in R^{}\n", kind[k], k, t.dimension);
+  const auto type = surface_type(t);
+  if (!type.is_null()) fmt::print("  type                  {}\n", type.get<std::string>());
   fmt::print(
       "  vertices     {}{}\n", t.vertices,
       t.isolated_vertices ? fmt::format(" (+{} isolated, ignored)", t.isolated_vertices) : "");
   fmt::print("  edges        {}\n", t.edges);
-  if (t.simplex_dimension >= 2) fmt::print("  triangles    {}\n", t.faces);
-  if (t.simplex_dimension == 3) fmt::print("  tetrahedra   {}\n", t.tetrahedra);
+  if (k >= 2) fmt::print("  triangles    {}\n", t.faces);
+  if (k == 3) fmt::print("  tetrahedra   {}\n", t.tetrahedra);
   fmt::print("  Euler characteristic  {}\n", t.euler_characteristic);
   fmt::print("  components            {}\n", t.components);
-  fmt::print("  boundary              {} facets in {} components\n", t.boundary_facets,
-             t.boundary_components);
-  fmt::print("  orientable            {}\n", t.orientable ? "yes" : "no");
-  fmt::print("  manifold              {}\n",
-             t.manifold ? std::string("yes")
-                        : fmt::format("no ({} non-manifold facets, {} pinched vertices)",
-                                      t.nonmanifold_facets, t.nonmanifold_vertices));
+  if (t.boundary_facets == 0)
+    fmt::print("  boundary              none\n");
+  else
+    fmt::print("  boundary              {} in {}\n",
+               plural(t.boundary_facets, facet[k][0], facet[k][1]),
+               plural(t.boundary_components, "component", "components"));
+  // Orientability is a property of manifolds; across a facet of 3+ simplices it is undefined.
+  fmt::print("  orientable            {}\n", !t.manifold    ? "n/a (not a manifold)"
+                                             : t.orientable ? "yes"
+                                                            : "no");
+  fmt::print(
+      "  manifold              {}\n",
+      t.manifold
+          ? std::string("yes")
+          : fmt::format("no ({}, {})",
+                        plural(t.nonmanifold_facets, "non-manifold facet", "non-manifold facets"),
+                        plural(t.nonmanifold_vertices, "pinched vertex", "pinched vertices")));
   if (t.genus)
     fmt::print("  {}  {}\n", t.orientable ? "genus               " : "demigenus (crosscaps)",
                *t.genus);
-  if (t.simplex_dimension == 2)
+  if (k == 2)
     fmt::print(
         "  total angle deficit   {:.12g}  (Gauss–Bonnet 2πχ = {:.12g}, difference {:.2e}{})\n",
         t.total_angle_deficit, t.gauss_bonnet_expected,
@@ -97,8 +148,12 @@ void print_text(const sw::SimplicialComplex& c, const sw::TopologyInfo& t) {
   fmt::print("  bounding box          {} .. {}\n", vec_str(t.bbox_min), vec_str(t.bbox_max));
   fmt::print("  mean edge length      {:.6g}\n", t.mean_edge_length);
   if (c.num_welded_vertices() || c.num_collapsed_simplices())
-    fmt::print("  welding               {} vertices merged, {} simplices collapsed and removed\n",
-               c.num_welded_vertices(), c.num_collapsed_simplices());
+    fmt::print("  welding               {} merged, {} collapsed and removed\n",
+               plural(c.num_welded_vertices(), "vertex", "vertices"),
+               plural(c.num_collapsed_simplices(), "simplex", "simplices"));
+  if (near > 0)
+    fmt::print("  note: {} within the default weld distance of another; --weld merges them\n",
+               plural(near, "vertex lies", "vertices lie"));
 }
 
 }  // namespace
@@ -112,24 +167,27 @@ SW_COMMAND("info",
              sub.add_flag("--json", a->json, "print JSON (keys documented in the README)");
              sub.add_flag("--homogeneous", a->homogeneous,
                           "4OFF: read the 4th coordinate as a homogeneous divisor");
-             sub.add_flag("--weld", a->weld_flag,
-                          "merge coincident vertices (within 1e-9 × bbox diagonal)");
-             sub.add_option("--weld-tolerance", a->weld,
-                            "merge vertices closer than this distance (implies --weld)")
-                 ->check(CLI::PositiveNumber);
-             return [a, &sub]() -> int {
-               sw::OpenOptions opt;
-               opt.read.homogeneous_4off = a->homogeneous;
-               if (a->weld_flag || a->weld > 0) {
-                 opt.build.weld = true;
-                 opt.build.weld_tolerance = a->weld > 0 ? a->weld : 0;
+             sw::cli::add_weld_option(sub, a->weld);
+             return [a]() -> int {
+               sw::io::ReadOptions ro;
+               ro.homogeneous_4off = a->homogeneous;
+               sw::MeshData data = sw::open_mesh_data(a->mesh, ro);
+               if (data.name.empty()) data.name = a->mesh;
+               // Without --weld: how many vertices the default weld would merge, so a file
+               // with seams printed to a few digits is not silently read as having holes.
+               long long near = 0;
+               if (!a->weld.on) {
+                 sw::BuildOptions probe;
+                 probe.weld = true;
+                 near = sw::SimplicialComplex::build(data, probe).num_welded_vertices();
                }
-               auto c = sw::open_mesh(a->mesh, opt);
-               auto t = sw::compute_topology(c);
+               const auto c =
+                   sw::SimplicialComplex::build(std::move(data), sw::cli::build_options(a->weld));
+               const auto t = sw::compute_topology(c);
                if (a->json)
-                 std::cout << to_json(c, t).dump(2) << "\n";
+                 std::cout << to_json(c, t, near).dump(2) << "\n";
                else
-                 print_text(c, t);
+                 print_text(c, t, near);
                return 0;
              };
            });

@@ -10,44 +10,55 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
 namespace sw::cli {
 
-void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a) {
+void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool curves) {
   sub.add_option("MESH", a->mesh, "mesh file or built-in shape spec (e.g. torus:R=1,r=0.4)")
       ->required();
-  sub.add_option(
-      "--start", a->start,
-      "start: F:b0,b1,b2 (surface: triangle F, barycentrics, renormalised), SEG:t (curve), "
-      "T:b0,b1,b2,b3 (3-manifold)");
+  sub.add_option("--start", a->start,
+                 curves ? "start: F:b0,b1,b2 (surface: triangle F, barycentrics, renormalised), "
+                          "SEG:t (curve), T:b0,b1,b2,b3 (3-manifold)"
+                        : "start: F:b0,b1,b2 (triangle F, barycentrics, renormalised)");
   sub.add_option("--start-point", a->start_point, "start at the mesh point nearest to x1,...,xN")
       ->delimiter(',');
   sub.add_option("--direction", a->direction,
-                 "ambient direction v1,...,vN, projected onto the start simplex")
+                 fmt::format("ambient direction v1,...,vN, projected onto the start simplex "
+                             "(refused more than {:g}° out of a triangle's plane)",
+                             kMaxDirectionTiltDeg))
       ->delimiter(',');
   sub.add_option(
       "--angle", a->angle_deg,
       "direction in degrees, in the start triangle from its first towards its second vertex, "
       "turning towards the third");
   sub.add_option("--length", a->length, "arc length to walk")->required();
+  sub.add_option("--max-crossings", a->max_crossings,
+                 "refuse a walk that crosses more edges than this (per path)")
+      ->check(CLI::Range(1LL, 2'000'000'000LL))
+      ->capture_default_str();
   sub.add_option("--mode", a->mode,
                  "facet | smooth (view frame follows the facet or the interpolated tangent plane)")
       ->check(CLI::IsMember({"facet", "smooth"}));
   sub.add_option("--strategy", a->strategy,
                  "N-D frame alternative of the paper's Section 3: 1, 2 or 3")
       ->check(CLI::Range(1, 3));
-  sub.add_option("--boundary", a->boundary, "stop | reflect at boundary edges")
+  sub.add_option("--boundary", a->boundary, "stop | reflect at boundary edges (surfaces)")
       ->check(CLI::IsMember({"stop", "reflect"}));
-  sub.add_flag("--frames", a->frames, "also output the view frame after every crossing");
-  sub.add_option("--format", a->format, "json | csv | obj | vect")
+  sub.add_flag("--frames", a->frames, "also output the view frame after every crossing (JSON)");
+  sub.add_option("--format", a->format,
+                 "json | csv | obj | vect (default: from the extension of -o, else json)")
       ->check(CLI::IsMember({"json", "csv", "obj", "vect"}));
   sub.add_option("-o,--output", a->output, "output file (default: standard output)");
-  sub.add_flag("--force", a->force, "overwrite an existing output file");
+  add_force_flag(sub, a->force);
   sub.add_flag("--homogeneous", a->homogeneous, "read 4OFF coordinates as homogeneous");
-  sub.add_flag("--weld", a->weld, "merge coincident vertices when reading");
+  add_weld_option(sub, a->weld);
+  if (!curves) return;
   sub.add_option("--curve-mode", a->curve_mode, "curves: 2d-tangent | 3d-2d | 3d-3d | screen-2d")
       ->check(CLI::IsMember({"2d-tangent", "3d-2d", "3d-3d", "screen-2d"}));
   sub.add_option("--nd-choice", a->nd_choice, "curves: N-D alternative 1, 2 or 3")
@@ -55,10 +66,94 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a) {
   sub.add_flag("--frenet", a->frenet, "curves: orient by the Frenet frame");
 }
 
+void record_given_flags(const CLI::App& sub, TraceArgs& args) {
+  args.given.clear();
+  for (const CLI::Option* o : sub.get_options())
+    if (o->count() > 0 && !o->get_lnames().empty()) args.given.insert("--" + o->get_lnames()[0]);
+}
+
+void resolve_output_format(TraceArgs& args) {
+  static const char* kKnown[] = {"json", "csv", "obj", "vect"};
+  std::string ext;
+  if (!args.output.empty() && args.output != "-") {
+    ext = std::filesystem::path(args.output).extension().string();
+    if (!ext.empty()) ext = ext.substr(1);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+  }
+  const bool known = std::find(std::begin(kKnown), std::end(kKnown), ext) != std::end(kKnown);
+  if (args.format.empty()) {
+    if (known)
+      args.format = ext;
+    else if (ext.empty())
+      args.format = "json";
+    else
+      throw ArgumentError(fmt::format(
+          "-o {}: cannot tell the format from the extension '.{}' (use .json .csv .obj .vect, "
+          "or --format)",
+          args.output, ext));
+  } else if (known && ext != args.format) {
+    throw ArgumentError(
+        fmt::format("--format {} does not match the extension of -o {}", args.format, args.output));
+  }
+}
+
+void check_trace_flags(const TraceArgs& args, int k) {
+  auto given = [&](const char* flag) { return args.given.count(flag) > 0; };
+  auto refuse = [&](const char* flag, const char* why) {
+    throw ArgumentError(fmt::format("{} does not apply here: {}", flag, why));
+  };
+  static const char* kind[] = {"", "a curve", "a surface", "a 3-manifold"};
+  if (k != 1)
+    for (const char* f : {"--curve-mode", "--nd-choice", "--frenet"})
+      if (given(f))
+        throw ArgumentError(
+            fmt::format("{} does not apply here: {} is {}, and it is a curve-only "
+                        "option",
+                        f, args.mesh, kind[k]));
+  if (k != 2) {
+    if (given("--boundary") && args.boundary == "reflect")
+      throw ArgumentError(fmt::format(
+          "--boundary reflect does not apply here: {} is {}; only surface walks reflect", args.mesh,
+          kind[k]));
+    for (const char* f : {"--mode", "--strategy"})
+      if (given(f))
+        throw ArgumentError(
+            fmt::format("{} does not apply here: {} is {}; it sets the frame of "
+                        "surface walks",
+                        f, args.mesh, kind[k]));
+  }
+  if (args.frames && args.format != "json")
+    refuse("--frames",
+           "the view frames are written only in JSON; csv, obj and vect hold the "
+           "path alone");
+}
+
+ArgumentError max_crossings_error(const TraceArgs& args, long long crossings, double walked) {
+  return ArgumentError(
+      fmt::format("the walk reached --max-crossings {} after length {:.6g} of {:.6g}; at that "
+                  "rate the whole walk crosses about {:.3g} edges (raise --max-crossings, or "
+                  "shorten --length)",
+                  args.max_crossings, walked, args.length,
+                  walked > 0 ? double(crossings) * std::abs(args.length) / std::abs(walked)
+                             : double(crossings)));
+}
+
+void warn_large_output(const TraceArgs& args, long long points, int n) {
+  // Bytes per coordinate as written: JSON ~ 24 (indented, full precision), text ~ 20.
+  const double bytes = double(points) * n * (args.format == "json" ? 24.0 : 20.0) *
+                       (args.frames && args.format == "json" ? 1.0 + n : 1.0);
+  if (bytes > kLargeOutputBytes)
+    std::fprintf(
+        stderr, "spacewalk: warning: writing about %.0f MB (%lld path points) to %s\n", bytes / 1e6,
+        points,
+        args.output.empty() || args.output == "-" ? "standard output" : args.output.c_str());
+}
+
 SimplicialComplex open_trace_mesh(const TraceArgs& args) {
   OpenOptions oo;
   oo.read.homogeneous_4off = args.homogeneous;
-  oo.build.weld = args.weld;
+  oo.build = build_options(args.weld);
   return open_mesh(args.mesh, oo);
 }
 
@@ -102,6 +197,14 @@ void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk
     if (direction.norm() <= 1e-12 * v.norm())
       throw ArgumentError(fmt::format(
           "--direction is perpendicular to start triangle {}: no component in its plane", at.face));
+    // The projected length of a unit vector is the cosine of its angle to the plane; a
+    // direction far out of the plane is a mistake, not a heading.
+    const double tilt = std::acos(std::clamp(direction.norm() / v.norm(), 0.0, 1.0)) * 180 / M_PI;
+    if (tilt > kMaxDirectionTiltDeg)
+      throw ArgumentError(fmt::format(
+          "--direction is {:.1f}° out of the plane of start triangle {} (at most {:g}° is "
+          "accepted): give a direction along the surface, or --angle DEG",
+          tilt, at.face, kMaxDirectionTiltDeg));
     direction.normalize();
   } else if (args.angle_deg) {
     if (!std::isfinite(*args.angle_deg)) throw ArgumentError("--angle must be finite");
@@ -121,6 +224,7 @@ walk::TraceOptions surface_trace_options(const TraceArgs& args) {
   o.walk.boundary =
       args.boundary == "reflect" ? walk::BoundaryPolicy::reflect : walk::BoundaryPolicy::stop;
   o.record_frames = args.frames;
+  o.walk.max_crossings = args.max_crossings;
   // Only JSON holds the view frame; without it a recorded path keeps the engine's fast loop
   // (the frame tracker needs every crossing: about 0.5 µs each on the 1M torus).
   o.compute_frame = args.format == "json" || args.frames;
@@ -142,6 +246,8 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
   std::unique_ptr<walk::TangentField> tf;
   if (opt.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
   const walk::TraceResult r = walk::trace_geodesic(wm, at, dir, opt, tf.get());
+  if (r.crossings >= args.max_crossings) throw max_crossings_error(args, r.crossings, r.length);
+  warn_large_output(args, (long long)r.path.size(), r.dimension);
   if (args.format == "json")
     walk::write_json_output(args.output, walk::trace_to_json(r), args.force);
   else
@@ -156,12 +262,15 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
 SW_COMMAND("trace", "Walk one straightest geodesic on a curve, surface or 3-manifold", 30,
            [](CLI::App& sub) {
              auto args = std::make_shared<sw::cli::TraceArgs>();
-             sw::cli::add_trace_flags(sub, args);
-             return [args]() -> int {
+             sw::cli::add_trace_flags(sub, args, true);
+             return [args, &sub]() -> int {
+               sw::cli::record_given_flags(sub, *args);
+               sw::cli::resolve_output_format(*args);
                if (!args->output.empty() && args->output != "-" && !args->force &&
                    std::filesystem::exists(args->output))
-                 throw sw::IoError(args->output + ": file exists (use --force to overwrite)");
+                 throw sw::FileExistsError(args->output);
                const sw::SimplicialComplex mesh = sw::cli::open_trace_mesh(*args);
+               sw::cli::check_trace_flags(*args, mesh.simplex_dimension());
                switch (mesh.simplex_dimension()) {
                  case 1:
                    return sw::cli::trace_curve_command(*args, mesh);

@@ -77,6 +77,7 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   o.frenet = args.frenet;
   o.nd_choice = args.nd_choice;
   o.record_frames = args.frames;
+  o.max_crossings = args.max_crossings;
   if (args.angle_deg) throw ArgumentError("--angle is for surfaces; a curve has one direction");
   if (!std::isfinite(args.length)) throw ArgumentError("--length must be finite");
   walk::CurveStart st;
@@ -110,6 +111,9 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   walk::CurveWalker w(mesh, o);
   w.reset(st);
   const walk::CurveWalkResult r = w.walk(args.length);
+  if (r.stopped == walk::CurveStop::MaxCrossings)
+    throw max_crossings_error(args, r.crossings, r.length);
+  warn_large_output(args, (long long)r.path.size(), n);
   if (args.format == "json") {
     nlohmann::json j;
     j["dimension"] = n;

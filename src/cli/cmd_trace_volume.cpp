@@ -61,7 +61,11 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   st.direction = Eigen::Map<const Vec>(args.direction.data(), Eigen::Index(args.direction.size()));
   walk::VolumeWalkOptions o;
   o.record_frames = args.frames;
+  o.max_crossings = args.max_crossings;
   const walk::VolumeWalkResult r = w.walk(st, args.length, o);
+  if (r.stopped == walk::VolumeStop::MaxCrossings)
+    throw max_crossings_error(args, r.crossings, r.length);
+  warn_large_output(args, (long long)r.path.size(), n);
   if (args.format == "json") {
     nlohmann::json j;
     j["dimension"] = n;

@@ -2,6 +2,8 @@
 /// \file command.hpp
 /// Subcommand registry of the `spacewalk` executable. Each cmd_*.cpp registers itself with
 /// a static SW_COMMAND(...) so commands can be added without editing main.cpp.
+#include <spacewalk/mesh/complex.hpp>
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -22,6 +24,26 @@ struct CommandSpec {
 };
 
 std::vector<CommandSpec>& registry();
+
+/// `--weld [TOL]`, the one spelling on every command that reads a mesh.
+struct WeldOption {
+  bool on = false;         ///< --weld given
+  double tolerance = 0.0;  ///< its TOL; 0 = the default (BuildOptions::weld_tolerance)
+};
+
+/// Add `--weld [TOL]` to `sub`. Without TOL the default distance is used (1e-3 × the mean
+/// edge length: docs/formats.md, "Welding"); TOL must be a positive number.
+void add_weld_option(CLI::App& sub, WeldOption& weld);
+
+/// The build options of a --weld choice.
+BuildOptions build_options(const WeldOption& weld);
+
+/// Add `-f,--force` (the one meaning of -f): allow replacing an existing `what`.
+void add_force_flag(CLI::App& sub, bool& force, const std::string& what = "output file");
+
+/// The command line with `--weld` followed by something other than a number (a mesh name, an
+/// option, nothing) written `--weld=default`, so an optional TOL never swallows the MESH.
+std::vector<std::string> normalized_arguments(int argc, const char* const* argv);
 
 struct Registrar {
   Registrar(std::string name, std::string description, int order, Setup setup) {

@@ -2,11 +2,14 @@
 #include "command.hpp"
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/suggest.hpp>
 #include <spacewalk/version.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace sw::cli {
 std::vector<CommandSpec>& registry() {
@@ -29,13 +32,30 @@ int main(int argc, char** argv) {
     auto fn = spec.setup(*sub);
     sub->callback([&run, fn] { run = fn; });
   }
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& spec : reg) names.push_back(spec.name);
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      const std::string near = sw::closest_name(argv[1], names);
+      std::fprintf(stderr, "spacewalk: error: unknown command '%s'%s\n", argv[1],
+                   near.empty() ? " (spacewalk --help lists them)"
+                                : (" (did you mean '" + near + "'?)").c_str());
+      return 1;
+    }
+  }
+  const std::vector<std::string> args = sw::cli::normalized_arguments(argc, argv);
+  std::vector<const char*> arg_ptrs;
+  for (const auto& a : args) arg_ptrs.push_back(a.c_str());
   try {
-    app.parse(argc, argv);
+    app.parse(int(arg_ptrs.size()), arg_ptrs.data());
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   try {
     return run ? run() : 0;
+  } catch (const sw::FileExistsError& e) {
+    std::fprintf(stderr, "spacewalk: error: %s (use -f/--force to overwrite)\n", e.what());
+    return 1;
   } catch (const sw::Error& e) {
     std::fprintf(stderr, "spacewalk: error: %s\n", e.what());
     return 1;

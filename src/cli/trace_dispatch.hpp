@@ -3,13 +3,29 @@
 /// `spacewalk trace` parses its flags once (cmd_trace.cpp) and dispatches on the simplex
 /// dimension of the mesh: surfaces (K=2) in cmd_trace.cpp, curves (K=1) in
 /// cmd_trace_curve.cpp, 3-manifolds (K=3) in cmd_trace_volume.cpp.
+#include "command.hpp"
+
 #include <spacewalk/mesh/complex.hpp>
 
+#include <spacewalk/core/error.hpp>
+
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace sw::cli {
+
+/// Edges one path may cross before the walk is refused: a path of a million points is about
+/// 100 MB of JSON, and a mistyped length (1e12) must not run for ever.
+inline constexpr long long kDefaultMaxCrossings = 1'000'000;
+
+/// Output above which a walk warns about its size before writing.
+inline constexpr double kLargeOutputBytes = 64e6;
+
+/// A --direction may lean this far out of the start triangle's plane (degrees): further, its
+/// projection is more an accident of the numbers than the heading meant.
+inline constexpr double kMaxDirectionTiltDeg = 5.0;
 
 struct TraceArgs {
   std::string mesh;                 ///< file or shape spec
@@ -22,15 +38,17 @@ struct TraceArgs {
   int strategy = 1;                 ///< --strategy 1|2|3 (N-D frame alternative, §3)
   std::string boundary = "stop";    ///< --boundary stop|reflect
   bool frames = false;              ///< --frames: frame after every crossing
-  std::string format = "json";      ///< --format json|csv|obj|vect
+  std::string format;               ///< --format json|csv|obj|vect ("" = from -o's extension)
   std::string output;               ///< -o FILE ("" = stdout)
   bool force = false;               ///< --force overwrite
   bool homogeneous = false;         ///< --homogeneous (4OFF)
-  bool weld = false;                ///< --weld
+  WeldOption weld;                  ///< --weld [TOL]
+  long long max_crossings = kDefaultMaxCrossings;  ///< --max-crossings (per path)
   // curves
   std::string curve_mode = "3d-3d";  ///< --curve-mode 2d-tangent|3d-2d|3d-3d
   int nd_choice = 1;                 ///< --nd-choice 1|2|3
   bool frenet = false;               ///< --frenet
+  std::set<std::string> given;       ///< long names of the flags given (record_given_flags)
 };
 
 /// "S:x0,x1,..." (the --start of every walker) -> simplex index S, checked against `count`,
@@ -41,6 +59,19 @@ struct TraceArgs {
 Index parse_start_spec(const std::string& spec, Index count, const std::string& syntax,
                        const std::string& noun, const std::string& coords,
                        std::vector<double>& numbers);
+
+/// The error of a walk that reached --max-crossings after walking `walked` of `requested`.
+ArgumentError max_crossings_error(const TraceArgs& args, long long crossings, double walked);
+
+/// Refuse the flags that do not apply to a mesh of simplex dimension `k` (curve-only flags on
+/// a surface, --boundary reflect or --mode smooth on a 3-manifold, ...) and the combinations
+/// the output format cannot hold (--frames without JSON).
+/// \throw ArgumentError naming the flag and why
+void check_trace_flags(const TraceArgs& args, int k);
+
+/// Print a warning when `points` path points of dimension `n` in `format` make an output of
+/// more than about 64 MB (an estimate from the bytes per coordinate of the format).
+void warn_large_output(const TraceArgs& args, long long points, int n);
 
 /// Implemented in cmd_trace_curve.cpp / cmd_trace_volume.cpp. Return the exit code.
 int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh);

@@ -13,8 +13,18 @@
 
 namespace sw::cli {
 
-/// Add the trace flags shared by `trace` and `family` to `sub`, storing into `a`.
-void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a);
+/// Add the trace flags shared by `trace` and `family` to `sub`, storing into `a`; the
+/// curve-only flags (--curve-mode, --nd-choice, --frenet) only when `curves`.
+void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool curves);
+
+/// Record in args.given the long names of the flags given on the command line.
+void record_given_flags(const CLI::App& sub, TraceArgs& args);
+
+/// Set args.format from the extension of -o when --format is not given (json without -o or
+/// for an extensionless name).
+/// \throw ArgumentError for an unknown extension without --format, or a --format that
+///        contradicts a known extension
+void resolve_output_format(TraceArgs& args);
 
 /// Open the mesh named by args (file or shape spec) with --homogeneous / --weld.
 SimplicialComplex open_trace_mesh(const TraceArgs& args);

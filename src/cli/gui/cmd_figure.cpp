@@ -185,7 +185,7 @@ SW_COMMAND("figure", "Reproduce the paper's Figures 8-10 as PNGs (headless)", 61
                           "output PNG (a folder for 'all', created if missing)")
                  ->required();
              a.add_option("--size", o->size, "image size WxH")->capture_default_str();
-             a.add_flag("-f,--force", o->force, "overwrite existing files");
+             sw::cli::add_force_flag(a, o->force, "image");
              a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
              return [o]() -> int {
                int w = 0, h = 0;

@@ -18,7 +18,8 @@ namespace {
 struct RenderArgs {
   std::string mesh, paths, frame, out;
   sw::Index face = -1;
-  bool force = false, weld = false, quiet = false, keep_side = false;
+  bool force = false, quiet = false, keep_side = false;
+  sw::cli::WeldOption weld;
   sw::cli::RenderFlags flags;
 };
 
@@ -33,8 +34,8 @@ SW_COMMAND(
                    "default: the identity frame centred on the object");
       a.add_option("--face", o->face, "simplex to highlight (default: the frame file's face)");
       a.add_option("-o,--output", o->out, "output PNG")->required();
-      a.add_flag("-f,--force", o->force, "overwrite OUT.png if it exists");
-      a.add_flag("--weld", o->weld, "weld coincident vertices when loading");
+      sw::cli::add_force_flag(a, o->force, "OUT.png");
+      sw::cli::add_weld_option(a, o->weld);
       a.add_flag("--keep-side", o->keep_side,
                  "R^3: keep the frame's gaze sign (default: look from outside)");
       a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
@@ -46,7 +47,7 @@ SW_COMMAND(
         if (!o->force && std::filesystem::exists(o->out, ec))
           throw sw::IoError(fmt::format("{}: exists (use --force to overwrite)", o->out));
         sw::OpenOptions oo;
-        oo.build.weld = o->weld;
+        oo.build = sw::cli::build_options(o->weld);
         sw::SimplicialComplex mesh = sw::open_mesh(o->mesh, oo);
         auto ctx = sw::render::make_headless_context();
         sw::render::Renderer r;

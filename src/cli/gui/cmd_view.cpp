@@ -24,8 +24,13 @@ SW_COMMAND(
       a.add_option("--height", o->height, "window height")
           ->check(CLI::Range(64, 16384))
           ->capture_default_str();
-      a.add_flag("-f,--force", o->force, "let --screenshot overwrite an existing file");
-      return [o]() -> int { return sw::app::run_viewer(*o); };
+      sw::cli::add_force_flag(a, o->force, "--screenshot file");
+      auto weld = std::make_shared<sw::cli::WeldOption>();
+      sw::cli::add_weld_option(a, *weld);
+      return [o, weld]() -> int {
+        o->open.build = sw::cli::build_options(*weld);
+        return sw::app::run_viewer(*o);
+      };
     }));
 
 }  // namespace

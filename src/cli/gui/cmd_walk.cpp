@@ -24,6 +24,7 @@ struct WalkArgs {
   std::string size = "800x600";
   bool force = false, no_mp4 = false, quiet = false;
   int fps = 30;
+  sw::cli::WeldOption weld;
 };
 
 SW_COMMAND("walk", "Run a controller script headless and write numbered PNG frames (and an MP4)",
@@ -38,7 +39,8 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                  ->check(CLI::Range(1, 240))
                  ->capture_default_str();
              a.add_flag("--no-mp4", o->no_mp4, "do not run ffmpeg");
-             a.add_flag("-f,--force", o->force, "overwrite existing frames in the folder");
+             sw::cli::add_force_flag(a, o->force, "frames in the folder");
+             sw::cli::add_weld_option(a, o->weld);
              a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
              return [o]() -> int {
                int w = 0, h = 0;
@@ -51,7 +53,9 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                if (!o->force && fs::exists(fs::path(o->out) / "frame-0000.png"))
                  throw sw::IoError(
                      fmt::format("{}: already holds frames (use --force to overwrite)", o->out));
-               sw::app::Session session(o->mesh);
+               sw::OpenOptions open;
+               open.build = sw::cli::build_options(o->weld);
+               sw::app::Session session(o->mesh, open);
                auto ctx = sw::render::make_headless_context();
                sw::render::Renderer r;
                r.set_mesh(session.mesh());

@@ -330,13 +330,13 @@ Mat json_mat(const json& j, int n, const char* what) {
 
 }  // namespace
 
-Session::Session(const std::string& spec) {
-  open(spec);
+Session::Session(const std::string& spec, const OpenOptions& open) : open_options_(open) {
+  this->open(spec);
 }
 Session::~Session() = default;
 
 void Session::open(const std::string& spec) {
-  auto m = std::make_unique<SimplicialComplex>(open_mesh(spec));
+  auto m = std::make_unique<SimplicialComplex>(open_mesh(spec, open_options_));
   if (m->num_simplices() == 0) throw MeshError(fmt::format("{}: the mesh has no simplices", spec));
   mesh_ = std::move(m);
   spec_ = spec;

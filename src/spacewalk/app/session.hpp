@@ -7,6 +7,7 @@
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/open.hpp>
 #include <spacewalk/render/renderer.hpp>
 
 #include <nlohmann/json_fwd.hpp>
@@ -71,8 +72,9 @@ class Mover {
 class Session {
  public:
   /// Open a mesh file or shape spec and place the walker at face 0's centre.
+  /// \param open  how files are read and built (welding); kept for later open() calls
   /// \throw as sw::open_mesh
-  explicit Session(const std::string& spec);
+  explicit Session(const std::string& spec, const OpenOptions& open = {});
   ~Session();
 
   /// Replace the mesh (drop on the window, open from the panel). \throw as open_mesh
@@ -152,6 +154,7 @@ class Session {
   ViewFrame displayed_frame() const;
 
   std::string spec_;
+  OpenOptions open_options_;
   std::unique_ptr<SimplicialComplex> mesh_;
   std::unique_ptr<Mover> mover_;
   std::unique_ptr<Mover> start_;

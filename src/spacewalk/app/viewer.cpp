@@ -7,10 +7,12 @@
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
 
+// epoxy replaces GL/gl.h, so it comes before GLFW (which includes GL/gl.h otherwise).
+#include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-#include <epoxy/gl.h>
 #include <fmt/format.h>
 #include <imgui.h>
 
@@ -807,7 +809,7 @@ int run_viewer(const ViewerOptions& opts) {
   v.opts = opts;
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
-  v.session = std::make_unique<Session>(opts.mesh);
+  v.session = std::make_unique<Session>(opts.mesh, opts.open);
   v.win =
       std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
   // Software GL (Mesa llvmpipe) pays for every MSAA sample on the CPU: reopen without it.

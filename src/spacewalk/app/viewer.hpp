@@ -4,6 +4,8 @@
 /// panels) around a Session: the walking view with the interest point at the centre, the
 /// global-context inset, panels, help overlay, screenshots and recording. Controls are in
 /// controls.hpp.
+#include <spacewalk/open.hpp>
+
 #include <string>
 
 namespace sw::app {
@@ -17,6 +19,7 @@ struct ViewerOptions {
   int width = 1280, height = 800;
   bool force = false;   ///< --screenshot may overwrite
   bool hidden = false;  ///< invisible window (benchmarks)
+  OpenOptions open;     ///< how the mesh is read and built (--weld)
 };
 
 /// Run the viewer. \return the process exit code: 0, or 3 when there is no display (after

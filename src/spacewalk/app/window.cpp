@@ -1,8 +1,10 @@
 #include <spacewalk/app/window.hpp>
 #include <spacewalk/core/error.hpp>
 
-#include <GLFW/glfw3.h>
+// epoxy replaces GL/gl.h, so it comes before GLFW (which includes GL/gl.h otherwise).
 #include <epoxy/gl.h>
+
+#include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
 namespace sw::app {

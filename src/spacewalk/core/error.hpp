@@ -46,10 +46,22 @@ class ArgumentError : public Error {
   using Error::Error;
 };
 
-/// Failure writing a file (exists without --force, I/O error).
+/// Failure writing a file (exists without force, I/O error).
 class IoError : public Error {
  public:
   using Error::Error;
+};
+
+/// An output file that exists and was not to be replaced; what() is "PATH: file exists"
+/// (a command line adds how to allow the overwrite).
+class FileExistsError : public IoError {
+ public:
+  explicit FileExistsError(std::string path)
+      : IoError(path + ": file exists"), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
 };
 
 }  // namespace sw

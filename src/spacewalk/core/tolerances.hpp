@@ -24,8 +24,13 @@ inline constexpr double kParallel = 1e-15;
 /// re-orthonormalisation; kept well below the 1e-12 guarantee.
 inline constexpr double kFrameDrift = 1e-14;
 
-/// Default vertex-welding distance when welding is requested without a value, relative to
-/// the bounding-box diagonal.
+/// Floor of the default vertex-welding distance, relative to the bounding-box diagonal.
 inline constexpr double kWeldRelative = 1e-9;
+
+/// Default vertex-welding distance when welding is requested without a value, relative to
+/// the mean edge length: files printed with 6 significant digits (Geomview's seams differ by
+/// ~1e-6 of the size) weld, while the closest distinct vertices of a fine mesh, a sizeable
+/// fraction of an edge apart, stay apart.
+inline constexpr double kWeldEdgeRelative = 1e-3;
 
 }  // namespace sw::tol

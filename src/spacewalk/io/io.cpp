@@ -1,3 +1,4 @@
+#include <spacewalk/core/atomic_file.hpp>
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/geomview.hpp>
 #include <spacewalk/io/io.hpp>
@@ -6,14 +7,8 @@
 #include <spacewalk/io/ply.hpp>
 #include <spacewalk/io/swc.hpp>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 
 namespace sw::io {
@@ -158,52 +153,12 @@ void write_mesh(const MeshData& m, const std::string& path, const WriteOptions& 
   if (f == Format::Auto)
     throw IoError(path + ": cannot tell the output format from the extension '" +
                   fs::path(path).extension().string() +
-                  "' (use .off .obj .ply .vect .mesh .swc or --format)");
+                  "' (use .off .obj .ply .vect .mesh .swc, or name the format)");
   std::error_code ec;
-  if (!opts.force && fs::exists(fs::symlink_status(path, ec)))
-    throw IoError(path + ": file exists (use --force to overwrite)");
-  if (fs::is_directory(path, ec)) throw IoError(path + ": is a directory");
+  if (!opts.force && fs::exists(fs::symlink_status(path, ec))) throw FileExistsError(path);
+  if (fs::is_directory(path, ec)) throw IoError(path + ": is a folder, not a file");
   const std::string data = write_mesh_to_string(m, f);  // may throw before touching disk
-
-  // Temp file in the same folder, then rename: readers never see a half-written file.
-  fs::path target(path);
-  fs::path dir = target.parent_path();
-  std::string tmpl = (dir.empty() ? fs::path(".") : dir).string() + "/." +
-                     target.filename().string() + ".tmp.XXXXXX";
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  int fd = mkstemp(name.data());
-  if (fd < 0) throw IoError(path + ": cannot create a temporary file: " + std::strerror(errno));
-  auto fail = [&](const std::string& what) {
-    int err = errno;
-    ::close(fd);
-    ::unlink(name.data());
-    throw IoError(path + ": " + what + ": " + std::strerror(err));
-  };
-  size_t done = 0;
-  while (done < data.size()) {
-    ssize_t w = ::write(fd, data.data() + done, data.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      fail("write failed");
-    }
-    done += size_t(w);
-  }
-  ::fchmod(fd, 0644);
-  if (::close(fd) != 0) {
-    int err = errno;
-    ::unlink(name.data());
-    throw IoError(path + ": close failed: " + std::strerror(err));
-  }
-  if (!opts.force && fs::exists(fs::symlink_status(path, ec))) {
-    ::unlink(name.data());
-    throw IoError(path + ": file exists (use --force to overwrite)");
-  }
-  if (std::rename(name.data(), path.c_str()) != 0) {
-    int err = errno;
-    ::unlink(name.data());
-    throw IoError(path + ": rename failed: " + std::strerror(err));
-  }
+  write_file_atomic(path, opts.force, data);
 }
 
 }  // namespace sw::io

@@ -111,6 +111,32 @@ std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
 
 }  // namespace
 
+double default_weld_tolerance(const MeshData& d) {
+  const Index nV = d.num_vertices();
+  if (nV == 0) return 0;
+  Vec lo = Vec::Constant(d.N, std::numeric_limits<double>::infinity()), hi = -lo;
+  for (Index v = 0; v < nV; ++v)
+    for (int i = 0; i < d.N; ++i) {
+      lo[i] = std::min(lo[i], d.positions[size_t(v) * d.N + i]);
+      hi[i] = std::max(hi[i], d.positions[size_t(v) * d.N + i]);
+    }
+  const int vps = d.K + 1;
+  double sum = 0;
+  long long edges = 0;
+  for (size_t s = 0; s + vps <= d.simplices.size(); s += vps)
+    for (int a = 0; a < vps; ++a)
+      for (int b = a + 1; b < vps; ++b) {
+        const double* p = &d.positions[size_t(d.simplices[s + a]) * d.N];
+        const double* q = &d.positions[size_t(d.simplices[s + b]) * d.N];
+        double d2 = 0;
+        for (int i = 0; i < d.N; ++i) d2 += (p[i] - q[i]) * (p[i] - q[i]);
+        sum += std::sqrt(d2);
+        ++edges;
+      }
+  const double floor = tol::kWeldRelative * std::max((hi - lo).norm(), 1e-300);
+  return edges ? std::max(floor, tol::kWeldEdgeRelative * sum / double(edges)) : floor;
+}
+
 SimplicialComplex SimplicialComplex::build(MeshData d, const BuildOptions& opts) {
   const std::string& nm = d.name.empty() ? std::string("<mesh>") : d.name;
   if (d.K < 1 || d.K > 3)
@@ -158,16 +184,7 @@ SimplicialComplex SimplicialComplex::build(MeshData d, const BuildOptions& opts)
   c.name_ = d.name;
 
   if (opts.weld && nV > 0) {
-    double tol = opts.weld_tolerance;
-    if (tol <= 0) {
-      Vec lo = Vec::Constant(d.N, std::numeric_limits<double>::infinity()), hi = -lo;
-      for (Index v = 0; v < nV; ++v)
-        for (int i = 0; i < d.N; ++i) {
-          lo[i] = std::min(lo[i], d.positions[size_t(v) * d.N + i]);
-          hi[i] = std::max(hi[i], d.positions[size_t(v) * d.N + i]);
-        }
-      tol = tol::kWeldRelative * std::max((hi - lo).norm(), 1e-300);
-    }
+    const double tol = opts.weld_tolerance > 0 ? opts.weld_tolerance : default_weld_tolerance(d);
     Index kept = 0;
     std::vector<Index> map = weld_map(d, tol, kept);
     std::vector<double> pos(size_t(kept) * d.N);

@@ -44,9 +44,14 @@ struct BuildOptions {
   /// Merge vertices closer than weld_tolerance (Geomview MESH seams, CGAL files that list
   /// coincident vertices separately). Simplices that collapse are removed and counted.
   bool weld = false;
-  /// Absolute weld distance; <= 0 means tol::kWeldRelative × bounding-box diagonal.
+  /// Absolute weld distance; <= 0 means default_weld_tolerance() of the data.
   double weld_tolerance = 0.0;
 };
+
+/// The weld distance used when none is given: tol::kWeldEdgeRelative × the mean edge length
+/// of the simplices (each simplex's edges counted), at least tol::kWeldRelative × the
+/// bounding-box diagonal. \pre the data's indices are in range
+double default_weld_tolerance(const MeshData& data);
 
 /// A half-facet: local facet f of simplex s, packed as s*(K+1)+f.
 using HalfFacet = std::int64_t;

@@ -1,5 +1,6 @@
 // PNG output through stb_image_write (libstb from Debian provides the implementation),
-// written to a temporary sibling file and renamed so no half-written image is ever visible.
+// written through the atomic file writer so no half-written image is ever visible.
+#include <spacewalk/core/atomic_file.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/image.hpp>
 
@@ -7,9 +8,9 @@
 #include <stb_image_write.h>
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <charconv>
+#include <string>
 #include <system_error>
 
 namespace sw::render {
@@ -20,27 +21,16 @@ void write_png(const fs::path& path, const Image& img, bool force) {
   if (img.width <= 0 || img.height <= 0 || img.rgba.size() != size_t(img.width) * img.height * 4)
     throw IoError(
         fmt::format("{}: refusing to write an empty or inconsistent image", path.string()));
-  std::error_code ec;
-  if (!force && fs::exists(path, ec))
-    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
-  fs::path dir = path.parent_path();
-  if (!dir.empty() && !fs::is_directory(dir, ec))
-    throw IoError(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
-  fs::path tmp = path;
-  tmp += fmt::format(".tmp{}", ::getpid());
-  if (!stbi_write_png(tmp.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4)) {
-    fs::remove(tmp, ec);
-    throw IoError(fmt::format("{}: cannot write PNG", path.string()));
-  }
-  if (!force && fs::exists(path, ec)) {  // appeared meanwhile: still never overwrite
-    fs::remove(tmp, ec);
-    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw IoError(fmt::format("{}: cannot rename temporary file: {}", path.string(), ec.message()));
-  }
+  // stb encodes into memory (its C callback must not throw); the one atomic writer puts the
+  // bytes on disk.
+  std::string png;
+  auto append = [](void* out, void* data, int size) {
+    static_cast<std::string*>(out)->append(static_cast<const char*>(data), size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, img.width, img.height, 4, img.rgba.data(),
+                              img.width * 4))
+    throw IoError(fmt::format("{}: cannot encode PNG", path.string()));
+  write_file_atomic(path, force, png);
 }
 
 Image read_png(const fs::path& path) {

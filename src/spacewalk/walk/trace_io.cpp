@@ -1,13 +1,12 @@
+#include <spacewalk/core/atomic_file.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/trace_io.hpp>
 
 #include <fmt/format.h>
 
-#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -231,7 +230,7 @@ void write_paths(const std::string& format, const std::vector<PathView>& paths,
   else if (format == "vect")
     vect_text(paths, sink);
   else
-    throw ArgumentError("unknown --format " + format + " (json, csv, obj, vect)");
+    throw ArgumentError("unknown path format '" + format + "' (json, csv, obj, vect)");
   sink.flush();
 }
 
@@ -257,32 +256,7 @@ void write_output(const std::string& path, bool force,
     if (!std::cout) throw IoError("writing to standard output failed");
     return;
   }
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(path, ec) && !force)
-    throw IoError(path + ": file exists (use --force to overwrite)");
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw IoError(tmp + ": cannot open for writing");
-    try {
-      produce([&](std::string_view t) {
-        f.write(t.data(), std::streamsize(t.size()));
-        if (!f) throw IoError(tmp + ": write failed");
-      });
-      f.flush();
-      if (!f) throw IoError(tmp + ": write failed");
-    } catch (...) {  // nothing half-written is left behind, and `path` is untouched
-      f.close();
-      fs::remove(tmp, ec);
-      throw;
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw IoError(path + ": cannot rename temporary file into place");
-  }
+  write_file_atomic(path, force, produce);
 }
 
 void write_json_output(const std::string& path, const nlohmann::json& j, bool force) {

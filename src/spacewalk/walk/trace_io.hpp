@@ -59,11 +59,11 @@ std::vector<PathView> trace_views(const std::vector<const TraceResult*>& rs);
 void put_path_and_frames(nlohmann::json& j, const PointArray& path, const std::vector<Index>& faces,
                          const Mat* frame, const std::vector<Mat>& frames);
 
-/// Write what `produce` puts to `path` ("" or "-" = stdout). Refuses to overwrite an existing
-/// file unless `force`; writes `path.tmp.<pid>` in the same folder, then renames it over
-/// `path`; if `produce` or a write throws, the temporary file is removed and `path` is left
-/// as it was.
-/// \throw IoError when the file exists (without force) or writing fails; whatever `produce` throws
+/// Write what `produce` puts to `path` ("" or "-" = stdout) through sw::write_file_atomic:
+/// refuses to overwrite an existing file unless `force`; if `produce` or a write throws, the
+/// temporary file is removed and `path` is left as it was.
+/// \throw FileExistsError when the file exists (without force); IoError when writing fails;
+///        whatever `produce` throws
 void write_output(const std::string& path, bool force,
                   const std::function<void(const TextPut&)>& produce);
 

@@ -27,7 +27,7 @@ target_compile_options(spacewalk PRIVATE -fsanitize=fuzzer-no-link ${SW_FUZZ_SAN
 
 # name -> seed selection. Each target gets the files whose name matches SEED_NAME_<t> or
 # whose first 4 KB match SEED_HEAD_<t> (content, for extension-less Geomview files).
-set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc build trace)
+set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc stl build trace)
 set(SEED_NAME_off "\\.off$")
 set(SEED_HEAD_off "(^|\n)[ \t]*(ST)?C?N?4?n?OFF")
 set(SEED_NAME_gv_mesh "^$")
@@ -46,6 +46,8 @@ set(SEED_NAME_medit "^$")
 set(SEED_HEAD_medit "MeshVersionFormatted")
 set(SEED_NAME_swc "\\.swc$")
 set(SEED_HEAD_swc "^SPACEWALK")
+set(SEED_NAME_stl "\\.stl$")
+set(SEED_HEAD_stl "^solid")
 set(SEED_NAME_build "^$")
 set(SEED_HEAD_build "^$")
 set(SEED_NAME_trace "^$")

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
       "(Hanson & Ma, \"Space Walking\")."};
   app.set_version_flag("--version", std::string("spacewalk ") + sw::kVersion);
   app.require_subcommand(1);
+  // Every failure is one line, like the errors the commands throw.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("spacewalk: error: ") + e.what() + " (see --help)\n";
+  });
   auto& reg = sw::cli::registry();
   std::sort(reg.begin(), reg.end(), [](auto& a, auto& b) { return a.order < b.order; });
   std::function<int()> run;

@@ -5,6 +5,7 @@
 #include <spacewalk/io/medit.hpp>
 #include <spacewalk/io/obj.hpp>
 #include <spacewalk/io/ply.hpp>
+#include <spacewalk/io/stl.hpp>
 #include <spacewalk/io/swc.hpp>
 
 #include <algorithm>
@@ -37,7 +38,10 @@ std::string_view first_token(std::string_view text) {
 
 MeshData dispatch(std::string_view text, const std::string& name, const ReadOptions& opts) {
   if (starts_with_line(text, "ply")) return read_ply(text, name, opts);
+  if (looks_like_binary_stl(text) || lower_extension(name) == ".stl")
+    return read_stl(text, name, opts);
   auto first = first_token(text);
+  if (first == "solid") return read_stl(text, name, opts);
   if (first == kSwcMagic) return read_swc(text, name, opts);
   if (first == "MeshVersionFormatted") return read_medit(text, name, opts);
   if (lower_extension(name) == ".obj") return read_obj(text, name, opts);
@@ -50,9 +54,10 @@ MeshData dispatch(std::string_view text, const std::string& name, const ReadOpti
   // Report the line of the first token.
   detail::Scanner sc(text, name);
   sc.at_end();
-  sc.fail("unrecognised file format: first token " + detail::quote(first) +
-          " is not a known keyword (OFF/MESH/SKEL/VECT/LIST, ply, OBJ, MeshVersionFormatted, " +
-          std::string(kSwcMagic) + ")");
+  sc.fail(
+      "unrecognised file format: first token " + detail::quote(first) +
+      " is not a known keyword (OFF/MESH/SKEL/VECT/LIST, ply, OBJ, MeshVersionFormatted, solid, " +
+      std::string(kSwcMagic) + ")");
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ CurveMode parse_curve_mode(const std::string& s) {
   if (s == "3d-2d") return CurveMode::Tangent3DAdjust2D;
   if (s == "3d-3d") return CurveMode::Tangent3DAdjust3D;
   if (s == "screen-2d") return CurveMode::Screen2D;
-  throw ArgumentError("--curve-mode: expected 2d-tangent, 3d-2d, 3d-3d or screen-2d, got '" + s +
+  throw ArgumentError("curve mode: expected 2d-tangent, 3d-2d, 3d-3d or screen-2d, got '" + s +
                       "'");
 }
 
@@ -101,10 +101,10 @@ CurveWalker::CurveWalker(const SimplicialComplex& c, CurveWalkOptions opts)
   if (c.num_simplices() == 0) throw ArgumentError(c.name() + ": the curve has no segments");
   if (N_ < 2) throw ArgumentError(c.name() + ": curves need N >= 2");
   if (opts_.nd_choice < 1 || opts_.nd_choice > 3)
-    throw ArgumentError("--nd-choice: expected 1, 2 or 3, got " + std::to_string(opts_.nd_choice));
+    throw ArgumentError("N-D choice: expected 1, 2 or 3, got " + std::to_string(opts_.nd_choice));
   if (opts_.frenet && opts_.mode == CurveMode::Tangent2D)
     throw ArgumentError(
-        "--frenet needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
+        "the Frenet frame needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
         "projection plane is fixed");
   if (opts_.mode == CurveMode::Screen2D) opts_.frenet = true;
 }
@@ -134,16 +134,16 @@ Vec CurveWalker::tangent() const {
 
 void CurveWalker::reset(const CurveStart& start) {
   if (start.segment < 0 || start.segment >= c_->num_simplices())
-    throw ArgumentError("--start: segment " + std::to_string(start.segment) + " out of range [0," +
+    throw ArgumentError("start segment " + std::to_string(start.segment) + " out of range [0," +
                         std::to_string(c_->num_simplices()) + ")");
   if (!(start.t >= -tol::kBarycentricEps && start.t <= 1.0 + tol::kBarycentricEps))
-    throw ArgumentError("--start: segment parameter t must be in [0,1], got " +
+    throw ArgumentError("start: segment parameter t must be in [0,1], got " +
                         std::to_string(start.t));
   seg_ = start.segment;
   u_ = std::clamp(start.t, 0.0, 1.0);
   orient_ = 1;
   if (!(edge(seg_).norm() > 0))
-    throw ArgumentError("--start: segment " + std::to_string(seg_) + " has zero length");
+    throw ArgumentError("start segment " + std::to_string(seg_) + " has zero length");
   tangent_ = edge(seg_).normalized();
   prev_tangent_ = Vec();
   rotations_since_ = 0;
@@ -348,7 +348,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
 
 CurveWalkResult CurveWalker::walk(double length) {
   CurveWalkResult res;
-  if (!std::isfinite(length)) throw ArgumentError("--length must be finite");
+  if (!std::isfinite(length)) throw ArgumentError("the length must be finite");
   const double sigma = length < 0 ? -1.0 : 1.0;
   res.requested_length = length;
   res.start_segment = seg_;

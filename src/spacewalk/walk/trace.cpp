@@ -83,7 +83,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
     throw ArgumentError("start face " + std::to_string(start.face) + " out of range (mesh has " +
                         std::to_string(wm.num_faces()) + " faces)");
   if (!(opt.length >= 0) || !std::isfinite(opt.length))
-    throw ArgumentError("--length must be finite and >= 0");
+    throw ArgumentError("the length must be finite and >= 0");
   if (!direction.allFinite() || direction.norm() == 0)
     throw ArgumentError("direction must be finite and nonzero");
   TraceResult r;
@@ -147,7 +147,7 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
                           const FamilyOptions& opt, const TangentField* tangents) {
   if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
   if (opt.kind == FamilyOptions::Kind::parallel && !(opt.spacing > 0))
-    throw ArgumentError("family: --spacing must be > 0");
+    throw ArgumentError("family: the spacing must be > 0");
   if (!direction.allFinite() || direction.norm() == 0)
     throw ArgumentError("family: direction must be nonzero");
   const Vec2 d0 = direction.normalized();

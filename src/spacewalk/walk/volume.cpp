@@ -171,23 +171,23 @@ Vec VolumeWalker::outward_normal(Index t, int f) const {
 
 VolumeState VolumeWalker::start(const VolumeStart& st) const {
   if (st.tet < 0 || st.tet >= c_->num_simplices())
-    throw ArgumentError("--start: tetrahedron " + std::to_string(st.tet) + " out of range [0," +
+    throw ArgumentError("start tetrahedron " + std::to_string(st.tet) + " out of range [0," +
                         std::to_string(c_->num_simplices()) + ")");
   if (degenerate(st.tet))
-    throw ArgumentError("--start: tetrahedron " + std::to_string(st.tet) + " is degenerate");
+    throw ArgumentError("start tetrahedron " + std::to_string(st.tet) + " is degenerate");
   Vec4 b = st.barycentric;
   if (!b.allFinite() || b.minCoeff() < -tol::kBarycentricEps || !(b.sum() > 0))
-    throw ArgumentError("--start: barycentric coordinates must be >= 0 with a positive sum");
+    throw ArgumentError("start: barycentric coordinates must be >= 0 with a positive sum");
   b = b.cwiseMax(0.0);
   b /= b.sum();
   if (st.direction.size() != N_)
-    throw ArgumentError("--direction: expected " + std::to_string(N_) + " components, got " +
+    throw ArgumentError("direction: expected " + std::to_string(N_) + " components, got " +
                         std::to_string(st.direction.size()));
-  if (!st.direction.allFinite()) throw ArgumentError("--direction: not finite");
+  if (!st.direction.allFinite()) throw ArgumentError("direction: not finite");
   const Mat q = basis(st.tet);
   Vec d = q * (q.transpose() * st.direction);
   if (!(d.norm() > 1e-12 * st.direction.norm()))
-    throw ArgumentError("--direction has no component in tetrahedron " + std::to_string(st.tet));
+    throw ArgumentError("the direction has no component in tetrahedron " + std::to_string(st.tet));
   d.normalize();
   VolumeState s;
   s.tet = st.tet;
@@ -469,7 +469,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
                                        const VolumeWalkOptions& o) const {
   if (!std::isfinite(length) || length < 0)
     throw ArgumentError(
-        "--length: a 3-manifold walk needs a finite length >= 0 (reverse the "
+        "length: a 3-manifold walk needs a finite length >= 0 (reverse the "
         "direction to walk backwards)");
   VolumeWalkResult res;
   res.requested_length = length;

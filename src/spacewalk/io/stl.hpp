@@ -1,0 +1,26 @@
+#pragma once
+/// \file stl.hpp
+/// STL (stereolithography) triangle soups, ASCII and binary, read as surfaces in R^3.
+///
+/// ASCII: `solid NAME`, then per triangle `facet normal nx ny nz` / `outer loop` /
+/// three `vertex x y z` / `endloop` / `endfacet`, and `endsolid`. Binary: an 80-byte header,
+/// a little-endian uint32 triangle count, then 50 bytes per triangle (normal and three corners
+/// as float32, a 2-byte attribute). STL lists every corner separately; corners with identical
+/// coordinates are one vertex (the format's only notion of sharing), so a closed STL reads
+/// closed. Normals are ignored (the walker uses the corners); nearly equal corners need --weld.
+#include <spacewalk/io/io.hpp>
+
+#include <string>
+#include <string_view>
+
+namespace sw::io {
+
+/// True when `bytes` has the size a binary STL of its triangle count must have (84 + 50·n),
+/// whatever its header says (many binary files begin with "solid" too).
+bool looks_like_binary_stl(std::string_view bytes);
+
+/// Read an ASCII or binary STL.
+/// \throw ParseError "name:line: problem" (line 0 for binary files, with the triangle number)
+MeshData read_stl(std::string_view bytes, const std::string& name, const ReadOptions& opts);
+
+}  // namespace sw::io

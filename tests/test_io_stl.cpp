@@ -28,7 +28,9 @@ void expect_error(const std::string& text, const std::string& name, long line,
     sw::io::read_mesh_from_memory(text, name);
     ADD_FAILURE() << "no error for " << name;
   } catch (const sw::ParseError& e) {
-    if (line >= 0) EXPECT_EQ(e.line(), line) << e.what();
+    if (line >= 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
 }

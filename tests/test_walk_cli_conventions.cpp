@@ -207,12 +207,21 @@ TEST_F(Conventions, MaxCrossingsStopsAnEndlessWalkWithAnEstimate) {
             0);
 }
 
-TEST_F(Conventions, ADirectionFarOutOfTheFacePlaneIsRefusedWithItsAngle) {
+TEST_F(Conventions, ADirectionOutOfTheFacePlaneIsWarnedOrRefusedWithItsAngle) {
   // Face 0 of the default torus is nearly vertical at the outer equator: its normal is ~x.
   const Result r = run("trace torus --start 0:1,1,1 --direction 1,0,0 --length 1");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("° out of the plane"), std::string::npos) << r.err;
-  EXPECT_EQ(run("trace torus --start 0:1,1,1 --direction 0,0,1 --length 1").status, 0);
+  const Result ok = run("trace torus --start 0:1,1,1 --direction 0,0,1 --length 1");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
+  // In the smooth tangent plane of the Clifford torus, a few degrees off a coarse facet:
+  // walked, with the angle said.
+  const Result lean =
+      run("trace 'clifford-torus:res=24x24' --start-point 0.7071,0,0.7071,0 --direction 0,1,0,0.5 "
+          "--length 1");
+  EXPECT_EQ(lean.status, 0) << lean.err;
+  EXPECT_NE(lean.err.find("° out of the plane"), std::string::npos) << lean.err;
 }
 
 TEST_F(Conventions, NearMissNamesGetDidYouMean) {

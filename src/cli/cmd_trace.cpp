@@ -30,8 +30,9 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool cu
       ->delimiter(',');
   sub.add_option("--direction", a->direction,
                  fmt::format("ambient direction v1,...,vN, projected onto the start simplex "
-                             "(refused more than {:g}° out of a triangle's plane)",
-                             kMaxDirectionTiltDeg))
+                             "(a warning beyond {:g}°, refused beyond {:g}° out of a triangle's "
+                             "plane)",
+                             kWarnDirectionTiltDeg, kMaxDirectionTiltDeg))
       ->delimiter(',');
   sub.add_option(
       "--angle", a->angle_deg,
@@ -205,6 +206,11 @@ void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk
           "--direction is {:.1f}° out of the plane of start triangle {} (at most {:g}° is "
           "accepted): give a direction along the surface, or --angle DEG",
           tilt, at.face, kMaxDirectionTiltDeg));
+    if (tilt > kWarnDirectionTiltDeg)
+      std::fprintf(stderr,
+                   "spacewalk: warning: --direction is %.1f° out of the plane of start triangle "
+                   "%lld; walking its projection\n",
+                   tilt, (long long)at.face);
     direction.normalize();
   } else if (args.angle_deg) {
     if (!std::isfinite(*args.angle_deg)) throw ArgumentError("--angle must be finite");

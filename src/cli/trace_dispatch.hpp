@@ -23,9 +23,11 @@ inline constexpr long long kDefaultMaxCrossings = 1'000'000;
 /// Output above which a walk warns about its size before writing.
 inline constexpr double kLargeOutputBytes = 64e6;
 
-/// A --direction may lean this far out of the start triangle's plane (degrees): further, its
-/// projection is more an accident of the numbers than the heading meant.
-inline constexpr double kMaxDirectionTiltDeg = 5.0;
+/// A --direction leaning further than this out of the start triangle's plane (degrees) is
+/// warned about with its angle (a smooth tangent direction on a coarse mesh leans a few
+/// degrees); beyond kMaxDirectionTiltDeg it is more normal than tangent and refused.
+inline constexpr double kWarnDirectionTiltDeg = 5.0;
+inline constexpr double kMaxDirectionTiltDeg = 45.0;
 
 struct TraceArgs {
   std::string mesh;                 ///< file or shape spec

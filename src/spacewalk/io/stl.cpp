@@ -141,8 +141,11 @@ bool looks_like_binary_stl(std::string_view b) {
 MeshData read_stl(std::string_view bytes, const std::string& name, const ReadOptions& opts) {
   if (looks_like_binary_stl(bytes)) return read_binary(bytes, name, opts);
   const size_t first = bytes.find_first_not_of(" \t\r\n");
-  if (bytes.size() >= 84 &&
-      (first == std::string_view::npos || bytes.substr(first, 5) != "solid")) {
+  // Not text STL: no "solid" keyword, or a NUL byte (never in text, usual in a binary header
+  // or its float data): a truncated or padded binary file.
+  const bool text = first != std::string_view::npos && bytes.substr(first, 5) == "solid" &&
+                    bytes.find('\0') == std::string_view::npos;
+  if (bytes.size() >= 84 && !text) {
     std::uint32_t n = 0;
     std::memcpy(&n, bytes.data() + 80, 4);
     throw ParseError(name, 0,

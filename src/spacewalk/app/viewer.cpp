@@ -13,7 +13,6 @@
 // epoxy must come before any GL header (GLFW pulls in GL/gl.h).
 #include <epoxy/gl.h>
 
-#include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -835,7 +834,7 @@ int run_viewer(const ViewerOptions& opts) {
   v.opts = opts;
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
-  v.session = std::make_unique<Session>(opts.mesh);
+  v.session = std::make_unique<Session>(opts.mesh, opts.open);
   v.haptics = std::make_unique<HapticsPanel>(HapticsViewOptions{
       opts.haptic, opts.haptic_constraint, opts.haptic_probe, opts.haptic_device});
   v.win =

@@ -4,6 +4,8 @@
 /// panels) around a Session: the walking view with the interest point at the centre, the
 /// global-context inset, panels, help overlay, screenshots and recording. Controls are in
 /// controls.hpp.
+#include <spacewalk/open.hpp>
+
 #include <string>
 
 namespace sw::app {
@@ -19,6 +21,7 @@ struct ViewerOptions {
   bool hidden = false;  ///< invisible window (benchmarks)
   // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
   std::string haptic, haptic_constraint = "barrier", haptic_probe, haptic_device = "mouse";
+  OpenOptions open;  ///< how the mesh is read and built (--weld)
 };
 
 /// Run the viewer. \return the process exit code: 0, or 3 when there is no display (after

@@ -1,6 +1,9 @@
 #include <spacewalk/io/info_json.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace sw::io {
@@ -11,9 +14,45 @@ std::vector<double> to_std(const Vec& v) {
   return {v.data(), v.data() + v.size()};
 }
 
+std::string plural(long long n, const std::string& one, const std::string& many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
 }  // namespace
 
-nlohmann::json info_to_json(const SimplicialComplex& c, const TopologyInfo& t) {
+// The name of the topological type, when the invariants determine it: a connected
+// manifold surface is fixed by orientability, χ and the number b of boundary circles
+// (classification of compact surfaces; capping the circles gives χ + b); a connected
+// manifold curve is a circle or an arc. Null otherwise.
+nlohmann::json surface_type(const TopologyInfo& t) {
+  if (t.simplices == 0 || t.components != 1 || !t.manifold) return nullptr;
+  const long long b = t.boundary_components;
+  if (t.simplex_dimension == 1) return b == 0 ? "circle" : "arc";
+  if (t.simplex_dimension != 2) return nullptr;
+  const long long capped = t.euler_characteristic + b;  // χ of the closed surface
+  std::string name;
+  if (t.orientable) {
+    if ((2 - capped) % 2 != 0 || capped > 2) return nullptr;
+    const long long g = (2 - capped) / 2;
+    if (g == 0 && b == 0) return "sphere";
+    if (g == 1 && b == 0) return "torus";
+    if (g == 0 && b == 1) return "disk";
+    if (g == 0 && b == 2) return "annulus";
+    name = fmt::format("genus-{} orientable surface", g);
+  } else {
+    const long long k = 2 - capped;  // crosscaps
+    if (k < 1) return nullptr;
+    if (k == 1 && b == 0) return "RP^2 (projective plane)";
+    if (k == 2 && b == 0) return "Klein bottle";
+    if (k == 1 && b == 1) return "Möbius strip";
+    name = fmt::format("non-orientable surface with {}", plural(k, "crosscap", "crosscaps"));
+  }
+  if (b > 0) name += fmt::format(", {}", plural(b, "boundary circle", "boundary circles"));
+  return name;
+}
+
+nlohmann::json info_to_json(const SimplicialComplex& c, const TopologyInfo& t,
+                            long long near_coincident) {
   nlohmann::json j;
   j["name"] = c.name();
   j["dimension"] = t.dimension;
@@ -43,11 +82,24 @@ nlohmann::json info_to_json(const SimplicialComplex& c, const TopologyInfo& t) {
   j["mean_edge_length"] = t.mean_edge_length;
   j["welded_vertices"] = c.num_welded_vertices();
   j["collapsed_simplices"] = c.num_collapsed_simplices();
+  j["surface_type"] = surface_type(t);
+  j["near_coincident_vertices"] = near_coincident;
   return j;
 }
 
+long long count_near_coincident(const SimplicialComplex& c) {
+  MeshData data;
+  data.N = c.ambient_dimension();
+  data.K = c.simplex_dimension();
+  data.positions = c.positions();
+  data.simplices = c.simplices();
+  BuildOptions weld;
+  weld.weld = true;
+  return SimplicialComplex::build(std::move(data), weld).num_welded_vertices();
+}
+
 nlohmann::json info_to_json(const SimplicialComplex& c) {
-  return info_to_json(c, compute_topology(c));
+  return info_to_json(c, compute_topology(c), count_near_coincident(c));
 }
 
 }  // namespace sw::io

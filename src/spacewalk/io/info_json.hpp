@@ -9,15 +9,30 @@
 
 namespace sw::io {
 
+/// The topological type when the invariants fix it (classification of compact surfaces:
+/// orientability, χ and the number of boundary circles; a connected manifold curve is a
+/// circle or an arc): "sphere", "torus", "disk", "annulus", "genus-g orientable surface",
+/// "RP^2 (projective plane)", "Klein bottle", "Möbius strip", "non-orientable surface with k
+/// crosscaps", each with ", b boundary circles" where that is not in the name; null for
+/// non-manifold, disconnected or empty complexes and for 3-manifolds.
+nlohmann::json surface_type(const TopologyInfo& t);
+
+/// Vertices the default weld (BuildOptions::weld with default_weld_tolerance()) would merge
+/// in `c`: seams a file printed to a few digits, which would otherwise read as holes.
+long long count_near_coincident(const SimplicialComplex& c);
+
 /// The summary object of `c`, whose topology is `t`.
 /// \param c  the complex (its name, weld counters)
 /// \param t  compute_topology(c)
+/// \param near_coincident  count_near_coincident() of the unwelded data, or 0 when welded
 /// \return name, dimension, simplex_dimension, counts, euler_characteristic, components,
 ///         boundary, orientable, manifold, genus (null unless a closed connected surface),
-///         Gauss–Bonnet (surfaces only), bbox_min, bbox_max, mean_edge_length, weld counters
-nlohmann::json info_to_json(const SimplicialComplex& c, const TopologyInfo& t);
+///         Gauss–Bonnet (surfaces only), bbox_min, bbox_max, mean_edge_length, weld counters,
+///         surface_type, near_coincident_vertices
+nlohmann::json info_to_json(const SimplicialComplex& c, const TopologyInfo& t,
+                            long long near_coincident);
 
-/// info_to_json(c, compute_topology(c)).
+/// info_to_json(c, compute_topology(c), count_near_coincident(c)).
 nlohmann::json info_to_json(const SimplicialComplex& c);
 
 }  // namespace sw::io

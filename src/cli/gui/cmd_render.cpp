@@ -1,4 +1,4 @@
-// `spacewalk render MESH -o OUT.png`: one headless image through EGL, with the same renderer
+// `spacewalk render MESH -o OUT.png|.jpg`: one headless image through EGL, with the same renderer
 // as the viewer ("Headless").
 #include "../command.hpp"
 #include "render_options.hpp"
@@ -23,7 +23,8 @@ struct RenderArgs {
 };
 
 SW_COMMAND(
-    "render", "Render a mesh (and paths) to a PNG without a display (EGL)", 60, ([](CLI::App& a) {
+    "render", "Render a mesh (and paths) to a PNG or JPEG without a display (EGL)", 60,
+    ([](CLI::App& a) {
       auto o = std::make_shared<RenderArgs>();
       a.add_option("mesh", o->mesh, "mesh file or built-in shape spec (e.g. torus, spun-trefoil)")
           ->required();
@@ -32,8 +33,10 @@ SW_COMMAND(
                    "view frame JSON: {rotation, origin, face} or a trace JSON (its final frame); "
                    "default: the identity frame centred on the object");
       a.add_option("--face", o->face, "simplex to highlight (default: the frame file's face)");
-      a.add_option("-o,--output", o->out, "output PNG")->required();
-      a.add_flag("-f,--force", o->force, "overwrite OUT.png if it exists");
+      a.add_option("-o,--output", o->out,
+                   "output image; the format follows the extension: .png, .jpg or .jpeg")
+          ->required();
+      a.add_flag("-f,--force", o->force, "overwrite OUT if it exists");
       a.add_flag("--weld", o->weld, "weld coincident vertices when loading");
       a.add_flag("--keep-side", o->keep_side,
                  "R^3: keep the frame's gaze sign (default: look from outside)");
@@ -42,9 +45,12 @@ SW_COMMAND(
       return [o]() -> int {
         int w = 0, h = 0;
         sw::render::parse_size(o->flags.size, w, h);
-        std::error_code ec;
-        if (!o->force && std::filesystem::exists(o->out, ec))
-          throw sw::IoError(fmt::format("{}: exists (use --force to overwrite)", o->out));
+        o->flags.look.validate();
+        sw::render::check_image_path(o->out, o->force);  // before any time is spent
+        if (o->flags.look.transparent &&
+            sw::render::image_format(o->out) != sw::render::ImageFormat::kPng)
+          throw sw::ArgumentError(
+              fmt::format("{}: --transparent needs a .png (JPEG has no alpha channel)", o->out));
         sw::OpenOptions oo;
         oo.build.weld = o->weld;
         sw::SimplicialComplex mesh = sw::open_mesh(o->mesh, oo);
@@ -72,6 +78,9 @@ SW_COMMAND(
           s.frame.rotation.row(1) *= -1;
           s.frame.rotation.row(2) *= -1;
         }
+        o->flags.look.apply_frame(s.frame, o->mesh, !o->frame.empty());
+        sw::render::ViewOptions view = o->flags.view();
+        o->flags.look.apply_view(view, o->frame.empty());
         if (o->face >= 0) s.face = o->face;
         if (!o->paths.empty()) {
           auto paths = sw::render::read_paths_json(o->paths);
@@ -81,8 +90,9 @@ SW_COMMAND(
                                                 mesh.ambient_dimension()));
           r.set_paths(paths);
         }
-        sw::render::Image img = r.render_image(s, o->flags.view(), d, w, h);
-        sw::render::write_png(o->out, img, o->force);
+        if (!o->flags.distance_given()) r.fit_view(s, view, d, w, h);
+        sw::render::Image img = r.render_image(s, view, d, w, h);
+        sw::render::write_image(o->out, img, o->force);
         if (!o->quiet)
           std::printf("wrote %s (%dx%d, %s)\n", o->out.c_str(), w, h, ctx->description().c_str());
         return 0;

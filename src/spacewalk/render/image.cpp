@@ -1,4 +1,4 @@
-// PNG output through stb_image_write (libstb from Debian provides the implementation),
+// PNG and JPEG output through stb_image_write (libstb from Debian provides the implementation),
 // written to a temporary sibling file and renamed so no half-written image is ever visible.
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/image.hpp>
@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <charconv>
 #include <system_error>
 
@@ -16,31 +17,74 @@ namespace sw::render {
 
 namespace fs = std::filesystem;
 
-void write_png(const fs::path& path, const Image& img, bool force) {
+ImageFormat image_format(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return ImageFormat::kPng;
+  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::kJpeg;
+  throw ArgumentError(fmt::format(
+      "{}: unknown image extension '{}' (the format follows the extension: .png, .jpg, .jpeg)",
+      path.string(), ext));
+}
+
+void check_image_path(const fs::path& path, bool force) {
+  image_format(path);
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw IoError(fmt::format("{}: is a folder, expected an image file name", path.string()));
+  if (!force && fs::exists(path, ec))
+    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
+  const fs::path dir = path.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw IoError(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
+}
+
+namespace {
+
+void write_encoded(const fs::path& path, const Image& img, bool force, ImageFormat format) {
   if (img.width <= 0 || img.height <= 0 || img.rgba.size() != size_t(img.width) * img.height * 4)
     throw IoError(
         fmt::format("{}: refusing to write an empty or inconsistent image", path.string()));
-  std::error_code ec;
-  if (!force && fs::exists(path, ec))
-    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
-  fs::path dir = path.parent_path();
-  if (!dir.empty() && !fs::is_directory(dir, ec))
-    throw IoError(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
+  check_image_path(path, force);
   fs::path tmp = path;
   tmp += fmt::format(".tmp{}", ::getpid());
-  if (!stbi_write_png(tmp.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4)) {
+  std::error_code ec;
+  const bool ok =
+      format == ImageFormat::kPng
+          ? stbi_write_png(tmp.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4)
+          : stbi_write_jpg(tmp.c_str(), img.width, img.height, 4, img.rgba.data(), kJpegQuality);
+  if (!ok) {
     fs::remove(tmp, ec);
-    throw IoError(fmt::format("{}: cannot write PNG", path.string()));
+    throw IoError(fmt::format("{}: cannot write {}", path.string(),
+                              format == ImageFormat::kPng ? "PNG" : "JPEG"));
   }
   if (!force && fs::exists(path, ec)) {  // appeared meanwhile: still never overwrite
     fs::remove(tmp, ec);
     throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
   }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw IoError(fmt::format("{}: cannot rename temporary file: {}", path.string(), ec.message()));
+  std::error_code rename_ec;
+  fs::rename(tmp, path, rename_ec);
+  if (rename_ec) {
+    fs::remove(tmp, ec);  // its own code: the rename's reason is the one to report
+    throw IoError(
+        fmt::format("{}: cannot replace the file: {}", path.string(), rename_ec.message()));
   }
+}
+
+}  // namespace
+
+void write_png(const fs::path& path, const Image& img, bool force) {
+  write_encoded(path, img, force, ImageFormat::kPng);
+}
+
+void write_image(const fs::path& path, const Image& img, bool force) {
+  const ImageFormat format = image_format(path);
+  if (format == ImageFormat::kJpeg)
+    for (size_t i = 3; i < img.rgba.size(); i += 4)
+      if (img.rgba[i] != 255)
+        throw ArgumentError(fmt::format(
+            "{}: JPEG has no alpha channel; write a .png for a transparent image", path.string()));
+  write_encoded(path, img, force, format);
 }
 
 Image read_png(const fs::path& path) {
@@ -67,12 +111,13 @@ fs::path next_numbered_path(const fs::path& dir, const std::string& prefix, int 
 void parse_size(const std::string& s, int& w, int& h) {
   auto x = s.find_first_of("xX");
   auto bad = [&] {
-    return ArgumentError(fmt::format("size '{}': expected WxH, e.g. 1024x768 (1..16384)", s));
+    return ArgumentError(
+        fmt::format("size '{}': expected WxH with sides 1..{}, e.g. 1024x768", s, kMaxImageSide));
   };
   if (x == std::string::npos) throw bad();
   auto parse = [&](const char* b, const char* e, int& v) {
     auto r = std::from_chars(b, e, v);
-    if (r.ec != std::errc() || r.ptr != e || v < 1 || v > 16384) throw bad();
+    if (r.ec != std::errc() || r.ptr != e || v < 1 || v > kMaxImageSide) throw bad();
   };
   parse(s.data(), s.data() + x, w);
   parse(s.data() + x + 1, s.data() + s.size(), h);

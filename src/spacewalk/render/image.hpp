@@ -1,6 +1,6 @@
 #pragma once
 /// \file image.hpp
-/// RGBA8 images read back from the renderer, and safe PNG output (stb_image_write):
+/// RGBA8 images read back from the renderer, and safe PNG / JPEG output (stb_image_write):
 /// never overwrite an existing file unless asked, always write to a temporary file in the
 /// same folder and rename it into place so an interrupted run leaves no half file.
 #include <cstdint>
@@ -22,11 +22,35 @@ struct Image {
   std::uint8_t* pixel(int x, int y) { return &rgba[(size_t(y) * width + x) * 4]; }
 };
 
+/// Image file formats the writers know, chosen by the file name's extension.
+enum class ImageFormat { kPng, kJpeg };
+
+/// Largest image side the renderer accepts (8k); beyond it llvmpipe needs gigabytes.
+inline constexpr int kMaxImageSide = 8192;
+
+/// JPEG quality of write_image (stb_image_write scale 1..100).
+inline constexpr int kJpegQuality = 92;
+
+/// The format named by `path`'s extension (.png, .jpg, .jpeg; case-insensitive).
+/// \throw ArgumentError naming the file and extension when it is neither
+ImageFormat image_format(const std::filesystem::path& path);
+
 /// Write `img` as PNG.
 /// \param path   destination
 /// \param force  replace an existing file
-/// \throw IoError when the file exists and !force, or writing/renaming fails
+/// \throw IoError when the file exists and !force, is a folder, or writing/renaming fails
 void write_png(const std::filesystem::path& path, const Image& img, bool force);
+
+/// Write `img` in the format its extension names (image_format()); JPEG drops the alpha
+/// channel, so an image with any alpha below 255 is refused as JPEG.
+/// \throw ArgumentError for an unknown extension or translucent JPEG
+/// \throw IoError as write_png
+void write_image(const std::filesystem::path& path, const Image& img, bool force);
+
+/// Check, before any work is spent, that `path` can take an image: extension known, not an
+/// existing file (unless `force`), not a folder, its folder exists.
+/// \throw ArgumentError, IoError with one line naming the file and the problem
+void check_image_path(const std::filesystem::path& path, bool force);
 
 /// Read a PNG (or any stb_image format) as RGBA8.
 /// \throw IoError when it cannot be read
@@ -39,7 +63,7 @@ std::filesystem::path next_numbered_path(const std::filesystem::path& dir,
                                          const std::string& ext = ".png");
 
 /// Parse "WxH" (e.g. "1280x800").
-/// \throw ArgumentError when malformed or outside 1..16384
+/// \throw ArgumentError when malformed or a side outside 1..kMaxImageSide
 void parse_size(const std::string& s, int& w, int& h);
 
 }  // namespace sw::render

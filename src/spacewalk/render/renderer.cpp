@@ -1,5 +1,6 @@
 // The GL 3.3 core renderer (see renderer.hpp for what it draws and why it is shaped so).
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/render/font.hpp>
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/render/shaders.hpp>
 
@@ -13,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 
@@ -109,18 +112,44 @@ struct LineSet {
   GLuint vao = 0, vbo = 0, cbo = 0, ebo = 0;
   GLsizei count = 0;
   int N = 0, blocks = 1;
-  std::vector<double> ambient;  // kept for the CPU path (N > 16)
+  std::vector<double> ambient;  // for the CPU path (N > 16) and the depth range
   size_t npts = 0;
 };
 
 }  // namespace
 
-Rgba depth_colormap(double t) {
+Rgba depth_colormap(double t, ColorMap m) {
   t = std::clamp(t, 0.0, 1.0);
-  const float nr = 0.23f, ng = 0.30f, nb = 0.75f, m = 0.87f, fr = 0.71f, fg = 0.016f, fb = 0.15f;
-  auto mix = [](float a, float b, double s) { return float(a + (b - a) * s); };
-  if (t < 0.5) return {mix(nr, m, 2 * t), mix(ng, m, 2 * t), mix(nb, m, 2 * t), 1.0f};
-  return {mix(m, fr, 2 * t - 1), mix(m, fg, 2 * t - 1), mix(m, fb, 2 * t - 1), 1.0f};
+  // The same control points as glsl::kColormap (piecewise linear in five stops).
+  static const float kCool[5][3] = {{0.230f, 0.299f, 0.754f},
+                                    {0.552f, 0.690f, 0.996f},
+                                    {0.866f, 0.866f, 0.866f},
+                                    {0.957f, 0.604f, 0.482f},
+                                    {0.706f, 0.016f, 0.150f}};
+  static const float kViridis[5][3] = {{0.267f, 0.005f, 0.329f},
+                                       {0.229f, 0.322f, 0.546f},
+                                       {0.128f, 0.567f, 0.551f},
+                                       {0.369f, 0.789f, 0.383f},
+                                       {0.993f, 0.906f, 0.144f}};
+  if (m == ColorMap::kBlueWhiteRed) {
+    const float a = float(t < 0.5 ? 2 * t : 2 * t - 1);
+    if (t < 0.5) return {0.1f + 0.9f * a, 0.2f + 0.8f * a, 1.0f, 1.0f};
+    return {1.0f, 1.0f - 0.9f * a, 1.0f - 0.9f * a, 1.0f};
+  }
+  const auto& c = m == ColorMap::kViridis ? kViridis : kCool;
+  const double s = t * 4;
+  const int i = std::min(3, int(s));
+  const float f = float(s - i);
+  return {c[i][0] + (c[i + 1][0] - c[i][0]) * f, c[i][1] + (c[i + 1][1] - c[i][1]) * f,
+          c[i][2] + (c[i + 1][2] - c[i][2]) * f, 1.0f};
+}
+
+ColorMap parse_colormap(const std::string& name) {
+  if (name == "coolwarm") return ColorMap::kCoolwarm;
+  if (name == "viridis") return ColorMap::kViridis;
+  if (name == "bwr") return ColorMap::kBlueWhiteRed;
+  throw ArgumentError(
+      fmt::format("colour map '{}': expected coolwarm (default), viridis or bwr", name));
 }
 
 // ---------------------------------------------------------------- Framebuffer
@@ -237,9 +266,14 @@ struct Renderer::Impl {
   std::vector<double> tangent_ambient;  // CPU path: 2 × N per vertex
   // lines
   LineSet paths, trail;
-  // overlay (x, y, r, g, b, a per vertex)
+  // overlay (x, y, r, g, b, a, u, v per vertex; u < 0 = solid)
   GLuint ovao = 0, ovbo = 0;
   std::vector<float> overlay;
+  // text: the glyph atlas, loaded on first use; bitmap font when it cannot be
+  GlyphAtlas font;
+  GLuint glyph_tex = 0;
+  bool font_tried = false;
+  bool ensure_font();
 
   void upload_tangents();
   void upload_lines(LineSet& ls, const std::vector<Polyline>& lines, const Vec& center);
@@ -250,8 +284,8 @@ struct Renderer::Impl {
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   auto& m = *impl_;
   const std::string frag_head = std::string("#version 330 core\n") + glsl::kColormap;
-  m.mesh_prog =
-      link(std::string(glsl::kPrelude) + glsl::kMeshVS, "", frag_head + glsl::kMeshFS, "mesh");
+  m.mesh_prog = link(std::string(glsl::kPrelude) + glsl::kMeshVS, glsl::kMeshGS,
+                     frag_head + glsl::kMeshFS, "mesh");
   m.line_prog = link(std::string(glsl::kPrelude) + glsl::kLineVS, glsl::kLineGS,
                      frag_head + glsl::kLineFS, "lines");
   m.overlay_prog = link(glsl::kOverlayVS, "", glsl::kOverlayFS, "overlay");
@@ -260,9 +294,11 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   glBindVertexArray(m.ovao);
   glBindBuffer(GL_ARRAY_BUFFER, m.ovbo);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 24, nullptr);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 32, nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<void*>(8));
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(8));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(24));
   glBindVertexArray(0);
   center_ = Vec::Zero(3);
 }
@@ -276,6 +312,7 @@ Renderer::~Renderer() {
   GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao};
   glDeleteVertexArrays(4, vaos);
   if (m.simplex_tex) glDeleteTextures(1, &m.simplex_tex);
+  if (m.glyph_tex) glDeleteTextures(1, &m.glyph_tex);
   glDeleteProgram(m.mesh_prog);
   glDeleteProgram(m.line_prog);
   glDeleteProgram(m.overlay_prog);
@@ -602,8 +639,6 @@ void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& line
     auto data = pack(ls.ambient.data(), ls.npts, ls.N, ls.blocks, c, true);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
                  GL_STATIC_DRAW);
-    ls.ambient.clear();
-    ls.ambient.shrink_to_fit();
   }
   bind_blocks(ls.vbo, 0, ls.blocks);
   glBindBuffer(GL_ARRAY_BUFFER, ls.cbo);
@@ -653,10 +688,77 @@ void Renderer::Impl::set_frame_uniforms(GLuint prog, const ViewFrame& f, const C
 
 std::pair<double, double> Renderer::depth_range(const ViewFrame& f, const DrawOptions& d) const {
   if (d.depth_lo < d.depth_hi) return {d.depth_lo, d.depth_hi};
-  double wc = 0;
-  if (f.dimension() >= 4 && center_.size() == f.dimension())
-    wc = f.rotation.row(3).dot(center_ - f.origin);
-  return {wc - radius_, wc + radius_};
+  const auto& m = *impl_;
+  const int n = f.dimension();
+  if (n < 4 || !m.mesh || m.N != n) return {-radius_, radius_};
+  // w = row_3 · (V − P): the range of row_3 · V over the drawn points, shifted once.
+  const Eigen::RowVectorXd w = f.rotation.row(3);
+  double lo = 1e300, hi = -1e300;
+  const double* pos = m.mesh->positions().data();
+  const Index nv = m.mesh->num_vertices();
+  for (Index i = 0; i < nv; ++i) {
+    const double x = w * Eigen::Map<const Vec>(pos + size_t(i) * n, n);
+    lo = std::min(lo, x), hi = std::max(hi, x);
+  }
+  if (d.paths && m.paths.N == n)
+    for (size_t i = 0; i < m.paths.npts; ++i) {
+      const double x = w * Eigen::Map<const Vec>(&m.paths.ambient[i * n], n);
+      lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+  if (lo > hi) return {-radius_, radius_};
+  const double shift = w * f.origin;
+  lo -= shift, hi -= shift;
+  // A flat w (a surface lying in a hyperplane) still needs a non-empty range.
+  const double pad = std::max(1e-9 * radius_, 0.0);
+  if (hi - lo < 2 * pad) lo -= pad, hi += pad;
+  return {lo, hi};
+}
+
+double Renderer::fit_distance(const SceneState& s, const ViewOptions& v, double aspect,
+                              double margin) const {
+  const auto& m = *impl_;
+  const Camera cam = make_camera(v, radius_, aspect);
+  const double t = std::tan(std::clamp(v.fov_deg, 1.0, 170.0) * M_PI / 360.0);
+  const double k = 1.0 - std::clamp(margin, 0.0, 0.9);
+  // The view centre moved by shift leaves 1 − |shift| of the half-image on its short side.
+  const double ty = t * k * (1 - std::min(std::abs(v.shift_y), 0.9)),
+               tx = t * std::max(aspect, 1e-6) * k * (1 - std::min(std::abs(v.shift_x), 0.9));
+  const double dist = std::max(v.distance, 0.01) * radius_;
+  // In eye coordinates a point (x, y, z) is inside the frustum at camera distance D' = D + δ
+  // when |x| <= tx (δ − z) and |y| <= ty (δ − z) (the camera looks down −z).
+  double need = -1e300;
+  if (m.mesh && s.frame.dimension() == m.N)
+    for (Index i = 0; i < m.mesh->num_vertices(); ++i) {
+      const Vec4 q = project_to_volume(s.frame, cam, m.mesh->position(i));
+      const Vec4 e = cam.view * Vec4(q[0], q[1], q[2], 1.0);
+      need = std::max(need, e[2] + std::max(std::abs(e[0]) / tx, std::abs(e[1]) / ty));
+    }
+  if (need < -1e299) return v.distance;
+  return std::max(dist + need, 0.05 * radius_) / radius_;
+}
+
+float Renderer::color_bar_width(const SceneState& s, const DrawOptions& d, int width, int height) {
+  if (!(d.depth_color || d.paths_depth_color) || !d.color_bar || width < 120 || height < 120)
+    return 0.0f;
+  const auto [wlo, whi] = depth_range(s.frame, d);
+  const float sc = std::max(1.0f, height / 500.0f);
+  const float label_w = std::max(text_width(fmt::format("far {:+.3g}", whi), sc),
+                                 text_width(fmt::format("near {:+.3g}", wlo), sc));
+  return std::max(12.0f, width / 50.0f) + label_w + 24 * sc;
+}
+
+float Renderer::title_height(const DrawOptions& d, int height) const {
+  if (d.title.empty()) return 0.0f;
+  const float sc = std::max(1.0f, height / 600.0f);
+  return 10 * sc + 1.4f * 13 * sc * 1.3f;
+}
+
+void Renderer::fit_view(const SceneState& s, ViewOptions& v, const DrawOptions& d, int width,
+                        int height) {
+  width = std::max(width, 1), height = std::max(height, 1);
+  v.shift_x = -double(color_bar_width(s, d, width, height)) / width;
+  v.shift_y = -double(title_height(d, height)) / height;
+  v.distance = fit_distance(s, v, double(width) / height);
 }
 
 void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
@@ -674,10 +776,20 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   const Camera cam = make_camera(v, radius_, double(vp.width) / std::max(vp.height, 1));
   const auto [wlo, whi] = depth_range(s.frame, d);
   const ViewFrame& f = s.frame;
+  const float ps =
+      d.px_scale > 0 ? d.px_scale : std::max(1.0f, float(std::min(vp.width, vp.height)) / 768.0f);
+  // Mesh units per pixel at the interest point: tubes are lifted toward the eye by their own
+  // radius so they ride on the surface instead of cutting through it.
+  const double unit_px = 2.0 * std::max(v.distance, 0.01) * radius_ *
+                         std::tan(std::clamp(v.fov_deg, 1.0, 170.0) * M_PI / 360.0) /
+                         std::max(vp.height, 1);
+  float line_alpha = 1.0f;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Alpha composes as coverage (1 − (1−a)(1−b)), not as a colour: over an opaque background
+  // every pixel stays opaque.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_PRIMITIVE_RESTART);
   glPrimitiveRestartIndex(kRestart);
   glDisable(GL_CULL_FACE);
@@ -725,6 +837,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glUniform2f(glGetUniformLocation(m.line_prog, "uDepthRange"), float(wlo), float(whi));
     glUniform4fv(glGetUniformLocation(m.line_prog, "uColor"), 1, color.data());
     glUniform1i(glGetUniformLocation(m.line_prog, "uVertexColor"), vertex_color ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.line_prog, "uColorMap"), int(d.colormap));
+    glUniform1f(glGetUniformLocation(m.line_prog, "uAlpha"), line_alpha);
+    glUniform1f(glGetUniformLocation(m.line_prog, "uLift"),
+                d.surface && m.K >= 2 ? float(0.5 * width * unit_px) : 0.0f);
     if (ebo_override) {
       glBindVertexArray(m.vao);
       glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_override);
@@ -743,6 +859,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     m.set_frame_uniforms(m.mesh_prog, f, cam, center_, m.blocks, m.cpu_path);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSmooth"), smooth && m.tangents ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), d.depth_color ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uColorMap"), int(d.colormap));
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"),
                 d.mesh_colors && m.vertex_colors ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"),
@@ -793,20 +910,58 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);
   }
-  if (have && m.K == 1 && d.surface)  // curves are drawn as lines
-    line_pass(m.paths, d.surface_color, false, d.line_px + 1.0f, d.tubes, d.depth_color, m.edge_ebo,
-              m.edge_count, nullptr);
-  if (have && m.K == 1 && d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices())
-    line_pass(m.paths, d.highlight_color, false, d.line_px + 4.0f, true, false, m.edge_ebo, 2,
-              reinterpret_cast<void*>(size_t(s.face) * 8));
+  const bool face_ok = d.highlight_face && s.face >= 0 && have && s.face < m.mesh->num_simplices();
+  auto curve_and_lines = [&] {
+    if (have && m.K == 1 && d.surface)  // curves are drawn as lines
+      line_pass(m.paths, d.surface_color, false, (d.line_px + 1.0f) * ps, d.tubes, d.depth_color,
+                m.edge_ebo, m.edge_count, nullptr);
+    if (have && m.K == 1 && face_ok)
+      line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, m.edge_ebo,
+                2, reinterpret_cast<void*>(size_t(s.face) * 8));
+  };
+  auto family_and_trail = [&] {
+    if (d.paths && m.paths.count && m.paths.N == f.dimension())
+      line_pass(m.paths, {1, 1, 1, 1}, true, (d.tubes ? d.tube_px : d.line_px) * ps, d.tubes,
+                d.paths_depth_color, 0, m.paths.count, nullptr);
+    if (d.trail && m.trail.count && m.trail.N == f.dimension())
+      line_pass(m.trail, d.trail_color, false, (d.line_px + 1.5f) * ps, true, false, 0,
+                m.trail.count, nullptr);
+  };
+  curve_and_lines();
   if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0))
-    line_pass(m.paths, d.wire_color, false, 1.0f, false, false, m.edge_ebo, m.edge_count, nullptr);
-  if (d.paths && m.paths.count && m.paths.N == f.dimension())
-    line_pass(m.paths, {1, 1, 1, 1}, true, d.tubes ? d.tube_px : d.line_px, d.tubes,
-              d.paths_depth_color, 0, m.paths.count, nullptr);
-  if (d.trail && m.trail.count && m.trail.N == f.dimension())
-    line_pass(m.trail, d.trail_color, false, d.line_px + 1.5f, true, false, 0, m.trail.count,
+    line_pass(m.paths, d.wire_color, false, 1.0f * ps, false, false, m.edge_ebo, m.edge_count,
               nullptr);
+  family_and_trail();
+  // X-ray: what the walker needs to see, drawn again only where something nearer hid it
+  // (depth test GREATER against the finished depth buffer), dimmed.
+  if (d.xray && have && d.surface) {
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    line_alpha = std::clamp(d.xray_alpha, 0.0f, 1.0f);
+    if (m.K >= 2 && face_ok) {
+      const GLsizei per = m.K == 3 ? 12 : 3;
+      glUseProgram(m.mesh_prog);
+      glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"),
+                  line_alpha * (m.K == 3 ? 0.45f : 1.0f));
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(0.5f, 1.0f);
+      glBindVertexArray(m.vao);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
+      glDrawElements(GL_TRIANGLES, per, GL_UNSIGNED_INT,
+                     reinterpret_cast<void*>(size_t(s.face) * per * 4));
+      glBindVertexArray(0);
+      glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    if (m.K == 1) {
+      if (face_ok)
+        line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false,
+                  m.edge_ebo, 2, reinterpret_cast<void*>(size_t(s.face) * 8));
+    }
+    family_and_trail();
+    line_alpha = 1.0f;
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_TRUE);
+  }
 
   // 2D overlay: marker, colour bar, caption.
   glDisable(GL_DEPTH_TEST);
@@ -818,33 +973,48 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       const float cx = float((ndc.x() + 1) * 0.5 * vp.width),
                   cy = float((1 - ndc.y()) * 0.5 * vp.height);
       const float r = std::max(6.0f, std::min(vp.width, vp.height) / 60.0f);
+      const float t = 1.5f * ps, o = 1.0f * ps;  // half thickness of the cross, white outline
       const Rgba& mc = d.marker_color;
       const Rgba white{1, 1, 1, 0.9f};
-      overlay_rect(vp, cx - r - 1, cy - 2.5f, 2 * r + 2, 5, white);
-      overlay_rect(vp, cx - 2.5f, cy - r - 1, 5, 2 * r + 2, white);
-      overlay_rect(vp, cx - r, cy - 1.5f, 2 * r, 3, mc);
-      overlay_rect(vp, cx - 1.5f, cy - r, 3, 2 * r, mc);
+      overlay_rect(vp, cx - r - o, cy - t - o, 2 * (r + o), 2 * (t + o), white);
+      overlay_rect(vp, cx - t - o, cy - r - o, 2 * (t + o), 2 * (r + o), white);
+      overlay_rect(vp, cx - r, cy - t, 2 * r, 2 * t, mc);
+      overlay_rect(vp, cx - t, cy - r, 2 * t, 2 * r, mc);
     }
   }
   if ((d.depth_color || d.paths_depth_color) && d.color_bar && vp.width >= 120 &&
       vp.height >= 120) {
+    const float sc = std::max(1.0f, vp.height / 500.0f);
+    const std::string far = fmt::format("far {:+.3g}", whi),
+                      near = fmt::format("near {:+.3g}", wlo),
+                      mid = fmt::format("{:+.3g}", 0.5 * (wlo + whi));
+    const float label_w = std::max(text_width(far, sc), text_width(near, sc));
     const float bw = std::max(12.0f, vp.width / 50.0f), bh = vp.height * 0.45f;
-    const float bx = vp.width - bw - std::max(60.0f, vp.width * 0.09f), by = vp.height * 0.12f;
-    const int steps = 48;
+    const float bx = vp.width - bw - label_w - 16 * sc,
+                by = std::max(vp.height * 0.12f, title_height(d, vp.height) + 2.2f * 13 * sc);
+    const int steps = 64;
     overlay_rect(vp, bx - 1, by - 1, bw + 2, bh + 2, {0.1f, 0.1f, 0.1f, 1});
-    for (int i = 0; i < steps; ++i) {  // far (red) at the top, near (blue) at the bottom
-      Rgba c = depth_colormap(1.0 - (i + 0.5) / steps);
+    for (int i = 0; i < steps; ++i) {  // far at the top, near at the bottom
+      Rgba c = depth_colormap(1.0 - (i + 0.5) / steps, d.colormap);
       overlay_rect(vp, bx, by + bh * i / steps, bw, bh / steps + 0.5f, c);
     }
-    const Rgba ink{0.1f, 0.1f, 0.1f, 1};
-    const float sc = std::max(1.0f, vp.height / 500.0f);
-    overlay_text(vp, bx - 10 * sc, by - 24 * sc, "4D depth w", ink, sc);
-    overlay_text(vp, bx + bw + 4, by, fmt::format("far {:+.2f}", whi), ink, sc);
-    overlay_text(vp, bx + bw + 4, by + bh - 8 * sc, fmt::format("near {:+.2f}", wlo), ink, sc);
+    const float th = 13 * sc;  // text height
+    const bool dark =
+        d.background[0] + d.background[1] + d.background[2] < 1.5f && d.background[3] > 0.5f;
+    const Rgba ink = dark ? Rgba{0.92f, 0.92f, 0.92f, 1} : Rgba{0.1f, 0.1f, 0.1f, 1};
+    overlay_text(vp, bx + bw - text_width("4D depth w", sc), by - 1.6f * th, "4D depth w", ink, sc);
+    for (float yy : {by, by + 0.5f * bh, by + bh})  // ticks at far, middle, near
+      overlay_rect(vp, bx + bw, yy - 0.5f * sc, 5 * sc, sc, ink);
+    overlay_text(vp, bx + bw + 7 * sc, by - 0.5f * th, far, ink, sc);
+    overlay_text(vp, bx + bw + 7 * sc, by + 0.5f * bh - 0.5f * th, mid, ink, sc);
+    overlay_text(vp, bx + bw + 7 * sc, by + bh - 0.5f * th, near, ink, sc);
   }
   if (!d.title.empty()) {
-    const float sc = std::max(1.0f, vp.height / 400.0f);
-    overlay_text(vp, 10, 10, d.title, {0.1f, 0.1f, 0.1f, 1}, sc);
+    const float sc = std::max(1.0f, vp.height / 600.0f);
+    const bool dark =
+        d.background[0] + d.background[1] + d.background[2] < 1.5f && d.background[3] > 0.5f;
+    overlay_text(vp, 12 * sc, 10 * sc, d.title,
+                 dark ? Rgba{0.92f, 0.92f, 0.92f, 1} : Rgba{0.1f, 0.1f, 0.1f, 1}, sc * 1.4f);
   }
   flush_overlay(vp);
   glDisable(GL_SCISSOR_TEST);
@@ -860,17 +1030,70 @@ Image Renderer::render_image(const SceneState& s, const ViewOptions& v, const Dr
   draw(s, v, d, {0, 0, width, height}, width, height);
   Image img = fb.read();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (d.background[3] < 1.0f) {  // blended colour is premultiplied; PNG stores straight alpha
+    for (size_t i = 0; i < img.rgba.size(); i += 4) {
+      const int a = img.rgba[i + 3];
+      if (a == 0 || a == 255) continue;
+      for (int k = 0; k < 3; ++k)
+        img.rgba[i + k] = std::uint8_t(std::min(255, (img.rgba[i + k] * 255 + a / 2) / a));
+    }
+  } else {
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  }
   return img;
 }
 
 void Renderer::overlay_rect(const Viewport&, float x, float y, float w, float h, const Rgba& c) {
   const float q[6][2] = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y}, {x + w, y + h}, {x, y + h}};
   for (auto& p : q)
-    impl_->overlay.insert(impl_->overlay.end(), {p[0], p[1], c[0], c[1], c[2], c[3]});
+    impl_->overlay.insert(impl_->overlay.end(), {p[0], p[1], c[0], c[1], c[2], c[3], -1.0f, 0.0f});
+}
+
+bool Renderer::Impl::ensure_font() {
+  if (!font_tried) {
+    font_tried = true;
+    const char* env = std::getenv("SPACEWALK_FONT");
+    const std::string path = env && *env ? env : kDefaultFontPath;
+    if (font.load(path)) {
+      glGenTextures(1, &glyph_tex);
+      glBindTexture(GL_TEXTURE_2D, glyph_tex);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, GlyphAtlas::kSide, GlyphAtlas::kSide, 0, GL_RED,
+                   GL_UNSIGNED_BYTE, font.pixels().data());
+      glGenerateMipmap(GL_TEXTURE_2D);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glBindTexture(GL_TEXTURE_2D, 0);
+    } else {
+      static bool warned = false;  // once per process, however many renderers
+      if (!warned)
+        std::fprintf(stderr, "spacewalk: warning: %s; text uses the built-in bitmap font\n",
+                     font.error().c_str());
+      warned = true;
+    }
+  }
+  return font.ok();
+}
+
+float Renderer::text_width(const std::string& text, float scale) {
+  if (impl_->ensure_font()) return impl_->font.width(text, 13.0f * scale);
+  return float(stb_easy_font_width(const_cast<char*>(text.c_str()))) * scale;
 }
 
 void Renderer::overlay_text(const Viewport&, float x, float y, const std::string& text,
                             const Rgba& c, float scale) {
+  auto& o = impl_->overlay;
+  if (impl_->ensure_font()) {
+    for (const GlyphQuad& g : impl_->font.layout(text, x, y, 13.0f * scale)) {
+      const float q[6][4] = {{g.x0, g.y0, g.u0, g.v0}, {g.x1, g.y0, g.u1, g.v0},
+                             {g.x1, g.y1, g.u1, g.v1}, {g.x0, g.y0, g.u0, g.v0},
+                             {g.x1, g.y1, g.u1, g.v1}, {g.x0, g.y1, g.u0, g.v1}};
+      for (auto& p : q) o.insert(o.end(), {p[0], p[1], c[0], c[1], c[2], c[3], p[2], p[3]});
+    }
+    return;
+  }
   // stb_easy_font emits quads (4 vertices of x, y, z, rgba8) at unit scale, ~7 px per line.
   static thread_local std::vector<char> buf(1 << 16);
   std::string t = text;
@@ -878,7 +1101,6 @@ void Renderer::overlay_text(const Viewport&, float x, float y, const std::string
     if (ch != '\n' && (ch < 32 || ch > 126)) ch = '?';
   const int quads = stb_easy_font_print(0, 0, t.data(), nullptr, buf.data(), int(buf.size()));
   const float* f = reinterpret_cast<const float*>(buf.data());
-  auto& o = impl_->overlay;
   for (int q = 0; q < quads; ++q) {
     float px[4], py[4];
     for (int k = 0; k < 4; ++k) {
@@ -886,7 +1108,7 @@ void Renderer::overlay_text(const Viewport&, float x, float y, const std::string
       py[k] = y + f[(q * 4 + k) * 4 + 1] * scale;
     }
     const int order[6] = {0, 1, 2, 0, 2, 3};
-    for (int k : order) o.insert(o.end(), {px[k], py[k], c[0], c[1], c[2], c[3]});
+    for (int k : order) o.insert(o.end(), {px[k], py[k], c[0], c[1], c[2], c[3], -1.0f, 0.0f});
   }
 }
 
@@ -898,12 +1120,17 @@ void Renderer::flush_overlay(const Viewport& vp) {
   glUseProgram(m.overlay_prog);
   glUniform2f(glGetUniformLocation(m.overlay_prog, "uViewportSize"), float(vp.width),
               float(vp.height));
+  glUniform1i(glGetUniformLocation(m.overlay_prog, "uGlyphs"), 1);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, m.glyph_tex);
   glBindVertexArray(m.ovao);
   glBindBuffer(GL_ARRAY_BUFFER, m.ovbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.overlay.size() * sizeof(float)), m.overlay.data(),
                GL_STREAM_DRAW);
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(m.overlay.size() / 6));
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(m.overlay.size() / 8));
   glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
   m.overlay.clear();
 }
 

@@ -32,6 +32,16 @@ using Rgba = std::array<float, 4>;
 
 enum class Shading { kFlat, kSmooth };
 
+/// Colour maps of the 4D depth: coolwarm (Moreland's perceptual diverging map, the default),
+/// viridis (perceptual sequential), bwr (the plain blue-white-red of the paper's figures).
+enum class ColorMap { kCoolwarm = 0, kViridis = 1, kBlueWhiteRed = 2 };
+
+/// Relative margin auto-fitting leaves around the drawn object (fraction of the half-image).
+inline constexpr double kFitMargin = 0.06;
+
+/// Parse a colour map name (coolwarm, viridis, bwr). \throw ArgumentError naming the choices
+ColorMap parse_colormap(const std::string& name);
+
 /// A polyline in R^N (a trail, a traced geodesic).
 struct Polyline {
   int dimension = 3;
@@ -44,8 +54,9 @@ struct DrawOptions {
   bool surface = true;     ///< draw the simplices (surface / curve / tetrahedra)
   bool wireframe = false;  ///< edges of the mesh
   Shading shading = Shading::kFlat;
-  float opacity = 1.0f;        ///< surface alpha (1 = opaque)
-  bool depth_color = false;    ///< colour by 4D depth w (blue near → red far)
+  float opacity = 1.0f;      ///< surface alpha (1 = opaque)
+  bool depth_color = false;  ///< colour by 4D depth w (blue near → red far)
+  ColorMap colormap = ColorMap::kCoolwarm;
   bool color_bar = true;       ///< with depth_color: draw the labelled bar
   bool mesh_colors = true;     ///< use the file's vertex / simplex colours when present
   bool highlight_face = true;  ///< current simplex in the highlight colour
@@ -54,13 +65,20 @@ struct DrawOptions {
   bool paths = true;
   bool tubes = false;              ///< paths as shaded tubes instead of thin lines
   bool paths_depth_color = false;  ///< colour the paths by 4D depth too
-  float line_px = 2.0f;            ///< path / curve line width in pixels
-  float tube_px = 7.0f;            ///< tube width in pixels
+  float line_px = 2.0f;            ///< path / curve line width in pixels (at 768 px)
+  float tube_px = 7.0f;            ///< tube width in pixels (at 768 px)
+  /// Multiplier of every pixel size (lines, tubes, marker, text); <= 0 = automatic, so the
+  /// sizes above hold for a 768-pixel image and grow with larger ones.
+  float px_scale = 0.0f;
+  /// X-ray: the current face, the trail and the paths are drawn again where other sheets hide
+  /// them, at `xray_alpha`, so the walker is never lost behind the 3D projection's sheets.
+  bool xray = true;
+  float xray_alpha = 0.4f;
   /// 3-manifolds: tetrahedra farther than this (object radii, in view coordinates) from P fade
   /// out; <= 0 draws every tetrahedron (whole-object views).
   float near_radius = 0.45f;
   /// Fixed 4D depth range for the colour map [lo, hi] (absolute w); lo >= hi = automatic
-  /// (the object's bounding sphere along the current w axis).
+  /// (the w range of the mesh and the paths in the current frame).
   float depth_lo = 0.0f, depth_hi = 0.0f;
   /// Interaction level of detail: draw the decimated index buffer (every k-th simplex, k
   /// chosen at upload to meet Renderer::triangle_budget()) instead of the whole mesh, and no
@@ -73,6 +91,8 @@ struct DrawOptions {
   Rgba wire_color{0.15f, 0.15f, 0.18f, 0.6f};
   Rgba trail_color{0.95f, 0.45f, 0.05f, 1.0f};
   Rgba marker_color{0.9f, 0.05f, 0.05f, 1.0f};
+  /// Alpha < 1 makes a translucent image (render_image returns straight, not premultiplied,
+  /// alpha); with alpha 1 every pixel is opaque.
   Rgba background{1.0f, 1.0f, 1.0f, 1.0f};
   bool clear = true;  ///< clear the viewport first
   std::string title;  ///< optional caption drawn at the top left
@@ -150,17 +170,39 @@ class Renderer {
   /// Bounding sphere of the mesh (centre in R^N, radius > 0).
   const Vec& center() const { return center_; }
   double radius() const { return radius_; }
-  /// The 4D depth range used for colouring at frame `f` (see DrawOptions::depth_lo).
+  /// The 4D depth range used for colouring at frame `f` (see DrawOptions::depth_lo): the
+  /// fixed range when given, else the w range of the mesh vertices and path points (N >= 4;
+  /// a small symmetric range around 0 in R^3, where nothing has depth).
   std::pair<double, double> depth_range(const ViewFrame& f, const DrawOptions& d) const;
+
+  /// Camera distance (object radii, ViewOptions::distance) at which every mesh vertex, as
+  /// projected through `s.frame` and `v` (its own distance ignored), lies inside the image of
+  /// aspect `aspect` with a relative `margin` to each border.
+  /// \pre a mesh is set; aspect > 0; 0 <= margin < 1
+  double fit_distance(const SceneState& s, const ViewOptions& v, double aspect,
+                      double margin = kFitMargin) const;
+  /// Pixels the depth colour bar and its labels take at the right of a width×height image
+  /// drawn with `d` (0 when none is drawn); with title_height(), what a fitted view keeps
+  /// clear through ViewOptions::shift_x / shift_y.
+  float color_bar_width(const SceneState& s, const DrawOptions& d, int width, int height);
+  /// Pixels the title takes at the top of an image `height` pixels high (0 without one).
+  float title_height(const DrawOptions& d, int height) const;
+  /// Frame a whole width×height image drawn with `d`: the view centre moves clear of the
+  /// colour bar and the title, and the camera distance is fitted (fit_distance) to the rest.
+  void fit_view(const SceneState& s, ViewOptions& v, const DrawOptions& d, int width, int height);
 
   /// Pick the simplex under pixel (px, py) (origin top-left of viewport `vp`) by casting on
   /// the CPU through the same projection; K=2 only. \return false when nothing is hit.
   bool pick(const SceneState& s, const ViewOptions& v, const Viewport& vp, double px, double py,
             Index& face, Vec& barycentric) const;
 
-  /// Text and 2D overlay helpers (pixel coordinates, origin top-left of the viewport).
+  /// Text and 2D overlay helpers (pixel coordinates, origin top-left of the viewport). Text
+  /// is DejaVu Sans (kDefaultFontPath or $SPACEWALK_FONT) about 13·scale pixels high; without
+  /// the font file a bitmap font, after one warning on stderr.
   void overlay_text(const Viewport& vp, float x, float y, const std::string& text, const Rgba& c,
                     float scale = 1.0f);
+  /// Width in pixels of overlay_text(…, text, …, scale).
+  float text_width(const std::string& text, float scale = 1.0f);
   void overlay_rect(const Viewport& vp, float x, float y, float w, float h, const Rgba& c);
   void flush_overlay(const Viewport& vp);
 
@@ -180,7 +222,7 @@ inline constexpr size_t kDefaultTriangleBudget = 20000;
 /// \pre a current GL context
 bool software_gl();
 
-/// Blue (near) → white → red (far) colour of a 4D depth t in [0,1], as in Figures 9–10.
-Rgba depth_colormap(double t);
+/// Colour of a 4D depth t in [0,1] (0 near, 1 far) in map `m` (the shaders' copy).
+Rgba depth_colormap(double t, ColorMap m = ColorMap::kCoolwarm);
 
 }  // namespace sw::render

@@ -38,11 +38,29 @@ vec3 dproject3(vec4 v, vec4 t) {
 }
 )";
 
+// Colour maps of the 4D depth (renderer.hpp, ColorMap; the CPU copy is depth_colormap()):
+// 0 coolwarm (Moreland's perceptual diverging map, blue near -> red far), 1 viridis,
+// 2 the plain blue-white-red of the paper's Figures 9-10.
 inline constexpr const char* kColormap = R"(
+uniform int uColorMap;
 vec3 depth_colormap(float t) {
   t = clamp(t, 0.0, 1.0);
-  vec3 near = vec3(0.23, 0.30, 0.75), mid = vec3(0.87, 0.87, 0.87), far = vec3(0.71, 0.016, 0.15);
-  return t < 0.5 ? mix(near, mid, t * 2.0) : mix(mid, far, t * 2.0 - 1.0);
+  if (uColorMap == 1) {
+    vec3 c0 = vec3(0.267, 0.005, 0.329), c1 = vec3(0.229, 0.322, 0.546),
+         c2 = vec3(0.128, 0.567, 0.551), c3 = vec3(0.369, 0.789, 0.383), c4 = vec3(0.993, 0.906, 0.144);
+    float s = t * 4.0;
+    return s < 1.0 ? mix(c0, c1, s) : s < 2.0 ? mix(c1, c2, s - 1.0)
+         : s < 3.0 ? mix(c2, c3, s - 2.0) : mix(c3, c4, s - 3.0);
+  }
+  if (uColorMap == 2) {
+    return t < 0.5 ? mix(vec3(0.1, 0.2, 1.0), vec3(1.0), t * 2.0)
+                   : mix(vec3(1.0), vec3(1.0, 0.1, 0.1), t * 2.0 - 1.0);
+  }
+  vec3 c0 = vec3(0.230, 0.299, 0.754), c1 = vec3(0.552, 0.690, 0.996), c2 = vec3(0.866, 0.866, 0.866),
+       c3 = vec3(0.957, 0.604, 0.482), c4 = vec3(0.706, 0.016, 0.150);
+  float s = t * 4.0;
+  return s < 1.0 ? mix(c0, c1, s) : s < 2.0 ? mix(c1, c2, s - 1.0)
+       : s < 3.0 ? mix(c2, c3, s - 2.0) : mix(c3, c4, s - 3.0);
 }
 )";
 
@@ -83,12 +101,45 @@ void main() {
 }
 )";
 
+// Per-corner normals made consistent with their triangle: a tangent plane's normal has no
+// sign (one-sided surfaces, N-D tangent planes from eigenvectors), so each corner's normal is
+// turned to the side of the triangle's own normal before interpolation; otherwise corners of
+// opposite sign interpolate through zero and draw dark seams.
+inline constexpr const char* kMeshGS = R"(#version 330 core
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in vec3 vEye[];
+in vec3 vNormal[];
+in vec4 vColor[];
+in float vDepth[];
+in float vDist[];
+out vec3 fEye;
+out vec3 fNormal;
+out vec4 fColor;
+out float fDepth;
+out float fDist;
+void main() {
+  vec3 fn = cross(vEye[1] - vEye[0], vEye[2] - vEye[0]);
+  for (int i = 0; i < 3; ++i) {
+    gl_Position = gl_in[i].gl_Position;
+    gl_PrimitiveID = gl_PrimitiveIDIn;
+    fEye = vEye[i];
+    fNormal = dot(vNormal[i], fn) < 0.0 ? -vNormal[i] : vNormal[i];
+    fColor = vColor[i];
+    fDepth = vDepth[i];
+    fDist = vDist[i];
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+
 inline constexpr const char* kMeshFS = R"(
-in vec3 vEye;
-in vec3 vNormal;
-in vec4 vColor;
-in float vDepth;
-in float vDist;
+in vec3 fEye;
+in vec3 fNormal;
+in vec4 fColor;
+in float fDepth;
+in float fDist;
 uniform int uSmooth;
 uniform int uDepthColor;
 uniform int uVertexColor;
@@ -102,19 +153,19 @@ uniform float uFade;       // > 0: fade out beyond this view distance (3-manifol
 uniform vec2 uDepthRange;  // w of blue, w of red
 out vec4 oColor;
 void main() {
-  vec3 n = cross(dFdx(vEye), dFdy(vEye));
-  if (uSmooth == 1 && dot(vNormal, vNormal) > 1e-30) n = vNormal;
+  vec3 n = cross(dFdx(fEye), dFdy(fEye));
+  if (uSmooth == 1 && dot(fNormal, fNormal) > 1e-30) n = fNormal;
   n = dot(n, n) > 1e-30 ? normalize(n) : vec3(0.0, 0.0, 1.0);
   vec4 base = uColor;
-  if (uVertexColor == 1) base = vColor;
+  if (uVertexColor == 1) base = fColor;
   if (uSimplexColor == 1) base = texelFetch(uSimplexColors, (gl_PrimitiveID / uPrimDiv) * uPrimStride);
   if (uDepthColor == 1)
-    base.rgb = depth_colormap((vDepth - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20));
-  vec3 to_eye = normalize(-vEye);
+    base.rgb = depth_colormap((fDepth - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20));
+  vec3 to_eye = normalize(-fEye);
   float diff = abs(dot(n, to_eye));  // two-sided headlight: one-sided surfaces have no back
   float spec = pow(diff, 48.0) * 0.22;
   float a = base.a * uOpacity;
-  if (uFade > 0.0) a *= 1.0 - smoothstep(0.55 * uFade, uFade, vDist);
+  if (uFade > 0.0) a *= 1.0 - smoothstep(0.55 * uFade, uFade, fDist);
   if (a < 0.003) discard;
   oColor = vec4(base.rgb * (0.30 + 0.70 * diff) + vec3(spec), a);
 }
@@ -126,11 +177,15 @@ layout(location = 1) in vec4 aP1;
 layout(location = 2) in vec4 aP2;
 layout(location = 3) in vec4 aP3;
 layout(location = 12) in vec4 aColor;
+uniform float uLift;  // move toward the 3D eye by this much (tubes ride above their surface)
 out vec4 gColor;
 out float gDepth;
 void main() {
   vec4 v = to_view4(aP0, aP1, aP2, aP3);
-  gl_Position = uProj * (uView * vec4(project3(v), 1.0));
+  vec4 e = uView * vec4(project3(v), 1.0);
+  float d = length(e.xyz);
+  if (uLift > 0.0 && d > 1e-20) e.xyz *= max(d - uLift, 0.5 * d) / d;
+  gl_Position = uProj * e;
   gColor = aColor;
   gDepth = v.w;
 }
@@ -180,6 +235,7 @@ uniform int uDepthColor;
 uniform vec2 uDepthRange;
 uniform vec4 uColor;
 uniform int uVertexColor;
+uniform float uAlpha;  // x-ray pass: occluded parts drawn again at this opacity
 out vec4 oColor;
 void main() {
   vec4 c = uVertexColor == 1 ? fColor : uColor;
@@ -189,16 +245,19 @@ void main() {
     float z = sqrt(max(1.0 - fAcross * fAcross, 0.0));  // cylinder normal facing the eye
     c.rgb = c.rgb * (0.25 + 0.75 * z) + vec3(pow(z, 24.0) * 0.35);
   }
-  oColor = c;
+  oColor = vec4(c.rgb, c.a * uAlpha);
 }
 )";
 
 inline constexpr const char* kOverlayVS = R"(#version 330 core
 layout(location = 0) in vec2 aPos;   // pixels, origin top-left
 layout(location = 1) in vec4 aColor;
+layout(location = 2) in vec2 aUv;    // glyph atlas coordinates; u < 0: solid colour
 uniform vec2 uViewportSize;
 out vec4 vColor;
+out vec2 vUv;
 void main() {
+  vUv = aUv;
   gl_Position = vec4(aPos.x / uViewportSize.x * 2.0 - 1.0, 1.0 - aPos.y / uViewportSize.y * 2.0, 0.0, 1.0);
   vColor = aColor;
 }
@@ -206,8 +265,13 @@ void main() {
 
 inline constexpr const char* kOverlayFS = R"(#version 330 core
 in vec4 vColor;
+in vec2 vUv;
+uniform sampler2D uGlyphs;
 out vec4 oColor;
-void main() { oColor = vColor; }
+void main() {
+  float cover = vUv.x < 0.0 ? 1.0 : texture(uGlyphs, vUv).r;
+  oColor = vec4(vColor.rgb, vColor.a * cover);
+}
 )";
 
 }  // namespace sw::render::glsl

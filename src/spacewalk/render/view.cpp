@@ -1,7 +1,13 @@
+#include <spacewalk/core/error.hpp>
 #include <spacewalk/render/view.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <sstream>
+#include <vector>
 
 namespace sw::render {
 
@@ -41,6 +47,8 @@ Camera make_camera(const ViewOptions& v, double radius, double aspect) {
   c.proj(2, 2) = -(f + n) / (f - n);
   c.proj(2, 3) = -2.0 * f * n / (f - n);
   c.proj(3, 2) = -1.0;
+  c.proj(0, 2) = -v.shift_x;  // x_ndc += shift_x (clip w = −z_eye)
+  c.proj(1, 2) = -v.shift_y;
   return c;
 }
 
@@ -68,6 +76,81 @@ void rotate_rows(Mat& r, int i, int j, double a) {
   Eigen::RowVectorXd ri = r.row(i), rj = r.row(j);
   r.row(i) = c * ri + s * rj;
   r.row(j) = -s * ri + c * rj;
+}
+
+namespace {
+
+std::vector<std::string> split_items(const std::string& spec) {
+  std::vector<std::string> out;
+  std::stringstream ss(spec);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+double parse_degrees(const std::string& item, const std::string& text, const char* what) {
+  double a = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto r = std::from_chars(b, e, a);
+  if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(a))
+    throw ArgumentError(
+        fmt::format("{} '{}': the angle '{}' is not a number of degrees", what, item, text));
+  return a * M_PI / 180.0;
+}
+
+int axis_index(char c) {
+  switch (c) {
+    case 'x':
+      return 0;
+    case 'y':
+      return 1;
+    case 'z':
+      return 2;
+    case 'w':
+      return 3;
+    default:
+      return c >= '0' && c <= '9' ? c - '0' : -1;
+  }
+}
+
+}  // namespace
+
+void apply_rotate4(Mat& r, const std::string& spec) {
+  const int n = int(r.rows());
+  for (const std::string& item : split_items(spec)) {
+    const auto colon = item.find(':');
+    if (colon != 2)
+      throw ArgumentError(fmt::format(
+          "--rotate4 '{}': expected PLANE:DEGREES with a plane of two axes, e.g. xw:30", item));
+    const int i = axis_index(item[0]), j = axis_index(item[1]);
+    if (i < 0 || j < 0)
+      throw ArgumentError(
+          fmt::format("--rotate4 '{}': axes are x, y, z, w or a row number 0-9", item));
+    if (i == j) throw ArgumentError(fmt::format("--rotate4 '{}': the two axes are the same", item));
+    if (i >= n || j >= n)
+      throw ArgumentError(fmt::format("--rotate4 '{}': the mesh lives in R^{}, so axes go up to {}",
+                                      item, n, n - 1));
+    rotate_rows(r, i, j, parse_degrees(item, item.substr(3), "--rotate4"));
+  }
+}
+
+Mat3 parse_turn(const std::string& spec) {
+  Mat3 t = Mat3::Identity();
+  for (const std::string& item : split_items(spec)) {
+    const int axis = item.size() > 2 && item[1] == ':' ? axis_index(item[0]) : -1;
+    if (axis < 0 || axis > 2)
+      throw ArgumentError(
+          fmt::format("--turn '{}': expected AXIS:DEGREES with AXIS x, y or z, e.g. x:-30", item));
+    const double a = parse_degrees(item, item.substr(2), "--turn");
+    t = Eigen::AngleAxisd(a, Vec3::Unit(axis)).toRotationMatrix() * t;
+  }
+  return t;
+}
+
+Mat3 default_turn() {
+  return (Eigen::AngleAxisd(30 * M_PI / 180, Vec3::UnitY()) *
+          Eigen::AngleAxisd(25 * M_PI / 180, Vec3::UnitX()))
+      .toRotationMatrix();
 }
 
 Mat3 rolling_ball(double dx, double dy, double ball_px) {

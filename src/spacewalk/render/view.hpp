@@ -16,6 +16,8 @@
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
 
+#include <string>
+
 namespace sw::render {
 
 enum class Projection4D { kPerspective, kOrthographic };
@@ -33,6 +35,9 @@ struct ViewOptions {
   Orientation orientation = Orientation::kScreen;
   double treadmill_pitch_deg = 55.0;  ///< treadmill: how far the camera looks down at the floor
   Mat3 turn = Mat3::Identity();       ///< extra 3D rotation of the projection volume (rolling ball)
+  /// Where the view centre sits on the image, in normalised device units (−1..1; 0 = the
+  /// middle): moves the picture clear of a colour bar (x < 0) or a title (y < 0).
+  double shift_x = 0.0, shift_y = 0.0;
 };
 
 /// The 3D camera of a view, in absolute units (object radius applied).
@@ -58,6 +63,23 @@ bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<cons
 /// Rotation of a 4×4 (or N×N) frame by angle `a` in the plane of axes i and j (rows), the
 /// elementary move of the 4D rolling ball: new_row_i = cos a·row_i + sin a·row_j, etc.
 void rotate_rows(Mat& r, int i, int j, double a);
+
+/// Apply `spec`, a comma-separated list of plane rotations "AB:DEG" (axes x, y, z, w or a
+/// digit 0–9 for the frame row; e.g. "xw:30,yw:-15"), in order to the rows of the N×N frame
+/// rotation `r` (rotate_rows). Rotating x toward w brings the hidden fourth axis into view.
+/// \throw ArgumentError naming the bad item (unknown axis, axis >= N, same axis twice,
+/// angle not a finite number)
+void apply_rotate4(Mat& r, const std::string& spec);
+
+/// A 3D turn of the projection volume from "x:DEG,y:DEG,z:DEG" (any subset, in order; each a
+/// rotation about that screen axis).
+/// \throw ArgumentError naming the bad item
+Mat3 parse_turn(const std::string& spec);
+
+/// The default 3D view of a whole object: turned 25° about the screen x axis, then 30° about
+/// the vertical, so that no coordinate axis points at the eye (an axis-aligned view shows a torus
+/// as a flat ring and a spun surface edge-on).
+Mat3 default_turn();
 
 /// Hanson's rolling ball (Graphics Gems III): a drag (dx, dy) in pixels on a ball of radius
 /// `ball_px` (dy > 0 = up) rotates the projection volume about the in-screen axis

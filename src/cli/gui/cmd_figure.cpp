@@ -38,7 +38,6 @@ struct Figure {
   sw::Mat3 turn;             ///< 3D tilt of the projection volume
   double eye4 = 4.0;
   float opacity = 1.0f;
-  double distance = 2.7;  ///< camera distance, object radii
 };
 
 sw::Mat3 tilt(double about_x_deg, double about_y_deg) {
@@ -47,17 +46,7 @@ sw::Mat3 tilt(double about_x_deg, double about_y_deg) {
       .toRotationMatrix();
 }
 
-// Projective plane (yz, xz, xy, x²−y²) seen through P_α = (yz, xy, cos α·xz + sin α·(x²−y²)):
-// rows x = e0, y = e2, gaze = cos α e1 + sin α e3, hidden w = the orthogonal mix
-// (shapes/projective.hpp).
-Mat projective_frame(double alpha) {
-  Mat r = Mat::Zero(4, 4);
-  r(0, 0) = 1;
-  r(1, 2) = 1;
-  r(2, 1) = std::cos(alpha), r(2, 3) = std::sin(alpha);
-  r(3, 1) = -std::sin(alpha), r(3, 3) = std::cos(alpha);
-  return r;
-}
+using sw::cli::projective_frame;
 
 std::vector<Figure> figures() {
   std::vector<Figure> f;
@@ -98,8 +87,7 @@ std::vector<Figure> figures() {
            spun,
            tilt(-25, 20),
            2.5,
-           0.8f,
-           3.3};
+           0.8f};
   f.push_back(s);
   s.id = "9b", s.caption = "Figure 9b: the same paths without the surface", s.surface = false;
   f.push_back(s);
@@ -126,7 +114,23 @@ std::vector<Figure> figures() {
   return f;
 }
 
-sw::render::Image render_figure(const Figure& fig, int w, int h) {
+/// What the user changed of a figure (unset = the paper's choice).
+struct FigureOverrides {
+  int count = 0;              ///< family size (0 = the figure's)
+  double length = 0;          ///< object radii (0 = the figure's)
+  std::vector<double> start;  ///< offset from the centre in object radii (empty = the figure's)
+  sw::cli::LookFlags look;
+};
+
+sw::render::Image render_figure(Figure fig, const FigureOverrides& ov, int w, int h) {
+  if (ov.count > 0) fig.count = ov.count;
+  if (ov.length > 0) fig.length = ov.length;
+  if (!ov.start.empty()) {
+    if (ov.start.size() != fig.start.size())
+      throw sw::ArgumentError(fmt::format("--start: figure {} lives in R^{}, give {} numbers",
+                                          fig.id, fig.start.size(), fig.start.size()));
+    fig.start = ov.start;
+  }
   sw::app::Session s(fig.mesh);
   const auto& m = s.mesh();
   const int n = m.ambient_dimension();
@@ -142,38 +146,34 @@ sw::render::Image render_figure(const Figure& fig, int w, int h) {
   sw::render::SceneState sc;
   sc.frame.rotation = fig.rotation;
   sc.frame.origin = r.center();
+  ov.look.apply_frame(sc.frame, fig.mesh, false);
   sc.face = -1;
   sc.marker_at_origin = false;
   sc.marker_point = s.walking_scene().frame.origin;  // the walker: where the family starts
   sw::render::ViewOptions v;
   v.turn = fig.turn;
+  ov.look.apply_view(v, false);
   v.eye4d = fig.eye4;
-  v.distance = fig.distance;
   sw::render::DrawOptions d;
   d.surface = fig.surface;
   d.depth_color = fig.depth && fig.surface;
   d.paths_depth_color = fig.depth && !fig.surface;
   d.opacity = fig.opacity;
   d.tubes = true;
-  d.tube_px = std::max(3.0f, h / 170.0f);
+  d.tube_px = 5.0f;  // at 768 px, scaled with the image (DrawOptions::px_scale)
   d.line_px = d.tube_px;
   d.shading = sw::render::Shading::kSmooth;
   d.title = fig.caption;
   d.highlight_face = false;
-  if (fig.depth && n >= 4) {  // colour bar spans the object's actual 4D depth in this view
-    double lo = 1e300, hi = -1e300;
-    for (sw::Index i = 0; i < m.num_vertices(); ++i) {
-      const double w = fig.rotation.row(3).dot(m.position(i) - sc.frame.origin);
-      lo = std::min(lo, w), hi = std::max(hi, w);
-    }
-    d.depth_lo = float(lo), d.depth_hi = float(hi);
-  }
+  ov.look.apply_draw(d);
+  r.fit_view(sc, v, d, w, h);  // colour bar: the w range of the surface and paths drawn
   return r.render_image(sc, v, d, w, h);
 }
 
 struct FigureArgs {
   std::string which, out, size = "1200x900";
   bool force = false, quiet = false;
+  FigureOverrides ov;
 };
 
 SW_COMMAND("figure", "Reproduce the paper's Figures 8-10 as PNGs (headless)", 61, ([](CLI::App& a) {
@@ -182,14 +182,23 @@ SW_COMMAND("figure", "Reproduce the paper's Figures 8-10 as PNGs (headless)", 61
                  ->required()
                  ->check(CLI::IsMember({"8a", "8b", "9a", "9b", "10a", "10b", "all"}));
              a.add_option("-o,--output", o->out,
-                          "output PNG (a folder for 'all', created if missing)")
+                          "output image, .png or .jpg (a folder for 'all', created if missing)")
                  ->required();
-             a.add_option("--size", o->size, "image size WxH")->capture_default_str();
+             a.add_option("--size", o->size, "image size WxH (each side up to 8192)")
+                 ->capture_default_str();
+             a.add_option("--count", o->ov.count, "number of geodesics in the family")
+                 ->check(CLI::Range(1, 200));
+             a.add_option("--length", o->ov.length, "length of each geodesic, in object radii")
+                 ->check(CLI::Range(0.001, 1000.0));
+             a.add_option("--start", o->ov.start,
+                          "start near centre + radius * (these N numbers), e.g. --start 1 0 0");
+             o->ov.look.add(a, false);  // paths behind the surface stay hidden, as in the paper
              a.add_flag("-f,--force", o->force, "overwrite existing files");
              a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
              return [o]() -> int {
                int w = 0, h = 0;
                sw::render::parse_size(o->size, w, h);
+               o->ov.look.validate();
                std::vector<std::pair<Figure, fs::path>> jobs;
                for (auto& f : figures()) {
                  if (o->which == "all")
@@ -199,17 +208,24 @@ SW_COMMAND("figure", "Reproduce the paper's Figures 8-10 as PNGs (headless)", 61
                }
                if (o->which == "all") {
                  std::error_code ec;
+                 if (fs::exists(o->out, ec) && !fs::is_directory(o->out, ec))
+                   throw sw::IoError(
+                       fmt::format("{}: is a file; with 'all', -o names a folder", o->out));
                  fs::create_directories(o->out, ec);
                  if (!fs::is_directory(o->out))
-                   throw sw::IoError(fmt::format("{}: cannot create the folder", o->out));
-               }
-               for (auto& [f, p] : jobs)  // refuse before spending any time rendering
-                 if (!o->force && fs::exists(p))
                    throw sw::IoError(
-                       fmt::format("{}: exists (use --force to overwrite)", p.string()));
+                       fmt::format("{}: cannot create the folder: {}", o->out, ec.message()));
+               }
+               for (auto& [f, p] : jobs) {  // refuse before spending any time rendering
+                 sw::render::check_image_path(p, o->force);
+                 if (o->ov.look.transparent &&
+                     sw::render::image_format(p) != sw::render::ImageFormat::kPng)
+                   throw sw::ArgumentError(fmt::format(
+                       "{}: --transparent needs a .png (JPEG has no alpha channel)", p.string()));
+               }
                auto ctx = sw::render::make_headless_context();
                for (auto& [f, p] : jobs) {
-                 sw::render::write_png(p, render_figure(f, w, h), o->force);
+                 sw::render::write_image(p, render_figure(f, o->ov, w, h), o->force);
                  if (!o->quiet) std::printf("wrote %s (%s)\n", p.c_str(), f.caption);
                }
                return 0;

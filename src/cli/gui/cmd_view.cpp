@@ -2,7 +2,12 @@
 #include "../command.hpp"
 
 #include <spacewalk/app/viewer.hpp>
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/render/image.hpp>
 
+#include <fmt/format.h>
+
+#include <filesystem>
 #include <memory>
 
 namespace {
@@ -14,7 +19,8 @@ SW_COMMAND(
       a.add_option("mesh", o->mesh, "mesh file or built-in shape spec")->capture_default_str();
       a.add_option("--script", o->script,
                    "controller script to run first (see docs/user-guide.md)");
-      a.add_option("--screenshot", o->screenshot, "write this PNG after the last frame");
+      a.add_option("--screenshot", o->screenshot,
+                   "write this image (.png or .jpg) after the last frame");
       a.add_option("--exit-after", o->exit_after, "quit N frames after the script ends (tests)");
       a.add_option("--shots", o->shot_dir, "folder for numbered screenshots and recordings")
           ->capture_default_str();
@@ -25,7 +31,14 @@ SW_COMMAND(
           ->check(CLI::Range(64, 16384))
           ->capture_default_str();
       a.add_flag("-f,--force", o->force, "let --screenshot overwrite an existing file");
-      return [o]() -> int { return sw::app::run_viewer(*o); };
+      return [o]() -> int {
+        // Refused before a window opens, with the reason, rather than after the session.
+        if (!o->screenshot.empty()) sw::render::check_image_path(o->screenshot, o->force);
+        std::error_code ec;
+        if (!std::filesystem::is_directory(o->shot_dir, ec))
+          throw sw::IoError(fmt::format("--shots {}: no such folder", o->shot_dir));
+        return sw::app::run_viewer(*o);
+      };
     }));
 
 }  // namespace

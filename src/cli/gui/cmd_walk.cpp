@@ -26,6 +26,25 @@ struct WalkArgs {
   int fps = 30;
 };
 
+// The frames' folder, created if missing. \throw IoError naming it and why not
+void make_folder(const std::string& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw sw::IoError(fmt::format("{}: is a file, not a folder", out));
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out))
+    throw sw::IoError(fmt::format("{}: cannot create the folder: {}", out, ec.message()));
+}
+
+// Whether ffmpeg can make the MP4; says so on stderr when it cannot.
+bool have_ffmpeg() {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) return true;
+  std::fprintf(stderr,
+               "spacewalk walk: ffmpeg is not installed: no MP4 (the PNG frames are complete; "
+               "--no-mp4 skips this)\n");
+  return false;
+}
+
 SW_COMMAND("walk", "Run a controller script headless and write numbered PNG frames (and an MP4)",
            62, ([](CLI::App& a) {
              auto o = std::make_shared<WalkArgs>();
@@ -44,10 +63,7 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                int w = 0, h = 0;
                sw::render::parse_size(o->size, w, h);
                auto script = sw::app::read_script(o->script);
-               std::error_code ec;
-               fs::create_directories(o->out, ec);
-               if (!fs::is_directory(o->out))
-                 throw sw::IoError(fmt::format("{}: cannot create the folder", o->out));
+               make_folder(o->out);
                if (!o->force && fs::exists(fs::path(o->out) / "frame-0000.png"))
                  throw sw::IoError(
                      fmt::format("{}: already holds frames (use --force to overwrite)", o->out));
@@ -82,7 +98,7 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                auto shot = [&](const std::string& f) {
                  fs::path p =
                      f.empty() ? sw::render::next_numbered_path(o->out, "shot") : fs::path(f);
-                 sw::render::write_png(p, draw(), o->force);
+                 sw::render::write_image(p, draw(), o->force);
                };
                for (auto& c : script) session.run(c, o->script, shot, frame_done);
                // Let a running transition finish on screen.
@@ -93,8 +109,7 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                const bool quotable = o->out.find('\'') == std::string::npos;
                if (!quotable && !o->no_mp4)
                  std::fprintf(stderr, "spacewalk walk: folder name has a quote; no MP4\n");
-               if (quotable && !o->no_mp4 && frame_no > 0 &&
-                   std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+               if (quotable && !o->no_mp4 && frame_no > 0 && have_ffmpeg()) {
                  fs::path mp4 = fs::path(o->out) / "walk.mp4";
                  if (fs::exists(mp4) && !o->force) {
                    std::fprintf(stderr,

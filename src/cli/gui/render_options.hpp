@@ -51,7 +51,8 @@ struct LookFlags {
   CLI::Option* alpha_opt = nullptr;
   CLI::Option* turn_opt = nullptr;
 
-  void add(CLI::App& a) {
+  /// \param xray offer --no-xray (the x-ray shows a walker; figures have none to show)
+  void add(CLI::App& a, bool xray = true) {
     a.add_option("--rotate4", rotate4,
                  "4D orientation: plane rotations of the view frame in order, e.g. xw:30,yw:-15 "
                  "(axes x y z w or row numbers)");
@@ -67,8 +68,11 @@ struct LookFlags {
     a.add_flag("--transparent", transparent, "transparent background (PNG alpha)");
     a.add_option("--colormap", colormap, "4D depth colours: coolwarm, viridis or bwr")
         ->capture_default_str();
-    a.add_flag("--no-xray", no_xray,
-               "do not show the walker, trail and paths through the sheets that hide them");
+    if (xray)
+      a.add_flag("--no-xray", no_xray,
+                 "do not show the walker, trail and paths through the sheets that hide them");
+    else
+      no_xray = true;
   }
   /// Check what can be checked before loading anything.
   void validate() const {

@@ -38,6 +38,7 @@ const std::map<std::string, Arity>& commands() {
       {"inset", {1, 1}},
       {"ui", {1, 1}},
       {"marker", {1, 1}},
+      {"xray", {1, 1}},
       {"projection", {1, 1}},
       {"eye4", {1, 1}},
       {"distance", {1, 1}},
@@ -123,8 +124,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
                                     "eye4", "distance", "turn",   "anim",  "speed",   "window"};
     if (std::find(std::begin(numeric), std::end(numeric), c.name) != std::end(numeric))
       for (size_t i = 0; i < c.args.size(); ++i) arg_number(c, i, file);
-    static const char* toggles[] = {"push",  "surface", "trail", "depth", "wireframe",
-                                    "tubes", "inset",   "ui",    "marker"};
+    static const char* toggles[] = {"push",  "surface", "trail", "depth",  "wireframe",
+                                    "tubes", "inset",   "ui",    "marker", "xray"};
     if (std::find(std::begin(toggles), std::end(toggles), c.name) != std::end(toggles))
       arg_on_off(c, 0, file);
     if (c.name == "mode") check_enum(c, file, {"facet", "smooth"});

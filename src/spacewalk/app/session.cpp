@@ -595,6 +595,7 @@ render::DrawOptions Session::walking_draw() const {
   d.tubes = settings.tubes;
   d.shading = settings.shading;
   d.marker = settings.marker;
+  d.xray = settings.xray;
   d.opacity = float(settings.opacity);
   d.paths_depth_color = settings.depth && !settings.surface;
   if (!mover_) d.near_radius = 0;  // nothing walks: show the whole 3-manifold
@@ -792,6 +793,9 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       settings.push = on(0);
     } else if (n == "shading") {
       settings.shading = c.args[0] == "smooth" ? render::Shading::kSmooth : render::Shading::kFlat;
+      frame();
+    } else if (n == "xray") {
+      settings.xray = on(0);
       frame();
     } else if (n == "surface" || n == "trail" || n == "depth" || n == "wireframe" || n == "tubes" ||
                n == "inset" || n == "ui" || n == "marker") {

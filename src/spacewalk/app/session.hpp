@@ -29,8 +29,9 @@ struct Settings {
   render::Projection4D projection = render::Projection4D::kPerspective;
   bool surface = true, trail = true, depth = false, wireframe = false, tubes = false;
   bool inset = true, ui = true, marker = true;
-  double eye4 = 4.0;           ///< 4D eye distance, object radii
-  double distance = 1.2;       ///< walking-view camera distance, object radii
+  bool xray = true;       ///< face, trail and paths shown dimmed through the sheets that hide them
+  double eye4 = 4.0;      ///< 4D eye distance, object radii
+  double distance = 1.2;  ///< walking-view camera distance, object radii
   double anim_seconds = 0.25;  ///< duration of one transition (0 = instant)
   double speed = 0.25;         ///< keyboard walking speed, object radii per second
   double opacity = 1.0;

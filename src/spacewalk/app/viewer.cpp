@@ -61,6 +61,7 @@ struct Viewer {
   double message_until = 0;
   // mouse
   bool dragging = false, drag_in_inset = false, drag_moved = false;
+  int failed_shots = 0;
   double press_x = 0, press_y = 0, last_x = 0, last_y = 0;
   // screenshots requested for the end of this frame
   struct Shot {
@@ -190,10 +191,11 @@ struct Viewer {
                     size_t(fw) * 4);
       for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
       try {
-        render::write_png(it->path, img, it->force);
+        render::write_image(it->path, img, it->force);
         if (!recording) say("wrote " + it->path.string());
       } catch (const Error& e) {
         say(e.what());
+        ++failed_shots;  // the exit status says so (a requested image is missing)
       }
       it = shots.erase(it);
     }
@@ -275,7 +277,16 @@ struct Viewer {
     const render::SceneState scene = session->walking_scene();
     const ViewFrame& f = scene.frame;
     const ImVec2 size = ImGui::GetIO().DisplaySize;
-    const float x0 = size.x * 0.08f, x1 = size.x * 0.92f, y1 = size.y - 10.0f, y0 = y1 - 26.0f;
+    float x1 = size.x * 0.92f;
+    if (session->settings.inset) {  // end left of the inset (bottom right), never under it
+      int fw, fh;
+      win->framebuffer_size(fw, fh);
+      render::Viewport main, inset;
+      viewports(fw, fh, main, inset);
+      x1 = std::min(x1, float(inset.x) * size.x / float(std::max(fw, 1)) - 12.0f);
+    }
+    const float x0 = size.x * 0.04f, y1 = size.y - 10.0f, y0 = y1 - 26.0f;
+    if (x1 - x0 < 60.0f) return;
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     dl->AddRectFilled({x0, y0}, {x1, y1}, IM_COL32(20, 20, 28, 220));
     const double scale = (x1 - x0) * 0.5 / strip_half_width;
@@ -339,6 +350,8 @@ struct Viewer {
     ImGui::Checkbox("tubes (B)", &st.tubes);
     ImGui::SameLine();
     ImGui::Checkbox("inset (I)", &st.inset);
+    ImGui::SameLine();
+    ImGui::Checkbox("x-ray", &st.xray);
     bool smooth_shade = st.shading == render::Shading::kSmooth;
     ImGui::Checkbox("smooth shading (M)", &smooth_shade);
     st.shading = smooth_shade ? render::Shading::kSmooth : render::Shading::kFlat;
@@ -896,7 +909,7 @@ int run_viewer(const ViewerOptions& opts) {
     v.quit = false;
     v.frame();  // the shot is taken from this last frame
   }
-  return 0;
+  return v.failed_shots > 0 ? 1 : 0;
 }
 
 }  // namespace sw::app

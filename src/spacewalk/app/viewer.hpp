@@ -19,8 +19,9 @@ struct ViewerOptions {
   bool hidden = false;  ///< invisible window (benchmarks)
 };
 
-/// Run the viewer. \return the process exit code: 0, or 3 when there is no display (after
-/// printing where headless images can be made instead).
+/// Run the viewer. \return the process exit code: 0, 1 when a screenshot could not be
+/// written, or 3 when there is no display (after printing where headless images can be made
+/// instead).
 /// \throw sw::Error for a bad mesh or script
 int run_viewer(const ViewerOptions& opts);
 

@@ -28,10 +28,10 @@ ImageFormat image_format(const fs::path& path) {
 }
 
 void check_image_path(const fs::path& path, bool force) {
-  image_format(path);
   std::error_code ec;
   if (fs::is_directory(path, ec))
     throw IoError(fmt::format("{}: is a folder, expected an image file name", path.string()));
+  image_format(path);
   if (!force && fs::exists(path, ec))
     throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
   const fs::path dir = path.parent_path();
@@ -78,6 +78,7 @@ void write_png(const fs::path& path, const Image& img, bool force) {
 }
 
 void write_image(const fs::path& path, const Image& img, bool force) {
+  check_image_path(path, force);
   const ImageFormat format = image_format(path);
   if (format == ImageFormat::kJpeg)
     for (size_t i = 3; i < img.rgba.size(); i += 4)

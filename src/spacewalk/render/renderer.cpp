@@ -913,7 +913,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   const bool face_ok = d.highlight_face && s.face >= 0 && have && s.face < m.mesh->num_simplices();
   auto curve_and_lines = [&] {
     if (have && m.K == 1 && d.surface)  // curves are drawn as lines
-      line_pass(m.paths, d.surface_color, false, (d.line_px + 1.0f) * ps, d.tubes, d.depth_color,
+      line_pass(m.paths, d.curve_color, false, (d.line_px + 2.0f) * ps, true, d.depth_color,
                 m.edge_ebo, m.edge_count, nullptr);
     if (have && m.K == 1 && face_ok)
       line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, m.edge_ebo,

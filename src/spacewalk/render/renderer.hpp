@@ -86,6 +86,7 @@ struct DrawOptions {
   /// drags and draws the full mesh when idle.
   bool reduced = false;
   Rgba surface_color{0.78f, 0.76f, 0.68f, 1.0f};
+  Rgba curve_color{0.14f, 0.20f, 0.34f, 1.0f};  ///< curves (K = 1): dark, to read on light ground
   Rgba back_color{0.60f, 0.68f, 0.80f, 1.0f};  ///< (unused by GL two-sided shading; kept for files)
   Rgba highlight_color{1.0f, 0.85f, 0.1f, 1.0f};
   Rgba wire_color{0.15f, 0.15f, 0.18f, 0.6f};

@@ -43,10 +43,12 @@ Polyline to_polyline(const json& pts, const std::string& f, size_t& total) {
 }  // namespace
 
 Rgba family_color(size_t i) {
-  static const Rgba kPalette[] = {{0.80f, 0.10f, 0.10f, 1}, {0.05f, 0.35f, 0.80f, 1},
-                                  {0.10f, 0.60f, 0.15f, 1}, {0.85f, 0.45f, 0.00f, 1},
-                                  {0.50f, 0.15f, 0.65f, 1}, {0.00f, 0.55f, 0.55f, 1},
-                                  {0.65f, 0.35f, 0.15f, 1}, {0.85f, 0.20f, 0.55f, 1}};
+  // Twelve distinct hues, dark enough to read on white and on the light surface colour.
+  static const Rgba kPalette[] = {
+      {0.84f, 0.15f, 0.16f, 1}, {0.12f, 0.47f, 0.71f, 1}, {0.17f, 0.63f, 0.17f, 1},
+      {0.95f, 0.50f, 0.05f, 1}, {0.58f, 0.40f, 0.74f, 1}, {0.55f, 0.34f, 0.29f, 1},
+      {0.89f, 0.37f, 0.70f, 1}, {0.60f, 0.60f, 0.05f, 1}, {0.05f, 0.68f, 0.75f, 1},
+      {0.10f, 0.10f, 0.45f, 1}, {0.00f, 0.42f, 0.33f, 1}, {0.40f, 0.40f, 0.40f, 1}};
   return kPalette[i % std::size(kPalette)];
 }
 

@@ -31,7 +31,7 @@ ViewFrame read_frame_json(const std::filesystem::path& file, Index& face);
 /// keeps 1e-15; hand-written frames with a few digits are re-orthonormalised when within this).
 inline constexpr double kFrameFileOrthonormality = 1e-3;
 
-/// Distinct colours for the members of a path family (cycled).
+/// Distinct colours for the members of a path family: twelve, then cycled.
 Rgba family_color(size_t i);
 
 }  // namespace sw::render

@@ -130,13 +130,18 @@ TEST(Viewer, CurveShowsTheOneDimensionalScanline) {
                           (d / "curve.log").string();
   ASSERT_EQ(run(cmd), 0) << "viewer failed; log in " << (d / "curve.log");
   Image img = sw::render::read_png(d / "curve.png");
-  const int y = img.height - 23;  // middle of the strip (26 px high, 10 px above the bottom)
+  // The strip (26 px high) lies across the lower half, above the inset: the row with a yellow
+  // centre and the most blue (the walked curve's own highlight is yellow too, but not blue).
   int yellow = 0, blue = 0;
-  for (int x = 0; x < img.width; ++x) {
-    auto p = img.pixel(x, y);
-    const bool is_yellow = p[0] > 200 && p[1] > 170 && p[2] < 90;
-    yellow += is_yellow && std::abs(x - img.width / 2) <= 12;
-    blue += p[2] > 150 && p[0] < p[2] && !is_yellow;
+  for (int y = img.height / 2; y < img.height; ++y) {
+    int row_yellow = 0, row_blue = 0;
+    for (int x = 0; x < img.width; ++x) {
+      auto p = img.pixel(x, y);
+      const bool is_yellow = p[0] > 200 && p[1] > 170 && p[2] < 90;
+      row_yellow += is_yellow && std::abs(x - img.width / 2) <= 12;
+      row_blue += p[2] > 150 && p[0] < p[2] && !is_yellow;
+    }
+    if (row_yellow > 0 && row_blue > blue) yellow = row_yellow, blue = row_blue;
   }
   EXPECT_GT(yellow, 0) << "the walker's segment sits at the centre of the scanline";
   EXPECT_GT(blue, 20) << "neighbouring segments projected on the scanline";
@@ -262,7 +267,9 @@ TEST(Headless, AllSixFiguresAreProduced) {
       EXPECT_GT(f, 0.08) << id;
     else
       EXPECT_GT(f, 0.005) << id;
-    if (surface) EXPECT_LT(f, 0.95) << id;
+    if (surface) {
+      EXPECT_LT(f, 0.95) << id;
+    }
   }
   // Panel b has far fewer object pixels than panel a (the surface is gone).
   EXPECT_LT(object_fraction(sw::render::read_png(d / "figure-8b.png")),

@@ -160,8 +160,9 @@ sw::render::Image render_figure(Figure fig, const FigureOverrides& ov, int w, in
   d.paths_depth_color = fig.depth && !fig.surface;
   d.opacity = fig.opacity;
   d.tubes = true;
-  d.tube_px = 5.0f;  // at 768 px, scaled with the image (DrawOptions::px_scale)
+  d.tube_px = 4.0f;  // at 768 px, in proportion to the image both ways (thin on small ones)
   d.line_px = d.tube_px;
+  d.px_scale = std::max(0.5f, float(std::min(w, h)) / 768.0f);
   d.shading = sw::render::Shading::kSmooth;
   d.title = fig.caption;
   d.highlight_face = false;

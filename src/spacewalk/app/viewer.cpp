@@ -277,16 +277,17 @@ struct Viewer {
     const render::SceneState scene = session->walking_scene();
     const ViewFrame& f = scene.frame;
     const ImVec2 size = ImGui::GetIO().DisplaySize;
-    float x1 = size.x * 0.92f;
-    if (session->settings.inset) {  // end left of the inset (bottom right), never under it
+    float y1 = size.y - 10.0f;
+    if (session->settings.inset) {  // above the inset (bottom right), never under it
       int fw, fh;
       win->framebuffer_size(fw, fh);
       render::Viewport main, inset;
       viewports(fw, fh, main, inset);
-      x1 = std::min(x1, float(inset.x) * size.x / float(std::max(fw, 1)) - 12.0f);
+      y1 = size.y - float(inset.y + inset.height) * size.y / float(std::max(fh, 1)) - 12.0f;
     }
-    const float x0 = size.x * 0.04f, y1 = size.y - 10.0f, y0 = y1 - 26.0f;
-    if (x1 - x0 < 60.0f) return;
+    // Centred on the screen centre, where the interest point is.
+    const float x0 = size.x * 0.08f, x1 = size.x * 0.92f, y0 = y1 - 26.0f;
+    if (y0 < 40.0f) return;
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     dl->AddRectFilled({x0, y0}, {x1, y1}, IM_COL32(20, 20, 28, 220));
     const double scale = (x1 - x0) * 0.5 / strip_half_width;
@@ -350,14 +351,14 @@ struct Viewer {
     ImGui::Checkbox("tubes (B)", &st.tubes);
     ImGui::SameLine();
     ImGui::Checkbox("inset (I)", &st.inset);
-    ImGui::SameLine();
-    ImGui::Checkbox("x-ray", &st.xray);
     bool smooth_shade = st.shading == render::Shading::kSmooth;
     ImGui::Checkbox("smooth shading (M)", &smooth_shade);
     st.shading = smooth_shade ? render::Shading::kSmooth : render::Shading::kFlat;
     ImGui::SameLine();
     bool ortho = st.projection == render::Projection4D::kOrthographic;
     ImGui::Checkbox("4D orthographic", &ortho);
+    ImGui::SameLine();
+    ImGui::Checkbox("x-ray", &st.xray);
     st.projection =
         ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
     float speed = float(st.speed), anim = float(st.anim_seconds), eye4 = float(st.eye4),

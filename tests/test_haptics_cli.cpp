@@ -103,7 +103,7 @@ TEST(HapticCli, CsvByExtensionAndNoOverwriteWithoutForce) {
   EXPECT_EQ(lines(csv), 1 + 51);
   r = run("haptic torus --probe " + probe + " -o " + log);
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, "spacewalk: error: " + log + ": file exists (use --force to overwrite)\n");
+  EXPECT_EQ(r.err, "spacewalk: error: " + log + ": file exists (use -f/--force to overwrite)\n");
   EXPECT_EQ(slurp(log), csv) << "left as it was";
   r = run("haptic torus --probe " + probe + " -o " + log + " --force");
   EXPECT_EQ(r.code, 0) << r.err;

@@ -54,7 +54,7 @@ int run_haptic(const HapticArgs& a) {
   if (format != "json" && format != "csv")
     throw ArgumentError(fmt::format("haptic: --format '{}': expected json or csv", format));
   if (out != "-" && !a.trace.force && std::filesystem::exists(out))
-    throw IoError(out + ": file exists (use --force to overwrite)");
+    throw FileExistsError(out);
 
   haptics::ForceOptions fo = a.force;
   fo.mode = haptics::parse_mode(a.mode);
@@ -189,8 +189,8 @@ SW_COMMAND(
       sub.add_option("--angle", a->trace.angle_deg, "heading in degrees in the start triangle");
       sub.add_option("-o,--output", a->trace.output, "log file (.json, or .csv)")->required();
       sub.add_option("--format", a->format, "json or csv (default: by the log's extension)");
-      sub.add_flag("--force", a->trace.force, "overwrite an existing log");
+      sw::cli::add_force_flag(sub, a->trace.force, "log");
       sub.add_flag("--homogeneous", a->trace.homogeneous, "4OFF: homogeneous coordinates");
-      sub.add_flag("--weld", a->trace.weld, "merge coincident vertices");
+      sw::cli::add_weld_option(sub, a->trace.weld);
       return [a]() -> int { return sw::cli::run_haptic(*a); };
     });

@@ -13,6 +13,9 @@
 // epoxy must come before any GL header (GLFW pulls in GL/gl.h).
 #include <epoxy/gl.h>
 
+// libepoxy must come before any GL header (GLFW includes GL/gl.h).
+#include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -64,6 +67,7 @@ struct Viewer {
   double message_until = 0;
   // mouse
   bool dragging = false, drag_in_inset = false, drag_moved = false;
+  int failed_shots = 0;
   double press_x = 0, press_y = 0, last_x = 0, last_y = 0;
   // screenshots requested for the end of this frame
   struct Shot {
@@ -211,10 +215,11 @@ struct Viewer {
                     size_t(fw) * 4);
       for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
       try {
-        render::write_png(it->path, img, it->force);
+        render::write_image(it->path, img, it->force);
         if (!recording) say("wrote " + it->path.string());
       } catch (const Error& e) {
         say(e.what());
+        ++failed_shots;  // the exit status says so (a requested image is missing)
       }
       it = shots.erase(it);
     }
@@ -296,7 +301,17 @@ struct Viewer {
     const render::SceneState scene = session->walking_scene();
     const ViewFrame& f = scene.frame;
     const ImVec2 size = ImGui::GetIO().DisplaySize;
-    const float x0 = size.x * 0.08f, x1 = size.x * 0.92f, y1 = size.y - 10.0f, y0 = y1 - 26.0f;
+    float y1 = size.y - 10.0f;
+    if (session->settings.inset) {  // above the inset (bottom right), never under it
+      int fw, fh;
+      win->framebuffer_size(fw, fh);
+      render::Viewport main, inset;
+      viewports(fw, fh, main, inset);
+      y1 = size.y - float(inset.y + inset.height) * size.y / float(std::max(fh, 1)) - 12.0f;
+    }
+    // Centred on the screen centre, where the interest point is.
+    const float x0 = size.x * 0.08f, x1 = size.x * 0.92f, y0 = y1 - 26.0f;
+    if (y0 < 40.0f) return;
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     dl->AddRectFilled({x0, y0}, {x1, y1}, IM_COL32(20, 20, 28, 220));
     const double scale = (x1 - x0) * 0.5 / strip_half_width;
@@ -366,6 +381,8 @@ struct Viewer {
     ImGui::SameLine();
     bool ortho = st.projection == render::Projection4D::kOrthographic;
     ImGui::Checkbox("4D orthographic", &ortho);
+    ImGui::SameLine();
+    ImGui::Checkbox("x-ray", &st.xray);
     st.projection =
         ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
     float speed = float(st.speed), anim = float(st.anim_seconds), eye4 = float(st.eye4),
@@ -924,7 +941,7 @@ int run_viewer(const ViewerOptions& opts) {
     v.quit = false;
     v.frame();  // the shot is taken from this last frame
   }
-  return 0;
+  return v.failed_shots > 0 ? 1 : 0;
 }
 
 }  // namespace sw::app

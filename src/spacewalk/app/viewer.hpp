@@ -24,8 +24,9 @@ struct ViewerOptions {
   OpenOptions open;  ///< how the mesh is read and built (--weld)
 };
 
-/// Run the viewer. \return the process exit code: 0, or 3 when there is no display (after
-/// printing where headless images can be made instead).
+/// Run the viewer. \return the process exit code: 0, 1 when a screenshot could not be
+/// written, or 3 when there is no display (after printing where headless images can be made
+/// instead).
 /// \throw sw::Error for a bad mesh or script
 int run_viewer(const ViewerOptions& opts);
 

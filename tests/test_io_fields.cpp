@@ -209,6 +209,10 @@ TEST(Fields, BadHeadersNameFileAndLine) {
        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 1\n"
        "POINT_DATA 4\nSCALARS s float\n1 2\nnan 4\n",
        ":9:"},
+      {"twice.vtk",
+       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
+       "DIMENSIONS 2 2 2\n",
+       ":6:"},
       {"junk.bin", "hello", ":1:"},
   };
   for (const auto& b : bad) {

@@ -142,6 +142,7 @@ bool parse_count(std::string_view w, long long& n) {
 /// kMaxFieldSamples; checked before any allocation.
 void set_size(ScalarField& f, std::vector<long long> sizes, std::vector<double> spacing,
               const Cursor& c, long at) {
+  if (spacing.size() != sizes.size()) c.fail("spacings and sizes differ in length", at);
   std::vector<long long> keep;
   std::vector<double> keep_sp;
   long long total = 1;
@@ -491,6 +492,7 @@ ScalarField read_vtk(std::string_view bytes, const std::string& name) {
       dataset = true;
     } else if (key == "dimensions") {
       need(3);
+      if (!dims.empty()) c.fail("VTK: DIMENSIONS given twice");
       dims_line = c.line;
       for (int i = 0; i < 3; ++i) {
         long long n;

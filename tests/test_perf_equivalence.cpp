@@ -1,5 +1,5 @@
 // Speed work must change no result: the fast intrinsic engine (walk::walk, the path
-// the benchmarks time) against the plain ambient reference (walk::walk_reference: Eq. (1)
+// the benchmarks time) against the plain ambient reference (walkref::walk_reference: Eq. (1)
 // applied to the R^N direction, barycentrics by least squares) on RANDOM traces like the
 // benchmark's (uniform face, uniform point, uniform direction, ~200 mean edge lengths), on
 // curved surfaces in R^3, the flat Clifford torus in R^4 and a torus turned into R^6 by a
@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_walker.hpp"
 #include "walk_meshes.hpp"
 
 #include <algorithm>
@@ -103,7 +104,7 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
     sw::walk::walk(wm, fast, length, opt, nullptr, fs);
     sw::walk::walk(wm, general, length, opt, &none, gs);
     std::vector<Vec> ref_path;
-    const WalkState ref = walk_reference(wm, s, length, opt, rs, &ref_path);
+    const WalkState ref = walkref::walk_reference(wm, s, length, opt, rs, &ref_path);
     SCOPED_TRACE(testing::Message() << data.name << " trace " << t);
     ASSERT_EQ(fs.stopped, rs.stopped);
     ASSERT_EQ(fs.crossings, rs.crossings);

@@ -78,7 +78,7 @@ void helix_kappa_tau(int n, double* kappa_err, double* tau_err) {
   o.mode = CurveMode::Screen2D;
   o.record_frames = true;
   auto res = walk_curve(curve, {2, 0.5}, 2 * n * h, o);
-  ASSERT_EQ(res.stopped, CurveStop::Length);
+  ASSERT_EQ(res.stopped, StopReason::length);
   ASSERT_GE(res.frames.size(), size_t(10));
   double ke = 0, te = 0;
   for (size_t i = 1; i + 1 < res.frames.size(); ++i) {
@@ -192,7 +192,7 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
       const std::string tag = to_string(md.mode) + (md.frenet ? " frenet" : "") + " choice " +
                               std::to_string(md.choice) + " N=" + std::to_string(N);
       auto res = walk_curve(curve, {3, 0.25}, 2.5 * total_length(curve), o);
-      ASSERT_EQ(res.stopped, CurveStop::Length) << tag;
+      ASSERT_EQ(res.stopped, StopReason::length) << tag;
       ASSERT_EQ(res.frames.size(), res.transitions.size());
       ASSERT_GT(res.frames.size(), size_t(300));
       for (size_t k = 0; k + 2 < res.path.size() - 1; ++k) {
@@ -307,7 +307,7 @@ TEST(CurveWalk, FramesOrthonormalAfterAMillionVertices) {
     o.record_path = false;
     const double L = total_length(curve);
     auto res = walk_curve(curve, {0, 0.5}, L * 10000.0 + 1e-3 * L / 100, o);
-    EXPECT_EQ(res.stopped, CurveStop::Length);
+    EXPECT_EQ(res.stopped, StopReason::length);
     EXPECT_GE(res.crossings, 1000000);
     EXPECT_TRUE(res.frame.rotation.allFinite());
     EXPECT_LT(orthonormality_error(res.frame.rotation), 1e-12);
@@ -323,16 +323,16 @@ TEST(CurveWalk, OpenCurveStopsAtItsEndsAndNegativeLengthWalksBack) {
   auto curve = make_curve(3, 50, 0, 2 * kPi, false, [](double s) { return helix(s, 1, 0.5); });
   const double h = (curve.position(1) - curve.position(0)).norm();
   auto fwd = walk_curve(curve, {10, 0.5}, 100.0);
-  EXPECT_EQ(fwd.stopped, CurveStop::End);
+  EXPECT_EQ(fwd.stopped, StopReason::end_of_curve);
   EXPECT_NEAR(fwd.length, 39.5 * h, 1e-9);
   EXPECT_LT((fwd.end_point - curve.position(50)).norm(), 1e-12);
   auto back = walk_curve(curve, {10, 0.5}, -100.0);
-  EXPECT_EQ(back.stopped, CurveStop::End);
+  EXPECT_EQ(back.stopped, StopReason::end_of_curve);
   EXPECT_NEAR(back.length, -10.5 * h, 1e-9);
   EXPECT_LT((back.end_point - curve.position(0)).norm(), 1e-12);
   // Backwards by 2.25 segments: 0.5 to vertex 10, 1 through segment 9, 0.75 into segment 8.
   auto b2 = walk_curve(curve, {10, 0.5}, -2.25 * h);
-  EXPECT_EQ(b2.stopped, CurveStop::Length);
+  EXPECT_EQ(b2.stopped, StopReason::length);
   EXPECT_EQ(b2.end_segment, 8);
   EXPECT_NEAR(b2.end_t, 0.25, 1e-9);
   // Row 0 stays the forward tangent; the travel direction is its negative.
@@ -417,7 +417,7 @@ TEST(CurveWalk, BuiltInCurvesInEveryMode) {
         o.record_path = false;
         auto r = walk_curve(c, {1, 0.5}, 3 * total_length(c), o);
         const bool open = c.num_boundary_facets() > 0;
-        EXPECT_EQ(r.stopped, open ? CurveStop::End : CurveStop::Length) << spec;
+        EXPECT_EQ(r.stopped, open ? StopReason::end_of_curve : StopReason::length) << spec;
         EXPECT_TRUE(r.frame.rotation.allFinite()) << spec;
         EXPECT_LT(orthonormality_error(r.frame.rotation), 1e-12) << spec;
       }

@@ -193,10 +193,6 @@ TEST(WalkFrames, WalkVersusPush) {
   b.step(Vec2(0.1, 0.05));
   EXPECT_LT(((a.point() - p0) + (b.point() - p0)).norm(), 1e-14);
   EXPECT_NEAR((a.point() - p0).norm(), std::hypot(0.1, 0.05), 1e-14);
-  EXPECT_TRUE(projection_volume_basis(Orientation::screen).isIdentity());
-  const Mat3 t = projection_volume_basis(Orientation::treadmill);
-  EXPECT_LT((t * t.transpose() - Mat3::Identity()).norm(), 1e-15);
-  EXPECT_NEAR(t.determinant(), 1.0, 1e-15);
 }
 
 TEST(WalkFrames, SmoothFrameChangeShrinksWithStepFacetDoesNot) {

@@ -1,6 +1,7 @@
 // The fast intrinsic engine (2D layouts and edge maps) against the plain reference
 // implementation (ambient R^N, Eq. (1) applied to the direction): same faces, same end
 // points to 1e-12.
+#include "reference_walker.hpp"
 #include "walk_meshes.hpp"
 
 #include <spacewalk/walk/surface.hpp>
@@ -24,7 +25,7 @@ void compare(const SimplicialComplex& mesh, double length, int trials, double to
     WalkStats fs, rs;
     std::vector<Vec> rpath;
     sw::walk::walk(wm, fast, length, opt, nullptr, fs);
-    const WalkState ref = walk_reference(wm, s, length, opt, rs, &rpath);
+    const WalkState ref = walkref::walk_reference(wm, s, length, opt, rs, &rpath);
     ASSERT_EQ(fs.stopped, rs.stopped) << t;
     EXPECT_EQ(fs.crossings, rs.crossings) << t;
     EXPECT_EQ(fs.vertex_hits, rs.vertex_hits) << t;
@@ -61,7 +62,7 @@ TEST(WalkReference, BilliardAndVertexHits) {
     WalkState fast = s;
     WalkStats fs, rs;
     sw::walk::walk(wm, fast, 3.0, {}, nullptr, fs);
-    const WalkState ref = walk_reference(wm, s, 3.0, {}, rs);
+    const WalkState ref = walkref::walk_reference(wm, s, 3.0, {}, rs);
     EXPECT_GE(fs.vertex_hits, 1);
     EXPECT_EQ(fs.vertex_hits, rs.vertex_hits);
     EXPECT_EQ(fast.at.face, ref.at.face) << f;

@@ -1,5 +1,6 @@
 // `spacewalk walk MESH --script FILE -o DIR`: a scripted controller session rendered headless
-// (EGL) to numbered PNG frames, plus an MP4 when ffmpeg is installed.
+// (EGL) to numbered PNG frames and the final view state (state.json, what the viewer copies
+// with Ctrl+C), plus an MP4 when ffmpeg is installed.
 #include "../command.hpp"
 #include "render_options.hpp"
 
@@ -8,6 +9,9 @@
 #include <spacewalk/render/context.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/walk/trace_io.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include <fmt/format.h>
 
@@ -25,6 +29,14 @@ struct WalkArgs {
   bool force = false, no_mp4 = false, quiet = false;
   int fps = 30;
 };
+
+/// DIR/state.json; refused up front when it exists without --force (before any frame).
+std::string state_file(const WalkArgs& o, bool check) {
+  const fs::path p = fs::path(o.out) / "state.json";
+  if (check && !o.force && fs::exists(p))
+    throw sw::IoError(fmt::format("{}: exists (use --force to overwrite)", p.string()));
+  return p.string();
+}
 
 SW_COMMAND("walk", "Run a controller script headless and write numbered PNG frames (and an MP4)",
            62, ([](CLI::App& a) {
@@ -51,6 +63,7 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                if (!o->force && fs::exists(fs::path(o->out) / "frame-0000.png"))
                  throw sw::IoError(
                      fmt::format("{}: already holds frames (use --force to overwrite)", o->out));
+               state_file(*o, true);
                sw::app::Session session(o->mesh);
                auto ctx = sw::render::make_headless_context();
                sw::render::Renderer r;
@@ -87,6 +100,7 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                for (auto& c : script) session.run(c, o->script, shot, frame_done);
                // Let a running transition finish on screen.
                for (int i = 0; session.animating() && i < 10 * o->fps; ++i) frame_done();
+               sw::walk::write_json_output(state_file(*o, false), session.state_json(), o->force);
                if (!o->quiet)
                  std::printf("wrote %d frames to %s (%s)\n", frame_no, o->out.c_str(),
                              ctx->description().c_str());

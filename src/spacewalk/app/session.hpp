@@ -3,17 +3,21 @@
 /// The viewer's state without any window: the mesh, the walker, the toggles, the history,
 /// the trail, the families, the 4D rolling ball and the animated transitions. The GLFW
 /// viewer (viewer.hpp) turns keys, mouse and gamepad into these calls; `spacewalk walk
-/// --script` runs the same calls headless (script.hpp), so both behave identically.
+/// --script` runs the same calls headless (script.hpp), so both behave identically. The
+/// state machine is session.cpp, the view-state JSON view_state.cpp, the script runner
+/// script_runner.cpp (one table row per command; words of settings in names.hpp).
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/walk/walker.hpp>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,38 +40,6 @@ struct Settings {
   double opacity = 1.0;
 };
 
-/// A walker over any K (curves: walk/curve.hpp; surfaces: walk/surface.hpp; 3-manifolds:
-/// walk/volume.hpp with a 3-DOF controller), behind one small interface.
-class Mover {
- public:
-  virtual ~Mover() = default;
-  /// Controller step in screen units (arc length), dx.size() = 2 (or 3 for 3-manifolds).
-  virtual void step(const Vec& dx) = 0;
-  virtual const ViewFrame& frame() const = 0;
-  virtual Index face() const = 0;
-  virtual Vec point() const = 0;
-  /// Barycentrics of the interest point in face() (K+1 numbers).
-  virtual Vec bary() const = 0;
-  /// \throw ArgumentError when the face/barycentrics are invalid
-  virtual void place(Index face, const Vec& bary) = 0;
-  /// Turn the frame about the gaze by `radians` (the walking heading on screen).
-  virtual void turn_heading(double radians) = 0;
-  /// Replace the frame's rotation (pasted view state). \pre orthonormal, same N
-  virtual void set_rotation(const Mat& r) = 0;
-  virtual std::unique_ptr<Mover> clone() const = 0;
-  virtual void configure(const Settings& s) = 0;
-  /// Geodesics from the current point (surfaces only): directions at screen angles, or
-  /// parallel lines offset sideways. Empty for other K.
-  virtual std::vector<render::Polyline> family(bool fan, int count, double spread_or_spacing,
-                                               double length) const = 0;
-  /// Ambient points passed by the last step (for the trail): start, crossings, end.
-  virtual const std::vector<Vec>& last_path() const = 0;
-  /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions, as the
-  /// walker animates them (θ(t) = tθ per plane rotation, or the SO(N) geodesic for strategy
-  /// 3; several crossings share t equally). \return false when the step had none.
-  virtual bool transition_frame(double t, Mat& out) const { return false; }
-};
-
 class Session {
  public:
   /// Open a mesh file or shape spec and place the walker at face 0's centre.
@@ -79,7 +51,9 @@ class Session {
   void open(const std::string& spec);
   const SimplicialComplex& mesh() const { return *mesh_; }
   const std::string& spec() const { return spec_; }
-  bool walkable() const { return mover_ != nullptr; }
+  bool walkable() const { return walker_.has_value(); }
+  /// The library walker the session drives (null when the mesh is shown, not walked).
+  const walk::Walker* walker() const { return walker_ ? &*walker_ : nullptr; }
 
   Settings settings;
   /// Apply changed settings to the walker (mode, strategy).
@@ -146,16 +120,24 @@ class Session {
   std::string status() const;
 
  private:
-  void build_mover();
+  void build_walker();
+  void restore(const walk::Walker::State& s);
+  /// Place the walker; in R^3 the start facet is seen from outside the object.
+  void place_walker(const walk::SimplexPoint& p);
   void push_history();
   void restart_animation(const ViewFrame& before);
   ViewFrame displayed_frame() const;
 
   std::string spec_;
   std::unique_ptr<SimplicialComplex> mesh_;
-  std::unique_ptr<Mover> mover_;
-  std::unique_ptr<Mover> start_;
-  std::vector<std::unique_ptr<Mover>> undo_, redo_;
+  // Precomputation the walker reads (shared: it outlives every walker built on it).
+  std::shared_ptr<const walk::WalkMesh> wm_;
+  std::shared_ptr<const walk::VolumeWalker> volume_;
+  std::shared_ptr<const walk::TangentField> tangents_;  ///< built when smooth mode is first used
+  std::optional<walk::Walker> walker_;
+  walk::Walker::State start_;  ///< where reset() goes back to
+  std::vector<walk::Walker::State> undo_, redo_;
+  Vec centroid_;
   render::Polyline trail_;
   std::vector<render::Polyline> family_;
   unsigned long trail_version_ = 0, family_version_ = 0, mesh_version_ = 0;

@@ -7,10 +7,12 @@
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
 
+// epoxy first: it must precede every other GL header (GLFW includes GL/gl.h).
+#include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-#include <epoxy/gl.h>
 #include <fmt/format.h>
 #include <imgui.h>
 

@@ -1,8 +1,10 @@
 #include <spacewalk/app/window.hpp>
 #include <spacewalk/core/error.hpp>
 
-#include <GLFW/glfw3.h>
+// epoxy first: it must precede every other GL header (GLFW includes GL/gl.h).
 #include <epoxy/gl.h>
+
+#include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
 namespace sw::app {

@@ -3,6 +3,8 @@
 /// The view frame of the paper (§3): where the whole object is placed for display.
 #include <spacewalk/core/linalg.hpp>
 
+#include <cmath>
+
 namespace sw {
 
 /// The view frame: an orthonormal N×N matrix whose rows are, in order, screen x, screen y,
@@ -19,5 +21,18 @@ struct ViewFrame {
   /// View coordinates of an ambient point.
   Vec to_view(const Vec& v) const { return rotation * (v - origin); }
 };
+
+/// Rotate frame rows i and j in their own plane by angle a, in place (no allocation):
+/// new row_i = cos a·row_i + sin a·row_j, new row_j = −sin a·row_i + cos a·row_j. Turning
+/// rows x and y this way turns the picture about the gaze (the heading on screen).
+/// \pre 0 <= i, j < r.rows(), i != j
+inline void rotate_rows(Mat& r, int i, int j, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  for (Eigen::Index k = 0; k < r.cols(); ++k) {
+    const double ri = r(i, k), rj = r(j, k);
+    r(i, k) = c * ri + s * rj;
+    r(j, k) = -s * ri + c * rj;
+  }
+}
 
 }  // namespace sw

@@ -20,10 +20,6 @@ inline constexpr double kDegenerate = 1e-14;
 /// |sin| of the hinge angle below which Â and B̂ count as parallel (no rotation, §3).
 inline constexpr double kParallel = 1e-15;
 
-/// Orthonormality drift of the accumulated view frame (max |RRᵀ-I|) that triggers a
-/// re-orthonormalisation; kept well below the 1e-12 guarantee.
-inline constexpr double kFrameDrift = 1e-14;
-
 /// Default vertex-welding distance when welding is requested without a value, relative to
 /// the bounding-box diagonal.
 inline constexpr double kWeldRelative = 1e-9;

@@ -68,7 +68,6 @@ struct DrawOptions {
   /// drags and draws the full mesh when idle.
   bool reduced = false;
   Rgba surface_color{0.78f, 0.76f, 0.68f, 1.0f};
-  Rgba back_color{0.60f, 0.68f, 0.80f, 1.0f};  ///< (unused by GL two-sided shading; kept for files)
   Rgba highlight_color{1.0f, 0.85f, 0.1f, 1.0f};
   Rgba wire_color{0.15f, 0.15f, 0.18f, 0.6f};
   Rgba trail_color{0.95f, 0.45f, 0.05f, 1.0f};

@@ -63,13 +63,6 @@ bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<cons
   return true;
 }
 
-void rotate_rows(Mat& r, int i, int j, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Eigen::RowVectorXd ri = r.row(i), rj = r.row(j);
-  r.row(i) = c * ri + s * rj;
-  r.row(j) = -s * ri + c * rj;
-}
-
 Mat3 rolling_ball(double dx, double dy, double ball_px) {
   const double d = std::hypot(dx, dy);
   if (d <= 0 || ball_px <= 0) return Mat3::Identity();

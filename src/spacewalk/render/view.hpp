@@ -55,9 +55,9 @@ Vec4 project_to_volume(const ViewFrame& f, const Camera& cam, const Eigen::Ref<c
 bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<const Vec>& p,
                     Vec3& ndc);
 
-/// Rotation of a 4×4 (or N×N) frame by angle `a` in the plane of axes i and j (rows), the
-/// elementary move of the 4D rolling ball: new_row_i = cos a·row_i + sin a·row_j, etc.
-void rotate_rows(Mat& r, int i, int j, double a);
+/// The frame rotation in the plane of rows i and j (core/frame.hpp), the elementary move of
+/// the 4D rolling ball.
+using sw::rotate_rows;
 
 /// Hanson's rolling ball (Graphics Gems III): a drag (dx, dy) in pixels on a ball of radius
 /// `ball_px` (dy > 0 = up) rotates the projection volume about the in-screen axis

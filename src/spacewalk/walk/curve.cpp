@@ -67,20 +67,6 @@ std::string to_string(CurveMode m) {
   return "?";
 }
 
-std::string to_string(CurveStop s) {
-  switch (s) {
-    case CurveStop::Length:
-      return "length";
-    case CurveStop::End:
-      return "end";
-    case CurveStop::Degenerate:
-      return "degenerate";
-    case CurveStop::MaxCrossings:
-      return "max-crossings";
-  }
-  return "?";
-}
-
 Mat CurveTransition::frame_at(double t) const {
   t = std::clamp(t, 0.0, 1.0);
   if (geodesic) return FrameGeodesic(before, after).frame_at(t);
@@ -361,7 +347,7 @@ CurveWalkResult CurveWalker::walk(double length) {
 
   double remaining = std::abs(length), travelled = 0;
   Index zero_run = 0;
-  res.stopped = CurveStop::Length;
+  res.stopped = StopReason::length;
   while (remaining > 0) {
     const double ell = metric_length(seg_);
     const int delta = orient_ * static_cast<int>(sigma);  // +1: towards local vertex 1
@@ -380,11 +366,11 @@ CurveWalkResult CurveWalker::walk(double length) {
     const Index vertex = c_->simplex(seg_)[lv];
     const Index nb = c_->neighbor(seg_, f);
     if (nb == kBoundary) {
-      res.stopped = CurveStop::End;
+      res.stopped = StopReason::end_of_curve;
       break;
     }
     if (res.crossings >= opts_.max_crossings) {
-      res.stopped = CurveStop::MaxCrossings;
+      res.stopped = StopReason::max_crossings;
       break;
     }
     Index ns;
@@ -411,7 +397,7 @@ CurveWalkResult CurveWalker::walk(double length) {
         if (d > best) best = d, ns = s2, nf = f2;
       }
       if (ns < 0) {
-        res.stopped = CurveStop::End;
+        res.stopped = StopReason::end_of_curve;
         break;
       }
       ++res.branch_choices;
@@ -447,7 +433,7 @@ CurveWalkResult CurveWalker::walk(double length) {
     if (rec) res.transitions.push_back(std::move(tr));
     if (metric_length(seg_) <= 0) {
       if (++zero_run > c_->num_simplices()) {
-        res.stopped = CurveStop::Degenerate;
+        res.stopped = StopReason::degenerate;
         break;
       }
     } else {

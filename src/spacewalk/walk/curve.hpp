@@ -23,6 +23,7 @@
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/walk/rotation.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
 
 #include <string>
 #include <vector>
@@ -49,15 +50,6 @@ enum class CurveMode {
 /// Parse "2d-tangent" | "3d-2d" | "3d-3d" | "screen-2d". \throw ArgumentError otherwise.
 CurveMode parse_curve_mode(const std::string& s);
 std::string to_string(CurveMode m);
-
-/// Why a curve walk stopped.
-enum class CurveStop {
-  Length,       ///< walked the requested length
-  End,          ///< reached an end of an open curve ("end")
-  Degenerate,   ///< only zero-length segments ahead (in the walk's metric)
-  MaxCrossings  ///< CurveWalkOptions::max_crossings reached
-};
-std::string to_string(CurveStop s);
 
 /// Options of the curve walker.
 struct CurveWalkOptions {
@@ -116,7 +108,7 @@ struct CurveTransition {
 
 /// Result of a curve walk.
 struct CurveWalkResult {
-  CurveStop stopped = CurveStop::Length;
+  StopReason stopped = StopReason::length;
   double requested_length = 0;  ///< signed, as asked
   double length = 0;            ///< signed length walked (in the mode's metric)
   Index start_segment = 0, end_segment = 0;

@@ -383,6 +383,52 @@ void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
   if (keep_frames_) frames_.push_back(frame_.rotation);
 }
 
+namespace {
+
+/// Screen coordinates (frame rows x, y) of layout vector d of face f, without allocating.
+Vec2 screen_of(const WalkMesh& wm, const Mat& frame, Index f, const Vec2& d) {
+  const auto s = wm.mesh().simplex(f);
+  const WalkMesh::Record& l = wm.record(f);
+  Vec2 out;
+  for (int r = 0; r < 2; ++r) {
+    const double p0 = frame.row(r).dot(wm.mesh().position(s[0]));
+    const double ex = (frame.row(r).dot(wm.mesh().position(s[1])) - p0) / l.l;
+    const double ey = (frame.row(r).dot(wm.mesh().position(s[2])) - p0 - l.x2 * ex) / l.y2;
+    out[r] = ex * d.x() + ey * d.y();
+  }
+  return out;
+}
+
+}  // namespace
+
+void FrameTracker::vertex_entered(Index f, const Vec2& in) {
+  if (mode_ == FrameMode::facet) vertex_in_ = screen_of(*wm_, frame_.rotation, f, in);
+}
+
+void FrameTracker::vertex_left(Index g, const Vec2& out) {
+  if (mode_ != FrameMode::facet) return;
+  const double phi = signed_angle(screen_of(*wm_, frame_.rotation, g, out), vertex_in_);
+  if (!(std::abs(phi) > 0)) return;
+  FrameTransition t;
+  if (keep_transitions_) t.before = frame_.rotation;
+  // Rows x, y turn by φ in their own plane: screen coordinates turn by +φ, the gaze stays.
+  Mat& r = frame_.rotation;
+  const double c = std::cos(phi), s = std::sin(phi);
+  for (Eigen::Index k = 0; k < r.cols(); ++k) {
+    const double x = r(0, k), y = r(1, k);
+    r(0, k) = c * x - s * y;
+    r(1, k) = s * x + c * y;
+  }
+  keep_orthonormal(frame_.rotation, since_);
+  if (keep_transitions_) {
+    const int n = int(r.rows());
+    t.path.planes.push_back(RotationPlane{Vec::Unit(n, 0), Vec::Unit(n, 1), phi});
+    t.after = frame_.rotation;
+    transitions_.push_back(std::move(t));
+  }
+  if (keep_frames_) frames_.push_back(frame_.rotation);
+}
+
 void FrameTracker::reached(const SurfacePoint& p) {
   set_point(*wm_, p.face, p.bary, frame_.origin);
   if (mode_ != FrameMode::smooth) return;
@@ -401,15 +447,6 @@ void FrameTracker::reached(const SurfacePoint& p) {
     t.after = frame_.rotation;
     transitions_.push_back(std::move(t));
   }
-}
-
-Mat3 projection_volume_basis(Orientation o) {
-  if (o == Orientation::screen) return Mat3::Identity();
-  Mat3 m = Mat3::Zero();
-  m(0, 0) = 1;   // x → x
-  m(2, 1) = -1;  // y → −z (ahead)
-  m(1, 2) = 1;   // z → y (up)
-  return m;
 }
 
 }  // namespace sw::walk

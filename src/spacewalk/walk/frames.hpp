@@ -35,8 +35,6 @@ enum class FrameMode { facet, smooth };
 enum class NdStrategy { z_w_first = 1, hinge_first = 2, geodesic = 3 };
 /// Walk forward (P moves with the controller) or push the manifold (P moves against it), §5.
 enum class Control { walk, push };
-/// Orientation of the maximal-projection plane in the 3D graphics space, §5.
-enum class Orientation { screen, treadmill };
 
 /// One change of the view frame (rotation part), animatable.
 struct FrameTransition {
@@ -103,9 +101,9 @@ class TangentField {
 };
 
 /// Follows a walk and keeps the view frame (WalkObserver): facet mode applies
-/// facet_transition at every crossing; smooth mode applies the minimal rotation taking the
-/// interpolated tangent plane at each new path point into x–y (Eq. (1) with tangent planes).
-/// Re-orthonormalises per rotation.hpp's policy.
+/// facet_transition at every crossing and keeps the screen heading through vertices; smooth mode
+/// applies the minimal rotation taking the interpolated tangent plane at each new path point into
+/// x–y (Eq. (1) with tangent planes). Re-orthonormalises per rotation.hpp's policy.
 class FrameTracker : public WalkObserver {
  public:
   /// \param tangents  required for smooth mode (throws ArgumentError if null)
@@ -113,6 +111,12 @@ class FrameTracker : public WalkObserver {
                const TangentField* tangents = nullptr);
   void crossed(Index f, int i, Index g, int j, const Vec3& at) override;
   void reached(const SurfacePoint& p) override;
+  /// Facet mode: after the fan of a vertex, turn the frame about the gaze so the outgoing
+  /// direction shows where the incoming one did (the fan's unfolding always runs one way
+  /// round, which would turn a straight drag at every cone or saddle vertex); the facet
+  /// stays in x–y, so the maximal projection is unchanged.
+  void vertex_entered(Index f, const Vec2& in) override;
+  void vertex_left(Index g, const Vec2& out) override;
 
   const ViewFrame& frame() const { return frame_; }
   FrameMode mode() const { return mode_; }
@@ -135,16 +139,11 @@ class FrameTracker : public WalkObserver {
   NdStrategy strategy_;
   const TangentField* tangents_;
   int since_ = 0;
+  Vec2 vertex_in_ = Vec2::Zero();  ///< screen direction on entering the current vertex
   bool keep_transitions_ = false, keep_frames_ = false;
   std::vector<FrameTransition> transitions_;
   std::vector<Mat> frames_;
 };
-
-/// The 3D graphics basis of the projection volume (§5): column k is where view axis k
-/// (x, y, z) goes in camera coordinates (x right, y up, −z into the screen). `screen`: the
-/// maximal-projection plane is the screen (identity; gravity along the gaze). `treadmill`:
-/// it is the floor: x → x, y → −z (ahead, into the screen), z → y (up).
-Mat3 projection_volume_basis(Orientation o);
 
 /// Sign of the controller for walk (+1) or push (−1), §5.
 inline double control_sign(Control c) {

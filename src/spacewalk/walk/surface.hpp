@@ -17,6 +17,7 @@
 /// θ > 2π alike). Boundary vertices stop the walk (reason `boundary`).
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -31,11 +32,6 @@ struct SurfacePoint {
   Index face = 0;
   Vec3 bary = Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
 };
-
-/// Why a walk stopped.
-enum class StopReason { length, boundary, non_manifold, degenerate };
-/// "length", "boundary", "non-manifold", "degenerate".
-const char* to_string(StopReason r);
 
 /// What a walk does on a boundary edge: stop there (default) or reflect like a billiard.
 enum class BoundaryPolicy { stop, reflect };
@@ -144,6 +140,11 @@ struct WalkObserver {
   virtual void crossed(Index f, int i, Index g, int j, const Vec3& at) {}
   /// A segment of the path ends at `p` (crossing point, vertex, reflection, or end).
   virtual void reached(const SurfacePoint& p) {}
+  /// The straightest rule is about to turn around a vertex: the path arrives in face f with
+  /// layout direction `in` (called before the fan's crossed() events).
+  virtual void vertex_entered(Index f, const Vec2& in) {}
+  /// ... and leaves it into face g with layout direction `out` (after them).
+  virtual void vertex_left(Index g, const Vec2& out) {}
   /// False when crossed() is not needed (a path recorder without frames): walk() then keeps
   /// its fast loop for plain crossings and reports only reached(), with `p` the crossing
   /// point in the face being left (`trace` and `family` record paths).
@@ -200,15 +201,6 @@ void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions
 ///        walks before it are done, the others untouched or partly done)
 void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
                const WalkOptions& opt, std::span<WalkStats> stats);
-
-/// Reference implementation for cross-checking: the same walk done in ambient R^N,
-/// unfolding each new face with the hinge rotation of Eq. (1) applied to the ambient
-/// direction, barycentrics by least squares. Vertex hits use the ambient fan angles. Slow
-/// (O(N) per crossing with several allocations); meant for tests.
-/// \return the end state, converted to the fast engine's representation
-WalkState walk_reference(const WalkMesh& wm, const WalkState& start, double length,
-                         const WalkOptions& opt, WalkStats& stats,
-                         std::vector<Vec>* path = nullptr);
 
 /// Signed angle from a to b (2D), in (−π, π].
 double signed_angle(const Vec2& a, const Vec2& b);

@@ -65,22 +65,6 @@ int local_index(std::span<const Index> s, Index v) {
 
 }  // namespace
 
-std::string to_string(VolumeStop s) {
-  switch (s) {
-    case VolumeStop::Length:
-      return "length";
-    case VolumeStop::Boundary:
-      return "boundary";
-    case VolumeStop::NonManifold:
-      return "non-manifold";
-    case VolumeStop::Degenerate:
-      return "degenerate";
-    case VolumeStop::MaxCrossings:
-      return "max-crossings";
-  }
-  return "?";
-}
-
 VolumeWalker::VolumeWalker(const SimplicialComplex& c) : c_(&c), N_(c.ambient_dimension()) {
   if (c.simplex_dimension() != 3)
     throw ArgumentError(c.name() + ": the volume walker needs tetrahedra (K=3), got K=" +
@@ -280,7 +264,7 @@ void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g,
   keep_orthonormal(F, s.rotations_since);
 }
 
-bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], VolumeStop* why) const {
+bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], StopReason* why) const {
   const Index t0 = s.tet;
   auto sv = c_->simplex(t0);
   int pq[2], n = 0;
@@ -310,11 +294,11 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], VolumeStop* why) 
     auto sc = c_->simplex(cur);
     const Index nb = c_->neighbor(cur, local_index(sc, va));
     if (nb == kBoundary) {
-      *why = VolumeStop::Boundary;
+      *why = StopReason::boundary;
       return false;
     }
     if (nb < 0) {
-      *why = VolumeStop::NonManifold;
+      *why = StopReason::non_manifold;
       return false;
     }
     if (nb == t0) {
@@ -330,7 +314,7 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], VolumeStop* why) 
     cur = nb;
   }
   if (!closed) {
-    *why = VolumeStop::Degenerate;
+    *why = StopReason::degenerate;
     return false;
   }
   double theta = 0;
@@ -379,7 +363,7 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], VolumeStop* why) 
   return true;
 }
 
-bool VolumeWalker::vertex_hit(VolumeState& s, int lv, VolumeStop* why) const {
+bool VolumeWalker::vertex_hit(VolumeState& s, int lv, StopReason* why) const {
   const Index v = c_->simplex(s.tet)[lv];
   const Vec pv = c_->position(v);
   // The star of v, through the facets that contain v.
@@ -413,7 +397,7 @@ bool VolumeWalker::vertex_hit(VolumeState& s, int lv, VolumeStop* why) const {
   }
   const Vec3 dv = U.transpose() * s.direction;
   if (!(dv.norm() > kBend)) {
-    *why = VolumeStop::Degenerate;
+    *why = StopReason::degenerate;
     return false;
   }
   Index best_t = -1;
@@ -438,8 +422,8 @@ bool VolumeWalker::vertex_hit(VolumeState& s, int lv, VolumeStop* why) const {
     }
   }
   if (best_t < 0 || best < -kVertexCone) {
-    *why = has_boundary ? VolumeStop::Boundary
-                        : (has_nm ? VolumeStop::NonManifold : VolumeStop::Degenerate);
+    *why = has_boundary ? StopReason::boundary
+                        : (has_nm ? StopReason::non_manifold : StopReason::degenerate);
     return false;
   }
   auto st = c_->simplex(best_t);
@@ -482,11 +466,11 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
   if (o.record_path) res.path.push_back(res.start_point);
   double remaining = length, travelled = 0;
   int stalls = 0;
-  res.stopped = VolumeStop::Length;
+  res.stopped = StopReason::length;
   while (remaining > 0) {
     const Index t = s.tet;
     if (degenerate(t)) {
-      res.stopped = VolumeStop::Degenerate;
+      res.stopped = StopReason::degenerate;
       break;
     }
     const Vec4 db = rates(t, s.direction);
@@ -499,7 +483,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
         if (ti < tmin) tmin = ti, fmin = i;
       }
     if (fmin < 0 || !(maxr > 0)) {
-      res.stopped = VolumeStop::Degenerate;
+      res.stopped = StopReason::degenerate;
       break;
     }
     if (tmin >= remaining) {
@@ -515,7 +499,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     remaining -= tmin;
     stalls = tmin > 0 ? 0 : stalls + 1;
     if (stalls > kMaxStalls) {
-      res.stopped = VolumeStop::Degenerate;
+      res.stopped = StopReason::degenerate;
       break;
     }
     int zeros[4], nz = 0;
@@ -527,17 +511,17 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     b = b.cwiseMax(0.0);
     s.bary = b / b.sum();
     if (res.crossings + res.edge_hits + res.vertex_hits >= o.max_crossings) {
-      res.stopped = VolumeStop::MaxCrossings;
+      res.stopped = StopReason::max_crossings;
       break;
     }
     bool ok = true;
-    VolumeStop why = VolumeStop::Length;
+    StopReason why = StopReason::length;
     if (nz == 1) {
       const Index nb = c_->neighbor(t, fmin);
       if (nb == kBoundary) {
-        ok = false, why = VolumeStop::Boundary;
+        ok = false, why = StopReason::boundary;
       } else if (nb < 0) {
-        ok = false, why = VolumeStop::NonManifold;
+        ok = false, why = StopReason::non_manifold;
       } else {
         cross_facet(s, fmin, nb, c_->neighbor_facet(t, fmin), o);
         ++res.crossings;
@@ -552,7 +536,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
       ok = vertex_hit(s, lv, &why);
       if (ok) ++res.vertex_hits;
     } else {
-      ok = false, why = VolumeStop::Degenerate;
+      ok = false, why = StopReason::degenerate;
     }
     if (o.record_path) {
       res.path_tets.push_back(t);

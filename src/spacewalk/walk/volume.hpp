@@ -43,21 +43,12 @@
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
 
 #include <string>
 #include <vector>
 
 namespace sw::walk {
-
-/// Why a volume walk stopped.
-enum class VolumeStop {
-  Length,       ///< walked the requested length
-  Boundary,     ///< reached a boundary triangle (or a boundary edge / vertex with no way on)
-  NonManifold,  ///< reached a triangle shared by 3 or more tetrahedra
-  Degenerate,   ///< a degenerate tetrahedron, or no progress possible
-  MaxCrossings  ///< VolumeWalkOptions::max_crossings reached
-};
-std::string to_string(VolumeStop s);
 
 /// A facet is not being approached when its barycentric rate is above −kExitRate × (largest
 /// |rate|): directions tangent to a facet (to round-off) slide along it instead of
@@ -95,7 +86,7 @@ struct VolumeState {
 enum class VolumeEvent : char { Facet = 'f', Edge = 'e', Vertex = 'v', Stop = 's' };
 
 struct VolumeWalkResult {
-  VolumeStop stopped = VolumeStop::Length;
+  StopReason stopped = StopReason::length;
   double requested_length = 0, length = 0;
   Index start_tet = 0, end_tet = 0;
   Vec4 start_bary, end_bary;
@@ -140,8 +131,8 @@ class VolumeWalker {
   Vec4 rates(Index t, const Vec& d) const;  ///< barycentric rate of ambient direction d
   void cross_facet(VolumeState& s, int f, Index nb, int g, const VolumeWalkOptions& o) const;
   /// Edge rule; returns false (and sets *why) when the walk must stop.
-  bool edge_hit(VolumeState& s, const int zero[2], VolumeStop* why) const;
-  bool vertex_hit(VolumeState& s, int local_v, VolumeStop* why) const;
+  bool edge_hit(VolumeState& s, const int zero[2], StopReason* why) const;
+  bool vertex_hit(VolumeState& s, int local_v, StopReason* why) const;
   void carry_hidden_rows(Mat& f, const Mat& old) const;
 
   const SimplicialComplex* c_;

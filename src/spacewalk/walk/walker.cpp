@@ -1,14 +1,54 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/walker.hpp>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace sw::walk {
+namespace {
+
+/// Forwards the walk's events to the frame tracker and records the path points in place.
+struct TrackAndRecord final : WalkObserver {
+  FrameTracker* tracker = nullptr;
+  const WalkMesh* wm = nullptr;
+  PointArray* path = nullptr;  // null: no path kept
+  void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
+    tracker->crossed(f, i, g, j, at);
+  }
+  void reached(const SurfacePoint& p) override {
+    tracker->reached(p);
+    if (path) wm->point_into(p, path->grow(1));
+  }
+  void vertex_entered(Index f, const Vec2& in) override { tracker->vertex_entered(f, in); }
+  void vertex_left(Index g, const Vec2& out) override { tracker->vertex_left(g, out); }
+};
+
+void check_simplex(const SimplicialComplex& c, const SimplexPoint& p) {
+  const int k = c.simplex_dimension();
+  if (p.simplex < 0 || p.simplex >= c.num_simplices())
+    throw ArgumentError(
+        fmt::format("simplex {} out of range 0..{}", p.simplex, c.num_simplices() - 1));
+  if (p.bary.size() != k + 1)
+    throw ArgumentError(fmt::format("a point of a {}-simplex needs {} barycentrics", k, k + 1));
+  if (!p.bary.allFinite() || !(p.bary.sum() > 0))
+    throw ArgumentError("barycentrics must be finite with a positive sum");
+}
+
+CurveWalkOptions curve_options(const WalkerOptions& o) {
+  CurveWalkOptions c;
+  c.mode = o.curve_mode;
+  c.record_path = true;
+  return c;
+}
+
+}  // namespace
 
 Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading,
                WalkerOptions opt, const TangentField* tangents)
-    : wm_(&wm), tangents_(tangents), opt_(opt) {
+    : k_(2), mesh_(&wm.mesh()), wm_(&wm), tangents_(tangents), opt_(opt) {
   if (start.face < 0 || start.face >= wm.num_faces())
     throw ArgumentError("walker: start face out of range");
   if (!heading.allFinite() || heading.norm() == 0)
@@ -27,20 +67,105 @@ Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& headin
   reset_holonomy();
 }
 
+Walker::Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt)
+    : k_(1), mesh_(&curve), opt_(opt) {
+  if (curve.simplex_dimension() != 1) throw ArgumentError("walker: the complex is not a curve");
+  s_.curve.emplace(curve, curve_options(opt));
+  place(start);
+}
+
+Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOptions opt)
+    : k_(3), mesh_(&volume.complex()), volume_(&volume), opt_(opt) {
+  place(start);
+}
+
 void Walker::set_options(const WalkerOptions& o) {
-  if (o.mode == FrameMode::smooth && !tangents_)
+  if (k_ == 2 && o.mode == FrameMode::smooth && !tangents_)
     throw ArgumentError("walker: smooth mode needs tangent frames");
   opt_ = o;
 }
 
+void Walker::sync_curve_frame() {
+  s_.frame.rotation = s_.curve->frame().rotation;
+  s_.frame.origin = s_.curve->point();
+}
+
+void Walker::place(const SimplexPoint& p) {
+  check_simplex(*mesh_, p);
+  last_.clear();
+  path_.clear();
+  s_.stats = WalkStats{};
+  if (k_ == 1) {
+    CurveStart st;
+    st.segment = p.simplex;
+    st.t = std::clamp(p.bary[1] / p.bary.sum(), 0.0, 1.0);
+    s_.curve->reset(st);
+    sync_curve_frame();
+    return;
+  }
+  if (k_ == 3) {
+    VolumeStart st;
+    st.tet = p.simplex;
+    st.barycentric = Vec4(p.bary[0], p.bary[1], p.bary[2], p.bary[3]);
+    st.direction = volume_->basis(p.simplex).col(0);
+    s_.volume = volume_->start(st);
+    // start() puts the direction on row x; the controller walks forward along screen up.
+    rotate_rows(s_.volume.frame.rotation, 0, 1, -M_PI / 2);
+    return;
+  }
+  if (wm_->degenerate(p.simplex))
+    throw ArgumentError(fmt::format("face {} is degenerate", p.simplex));
+  s_.walk.at = SurfacePoint{p.simplex, normalized_bary(Vec3(p.bary[0], p.bary[1], p.bary[2]))};
+  s_.frame = ViewFrame{face_frame(*wm_, p.simplex), wm_->point(s_.walk.at)};
+  if (opt_.mode == FrameMode::smooth) {  // start in the interpolated tangent plane (§4)
+    FrameTracker t(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
+    t.reached(s_.walk.at);
+    s_.frame = t.frame();
+  }
+  s_.walk.direction = Vec2(0, 1);
+  s_.walk.reference = Vec2(0, 1);
+  reset_holonomy();
+}
+
+const ViewFrame& Walker::frame() const {
+  return k_ == 3 ? s_.volume.frame : s_.frame;
+}
+
+SimplexPoint Walker::where() const {
+  SimplexPoint p;
+  if (k_ == 1) {
+    p.simplex = s_.curve->segment();
+    p.bary = Vec2(1 - s_.curve->parameter(), s_.curve->parameter());
+  } else if (k_ == 3) {
+    p.simplex = s_.volume.tet;
+    p.bary = s_.volume.bary;
+  } else {
+    p.simplex = s_.walk.at.face;
+    p.bary = s_.walk.at.bary;
+  }
+  return p;
+}
+
+Vec Walker::point() const {
+  if (k_ == 1) return s_.curve->point();
+  if (k_ == 3) return volume_->point(s_.volume.tet, s_.volume.bary);
+  return wm_->point(s_.walk.at);
+}
+
+Vec Walker::direction() const {
+  if (k_ == 1) return s_.curve->tangent();
+  if (k_ == 3) return s_.volume.direction;
+  return wm_->lift(s_.walk.at.face, s_.walk.direction);
+}
+
 Vec2 Walker::screen_direction() const {
-  const Vec v = s_.frame.rotation * direction();
+  const Vec v = frame().rotation * direction();
   Vec2 d(v(0), v(1));
   return d.norm() > 0 ? Vec2(d.normalized()) : d;
 }
 
 void Walker::set_direction(const Vec2& screen_dir) {
-  if (!screen_dir.allFinite() || screen_dir.norm() == 0) return;
+  if (k_ != 2 || !screen_dir.allFinite() || screen_dir.norm() == 0) return;
   // Ambient direction Rᵀ (dx, dy, 0, …): the first two frame rows (scratch_ is reused).
   const Mat& r = s_.frame.rotation;
   scratch_.resize(r.cols());
@@ -50,11 +175,79 @@ void Walker::set_direction(const Vec2& screen_dir) {
   if (d.norm() > 1e-14) s_.walk.direction = d.normalized();
 }
 
-StopReason Walker::step(const Vec2& dx_in) {
+void Walker::turn_heading(double radians) {
+  if (k_ == 1) return;
+  rotate_rows(k_ == 3 ? s_.volume.frame.rotation : s_.frame.rotation, 0, 1, radians);
+}
+
+void Walker::set_rotation(const Mat& r) {
+  const int n = mesh_->ambient_dimension();
+  if (r.rows() != n || r.cols() != n)
+    throw ArgumentError(fmt::format("rotation must be {}×{}", n, n));
+  if (k_ == 1) return;
+  (k_ == 3 ? s_.volume.frame.rotation : s_.frame.rotation) = r;
+}
+
+StopReason Walker::step(const Vec2& dx) {
+  if (k_ == 3) return step3(Vec3(dx.x(), dx.y(), 0));
+  if (!dx.allFinite()) throw ArgumentError("walker: step must be finite");
+  if (k_ == 2) return step_surface(dx);
   last_.clear();
+  const double len = control_sign(opt_.control) * dx.x();
+  if (len == 0) {
+    path_.clear();
+    if (opt_.record_path) path_.push_back(point());
+    return StopReason::length;
+  }
+  const CurveWalkResult r = s_.curve->walk(len);
+  if (opt_.record_path) path_ = r.path;
+  sync_curve_frame();
+  s_.stats.walked += std::abs(r.length);
+  s_.stats.crossings += r.crossings;
+  s_.stats.stopped = r.stopped;
+  return r.stopped;
+}
+
+StopReason Walker::step3(const Vec3& dx_in) {
+  if (k_ != 3) return step(Vec2(dx_in.x(), dx_in.y()));
+  if (!dx_in.allFinite()) throw ArgumentError("walker: step must be finite");
+  last_.clear();
+  path_.clear();
+  if (opt_.record_path) path_.push_back(point());
+  const Vec3 dx = control_sign(opt_.control) * dx_in;
+  const double len = dx.norm();
+  if (!(len > 0)) return StopReason::length;
+  // Rows x, y, z of the frame span the current tetrahedron, so the controller displacement
+  // maps straight to a direction in it; re-projected so round-off never leaves it.
+  const Mat& r = s_.volume.frame.rotation;
+  Vec amb =
+      dx[0] * r.row(0).transpose() + dx[1] * r.row(1).transpose() + dx[2] * r.row(2).transpose();
+  const Mat q = volume_->basis(s_.volume.tet);
+  amb = q * (q.transpose() * amb);
+  if (!(amb.norm() > 0)) return StopReason::length;
+  s_.volume.direction = amb.normalized();
+  VolumeWalkOptions vo;
+  vo.record_path = opt_.record_path;
+  const VolumeWalkResult res = volume_->advance(s_.volume, len, vo);
+  if (opt_.record_path)
+    for (size_t i = 1; i < res.path.size(); ++i) path_.push_back(res.path[i]);
+  s_.volume.frame.origin = point();
+  s_.stats.walked += res.length;
+  s_.stats.crossings += res.crossings;
+  s_.stats.vertex_hits += res.vertex_hits;
+  s_.stats.stopped = res.stopped;
+  return res.stopped;
+}
+
+StopReason Walker::step_surface(const Vec2& dx_in) {
+  last_.clear();
+  path_.clear();
   const Vec2 dx = control_sign(opt_.control) * dx_in;
   const double len = dx.norm();
-  if (!std::isfinite(len)) throw ArgumentError("walker: step must be finite");
+  if (opt_.record_path) {
+    if (path_.dimension() != wm_->dimension()) path_ = PointArray(wm_->dimension());
+    wm_->point_into(s_.walk.at, path_.grow(1));
+  }
   if (len == 0) return StopReason::length;
   set_direction(dx);
   if (!tracker_ || tracker_->mode() != opt_.mode || tracker_->strategy() != opt_.strategy)
@@ -66,18 +259,41 @@ StopReason Walker::step(const Vec2& dx_in) {
   WalkOptions wo;
   wo.boundary = opt_.boundary;
   wo.non_manifold = opt_.non_manifold;
-  walk(*wm_, s_.walk, len, wo, &tracker, s_.stats);
+  TrackAndRecord obs;
+  obs.tracker = &tracker;
+  obs.wm = wm_;
+  obs.path = opt_.record_path ? &path_ : nullptr;
+  walk(*wm_, s_.walk, len, wo, &obs, s_.stats);
   s_.frame.rotation = tracker.frame().rotation;  // same sizes: copies, no allocation
   // P = the end point (WalkMesh::point's sum, in place).
-  const auto sx = wm_->mesh().simplex(s_.walk.at.face);
-  s_.frame.origin.setZero(wm_->dimension());
-  for (int i = 0; i < 3; ++i) s_.frame.origin += s_.walk.at.bary[i] * wm_->mesh().position(sx[i]);
+  s_.frame.origin.resize(wm_->dimension());
+  wm_->point_into(s_.walk.at, s_.frame.origin.data());
   if (opt_.record_transitions) last_ = std::move(tracker.transitions());
   return s_.stats.stopped;
 }
 
+bool Walker::transition_frame(double t, Mat& out) const {
+  if (last_.empty()) return false;
+  const double m = double(last_.size());
+  const size_t k = std::min(last_.size() - 1, size_t(std::max(0.0, t * m)));
+  out = last_[k].frame_at(std::clamp(t * m - double(k), 0.0, 1.0));
+  return true;
+}
+
+FamilyResult Walker::family(FamilyOptions opt) const {
+  if (k_ != 2) return {};
+  // Centred on screen up, the direction a drag upwards walks.
+  const Mat& r = s_.frame.rotation;
+  const Vec up = r.row(1).transpose();
+  const Vec2 d = wm_->project(s_.walk.at.face, up);
+  if (!(d.norm() > 0)) return {};
+  opt.trace.walk.boundary = opt_.boundary;
+  opt.trace.walk.non_manifold = opt_.non_manifold;
+  return trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_);
+}
+
 double Walker::holonomy_angle() const {
-  if (s_.walk.at.face != s_.loop_face) return std::numeric_limits<double>::quiet_NaN();
+  if (k_ != 2 || s_.walk.at.face != s_.loop_face) return std::numeric_limits<double>::quiet_NaN();
   return signed_angle(s_.loop_reference, s_.walk.reference);
 }
 

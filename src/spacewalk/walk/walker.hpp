@@ -1,14 +1,18 @@
 #pragma once
 /// \file walker.hpp
-/// The interactive surface walker (paper §3–§5): what a viewer drives with the mouse.
+/// The interactive walker (paper §2–§5): what a viewer, a script, a haptic loop or a
+/// benchmark drives with a controller, for curves (K = 1), surfaces (K = 2) and 3-manifolds
+/// (K = 3, the 3-DOF controller of §5).
 ///
-/// State: the interest point P (SurfacePoint), the unit heading in P's face, and the view
-/// frame (rows x, y, z(gaze), w…; origin P). Invariant after every step (facet mode): the
-/// current face lies in the frame's x–y plane and P is at the origin, so drawing the mesh
-/// through `frame()` shows the maximal projection. `step(dx)` moves P by |dx| of arc length
-/// along the straightest geodesic in the screen direction dx; across edges the frame
-/// accumulates hinge rotations (Eq. (1)), so a straight drag stays straight on screen.
-/// The state is a small copyable value: keep copies for undo (state()/restore()).
+/// State: the interest point P (a SimplexPoint), the heading, and the view frame (rows x,
+/// y, z (gaze), w…; origin P). Invariant after every step (facet mode): the current facet
+/// lies in the frame's x–y plane (x–y–z for 3-manifolds; the tangent on x for curves) and P
+/// is at the origin, so drawing the mesh through `frame()` shows the maximal projection.
+/// `step(dx)` moves P by |dx| of arc length along the straightest geodesic in the screen
+/// direction dx; across edges the frame accumulates hinge rotations (Eq. (1)), and at
+/// vertices it turns about the gaze so the heading stays put on screen, so a straight drag is
+/// a straightest geodesic and stays straight on screen. The state is a value: keep copies for
+/// undo (state()/restore()).
 ///
 /// Example:
 /// \code
@@ -18,35 +22,45 @@
 ///   renderer.draw(mesh, w.frame());    // current face in the x–y plane at the centre
 /// \endcode
 #include <spacewalk/core/frame.hpp>
+#include <spacewalk/core/point_array.hpp>
+#include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/trace.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
+#include <spacewalk/walk/volume.hpp>
 
-#include <memory>
 #include <optional>
 #include <vector>
 
 namespace sw::walk {
 
 struct WalkerOptions {
-  FrameMode mode = FrameMode::facet;
+  FrameMode mode = FrameMode::facet;  ///< surfaces: facet (§3) or smooth (§4) frames
   NdStrategy strategy = NdStrategy::z_w_first;
   BoundaryPolicy boundary = BoundaryPolicy::stop;
   NonManifoldPolicy non_manifold = NonManifoldPolicy::least_bend;
   Control control = Control::walk;  ///< push: P moves against the controller (§5)
   bool record_transitions = false;  ///< keep last_transitions() for animation
+  bool record_path = false;         ///< keep last_path() (start, every crossing, end)
+  /// Curves: how the tangent is brought back onto the screen line (§2).
+  CurveMode curve_mode = CurveMode::Screen2D;
 };
 
 class Walker {
  public:
   /// Undo-friendly state (a value).
   struct State {
-    WalkState walk;
+    WalkState walk;  ///< K = 2: point, heading (layout) and transported reference
     ViewFrame frame;
     WalkStats stats;
-    Index loop_face = 0;  ///< face where the holonomy reference was last reset
-    Vec2 loop_reference;  ///< the reference vector at that moment (that face's layout)
+    Index loop_face = 0;               ///< face where the holonomy reference was last reset
+    Vec2 loop_reference;               ///< the reference vector at that moment (that face's layout)
+    VolumeState volume;                ///< K = 3: point, direction and frame
+    std::optional<CurveWalker> curve;  ///< K = 1: the curve walker (point, orientation, frame)
   };
 
+  /// A surface walker.
   /// \param wm        mesh (must outlive the walker)
   /// \param start     start point
   /// \param heading   unit direction in start.face's layout
@@ -54,44 +68,98 @@ class Walker {
   /// \throw ArgumentError on a bad start, or smooth mode without tangents
   Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading, WalkerOptions opt = {},
          const TangentField* tangents = nullptr);
+  /// A curve walker (the 1D slider of §2: screen x moves along the tangent).
+  /// \param curve  a K = 1 complex (must outlive the walker)
+  /// \param start  segment and 2 barycentrics (of its local vertices 0, 1)
+  /// \throw ArgumentError if curve is not a curve, or as place()
+  Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt = {});
+  /// A 3-manifold walker (3-DOF controller, §5); heading screen up.
+  /// \param volume  precomputed 3-manifold (must outlive the walker)
+  /// \param start   tetrahedron and 4 barycentrics
+  /// \throw ArgumentError as place()
+  Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOptions opt = {});
 
-  /// Move by the controller displacement dx (screen x, y; arc length |dx|). With Control::push
-  /// P moves by −dx. The heading becomes the walked direction.
-  /// \return the stop reason (length unless a boundary / non-manifold edge was hit)
+  /// K of the complex walked: 1, 2 or 3.
+  int simplex_dimension() const { return k_; }
+  const SimplicialComplex& mesh() const { return *mesh_; }
+
+  /// Move by the controller displacement dx (screen x, y; arc length |dx|; curves use x
+  /// only). With Control::push P moves by −dx. The heading becomes the walked direction.
+  /// A step allocates nothing once the first step has sized the walker's buffers (K = 2).
+  /// \return the stop reason (length unless something stopped the walk)
+  /// \throw ArgumentError for a non-finite dx
   StopReason step(const Vec2& dx);
-  /// Set the heading from a screen direction (projected onto the current face).
+  /// The 3-DOF step (screen x, y and the gaze z): K = 3; other K use x, y.
+  StopReason step3(const Vec3& dx);
+  /// Place P at a point (K + 1 barycentrics, renormalised); the frame is the maximal
+  /// projection of that simplex, the heading screen up; holonomy and stats are reset.
+  /// \throw ArgumentError for a simplex out of range, the wrong number of barycentrics,
+  ///        barycentrics that are not positive, a degenerate simplex
+  void place(const SimplexPoint& p);
+  /// Set the heading from a screen direction (projected onto the current face; K = 2).
   void set_direction(const Vec2& screen_dir);
+  /// Turn the frame about the gaze by `radians` (the heading on screen; not for curves,
+  /// whose tangent stays on screen x).
+  void turn_heading(double radians);
+  /// Replace the frame's rotation (a pasted view state; not for curves).
+  /// \throw ArgumentError unless r is N×N
+  void set_rotation(const Mat& r);
 
-  const ViewFrame& frame() const { return s_.frame; }
+  const ViewFrame& frame() const;
+  /// Where P is, for any K.
+  SimplexPoint where() const;
+  /// The surface point (K = 2).
   const SurfacePoint& position() const { return s_.walk.at; }
-  Vec point() const { return wm_->point(s_.walk.at); }
+  /// P in R^N.
+  Vec point() const;
   /// Heading as an ambient unit vector / on screen (x, y of the view frame).
-  Vec direction() const { return wm_->lift(s_.walk.at.face, s_.walk.direction); }
+  Vec direction() const;
   Vec2 screen_direction() const;
   const WalkStats& stats() const { return s_.stats; }
   const WalkerOptions& options() const { return opt_; }
+  /// \throw ArgumentError for smooth mode without tangents
   void set_options(const WalkerOptions& o);
+  /// Tangent planes for smooth mode (must outlive the walker).
+  void set_tangents(const TangentField* tangents) { tangents_ = tangents; }
 
   /// Holonomy readout (beyond the paper): the signed angle by which the parallel-transported
   /// reference vector has turned since reset_holonomy(), measured in that face's layout;
-  /// NaN unless P is back in the face where it was reset. For a closed loop it is the
+  /// NaN unless P is back in the face where it was reset (K = 2). For a closed loop it is the
   /// enclosed angle deficit (Gauss–Bonnet), mod 2π.
   double holonomy_angle() const;
   void reset_holonomy();
 
-  /// Frame transitions of the last step (record_transitions), for animated playback:
+  /// Frame transitions of the last step (record_transitions, K = 2), for animated playback:
   /// transitions()[k].frame_at(t).
   const std::vector<FrameTransition>& last_transitions() const { return last_; }
+  /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions (θ(t) = tθ
+  /// per plane, several transitions share t equally). \return false when there were none.
+  bool transition_frame(double t, Mat& out) const;
+  /// Points passed by the last step (record_path): start, every crossing / event, end.
+  const PointArray& last_path() const { return path_; }
+
+  /// Geodesics from P (K = 2; empty for other K) through trace_family: a fan around the
+  /// heading on screen (up) or parallel lines offset sideways, with the walker's policies.
+  /// \param opt  kind, count, spread or spacing, trace length (opt.trace.length)
+  /// \throw as trace_family
+  FamilyResult family(FamilyOptions opt) const;
 
   State state() const { return s_; }
   void restore(const State& s) { s_ = s; }
 
  private:
-  const WalkMesh* wm_;
-  const TangentField* tangents_;
+  void sync_curve_frame();
+  StopReason step_surface(const Vec2& dx);
+
+  int k_ = 2;
+  const SimplicialComplex* mesh_ = nullptr;
+  const WalkMesh* wm_ = nullptr;
+  const VolumeWalker* volume_ = nullptr;
+  const TangentField* tangents_ = nullptr;
   WalkerOptions opt_;
   State s_;
   std::vector<FrameTransition> last_;
+  PointArray path_;
   // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.
   std::optional<FrameTracker> tracker_;

@@ -1,0 +1,43 @@
+#pragma once
+/// \file names.hpp
+/// The one table between the viewer's enumerated settings and their words, shared by the
+/// view-state JSON and the controller scripts (so a saved state and a script agree).
+#include <spacewalk/render/renderer.hpp>
+
+#include <array>
+#include <optional>
+#include <string_view>
+#include <utility>
+
+namespace sw::app {
+
+template <class E>
+using NameTable = std::array<std::pair<E, std::string_view>, 2>;
+
+inline constexpr NameTable<render::Orientation> kOrientationNames = {
+    {{render::Orientation::kScreen, "screen"}, {render::Orientation::kTreadmill, "treadmill"}}};
+inline constexpr NameTable<render::Shading> kShadingNames = {
+    {{render::Shading::kFlat, "flat"}, {render::Shading::kSmooth, "smooth"}}};
+inline constexpr NameTable<render::Projection4D> kProjectionNames = {
+    {{render::Projection4D::kPerspective, "perspective"},
+     {render::Projection4D::kOrthographic, "orthographic"}}};
+/// Frame mode: false = facet (§3), true = smooth (§4).
+inline constexpr NameTable<bool> kModeNames = {{{false, "facet"}, {true, "smooth"}}};
+
+/// The word of a value (the table's first entry for a value it lacks).
+template <class E>
+std::string_view name_of(const NameTable<E>& t, E v) {
+  for (const auto& [e, n] : t)
+    if (e == v) return n;
+  return t[0].second;
+}
+
+/// The value of a word; none for a word the table lacks.
+template <class E>
+std::optional<E> value_of(const NameTable<E>& t, std::string_view word) {
+  for (const auto& [e, n] : t)
+    if (n == word) return e;
+  return std::nullopt;
+}
+
+}  // namespace sw::app

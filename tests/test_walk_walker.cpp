@@ -1,0 +1,328 @@
+// The interactive walker (walk/walker.hpp) for K = 1, 2, 3: a straight drag is the
+// straightest geodesic (also through cone and saddle vertices), the frame keeps the maximal
+// projection, the state is an undo value, and a surface step allocates nothing once warm.
+#include "walk_meshes.hpp"
+
+#include <spacewalk/shapes/shapes.hpp>
+#include <spacewalk/walk/trace.hpp>
+#include <spacewalk/walk/walker.hpp>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+// Counts every heap allocation while g_counting is set (the no-allocation test).
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace {
+
+using sw::Index;
+using sw::Mat;
+using sw::MeshData;
+using sw::SimplicialComplex;
+using sw::Vec;
+using sw::Vec2;
+using sw::Vec3;
+using sw::Vec4;
+namespace walk = sw::walk;
+
+constexpr double kAgree = 1e-9;  // walker vs trace: the same geodesic up to round-off
+
+/// Pyramid apex: centre (0,0,h) over k rim vertices on the unit circle, total angle < 2π.
+SimplicialComplex cone_apex(int k, double h) {
+  MeshData d;
+  d.N = 3;
+  d.K = 2;
+  d.positions = {0, 0, h};
+  for (int i = 0; i < k; ++i) {
+    const double u = 2 * M_PI * i / k;
+    d.positions.insert(d.positions.end(), {std::cos(u), std::sin(u), 0.0});
+  }
+  for (int i = 0; i < k; ++i)
+    d.simplices.insert(d.simplices.end(), {0, Index(1 + i), Index(1 + (i + 1) % k)});
+  return SimplicialComplex::build(d);
+}
+
+/// Total angle around vertex v (sum of its corner angles).
+double total_angle(const walk::WalkMesh& wm, Index v) {
+  double theta = 0;
+  for (Index f = 0; f < wm.num_faces(); ++f)
+    for (int i = 0; i < 3; ++i)
+      if (wm.mesh().simplex(f)[i] == v) theta += wm.corner_angle(f, i);
+  return theta;
+}
+
+/// |row k · e| for the face's edges, k >= 2: zero when the face lies in the frame's x–y plane.
+double off_plane(const walk::WalkMesh& wm, const Mat& frame, Index f) {
+  const auto s = wm.mesh().simplex(f);
+  double worst = 0;
+  for (int e = 1; e < 3; ++e) {
+    const Vec edge = wm.mesh().position(s[e]) - wm.mesh().position(s[0]);
+    for (Index k = 2; k < frame.rows(); ++k)
+      worst = std::max(worst, std::abs(frame.row(k).dot(edge)) / edge.norm());
+  }
+  return worst;
+}
+
+/// Drag the walker straight (the same screen displacement `steps` times) from `start` with
+/// layout heading `dir` for `length`, and trace the same geodesic; both must end together.
+void expect_drag_is_trace(const walk::WalkMesh& wm, const walk::SurfacePoint& start,
+                          const Vec2& dir, double length, int steps, long long min_vertices) {
+  walk::TraceOptions to;
+  to.length = length;
+  const walk::TraceResult tr = walk::trace_geodesic(wm, start, dir, to);
+  ASSERT_EQ(tr.stopped, walk::StopReason::length);
+  ASSERT_GE(tr.vertex_hits, min_vertices);
+
+  walk::Walker w(wm, start, dir);
+  // face_frame's rows x, y are the start face's layout axes: the layout heading is on screen.
+  const Vec2 dx = dir.normalized() * (length / steps);
+  for (int i = 0; i < steps; ++i) {
+    ASSERT_EQ(w.step(dx), walk::StopReason::length) << "step " << i;
+    // Maximal projection kept through every vertex: the current face in x–y.
+    EXPECT_LT(off_plane(wm, w.frame().rotation, w.position().face), 1e-9) << "step " << i;
+    // And the heading stays where the drag points on screen.
+    EXPECT_LT((w.screen_direction() - dir.normalized()).norm(), 1e-9) << "step " << i;
+  }
+  EXPECT_EQ(w.stats().vertex_hits, tr.vertex_hits);
+  EXPECT_LT((w.point() - tr.end_point).norm(), kAgree)
+      << "walker " << w.point().transpose() << " trace " << tr.end_point.transpose();
+  EXPECT_LT((w.direction() - tr.end_direction).norm(), kAgree);
+}
+
+/// Start in face f at barycentrics b, heading for the face's local vertex lv.
+Vec2 towards_vertex(const walk::WalkMesh& wm, Index f, const Vec3& b, int lv, double* dist) {
+  const Vec2 d = wm.layout(f, lv) - wm.layout_point(f, b);
+  *dist = d.norm();
+  return d.normalized();
+}
+
+TEST(Walker, StraightDragThroughAConeApexIsTheStraightestGeodesic) {
+  const auto mesh = cone_apex(5, 0.8);
+  walk::WalkMesh wm(mesh);
+  ASSERT_LT(total_angle(wm, 0), 2 * M_PI - 0.5);  // a real cone
+  const walk::SurfacePoint start{0, Vec3(0.3, 0.35, 0.35)};
+  double dist = 0;
+  const Vec2 dir = towards_vertex(wm, 0, start.bary, 0, &dist);
+  expect_drag_is_trace(wm, start, dir, dist + 0.3, 23, 1);
+}
+
+TEST(Walker, StraightDragThroughASaddleVertexIsTheStraightestGeodesic) {
+  const auto mesh = walktest::star(6, 0.6);
+  walk::WalkMesh wm(mesh);
+  ASSERT_GT(total_angle(wm, 0), 2 * M_PI + 0.5);  // a real saddle
+  const walk::SurfacePoint start{1, Vec3(0.3, 0.35, 0.35)};
+  double dist = 0;
+  const Vec2 dir = towards_vertex(wm, 1, start.bary, 0, &dist);
+  expect_drag_is_trace(wm, start, dir, dist + 0.3, 19, 1);
+}
+
+TEST(Walker, StraightDragThroughIcosahedronVerticesIsTheStraightestGeodesic) {
+  const auto mesh = SimplicialComplex::build(walktest::icosahedron_data());
+  walk::WalkMesh wm(mesh);
+  const walk::SurfacePoint start{0, Vec3::Constant(1.0 / 3)};
+  double dist = 0;
+  const Vec2 dir = towards_vertex(wm, 0, start.bary, 0, &dist);
+  // Each vertex has 5 × 60° = 300°: a fan unfolded one way round would turn the screen
+  // heading by 30° there; three vertices deep, an error would be far above 1e-9.
+  expect_drag_is_trace(wm, start, dir, 4.0, 97, 2);
+}
+
+TEST(Walker, VertexPassIsAnimatedAsATurnAboutTheGaze) {
+  const auto mesh = cone_apex(5, 0.8);
+  walk::WalkMesh wm(mesh);
+  const walk::SurfacePoint start{0, Vec3(0.3, 0.35, 0.35)};
+  double dist = 0;
+  const Vec2 dir = towards_vertex(wm, 0, start.bary, 0, &dist);
+  walk::WalkerOptions o;
+  o.record_transitions = true;
+  o.record_path = true;
+  walk::Walker w(wm, start, dir, o);
+  const Mat before = w.frame().rotation;
+  w.step(dir * (dist + 0.2));
+  ASSERT_EQ(w.stats().vertex_hits, 1);
+  ASSERT_FALSE(w.last_transitions().empty());
+  // The transitions chain from the old frame to the new one.
+  EXPECT_LT((w.last_transitions().front().before - before).norm(), 1e-12);
+  EXPECT_LT((w.last_transitions().back().after - w.frame().rotation).norm(), 1e-12);
+  Mat mid;
+  ASSERT_TRUE(w.transition_frame(1.0, mid));
+  EXPECT_LT((mid - w.frame().rotation).norm(), 1e-12);
+  // The path: start, the apex (plus the fan's edge points), end.
+  ASSERT_GE(w.last_path().size(), 3u);
+  EXPECT_LT((Vec(w.last_path()[0]) - wm.point(start)).norm(), 1e-12);
+  EXPECT_LT((Vec(w.last_path()[w.last_path().size() - 1]) - w.point()).norm(), 1e-12);
+}
+
+TEST(Walker, HittingTheCrossingLimitSaysSo) {
+  const auto mesh = walktest::torus(1.0, 0.4, 40, 20);
+  walk::WalkMesh wm(mesh);
+  walk::TraceOptions to;
+  to.length = 50;
+  to.walk.max_crossings = 25;
+  const auto r = walk::trace_geodesic(wm, {0, Vec3::Constant(1.0 / 3)}, Vec2(1, 0.3), to);
+  EXPECT_EQ(r.stopped, walk::StopReason::max_crossings);
+  EXPECT_EQ(r.crossings, 25);
+  EXPECT_STREQ(walk::to_string(r.stopped), "max-crossings");
+}
+
+TEST(Walker, StateIsAnUndoValue) {
+  const auto mesh = walktest::torus(1.0, 0.4, 40, 20);
+  walk::WalkMesh wm(mesh);
+  walk::Walker w(wm, {3, Vec3(0.2, 0.3, 0.5)}, Vec2(0, 1));
+  const walk::Walker::State s0 = w.state();
+  const Vec p0 = w.point();
+  const Mat r0 = w.frame().rotation;
+  for (int i = 0; i < 20; ++i) w.step(Vec2(0.05, 0.02 * i));
+  ASSERT_GT((w.point() - p0).norm(), 0.1);
+  w.restore(s0);
+  EXPECT_EQ((w.point() - p0).norm(), 0.0);
+  EXPECT_EQ((w.frame().rotation - r0).norm(), 0.0);
+  // Placing puts P at the point asked, the simplex in the x–y plane.
+  walk::SimplexPoint p;
+  p.simplex = 17;
+  p.bary = Vec3(2, 1, 1);  // renormalised
+  w.place(p);
+  EXPECT_EQ(w.where().simplex, 17);
+  EXPECT_NEAR(w.where().bary[0], 0.5, 1e-15);
+  EXPECT_LT(off_plane(wm, w.frame().rotation, 17), 1e-12);
+  p.bary = Vec4(1, 1, 1, 1);
+  EXPECT_THROW(w.place(p), sw::ArgumentError);
+  p.simplex = wm.num_faces();
+  p.bary = Vec3(1, 1, 1);
+  EXPECT_THROW(w.place(p), sw::ArgumentError);
+}
+
+TEST(Walker, PushMovesAgainstTheController) {
+  const auto mesh = walktest::plane(8, 8, 0.25);
+  walk::WalkMesh wm(mesh);
+  walk::WalkerOptions o;
+  o.control = walk::Control::push;
+  walk::Walker a(wm, {40, Vec3::Constant(1.0 / 3)}, Vec2(1, 0));
+  walk::Walker b(wm, {40, Vec3::Constant(1.0 / 3)}, Vec2(1, 0), o);
+  const Vec p0 = a.point();
+  a.step(Vec2(0.1, 0.05));
+  b.step(Vec2(0.1, 0.05));
+  EXPECT_LT(((a.point() - p0) + (b.point() - p0)).norm(), 1e-12);  // flat: exact mirror
+  EXPECT_NEAR((a.point() - p0).norm(), std::hypot(0.1, 0.05), 1e-12);
+}
+
+TEST(Walker, SurfaceStepAllocatesNothingOnceWarm) {
+  const auto mesh = walktest::torus(1.0, 0.4, 120, 60);
+  walk::WalkMesh wm(mesh);
+  walk::Walker w(wm, {5, Vec3(0.2, 0.3, 0.5)}, Vec2(1, 0));
+  double heading = 0;
+  auto drag = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      heading += 0.07;
+      w.step(0.03 * Vec2(std::cos(heading), std::sin(heading)));
+    }
+  };
+  drag(3);
+  const long long crossings0 = w.stats().crossings;
+  g_allocations = 0;
+  g_counting = true;
+  drag(400);
+  g_counting = false;
+  EXPECT_GT(w.stats().crossings - crossings0, 400);  // the steps did cross edges
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+TEST(Walker, FamilyFromTheCurrentPointIsTraceFamily) {
+  const auto mesh = walktest::torus(1.0, 0.4, 40, 20);
+  walk::WalkMesh wm(mesh);
+  walk::Walker w(wm, {7, Vec3::Constant(1.0 / 3)}, Vec2(1, 0));
+  w.step(Vec2(0.1, 0.2));
+  walk::FamilyOptions fo;
+  fo.count = 6;
+  fo.trace.length = 0.5;
+  const walk::FamilyResult r = w.family(fo);
+  ASSERT_EQ(r.paths.size(), 6u);
+  // Member 0 of a full fan leaves along screen up.
+  const Vec up = w.frame().rotation.row(1).transpose();
+  EXPECT_NEAR(r.paths[0].start_direction.dot(up), 1.0, 1e-12);
+  for (const auto& p : r.paths) {
+    EXPECT_LT((p.start_point - w.point()).norm(), 1e-12);
+    EXPECT_NEAR(p.length, 0.5, 1e-12);
+  }
+}
+
+MeshData polygon(int n, bool closed) {
+  MeshData d;
+  d.N = 3;
+  d.K = 1;
+  for (int i = 0; i < n; ++i) {
+    const double u = 2 * M_PI * i / n;
+    d.positions.insert(d.positions.end(), {std::cos(u), std::sin(u), 0.1 * std::sin(3 * u)});
+  }
+  for (int i = 0; i + 1 < n || (closed && i < n); ++i)
+    d.simplices.insert(d.simplices.end(), {Index(i), Index((i + 1) % n)});
+  return d;
+}
+
+TEST(Walker, CurveDragIsTheCurveWalk) {
+  const auto c = SimplicialComplex::build(polygon(30, true));
+  walk::SimplexPoint p;
+  p.simplex = 4;
+  p.bary = Vec2(0.7, 0.3);
+  walk::Walker w(c, p);
+  ASSERT_EQ(w.simplex_dimension(), 1);
+  for (int i = 0; i < 40; ++i) w.step(Vec2(0.05, 0.3));  // screen y does nothing on a curve
+  walk::CurveStart cs;
+  cs.segment = 4;
+  cs.t = 0.3;
+  walk::CurveWalkOptions co;
+  co.mode = walk::CurveMode::Screen2D;
+  const auto r = walk::walk_curve(c, cs, 2.0, co);
+  EXPECT_LT((w.point() - r.end_point).norm(), kAgree);
+  EXPECT_EQ(w.where().simplex, r.end_segment);
+  EXPECT_LT((w.frame().origin - w.point()).norm(), 1e-15);
+  // An open curve ends: the stop reason says so.
+  const auto open = SimplicialComplex::build(polygon(30, false));
+  walk::Walker e(open, p);
+  EXPECT_EQ(e.step(Vec2(-100, 0)), walk::StopReason::end_of_curve);
+}
+
+TEST(Walker, VolumeDragIsTheVolumeWalk) {
+  const auto c = SimplicialComplex::build(sw::shapes::make_shape("s3"));
+  walk::VolumeWalker vw(c);
+  walk::SimplexPoint p;
+  p.simplex = 0;
+  p.bary = Vec4(0.1, 0.2, 0.3, 0.4);
+  walk::Walker w(vw, p);
+  ASSERT_EQ(w.simplex_dimension(), 3);
+  const Vec up = w.frame().rotation.row(1).transpose();  // a straight drag up the screen
+  for (int i = 0; i < 30; ++i) w.step3(Vec3(0, 0.04, 0));
+  walk::VolumeStart vs;
+  vs.tet = 0;
+  vs.barycentric = p.bary;
+  vs.direction = up;
+  const auto r = vw.walk(vs, 1.2);
+  EXPECT_GT(r.crossings, 2);
+  EXPECT_LT((w.point() - r.end_point).norm(), kAgree);
+  EXPECT_EQ(w.where().simplex, r.end_tet);
+  // Rows x, y, z span the tetrahedron: the frame keeps the maximal projection.
+  const Mat q = vw.basis(w.where().simplex);
+  for (Index k = 3; k < w.frame().rotation.rows(); ++k)
+    EXPECT_LT((q.transpose() * w.frame().rotation.row(k).transpose()).norm(), 1e-9);
+}
+
+}  // namespace

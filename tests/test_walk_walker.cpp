@@ -14,6 +14,10 @@
 #include <cstdlib>
 #include <new>
 
+// The replacement pair below is malloc/free on both sides; GCC cannot see that through the
+// inlined standard allocators and warns at their call sites.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long long> g_allocations{0};
 std::atomic<bool> g_counting{false};

@@ -14,9 +14,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -25,7 +22,10 @@
 #include <filesystem>
 #include <limits>
 #include <random>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <thread>
+#include <unistd.h>
 
 #include <spnav.h>  // last: it pulls in Xlib's macros
 

@@ -53,8 +53,7 @@ int run_haptic(const HapticArgs& a) {
   if (format.empty()) format = std::filesystem::path(out).extension() == ".csv" ? "csv" : "json";
   if (format != "json" && format != "csv")
     throw ArgumentError(fmt::format("haptic: --format '{}': expected json or csv", format));
-  if (out != "-" && !a.trace.force && std::filesystem::exists(out))
-    throw FileExistsError(out);
+  if (out != "-" && !a.trace.force && std::filesystem::exists(out)) throw FileExistsError(out);
 
   haptics::ForceOptions fo = a.force;
   fo.mode = haptics::parse_mode(a.mode);

@@ -16,6 +16,9 @@
 // libepoxy must come before any GL header (GLFW includes GL/gl.h).
 #include <epoxy/gl.h>
 
+// epoxy first: it must precede every other GL header (GLFW includes GL/gl.h).
+#include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>

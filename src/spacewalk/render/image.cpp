@@ -33,8 +33,7 @@ void check_image_path(const fs::path& path, bool force) {
   if (fs::is_directory(path, ec))
     throw IoError(fmt::format("{}: is a folder, expected an image file name", path.string()));
   image_format(path);
-  if (!force && fs::exists(path, ec))
-    throw FileExistsError(path.string());
+  if (!force && fs::exists(path, ec)) throw FileExistsError(path.string());
   const fs::path dir = path.parent_path();
   if (!dir.empty() && !fs::is_directory(dir, ec))
     throw IoError(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));

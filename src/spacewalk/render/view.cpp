@@ -80,13 +80,6 @@ bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<cons
   return true;
 }
 
-void rotate_rows(Mat& r, int i, int j, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Eigen::RowVectorXd ri = r.row(i), rj = r.row(j);
-  r.row(i) = c * ri + s * rj;
-  r.row(j) = -s * ri + c * rj;
-}
-
 namespace {
 
 std::vector<std::string> split_items(const std::string& spec) {

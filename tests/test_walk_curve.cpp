@@ -202,7 +202,7 @@ TEST(CurveWalk, PlanarFramesAreRightHandedForEveryStartAndDirection) {
           auto r = walk_curve(c, st, sign * 1.3 * L, o);
           const std::string what = c.name() + " " + to_string(m) + " start " +
                                    std::to_string(start) + (sign > 0 ? " forwards" : " backwards");
-          ASSERT_EQ(r.stopped, CurveStop::Length) << what;
+          ASSERT_EQ(r.stopped, StopReason::length) << what;
           EXPECT_NEAR(r.start_frame.rotation.determinant(), 1.0, 1e-12) << what;
           EXPECT_NEAR(r.frame.rotation.determinant(), 1.0, 1e-12) << what;
           ASSERT_FALSE(r.frames.empty());

@@ -7,6 +7,7 @@
 #include <spacewalk/render/view.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
@@ -343,4 +344,68 @@ TEST(PublishCli, OutputMistakesFailWithOneLine) {
   auto [rc5, out5] = run("render torus --alpha 30 -o " + (d / "t.png").string());
   EXPECT_NE(rc5, 0);
   EXPECT_NE(out5.find("projective-plane"), std::string::npos) << out5;
+}
+
+namespace {
+
+// Two overlapping quads (red in front, blue behind, each two triangles with its own vertex
+// colour), listed front-first or back-first.
+SimplicialComplex two_sheets(bool back_first) {
+  MeshData d;
+  d.N = 3;
+  d.K = 2;
+  const double z[2] = {-0.5, 0.5};  // the gaze (+z) goes into the screen
+  const float col[2][4] = {{0.7f, 0.1f, 0.1f, 1}, {0.1f, 0.1f, 0.7f, 1}};
+  for (int s : {0, 1}) {
+    const double o = 0.3 * s;  // offset so both sheets also show alone
+    for (auto [x, y] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
+      d.positions.insert(d.positions.end(), {x + o, y + o, z[s]});
+      d.vertex_colors.insert(d.vertex_colors.end(), col[s], col[s] + 4);
+    }
+  }
+  std::vector<Index> tris[2];
+  for (int s : {0, 1}) tris[s] = {4 * s, 4 * s + 1, 4 * s + 2, 4 * s, 4 * s + 2, 4 * s + 3};
+  for (int s : back_first ? std::array{1, 0} : std::array{0, 1})
+    d.simplices.insert(d.simplices.end(), tris[s].begin(), tris[s].end());
+  return SimplicialComplex::build(std::move(d));
+}
+
+int max_difference(const Image& a, const Image& b) {
+  int worst = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i)
+    worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+  return worst;
+}
+
+}  // namespace
+
+TEST(PublishTransparency, TranslucentSheetsDoNotDependOnTriangleOrder) {
+  NEED_GL();
+  SimplicialComplex front_first = two_sheets(false), back_first = two_sheets(true);
+  Image img[2][2];  // [oit][order]
+  for (int oit : {0, 1})
+    for (int order : {0, 1}) {
+      const SimplicialComplex& c = order ? back_first : front_first;
+      Renderer r;
+      r.set_mesh(c);
+      WholeView wv = whole_view(r, c, 128, 128);
+      wv.v.turn = Eigen::Matrix3d::Identity();  // look straight down −z: red sheet in front
+      r.fit_view(wv.s, wv.v, wv.d, 128, 128);
+      wv.d.opacity = 0.5f;
+      wv.d.oit = oit == 1;
+      img[oit][order] = r.render_image(wv.s, wv.v, wv.d, 128, 128);
+      if (const char* dir = std::getenv("SPACEWALK_TEST_IMAGES"))
+        write_png(fs::path(dir) / fmt::format("oit{}-order{}.png", oit, order), img[oit][order],
+                  true);
+    }
+  EXPECT_LE(max_difference(img[1][0], img[1][1]), 2) << "order-independent transparency";
+  EXPECT_GT(max_difference(img[0][0], img[0][1]), 20)
+      << "blending in drawing order does depend on it (so the first check can fail)";
+  // Where both sheets overlap (the centre) the colour mixes red and blue; the nearer red
+  // weighs more.
+  const std::uint8_t* p = img[1][0].pixel(64, 64);
+  EXPECT_GT(p[0], 60);
+  EXPECT_GT(p[2], 60);
+  EXPECT_GT(p[0], p[2]) << "nearer layer weighs more";
+  EXPECT_EQ(p[3], 255);
 }

@@ -241,7 +241,12 @@ GLsizei upload_indices(GLuint& ebo, const std::vector<GLuint>& idx, GLenum usage
 }  // namespace
 
 struct Renderer::Impl {
-  GLuint mesh_prog = 0, line_prog = 0, overlay_prog = 0;
+  GLuint mesh_prog = 0, line_prog = 0, overlay_prog = 0, oit_prog = 0;
+  // weighted blended transparency: accumulation (RGB sum, revealage in A) and weight sum,
+  // single-sampled, grown to the largest viewport drawn
+  GLuint oit_fbo = 0, oit_accum = 0, oit_weight = 0, oit_vao = 0;
+  int oit_w = 0, oit_h = 0;
+  void ensure_oit(int w, int h);
   // mesh
   const SimplicialComplex* mesh = nullptr;
   int N = 3, K = 2, blocks = 1;
@@ -289,6 +294,8 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   m.line_prog = link(std::string(glsl::kPrelude) + glsl::kLineVS, glsl::kLineGS,
                      frag_head + glsl::kLineFS, "lines");
   m.overlay_prog = link(glsl::kOverlayVS, "", glsl::kOverlayFS, "overlay");
+  m.oit_prog = link(glsl::kOitVS, "", glsl::kOitFS, "transparency composite");
+  glGenVertexArrays(1, &m.oit_vao);
   glGenVertexArrays(1, &m.ovao);
   glGenBuffers(1, &m.ovbo);
   glBindVertexArray(m.ovao);
@@ -309,13 +316,48 @@ Renderer::~Renderer() {
                    m.simplex_tbo, m.ovbo,      m.paths.vbo, m.paths.cbo, m.paths.ebo,
                    m.trail.vbo,   m.trail.cbo, m.trail.ebo, m.lod_ebo,   m.near_ebo};
   glDeleteBuffers(GLsizei(std::size(bufs)), bufs);
-  GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao};
-  glDeleteVertexArrays(4, vaos);
+  GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao, m.oit_vao};
+  glDeleteVertexArrays(5, vaos);
+  GLuint texs[] = {m.oit_accum, m.oit_weight};
+  if (m.oit_fbo) glDeleteTextures(2, texs), glDeleteFramebuffers(1, &m.oit_fbo);
+  glDeleteProgram(m.oit_prog);
   if (m.simplex_tex) glDeleteTextures(1, &m.simplex_tex);
   if (m.glyph_tex) glDeleteTextures(1, &m.glyph_tex);
   glDeleteProgram(m.mesh_prog);
   glDeleteProgram(m.line_prog);
   glDeleteProgram(m.overlay_prog);
+}
+
+void Renderer::Impl::ensure_oit(int w, int h) {
+  if (oit_fbo && w <= oit_w && h <= oit_h) return;
+  oit_w = std::max(w, oit_w), oit_h = std::max(h, oit_h);
+  if (!oit_fbo) {
+    glGenFramebuffers(1, &oit_fbo);
+    glGenTextures(1, &oit_accum);
+    glGenTextures(1, &oit_weight);
+  }
+  const GLenum formats[2] = {GL_RGBA16F, GL_R16F};
+  const GLuint texs[2] = {oit_accum, oit_weight};
+  GLint prev = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &prev);
+  glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
+  for (int i = 0; i < 2; ++i) {
+    glBindTexture(GL_TEXTURE_2D, texs[i]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(formats[i]), oit_w, oit_h, 0, i ? GL_RED : GL_RGBA,
+                 GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D, texs[i],
+                           0);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, bufs);
+  const bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(prev));
+  if (!ok)
+    throw Error(
+        fmt::format("transparency targets {}x{} (RGBA16F + R16F) are incomplete", oit_w, oit_h));
 }
 
 bool Renderer::has_mesh() const {
@@ -886,6 +928,24 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
     glDepthMask(translucent ? GL_FALSE : GL_TRUE);
+    // Translucent sheets: weighted blended OIT into the side targets (the surface is the first
+    // thing drawn, so no depth is needed there), composited once over the target.
+    const bool oit = translucent && d.oit;
+    GLint target = 0;
+    if (oit) {
+      glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+      m.ensure_oit(vp.width, vp.height);
+      glBindFramebuffer(GL_FRAMEBUFFER, m.oit_fbo);
+      glViewport(0, 0, vp.width, vp.height);
+      glScissor(0, 0, vp.width, vp.height);
+      const float zero[4] = {0, 0, 0, 1}, none[4] = {0, 0, 0, 0};
+      glClearBufferfv(GL_COLOR, 0, zero);
+      glClearBufferfv(GL_COLOR, 1, none);
+      glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 1);
+      glUniform1f(glGetUniformLocation(m.mesh_prog, "uOitDepth"),
+                  float(std::max(v.distance, 0.01) * radius_));
+    }
     glBindVertexArray(m.vao);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, near ? m.near_ebo : lod ? m.lod_ebo : m.tri_ebo);
     glDrawElements(GL_TRIANGLES,
@@ -894,6 +954,31 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                          : m.tri_count,
                    GL_UNSIGNED_INT, nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 0);
+    if (oit) {
+      glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+      glViewport(vp.x, vp.y, vp.width, vp.height);
+      glScissor(vp.x, vp.y, vp.width, vp.height);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      glDisable(GL_DEPTH_TEST);
+      glUseProgram(m.oit_prog);
+      glActiveTexture(GL_TEXTURE2);
+      glBindTexture(GL_TEXTURE_2D, m.oit_accum);
+      glActiveTexture(GL_TEXTURE3);
+      glBindTexture(GL_TEXTURE_2D, m.oit_weight);
+      glUniform1i(glGetUniformLocation(m.oit_prog, "uAccum"), 2);
+      glUniform1i(glGetUniformLocation(m.oit_prog, "uWeight"), 3);
+      glUniform2i(glGetUniformLocation(m.oit_prog, "uOrigin"), vp.x, vp.y);
+      glBindVertexArray(m.oit_vao);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glActiveTexture(GL_TEXTURE2);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glActiveTexture(GL_TEXTURE0);
+      glEnable(GL_DEPTH_TEST);
+      glUseProgram(m.mesh_prog);
+      glBindVertexArray(m.vao);
+    }
     if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
       const GLsizei per = m.K == 3 ? 12 : 3;
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), 0);

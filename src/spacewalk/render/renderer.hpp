@@ -54,7 +54,10 @@ struct DrawOptions {
   bool surface = true;     ///< draw the simplices (surface / curve / tetrahedra)
   bool wireframe = false;  ///< edges of the mesh
   Shading shading = Shading::kFlat;
-  float opacity = 1.0f;      ///< surface alpha (1 = opaque)
+  float opacity = 1.0f;  ///< surface alpha (1 = opaque)
+  /// Translucent surfaces (opacity < 1, 3-manifolds) by weighted blended order-independent
+  /// transparency (McGuire & Bavoil 2013) instead of blending in drawing order.
+  bool oit = true;
   bool depth_color = false;  ///< colour by 4D depth w (blue near → red far)
   ColorMap colormap = ColorMap::kCoolwarm;
   bool color_bar = true;       ///< with depth_color: draw the labelled bar

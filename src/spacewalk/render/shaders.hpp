@@ -151,7 +151,10 @@ uniform vec4 uColor;
 uniform float uOpacity;
 uniform float uFade;       // > 0: fade out beyond this view distance (3-manifolds near the walker)
 uniform vec2 uDepthRange;  // w of blue, w of red
-out vec4 oColor;
+uniform int uOit;          // weighted blended order-independent transparency pass
+uniform float uOitDepth;   // eye distance of the object's centre (the weight's depth unit)
+layout(location = 0) out vec4 oColor;
+layout(location = 1) out vec4 oWeight;
 void main() {
   vec3 n = cross(dFdx(fEye), dFdy(fEye));
   if (uSmooth == 1 && dot(fNormal, fNormal) > 1e-30) n = fNormal;
@@ -167,7 +170,41 @@ void main() {
   float a = base.a * uOpacity;
   if (uFade > 0.0) a *= 1.0 - smoothstep(0.55 * uFade, uFade, fDist);
   if (a < 0.003) discard;
-  oColor = vec4(base.rgb * (0.30 + 0.70 * diff) + vec3(spec), a);
+  vec3 rgb = base.rgb * (0.30 + 0.70 * diff) + vec3(spec);
+  if (uOit == 1) {
+    // McGuire & Bavoil 2013: premultiplied colour and coverage summed with a weight that
+    // falls off with depth; the revealage (product of 1 - a) goes into the alpha channel.
+    float z = length(fEye) / max(uOitDepth, 1e-20);
+    float w = a * clamp(1.0 / (1e-5 + pow(z, 8.0)), 1e-2, 3e3);
+    oColor = vec4(rgb * w, a);
+    oWeight = vec4(w, 0.0, 0.0, 0.0);
+  } else {
+    oColor = vec4(rgb, a);
+    oWeight = vec4(0.0);
+  }
+}
+)";
+
+// Full-screen composite of the transparency pass: mean colour of the weighted layers over
+// what is already drawn, with coverage 1 - revealage.
+inline constexpr const char* kOitVS = R"(#version 330 core
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+inline constexpr const char* kOitFS = R"(#version 330 core
+uniform sampler2D uAccum;
+uniform sampler2D uWeight;
+uniform ivec2 uOrigin;  // the viewport's lower-left corner in the target
+out vec4 oColor;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy) - uOrigin;
+  vec4 acc = texelFetch(uAccum, p, 0);
+  float wsum = texelFetch(uWeight, p, 0).r;
+  if (acc.a >= 0.9999 || wsum <= 0.0) discard;
+  oColor = vec4(acc.rgb / max(wsum, 1e-5), 1.0 - acc.a);
 }
 )";
 

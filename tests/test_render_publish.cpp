@@ -409,3 +409,78 @@ TEST(PublishTransparency, TranslucentSheetsDoNotDependOnTriangleOrder) {
   EXPECT_GT(p[0], p[2]) << "nearer layer weighs more";
   EXPECT_EQ(p[3], 255);
 }
+
+namespace {
+
+// Three circles of latitude of the unit sphere, in three colours.
+std::vector<Polyline> latitude_circles() {
+  std::vector<Polyline> out;
+  const Rgba col[3] = {{0.9f, 0.1f, 0.1f, 1}, {0.1f, 0.6f, 0.1f, 1}, {0.1f, 0.1f, 0.9f, 1}};
+  for (int i = 0; i < 3; ++i) {
+    Polyline l;
+    l.dimension = 3;
+    l.color = col[i];
+    const double z = -0.5 + 0.5 * i, r = std::sqrt(1 - z * z);
+    for (int k = 0; k <= 64; ++k) {
+      const double a = 2 * M_PI * k / 64 + 0.7 * i;
+      l.points.insert(l.points.end(), {r * std::cos(a), r * std::sin(a), z});
+    }
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(PublishSvg, PathsAsPolylinesWhereTheImageDrawsThem) {
+  NEED_GL();
+  SimplicialComplex c = shape("icosphere:res=4");
+  Renderer r;
+  r.set_mesh(c);
+  const auto paths = latitude_circles();
+  r.set_paths(paths);
+  WholeView wv = whole_view(r, c, 240, 180);
+  wv.d.surface = false;  // the paths alone, so every point of them is visible in the image
+  wv.d.line_px = 4.0f;
+  Image img = r.render_image(wv.s, wv.v, wv.d, 240, 180);
+  const std::string svg = r.paths_svg(wv.s, wv.v, wv.d, 240, 180);
+  const fs::path file = temp_dir() / "paths.svg";
+  write_svg(file, svg, true);
+  EXPECT_THROW(write_svg(file, svg, false), IoError) << "no overwrite without force";
+  EXPECT_THROW(write_svg(temp_dir() / "paths.png", svg, true), ArgumentError);
+  // Well-formed XML (when Python is there to say so).
+  if (std::system("command -v python3 > /dev/null 2>&1") == 0) {
+    const std::string cmd =
+        "python3 -c \"import sys, xml.dom.minidom as m; d = m.parse(sys.argv[1]); "
+        "sys.exit(0 if d.documentElement.tagName == 'svg' else 1)\" " +
+        file.string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << svg;
+  }
+  // One polyline per path, starting where the image's path starts.
+  size_t at = 0;
+  for (int i = 0; i < 3; ++i) {
+    at = svg.find("<polyline", at);
+    ASSERT_NE(at, std::string::npos) << "polyline " << i;
+    const size_t q = svg.find("points=\"", at) + 8;
+    double x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(svg.c_str() + q, "%lf,%lf", &x, &y), 2);
+    EXPECT_NE(svg.find(fmt::format("data-path=\"{}\"", i), at), std::string::npos);
+    // The SVG's start matches the projected start of the path (the camera's own maths) ...
+    const Camera cam = make_camera(wv.v, r.radius(), 240.0 / 180.0);
+    Vec3 ndc;
+    ASSERT_TRUE(project_to_ndc(wv.s.frame, cam,
+                               Eigen::Map<const Vec>(paths[size_t(i)].points.data(), 3), ndc));
+    EXPECT_NEAR(x, (ndc.x() + 1) * 120, 0.01);
+    EXPECT_NEAR(y, (1 - ndc.y()) * 90, 0.01);
+    // ... and the image has that path's colour there.
+    ASSERT_TRUE(x >= 0 && x < 240 && y >= 0 && y < 180);
+    const std::uint8_t* p = img.pixel(int(x), int(y));
+    const int want = i == 0 ? 0 : i == 1 ? 1 : 2;
+    for (int k = 0; k < 3; ++k)
+      if (k != want) {
+        EXPECT_GT(p[want], p[k] + 40) << "path " << i << " at " << x << "," << y;
+      }
+    ++at;
+  }
+  EXPECT_EQ(svg.find("<polyline", at), std::string::npos) << "no more polylines than paths";
+}

@@ -16,7 +16,7 @@
 namespace {
 
 struct RenderArgs {
-  std::string mesh, paths, frame, out;
+  std::string mesh, paths, frame, out, svg;
   sw::Index face = -1;
   bool force = false, weld = false, quiet = false, keep_side = false;
   sw::cli::RenderFlags flags;
@@ -41,12 +41,19 @@ SW_COMMAND(
       a.add_flag("--keep-side", o->keep_side,
                  "R^3: keep the frame's gaze sign (default: look from outside)");
       a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
+      a.add_option("--svg", o->svg,
+                   "also write the paths as SVG polylines, projected as in the image");
       o->flags.add(a);
       return [o]() -> int {
         int w = 0, h = 0;
         sw::render::parse_size(o->flags.size, w, h);
         o->flags.look.validate();
         sw::render::check_image_path(o->out, o->force);  // before any time is spent
+        if (!o->svg.empty()) {
+          sw::render::check_svg_path(o->svg, o->force);
+          if (o->paths.empty())
+            throw sw::ArgumentError(fmt::format("{}: --svg draws the paths; give --paths", o->svg));
+        }
         if (o->flags.look.transparent &&
             sw::render::image_format(o->out) != sw::render::ImageFormat::kPng)
           throw sw::ArgumentError(
@@ -93,8 +100,10 @@ SW_COMMAND(
         if (!o->flags.distance_given()) r.fit_view(s, view, d, w, h);
         sw::render::Image img = r.render_image(s, view, d, w, h);
         sw::render::write_image(o->out, img, o->force);
+        if (!o->svg.empty()) sw::render::write_svg(o->svg, r.paths_svg(s, view, d, w, h), o->force);
         if (!o->quiet)
-          std::printf("wrote %s (%dx%d, %s)\n", o->out.c_str(), w, h, ctx->description().c_str());
+          std::printf("wrote %s%s%s (%dx%d, %s)\n", o->out.c_str(), o->svg.empty() ? "" : " and ",
+                      o->svg.c_str(), w, h, ctx->description().c_str());
         return 0;
       };
     }));

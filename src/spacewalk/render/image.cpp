@@ -11,6 +11,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <fstream>
 #include <system_error>
 
 namespace sw::render {
@@ -86,6 +87,48 @@ void write_image(const fs::path& path, const Image& img, bool force) {
         throw ArgumentError(fmt::format(
             "{}: JPEG has no alpha channel; write a .png for a transparent image", path.string()));
   write_encoded(path, img, force, format);
+}
+
+void check_svg_path(const fs::path& path, bool force) {
+  std::error_code ec;
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".svg")
+    throw ArgumentError(fmt::format("{}: expected a .svg file name for the paths", path.string()));
+  if (fs::is_directory(path, ec))
+    throw IoError(fmt::format("{}: is a folder, expected an SVG file name", path.string()));
+  if (!force && fs::exists(path, ec))
+    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
+  const fs::path dir = path.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw IoError(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
+}
+
+void write_svg(const fs::path& path, const std::string& text, bool force) {
+  check_svg_path(path, force);
+  fs::path tmp = path;
+  tmp += fmt::format(".tmp{}", ::getpid());
+  std::error_code ec;
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) {
+      fs::remove(tmp, ec);
+      throw IoError(fmt::format("{}: cannot write SVG", path.string()));
+    }
+  }
+  if (!force && fs::exists(path, ec)) {  // appeared meanwhile: still never overwrite
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("{}: exists (use --force to overwrite)", path.string()));
+  }
+  std::error_code rename_ec;
+  fs::rename(tmp, path, rename_ec);
+  if (rename_ec) {
+    fs::remove(tmp, ec);
+    throw IoError(
+        fmt::format("{}: cannot replace the file: {}", path.string(), rename_ec.message()));
+  }
 }
 
 Image read_png(const fs::path& path) {

@@ -52,6 +52,14 @@ void write_image(const std::filesystem::path& path, const Image& img, bool force
 /// \throw ArgumentError, IoError with one line naming the file and the problem
 void check_image_path(const std::filesystem::path& path, bool force);
 
+/// Write `text` (an SVG) to `path` through a temporary sibling file and a rename, as the
+/// images are. \throw ArgumentError unless the extension is .svg \throw IoError as write_png
+void write_svg(const std::filesystem::path& path, const std::string& text, bool force);
+
+/// check_image_path for an SVG: extension .svg, not a folder, no existing file unless
+/// `force`, its folder exists. \throw ArgumentError, IoError
+void check_svg_path(const std::filesystem::path& path, bool force);
+
 /// Read a PNG (or any stb_image format) as RGBA8.
 /// \throw IoError when it cannot be read
 Image read_png(const std::filesystem::path& path);

@@ -195,6 +195,12 @@ class Renderer {
   /// colour bar and the title, and the camera distance is fitted (fit_distance) to the rest.
   void fit_view(const SceneState& s, ViewOptions& v, const DrawOptions& d, int width, int height);
 
+  /// The paths of set_paths() as SVG: projected through the same camera as draw() into a
+  /// width×height image, one <polyline> per path (more where a path passes behind the 3D
+  /// camera) in its colour and at the image's line or tube width, clipped to the image.
+  std::string paths_svg(const SceneState& s, const ViewOptions& v, const DrawOptions& d, int width,
+                        int height) const;
+
   /// Pick the simplex under pixel (px, py) (origin top-left of viewport `vp`) by casting on
   /// the CPU through the same projection; K=2 only. \return false when nothing is hit.
   bool pick(const SceneState& s, const ViewOptions& v, const Viewport& vp, double px, double py,

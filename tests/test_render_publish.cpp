@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 using namespace sw;
@@ -483,4 +484,58 @@ TEST(PublishSvg, PathsAsPolylinesWhereTheImageDrawsThem) {
     ++at;
   }
   EXPECT_EQ(svg.find("<polyline", at), std::string::npos) << "no more polylines than paths";
+}
+
+namespace {
+
+// n short horizontal segments stacked in the middle of the unit square (nothing near the
+// image's corners), in the twelve family colours as a caller would set them.
+std::vector<Polyline> stacked_segments(size_t n) {
+  std::vector<Polyline> out;
+  for (size_t i = 0; i < n; ++i) {
+    Polyline l;
+    l.dimension = 3;
+    l.color = family_color(i);
+    const double y = -0.4 + 0.8 * double(i) / double(std::max<size_t>(n - 1, 1));
+    l.points = {-0.4, y, 0.0, 0.4, y, 0.0};
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(PublishColours, MoreThanTwelvePathsGetAnIndexBar) {
+  NEED_GL();
+  SimplicialComplex c = shape("icosphere:res=2");
+  const int w = 320, h = 240;
+  auto render_with = [&](size_t n, std::string* svg) {
+    Renderer r;
+    r.set_mesh(c);
+    r.set_paths(stacked_segments(n));
+    WholeView wv = whole_view(r, c, w, h);
+    wv.d.surface = false;
+    wv.d.xray = false;
+    wv.v.turn = Eigen::Matrix3d::Identity();
+    if (svg) *svg = r.paths_svg(wv.s, wv.v, wv.d, w, h);
+    return r.render_image(wv.s, wv.v, wv.d, w, h);
+  };
+  // Non-white pixels in the bottom-left corner, where the bar goes.
+  auto corner_ink = [&](const Image& img) {
+    size_t ink = 0;
+    for (int y = h - 50; y < h; ++y)
+      for (int x = 0; x < w / 3; ++x) ink += !white(img.pixel(x, y));
+    return ink;
+  };
+  std::string svg13;
+  EXPECT_EQ(corner_ink(render_with(12, nullptr)), 0u) << "twelve paths: no bar";
+  EXPECT_EQ(corner_ink(render_with(1, nullptr)), 0u);
+  EXPECT_GT(corner_ink(render_with(13, &svg13)), 200u) << "thirteen paths: the bar is drawn";
+  EXPECT_GT(corner_ink(render_with(40, nullptr)), 200u);
+  // Thirteen paths, thirteen different colours (the palette alone would repeat path 0's).
+  std::set<std::string> strokes;
+  for (size_t at = svg13.find("stroke=\"rgb("); at != std::string::npos;
+       at = svg13.find("stroke=\"rgb(", at + 1))
+    strokes.insert(svg13.substr(at, svg13.find(')', at) - at));
+  EXPECT_EQ(strokes.size(), 13u);
 }

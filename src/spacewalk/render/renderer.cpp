@@ -144,6 +144,10 @@ Rgba depth_colormap(double t, ColorMap m) {
           c[i][2] + (c[i + 1][2] - c[i][2]) * f, 1.0f};
 }
 
+Rgba path_index_color(size_t i, size_t n) {
+  return depth_colormap(n > 1 ? 0.85 * double(i) / double(n - 1) : 0.0, ColorMap::kViridis);
+}
+
 ColorMap parse_colormap(const std::string& name) {
   if (name == "coolwarm") return ColorMap::kCoolwarm;
   if (name == "viridis") return ColorMap::kViridis;
@@ -695,8 +699,14 @@ void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& line
 }
 
 void Renderer::set_paths(const std::vector<Polyline>& paths) {
-  impl_->upload_lines(impl_->paths, paths, center_);
   impl_->path_lines = paths;
+  const size_t n = paths.size();
+  if (n > kDistinctPathColors)
+    for (size_t i = 0; i < n; ++i) impl_->path_lines[i].color = path_index_color(i, n);
+  impl_->upload_lines(impl_->paths, impl_->path_lines, center_);
+}
+size_t Renderer::path_count() const {
+  return impl_->path_lines.size();
 }
 void Renderer::set_trail(const Polyline& trail) {
   impl_->upload_lines(impl_->trail, {trail}, center_);
@@ -1095,6 +1105,25 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     overlay_text(vp, bx + bw + 7 * sc, by - 0.5f * th, far, ink, sc);
     overlay_text(vp, bx + bw + 7 * sc, by + 0.5f * bh - 0.5f * th, mid, ink, sc);
     overlay_text(vp, bx + bw + 7 * sc, by + bh - 0.5f * th, near, ink, sc);
+  }
+  const size_t npaths = m.path_lines.size();
+  if (d.paths && d.path_index_bar && !d.paths_depth_color && npaths > kDistinctPathColors &&
+      m.paths.count && m.paths.N == f.dimension() && vp.width >= 120 && vp.height >= 120) {
+    // Colour by index: one cell per path (the colours of the drawing), 0 left, n − 1 right.
+    const float sc = std::max(1.0f, vp.height / 500.0f), th = 13 * sc;
+    const float bw = std::min(vp.width * 0.28f, 220 * sc), bh = std::max(8.0f, 9 * sc);
+    const float bx = 12 * sc, by = vp.height - 10 * sc - th * 1.2f - bh;
+    const bool dark =
+        d.background[0] + d.background[1] + d.background[2] < 1.5f && d.background[3] > 0.5f;
+    const Rgba ink = dark ? Rgba{0.92f, 0.92f, 0.92f, 1} : Rgba{0.1f, 0.1f, 0.1f, 1};
+    overlay_rect(vp, bx - 1, by - 1, bw + 2, bh + 2, {0.1f, 0.1f, 0.1f, 1});
+    for (size_t i = 0; i < npaths; ++i)
+      overlay_rect(vp, bx + bw * float(i) / float(npaths), by, bw / float(npaths) + 0.5f, bh,
+                   m.path_lines[i].color);
+    overlay_text(vp, bx, by - 1.3f * th, "path index", ink, sc);
+    const std::string last = fmt::format("{}", npaths - 1);
+    overlay_text(vp, bx, by + bh + 0.15f * th, "0", ink, sc);
+    overlay_text(vp, bx + bw - text_width(last, sc), by + bh + 0.15f * th, last, ink, sc);
   }
   if (!d.title.empty()) {
     const float sc = std::max(1.0f, vp.height / 600.0f);

@@ -39,6 +39,10 @@ enum class ColorMap { kCoolwarm = 0, kViridis = 1, kBlueWhiteRed = 2 };
 /// Relative margin auto-fitting leaves around the drawn object (fraction of the half-image).
 inline constexpr double kFitMargin = 0.06;
 
+/// Paths set_paths() keeps in their own colours; a larger family is coloured by its index
+/// (a palette that repeated would make paths 1 and 13 look alike) and labelled by a bar.
+inline constexpr size_t kDistinctPathColors = 12;
+
 /// Parse a colour map name (coolwarm, viridis, bwr). \throw ArgumentError naming the choices
 ColorMap parse_colormap(const std::string& name);
 
@@ -68,8 +72,11 @@ struct DrawOptions {
   bool paths = true;
   bool tubes = false;              ///< paths as shaded tubes instead of thin lines
   bool paths_depth_color = false;  ///< colour the paths by 4D depth too
-  float line_px = 2.0f;            ///< path / curve line width in pixels (at 768 px)
-  float tube_px = 7.0f;            ///< tube width in pixels (at 768 px)
+  /// More than kDistinctPathColors paths (coloured by index): a "path index" bar at the
+  /// bottom left, labelled 0 and n − 1.
+  bool path_index_bar = true;
+  float line_px = 2.0f;  ///< path / curve line width in pixels (at 768 px)
+  float tube_px = 7.0f;  ///< tube width in pixels (at 768 px)
   /// Multiplier of every pixel size (lines, tubes, marker, text); <= 0 = automatic, so the
   /// sizes above hold for a 768-pixel image and grow with larger ones.
   float px_scale = 0.0f;
@@ -158,8 +165,12 @@ class Renderer {
   size_t triangle_budget() const;
   /// Triangles drawn for the surface with / without DrawOptions::reduced (K = 3: 4 per tet).
   size_t drawn_triangles(bool reduced) const;
-  /// Path families (replaces the previous set).
+  /// Path families (replaces the previous set). More than kDistinctPathColors paths are
+  /// recoloured by index, path i of n at viridis((i / (n − 1)) · 0.85) (the light end left
+  /// out to stay readable on white), so every path has its own colour.
   void set_paths(const std::vector<Polyline>& paths);
+  /// Number of paths of the last set_paths().
+  size_t path_count() const;
   /// The walker's trail (small; re-uploaded when it changes).
   void set_trail(const Polyline& trail);
 
@@ -231,6 +242,9 @@ inline constexpr size_t kDefaultTriangleBudget = 20000;
 /// swrast), where the viewer turns MSAA off and relies on the level of detail.
 /// \pre a current GL context
 bool software_gl();
+
+/// Colour of path i of a family of n > kDistinctPathColors (see Renderer::set_paths).
+Rgba path_index_color(size_t i, size_t n);
 
 /// Colour of a 4D depth t in [0,1] (0 near, 1 far) in map `m` (the shaders' copy).
 Rgba depth_colormap(double t, ColorMap m = ColorMap::kCoolwarm);

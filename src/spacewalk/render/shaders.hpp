@@ -175,7 +175,8 @@ void main() {
     // McGuire & Bavoil 2013: premultiplied colour and coverage summed with a weight that
     // falls off with depth; the revealage (product of 1 - a) goes into the alpha channel.
     float z = length(fEye) / max(uOitDepth, 1e-20);
-    float w = a * clamp(1.0 / (1e-5 + pow(z, 8.0)), 1e-2, 3e3);
+    // Bounded so that thousands of layers still fit half floats (max 65504).
+    float w = a * clamp(1.0 / (1e-5 + pow(z, 4.0)), 0.05, 20.0);
     oColor = vec4(rgb * w, a);
     oWeight = vec4(w, 0.0, 0.0, 0.0);
   } else {

@@ -7,6 +7,7 @@
 #include <spacewalk/render/view.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 using namespace sw;
@@ -343,4 +345,197 @@ TEST(PublishCli, OutputMistakesFailWithOneLine) {
   auto [rc5, out5] = run("render torus --alpha 30 -o " + (d / "t.png").string());
   EXPECT_NE(rc5, 0);
   EXPECT_NE(out5.find("projective-plane"), std::string::npos) << out5;
+}
+
+namespace {
+
+// Two overlapping quads (red in front, blue behind, each two triangles with its own vertex
+// colour), listed front-first or back-first.
+SimplicialComplex two_sheets(bool back_first) {
+  MeshData d;
+  d.N = 3;
+  d.K = 2;
+  const double z[2] = {-0.5, 0.5};  // the gaze (+z) goes into the screen
+  const float col[2][4] = {{0.7f, 0.1f, 0.1f, 1}, {0.1f, 0.1f, 0.7f, 1}};
+  for (int s : {0, 1}) {
+    const double o = 0.3 * s;  // offset so both sheets also show alone
+    for (auto [x, y] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
+      d.positions.insert(d.positions.end(), {x + o, y + o, z[s]});
+      d.vertex_colors.insert(d.vertex_colors.end(), col[s], col[s] + 4);
+    }
+  }
+  std::vector<Index> tris[2];
+  for (int s : {0, 1}) tris[s] = {4 * s, 4 * s + 1, 4 * s + 2, 4 * s, 4 * s + 2, 4 * s + 3};
+  for (int s : back_first ? std::array{1, 0} : std::array{0, 1})
+    d.simplices.insert(d.simplices.end(), tris[s].begin(), tris[s].end());
+  return SimplicialComplex::build(std::move(d));
+}
+
+int max_difference(const Image& a, const Image& b) {
+  int worst = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i)
+    worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+  return worst;
+}
+
+}  // namespace
+
+TEST(PublishTransparency, TranslucentSheetsDoNotDependOnTriangleOrder) {
+  NEED_GL();
+  SimplicialComplex front_first = two_sheets(false), back_first = two_sheets(true);
+  Image img[2][2];  // [oit][order]
+  for (int oit : {0, 1})
+    for (int order : {0, 1}) {
+      const SimplicialComplex& c = order ? back_first : front_first;
+      Renderer r;
+      r.set_mesh(c);
+      WholeView wv = whole_view(r, c, 128, 128);
+      wv.v.turn = Eigen::Matrix3d::Identity();  // look straight down −z: red sheet in front
+      r.fit_view(wv.s, wv.v, wv.d, 128, 128);
+      wv.d.opacity = 0.5f;
+      wv.d.oit = oit == 1;
+      img[oit][order] = r.render_image(wv.s, wv.v, wv.d, 128, 128);
+      if (const char* dir = std::getenv("SPACEWALK_TEST_IMAGES"))
+        write_png(fs::path(dir) / fmt::format("oit{}-order{}.png", oit, order), img[oit][order],
+                  true);
+    }
+  EXPECT_LE(max_difference(img[1][0], img[1][1]), 2) << "order-independent transparency";
+  EXPECT_GT(max_difference(img[0][0], img[0][1]), 20)
+      << "blending in drawing order does depend on it (so the first check can fail)";
+  // Where both sheets overlap (the centre) the colour mixes red and blue; the nearer red
+  // weighs more.
+  const std::uint8_t* p = img[1][0].pixel(64, 64);
+  EXPECT_GT(p[0], 60);
+  EXPECT_GT(p[2], 60);
+  EXPECT_GT(p[0], p[2]) << "nearer layer weighs more";
+  EXPECT_EQ(p[3], 255);
+}
+
+namespace {
+
+// Three circles of latitude of the unit sphere, in three colours.
+std::vector<Polyline> latitude_circles() {
+  std::vector<Polyline> out;
+  const Rgba col[3] = {{0.9f, 0.1f, 0.1f, 1}, {0.1f, 0.6f, 0.1f, 1}, {0.1f, 0.1f, 0.9f, 1}};
+  for (int i = 0; i < 3; ++i) {
+    Polyline l;
+    l.dimension = 3;
+    l.color = col[i];
+    const double z = -0.5 + 0.5 * i, r = std::sqrt(1 - z * z);
+    for (int k = 0; k <= 64; ++k) {
+      const double a = 2 * M_PI * k / 64 + 0.7 * i;
+      l.points.insert(l.points.end(), {r * std::cos(a), r * std::sin(a), z});
+    }
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(PublishSvg, PathsAsPolylinesWhereTheImageDrawsThem) {
+  NEED_GL();
+  SimplicialComplex c = shape("icosphere:res=4");
+  Renderer r;
+  r.set_mesh(c);
+  const auto paths = latitude_circles();
+  r.set_paths(paths);
+  WholeView wv = whole_view(r, c, 240, 180);
+  wv.d.surface = false;  // the paths alone, so every point of them is visible in the image
+  wv.d.line_px = 4.0f;
+  Image img = r.render_image(wv.s, wv.v, wv.d, 240, 180);
+  const std::string svg = r.paths_svg(wv.s, wv.v, wv.d, 240, 180);
+  const fs::path file = temp_dir() / "paths.svg";
+  write_svg(file, svg, true);
+  EXPECT_THROW(write_svg(file, svg, false), IoError) << "no overwrite without force";
+  EXPECT_THROW(write_svg(temp_dir() / "paths.png", svg, true), ArgumentError);
+  // Well-formed XML (when Python is there to say so).
+  if (std::system("command -v python3 > /dev/null 2>&1") == 0) {
+    const std::string cmd =
+        "python3 -c \"import sys, xml.dom.minidom as m; d = m.parse(sys.argv[1]); "
+        "sys.exit(0 if d.documentElement.tagName == 'svg' else 1)\" " +
+        file.string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << svg;
+  }
+  // One polyline per path, starting where the image's path starts.
+  size_t at = 0;
+  for (int i = 0; i < 3; ++i) {
+    at = svg.find("<polyline", at);
+    ASSERT_NE(at, std::string::npos) << "polyline " << i;
+    const size_t q = svg.find("points=\"", at) + 8;
+    double x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(svg.c_str() + q, "%lf,%lf", &x, &y), 2);
+    EXPECT_NE(svg.find(fmt::format("data-path=\"{}\"", i), at), std::string::npos);
+    // The SVG's start matches the projected start of the path (the camera's own maths) ...
+    const Camera cam = make_camera(wv.v, r.radius(), 240.0 / 180.0);
+    Vec3 ndc;
+    ASSERT_TRUE(project_to_ndc(wv.s.frame, cam,
+                               Eigen::Map<const Vec>(paths[size_t(i)].points.data(), 3), ndc));
+    EXPECT_NEAR(x, (ndc.x() + 1) * 120, 0.01);
+    EXPECT_NEAR(y, (1 - ndc.y()) * 90, 0.01);
+    // ... and the image has that path's colour there.
+    ASSERT_TRUE(x >= 0 && x < 240 && y >= 0 && y < 180);
+    const std::uint8_t* p = img.pixel(int(x), int(y));
+    const int want = i == 0 ? 0 : i == 1 ? 1 : 2;
+    for (int k = 0; k < 3; ++k)
+      if (k != want) {
+        EXPECT_GT(p[want], p[k] + 40) << "path " << i << " at " << x << "," << y;
+      }
+    ++at;
+  }
+  EXPECT_EQ(svg.find("<polyline", at), std::string::npos) << "no more polylines than paths";
+}
+
+namespace {
+
+// n short horizontal segments stacked in the middle of the unit square (nothing near the
+// image's corners), in the twelve family colours as a caller would set them.
+std::vector<Polyline> stacked_segments(size_t n) {
+  std::vector<Polyline> out;
+  for (size_t i = 0; i < n; ++i) {
+    Polyline l;
+    l.dimension = 3;
+    l.color = family_color(i);
+    const double y = -0.4 + 0.8 * double(i) / double(std::max<size_t>(n - 1, 1));
+    l.points = {-0.4, y, 0.0, 0.4, y, 0.0};
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(PublishColours, MoreThanTwelvePathsGetAnIndexBar) {
+  NEED_GL();
+  SimplicialComplex c = shape("icosphere:res=2");
+  const int w = 320, h = 240;
+  auto render_with = [&](size_t n, std::string* svg) {
+    Renderer r;
+    r.set_mesh(c);
+    r.set_paths(stacked_segments(n));
+    WholeView wv = whole_view(r, c, w, h);
+    wv.d.surface = false;
+    wv.d.xray = false;
+    wv.v.turn = Eigen::Matrix3d::Identity();
+    if (svg) *svg = r.paths_svg(wv.s, wv.v, wv.d, w, h);
+    return r.render_image(wv.s, wv.v, wv.d, w, h);
+  };
+  // Non-white pixels in the bottom-left corner, where the bar goes.
+  auto corner_ink = [&](const Image& img) {
+    size_t ink = 0;
+    for (int y = h - 50; y < h; ++y)
+      for (int x = 0; x < w / 3; ++x) ink += !white(img.pixel(x, y));
+    return ink;
+  };
+  std::string svg13;
+  EXPECT_EQ(corner_ink(render_with(12, nullptr)), 0u) << "twelve paths: no bar";
+  EXPECT_EQ(corner_ink(render_with(1, nullptr)), 0u);
+  EXPECT_GT(corner_ink(render_with(13, &svg13)), 200u) << "thirteen paths: the bar is drawn";
+  EXPECT_GT(corner_ink(render_with(40, nullptr)), 200u);
+  // Thirteen paths, thirteen different colours (the palette alone would repeat path 0's).
+  std::set<std::string> strokes;
+  for (size_t at = svg13.find("stroke=\"rgb("); at != std::string::npos;
+       at = svg13.find("stroke=\"rgb(", at + 1))
+    strokes.insert(svg13.substr(at, svg13.find(')', at) - at));
+  EXPECT_EQ(strokes.size(), 13u);
 }

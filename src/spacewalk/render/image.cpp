@@ -80,6 +80,25 @@ void write_image(const fs::path& path, const Image& img, bool force) {
   write_encoded(path, img, force, format);
 }
 
+void check_svg_path(const fs::path& path, bool force) {
+  std::error_code ec;
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".svg")
+    throw ArgumentError(fmt::format("{}: expected a .svg file name for the paths", path.string()));
+  if (fs::is_directory(path, ec))
+    throw IoError(fmt::format("{}: is a folder, expected an SVG file name", path.string()));
+  if (!force && fs::exists(path, ec)) throw FileExistsError(path.string());
+  const fs::path dir = path.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw IoError(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
+}
+
+void write_svg(const fs::path& path, const std::string& text, bool force) {
+  check_svg_path(path, force);
+  write_file_atomic(path, force, text);
+}
+
 Image read_png(const fs::path& path) {
   int w = 0, h = 0, c = 0;
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &c, 4);

@@ -144,6 +144,10 @@ Rgba depth_colormap(double t, ColorMap m) {
           c[i][2] + (c[i + 1][2] - c[i][2]) * f, 1.0f};
 }
 
+Rgba path_index_color(size_t i, size_t n) {
+  return depth_colormap(n > 1 ? 0.85 * double(i) / double(n - 1) : 0.0, ColorMap::kViridis);
+}
+
 ColorMap parse_colormap(const std::string& name) {
   if (name == "coolwarm") return ColorMap::kCoolwarm;
   if (name == "viridis") return ColorMap::kViridis;
@@ -241,7 +245,12 @@ GLsizei upload_indices(GLuint& ebo, const std::vector<GLuint>& idx, GLenum usage
 }  // namespace
 
 struct Renderer::Impl {
-  GLuint mesh_prog = 0, line_prog = 0, overlay_prog = 0;
+  GLuint mesh_prog = 0, line_prog = 0, overlay_prog = 0, oit_prog = 0;
+  // weighted blended transparency: accumulation (RGB sum, revealage in A) and weight sum,
+  // single-sampled, grown to the largest viewport drawn
+  GLuint oit_fbo = 0, oit_accum = 0, oit_weight = 0, oit_vao = 0;
+  int oit_w = 0, oit_h = 0;
+  void ensure_oit(int w, int h);
   // mesh
   const SimplicialComplex* mesh = nullptr;
   int N = 3, K = 2, blocks = 1;
@@ -266,6 +275,7 @@ struct Renderer::Impl {
   std::vector<double> tangent_ambient;  // CPU path: 2 × N per vertex
   // lines
   LineSet paths, trail;
+  std::vector<Polyline> path_lines;  // as given, for paths_svg
   // overlay (x, y, r, g, b, a, u, v per vertex; u < 0 = solid)
   GLuint ovao = 0, ovbo = 0;
   std::vector<float> overlay;
@@ -289,6 +299,8 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   m.line_prog = link(std::string(glsl::kPrelude) + glsl::kLineVS, glsl::kLineGS,
                      frag_head + glsl::kLineFS, "lines");
   m.overlay_prog = link(glsl::kOverlayVS, "", glsl::kOverlayFS, "overlay");
+  m.oit_prog = link(glsl::kOitVS, "", glsl::kOitFS, "transparency composite");
+  glGenVertexArrays(1, &m.oit_vao);
   glGenVertexArrays(1, &m.ovao);
   glGenBuffers(1, &m.ovbo);
   glBindVertexArray(m.ovao);
@@ -309,13 +321,48 @@ Renderer::~Renderer() {
                    m.simplex_tbo, m.ovbo,      m.paths.vbo, m.paths.cbo, m.paths.ebo,
                    m.trail.vbo,   m.trail.cbo, m.trail.ebo, m.lod_ebo,   m.near_ebo};
   glDeleteBuffers(GLsizei(std::size(bufs)), bufs);
-  GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao};
-  glDeleteVertexArrays(4, vaos);
+  GLuint vaos[] = {m.vao, m.ovao, m.paths.vao, m.trail.vao, m.oit_vao};
+  glDeleteVertexArrays(5, vaos);
+  GLuint texs[] = {m.oit_accum, m.oit_weight};
+  if (m.oit_fbo) glDeleteTextures(2, texs), glDeleteFramebuffers(1, &m.oit_fbo);
+  glDeleteProgram(m.oit_prog);
   if (m.simplex_tex) glDeleteTextures(1, &m.simplex_tex);
   if (m.glyph_tex) glDeleteTextures(1, &m.glyph_tex);
   glDeleteProgram(m.mesh_prog);
   glDeleteProgram(m.line_prog);
   glDeleteProgram(m.overlay_prog);
+}
+
+void Renderer::Impl::ensure_oit(int w, int h) {
+  if (oit_fbo && w <= oit_w && h <= oit_h) return;
+  oit_w = std::max(w, oit_w), oit_h = std::max(h, oit_h);
+  if (!oit_fbo) {
+    glGenFramebuffers(1, &oit_fbo);
+    glGenTextures(1, &oit_accum);
+    glGenTextures(1, &oit_weight);
+  }
+  const GLenum formats[2] = {GL_RGBA16F, GL_R16F};
+  const GLuint texs[2] = {oit_accum, oit_weight};
+  GLint prev = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &prev);
+  glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
+  for (int i = 0; i < 2; ++i) {
+    glBindTexture(GL_TEXTURE_2D, texs[i]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(formats[i]), oit_w, oit_h, 0, i ? GL_RED : GL_RGBA,
+                 GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D, texs[i],
+                           0);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, bufs);
+  const bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(prev));
+  if (!ok)
+    throw Error(
+        fmt::format("transparency targets {}x{} (RGBA16F + R16F) are incomplete", oit_w, oit_h));
 }
 
 bool Renderer::has_mesh() const {
@@ -652,7 +699,14 @@ void Renderer::Impl::upload_lines(LineSet& ls, const std::vector<Polyline>& line
 }
 
 void Renderer::set_paths(const std::vector<Polyline>& paths) {
-  impl_->upload_lines(impl_->paths, paths, center_);
+  impl_->path_lines = paths;
+  const size_t n = paths.size();
+  if (n > kDistinctPathColors)
+    for (size_t i = 0; i < n; ++i) impl_->path_lines[i].color = path_index_color(i, n);
+  impl_->upload_lines(impl_->paths, impl_->path_lines, center_);
+}
+size_t Renderer::path_count() const {
+  return impl_->path_lines.size();
 }
 void Renderer::set_trail(const Polyline& trail) {
   impl_->upload_lines(impl_->trail, {trail}, center_);
@@ -886,6 +940,24 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
     glDepthMask(translucent ? GL_FALSE : GL_TRUE);
+    // Translucent sheets: weighted blended OIT into the side targets (the surface is the first
+    // thing drawn, so no depth is needed there), composited once over the target.
+    const bool oit = translucent && d.oit;
+    GLint target = 0;
+    if (oit) {
+      glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+      m.ensure_oit(vp.width, vp.height);
+      glBindFramebuffer(GL_FRAMEBUFFER, m.oit_fbo);
+      glViewport(0, 0, vp.width, vp.height);
+      glScissor(0, 0, vp.width, vp.height);
+      const float zero[4] = {0, 0, 0, 1}, none[4] = {0, 0, 0, 0};
+      glClearBufferfv(GL_COLOR, 0, zero);
+      glClearBufferfv(GL_COLOR, 1, none);
+      glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 1);
+      glUniform1f(glGetUniformLocation(m.mesh_prog, "uOitDepth"),
+                  float(std::max(v.distance, 0.01) * radius_));
+    }
     glBindVertexArray(m.vao);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, near ? m.near_ebo : lod ? m.lod_ebo : m.tri_ebo);
     glDrawElements(GL_TRIANGLES,
@@ -894,6 +966,31 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                          : m.tri_count,
                    GL_UNSIGNED_INT, nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 0);
+    if (oit) {
+      glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+      glViewport(vp.x, vp.y, vp.width, vp.height);
+      glScissor(vp.x, vp.y, vp.width, vp.height);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      glDisable(GL_DEPTH_TEST);
+      glUseProgram(m.oit_prog);
+      glActiveTexture(GL_TEXTURE2);
+      glBindTexture(GL_TEXTURE_2D, m.oit_accum);
+      glActiveTexture(GL_TEXTURE3);
+      glBindTexture(GL_TEXTURE_2D, m.oit_weight);
+      glUniform1i(glGetUniformLocation(m.oit_prog, "uAccum"), 2);
+      glUniform1i(glGetUniformLocation(m.oit_prog, "uWeight"), 3);
+      glUniform2i(glGetUniformLocation(m.oit_prog, "uOrigin"), vp.x, vp.y);
+      glBindVertexArray(m.oit_vao);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glActiveTexture(GL_TEXTURE2);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glActiveTexture(GL_TEXTURE0);
+      glEnable(GL_DEPTH_TEST);
+      glUseProgram(m.mesh_prog);
+      glBindVertexArray(m.vao);
+    }
     if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
       const GLsizei per = m.K == 3 ? 12 : 3;
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), 0);
@@ -1008,6 +1105,25 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     overlay_text(vp, bx + bw + 7 * sc, by - 0.5f * th, far, ink, sc);
     overlay_text(vp, bx + bw + 7 * sc, by + 0.5f * bh - 0.5f * th, mid, ink, sc);
     overlay_text(vp, bx + bw + 7 * sc, by + bh - 0.5f * th, near, ink, sc);
+  }
+  const size_t npaths = m.path_lines.size();
+  if (d.paths && d.path_index_bar && !d.paths_depth_color && npaths > kDistinctPathColors &&
+      m.paths.count && m.paths.N == f.dimension() && vp.width >= 120 && vp.height >= 120) {
+    // Colour by index: one cell per path (the colours of the drawing), 0 left, n − 1 right.
+    const float sc = std::max(1.0f, vp.height / 500.0f), th = 13 * sc;
+    const float bw = std::min(vp.width * 0.28f, 220 * sc), bh = std::max(8.0f, 9 * sc);
+    const float bx = 12 * sc, by = vp.height - 10 * sc - th * 1.2f - bh;
+    const bool dark =
+        d.background[0] + d.background[1] + d.background[2] < 1.5f && d.background[3] > 0.5f;
+    const Rgba ink = dark ? Rgba{0.92f, 0.92f, 0.92f, 1} : Rgba{0.1f, 0.1f, 0.1f, 1};
+    overlay_rect(vp, bx - 1, by - 1, bw + 2, bh + 2, {0.1f, 0.1f, 0.1f, 1});
+    for (size_t i = 0; i < npaths; ++i)
+      overlay_rect(vp, bx + bw * float(i) / float(npaths), by, bw / float(npaths) + 0.5f, bh,
+                   m.path_lines[i].color);
+    overlay_text(vp, bx, by - 1.3f * th, "path index", ink, sc);
+    const std::string last = fmt::format("{}", npaths - 1);
+    overlay_text(vp, bx, by + bh + 0.15f * th, "0", ink, sc);
+    overlay_text(vp, bx + bw - text_width(last, sc), by + bh + 0.15f * th, last, ink, sc);
   }
   if (!d.title.empty()) {
     const float sc = std::max(1.0f, vp.height / 600.0f);
@@ -1132,6 +1248,56 @@ void Renderer::flush_overlay(const Viewport& vp) {
   glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE0);
   m.overlay.clear();
+}
+
+std::string Renderer::paths_svg(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
+                                int width, int height) const {
+  width = std::max(width, 1), height = std::max(height, 1);
+  const Camera cam = make_camera(v, radius_, double(width) / height);
+  const float ps =
+      d.px_scale > 0 ? d.px_scale : std::max(1.0f, float(std::min(width, height)) / 768.0f);
+  const float stroke = (d.tubes ? d.tube_px : d.line_px) * ps;
+  std::string out = fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
+      "viewBox=\"0 0 {0} {1}\">\n"
+      "<clipPath id=\"image\"><rect x=\"0\" y=\"0\" width=\"{0}\" height=\"{1}\"/></clipPath>\n"
+      "<g clip-path=\"url(#image)\" fill=\"none\" stroke-width=\"{2:.3g}\" "
+      "stroke-linecap=\"round\" stroke-linejoin=\"round\">\n",
+      width, height, stroke);
+  const auto& f = s.frame;
+  int index = 0;
+  for (const Polyline& l : impl_->path_lines) {
+    const int i = index++;
+    if (l.dimension != f.dimension() || l.size() < 2) continue;
+    auto c8 = [&](int k) { return int(std::lround(std::clamp(l.color[k], 0.0f, 1.0f) * 255)); };
+    const std::string head = fmt::format(
+        "<polyline data-path=\"{}\" stroke=\"rgb({},{},{})\" stroke-opacity=\"{:.3g}\" points=\"",
+        i, c8(0), c8(1), c8(2), std::clamp(l.color[3], 0.0f, 1.0f));
+    std::string pts;
+    int n = 0;
+    auto flush = [&] {
+      if (n >= 2) out += head + pts + "\"/>\n";
+      pts.clear();
+      n = 0;
+    };
+    for (size_t k = 0; k < l.size(); ++k) {
+      Vec3 ndc;
+      const Eigen::Map<const Vec> p(&l.points[k * size_t(l.dimension)], l.dimension);
+      if (!project_to_ndc(f, cam, p, ndc) || !ndc.allFinite()) {  // behind the camera: break
+        flush();
+        continue;
+      }
+      // Far outside the image the clip path hides the line; bound the numbers written.
+      const double x = std::clamp((ndc.x() + 1) * 0.5 * width, -10.0 * width, 11.0 * width),
+                   y = std::clamp((1 - ndc.y()) * 0.5 * height, -10.0 * height, 11.0 * height);
+      pts += fmt::format("{}{:.2f},{:.2f}", n ? " " : "", x, y);
+      ++n;
+    }
+    flush();
+  }
+  out += "</g>\n</svg>\n";
+  return out;
 }
 
 bool Renderer::pick(const SceneState& s, const ViewOptions& v, const Viewport& vp, double px,

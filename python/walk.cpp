@@ -188,14 +188,7 @@ FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
 }
 
 std::string family_json(const walk::FamilyResult& fr) {
-  nlohmann::json j;
-  j["paths"] = nlohmann::json::array();
-  for (const auto& p : fr.paths) j["paths"].push_back(walk::trace_to_json(p));
-  j["stats"] = {{"crossings", fr.crossings},
-                {"seconds", fr.seconds},
-                {"threads", fr.threads},
-                {"worker_cpu_seconds", fr.cpu_seconds}};
-  return j.dump(2);
+  return walk::family_to_json(fr).dump(2);
 }
 
 // ---- Walker ----------------------------------------------------------------------------------

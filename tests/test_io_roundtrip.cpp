@@ -154,8 +154,12 @@ TEST(IoRoundTrip, EveryWriterEveryShape) {
                               f == Format::PLY_BINARY || f == Format::VECT || f == Format::SIMPLEX;
           bool keeps_simplex = f == Format::OFF || f == Format::NOFF || f == Format::PLY_ASCII ||
                                f == Format::PLY_BINARY || f == Format::SIMPLEX;
-          if (keeps_vertex) EXPECT_EQ(r.vertex_colors, m.vertex_colors);
-          if (keeps_simplex) EXPECT_EQ(r.simplex_colors, m.simplex_colors);
+          if (keeps_vertex) {
+            EXPECT_EQ(r.vertex_colors, m.vertex_colors);
+          }
+          if (keeps_simplex) {
+            EXPECT_EQ(r.simplex_colors, m.simplex_colors);
+          }
           if (f == Format::OBJ && N == 3) {  // r g b kept, alpha becomes 1
             ASSERT_EQ(r.vertex_colors.size(), m.vertex_colors.size());
             for (size_t i = 0; i < m.vertex_colors.size(); ++i)

@@ -119,7 +119,9 @@ TEST(IoShared, CountsDimensionsAndEuler) {
     EXPECT_EQ(m.positions.size(), size_t(e.vertices) * e.N);
     EXPECT_EQ(!m.vertex_colors.empty(), e.vertex_colors);
     EXPECT_EQ(!m.simplex_colors.empty(), e.simplex_colors);
-    if (e.euler) EXPECT_EQ(euler(m), *e.euler);
+    if (e.euler) {
+      EXPECT_EQ(euler(m), *e.euler);
+    }
   }
 }
 
@@ -138,7 +140,9 @@ TEST(IoShared, BuildsAndValidatesWithAndWithoutWelding) {
       auto problems = sw::validate(c);
       EXPECT_TRUE(problems.empty())
           << problems.size() << " problems, first: " << (problems.empty() ? "" : problems.front());
-      if (!weld) EXPECT_EQ(c.num_simplices(), e.simplices);
+      if (!weld) {
+        EXPECT_EQ(c.num_simplices(), e.simplices);
+      }
     }
   }
 }

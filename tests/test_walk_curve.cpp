@@ -334,8 +334,9 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
           Eigen::HouseholderQR<Mat> qr(Q);
           const Mat U = qr.householderQ() * Mat::Identity(N, 3);
           const Mat proj = Mat::Identity(N, N) - U * U.transpose();
-          if (md.mode != CurveMode::Screen2D || N == 3)
+          if (md.mode != CurveMode::Screen2D || N == 3) {
             ASSERT_LT((diff * proj).cwiseAbs().maxCoeff(), 1e-12) << tag;
+          }
         }
         // Animation: the path starts and ends at the right frames and stays orthonormal.
         const auto& tr = res.transitions[k];

@@ -86,14 +86,7 @@ std::function<int()> family_setup(CLI::App& sub) {
     }
     cli::warn_large_output(*args, points, wm.dimension());
     if (args->format == "json") {
-      nlohmann::json j;
-      j["paths"] = nlohmann::json::array();
-      for (const auto& p : fr.paths) j["paths"].push_back(walk::trace_to_json(p));
-      j["stats"] = {{"crossings", fr.crossings},
-                    {"seconds", fr.seconds},
-                    {"threads", fr.threads},
-                    {"worker_cpu_seconds", fr.cpu_seconds}};
-      walk::write_json_output(args->output, j, args->force);
+      walk::write_json_output(args->output, walk::family_to_json(fr), args->force);
     } else {
       std::vector<const walk::TraceResult*> rs;
       for (const auto& p : fr.paths) rs.push_back(&p);

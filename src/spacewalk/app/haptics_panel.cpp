@@ -259,8 +259,13 @@ void HapticsPanel::overlay(const render::SceneState& sc, const render::ViewOptio
 
 void HapticsPanel::panel(Session& s, const Say& say) {
   // Top right: the main panel is top left, the inset bottom right.
+  // Collapsed until used, so it does not cover the depth colour bar (also top right).
   ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 340, 10), ImGuiCond_FirstUseEver);
-  ImGui::Begin("haptics (Sec. 5)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::SetNextWindowCollapsed(!active(), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("haptics (Sec. 5)", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();
+    return;
+  }
   bool on = active();
   bool changed = false;
   if (ImGui::Checkbox("feel the surface", &on)) {

@@ -358,44 +358,55 @@ struct Viewer {
                 reduced_now ? " (decimated while moving)" : "",
                 software ? " | software GL: no MSAA" : "");
     ImGui::Separator();
+    // Only the controls that apply to this mesh: K (curve, surface, 3-manifold) and N.
+    const int K = s.mesh().simplex_dimension(), N = s.mesh().ambient_dimension();
     int orient = st.orientation == render::Orientation::kScreen ? 0 : 1;
     bool changed = false;
     changed |= ImGui::Checkbox("push (P)", &st.push);
-    ImGui::SameLine();
-    changed |= ImGui::Checkbox("smooth control (F)", &st.smooth_mode);
+    if (K == 2) {  // smooth control (§4) and the N-D transition choices (§3) are for surfaces
+      ImGui::SameLine();
+      changed |= ImGui::Checkbox("smooth control (F)", &st.smooth_mode);
+    }
     if (ImGui::RadioButton("screen", orient == 0)) orient = 0;
     ImGui::SameLine();
     if (ImGui::RadioButton("treadmill (T)", orient == 1)) orient = 1;
     st.orientation = orient ? render::Orientation::kTreadmill : render::Orientation::kScreen;
-    changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
-    ImGui::Checkbox("surface (G)", &st.surface);
+    if (K == 2 && N >= 4) changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
+    ImGui::Checkbox(K == 1 ? "curve (G)" : "surface (G)", &st.surface);
     ImGui::SameLine();
     ImGui::Checkbox("trail (L)", &st.trail);
-    ImGui::SameLine();
-    ImGui::Checkbox("depth (C)", &st.depth);
-    ImGui::Checkbox("wireframe (X)", &st.wireframe);
-    ImGui::SameLine();
+    if (N >= 4) {
+      ImGui::SameLine();
+      ImGui::Checkbox("depth (C)", &st.depth);
+    }
+    if (K >= 2) {
+      ImGui::Checkbox("wireframe (X)", &st.wireframe);
+      ImGui::SameLine();
+    }
     ImGui::Checkbox("tubes (B)", &st.tubes);
     ImGui::SameLine();
     ImGui::Checkbox("inset (I)", &st.inset);
-    bool smooth_shade = st.shading == render::Shading::kSmooth;
-    ImGui::Checkbox("smooth shading (M)", &smooth_shade);
-    st.shading = smooth_shade ? render::Shading::kSmooth : render::Shading::kFlat;
-    ImGui::SameLine();
-    bool ortho = st.projection == render::Projection4D::kOrthographic;
-    ImGui::Checkbox("4D orthographic", &ortho);
-    ImGui::SameLine();
-    ImGui::Checkbox("x-ray", &st.xray);
-    st.projection =
-        ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+    if (K >= 2) {
+      bool smooth_shade = st.shading == render::Shading::kSmooth;
+      ImGui::Checkbox("smooth shading (M)", &smooth_shade);
+      st.shading = smooth_shade ? render::Shading::kSmooth : render::Shading::kFlat;
+    }
+    if (N >= 4) {
+      if (K >= 2) ImGui::SameLine();
+      bool ortho = st.projection == render::Projection4D::kOrthographic;
+      ImGui::Checkbox("4D orthographic", &ortho);
+      st.projection =
+          ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+    }
+    ImGui::Checkbox("x-ray: the walker through the sheets", &st.xray);
     float speed = float(st.speed), anim = float(st.anim_seconds), eye4 = float(st.eye4),
           dist = float(st.distance), op = float(st.opacity);
     if (ImGui::SliderFloat("speed", &speed, 0.01f, 2.0f, "%.2f radii/s",
                            ImGuiSliderFlags_Logarithmic))
       st.speed = speed;
     if (ImGui::SliderFloat("transition", &anim, 0.0f, 2.0f, "%.2f s")) st.anim_seconds = anim;
-    if (ImGui::SliderFloat("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii",
-                           ImGuiSliderFlags_Logarithmic))
+    if (N >= 4 && ImGui::SliderFloat("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii",
+                                     ImGuiSliderFlags_Logarithmic))
       st.eye4 = eye4;
     if (ImGui::SliderFloat("distance", &dist, 0.05f, 10.0f, "%.2f radii",
                            ImGuiSliderFlags_Logarithmic))
@@ -407,8 +418,10 @@ struct Viewer {
     if (ImGui::Button("redo")) s.redo();
     ImGui::SameLine();
     if (ImGui::Button("reset (R)")) s.reset();
-    ImGui::SameLine();
-    if (ImGui::Button("reset 4D (0)")) s.reset4();
+    if (N >= 4) {
+      ImGui::SameLine();
+      if (ImGui::Button("reset 4D (0)")) s.reset4();
+    }
     if (const int n = s.mesh().ambient_dimension(); n >= 5) {  // any hidden axis beyond w
       int h = s.hidden_axis();
       const std::string name = walk::axis_name(h);
@@ -424,7 +437,7 @@ struct Viewer {
     if (ImGui::Button("paste view")) paste();
     ImGui::SameLine();
     if (ImGui::Button("help (H)")) help = !help;
-    if (ImGui::CollapsingHeader("geodesic family")) {
+    if (K == 2 && ImGui::CollapsingHeader("geodesic family")) {
       ImGui::Checkbox("parallel (else fan)", &family_parallel);
       ImGui::SliderInt("count", &family_count, 1, 64);
       if (family_parallel)

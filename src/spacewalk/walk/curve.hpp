@@ -90,12 +90,12 @@ struct CurveStart {
   /// keeps the frame right-handed). Empty: the discrete Frenet
   /// normal ahead of the start (or, on a straight run, the coordinate axis most orthogonal to
   /// T).
-  Vec up;
+  Vec up{};
   /// Tangent2D only, optional: N×2 matrix whose columns span the fixed projection plane (e.g.
   /// the x–y plane to walk a space curve's planar diagram). Row 0 starts as the normalised
   /// projection of the tangent, row 1 completes it with the orientation of (col 0, col 1).
   /// Empty: span(T, up-or-Frenet-normal).
-  Mat plane;
+  Mat plane{};
 };
 
 /// The rotation at one vertex, for animation with θ(t) = tθ (§2). The stages are plane

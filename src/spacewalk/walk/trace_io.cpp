@@ -54,6 +54,17 @@ void put_path_and_frames(nlohmann::json& j, const PointArray& path, const std::v
   }
 }
 
+nlohmann::json family_to_json(const FamilyResult& fr) {
+  nlohmann::json j;
+  j["paths"] = nlohmann::json::array();
+  for (const auto& p : fr.paths) j["paths"].push_back(trace_to_json(p));
+  j["stats"] = {{"crossings", fr.crossings},
+                {"seconds", fr.seconds},
+                {"threads", fr.threads},
+                {"worker_cpu_seconds", fr.cpu_seconds}};
+  return j;
+}
+
 nlohmann::json trace_to_json(const TraceResult& r) {
   nlohmann::json j;
   j["dimension"] = r.dimension;

@@ -20,6 +20,10 @@ namespace sw::walk {
 /// frame (N rows; null without a frame) and, when recorded, frames (one N×N per crossing).
 nlohmann::json trace_to_json(const TraceResult& r);
 
+/// The JSON object of a family (`spacewalk family --format json`): {"paths": [trace_to_json of
+/// each member], "stats": {"crossings", "seconds", "threads", "worker_cpu_seconds"}}.
+nlohmann::json family_to_json(const FamilyResult& fr);
+
 /// JSON array of a vector's coordinates; of a matrix's rows.
 nlohmann::json vec_json(const Eigen::Ref<const Vec>& v);
 nlohmann::json mat_json(const Mat& m);

@@ -128,6 +128,7 @@ TEST_F(Conventions, WeldIsOneSpellingOnEveryCommandThatReadsAMesh) {
   EXPECT_EQ(f.status, 0) << f.err;
   for (const char* cmd : {"view", "render", "walk"}) {
     const Result h = run(std::string(cmd) + " --help");
+    if (h.status != 0) continue;  // a build without the GUI has no such command
     EXPECT_NE(h.out.find("--weld"), std::string::npos) << cmd;
   }
   const Result bad = run("info torus --weld=-1");
@@ -148,6 +149,9 @@ TEST_F(Conventions, ShortFIsForceEverywhere) {
   EXPECT_EQ(run("trace torus --start 0:1,1,1 --angle 10 --length 1 -f -o " + js).status, 0);
   for (const char* cmd : {"convert", "trace", "family", "view", "render", "walk", "figure"}) {
     const Result h = run(std::string(cmd) + " --help");
+    const bool gui = std::string(cmd) == "view" || std::string(cmd) == "render" ||
+                     std::string(cmd) == "walk" || std::string(cmd) == "figure";
+    if (gui && h.status != 0) continue;  // a build without the GUI has no such command
     EXPECT_NE(h.out.find("-f,--force"), std::string::npos) << cmd << ":\n" << h.out;
   }
 }

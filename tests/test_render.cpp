@@ -104,16 +104,6 @@ TEST(RenderImage, ParseSize) {
     EXPECT_THROW(parse_size(bad, w, h), ArgumentError) << bad;
 }
 
-TEST(RenderView, RollingBallNearSideFollowsTheDrag) {
-  // Dragging right turns the point nearest the viewer (z = -1: the gaze is +z) to the right.
-  Mat3 r = rolling_ball(10, 0, 100);
-  EXPECT_GT((r * Vec3(0, 0, -1)).x(), 0.0);
-  Mat3 u = rolling_ball(0, 10, 100);
-  EXPECT_GT((u * Vec3(0, 0, -1)).y(), 0.0);
-  EXPECT_NEAR((r * r.transpose() - Mat3::Identity()).norm(), 0.0, 1e-14);
-  EXPECT_NEAR(Eigen::AngleAxisd(r).angle(), 0.1, 1e-14);
-}
-
 TEST(RenderView, PerspectiveFrom4DEyeScalesByDepth) {
   ViewFrame f = ViewFrame::identity(4);
   ViewOptions v;

@@ -155,13 +155,4 @@ Mat3 default_turn() {
       .toRotationMatrix();
 }
 
-Mat3 rolling_ball(double dx, double dy, double ball_px) {
-  const double d = std::hypot(dx, dy);
-  if (d <= 0 || ball_px <= 0) return Mat3::Identity();
-  // Axis perpendicular to the drag in the screen plane; the volume's z is the gaze (into the
-  // screen), so this sign makes the side facing the viewer follow the drag (dy > 0 is up).
-  Vec3 axis(dy / d, -dx / d, 0.0);
-  return Eigen::AngleAxisd(d / ball_px, axis).toRotationMatrix();
-}
-
 }  // namespace sw::render

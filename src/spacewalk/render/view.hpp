@@ -94,9 +94,4 @@ Mat3 parse_turn(const std::string& spec);
 /// as a flat ring and a spun surface edge-on).
 Mat3 default_turn();
 
-/// Hanson's rolling ball (Graphics Gems III): a drag (dx, dy) in pixels on a ball of radius
-/// `ball_px` (dy > 0 = up) rotates the projection volume about the in-screen axis
-/// perpendicular to the drag by |d|/ball_px radians, the near side following the pointer.
-Mat3 rolling_ball(double dx, double dy, double ball_px);
-
 }  // namespace sw::render

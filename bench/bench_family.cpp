@@ -22,7 +22,7 @@ void family(benchmark::State& state, int count) {
   const swbench::Surface& s = swbench::surface("torus:R=1,r=0.4,res=1000x500");
   const auto start = swbench::random_starts(*s.wm, 1, 5).front();
   sw::walk::FamilyOptions opt;
-  opt.kind = sw::walk::FamilyOptions::Kind::fan;
+  opt.kind = sw::walk::FamilyOptions::Kind::kFan;
   opt.count = count;
   opt.spread_deg = 360;
   opt.threads = int(state.range(0));

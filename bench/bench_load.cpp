@@ -65,10 +65,10 @@ struct Files {
     path["off-binary"] = (dir / "torus-binary.off").string();
     path["obj"] = (dir / "torus.obj").string();
     path["ply-binary"] = (dir / "torus.ply").string();
-    sw::io::write_mesh(m, path["off"], {sw::io::Format::OFF, true});
+    sw::io::write_mesh(m, path["off"], {sw::io::Format::kOff, true});
     write_binary_off(m, path["off-binary"]);
-    sw::io::write_mesh(m, path["obj"], {sw::io::Format::OBJ, true});
-    sw::io::write_mesh(m, path["ply-binary"], {sw::io::Format::PLY_BINARY, true});
+    sw::io::write_mesh(m, path["obj"], {sw::io::Format::kObj, true});
+    sw::io::write_mesh(m, path["ply-binary"], {sw::io::Format::kPlyBinary, true});
   }
   ~Files() {
     std::error_code ec;

@@ -42,7 +42,7 @@ void BM_Step(benchmark::State& state) {
   const bool smooth = state.range(1) != 0;
   const swbench::Surface& s = swbench::surface(c.spec, c.rotate_to);
   sw::walk::WalkerOptions opt;
-  opt.mode = smooth ? sw::walk::FrameMode::smooth : sw::walk::FrameMode::facet;
+  opt.mode = smooth ? sw::walk::FrameMode::kSmooth : sw::walk::FrameMode::kFacet;
   const auto start = swbench::random_starts(*s.wm, 1, 7).front();
   sw::walk::Walker w(*s.wm, start.at, start.dir, opt, smooth ? &tangents(s) : nullptr);
   std::mt19937 rng(99);

@@ -125,7 +125,7 @@ inline void check_swc_round_trip(const SimplicialComplex& c, const std::string& 
   MeshData d = c.to_data();
   std::string text;
   try {
-    text = io::write_mesh_to_string(d, io::Format::SIMPLEX);
+    text = io::write_mesh_to_string(d, io::Format::kSimplex);
   } catch (const IoError& e) {
     fail(who + ": .swc writer refused a built complex: " + e.what());
   }

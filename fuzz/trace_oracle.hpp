@@ -117,8 +117,8 @@ inline void check_trace_input(std::string_view bytes) {
   start.bary = Vec3(b0, b1, b2);
   walk::TraceOptions opt;
   opt.length = length;
-  opt.mode = (flags & 1) ? walk::FrameMode::smooth : walk::FrameMode::facet;
-  opt.walk.boundary = (flags & 2) ? walk::BoundaryPolicy::reflect : walk::BoundaryPolicy::stop;
+  opt.mode = (flags & 1) ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
+  opt.walk.boundary = (flags & 2) ? walk::BoundaryPolicy::kReflect : walk::BoundaryPolicy::kStop;
   opt.strategy = walk::NdStrategy(1 + int((flags >> 2) & 3) % 3);
   opt.walk.max_crossings = 100000;
   walk::TraceResult r;
@@ -141,7 +141,7 @@ inline void check_trace_input(std::string_view bytes) {
     if (!p.allFinite()) fail(who + ": non-finite path point");
   if (!(r.length <= r.requested_length * (1 + kTraceCheckTol) + kTraceCheckTol))
     fail(who + ": walked more than requested");
-  if (r.stopped == walk::StopReason::length &&
+  if (r.stopped == walk::StopReason::kLength &&
       !(std::abs(r.length - r.requested_length) <= kTraceCheckTol * (1 + r.requested_length)))
     fail(who + ": stopped for length before reaching it");
   if (r.has_frame && !(orthonormality_error(r.frame.rotation) < 1e-10))

@@ -154,7 +154,7 @@ void save(const Mesh& m, const py::object& path_obj, bool force, const std::stri
                    path);
   io::WriteOptions w;
   w.force = force;
-  w.format = format.empty() ? io::Format::Auto : io::parse_format(format);
+  w.format = format.empty() ? io::Format::kAuto : io::parse_format(format);
   io::write_mesh(m.complex.to_data(), path, w);
 }
 

@@ -83,33 +83,33 @@ Vec2 resolve_direction(const walk::WalkMesh& wm, const walk::SurfacePoint& at,
 }
 
 walk::FrameMode parse_mode(const std::string& s) {
-  if (s == "facet") return walk::FrameMode::facet;
-  if (s == "smooth") return walk::FrameMode::smooth;
+  if (s == "facet") return walk::FrameMode::kFacet;
+  if (s == "smooth") return walk::FrameMode::kSmooth;
   throw py::value_error(fmt::format("mode: '{}' is not 'facet' or 'smooth'", s));
 }
 const char* mode_name(walk::FrameMode m) {
-  return m == walk::FrameMode::smooth ? "smooth" : "facet";
+  return m == walk::FrameMode::kSmooth ? "smooth" : "facet";
 }
 walk::NdStrategy parse_strategy(int s) {
   if (s < 1 || s > 3) throw py::value_error(fmt::format("strategy: {} is not 1, 2 or 3", s));
   return static_cast<walk::NdStrategy>(s);
 }
 walk::BoundaryPolicy parse_boundary(const std::string& s) {
-  if (s == "stop") return walk::BoundaryPolicy::stop;
-  if (s == "reflect") return walk::BoundaryPolicy::reflect;
+  if (s == "stop") return walk::BoundaryPolicy::kStop;
+  if (s == "reflect") return walk::BoundaryPolicy::kReflect;
   throw py::value_error(fmt::format("boundary: '{}' is not 'stop' or 'reflect'", s));
 }
 const char* boundary_name(walk::BoundaryPolicy b) {
-  return b == walk::BoundaryPolicy::reflect ? "reflect" : "stop";
+  return b == walk::BoundaryPolicy::kReflect ? "reflect" : "stop";
 }
 walk::Control parse_control(const std::string& s) {
-  if (s == "walk") return walk::Control::walk;
-  if (s == "push") return walk::Control::push;
+  if (s == "walk") return walk::Control::kWalk;
+  if (s == "push") return walk::Control::kPush;
   throw py::value_error(fmt::format("control: '{}' is not 'walk' or 'push'", s));
 }
 walk::NonManifoldPolicy parse_non_manifold(const std::string& s) {
-  if (s == "least-bend") return walk::NonManifoldPolicy::least_bend;
-  if (s == "stop") return walk::NonManifoldPolicy::stop;
+  if (s == "least-bend") return walk::NonManifoldPolicy::kLeastBend;
+  if (s == "stop") return walk::NonManifoldPolicy::kStop;
   throw py::value_error(fmt::format("non_manifold: '{}' is not 'least-bend' or 'stop'", s));
 }
 
@@ -146,7 +146,7 @@ TracePtr trace(Mesh& m, const py::object& start, const py::object& point,
   const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
   // The view frame is always tracked, as in the CLI's JSON (the result's .frame).
   const walk::TraceOptions opt = trace_options(length, mode, strategy, boundary, frames, true);
-  const walk::TangentField* tf = opt.mode == walk::FrameMode::smooth ? &m.tangents() : nullptr;
+  const walk::TangentField* tf = opt.mode == walk::FrameMode::kSmooth ? &m.tangents() : nullptr;
   py::gil_scoped_release nogil;
   return std::make_shared<walk::TraceResult>(walk::trace_geodesic(wm, at, dir, opt, tf));
 }
@@ -162,7 +162,7 @@ FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
   if (fan) {
     if (*fan < 1 || *fan > 1000000) throw py::value_error("fan: COUNT must be in 1..1000000");
     if (!std::isfinite(spread)) throw py::value_error("spread must be finite");
-    fo.kind = walk::FamilyOptions::Kind::fan;
+    fo.kind = walk::FamilyOptions::Kind::kFan;
     fo.count = *fan;
     fo.spread_deg = spread;
   } else {
@@ -170,7 +170,7 @@ FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
       throw py::value_error("parallel: COUNT must be in 1..1000000");
     if (!spacing || !(*spacing > 0) || !std::isfinite(*spacing))
       throw py::value_error("parallel= needs spacing= D > 0");
-    fo.kind = walk::FamilyOptions::Kind::parallel;
+    fo.kind = walk::FamilyOptions::Kind::kParallel;
     fo.count = *parallel;
     fo.spacing = *spacing;
   }
@@ -181,7 +181,8 @@ FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
   const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
   fo.trace = trace_options(length, mode, strategy, boundary, frames, frame);
   fo.trace.record_path = path;
-  const walk::TangentField* tf = fo.trace.mode == walk::FrameMode::smooth ? &m.tangents() : nullptr;
+  const walk::TangentField* tf =
+      fo.trace.mode == walk::FrameMode::kSmooth ? &m.tangents() : nullptr;
   // The tracing runs on worker threads without the GIL: other Python threads keep running.
   py::gil_scoped_release nogil;
   return std::make_shared<walk::FamilyResult>(walk::trace_family(wm, at, dir, fo, tf));
@@ -397,7 +398,7 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
             o.non_manifold = parse_non_manifold(non_manifold);
             o.control = parse_control(control);
             const walk::TangentField* tf =
-                o.mode == walk::FrameMode::smooth ? &mesh->tangents() : nullptr;
+                o.mode == walk::FrameMode::kSmooth ? &mesh->tangents() : nullptr;
             auto pw = std::make_unique<PyWalker>();
             pw->mesh = mesh;
             pw->smooth_ok = tf != nullptr;
@@ -468,7 +469,7 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
           "mode", [](const PyWalker& pw) { return mode_name(pw.w->options().mode); },
           [](PyWalker& pw, const std::string& s) {
             const auto v = parse_mode(s);
-            if (v == walk::FrameMode::smooth && !pw.smooth_ok)
+            if (v == walk::FrameMode::kSmooth && !pw.smooth_ok)
               throw py::value_error("mode: build the Walker with mode='smooth' to walk smooth");
             set_option(pw, [&](walk::WalkerOptions& o) { o.mode = v; });
           })
@@ -487,7 +488,7 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
       .def_property(
           "control",
           [](const PyWalker& pw) {
-            return pw.w->options().control == walk::Control::push ? "push" : "walk";
+            return pw.w->options().control == walk::Control::kPush ? "push" : "walk";
           },
           [](PyWalker& pw, const std::string& s) {
             const auto v = parse_control(s);

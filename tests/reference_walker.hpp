@@ -91,7 +91,7 @@ inline WalkState walk_reference(const WalkMesh& wm, const WalkState& start, doub
   Vec d = wm.lift(f, start.direction).normalized();
   Vec3 b = start.at.bary;
   double remaining = length;
-  stats.stopped = StopReason::length;
+  stats.stopped = StopReason::kLength;
   if (path) path->push_back(p);
   auto finish = [&]() {
     WalkState out;
@@ -120,7 +120,7 @@ inline WalkState walk_reference(const WalkMesh& wm, const WalkState& start, doub
       }
     }
     if (bi < 0) {
-      stats.stopped = StopReason::degenerate;
+      stats.stopped = StopReason::kDegenerate;
       return finish();
     }
     if (best >= remaining) {
@@ -152,7 +152,7 @@ inline WalkState walk_reference(const WalkMesh& wm, const WalkState& start, doub
           theta += ambient_corner(ambient_face(m, face), l);
           const Index g = m.neighbor(face, s1);
           if (g < 0 || g2 > (1 << 20)) {
-            stats.stopped = g == kBoundary ? StopReason::boundary : StopReason::non_manifold;
+            stats.stopped = g == kBoundary ? StopReason::kBoundary : StopReason::kNonManifold;
             b = Vec3::Zero();
             b[lv] = 1;
             return finish();
@@ -202,18 +202,18 @@ inline WalkState walk_reference(const WalkMesh& wm, const WalkState& start, doub
     Index g = m.neighbor(f, bi);
     int gj = g >= 0 ? m.neighbor_facet(f, bi) : 0;
     if (g == kBoundary) {
-      if (opt.boundary == BoundaryPolicy::reflect) {
+      if (opt.boundary == BoundaryPolicy::kReflect) {
         const Vec n = ambient_outward(a, bi);
         d -= 2 * d.dot(n) * n;
         ++stats.reflections;
         continue;
       }
-      stats.stopped = StopReason::boundary;
+      stats.stopped = StopReason::kBoundary;
       return finish();
     }
     if (g <= kNonManifoldBase) {
-      if (opt.non_manifold == NonManifoldPolicy::stop || !least_bend(wm, f, bi, g, g, gj)) {
-        stats.stopped = StopReason::non_manifold;
+      if (opt.non_manifold == NonManifoldPolicy::kStop || !least_bend(wm, f, bi, g, g, gj)) {
+        stats.stopped = StopReason::kNonManifold;
         return finish();
       }
       ++stats.non_manifold_crossings;
@@ -230,7 +230,7 @@ inline WalkState walk_reference(const WalkMesh& wm, const WalkState& start, doub
     f = g;
     ++stats.crossings;
   }
-  stats.stopped = StopReason::max_crossings;
+  stats.stopped = StopReason::kMaxCrossings;
   return finish();
 }
 

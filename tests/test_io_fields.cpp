@@ -258,7 +258,7 @@ TEST(Fields, LinearFieldIsFlatAndItsGeodesicsAreStraight) {
   for (double ang : {0.1, 1.0, 2.5, 4.0}) {
     const Vec d = Vec3(std::cos(ang), std::sin(ang), 0);
     const auto r = walk::trace_geodesic(wm, sp, wm.project(sp.face, d), o);
-    ASSERT_EQ(r.stopped, walk::StopReason::length);
+    ASSERT_EQ(r.stopped, walk::StopReason::kLength);
     EXPECT_GT(r.crossings, 3);
     // A straight line in R^3: every path point on the chord, chord length = arc length.
     const Vec a = r.start_point, b = r.end_point;

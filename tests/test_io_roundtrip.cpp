@@ -55,19 +55,19 @@ MeshData make(int N, int K, bool colors) {
 
 bool can_hold(Format f, int N, int K) {
   switch (f) {
-    case Format::OFF:
-    case Format::NOFF:
+    case Format::kOff:
+    case Format::kNoff:
       return K == 2;
-    case Format::OBJ:
+    case Format::kObj:
       return (N == 3 || N == 4) && K <= 2;
-    case Format::PLY_ASCII:
-    case Format::PLY_BINARY:
+    case Format::kPlyAscii:
+    case Format::kPlyBinary:
       return K <= 2;
-    case Format::VECT:
+    case Format::kVect:
       return K == 1;
-    case Format::MEDIT:
+    case Format::kMedit:
       return N == 2 || N == 3;
-    case Format::SIMPLEX:
+    case Format::kSimplex:
       return true;
     default:
       return false;
@@ -76,17 +76,17 @@ bool can_hold(Format f, int N, int K) {
 
 const char* extension(Format f) {
   switch (f) {
-    case Format::OFF:
-    case Format::NOFF:
+    case Format::kOff:
+    case Format::kNoff:
       return ".off";
-    case Format::OBJ:
+    case Format::kObj:
       return ".obj";
-    case Format::PLY_ASCII:
-    case Format::PLY_BINARY:
+    case Format::kPlyAscii:
+    case Format::kPlyBinary:
       return ".ply";
-    case Format::VECT:
+    case Format::kVect:
       return ".vect";
-    case Format::MEDIT:
+    case Format::kMedit:
       return ".mesh";
     default:
       return ".swc";
@@ -123,8 +123,8 @@ class TempDir {
 }  // namespace
 
 TEST(IoRoundTrip, EveryWriterEveryShape) {
-  const Format formats[] = {Format::OFF,        Format::NOFF, Format::OBJ,   Format::PLY_ASCII,
-                            Format::PLY_BINARY, Format::VECT, Format::MEDIT, Format::SIMPLEX};
+  const Format formats[] = {Format::kOff,       Format::kNoff, Format::kObj,   Format::kPlyAscii,
+                            Format::kPlyBinary, Format::kVect, Format::kMedit, Format::kSimplex};
   int tried = 0, refused = 0;
   for (Format f : formats)
     for (int N : {2, 3, 4, 5, 16})
@@ -150,17 +150,18 @@ TEST(IoRoundTrip, EveryWriterEveryShape) {
             continue;
           }
           // Which colours each format keeps.
-          bool keeps_vertex = f == Format::OFF || f == Format::NOFF || f == Format::PLY_ASCII ||
-                              f == Format::PLY_BINARY || f == Format::VECT || f == Format::SIMPLEX;
-          bool keeps_simplex = f == Format::OFF || f == Format::NOFF || f == Format::PLY_ASCII ||
-                               f == Format::PLY_BINARY || f == Format::SIMPLEX;
+          bool keeps_vertex = f == Format::kOff || f == Format::kNoff || f == Format::kPlyAscii ||
+                              f == Format::kPlyBinary || f == Format::kVect ||
+                              f == Format::kSimplex;
+          bool keeps_simplex = f == Format::kOff || f == Format::kNoff || f == Format::kPlyAscii ||
+                               f == Format::kPlyBinary || f == Format::kSimplex;
           if (keeps_vertex) {
             EXPECT_EQ(r.vertex_colors, m.vertex_colors);
           }
           if (keeps_simplex) {
             EXPECT_EQ(r.simplex_colors, m.simplex_colors);
           }
-          if (f == Format::OBJ && N == 3) {  // r g b kept, alpha becomes 1
+          if (f == Format::kObj && N == 3) {  // r g b kept, alpha becomes 1
             ASSERT_EQ(r.vertex_colors.size(), m.vertex_colors.size());
             for (size_t i = 0; i < m.vertex_colors.size(); ++i)
               EXPECT_EQ(r.vertex_colors[i], i % 4 == 3 ? 1.0f : m.vertex_colors[i]);
@@ -171,15 +172,16 @@ TEST(IoRoundTrip, EveryWriterEveryShape) {
 }
 
 TEST(IoRoundTrip, HeaderNamesDimension) {
-  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, false), Format::OFF).rfind("OFF\n", 0), 0u);
-  EXPECT_EQ(sw::io::write_mesh_to_string(make(4, 2, false), Format::OFF).rfind("4OFF\n", 0), 0u);
-  EXPECT_EQ(sw::io::write_mesh_to_string(make(5, 2, false), Format::OFF).rfind("nOFF\n5\n", 0), 0u);
-  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, false), Format::NOFF).rfind("nOFF\n3\n", 0),
+  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, false), Format::kOff).rfind("OFF\n", 0), 0u);
+  EXPECT_EQ(sw::io::write_mesh_to_string(make(4, 2, false), Format::kOff).rfind("4OFF\n", 0), 0u);
+  EXPECT_EQ(sw::io::write_mesh_to_string(make(5, 2, false), Format::kOff).rfind("nOFF\n5\n", 0),
             0u);
-  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, true), Format::OFF).rfind("COFF\n", 0), 0u);
-  EXPECT_EQ(sw::io::write_mesh_to_string(make(4, 1, false), Format::VECT).rfind("4VECT\n", 0), 0u);
+  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, false), Format::kNoff).rfind("nOFF\n3\n", 0),
+            0u);
+  EXPECT_EQ(sw::io::write_mesh_to_string(make(3, 2, true), Format::kOff).rfind("COFF\n", 0), 0u);
+  EXPECT_EQ(sw::io::write_mesh_to_string(make(4, 1, false), Format::kVect).rfind("4VECT\n", 0), 0u);
   // The closed loop is written as one closed polyline (negative count).
-  std::string v = sw::io::write_mesh_to_string(make(3, 1, false), Format::VECT);
+  std::string v = sw::io::write_mesh_to_string(make(3, 1, false), Format::kVect);
   EXPECT_NE(v.find("\n-4 3 1 1\n"), std::string::npos) << v;
 }
 
@@ -202,7 +204,7 @@ TEST(IoWrite, RefusesOverwriteUnlessForceAndLeavesNoTemp) {
   EXPECT_THROW(sw::io::write_mesh(m, dir / "a.unknown"), sw::IoError);
   // Explicit format overrides the extension.
   sw::io::WriteOptions asc;
-  asc.format = Format::PLY_ASCII;
+  asc.format = Format::kPlyAscii;
   sw::io::write_mesh(m, dir / "b.txt", asc);
   std::ifstream in(dir / "b.txt");
   std::string first, second;
@@ -219,12 +221,12 @@ TEST(IoWrite, RefusesOverwriteUnlessForceAndLeavesNoTemp) {
 }
 
 TEST(IoWrite, FormatNames) {
-  for (Format f : {Format::OFF, Format::NOFF, Format::OBJ, Format::PLY_ASCII, Format::PLY_BINARY,
-                   Format::VECT, Format::MEDIT, Format::SIMPLEX})
+  for (Format f : {Format::kOff, Format::kNoff, Format::kObj, Format::kPlyAscii, Format::kPlyBinary,
+                   Format::kVect, Format::kMedit, Format::kSimplex})
     EXPECT_EQ(sw::io::parse_format(sw::io::format_name(f)), f);
-  EXPECT_EQ(sw::io::parse_format("ply"), Format::PLY_BINARY);
+  EXPECT_EQ(sw::io::parse_format("ply"), Format::kPlyBinary);
   EXPECT_THROW(sw::io::parse_format("stl"), sw::ArgumentError);
-  EXPECT_EQ(sw::io::format_from_extension("x/y.PLY"), Format::PLY_BINARY);
-  EXPECT_EQ(sw::io::format_from_extension("x/y.swc"), Format::SIMPLEX);
-  EXPECT_EQ(sw::io::format_from_extension("x/y"), Format::Auto);
+  EXPECT_EQ(sw::io::format_from_extension("x/y.PLY"), Format::kPlyBinary);
+  EXPECT_EQ(sw::io::format_from_extension("x/y.swc"), Format::kSimplex);
+  EXPECT_EQ(sw::io::format_from_extension("x/y"), Format::kAuto);
 }

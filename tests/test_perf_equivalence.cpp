@@ -48,16 +48,16 @@ double mean_edge(const SimplicialComplex& c) {
 
 /// How the starts of check_random_traces are drawn.
 enum class Starts {
-  random,    ///< uniform face, point, direction (the benchmark's)
-  vertices,  ///< every other trace aimed exactly at a vertex of its start face
-  lattice,   ///< from a vertex along lattice directions of a flat grid (many vertex hits)
+  kRandom,    ///< uniform face, point, direction (the benchmark's)
+  kVertices,  ///< every other trace aimed exactly at a vertex of its start face
+  kLattice,   ///< from a vertex along lattice directions of a flat grid (many vertex hits)
 };
 
 /// An observer that records nothing: it makes walk() take the general code only.
 struct NullObserver : WalkObserver {};
 
 void check_random_traces(const MeshData& data, int traces, unsigned seed,
-                         const WalkOptions& opt = {}, Starts starts = Starts::random,
+                         const WalkOptions& opt = {}, Starts starts = Starts::kRandom,
                          double edges = 200) {
   const SimplicialComplex c = SimplicialComplex::build(data);
   const WalkMesh wm(c);
@@ -74,10 +74,10 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
     WalkState s;
     s.at = SurfacePoint{face(rng), Vec3(1 - a - b, a, b)};
     s.direction = WalkMesh::direction_at_angle(2 * std::numbers::pi * u(rng));
-    if (starts == Starts::vertices && t % 2 == 1)
+    if (starts == Starts::kVertices && t % 2 == 1)
       s.direction =
           (wm.layout(s.at.face, t % 3) - wm.layout_point(s.at.face, s.at.bary)).normalized();
-    if (starts == Starts::lattice) {
+    if (starts == Starts::kLattice) {
       // Just off vertex 0 of a face, on the lattice line through it (so the path runs through
       // lattice vertices ahead; the reference has no start-at-vertex rule, hence not on it).
       const double dirs[4][2] = {{2, 1}, {1, 2}, {3, -1}, {-1, 3}};
@@ -163,14 +163,14 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
     worst_path = std::max(worst_path, worst_general / along);
   }
   // the traces really are long (about 2.5 crossings per mean edge length on these grids)
-  EXPECT_GT(total, (starts == Starts::random ? 100LL : 20LL) * traces);
-  if (starts != Starts::random) {
+  EXPECT_GT(total, (starts == Starts::kRandom ? 100LL : 20LL) * traces);
+  if (starts != Starts::kRandom) {
     EXPECT_GE(hits, traces / 4);
   }
-  if (starts == Starts::lattice) {
+  if (starts == Starts::kLattice) {
     EXPECT_GE(hits, 5LL * traces);  // many hits per trace
   }
-  if (opt.boundary == BoundaryPolicy::reflect) {
+  if (opt.boundary == BoundaryPolicy::kReflect) {
     EXPECT_GT(reflections, traces);
   }
   testing::Test::RecordProperty("worst_point_" + data.name, testing::PrintToString(worst_point));
@@ -183,7 +183,7 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
 
 WalkOptions reflecting() {
   WalkOptions o;
-  o.boundary = BoundaryPolicy::reflect;
+  o.boundary = BoundaryPolicy::kReflect;
   return o;
 }
 
@@ -208,33 +208,33 @@ TEST(PerfEquivalence, TorusRotatedIntoR6) {
 // Paths the fast path hands to the general code (trace engine speed).
 TEST(PerfEquivalence, TorusVertexAimed) {
   check_random_traces(shapes::make_shape("torus:R=1,r=0.4,res=100x50"), 40, 5, {},
-                      Starts::vertices);
+                      Starts::kVertices);
 }
 
 TEST(PerfEquivalence, PlaneBilliardLatticeVertexHits) {
-  check_random_traces(shapes::make_shape("plane"), 40, 6, reflecting(), Starts::lattice);
+  check_random_traces(shapes::make_shape("plane"), 40, 6, reflecting(), Starts::kLattice);
 }
 
 // Billiards amplify round-off at every reflection (the general code and the reference part by
 // ~2e-12 after 200 edge lengths on the cone): 100 edge lengths keep the 1e-12 check meaningful.
 TEST(PerfEquivalence, ConeBilliard) {
-  check_random_traces(shapes::make_shape("cone"), 30, 7, reflecting(), Starts::vertices, 100);
+  check_random_traces(shapes::make_shape("cone"), 30, 7, reflecting(), Starts::kVertices, 100);
 }
 
 TEST(PerfEquivalence, MobiusBilliard) {
-  check_random_traces(shapes::make_shape("mobius"), 40, 8, reflecting(), Starts::vertices);
+  check_random_traces(shapes::make_shape("mobius"), 40, 8, reflecting(), Starts::kVertices);
 }
 
 TEST(PerfEquivalence, KleinBottleR4) {
-  check_random_traces(shapes::make_shape("klein-bottle"), 40, 9, {}, Starts::vertices);
+  check_random_traces(shapes::make_shape("klein-bottle"), 40, 9, {}, Starts::kVertices);
 }
 
 TEST(PerfEquivalence, ProjectivePlaneR4) {
-  check_random_traces(shapes::make_shape("projective-plane"), 40, 10, {}, Starts::vertices);
+  check_random_traces(shapes::make_shape("projective-plane"), 40, 10, {}, Starts::kVertices);
 }
 
 TEST(PerfEquivalence, BoyR3) {
-  check_random_traces(shapes::make_shape("boy"), 30, 11, {}, Starts::vertices);
+  check_random_traces(shapes::make_shape("boy"), 30, 11, {}, Starts::kVertices);
 }
 
 // The bulk API (walk_many: sixteen walks in lockstep) is the same computation interleaved: every
@@ -245,7 +245,7 @@ TEST(PerfEquivalence, WalkManyEqualsWalk) {
     const SimplicialComplex c = SimplicialComplex::build(shapes::make_shape(spec));
     const WalkMesh wm(c);
     WalkOptions opt;
-    opt.boundary = BoundaryPolicy::reflect;
+    opt.boundary = BoundaryPolicy::kReflect;
     const double length = 200 * mean_edge(c);
     std::mt19937_64 rng(12);
     std::uniform_int_distribution<Index> face(0, wm.num_faces() - 1);

@@ -76,7 +76,7 @@ void expect_on_mesh(const walk::WalkMesh& wm, const walk::TraceResult& r) {
 
 /// On a flat plane the straightest geodesic is the straight segment start + s·direction.
 void expect_straight(const walk::TraceResult& r, double len) {
-  EXPECT_EQ(r.stopped, walk::StopReason::length) << walk::to_string(r.stopped);
+  EXPECT_EQ(r.stopped, walk::StopReason::kLength) << walk::to_string(r.stopped);
   EXPECT_NEAR(r.length, len, 1e-9);
   EXPECT_LT((r.end_point - (r.start_point + len * r.start_direction)).norm(), 1e-9)
       << "end " << r.end_point.transpose() << " start " << r.start_point.transpose();
@@ -134,7 +134,7 @@ TEST_F(GridWalk, ReachesTheBoundaryAndStops) {
   opt.length = 100;
   auto r = walk::trace_geodesic(wm, start, walk::WalkMesh::direction_at_angle(0.3), opt);
   expect_on_mesh(wm, r);
-  EXPECT_EQ(r.stopped, walk::StopReason::boundary);
+  EXPECT_EQ(r.stopped, walk::StopReason::kBoundary);
   EXPECT_LT(r.length, opt.length);
   EXPECT_NEAR(r.end_point[0], kN, 1e-9);  // leaves through the x = n side
 }
@@ -177,7 +177,7 @@ TEST(DegenerateOnPath, ZeroAreaTriangleStopsTheWalk) {
   Vec2 d = wm.project(0, Vec(Eigen::Vector3d(1, 1, 0))).normalized();  // towards edge v1 v2
   auto r = walk::trace_geodesic(wm, start, d, opt);
   expect_on_mesh(wm, r);
-  EXPECT_EQ(r.stopped, walk::StopReason::degenerate) << walk::to_string(r.stopped);
+  EXPECT_EQ(r.stopped, walk::StopReason::kDegenerate) << walk::to_string(r.stopped);
   EXPECT_LT(r.length, 1.0);
   EXPECT_NEAR(r.end_point[0] + r.end_point[1], 1.0, 1e-9);  // stopped on the shared edge
 }
@@ -198,7 +198,7 @@ TEST(DegenerateOnPath, StartingInsideADegenerateFaceIsReported) {
   } catch (const sw::ArgumentError&) {
     return;  // refusing the start is an acceptable policy too
   }
-  EXPECT_EQ(r.stopped, walk::StopReason::degenerate);
+  EXPECT_EQ(r.stopped, walk::StopReason::kDegenerate);
   EXPECT_EQ(r.length, 0.0);
   EXPECT_TRUE(r.end_point.allFinite());
 }
@@ -220,7 +220,7 @@ TEST(DegenerateOnPath, NeedleTriangleIsCrossedCleanly) {
   Vec2 d = wm.project(0, Vec(Eigen::Vector3d(0.05, 1, 0))).normalized();
   auto r = walk::trace_geodesic(wm, start, d, opt);
   expect_on_mesh(wm, r);
-  if (r.stopped == walk::StopReason::length) expect_straight(r, opt.length);
+  if (r.stopped == walk::StopReason::kLength) expect_straight(r, opt.length);
 }
 
 // 10^7 (2·10^5 under sanitizers) edge crossings through trace_geodesic: the view frame stays
@@ -243,7 +243,7 @@ void long_walk(walk::FrameMode mode, const std::string& spec, long long crossing
   ASSERT_GT(probe.crossings, 10);
   opt.length = 50.0 * double(crossings) / double(probe.crossings) * 1.3;
   auto r = walk::trace_geodesic(wm, start, dir, opt, &tangents);
-  EXPECT_EQ(r.stopped, walk::StopReason::length) << walk::to_string(r.stopped);
+  EXPECT_EQ(r.stopped, walk::StopReason::kLength) << walk::to_string(r.stopped);
   EXPECT_GE(r.crossings, crossings);
   EXPECT_NEAR(r.length, opt.length, 1e-9 * opt.length);
   expect_on_mesh(wm, r);
@@ -254,10 +254,10 @@ void long_walk(walk::FrameMode mode, const std::string& spec, long long crossing
 }
 
 TEST(LongWalk, SmoothModeTorusR3) {
-  long_walk(walk::FrameMode::smooth, "torus:res=24x12", kLongCrossings);
+  long_walk(walk::FrameMode::kSmooth, "torus:res=24x12", kLongCrossings);
 }
 TEST(LongWalk, FacetModeCliffordTorusR4) {
-  long_walk(walk::FrameMode::facet, "clifford-torus:res=16x16", kLongCrossings / 10);
+  long_walk(walk::FrameMode::kFacet, "clifford-torus:res=16x16", kLongCrossings / 10);
 }
 
 }  // namespace

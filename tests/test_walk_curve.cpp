@@ -75,10 +75,10 @@ void helix_kappa_tau(int n, double* kappa_err, double* tau_err) {
       make_curve(3, 3 * n, 0, 3 * 2 * kPi, false, [&](double s) { return helix(s, r, c); });
   const double h = (curve.position(1) - curve.position(0)).norm();
   CurveWalkOptions o;
-  o.mode = CurveMode::Screen2D;
+  o.mode = CurveMode::kScreen2D;
   o.record_frames = true;
   auto res = walk_curve(curve, {2, 0.5}, 2 * n * h, o);
-  ASSERT_EQ(res.stopped, StopReason::length);
+  ASSERT_EQ(res.stopped, StopReason::kLength);
   ASSERT_GE(res.frames.size(), size_t(10));
   double ke = 0, te = 0;
   for (size_t i = 1; i + 1 < res.frames.size(); ++i) {
@@ -126,7 +126,7 @@ TEST(CurveWalk, PlanarClosedCurveTurningNumber) {
       {[](double t) { return Vec2(std::sin(t), std::sin(t) * std::cos(t)); }, 0},
   };
   for (const auto& cs : cases) {
-    for (CurveMode m : {CurveMode::Tangent3DAdjust3D, CurveMode::Tangent2D}) {
+    for (CurveMode m : {CurveMode::kTangent3DAdjust3D, CurveMode::kTangent2D}) {
       auto curve = make_curve(2, 301, 0.1, 0.1 + 2 * kPi, true, cs.f);
       CurveWalkOptions o;
       o.mode = m;
@@ -189,8 +189,8 @@ TEST(CurveWalk, PlanarFramesAreRightHandedForEveryStartAndDirection) {
     for (Index k = 0; k < n; ++k)
       L += (c.position(c.simplex(k)[1]) - c.position(c.simplex(k)[0])).norm();
     const double turning = total_exterior_angle(c);
-    for (CurveMode m : {CurveMode::Tangent2D, CurveMode::Tangent3DAdjust2D,
-                        CurveMode::Tangent3DAdjust3D, CurveMode::Screen2D})
+    for (CurveMode m : {CurveMode::kTangent2D, CurveMode::kTangent3DAdjust2D,
+                        CurveMode::kTangent3DAdjust3D, CurveMode::kScreen2D})
       for (Index start : {Index(0), n / 3, n / 2, (2 * n) / 3})
         for (double sign : {1.0, -1.0}) {
           CurveWalkOptions o;
@@ -202,7 +202,7 @@ TEST(CurveWalk, PlanarFramesAreRightHandedForEveryStartAndDirection) {
           auto r = walk_curve(c, st, sign * 1.3 * L, o);
           const std::string what = c.name() + " " + to_string(m) + " start " +
                                    std::to_string(start) + (sign > 0 ? " forwards" : " backwards");
-          ASSERT_EQ(r.stopped, StopReason::length) << what;
+          ASSERT_EQ(r.stopped, StopReason::kLength) << what;
           EXPECT_NEAR(r.start_frame.rotation.determinant(), 1.0, 1e-12) << what;
           EXPECT_NEAR(r.frame.rotation.determinant(), 1.0, 1e-12) << what;
           ASSERT_FALSE(r.frames.empty());
@@ -227,7 +227,7 @@ TEST(CurveWalk, TwoDTangentWalksTheDiagramOfASpaceCurve) {
   // turning number 2. 2d-tangent walks the projection only (arc length of the diagram).
   auto curve = make_curve(3, 400, 0, 2 * kPi, true, torus_knot3);
   CurveWalkOptions o;
-  o.mode = CurveMode::Tangent2D;
+  o.mode = CurveMode::kTangent2D;
   o.record_frames = true;
   CurveStart st{0, 0.0};
   st.plane = Mat::Zero(3, 2);
@@ -258,10 +258,10 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
     int choice;
   };
   const std::vector<Mode> modes = {
-      {CurveMode::Tangent3DAdjust3D, false, 1}, {CurveMode::Tangent3DAdjust2D, false, 1},
-      {CurveMode::Tangent3DAdjust3D, true, 1},  {CurveMode::Tangent3DAdjust3D, true, 2},
-      {CurveMode::Tangent3DAdjust3D, true, 3},  {CurveMode::Tangent3DAdjust2D, true, 1},
-      {CurveMode::Screen2D, true, 1},           {CurveMode::Screen2D, true, 3}};
+      {CurveMode::kTangent3DAdjust3D, false, 1}, {CurveMode::kTangent3DAdjust2D, false, 1},
+      {CurveMode::kTangent3DAdjust3D, true, 1},  {CurveMode::kTangent3DAdjust3D, true, 2},
+      {CurveMode::kTangent3DAdjust3D, true, 3},  {CurveMode::kTangent3DAdjust2D, true, 1},
+      {CurveMode::kScreen2D, true, 1},           {CurveMode::kScreen2D, true, 3}};
   for (const auto& cv : curves) {
     auto curve = make_curve(cv.N, 157, 0, 2 * kPi, true, cv.f);
     const int N = cv.N;
@@ -275,7 +275,7 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
       const std::string tag = to_string(md.mode) + (md.frenet ? " frenet" : "") + " choice " +
                               std::to_string(md.choice) + " N=" + std::to_string(N);
       auto res = walk_curve(curve, {3, 0.25}, 2.5 * total_length(curve), o);
-      ASSERT_EQ(res.stopped, StopReason::length) << tag;
+      ASSERT_EQ(res.stopped, StopReason::kLength) << tag;
       ASSERT_EQ(res.frames.size(), res.transitions.size());
       ASSERT_GT(res.frames.size(), size_t(300));
       for (size_t k = 0; k + 2 < res.path.size() - 1; ++k) {
@@ -287,7 +287,7 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
         // Maximal projection: the tangent lies along the screen line.
         ASSERT_LT((Vec(F.row(0).transpose()) - b).norm(), 1e-12) << tag << " vertex " << k;
         const Mat diff = F - F0;
-        if (!md.frenet && md.mode == CurveMode::Tangent3DAdjust3D) {
+        if (!md.frenet && md.mode == CurveMode::kTangent3DAdjust3D) {
           // Rotation in the plane of (P, P_edge, P'): vectors orthogonal to a, b are fixed.
           Mat Q(N, 2);
           Q.col(0) = a;
@@ -295,7 +295,7 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
           const Mat proj = Mat::Identity(N, N) - Q * Q.transpose();
           ASSERT_LT((diff * proj).cwiseAbs().maxCoeff(), 1e-12) << tag;
         }
-        if (!md.frenet && md.mode == CurveMode::Tangent3DAdjust2D) {
+        if (!md.frenet && md.mode == CurveMode::kTangent3DAdjust2D) {
           // Rock about the old tangent, then rotate in the projection plane: everything
           // orthogonal to span(a, old row 1, b) is fixed.
           Mat Q(N, 3);
@@ -314,7 +314,7 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
           n.normalize();
           const double y = F.row(1).dot(n);
           ASSERT_NEAR(std::abs(y), 1.0, 1e-12) << tag;
-          if (md.mode == CurveMode::Screen2D) {
+          if (md.mode == CurveMode::kScreen2D) {
             ASSERT_NEAR(y, 1.0, 1e-12) << tag;
             if (N == 3) {
               const Vec3 B = Vec3(b.head<3>()).cross(Vec3(n.head<3>()));
@@ -334,7 +334,7 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
           Eigen::HouseholderQR<Mat> qr(Q);
           const Mat U = qr.householderQ() * Mat::Identity(N, 3);
           const Mat proj = Mat::Identity(N, N) - U * U.transpose();
-          if (md.mode != CurveMode::Screen2D || N == 3) {
+          if (md.mode != CurveMode::kScreen2D || N == 3) {
             ASSERT_LT((diff * proj).cwiseAbs().maxCoeff(), 1e-12) << tag;
           }
         }
@@ -377,10 +377,10 @@ TEST(CurveWalk, FramesOrthonormalAfterAMillionVertices) {
     int choice;
   };
   const std::vector<Case> cases = {
-      {3, torus_knot3, CurveMode::Tangent3DAdjust3D, true, 1},
-      {3, torus_knot3, CurveMode::Screen2D, true, 1},
-      {4, s3_curve, CurveMode::Tangent3DAdjust3D, true, 3},
-      {4, s3_curve, CurveMode::Tangent3DAdjust2D, false, 1},
+      {3, torus_knot3, CurveMode::kTangent3DAdjust3D, true, 1},
+      {3, torus_knot3, CurveMode::kScreen2D, true, 1},
+      {4, s3_curve, CurveMode::kTangent3DAdjust3D, true, 3},
+      {4, s3_curve, CurveMode::kTangent3DAdjust2D, false, 1},
   };
   for (const auto& cs : cases) {
     auto curve = make_curve(cs.N, 100, 0, 2 * kPi, true, cs.f);
@@ -391,7 +391,7 @@ TEST(CurveWalk, FramesOrthonormalAfterAMillionVertices) {
     o.record_path = false;
     const double L = total_length(curve);
     auto res = walk_curve(curve, {0, 0.5}, L * 10000.0 + 1e-3 * L / 100, o);
-    EXPECT_EQ(res.stopped, StopReason::length);
+    EXPECT_EQ(res.stopped, StopReason::kLength);
     EXPECT_GE(res.crossings, 1000000);
     EXPECT_TRUE(res.frame.rotation.allFinite());
     EXPECT_LT(orthonormality_error(res.frame.rotation), 1e-12);
@@ -407,16 +407,16 @@ TEST(CurveWalk, OpenCurveStopsAtItsEndsAndNegativeLengthWalksBack) {
   auto curve = make_curve(3, 50, 0, 2 * kPi, false, [](double s) { return helix(s, 1, 0.5); });
   const double h = (curve.position(1) - curve.position(0)).norm();
   auto fwd = walk_curve(curve, {10, 0.5}, 100.0);
-  EXPECT_EQ(fwd.stopped, StopReason::end_of_curve);
+  EXPECT_EQ(fwd.stopped, StopReason::kEndOfCurve);
   EXPECT_NEAR(fwd.length, 39.5 * h, 1e-9);
   EXPECT_LT((fwd.end_point - curve.position(50)).norm(), 1e-12);
   auto back = walk_curve(curve, {10, 0.5}, -100.0);
-  EXPECT_EQ(back.stopped, StopReason::end_of_curve);
+  EXPECT_EQ(back.stopped, StopReason::kEndOfCurve);
   EXPECT_NEAR(back.length, -10.5 * h, 1e-9);
   EXPECT_LT((back.end_point - curve.position(0)).norm(), 1e-12);
   // Backwards by 2.25 segments: 0.5 to vertex 10, 1 through segment 9, 0.75 into segment 8.
   auto b2 = walk_curve(curve, {10, 0.5}, -2.25 * h);
-  EXPECT_EQ(b2.stopped, StopReason::length);
+  EXPECT_EQ(b2.stopped, StopReason::kLength);
   EXPECT_EQ(b2.end_segment, 8);
   EXPECT_NEAR(b2.end_t, 0.25, 1e-9);
   // Row 0 stays the forward tangent; the travel direction is its negative.
@@ -478,7 +478,7 @@ TEST(CurveWalk, RejectsBadInput) {
   EXPECT_THROW(walk_curve(curve, {10, 0.5}, 1.0), ArgumentError);
   EXPECT_THROW(walk_curve(curve, {0, 1.5}, 1.0), ArgumentError);
   CurveWalkOptions o;
-  o.mode = CurveMode::Tangent2D;
+  o.mode = CurveMode::kTangent2D;
   o.frenet = true;
   EXPECT_THROW(CurveWalker(curve, o), ArgumentError);
   o = {};
@@ -491,17 +491,17 @@ TEST(CurveWalk, BuiltInCurvesInEveryMode) {
   for (const char* spec :
        {"trefoil", "torus-knot", "helix", "s3-curve", "hopf-fiber", "figure8-curve", "trochoid"}) {
     auto c = SimplicialComplex::build(shapes::make_shape(spec));
-    for (CurveMode m : {CurveMode::Tangent2D, CurveMode::Tangent3DAdjust2D,
-                        CurveMode::Tangent3DAdjust3D, CurveMode::Screen2D})
+    for (CurveMode m : {CurveMode::kTangent2D, CurveMode::kTangent3DAdjust2D,
+                        CurveMode::kTangent3DAdjust3D, CurveMode::kScreen2D})
       for (int choice : {1, 2, 3}) {
         CurveWalkOptions o;
         o.mode = m;
-        o.frenet = m != CurveMode::Tangent2D;
+        o.frenet = m != CurveMode::kTangent2D;
         o.nd_choice = choice;
         o.record_path = false;
         auto r = walk_curve(c, {1, 0.5}, 3 * total_length(c), o);
         const bool open = c.num_boundary_facets() > 0;
-        EXPECT_EQ(r.stopped, open ? StopReason::end_of_curve : StopReason::length) << spec;
+        EXPECT_EQ(r.stopped, open ? StopReason::kEndOfCurve : StopReason::kLength) << spec;
         EXPECT_TRUE(r.frame.rotation.allFinite()) << spec;
         EXPECT_LT(orthonormality_error(r.frame.rotation), 1e-12) << spec;
       }

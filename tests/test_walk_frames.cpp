@@ -33,7 +33,7 @@ struct InvariantChecker : WalkObserver {
   double worst_xy = 0, worst_xyz = 0, worst_orth = 0;
   long long checked = 0;
   InvariantChecker(const WalkMesh& m, ViewFrame f, NdStrategy s)
-      : tracker(m, std::move(f), FrameMode::facet, s), wm(&m) {}
+      : tracker(m, std::move(f), FrameMode::kFacet, s), wm(&m) {}
   void crossed(Index f, int i, Index g, int j, const Vec3& at) override {
     tracker.crossed(f, i, g, j, at);
     const ViewFrame& fr = tracker.frame();
@@ -86,14 +86,14 @@ TEST(WalkFrames, CliffordTorusStraightLinesAllStrategies) {
   const Vec2 dl = to_dev.inverse() * dd;
   const double L = 75;
   std::vector<Mat> ends;
-  for (NdStrategy s : {NdStrategy::z_w_first, NdStrategy::hinge_first, NdStrategy::geodesic}) {
+  for (NdStrategy s : {NdStrategy::kZWFirst, NdStrategy::kHingeFirst, NdStrategy::kGeodesic}) {
     InvariantChecker chk(wm, ViewFrame{face_frame(wm, start.face), wm.point(start)}, s);
     WalkState st;
     st.at = start;
     st.direction = dl.normalized();
     WalkStats stats;
     sw::walk::walk(wm, st, L, WalkOptions{}, &chk, stats);
-    ASSERT_EQ(stats.stopped, StopReason::length);
+    ASSERT_EQ(stats.stopped, StopReason::kLength);
     EXPECT_GE(stats.crossings, 1000);
     const Vec2 expect = dev_point(start) + L * dd, got = dev_point(st.at);
     // Straight line in (u, v): u = 2π x/(n cu), v = 2π y/(m cv).
@@ -114,7 +114,7 @@ TEST(WalkFrames, StrategiesOnCurvedSurfacesInR4) {
   // Klein bottle in R^4: curved and one-sided; every strategy keeps the invariants.
   const auto mesh = walktest::klein(2.0, 1.0, 48, 24);
   const WalkMesh wm(mesh);
-  for (NdStrategy s : {NdStrategy::z_w_first, NdStrategy::hinge_first, NdStrategy::geodesic}) {
+  for (NdStrategy s : {NdStrategy::kZWFirst, NdStrategy::kHingeFirst, NdStrategy::kGeodesic}) {
     const SurfacePoint start{17, Vec3(0.3, 0.3, 0.4)};
     InvariantChecker chk(wm, ViewFrame{face_frame(wm, start.face), wm.point(start)}, s);
     WalkState st;
@@ -122,7 +122,7 @@ TEST(WalkFrames, StrategiesOnCurvedSurfacesInR4) {
     st.direction = WalkMesh::direction_at_angle(0.9);
     WalkStats stats;
     sw::walk::walk(wm, st, 80, WalkOptions{}, &chk, stats);
-    EXPECT_EQ(stats.stopped, StopReason::length);
+    EXPECT_EQ(stats.stopped, StopReason::kLength);
     EXPECT_GT(stats.crossings, 300);
     EXPECT_LT(chk.worst_xy, 1e-9) << int(s);
     EXPECT_LT(chk.worst_xyz, 1e-9) << int(s);
@@ -137,7 +137,7 @@ TEST(WalkFrames, TransitionsAnimateBetweenStates) {
   const Index g = mesh.neighbor(f, 0);
   ASSERT_GE(g, 0);
   const Mat r0 = face_frame(wm, f);
-  for (NdStrategy s : {NdStrategy::z_w_first, NdStrategy::hinge_first, NdStrategy::geodesic}) {
+  for (NdStrategy s : {NdStrategy::kZWFirst, NdStrategy::kHingeFirst, NdStrategy::kGeodesic}) {
     const FrameTransition t = facet_transition(wm, r0, f, 0, g, mesh.neighbor_facet(f, 0), s);
     EXPECT_EQ(t.frame_at(0), t.before);
     EXPECT_EQ(t.frame_at(1), t.after);
@@ -153,7 +153,7 @@ TEST(WalkFrames, TransitionsAnimateBetweenStates) {
       EXPECT_GT(dist, prev);
       prev = dist;
     }
-    if (s == NdStrategy::geodesic) {
+    if (s == NdStrategy::kGeodesic) {
       // Constant speed along the SO(N) geodesic.
       const FrameGeodesic whole(t.before, t.after), half(t.before, t.frame_at(0.5));
       EXPECT_NEAR(half.angle(), whole.angle() / 2, 1e-10);
@@ -167,7 +167,7 @@ TEST(WalkFrames, WalkerKeepsMaximalProjectionAndScreenDirection) {
   Walker w(wm, SurfacePoint{100, Vec3(0.3, 0.3, 0.4)}, Vec2(1, 0));
   double worst_plane = 0, worst_dir = 0, worst_origin = 0;
   for (int k = 0; k < 400; ++k) {
-    ASSERT_EQ(w.step(Vec2(0.02, 0.01)), StopReason::length);
+    ASSERT_EQ(w.step(Vec2(0.02, 0.01)), StopReason::kLength);
     worst_plane = std::max(worst_plane, off_plane(wm, w.frame(), w.position().face, 2));
     worst_dir = std::max(worst_dir, (w.screen_direction() - Vec2(2, 1).normalized()).norm());
     worst_origin = std::max(worst_origin, w.frame().to_view(w.point()).norm());
@@ -187,7 +187,7 @@ TEST(WalkFrames, WalkVersusPush) {
   const auto mesh = walktest::plane(10, 10, 0.1);
   const WalkMesh wm(mesh);
   const SurfacePoint s{110, Vec3(0.3, 0.3, 0.4)};
-  Walker a(wm, s, Vec2(1, 0)), b(wm, s, Vec2(1, 0), WalkerOptions{.control = Control::push});
+  Walker a(wm, s, Vec2(1, 0)), b(wm, s, Vec2(1, 0), WalkerOptions{.control = Control::kPush});
   const Vec p0 = a.point();
   a.step(Vec2(0.1, 0.05));
   b.step(Vec2(0.1, 0.05));
@@ -212,10 +212,10 @@ TEST(WalkFrames, SmoothFrameChangeShrinksWithStepFacetDoesNot) {
     }
     return worst;
   };
-  const double s1 = max_change(FrameMode::smooth, 0.02), s2 = max_change(FrameMode::smooth, 0.01),
-               s3 = max_change(FrameMode::smooth, 0.005);
-  const double f1 = max_change(FrameMode::facet, 0.02), f2 = max_change(FrameMode::facet, 0.01),
-               f3 = max_change(FrameMode::facet, 0.005);
+  const double s1 = max_change(FrameMode::kSmooth, 0.02), s2 = max_change(FrameMode::kSmooth, 0.01),
+               s3 = max_change(FrameMode::kSmooth, 0.005);
+  const double f1 = max_change(FrameMode::kFacet, 0.02), f2 = max_change(FrameMode::kFacet, 0.01),
+               f3 = max_change(FrameMode::kFacet, 0.005);
   std::printf("smooth: %.3e %.3e %.3e   facet: %.3e %.3e %.3e\n", s1, s2, s3, f1, f2, f3);
   EXPECT_NEAR(s1 / s2, 2.0, 0.4);
   EXPECT_NEAR(s2 / s3, 2.0, 0.4);
@@ -230,7 +230,7 @@ TEST(WalkFrames, SmoothModeKeepsTangentPlaneOnScreenInR4) {
   const WalkMesh wm(mesh);
   const TangentField tf(wm);
   WalkerOptions o;
-  o.mode = FrameMode::smooth;
+  o.mode = FrameMode::kSmooth;
   Walker w(wm, SurfacePoint{30, Vec3(0.2, 0.3, 0.5)}, Vec2(1, 0), o, &tf);
   double worst = 0;
   for (int k = 0; k < 300; ++k) {
@@ -283,8 +283,8 @@ TEST(WalkFrames, FacetFrameInR3WithoutTransitionsMatchesGeneralTransition) {
     double worst_diff = 0, worst_plane = 0;
     long long n = 0;
     Both(const WalkMesh& m, const ViewFrame& f)
-        : fast(m, f, FrameMode::facet, NdStrategy::z_w_first),
-          general(m, f, FrameMode::facet, NdStrategy::z_w_first),
+        : fast(m, f, FrameMode::kFacet, NdStrategy::kZWFirst),
+          general(m, f, FrameMode::kFacet, NdStrategy::kZWFirst),
           wm(&m) {
       general.record_transitions(true);
     }

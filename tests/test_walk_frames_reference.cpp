@@ -183,8 +183,8 @@ TEST_P(FramesReference, SmoothTracesMatchPlainTracker) {
     st.at = random_point(*fx.wm, rng);
     st.direction = WalkMesh::direction_at_angle(ang(rng));
     const Mat start = face_frame(*fx.wm, st.at.face);
-    FrameTracker fast(*fx.wm, ViewFrame{start, fx.wm->point(st.at)}, FrameMode::smooth,
-                      NdStrategy::z_w_first, fx.tf.get());
+    FrameTracker fast(*fx.wm, ViewFrame{start, fx.wm->point(st.at)}, FrameMode::kSmooth,
+                      NdStrategy::kZWFirst, fx.tf.get());
     PlainSmoothTracker plain;
     plain.wm = fx.wm.get();
     plain.tf = fx.tf.get();

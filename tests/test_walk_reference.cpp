@@ -50,7 +50,7 @@ TEST(WalkReference, KleinR4) {
 }
 TEST(WalkReference, BilliardAndVertexHits) {
   WalkOptions o;
-  o.boundary = BoundaryPolicy::reflect;
+  o.boundary = BoundaryPolicy::kReflect;
   compare(walktest::plane(10, 10, 0.1), 5.0, 8, 1e-12, 300, o);
   // Aimed at icosahedron vertices: vertex rule in both implementations.
   const auto ico = SimplicialComplex::build(walktest::icosahedron_data());

@@ -39,7 +39,7 @@ void run(const SimplicialComplex& mesh, NdStrategy s, long long target) {
   const WalkMesh wm(mesh);
   const SurfacePoint start{3, Vec3(0.2, 0.3, 0.5)};
   Checker chk(FrameTracker(wm, ViewFrame{face_frame(wm, start.face), wm.point(start)},
-                           FrameMode::facet, s));
+                           FrameMode::kFacet, s));
   WalkState st;
   st.at = start;
   st.direction = WalkMesh::direction_at_angle(0.737);
@@ -47,7 +47,7 @@ void run(const SimplicialComplex& mesh, NdStrategy s, long long target) {
   double worst_orth = 0;
   while (stats.crossings < target) {
     sw::walk::walk(wm, st, 50.0, WalkOptions{}, &chk, stats);
-    ASSERT_EQ(stats.stopped, StopReason::length);
+    ASSERT_EQ(stats.stopped, StopReason::kLength);
     worst_orth = std::max(worst_orth, orthonormality_error(chk.tracker.frame().rotation));
     ASSERT_TRUE(chk.tracker.frame().rotation.allFinite());
   }
@@ -64,10 +64,10 @@ void run(const SimplicialComplex& mesh, NdStrategy s, long long target) {
 }  // namespace
 
 TEST(WalkStress, TenMillionCrossingsTorusR3) {
-  run(walktest::torus(2.0, 0.7, 64, 32), NdStrategy::z_w_first, 10'000'000);
+  run(walktest::torus(2.0, 0.7, 64, 32), NdStrategy::kZWFirst, 10'000'000);
 }
 
 // Strategy 3 does a real Schur decomposition per crossing (O(N^3)); 3·10^5 keeps the file fast.
 TEST(WalkStress, ManyCrossingsKleinR4Geodesic) {
-  run(walktest::klein(2.0, 1.0, 48, 24), NdStrategy::geodesic, 300'000);
+  run(walktest::klein(2.0, 1.0, 48, 24), NdStrategy::kGeodesic, 300'000);
 }

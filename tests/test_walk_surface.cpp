@@ -125,7 +125,7 @@ TEST(WalkSurface, PlaneIsExact) {
     const double ang = 2 * M_PI * U(rng);
     const Vec d = (Vec(3) << std::cos(ang), std::sin(ang), 0).finished();
     const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, d), basic(0.7));
-    EXPECT_EQ(r.stopped, StopReason::length);
+    EXPECT_EQ(r.stopped, StopReason::kLength);
     EXPECT_LT((r.end_point - (x0 + 0.7 * d)).norm(), 1e-13) << trial;
     EXPECT_NEAR(r.length, 0.7, 1e-14);
     EXPECT_GT(r.crossings, 5);
@@ -147,7 +147,7 @@ TEST(WalkSurface, SquareBilliardFoldsTheLine) {
   const double ang = 0.3;
   const SurfacePoint sp = nearest_point(wm, x0);
   TraceOptions o = basic(7.5);
-  o.walk.boundary = BoundaryPolicy::reflect;
+  o.walk.boundary = BoundaryPolicy::kReflect;
   const TraceResult r =
       trace_geodesic(wm, sp, wm.project(sp.face, Vec3(std::cos(ang), std::sin(ang), 0)), o);
   auto fold = [&](double x) {
@@ -155,13 +155,13 @@ TEST(WalkSurface, SquareBilliardFoldsTheLine) {
     if (x < 0) x += 2 * W;
     return x > W ? 2 * W - x : x;
   };
-  EXPECT_EQ(r.stopped, StopReason::length);
+  EXPECT_EQ(r.stopped, StopReason::kLength);
   EXPECT_GT(r.reflections, 5);
   EXPECT_NEAR(r.end_point(0), fold(0.33 + 7.5 * std::cos(ang)), 1e-12);
   EXPECT_NEAR(r.end_point(1), fold(0.41 + 7.5 * std::sin(ang)), 1e-12);
   // Stop policy: walks exactly to the boundary (x = 1).
   const TraceResult s = trace_geodesic(wm, sp, wm.project(sp.face, Vec3(1, 0, 0)), basic(5));
-  EXPECT_EQ(s.stopped, StopReason::boundary);
+  EXPECT_EQ(s.stopped, StopReason::kBoundary);
   EXPECT_NEAR(s.length, 1 - 0.33, 1e-13);
   EXPECT_NEAR(s.end_point(0), 1.0, 1e-13);
 }
@@ -183,7 +183,7 @@ TEST(WalkSurface, GridVertexHitsAndAlongEdge) {
         Case{{-3, 1}, 0.9}, Case{{-1, -1}, 0.6}, Case{{0, -1}, 0.43}}) {
     const Vec d = (Vec(3) << c.d.x(), c.d.y(), 0).finished().normalized();
     const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, d), basic(c.L));
-    ASSERT_EQ(r.stopped, StopReason::length) << c.d.transpose();
+    ASSERT_EQ(r.stopped, StopReason::kLength) << c.d.transpose();
     EXPECT_LT((r.end_point - (x0 + c.L * d)).norm(), 1e-12) << c.d.transpose();
     const double step = c.d.norm() * h;  // lattice points on the ray every `step`
     EXPECT_EQ(r.vertex_hits, (long long)std::floor(c.L / step + 1e-9)) << c.d.transpose();
@@ -211,7 +211,7 @@ TEST(WalkSurface, StartsOnVerticesAndEdges) {
         const TraceResult r = trace_geodesic(wm, sp, wm.project(f, d), basic(L));
         const Vec expect = x0 + L * d;
         if (expect(0) < 0 || expect(0) > 1 || expect(1) < 0 || expect(1) > 1) continue;
-        EXPECT_EQ(r.stopped, StopReason::length);
+        EXPECT_EQ(r.stopped, StopReason::kLength);
         EXPECT_LT((r.end_point - expect).norm(), 1e-12) << f << " " << corner << " " << a;
       }
       // On an edge: midpoint of the edge opposite `corner`.
@@ -254,7 +254,7 @@ TEST(WalkSurface, CylinderUnrolls) {
     const Vec2 dl = dev.layout_to_dev(wm, sp.face).inverse() * dd;
     const double L = 8.0;
     const TraceResult r = trace_geodesic(wm, sp, dl, basic(L));
-    ASSERT_EQ(r.stopped, StopReason::length) << trial;
+    ASSERT_EQ(r.stopped, StopReason::kLength) << trial;
     EXPECT_GT(r.crossings, 50);
     const Vec2 p0 = dev.point(mesh, sp), p1 = dev.point(mesh, r.end), expect = p0 + L * dd;
     EXPECT_NEAR(wrap(p1.x() - expect.x(), n * c), 0.0, 1e-12) << trial;
@@ -294,7 +294,7 @@ TEST(WalkSurface, ConeUnrolls) {
     const double L = 1.9;
     const TraceResult r =
         trace_geodesic(wm, sp, dev.layout_to_dev(wm, sp.face).inverse() * dd, basic(L));
-    ASSERT_EQ(r.stopped, StopReason::length) << trial;
+    ASSERT_EQ(r.stopped, StopReason::kLength) << trial;
     EXPECT_GT(r.crossings, 5);
     const Vec2 expect = p0 + L * dd, p1 = dev.point(mesh, r.end);
     EXPECT_NEAR(p1.norm(), expect.norm(), 1e-12) << trial;
@@ -322,7 +322,7 @@ TEST(WalkSurface, IcosphereGreatCirclesConverge) {
       TraceOptions o = basic(2 * M_PI);
       o.compute_frame = false;
       const TraceResult r = trace_geodesic(wm, sp, d2, o);
-      ASSERT_EQ(r.stopped, StopReason::length);
+      ASSERT_EQ(r.stopped, StopReason::kLength);
       double worst = 0;
       for (const auto& x : r.path) worst = std::max(worst, std::abs(nrm.dot(Vec3(x).normalized())));
       sum_plane += worst;
@@ -353,7 +353,7 @@ TEST(WalkSurface, TorusClairaut) {
     const SurfacePoint sp = nearest_point(wm, x0);
     const Vec d = (Vec(3) << 0, std::cos(0.7), std::sin(0.7)).finished();
     const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, d), basic(25));
-    ASSERT_EQ(r.stopped, StopReason::length);
+    ASSERT_EQ(r.stopped, StopReason::kLength);
     auto clairaut = [](const Vec& a, const Vec& b) {
       const Vec3 mid = (Vec3(a) + Vec3(b)) / 2, t = (Vec3(b) - Vec3(a)).normalized();
       const double rho = std::hypot(mid.x(), mid.y());
@@ -434,7 +434,7 @@ TEST(WalkSurface, SaddleVertexRule) {
     const SurfacePoint rim{0, Vec3(0, 1, 0)};
     const Vec2 along = wm.layout(0, 0) - wm.layout(0, 1);
     const TraceResult r = trace_geodesic(wm, rim, along, basic(2.5));
-    EXPECT_EQ(r.stopped, StopReason::boundary);
+    EXPECT_EQ(r.stopped, StopReason::kBoundary);
     EXPECT_LT((r.end_point - mesh.position(Index(1 + k / 2))).norm(), 1e-12) << k;
     EXPECT_NEAR(r.length, (mesh.position(1)).norm() + mesh.position(Index(1 + k / 2)).norm(),
                 1e-12);
@@ -472,7 +472,7 @@ TEST(WalkSurface, HolonomyEqualsEnclosedDeficit) {
       if (want.dot(st.direction) < 0) want = -want;  // keep circling the same way
       st.direction = want;
       sw::walk::walk(wm, st, 0.002, WalkOptions{}, nullptr, stats);
-      ASSERT_EQ(stats.stopped, StopReason::length);
+      ASSERT_EQ(stats.stopped, StopReason::kLength);
       if (st.at.face != f0) left_start = true;
       if (left_start && st.at.face == f0 && stats.crossings >= (long long)fan.faces.size()) break;
     }
@@ -515,14 +515,14 @@ TEST(WalkSurface, NonManifoldLeastBendOrStop) {
   const SurfacePoint sp{0, Vec3(0.25, 0.25, 0.5)};
   const Vec x0 = wm.point(sp);
   TraceResult r = trace_geodesic(wm, sp, wm.project(0, Vec3(1, 0, 0)), basic(0.9));
-  EXPECT_EQ(r.stopped, StopReason::length);
+  EXPECT_EQ(r.stopped, StopReason::kLength);
   EXPECT_EQ(r.non_manifold_crossings, 1);
   EXPECT_EQ(r.end.face, 2);  // B: no bend
   EXPECT_LT((r.end_point - (x0 + 0.9 * Vec3(1, 0, 0))).norm(), 1e-13);
   TraceOptions o = basic(0.9);
-  o.walk.non_manifold = NonManifoldPolicy::stop;
+  o.walk.non_manifold = NonManifoldPolicy::kStop;
   r = trace_geodesic(wm, sp, wm.project(0, Vec3(1, 0, 0)), o);
-  EXPECT_EQ(r.stopped, StopReason::non_manifold);
+  EXPECT_EQ(r.stopped, StopReason::kNonManifold);
   EXPECT_NEAR(r.end_point(0), 0.0, 1e-14);
 }
 
@@ -533,7 +533,7 @@ TEST(WalkSurface, BoundaryCornerAndDegenerateFace) {
   const Vec x0 = (Vec(3) << 0.6, 0.6, 0).finished();
   const SurfacePoint sp = nearest_point(wm, x0);
   const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, Vec3(1, 1, 0)), basic(3));
-  EXPECT_EQ(r.stopped, StopReason::boundary);
+  EXPECT_EQ(r.stopped, StopReason::kBoundary);
   EXPECT_LT((r.end_point - Vec3(1, 1, 0)).norm(), 1e-12);
   EXPECT_NEAR(r.length, 0.4 * std::sqrt(2.0), 1e-12);
   // A zero-area face next to a good one: entering it stops the walk as degenerate.
@@ -547,7 +547,7 @@ TEST(WalkSurface, BoundaryCornerAndDegenerateFace) {
   EXPECT_TRUE(wb.degenerate(1));
   const TraceResult s = trace_geodesic(wb, SurfacePoint{0, Vec3(0.3, 0.3, 0.4)},
                                        wb.project(0, Vec3(0, -1, 0)), basic(2));
-  EXPECT_EQ(s.stopped, StopReason::degenerate);
+  EXPECT_EQ(s.stopped, StopReason::kDegenerate);
   EXPECT_NEAR(s.end_point(1), 0.0, 1e-14);
 }
 
@@ -572,7 +572,7 @@ TEST(WalkFamily, OnAPlaneFansAreRaysAndParallelsAreEvenlySpaced) {
   for (const Fan& fan : {Fan{24, 360, [](int k) { return 2 * M_PI * k / 24; }},
                          Fan{5, 90, [](int k) { return M_PI / 2 * (k / 4.0 - 0.5); }},
                          Fan{1, 90, [](int) { return 0.0; }}}) {
-    fo.kind = FamilyOptions::Kind::fan;
+    fo.kind = FamilyOptions::Kind::kFan;
     fo.count = fan.count;
     fo.spread_deg = fan.spread_deg;
     const FamilyResult fr = trace_family(wm, sp, d0, fo);
@@ -586,7 +586,7 @@ TEST(WalkFamily, OnAPlaneFansAreRaysAndParallelsAreEvenlySpaced) {
           << "fan of " << fan.count << ", member " << k;
     }
   }
-  fo.kind = FamilyOptions::Kind::parallel;
+  fo.kind = FamilyOptions::Kind::kParallel;
   fo.count = 7;
   fo.spacing = 0.15;
   const Vec d = (Vec(3) << std::cos(a0), std::sin(a0), 0).finished();
@@ -610,11 +610,11 @@ TEST(WalkFamily, OnAPlaneFansAreRaysAndParallelsAreEvenlySpaced) {
     const TraceResult& p = fr.paths[size_t(k)];
     if (inside(s)) {
       EXPECT_LT((p.start_point - s).norm(), 1e-13) << k;
-      EXPECT_EQ(p.stopped, inside(s + L * d) ? StopReason::length : StopReason::boundary) << k;
+      EXPECT_EQ(p.stopped, inside(s + L * d) ? StopReason::kLength : StopReason::kBoundary) << k;
       EXPECT_GT(p.length, 0.0) << k;
     } else {
       ++cut;
-      EXPECT_EQ(p.stopped, StopReason::boundary) << k;
+      EXPECT_EQ(p.stopped, StopReason::kBoundary) << k;
       EXPECT_EQ(p.length, 0.0) << k;
       EXPECT_EQ(p.requested_length, L) << k;
     }
@@ -671,12 +671,12 @@ TEST(WalkFamily, EachMemberIsItsOwnTraceExactly) {
   };
   std::vector<Case> cases;
   cases.push_back({walktest::torus(1, 0.4, 60, 30), SurfacePoint{17, Vec3(0.2, 0.3, 0.5)}, 3,
-                   BoundaryPolicy::stop});
+                   BoundaryPolicy::kStop});
   // A square billiard through lattice vertices: reflections and vertex hits in the lanes.
   cases.push_back(
-      {walktest::plane(8, 8, 0.25), SurfacePoint{0, Vec3(1, 0, 0)}, 9, BoundaryPolicy::reflect});
+      {walktest::plane(8, 8, 0.25), SurfacePoint{0, Vec3(1, 0, 0)}, 9, BoundaryPolicy::kReflect});
   cases.push_back({walktest::plane(8, 8, 0.25), SurfacePoint{40, Vec3(0.3, 0.3, 0.4)}, 4,
-                   BoundaryPolicy::stop});
+                   BoundaryPolicy::kStop});
   for (size_t c = 0; c < cases.size(); ++c) {
     const WalkMesh wm(cases[c].mesh);
     for (bool path : {true, false}) {

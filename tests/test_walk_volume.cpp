@@ -237,7 +237,7 @@ TEST(VolumeWalk, FlatThreeTorusInR6GeodesicsAreStraightInParameters) {
   o.record_frames = true;
   const double L = 2500;
   auto r = w.walk({t0, b0, dir}, L, o);
-  ASSERT_EQ(r.stopped, StopReason::length);
+  ASSERT_EQ(r.stopped, StopReason::kLength);
   EXPECT_GE(r.crossings, 1000);
   EXPECT_EQ(r.edge_hits + r.vertex_hits, 0);
   check_frames(w, r);
@@ -266,7 +266,7 @@ TEST(VolumeWalk, FlatThreeTorusInR6GeodesicsAreStraightInParameters) {
   long long bends = 0, fifth = 0;
   long long last_bend = -1;
   for (size_t k = 0; k < r.frames.size(); ++k) {
-    ASSERT_EQ(r.events[k], VolumeEvent::Facet);
+    ASSERT_EQ(r.events[k], VolumeEvent::kFacet);
     const Mat F = r.frames[k];
     const Mat qp = w.basis(r.path_tets[k]);
     const Mat qn = w.basis(r.path_tets[k + 1]);
@@ -343,7 +343,7 @@ TEST(VolumeWalk, BuiltInFlatThreeTorusGeodesicsAreStraightInTheAngles) {
     }
     const double L = 500 * side;  // 500 grid steps, about 1050 crossings
     auto r = w.walk({t0, b0, dir}, L);
-    ASSERT_EQ(r.stopped, StopReason::length) << spec;
+    ASSERT_EQ(r.stopped, StopReason::kLength) << spec;
     EXPECT_GE(r.crossings, 1000) << spec;
     EXPECT_EQ(r.edge_hits + r.vertex_hits, 0) << spec;
     double worst = 0, s = 0;
@@ -379,7 +379,7 @@ TEST(VolumeWalk, S3GeodesicsCloseUpWithShrinkingError) {
     VolumeWalkOptions o;
     o.record_frames = true;
     auto r = w.walk({t0, b0, dir}, 2 * kPi, o);
-    ASSERT_EQ(r.stopped, StopReason::length);
+    ASSERT_EQ(r.stopped, StopReason::kLength);
     check_frames(w, r);
     err.push_back((r.end_point - r.start_point).norm());
   }
@@ -405,7 +405,7 @@ TEST(VolumeWalk, Cell600WalksSymmetrically) {
   o.record_frames = true;
   const int periods = 12;
   auto r = w.walk({0, Vec4::Constant(0.25), fc - centre}, h / 4 + (2 * periods - 0.5) * h, o);
-  ASSERT_EQ(r.stopped, StopReason::length);
+  ASSERT_EQ(r.stopped, StopReason::kLength);
   EXPECT_EQ(r.edge_hits, 0);
   check_frames(w, r);
   // Events alternate: a facet crossed at its centroid, then a vertex, h apart.
@@ -416,7 +416,7 @@ TEST(VolumeWalk, Cell600WalksSymmetrically) {
     const double expected = k == 0 ? h / 4 : h;
     EXPECT_NEAR((p - r.path[k]).norm(), expected, 1e-9) << k;
     if (k % 2 == 0) {
-      ASSERT_EQ(r.events[k], VolumeEvent::Facet) << k;
+      ASSERT_EQ(r.events[k], VolumeEvent::kFacet) << k;
       const Vec4 b = bary_of(c, r.path_tets[k], p);
       const Vec4 sorted = [&] {
         Vec4 x = b;
@@ -426,7 +426,7 @@ TEST(VolumeWalk, Cell600WalksSymmetrically) {
       EXPECT_NEAR(sorted(0), 0.0, 1e-9) << k;
       for (int i = 1; i < 4; ++i) EXPECT_NEAR(sorted(i), 1.0 / 3, 1e-9) << k;
     } else {
-      ASSERT_EQ(r.events[k], VolumeEvent::Vertex) << k;
+      ASSERT_EQ(r.events[k], VolumeEvent::kVertex) << k;
       double nearest = 1e9;
       for (Index v = 0; v < c.num_vertices(); ++v)
         nearest = std::min(nearest, (c.position(v) - p).norm());
@@ -463,9 +463,9 @@ TEST(VolumeWalk, EdgeRuleSplitsTheDihedralAngleSymmetrically) {
   VolumeWalkOptions o;
   o.record_frames = true;
   auto r = w.walk({t0, bary_of(c, t0, x), -bis}, 0.2 + 0.1, o);
-  ASSERT_EQ(r.stopped, StopReason::length);
+  ASSERT_EQ(r.stopped, StopReason::kLength);
   ASSERT_EQ(r.edge_hits, 1);
-  ASSERT_EQ(r.events[0], VolumeEvent::Edge);
+  ASSERT_EQ(r.events[0], VolumeEvent::kEdge);
   EXPECT_LT((r.path[1] - M).norm(), 1e-12);
   const Vec out = ((-e2 - M).normalized() + (-e3 - M).normalized()).normalized();
   EXPECT_LT((r.end_direction - out).norm(), 1e-12);
@@ -500,7 +500,7 @@ TEST(VolumeWalk, FlatSolidEdgeAndVertexHitsGoStraight) {
     VolumeWalkOptions o;
     o.record_frames = true;
     auto r = w.walk({t, b, dir}, cs.length, o);
-    ASSERT_EQ(r.stopped, StopReason::length);
+    ASSERT_EQ(r.stopped, StopReason::kLength);
     EXPECT_GE(cs.vertex ? r.vertex_hits : r.edge_hits, 1);
     EXPECT_LT((r.end_point - (cs.start + cs.length * dir)).norm(), 1e-12);
     EXPECT_LT((r.end_direction - dir).norm(), 1e-12);
@@ -514,7 +514,7 @@ TEST(VolumeWalk, FlatSolidEdgeAndVertexHitsGoStraight) {
   // Leaving the solid: the boundary facet stops the walk on the plane x = 0.
   auto [t, b] = locate(Vec3(0.5, 1.3, 1.7));
   auto r = w.walk({t, b, Vec3(-1, 0.2, 0.1)}, 10.0);
-  EXPECT_EQ(r.stopped, StopReason::boundary);
+  EXPECT_EQ(r.stopped, StopReason::kBoundary);
   EXPECT_NEAR(r.end_point(0), 0.0, 1e-12);
   EXPECT_NEAR(r.length, 0.5 * std::sqrt(1 + 0.04 + 0.01), 1e-12);
 }
@@ -532,7 +532,7 @@ TEST(VolumeWalk, OctopusBoundaryStopsTheWalk) {
     Vec dir(3);
     dir << 0.3, -0.5, 0.81;
     auto r = w.walk({t0, Vec4::Constant(0.25), dir}, 100.0);
-    ASSERT_EQ(r.stopped, StopReason::boundary);
+    ASSERT_EQ(r.stopped, StopReason::kBoundary);
     ++stopped;
     // The end is on a boundary triangle of the end tetrahedron; the path is one straight
     // line (the solid is flat).
@@ -572,7 +572,7 @@ TEST(VolumeWalk, BuiltInThreeManifoldsKeepTheFrameInvariants) {
     o.record_frames = true;
     o.max_crossings = 3000;
     auto r = w.walk({t0, Vec4(0.3, 0.25, 0.24, 0.21), dir}, 1e9, o);
-    EXPECT_EQ(r.stopped, StopReason::max_crossings) << spec << ": " << to_string(r.stopped);
+    EXPECT_EQ(r.stopped, StopReason::kMaxCrossings) << spec << ": " << to_string(r.stopped);
     EXPECT_TRUE(r.frame.rotation.allFinite()) << spec;
     check_frames(w, r);
   }

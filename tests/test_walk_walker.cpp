@@ -93,14 +93,14 @@ void expect_drag_is_trace(const walk::WalkMesh& wm, const walk::SurfacePoint& st
   walk::TraceOptions to;
   to.length = length;
   const walk::TraceResult tr = walk::trace_geodesic(wm, start, dir, to);
-  ASSERT_EQ(tr.stopped, walk::StopReason::length);
+  ASSERT_EQ(tr.stopped, walk::StopReason::kLength);
   ASSERT_GE(tr.vertex_hits, min_vertices);
 
   walk::Walker w(wm, start, dir);
   // face_frame's rows x, y are the start face's layout axes: the layout heading is on screen.
   const Vec2 dx = dir.normalized() * (length / steps);
   for (int i = 0; i < steps; ++i) {
-    ASSERT_EQ(w.step(dx), walk::StopReason::length) << "step " << i;
+    ASSERT_EQ(w.step(dx), walk::StopReason::kLength) << "step " << i;
     // Maximal projection kept through every vertex: the current face in x–y.
     EXPECT_LT(off_plane(wm, w.frame().rotation, w.position().face), 1e-9) << "step " << i;
     // And the heading stays where the drag points on screen.
@@ -183,7 +183,7 @@ TEST(Walker, HittingTheCrossingLimitSaysSo) {
   to.length = 50;
   to.walk.max_crossings = 25;
   const auto r = walk::trace_geodesic(wm, {0, Vec3::Constant(1.0 / 3)}, Vec2(1, 0.3), to);
-  EXPECT_EQ(r.stopped, walk::StopReason::max_crossings);
+  EXPECT_EQ(r.stopped, walk::StopReason::kMaxCrossings);
   EXPECT_EQ(r.crossings, 25);
   EXPECT_STREQ(walk::to_string(r.stopped), "max-crossings");
 }
@@ -219,7 +219,7 @@ TEST(Walker, PushMovesAgainstTheController) {
   const auto mesh = walktest::plane(8, 8, 0.25);
   walk::WalkMesh wm(mesh);
   walk::WalkerOptions o;
-  o.control = walk::Control::push;
+  o.control = walk::Control::kPush;
   walk::Walker a(wm, {40, Vec3::Constant(1.0 / 3)}, Vec2(1, 0));
   walk::Walker b(wm, {40, Vec3::Constant(1.0 / 3)}, Vec2(1, 0), o);
   const Vec p0 = a.point();
@@ -294,7 +294,7 @@ TEST(Walker, CurveDragIsTheCurveWalk) {
   cs.segment = 4;
   cs.t = 0.3;
   walk::CurveWalkOptions co;
-  co.mode = walk::CurveMode::Screen2D;
+  co.mode = walk::CurveMode::kScreen2D;
   const auto r = walk::walk_curve(c, cs, 2.0, co);
   EXPECT_LT((w.point() - r.end_point).norm(), kAgree);
   EXPECT_EQ(w.where().simplex, r.end_segment);
@@ -302,7 +302,7 @@ TEST(Walker, CurveDragIsTheCurveWalk) {
   // An open curve ends: the stop reason says so.
   const auto open = SimplicialComplex::build(polygon(30, false));
   walk::Walker e(open, p);
-  EXPECT_EQ(e.step(Vec2(-100, 0)), walk::StopReason::end_of_curve);
+  EXPECT_EQ(e.step(Vec2(-100, 0)), walk::StopReason::kEndOfCurve);
 }
 
 TEST(Walker, VolumeDragIsTheVolumeWalk) {

@@ -45,15 +45,15 @@ SW_COMMAND(
         // .off, ply-ascii for .ply) but not contradict it.
         const sw::io::Format by_ext = sw::io::format_from_extension(a->out);
         auto family = [](sw::io::Format f) {
-          return f == sw::io::Format::NOFF        ? sw::io::Format::OFF
-                 : f == sw::io::Format::PLY_ASCII ? sw::io::Format::PLY_BINARY
+          return f == sw::io::Format::kNoff       ? sw::io::Format::kOff
+                 : f == sw::io::Format::kPlyAscii ? sw::io::Format::kPlyBinary
                                                   : f;
         };
-        if (wo.format != sw::io::Format::Auto && by_ext != sw::io::Format::Auto &&
+        if (wo.format != sw::io::Format::kAuto && by_ext != sw::io::Format::kAuto &&
             family(wo.format) != family(by_ext))
           throw sw::ArgumentError("--format " + a->format + " does not match the extension of " +
                                   a->out);
-        if (wo.format == sw::io::Format::Auto && by_ext == sw::io::Format::Auto)
+        if (wo.format == sw::io::Format::kAuto && by_ext == sw::io::Format::kAuto)
           throw sw::ArgumentError(a->out +
                                   ": cannot tell the output format from its extension (use "
                                   ".off .obj .ply .vect .mesh .swc, or --format)");

@@ -48,7 +48,7 @@ std::function<int()> family_setup(CLI::App& sub) {
       if (*fam->fan < 1 || *fam->fan > 1000000)
         throw ArgumentError("--fan COUNT must be in 1..1000000");
       if (!std::isfinite(fam->spread)) throw ArgumentError("--spread must be finite");
-      fo.kind = walk::FamilyOptions::Kind::fan;
+      fo.kind = walk::FamilyOptions::Kind::kFan;
       fo.count = *fam->fan;
       fo.spread_deg = fam->spread;
     } else {
@@ -56,7 +56,7 @@ std::function<int()> family_setup(CLI::App& sub) {
         throw ArgumentError("--parallel COUNT must be in 1..1000000");
       if (!fam->spacing || !(*fam->spacing > 0) || !std::isfinite(*fam->spacing))
         throw ArgumentError("--parallel needs --spacing D > 0");
-      fo.kind = walk::FamilyOptions::Kind::parallel;
+      fo.kind = walk::FamilyOptions::Kind::kParallel;
       fo.count = *fam->parallel;
       fo.spacing = *fam->spacing;
     }
@@ -76,7 +76,7 @@ std::function<int()> family_setup(CLI::App& sub) {
     cli::resolve_surface_start(*args, wm, at, dir);
     fo.trace = cli::surface_trace_options(*args);
     std::unique_ptr<walk::TangentField> tf;
-    if (fo.trace.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
+    if (fo.trace.mode == walk::FrameMode::kSmooth) tf = std::make_unique<walk::TangentField>(wm);
     const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get());
     long long points = 0;
     for (const auto& p : fr.paths) {

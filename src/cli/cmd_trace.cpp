@@ -225,10 +225,10 @@ walk::TraceOptions surface_trace_options(const TraceArgs& args) {
   if (!std::isfinite(args.length) || args.length < 0)
     throw ArgumentError("--length must be finite and >= 0 on a surface");
   o.length = args.length;
-  o.mode = args.mode == "smooth" ? walk::FrameMode::smooth : walk::FrameMode::facet;
+  o.mode = args.mode == "smooth" ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
   o.strategy = static_cast<walk::NdStrategy>(args.strategy);
   o.walk.boundary =
-      args.boundary == "reflect" ? walk::BoundaryPolicy::reflect : walk::BoundaryPolicy::stop;
+      args.boundary == "reflect" ? walk::BoundaryPolicy::kReflect : walk::BoundaryPolicy::kStop;
   o.record_frames = args.frames;
   o.walk.max_crossings = args.max_crossings;
   // Only JSON holds the view frame; without it a recorded path keeps the engine's fast loop
@@ -250,7 +250,7 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
   resolve_surface_start(args, wm, at, dir);
   const walk::TraceOptions opt = surface_trace_options(args);
   std::unique_ptr<walk::TangentField> tf;
-  if (opt.mode == walk::FrameMode::smooth) tf = std::make_unique<walk::TangentField>(wm);
+  if (opt.mode == walk::FrameMode::kSmooth) tf = std::make_unique<walk::TangentField>(wm);
   const walk::TraceResult r = walk::trace_geodesic(wm, at, dir, opt, tf.get());
   if (r.crossings >= args.max_crossings) throw max_crossings_error(args, r.crossings, r.length);
   warn_large_output(args, (long long)r.path.size(), r.dimension);

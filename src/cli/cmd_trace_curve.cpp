@@ -111,7 +111,7 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   walk::CurveWalker w(mesh, o);
   w.reset(st);
   const walk::CurveWalkResult r = w.walk(args.length);
-  if (r.stopped == walk::StopReason::max_crossings)
+  if (r.stopped == walk::StopReason::kMaxCrossings)
     throw max_crossings_error(args, r.crossings, r.length);
   warn_large_output(args, (long long)r.path.size(), n);
   if (args.format == "json") {

@@ -63,7 +63,7 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   o.record_frames = args.frames;
   o.max_crossings = args.max_crossings;
   const walk::VolumeWalkResult r = w.walk(st, args.length, o);
-  if (r.stopped == walk::StopReason::max_crossings)
+  if (r.stopped == walk::StopReason::kMaxCrossings)
     throw max_crossings_error(args, r.crossings, r.length);
   warn_large_output(args, (long long)r.path.size(), n);
   if (args.format == "json") {

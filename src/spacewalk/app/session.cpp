@@ -123,10 +123,10 @@ void Session::place_walker(const walk::SimplexPoint& p) {
 void Session::apply_settings() {
   if (!walker_) return;
   walk::WalkerOptions o = walker_->options();
-  o.mode = settings.smooth_mode && wm_ ? walk::FrameMode::smooth : walk::FrameMode::facet;
+  o.mode = settings.smooth_mode && wm_ ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
   o.strategy = static_cast<walk::NdStrategy>(std::clamp(settings.strategy, 1, 3));
-  o.control = settings.push ? walk::Control::push : walk::Control::walk;
-  if (o.mode == walk::FrameMode::smooth && !tangents_) {
+  o.control = settings.push ? walk::Control::kPush : walk::Control::kWalk;
+  if (o.mode == walk::FrameMode::kSmooth && !tangents_) {
     tangents_ = std::make_shared<const walk::TangentField>(*wm_);
     walker_->set_tangents(tangents_.get());
   }
@@ -312,7 +312,7 @@ void Session::turn_global(double dx, double dy, double ball_px) {
 void Session::set_family(bool fan, int count, double p, double length) {
   if (!walker_) return;
   walk::FamilyOptions o;
-  o.kind = fan ? walk::FamilyOptions::Kind::fan : walk::FamilyOptions::Kind::parallel;
+  o.kind = fan ? walk::FamilyOptions::Kind::kFan : walk::FamilyOptions::Kind::kParallel;
   o.count = count;
   if (fan)
     o.spread_deg = p;

@@ -89,7 +89,7 @@ bool ForceModel::surface_under(const Vec2& lateral, Vec3& surface, Vec3& normal,
   // Only the position matters: the direction is set from the screen vector below.
   const walk::WalkState base{walker_.position(), Vec2(1, 0), Vec2(1, 0)};
   walk::WalkOptions wo;
-  wo.boundary = walk::BoundaryPolicy::stop;
+  wo.boundary = walk::BoundaryPolicy::kStop;
   wo.non_manifold = opt_.walker.non_manifold;
   walk::WalkState ws = base;
   Vec2 v = lateral;  // screen vector of the geodesic from P; corrected towards `lateral`
@@ -106,8 +106,8 @@ bool ForceModel::surface_under(const Vec2& lateral, Vec3& surface, Vec3& normal,
       ws.direction = d.normalized();
       stats_.hits.clear();
       walk::walk(*wm_, ws, len, wo, nullptr, stats_);
-      complete = stats_.stopped == walk::StopReason::length;
-      stats_.stopped = walk::StopReason::length;
+      complete = stats_.stopped == walk::StopReason::kLength;
+      stats_.stopped = walk::StopReason::kLength;
     }
     wm_->point_into(ws.at, point_.data());
     diff_ = point_ - origin_;

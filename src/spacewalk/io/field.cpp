@@ -28,19 +28,19 @@ namespace {
 constexpr long long kMaxInflateRatio = 1032;
 
 /// Sample types of the binary encodings.
-enum class Sample { U8, I8, U16, I16, U32, I32, U64, I64, F32, F64 };
+enum class Sample { kU8, kI8, kU16, kI16, kU32, kI32, kU64, kI64, kF32, kF64 };
 
 int sample_bytes(Sample t) {
   switch (t) {
-    case Sample::U8:
-    case Sample::I8:
+    case Sample::kU8:
+    case Sample::kI8:
       return 1;
-    case Sample::U16:
-    case Sample::I16:
+    case Sample::kU16:
+    case Sample::kI16:
       return 2;
-    case Sample::U32:
-    case Sample::I32:
-    case Sample::F32:
+    case Sample::kU32:
+    case Sample::kI32:
+    case Sample::kF32:
       return 4;
     default:
       return 8;
@@ -53,25 +53,25 @@ double decode(const unsigned char* p, Sample t, bool big_endian) {
   std::uint64_t u = 0;
   for (int i = 0; i < n; ++i) u |= std::uint64_t(p[big_endian ? n - 1 - i : i]) << (8 * i);
   switch (t) {
-    case Sample::U8:
+    case Sample::kU8:
       return double(std::uint8_t(u));
-    case Sample::I8:
+    case Sample::kI8:
       return double(std::int8_t(std::uint8_t(u)));
-    case Sample::U16:
+    case Sample::kU16:
       return double(std::uint16_t(u));
-    case Sample::I16:
+    case Sample::kI16:
       return double(std::int16_t(std::uint16_t(u)));
-    case Sample::U32:
+    case Sample::kU32:
       return double(std::uint32_t(u));
-    case Sample::I32:
+    case Sample::kI32:
       return double(std::int32_t(std::uint32_t(u)));
-    case Sample::U64:
+    case Sample::kU64:
       return double(u);
-    case Sample::I64:
+    case Sample::kI64:
       return double(std::int64_t(u));
-    case Sample::F32:
+    case Sample::kF32:
       return double(std::bit_cast<float>(std::uint32_t(u)));
-    case Sample::F64:
+    case Sample::kF64:
       return std::bit_cast<double>(u);
   }
   return 0;
@@ -244,7 +244,7 @@ ScalarField read_pgm(std::string_view bytes, const std::string& name) {
   line += bytes[p] == '\n';
   ++p;
   if (binary) {
-    read_binary(f, bytes.substr(p), v[2] < 256 ? Sample::U8 : Sample::U16, true, c, line);
+    read_binary(f, bytes.substr(p), v[2] < 256 ? Sample::kU8 : Sample::kU16, true, c, line);
   } else {
     c.pos = p;
     c.line = line - 1;
@@ -292,45 +292,45 @@ ScalarField read_png(std::string_view bytes, const std::string& name) {
 // ---- NRRD --------------------------------------------------------------------------------
 
 bool nrrd_type(std::string_view v, Sample& t) {
-  static const std::pair<const char*, Sample> names[] = {{"signed char", Sample::I8},
-                                                         {"int8", Sample::I8},
-                                                         {"int8_t", Sample::I8},
-                                                         {"uchar", Sample::U8},
-                                                         {"unsigned char", Sample::U8},
-                                                         {"uint8", Sample::U8},
-                                                         {"uint8_t", Sample::U8},
-                                                         {"short", Sample::I16},
-                                                         {"short int", Sample::I16},
-                                                         {"signed short", Sample::I16},
-                                                         {"signed short int", Sample::I16},
-                                                         {"int16", Sample::I16},
-                                                         {"int16_t", Sample::I16},
-                                                         {"ushort", Sample::U16},
-                                                         {"unsigned short", Sample::U16},
-                                                         {"unsigned short int", Sample::U16},
-                                                         {"uint16", Sample::U16},
-                                                         {"uint16_t", Sample::U16},
-                                                         {"int", Sample::I32},
-                                                         {"signed int", Sample::I32},
-                                                         {"int32", Sample::I32},
-                                                         {"int32_t", Sample::I32},
-                                                         {"uint", Sample::U32},
-                                                         {"unsigned int", Sample::U32},
-                                                         {"uint32", Sample::U32},
-                                                         {"uint32_t", Sample::U32},
-                                                         {"longlong", Sample::I64},
-                                                         {"long long", Sample::I64},
-                                                         {"long long int", Sample::I64},
-                                                         {"signed long long", Sample::I64},
-                                                         {"int64", Sample::I64},
-                                                         {"int64_t", Sample::I64},
-                                                         {"ulonglong", Sample::U64},
-                                                         {"unsigned long long", Sample::U64},
-                                                         {"unsigned long long int", Sample::U64},
-                                                         {"uint64", Sample::U64},
-                                                         {"uint64_t", Sample::U64},
-                                                         {"float", Sample::F32},
-                                                         {"double", Sample::F64}};
+  static const std::pair<const char*, Sample> names[] = {{"signed char", Sample::kI8},
+                                                         {"int8", Sample::kI8},
+                                                         {"int8_t", Sample::kI8},
+                                                         {"uchar", Sample::kU8},
+                                                         {"unsigned char", Sample::kU8},
+                                                         {"uint8", Sample::kU8},
+                                                         {"uint8_t", Sample::kU8},
+                                                         {"short", Sample::kI16},
+                                                         {"short int", Sample::kI16},
+                                                         {"signed short", Sample::kI16},
+                                                         {"signed short int", Sample::kI16},
+                                                         {"int16", Sample::kI16},
+                                                         {"int16_t", Sample::kI16},
+                                                         {"ushort", Sample::kU16},
+                                                         {"unsigned short", Sample::kU16},
+                                                         {"unsigned short int", Sample::kU16},
+                                                         {"uint16", Sample::kU16},
+                                                         {"uint16_t", Sample::kU16},
+                                                         {"int", Sample::kI32},
+                                                         {"signed int", Sample::kI32},
+                                                         {"int32", Sample::kI32},
+                                                         {"int32_t", Sample::kI32},
+                                                         {"uint", Sample::kU32},
+                                                         {"unsigned int", Sample::kU32},
+                                                         {"uint32", Sample::kU32},
+                                                         {"uint32_t", Sample::kU32},
+                                                         {"longlong", Sample::kI64},
+                                                         {"long long", Sample::kI64},
+                                                         {"long long int", Sample::kI64},
+                                                         {"signed long long", Sample::kI64},
+                                                         {"int64", Sample::kI64},
+                                                         {"int64_t", Sample::kI64},
+                                                         {"ulonglong", Sample::kU64},
+                                                         {"unsigned long long", Sample::kU64},
+                                                         {"unsigned long long int", Sample::kU64},
+                                                         {"uint64", Sample::kU64},
+                                                         {"uint64_t", Sample::kU64},
+                                                         {"float", Sample::kF32},
+                                                         {"double", Sample::kF64}};
   const std::string l = lower(v);
   for (const auto& [n, s] : names)
     if (l == n) return t = s, true;
@@ -347,7 +347,7 @@ ScalarField read_nrrd(std::string_view bytes, const std::string& name) {
   long long dim = -1;
   std::vector<long long> sizes;
   std::vector<double> spacings;
-  Sample type = Sample::U8;
+  Sample type = Sample::kU8;
   bool have_type = false, have_endian = false, big = false;
   std::string encoding;
   long size_line = 0, enc_line = 0;
@@ -448,12 +448,12 @@ ScalarField read_nrrd(std::string_view bytes, const std::string& name) {
 
 bool vtk_type(std::string_view v, Sample& t) {
   static const std::pair<const char*, Sample> names[] = {
-      {"bit", Sample::U8},    {"unsigned_char", Sample::U8},
-      {"char", Sample::I8},   {"unsigned_short", Sample::U16},
-      {"short", Sample::I16}, {"unsigned_int", Sample::U32},
-      {"int", Sample::I32},   {"unsigned_long", Sample::U64},
-      {"long", Sample::I64},  {"float", Sample::F32},
-      {"double", Sample::F64}};
+      {"bit", Sample::kU8},    {"unsigned_char", Sample::kU8},
+      {"char", Sample::kI8},   {"unsigned_short", Sample::kU16},
+      {"short", Sample::kI16}, {"unsigned_int", Sample::kU32},
+      {"int", Sample::kI32},   {"unsigned_long", Sample::kU64},
+      {"long", Sample::kI64},  {"float", Sample::kF32},
+      {"double", Sample::kF64}};
   const std::string l = lower(v);
   if (l == "bit") return false;  // packed bits: not a scalar field
   for (const auto& [n, s] : names)
@@ -476,7 +476,7 @@ ScalarField read_vtk(std::string_view bytes, const std::string& name) {
   long long point_data = -1;
   long dims_line = 0;
   bool dataset = false;
-  Sample type = Sample::F32;
+  Sample type = Sample::kF32;
   for (;;) {
     if (c.at_end()) c.fail("VTK: no SCALARS section");
     const std::string_view l = c.next();

@@ -86,50 +86,50 @@ MeshData read_mesh(const std::string& path, const ReadOptions& opts) {
 
 Format format_from_extension(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == ".off") return Format::OFF;
-  if (ext == ".obj") return Format::OBJ;
-  if (ext == ".ply") return Format::PLY_BINARY;
-  if (ext == ".vect") return Format::VECT;
-  if (ext == ".mesh") return Format::MEDIT;
-  if (ext == ".swc") return Format::SIMPLEX;
-  return Format::Auto;
+  if (ext == ".off") return Format::kOff;
+  if (ext == ".obj") return Format::kObj;
+  if (ext == ".ply") return Format::kPlyBinary;
+  if (ext == ".vect") return Format::kVect;
+  if (ext == ".mesh") return Format::kMedit;
+  if (ext == ".swc") return Format::kSimplex;
+  return Format::kAuto;
 }
 
 Format parse_format(std::string_view name) {
   std::string n(name);
   std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (n == "auto") return Format::Auto;
-  if (n == "off") return Format::OFF;
-  if (n == "noff") return Format::NOFF;
-  if (n == "obj") return Format::OBJ;
-  if (n == "ply" || n == "ply-binary") return Format::PLY_BINARY;
-  if (n == "ply-ascii") return Format::PLY_ASCII;
-  if (n == "vect") return Format::VECT;
-  if (n == "medit" || n == "mesh") return Format::MEDIT;
-  if (n == "swc" || n == "simplex") return Format::SIMPLEX;
+  if (n == "auto") return Format::kAuto;
+  if (n == "off") return Format::kOff;
+  if (n == "noff") return Format::kNoff;
+  if (n == "obj") return Format::kObj;
+  if (n == "ply" || n == "ply-binary") return Format::kPlyBinary;
+  if (n == "ply-ascii") return Format::kPlyAscii;
+  if (n == "vect") return Format::kVect;
+  if (n == "medit" || n == "mesh") return Format::kMedit;
+  if (n == "swc" || n == "simplex") return Format::kSimplex;
   throw ArgumentError("unknown format '" + std::string(name) +
                       "' (expected off, noff, obj, ply, ply-ascii, ply-binary, vect, medit, swc)");
 }
 
 std::string format_name(Format f) {
   switch (f) {
-    case Format::Auto:
+    case Format::kAuto:
       return "auto";
-    case Format::OFF:
+    case Format::kOff:
       return "off";
-    case Format::NOFF:
+    case Format::kNoff:
       return "noff";
-    case Format::OBJ:
+    case Format::kObj:
       return "obj";
-    case Format::PLY_ASCII:
+    case Format::kPlyAscii:
       return "ply-ascii";
-    case Format::PLY_BINARY:
+    case Format::kPlyBinary:
       return "ply-binary";
-    case Format::VECT:
+    case Format::kVect:
       return "vect";
-    case Format::MEDIT:
+    case Format::kMedit:
       return "medit";
-    case Format::SIMPLEX:
+    case Format::kSimplex:
       return "swc";
   }
   return "?";
@@ -137,31 +137,31 @@ std::string format_name(Format f) {
 
 std::string write_mesh_to_string(const MeshData& m, Format format) {
   switch (format) {
-    case Format::OFF:
+    case Format::kOff:
       return write_off(m, false);
-    case Format::NOFF:
+    case Format::kNoff:
       return write_off(m, true);
-    case Format::OBJ:
+    case Format::kObj:
       return write_obj(m);
-    case Format::PLY_ASCII:
+    case Format::kPlyAscii:
       return write_ply(m, false);
-    case Format::PLY_BINARY:
+    case Format::kPlyBinary:
       return write_ply(m, true);
-    case Format::VECT:
+    case Format::kVect:
       return write_vect(m);
-    case Format::MEDIT:
+    case Format::kMedit:
       return write_medit(m);
-    case Format::SIMPLEX:
+    case Format::kSimplex:
       return write_swc(m);
-    case Format::Auto:
+    case Format::kAuto:
       break;
   }
   throw IoError("write_mesh_to_string needs an explicit format");
 }
 
 void write_mesh(const MeshData& m, const std::string& path, const WriteOptions& opts) {
-  Format f = opts.format == Format::Auto ? format_from_extension(path) : opts.format;
-  if (f == Format::Auto)
+  Format f = opts.format == Format::kAuto ? format_from_extension(path) : opts.format;
+  if (f == Format::kAuto)
     throw IoError(path + ": cannot tell the output format from the extension '" +
                   fs::path(path).extension().string() +
                   "' (use .off .obj .ply .vect .mesh .swc, or name the format)");

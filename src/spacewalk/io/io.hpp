@@ -40,20 +40,20 @@ MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
 
 /// Output formats.
 enum class Format {
-  Auto,        ///< from the extension (.off .obj .ply .vect .mesh .swc)
-  OFF,         ///< Geomview OFF (K=2); 4OFF for N=4, nOFF for other N
-  NOFF,        ///< Geomview nOFF with explicit dimension (K=2, any N)
-  OBJ,         ///< Wavefront OBJ, N=3 or 4; faces (K=2) or `l` segments (K=1)
-  PLY_ASCII,   ///< PLY ascii 1.0; faces (K=2) or edges (K=1)
-  PLY_BINARY,  ///< PLY binary_little_endian 1.0, double coordinates
-  VECT,        ///< Geomview VECT / 4VECT / nVECT for curves (K=1)
-  MEDIT,       ///< MEDIT .mesh: Edges / Triangles / Tetrahedra
-  SIMPLEX      ///< spacewalk's .swc text format: K-simplices in R^N
+  kAuto,       ///< from the extension (.off .obj .ply .vect .mesh .swc)
+  kOff,        ///< Geomview OFF (K=2); 4OFF for N=4, nOFF for other N
+  kNoff,       ///< Geomview nOFF with explicit dimension (K=2, any N)
+  kObj,        ///< Wavefront kObj, N=3 or 4; faces (K=2) or `l` segments (K=1)
+  kPlyAscii,   ///< PLY ascii 1.0; faces (K=2) or edges (K=1)
+  kPlyBinary,  ///< PLY binary_little_endian 1.0, double coordinates
+  kVect,       ///< Geomview VECT / 4VECT / nVECT for curves (K=1)
+  kMedit,      ///< MEDIT .mesh: Edges / Triangles / Tetrahedra
+  kSimplex     ///< spacewalk's .swc text format: K-simplices in R^N
 };
 
 /// Options of write_mesh.
 struct WriteOptions {
-  Format format = Format::Auto;
+  Format format = Format::kAuto;
   bool force = false;  ///< overwrite an existing file
 };
 

@@ -45,23 +45,23 @@ Vec perp_to_rows(Vec x, const Mat& f, int k) {
 }  // namespace
 
 CurveMode parse_curve_mode(const std::string& s) {
-  if (s == "2d-tangent") return CurveMode::Tangent2D;
-  if (s == "3d-2d") return CurveMode::Tangent3DAdjust2D;
-  if (s == "3d-3d") return CurveMode::Tangent3DAdjust3D;
-  if (s == "screen-2d") return CurveMode::Screen2D;
+  if (s == "2d-tangent") return CurveMode::kTangent2D;
+  if (s == "3d-2d") return CurveMode::kTangent3DAdjust2D;
+  if (s == "3d-3d") return CurveMode::kTangent3DAdjust3D;
+  if (s == "screen-2d") return CurveMode::kScreen2D;
   throw ArgumentError("curve mode: expected 2d-tangent, 3d-2d, 3d-3d or screen-2d, got '" + s +
                       "'");
 }
 
 std::string to_string(CurveMode m) {
   switch (m) {
-    case CurveMode::Tangent2D:
+    case CurveMode::kTangent2D:
       return "2d-tangent";
-    case CurveMode::Tangent3DAdjust2D:
+    case CurveMode::kTangent3DAdjust2D:
       return "3d-2d";
-    case CurveMode::Tangent3DAdjust3D:
+    case CurveMode::kTangent3DAdjust3D:
       return "3d-3d";
-    case CurveMode::Screen2D:
+    case CurveMode::kScreen2D:
       return "screen-2d";
   }
   return "?";
@@ -88,11 +88,11 @@ CurveWalker::CurveWalker(const SimplicialComplex& c, CurveWalkOptions opts)
   if (N_ < 2) throw ArgumentError(c.name() + ": curves need N >= 2");
   if (opts_.nd_choice < 1 || opts_.nd_choice > 3)
     throw ArgumentError("N-D choice: expected 1, 2 or 3, got " + std::to_string(opts_.nd_choice));
-  if (opts_.frenet && opts_.mode == CurveMode::Tangent2D)
+  if (opts_.frenet && opts_.mode == CurveMode::kTangent2D)
     throw ArgumentError(
         "the Frenet frame needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
         "projection plane is fixed");
-  if (opts_.mode == CurveMode::Screen2D) opts_.frenet = true;
+  if (opts_.mode == CurveMode::kScreen2D) opts_.frenet = true;
 }
 
 Vec CurveWalker::edge(Index s) const {
@@ -106,7 +106,7 @@ Vec CurveWalker::projected(const Vec& v) const {
 
 double CurveWalker::metric_length(Index s) const {
   const Vec e = edge(s);
-  return opts_.mode == CurveMode::Tangent2D ? (plane_.transpose() * e).norm() : e.norm();
+  return opts_.mode == CurveMode::kTangent2D ? (plane_.transpose() * e).norm() : e.norm();
 }
 
 Vec CurveWalker::point() const {
@@ -139,7 +139,7 @@ void CurveWalker::reset(const CurveStart& start) {
 void CurveWalker::init_frame(const Vec& up, const Mat& plane) {
   Vec t = edge(seg_).normalized();
   Vec n;
-  if (plane.size() > 0 && opts_.mode == CurveMode::Tangent2D) {
+  if (plane.size() > 0 && opts_.mode == CurveMode::kTangent2D) {
     if (plane.rows() != N_ || plane.cols() != 2)
       throw ArgumentError("curve start: the projection plane must be N x 2");
     Mat q = plane.transpose();
@@ -200,7 +200,7 @@ void CurveWalker::init_frame(const Vec& up, const Mat& plane) {
   frame_.rotation = f;
   frame_.origin = point();
   normal_ = f.row(1).transpose();
-  if (opts_.mode == CurveMode::Tangent2D) {
+  if (opts_.mode == CurveMode::kTangent2D) {
     plane_.resize(N_, 2);
     plane_.col(0) = f.row(0).transpose();
     plane_.col(1) = f.row(1).transpose();
@@ -241,7 +241,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
   std::vector<RotationPlane>* st = tr ? &tr->stages : nullptr;
   const Vec r1 = f.row(1).transpose();
 
-  if (opts_.mode == CurveMode::Tangent2D) {
+  if (opts_.mode == CurveMode::kTangent2D) {
     // §2 "2D tangent": rotate inside the fixed projection plane by the angle between the
     // projected tangents; a segment seen end-on (zero projection) does not rotate.
     const Vec ap = f.row(0).transpose();
@@ -281,7 +281,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
   };
 
   if (!opts_.frenet) {
-    if (opts_.mode == CurveMode::Tangent3DAdjust2D)
+    if (opts_.mode == CurveMode::kTangent3DAdjust2D)
       align_2d();
     else
       align_3d();
@@ -298,10 +298,10 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
       Vec keep = normal_ - normal_.dot(b) * b;
       if (keep.norm() > kCollinear) normal = keep.normalized();
     }
-    const bool positive = opts_.mode == CurveMode::Screen2D;
+    const bool positive = opts_.mode == CurveMode::kScreen2D;
     if (opts_.nd_choice == 2) {
       align_2d();
-    } else if (opts_.mode == CurveMode::Tangent3DAdjust2D) {
+    } else if (opts_.mode == CurveMode::kTangent3DAdjust2D) {
       align_2d();
     } else {
       align_3d();
@@ -310,7 +310,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
       roll_normal_into_plane(normal, positive, st);
       normal_ = normal;
     }
-    if (opts_.mode == CurveMode::Screen2D && N_ >= 4 && prev_tangent_.size() == N_) {
+    if (opts_.mode == CurveMode::kScreen2D && N_ >= 4 && prev_tangent_.size() == N_) {
       // Generalised Frenet third vector of the 3-simplex x0..x3: the component of the
       // segment two back (walking order) orthogonal to span(a, b); positive torsion sign.
       Vec bg = perp_to_rows(prev_tangent_, f, 2);
@@ -349,7 +349,7 @@ CurveWalkResult CurveWalker::walk(double length) {
 
   double remaining = std::abs(length), travelled = 0;
   Index zero_run = 0;
-  res.stopped = StopReason::length;
+  res.stopped = StopReason::kLength;
   while (remaining > 0) {
     const double ell = metric_length(seg_);
     const int delta = orient_ * static_cast<int>(sigma);  // +1: towards local vertex 1
@@ -368,11 +368,11 @@ CurveWalkResult CurveWalker::walk(double length) {
     const Index vertex = c_->simplex(seg_)[lv];
     const Index nb = c_->neighbor(seg_, f);
     if (nb == kBoundary) {
-      res.stopped = StopReason::end_of_curve;
+      res.stopped = StopReason::kEndOfCurve;
       break;
     }
     if (res.crossings >= opts_.max_crossings) {
-      res.stopped = StopReason::max_crossings;
+      res.stopped = StopReason::kMaxCrossings;
       break;
     }
     Index ns;
@@ -399,7 +399,7 @@ CurveWalkResult CurveWalker::walk(double length) {
         if (d > best) best = d, ns = s2, nf = f2;
       }
       if (ns < 0) {
-        res.stopped = StopReason::end_of_curve;
+        res.stopped = StopReason::kEndOfCurve;
         break;
       }
       ++res.branch_choices;
@@ -435,7 +435,7 @@ CurveWalkResult CurveWalker::walk(double length) {
     if (rec) res.transitions.push_back(std::move(tr));
     if (metric_length(seg_) <= 0) {
       if (++zero_run > c_->num_simplices()) {
-        res.stopped = StopReason::degenerate;
+        res.stopped = StopReason::kDegenerate;
         break;
       }
     } else {

@@ -40,16 +40,16 @@ enum class CurveMode {
   /// "2D tangent": the projection plane span(row0,row1) is fixed; walk the curve's
   /// projection onto it only (arc length of the projection), rotating inside that plane so
   /// that the *projected* tangent lies on the screen line.
-  Tangent2D,
+  kTangent2D,
   /// "3D tangent, 2D adjustment" (Figure 3): rock P' into the projection plane by a rotation
   /// about the current segment's line (x2 − x1), then rotate in the projection plane.
-  Tangent3DAdjust2D,
+  kTangent3DAdjust2D,
   /// "3D tangent, 3D adjustment": one rotation in the plane of (P, P_edge, P').
-  Tangent3DAdjust3D,
+  kTangent3DAdjust3D,
   /// 2D-screen variant: T along screen x, the Frenet normal N along +screen y (osculating
   /// plane on screen), the binormal along the gaze (row 2); the rest hidden. For N = 2 row 1
   /// stays J·T (right-handed), so N lies along ±screen y.
-  Screen2D,
+  kScreen2D,
 };
 
 /// Parse "2d-tangent" | "3d-2d" | "3d-3d" | "screen-2d". \throw ArgumentError otherwise.
@@ -58,7 +58,7 @@ std::string to_string(CurveMode m);
 
 /// Options of the curve walker.
 struct CurveWalkOptions {
-  CurveMode mode = CurveMode::Tangent3DAdjust3D;
+  CurveMode mode = CurveMode::kTangent3DAdjust3D;
   /// Frenet choice (§2): after aligning the tangent, use the free rotation about it so that
   /// the discrete Frenet normal (from the two segments at the vertex) lies in the projection
   /// plane span(row0, row1). Where the segments are collinear the previous normal is kept.
@@ -114,7 +114,7 @@ struct CurveTransition {
 
 /// Result of a curve walk.
 struct CurveWalkResult {
-  StopReason stopped = StopReason::length;
+  StopReason stopped = StopReason::kLength;
   double requested_length = 0;  ///< signed, as asked
   double length = 0;            ///< signed length walked (in the mode's metric)
   Index start_segment = 0, end_segment = 0;

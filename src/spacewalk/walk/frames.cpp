@@ -78,7 +78,7 @@ FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, 
   const Vec a = frame * wm.lift(f, wm.edge_outward(f, i));
   Vec b = frame * wm.lift(g, -wm.edge_outward(g, j));
   const Vec ez = Vec::Unit(n, 2);
-  if (n < 4 || strategy == NdStrategy::z_w_first) {
+  if (n < 4 || strategy == NdStrategy::kZWFirst) {
     Vec zw;
     double bz, beta;
     if (n >= 4 && hidden_part(b, zw, bz, beta)) {
@@ -88,7 +88,7 @@ FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, 
       append(t.path, r1);
     }
     append(t.path, hinge_rotation(b, a, ez));
-  } else if (strategy == NdStrategy::hinge_first) {
+  } else if (strategy == NdStrategy::kHingeFirst) {
     const double bz = b(2);
     const Rotation r1 = hinge_rotation(b, a, ez);
     append(t.path, r1);
@@ -299,7 +299,7 @@ void TangentField::plane_at(const SurfacePoint& p, Eigen::Ref<Mat> out) const {
 FrameTracker::FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, NdStrategy strategy,
                            const TangentField* tangents)
     : wm_(&wm), frame_(std::move(start)), mode_(mode), strategy_(strategy), tangents_(tangents) {
-  if (mode == FrameMode::smooth && !tangents)
+  if (mode == FrameMode::kSmooth && !tangents)
     throw ArgumentError("smooth mode needs a TangentField");
   if (frame_.rotation.rows() != wm.dimension())
     throw ArgumentError("frame dimension does not match the mesh");
@@ -367,10 +367,10 @@ void FrameTracker::restart(const ViewFrame& start) {
 }
 
 void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
-  if (mode_ == FrameMode::facet && !keep_transitions_ && wm_->dimension() == 3 &&
+  if (mode_ == FrameMode::kFacet && !keep_transitions_ && wm_->dimension() == 3 &&
       facet_transition3(*wm_, frame_.rotation, f, i, g, j)) {
     keep_orthonormal(frame_.rotation, since_);
-  } else if (mode_ == FrameMode::facet) {
+  } else if (mode_ == FrameMode::kFacet) {
     FrameTransition t =
         facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
     frame_.rotation = t.after;
@@ -402,11 +402,11 @@ Vec2 screen_of(const WalkMesh& wm, const Mat& frame, Index f, const Vec2& d) {
 }  // namespace
 
 void FrameTracker::vertex_entered(Index f, const Vec2& in) {
-  if (mode_ == FrameMode::facet) vertex_in_ = screen_of(*wm_, frame_.rotation, f, in);
+  if (mode_ == FrameMode::kFacet) vertex_in_ = screen_of(*wm_, frame_.rotation, f, in);
 }
 
 void FrameTracker::vertex_left(Index g, const Vec2& out) {
-  if (mode_ != FrameMode::facet) return;
+  if (mode_ != FrameMode::kFacet) return;
   const double phi = signed_angle(screen_of(*wm_, frame_.rotation, g, out), vertex_in_);
   if (!(std::abs(phi) > 0)) return;
   FrameTransition t;
@@ -431,7 +431,7 @@ void FrameTracker::vertex_left(Index g, const Vec2& out) {
 
 void FrameTracker::reached(const SurfacePoint& p) {
   set_point(*wm_, p.face, p.bary, frame_.origin);
-  if (mode_ != FrameMode::smooth) return;
+  if (mode_ != FrameMode::kSmooth) return;
   // The minimal rotation taking the interpolated tangent plane into x–y (Eq. (1) with tangent
   // planes), applied in place: no heap allocation per path point unless transitions are kept.
   FrameTransition t;

@@ -30,11 +30,11 @@
 namespace sw::walk {
 
 /// Which plane the frame keeps in x–y: the facet (§3) or the interpolated tangent plane (§4).
-enum class FrameMode { facet, smooth };
+enum class FrameMode { kFacet, kSmooth };
 /// The N-D alternatives of §3 (numbered as in the paper and the CLI's --strategy).
-enum class NdStrategy { z_w_first = 1, hinge_first = 2, geodesic = 3 };
+enum class NdStrategy { kZWFirst = 1, kHingeFirst = 2, kGeodesic = 3 };
 /// Walk forward (P moves with the controller) or push the manifold (P moves against it), §5.
-enum class Control { walk, push };
+enum class Control { kWalk, kPush };
 
 /// One change of the view frame (rotation part), animatable.
 struct FrameTransition {
@@ -147,7 +147,7 @@ class FrameTracker : public WalkObserver {
 
 /// Sign of the controller for walk (+1) or push (−1), §5.
 inline double control_sign(Control c) {
-  return c == Control::walk ? 1.0 : -1.0;
+  return c == Control::kWalk ? 1.0 : -1.0;
 }
 
 }  // namespace sw::walk

@@ -20,17 +20,17 @@ namespace sw::walk {
 
 const char* to_string(StopReason r) {
   switch (r) {
-    case StopReason::length:
+    case StopReason::kLength:
       return "length";
-    case StopReason::boundary:
+    case StopReason::kBoundary:
       return "boundary";
-    case StopReason::non_manifold:
+    case StopReason::kNonManifold:
       return "non-manifold";
-    case StopReason::degenerate:
+    case StopReason::kDegenerate:
       return "degenerate";
-    case StopReason::end_of_curve:
+    case StopReason::kEndOfCurve:
       return "end";
-    case StopReason::max_crossings:
+    case StopReason::kMaxCrossings:
       return "max-crossings";
   }
   return "?";
@@ -263,7 +263,7 @@ void record_hit(WalkStats& st, const VertexHit& h) {
 
 struct FanEnd {
   bool ok = false;
-  StopReason why = StopReason::length;
+  StopReason why = StopReason::kLength;
   Index face = 0;
   int lv = 0;
   Vec2 dir;
@@ -294,12 +294,12 @@ FanEnd fan_advance(const WalkMesh& wm, Index face, int lv, int s1, int s2, doubl
     pos = 0;
     const Index g = m.neighbor(face, s1);  // edge (lv, s2) is opposite local s1
     if (g < 0) {
-      r.why = SimplicialComplex::is_boundary(g) ? StopReason::boundary : StopReason::non_manifold;
+      r.why = SimplicialComplex::is_boundary(g) ? StopReason::kBoundary : StopReason::kNonManifold;
       return r;
     }
     const int jg = m.neighbor_facet(face, s1);
     if (wm.degenerate(g)) {
-      r.why = StopReason::degenerate;
+      r.why = StopReason::kDegenerate;
       return r;
     }
     const EdgeMap em = edge_map(wm, face, s1, g, jg);
@@ -317,7 +317,7 @@ FanEnd fan_advance(const WalkMesh& wm, Index face, int lv, int s1, int s2, doubl
     s1 = s1g;
     s2 = jg;
   }
-  r.why = StopReason::degenerate;
+  r.why = StopReason::kDegenerate;
   return r;
 }
 
@@ -332,7 +332,7 @@ bool fan_total_angle(const WalkMesh& wm, Index f, int lv, double& theta, StopRea
     theta += wm.corner_angle(face, l);
     const Index g = m.neighbor(face, s1);
     if (g < 0) {
-      why = SimplicialComplex::is_boundary(g) ? StopReason::boundary : StopReason::non_manifold;
+      why = SimplicialComplex::is_boundary(g) ? StopReason::kBoundary : StopReason::kNonManifold;
       return false;
     }
     const int jg = m.neighbor_facet(face, s1);
@@ -344,7 +344,7 @@ bool fan_total_angle(const WalkMesh& wm, Index f, int lv, double& theta, StopRea
     s1 = s1g;
     s2 = jg;
   }
-  why = StopReason::degenerate;
+  why = StopReason::kDegenerate;
   return false;
 }
 
@@ -636,7 +636,7 @@ struct WalkRun {
 
   /// \return false when the walk is already over
   bool start(double length) {
-    stats.stopped = StopReason::length;
+    stats.stopped = StopReason::kLength;
     if (!(length >= 0) || !std::isfinite(length))
       throw ArgumentError("walk length must be finite and >= 0");
     if (st.at.face < 0 || st.at.face >= wm.num_faces())
@@ -647,7 +647,7 @@ struct WalkRun {
     if (!st.reference.allFinite() || st.reference.norm() == 0) st.reference = st.direction;
     st.reference.normalize();
     if (wm.degenerate(st.at.face)) {
-      stats.stopped = StopReason::degenerate;
+      stats.stopped = StopReason::kDegenerate;
       return false;
     }
     if (!settle_at_vertex(wm, st, obs, stats)) return false;
@@ -686,7 +686,7 @@ struct WalkRun {
       }
     }
     if (bi < 0 || !std::isfinite(best)) {
-      stats.stopped = StopReason::degenerate;
+      stats.stopped = StopReason::kDegenerate;
       if (obs) obs->reached(st.at);
       return false;
     }
@@ -704,7 +704,7 @@ struct WalkRun {
     remaining -= best;
     zero_run = best <= 0 ? zero_run + 1 : 0;
     if (zero_run > 64) {
-      stats.stopped = StopReason::degenerate;
+      stats.stopped = StopReason::kDegenerate;
       if (obs) obs->reached(st.at);
       return false;
     }
@@ -716,7 +716,7 @@ struct WalkRun {
       if (obs) obs->reached(st.at);
       if (!vertex_rule(wm, st, lv, obs, stats)) return false;
       if (stats.crossings >= crossing_limit) {
-        stats.stopped = StopReason::max_crossings;
+        stats.stopped = StopReason::kMaxCrossings;
         return false;
       }
       return true;
@@ -725,25 +725,25 @@ struct WalkRun {
     Index g = m.neighbor(f, bi);
     int gj = g >= 0 ? m.neighbor_facet(f, bi) : 0;
     if (SimplicialComplex::is_boundary(g)) {
-      if (opt.boundary == BoundaryPolicy::reflect) {
+      if (opt.boundary == BoundaryPolicy::kReflect) {
         const Vec2 n = wm.edge_outward(f, bi);
         st.direction -= 2 * st.direction.dot(n) * n;
         st.direction.normalize();
         ++stats.reflections;
         return true;
       }
-      stats.stopped = StopReason::boundary;
+      stats.stopped = StopReason::kBoundary;
       return false;
     }
     if (SimplicialComplex::is_nonmanifold(g)) {
-      if (opt.non_manifold == NonManifoldPolicy::stop || !least_bend(wm, f, bi, g, g, gj)) {
-        stats.stopped = StopReason::non_manifold;
+      if (opt.non_manifold == NonManifoldPolicy::kStop || !least_bend(wm, f, bi, g, g, gj)) {
+        stats.stopped = StopReason::kNonManifold;
         return false;
       }
       ++stats.non_manifold_crossings;
     }
     if (wm.degenerate(g)) {
-      stats.stopped = StopReason::degenerate;
+      stats.stopped = StopReason::kDegenerate;
       return false;
     }
     const EdgeMap em = edge_map(wm, f, bi, g, gj);
@@ -758,7 +758,7 @@ struct WalkRun {
     ++stats.crossings;
     if (obs) obs->crossed(f, bi, g, gj, nb);
     if (stats.crossings >= crossing_limit) {
-      stats.stopped = StopReason::max_crossings;
+      stats.stopped = StopReason::kMaxCrossings;
       return false;
     }
     return true;

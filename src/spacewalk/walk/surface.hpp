@@ -34,10 +34,10 @@ struct SurfacePoint {
 };
 
 /// What a walk does on a boundary edge: stop there (default) or reflect like a billiard.
-enum class BoundaryPolicy { stop, reflect };
+enum class BoundaryPolicy { kStop, kReflect };
 /// What a walk does on a non-manifold edge (3+ faces): continue into the face that bends
 /// least (largest cos of the hinge angle; ties by lowest face index), or stop.
-enum class NonManifoldPolicy { least_bend, stop };
+enum class NonManifoldPolicy { kLeastBend, kStop };
 
 /// Relative tolerance below which a direction counts as running along an edge (|sin| of the
 /// angle between them): it slides along the edge instead of crossing it at its start.
@@ -153,8 +153,8 @@ struct WalkObserver {
 
 /// Options of trace_geodesic (the engine itself; frames are an observer, see frames.hpp).
 struct WalkOptions {
-  BoundaryPolicy boundary = BoundaryPolicy::stop;
-  NonManifoldPolicy non_manifold = NonManifoldPolicy::least_bend;
+  BoundaryPolicy boundary = BoundaryPolicy::kStop;
+  NonManifoldPolicy non_manifold = NonManifoldPolicy::kLeastBend;
   /// Upper bound on edge crossings of one walk (a guard against pathological meshes).
   long long max_crossings = 2'000'000'000LL;
 };
@@ -175,7 +175,7 @@ struct WalkStats {
   long long reflections = 0;
   long long non_manifold_crossings = 0;  ///< least-bend choices made
   std::vector<VertexHit> hits;           ///< first 1000 vertex hits (details)
-  StopReason stopped = StopReason::length;
+  StopReason stopped = StopReason::kLength;
 };
 
 /// Walk `length` along the straightest geodesic from `state` (updated in place).

@@ -103,7 +103,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
     ViewFrame vf{face_frame(wm, st.at.face), r.start_point};
     tracker.emplace(wm, vf, opt.mode, opt.strategy, tangents);
     tracker->record_frames(opt.record_frames);
-    if (opt.mode == FrameMode::smooth) tracker->reached(st.at);  // start on the tangent plane
+    if (opt.mode == FrameMode::kSmooth) tracker->reached(st.at);  // start on the tangent plane
   }
   Recorder rec;
   rec.wm = &wm;
@@ -146,7 +146,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                           const FamilyOptions& opt, const TangentField* tangents) {
   if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
-  if (opt.kind == FamilyOptions::Kind::parallel && !(opt.spacing > 0))
+  if (opt.kind == FamilyOptions::Kind::kParallel && !(opt.spacing > 0))
     throw ArgumentError("family: the spacing must be > 0");
   if (!direction.allFinite() || direction.norm() == 0)
     throw ArgumentError("family: direction must be nonzero");
@@ -159,7 +159,7 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
   std::vector<Seed> seeds(size_t(opt.count));
   const int n = opt.count;
   for (int k = 0; k < n; ++k) {
-    if (opt.kind == FamilyOptions::Kind::fan) {
+    if (opt.kind == FamilyOptions::Kind::kFan) {
       const bool full = std::abs(opt.spread_deg) >= 360.0 - 1e-9;
       const double a =
           full ? 2 * M_PI * k / n
@@ -177,7 +177,7 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
       st.reference = d0;
       WalkStats ws;
       walk(wm, st, std::abs(off), opt.trace.walk, nullptr, ws);
-      seeds[size_t(k)] = {st.at, st.reference, ws.stopped == StopReason::length};
+      seeds[size_t(k)] = {st.at, st.reference, ws.stopped == StopReason::kLength};
     }
   }
   FamilyResult fr;
@@ -223,7 +223,7 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
           zero.length = 0;
           fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, zero, tangents);
           fr.paths[size_t(k)].requested_length = opt.trace.length;
-          fr.paths[size_t(k)].stopped = StopReason::boundary;
+          fr.paths[size_t(k)].stopped = StopReason::kBoundary;
         }
       }
     cpu[size_t(id)].seconds = thread_cpu_seconds() - c0;

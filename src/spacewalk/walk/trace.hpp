@@ -14,10 +14,10 @@ namespace sw::walk {
 
 /// Options of trace_geodesic().
 struct TraceOptions {
-  double length = 1.0;                          ///< arc length to walk
-  WalkOptions walk;                             ///< boundary / non-manifold policies
-  FrameMode mode = FrameMode::facet;            ///< which plane the view frame keeps in x–y
-  NdStrategy strategy = NdStrategy::z_w_first;  ///< N ≥ 4 frame alternative (§3)
+  double length = 1.0;                         ///< arc length to walk
+  WalkOptions walk;                            ///< boundary / non-manifold policies
+  FrameMode mode = FrameMode::kFacet;          ///< which plane the view frame keeps in x–y
+  NdStrategy strategy = NdStrategy::kZWFirst;  ///< N ≥ 4 frame alternative (§3)
   /// Accumulate the view frame (final frame in the result). Off by default so bulk traces
   /// stay pure 2D arithmetic; the CLI turns it on (its JSON always has "frame").
   bool compute_frame = false;
@@ -33,7 +33,7 @@ struct TraceResult {
   Vec start_direction, end_direction;  ///< ambient unit tangents
   double length = 0, requested_length = 0;
   long long crossings = 0, vertex_hits = 0, reflections = 0, non_manifold_crossings = 0;
-  StopReason stopped = StopReason::length;
+  StopReason stopped = StopReason::kLength;
   PointArray path;                ///< start, every crossing / vertex / reflection, end
   std::vector<Index> path_faces;  ///< face of segment k (path[k] → path[k+1])
   /// When the walk ends in its start face: signed angle (radians, in the start face's layout
@@ -59,7 +59,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
 
 /// A family of geodesics from one start (Figures 8–10).
 struct FamilyOptions {
-  enum class Kind { fan, parallel } kind = Kind::fan;
+  enum class Kind { kFan, kParallel } kind = Kind::kFan;
   int count = 8;            ///< number of geodesics (>= 1)
   double spread_deg = 360;  ///< fan: total angle covered (360: evenly all round)
   double spacing = 0.1;     ///< parallel: geodesic distance between neighbours

@@ -8,12 +8,12 @@ namespace sw::walk {
 
 /// Why a walk stopped (every K).
 enum class StopReason {
-  length,         ///< walked the requested length
-  end_of_curve,   ///< reached an end of an open curve (K = 1)
-  boundary,       ///< reached a boundary facet (or a boundary vertex / edge with no way on)
-  non_manifold,   ///< reached a facet shared by 3 or more simplices, policy `stop`
-  degenerate,     ///< a degenerate simplex ahead, or no progress possible
-  max_crossings,  ///< the walk's crossing limit was reached
+  kLength,        ///< walked the requested kLength
+  kEndOfCurve,    ///< reached an end of an open curve (K = 1)
+  kBoundary,      ///< reached a boundary facet (or a boundary vertex / edge with no way on)
+  kNonManifold,   ///< reached a facet shared by 3 or more simplices, policy `stop`
+  kDegenerate,    ///< a degenerate simplex ahead, or no progress possible
+  kMaxCrossings,  ///< the walk's crossing limit was reached
 };
 /// "length", "end", "boundary", "non-manifold", "degenerate", "max-crossings" (the JSON
 /// `stopped` values).

@@ -294,11 +294,11 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], StopReason* why) 
     auto sc = c_->simplex(cur);
     const Index nb = c_->neighbor(cur, local_index(sc, va));
     if (nb == kBoundary) {
-      *why = StopReason::boundary;
+      *why = StopReason::kBoundary;
       return false;
     }
     if (nb < 0) {
-      *why = StopReason::non_manifold;
+      *why = StopReason::kNonManifold;
       return false;
     }
     if (nb == t0) {
@@ -314,7 +314,7 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], StopReason* why) 
     cur = nb;
   }
   if (!closed) {
-    *why = StopReason::degenerate;
+    *why = StopReason::kDegenerate;
     return false;
   }
   double theta = 0;
@@ -397,7 +397,7 @@ bool VolumeWalker::vertex_hit(VolumeState& s, int lv, StopReason* why) const {
   }
   const Vec3 dv = U.transpose() * s.direction;
   if (!(dv.norm() > kBend)) {
-    *why = StopReason::degenerate;
+    *why = StopReason::kDegenerate;
     return false;
   }
   Index best_t = -1;
@@ -422,8 +422,8 @@ bool VolumeWalker::vertex_hit(VolumeState& s, int lv, StopReason* why) const {
     }
   }
   if (best_t < 0 || best < -kVertexCone) {
-    *why = has_boundary ? StopReason::boundary
-                        : (has_nm ? StopReason::non_manifold : StopReason::degenerate);
+    *why = has_boundary ? StopReason::kBoundary
+                        : (has_nm ? StopReason::kNonManifold : StopReason::kDegenerate);
     return false;
   }
   auto st = c_->simplex(best_t);
@@ -466,11 +466,11 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
   if (o.record_path) res.path.push_back(res.start_point);
   double remaining = length, travelled = 0;
   int stalls = 0;
-  res.stopped = StopReason::length;
+  res.stopped = StopReason::kLength;
   while (remaining > 0) {
     const Index t = s.tet;
     if (degenerate(t)) {
-      res.stopped = StopReason::degenerate;
+      res.stopped = StopReason::kDegenerate;
       break;
     }
     const Vec4 db = rates(t, s.direction);
@@ -483,7 +483,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
         if (ti < tmin) tmin = ti, fmin = i;
       }
     if (fmin < 0 || !(maxr > 0)) {
-      res.stopped = StopReason::degenerate;
+      res.stopped = StopReason::kDegenerate;
       break;
     }
     if (tmin >= remaining) {
@@ -499,7 +499,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     remaining -= tmin;
     stalls = tmin > 0 ? 0 : stalls + 1;
     if (stalls > kMaxStalls) {
-      res.stopped = StopReason::degenerate;
+      res.stopped = StopReason::kDegenerate;
       break;
     }
     int zeros[4], nz = 0;
@@ -511,17 +511,17 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     b = b.cwiseMax(0.0);
     s.bary = b / b.sum();
     if (res.crossings + res.edge_hits + res.vertex_hits >= o.max_crossings) {
-      res.stopped = StopReason::max_crossings;
+      res.stopped = StopReason::kMaxCrossings;
       break;
     }
     bool ok = true;
-    StopReason why = StopReason::length;
+    StopReason why = StopReason::kLength;
     if (nz == 1) {
       const Index nb = c_->neighbor(t, fmin);
       if (nb == kBoundary) {
-        ok = false, why = StopReason::boundary;
+        ok = false, why = StopReason::kBoundary;
       } else if (nb < 0) {
-        ok = false, why = StopReason::non_manifold;
+        ok = false, why = StopReason::kNonManifold;
       } else {
         cross_facet(s, fmin, nb, c_->neighbor_facet(t, fmin), o);
         ++res.crossings;
@@ -536,15 +536,15 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
       ok = vertex_hit(s, lv, &why);
       if (ok) ++res.vertex_hits;
     } else {
-      ok = false, why = StopReason::degenerate;
+      ok = false, why = StopReason::kDegenerate;
     }
     if (o.record_path) {
       res.path_tets.push_back(t);
       res.path.push_back(point(s.tet, s.bary));
-      res.events.push_back(!ok       ? VolumeEvent::Stop
-                           : nz == 1 ? VolumeEvent::Facet
-                           : nz == 2 ? VolumeEvent::Edge
-                                     : VolumeEvent::Vertex);
+      res.events.push_back(!ok       ? VolumeEvent::kStop
+                           : nz == 1 ? VolumeEvent::kFacet
+                           : nz == 2 ? VolumeEvent::kEdge
+                                     : VolumeEvent::kVertex);
     }
     if (!ok) {
       res.stopped = why;

@@ -83,10 +83,10 @@ struct VolumeState {
 };
 
 /// What happened at a path point.
-enum class VolumeEvent : char { Facet = 'f', Edge = 'e', Vertex = 'v', Stop = 's' };
+enum class VolumeEvent : char { kFacet = 'f', kEdge = 'e', kVertex = 'v', kStop = 's' };
 
 struct VolumeWalkResult {
-  StopReason stopped = StopReason::length;
+  StopReason stopped = StopReason::kLength;
   double requested_length = 0, length = 0;
   Index start_tet = 0, end_tet = 0;
   Vec4 start_bary, end_bary;

@@ -53,13 +53,13 @@ Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& headin
     throw ArgumentError("walker: start face out of range");
   if (!heading.allFinite() || heading.norm() == 0)
     throw ArgumentError("walker: heading must be nonzero");
-  if (opt.mode == FrameMode::smooth && !tangents)
+  if (opt.mode == FrameMode::kSmooth && !tangents)
     throw ArgumentError("walker: smooth mode needs tangent frames");
   s_.walk.at = SurfacePoint{start.face, normalized_bary(start.bary)};
   s_.walk.direction = heading.normalized();
   s_.walk.reference = Vec2(1, 0);
   s_.frame = ViewFrame{face_frame(wm, start.face), wm.point(s_.walk.at)};
-  if (opt.mode == FrameMode::smooth) {
+  if (opt.mode == FrameMode::kSmooth) {
     FrameTracker t(wm, s_.frame, opt.mode, opt.strategy, tangents);
     t.reached(s_.walk.at);
     s_.frame = t.frame();
@@ -80,7 +80,7 @@ Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOpti
 }
 
 void Walker::set_options(const WalkerOptions& o) {
-  if (k_ == 2 && o.mode == FrameMode::smooth && !tangents_)
+  if (k_ == 2 && o.mode == FrameMode::kSmooth && !tangents_)
     throw ArgumentError("walker: smooth mode needs tangent frames");
   opt_ = o;
 }
@@ -117,7 +117,7 @@ void Walker::place(const SimplexPoint& p) {
     throw ArgumentError(fmt::format("face {} is degenerate", p.simplex));
   s_.walk.at = SurfacePoint{p.simplex, normalized_bary(Vec3(p.bary[0], p.bary[1], p.bary[2]))};
   s_.frame = ViewFrame{face_frame(*wm_, p.simplex), wm_->point(s_.walk.at)};
-  if (opt_.mode == FrameMode::smooth) {  // start in the interpolated tangent plane (§4)
+  if (opt_.mode == FrameMode::kSmooth) {  // start in the interpolated tangent plane (§4)
     FrameTracker t(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
     t.reached(s_.walk.at);
     s_.frame = t.frame();
@@ -197,7 +197,7 @@ StopReason Walker::step(const Vec2& dx) {
   if (len == 0) {
     path_.clear();
     if (opt_.record_path) path_.push_back(point());
-    return StopReason::length;
+    return StopReason::kLength;
   }
   const CurveWalkResult r = s_.curve->walk(len);
   if (opt_.record_path) path_ = r.path;
@@ -216,7 +216,7 @@ StopReason Walker::step3(const Vec3& dx_in) {
   if (opt_.record_path) path_.push_back(point());
   const Vec3 dx = control_sign(opt_.control) * dx_in;
   const double len = dx.norm();
-  if (!(len > 0)) return StopReason::length;
+  if (!(len > 0)) return StopReason::kLength;
   // Rows x, y, z of the frame span the current tetrahedron, so the controller displacement
   // maps straight to a direction in it; re-projected so round-off never leaves it.
   const Mat& r = s_.volume.frame.rotation;
@@ -224,7 +224,7 @@ StopReason Walker::step3(const Vec3& dx_in) {
       dx[0] * r.row(0).transpose() + dx[1] * r.row(1).transpose() + dx[2] * r.row(2).transpose();
   const Mat q = volume_->basis(s_.volume.tet);
   amb = q * (q.transpose() * amb);
-  if (!(amb.norm() > 0)) return StopReason::length;
+  if (!(amb.norm() > 0)) return StopReason::kLength;
   s_.volume.direction = amb.normalized();
   VolumeWalkOptions vo;
   vo.record_path = opt_.record_path;
@@ -248,7 +248,7 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
     if (path_.dimension() != wm_->dimension()) path_ = PointArray(wm_->dimension());
     wm_->point_into(s_.walk.at, path_.grow(1));
   }
-  if (len == 0) return StopReason::length;
+  if (len == 0) return StopReason::kLength;
   set_direction(dx);
   if (!tracker_ || tracker_->mode() != opt_.mode || tracker_->strategy() != opt_.strategy)
     tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);

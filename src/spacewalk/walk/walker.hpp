@@ -36,15 +36,15 @@
 namespace sw::walk {
 
 struct WalkerOptions {
-  FrameMode mode = FrameMode::facet;  ///< surfaces: facet (§3) or smooth (§4) frames
-  NdStrategy strategy = NdStrategy::z_w_first;
-  BoundaryPolicy boundary = BoundaryPolicy::stop;
-  NonManifoldPolicy non_manifold = NonManifoldPolicy::least_bend;
-  Control control = Control::walk;  ///< push: P moves against the controller (§5)
-  bool record_transitions = false;  ///< keep last_transitions() for animation
-  bool record_path = false;         ///< keep last_path() (start, every crossing, end)
+  FrameMode mode = FrameMode::kFacet;  ///< surfaces: facet (§3) or smooth (§4) frames
+  NdStrategy strategy = NdStrategy::kZWFirst;
+  BoundaryPolicy boundary = BoundaryPolicy::kStop;
+  NonManifoldPolicy non_manifold = NonManifoldPolicy::kLeastBend;
+  Control control = Control::kWalk;  ///< push: P moves against the controller (§5)
+  bool record_transitions = false;   ///< keep last_transitions() for animation
+  bool record_path = false;          ///< keep last_path() (start, every crossing, end)
   /// Curves: how the tangent is brought back onto the screen line (§2).
-  CurveMode curve_mode = CurveMode::Screen2D;
+  CurveMode curve_mode = CurveMode::kScreen2D;
 };
 
 class Walker {
@@ -84,7 +84,7 @@ class Walker {
   const SimplicialComplex& mesh() const { return *mesh_; }
 
   /// Move by the controller displacement dx (screen x, y; arc length |dx|; curves use x
-  /// only). With Control::push P moves by −dx. The heading becomes the walked direction.
+  /// only). With Control::kPush P moves by −dx. The heading becomes the walked direction.
   /// A step allocates nothing once the first step has sized the walker's buffers (K = 2).
   /// \return the stop reason (length unless something stopped the walk)
   /// \throw ArgumentError for a non-finite dx

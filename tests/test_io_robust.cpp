@@ -124,7 +124,10 @@ TEST(IoScanner, FastNumbersMatchFromChars) {
       for (int k = 0; k < std::max(frac_digits, int_digits == 0 ? 1 : 0); ++k)
         s += char('0' + rng() % 10);
     }
-    if (rng() % 8 == 0) s += "e" + std::to_string(int(rng() % 40) - 20);
+    if (rng() % 8 == 0) {
+      s += 'e';
+      s += std::to_string(int(rng() % 40) - 20);
+    }
     double want;
     auto r = std::from_chars(s.data(), s.data() + s.size(), want);
     ASSERT_EQ(r.ec, std::errc()) << s;

@@ -31,7 +31,13 @@ inline constexpr std::array kControls = {
     Control{"P", "walk / push the manifold (section 5)"},
     Control{"T", "screen / treadmill orientation (section 5)"},
     Control{"F", "facet / smooth control (section 4)"},
-    Control{"1 2 3", "N-D transition strategy of section 3"},
+    Control{"1 2 3",
+            "surfaces in R^N, N >= 4: N-D transition strategy (section 3); curves "
+            "with Frenet: N-D choice (section 2)"},
+    Control{"K",
+            "curves in R^N, N >= 3: curve mode 2D tangent / 3D tangent 2D adjustment / "
+            "3D adjustment / 2D screen (section 2)"},
+    Control{"O", "curves in R^N, N >= 3: Frenet orientation on / off (section 2)"},
     Control{"G", "surface on / off"},
     Control{"L", "trail on / off"},
     Control{"C", "4D depth colour (blue near, red far) on / off"},

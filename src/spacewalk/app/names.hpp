@@ -3,6 +3,7 @@
 /// The one table between the viewer's enumerated settings and their words, shared by the
 /// view-state JSON and the controller scripts (so a saved state and a script agree).
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/walk/curve.hpp>
 
 #include <array>
 #include <optional>
@@ -11,8 +12,8 @@
 
 namespace sw::app {
 
-template <class E>
-using NameTable = std::array<std::pair<E, std::string_view>, 2>;
+template <class E, size_t M = 2>
+using NameTable = std::array<std::pair<E, std::string_view>, M>;
 
 inline constexpr NameTable<render::Orientation> kOrientationNames = {
     {{render::Orientation::kScreen, "screen"}, {render::Orientation::kTreadmill, "treadmill"}}};
@@ -24,17 +25,25 @@ inline constexpr NameTable<render::Projection4D> kProjectionNames = {
 /// Frame mode: false = facet (§3), true = smooth (§4).
 inline constexpr NameTable<bool> kModeNames = {{{false, "facet"}, {true, "smooth"}}};
 
+/// Curves: how the tangent comes back onto the screen line (§2; the words of `trace
+/// --curve-mode`).
+inline constexpr NameTable<walk::CurveMode, 4> kCurveModeNames = {
+    {{walk::CurveMode::kTangent2D, "2d-tangent"},
+     {walk::CurveMode::kTangent3DAdjust2D, "3d-2d"},
+     {walk::CurveMode::kTangent3DAdjust3D, "3d-3d"},
+     {walk::CurveMode::kScreen2D, "screen-2d"}}};
+
 /// The word of a value (the table's first entry for a value it lacks).
-template <class E>
-std::string_view name_of(const NameTable<E>& t, E v) {
+template <class E, size_t M>
+std::string_view name_of(const NameTable<E, M>& t, E v) {
   for (const auto& [e, n] : t)
     if (e == v) return n;
   return t[0].second;
 }
 
 /// The value of a word; none for a word the table lacks.
-template <class E>
-std::optional<E> value_of(const NameTable<E>& t, std::string_view word) {
+template <class E, size_t M>
+std::optional<E> value_of(const NameTable<E, M>& t, std::string_view word) {
   for (const auto& [e, n] : t)
     if (n == word) return e;
   return std::nullopt;

@@ -28,6 +28,9 @@ const std::map<std::string, Arity>& commands() {
       {"heading", {1, 1}},
       {"mode", {1, 1}},
       {"strategy", {1, 1}},
+      {"curve-mode", {1, 1}},
+      {"frenet", {1, 1}},
+      {"nd-choice", {1, 1}},
       {"orientation", {1, 1}},
       {"push", {1, 1}},
       {"shading", {1, 1}},
@@ -121,12 +124,13 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
               : fmt::format("{}: expected {} to {} arguments, got {}", c.name, it->second.min,
                             it->second.max, n));
     // Types checked now so a long scripted render fails before it starts.
-    static const char* numeric[] = {"step", "walk",     "frames", "start", "heading", "strategy",
-                                    "eye4", "distance", "turn",   "anim",  "speed",   "window"};
+    static const char* numeric[] = {"step",     "walk",   "frames",   "start", "heading",
+                                    "strategy", "eye4",   "distance", "turn",  "anim",
+                                    "speed",    "window", "nd-choice"};
     if (std::find(std::begin(numeric), std::end(numeric), c.name) != std::end(numeric))
       for (size_t i = 0; i < c.args.size(); ++i) arg_number(c, i, file);
-    static const char* toggles[] = {"push",  "surface", "trail", "depth",  "wireframe",
-                                    "tubes", "inset",   "ui",    "marker", "xray"};
+    static const char* toggles[] = {"push",  "surface", "trail",  "depth", "wireframe", "tubes",
+                                    "inset", "ui",      "marker", "xray",  "frenet"};
     if (std::find(std::begin(toggles), std::end(toggles), c.name) != std::end(toggles))
       arg_on_off(c, 0, file);
     if (c.name == "mode") check_enum(c, file, {"facet", "smooth"});
@@ -134,6 +138,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     if (c.name == "orientation") check_enum(c, file, {"screen", "treadmill"});
     if (c.name == "projection") check_enum(c, file, {"perspective", "orthographic"});
     if (c.name == "strategy") check_enum(c, file, {"1", "2", "3"});
+    if (c.name == "nd-choice") check_enum(c, file, {"1", "2", "3"});
+    if (c.name == "curve-mode") check_enum(c, file, {"2d-tangent", "3d-2d", "3d-3d", "screen-2d"});
     if (c.name == "rotate4") {
       try {
         walk::parse_axis_pair(c.args[0]);

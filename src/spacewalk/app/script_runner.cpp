@@ -17,8 +17,8 @@ namespace sw::app {
 namespace {
 
 /// The table's value of argument i (the parser has checked the word).
-template <class E>
-E pick(const NameTable<E>& t, const ScriptCommand& c, size_t i, const std::string& file) {
+template <class E, size_t M>
+E pick(const NameTable<E, M>& t, const ScriptCommand& c, size_t i, const std::string& file) {
   if (auto e = value_of(t, c.args[i])) return *e;
   throw ParseError(file, c.line, fmt::format("{}: unexpected '{}'", c.name, c.args[i]));
 }
@@ -43,6 +43,10 @@ int Session::run(const ScriptCommand& c, const std::string& file,
     }
     void frame() const {
       if (frame_done) frame_done();
+    }
+    /// A positioning choice the loaded mesh or the current settings do not take is refused.
+    void need(Choice ch) const {
+      if (const std::string why = s.inapplicable(ch); !why.empty()) throw fail(why);
     }
   };
   // A display toggle: set, then show a frame.
@@ -90,12 +94,42 @@ int Session::run(const ScriptCommand& c, const std::string& file,
        }},
       {"mode",
        [](const Call& k) {
+         k.need(Choice::kFrameMode);
          k.s.settings.smooth_mode = pick(kModeNames, k.c, 0, k.file);
          k.s.apply_settings();
        }},
       {"strategy",
        [](const Call& k) {
+         k.need(Choice::kStrategy);
          k.s.settings.strategy = int(k.num(0));
+         k.s.apply_settings();
+       }},
+      {"curve-mode",
+       [](const Call& k) {
+         k.need(Choice::kCurveMode);
+         const walk::CurveMode m = pick(kCurveModeNames, k.c, 0, k.file);
+         if (m == walk::CurveMode::kTangent2D && k.s.settings.frenet)
+           throw k.fail(
+               "2d-tangent keeps its projection plane fixed, which the Frenet "
+               "orientation turns (§2): frenet off first");
+         k.s.settings.curve_mode = m;
+         k.s.apply_settings();
+       }},
+      {"frenet",
+       [](const Call& k) {
+         k.need(Choice::kFrenet);
+         const bool on = k.on(0);
+         if (!on && k.s.settings.curve_mode == walk::CurveMode::kScreen2D)
+           throw k.fail(
+               "screen-2d always shows the osculating plane (§2): choose curve-mode "
+               "3d-2d or 3d-3d first");
+         k.s.settings.frenet = on;
+         k.s.apply_settings();
+       }},
+      {"nd-choice",
+       [](const Call& k) {
+         k.need(Choice::kNdChoice);
+         k.s.settings.nd_choice = int(k.num(0));
          k.s.apply_settings();
        }},
       {"orientation",

@@ -2,6 +2,7 @@
 // (walk/walker.hpp); the view frame is the accumulated hinge rotation of §3 and each
 // transition is animated with the walker's own transitions, or along the SO(N) geodesic
 // between the frames before and after the step (θ(t) = tθ, walk/rotation.hpp).
+#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/open.hpp>
@@ -126,11 +127,51 @@ void Session::apply_settings() {
   o.mode = settings.smooth_mode && wm_ ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
   o.strategy = static_cast<walk::NdStrategy>(std::clamp(settings.strategy, 1, 3));
   o.control = settings.push ? walk::Control::kPush : walk::Control::kWalk;
+  o.curve_mode = settings.curve_mode;
+  // The fixed plane of 2d-tangent has no Frenet turn (the panel and scripts refuse the pair).
+  o.frenet = settings.frenet && settings.curve_mode != walk::CurveMode::kTangent2D;
+  o.nd_choice = std::clamp(settings.nd_choice, 1, 3);
   if (o.mode == walk::FrameMode::kSmooth && !tangents_) {
     tangents_ = std::make_shared<const walk::TangentField>(*wm_);
     walker_->set_tangents(tangents_.get());
   }
   walker_->set_options(o);
+}
+
+std::string Session::inapplicable(Choice c) const {
+  const int k = mesh_->simplex_dimension(), n = mesh_->ambient_dimension();
+  static const char* kind[] = {"a point set", "a curve", "a surface", "a 3-manifold"};
+  const std::string here = fmt::format("this mesh is {} in R^{}", kind[std::clamp(k, 0, 3)], n);
+  if (!walker_) return "this mesh is shown, not walked";
+  switch (c) {
+    case Choice::kFrameMode:
+      return k == 2 ? "" : "applies to surfaces (K = 2); " + here;
+    case Choice::kStrategy: {
+      const std::string what = "applies to facet mode on surfaces in R^N, N >= 4; ";
+      if (k != 2) return what + here;
+      if (n < 4) return what + fmt::format("in R^{} all three are the hinge rotation (§3)", n);
+      if (settings.smooth_mode) return what + "smooth mode (§4) turns to the tangent plane";
+      return "";
+    }
+    case Choice::kCurveMode:
+    case Choice::kFrenet:
+    case Choice::kNdChoice: {
+      const char* what = c == Choice::kCurveMode ? "applies to curves in R^N, N >= 3; "
+                         : c == Choice::kFrenet  ? "applies to curves in R^N, N >= 3, in a 3D "
+                                                   "tangent mode (not 2d-tangent); "
+                                                 : "applies to curves in R^N, N >= 3, with the "
+                                                   "Frenet orientation; ";
+      if (k != 1) return what + here;
+      if (n < 3) return what + std::string("in the plane the tangent alone fixes the frame (§2)");
+      if (c == Choice::kFrenet && settings.curve_mode == walk::CurveMode::kTangent2D)
+        return what + std::string("2d-tangent keeps its projection plane fixed (§2)");
+      if (c == Choice::kNdChoice && !settings.frenet &&
+          settings.curve_mode != walk::CurveMode::kScreen2D)
+        return what + std::string("turn frenet on (or curve-mode screen-2d) first");
+      return "";
+    }
+  }
+  return "";
 }
 
 void Session::restore(const walk::Walker::State& s) {
@@ -411,9 +452,15 @@ std::string Session::status() const {
     for (int i = 0; i < p.size() && i < 6; ++i) pt += fmt::format("{}{:.3f}", i ? ", " : "", p[i]);
     where = fmt::format("face {} at ({})", walker_->where().simplex, pt);
   }
-  return fmt::format("{} | K={} N={} | {} | {} {} strategy {}", spec_, mesh_->simplex_dimension(),
-                     mesh_->ambient_dimension(), where, settings.push ? "push" : "walk",
-                     settings.smooth_mode ? "smooth" : "facet", settings.strategy);
+  std::string choices =
+      fmt::format("{} strategy {}", settings.smooth_mode ? "smooth" : "facet", settings.strategy);
+  if (mesh_->simplex_dimension() == 1) {
+    const bool frenet = settings.frenet || settings.curve_mode == walk::CurveMode::kScreen2D;
+    choices = fmt::format("{}{}", name_of(kCurveModeNames, settings.curve_mode),
+                          frenet ? fmt::format(" frenet nd-choice {}", settings.nd_choice) : "");
+  }
+  return fmt::format("{} | K={} N={} | {} | {} {}", spec_, mesh_->simplex_dimension(),
+                     mesh_->ambient_dimension(), where, settings.push ? "push" : "walk", choices);
 }
 
 }  // namespace sw::app

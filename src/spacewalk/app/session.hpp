@@ -29,6 +29,10 @@ struct Settings {
   bool push = false;         ///< push the manifold instead of walking forward on it (§5)
   bool smooth_mode = false;  ///< smoothly interpolated control (§4) instead of facet-based
   int strategy = 1;          ///< N-D transition alternative of §3 (1, 2, 3)
+  /// Curves: how the tangent comes back onto the screen line at a vertex (§2).
+  walk::CurveMode curve_mode = walk::CurveMode::kScreen2D;
+  bool frenet = false;  ///< curves: Frenet orientation (§2; screen-2d implies it)
+  int nd_choice = 1;    ///< curves with Frenet: N-D choice of §2 (1, 2, 3)
   render::Orientation orientation = render::Orientation::kScreen;
   render::Shading shading = render::Shading::kFlat;
   render::Projection4D projection = render::Projection4D::kPerspective;
@@ -40,6 +44,16 @@ struct Settings {
   double anim_seconds = 0.25;  ///< duration of one transition (0 = instant)
   double speed = 0.25;         ///< keyboard walking speed, object radii per second
   double opacity = 1.0;
+};
+
+/// The positioning choices of §2 (curves) and §3 (surfaces) a user can make, each shown
+/// in the panel and accepted by a script only where it applies (Session::inapplicable).
+enum class Choice {
+  kFrameMode,  ///< `mode`: facet (§3) or smooth (§4) frames; surfaces
+  kStrategy,   ///< `strategy`: the N-D alternatives of §3; facet mode, surfaces in R^N, N >= 4
+  kCurveMode,  ///< `curve-mode`: 2D tangent / 3D tangent 2D or 3D adjustment (§2); N >= 3
+  kFrenet,     ///< `frenet`: Frenet orientation (§2); curves in R^N, N >= 3, a 3D tangent mode
+  kNdChoice,   ///< `nd-choice`: the N-D choices 1–3 of §2; curves with the Frenet orientation
 };
 
 class Session {
@@ -59,8 +73,12 @@ class Session {
   const walk::Walker* walker() const { return walker_ ? &*walker_ : nullptr; }
 
   Settings settings;
-  /// Apply changed settings to the walker (mode, strategy).
+  /// Apply changed settings to the walker (mode, strategy, the curve choices of §2); P stays.
   void apply_settings();
+  /// Whether a positioning choice applies to this mesh (K, N) and the current settings.
+  /// \return empty when it does; else why not, as one clause ("applies to facet mode on
+  ///         surfaces in R^N, N >= 4; this surface lies in R^3")
+  std::string inapplicable(Choice c) const;
 
   // ---- control (each records history for undo)
   /// Walk by dx in screen units (size 2, or 3 for 3-manifolds); push mode negates it.

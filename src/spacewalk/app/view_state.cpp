@@ -68,6 +68,9 @@ json Session::state_json() const {
   j["settings"] = {{"push", s.push},
                    {"mode", name_of(kModeNames, s.smooth_mode)},
                    {"strategy", s.strategy},
+                   {"curve_mode", name_of(kCurveModeNames, s.curve_mode)},
+                   {"frenet", s.frenet},
+                   {"nd_choice", s.nd_choice},
                    {"orientation", name_of(kOrientationNames, s.orientation)},
                    {"shading", name_of(kShadingNames, s.shading)},
                    {"projection", name_of(kProjectionNames, s.projection)},
@@ -112,6 +115,18 @@ void Session::apply_state_json(const json& j) {
     get_word("mode", kModeNames, t.smooth_mode);
     if (s.contains("strategy") && s["strategy"].is_number_integer())
       t.strategy = std::clamp(s["strategy"].get<int>(), 1, 3);
+    walk::CurveMode curve_mode = t.curve_mode;
+    bool frenet = t.frenet;
+    get_word("curve_mode", kCurveModeNames, curve_mode);
+    get_bool(s, "frenet", frenet);
+    if (frenet && curve_mode == walk::CurveMode::kTangent2D)
+      throw ParseError("view state", 0,
+                       "frenet needs a 3D tangent curve mode: 2d-tangent keeps its projection "
+                       "plane fixed (§2)");
+    t.curve_mode = curve_mode;
+    t.frenet = frenet;
+    if (s.contains("nd_choice") && s["nd_choice"].is_number_integer())
+      t.nd_choice = std::clamp(s["nd_choice"].get<int>(), 1, 3);
     get_word("orientation", kOrientationNames, t.orientation);
     get_word("shading", kShadingNames, t.shading);
     get_word("projection", kProjectionNames, t.projection);

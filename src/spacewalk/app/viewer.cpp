@@ -1,6 +1,7 @@
 // The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
 #include <spacewalk/app/controls.hpp>
 #include <spacewalk/app/haptics_panel.hpp>
+#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/app/spacemouse_input.hpp>
 #include <spacewalk/app/viewer.hpp>
@@ -371,7 +372,9 @@ struct Viewer {
     ImGui::SameLine();
     if (ImGui::RadioButton("treadmill (T)", orient == 1)) orient = 1;
     st.orientation = orient ? render::Orientation::kTreadmill : render::Orientation::kScreen;
-    if (K == 2 && N >= 4) changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
+    if (s.inapplicable(Choice::kStrategy).empty())
+      changed |= ImGui::SliderInt("N-D strategy (1 2 3)", &st.strategy, 1, 3);
+    changed |= curve_choices(s);
     ImGui::Checkbox(K == 1 ? "curve (G)" : "surface (G)", &st.surface);
     ImGui::SameLine();
     ImGui::Checkbox("trail (L)", &st.trail);
@@ -477,6 +480,40 @@ struct Viewer {
     }
   }
 
+  // §2: the curve's positioning choices, each only where it applies (Session::inapplicable).
+  bool curve_choices(Session& s) {
+    Settings& st = s.settings;
+    bool changed = false;
+    if (s.inapplicable(Choice::kCurveMode).empty()) {
+      static const char* labels[] = {"2D tangent", "3D tangent, 2D adjustment",
+                                     "3D tangent, 3D adjustment", "2D screen (osculating plane)"};
+      int m = int(st.curve_mode);
+      if (ImGui::Combo("curve mode (K)", &m, labels, IM_ARRAYSIZE(labels))) {
+        set_curve_mode(walk::CurveMode(m));
+        changed = true;
+      }
+    }
+    if (s.inapplicable(Choice::kFrenet).empty()) {
+      const bool implied = st.curve_mode == walk::CurveMode::kScreen2D;
+      bool on = st.frenet || implied;
+      ImGui::BeginDisabled(implied);  // screen-2d always shows the osculating plane
+      if (ImGui::Checkbox("Frenet orientation (O)", &on)) st.frenet = on, changed = true;
+      ImGui::EndDisabled();
+    }
+    if (s.inapplicable(Choice::kNdChoice).empty())
+      changed |= ImGui::SliderInt("N-D choice (1 2 3)", &st.nd_choice, 1, 3);
+    return changed;
+  }
+  // 2d-tangent keeps its projection plane fixed, so choosing it turns the Frenet turn off.
+  void set_curve_mode(walk::CurveMode m) {
+    Settings& st = session->settings;
+    st.curve_mode = m;
+    if (m == walk::CurveMode::kTangent2D && st.frenet) {
+      st.frenet = false;
+      say("2D tangent: the projection plane is fixed, Frenet orientation off");
+    }
+  }
+
   void make_family() {
     const double r = renderer->radius();
     session->set_family(!family_parallel, family_count,
@@ -556,9 +593,36 @@ struct Viewer {
       case GLFW_KEY_1:
       case GLFW_KEY_2:
       case GLFW_KEY_3:
-        st.strategy = key - GLFW_KEY_0;
+        if (s.inapplicable(Choice::kNdChoice).empty()) {  // curves (§2)
+          st.nd_choice = key - GLFW_KEY_0;
+          say(fmt::format("N-D choice {}", st.nd_choice));
+        } else if (const std::string why = s.inapplicable(Choice::kStrategy); why.empty()) {
+          st.strategy = key - GLFW_KEY_0;
+          say(fmt::format("N-D strategy {}", st.strategy));
+        } else {
+          say("N-D strategy: " + why);
+        }
         s.apply_settings();
-        say(fmt::format("N-D strategy {}", st.strategy));
+        break;
+      case GLFW_KEY_K:  // cycle the curve modes of §2
+        if (const std::string why = s.inapplicable(Choice::kCurveMode); why.empty()) {
+          set_curve_mode(walk::CurveMode((int(st.curve_mode) + 1) % 4));
+          s.apply_settings();
+          say("curve mode " + std::string(name_of(kCurveModeNames, st.curve_mode)));
+        } else {
+          say("curve mode: " + why);
+        }
+        break;
+      case GLFW_KEY_O:
+        if (const std::string why = s.inapplicable(Choice::kFrenet); !why.empty()) {
+          say("Frenet orientation: " + why);
+        } else if (st.curve_mode == walk::CurveMode::kScreen2D) {
+          say("Frenet orientation: screen-2d always shows the osculating plane");
+        } else {
+          flip(st.frenet);
+          s.apply_settings();
+          say(st.frenet ? "Frenet orientation on" : "Frenet orientation off");
+        }
         break;
       case GLFW_KEY_0:
         s.reset4();

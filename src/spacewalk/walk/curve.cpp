@@ -79,6 +79,20 @@ Mat CurveTransition::frame_at(double t) const {
   return t >= 1.0 ? after : f;
 }
 
+namespace {
+
+/// \throw ArgumentError for an N-D choice outside 1..3 or Frenet with the fixed plane.
+void check_curve_options(const CurveWalkOptions& o) {
+  if (o.nd_choice < 1 || o.nd_choice > 3)
+    throw ArgumentError("N-D choice: expected 1, 2 or 3, got " + std::to_string(o.nd_choice));
+  if (o.frenet && o.mode == CurveMode::kTangent2D)
+    throw ArgumentError(
+        "the Frenet frame needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
+        "projection plane is fixed");
+}
+
+}  // namespace
+
 CurveWalker::CurveWalker(const SimplicialComplex& c, CurveWalkOptions opts)
     : c_(&c), opts_(opts), N_(c.ambient_dimension()) {
   if (c.simplex_dimension() != 1)
@@ -86,13 +100,29 @@ CurveWalker::CurveWalker(const SimplicialComplex& c, CurveWalkOptions opts)
                         std::to_string(c.simplex_dimension()));
   if (c.num_simplices() == 0) throw ArgumentError(c.name() + ": the curve has no segments");
   if (N_ < 2) throw ArgumentError(c.name() + ": curves need N >= 2");
-  if (opts_.nd_choice < 1 || opts_.nd_choice > 3)
-    throw ArgumentError("N-D choice: expected 1, 2 or 3, got " + std::to_string(opts_.nd_choice));
-  if (opts_.frenet && opts_.mode == CurveMode::kTangent2D)
-    throw ArgumentError(
-        "the Frenet frame needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
-        "projection plane is fixed");
+  check_curve_options(opts_);
   if (opts_.mode == CurveMode::kScreen2D) opts_.frenet = true;
+}
+
+void CurveWalker::set_options(const CurveWalkOptions& opts) {
+  check_curve_options(opts);
+  const CurveMode old = opts_.mode;
+  opts_ = opts;
+  if (opts_.mode == CurveMode::kScreen2D) opts_.frenet = true;
+  if (frame_.rotation.rows() != N_) return;  // not placed yet: reset() builds the frame
+  Mat& f = frame_.rotation;
+  if (opts_.mode == CurveMode::kTangent2D && old != CurveMode::kTangent2D) {
+    plane_.resize(N_, 2);  // the plane on screen now is the one walked from here (§2)
+    plane_.col(0) = f.row(0).transpose();
+    plane_.col(1) = f.row(1).transpose();
+  } else if (old == CurveMode::kTangent2D && opts_.mode != CurveMode::kTangent2D) {
+    // Row 0 was the projected tangent; the 3D modes keep the tangent itself on row 0.
+    const Vec r0 = f.row(0).transpose();
+    const Rotation g = hinge_rotation(r0, tangent_, Vec(f.row(1).transpose()));
+    for (const auto& p : g.planes) apply_stage(p, nullptr);
+    f.row(0) = tangent_.transpose();
+    orthonormalize_rows(f);
+  }
 }
 
 Vec CurveWalker::edge(Index s) const {

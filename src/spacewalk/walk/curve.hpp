@@ -163,6 +163,12 @@ class CurveWalker {
   /// Tangent2D row 0 is its normalised projection instead).
   Vec tangent() const;
   const CurveWalkOptions& options() const { return opts_; }
+  /// Change the options mid-walk (a viewer's or a script's choice): P, the orientation and
+  /// the frame stay; the new choices act from the next vertex. Switching to Tangent2D fixes
+  /// the current projection plane span(row 0, row 1); leaving it turns row 0 (the projected
+  /// tangent) onto the tangent in that plane, so the 3D modes start from their invariant.
+  /// \throw ArgumentError as the constructor (nothing changes then)
+  void set_options(const CurveWalkOptions& opts);
 
   /// The mode's metric length of a segment (Euclidean, or projected for Tangent2D).
   double metric_length(Index s) const;

@@ -40,8 +40,18 @@ void check_simplex(const SimplicialComplex& c, const SimplexPoint& p) {
 CurveWalkOptions curve_options(const WalkerOptions& o) {
   CurveWalkOptions c;
   c.mode = o.curve_mode;
+  c.frenet = o.frenet;
+  c.nd_choice = o.nd_choice;
   c.record_path = true;
+  c.record_transitions = o.record_transitions;
   return c;
+}
+
+/// The curve walker already follows these options (Screen2D implies Frenet there).
+bool same_curve_options(const CurveWalkOptions& have, const CurveWalkOptions& want) {
+  const bool frenet = want.frenet || want.mode == CurveMode::kScreen2D;
+  return have.mode == want.mode && have.frenet == frenet && have.nd_choice == want.nd_choice &&
+         have.record_transitions == want.record_transitions;
 }
 
 }  // namespace
@@ -82,7 +92,18 @@ Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOpti
 void Walker::set_options(const WalkerOptions& o) {
   if (k_ == 2 && o.mode == FrameMode::kSmooth && !tangents_)
     throw ArgumentError("walker: smooth mode needs tangent frames");
+  if (k_ == 1) {
+    const CurveWalkOptions c = curve_options(o);
+    if (!same_curve_options(s_.curve->options(), c)) s_.curve->set_options(c);  // P stays
+  }
   opt_ = o;
+}
+
+void Walker::restore(const State& s) {
+  s_ = s;
+  // A saved curve walker carries the options of its time; the walk goes on with today's.
+  if (k_ == 1 && !same_curve_options(s_.curve->options(), curve_options(opt_)))
+    s_.curve->set_options(curve_options(opt_));
 }
 
 void Walker::sync_curve_frame() {
@@ -93,6 +114,7 @@ void Walker::sync_curve_frame() {
 void Walker::place(const SimplexPoint& p) {
   check_simplex(*mesh_, p);
   last_.clear();
+  curve_last_.clear();
   path_.clear();
   s_.stats = WalkStats{};
   if (k_ == 1) {
@@ -193,14 +215,16 @@ StopReason Walker::step(const Vec2& dx) {
   if (!dx.allFinite()) throw ArgumentError("walker: step must be finite");
   if (k_ == 2) return step_surface(dx);
   last_.clear();
+  curve_last_.clear();
   const double len = control_sign(opt_.control) * dx.x();
   if (len == 0) {
     path_.clear();
     if (opt_.record_path) path_.push_back(point());
     return StopReason::kLength;
   }
-  const CurveWalkResult r = s_.curve->walk(len);
+  CurveWalkResult r = s_.curve->walk(len);
   if (opt_.record_path) path_ = r.path;
+  if (opt_.record_transitions) curve_last_ = std::move(r.transitions);
   sync_curve_frame();
   s_.stats.walked += std::abs(r.length);
   s_.stats.crossings += r.crossings;
@@ -273,6 +297,12 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
 }
 
 bool Walker::transition_frame(double t, Mat& out) const {
+  if (k_ == 1 && !curve_last_.empty()) {
+    const double m = double(curve_last_.size());
+    const size_t k = std::min(curve_last_.size() - 1, size_t(std::max(0.0, t * m)));
+    out = curve_last_[k].frame_at(std::clamp(t * m - double(k), 0.0, 1.0));
+    return true;
+  }
   if (last_.empty()) return false;
   const double m = double(last_.size());
   const size_t k = std::min(last_.size() - 1, size_t(std::max(0.0, t * m)));

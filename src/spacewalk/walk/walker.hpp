@@ -45,6 +45,12 @@ struct WalkerOptions {
   bool record_path = false;          ///< keep last_path() (start, every crossing, end)
   /// Curves: how the tangent is brought back onto the screen line (§2).
   CurveMode curve_mode = CurveMode::kScreen2D;
+  /// Curves: turn the discrete Frenet normal into the projection plane after each vertex
+  /// (§2; CurveWalkOptions::frenet). Not with kTangent2D; kScreen2D implies it.
+  bool frenet = false;
+  /// Curves with the Frenet orientation: the N-D choice 1, 2 or 3 of §2 (how the turn inside
+  /// the 3-simplex x0..x3 is performed; CurveWalkOptions::nd_choice).
+  int nd_choice = 1;
 };
 
 class Walker {
@@ -117,7 +123,9 @@ class Walker {
   Vec2 screen_direction() const;
   const WalkStats& stats() const { return s_.stats; }
   const WalkerOptions& options() const { return opt_; }
-  /// \throw ArgumentError for smooth mode without tangents
+  /// Change the options; P and the frame stay (curves: CurveWalker::set_options).
+  /// \throw ArgumentError for smooth mode without tangents, a curve N-D choice outside 1..3,
+  ///        or frenet with CurveMode::kTangent2D (nothing changes then)
   void set_options(const WalkerOptions& o);
   /// Tangent planes for smooth mode (must outlive the walker).
   void set_tangents(const TangentField* tangents) { tangents_ = tangents; }
@@ -132,8 +140,12 @@ class Walker {
   /// Frame transitions of the last step (record_transitions, K = 2), for animated playback:
   /// transitions()[k].frame_at(t).
   const std::vector<FrameTransition>& last_transitions() const { return last_; }
+  /// Vertex transitions of the last step (record_transitions, K = 1), each staged as its
+  /// curve mode, Frenet orientation and N-D choice turn the frame (§2).
+  const std::vector<CurveTransition>& last_curve_transitions() const { return curve_last_; }
   /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions (θ(t) = tθ
-  /// per plane, several transitions share t equally). \return false when there were none.
+  /// per plane, several transitions share t equally; K = 2 facets, K = 1 curve vertices).
+  /// \return false when there were none.
   bool transition_frame(double t, Mat& out) const;
   /// Points passed by the last step (record_path): start, every crossing / event, end.
   const PointArray& last_path() const { return path_; }
@@ -145,7 +157,8 @@ class Walker {
   FamilyResult family(FamilyOptions opt) const;
 
   State state() const { return s_; }
-  void restore(const State& s) { s_ = s; }
+  /// Back to a saved state; the current options stay in force.
+  void restore(const State& s);
 
  private:
   void sync_curve_frame();
@@ -159,6 +172,7 @@ class Walker {
   WalkerOptions opt_;
   State s_;
   std::vector<FrameTransition> last_;
+  std::vector<CurveTransition> curve_last_;
   PointArray path_;
   // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.

@@ -6,34 +6,21 @@
 /// recorded session. Lengths are arc lengths in mesh units; angles in degrees; angles on
 /// screen are measured from screen +x towards +y (0 = right, 90 = up).
 ///
-/// | command                        | effect |
-/// |--------------------------------|-----------------------------------------------------------------|
-/// | `step DX DY [DZ]`              | one controller step by (DX, DY[, DZ]) in screen units (DZ:
-/// 3-manifolds) | | `walk ANGLE LENGTH [STEPS]`    | walk LENGTH towards screen ANGLE in STEPS
-/// steps (default 10), one frame each | | `frames N`                     | let N frames pass
-/// (animations run, one frame each in `walk`)     | | `start FACE B0 B1 [B2 [B3]]`   | put the
-/// walker at a face with barycentrics                      | | `heading DEG`                  |
-/// turn the walking direction on the face by DEG (screen rotates)  | | `mode facet\|smooth` |
-/// facet-based or smoothly interpolated control (§4)               | | `strategy 1\|2\|3` | the N-D
-/// transition alternative of §3                             | | `orientation screen\|treadmill`|
-/// maximal-projection plane on the screen or as the floor (§5)      | | `push on\|off` | push the
-/// manifold instead of walking on it (§5)                  | | `shading flat\|smooth`         |
-/// flat or smooth shading                                           | |
-/// `surface\|trail\|depth\|wireframe\|tubes\|inset\|ui\|marker on\|off` | display toggles | |
-/// `projection perspective\|orthographic` | 4D→3D projection                                 | |
-/// `eye4 E` / `distance D`        | 4D eye distance / 3D camera distance, object radii | | `rotate4
-/// xw\|yw\|zw DEG`       | 4D rolling ball: rotate the object in a plane with the hidden axis | |
-/// `turn DX DY`                   | 3D rolling ball of the global inset by a drag of (DX, DY)
-/// pixels | | `family fan COUNT SPREAD LENGTH` / `family parallel COUNT SPACING LENGTH` | geodesics
-/// from the walker | | `family clear`                 | remove the family | | `anim SECONDS` |
-/// duration of an edge transition (0 = instant)                      | | `speed S` | keyboard
-/// speed, object radii per second                           | | `undo` / `redo` / `reset`      |
-/// walker history; reset = start position and default view         | | `screenshot [FILE]` | write
-/// a screenshot (auto-numbered when FILE is omitted)           | | `window W H`                   |
-/// viewer: resize the window (waits until the framebuffer follows)  | | `iconify` / `restore` |
-/// viewer: minimise / restore the window                             | | `gamepad LX LY RX RY [LT
-/// RT [A]]` | viewer: a scripted pad (axes in −1..1, triggers rest at −1, A pressed ≥ 0.5), read
-/// through the same mapping as a real one until `gamepad none` (the pad is lost) |
+/// Commands (the full table with every value: docs/user-guide.md, "Controller scripts"):
+///  - `step DX DY [DZ]`, `walk ANGLE LENGTH [STEPS]`, `frames N`, `start FACE B0 B1 [B2 [B3]]`,
+///    `heading DEG`: move and place the walker (DZ: 3-manifolds);
+///  - positioning choices, each refused with its line where it does not apply
+///    (Session::inapplicable): `mode facet|smooth` (surfaces, §4), `strategy 1|2|3`
+///    (surfaces in R^N, N >= 4, facet mode, §3), `curve-mode 2d-tangent|3d-2d|3d-3d|screen-2d`,
+///    `frenet on|off`, `nd-choice 1|2|3` (curves in R^N, N >= 3, §2);
+///  - `orientation screen|treadmill`, `push on|off` (§5), `shading flat|smooth`,
+///    `surface|trail|depth|wireframe|tubes|inset|ui|marker|xray on|off`,
+///    `projection perspective|orthographic`, `eye4 E`, `distance D`, `rotate4 AB DEG`,
+///    `turn DX DY`: the view;
+///  - `family fan COUNT SPREAD LENGTH`, `family parallel COUNT SPACING LENGTH`, `family clear`;
+///  - `anim SECONDS`, `speed S`, `undo`, `redo`, `reset`, `screenshot [FILE]`;
+///  - viewer only: `window W H`, `iconify`, `restore`, `gamepad LX LY RX RY [LT RT [A]]` or
+///    `gamepad none`.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -452,14 +452,17 @@ std::string Session::status() const {
     for (int i = 0; i < p.size() && i < 6; ++i) pt += fmt::format("{}{:.3f}", i ? ", " : "", p[i]);
     where = fmt::format("face {} at ({})", walker_->where().simplex, pt);
   }
-  std::string choices =
-      fmt::format("{} strategy {}", settings.smooth_mode ? "smooth" : "facet", settings.strategy);
-  if (mesh_->simplex_dimension() == 1) {
-    const bool frenet = settings.frenet || settings.curve_mode == walk::CurveMode::kScreen2D;
-    choices = fmt::format("{}{}", name_of(kCurveModeNames, settings.curve_mode),
-                          frenet ? fmt::format(" frenet nd-choice {}", settings.nd_choice) : "");
-  }
-  return fmt::format("{} | K={} N={} | {} | {} {}", spec_, mesh_->simplex_dimension(),
+  // The positioning choices in force, as far as they apply (inapplicable()).
+  std::string choices;
+  if (inapplicable(Choice::kFrameMode).empty())
+    choices += settings.smooth_mode ? " smooth" : " facet";
+  if (inapplicable(Choice::kStrategy).empty())
+    choices += fmt::format(" strategy {}", settings.strategy);
+  if (inapplicable(Choice::kCurveMode).empty())
+    choices += fmt::format(" {}", name_of(kCurveModeNames, settings.curve_mode));
+  if (inapplicable(Choice::kNdChoice).empty())
+    choices += fmt::format(" frenet nd-choice {}", settings.nd_choice);
+  return fmt::format("{} | K={} N={} | {} | {}{}", spec_, mesh_->simplex_dimension(),
                      mesh_->ambient_dimension(), where, settings.push ? "push" : "walk", choices);
 }
 

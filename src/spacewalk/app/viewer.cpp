@@ -88,8 +88,9 @@ struct Viewer {
   // frame budget / level of detail
   bool software = false;        ///< Mesa llvmpipe & co: no MSAA, decimate while interacting
   double strip_half_width = 0;  ///< scanline strip scale (mesh units), set on first use
-  bool cache_inset = false;     ///< window is single-sampled: the inset can be blitted
-  double last_input = -1e9;     ///< time of the last walking / dragging input
+  float panel_right = 0, panel_bottom = 0;  ///< the main panel's extent this frame (0: hidden)
+  bool cache_inset = false;                 ///< window is single-sampled: the inset can be blitted
+  double last_input = -1e9;                 ///< time of the last walking / dragging input
   std::unique_ptr<render::Framebuffer> inset_fb;
   std::unique_ptr<render::Framebuffer> low_fb;  ///< reduced-resolution walking view
   bool low_res = false;
@@ -313,9 +314,15 @@ struct Viewer {
       viewports(fw, fh, main, inset);
       y1 = size.y - float(inset.y + inset.height) * size.y / float(std::max(fh, 1)) - 12.0f;
     }
-    // Centred on the screen centre, where the interest point is.
-    const float x0 = size.x * 0.08f, x1 = size.x * 0.92f, y0 = y1 - 26.0f;
-    if (y0 < 40.0f) return;
+    // Centred on the screen centre, where the interest point is; beside the panel when the
+    // panel reaches down to it (a curve's panel is tall), so neither hides the other.
+    const float y0 = y1 - 26.0f;
+    const bool beside = session->settings.ui && panel_bottom > y0 - 20.0f;
+    const float x0 = std::min(
+                    beside ? std::max(size.x * 0.08f, panel_right + 10.0f) : size.x * 0.08f,
+                    size.x * 0.5f),
+                x1 = size.x - x0;
+    if (y0 < 40.0f || x1 - x0 < 80.0f) return;
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     dl->AddRectFilled({x0, y0}, {x1, y1}, IM_COL32(20, 20, 28, 220));
     const double scale = (x1 - x0) * 0.5 / strip_half_width;
@@ -373,7 +380,7 @@ struct Viewer {
     if (ImGui::RadioButton("treadmill (T)", orient == 1)) orient = 1;
     st.orientation = orient ? render::Orientation::kTreadmill : render::Orientation::kScreen;
     if (s.inapplicable(Choice::kStrategy).empty())
-      changed |= ImGui::SliderInt("N-D strategy (1 2 3)", &st.strategy, 1, 3);
+      changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
     changed |= curve_choices(s);
     ImGui::Checkbox(K == 1 ? "curve (G)" : "surface (G)", &st.surface);
     ImGui::SameLine();
@@ -462,6 +469,8 @@ struct Viewer {
           "or drop a file on the window");
     }
     if (glfwGetTime() < message_until) ImGui::TextWrapped("%s", message.c_str());
+    panel_right = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
+    panel_bottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
     ImGui::End();
     if (help) {
       ImGui::SetNextWindowPos(ImVec2(360, 10), ImGuiCond_FirstUseEver);
@@ -501,7 +510,7 @@ struct Viewer {
       ImGui::EndDisabled();
     }
     if (s.inapplicable(Choice::kNdChoice).empty())
-      changed |= ImGui::SliderInt("N-D choice (1 2 3)", &st.nd_choice, 1, 3);
+      changed |= ImGui::SliderInt("N-D choice", &st.nd_choice, 1, 3);
     return changed;
   }
   // 2d-tangent keeps its projection plane fixed, so choosing it turns the Frenet turn off.

@@ -596,6 +596,10 @@ struct Viewer {
                              : render::Orientation::kScreen;
         break;
       case GLFW_KEY_F:
+        if (const std::string why = s.inapplicable(Choice::kFrameMode); !why.empty()) {
+          say("facet / smooth control: " + why);
+          break;
+        }
         flip(st.smooth_mode);
         s.apply_settings();
         break;

@@ -1,6 +1,7 @@
 // The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
 #include <spacewalk/app/controls.hpp>
 #include <spacewalk/app/haptics_panel.hpp>
+#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/app/spacemouse_input.hpp>
 #include <spacewalk/app/viewer.hpp>
@@ -87,8 +88,9 @@ struct Viewer {
   // frame budget / level of detail
   bool software = false;        ///< Mesa llvmpipe & co: no MSAA, decimate while interacting
   double strip_half_width = 0;  ///< scanline strip scale (mesh units), set on first use
-  bool cache_inset = false;     ///< window is single-sampled: the inset can be blitted
-  double last_input = -1e9;     ///< time of the last walking / dragging input
+  float panel_right = 0, panel_bottom = 0;  ///< the main panel's extent this frame (0: hidden)
+  bool cache_inset = false;                 ///< window is single-sampled: the inset can be blitted
+  double last_input = -1e9;                 ///< time of the last walking / dragging input
   std::unique_ptr<render::Framebuffer> inset_fb;
   std::unique_ptr<render::Framebuffer> low_fb;  ///< reduced-resolution walking view
   bool low_res = false;
@@ -312,9 +314,15 @@ struct Viewer {
       viewports(fw, fh, main, inset);
       y1 = size.y - float(inset.y + inset.height) * size.y / float(std::max(fh, 1)) - 12.0f;
     }
-    // Centred on the screen centre, where the interest point is.
-    const float x0 = size.x * 0.08f, x1 = size.x * 0.92f, y0 = y1 - 26.0f;
-    if (y0 < 40.0f) return;
+    // Centred on the screen centre, where the interest point is; beside the panel when the
+    // panel reaches down to it (a curve's panel is tall), so neither hides the other.
+    const float y0 = y1 - 26.0f;
+    const bool beside = session->settings.ui && panel_bottom > y0 - 20.0f;
+    const float x0 = std::min(
+                    beside ? std::max(size.x * 0.08f, panel_right + 10.0f) : size.x * 0.08f,
+                    size.x * 0.5f),
+                x1 = size.x - x0;
+    if (y0 < 40.0f || x1 - x0 < 80.0f) return;
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     dl->AddRectFilled({x0, y0}, {x1, y1}, IM_COL32(20, 20, 28, 220));
     const double scale = (x1 - x0) * 0.5 / strip_half_width;
@@ -371,7 +379,9 @@ struct Viewer {
     ImGui::SameLine();
     if (ImGui::RadioButton("treadmill (T)", orient == 1)) orient = 1;
     st.orientation = orient ? render::Orientation::kTreadmill : render::Orientation::kScreen;
-    if (K == 2 && N >= 4) changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
+    if (s.inapplicable(Choice::kStrategy).empty())
+      changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
+    changed |= curve_choices(s);
     ImGui::Checkbox(K == 1 ? "curve (G)" : "surface (G)", &st.surface);
     ImGui::SameLine();
     ImGui::Checkbox("trail (L)", &st.trail);
@@ -459,6 +469,8 @@ struct Viewer {
           "or drop a file on the window");
     }
     if (glfwGetTime() < message_until) ImGui::TextWrapped("%s", message.c_str());
+    panel_right = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
+    panel_bottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
     ImGui::End();
     if (help) {
       ImGui::SetNextWindowPos(ImVec2(360, 10), ImGuiCond_FirstUseEver);
@@ -474,6 +486,40 @@ struct Viewer {
         ImGui::EndTable();
       }
       ImGui::End();
+    }
+  }
+
+  // §2: the curve's positioning choices, each only where it applies (Session::inapplicable).
+  bool curve_choices(Session& s) {
+    Settings& st = s.settings;
+    bool changed = false;
+    if (s.inapplicable(Choice::kCurveMode).empty()) {
+      static const char* labels[] = {"2D tangent", "3D tangent, 2D adjustment",
+                                     "3D tangent, 3D adjustment", "2D screen (osculating plane)"};
+      int m = int(st.curve_mode);
+      if (ImGui::Combo("curve mode (K)", &m, labels, IM_ARRAYSIZE(labels))) {
+        set_curve_mode(walk::CurveMode(m));
+        changed = true;
+      }
+    }
+    if (s.inapplicable(Choice::kFrenet).empty()) {
+      const bool implied = st.curve_mode == walk::CurveMode::kScreen2D;
+      bool on = st.frenet || implied;
+      ImGui::BeginDisabled(implied);  // screen-2d always shows the osculating plane
+      if (ImGui::Checkbox("Frenet orientation (O)", &on)) st.frenet = on, changed = true;
+      ImGui::EndDisabled();
+    }
+    if (s.inapplicable(Choice::kNdChoice).empty())
+      changed |= ImGui::SliderInt("N-D choice", &st.nd_choice, 1, 3);
+    return changed;
+  }
+  // 2d-tangent keeps its projection plane fixed, so choosing it turns the Frenet turn off.
+  void set_curve_mode(walk::CurveMode m) {
+    Settings& st = session->settings;
+    st.curve_mode = m;
+    if (m == walk::CurveMode::kTangent2D && st.frenet) {
+      st.frenet = false;
+      say("2D tangent: the projection plane is fixed, Frenet orientation off");
     }
   }
 
@@ -550,15 +596,46 @@ struct Viewer {
                              : render::Orientation::kScreen;
         break;
       case GLFW_KEY_F:
+        if (const std::string why = s.inapplicable(Choice::kFrameMode); !why.empty()) {
+          say("facet / smooth control: " + why);
+          break;
+        }
         flip(st.smooth_mode);
         s.apply_settings();
         break;
       case GLFW_KEY_1:
       case GLFW_KEY_2:
       case GLFW_KEY_3:
-        st.strategy = key - GLFW_KEY_0;
+        if (s.inapplicable(Choice::kNdChoice).empty()) {  // curves (§2)
+          st.nd_choice = key - GLFW_KEY_0;
+          say(fmt::format("N-D choice {}", st.nd_choice));
+        } else if (const std::string why = s.inapplicable(Choice::kStrategy); why.empty()) {
+          st.strategy = key - GLFW_KEY_0;
+          say(fmt::format("N-D strategy {}", st.strategy));
+        } else {
+          say("N-D strategy: " + why);
+        }
         s.apply_settings();
-        say(fmt::format("N-D strategy {}", st.strategy));
+        break;
+      case GLFW_KEY_K:  // cycle the curve modes of §2
+        if (const std::string why = s.inapplicable(Choice::kCurveMode); why.empty()) {
+          set_curve_mode(walk::CurveMode((int(st.curve_mode) + 1) % 4));
+          s.apply_settings();
+          say("curve mode " + std::string(name_of(kCurveModeNames, st.curve_mode)));
+        } else {
+          say("curve mode: " + why);
+        }
+        break;
+      case GLFW_KEY_O:
+        if (const std::string why = s.inapplicable(Choice::kFrenet); !why.empty()) {
+          say("Frenet orientation: " + why);
+        } else if (st.curve_mode == walk::CurveMode::kScreen2D) {
+          say("Frenet orientation: screen-2d always shows the osculating plane");
+        } else {
+          flip(st.frenet);
+          s.apply_settings();
+          say(st.frenet ? "Frenet orientation on" : "Frenet orientation off");
+        }
         break;
       case GLFW_KEY_0:
         s.reset4();

@@ -1,6 +1,7 @@
 // The haptic tick (§5): walk + proxy search + force, as the servo loop runs it, on the
-// 1M-face torus (R^3) and the spun trefoil (R^4), in static and dynamic mode; and the paced
-// loop itself (achieved rate and period jitter of a 1 kHz run).
+// 1M-face torus (R^3) and the spun trefoil (R^4), in static and dynamic mode; the 3-manifold
+// tick (walk from P to the probe through the tetrahedra + boundary force) on S³ and on a
+// field volume in R^4; and the paced loop itself (achieved rate and period jitter at 1 kHz).
 //
 // Tick benchmarks: each iteration is one ForceModel::tick, timed by hand; the probe follows
 // a Lissajous figure of ±10 mean edge lengths laterally and ±4 in depth (about ten facets
@@ -11,6 +12,9 @@
 #include <spacewalk/haptics/device.hpp>
 #include <spacewalk/haptics/force.hpp>
 #include <spacewalk/haptics/servo.hpp>
+#include <spacewalk/haptics/volume_force.hpp>
+#include <spacewalk/io/field.hpp>
+#include <spacewalk/open.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -58,6 +62,85 @@ void BM_HapticTick(benchmark::State& state) {
                  kCases[state.range(0)]);
 }
 BENCHMARK(BM_HapticTick)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"case", "dynamic"})
+    ->UseManualTime()
+    ->Iterations(20'000)
+    ->Unit(benchmark::kMicrosecond);
+
+// 3-manifolds: S³ (closed, 6·8·12³ = 82,944 tetrahedra) and the graph of a 48³ volume field
+// in R^4 (a 3-ball, 6·47³ = 622,938 tetrahedra, boundary felt). The probe follows the same
+// Lissajous figure, scaled to ±10 mean edge lengths in all three axes; static radius 20
+// edges, so the boundary of the field cube is reached from a start near its face.
+struct VolumeCase {
+  std::unique_ptr<sw::SimplicialComplex> mesh;
+  std::unique_ptr<sw::walk::VolumeWalker> vw;
+  double edge = 0;
+  sw::walk::SimplexPoint start;
+};
+
+const VolumeCase& volume_case(int which) {
+  static VolumeCase cases[2];
+  VolumeCase& c = cases[which];
+  if (c.mesh) return c;
+  if (which == 0) {
+    c.mesh = std::make_unique<sw::SimplicialComplex>(sw::open_mesh("s3:res=12"));
+  } else {
+    sw::io::ScalarField f;
+    f.dimension = 3;
+    f.size = {48, 48, 48};
+    f.values.resize(48 * 48 * 48);
+    for (long long k = 0; k < 48; ++k)
+      for (long long j = 0; j < 48; ++j)
+        for (long long i = 0; i < 48; ++i)
+          f.values[size_t(i + 48 * (j + 48 * k))] =
+              0.2 * std::sin(0.2 * double(i)) * std::cos(0.15 * double(j + k));
+    c.mesh = std::make_unique<sw::SimplicialComplex>(
+        sw::SimplicialComplex::build(sw::io::field_mesh(f)));
+  }
+  c.vw = std::make_unique<sw::walk::VolumeWalker>(*c.mesh);
+  auto s = c.mesh->simplex(0);
+  c.edge = (c.mesh->position(s[1]) - c.mesh->position(s[0])).norm();
+  // A tetrahedron near the middle of the list: for the field volume, of a cell a few cells
+  // inside the cube's k = 0 face, so the Lissajous probe reaches that face.
+  c.start.simplex = which == 0 ? c.mesh->num_simplices() / 2 : 6 * (47 * 47 * 3 + 47 * 23 + 23);
+  c.start.bary = sw::Vec4(0.25, 0.25, 0.25, 0.25);
+  return c;
+}
+
+void BM_HapticTickVolume(benchmark::State& state) {
+  const VolumeCase& vc = volume_case(int(state.range(0)));
+  sw::haptics::ForceOptions o;
+  o.mode = state.range(1) ? sw::haptics::Mode::kDynamic : sw::haptics::Mode::kStatic;
+  o.gain = 1.0;
+  o.radius = 20 * vc.edge;
+  sw::haptics::VolumeForceModel m(*vc.vw, vc.start, o);
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  long long k = 0, touching = 0;
+  for (auto _ : state) {
+    const sw::Vec3 p = lissajous(k++, vc.edge);
+    const sw::Vec3 q(p.x(), p.y(), 2.5 * p.z());  // ±10 edges along the gaze too
+    const auto t0 = std::chrono::steady_clock::now();
+    const sw::haptics::Contact& c = m.tick(q, 1e-3);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(c.force);
+    touching += c.touching;
+    const double dt = std::chrono::duration<double>(t1 - t0).count();
+    state.SetIterationTime(dt);
+    us.push_back(dt * 1e6);
+  }
+  state.counters["N"] = vc.mesh->ambient_dimension();
+  state.counters["tets"] = vc.mesh->num_simplices();
+  state.counters["walked"] = m.walker().stats().walked;
+  state.counters["touching"] = double(touching);
+  state.counters["p50_us"] = swbench::quantile(us, 0.50);
+  state.counters["p99_us"] = swbench::quantile(us, 0.99);
+  state.counters["max_us"] = us.empty() ? 0 : us.back();
+  state.SetLabel(std::string(o.mode == sw::haptics::Mode::kDynamic ? "dynamic " : "static ") +
+                 (state.range(0) == 0 ? "s3:res=12" : "field 48^3"));
+}
+BENCHMARK(BM_HapticTickVolume)
     ->ArgsProduct({{0, 1}, {0, 1}})
     ->ArgNames({"case", "dynamic"})
     ->UseManualTime()

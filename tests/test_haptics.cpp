@@ -355,6 +355,85 @@ TEST(HapticsStatic, CliffordTorusProxyLiesOnTheSurfaceInR4) {
   }
 }
 
+// The Clifford torus is intrinsically flat but bends in R^4 (docs/user-guide.md, "The Clifford
+// torus"): the height the probe feels under a lateral offset is that of the analytic surface
+// X(u, v) = a (cos(u/a), sin(u/a), cos(v/a), sin(v/a)), a = 1/√2, in P's view — solved here
+// by Newton on (u, v) — and not zero. To second order along a unit tangent at angle θ it is
+// −(s²/2a)(γa cos²θ + γb sin²θ), γa, γb the gaze's components on the two circles' normals.
+TEST(HapticsStatic, CliffordTorusHeightIsTheAnalyticBendingNotZero) {
+  Surface s("clifford-torus:res=240x240");
+  ForceModel m(s.wm, {7001, {1, 2, 3}}, Vec2(1, 0), opts(Mode::kStatic, Constraint::kCage));
+  const sw::ViewFrame f = m.walker().frame();
+  const double a = 1 / std::sqrt(2.0);
+  const sw::Vec p = f.origin;
+  const double u0 = a * std::atan2(p[1], p[0]), v0 = a * std::atan2(p[3], p[2]);
+  auto X = [&](double u, double v) {
+    sw::Vec x(4);
+    x << a * std::cos(u / a), a * std::sin(u / a), a * std::cos(v / a), a * std::sin(v / a);
+    return x;
+  };
+  auto tu = [&](double u) {
+    sw::Vec t(4);
+    t << -std::sin(u / a), std::cos(u / a), 0, 0;
+    return t;
+  };
+  auto tv = [&](double v) {
+    sw::Vec t(4);
+    t << 0, 0, -std::sin(v / a), std::cos(v / a);
+    return t;
+  };
+  const sw::Mat r3 = f.rotation.topRows(3);
+  // Gaze components on the normals at P (the unit radial vectors of the two circles).
+  sw::Vec na = sw::Vec::Zero(4), nb = sw::Vec::Zero(4);
+  na.head<2>() = p.head<2>().normalized();
+  nb.tail<2>() = p.tail<2>().normalized();
+  const double ga = f.rotation.row(2).dot(na), gb = f.rotation.row(2).dot(nb);
+  EXPECT_NEAR(ga * ga + gb * gb, 1.0, 1e-3) << "the gaze is normal to the torus";
+  const double chord = 2 * M_PI * a / 240;  // grid spacing: heights within a chord's sagitta
+  double hmin = 1e9, hmax = -1e9;
+  for (double th = 0; th < M_PI; th += M_PI / 12) {
+    // A straight probe motion through P along screen angle th, at depth 0.
+    double h2 = 0, mean = 0;
+    for (double r = -0.3; r <= 0.3001; r += 0.05) {
+      const Vec2 lat = r * Vec2(std::cos(th), std::sin(th));
+      const auto& c = m.tick(Vec3(lat.x(), lat.y(), 0), 1e-3);
+      ASSERT_TRUE(c.in_range);
+      // The analytic surface point under lat: Newton on (u, v) for r3·(X − P) = (lat, ·).
+      double u = u0, v = v0;
+      for (int it = 0; it < 30; ++it) {
+        const Vec3 q = r3 * (X(u, v) - p);
+        const Vec2 e = lat - q.head<2>();
+        Eigen::Matrix2d j;
+        j.col(0) = (r3 * tu(u)).head<2>();
+        j.col(1) = (r3 * tv(v)).head<2>();
+        const Vec2 d = j.inverse() * e;
+        u += d.x(), v += d.y();
+      }
+      const Vec3 q = r3 * (X(u, v) - p);
+      ASSERT_NEAR((q.head<2>() - lat).norm(), 0, 1e-12);
+      EXPECT_NEAR(c.surface.z(), q.z(), 2 * chord * chord / a) << "th " << th << " r " << r;
+      hmin = std::min(hmin, q.z()), hmax = std::max(hmax, q.z());
+      // Cage at depth 0: the force is k · the height along the (projected) normal, so it is
+      // felt wherever the torus bends away from the tangent plane.
+      // (to the proxy search's lateral mismatch, ~1e-6 of the offset after its 6 corrections)
+      const double felt = 500 * std::abs(c.surface.z() * c.normal.z());
+      EXPECT_NEAR(c.force.norm(), felt, 2e-6 * felt + 1e-9);
+      if (std::abs(r) > 0.29) {
+        // Second order: −(s²/2a)(γa cos²θ' + γb sin²θ'), θ' the angle in (t_u, t_v); the mean
+        // of ±r cancels the first-order term of the facet's tilt against the tangent plane.
+        const sw::Vec lamb = r3.transpose() * Vec3(lat.x(), lat.y(), 0);
+        const double cu = lamb.dot(tu(u0)) / r, cv = lamb.dot(tv(v0)) / r;
+        h2 = -(r * r / (2 * a)) * (ga * cu * cu + gb * cv * cv);
+        mean += c.surface.z() / 2;
+      }
+    }
+    // Fourth-order terms: at most s⁴/8a³ ≈ 0.032 s² here.
+    EXPECT_NEAR(mean, h2, 0.04 * 0.09) << "th " << th;
+  }
+  // Not flat in R^4: the heights under a 0.3 offset span tens of chord sagittas.
+  EXPECT_GT(hmax - hmin, 0.02);
+}
+
 // ---- servo loop and buffers ---------------------------------------------------------------
 
 TEST(HapticsServo, TripleBufferNeverTearsAndOnlyMovesForward) {

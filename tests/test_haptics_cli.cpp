@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -129,8 +130,15 @@ TEST(HapticCli, BadInputGetsOneClearLine) {
        "haptic rate must be in (0, 20000] Hz (got 0)"},
       {"plane --probe " + good + " --stiffness -5 -o " + log,
        "haptic stiffness must be a positive number (got -5)"},
-      {"s3 --probe " + good + " -o " + log,
-       "haptic: s3 is made of 3-simplices; the haptic walker needs a surface (2-simplices)"},
+      {"s3 --constraint cage --probe " + good + " -o " + log,
+       "haptic constraint cage: a 3-manifold fills the projection volume, so there is no "
+       "surface to hold the probe to; use barrier (its boundary is felt)"},
+      {"s3 --angle 30 --probe " + good + " -o " + log,
+       "haptic: --direction and --angle set a surface's heading; on a 3-manifold the probe's "
+       "offset sets the direction"},
+      {"trefoil --probe " + good + " -o " + log,
+       "haptic: trefoil is made of 1-simplices; the haptic walker needs a surface (2-simplices) "
+       "or a 3-manifold (tetrahedra)"},
       {"plane --probe /nonexistent/probe.txt -o " + log, ""},
   };
   for (const Case& c : cases) {
@@ -144,4 +152,61 @@ TEST(HapticCli, BadInputGetsOneClearLine) {
   }
   std::filesystem::remove(good);
   std::filesystem::remove(bad);
+}
+
+// A 3-manifold: the graph of a constant 5×5×5 volume field is the flat cube [0, 1]³ × {0.5}
+// in R^4. The probe leaves P straight along view x, out to 2 (beyond every face: the cube's
+// diameter is √3): free inside, then held by the boundary with k·(proxy − probe), the proxy
+// within the cube.
+TEST(HapticCli, ThreeManifoldBoundaryIsFeltAndLogged) {
+  std::string values;
+  for (int i = 0; i < 125; ++i) values += "0.5 ";
+  const std::string field =
+      write("cube.nrrd", "NRRD0004\ntype: double\ndimension: 3\nsizes: 5 5 5\nencoding: ascii\n\n" +
+                             values + "\n");
+  const std::string probe = write("out.txt", "0 0 0 0\n0.2 0 0 0\n0.6 2 0 0\n0.8 2 0 0\n");
+  const std::string log = tmpfile("cube.json");
+  std::filesystem::remove(log);
+  const CliRun r = run("haptic field:" + field +
+                       " --start-point 0.45,0.52,0.47,0.5 --stiffness 1200 --damping 0 "
+                       "--max-force 1e4 --radius 3 --probe " +
+                       probe + " -o " + log);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(log));
+  EXPECT_EQ(j["simplex_dimension"], 3);
+  EXPECT_EQ(j["dimension"], 4);
+  const auto& t = j["ticks"];
+  ASSERT_EQ(t.size(), 801u);
+  for (const auto& k : {t[0], t.back()}) {
+    ASSERT_EQ(k["bary"].size(), 4u);
+    double sum = 0;
+    for (const auto& b : k["bary"]) sum += b.get<double>();
+    EXPECT_NEAR(sum, 1, 1e-12);
+    EXPECT_TRUE(k.contains("tet") && k.contains("proxy_tet"));
+    EXPECT_EQ(k["point"].size(), 4u);
+  }
+  EXPECT_FALSE(t[150]["touching"].get<bool>()) << "inside the cube: free";
+  EXPECT_EQ(t[150]["force"][0].get<double>(), 0.0);
+  const auto& last = t.back();
+  ASSERT_TRUE(last["touching"].get<bool>());
+  double pen = 0, proxy = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = last["proxy"][i].get<double>() - last["probe"][i].get<double>();
+    EXPECT_NEAR(last["force"][i].get<double>(), 1200 * d, 1e-6) << "k·(proxy − probe)";
+    pen += d * d;
+    proxy += last["proxy"][i].get<double>() * last["proxy"][i].get<double>();
+  }
+  EXPECT_GT(std::sqrt(pen), 0.05) << "the hand (400 towards 2) is held well outside";
+  // The farthest corner from P = (0.45, 0.52, 0.47) is (1, 0, 1) at 0.921.
+  EXPECT_LE(std::sqrt(proxy), 0.922) << "the proxy stays in the cube";
+  EXPECT_GE(std::sqrt(proxy), 0.45) << "on the boundary: the nearest face is 0.45 away";
+  // CSV: the same columns, with the tetrahedron and its 4 barycentrics.
+  const std::string csv_log = tmpfile("cube.csv");
+  std::filesystem::remove(csv_log);
+  ASSERT_EQ(run("haptic field:" + field + " --probe " + probe + " -o " + csv_log).code, 0);
+  const std::string csv = slurp(csv_log);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,probe_x,probe_y,probe_z,proxy_x,proxy_y,proxy_z,force_x,force_y,force_z,touching,"
+            "tet,b0,b1,b2,b3,p1,p2,p3,p4,proxy_tet");
+  for (const std::string& f : {log, csv_log, field, probe}) std::filesystem::remove(f);
 }

@@ -1,5 +1,5 @@
-// `spacewalk haptic MESH --probe SCRIPT -o LOG`: the haptic servo loop (§5) with the simulated
-// probe, wall-clock paced; logs every tick and the loop's timing.
+// `spacewalk haptic MESH --probe SCRIPT -o LOG`: the haptic servo loop (§5) on a surface or a
+// 3-manifold with the simulated probe, wall-clock paced; logs every tick and the loop's timing.
 #include "command.hpp"
 #include "trace_dispatch.hpp"
 #include "trace_surface.hpp"
@@ -7,6 +7,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/haptics/device.hpp>
 #include <spacewalk/haptics/servo.hpp>
+#include <spacewalk/haptics/volume_force.hpp>
 #include <spacewalk/walk/trace_io.hpp>
 
 #include <fmt/format.h>
@@ -70,33 +71,61 @@ int run_haptic(const HapticArgs& a) {
   haptics::validate(lo);
 
   const SimplicialComplex mesh = open_trace_mesh(a.trace);
-  if (mesh.simplex_dimension() != 2)
+  const int k = mesh.simplex_dimension();
+  if (k != 2 && k != 3)
     throw ArgumentError(fmt::format(
-        "haptic: {} is made of {}-simplices; the haptic walker needs a surface (2-simplices)",
-        a.trace.mesh, mesh.simplex_dimension()));
-  const walk::WalkMesh wm(mesh);
+        "haptic: {} is made of {}-simplices; the haptic walker needs a surface (2-simplices) or "
+        "a 3-manifold (tetrahedra)",
+        a.trace.mesh, k));
   TraceArgs t = a.trace;
-  if (t.start.empty() && t.start_point.empty()) t.start = "0:1,1,1";
-  if (t.direction.empty() && !t.angle_deg) t.angle_deg = 0.0;
-  walk::SurfacePoint at;
-  Vec2 heading;
-  resolve_surface_start(t, wm, at, heading);
+  std::unique_ptr<walk::WalkMesh> wm;
+  std::unique_ptr<walk::VolumeWalker> vw;
+  std::unique_ptr<haptics::Model> model;
+  if (k == 2) {
+    wm = std::make_unique<walk::WalkMesh>(mesh);
+    if (t.start.empty() && t.start_point.empty()) t.start = "0:1,1,1";
+    if (t.direction.empty() && !t.angle_deg) t.angle_deg = 0.0;
+    walk::SurfacePoint at;
+    Vec2 heading;
+    resolve_surface_start(t, *wm, at, heading);
+    model = std::make_unique<haptics::ForceModel>(*wm, at, heading, fo);
+  } else {
+    // §5, 3-manifolds: the probe's 3D offset is the walk direction, so there is no heading.
+    if (!t.direction.empty() || t.angle_deg)
+      throw ArgumentError(
+          "haptic: --direction and --angle set a surface's heading; on a 3-manifold the probe's "
+          "offset sets the direction");
+    haptics::validate_volume(fo);
+    vw = std::make_unique<walk::VolumeWalker>(mesh);
+    if (t.start.empty() && t.start_point.empty()) t.start = "0:1,1,1,1";
+    const walk::VolumeStart st = volume_start(t, *vw);
+    walk::SimplexPoint p;
+    p.simplex = st.tet;
+    p.bary = st.barycentric;
+    model = std::make_unique<haptics::VolumeForceModel>(*vw, p, fo);
+  }
 
-  haptics::ForceModel model(wm, at, heading, fo);
   haptics::SimulatedProbe probe(std::move(script));
-  haptics::ServoLoop loop(model, probe, lo);
+  haptics::ServoLoop loop(*model, probe, lo);
   loop.start();
   loop.wait();
   if (!loop.error().empty()) throw ArgumentError("haptic: " + loop.error());
   const haptics::LoopStats st = loop.stats();
   const auto& rec = loop.records();
   const auto& pts = loop.record_points();
-  const int n = wm.dimension();
+  const int n = mesh.ambient_dimension();
+  // The walker's simplex: a face and 3 barycentrics on a surface, a tetrahedron and 4 on a
+  // 3-manifold.
+  const char* simplex_key = k == 2 ? "face" : "tet";
+  auto bary_json = [](const walk::SimplexPoint& p) {
+    return std::vector<double>(p.bary.data(), p.bary.data() + p.bary.size());
+  };
 
   if (format == "json") {
     nlohmann::json j;
     j["mesh"] = a.trace.mesh;
     j["dimension"] = n;
+    j["simplex_dimension"] = k;
     j["mode"] = to_string(fo.mode);
     j["constraint"] = to_string(fo.constraint);
     j["device"] = probe.name();
@@ -106,36 +135,37 @@ int run_haptic(const HapticArgs& a) {
                     {"gain", fo.gain},           {"dead_zone", fo.dead_zone}};
     j["stats"] = stats_json(st);
     nlohmann::json ticks = nlohmann::json::array();
-    for (size_t k = 0; k < rec.size(); ++k) {
-      const auto& r = rec[k];
+    for (size_t i = 0; i < rec.size(); ++i) {
+      const auto& r = rec[i];
       ticks.push_back(
           {{"t", r.t},
            {"probe", vec3(r.probe)},
            {"proxy", vec3(r.proxy)},
            {"force", vec3(r.force)},
            {"touching", r.touching},
-           {"face", r.p.face},
-           {"bary", vec3(r.p.bary)},
-           {"point", std::vector<double>(pts.begin() + long(k) * n, pts.begin() + long(k + 1) * n)},
-           {"proxy_face", r.at.face}});
+           {simplex_key, r.where.simplex},
+           {"bary", bary_json(r.where)},
+           {"point", std::vector<double>(pts.begin() + long(i) * n, pts.begin() + long(i + 1) * n)},
+           {fmt::format("proxy_{}", simplex_key), r.proxy_at.simplex}});
     }
     j["ticks"] = std::move(ticks);
     walk::write_json_output(out, j, a.trace.force);
   } else {
     walk::write_output(out, a.trace.force, [&](const walk::TextPut& put) {
-      std::string s =
+      std::string s = fmt::format(
           "t,probe_x,probe_y,probe_z,proxy_x,proxy_y,proxy_z,force_x,force_y,force_z,"
-          "touching,face,b0,b1,b2";
+          "touching,{},b0,b1,b2{}",
+          simplex_key, k == 3 ? ",b3" : "");
       for (int i = 0; i < n; ++i) s += fmt::format(",p{}", i + 1);
-      s += ",proxy_face\n";
-      for (size_t k = 0; k < rec.size(); ++k) {
-        const auto& r = rec[k];
-        s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.t, r.probe.x(),
-                         r.probe.y(), r.probe.z(), r.proxy.x(), r.proxy.y(), r.proxy.z(),
-                         r.force.x(), r.force.y(), r.force.z(), int(r.touching), r.p.face,
-                         r.p.bary[0], r.p.bary[1], r.p.bary[2]);
-        for (int i = 0; i < n; ++i) s += fmt::format(",{}", pts[k * size_t(n) + size_t(i)]);
-        s += fmt::format(",{}\n", r.at.face);
+      s += fmt::format(",proxy_{}\n", simplex_key);
+      for (size_t i = 0; i < rec.size(); ++i) {
+        const auto& r = rec[i];
+        s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", r.t, r.probe.x(), r.probe.y(),
+                         r.probe.z(), r.proxy.x(), r.proxy.y(), r.proxy.z(), r.force.x(),
+                         r.force.y(), r.force.z(), int(r.touching), r.where.simplex);
+        for (int b = 0; b < r.where.bary.size(); ++b) s += fmt::format(",{}", r.where.bary[b]);
+        for (int c = 0; c < n; ++c) s += fmt::format(",{}", pts[i * size_t(n) + size_t(c)]);
+        s += fmt::format(",{}\n", r.proxy_at.simplex);
         if (s.size() > (1u << 20)) put(s), s.clear();
       }
       put(s);
@@ -153,8 +183,8 @@ int run_haptic(const HapticArgs& a) {
 }  // namespace sw::cli
 
 SW_COMMAND(
-    "haptic", "Feel a surface: the §5 haptic loop with a simulated probe, logged", 55,
-    [](CLI::App& sub) {
+    "haptic", "Feel a surface or a 3-manifold: the §5 haptic loop with a simulated probe, logged",
+    55, [](CLI::App& sub) {
       auto a = std::make_shared<sw::cli::HapticArgs>();
       sub.add_option("MESH", a->trace.mesh, "mesh file or built-in shape spec")->required();
       sub.add_option("--mode", a->mode, "static (object fixed) or dynamic (the probe drives)")
@@ -180,7 +210,8 @@ SW_COMMAND(
           ->capture_default_str();
       sub.add_option("--dead-zone", a->force.dead_zone, "dynamic: offset that does not walk")
           ->capture_default_str();
-      sub.add_option("--start", a->trace.start, "P: F:b0,b1,b2 (default 0:1,1,1)");
+      sub.add_option("--start", a->trace.start,
+                     "P: F:b0,b1,b2 (surface, default 0:1,1,1), T:b0,b1,b2,b3 (3-manifold)");
       sub.add_option("--start-point", a->trace.start_point, "P: mesh point nearest x1,...,xN")
           ->delimiter(',');
       sub.add_option("--direction", a->trace.direction, "heading v1,...,vN (ambient)")

@@ -14,13 +14,9 @@ namespace sw::cli {
 using walk::mat_json;
 using walk::vec_json;
 
-int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
+walk::VolumeStart volume_start(const TraceArgs& args, const walk::VolumeWalker& w) {
+  const SimplicialComplex& mesh = w.complex();
   const int n = mesh.ambient_dimension();
-  if (args.angle_deg) throw ArgumentError("--angle is for surfaces; give --direction v1,...,vN");
-  if (!std::isfinite(args.length) || args.length < 0)
-    throw ArgumentError(
-        "--length must be finite and >= 0 on a 3-manifold (reverse --direction to go back)");
-  const walk::VolumeWalker w(mesh);
   walk::VolumeStart st;
   if (!args.start.empty() && !args.start_point.empty())
     throw ArgumentError("give either --start or --start-point, not both");
@@ -57,6 +53,17 @@ int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   } else {
     throw ArgumentError("give a start: --start T:b0,b1,b2,b3 or --start-point x1,...,xN");
   }
+  return st;
+}
+
+int trace_volume_command(const TraceArgs& args, const SimplicialComplex& mesh) {
+  const int n = mesh.ambient_dimension();
+  if (args.angle_deg) throw ArgumentError("--angle is for surfaces; give --direction v1,...,vN");
+  if (!std::isfinite(args.length) || args.length < 0)
+    throw ArgumentError(
+        "--length must be finite and >= 0 on a 3-manifold (reverse --direction to go back)");
+  const walk::VolumeWalker w(mesh);
+  walk::VolumeStart st = volume_start(args, w);
   if (args.direction.empty()) throw ArgumentError("give a direction: --direction v1,...,vN");
   st.direction = Eigen::Map<const Vec>(args.direction.data(), Eigen::Index(args.direction.size()));
   walk::VolumeWalkOptions o;

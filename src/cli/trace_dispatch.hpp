@@ -6,6 +6,7 @@
 #include "command.hpp"
 
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/volume.hpp>
 
 #include <spacewalk/core/error.hpp>
 
@@ -74,6 +75,11 @@ void check_trace_flags(const TraceArgs& args, int k);
 /// Print a warning when `points` path points of dimension `n` in `format` make an output of
 /// more than about 64 MB (an estimate from the bytes per coordinate of the format).
 void warn_large_output(const TraceArgs& args, long long points, int n);
+
+/// The start of a 3-manifold walk from --start T:b0,b1,b2,b3 or --start-point (the
+/// tetrahedron containing the point); the direction is left empty. In cmd_trace_volume.cpp.
+/// \throw ArgumentError for both or neither, a bad spec, a point in no tetrahedron
+walk::VolumeStart volume_start(const TraceArgs& args, const walk::VolumeWalker& w);
 
 /// Implemented in cmd_trace_curve.cpp / cmd_trace_volume.cpp. Return the exit code.
 int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh);

@@ -58,15 +58,21 @@ HapticsPanel::~HapticsPanel() {
 
 void HapticsPanel::start(Session& s, const Say& say) {
   loop_.reset();
-  if (!s.walkable() || s.mesh().simplex_dimension() != 2) {
-    say("haptics: needs a surface (this mesh is not made of triangles)");
+  const int k = s.walkable() ? s.mesh().simplex_dimension() : 0;
+  if (k != 2 && k != 3) {
+    say("haptics: needs a surface or a 3-manifold (this mesh is made of neither triangles nor "
+        "tetrahedra)");
     return;
   }
   if (!mesh_ || mesh_version_ != s.mesh_version()) {
     model_.reset();
     wm_.reset();
+    vw_.reset();
     mesh_ = std::make_unique<SimplicialComplex>(s.mesh());
-    wm_ = std::make_unique<walk::WalkMesh>(*mesh_);
+    if (k == 2)
+      wm_ = std::make_unique<walk::WalkMesh>(*mesh_);
+    else
+      vw_ = std::make_unique<walk::VolumeWalker>(*mesh_);
     mesh_version_ = s.mesh_version();
     Vec lo = mesh_->position(0), hi = lo;
     for (Index v = 1; v < mesh_->num_vertices(); ++v) {
@@ -80,12 +86,22 @@ void HapticsPanel::start(Session& s, const Say& say) {
     scaled_ = true;
   }
   const render::SceneState sc = s.walking_scene();
-  if (sc.face < 0 || sc.face >= wm_->num_faces()) return;
+  if (sc.face < 0 || sc.face >= mesh_->num_simplices() || !s.walker()) return;
   centre_face_ = sc.face;
   centre_ = sc.frame.origin;
   fo_.max_force = std::max(fo_.max_force, 1e-9);
-  model_ = std::make_unique<haptics::ForceModel>(
-      *wm_, walk::SurfacePoint{sc.face, bary_of(*wm_, sc.face, sc.frame.origin)}, Vec2(1, 0), fo_);
+  if (k == 2) {
+    model_ = std::make_unique<haptics::ForceModel>(
+        *wm_, walk::SurfacePoint{sc.face, bary_of(*wm_, sc.face, sc.frame.origin)}, Vec2(1, 0),
+        fo_);
+  } else {
+    if (fo_.constraint == haptics::Constraint::kCage) {
+      say("haptics: a 3-manifold fills the projection volume; its boundary is felt as a barrier "
+          "(cage is for surfaces)");
+      fo_.constraint = haptics::Constraint::kBarrier;
+    }
+    model_ = std::make_unique<haptics::VolumeForceModel>(*vw_, s.walker()->where(), fo_);
+  }
   model_->set_frame(sc.frame);
 
   device_.reset();
@@ -131,10 +147,8 @@ void HapticsPanel::stop(Session& s) {
   if (!loop_) return;
   loop_.reset();  // joins the thread; the device was told zero force
   if (fo_.mode == haptics::Mode::kDynamic && model_ && mesh_version_ == s.mesh_version()) {
-    const walk::SurfacePoint p = model_->walker().position();
-    Vec b(3);
-    b << p.bary[0], p.bary[1], p.bary[2];
-    s.place(p.face, b);
+    const walk::SimplexPoint p = model_->walker().where();
+    s.place(p.simplex, Vec(p.bary));
   }
 }
 
@@ -203,7 +217,7 @@ void HapticsPanel::adjust(render::SceneState& sc) const {
     sc.frame.origin[i] = snap_.origin[size_t(i)];
     for (int j = 0; j < n; ++j) sc.frame.rotation(i, j) = snap_.rotation[size_t(i * n + j)];
   }
-  sc.face = snap_.p.face;
+  sc.face = snap_.where.simplex;
 }
 
 void HapticsPanel::overlay(const render::SceneState& sc, const render::ViewOptions& view,
@@ -233,9 +247,9 @@ void HapticsPanel::overlay(const render::SceneState& sc, const render::ViewOptio
       prev = cur, have = ok;
     }
   } else {
-    ImVec2 o, p;  // the drive: from P towards the probe's lateral offset
-    if (px(Vec3::Zero(), o) && px(Vec3(c.probe.x(), c.probe.y(), 0), p))
-      dl->AddLine(o, p, IM_COL32(120, 255, 160, 200), 2.0f);
+    ImVec2 o, p;  // the drive: from P towards the probe's offset (lateral on a surface)
+    const Vec3 drive = vw_ ? c.probe : Vec3(c.probe.x(), c.probe.y(), 0);
+    if (px(Vec3::Zero(), o) && px(drive, p)) dl->AddLine(o, p, IM_COL32(120, 255, 160, 200), 2.0f);
   }
   ImVec2 probe, proxy, tip;
   const bool pv = px(c.probe, probe), xv = px(c.proxy, proxy);
@@ -268,7 +282,8 @@ void HapticsPanel::panel(Session& s, const Say& say) {
   }
   bool on = active();
   bool changed = false;
-  if (ImGui::Checkbox("feel the surface", &on)) {
+  const bool volume = vw_ != nullptr || (s.walkable() && s.mesh().simplex_dimension() == 3);
+  if (ImGui::Checkbox(volume ? "feel the boundary" : "feel the surface", &on)) {
     if (on)
       start(s, say);
     else
@@ -280,8 +295,10 @@ void HapticsPanel::panel(Session& s, const Say& say) {
   changed |= ImGui::RadioButton("dynamic", &mode, 1);
   int cons = fo_.constraint == haptics::Constraint::kBarrier ? 0 : 1;
   changed |= ImGui::RadioButton("barrier", &cons, 0);
-  ImGui::SameLine();
-  changed |= ImGui::RadioButton("cage", &cons, 1);
+  if (!volume) {  // a 3-manifold fills the volume: only its boundary can be felt
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("cage", &cons, 1);
+  }
   float k = float(fo_.stiffness), b = float(fo_.damping), r = float(fo_.radius / object_radius_),
         g = float(fo_.gain);
   changed |= ImGui::SliderFloat("stiffness", &k, 10, 5000, "%.0f", ImGuiSliderFlags_Logarithmic);

@@ -8,10 +8,13 @@
 /// In treadmill orientation the device's axes go through the drawing's orientation
 /// (render::device_to_view): the surface is a floor the probe presses down on.
 /// Static mode follows the session's P (the loop restarts when P moves); dynamic mode walks
-/// its own walker, whose frame the walking view then shows.
+/// its own walker, whose frame the walking view then shows. On a 3-manifold the probe moves
+/// in 3D inside the projection volume (cursor laterally, wheel along the gaze) and feels the
+/// manifold's boundary (haptics/volume_force.hpp; barrier only).
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/haptics/device.hpp>
 #include <spacewalk/haptics/servo.hpp>
+#include <spacewalk/haptics/volume_force.hpp>
 #include <spacewalk/render/view.hpp>
 
 #include <functional>
@@ -38,7 +41,8 @@ class HapticsPanel {
   ~HapticsPanel();
 
   bool active() const { return loop_ != nullptr; }
-  /// Start at the session's P with its walking frame (surfaces only; otherwise says why).
+  /// Start at the session's P with its walking frame (surfaces and 3-manifolds; otherwise
+  /// says why).
   void start(Session& s, const Say& say);
   /// Stop; dynamic mode leaves the session's walker where the haptic walker was.
   void stop(Session& s);
@@ -63,8 +67,9 @@ class HapticsPanel {
   HapticsViewOptions vo_;
   haptics::ForceOptions fo_;
   std::unique_ptr<SimplicialComplex> mesh_;  // the loop's own copy: the session may reopen
-  std::unique_ptr<walk::WalkMesh> wm_;
-  std::unique_ptr<haptics::ForceModel> model_;
+  std::unique_ptr<walk::WalkMesh> wm_;       // K = 2
+  std::unique_ptr<walk::VolumeWalker> vw_;   // K = 3
+  std::unique_ptr<haptics::Model> model_;
   std::unique_ptr<haptics::Device> device_;
   haptics::ManualProbe* manual_ = nullptr;  // device_ when it is the mouse or 3D mouse
   std::unique_ptr<haptics::ServoLoop> loop_;

@@ -136,7 +136,7 @@ bool ForceModel::surface_under(const Vec2& lateral, Vec3& surface, Vec3& normal,
   return complete;
 }
 
-const Contact& ForceModel::tick(const Vec3& probe, double dt) {
+void check_tick(const Vec3& probe, double dt) {
   if (!probe.allFinite())
     throw ArgumentError(fmt::format("haptic probe position is not finite: ({}, {}, {})", probe.x(),
                                     probe.y(), probe.z()));
@@ -146,7 +146,10 @@ const Contact& ForceModel::tick(const Vec3& probe, double dt) {
         "position",
         probe.x(), probe.y(), probe.z(), kMaxProbeCoordinate));
   if (!std::isfinite(dt) || dt <= 0) throw ArgumentError("haptic tick length must be > 0");
+}
 
+const Contact& ForceModel::tick(const Vec3& probe, double dt) {
+  check_tick(probe, dt);
   Contact c;
   c.probe = probe;
   const Vec2 lateral = probe.head<2>();
@@ -163,6 +166,8 @@ const Contact& ForceModel::tick(const Vec3& probe, double dt) {
   const bool within = opt_.mode == Mode::kDynamic || lateral.norm() <= opt_.radius;
   if (within) c.in_range = surface_under(lateral, c.surface, c.normal, c.at);
   if (c.in_range) {
+    c.where.simplex = c.at.face;
+    c.where.bary = c.at.bary;
     c.depth = (probe - c.surface).dot(c.normal);
     c.touching = opt_.constraint == Constraint::kCage || c.depth > 0;
   }

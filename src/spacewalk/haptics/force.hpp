@@ -84,12 +84,45 @@ struct Contact {
   bool in_range = false;        ///< a surface point exists under the probe (radius, boundary)
   bool touching = false;        ///< the constraint is active (force may still be ~0)
   bool clamped = false;         ///< |force| was limited to max_force
-  walk::SurfacePoint at;        ///< the proxy's surface point (face, barycentrics)
-  double speed = 0;             ///< dynamic mode: walk speed of this tick
+  walk::SurfacePoint at;        ///< the proxy's surface point (face, barycentrics; K = 2)
+  /// The proxy's point for any K (K = 3: tetrahedron and 4 barycentrics).
+  walk::SimplexPoint where;
+  double speed = 0;  ///< dynamic mode: walk speed of this tick
+};
+
+/// \throw ArgumentError when the probe is not finite or beyond kMaxProbeCoordinate, or the
+///        tick length is not > 0 (the messages every force model gives)
+void check_tick(const Vec3& probe, double dt);
+
+/// What the servo loop drives: a force model on a surface (ForceModel) or on a 3-manifold
+/// (VolumeForceModel, volume_force.hpp). One virtual call per tick, nothing per facet.
+class Model {
+ public:
+  virtual ~Model() = default;
+  /// One servo tick: dynamic mode first moves P, then the force for `probe` is computed.
+  /// \param probe  probe position in view coordinates
+  /// \param dt     tick length in seconds (> 0)
+  /// \throw ArgumentError as check_tick (the model is unchanged; a device must then be told
+  ///        zero force)
+  /// \return the contact (valid until the next call)
+  virtual const Contact& tick(const Vec3& probe, double dt) = 0;
+  /// The walker whose P and frame the model uses.
+  virtual const walk::Walker& walker() const = 0;
+  virtual const ForceOptions& options() const = 0;
+  /// Change options between ticks (validated; the walker keeps its state).
+  /// \throw ArgumentError on bad options
+  virtual void set_options(const ForceOptions& o) = 0;
+  /// The last tick's contact.
+  virtual const Contact& last() const = 0;
+  /// Use `f` as P's view frame (e.g. the viewer's walking frame).
+  /// \throw ArgumentError when f's dimension differs from the mesh's
+  virtual void set_frame(const ViewFrame& f) = 0;
+  /// Forget the probe's previous position (no damping spike after a jump or a reset).
+  virtual void reset_velocity() = 0;
 };
 
 /// The force model plus the walker it drives (its own copy: the caller's walker is untouched).
-class ForceModel {
+class ForceModel : public Model {
  public:
   /// \param wm       surface (must outlive the model)
   /// \param start    P at the start
@@ -104,7 +137,7 @@ class ForceModel {
   /// \throw ArgumentError when the probe is not finite or beyond kMaxProbeCoordinate (the
   ///        model is unchanged; a device must then be told zero force)
   /// \return the contact (valid until the next call)
-  const Contact& tick(const Vec3& probe, double dt);
+  const Contact& tick(const Vec3& probe, double dt) override;
 
   /// The surface point under a lateral view offset (x, y) from P, walking from P.
   /// \param lateral  screen offset
@@ -114,19 +147,19 @@ class ForceModel {
   /// \return false when the walk stopped early (boundary): no surface under that offset
   bool surface_under(const Vec2& lateral, Vec3& surface, Vec3& normal, walk::SurfacePoint& at);
 
-  const walk::Walker& walker() const { return walker_; }
+  const walk::Walker& walker() const override { return walker_; }
   walk::Walker& walker() { return walker_; }
-  const ForceOptions& options() const { return opt_; }
+  const ForceOptions& options() const override { return opt_; }
   /// Change options between ticks (validated; the walker keeps its state).
-  void set_options(const ForceOptions& o);
-  const Contact& last() const { return c_; }
+  void set_options(const ForceOptions& o) override;
+  const Contact& last() const override { return c_; }
   /// Use `f` as P's view frame (e.g. the viewer's walking frame, so that the probe's view
   /// coordinates are the ones on screen).
   /// \pre f.origin is P and rows x, y span the tangent plane at P (the walker's invariant)
   /// \throw ArgumentError when f's dimension differs from the mesh's
-  void set_frame(const ViewFrame& f);
+  void set_frame(const ViewFrame& f) override;
   /// Forget the probe's previous position (no damping spike after a jump or a reset).
-  void reset_velocity() { have_prev_ = false; }
+  void reset_velocity() override { have_prev_ = false; }
 
  private:
   void refresh_frame();  // cache P's frame rows 0..2 and the screen → layout map

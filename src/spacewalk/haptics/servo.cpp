@@ -55,7 +55,7 @@ void validate(const LoopOptions& o) {
     throw ArgumentError("haptic device-to-view map must be a rotation");
 }
 
-ServoLoop::ServoLoop(ForceModel& model, Device& device, LoopOptions opt)
+ServoLoop::ServoLoop(Model& model, Device& device, LoopOptions opt)
     : model_(&model), device_(&device), opt_(opt) {
   validate(opt_);
   dt_ = 1.0 / opt_.rate_hz;
@@ -79,6 +79,7 @@ void ServoLoop::publish(long long k) {
   s.t = double(k) * dt_;
   s.contact = model_->last();
   s.p = model_->walker().position();
+  s.where = model_->walker().where();
   const ViewFrame& f = model_->walker().frame();
   const int n = f.dimension();
   s.dimension = n;
@@ -108,6 +109,8 @@ bool ServoLoop::tick_once(long long k) {
       r.touching = c.touching;
       r.at = c.at;
       r.p = model_->walker().position();
+      r.where = model_->walker().where();
+      r.proxy_at = c.where;
       records_.push_back(r);
       const ViewFrame& f = model_->walker().frame();
       points_.insert(points_.end(), f.origin.data(), f.origin.data() + f.origin.size());

@@ -53,8 +53,10 @@ struct TickRecord {
   double t = 0;  ///< loop time (tick index / rate)
   Vec3 probe, proxy, force;
   bool touching = false;
-  walk::SurfacePoint at;  ///< the proxy's surface point
-  walk::SurfacePoint p;   ///< the walker's P
+  walk::SurfacePoint at;        ///< the proxy's surface point (K = 2)
+  walk::SurfacePoint p;         ///< the walker's P (K = 2)
+  walk::SimplexPoint where;     ///< the walker's P for any K (K = 3: tetrahedron, 4 barycentrics)
+  walk::SimplexPoint proxy_at;  ///< the proxy's point for any K
 };
 
 /// How the loop kept time (microseconds unless said otherwise).
@@ -73,8 +75,9 @@ struct Snapshot {
   long long tick = -1;  ///< −1: no tick yet
   double t = 0;
   Contact contact;
-  walk::SurfacePoint p;
-  int dimension = 0;  ///< N; frame filled when N <= kSnapshotDim
+  walk::SurfacePoint p;      ///< P (K = 2)
+  walk::SimplexPoint where;  ///< P for any K
+  int dimension = 0;         ///< N; frame filled when N <= kSnapshotDim
   std::array<double, kSnapshotDim * kSnapshotDim> rotation{};  ///< row-major N×N
   std::array<double, kSnapshotDim> origin{};
   double achieved_hz = 0;  ///< over the last kLiveEvery ticks
@@ -83,9 +86,10 @@ struct Snapshot {
 
 class ServoLoop {
  public:
-  /// \param model, device  must outlive the loop; the loop owns them while it runs
+  /// \param model   a surface or 3-manifold force model
+  /// \param device  must outlive the loop, as the model; the loop owns both while it runs
   /// \throw ArgumentError on bad options
-  ServoLoop(ForceModel& model, Device& device, LoopOptions opt = {});
+  ServoLoop(Model& model, Device& device, LoopOptions opt = {});
   ~ServoLoop();
   ServoLoop(const ServoLoop&) = delete;
   ServoLoop& operator=(const ServoLoop&) = delete;
@@ -117,7 +121,7 @@ class ServoLoop {
   bool tick_once(long long k);  // false: stop (error)
   void thread_main();
   void publish(long long k);
-  ForceModel* model_;
+  Model* model_;
   Device* device_;
   LoopOptions opt_;
   double dt_;

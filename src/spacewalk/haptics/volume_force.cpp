@@ -1,0 +1,139 @@
+#include <spacewalk/haptics/volume_force.hpp>
+
+#include <spacewalk/core/error.hpp>
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace sw::haptics {
+
+namespace {
+// Alternating projections onto the boundary facets met at an edge or vertex: enough passes to
+// land in the corner's cone for the dihedral angles of a tetrahedral mesh (exact after one
+// pass for a single facet or perpendicular facets).
+constexpr int kCornerPasses = 8;
+}  // namespace
+
+void validate_volume(const ForceOptions& o) {
+  validate(o);
+  if (o.constraint == Constraint::kCage)
+    throw ArgumentError(
+        "haptic constraint cage: a 3-manifold fills the projection volume, so there is no "
+        "surface to hold the probe to; use barrier (its boundary is felt)");
+}
+
+VolumeForceModel::VolumeForceModel(const walk::VolumeWalker& vw, const walk::SimplexPoint& start,
+                                   const ForceOptions& opt)
+    : vw_(&vw), opt_(opt), walker_(vw, start, opt.walker) {
+  validate_volume(opt_);
+}
+
+void VolumeForceModel::set_options(const ForceOptions& o) {
+  validate_volume(o);
+  walker_.set_options(o.walker);
+  opt_ = o;
+}
+
+void VolumeForceModel::set_frame(const ViewFrame& f) {
+  const int n = vw_->complex().ambient_dimension();
+  if (f.dimension() != n || f.rotation.rows() != n || f.rotation.cols() != n)
+    throw ArgumentError("haptic frame: dimension differs from the mesh's");
+  walker_.set_rotation(f.rotation);
+  have_prev_ = false;
+}
+
+double VolumeForceModel::walk_towards(const Vec3& offset, Vec3& point, walk::SimplexPoint& where) {
+  faces_ = 0;
+  stopped_ = walk::StopReason::kLength;
+  const walk::SimplexPoint p = walker_.where();
+  const double len = offset.norm();
+  where = p;
+  point.setZero();
+  if (!(len > 0)) return 0;
+  const ViewFrame& f = walker_.frame();
+  scratch_.tet = p.simplex;
+  scratch_.bary = Vec4(p.bary[0], p.bary[1], p.bary[2], p.bary[3]);
+  scratch_.frame = f;
+  scratch_.prev_w.resize(0);
+  scratch_.rotations_since = 0;
+  const Vec3 u = offset / len;
+  scratch_.direction.noalias() = f.rotation.topRows(3).transpose() * u;
+  scratch_.direction.normalize();
+  walk::VolumeWalkOptions wo;
+  wo.record_path = false;
+  wo.align_hidden = false;  // only rows x, y, z are read back
+  const walk::VolumeWalkResult r = vw_->advance(scratch_, len, wo);
+  stopped_ = r.stopped;
+  where.simplex = scratch_.tet;
+  where.bary = scratch_.bary;
+  point = r.length * u;  // the controller direction keeps its view coordinates (development)
+  if (r.stopped == walk::StopReason::kLength) return len;
+  if (r.stopped == walk::StopReason::kBoundary) {
+    const Mat& rot = scratch_.frame.rotation;
+    for (int i = 0; i < 4 && faces_ < 3; ++i)
+      if (scratch_.bary[i] == 0 && vw_->complex().neighbor(scratch_.tet, i) == kBoundary) {
+        const Vec nb = vw_->outward_normal(scratch_.tet, i);
+        Vec3 n = rot.topRows(3) * nb;
+        if (n.norm() > 0) normals_[faces_++] = n.normalized();
+      }
+    if (faces_ == 0) normals_[faces_++] = u;  // boundary edge/vertex from an inner tetrahedron
+  }
+  return r.length;
+}
+
+const Contact& VolumeForceModel::tick(const Vec3& probe, double dt) {
+  check_tick(probe, dt);
+  Contact c;
+  c.probe = probe;
+  c.proxy = probe;
+  c.normal = Vec3::Zero();
+  const double off = probe.norm();
+  if (opt_.mode == Mode::kDynamic) {
+    // §5 dynamic mode with the 3-DOF controller: the offset sets velocity and direction.
+    const double speed = opt_.gain * std::max(0.0, off - opt_.dead_zone);
+    if (speed > 0) walker_.step3(probe * (speed * dt / off));
+    c.speed = speed;
+  }
+  c.in_range = opt_.mode == Mode::kDynamic || off <= opt_.radius;
+  if (c.in_range) {
+    const double l = walk_towards(probe, c.surface, c.where);
+    if (faces_ > 0 && l < off) {
+      // God-object: the probe projected back onto the boundary facet(s) met at B.
+      Vec3 proxy = probe;
+      for (int pass = 0; pass < (faces_ == 1 ? 1 : kCornerPasses); ++pass)
+        for (int i = 0; i < faces_; ++i) {
+          const double d = (proxy - c.surface).dot(normals_[i]);
+          if (d > 0) proxy -= d * normals_[i];
+        }
+      const Vec3 pen = probe - proxy;
+      c.depth = pen.norm();
+      if (c.depth > 0) {
+        c.touching = true;
+        c.proxy = proxy;
+        c.normal = pen / c.depth;
+      }
+    }
+  }
+  if (c.touching) {
+    Vec3 f = opt_.stiffness * (c.proxy - probe);
+    if (have_prev_ && opt_.damping > 0) {
+      const double vn = (probe - prev_probe_).dot(c.normal) / dt;
+      f -= opt_.damping * vn * c.normal;
+    }
+    // A barrier only pushes back inside (against the outward normal): never sticky.
+    if (f.dot(c.normal) > 0) f.setZero();
+    const double mag = f.norm();
+    if (mag > opt_.max_force) {
+      f *= opt_.max_force / mag;
+      c.clamped = true;
+    }
+    c.force = f;
+  }
+  prev_probe_ = probe;
+  have_prev_ = true;
+  c_ = c;
+  return c_;
+}
+
+}  // namespace sw::haptics

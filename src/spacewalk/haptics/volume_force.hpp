@@ -1,0 +1,79 @@
+#pragma once
+/// \file volume_force.hpp
+/// The haptic force model of §5 for 3-manifolds (K = 3): "the probe moves in 3 dimensions
+/// inside the projection volume". The walker's frame puts P's tetrahedron in view x, y, z, so
+/// the projection volume *is* P's neighbourhood in the manifold, and a probe inside it feels
+/// nothing: there is no surface to press on. What can be felt is the manifold's **boundary**.
+///
+/// The probe's view offset o from P is read through the exponential map: the point of the
+/// manifold it stands for is the end of the straightest line from P of length |o| in the
+/// direction o (the 3-manifold walker, walk/volume.hpp), so it follows the manifold in R^N,
+/// not its projection. When that walk reaches a boundary facet after a length l < |o|, the
+/// probe has left the manifold there: the contact point is B = l·ô, the facet's outward
+/// normal n is carried back to P's view by the walker's frame (its rows x, y, z follow the
+/// walk), the god-object proxy is the probe's projection onto the facet's plane (kept inside),
+/// and the force is k·(proxy − probe) = −k·d·n with d = (o − B)·n > 0 the penetration, minus
+/// damping along n, clamped. Where the walk stops on a boundary edge or vertex the proxy is
+/// projected onto every boundary facet of the last tetrahedron through that point (the
+/// corner's cone); when that tetrahedron has none there, the approach direction stands in
+/// for the normal.
+///
+/// Only the **barrier** is meaningful: a cage holds the probe to a surface, and a 3-manifold
+/// fills the volume, so `Constraint::kCage` is refused.
+///
+/// **Static mode**: P fixed; the probe feels the boundary within `radius` of P (nothing
+/// beyond it). **Dynamic mode**: the probe's offset o (3 components) sets the walk velocity
+/// gain · (|o| − dead zone) along o; P moves along the straightest line of the manifold
+/// (Walker::step3) and stops on the boundary; the boundary ahead of P, within |o|, is felt.
+///
+/// Cost of a tick: one walk of length |o| (O(facets crossed)) and O(N²) for the frame.
+#include <spacewalk/haptics/force.hpp>
+#include <spacewalk/walk/volume.hpp>
+#include <spacewalk/walk/walker.hpp>
+
+namespace sw::haptics {
+
+/// \throw ArgumentError naming the first option out of range, or the cage (a 3-manifold has
+///        no surface to hold the probe to)
+void validate_volume(const ForceOptions& o);
+
+class VolumeForceModel : public Model {
+ public:
+  /// \param vw     the 3-manifold (must outlive the model)
+  /// \param start  P: tetrahedron and 4 barycentrics
+  /// \throw ArgumentError on bad options (validate_volume) or start
+  VolumeForceModel(const walk::VolumeWalker& vw, const walk::SimplexPoint& start,
+                   const ForceOptions& opt = {});
+
+  const Contact& tick(const Vec3& probe, double dt) override;
+
+  /// Walk from P along the view offset `offset` (its length) and report the boundary when
+  /// the walk meets it first.
+  /// \param[out] point   where the walk ended, view coordinates (l·ô)
+  /// \param[out] where   the tetrahedron and barycentrics there
+  /// \return the length walked before a boundary, or |offset| when none was met
+  double walk_towards(const Vec3& offset, Vec3& point, walk::SimplexPoint& where);
+
+  const walk::Walker& walker() const override { return walker_; }
+  walk::Walker& walker() { return walker_; }
+  const ForceOptions& options() const override { return opt_; }
+  void set_options(const ForceOptions& o) override;
+  const Contact& last() const override { return c_; }
+  /// \pre f.origin is P and rows x, y, z span P's tetrahedron (the walker's invariant)
+  void set_frame(const ViewFrame& f) override;
+  void reset_velocity() override { have_prev_ = false; }
+
+ private:
+  const walk::VolumeWalker* vw_;
+  ForceOptions opt_;
+  walk::Walker walker_;
+  Contact c_;
+  Vec3 prev_probe_ = Vec3::Zero();
+  bool have_prev_ = false;
+  walk::VolumeState scratch_;  // the walk from P, reused every tick
+  int faces_ = 0;              // boundary facets met by the last walk_towards
+  Vec3 normals_[3];            // their outward normals, P's view coordinates
+  walk::StopReason stopped_ = walk::StopReason::kLength;
+};
+
+}  // namespace sw::haptics

@@ -18,7 +18,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace {
 
@@ -70,8 +72,9 @@ BENCHMARK(BM_HapticTick)
 
 // 3-manifolds: S³ (closed, 6·8·12³ = 82,944 tetrahedra) and the graph of a 48³ volume field
 // in R^4 (a 3-ball, 6·47³ = 622,938 tetrahedra, boundary felt). The probe follows the same
-// Lissajous figure, scaled to ±10 mean edge lengths in all three axes; static radius 20
-// edges, so the boundary of the field cube is reached from a start near its face.
+// Lissajous figure, scaled to ±10 grid spacings in all three axes (a walk of up to 17
+// spacings, some 60 tetrahedra); static radius 20 spacings; the field start is 3 cells from
+// the cube's k = 0 face, so its boundary is felt about half the time.
 struct VolumeCase {
   std::unique_ptr<sw::SimplicialComplex> mesh;
   std::unique_ptr<sw::walk::VolumeWalker> vw;
@@ -99,8 +102,12 @@ const VolumeCase& volume_case(int which) {
         sw::SimplicialComplex::build(sw::io::field_mesh(f)));
   }
   c.vw = std::make_unique<sw::walk::VolumeWalker>(*c.mesh);
+  // The shortest edge of tetrahedron 0: the grid spacing (the others are cell diagonals).
   auto s = c.mesh->simplex(0);
-  c.edge = (c.mesh->position(s[1]) - c.mesh->position(s[0])).norm();
+  c.edge = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b)
+      c.edge = std::min(c.edge, (c.mesh->position(s[a]) - c.mesh->position(s[b])).norm());
   // A tetrahedron near the middle of the list: for the field volume, of a cell a few cells
   // inside the cube's k = 0 face, so the Lissajous probe reaches that face.
   c.start.simplex = which == 0 ? c.mesh->num_simplices() / 2 : 6 * (47 * 47 * 3 + 47 * 23 + 23);

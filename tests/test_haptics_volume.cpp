@@ -163,6 +163,35 @@ TEST(HapticsVolumeCube, BeyondAFaceByDFeelsKDAlongItsOutwardNormal) {
   EXPECT_FALSE(m.tick(to_view(f, ambient(0.5, 0.9, 0.1)), kDt).touching);
 }
 
+// Beyond a convex edge or corner of the boundary the proxy slides along the first face it
+// meets onto the edge (corner), so it stays in the cube: the force is k times the
+// penetration vector, d1·n1 + d2·n2 (+ d3·n3), whichever face the straight line left by.
+TEST(HapticsVolumeCube, BeyondAnEdgeOrCornerTheProxyStaysInTheCube) {
+  Volume v(flat_cube());
+  const Vec p0 = ambient(0.43, 0.52, 0.47);
+  VolumeForceModel m(v.vw, v.locate(p0), opts(Mode::kStatic));
+  const sw::ViewFrame f = m.walker().frame();
+  struct Case {
+    Vec q, foot;
+  };
+  const Case cases[] = {
+      {ambient(1.08, 1.03, 0.4), ambient(1, 1, 0.4)},    // edge x = y = 1, left through x
+      {ambient(1.02, 1.09, 0.63), ambient(1, 1, 0.63)},  // the same edge, left through y
+      {ambient(-0.05, 0.3, -0.1), ambient(0, 0.3, 0)},   // edge x = z = 0
+      {ambient(1.05, 1.04, 1.07), ambient(1, 1, 1)},     // the corner (1, 1, 1)
+      {ambient(-0.03, -0.06, 1.02), ambient(0, 0, 1)},   // the corner (0, 0, 1)
+  };
+  for (const Case& k : cases) {
+    const auto& c = m.tick(to_view(f, k.q), kDt);
+    ASSERT_TRUE(c.touching) << k.q.transpose();
+    const Vec proxy = f.origin + f.rotation.topRows(3).transpose() * c.proxy;
+    EXPECT_NEAR((proxy - k.foot).norm(), 0, 1e-9) << k.q.transpose();
+    const Vec3 expected = -kK * (to_view(f, k.q) - to_view(f, k.foot));
+    EXPECT_NEAR((c.force - expected).norm(), 0, 1e-6 * kK) << k.q.transpose();
+    EXPECT_NEAR(c.depth, (k.q - k.foot).norm(), 1e-9);
+  }
+}
+
 TEST(HapticsVolumeCube, StaticModeFeelsNothingBeyondTheRadius) {
   Volume v(flat_cube());
   const Vec p0 = ambient(0.43, 0.52, 0.47);

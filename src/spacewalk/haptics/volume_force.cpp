@@ -13,6 +13,10 @@ namespace {
 // land in the corner's cone for the dihedral angles of a tetrahedral mesh (exact after one
 // pass for a single facet or perpendicular facets).
 constexpr int kCornerPasses = 8;
+// Checks of the proxy per tick (each may add a facet: an edge, then a corner).
+constexpr int kSlides = 3;
+// Normals closer than this (1 − cos) are one constraint (the same plane met twice).
+constexpr double kSameNormal = 1e-12;
 }  // namespace
 
 void validate_volume(const ForceOptions& o) {
@@ -45,6 +49,10 @@ void VolumeForceModel::set_frame(const ViewFrame& f) {
 
 double VolumeForceModel::walk_towards(const Vec3& offset, Vec3& point, walk::SimplexPoint& where) {
   faces_ = 0;
+  return walk_from_p(offset, point, where);
+}
+
+double VolumeForceModel::walk_from_p(const Vec3& offset, Vec3& point, walk::SimplexPoint& where) {
   stopped_ = walk::StopReason::kLength;
   const walk::SimplexPoint p = walker_.where();
   const double len = offset.norm();
@@ -69,17 +77,37 @@ double VolumeForceModel::walk_towards(const Vec3& offset, Vec3& point, walk::Sim
   where.bary = scratch_.bary;
   point = r.length * u;  // the controller direction keeps its view coordinates (development)
   if (r.stopped == walk::StopReason::kLength) return len;
-  if (r.stopped == walk::StopReason::kBoundary) {
-    const Mat& rot = scratch_.frame.rotation;
-    for (int i = 0; i < 4 && faces_ < 3; ++i)
-      if (scratch_.bary[i] == 0 && vw_->complex().neighbor(scratch_.tet, i) == kBoundary) {
-        const Vec nb = vw_->outward_normal(scratch_.tet, i);
-        Vec3 n = rot.topRows(3) * nb;
-        if (n.norm() > 0) normals_[faces_++] = n.normalized();
-      }
-    if (faces_ == 0) normals_[faces_++] = u;  // boundary edge/vertex from an inner tetrahedron
-  }
+  if (r.stopped == walk::StopReason::kBoundary) collect(point, u);
   return r.length;
+}
+
+void VolumeForceModel::collect(const Vec3& at, const Vec3& approach) {
+  const Mat& rot = scratch_.frame.rotation;
+  auto add = [&](const Vec3& n) {
+    for (int j = 0; j < faces_; ++j)
+      if (1 - normals_[j].dot(n) < kSameNormal && std::abs((at - points_[j]).dot(n)) < kSameNormal)
+        return;
+    if (faces_ == kMaxConstraints) return;
+    normals_[faces_] = n;
+    points_[faces_++] = at;
+  };
+  bool found = false;
+  for (int i = 0; i < 4; ++i)
+    if (scratch_.bary[i] == 0 && vw_->complex().neighbor(scratch_.tet, i) == kBoundary) {
+      const Vec3 n = rot.topRows(3) * vw_->outward_normal(scratch_.tet, i);
+      if (n.norm() > 0) add(n.normalized()), found = true;
+    }
+  if (!found) add(approach);  // a boundary edge/vertex reached from an inner tetrahedron
+}
+
+Vec3 VolumeForceModel::project(const Vec3& probe) const {
+  Vec3 proxy = probe;
+  for (int pass = 0; pass < (faces_ == 1 ? 1 : kCornerPasses); ++pass)
+    for (int i = 0; i < faces_; ++i) {
+      const double d = (proxy - points_[i]).dot(normals_[i]);
+      if (d > 0) proxy -= d * normals_[i];
+    }
+  return proxy;
 }
 
 const Contact& VolumeForceModel::tick(const Vec3& probe, double dt) {
@@ -99,13 +127,20 @@ const Contact& VolumeForceModel::tick(const Vec3& probe, double dt) {
   if (c.in_range) {
     const double l = walk_towards(probe, c.surface, c.where);
     if (faces_ > 0 && l < off) {
-      // God-object: the probe projected back onto the boundary facet(s) met at B.
-      Vec3 proxy = probe;
-      for (int pass = 0; pass < (faces_ == 1 ? 1 : kCornerPasses); ++pass)
-        for (int i = 0; i < faces_; ++i) {
-          const double d = (proxy - c.surface).dot(normals_[i]);
-          if (d > 0) proxy -= d * normals_[i];
-        }
+      // God-object: the probe projected back onto the boundary facet met at B. Where that
+      // foot is not reachable from P in a straight line (beyond a convex edge or corner of
+      // the boundary), the facet met on the way is one more constraint, and so on.
+      Vec3 proxy = project(probe);
+      for (int pass = 0; pass < kSlides; ++pass) {
+        const int before = faces_;
+        Vec3 at;
+        walk::SimplexPoint w;
+        walk_from_p(proxy, at, w);
+        if (faces_ == before) break;  // reached, or stopped on a facet already held
+        proxy = project(probe);
+      }
+      c.where.simplex = scratch_.tet;
+      c.where.bary = scratch_.bary;
       const Vec3 pen = probe - proxy;
       c.depth = pen.norm();
       if (c.depth > 0) {

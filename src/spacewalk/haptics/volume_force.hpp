@@ -13,10 +13,12 @@
 /// normal n is carried back to P's view by the walker's frame (its rows x, y, z follow the
 /// walk), the god-object proxy is the probe's projection onto the facet's plane (kept inside),
 /// and the force is k·(proxy − probe) = −k·d·n with d = (o − B)·n > 0 the penetration, minus
-/// damping along n, clamped. Where the walk stops on a boundary edge or vertex the proxy is
-/// projected onto every boundary facet of the last tetrahedron through that point (the
-/// corner's cone); when that tetrahedron has none there, the approach direction stands in
-/// for the normal.
+/// damping along n, clamped. The proxy must itself be reachable: a walk from P to it that
+/// meets a further boundary facet first (beyond a convex edge or corner of the boundary) adds
+/// that facet to the constraints, and the probe is projected onto all of them (the corner's
+/// cone), so the proxy stays inside the manifold. Where a walk stops on a boundary edge or
+/// vertex, every boundary facet of the last tetrahedron through that point is a constraint;
+/// when that tetrahedron has none there, the approach direction stands in for the normal.
 ///
 /// Only the **barrier** is meaningful: a cage holds the probe to a surface, and a 3-manifold
 /// fills the volume, so `Constraint::kCage` is refused.
@@ -70,9 +72,17 @@ class VolumeForceModel : public Model {
   Contact c_;
   Vec3 prev_probe_ = Vec3::Zero();
   bool have_prev_ = false;
-  walk::VolumeState scratch_;  // the walk from P, reused every tick
-  int faces_ = 0;              // boundary facets met by the last walk_towards
-  Vec3 normals_[3];            // their outward normals, P's view coordinates
+  /// walk_towards without forgetting the constraints gathered so far this tick.
+  double walk_from_p(const Vec3& offset, Vec3& point, walk::SimplexPoint& where);
+  /// Add the boundary facets of scratch_'s tetrahedron through its point (at `at`, view).
+  void collect(const Vec3& at, const Vec3& approach);
+  /// The probe projected onto the constraint planes (alternating projections).
+  Vec3 project(const Vec3& probe) const;
+  static constexpr int kMaxConstraints = 6;
+  walk::VolumeState scratch_;      // the walk from P, reused every tick
+  int faces_ = 0;                  // boundary constraints met by the walks of this tick
+  Vec3 normals_[kMaxConstraints];  // their outward normals, P's view coordinates
+  Vec3 points_[kMaxConstraints];   // a point of each facet's plane, P's view coordinates
   walk::StopReason stopped_ = walk::StopReason::kLength;
 };
 

@@ -74,6 +74,10 @@ struct ForceOptions {
 void validate(const ForceOptions& o);
 
 /// What one tick computed (all vectors in view coordinates of the frame at the tick's end).
+/// On a 3-manifold (VolumeForceModel): `surface` is the boundary point B where the walk from
+/// P left the manifold, `normal` the unit direction of the penetration (the boundary's
+/// outward normal at a facet), `depth` the penetration (>= 0), `in_range` the probe within the
+/// radius (static) and `at` unused (`where` holds the tetrahedron).
 struct Contact {
   Vec3 probe = Vec3::Zero();
   Vec3 proxy = Vec3::Zero();    ///< god-object: on the surface's tangent plane when touching

@@ -13,6 +13,7 @@
 // machine is shared while the benchmarks run).
 #include "bench_common.hpp"
 
+#include <spacewalk/walk/bulk.hpp>
 #include <spacewalk/walk/trace.hpp>
 
 #include <benchmark/benchmark.h>

@@ -16,6 +16,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/shapes/shapes.hpp>
+#include <spacewalk/walk/bulk.hpp>
 #include <spacewalk/walk/surface.hpp>
 #include <spacewalk/walk/trace.hpp>
 

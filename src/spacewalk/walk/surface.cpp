@@ -3,6 +3,7 @@
 #include <spacewalk/core/tolerances.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/walk_lanes.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +11,7 @@
 #include <optional>
 
 namespace sw::walk {
-// No SLP vectorisation in this file (g++ only; results unchanged, it only packs scalar ops):
-// it packed the walk's direction {dx, dy} with an unaligned load across the two 16-byte
-// stores of the previous crossing, which the CPU cannot forward — perf annotate put 13 % of
-// walk() on that one load. 10k torus 33 → 24 ns per crossing, 1M 50 → 46.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("no-tree-slp-vectorize")
-#endif
+// No SLP vectorisation here either: walk_lanes.hpp turns it off for the whole engine.
 
 const char* to_string(StopReason r) {
   switch (r) {
@@ -147,7 +142,19 @@ Vec3 WalkMesh::bary_direction(Index f, const Vec2& d) const {
 }
 
 Vec2 WalkMesh::project(Index f, const Vec& ambient) const {
-  const Mat b = face_basis(f);
+  const int n = dimension();
+  if (n > kStackDimension) {
+    const Mat b = face_basis(f);
+    return {b.col(0).dot(ambient), b.col(1).dot(ambient)};
+  }
+  // face_basis in stack storage (the same arithmetic): the walker projects at every step.
+  const auto s = mesh_->simplex(f);
+  const Eigen::Map<const Vec> v0(mesh_->position_ptr(s[0]), n), v1(mesh_->position_ptr(s[1]), n),
+      v2(mesh_->position_ptr(s[2]), n);
+  const Record& l = rec_[size_t(f)];
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::ColMajor, kStackDimension, 2> b(n, 2);
+  b.col(0) = (v1 - v0) / l.l;
+  b.col(1) = (v2 - v0 - l.x2 * b.col(0)) / l.y2;
   return {b.col(0).dot(ambient), b.col(1).dot(ambient)};
 }
 
@@ -448,162 +455,8 @@ inline void renormalize(Vec3& b) {
 
 namespace {
 
-constexpr int kNext3[3] = {1, 2, 0}, kPrev3[3] = {2, 0, 1};
-constexpr double kSign[2] = {-1.0, 1.0};
-
-/// Prefetch record g (both ends: a 40-byte record can straddle two cache lines). g = −1 (no
-/// plain neighbour) prefetches the 40 bytes before the array: harmless (a prefetch never
-/// faults), and cheaper than clamping g. Integer arithmetic: no out-of-range pointer.
-inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
-  const std::intptr_t offset = std::intptr_t(g) * std::intptr_t(sizeof(WalkMesh::Record));
-  const std::uintptr_t p = reinterpret_cast<std::uintptr_t>(recs) + std::uintptr_t(offset);
-  __builtin_prefetch(reinterpret_cast<const void*>(p));
-  __builtin_prefetch(reinterpret_cast<const void*>(p + sizeof(WalkMesh::Record) - 1));
-}
-
-/// Two doubles as one value (GCC/Clang vector extension; SSE2 on x86-64, plain scalar code
-/// elsewhere): the direction and the transported reference go through the same edge map, so
-/// their x components travel together and their y components together. Element-wise
-/// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
-typedef double Pair __attribute__((vector_size(16)));
-
-/// The common crossing, without an observer or with one that wants only reached() (
-/// it is told each crossing point): manifold interior edge, non-degenerate neighbour, no
-/// vertex within tol::kVertexHit, not the last segment. A lane is entered with
-/// a state that has just come in through local edge `entry` (its barycentric is 0; the other
-/// two are >= tol::kVertexHit) and makes crossings until one is not of that kind; then it
-/// leaves the state at the start of that segment, untouched, for the general code. The
-/// decisions are the general code's (same exit edge, same vertex test), the arithmetic
-/// differs in the last bits only. Per crossing:
-///  - barycentric derivative scaled by l·y2 (no division): db_2 = d_y l, db_1 = d_x y2 − d_y x2;
-///  - exit edge among the two other edges by one cross-multiplied comparison, one division;
-///  - direction (and reference) mapped through the shared edge with unnormalised edge
-///    vectors of both layouts and one division by |F|², kept at unit length by a Newton
-///    factor (1.5 − |d|²/2) instead of a sqrt;
-///  - barycentrics renormalised by the first-order factor 2 − (b_j + b_k) (their sum is 1 up
-///    to round-off); the neighbour's local vertex order from Record::across.
-/// A crossing is done in two halves: `leave` decides the exit and the next face and requests
-/// its record (prefetch), `enter` reads that record and finishes the edge map. walk() runs
-/// them back to back; walk_many() runs `enter` one round later, so the record's cache miss
-/// overlaps the other lanes' work. The lane keeps only the two barycentrics that are not
-/// the entry edge's (that one is 0), in an order relative to the entry edge, and makes every
-/// choice between the two candidate exit edges an index, not a branch: the choice is a coin
-/// toss for the branch predictor (callgrind --branch-sim: 0.6 mispredictions per crossing
-/// when g++ made the ternary `xa ? a : c` a branch, 0.0 as an index).
-struct FastLane {
-  const WalkMesh::Record* recs = nullptr;
-  const WalkMesh::Record* r = nullptr;  // current face
-  int e = 0;                            // entry edge of r: its barycentric is exactly 0
-  // Barycentrics of local vertices (e+2)%3 and (e+1)%3 (index 1 = the one after e): every
-  // choice below between the two is an index, not a branch (random, so unpredictable).
-  double bw[2] = {0, 0};
-  Pair vx = {1, 1}, vy = {0, 0};  // {direction, reference}: x components, y components
-  double rem = 0, walked = 0;
-  long long n = 0, limit = 0;
-  // What `leave` leaves for `enter`: the components along and across the shared edge and the
-  // scale (per vector of the pair). Everything else `leave` has already moved to the new face.
-  Pair va = {0, 0}, vn = {0, 0}, vk = {0, 0};
-  WalkObserver* obs = nullptr;  // told reached() at each crossing (wants_crossings() false)
-
-  /// \pre st.at.bary[entry] == 0 (the walk has just crossed edge `entry`)
-  void load(const WalkMesh::Record* records, const WalkState& st, int entry, double remaining,
-            const WalkStats& stats, long long crossing_limit) {
-    recs = records;
-    r = recs + st.at.face;
-    e = entry;
-    bw[1] = st.at.bary[kNext3[e]];
-    bw[0] = st.at.bary[kPrev3[e]];
-    vx = Pair{st.direction.x(), st.reference.x()};
-    vy = Pair{st.direction.y(), st.reference.y()};
-    rem = remaining;
-    walked = stats.walked;
-    n = stats.crossings;
-    limit = crossing_limit;
-  }
-  /// \pre no crossing pending (leave() false, or enter() done)
-  void store(WalkState& st, double& remaining, WalkStats& stats) const {
-    st.at.face = Index(r - recs);
-    st.at.bary[e] = 0;
-    st.at.bary[kNext3[e]] = bw[1];
-    st.at.bary[kPrev3[e]] = bw[0];
-    st.direction = Vec2(vx[0], vy[0]);
-    st.reference = Vec2(vx[1], vy[1]);
-    remaining = rem;
-    stats.walked = walked;
-    stats.crossings = n;
-  }
-  /// Decide the crossing out of r and move to the next face (position, barycentrics); false
-  /// (nothing changed) if it is not a plain one.
-  bool leave() {
-    const int a = kNext3[e], c = kPrev3[e];
-    // The next face is one of these two: start loading both while this one computes (both
-    // ends of each record: a 40-byte record can straddle two cache lines).
-    prefetch_record(recs, r->next[a]);
-    prefetch_record(recs, r->next[c]);
-    const double l = r->l, x2 = r->x2, y2 = r->y2;
-    const double dx = vx[0], dy = vy[0];
-    double db[3];
-    db[2] = dy * l;
-    db[1] = dx * y2 - dy * x2;
-    db[0] = -(db[1] + db[2]);
-    const double dbe = db[e];
-    if (dbe < 0) return false;  // heading back out through the entry edge (grazing)
-    // Exit edge: the smaller of b_a/(−db_a), b_c/(−db_c) over those with db < 0 (b_a, b_c > 0;
-    // at least one db is < 0 since they sum to 0 and db_e >= 0).
-    const int xa = bw[1] * -db[c] < bw[0] * -db[a];
-    const int x = c ^ ((a ^ c) & -xa), o = a ^ c ^ x;  // xa ? a : c, without a branch
-    const double tp = bw[xa] / -db[x];
-    const double t = tp * (l * y2);            // arc length (|d| = 1)
-    if (!(t > 0) || !(t < rem)) return false;  // last segment, zero length, or not finite
-    // The new barycentrics of the exit edge's ends: o, the entry-side candidate not taken, and
-    // e (b_e = 0; `0 +` keeps the general code's arithmetic exactly, signed zeros included).
-    const double nbo = bw[xa ^ 1] + tp * db[o], nbe = 0.0 + tp * dbe;
-    // A vertex: the straightest rule (general code).
-    if (!(nbo >= tol::kVertexHit && nbe >= tol::kVertexHit)) return false;
-    const Index g = r->next[x];
-    if (g < 0 || n + 1 >= limit) return false;
-    const double corr = 2 - (nbo + nbe);
-    const double po = nbo * corr, pe = nbe * corr;
-    if (obs) {  // the crossing point, in face r (as the general code reports it)
-      SurfacePoint p{Index(r - recs), Vec3::Zero()};
-      p.bary[o] = po;
-      p.bary[e] = pe;
-      obs->reached(p);
-    }
-    const std::uint8_t tr = r->across[x];
-    const int same = (tr >> 2) & 1;
-    const double sg = kSign[same];
-    // F: edge x of r run from local j = x+1 to k = x+2 (counter-clockwise). The map keeps the
-    // components along the edge and across it (EdgeMap): d' = (d·F) E_g + (d·N_f) N_g over
-    // |F|², with N_f = F turned clockwise (outward), N_g = G turned counter-clockwise (inward),
-    // G the neighbour's edge run counter-clockwise, E_g = sg·G the same edge direction as F.
-    const double fx[3] = {x2 - l, -x2, l}, fy[3] = {y2, -y2, 0};
-    const double Fx = fx[x], Fy = fy[x];
-    const double inv = 1.0 / (Fx * Fx + Fy * Fy);
-    vk = inv * (1.5 - 0.5 * (vx * vx + vy * vy));
-    va = (vx * Fx + vy * Fy) * sg;
-    vn = vx * Fy - vy * Fx;
-    rem -= t;
-    walked += t;
-    ++n;
-    // Into the neighbour: its entry edge gj = tr & 3; j (o if x = a, else e) lands on
-    // (gj+1)%3 when the layouts run the edge the same way round, else on (gj+2)%3.
-    const int flip = xa ^ same;
-    bw[flip] = pe;
-    bw[flip ^ 1] = po;
-    e = tr & 3;
-    r = recs + g;
-    return true;
-  }
-  /// Finish the pending crossing: the direction and reference in the new face's layout (its
-  /// record was prefetched by `leave`).
-  void enter() {
-    const double gx[3] = {r->x2 - r->l, -r->x2, r->l}, gy[3] = {r->y2, -r->y2, 0};
-    const double Gx = gx[e], Gy = gy[e];
-    vx = (va * Gx - vn * Gy) * vk;
-    vy = (va * Gy + vn * Gx) * vk;
-  }
-};
+using detail::FastLane;
+using detail::WalkRun;
 
 /// Plain crossings from `st` (entered through `entry`) until one is not; returns how many.
 long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, double& remaining,
@@ -617,153 +470,148 @@ long long fast_run(const WalkMesh::Record* recs, WalkState& st, int entry, doubl
   return lane.n - n0;
 }
 
-/// One walk as a resumable loop: start() validates and settles the start,
-/// segment() is one pass of the general loop (one segment: a crossing, a vertex, a
-/// reflection or the end). walk() alternates fast_run and segment(); walk_many() interleaves
-/// several of these. With an observer that wants crossed() (kFast = false: view frames) this
-/// is the walk loop as it was.
+}  // namespace
+
+namespace detail {
+
+/// \return false when the walk is already over
 template <bool kFast>
-struct WalkRun {
-  const WalkMesh& wm;
-  WalkState& st;
-  const WalkOptions& opt;
-  WalkObserver* obs;
-  WalkStats& stats;
-  double remaining = 0;
-  int zero_run = 0;
-  long long crossing_limit = 0;
-  int entry = -1;  // local edge of st.at.face the walk just came in through (fast path)
-
-  /// \return false when the walk is already over
-  bool start(double length) {
-    stats.stopped = StopReason::kLength;
-    if (!(length >= 0) || !std::isfinite(length))
-      throw ArgumentError("walk length must be finite and >= 0");
-    if (st.at.face < 0 || st.at.face >= wm.num_faces())
-      throw ArgumentError("start face out of range");
-    if (!st.direction.allFinite() || st.direction.norm() == 0)
-      throw ArgumentError("walk direction must be finite and nonzero");
-    st.direction.normalize();
-    if (!st.reference.allFinite() || st.reference.norm() == 0) st.reference = st.direction;
-    st.reference.normalize();
-    if (wm.degenerate(st.at.face)) {
-      stats.stopped = StopReason::kDegenerate;
-      return false;
-    }
-    if (!settle_at_vertex(wm, st, obs, stats)) return false;
-    remaining = length;
-    zero_run = 0;
-    crossing_limit = stats.crossings + opt.max_crossings;
-    entry = -1;
-    return true;
+bool WalkRun<kFast>::start(double length) {
+  stats.stopped = StopReason::kLength;
+  if (!(length >= 0) || !std::isfinite(length))
+    throw ArgumentError("walk length must be finite and >= 0");
+  if (st.at.face < 0 || st.at.face >= wm.num_faces())
+    throw ArgumentError("start face out of range");
+  if (!st.direction.allFinite() || st.direction.norm() == 0)
+    throw ArgumentError("walk direction must be finite and nonzero");
+  st.direction.normalize();
+  if (!st.reference.allFinite() || st.reference.norm() == 0) st.reference = st.direction;
+  st.reference.normalize();
+  if (wm.degenerate(st.at.face)) {
+    stats.stopped = StopReason::kDegenerate;
+    return false;
   }
+  if (!settle_at_vertex(wm, st, obs, stats)) return false;
+  remaining = length;
+  zero_run = 0;
+  crossing_limit = stats.crossings + opt.max_crossings;
+  entry = -1;
+  return true;
+}
 
-  /// One segment of the general code. \return false when the walk is over
-  bool segment() {
-    const SimplicialComplex& m = wm.mesh();
-    const Index f = st.at.face;
-    if (remaining <= 0) {
-      if (obs) obs->reached(st.at);
-      return false;
-    }
-    const Vec3 db = wm.bary_direction(f, st.direction);
-    Vec3& b = st.at.bary;
-    double best = std::numeric_limits<double>::infinity();
-    int bi = -1;
-    for (int i = 0; i < 3; ++i) {
-      if (!(db[i] < 0)) continue;
-      if (b[i] <= tol::kBarycentricEps) {
-        // On edge i already: sliding along it (direction parallel within kAlongEdge) is not
-        // leaving through it. sin(angle to edge) = −db_i × height_i.
-        const Vec2 pj = wm.layout(f, (i + 1) % 3), pk = wm.layout(f, (i + 2) % 3);
-        const double height = std::abs(cross2(pk - pj, wm.layout(f, i) - pj)) / (pk - pj).norm();
-        if (-db[i] * height < kAlongEdge) continue;
-      }
-      const double t = std::max(b[i], 0.0) / -db[i];
-      if (t < best) {
-        best = t;
-        bi = i;
-      }
-    }
-    if (bi < 0 || !std::isfinite(best)) {
-      stats.stopped = StopReason::kDegenerate;
-      if (obs) obs->reached(st.at);
-      return false;
-    }
-    if (best >= remaining) {
-      b += remaining * db;
-      renormalize(b);
-      stats.walked += remaining;
-      if (obs) obs->reached(st.at);
-      return false;
-    }
-    b += best * db;
-    b[bi] = 0;
-    renormalize(b);
-    stats.walked += best;
-    remaining -= best;
-    zero_run = best <= 0 ? zero_run + 1 : 0;
-    if (zero_run > 64) {
-      stats.stopped = StopReason::kDegenerate;
-      if (obs) obs->reached(st.at);
-      return false;
-    }
-    const int j = (bi + 1) % 3, k = (bi + 2) % 3;
-    if (std::min(b[j], b[k]) < tol::kVertexHit) {
-      const int lv = b[j] > b[k] ? j : k;
-      b = Vec3::Zero();
-      b[lv] = 1;
-      if (obs) obs->reached(st.at);
-      if (!vertex_rule(wm, st, lv, obs, stats)) return false;
-      if (stats.crossings >= crossing_limit) {
-        stats.stopped = StopReason::kMaxCrossings;
-        return false;
-      }
-      return true;
-    }
+/// One segment of the general code. \return false when the walk is over
+template <bool kFast>
+bool WalkRun<kFast>::segment() {
+  const SimplicialComplex& m = wm.mesh();
+  const Index f = st.at.face;
+  if (remaining <= 0) {
     if (obs) obs->reached(st.at);
-    Index g = m.neighbor(f, bi);
-    int gj = g >= 0 ? m.neighbor_facet(f, bi) : 0;
-    if (SimplicialComplex::is_boundary(g)) {
-      if (opt.boundary == BoundaryPolicy::kReflect) {
-        const Vec2 n = wm.edge_outward(f, bi);
-        st.direction -= 2 * st.direction.dot(n) * n;
-        st.direction.normalize();
-        ++stats.reflections;
-        return true;
-      }
-      stats.stopped = StopReason::kBoundary;
-      return false;
+    return false;
+  }
+  const Vec3 db = wm.bary_direction(f, st.direction);
+  Vec3& b = st.at.bary;
+  double best = std::numeric_limits<double>::infinity();
+  int bi = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (!(db[i] < 0)) continue;
+    if (b[i] <= tol::kBarycentricEps) {
+      // On edge i already: sliding along it (direction parallel within kAlongEdge) is not
+      // leaving through it. sin(angle to edge) = −db_i × height_i.
+      const Vec2 pj = wm.layout(f, (i + 1) % 3), pk = wm.layout(f, (i + 2) % 3);
+      const double height = std::abs(cross2(pk - pj, wm.layout(f, i) - pj)) / (pk - pj).norm();
+      if (-db[i] * height < kAlongEdge) continue;
     }
-    if (SimplicialComplex::is_nonmanifold(g)) {
-      if (opt.non_manifold == NonManifoldPolicy::kStop || !least_bend(wm, f, bi, g, g, gj)) {
-        stats.stopped = StopReason::kNonManifold;
-        return false;
-      }
-      ++stats.non_manifold_crossings;
+    const double t = std::max(b[i], 0.0) / -db[i];
+    if (t < best) {
+      best = t;
+      bi = i;
     }
-    if (wm.degenerate(g)) {
-      stats.stopped = StopReason::kDegenerate;
-      return false;
-    }
-    const EdgeMap em = edge_map(wm, f, bi, g, gj);
-    Vec3 nb = Vec3::Zero();
-    nb[em.ja] = b[j];
-    nb[em.kb] = b[k];
-    st.direction = em.map(st.direction).normalized();
-    st.reference = em.map(st.reference).normalized();
-    st.at.face = g;
-    st.at.bary = nb;
-    entry = gj;
-    ++stats.crossings;
-    if (obs) obs->crossed(f, bi, g, gj, nb);
+  }
+  if (bi < 0 || !std::isfinite(best)) {
+    stats.stopped = StopReason::kDegenerate;
+    if (obs) obs->reached(st.at);
+    return false;
+  }
+  if (best >= remaining) {
+    b += remaining * db;
+    renormalize(b);
+    stats.walked += remaining;
+    if (obs) obs->reached(st.at);
+    return false;
+  }
+  b += best * db;
+  b[bi] = 0;
+  renormalize(b);
+  stats.walked += best;
+  remaining -= best;
+  zero_run = best <= 0 ? zero_run + 1 : 0;
+  if (zero_run > 64) {
+    stats.stopped = StopReason::kDegenerate;
+    if (obs) obs->reached(st.at);
+    return false;
+  }
+  const int j = (bi + 1) % 3, k = (bi + 2) % 3;
+  if (std::min(b[j], b[k]) < tol::kVertexHit) {
+    const int lv = b[j] > b[k] ? j : k;
+    b = Vec3::Zero();
+    b[lv] = 1;
+    if (obs) obs->reached(st.at);
+    if (!vertex_rule(wm, st, lv, obs, stats)) return false;
     if (stats.crossings >= crossing_limit) {
       stats.stopped = StopReason::kMaxCrossings;
       return false;
     }
     return true;
   }
-};
+  if (obs) obs->reached(st.at);
+  Index g = m.neighbor(f, bi);
+  int gj = g >= 0 ? m.neighbor_facet(f, bi) : 0;
+  if (SimplicialComplex::is_boundary(g)) {
+    if (opt.boundary == BoundaryPolicy::kReflect) {
+      const Vec2 n = wm.edge_outward(f, bi);
+      st.direction -= 2 * st.direction.dot(n) * n;
+      st.direction.normalize();
+      ++stats.reflections;
+      return true;
+    }
+    stats.stopped = StopReason::kBoundary;
+    return false;
+  }
+  if (SimplicialComplex::is_nonmanifold(g)) {
+    if (opt.non_manifold == NonManifoldPolicy::kStop || !least_bend(wm, f, bi, g, g, gj)) {
+      stats.stopped = StopReason::kNonManifold;
+      return false;
+    }
+    ++stats.non_manifold_crossings;
+  }
+  if (wm.degenerate(g)) {
+    stats.stopped = StopReason::kDegenerate;
+    return false;
+  }
+  const EdgeMap em = edge_map(wm, f, bi, g, gj);
+  Vec3 nb = Vec3::Zero();
+  nb[em.ja] = b[j];
+  nb[em.kb] = b[k];
+  st.direction = em.map(st.direction).normalized();
+  st.reference = em.map(st.reference).normalized();
+  st.at.face = g;
+  st.at.bary = nb;
+  entry = gj;
+  ++stats.crossings;
+  if (obs) obs->crossed(f, bi, g, gj, nb);
+  if (stats.crossings >= crossing_limit) {
+    stats.stopped = StopReason::kMaxCrossings;
+    return false;
+  }
+  return true;
+}
+
+template struct WalkRun<true>;
+template struct WalkRun<false>;
+
+}  // namespace detail
+
+namespace {
 
 template <bool kFast>
 void walk_impl(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& opt,
@@ -789,76 +637,6 @@ void walk(const WalkMesh& wm, WalkState& st, double length, const WalkOptions& o
     walk_impl<false>(wm, st, length, opt, obs, stats);
   else
     walk_impl<true>(wm, st, length, opt, obs, stats);
-}
-
-void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
-               const WalkOptions& opt, std::span<WalkStats> stats) {
-  if (states.size() != stats.size()) throw ArgumentError("walk_many: one WalkStats per WalkState");
-  // Sixteen walks in flight (measured: 8 lanes 27.9, 16 lanes 25.1, 32 lanes 27.5 ns per crossing
-  // at 1M faces; again after the fast-lane loop below, at load 4-5: 8 -> 24.8-30.3, 12 ->
-  // 22.8-29.1, 16 -> 22.3-23.5, 24 -> 22.6-23.5, 32 -> 22.2-35.0): each round a lane finishes
-  // the crossing it decided last round (its record was prefetched then) and decides the
-  // next, so up to sixteen misses overlap.
-  constexpr int kLanes = 16;
-  const WalkMesh::Record* recs = wm.records();
-  std::optional<WalkRun<true>> runs[kLanes];
-  FastLane lanes[kLanes];
-  long long n0[kLanes] = {};
-  // The lanes in fast mode, each with a crossing pending (decided, its record prefetched):
-  // the inner loop runs over these only; the rest of a walk (start, vertices, reflections,
-  // the end) runs out of line in `advance`.
-  int fast[kLanes];
-  int nfast = 0;
-  size_t next = 0;
-  // The next walk into slot k; false when there is none.
-  auto fill = [&](int k) {
-    runs[k].reset();
-    while (next < states.size()) {
-      const size_t i = next++;
-      runs[k].emplace(WalkRun<true>{wm, states[i], opt, nullptr, stats[i]});
-      if (runs[k]->start(length)) return true;
-      runs[k].reset();
-    }
-    return false;
-  };
-  // General code for slot k until its walk can go on in fast mode (then true: the lane has a
-  // pending crossing) or no walk is left for it.
-  auto advance = [&](int k) {
-    for (;;) {
-      WalkRun<true>& run = *runs[k];
-      if (!run.segment()) {
-        if (!fill(k)) return false;
-        continue;
-      }
-      if (run.entry < 0) continue;
-      FastLane& lane = lanes[k];
-      lane.load(recs, run.st, run.entry, run.remaining, run.stats, run.crossing_limit);
-      n0[k] = lane.n;
-      if (lane.leave()) return true;
-      run.entry = -1;  // not a plain crossing: the state is untouched, the general code goes on
-    }
-  };
-  for (int k = 0; k < kLanes; ++k)
-    if (fill(k) && advance(k)) fast[nfast++] = k;
-  while (nfast > 0) {
-    for (int i = 0; i < nfast;) {
-      const int k = fast[i];
-      FastLane& lane = lanes[k];
-      lane.enter();
-      if (lane.leave()) {
-        ++i;
-        continue;
-      }
-      WalkRun<true>& run = *runs[k];
-      lane.store(run.st, run.remaining, run.stats);
-      if (lane.n > n0[k]) run.zero_run = 0;
-      run.entry = -1;
-      if (advance(k))
-        ++i;
-      else
-        fast[i] = fast[--nfast];
-    }
-  }
 }
 
 }  // namespace sw::walk

@@ -190,18 +190,6 @@ struct WalkStats {
 void walk(const WalkMesh& wm, WalkState& state, double length, const WalkOptions& opt,
           WalkObserver* observer, WalkStats& stats);
 
-/// Several independent walks without observer, advanced in lockstep (throughput of
-/// bulk traces). The result is exactly that of walk(wm, states[i], length, opt, nullptr,
-/// stats[i]) for every i (bit for bit: the same arithmetic, interleaved); it is faster on
-/// meshes larger than the cache because the walks' cache misses overlap, where one walk's
-/// chain face → neighbour → next face is a sequence of dependent loads.
-/// \param states  starts; on return the ends (each as in walk())
-/// \param stats   one per state, accumulated (not reset)
-/// \throw ArgumentError if the spans differ in size, or as walk() for an invalid start (the
-///        walks before it are done, the others untouched or partly done)
-void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
-               const WalkOptions& opt, std::span<WalkStats> stats);
-
 /// Signed angle from a to b (2D), in (−π, π].
 double signed_angle(const Vec2& a, const Vec2& b);
 

@@ -6,9 +6,14 @@
 // speedup is the ratio of two rows (docs/BENCHMARKS.md). Arg 0 = all hardware threads.
 // worker_cpu_ms (CPU summed over the workers), trace_wall_ms (trace_family's own clock) and
 // free_ms (destroying the result) split the wall time per call.
+// BM_FamilyCsv: what `spacewalk family 'torus:R=1,r=0.4,res=1000x500' --start 0:1,1,1 --angle 0
+// --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F` traces: the members through
+// walk::trace_family_each in batches, each batch turned into CSV text (not timed: the tracing
+// alone is `--stats`' figure); counter ns_per_crossing = that figure.
 #include "bench_common.hpp"
 
 #include <spacewalk/walk/trace.hpp>
+#include <spacewalk/walk/trace_io.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -65,6 +70,34 @@ void BM_Family(benchmark::State& state) {
 void BM_FamilySmall(benchmark::State& state) {
   family(state, 16);
 }
+void BM_FamilyCsv(benchmark::State& state) {
+  const swbench::Surface& s = swbench::surface("torus:R=1,r=0.4,res=1000x500");
+  sw::walk::FamilyOptions opt;
+  opt.kind = sw::walk::FamilyOptions::Kind::kFan;
+  opt.count = 2500;
+  opt.threads = 1;
+  opt.trace.length = 1.3;
+  const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
+  const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
+  long long crossings = 0, bytes = 0;
+  double traced = 0;
+  for (auto _ : state) {
+    sw::walk::CsvPathStream csv(s.wm->dimension(),
+                                [&](std::string_view t) { bytes += (long long)t.size(); });
+    const sw::walk::FamilyResult r = sw::walk::trace_family_each(
+        *s.wm, start, dir, opt, nullptr, [&](int, std::span<const sw::walk::TraceResult> batch) {
+          for (const auto& p : batch) csv.add({p.dimension, &p.path, &p.path_faces, p.end.face});
+        });
+    csv.finish();
+    crossings += r.crossings;
+    traced += r.seconds;
+  }
+  state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
+  state.counters["trace_wall_ms"] = 1e3 * traced / double(state.iterations());
+  state.counters["MB_text"] = 1e-6 * double(bytes) / double(state.iterations());
+}
+BENCHMARK(BM_FamilyCsv)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_Family)->Arg(1)->Arg(2)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,7 +1,10 @@
 // walk/trace_io: the text formats of paths (csv, obj, vect) written through the streaming
 // sink. The oracle is the data itself: every number read back is the double written
 // (shortest round-trip text), row and index structure as documented in docs/walk.md, and a
-// large output handed on in bounded pieces that join to exactly the one-string text.
+// large output handed on in bounded pieces that join to exactly the one-string text, and a
+// family streamed batch by batch that is the kept family's text byte for byte.
+#include "walk_meshes.hpp"
+
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/trace_io.hpp>
 
@@ -206,4 +209,40 @@ TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
   EXPECT_TRUE(got == want);
   EXPECT_THROW(write_json_output(file.string(), j, false), IoError);  // exists, no force
   fs::remove(file);
+}
+
+TEST(WalkIo, FamilyStreamedInBatchesIsTheKeptFamilyByteForByte) {
+  const SimplicialComplex mesh = walktest::torus(1.0, 0.4, 60, 30);
+  const WalkMesh wm(mesh);
+  FamilyOptions fo;
+  fo.count = 37;
+  fo.trace.length = 3.0;
+  const SurfacePoint start{11, Vec3(0.2, 0.3, 0.5)};
+  const Vec2 dir(1, 0);
+  const FamilyResult kept = trace_family(wm, start, dir, fo);
+  std::vector<const TraceResult*> rs;
+  for (const TraceResult& p : kept.paths) rs.push_back(&p);
+  const std::string whole = paths_to_text("csv", trace_views(rs));
+  ASSERT_GT(kept.crossings, 37 * 10);
+  for (int threads : {1, 2})
+    for (int batch : {1, 5, 37, 100}) {
+      fo.threads = threads;
+      std::string streamed;
+      CsvPathStream csv(wm.dimension(), [&](std::string_view t) { streamed.append(t); });
+      int expected_first = 0;
+      const FamilyResult r = trace_family_each(
+          wm, start, dir, fo, nullptr,
+          [&](int first, std::span<const TraceResult> members) {
+            EXPECT_EQ(first, expected_first);  // in order, every member once
+            expected_first += int(members.size());
+            for (const TraceResult& p : members)
+              csv.add({p.dimension, &p.path, &p.path_faces, p.end.face});
+          },
+          batch);
+      csv.finish();
+      EXPECT_EQ(expected_first, fo.count);
+      EXPECT_TRUE(r.paths.empty());
+      EXPECT_EQ(r.crossings, kept.crossings) << threads << " threads, batch " << batch;
+      EXPECT_TRUE(streamed == whole) << threads << " threads, batch " << batch;
+    }
 }

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 
 namespace {
 
@@ -77,6 +78,40 @@ std::function<int()> family_setup(CLI::App& sub) {
     fo.trace = cli::surface_trace_options(*args);
     std::unique_ptr<walk::TangentField> tf;
     if (fo.trace.mode == walk::FrameMode::kSmooth) tf = std::make_unique<walk::TangentField>(wm);
+    const auto print_stats = [&](const walk::FamilyResult& fr) {
+      if (fam->stats)
+        std::fprintf(
+            stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
+            fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds,
+            fr.threads, fr.cpu_seconds);
+    };
+    if (args->format == "csv" && !args->output.empty() && args->output != "-") {
+      // Written as it is traced, a batch at a time, the paths never held whole (their fresh
+      // pages were most of a large family's cost). A path over --max-crossings fails the
+      // command before the file exists: the atomic write removes its temporary.
+      walk::FamilyResult fr;
+      walk::write_output(args->output, args->force, [&](const walk::TextPut& put) {
+        walk::CsvPathStream csv(wm.dimension(), put);
+        fr = walk::trace_family_each(
+            wm, at, dir, fo, tf.get(), [&](int first, std::span<const walk::TraceResult> batch) {
+              long long points = 0;
+              for (const walk::TraceResult& p : batch) {
+                if (p.crossings >= args->max_crossings)
+                  throw cli::max_crossings_error(*args, p.crossings, p.length);
+                points += (long long)p.path.size();
+              }
+              // Announced before the first row, from the first batch's points per member.
+              if (first == 0)
+                cli::warn_large_output(*args, points * fo.count / (long long)batch.size(),
+                                       wm.dimension());
+              for (const walk::TraceResult& p : batch)
+                csv.add({p.dimension, &p.path, &p.path_faces, p.end.face});
+            });
+        csv.finish();
+      });
+      print_stats(fr);
+      return 0;
+    }
     const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get());
     long long points = 0;
     for (const auto& p : fr.paths) {
@@ -92,11 +127,7 @@ std::function<int()> family_setup(CLI::App& sub) {
       for (const auto& p : fr.paths) rs.push_back(&p);
       cli::write_surface_traces(*args, rs);
     }
-    if (fam->stats)
-      std::fprintf(stderr,
-                   "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
-                   fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0,
-                   fr.seconds, fr.threads, fr.cpu_seconds);
+    print_stats(fr);
     return 0;
   };
 }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <span>
 #include <thread>  // hardware_concurrency
 
 namespace sw::walk {
@@ -79,6 +80,13 @@ struct Recorder : WalkObserver {
 
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                            const TraceOptions& opt, const TangentField* tangents) {
+  TraceResult r;
+  trace_geodesic(wm, start, direction, opt, tangents, r);
+  return r;
+}
+
+void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                    const TraceOptions& opt, const TangentField* tangents, TraceResult& r) {
   if (start.face < 0 || start.face >= wm.num_faces())
     throw ArgumentError("start face " + std::to_string(start.face) + " out of range (mesh has " +
                         std::to_string(wm.num_faces()) + " faces)");
@@ -86,9 +94,17 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
     throw ArgumentError("the length must be finite and >= 0");
   if (!direction.allFinite() || direction.norm() == 0)
     throw ArgumentError("direction must be finite and nonzero");
-  TraceResult r;
+  // Every field is rewritten; the path keeps its storage (a reused result touches no fresh
+  // memory).
   r.dimension = wm.dimension();
-  r.path = PointArray(r.dimension);
+  if (r.path.dimension() == r.dimension)
+    r.path.clear();
+  else
+    r.path = PointArray(r.dimension);
+  r.path_faces.clear();
+  r.frames.clear();
+  r.has_frame = false;
+  r.holonomy_angle.reset();
   r.requested_length = opt.length;
   WalkState st;
   st.at = SurfacePoint{start.face, normalized_bary(start.bary)};
@@ -140,11 +156,16 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
     r.frame.origin = r.end_point;
     r.frames = std::move(tracker->frames());
   }
-  return r;
 }
 
-FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                          const FamilyOptions& opt, const TangentField* tangents) {
+namespace {
+
+/// Both family entry points: the members in batches of batch_size, traced in parallel into
+/// slot(k); done(b0, b1) after each batch, on the calling thread.
+template <class Slot, class Done>
+FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                         const FamilyOptions& opt, const TangentField* tangents, int batch_size,
+                         Slot slot, Done done) {
   if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
   if (opt.kind == FamilyOptions::Kind::kParallel && !(opt.spacing > 0))
     throw ArgumentError("family: the spacing must be > 0");
@@ -180,58 +201,87 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
       seeds[size_t(k)] = {st.at, st.reference, ws.stopped == StopReason::kLength};
     }
   }
-  FamilyResult fr;
-  fr.paths.resize(size_t(n));
   int threads =
       opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::clamp(threads, 1, n);
+  FamilyResult fr;
   fr.threads = threads;
-  std::atomic<int> next{0};
-  // Neighbouring members of a family start at (or near) one point and run close together,
-  // so each reuses cache lines the previous one loaded: hand them out in runs of consecutive
-  // members (bench_family, 2 threads, alternating runs: one at a time 1.49–1.83×, runs of 16
-  // 1.65–1.93×; the summed worker CPU time 2–24 % → −8–11 % over one thread's). The runs
-  // shrink as the family is used up ("guided": a quarter of what is left per thread, down to
-  // one member), so no thread idles at the end while the other finishes a long run.
-  const auto grab = [&](int& k0, int& k1) {
-    int k = next.load(std::memory_order_relaxed);
-    for (;;) {
-      if (k >= n) return false;
-      const int run = std::max(1, (n - k) / (4 * threads));
-      if (next.compare_exchange_weak(k, k + run, std::memory_order_relaxed)) {
-        k0 = k;
-        k1 = k + run;
-        return true;
-      }
-    }
-  };
   // Per-worker CPU time, each in its own cache line (no false sharing with the neighbour).
   struct alignas(64) Cpu {
     double seconds = 0;
   };
   std::vector<Cpu> cpu(static_cast<size_t>(threads));
-  const auto t0 = std::chrono::steady_clock::now();
-  parallel_run(threads, [&](int id) {
-    const double c0 = thread_cpu_seconds();
-    for (int k0, k1; grab(k0, k1);)
-      for (int k = k0; k < k1; ++k) {
-        const Seed& s = seeds[size_t(k)];
-        if (s.ok) {
-          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, opt.trace, tangents);
-        } else {  // the offset walk hit the boundary: an empty member that says so
-          TraceOptions zero = opt.trace;
-          zero.length = 0;
-          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, zero, tangents);
-          fr.paths[size_t(k)].requested_length = opt.trace.length;
-          fr.paths[size_t(k)].stopped = StopReason::kBoundary;
+  const int batch = std::max(1, batch_size);
+  for (int b0 = 0; b0 < n; b0 += batch) {
+    const int b1 = std::min(n, b0 + batch);
+    std::atomic<int> next{b0};
+    // Neighbouring members of a family start at (or near) one point and run close together,
+    // so each reuses cache lines the previous one loaded: hand them out in runs of
+    // consecutive members, shrinking as the batch is used up ("guided": a quarter of what is
+    // left per thread, down to one member), so no thread idles at the end while the other
+    // finishes a long run.
+    const auto grab = [&](int& k0, int& k1) {
+      int k = next.load(std::memory_order_relaxed);
+      for (;;) {
+        if (k >= b1) return false;
+        const int run = std::max(1, (b1 - k) / (4 * threads));
+        if (next.compare_exchange_weak(k, k + run, std::memory_order_relaxed)) {
+          k0 = k;
+          k1 = k + run;
+          return true;
         }
       }
-    cpu[size_t(id)].seconds = thread_cpu_seconds() - c0;
-  });
-  fr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    parallel_run(std::min(threads, b1 - b0), [&](int id) {
+      const double c0 = thread_cpu_seconds();
+      for (int k0, k1; grab(k0, k1);)
+        for (int k = k0; k < k1; ++k) {
+          const Seed& s = seeds[size_t(k)];
+          TraceResult& out = slot(k);
+          if (s.ok) {
+            trace_geodesic(wm, s.at, s.dir, opt.trace, tangents, out);
+          } else {  // the offset walk hit the boundary: an empty member that says so
+            TraceOptions zero = opt.trace;
+            zero.length = 0;
+            trace_geodesic(wm, s.at, s.dir, zero, tangents, out);
+            out.requested_length = opt.trace.length;
+            out.stopped = StopReason::kBoundary;
+          }
+        }
+      cpu[size_t(id)].seconds += thread_cpu_seconds() - c0;
+    });
+    fr.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (int k = b0; k < b1; ++k) fr.crossings += slot(k).crossings;
+    done(b0, b1);
+  }
   for (const Cpu& c : cpu) fr.cpu_seconds += c.seconds;
-  for (const auto& p : fr.paths) fr.crossings += p.crossings;
   return fr;
+}
+
+}  // namespace
+
+FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                          const FamilyOptions& opt, const TangentField* tangents) {
+  std::vector<TraceResult> paths(size_t(std::max(opt.count, 0)));
+  FamilyResult fr = family_impl(
+      wm, start, direction, opt, tangents, opt.count,
+      [&](int k) -> TraceResult& { return paths[size_t(k)]; }, [](int, int) {});
+  fr.paths = std::move(paths);
+  return fr;
+}
+
+FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                               const FamilyOptions& opt, const TangentField* tangents,
+                               const FamilyBatch& each, int batch) {
+  batch = std::clamp(batch, 1, std::max(opt.count, 1));
+  std::vector<TraceResult> pool(static_cast<size_t>(batch));
+  return family_impl(
+      wm, start, direction, opt, tangents, batch,
+      [&](int k) -> TraceResult& { return pool[size_t(k % batch)]; },
+      [&](int b0, int b1) {
+        each(b0, std::span<const TraceResult>(pool.data(), size_t(b1 - b0)));
+      });
 }
 
 }  // namespace sw::walk

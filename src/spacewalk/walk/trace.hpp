@@ -7,7 +7,9 @@
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
 
+#include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace sw::walk {
@@ -56,6 +58,11 @@ struct TraceResult {
 /// \throw ArgumentError on a bad start / direction / length
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                            const TraceOptions& opt, const TangentField* tangents = nullptr);
+/// The same into `out`, reusing its storage (a caller tracing many geodesics one after
+/// another touches no fresh memory for their paths). Every field of `out` is rewritten.
+/// \throw ArgumentError as above
+void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                    const TraceOptions& opt, const TangentField* tangents, TraceResult& out);
 
 /// A family of geodesics from one start (Figures 8–10).
 struct FamilyOptions {
@@ -84,5 +91,19 @@ struct FamilyResult {
 /// \throw ArgumentError on count < 1, spacing <= 0, bad start
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                           const FamilyOptions& opt, const TangentField* tangents = nullptr);
+
+/// Receives members first, first + 1, … of a family, in order (trace_family_each).
+using FamilyBatch = std::function<void(int first, std::span<const TraceResult> members)>;
+
+/// trace_family() for a family that is written, not kept: the members are traced in batches
+/// of `batch` (each batch in parallel, as trace_family) into results reused from batch to
+/// batch, and each batch is handed to `each` in order, on the calling thread. The members are
+/// those of trace_family(), bit for bit; memory stays at one batch.
+/// \return the totals (`paths` empty); `seconds` and `cpu_seconds` count the tracing only,
+///         not `each`
+/// \throw as trace_family, or whatever `each` throws (the batches after it are not traced)
+FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                               const FamilyOptions& opt, const TangentField* tangents,
+                               const FamilyBatch& each, int batch = 256);
 
 }  // namespace sw::walk

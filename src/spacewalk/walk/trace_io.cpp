@@ -150,25 +150,31 @@ size_t total_points(const std::vector<PathView>& rs) {
   return total;
 }
 
-void csv_text(const std::vector<PathView>& rs, Sink& out) {
-  const int n = rs.empty() ? 3 : rs.front().dimension;
+void csv_header(int n, Sink& out) {
   out.text("path,index,face");
   for (int k = 1; k <= n; ++k) out.format(",x{}", k);
   out.row();
-  for (size_t p = 0; p < rs.size(); ++p) {
-    const PointArray& path = *rs[p].path;
-    const std::vector<Index>& faces = *rs[p].faces;
-    for (size_t i = 0; i < path.size(); ++i) {
-      const Index face = i < faces.size() ? faces[i] : rs[p].end_face;
-      out.format("{},{},{}", p, i, face);
-      const double* x = path.data() + i * size_t(path.dimension());
-      for (int k = 0; k < path.dimension(); ++k) {
-        out.text(",");
-        out.number(x[k]);
-      }
-      out.row();
+}
+
+/// The rows of path number p.
+void csv_rows(size_t p, const PathView& r, Sink& out) {
+  const PointArray& path = *r.path;
+  const std::vector<Index>& faces = *r.faces;
+  for (size_t i = 0; i < path.size(); ++i) {
+    const Index face = i < faces.size() ? faces[i] : r.end_face;
+    out.format("{},{},{}", p, i, face);
+    const double* x = path.data() + i * size_t(path.dimension());
+    for (int k = 0; k < path.dimension(); ++k) {
+      out.text(",");
+      out.number(x[k]);
     }
+    out.row();
   }
+}
+
+void csv_text(const std::vector<PathView>& rs, Sink& out) {
+  csv_header(rs.empty() ? 3 : rs.front().dimension, out);
+  for (size_t p = 0; p < rs.size(); ++p) csv_rows(p, rs[p], out);
 }
 
 void obj_text(const std::vector<PathView>& rs, Sink& out) {
@@ -231,6 +237,28 @@ void vect_text(const std::vector<PathView>& rs, Sink& out) {
 }
 
 }  // namespace
+
+struct CsvPathStream::Impl {
+  explicit Impl(TextPut p) : put(std::move(p)), sink(put) {}
+  TextPut put;
+  Sink sink;
+  size_t next = 0;
+};
+
+CsvPathStream::CsvPathStream(int dimension, TextPut put)
+    : impl_(std::make_unique<Impl>(std::move(put))) {
+  csv_header(dimension, impl_->sink);
+}
+
+CsvPathStream::~CsvPathStream() = default;
+
+void CsvPathStream::add(const PathView& path) {
+  csv_rows(impl_->next++, path, impl_->sink);
+}
+
+void CsvPathStream::finish() {
+  impl_->sink.flush();
+}
 
 void write_paths(const std::string& format, const std::vector<PathView>& paths,
                  const TextPut& put) {

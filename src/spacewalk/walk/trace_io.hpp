@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,6 +51,24 @@ using TextPut = std::function<void(std::string_view)>;
 /// \throw ArgumentError for another format, or a dimension the format cannot hold (before
 ///        any text is put)
 void write_paths(const std::string& format, const std::vector<PathView>& paths, const TextPut& put);
+
+/// The csv of write_paths(), one path at a time (a family written as it is traced, never
+/// held whole): the header, then add() for paths 0, 1, …; the same bytes as write_paths("csv")
+/// of all of them.
+class CsvPathStream {
+ public:
+  /// Puts the header (`dimension` coordinates per point).
+  CsvPathStream(int dimension, TextPut put);
+  ~CsvPathStream();
+  /// The rows of the next path (numbered from 0 in the order added).
+  void add(const PathView& path);
+  /// Put what is left; call once, after the last add().
+  void finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// write_paths() into one string.
 /// \throw ArgumentError as write_paths()

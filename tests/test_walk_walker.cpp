@@ -9,32 +9,78 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <new>
 
-// The replacement pair below is malloc/free on both sides; GCC cannot see that through the
-// inlined standard allocators and warns at their call sites.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
 namespace {
 std::atomic<long long> g_allocations{0};
 std::atomic<bool> g_counting{false};
+void count_allocation() {
+  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
+}
 }  // namespace
 
-// Counts every heap allocation while g_counting is set (the no-allocation test).
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+// Every heap allocation is counted at the C allocator, so Eigen's (which calls malloc itself)
+// is seen as well as operator new's. Under AddressSanitizer, whose allocator replaces glibc's,
+// through its allocation hook instead.
+#if defined(__SANITIZE_ADDRESS__)
+#define SW_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SW_TEST_ASAN 1
+#endif
+#endif
+
+#ifdef SW_TEST_ASAN
+#include <sanitizer/allocator_interface.h>
+namespace {
+void on_malloc(const volatile void*, std::size_t) {
+  count_allocation();
 }
-void operator delete(void* p) noexcept {
-  std::free(p);
+void on_free(const volatile void*) {}
+const int g_hooks = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t n) noexcept {
+  count_allocation();
+  return __libc_malloc(n);
 }
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
+void* calloc(std::size_t n, std::size_t m) noexcept {
+  count_allocation();
+  return __libc_calloc(n, m);
 }
+void* realloc(void* p, std::size_t n) noexcept {
+  count_allocation();
+  return __libc_realloc(p, n);
+}
+}
+#endif
+
+namespace {
+
+/// Heap allocations made while f runs.
+template <class F>
+long long allocations_during(F&& f) {
+  g_allocations = 0;
+  g_counting = true;
+  f();
+  g_counting = false;
+  return g_allocations.load();
+}
+
+/// Keeps the compiler from eliding an allocation whose result is otherwise unused.
+void escape(const void* p) {
+  asm volatile("" : : "g"(p) : "memory");
+}
+
+}  // namespace
 
 namespace {
 
@@ -229,25 +275,166 @@ TEST(Walker, PushMovesAgainstTheController) {
   EXPECT_NEAR((a.point() - p0).norm(), std::hypot(0.1, 0.05), 1e-12);
 }
 
-TEST(Walker, SurfaceStepAllocatesNothingOnceWarm) {
-  const auto mesh = walktest::torus(1.0, 0.4, 120, 60);
-  walk::WalkMesh wm(mesh);
-  walk::Walker w(wm, {5, Vec3(0.2, 0.3, 0.5)}, Vec2(1, 0));
+TEST(Walker, AllocationCounterSeesEveryHeapAllocation) {
+  const long long n = allocations_during([] {
+    auto* v = new std::vector<double>(100);  // the vector and its elements
+    escape(v->data());
+    delete v;
+    Vec x = Vec::Ones(50);  // Eigen: malloc, not operator new
+    escape(x.data());
+    void* p = std::malloc(10);
+    escape(p);
+    std::free(p);
+  });
+  EXPECT_EQ(n, 4);
+}
+
+/// 400 warm steps of a slowly turning drag (after 5 that size the buffers): the heap
+/// allocations they made, and the edges they crossed.
+template <class Step>
+std::array<long long, 2> warm_drag(walk::Walker& w, Step step) {
   double heading = 0;
   auto drag = [&](int n) {
     for (int i = 0; i < n; ++i) {
       heading += 0.07;
-      w.step(0.03 * Vec2(std::cos(heading), std::sin(heading)));
+      step(w, heading, i);
     }
   };
-  drag(3);
+  drag(5);
   const long long crossings0 = w.stats().crossings;
-  g_allocations = 0;
-  g_counting = true;
-  drag(400);
-  g_counting = false;
-  EXPECT_GT(w.stats().crossings - crossings0, 400);  // the steps did cross edges
-  EXPECT_EQ(g_allocations.load(), 0);
+  const long long allocations = allocations_during([&] { drag(400); });
+  return {allocations, w.stats().crossings - crossings0};
+}
+
+void surface_step(walk::Walker& w, double heading, int) {
+  w.step(0.03 * Vec2(std::cos(heading), std::sin(heading)));
+}
+
+TEST(Walker, SurfaceStepAllocatesNothingOnceWarm) {
+  const auto mesh = walktest::torus(1.0, 0.4, 120, 60);
+  walk::WalkMesh wm(mesh);
+  walk::Walker w(wm, {5, Vec3(0.2, 0.3, 0.5)}, Vec2(1, 0));
+  const auto [allocations, crossings] = warm_drag(w, surface_step);
+  EXPECT_GT(crossings, 400);  // the steps did cross edges
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(Walker, SurfaceStepInR4AllocatesNothingOnceWarmForEveryStrategyAndSmoothMode) {
+  const SimplicialComplex meshes[] = {
+      SimplicialComplex::build(sw::shapes::make_shape("klein-bottle:res=120x60")),
+      SimplicialComplex::build(sw::shapes::make_shape("clifford-torus:res=120x60"))};
+  for (const SimplicialComplex& mesh : meshes) {
+    ASSERT_EQ(mesh.ambient_dimension(), 4);
+    walk::WalkMesh wm(mesh);
+    const walk::TangentField tf(wm);
+    for (int mode = 0; mode < 4; ++mode) {  // facet with strategies 1, 2, 3; smooth
+      walk::WalkerOptions o;
+      o.mode = mode == 3 ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
+      o.strategy = static_cast<walk::NdStrategy>(mode == 3 ? 1 : mode + 1);
+      walk::Walker w(wm, {5, Vec3(0.2, 0.3, 0.5)}, Vec2(1, 0), o, &tf);
+      const auto [allocations, crossings] = warm_drag(w, surface_step);
+      EXPECT_GT(crossings, 150) << mesh.name() << " mode " << mode;
+      EXPECT_EQ(allocations, 0) << mesh.name() << " mode " << mode;
+      // The frame still shows the maximal projection: the current face in x–y (facet mode).
+      if (mode < 3) {
+        EXPECT_LT(off_plane(wm, w.frame().rotation, w.position().face), 1e-9);
+      }
+    }
+  }
+}
+
+TEST(Walker, CurveStepAllocatesNothingOnceWarmInEveryMode) {
+  const SimplicialComplex curves[] = {
+      SimplicialComplex::build(sw::shapes::make_shape("torus-knot")),
+      SimplicialComplex::build(sw::shapes::make_shape("s3-curve"))};
+  const walk::CurveMode modes[] = {walk::CurveMode::kTangent2D, walk::CurveMode::kTangent3DAdjust2D,
+                                   walk::CurveMode::kTangent3DAdjust3D, walk::CurveMode::kScreen2D};
+  for (const SimplicialComplex& curve : curves)
+    for (const walk::CurveMode mode : modes) {
+      walk::WalkerOptions o;
+      o.curve_mode = mode;
+      o.record_path = true;
+      walk::Walker w(curve, {0, Vec2(0.5, 0.5)}, o);
+      // Forwards, and every seventh step backwards (the other walking sense).
+      const auto [allocations, crossings] = warm_drag(
+          w, [](walk::Walker& w, double, int i) { w.step(Vec2(i % 7 ? 0.05 : -0.03, 0)); });
+      EXPECT_GT(crossings, 100) << curve.name() << " " << walk::to_string(mode);
+      EXPECT_EQ(allocations, 0) << curve.name() << " " << walk::to_string(mode);
+    }
+}
+
+TEST(Walker, CurveWalkIntoAKeptResultAllocatesNothingWithAndWithoutFrenet) {
+  const auto curve = SimplicialComplex::build(sw::shapes::make_shape("torus-knot"));
+  for (const walk::CurveMode mode :
+       {walk::CurveMode::kTangent3DAdjust2D, walk::CurveMode::kTangent3DAdjust3D})
+    for (int choice = 0; choice <= 3; ++choice) {  // 0: frenet off; 1..3: the N-D choices
+      walk::CurveWalkOptions o;
+      o.mode = mode;
+      o.frenet = choice > 0;
+      o.nd_choice = std::max(choice, 1);
+      walk::CurveWalker cw(curve, o);
+      cw.reset({0, 0.5});
+      walk::CurveWalkResult r;
+      for (int i = 0; i < 5; ++i) cw.walk(0.05, r);
+      long long crossings = 0;
+      const long long allocations = allocations_during([&] {
+        for (int i = 0; i < 400; ++i) {
+          cw.walk(i % 7 ? 0.05 : -0.03, r);
+          crossings += r.crossings;
+        }
+      });
+      EXPECT_GT(crossings, 100);
+      EXPECT_EQ(allocations, 0) << walk::to_string(mode) << " choice " << choice;
+      // Maximal projection (§2): the tangent on the screen line, the frame orthonormal.
+      EXPECT_NEAR(std::abs(cw.frame().rotation.row(0).dot(cw.tangent())), 1.0, 1e-12);
+      const Mat rr = cw.frame().rotation * cw.frame().rotation.transpose();
+      EXPECT_LT((rr - Mat::Identity(3, 3)).norm(), 1e-12);
+    }
+}
+
+/// Kuhn triangulation of an n³ grid of unit cubes in R^3 (6 tetrahedra per cube).
+SimplicialComplex tet_cube(int n) {
+  MeshData d;
+  d.N = 3;
+  d.K = 3;
+  const int m = n + 1;
+  for (int k = 0; k < m; ++k)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        d.positions.insert(d.positions.end(), {double(i), double(j), double(k)});
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& p : perms) {
+          int c[3] = {i, j, k};
+          d.simplices.push_back(Index((c[2] * m + c[1]) * m + c[0]));
+          for (int a = 0; a < 3; ++a) {
+            ++c[p[a]];
+            d.simplices.push_back(Index((c[2] * m + c[1]) * m + c[0]));
+          }
+        }
+  return SimplicialComplex::build(d);
+}
+
+TEST(Walker, VolumeStepAllocatesNothingOnceWarm) {
+  const SimplicialComplex meshes[] = {SimplicialComplex::build(sw::shapes::make_shape("s3")),
+                                      tet_cube(6)};
+  for (const SimplicialComplex& mesh : meshes) {
+    const walk::VolumeWalker vw(mesh);
+    walk::Walker w(vw, {mesh.num_simplices() / 2, Vec4(0.1, 0.2, 0.3, 0.4)});
+    // A drag turning in all three controller axes, back and forth, so the cube's walker stays
+    // inside it.
+    const double len = mesh.ambient_dimension() == 3 ? 0.4 : 0.05;
+    const auto [allocations, crossings] = warm_drag(w, [len](walk::Walker& w, double h, int i) {
+      const double sense = i % 2 ? -1.0 : 1.0;
+      w.step3(sense * len *
+              Vec3(std::cos(h), std::sin(h) * std::cos(0.3 * h), std::sin(h) * std::sin(0.3 * h)));
+    });
+    EXPECT_GT(crossings, 400) << mesh.name();
+    EXPECT_EQ(w.stats().stopped, walk::StopReason::kLength) << mesh.name();
+    EXPECT_EQ(allocations, 0) << mesh.name();
+  }
 }
 
 TEST(Walker, FamilyFromTheCurrentPointIsTraceFamily) {

@@ -13,10 +13,7 @@ namespace {
 
 /// Rows r ← G r for the ambient plane rotation p (turns p.u towards p.v by t·angle). O(N²).
 void rotate_rows(Mat& f, const RotationPlane& p, double t = 1.0) {
-  const double th = t * p.angle, c = std::cos(th), s = std::sin(th);
-  const Vec cu = f * p.u, cv = f * p.v;
-  f.noalias() += ((c - 1.0) * cu - s * cv) * p.u.transpose();
-  f.noalias() += ((c - 1.0) * cv + s * cu) * p.v.transpose();
+  rotate_plane_ambient(f, p.u, p.v, t * p.angle);
 }
 
 /// Unit vector along the coordinate axis (after removing the span of rows[0..k)) with the
@@ -34,12 +31,13 @@ Vec best_axis_completion(const Mat& rows, int k) {
   return best;
 }
 
-/// x with its components along the first k rows of f removed (two Gram–Schmidt passes, so the
-/// result is orthogonal to round-off even when x is nearly in their span).
-Vec perp_to_rows(Vec x, const Mat& f, int k) {
+/// out ← x with its components along the first k rows of f removed (two Gram–Schmidt passes,
+/// so the result is orthogonal to round-off even when x is nearly in their span).
+/// \pre out does not alias x
+void perp_to_rows(const Vec& x, const Mat& f, int k, Vec& out) {
+  out = x;
   for (int pass = 0; pass < 2; ++pass)
-    for (int i = 0; i < k; ++i) x -= x.dot(f.row(i).transpose()) * f.row(i).transpose();
-  return x;
+    for (int i = 0; i < k; ++i) out -= out.dot(f.row(i).transpose()) * f.row(i).transpose();
 }
 
 }  // namespace
@@ -93,6 +91,9 @@ CurveWalker::CurveWalker(const SimplicialComplex& c, CurveWalkOptions opts)
         "the Frenet frame needs a 3D tangent mode (3d-2d or 3d-3d): the 2d-tangent "
         "projection plane is fixed");
   if (opts_.mode == CurveMode::kScreen2D) opts_.frenet = true;
+  for (Vec* v : {&w_.a, &w_.b, &w_.e, &w_.r1, &w_.r2, &w_.c, &w_.t, &w_.n, &w_.k, &w_.fa, &w_.fb,
+                 &w_.hu, &w_.hv})
+    v->setZero(N_);
 }
 
 Vec CurveWalker::edge(Index s) const {
@@ -105,13 +106,22 @@ Vec CurveWalker::projected(const Vec& v) const {
 }
 
 double CurveWalker::metric_length(Index s) const {
-  const Vec e = edge(s);
-  return opts_.mode == CurveMode::kTangent2D ? (plane_.transpose() * e).norm() : e.norm();
+  auto v = c_->simplex(s);
+  const auto e = c_->position(v[1]) - c_->position(v[0]);  // an expression: no temporary
+  if (opts_.mode != CurveMode::kTangent2D) return e.norm();
+  const double x = plane_.col(0).dot(e), y = plane_.col(1).dot(e);
+  return std::sqrt(x * x + y * y);
 }
 
 Vec CurveWalker::point() const {
+  Vec p;
+  point_into(p);
+  return p;
+}
+
+void CurveWalker::point_into(Vec& out) const {
   auto v = c_->simplex(seg_);
-  return (1.0 - u_) * c_->position(v[0]) + u_ * c_->position(v[1]);
+  out.noalias() = (1.0 - u_) * c_->position(v[0]) + u_ * c_->position(v[1]);
 }
 
 Vec CurveWalker::tangent() const {
@@ -207,26 +217,33 @@ void CurveWalker::init_frame(const Vec& up, const Mat& plane) {
   }
 }
 
-void CurveWalker::apply_stage(const RotationPlane& p, std::vector<RotationPlane>* stages) {
-  if (p.angle == 0.0) return;
-  rotate_rows(frame_.rotation, p);
-  if (stages) stages->push_back(p);
+void CurveWalker::apply_stage(const Vec& u, const Vec& v, double angle,
+                              std::vector<RotationPlane>* stages) {
+  if (angle == 0.0) return;
+  rotate_plane_ambient(frame_.rotation, u, v, angle);
+  if (stages) stages->push_back({u, v, angle});
   keep_orthonormal(frame_.rotation, rotations_since_);
+}
+
+void CurveWalker::hinge_stage(const Vec& from, const Vec& to, const Vec& fallback,
+                              std::vector<RotationPlane>* stages) {
+  double angle = 0;
+  if (hinge_plane(from, to, fallback, w_.hu, w_.hv, angle))
+    apply_stage(w_.hu, w_.hv, angle, stages);
 }
 
 void CurveWalker::roll_normal_into_plane(const Vec& n, bool force_positive,
                                          std::vector<RotationPlane>* stages) {
   if (N_ < 3) return;  // in R^2 the projection plane is everything
-  const Vec r1 = frame_.rotation.row(1).transpose();
-  const Vec r2 = frame_.rotation.row(2).transpose();
+  w_.fa = frame_.rotation.row(1).transpose();
+  w_.fb = frame_.rotation.row(2).transpose();
   // Exactly ⟂ the screen line, so the roll cannot move row 0.
-  Vec np = perp_to_rows(n, frame_.rotation, 1);
-  if (!(np.norm() > 0.5)) return;
-  np.normalize();
-  const Vec target = (force_positive || r1.dot(np) >= 0) ? np : Vec(-np);
+  perp_to_rows(n, frame_.rotation, 1, w_.c);
+  if (!(w_.c.norm() > 0.5)) return;
+  w_.c.normalize();
+  if (!(force_positive || w_.fa.dot(w_.c) >= 0)) w_.c = -w_.c;
   // Both r1 and target are ⟂ row 0, so the plane of the hinge fixes the tangent.
-  Rotation g = hinge_rotation(r1, target, r2);
-  for (const auto& p : g.planes) apply_stage(p, stages);
+  hinge_stage(w_.fa, w_.c, w_.fb, stages);
 }
 
 double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index vertex,
@@ -239,20 +256,20 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
     tr->geodesic = false;
   }
   std::vector<RotationPlane>* st = tr ? &tr->stages : nullptr;
-  const Vec r1 = f.row(1).transpose();
+  w_.r1 = f.row(1).transpose();
 
   if (opts_.mode == CurveMode::kTangent2D) {
     // §2 "2D tangent": rotate inside the fixed projection plane by the angle between the
     // projected tangents; a segment seen end-on (zero projection) does not rotate.
-    const Vec ap = f.row(0).transpose();
-    Vec bp = projected(b);
+    w_.r2 = f.row(0).transpose();
+    const double px = plane_.col(0).dot(b), py = plane_.col(1).dot(b);
+    w_.t.noalias() = px * plane_.col(0) + py * plane_.col(1);
     double turn = 0;
-    if (bp.norm() > kCollinear) {
-      bp.normalize();
-      turn = std::atan2(bp.dot(r1), bp.dot(ap));
-      Rotation g = hinge_rotation(ap, bp, r1);
-      for (const auto& p : g.planes) apply_stage(p, st);
-      f.row(0) = bp.transpose();  // snap: the projected tangent is on the screen line
+    if (w_.t.norm() > kCollinear) {
+      w_.t.normalize();
+      turn = std::atan2(w_.t.dot(w_.r1), w_.t.dot(w_.r2));
+      hinge_stage(w_.r2, w_.t, w_.r1, st);
+      f.row(0) = w_.t.transpose();  // snap: the projected tangent is on the screen line
     }
     if (tr) tr->after = f;
     return turn;
@@ -260,24 +277,26 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
 
   // Signed turning angle, measured in the projection plane before the vertex.
   const double sin_t = (b - b.dot(a) * a).norm();
-  const double turn = std::atan2(sin_t, std::clamp(a.dot(b), -1.0, 1.0)) * (b.dot(r1) < 0 ? -1 : 1);
+  const double turn =
+      std::atan2(sin_t, std::clamp(a.dot(b), -1.0, 1.0)) * (b.dot(w_.r1) < 0 ? -1 : 1);
 
   auto align_3d = [&] {  // "3D tangent, 3D adjustment": the plane of (P, P_edge, P')
-    Rotation g = hinge_rotation(a, b, Vec(f.row(1).transpose()));
-    for (const auto& p : g.planes) apply_stage(p, st);
+    w_.r2 = f.row(1).transpose();
+    hinge_stage(a, b, w_.r2, st);
   };
   auto align_2d = [&] {  // "3D tangent, 2D adjustment" (Figure 3): rock about x2 − x1, then
                          // rotate in the projection plane.
-    Vec c = perp_to_rows(b, f, 1);  // b ⟂ the current line (row 0 = a)
-    if (c.norm() > kCollinear && N_ >= 3) {
-      c.normalize();
-      const Vec row1 = f.row(1).transpose();
-      const Vec target = row1.dot(c) >= 0 ? c : Vec(-c);
-      Rotation rock = hinge_rotation(row1, target, Vec(f.row(2).transpose()));
-      for (const auto& p : rock.planes) apply_stage(p, st);
+    perp_to_rows(b, f, 1, w_.e);  // b ⟂ the current line (row 0 = a)
+    if (w_.e.norm() > kCollinear && N_ >= 3) {
+      w_.e.normalize();
+      w_.r1 = f.row(1).transpose();
+      if (!(w_.r1.dot(w_.e) >= 0)) w_.e = -w_.e;
+      w_.r2 = f.row(2).transpose();
+      hinge_stage(w_.r1, w_.e, w_.r2, st);
     }
-    Rotation g = hinge_rotation(Vec(f.row(0).transpose()), b, Vec(f.row(1).transpose()));
-    for (const auto& p : g.planes) apply_stage(p, st);
+    w_.r1 = f.row(0).transpose();
+    w_.r2 = f.row(1).transpose();
+    hinge_stage(w_.r1, b, w_.r2, st);
   };
 
   if (!opts_.frenet) {
@@ -288,15 +307,19 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
   } else {
     // Discrete Frenet normal of the new segment: the curvature vector T_after − T_before (in
     // the forward orientation) made orthogonal to b; collinear: keep the previous normal.
-    const Vec kv = sigma * (b - a);
-    Vec nvec = kv - kv.dot(b) * b;
-    nvec -= nvec.dot(b) * b;
-    Vec normal;
-    if (nvec.norm() > kCollinear) {
-      normal = nvec.normalized();
+    w_.k.noalias() = sigma * (b - a);
+    w_.n.noalias() = w_.k - w_.k.dot(b) * b;
+    w_.n -= w_.n.dot(b) * b;
+    bool have_normal = false;  // the normal, in w_.t
+    if (w_.n.norm() > kCollinear) {
+      w_.t = w_.n / w_.n.norm();
+      have_normal = true;
     } else if (normal_.size() == N_) {
-      Vec keep = normal_ - normal_.dot(b) * b;
-      if (keep.norm() > kCollinear) normal = keep.normalized();
+      w_.t.noalias() = normal_ - normal_.dot(b) * b;
+      if (w_.t.norm() > kCollinear) {
+        w_.t.normalize();
+        have_normal = true;
+      }
     }
     const bool positive = opts_.mode == CurveMode::kScreen2D;
     if (opts_.nd_choice == 2) {
@@ -306,18 +329,19 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
     } else {
       align_3d();
     }
-    if (normal.size() == N_) {
-      roll_normal_into_plane(normal, positive, st);
-      normal_ = normal;
+    if (have_normal) {
+      roll_normal_into_plane(w_.t, positive, st);
+      normal_ = w_.t;
     }
     if (opts_.mode == CurveMode::kScreen2D && N_ >= 4 && prev_tangent_.size() == N_) {
       // Generalised Frenet third vector of the 3-simplex x0..x3: the component of the
       // segment two back (walking order) orthogonal to span(a, b); positive torsion sign.
-      Vec bg = perp_to_rows(prev_tangent_, f, 2);
-      if (bg.norm() > kCollinear) {
-        bg.normalize();
-        Rotation g = hinge_rotation(Vec(f.row(2).transpose()), bg, Vec(f.row(3).transpose()));
-        for (const auto& p : g.planes) apply_stage(p, st);
+      perp_to_rows(prev_tangent_, f, 2, w_.e);
+      if (w_.e.norm() > kCollinear) {
+        w_.e.normalize();
+        w_.r1 = f.row(2).transpose();
+        w_.r2 = f.row(3).transpose();
+        hinge_stage(w_.r1, w_.e, w_.r2, st);
       }
     }
     if (opts_.nd_choice == 3) {
@@ -336,20 +360,47 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
 
 CurveWalkResult CurveWalker::walk(double length) {
   CurveWalkResult res;
+  walk(length, res);
+  return res;
+}
+
+void CurveWalker::walk(double length, CurveWalkResult& res) {
   if (!std::isfinite(length)) throw ArgumentError("the length must be finite");
   const double sigma = length < 0 ? -1.0 : 1.0;
+  // Every field is rewritten; the containers keep their storage (room for a step's crossings
+  // from the start, so a longer step than the ones before does not grow them).
+  constexpr size_t kReserved = 64;
+  if (res.crossed_vertices.capacity() < kReserved) {
+    if (res.path.dimension() != N_) res.path = PointArray(N_);
+    res.path.reserve(kReserved);
+    res.path_segments.reserve(kReserved);
+    res.crossed_vertices.reserve(kReserved);
+  }
+  res.stopped = StopReason::kLength;
   res.requested_length = length;
+  res.length = 0;
   res.start_segment = seg_;
   res.start_t = u_;
-  res.start_point = point();
-  res.start_direction = sigma * tangent();
+  point_into(res.start_point);
+  res.start_direction = sigma * tangent_;
+  res.crossings = 0;
+  res.branch_choices = 0;
+  res.turning_angle = 0;
+  res.path.clear();
+  res.path_segments.clear();
+  res.crossed_vertices.clear();
+  res.frames.clear();
+  res.transitions.clear();
   frame_.origin = res.start_point;
   res.start_frame = frame_;
   if (opts_.record_path) res.path.push_back(res.start_point);
+  auto edge_into = [&](Index s, Vec& out) {
+    auto v = c_->simplex(s);
+    out.noalias() = c_->position(v[1]) - c_->position(v[0]);
+  };
 
   double remaining = std::abs(length), travelled = 0;
   Index zero_run = 0;
-  res.stopped = StopReason::kLength;
   while (remaining > 0) {
     const double ell = metric_length(seg_);
     const int delta = orient_ * static_cast<int>(sigma);  // +1: towards local vertex 1
@@ -384,7 +435,7 @@ CurveWalkResult CurveWalker::walk(double length) {
       // A branch point (≥ 3 segments at the vertex): local continuity of the tangent (§2
       // remark) — continue into the segment whose outgoing direction is closest to the
       // current travel direction.
-      const Vec travel = sigma * tangent();
+      w_.a = sigma * tangent_;
       double best = -2;
       ns = -1;
       nf = 0;
@@ -393,9 +444,10 @@ CurveWalkResult CurveWalker::walk(double length) {
         const int f2 = static_cast<int>(h % 2);
         if (s2 == seg_ && f2 == f) continue;
         const int entry = 1 - f2;
-        Vec out = edge(s2) * (entry == 0 ? 1.0 : -1.0);
-        if (out.norm() > 0) out.normalize();
-        const double d = out.dot(travel);
+        edge_into(s2, w_.e);
+        if (entry != 0) w_.e = -w_.e;
+        if (w_.e.norm() > 0) w_.e.normalize();
+        const double d = w_.e.dot(w_.a);
         if (d > best) best = d, ns = s2, nf = f2;
       }
       if (ns < 0) {
@@ -407,24 +459,24 @@ CurveWalkResult CurveWalker::walk(double length) {
     const int entry = 1 - nf;  // local vertex of ns at the shared vertex
     const int new_delta = entry == 0 ? 1 : -1;
     const int new_orient = new_delta * static_cast<int>(sigma);
-    const Vec a = tangent();
-    Vec e = edge(ns);
-    Vec b = a;
-    if (e.norm() > 0) b = e.normalized() * static_cast<double>(new_orient);
+    w_.a = tangent_;
+    edge_into(ns, w_.e);
+    w_.b = w_.a;
+    if (w_.e.norm() > 0) w_.b = w_.e / w_.e.norm() * static_cast<double>(new_orient);
     const Index old_seg = seg_;
     seg_ = ns;
-    tangent_ = b;
+    tangent_ = w_.b;
     u_ = entry;
     orient_ = new_orient;
     CurveTransition tr;
     const bool rec = opts_.record_transitions;
-    if (b != a) {
-      res.turning_angle += transition(a, b, sigma, vertex, rec ? &tr : nullptr);
+    if (w_.b != w_.a) {
+      res.turning_angle += transition(w_.a, w_.b, sigma, vertex, rec ? &tr : nullptr);
     } else if (rec) {
       tr.vertex = vertex;
       tr.before = tr.after = frame_.rotation;
     }
-    prev_tangent_ = a;
+    prev_tangent_ = w_.a;
     ++res.crossings;
     res.crossed_vertices.push_back(vertex);
     if (opts_.record_path) {
@@ -445,15 +497,14 @@ CurveWalkResult CurveWalker::walk(double length) {
   res.length = sigma * travelled;
   res.end_segment = seg_;
   res.end_t = u_;
-  res.end_point = point();
-  res.end_direction = sigma * tangent();
+  point_into(res.end_point);
+  res.end_direction = sigma * tangent_;
   frame_.origin = res.end_point;
   res.frame = frame_;
   if (opts_.record_path) {
     res.path_segments.push_back(seg_);
     res.path.push_back(res.end_point);
   }
-  return res;
 }
 
 CurveWalkResult walk_curve(const SimplicialComplex& c, const CurveStart& start, double length,

@@ -153,7 +153,12 @@ class CurveWalker {
 
   /// Walk `length` (arc length in the mode's metric; negative = backwards) from the current
   /// state. O(vertices crossed × N²).
+  /// \throw ArgumentError for a non-finite length
   CurveWalkResult walk(double length);
+  /// The same into `out`, reusing its storage: once `out` and the walker have been through
+  /// one walk of a similar number of crossings, a walk allocates nothing (an interactive step).
+  /// \throw ArgumentError for a non-finite length
+  void walk(double length, CurveWalkResult& out);
 
   const ViewFrame& frame() const { return frame_; }
   Index segment() const { return seg_; }
@@ -174,11 +179,15 @@ class CurveWalker {
   /// Rotate the frame at the vertex from forward tangent a to b; sigma = walk sign.
   /// Fills tr if non-null; returns the signed turning angle.
   double transition(const Vec& a, const Vec& b, double sigma, Index vertex, CurveTransition* tr);
-  void apply_stage(const RotationPlane& p, std::vector<RotationPlane>* stages);
+  /// Apply the hinge rotation from → to (hinge_plane) as a stage.
+  void hinge_stage(const Vec& from, const Vec& to, const Vec& fallback,
+                   std::vector<RotationPlane>* stages);
+  void apply_stage(const Vec& u, const Vec& v, double angle, std::vector<RotationPlane>* stages);
   /// Roll about row 0 so that `n` (unit, ⟂ row 0) becomes ±row 1 (sign nearest, or + when
   /// force_positive).
   void roll_normal_into_plane(const Vec& n, bool force_positive,
                               std::vector<RotationPlane>* stages);
+  void point_into(Vec& out) const;
 
   const SimplicialComplex* c_;
   CurveWalkOptions opts_;
@@ -192,6 +201,11 @@ class CurveWalker {
   Vec prev_tangent_;  ///< forward tangent of the segment walked before the current one
   Vec normal_;        ///< current Frenet normal (kept across collinear vertices)
   int rotations_since_ = 0;
+  /// N-vectors reused by every vertex transition (sized on the first), so a walk allocates
+  /// nothing once warm; not part of the walker's state.
+  struct Scratch {
+    Vec a, b, e, r1, r2, c, t, n, k, fa, fb, hu, hv, empty;
+  } w_;
 };
 
 /// Convenience: construct a walker, reset at `start`, walk `length`.

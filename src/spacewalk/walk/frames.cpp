@@ -337,7 +337,8 @@ bool facet_transition3(const WalkMesh& wm, Mat& frame, Index f, int i, Index g, 
   const Vec3 w = b - cos_t * a;
   const double sin_t = w.norm();
   if (sin_t <= tol::kParallel) return cos_t > 0;  // parallel: no rotation (hinge_rotation)
-  rotate_plane_left(frame, w / sin_t, a, std::atan2(sin_t, cos_t));
+  const Vec3 u = w / sin_t;  // named: an expression would be copied to the heap for the Ref
+  rotate_plane_left(frame, u, a, std::atan2(sin_t, cos_t));
   return true;
 }
 
@@ -366,9 +367,107 @@ void FrameTracker::restart(const ViewFrame& start) {
   frames_.clear();
 }
 
+void FrameTracker::view_of_lift(Index f, const Vec2& v, Vec& out) {
+  // WalkMesh::face_basis and ::lift, into kept storage.
+  const int n = wm_->dimension();
+  const auto s = wm_->mesh().simplex(f);
+  const Eigen::Map<const Vec> v0(wm_->mesh().position_ptr(s[0]), n),
+      v1(wm_->mesh().position_ptr(s[1]), n), v2(wm_->mesh().position_ptr(s[2]), n);
+  const WalkMesh::Record& l = wm_->record(f);
+  Mat& b = w_.basis;
+  b.resize(n, 2);
+  b.col(0) = (v1 - v0) / l.l;
+  b.col(1) = (v2 - v0 - l.x2 * b.col(0)) / l.y2;
+  w_.lifted.noalias() = b.col(0) * v.x() + b.col(1) * v.y();
+  out.noalias() = frame_.rotation * w_.lifted;
+}
+
+void FrameTracker::transition_in_place(Index f, int i, Index g, int j) {
+  const int n = wm_->dimension();
+  Mat& r = frame_.rotation;
+  Vec &a = w_.a, &b = w_.b, &ez = w_.ez;
+  view_of_lift(f, wm_->edge_outward(f, i), a);
+  view_of_lift(g, -wm_->edge_outward(g, j), b);
+  ez.setZero(n);
+  ez(2) = 1.0;
+  // hidden_part(v): the unit vector along v's z, w, … components (x, y removed).
+  auto hidden = [&](const Vec& v, double& vz) {
+    vz = v(2);
+    if (!(v.tail(n - 3).norm() > tol::kParallel)) return false;
+    w_.zw = v;
+    w_.zw.head(2).setZero();
+    w_.zw.normalize();
+    return true;
+  };
+  auto rotate_vector = [](Vec& x, const Vec& u, const Vec& v, double angle) {  // Rotation::apply
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double xu = u.dot(x), xv = v.dot(x);
+    x += ((c - 1.0) * xu - s * xv) * u + ((c - 1.0) * xv + s * xu) * v;
+  };
+  double ang1 = 0, ang2 = 0;
+  bool p1 = false, p2 = false;
+  if (strategy_ == NdStrategy::kZWFirst) {
+    double bz = 0;
+    if (hidden(b, bz)) {
+      // (1) rotate B̂ in the z–ŵ plane onto ±ẑ: removes its ŵ component, fixes x–y.
+      w_.t = sgn(bz) * ez;
+      p1 = hinge_plane(w_.zw, w_.t, w_.empty, w_.u1, w_.v1, ang1);
+      if (p1) rotate_vector(b, w_.u1, w_.v1, ang1);
+    }
+    p2 = hinge_plane(b, a, ez, w_.u2, w_.v2, ang2);
+  } else if (strategy_ == NdStrategy::kHingeFirst) {
+    const double bz = b(2);
+    p1 = hinge_plane(b, a, ez, w_.u1, w_.v1, ang1);
+    if (p1) rotate_vector(a, w_.u1, w_.v1, ang1);  // where the old facet's direction went
+    double az = 0;
+    if (hidden(a, az)) {
+      w_.t = -sgn(bz) * ez;
+      p2 = hinge_plane(w_.zw, w_.t, w_.empty, w_.u2, w_.v2, ang2);
+    }
+  } else {
+    // geodesic_target(r, a, b), into kept storage.
+    const double c = a.dot(b);
+    w_.cw.noalias() = b - c * a;
+    const double s_t = w_.cw.norm();
+    if (s_t <= tol::kParallel && c > 0) return;
+    const double bz = b(2), s = sgn(bz);
+    const double beta = b.tail(n - 3).norm();
+    if (s_t > tol::kParallel)
+      w_.cc = w_.cw / s_t;
+    else
+      w_.cc = s * ez;
+    const double sin_t = s_t > tol::kParallel ? s_t : 0.0, cos_t = s_t > tol::kParallel ? c : -1.0;
+    w_.q.setIdentity(n, n);
+    w_.qa.noalias() = cos_t * a - s * sin_t * ez;
+    w_.qc.noalias() = sin_t * a + s * cos_t * ez;
+    w_.t.noalias() = w_.qa - a;
+    w_.p.noalias() = w_.t * a.transpose();
+    w_.t.noalias() = w_.qc - w_.cc;
+    w_.p.noalias() += w_.t * w_.cc.transpose();
+    w_.q += w_.p;
+    if (beta > tol::kParallel && s_t > tol::kParallel) {
+      w_.w = b;
+      w_.w.head(3).setZero();
+      w_.w /= beta;
+      w_.d.noalias() = (-beta * ez + bz * w_.w) / s_t;
+      w_.t.noalias() = s * w_.w - w_.d;
+      w_.q.noalias() += w_.t * w_.d.transpose();
+    }
+    w_.out.noalias() = w_.q * r;
+    orthonormalize_rows(w_.out);
+    r = w_.out;
+    return;
+  }
+  if (p1) rotate_plane_left(r, w_.u1, w_.v1, ang1);
+  if (p2) rotate_plane_left(r, w_.u2, w_.v2, ang2);
+}
+
 void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
   if (mode_ == FrameMode::kFacet && !keep_transitions_ && wm_->dimension() == 3 &&
       facet_transition3(*wm_, frame_.rotation, f, i, g, j)) {
+    keep_orthonormal(frame_.rotation, since_);
+  } else if (mode_ == FrameMode::kFacet && !keep_transitions_ && wm_->dimension() >= 4) {
+    transition_in_place(f, i, g, j);
     keep_orthonormal(frame_.rotation, since_);
   } else if (mode_ == FrameMode::kFacet) {
     FrameTransition t =

@@ -133,6 +133,12 @@ class FrameTracker : public WalkObserver {
   std::vector<Mat>& frames() { return frames_; }
 
  private:
+  /// facet_transition's `after` for N ≥ 4, computed in the scratch below (no allocation once
+  /// it is sized; the same arithmetic, so the same frame).
+  void transition_in_place(Index f, int i, Index g, int j);
+  /// out ← frame · (the ambient lift of layout vector v of face f), as facet_transition.
+  void view_of_lift(Index f, const Vec2& v, Vec& out);
+
   const WalkMesh* wm_;
   ViewFrame frame_;
   FrameMode mode_;
@@ -143,6 +149,10 @@ class FrameTracker : public WalkObserver {
   bool keep_transitions_ = false, keep_frames_ = false;
   std::vector<FrameTransition> transitions_;
   std::vector<Mat> frames_;
+  struct Scratch {  // reused by every crossing (sized on the first); not part of the state
+    Mat basis, q, p, out;
+    Vec lifted, a, b, ez, zw, t, u1, v1, u2, v2, cw, cc, qa, qc, w, d, empty;
+  } w_;
 };
 
 /// Sign of the controller for walk (+1) or push (−1), §5.

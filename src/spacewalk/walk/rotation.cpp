@@ -53,6 +53,32 @@ void rotate_plane_left(Mat& frame, const Eigen::Ref<const Vec>& u, const Eigen::
     left_plane_n<Eigen::Dynamic>(frame, u, v, angle);
 }
 
+namespace {
+
+// Rows r ← G r: frame ← frame Gᵀ, G = I + (c−1)(uuᵀ+vvᵀ) + s(vuᵀ − uvᵀ); column temporaries on
+// the stack up to MaxN rows (Eigen::Dynamic: heap).
+template <int MaxN>
+void ambient_plane_n(Mat& f, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
+                     double th) {
+  using Col = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxN, 1>;
+  const double c1 = std::cos(th) - 1.0, s = std::sin(th);
+  Col cu(f.rows()), cv(f.rows());
+  cu.noalias() = f * u;
+  cv.noalias() = f * v;
+  f.noalias() += (c1 * cu - s * cv) * u.transpose();
+  f.noalias() += (c1 * cv + s * cu) * v.transpose();
+}
+
+}  // namespace
+
+void rotate_plane_ambient(Mat& frame, const Eigen::Ref<const Vec>& u,
+                          const Eigen::Ref<const Vec>& v, double angle) {
+  if (frame.rows() <= kStackDimension)
+    ambient_plane_n<kStackDimension>(frame, u, v, angle);
+  else
+    ambient_plane_n<Eigen::Dynamic>(frame, u, v, angle);
+}
+
 void plane_rotation(Mat& frame, const Vec& a_hat, const Vec& c_hat, double theta) {
   // Eq. (1): components along â, ĉ mix by [[cos, sin], [−sin, cos]]: ĉ turns towards â.
   left_plane(frame, RotationPlane{c_hat, a_hat, theta}, 1.0);
@@ -97,31 +123,43 @@ Rotation Rotation::inverse() const {
   return r;
 }
 
+bool hinge_plane(const Eigen::Ref<const Vec>& from, const Eigen::Ref<const Vec>& to,
+                 const Eigen::Ref<const Vec>& fallback, Vec& u, Vec& v, double& angle) {
+  const double cos_t = from.dot(to);
+  u.noalias() = from - cos_t * to;  // Gram–Schmidt: Ĉ ∝ from − Â cos θ (Â = to)
+  const double sin_t = u.norm();
+  if (sin_t <= tol::kParallel) {
+    if (cos_t > 0) return false;  // parallel: no rotation (§3)
+    // Anti-parallel: rotate by π in a plane containing `from` (hinge folded flat).
+    const bool have = fallback.size() == from.size();
+    if (have) v.noalias() = fallback - fallback.dot(from) * from;
+    if (!have || v.norm() < 1e-8) {
+      Eigen::Index k = 0;
+      from.cwiseAbs().minCoeff(&k);
+      v.setZero(from.size());
+      v(k) = 1.0;
+      v -= from(k) * from;
+    }
+    v.normalize();
+    u = from;
+    angle = M_PI;
+    return true;
+  }
+  // Eq. (1) with Â = to, Ĉ = w/|w|, θ = atan2(sin, cos) (accurate for small angles): it turns
+  // Ĉ towards Â, taking from = Â cos θ + Ĉ sin θ onto Â.
+  u /= sin_t;
+  v = to;
+  angle = std::atan2(sin_t, cos_t);
+  return true;
+}
+
 Rotation hinge_rotation(const Vec& from, const Vec& to, const Vec& fallback) {
   if (from.size() != to.size()) throw ArgumentError("hinge_rotation: vector sizes differ");
   check_finite_unit(from, "hinge_rotation");
   check_finite_unit(to, "hinge_rotation");
-  const double cos_t = from.dot(to);
-  Vec w = from - cos_t * to;  // Gram–Schmidt: Ĉ ∝ from − Â cos θ (Â = to)
-  const double sin_t = w.norm();
   Rotation r;
-  if (sin_t <= tol::kParallel) {
-    if (cos_t > 0) return r;  // parallel: no rotation (§3)
-    // Anti-parallel: rotate by π in a plane containing `from` (hinge folded flat).
-    Vec f = fallback.size() == from.size() ? Vec(fallback - fallback.dot(from) * from) : Vec();
-    if (f.size() == 0 || f.norm() < 1e-8) {
-      int k = 0;
-      from.cwiseAbs().minCoeff(&k);
-      f = Vec::Unit(from.size(), k);
-      f -= f.dot(from) * from;
-    }
-    f.normalize();
-    r.planes.push_back({from, f, M_PI});
-    return r;
-  }
-  // Eq. (1) with Â = to, Ĉ = w/|w|, θ = atan2(sin, cos) (accurate for small angles): it turns
-  // Ĉ towards Â, taking from = Â cos θ + Ĉ sin θ onto Â.
-  r.planes.push_back({w / sin_t, to, std::atan2(sin_t, cos_t)});
+  RotationPlane p;
+  if (hinge_plane(from, to, fallback, p.u, p.v, p.angle)) r.planes.push_back(std::move(p));
   return r;
 }
 

@@ -47,6 +47,13 @@ void plane_rotation(Mat& frame, const Vec& a_hat, const Vec& c_hat, double theta
 void rotate_plane_left(Mat& frame, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
                        double angle);
 
+/// Rows r ← G r of `frame` for the ambient plane rotation G turning u towards v by `angle`
+/// (the object rotated in ambient coordinates, frame ← frame Gᵀ): two rank-one updates with
+/// their temporaries on the stack for N ≤ kStackDimension, as rotate_plane_left.
+/// \pre u ⟂ v, both unit, sizes equal frame.cols()
+void rotate_plane_ambient(Mat& frame, const Eigen::Ref<const Vec>& u,
+                          const Eigen::Ref<const Vec>& v, double angle);
+
 /// One plane of a rotation: turns `u` towards `v` (orthonormal) by `angle`.
 struct RotationPlane {
   Vec u, v;
@@ -89,6 +96,14 @@ struct Rotation {
 /// \return a Rotation with at most one plane
 /// \throw ArgumentError if sizes differ or a vector is not finite / zero
 Rotation hinge_rotation(const Vec& from, const Vec& to, const Vec& fallback = Vec());
+
+/// The plane of hinge_rotation(from, to, fallback), written into caller-kept vectors so a
+/// walker's step allocates nothing once they are sized: u turns towards v by `angle`.
+/// \param u, v  outputs (resized to N; must not alias the inputs)
+/// \return false when the hinge rotation is the identity (nothing written to v, angle)
+/// \pre from and to unit, of one size; fallback empty or of that size
+bool hinge_plane(const Eigen::Ref<const Vec>& from, const Eigen::Ref<const Vec>& to,
+                 const Eigen::Ref<const Vec>& fallback, Vec& u, Vec& v, double& angle);
 
 /// The minimal rotation taking the k-plane span(from) onto the k-plane span(to) (columns,
 /// orthonormal, N×k each): the principal angles θ_i and principal vectors u_i, v_i come from

@@ -20,19 +20,32 @@ constexpr double kBend = 1e-12;
 /// A projected cone at a vertex contains the direction when its normalised smallest
 /// coefficient is above −kVertexCone.
 constexpr double kVertexCone = 1e-9;
+/// Events a reused result has room for before it grows (an interactive step has a few).
+constexpr size_t kReservedEvents = 64;
 /// Largest star / edge fan walked at a special point (a corrupt complex cannot loop forever).
 constexpr int kMaxFan = 1 << 16;
 
-/// Rows r ← G r for the ambient plane rotation p. O(N²).
-void rotate_rows(Mat& f, const RotationPlane& p) {
-  const double c = std::cos(p.angle), s = std::sin(p.angle);
-  const Vec cu = f * p.u, cv = f * p.v;
-  f.noalias() += ((c - 1.0) * cu - s * cv) * p.u.transpose();
-  f.noalias() += ((c - 1.0) * cv + s * cu) * p.v.transpose();
+/// Rows r ← G r for the hinge rotation from → to (hinge_plane), its plane in w.hu, w.hv.
+/// \return false when it is the identity (f untouched)
+bool rotate_rows_hinge(Mat& f, const Vec& from, const Vec& to, const Vec& fallback,
+                       VolumeScratch& w, double& angle) {
+  if (!hinge_plane(from, to, fallback, w.hu, w.hv, angle)) return false;
+  rotate_plane_ambient(f, w.hu, w.hv, angle);
+  return true;
 }
 
-void rotate_rows(Mat& f, const Rotation& r) {
-  for (const auto& p : r.planes) rotate_rows(f, p);
+/// x ← the plane rotation (u towards v by angle) of x, in place (Rotation::apply's sum).
+void rotate_vector(Vec& x, const Vec& u, const Vec& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double xu = u.dot(x), xv = v.dot(x);
+  x += ((c - 1.0) * xu - s * xv) * u + ((c - 1.0) * xv + s * xu) * v;
+}
+
+/// x ← q qᵀ x (onto the tetrahedron's 3-space), without temporaries.
+void project_onto(const Eigen::Map<const Mat>& q, Vec& x) {
+  Vec3 l;
+  l.noalias() = q.transpose() * x;
+  x.noalias() = q * l;
 }
 
 /// Modified Gram–Schmidt (twice) of rows [0, k) only.
@@ -116,25 +129,38 @@ VolumeWalker::VolumeWalker(const SimplicialComplex& c) : c_(&c), N_(c.ambient_di
   }
 }
 
-Mat VolumeWalker::basis(Index t) const {
+Eigen::Map<const Mat> VolumeWalker::basis(Index t) const {
   return Eigen::Map<const Mat>(&basis_[size_t(t) * N_ * 3], N_, 3);
 }
 
 Vec VolumeWalker::point(Index t, const Vec4& b) const {
-  auto s = c_->simplex(t);
-  Vec p = Vec::Zero(N_);
-  for (int i = 0; i < 4; ++i) p += b(i) * c_->position(s[i]);
+  Vec p;
+  point_into(t, b, p);
   return p;
+}
+
+void VolumeWalker::point_into(Index t, const Vec4& b, Vec& p) const {
+  auto s = c_->simplex(t);
+  p.setZero(N_);
+  for (int i = 0; i < 4; ++i) p += b(i) * c_->position(s[i]);
 }
 
 Vec4 VolumeWalker::rates(Index t, const Vec& d) const {
   Eigen::Map<const Mat> q(&basis_[size_t(t) * N_ * 3], N_, 3);
   Eigen::Map<const Mat3> bi(&binv_[size_t(t) * 9]);
-  const Vec3 l = bi * (q.transpose() * d);
+  Vec3 local;
+  local.noalias() = q.transpose() * d;
+  const Vec3 l = bi * local;
   return Vec4(-l.sum(), l(0), l(1), l(2));
 }
 
 Vec VolumeWalker::outward_normal(Index t, int f) const {
+  Vec n;
+  outward_normal_into(t, f, n);
+  return n;
+}
+
+void VolumeWalker::outward_normal_into(Index t, int f, Vec& n) const {
   Eigen::Map<const Mat> q(&basis_[size_t(t) * N_ * 3], N_, 3);
   Eigen::Map<const Mat3> bi(&binv_[size_t(t) * 9]);
   // b_i = row (i−1) of bi applied to local coordinates: its gradient points inward.
@@ -146,11 +172,10 @@ Vec VolumeWalker::outward_normal(Index t, int f) const {
     g(a) = f == 0 ? -((long double)bi(0, a) + (long double)bi(1, a) + (long double)bi(2, a))
                   : (long double)bi(f - 1, a);
   g /= g.norm();
-  Vec n(N_);
+  n.resize(N_);
   for (int r = 0; r < N_; ++r)
     n(r) = -double((long double)q(r, 0) * g(0) + (long double)q(r, 1) * g(1) +
                    (long double)q(r, 2) * g(2));
-  return n;
 }
 
 VolumeState VolumeWalker::start(const VolumeStart& st) const {
@@ -194,6 +219,7 @@ VolumeState VolumeWalker::start(const VolumeStart& st) const {
   if (f.determinant() < 0) f.row(N_ - 1) *= -1.0;
   s.frame.rotation = f;
   s.frame.origin = point(s.tet, s.bary);
+  s.prev_w.setZero(N_);  // sized now, so the first bent facet does not allocate it
   return s;
 }
 
@@ -209,15 +235,17 @@ void VolumeWalker::carry_hidden_rows(Mat& f, const Mat& old) const {
   if (N_ >= 4 && (f.determinant() < 0) != (old.determinant() < 0)) f.row(N_ - 1) *= -1.0;
 }
 
-void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g,
-                               const VolumeWalkOptions& o) const {
-  const Vec A = outward_normal(s.tet, f);  // Â: leaves the old tetrahedron
-  const Vec B = -outward_normal(nb, g);    // B̂: enters the new one
+void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g, const VolumeWalkOptions& o,
+                               VolumeScratch& w) const {
+  outward_normal_into(s.tet, f, w.a);  // Â: leaves the old tetrahedron
+  outward_normal_into(nb, g, w.b);
+  w.b = -w.b;  // B̂: enters the new one
   // Eq. (1) one dimension up: the plane of Â and B̂ (both orthogonal to the shared triangle).
-  const Rotation hinge = hinge_rotation(A, B, s.direction);
-  Vec d = hinge.apply(s.direction);
   Mat& F = s.frame.rotation;
-  rotate_rows(F, hinge);
+  double angle = 0;
+  const bool bent = rotate_rows_hinge(F, w.a, w.b, s.direction, w, angle);
+  w.d = s.direction;
+  if (bent) rotate_vector(w.d, w.hu, w.hv, angle);
   // Barycentrics: the shared triangle's vertices keep their weights.
   auto so = c_->simplex(s.tet);
   auto sn = c_->simplex(nb);
@@ -231,34 +259,42 @@ void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g,
   b /= b.sum();
   s.tet = nb;
   s.bary = b;
-  if (!hinge.is_identity()) {
+  if (bent) {
     // Keep the invariants exact against round-off: the direction and rows 0..2 lie in the
     // new tetrahedron's 3-space. (A flat crossing leaves them untouched, bit for bit.)
-    const Mat q = basis(nb);
-    d = q * (q.transpose() * d);
-    s.direction = d.normalized();
-    for (int i = 0; i < 3; ++i) F.row(i) = (q * (q.transpose() * F.row(i).transpose())).transpose();
+    const Eigen::Map<const Mat> q = basis(nb);
+    project_onto(q, w.d);
+    s.direction = w.d / w.d.norm();
+    for (int i = 0; i < 3; ++i) {
+      w.r = F.row(i).transpose();
+      project_onto(q, w.r);
+      F.row(i) = w.r.transpose();
+    }
   }
   if (o.align_hidden && N_ >= 4) {
-    Vec w = A - A.dot(B) * B;
-    if (w.norm() > kBend) {
-      for (int i = 0; i < 3; ++i) w -= w.dot(F.row(i).transpose()) * F.row(i).transpose();
-      w.normalize();
-      const Vec r3 = F.row(3).transpose();
-      const Vec target = r3.dot(w) >= 0 ? w : Vec(-w);
-      rotate_rows(F, hinge_rotation(r3, target, N_ >= 5 ? Vec(F.row(4).transpose()) : Vec()));
-      if (N_ >= 5 && s.prev_w.size() == N_) {
+    w.w.noalias() = w.a - w.a.dot(w.b) * w.b;
+    if (w.w.norm() > kBend) {
+      for (int i = 0; i < 3; ++i) w.w -= w.w.dot(F.row(i).transpose()) * F.row(i).transpose();
+      w.w.normalize();
+      w.r = F.row(3).transpose();
+      w.t = w.w;
+      if (!(w.r.dot(w.w) >= 0)) w.t = -w.t;
+      if (N_ >= 5) w.fb = F.row(4).transpose();
+      rotate_rows_hinge(F, w.r, w.t, N_ >= 5 ? w.fb : w.empty, w, angle);
+      if (N_ >= 5 && s.prev_w.size() == N_ && s.prev_w.squaredNorm() > 0) {
         // Fifth axis: the previous winged facet's bending direction, outside x,y,z,w.
-        Vec x = s.prev_w;
-        for (int i = 0; i < 4; ++i) x -= x.dot(F.row(i).transpose()) * F.row(i).transpose();
-        if (x.norm() > kBend) {
-          x.normalize();
-          const Vec r4 = F.row(4).transpose();
-          const Vec t4 = r4.dot(x) >= 0 ? x : Vec(-x);
-          rotate_rows(F, hinge_rotation(r4, t4, N_ >= 6 ? Vec(F.row(5).transpose()) : Vec()));
+        w.x = s.prev_w;
+        for (int i = 0; i < 4; ++i) w.x -= w.x.dot(F.row(i).transpose()) * F.row(i).transpose();
+        if (w.x.norm() > kBend) {
+          w.x.normalize();
+          w.r = F.row(4).transpose();
+          w.t = w.x;
+          if (!(w.r.dot(w.x) >= 0)) w.t = -w.t;
+          if (N_ >= 6) w.fb = F.row(5).transpose();
+          rotate_rows_hinge(F, w.r, w.t, N_ >= 6 ? w.fb : w.empty, w, angle);
         }
       }
-      s.prev_w = w;
+      s.prev_w = w.w;
     }
   }
   keep_orthonormal(F, s.rotations_since);
@@ -451,15 +487,41 @@ bool VolumeWalker::vertex_hit(VolumeState& s, int lv, StopReason* why) const {
 
 VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
                                        const VolumeWalkOptions& o) const {
+  VolumeWalkResult res;
+  VolumeScratch work;
+  advance(s, length, o, res, work);
+  return res;
+}
+
+void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOptions& o,
+                           VolumeWalkResult& res, VolumeScratch& work) const {
   if (!std::isfinite(length) || length < 0)
     throw ArgumentError(
         "length: a 3-manifold walk needs a finite length >= 0 (reverse the "
         "direction to walk backwards)");
-  VolumeWalkResult res;
+  // Every field is rewritten; the containers keep their storage (room for a step's events
+  // from the start, so a longer step than the ones before does not grow them).
+  if (work.a.size() != N_)
+    for (Vec* v : {&work.a, &work.b, &work.d, &work.w, &work.x, &work.r, &work.t, &work.fa,
+                   &work.fb, &work.hu, &work.hv})
+      v->setZero(N_);
+  if (res.path_tets.capacity() < kReservedEvents) {
+    if (res.path.dimension() != N_) res.path = PointArray(N_);
+    res.path.reserve(kReservedEvents);
+    res.path_tets.reserve(kReservedEvents);
+    res.events.reserve(kReservedEvents);
+  }
+  res.stopped = StopReason::kLength;
   res.requested_length = length;
+  res.length = 0;
+  res.crossings = res.edge_hits = res.vertex_hits = 0;
+  res.path.clear();
+  res.path_tets.clear();
+  res.events.clear();
+  res.frames.clear();
   res.start_tet = s.tet;
   res.start_bary = s.bary;
-  res.start_point = point(s.tet, s.bary);
+  point_into(s.tet, s.bary, res.start_point);
   res.start_direction = s.direction;
   s.frame.origin = res.start_point;
   res.start_frame = s.frame;
@@ -523,7 +585,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
       } else if (nb < 0) {
         ok = false, why = StopReason::kNonManifold;
       } else {
-        cross_facet(s, fmin, nb, c_->neighbor_facet(t, fmin), o);
+        cross_facet(s, fmin, nb, c_->neighbor_facet(t, fmin), o, work);
         ++res.crossings;
       }
     } else if (nz == 2) {
@@ -540,7 +602,8 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     }
     if (o.record_path) {
       res.path_tets.push_back(t);
-      res.path.push_back(point(s.tet, s.bary));
+      point_into(s.tet, s.bary, work.x);
+      res.path.push_back(work.x);
       res.events.push_back(!ok       ? VolumeEvent::kStop
                            : nz == 1 ? VolumeEvent::kFacet
                            : nz == 2 ? VolumeEvent::kEdge
@@ -555,7 +618,7 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
   res.length = travelled;
   res.end_tet = s.tet;
   res.end_bary = s.bary;
-  res.end_point = point(s.tet, s.bary);
+  point_into(s.tet, s.bary, res.end_point);
   res.end_direction = s.direction;
   s.frame.origin = res.end_point;
   res.frame = s.frame;
@@ -563,7 +626,6 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     res.path_tets.push_back(s.tet);
     res.path.push_back(res.end_point);
   }
-  return res;
 }
 
 VolumeWalkResult VolumeWalker::walk(const VolumeStart& st, double length,

@@ -78,7 +78,7 @@ struct VolumeState {
   Vec4 bary;
   Vec direction;  ///< ambient unit vector in the tetrahedron's 3-space
   ViewFrame frame;
-  Vec prev_w;  ///< bending direction of the last winged facet (empty: none yet)
+  Vec prev_w;  ///< bending direction of the last winged facet (empty or zero: none yet)
   int rotations_since = 0;
 };
 
@@ -100,6 +100,12 @@ struct VolumeWalkResult {
   ViewFrame start_frame, frame;
 };
 
+/// Vectors advance() reuses from one call to the next (sized on the first), so a warm
+/// interactive step allocates nothing; not part of the walker's state.
+struct VolumeScratch {
+  Vec a, b, d, w, x, r, t, fa, fb, hu, hv, empty;
+};
+
 class VolumeWalker {
  public:
   /// Precompute per-tetrahedron bases and barycentric maps: O(T N).
@@ -113,15 +119,23 @@ class VolumeWalker {
   /// Walk `length` (>= 0; the 3D direction carries the sense) from `state`, updating it.
   VolumeWalkResult advance(VolumeState& state, double length,
                            const VolumeWalkOptions& opts = {}) const;
+  /// The same into `out`, reusing its storage and `work`'s: a step of a similar number of
+  /// events as the ones before allocates nothing (facet crossings; an edge or vertex hit
+  /// builds its fan or star).
+  /// \throw ArgumentError for a negative or non-finite length
+  void advance(VolumeState& state, double length, const VolumeWalkOptions& opts,
+               VolumeWalkResult& out, VolumeScratch& work) const;
 
   /// start() + advance().
   VolumeWalkResult walk(const VolumeStart& s, double length,
                         const VolumeWalkOptions& opts = {}) const;
 
   /// Orthonormal basis (N×3 columns) of tetrahedron t's 3-space.
-  Mat basis(Index t) const;
+  Eigen::Map<const Mat> basis(Index t) const;
   /// Point of barycentrics b in tetrahedron t.
   Vec point(Index t, const Vec4& b) const;
+  /// The same into `out` (resized to N).
+  void point_into(Index t, const Vec4& b, Vec& out) const;
   /// Outward unit normal (ambient, in t's 3-space) of the facet opposite local vertex f.
   Vec outward_normal(Index t, int f) const;
   bool degenerate(Index t) const { return degenerate_[t] != 0; }
@@ -129,7 +143,9 @@ class VolumeWalker {
 
  private:
   Vec4 rates(Index t, const Vec& d) const;  ///< barycentric rate of ambient direction d
-  void cross_facet(VolumeState& s, int f, Index nb, int g, const VolumeWalkOptions& o) const;
+  void outward_normal_into(Index t, int f, Vec& n) const;
+  void cross_facet(VolumeState& s, int f, Index nb, int g, const VolumeWalkOptions& o,
+                   VolumeScratch& w) const;
   /// Edge rule; returns false (and sets *why) when the walk must stop.
   bool edge_hit(VolumeState& s, const int zero[2], StopReason* why) const;
   bool vertex_hit(VolumeState& s, int local_v, StopReason* why) const;

@@ -37,6 +37,9 @@ void check_simplex(const SimplicialComplex& c, const SimplexPoint& p) {
     throw ArgumentError("barycentrics must be finite with a positive sum");
 }
 
+/// Path points a walker has room for before its path grows (a step records a few).
+constexpr size_t kReservedPath = 64;
+
 CurveWalkOptions curve_options(const WalkerOptions& o) {
   CurveWalkOptions c;
   c.mode = o.curve_mode;
@@ -71,11 +74,16 @@ Walker::Walker(const SimplicialComplex& curve, const SimplexPoint& start, Walker
     : k_(1), mesh_(&curve), opt_(opt) {
   if (curve.simplex_dimension() != 1) throw ArgumentError("walker: the complex is not a curve");
   s_.curve.emplace(curve, curve_options(opt));
+  path_ = PointArray(curve.ambient_dimension());
+  path_.reserve(kReservedPath);
   place(start);
 }
 
 Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOptions opt)
     : k_(3), mesh_(&volume.complex()), volume_(&volume), opt_(opt) {
+  path_ = PointArray(volume.complex().ambient_dimension());
+  path_.reserve(kReservedPath);
+  scratch_.setZero(volume.complex().ambient_dimension());
   place(start);
 }
 
@@ -87,7 +95,7 @@ void Walker::set_options(const WalkerOptions& o) {
 
 void Walker::sync_curve_frame() {
   s_.frame.rotation = s_.curve->frame().rotation;
-  s_.frame.origin = s_.curve->point();
+  s_.frame.origin = s_.curve->frame().origin;  // the curve walker keeps P there
 }
 
 void Walker::place(const SimplexPoint& p) {
@@ -199,8 +207,9 @@ StopReason Walker::step(const Vec2& dx) {
     if (opt_.record_path) path_.push_back(point());
     return StopReason::kLength;
   }
-  const CurveWalkResult r = s_.curve->walk(len);
-  if (opt_.record_path) path_ = r.path;
+  CurveWalkResult& r = curve_step_;
+  s_.curve->walk(len, r);
+  if (opt_.record_path) path_ = r.path;  // copied into path_'s storage
   sync_curve_frame();
   s_.stats.walked += std::abs(r.length);
   s_.stats.crossings += r.crossings;
@@ -213,25 +222,31 @@ StopReason Walker::step3(const Vec3& dx_in) {
   if (!dx_in.allFinite()) throw ArgumentError("walker: step must be finite");
   last_.clear();
   path_.clear();
-  if (opt_.record_path) path_.push_back(point());
+  if (opt_.record_path) {
+    volume_->point_into(s_.volume.tet, s_.volume.bary, scratch_);
+    path_.push_back(scratch_);
+  }
   const Vec3 dx = control_sign(opt_.control) * dx_in;
   const double len = dx.norm();
   if (!(len > 0)) return StopReason::kLength;
   // Rows x, y, z of the frame span the current tetrahedron, so the controller displacement
   // maps straight to a direction in it; re-projected so round-off never leaves it.
   const Mat& r = s_.volume.frame.rotation;
-  Vec amb =
+  Vec& amb = scratch_;
+  amb.noalias() =
       dx[0] * r.row(0).transpose() + dx[1] * r.row(1).transpose() + dx[2] * r.row(2).transpose();
-  const Mat q = volume_->basis(s_.volume.tet);
-  amb = q * (q.transpose() * amb);
+  const Eigen::Map<const Mat> q = volume_->basis(s_.volume.tet);
+  Vec3 local;
+  local.noalias() = q.transpose() * amb;
+  amb.noalias() = q * local;
   if (!(amb.norm() > 0)) return StopReason::kLength;
-  s_.volume.direction = amb.normalized();
+  s_.volume.direction = amb / amb.norm();
   VolumeWalkOptions vo;
   vo.record_path = opt_.record_path;
-  const VolumeWalkResult res = volume_->advance(s_.volume, len, vo);
+  VolumeWalkResult& res = volume_step_;
+  volume_->advance(s_.volume, len, vo, res, volume_work_);
   if (opt_.record_path)
     for (size_t i = 1; i < res.path.size(); ++i) path_.push_back(res.path[i]);
-  s_.volume.frame.origin = point();
   s_.stats.walked += res.length;
   s_.stats.crossings += res.crossings;
   s_.stats.vertex_hits += res.vertex_hits;

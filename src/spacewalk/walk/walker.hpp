@@ -85,7 +85,7 @@ class Walker {
 
   /// Move by the controller displacement dx (screen x, y; arc length |dx|; curves use x
   /// only). With Control::kPush P moves by −dx. The heading becomes the walked direction.
-  /// A step allocates nothing once the first step has sized the walker's buffers (K = 2).
+  /// A step allocates nothing once the first steps have sized the walker's buffers (every K).
   /// \return the stop reason (length unless something stopped the walk)
   /// \throw ArgumentError for a non-finite dx
   StopReason step(const Vec2& dx);
@@ -163,7 +163,10 @@ class Walker {
   // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.
   std::optional<FrameTracker> tracker_;
-  Vec scratch_;  // ambient controller direction
+  Vec scratch_;                   // ambient controller direction
+  CurveWalkResult curve_step_;    // K = 1: the last step, its storage reused
+  VolumeWalkResult volume_step_;  // K = 3: the same
+  VolumeScratch volume_work_;
 };
 
 }  // namespace sw::walk

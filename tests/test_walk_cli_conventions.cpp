@@ -178,6 +178,23 @@ TEST_F(Conventions, OutputFormatFollowsTheExtension) {
   EXPECT_NE(conv.err.find("does not match"), std::string::npos) << conv.err;
 }
 
+TEST_F(Conventions, AFamilyOverTheCrossingLimitLeavesNoCsv) {
+  // The csv is written while the family is traced; a member over the limit still fails the
+  // command before the file exists.
+  const std::string csv = path("over.csv");
+  const Result r = run(
+      "family torus --start 0:1,1,1 --angle 0 --fan 600 --length 2 --max-crossings 40 -o " + csv);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("--max-crossings 40"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(csv));
+  const Result ok = run("family torus --start 0:1,1,1 --angle 0 --fan 600 --length 2 -o " + csv);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  std::ifstream in(csv);
+  long long rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_GT(rows, 600 * 3);  // header, then every member's points
+}
+
 TEST_F(Conventions, OptionsThatDoNotApplyAreRefused) {
   const std::string s3 = "trace s3 --start 0:0.25,0.25,0.25,0.25 --direction 1,0,0,0 --length 1";
   EXPECT_EQ(run(s3).status, 0);

@@ -483,7 +483,7 @@ TEST(VolumeWalk, FlatSolidEdgeAndVertexHitsGoStraight) {
       const Vec4 b = bary_of(c, t, p);
       if (b.minCoeff() > 1e-6) return std::make_pair(t, b);
     }
-    return std::make_pair(Index(-1), Vec4());
+    return std::make_pair(Index(-1), Vec4(Vec4::Zero()));
   };
   struct Case {
     Vec3 start, target;  // aimed exactly at an interior edge point / vertex

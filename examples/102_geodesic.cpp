@@ -30,7 +30,7 @@ int main(int argc, char** argv) try {
   r.set_mesh(torus);
   sw::render::Polyline line;
   line.dimension = 3;
-  line.points.assign(t.path.data(), t.path.data() + t.path.size() * 3);
+  line.points.assign(t.path.points.data(), t.path.points.data() + t.path.size() * 3);
   r.set_paths({line});
   sw::render::SceneState s;
   s.frame = sw::ViewFrame::identity(3);  // tilted 55° about the screen's x axis

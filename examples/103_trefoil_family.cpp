@@ -8,6 +8,7 @@
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/render/scene_io.hpp>
+#include <spacewalk/walk/locate.hpp>
 #include <spacewalk/walk/trace.hpp>
 
 #include <cstdio>
@@ -23,8 +24,8 @@ int main(int argc, char** argv) try {
   // Five geodesics over 150° from the point nearest centre + radius·(0, 0, 0.5, 0.1).
   const sw::walk::WalkMesh wm(knot);
   const sw::Vec4 offset(0, 0, 0.5, 0.1);
-  const sw::walk::SurfacePoint start =
-      sw::walk::nearest_point(wm, r.center() + r.radius() * sw::Vec(offset));
+  const sw::walk::SurfacePoint start = sw::walk::surface_point(
+      sw::walk::locate(wm.mesh(), r.center() + r.radius() * sw::Vec(offset)));
   const sw::Vec2 dir = wm.project(start.face, sw::Vec(sw::Vec4(1, 0, 0, 0))).normalized();
   sw::walk::FamilyOptions fo;
   fo.count = 5;
@@ -37,7 +38,7 @@ int main(int argc, char** argv) try {
   for (const auto& p : fam.paths) {
     sw::render::Polyline l;
     l.dimension = 4;
-    l.points.assign(p.path.data(), p.path.data() + p.path.size() * 4);
+    l.points.assign(p.path.points.data(), p.path.points.data() + p.path.size() * 4);
     l.color = sw::render::family_color(lines.size());
     lines.push_back(std::move(l));
   }

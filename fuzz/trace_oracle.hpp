@@ -130,11 +130,12 @@ inline void check_trace_input(std::string_view bytes) {
     return;
   }
   // The walk must end on the mesh, where its end point says.
-  if (r.end.face < 0 || r.end.face >= c.num_simplices()) fail(who + ": end face out of range");
+  if (r.end.simplex < 0 || r.end.simplex >= c.num_simplices())
+    fail(who + ": end face out of range");
   const double s = r.end.bary.sum();
   if (!(std::abs(s - 1) < kTraceCheckTol) || !(r.end.bary.minCoeff() > -kTraceCheckTol))
     fail(who + ": end barycentrics off the face");
-  if (!((r.end_point - wm.point(r.end)).norm() < kTraceCheckTol))
+  if (!((r.end_point - wm.point(surface_point(r.end))).norm() < kTraceCheckTol))
     fail(who + ": end point is not the end surface point");
   if (!r.end_point.allFinite() || !r.end_direction.allFinite()) fail(who + ": non-finite end");
   for (const auto& p : r.path)

@@ -37,10 +37,10 @@ void collect_paths(const py::handle& o, int n, std::vector<render::Polyline>& ou
   };
   if (py::isinstance<walk::TraceResult>(o)) {
     const auto& r = o.cast<const walk::TraceResult&>();
-    add(r.path.data(), r.path.size(), r.dimension);
+    add(r.path.points.data(), r.path.size(), r.dimension);
   } else if (py::isinstance<walk::FamilyResult>(o)) {
     for (const auto& r : o.cast<const walk::FamilyResult&>().paths)
-      add(r.path.data(), r.path.size(), r.dimension);
+      add(r.path.points.data(), r.path.size(), r.dimension);
   } else if (py::isinstance<py::array>(o)) {
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
     if (!a || a.ndim() != 2) throw py::value_error("paths: an array path must be (n, N)");

@@ -2,8 +2,9 @@
 #include "module.hpp"
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/locate.hpp>
+#include <spacewalk/walk/result_json.hpp>
 #include <spacewalk/walk/trace.hpp>
-#include <spacewalk/walk/trace_io.hpp>
 #include <spacewalk/walk/walker.hpp>
 
 #include <fmt/format.h>
@@ -47,7 +48,7 @@ walk::SurfacePoint resolve_point(const walk::WalkMesh& wm, const py::object& sta
     if (x.size() != wm.dimension())
       throw py::value_error(fmt::format("point has {} coordinates, the mesh lives in R^{}",
                                         x.size(), wm.dimension()));
-    at = walk::nearest_point(wm, x);
+    at = walk::surface_point(walk::locate(wm.mesh(), x));
   } else {
     throw py::value_error("give a start: start=(face, (b0, b1, b2)) or point=(x1, ..., xN)");
   }
@@ -127,9 +128,9 @@ walk::TraceOptions trace_options(double length, const std::string& mode, int str
   return o;
 }
 
-py::dict point_dict(const walk::SurfacePoint& p, const Vec& point, const Vec& direction) {
+py::dict point_dict(const walk::SimplexPoint& p, const Vec& point, const Vec& direction) {
   py::dict d;
-  d["face"] = p.face;
+  d["face"] = p.simplex;
   d["barycentric"] = vec_array(p.bary);
   d["point"] = vec_array(point);
   d["direction"] = vec_array(direction);
@@ -228,14 +229,16 @@ views of the result's own storage: .path (n, N), .path_faces (n-1,).)doc")
           "path",
           [](py::object self) {
             const auto& r = self.cast<const walk::TraceResult&>();
-            return readonly_view(r.path.data(), py::ssize_t(r.path.size()), r.dimension, self);
+            return readonly_view(r.path.points.data(), py::ssize_t(r.path.size()), r.dimension,
+                                 self);
           },
           "(n, N) float64 view: start, every crossing / vertex / reflection point, end")
       .def_property_readonly(
           "path_faces",
           [](py::object self) {
             const auto& r = self.cast<const walk::TraceResult&>();
-            auto a = readonly_view(r.path_faces.data(), py::ssize_t(r.path_faces.size()), 1, self);
+            auto a = readonly_view(r.path.simplices.data(), py::ssize_t(r.path.simplices.size()), 1,
+                                   self);
             return a.attr("reshape")(-1);
           },
           "(n-1,) int32 view: face of segment k (path[k] → path[k+1])")
@@ -309,7 +312,8 @@ views, no per-point Python objects), .crossings, .seconds, .cpu_seconds, .thread
             py::list l;
             for (auto& p : f->paths) {
               py::object t = py::cast(TracePtr(f, &p));
-              l.append(readonly_view(p.path.data(), py::ssize_t(p.path.size()), p.dimension, t));
+              l.append(
+                  readonly_view(p.path.points.data(), py::ssize_t(p.path.size()), p.dimension, t));
             }
             return l;
           })

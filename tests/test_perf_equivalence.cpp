@@ -150,7 +150,7 @@ void check_random_traces(const MeshData& data, int traces, unsigned seed,
     const TraceResult gp = trace_geodesic(wm, s.at, s.direction, topt);
     EXPECT_EQ(rp.crossings, fs.crossings);
     ASSERT_EQ(rp.path.size(), gp.path.size());
-    ASSERT_EQ(rp.path_faces, gp.path_faces);
+    ASSERT_EQ(rp.path.simplices, gp.path.simplices);
     ASSERT_EQ(rp.path.size(), ref_path.size());
     // Along the way (not only at the end) the two engines' last-bit differences are carried
     // by geodesic deviation, which on the curved test surfaces peaks mid-path: the bound is

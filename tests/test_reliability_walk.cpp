@@ -64,13 +64,13 @@ Index lower_face(int n, int i, int j) {
 }
 
 void expect_on_mesh(const walk::WalkMesh& wm, const walk::TraceResult& r) {
-  ASSERT_GE(r.end.face, 0);
-  ASSERT_LT(r.end.face, wm.num_faces());
+  ASSERT_GE(r.end.simplex, 0);
+  ASSERT_LT(r.end.simplex, wm.num_faces());
   EXPECT_NEAR(r.end.bary.sum(), 1.0, 1e-12);
   EXPECT_GE(r.end.bary.minCoeff(), -1e-12);
   EXPECT_TRUE(r.end_point.allFinite());
   EXPECT_TRUE(r.end_direction.allFinite());
-  EXPECT_LT((r.end_point - wm.point(r.end)).norm(), 1e-9);
+  EXPECT_LT((r.end_point - wm.point(surface_point(r.end))).norm(), 1e-9);
   for (const auto& p : r.path) ASSERT_TRUE(p.allFinite());
 }
 

@@ -274,15 +274,18 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
       o.record_transitions = true;
       const std::string tag = to_string(md.mode) + (md.frenet ? " frenet" : "") + " choice " +
                               std::to_string(md.choice) + " N=" + std::to_string(N);
-      auto res = walk_curve(curve, {3, 0.25}, 2.5 * total_length(curve), o);
+      CurveWalker walker(curve, o);
+      walker.reset({3, 0.25});
+      auto res = walker.walk(2.5 * total_length(curve));
+      const std::vector<CurveTransition>& transitions = walker.last_transitions();
       ASSERT_EQ(res.stopped, StopReason::kLength) << tag;
-      ASSERT_EQ(res.frames.size(), res.transitions.size());
+      ASSERT_EQ(res.frames.size(), transitions.size());
       ASSERT_GT(res.frames.size(), size_t(300));
       for (size_t k = 0; k + 2 < res.path.size() - 1; ++k) {
         const Vec a = (res.path[k + 1] - res.path[k]).normalized();
         const Vec b = (res.path[k + 2] - res.path[k + 1]).normalized();
         const Mat& F = res.frames[k];
-        const Mat& F0 = res.transitions[k].before;
+        const Mat& F0 = transitions[k].before;
         ASSERT_LT(orthonormality_error(F), 1e-12) << tag;
         // Maximal projection: the tangent lies along the screen line.
         ASSERT_LT((Vec(F.row(0).transpose()) - b).norm(), 1e-12) << tag << " vertex " << k;
@@ -339,7 +342,7 @@ TEST(CurveWalk, EveryModeSatisfiesItsConditionAtEveryVertex) {
           }
         }
         // Animation: the path starts and ends at the right frames and stays orthonormal.
-        const auto& tr = res.transitions[k];
+        const auto& tr = transitions[k];
         ASSERT_LT((tr.frame_at(0) - F0).cwiseAbs().maxCoeff(), 1e-12);
         ASSERT_LT((tr.frame_at(1) - F).cwiseAbs().maxCoeff(), 1e-12);
         ASSERT_LT(orthonormality_error(tr.frame_at(0.37)), 1e-12);
@@ -357,9 +360,11 @@ TEST(CurveWalk, EasedRotationIsLinearInTheAngle) {
   auto curve = make_curve(3, 40, 0, 2 * kPi, true, torus_knot3);
   CurveWalkOptions o;
   o.record_transitions = true;
-  auto res = walk_curve(curve, {0, 0.5}, 5.0, o);
-  ASSERT_GT(res.transitions.size(), size_t(3));
-  const auto& tr = res.transitions[1];
+  CurveWalker walker(curve, o);
+  walker.reset({0, 0.5});
+  walker.walk(5.0);
+  ASSERT_GT(walker.last_transitions().size(), size_t(3));
+  const auto& tr = walker.last_transitions()[1];
   const Vec a = tr.before.row(0).transpose(), b = tr.after.row(0).transpose();
   const double theta = std::acos(a.dot(b));
   for (double t : {0.25, 0.5, 0.75}) {
@@ -395,11 +400,11 @@ TEST(CurveWalk, FramesOrthonormalAfterAMillionVertices) {
     EXPECT_GE(res.crossings, 1000000);
     EXPECT_TRUE(res.frame.rotation.allFinite());
     EXPECT_LT(orthonormality_error(res.frame.rotation), 1e-12);
-    const Index s = res.end_segment;
+    const Index s = res.end.simplex;
     const Vec e = (curve.position(curve.simplex(s)[1]) - curve.position(curve.simplex(s)[0]));
     EXPECT_NEAR(std::abs(res.frame.rotation.row(0).dot(e.normalized())), 1.0, 1e-12);
-    EXPECT_EQ(res.end_segment, 0);
-    EXPECT_NEAR(res.end_t, 0.5, 0.01);
+    EXPECT_EQ(res.end.simplex, 0);
+    EXPECT_NEAR(res.end.bary[1], 0.5, 0.01);
   }
 }
 
@@ -417,8 +422,8 @@ TEST(CurveWalk, OpenCurveStopsAtItsEndsAndNegativeLengthWalksBack) {
   // Backwards by 2.25 segments: 0.5 to vertex 10, 1 through segment 9, 0.75 into segment 8.
   auto b2 = walk_curve(curve, {10, 0.5}, -2.25 * h);
   EXPECT_EQ(b2.stopped, StopReason::kLength);
-  EXPECT_EQ(b2.end_segment, 8);
-  EXPECT_NEAR(b2.end_t, 0.25, 1e-9);
+  EXPECT_EQ(b2.end.simplex, 8);
+  EXPECT_NEAR(b2.end.bary[1], 0.25, 1e-9);
   // Row 0 stays the forward tangent; the travel direction is its negative.
   const Vec e8 = (curve.position(9) - curve.position(8)).normalized();
   EXPECT_LT((Vec(b2.frame.rotation.row(0).transpose()) - e8).norm(), 1e-12);
@@ -437,9 +442,9 @@ TEST(CurveWalk, SelfIntersectingProjectionIsWalkedByContinuity) {
   // Trefoil in R^3: its x–y diagram crosses itself, the walker never changes branch.
   auto curve = make_curve(3, 120, 0, 2 * kPi, true, torus_knot3);
   auto res = walk_curve(curve, {0, 0.5}, total_length(curve), {});
-  ASSERT_EQ(res.path_segments.size(), size_t(121));
-  for (size_t i = 0; i + 1 < res.path_segments.size(); ++i) {
-    const Index s0 = res.path_segments[i], s1 = res.path_segments[i + 1];
+  ASSERT_EQ(res.path.simplices.size(), size_t(121));
+  for (size_t i = 0; i + 1 < res.path.simplices.size(); ++i) {
+    const Index s0 = res.path.simplices[i], s1 = res.path.simplices[i + 1];
     EXPECT_EQ((s0 + 1) % 120, s1);
   }
   // A figure eight in R^2 whose crossing IS a shared vertex (4 segments meet): tangent
@@ -467,8 +472,8 @@ TEST(CurveWalk, SelfIntersectingProjectionIsWalkedByContinuity) {
   auto r8 = walk_curve(eight, {5, 0.5}, total_length(eight), {});
   EXPECT_EQ(r8.branch_choices, 2);
   EXPECT_EQ(r8.crossings, n);
-  for (size_t i = 0; i + 1 < r8.path_segments.size(); ++i)
-    EXPECT_EQ((r8.path_segments[i] + 1) % n, r8.path_segments[i + 1]) << i;
+  for (size_t i = 0; i + 1 < r8.path.simplices.size(); ++i)
+    EXPECT_EQ((r8.path.simplices[i] + 1) % n, r8.path.simplices[i + 1]) << i;
   EXPECT_NEAR(r8.turning_angle, 0.0, 1e-9);
   EXPECT_LT((r8.end_point - r8.start_point).norm(), 1e-9);
 }

@@ -5,6 +5,7 @@
 #include "walk_meshes.hpp"
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/locate.hpp>
 #include <spacewalk/walk/trace.hpp>
 
 #include <gtest/gtest.h>
@@ -121,7 +122,7 @@ TEST(WalkSurface, PlaneIsExact) {
   std::uniform_real_distribution<double> U(0, 1);
   for (int trial = 0; trial < 50; ++trial) {
     const Vec x0 = (Vec(3) << 0.8 + 0.4 * U(rng), 0.8 + 0.4 * U(rng), 0).finished();
-    const SurfacePoint sp = nearest_point(wm, x0);
+    const SurfacePoint sp = surface_point(locate(wm.mesh(), x0));
     const double ang = 2 * M_PI * U(rng);
     const Vec d = (Vec(3) << std::cos(ang), std::sin(ang), 0).finished();
     const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, d), basic(0.7));
@@ -129,7 +130,7 @@ TEST(WalkSurface, PlaneIsExact) {
     EXPECT_LT((r.end_point - (x0 + 0.7 * d)).norm(), 1e-13) << trial;
     EXPECT_NEAR(r.length, 0.7, 1e-14);
     EXPECT_GT(r.crossings, 5);
-    EXPECT_EQ(r.path.size(), r.path_faces.size() + 1);
+    EXPECT_EQ(r.path.size(), r.path.simplices.size() + 1);
     // All path points are on the straight line.
     for (const auto& p : r.path) {
       const Vec q = p - x0;
@@ -145,7 +146,7 @@ TEST(WalkSurface, SquareBilliardFoldsTheLine) {
   const WalkMesh wm(mesh);
   const Vec x0 = (Vec(3) << 0.33, 0.41, 0).finished();
   const double ang = 0.3;
-  const SurfacePoint sp = nearest_point(wm, x0);
+  const SurfacePoint sp = surface_point(locate(wm.mesh(), x0));
   TraceOptions o = basic(7.5);
   o.walk.boundary = BoundaryPolicy::kReflect;
   const TraceResult r =
@@ -171,7 +172,7 @@ TEST(WalkSurface, GridVertexHitsAndAlongEdge) {
   const auto mesh = walktest::plane(30, 30, h);
   const WalkMesh wm(mesh);
   const Vec x0 = (Vec(3) << 1.0, 0.5, 0).finished();  // a grid vertex
-  const SurfacePoint sp = nearest_point(wm, x0);
+  const SurfacePoint sp = surface_point(locate(wm.mesh(), x0));
   struct Case {
     Vec2 d;
     double L;
@@ -256,7 +257,8 @@ TEST(WalkSurface, CylinderUnrolls) {
     const TraceResult r = trace_geodesic(wm, sp, dl, basic(L));
     ASSERT_EQ(r.stopped, StopReason::kLength) << trial;
     EXPECT_GT(r.crossings, 50);
-    const Vec2 p0 = dev.point(mesh, sp), p1 = dev.point(mesh, r.end), expect = p0 + L * dd;
+    const Vec2 p0 = dev.point(mesh, sp), p1 = dev.point(mesh, surface_point(r.end)),
+               expect = p0 + L * dd;
     EXPECT_NEAR(wrap(p1.x() - expect.x(), n * c), 0.0, 1e-12) << trial;
     EXPECT_NEAR(p1.y(), expect.y(), 1e-12) << trial;
   }
@@ -296,7 +298,7 @@ TEST(WalkSurface, ConeUnrolls) {
         trace_geodesic(wm, sp, dev.layout_to_dev(wm, sp.face).inverse() * dd, basic(L));
     ASSERT_EQ(r.stopped, StopReason::kLength) << trial;
     EXPECT_GT(r.crossings, 5);
-    const Vec2 expect = p0 + L * dd, p1 = dev.point(mesh, r.end);
+    const Vec2 expect = p0 + L * dd, p1 = dev.point(mesh, surface_point(r.end));
     EXPECT_NEAR(p1.norm(), expect.norm(), 1e-12) << trial;
     const double dphi = std::atan2(p1.y(), p1.x()) - std::atan2(expect.y(), expect.x());
     EXPECT_NEAR(wrap(dphi, Gamma), 0.0, 1e-12) << trial;
@@ -350,7 +352,7 @@ TEST(WalkSurface, TorusClairaut) {
     const WalkMesh wm(mesh);
     // Start on the outer equator (v = 0), 40° to the parallel.
     const Vec x0 = (Vec(3) << 2.7, 0.0, 0.0).finished();
-    const SurfacePoint sp = nearest_point(wm, x0);
+    const SurfacePoint sp = surface_point(locate(wm.mesh(), x0));
     const Vec d = (Vec(3) << 0, std::cos(0.7), std::sin(0.7)).finished();
     const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, d), basic(25));
     ASSERT_EQ(r.stopped, StopReason::kLength);
@@ -402,8 +404,8 @@ TEST(WalkSurface, IcosahedronVertexRule150) {
     ASSERT_LT(k + 1, r.path.size());
     const FanGeometry fan(mesh, v);
     EXPECT_NEAR(fan.total, 5 * M_PI / 3, 1e-12);
-    const double pin = fan.position(r.path_faces[k - 1], r.path[k - 1] - mesh.position(v));
-    const double pout = fan.position(r.path_faces[k], r.path[k + 1] - mesh.position(v));
+    const double pin = fan.position(r.path.simplices[k - 1], r.path[k - 1] - mesh.position(v));
+    const double pout = fan.position(r.path.simplices[k], r.path[k + 1] - mesh.position(v));
     double left = std::fmod(pout - pin + 2 * fan.total, fan.total);
     EXPECT_NEAR(left, 5 * M_PI / 6, 1e-9) << trial;
   }
@@ -424,8 +426,8 @@ TEST(WalkSurface, SaddleVertexRule) {
       EXPECT_NEAR(r.hits[0].total_angle, fan.total, 1e-12);
       ASSERT_GE(r.path.size(), 3u);
       // path: start, centre, ... ; outgoing ray from path[2]
-      const double pin = fan.position(r.path_faces[0], r.path[0]);
-      const double pout = fan.position(r.path_faces[1], r.path[2]);
+      const double pin = fan.position(r.path.simplices[0], r.path[0]);
+      const double pout = fan.position(r.path.simplices[1], r.path[2]);
       const double left = std::fmod(pout - pin + 2 * fan.total, fan.total);
       EXPECT_NEAR(left, fan.total / 2, 1e-9) << k << " " << f;
     }
@@ -499,7 +501,7 @@ TEST(WalkSurface, RejectsBadInput) {
                ArgumentError);
   EXPECT_THROW(trace_geodesic(wm, SurfacePoint{0, Vec3(1, 0, 0)}, Vec2(NAN, 0), basic(1)),
                ArgumentError);
-  EXPECT_THROW(nearest_point(wm, Vec::Zero(4)), ArgumentError);
+  EXPECT_THROW(surface_point(locate(wm.mesh(), Vec::Zero(4))), ArgumentError);
 }
 
 TEST(WalkSurface, NonManifoldLeastBendOrStop) {
@@ -517,7 +519,7 @@ TEST(WalkSurface, NonManifoldLeastBendOrStop) {
   TraceResult r = trace_geodesic(wm, sp, wm.project(0, Vec3(1, 0, 0)), basic(0.9));
   EXPECT_EQ(r.stopped, StopReason::kLength);
   EXPECT_EQ(r.non_manifold_crossings, 1);
-  EXPECT_EQ(r.end.face, 2);  // B: no bend
+  EXPECT_EQ(r.end.simplex, 2);  // B: no bend
   EXPECT_LT((r.end_point - (x0 + 0.9 * Vec3(1, 0, 0))).norm(), 1e-13);
   TraceOptions o = basic(0.9);
   o.walk.non_manifold = NonManifoldPolicy::kStop;
@@ -531,7 +533,7 @@ TEST(WalkSurface, BoundaryCornerAndDegenerateFace) {
   const WalkMesh wm(mesh);
   // Aimed exactly at the corner (1, 1): a boundary vertex stops the walk there.
   const Vec x0 = (Vec(3) << 0.6, 0.6, 0).finished();
-  const SurfacePoint sp = nearest_point(wm, x0);
+  const SurfacePoint sp = surface_point(locate(wm.mesh(), x0));
   const TraceResult r = trace_geodesic(wm, sp, wm.project(sp.face, Vec3(1, 1, 0)), basic(3));
   EXPECT_EQ(r.stopped, StopReason::kBoundary);
   EXPECT_LT((r.end_point - Vec3(1, 1, 0)).norm(), 1e-12);
@@ -558,7 +560,7 @@ TEST(WalkFamily, OnAPlaneFansAreRaysAndParallelsAreEvenlySpaced) {
   const auto mesh = walktest::plane(20, 20, 0.1);  // [0, 2]²
   const WalkMesh wm(mesh);
   const Vec x0 = (Vec(3) << 0.93, 1.07, 0).finished();
-  const SurfacePoint sp = nearest_point(wm, x0);
+  const SurfacePoint sp = surface_point(locate(wm.mesh(), x0));
   const double a0 = 0.3, L = 0.7;
   const Vec2 d0 = wm.project(sp.face, (Vec(3) << std::cos(a0), std::sin(a0), 0).finished());
   FamilyOptions fo;
@@ -651,9 +653,10 @@ TEST(WalkFamily, EveryThreadCountTracesTheSameMembers) {
     for (size_t k = 0; k < one.paths.size(); ++k) {
       const TraceResult &a = one.paths[k], &b = many.paths[k];
       ASSERT_EQ(a.path.size(), b.path.size()) << threads << " threads, member " << k;
-      EXPECT_EQ(a.path_faces, b.path_faces) << threads << " threads, member " << k;
+      EXPECT_EQ(a.path.simplices, b.path.simplices) << threads << " threads, member " << k;
       EXPECT_EQ(a.end_point, b.end_point) << threads << " threads, member " << k;
-      EXPECT_TRUE(std::equal(a.path.data(), a.path.data() + 3 * a.path.size(), b.path.data()));
+      EXPECT_TRUE(std::equal(a.path.points.data(), a.path.points.data() + 3 * a.path.size(),
+                             b.path.points.data()));
     }
   }
 }
@@ -698,11 +701,12 @@ TEST(WalkFamily, EachMemberIsItsOwnTraceExactly) {
         const std::string at = "case " + std::to_string(c) + (path ? " path" : " no path") +
                                ", member " + std::to_string(k);
         ASSERT_EQ(got.path.size(), want.path.size()) << at;
-        EXPECT_TRUE(
-            std::equal(want.path.data(), want.path.data() + 3 * want.path.size(), got.path.data()))
+        EXPECT_TRUE(std::equal(want.path.points.data(),
+                               want.path.points.data() + 3 * want.path.size(),
+                               got.path.points.data()))
             << at;
-        EXPECT_EQ(got.path_faces, want.path_faces) << at;
-        EXPECT_EQ(got.end.face, want.end.face) << at;
+        EXPECT_EQ(got.path.simplices, want.path.simplices) << at;
+        EXPECT_EQ(got.end.simplex, want.end.simplex) << at;
         EXPECT_EQ(got.end.bary, want.end.bary) << at;
         EXPECT_EQ(got.end_point, want.end_point) << at;
         EXPECT_EQ(got.end_direction, want.end_direction) << at;

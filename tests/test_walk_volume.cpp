@@ -177,11 +177,11 @@ SimplicialComplex s3(int levels) {
 
 /// Frame invariants after every event: orthonormal, rows 0..2 span the current tetrahedron.
 void check_frames(const VolumeWalker& w, const VolumeWalkResult& r) {
-  ASSERT_EQ(r.frames.size() + 1, r.path_tets.size());
+  ASSERT_EQ(r.frames.size() + 1, r.path.simplices.size());
   for (size_t k = 0; k < r.frames.size(); ++k) {
     const Mat& F = r.frames[k];
     ASSERT_LT(orthonormality_error(F), 1e-12) << k;
-    const Mat q = w.basis(r.path_tets[k + 1]);
+    const Mat q = w.basis(r.path.simplices[k + 1]);
     for (int i = 0; i < 3; ++i)
       ASSERT_NEAR((q.transpose() * F.row(i).transpose()).norm(), 1.0, 1e-12) << k;
   }
@@ -252,7 +252,7 @@ TEST(VolumeWalk, FlatThreeTorusInR6GeodesicsAreStraightInParameters) {
   double worst = 0, s_acc = 0;
   for (size_t k = 1; k < r.path.size(); ++k) {
     s_acc += (r.path[k] - r.path[k - 1]).norm();
-    const Index t = r.path_tets[k - 1];
+    const Index t = r.path.simplices[k - 1];
     const Vec3 u = wrap(param(t, bary_of(c, t, r.path[k])), g.n);
     Vec3 e = wrap(u0 + s_acc * rate, g.n) - u;
     for (int a = 0; a < 3; ++a) e(a) -= g.n[a] * std::round(e(a) / g.n[a]);
@@ -266,17 +266,17 @@ TEST(VolumeWalk, FlatThreeTorusInR6GeodesicsAreStraightInParameters) {
   long long bends = 0, fifth = 0;
   long long last_bend = -1;
   for (size_t k = 0; k < r.frames.size(); ++k) {
-    ASSERT_EQ(r.events[k], VolumeEvent::kFacet);
+    ASSERT_EQ(r.path.events[k], VolumeEvent::kFacet);
     const Mat F = r.frames[k];
-    const Mat qp = w.basis(r.path_tets[k]);
-    const Mat qn = w.basis(r.path_tets[k + 1]);
+    const Mat qp = w.basis(r.path.simplices[k]);
+    const Mat qn = w.basis(r.path.simplices[k + 1]);
     const double bend = (qp - qn * (qn.transpose() * qp)).norm();
     if (bend < 1e-9) continue;
     ++bends;
     const Mat in4 = F.topRows(4) * qp;
     for (int j = 0; j < 3; ++j) ASSERT_NEAR(in4.col(j).norm(), 1.0, 1e-12) << k;
     if (last_bend >= 0) {
-      const Mat qb = w.basis(r.path_tets[size_t(last_bend)]);
+      const Mat qb = w.basis(r.path.simplices[size_t(last_bend)]);
       const Mat in5 = F.topRows(5) * qb;
       for (int j = 0; j < 3; ++j) ASSERT_NEAR(in5.col(j).norm(), 1.0, 1e-12) << k;
       ++fifth;
@@ -409,15 +409,15 @@ TEST(VolumeWalk, Cell600WalksSymmetrically) {
   EXPECT_EQ(r.edge_hits, 0);
   check_frames(w, r);
   // Events alternate: a facet crossed at its centroid, then a vertex, h apart.
-  ASSERT_GE(r.events.size(), size_t(2 * periods));
+  ASSERT_GE(r.path.events.size(), size_t(2 * periods));
   std::vector<Vec> vertices;
   for (size_t k = 0; k < size_t(2 * periods); ++k) {
     const Vec& p = r.path[k + 1];
     const double expected = k == 0 ? h / 4 : h;
     EXPECT_NEAR((p - r.path[k]).norm(), expected, 1e-9) << k;
     if (k % 2 == 0) {
-      ASSERT_EQ(r.events[k], VolumeEvent::kFacet) << k;
-      const Vec4 b = bary_of(c, r.path_tets[k], p);
+      ASSERT_EQ(r.path.events[k], VolumeEvent::kFacet) << k;
+      const Vec4 b = bary_of(c, r.path.simplices[k], p);
       const Vec4 sorted = [&] {
         Vec4 x = b;
         std::sort(x.data(), x.data() + 4);
@@ -426,7 +426,7 @@ TEST(VolumeWalk, Cell600WalksSymmetrically) {
       EXPECT_NEAR(sorted(0), 0.0, 1e-9) << k;
       for (int i = 1; i < 4; ++i) EXPECT_NEAR(sorted(i), 1.0 / 3, 1e-9) << k;
     } else {
-      ASSERT_EQ(r.events[k], VolumeEvent::kVertex) << k;
+      ASSERT_EQ(r.path.events[k], VolumeEvent::kVertex) << k;
       double nearest = 1e9;
       for (Index v = 0; v < c.num_vertices(); ++v)
         nearest = std::min(nearest, (c.position(v) - p).norm());
@@ -465,7 +465,7 @@ TEST(VolumeWalk, EdgeRuleSplitsTheDihedralAngleSymmetrically) {
   auto r = w.walk({t0, bary_of(c, t0, x), -bis}, 0.2 + 0.1, o);
   ASSERT_EQ(r.stopped, StopReason::kLength);
   ASSERT_EQ(r.edge_hits, 1);
-  ASSERT_EQ(r.events[0], VolumeEvent::kEdge);
+  ASSERT_EQ(r.path.events[0], VolumeEvent::kEdge);
   EXPECT_LT((r.path[1] - M).norm(), 1e-12);
   const Vec out = ((-e2 - M).normalized() + (-e3 - M).normalized()).normalized();
   EXPECT_LT((r.end_direction - out).norm(), 1e-12);
@@ -483,7 +483,7 @@ TEST(VolumeWalk, FlatSolidEdgeAndVertexHitsGoStraight) {
       const Vec4 b = bary_of(c, t, p);
       if (b.minCoeff() > 1e-6) return std::make_pair(t, b);
     }
-    return std::make_pair(Index(-1), Vec4());
+    return std::make_pair(Index(-1), Vec4(Vec4::Zero()));
   };
   struct Case {
     Vec3 start, target;  // aimed exactly at an interior edge point / vertex
@@ -538,7 +538,7 @@ TEST(VolumeWalk, OctopusBoundaryStopsTheWalk) {
     // line (the solid is flat).
     int on_boundary = 0;
     for (int f = 0; f < 4; ++f)
-      if (c.neighbor(r.end_tet, f) == kBoundary && r.end_bary(f) < 1e-9) ++on_boundary;
+      if (c.neighbor(r.end.simplex, f) == kBoundary && r.end.bary[f] < 1e-9) ++on_boundary;
     EXPECT_GE(on_boundary, 1);
     const Vec d = dir.normalized();
     EXPECT_LT((r.end_point - r.start_point - r.length * d).norm(), 1e-9);

@@ -297,7 +297,7 @@ TEST(Walker, CurveDragIsTheCurveWalk) {
   co.mode = walk::CurveMode::kScreen2D;
   const auto r = walk::walk_curve(c, cs, 2.0, co);
   EXPECT_LT((w.point() - r.end_point).norm(), kAgree);
-  EXPECT_EQ(w.where().simplex, r.end_segment);
+  EXPECT_EQ(w.where().simplex, r.end.simplex);
   EXPECT_LT((w.frame().origin - w.point()).norm(), 1e-15);
   // An open curve ends: the stop reason says so.
   const auto open = SimplicialComplex::build(polygon(30, false));
@@ -322,7 +322,7 @@ TEST(Walker, VolumeDragIsTheVolumeWalk) {
   const auto r = vw.walk(vs, 1.2);
   EXPECT_GT(r.crossings, 2);
   EXPECT_LT((w.point() - r.end_point).norm(), kAgree);
-  EXPECT_EQ(w.where().simplex, r.end_tet);
+  EXPECT_EQ(w.where().simplex, r.end.simplex);
   // Rows x, y, z span the tetrahedron: the frame keeps the maximal projection.
   const Mat q = vw.basis(w.where().simplex);
   for (Index k = 3; k < w.frame().rotation.rows(); ++k)

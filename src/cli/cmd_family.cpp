@@ -5,7 +5,9 @@
 #include "trace_surface.hpp"
 
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/io/output.hpp>
+#include <spacewalk/io/paths.hpp>
+#include <spacewalk/walk/result_json.hpp>
 
 #include <fmt/format.h>
 
@@ -86,11 +88,11 @@ std::function<int()> family_setup(CLI::App& sub) {
     }
     cli::warn_large_output(*args, points, wm.dimension());
     if (args->format == "json") {
-      walk::write_json_output(args->output, walk::family_to_json(fr), args->force);
+      io::write_json_output(args->output, walk::family_to_json(fr), args->force);
     } else {
-      std::vector<const walk::TraceResult*> rs;
+      std::vector<const walk::WalkResult*> rs;
       for (const auto& p : fr.paths) rs.push_back(&p);
-      cli::write_surface_traces(*args, rs);
+      io::write_paths_output(args->output, args->format, cli::path_views(rs), args->force);
     }
     if (fam->stats)
       std::fprintf(stderr,

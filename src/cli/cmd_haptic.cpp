@@ -7,7 +7,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/haptics/device.hpp>
 #include <spacewalk/haptics/servo.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/io/output.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -120,9 +120,9 @@ int run_haptic(const HapticArgs& a) {
            {"proxy_face", r.at.face}});
     }
     j["ticks"] = std::move(ticks);
-    walk::write_json_output(out, j, a.trace.force);
+    io::write_json_output(out, j, a.trace.force);
   } else {
-    walk::write_output(out, a.trace.force, [&](const walk::TextPut& put) {
+    io::write_output(out, a.trace.force, [&](const io::TextPut& put) {
       std::string s =
           "t,probe_x,probe_y,probe_z,proxy_x,proxy_y,proxy_z,force_x,force_y,force_z,"
           "touching,face,b0,b1,b2";

@@ -5,8 +5,11 @@
 #include "trace_surface.hpp"
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/output.hpp>
+#include <spacewalk/io/paths.hpp>
 #include <spacewalk/open.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/walk/locate.hpp>
+#include <spacewalk/walk/result_json.hpp>
 
 #include <fmt/format.h>
 
@@ -179,7 +182,8 @@ void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk
     if (int(args.start_point.size()) != n)
       throw ArgumentError(fmt::format("--start-point has {} coordinates, the mesh lives in R^{}",
                                       args.start_point.size(), n));
-    at = walk::nearest_point(wm, Eigen::Map<const Vec>(args.start_point.data(), n));
+    at = walk::surface_point(
+        walk::locate(wm.mesh(), Eigen::Map<const Vec>(args.start_point.data(), n)));
   } else {
     throw ArgumentError("give a start: --start F:b0,b1,b2 or --start-point x1,...,xN");
   }
@@ -237,8 +241,19 @@ walk::TraceOptions surface_trace_options(const TraceArgs& args) {
   return o;
 }
 
-void write_surface_traces(const TraceArgs& args, const std::vector<const walk::TraceResult*>& rs) {
-  walk::write_paths_output(args.output, args.format, walk::trace_views(rs), args.force);
+std::vector<io::PathView> path_views(const std::vector<const walk::WalkResult*>& rs) {
+  std::vector<io::PathView> v;
+  v.reserve(rs.size());
+  for (const walk::WalkResult* r : rs)
+    v.push_back({r->dimension, &r->path.points, &r->path.simplices, r->end.simplex});
+  return v;
+}
+
+void write_trace_output(const TraceArgs& args, const walk::WalkResult& r) {
+  if (args.format == "json")
+    io::write_json_output(args.output, walk::trace_to_json(r), args.force);
+  else
+    io::write_paths_output(args.output, args.format, path_views({&r}), args.force);
 }
 
 namespace {
@@ -254,10 +269,7 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
   const walk::TraceResult r = walk::trace_geodesic(wm, at, dir, opt, tf.get());
   if (r.crossings >= args.max_crossings) throw max_crossings_error(args, r.crossings, r.length);
   warn_large_output(args, (long long)r.path.size(), r.dimension);
-  if (args.format == "json")
-    walk::write_json_output(args.output, walk::trace_to_json(r), args.force);
-  else
-    write_surface_traces(args, {&r});
+  write_trace_output(args, r);
   return 0;
 }
 

@@ -4,7 +4,7 @@
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/curve.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/walk/locate.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -15,9 +15,6 @@
 #include <sstream>
 
 namespace sw::cli {
-
-using walk::mat_json;
-using walk::vec_json;
 
 static double parse_start_number(const std::string& s, const std::string& what) {
   const char* b = s.data();
@@ -55,21 +52,6 @@ Index parse_start_spec(const std::string& spec, Index count, const std::string& 
   return static_cast<Index>(s);
 }
 
-/// Nearest point of the curve to x: (segment, t).
-static std::pair<Index, double> nearest_on_curve(const SimplicialComplex& c, const Vec& x) {
-  double best = std::numeric_limits<double>::infinity();
-  std::pair<Index, double> at{0, 0.0};
-  for (Index s = 0; s < c.num_simplices(); ++s) {
-    const Vec a = c.position(c.simplex(s)[0]), b = c.position(c.simplex(s)[1]);
-    const Vec e = b - a;
-    const double ee = e.squaredNorm();
-    const double t = ee > 0 ? std::clamp((x - a).dot(e) / ee, 0.0, 1.0) : 0.0;
-    const double d = (a + t * e - x).norm();
-    if (d < best) best = d, at = {s, t};
-  }
-  return at;
-}
-
 int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   const int n = mesh.ambient_dimension();
   walk::CurveWalkOptions o;
@@ -96,9 +78,10 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
     if (int(args.start_point.size()) != n)
       throw ArgumentError("--start-point has " + std::to_string(args.start_point.size()) +
                           " coordinates, the curve lives in R^" + std::to_string(n));
-    auto [s, t] = nearest_on_curve(mesh, Eigen::Map<const Vec>(args.start_point.data(), n));
-    st.segment = s;
-    st.t = t;
+    const walk::SimplexPoint p =
+        walk::locate(mesh, Eigen::Map<const Vec>(args.start_point.data(), n));
+    st.segment = p.simplex;
+    st.t = p.bary[1];
   } else {
     throw ArgumentError("give a start: --start SEG:t or --start-point x1,...,xN");
   }
@@ -114,35 +97,7 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   if (r.stopped == walk::StopReason::kMaxCrossings)
     throw max_crossings_error(args, r.crossings, r.length);
   warn_large_output(args, (long long)r.path.size(), n);
-  if (args.format == "json") {
-    nlohmann::json j;
-    j["dimension"] = n;
-    j["simplex_dimension"] = 1;
-    j["start"] = {{"face", r.start_segment},
-                  {"barycentric", {1.0 - r.start_t, r.start_t}},
-                  {"point", vec_json(r.start_point)},
-                  {"direction", vec_json(r.start_direction)}};
-    j["end"] = {{"face", r.end_segment},
-                {"barycentric", {1.0 - r.end_t, r.end_t}},
-                {"point", vec_json(r.end_point)},
-                {"direction", vec_json(r.end_direction)}};
-    j["length"] = r.length;
-    j["requested_length"] = r.requested_length;
-    j["crossings"] = r.crossings;
-    j["vertex_hits"] = 0;
-    j["branch_choices"] = r.branch_choices;
-    j["stopped"] = walk::to_string(r.stopped);
-    j["holonomy_angle"] = nullptr;
-    j["turning_angle"] = r.turning_angle;
-    j["curve_mode"] = walk::to_string(o.mode);
-    j["frenet"] = o.frenet;
-    j["nd_choice"] = o.nd_choice;
-    walk::put_path_and_frames(j, r.path, r.path_segments, &r.frame.rotation, r.frames);
-    walk::write_json_output(args.output, j, args.force);
-  } else {
-    walk::write_paths_output(args.output, args.format,
-                             {{n, &r.path, &r.path_segments, r.end_segment}}, args.force);
-  }
+  write_trace_output(args, r);
   return 0;
 }
 

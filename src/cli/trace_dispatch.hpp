@@ -5,9 +5,10 @@
 /// cmd_trace_curve.cpp, 3-manifolds (K=3) in cmd_trace_volume.cpp.
 #include "command.hpp"
 
-#include <spacewalk/mesh/complex.hpp>
-
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/paths.hpp>
+#include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
 
 #include <optional>
 #include <set>
@@ -74,6 +75,15 @@ void check_trace_flags(const TraceArgs& args, int k);
 /// Print a warning when `points` path points of dimension `n` in `format` make an output of
 /// more than about 64 MB (an estimate from the bytes per coordinate of the format).
 void warn_large_output(const TraceArgs& args, long long points, int n);
+
+/// The text formats' view of the paths of walk results (any K).
+std::vector<io::PathView> path_views(const std::vector<const walk::WalkResult*>& rs);
+
+/// Write one walk result of any K to args.output (standard output when empty) in
+/// args.format: json (walk::trace_to_json), csv, obj or vect (io::write_paths).
+/// \throw ArgumentError for a format that cannot hold the path; FileExistsError, IoError as
+///        io::write_output
+void write_trace_output(const TraceArgs& args, const walk::WalkResult& r);
 
 /// Implemented in cmd_trace_curve.cpp / cmd_trace_volume.cpp. Return the exit code.
 int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh);

@@ -37,7 +37,4 @@ void resolve_surface_start(const TraceArgs& args, const walk::WalkMesh& wm, walk
 /// TraceOptions from the flags. \throw ArgumentError on bad values
 walk::TraceOptions surface_trace_options(const TraceArgs& args);
 
-/// Write traces to args.output in args.format = csv | obj | vect (json is the caller's).
-void write_surface_traces(const TraceArgs& args, const std::vector<const walk::TraceResult*>& rs);
-
 }  // namespace sw::cli

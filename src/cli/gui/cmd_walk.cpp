@@ -6,10 +6,10 @@
 
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/app/session.hpp>
+#include <spacewalk/io/output.hpp>
 #include <spacewalk/render/context.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
-#include <spacewalk/walk/trace_io.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -119,7 +119,7 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                for (auto& c : script) session.run(c, o->script, shot, frame_done);
                // Let a running transition finish on screen.
                for (int i = 0; session.animating() && i < 10 * o->fps; ++i) frame_done();
-               sw::walk::write_json_output(state_file(*o, false), session.state_json(), o->force);
+               sw::io::write_json_output(state_file(*o, false), session.state_json(), o->force);
                if (!o->quiet)
                  std::printf("wrote %d frames to %s (%s)\n", frame_no, o->out.c_str(),
                              ctx->description().c_str());

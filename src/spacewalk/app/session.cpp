@@ -8,6 +8,7 @@
 #include <spacewalk/render/scene_io.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
+#include <spacewalk/walk/locate.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
@@ -221,7 +222,7 @@ void Session::place(Index face, const Vec& bary) {
 
 void Session::place_near(const Vec& x) {
   if (!walker_ || !wm_) return;
-  walk::SurfacePoint p = walk::nearest_point(*wm_, x);
+  walk::SurfacePoint p = walk::surface_point(walk::locate(wm_->mesh(), x));
   place(p.face, p.bary);
 }
 
@@ -324,7 +325,7 @@ void Session::set_family(bool fan, int count, double p, double length) {
   for (size_t k = 0; k < r.paths.size(); ++k) {
     render::Polyline pl;
     pl.dimension = mesh_->ambient_dimension();
-    const PointArray& pts = r.paths[k].path;
+    const PointArray& pts = r.paths[k].path.points;
     pl.points.assign(pts.data(), pts.data() + pts.size() * size_t(pts.dimension()));
     pl.color = render::family_color(k);
     family_.push_back(std::move(pl));

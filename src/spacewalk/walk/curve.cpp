@@ -19,19 +19,11 @@ void rotate_rows(Mat& f, const RotationPlane& p, double t = 1.0) {
   f.noalias() += ((c - 1.0) * cv + s * cu) * p.v.transpose();
 }
 
-/// Unit vector along the coordinate axis (after removing the span of rows[0..k)) with the
-/// largest residual: completes a partial orthonormal set deterministically.
-Vec best_axis_completion(const Mat& rows, int k) {
-  const int n = static_cast<int>(rows.cols());
-  Vec best;
-  double best_norm = -1;
-  for (int j = 0; j < n; ++j) {
-    Vec e = Vec::Unit(n, j);
-    for (int i = 0; i < k; ++i) e -= e.dot(rows.row(i).transpose()) * rows.row(i).transpose();
-    const double nn = e.norm();
-    if (nn > best_norm) best_norm = nn, best = e / nn;
-  }
-  return best;
+/// The point at parameter t of segment s: barycentrics (1 − t, t).
+SimplexPoint segment_point(Index s, double t) {
+  SimplexPoint p{s, Barycentric(2)};
+  p.bary << 1.0 - t, t;
+  return p;
 }
 
 /// x with its components along the first k rows of f removed (two Gram–Schmidt passes, so the
@@ -181,7 +173,7 @@ void CurveWalker::init_frame(const Vec& up, const Mat& plane) {
     if (n.size() == 0) {
       Mat r(1, N_);
       r.row(0) = t.transpose();
-      n = best_axis_completion(r, 1);
+      n = axis_completion(r, 1);
     }
   }
   Mat f(N_, N_);
@@ -191,7 +183,7 @@ void CurveWalker::init_frame(const Vec& up, const Mat& plane) {
     const Vec3 t3 = t.head<3>(), n3 = n.normalized().head<3>();
     f.row(2) = Vec(t3.cross(n3).normalized()).transpose();
   } else {
-    for (int k = 2; k < N_; ++k) f.row(k) = best_axis_completion(f, k).transpose();
+    for (int k = 2; k < N_; ++k) f.row(k) = axis_completion(f, k).transpose();
   }
   orthonormalize_rows(f);
   // Right-handed frames only (det +1), or the screen shows the mirror image. In R^2 the frame is
@@ -338,14 +330,20 @@ CurveWalkResult CurveWalker::walk(double length) {
   CurveWalkResult res;
   if (!std::isfinite(length)) throw ArgumentError("the length must be finite");
   const double sigma = length < 0 ? -1.0 : 1.0;
+  res.dimension = N_;
+  res.simplex_dimension = 1;
+  res.curve_mode = to_string(opts_.mode);
+  res.frenet = opts_.frenet;
+  res.nd_choice = opts_.nd_choice;
+  res.has_frame = true;
   res.requested_length = length;
-  res.start_segment = seg_;
-  res.start_t = u_;
+  res.start = segment_point(seg_, u_);
   res.start_point = point();
   res.start_direction = sigma * tangent();
   frame_.origin = res.start_point;
   res.start_frame = frame_;
-  if (opts_.record_path) res.path.push_back(res.start_point);
+  if (opts_.record_path) res.path.points.push_back(res.start_point);
+  transitions_.clear();
 
   double remaining = std::abs(length), travelled = 0;
   Index zero_run = 0;
@@ -428,11 +426,11 @@ CurveWalkResult CurveWalker::walk(double length) {
     ++res.crossings;
     res.crossed_vertices.push_back(vertex);
     if (opts_.record_path) {
-      res.path_segments.push_back(old_seg);
-      res.path.push_back(c_->position(vertex));
+      res.path.simplices.push_back(old_seg);
+      res.path.points.push_back(c_->position(vertex));
     }
     if (opts_.record_frames) res.frames.push_back(frame_.rotation);
-    if (rec) res.transitions.push_back(std::move(tr));
+    if (rec) transitions_.push_back(std::move(tr));
     if (metric_length(seg_) <= 0) {
       if (++zero_run > c_->num_simplices()) {
         res.stopped = StopReason::kDegenerate;
@@ -443,15 +441,14 @@ CurveWalkResult CurveWalker::walk(double length) {
     }
   }
   res.length = sigma * travelled;
-  res.end_segment = seg_;
-  res.end_t = u_;
+  res.end = segment_point(seg_, u_);
   res.end_point = point();
   res.end_direction = sigma * tangent();
   frame_.origin = res.end_point;
   res.frame = frame_;
   if (opts_.record_path) {
-    res.path_segments.push_back(seg_);
-    res.path.push_back(res.end_point);
+    res.path.simplices.push_back(seg_);
+    res.path.points.push_back(res.end_point);
   }
   return res;
 }

@@ -76,7 +76,7 @@ struct CurveWalkOptions {
   int nd_choice = 1;
   bool record_path = true;                ///< path points (start, every vertex crossed, end)
   bool record_frames = false;             ///< the frame after every vertex crossing
-  bool record_transitions = false;        ///< CurveTransition per crossing (for animation)
+  bool record_transitions = false;        ///< last_transitions(): one per crossing (animation)
   long long max_crossings = (1LL << 62);  ///< safety stop
 };
 
@@ -112,30 +112,17 @@ struct CurveTransition {
   Mat frame_at(double t) const;
 };
 
-/// Result of a curve walk.
-struct CurveWalkResult {
-  StopReason stopped = StopReason::kLength;
-  double requested_length = 0;  ///< signed, as asked
-  double length = 0;            ///< signed length walked (in the mode's metric)
-  Index start_segment = 0, end_segment = 0;
-  double start_t = 0, end_t = 0;
-  Vec start_point, end_point;
-  Vec start_direction, end_direction;  ///< unit travel direction (±T)
-  long long crossings = 0;             ///< vertices crossed
-  long long branch_choices = 0;        ///< non-manifold vertices passed by tangent continuity
-  /// Σ of the signed rotation angles θ at the vertices, each measured in the projection
-  /// plane before the vertex (positive when the tangent turns towards +row1). For N = 2,
-  /// where row 1 = J·T, that is the change of the polar angle of the forward tangent T in the
-  /// x–y plane, whatever the start: +2π × the turning number around a closed curve walked
-  /// forwards, −2π × it walked backwards (T turns back).
-  double turning_angle = 0;
-  PointArray path;                   ///< R^N points: start, each vertex crossed, end
-  std::vector<Index> path_segments;  ///< segment of each path piece (size path.size()-1)
-  std::vector<Index> crossed_vertices;
-  std::vector<Mat> frames;                   ///< after every crossing (record_frames)
-  std::vector<CurveTransition> transitions;  ///< record_transitions
-  ViewFrame start_frame, frame;              ///< at start and at the end (origin = P)
-};
+/// What a curve walk reports: the walk result of every K (vocabulary.hpp) with
+/// simplex_dimension 1; start / end are the segment and (1 − t, t); `length` is signed (in
+/// the mode's metric); crossings are the vertices crossed (also listed in crossed_vertices);
+/// branch_choices the non-manifold vertices passed by tangent continuity; the frame is
+/// always computed (start_frame, frame; origin = P). turning_angle is Σ of the signed
+/// rotation angles θ at the vertices, each measured in the projection plane before the vertex
+/// (positive when the tangent turns towards +row1). For N = 2, where row 1 = J·T, that is the
+/// change of the polar angle of the forward tangent T in the x–y plane, whatever the start:
+/// +2π × the turning number around a closed curve walked forwards, −2π × it walked backwards
+/// (T turns back).
+using CurveWalkResult = WalkResult;
 
 /// The curve walker. Holds the state (segment, parameter, orientation, frame) so a viewer
 /// can step it incrementally; walk() continues from the current state.
@@ -163,6 +150,8 @@ class CurveWalker {
   /// Tangent2D row 0 is its normalised projection instead).
   Vec tangent() const;
   const CurveWalkOptions& options() const { return opts_; }
+  /// The rotation at every vertex crossed by the last walk() (record_transitions).
+  const std::vector<CurveTransition>& last_transitions() const { return transitions_; }
 
   /// The mode's metric length of a segment (Euclidean, or projected for Tangent2D).
   double metric_length(Index s) const;
@@ -192,6 +181,7 @@ class CurveWalker {
   Vec prev_tangent_;  ///< forward tangent of the segment walked before the current one
   Vec normal_;        ///< current Frenet normal (kept across collinear vertices)
   int rotations_since_ = 0;
+  std::vector<CurveTransition> transitions_;  ///< of the last walk() (record_transitions)
 };
 
 /// Convenience: construct a walker, reset at `start`, walk `length`.

@@ -252,4 +252,17 @@ bool keep_orthonormal(Mat& frame, int& rotations_since) {
   return true;
 }
 
+Vec axis_completion(const Mat& rows, int k) {
+  const int n = static_cast<int>(rows.cols());
+  Vec best;
+  double best_norm = -1;
+  for (int j = 0; j < n; ++j) {
+    Vec e = Vec::Unit(n, j);
+    for (int i = 0; i < k; ++i) e -= e.dot(rows.row(i).transpose()) * rows.row(i).transpose();
+    const double nn = e.norm();
+    if (nn > best_norm) best_norm = nn, best = e / nn;
+  }
+  return best;
+}
+
 }  // namespace sw::walk

@@ -156,4 +156,12 @@ inline constexpr int kReorthonormalizeEvery = 16;
 /// kReorthonormalizeEvery (then reset it). \return true if it re-orthonormalised.
 bool keep_orthonormal(Mat& frame, int& rotations_since);
 
+/// Complete a partial orthonormal set of rows deterministically: the unit coordinate axis
+/// whose residual after removing rows [0, k) of `rows` is largest, that residual normalised
+/// (orthogonal to those rows; the next row of a frame).
+/// \param rows  at least k orthonormal rows of length N
+/// \param k     number of rows already set, 0 <= k < N
+/// \return a unit N-vector orthogonal to rows 0..k−1
+Vec axis_completion(const Mat& rows, int k);
+
 }  // namespace sw::walk

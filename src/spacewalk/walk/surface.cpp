@@ -176,55 +176,6 @@ Vec3 normalized_bary(const Vec3& b) {
   return c / s;
 }
 
-SurfacePoint nearest_point(const WalkMesh& wm, const Vec& x) {
-  const SimplicialComplex& m = wm.mesh();
-  const int n = m.ambient_dimension();
-  if (x.size() != n)
-    throw ArgumentError("start point has " + std::to_string(x.size()) +
-                        " coordinates, the mesh lives in R^" + std::to_string(n));
-  if (!x.allFinite()) throw ArgumentError("start point is not finite");
-  double best = std::numeric_limits<double>::infinity();
-  SurfacePoint bp;
-  for (Index f = 0; f < m.num_simplices(); ++f) {
-    const auto s = m.simplex(f);
-    const Eigen::Map<const Vec> v0(m.position_ptr(s[0]), n), v1(m.position_ptr(s[1]), n),
-        v2(m.position_ptr(s[2]), n);
-    const Vec e1 = v1 - v0, e2 = v2 - v0, r = x - v0;
-    const double a = e1.dot(e1), b = e1.dot(e2), c = e2.dot(e2), d = e1.dot(r), e = e2.dot(r);
-    const double det = a * c - b * b;
-    auto consider = [&](double s1, double s2) {
-      const double d2 = (r - s1 * e1 - s2 * e2).squaredNorm();
-      if (d2 < best) {
-        best = d2;
-        bp.face = f;
-        bp.bary = Vec3(1 - s1 - s2, s1, s2);
-      }
-    };
-    if (det > 0) {
-      const double s1 = (c * d - b * e) / det, s2 = (a * e - b * d) / det;
-      if (s1 >= 0 && s2 >= 0 && s1 + s2 <= 1) {
-        consider(s1, s2);
-        continue;
-      }
-    }
-    // Closest points on the three edges.
-    auto seg = [&](const Vec& p, const Vec& q, double& t) {
-      const Vec pq = q - p;
-      const double l2 = pq.squaredNorm();
-      t = l2 > 0 ? std::clamp((x - p).dot(pq) / l2, 0.0, 1.0) : 0.0;
-    };
-    double t;
-    seg(v0, v1, t);
-    consider(t, 0);
-    seg(v0, v2, t);
-    consider(0, t);
-    seg(v1, v2, t);
-    consider(1 - t, t);
-  }
-  bp.bary = normalized_bary(bp.bary);
-  return bp;
-}
-
 namespace {
 
 /// The 2D transition through edge i of f into face g (edge opposite local j of g): the

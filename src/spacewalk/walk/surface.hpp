@@ -33,6 +33,16 @@ struct SurfacePoint {
   Vec3 bary = Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
 };
 
+/// The same point as a SimplexPoint (the vocabulary of every K).
+inline SimplexPoint simplex_point(const SurfacePoint& p) {
+  return SimplexPoint{p.face, Barycentric(p.bary)};
+}
+/// A SimplexPoint of a surface as a SurfacePoint.
+/// \pre p.bary has 3 coordinates
+inline SurfacePoint surface_point(const SimplexPoint& p) {
+  return SurfacePoint{p.simplex, Vec3(p.bary[0], p.bary[1], p.bary[2])};
+}
+
 /// What a walk does on a boundary edge: stop there (default) or reflect like a billiard.
 enum class BoundaryPolicy { kStop, kReflect };
 /// What a walk does on a non-manifold edge (3+ faces): continue into the face that bends
@@ -115,21 +125,9 @@ class WalkMesh {
   std::vector<Record> rec_;
 };
 
-/// The nearest point of the mesh to an ambient point (brute force over faces, O(F N)).
-/// \throw ArgumentError on dimension mismatch
-SurfacePoint nearest_point(const WalkMesh& wm, const Vec& x);
-
 /// Renormalise barycentrics (clamp negatives, divide by the sum).
 /// \throw ArgumentError if all are <= 0 or non-finite
 Vec3 normalized_bary(const Vec3& b);
-
-/// One record per vertex the walk passed through.
-struct VertexHit {
-  Index vertex = -1;
-  double total_angle = 0;  ///< θ: sum of the corner angles around the vertex
-  double left_angle = 0;   ///< angle between incoming and outgoing rays on one side (= θ/2)
-  double right_angle = 0;  ///< on the other side (= θ − left)
-};
 
 /// Events reported to an observer while walking (for view frames, path recording).
 struct WalkObserver {

@@ -51,10 +51,10 @@ struct Recorder : WalkObserver {
   void finish(const Vec& start) {
     const SimplicialComplex& m = wm->mesh();
     const int n = m.ambient_dimension();
-    out->path.reserve(points.size() + 1);
-    out->path.push_back(start);
-    double* x = out->path.grow(points.size());
-    out->path_faces.reserve(out->path_faces.size() + points.size());
+    out->path.points.reserve(points.size() + 1);
+    out->path.points.push_back(start);
+    double* x = out->path.points.grow(points.size());
+    out->path.simplices.reserve(out->path.simplices.size() + points.size());
     // Two-stage prefetch (perf: lifting was 30 % of a family on the 1M torus, waiting on the
     // simplex and then the vertex rows): the simplex kAhead points ahead, the vertex rows of
     // the one kAhead/2 ahead, whose simplex is in cache by then.
@@ -67,7 +67,7 @@ struct Recorder : WalkObserver {
           __builtin_prefetch(m.position_ptr(v));
       wm->point_into(points[q], x);
       x += n;
-      out->path_faces.push_back(points[q].face);
+      out->path.simplices.push_back(points[q].face);
     }
     // Keep the capacity for the next trace, at most 64 k points (2 MB) per thread.
     if (points.capacity() > (size_t(1) << 16)) std::vector<SurfacePoint>().swap(points);
@@ -88,13 +88,14 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
     throw ArgumentError("direction must be finite and nonzero");
   TraceResult r;
   r.dimension = wm.dimension();
-  r.path = PointArray(r.dimension);
+  r.simplex_dimension = 2;
+  r.path.points = PointArray(r.dimension);
   r.requested_length = opt.length;
   WalkState st;
   st.at = SurfacePoint{start.face, normalized_bary(start.bary)};
   st.direction = direction.normalized();
   st.reference = st.direction;
-  r.start = st.at;
+  r.start = simplex_point(st.at);
   r.start_point = wm.point(st.at);
   r.start_direction = wm.lift(st.at.face, st.direction);
 
@@ -120,10 +121,10 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   walk(wm, st, opt.length, opt.walk, observe ? &rec : nullptr, stats);
   if (opt.record_path) rec.finish(r.start_point);
   // walk() reports every segment end; keep the arrays consistent if it stopped early.
-  if (opt.record_path && r.path_faces.size() + 1 != r.path.size())
-    r.path_faces.resize(r.path.size() - 1);
+  if (opt.record_path && r.path.simplices.size() + 1 != r.path.size())
+    r.path.simplices.resize(r.path.size() - 1);
 
-  r.end = st.at;
+  r.end = simplex_point(st.at);
   r.end_point = wm.point(st.at);
   r.end_direction = wm.lift(st.at.face, st.direction);
   r.length = stats.walked;
@@ -133,7 +134,7 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   r.non_manifold_crossings = stats.non_manifold_crossings;
   r.stopped = stats.stopped;
   r.hits = std::move(stats.hits);
-  if (st.at.face == r.start.face) r.holonomy_angle = signed_angle(start_dir, st.reference);
+  if (st.at.face == r.start.simplex) r.holonomy_angle = signed_angle(start_dir, st.reference);
   if (tracker) {
     r.has_frame = true;
     r.frame = tracker->frame();

@@ -6,6 +6,7 @@
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
 
 #include <optional>
 #include <vector>
@@ -25,26 +26,11 @@ struct TraceOptions {
   bool record_path = true;     ///< path points and faces
 };
 
-/// Everything a trace reports (JSON keys in docs/walk.md).
-struct TraceResult {
-  int dimension = 0;
-  SurfacePoint start, end;
-  Vec start_point, end_point;          ///< ambient
-  Vec start_direction, end_direction;  ///< ambient unit tangents
-  double length = 0, requested_length = 0;
-  long long crossings = 0, vertex_hits = 0, reflections = 0, non_manifold_crossings = 0;
-  StopReason stopped = StopReason::kLength;
-  PointArray path;                ///< start, every crossing / vertex / reflection, end
-  std::vector<Index> path_faces;  ///< face of segment k (path[k] → path[k+1])
-  /// When the walk ends in its start face: signed angle (radians, in the start face's layout
-  /// orientation) from the start direction to the parallel-transported start direction;
-  /// by Gauss–Bonnet it is the enclosed angle deficit (mod 2π) for a closed loop.
-  std::optional<double> holonomy_angle;
-  bool has_frame = false;
-  ViewFrame frame;              ///< final view frame (if compute_frame)
-  std::vector<Mat> frames;      ///< after every crossing (if record_frames)
-  std::vector<VertexHit> hits;  ///< details of the first 1000 vertex hits
-};
+/// What a surface trace reports: the walk result of every K (vocabulary.hpp), with
+/// simplex_dimension 2, the faces as simplices, `frame` when compute_frame (has_frame),
+/// `frames` when record_frames, holonomy_angle, reflections, non_manifold_crossings and the
+/// first 1000 vertex hits (JSON keys in README.md).
+using TraceResult = WalkResult;
 
 /// Trace one straightest geodesic.
 /// \param wm         precomputed mesh

@@ -44,19 +44,6 @@ void orthonormalize_first(Mat& f, int k) {
     }
 }
 
-/// Unit axis with the largest residual after removing rows [0, k) of f.
-Vec axis_completion(const Mat& f, int k) {
-  const int n = static_cast<int>(f.cols());
-  Vec best;
-  double bn = -1;
-  for (int j = 0; j < n; ++j) {
-    Vec e = Vec::Unit(n, j);
-    for (int i = 0; i < k; ++i) e -= e.dot(f.row(i).transpose()) * f.row(i).transpose();
-    if (e.norm() > bn) bn = e.norm(), best = e / e.norm();
-  }
-  return best;
-}
-
 int local_index(std::span<const Index> s, Index v) {
   for (int i = 0; i < 4; ++i)
     if (s[i] == v) return i;
@@ -456,14 +443,16 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
         "length: a 3-manifold walk needs a finite length >= 0 (reverse the "
         "direction to walk backwards)");
   VolumeWalkResult res;
+  res.dimension = N_;
+  res.simplex_dimension = 3;
+  res.has_frame = true;
   res.requested_length = length;
-  res.start_tet = s.tet;
-  res.start_bary = s.bary;
+  res.start = SimplexPoint{s.tet, Barycentric(s.bary)};
   res.start_point = point(s.tet, s.bary);
   res.start_direction = s.direction;
   s.frame.origin = res.start_point;
   res.start_frame = s.frame;
-  if (o.record_path) res.path.push_back(res.start_point);
+  if (o.record_path) res.path.points.push_back(res.start_point);
   double remaining = length, travelled = 0;
   int stalls = 0;
   res.stopped = StopReason::kLength;
@@ -539,12 +528,12 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
       ok = false, why = StopReason::kDegenerate;
     }
     if (o.record_path) {
-      res.path_tets.push_back(t);
-      res.path.push_back(point(s.tet, s.bary));
-      res.events.push_back(!ok       ? VolumeEvent::kStop
-                           : nz == 1 ? VolumeEvent::kFacet
-                           : nz == 2 ? VolumeEvent::kEdge
-                                     : VolumeEvent::kVertex);
+      res.path.simplices.push_back(t);
+      res.path.points.push_back(point(s.tet, s.bary));
+      res.path.events.push_back(!ok       ? VolumeEvent::kStop
+                                : nz == 1 ? VolumeEvent::kFacet
+                                : nz == 2 ? VolumeEvent::kEdge
+                                          : VolumeEvent::kVertex);
     }
     if (!ok) {
       res.stopped = why;
@@ -553,15 +542,14 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
     if (o.record_frames) res.frames.push_back(s.frame.rotation);
   }
   res.length = travelled;
-  res.end_tet = s.tet;
-  res.end_bary = s.bary;
+  res.end = SimplexPoint{s.tet, Barycentric(s.bary)};
   res.end_point = point(s.tet, s.bary);
   res.end_direction = s.direction;
   s.frame.origin = res.end_point;
   res.frame = s.frame;
   if (o.record_path) {
-    res.path_tets.push_back(s.tet);
-    res.path.push_back(res.end_point);
+    res.path.simplices.push_back(s.tet);
+    res.path.points.push_back(res.end_point);
   }
   return res;
 }

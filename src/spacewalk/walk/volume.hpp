@@ -82,23 +82,15 @@ struct VolumeState {
   int rotations_since = 0;
 };
 
-/// What happened at a path point.
-enum class VolumeEvent : char { kFacet = 'f', kEdge = 'e', kVertex = 'v', kStop = 's' };
+/// What happened at a path point (the vocabulary's PathEvent).
+using VolumeEvent = PathEvent;
 
-struct VolumeWalkResult {
-  StopReason stopped = StopReason::kLength;
-  double requested_length = 0, length = 0;
-  Index start_tet = 0, end_tet = 0;
-  Vec4 start_bary, end_bary;
-  Vec start_point, end_point, start_direction, end_direction;
-  long long crossings = 0;  ///< facets crossed (plus the facets passed at edge/vertex hits)
-  long long edge_hits = 0, vertex_hits = 0;
-  PointArray path;                  ///< start, every event point, end
-  std::vector<Index> path_tets;     ///< tetrahedron of each piece (size path.size()-1)
-  std::vector<VolumeEvent> events;  ///< kind of path[k+1], k < path.size()-2 (record_path)
-  std::vector<Mat> frames;          ///< after every event (record_frames)
-  ViewFrame start_frame, frame;
-};
+/// What a 3-manifold walk reports: the walk result of every K (vocabulary.hpp) with
+/// simplex_dimension 3; start / end are tetrahedra and 4 barycentrics; crossings are the
+/// facets crossed (plus the facets passed at edge / vertex hits), edge_hits and vertex_hits
+/// the special points passed; path.events the kind of each path point after the start
+/// (record_path); the frame is always computed (start_frame, frame; origin = P).
+using VolumeWalkResult = WalkResult;
 
 class VolumeWalker {
  public:

@@ -200,7 +200,7 @@ StopReason Walker::step(const Vec2& dx) {
     return StopReason::kLength;
   }
   const CurveWalkResult r = s_.curve->walk(len);
-  if (opt_.record_path) path_ = r.path;
+  if (opt_.record_path) path_ = r.path.points;
   sync_curve_frame();
   s_.stats.walked += std::abs(r.length);
   s_.stats.crossings += r.crossings;

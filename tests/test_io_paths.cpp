@@ -1,9 +1,10 @@
-// walk/trace_io: the text formats of paths (csv, obj, vect) written through the streaming
+// io/paths: the text formats of paths (csv, obj, vect) written through the streaming
 // sink. The oracle is the data itself: every number read back is the double written
 // (shortest round-trip text), row and index structure as documented in docs/walk.md, and a
 // large output handed on in bounded pieces that join to exactly the one-string text.
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/io/output.hpp>
+#include <spacewalk/io/paths.hpp>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@
 #include <unistd.h>
 
 using namespace sw;
-using namespace sw::walk;
+using namespace sw::io;
 
 namespace {
 
@@ -56,7 +57,7 @@ std::vector<std::string> split(const std::string& line, char sep) {
 
 }  // namespace
 
-TEST(WalkIo, CsvReadsBackEveryDoubleExactly) {
+TEST(IoPaths, CsvReadsBackEveryDoubleExactly) {
   for (int n : {2, 3, 6}) {
     const Paths p = random_paths(n, 3, 20000, 11 + unsigned(n));  // > 1 MiB: several pieces
     const std::string text = paths_to_text("csv", p.views);
@@ -84,7 +85,7 @@ TEST(WalkIo, CsvReadsBackEveryDoubleExactly) {
   }
 }
 
-TEST(WalkIo, LargeOutputIsHandedOnInBoundedPiecesThatJoinToTheWholeText) {
+TEST(IoPaths, LargeOutputIsHandedOnInBoundedPiecesThatJoinToTheWholeText) {
   const Paths p = random_paths(4, 5, 30000, 3);
   for (const char* format : {"csv", "obj", "vect"}) {
     std::string joined;
@@ -101,7 +102,7 @@ TEST(WalkIo, LargeOutputIsHandedOnInBoundedPiecesThatJoinToTheWholeText) {
   }
 }
 
-TEST(WalkIo, ObjAndVectStructure) {
+TEST(IoPaths, ObjAndVectStructure) {
   const Paths p = random_paths(2, 2, 4, 5);  // R^2: obj pads z = 0
   std::istringstream obj(paths_to_text("obj", p.views));
   std::string line;
@@ -145,7 +146,7 @@ TEST(WalkIo, ObjAndVectStructure) {
 
 // A dimension the format cannot hold is refused before any text is put; through
 // write_paths_output that leaves neither the target changed nor a temporary file.
-TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
+TEST(IoPaths, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
   const Paths p = random_paths(5, 1, 3, 7);
   for (const char* format : {"obj", "vect"}) {
     bool put = false;
@@ -156,7 +157,7 @@ TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
   EXPECT_THROW(write_paths("ply", p.views, [](std::string_view) {}), ArgumentError);
 
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("sw_walk_io_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("sw_io_paths_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path target = dir / "paths.obj";
   std::ofstream(target) << "the user's file\n";
@@ -183,13 +184,16 @@ TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
 
 // JSON is serialised through the same pieces (a family's JSON can be 150 MB): the file holds
 // exactly j.dump(2) and a newline, for a document of several MiB.
-TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
+TEST(IoPaths, JsonOutputIsTheDumpWrittenInPieces) {
   const Paths p = random_paths(3, 4, 20000, 9);
   nlohmann::json j;
   j["paths"] = nlohmann::json::array();
   for (const PathView& v : p.views) {
     nlohmann::json one;
-    put_path_and_frames(one, *v.path, *v.faces, nullptr, {});
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& x : *v.points) points.push_back(std::vector<double>(x.data(), x.data() + 3));
+    one["path"] = std::move(points);
+    one["path_faces"] = *v.simplices;
     one["name"] = "a \"quoted\" name\n";
     j["paths"].push_back(std::move(one));
   }
@@ -197,7 +201,7 @@ TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
   ASSERT_GT(want.size(), size_t(4) << 20);
   namespace fs = std::filesystem;
   const fs::path file =
-      fs::temp_directory_path() / ("sw_walk_io_" + std::to_string(::getpid()) + ".json");
+      fs::temp_directory_path() / ("sw_io_paths_" + std::to_string(::getpid()) + ".json");
   fs::remove(file);
   write_json_output(file.string(), j, false);
   std::ifstream in(file, std::ios::binary);

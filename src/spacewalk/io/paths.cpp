@@ -1,0 +1,159 @@
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/io/paths.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace sw::io {
+
+namespace {
+
+/// Output is handed on in pieces of this size (a large text is never held whole).
+constexpr size_t kPiece = size_t(1) << 20;
+
+/// The text formats are written through a sink: numbers are formatted straight into a
+/// buffer ("{}": shortest round-trip text) that is handed on whenever it holds kPiece, so a
+/// large output (a 2560-geodesic family on the 1M torus: 85 MB of CSV, 3.4 M numbers) never
+/// exists as one string and no string is made per number.
+class Sink {
+ public:
+  explicit Sink(const TextPut& put) : put_(put) {}
+  template <class... A>
+  void format(fmt::format_string<A...> f, A&&... a) {
+    fmt::format_to(fmt::appender(buf_), f, std::forward<A>(a)...);
+  }
+  void text(std::string_view t) { buf_.append(t.data(), t.data() + t.size()); }
+  void number(double x) { fmt::format_to(fmt::appender(buf_), "{}", x); }
+  /// End of a row: pass the buffer on once it is full.
+  void row() {
+    buf_.push_back('\n');
+    if (buf_.size() >= kPiece) flush();
+  }
+  void flush() {
+    if (buf_.size()) put_(std::string_view(buf_.data(), buf_.size()));
+    buf_.clear();
+  }
+
+ private:
+  const TextPut& put_;
+  fmt::memory_buffer buf_;
+};
+
+size_t total_points(const std::vector<PathView>& rs) {
+  size_t total = 0;
+  for (const PathView& r : rs) total += r.points->size();
+  return total;
+}
+
+void csv_text(const std::vector<PathView>& rs, Sink& out) {
+  const int n = rs.empty() ? 3 : rs.front().dimension;
+  out.text("path,index,face");
+  for (int k = 1; k <= n; ++k) out.format(",x{}", k);
+  out.row();
+  for (size_t p = 0; p < rs.size(); ++p) {
+    const PointArray& path = *rs[p].points;
+    const std::vector<Index>& faces = *rs[p].simplices;
+    for (size_t i = 0; i < path.size(); ++i) {
+      const Index face = i < faces.size() ? faces[i] : rs[p].end_simplex;
+      out.format("{},{},{}", p, i, face);
+      const double* x = path.data() + i * size_t(path.dimension());
+      for (int k = 0; k < path.dimension(); ++k) {
+        out.text(",");
+        out.number(x[k]);
+      }
+      out.row();
+    }
+  }
+}
+
+void obj_text(const std::vector<PathView>& rs, Sink& out) {
+  const int n = rs.empty() ? 3 : rs.front().dimension;
+  if (n > 4)
+    throw ArgumentError("obj output holds at most 4 coordinates; this mesh lives in R^" +
+                        std::to_string(n));
+  out.text("# spacewalk geodesic paths");
+  out.row();
+  for (const PathView& r : rs)
+    for (size_t i = 0; i < r.points->size(); ++i) {
+      const double* x = r.points->data() + i * size_t(n);
+      out.text("v");
+      for (int k = 0; k < std::max(n, 3); ++k) {
+        out.text(" ");
+        if (k < n)
+          out.number(x[k]);
+        else
+          out.text("0");
+      }
+      out.row();
+    }
+  long long base = 1;
+  for (const PathView& r : rs) {
+    if (r.points->size() >= 2) {
+      out.text("l");
+      for (size_t i = 0; i < r.points->size(); ++i) out.format(" {}", base + (long long)i);
+      out.row();
+    }
+    base += (long long)r.points->size();
+  }
+}
+
+void vect_text(const std::vector<PathView>& rs, Sink& out) {
+  const int n = rs.empty() ? 3 : rs.front().dimension;
+  if (n != 3 && n != 4)
+    throw ArgumentError("vect output needs R^3 (VECT) or R^4 (4VECT); this mesh lives in R^" +
+                        std::to_string(n));
+  out.text(n == 4 ? "4VECT" : "VECT");
+  out.row();
+  out.format("{} {} {}", rs.size(), total_points(rs), rs.size());
+  out.row();
+  for (const PathView& r : rs) out.format("{} ", r.points->size());
+  out.row();
+  for (size_t i = 0; i < rs.size(); ++i) out.text("1 ");
+  out.row();
+  for (const PathView& r : rs)
+    for (size_t i = 0; i < r.points->size(); ++i) {
+      const double* x = r.points->data() + i * size_t(n);
+      for (int k = 0; k < n; ++k) {
+        if (k) out.text(" ");
+        out.number(x[k]);
+      }
+      out.row();
+    }
+  for (size_t i = 0; i < rs.size(); ++i) {
+    out.text("1 0.8 0.2 1");
+    out.row();
+  }
+}
+
+}  // namespace
+
+void write_paths(const std::string& format, const std::vector<PathView>& paths,
+                 const TextPut& put) {
+  Sink sink(put);
+  if (format == "csv")
+    csv_text(paths, sink);
+  else if (format == "obj")
+    obj_text(paths, sink);
+  else if (format == "vect")
+    vect_text(paths, sink);
+  else
+    throw ArgumentError("unknown path format '" + format + "' (json, csv, obj, vect)");
+  sink.flush();
+}
+
+std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths) {
+  std::string out;
+  write_paths(format, paths, [&](std::string_view t) { out.append(t); });
+  return out;
+}
+
+void write_paths_output(const std::string& path, const std::string& format,
+                        const std::vector<PathView>& paths, bool force) {
+  write_output(path, force, [&](const TextPut& put) { write_paths(format, paths, put); });
+}
+
+}  // namespace sw::io

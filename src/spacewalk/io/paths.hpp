@@ -1,0 +1,48 @@
+#pragma once
+/// \file paths.hpp
+/// Paths on a simplicial complex as text files (the `spacewalk trace` / `family` outputs
+/// other than JSON, docs/walk.md): CSV (one row per path point), Wavefront OBJ (polylines)
+/// and Geomview VECT / 4VECT. A path here is points and simplices, whatever walked it.
+#include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/point_array.hpp>
+#include <spacewalk/io/output.hpp>
+
+#include <string>
+#include <vector>
+
+namespace sw::io {
+
+/// One path for the text formats: its points in R^N, the simplex of the segment starting at
+/// each point (one fewer than the points), and the simplex it ends in. Borrows its arrays.
+struct PathView {
+  int dimension = 3;
+  const PointArray* points = nullptr;
+  const std::vector<Index>* simplices = nullptr;
+  Index end_simplex = -1;
+};
+
+/// Write the paths as `format`, handing the text to `put` in pieces of about 1 MiB: the whole
+/// text is never held at once. The formats:
+/// - csv: header `path,index,face,x1,...,xN`, one row per path point (face = the simplex of
+///   the segment that starts there; the last point repeats the end simplex);
+/// - obj: Wavefront `v` lines (x y z — zeros added below N = 3 — or x y z w for N = 4) and one
+///   `l` polyline per path (N ≤ 4);
+/// - vect: Geomview VECT (N = 3) / 4VECT (N = 4), one polyline per path.
+/// \param format  "csv", "obj" or "vect"
+/// \param paths   the paths, all of the same dimension
+/// \param put     receives the text
+/// \throw ArgumentError for another format, or a dimension the format cannot hold (before
+///        any text is put)
+void write_paths(const std::string& format, const std::vector<PathView>& paths, const TextPut& put);
+
+/// write_paths() into one string.
+/// \throw ArgumentError as write_paths()
+std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths);
+
+/// write_output() of write_paths(): the file (or standard output) is written only when the
+/// format can hold the paths.
+/// \throw as write_paths() and write_output()
+void write_paths_output(const std::string& path, const std::string& format,
+                        const std::vector<PathView>& paths, bool force);
+
+}  // namespace sw::io

@@ -12,8 +12,8 @@
 // alone is `--stats`' figure); counter ns_per_crossing = that figure.
 #include "bench_common.hpp"
 
+#include <spacewalk/io/paths.hpp>
 #include <spacewalk/walk/trace.hpp>
-#include <spacewalk/walk/trace_io.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -82,11 +82,12 @@ void BM_FamilyCsv(benchmark::State& state) {
   long long crossings = 0, bytes = 0;
   double traced = 0;
   for (auto _ : state) {
-    sw::walk::CsvPathStream csv(s.wm->dimension(),
-                                [&](std::string_view t) { bytes += (long long)t.size(); });
+    sw::io::CsvPathStream csv(s.wm->dimension(),
+                              [&](std::string_view t) { bytes += (long long)t.size(); });
     const sw::walk::FamilyResult r = sw::walk::trace_family_each(
         *s.wm, start, dir, opt, nullptr, [&](int, std::span<const sw::walk::TraceResult> batch) {
-          for (const auto& p : batch) csv.add({p.dimension, &p.path, &p.path_faces, p.end.face});
+          for (const auto& p : batch)
+            csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
         });
     csv.finish();
     crossings += r.crossings;

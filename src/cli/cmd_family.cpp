@@ -5,7 +5,9 @@
 #include "trace_surface.hpp"
 
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/io/output.hpp>
+#include <spacewalk/io/paths.hpp>
+#include <spacewalk/walk/result_json.hpp>
 
 #include <fmt/format.h>
 
@@ -90,8 +92,8 @@ std::function<int()> family_setup(CLI::App& sub) {
       // pages were most of a large family's cost). A path over --max-crossings fails the
       // command before the file exists: the atomic write removes its temporary.
       walk::FamilyResult fr;
-      walk::write_output(args->output, args->force, [&](const walk::TextPut& put) {
-        walk::CsvPathStream csv(wm.dimension(), put);
+      io::write_output(args->output, args->force, [&](const io::TextPut& put) {
+        io::CsvPathStream csv(wm.dimension(), put);
         fr = walk::trace_family_each(
             wm, at, dir, fo, tf.get(), [&](int first, std::span<const walk::TraceResult> batch) {
               long long points = 0;
@@ -105,7 +107,7 @@ std::function<int()> family_setup(CLI::App& sub) {
                 cli::warn_large_output(*args, points * fo.count / (long long)batch.size(),
                                        wm.dimension());
               for (const walk::TraceResult& p : batch)
-                csv.add({p.dimension, &p.path, &p.path_faces, p.end.face});
+                csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
             });
         csv.finish();
       });
@@ -121,11 +123,11 @@ std::function<int()> family_setup(CLI::App& sub) {
     }
     cli::warn_large_output(*args, points, wm.dimension());
     if (args->format == "json") {
-      walk::write_json_output(args->output, walk::family_to_json(fr), args->force);
+      io::write_json_output(args->output, walk::family_to_json(fr), args->force);
     } else {
-      std::vector<const walk::TraceResult*> rs;
+      std::vector<const walk::WalkResult*> rs;
       for (const auto& p : fr.paths) rs.push_back(&p);
-      cli::write_surface_traces(*args, rs);
+      io::write_paths_output(args->output, args->format, cli::path_views(rs), args->force);
     }
     print_stats(fr);
     return 0;

@@ -8,7 +8,7 @@
 #include <spacewalk/haptics/device.hpp>
 #include <spacewalk/haptics/servo.hpp>
 #include <spacewalk/haptics/volume_force.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/io/output.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -149,9 +149,9 @@ int run_haptic(const HapticArgs& a) {
            {fmt::format("proxy_{}", simplex_key), r.proxy_at.simplex}});
     }
     j["ticks"] = std::move(ticks);
-    walk::write_json_output(out, j, a.trace.force);
+    io::write_json_output(out, j, a.trace.force);
   } else {
-    walk::write_output(out, a.trace.force, [&](const walk::TextPut& put) {
+    io::write_output(out, a.trace.force, [&](const io::TextPut& put) {
       std::string s = fmt::format(
           "t,probe_x,probe_y,probe_z,proxy_x,proxy_y,proxy_z,force_x,force_y,force_z,"
           "touching,{},b0,b1,b2{}",

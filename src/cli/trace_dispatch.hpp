@@ -5,10 +5,11 @@
 /// cmd_trace_curve.cpp, 3-manifolds (K=3) in cmd_trace_volume.cpp.
 #include "command.hpp"
 
-#include <spacewalk/mesh/complex.hpp>
-#include <spacewalk/walk/volume.hpp>
-
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/paths.hpp>
+#include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
+#include <spacewalk/walk/volume.hpp>
 
 #include <optional>
 #include <set>
@@ -80,6 +81,14 @@ void warn_large_output(const TraceArgs& args, long long points, int n);
 /// tetrahedron containing the point); the direction is left empty. In cmd_trace_volume.cpp.
 /// \throw ArgumentError for both or neither, a bad spec, a point in no tetrahedron
 walk::VolumeStart volume_start(const TraceArgs& args, const walk::VolumeWalker& w);
+/// The text formats' view of the paths of walk results (any K).
+std::vector<io::PathView> path_views(const std::vector<const walk::WalkResult*>& rs);
+
+/// Write one walk result of any K to args.output (standard output when empty) in
+/// args.format: json (walk::trace_to_json), csv, obj or vect (io::write_paths).
+/// \throw ArgumentError for a format that cannot hold the path; FileExistsError, IoError as
+///        io::write_output
+void write_trace_output(const TraceArgs& args, const walk::WalkResult& r);
 
 /// Implemented in cmd_trace_curve.cpp / cmd_trace_volume.cpp. Return the exit code.
 int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh);

@@ -57,19 +57,6 @@ void orthonormalize_first(Mat& f, int k) {
     }
 }
 
-/// Unit axis with the largest residual after removing rows [0, k) of f.
-Vec axis_completion(const Mat& f, int k) {
-  const int n = static_cast<int>(f.cols());
-  Vec best;
-  double bn = -1;
-  for (int j = 0; j < n; ++j) {
-    Vec e = Vec::Unit(n, j);
-    for (int i = 0; i < k; ++i) e -= e.dot(f.row(i).transpose()) * f.row(i).transpose();
-    if (e.norm() > bn) bn = e.norm(), best = e / e.norm();
-  }
-  return best;
-}
-
 int local_index(std::span<const Index> s, Index v) {
   for (int i = 0; i < 4; ++i)
     if (s[i] == v) return i;
@@ -505,27 +492,29 @@ void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOption
     for (Vec* v : {&work.a, &work.b, &work.d, &work.w, &work.x, &work.r, &work.t, &work.fa,
                    &work.fb, &work.hu, &work.hv})
       v->setZero(N_);
-  if (res.path_tets.capacity() < kReservedEvents) {
-    if (res.path.dimension() != N_) res.path = PointArray(N_);
-    res.path.reserve(kReservedEvents);
-    res.path_tets.reserve(kReservedEvents);
-    res.events.reserve(kReservedEvents);
+  if (res.path.simplices.capacity() < kReservedEvents) {
+    if (res.path.points.dimension() != N_) res.path.points = PointArray(N_);
+    res.path.points.reserve(kReservedEvents);
+    res.path.simplices.reserve(kReservedEvents);
+    res.path.events.reserve(kReservedEvents);
   }
+  res.dimension = N_;
+  res.simplex_dimension = 3;
+  res.has_frame = true;
   res.stopped = StopReason::kLength;
   res.requested_length = length;
   res.length = 0;
   res.crossings = res.edge_hits = res.vertex_hits = 0;
-  res.path.clear();
-  res.path_tets.clear();
-  res.events.clear();
+  res.path.points.clear();
+  res.path.simplices.clear();
+  res.path.events.clear();
   res.frames.clear();
-  res.start_tet = s.tet;
-  res.start_bary = s.bary;
+  res.start = SimplexPoint{s.tet, Barycentric(s.bary)};
   point_into(s.tet, s.bary, res.start_point);
   res.start_direction = s.direction;
   s.frame.origin = res.start_point;
   res.start_frame = s.frame;
-  if (o.record_path) res.path.push_back(res.start_point);
+  if (o.record_path) res.path.points.push_back(res.start_point);
   double remaining = length, travelled = 0;
   int stalls = 0;
   res.stopped = StopReason::kLength;
@@ -601,13 +590,13 @@ void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOption
       ok = false, why = StopReason::kDegenerate;
     }
     if (o.record_path) {
-      res.path_tets.push_back(t);
+      res.path.simplices.push_back(t);
       point_into(s.tet, s.bary, work.x);
-      res.path.push_back(work.x);
-      res.events.push_back(!ok       ? VolumeEvent::kStop
-                           : nz == 1 ? VolumeEvent::kFacet
-                           : nz == 2 ? VolumeEvent::kEdge
-                                     : VolumeEvent::kVertex);
+      res.path.points.push_back(work.x);
+      res.path.events.push_back(!ok       ? VolumeEvent::kStop
+                                : nz == 1 ? VolumeEvent::kFacet
+                                : nz == 2 ? VolumeEvent::kEdge
+                                          : VolumeEvent::kVertex);
     }
     if (!ok) {
       res.stopped = why;
@@ -616,15 +605,14 @@ void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOption
     if (o.record_frames) res.frames.push_back(s.frame.rotation);
   }
   res.length = travelled;
-  res.end_tet = s.tet;
-  res.end_bary = s.bary;
+  res.end = SimplexPoint{s.tet, Barycentric(s.bary)};
   point_into(s.tet, s.bary, res.end_point);
   res.end_direction = s.direction;
   s.frame.origin = res.end_point;
   res.frame = s.frame;
   if (o.record_path) {
-    res.path_tets.push_back(s.tet);
-    res.path.push_back(res.end_point);
+    res.path.simplices.push_back(s.tet);
+    res.path.points.push_back(res.end_point);
   }
 }
 

@@ -232,8 +232,8 @@ StopReason Walker::step(const Vec2& dx) {
   }
   CurveWalkResult& r = curve_step_;
   s_.curve->walk(len, r);
-  if (opt_.record_path) path_ = r.path;  // copied into path_'s storage
-  if (opt_.record_transitions) curve_last_ = r.transitions;
+  if (opt_.record_path) path_ = r.path.points;  // copied into path_'s storage
+  if (opt_.record_transitions) curve_last_ = s_.curve->last_transitions();
   sync_curve_frame();
   s_.stats.walked += std::abs(r.length);
   s_.stats.crossings += r.crossings;

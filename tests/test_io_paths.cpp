@@ -1,4 +1,4 @@
-// walk/trace_io: the text formats of paths (csv, obj, vect) written through the streaming
+// io/paths: the text formats of paths (csv, obj, vect) written through the streaming
 // sink. The oracle is the data itself: every number read back is the double written
 // (shortest round-trip text), row and index structure as documented in docs/walk.md, and a
 // large output handed on in bounded pieces that join to exactly the one-string text, and a
@@ -6,7 +6,9 @@
 #include "walk_meshes.hpp"
 
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/io/output.hpp>
+#include <spacewalk/io/paths.hpp>
+#include <spacewalk/walk/trace.hpp>
 
 #include <gtest/gtest.h>
 
@@ -18,7 +20,14 @@
 #include <unistd.h>
 
 using namespace sw;
-using namespace sw::walk;
+using namespace sw::io;
+using sw::walk::FamilyOptions;
+using sw::walk::FamilyResult;
+using sw::walk::SurfacePoint;
+using sw::walk::trace_family;
+using sw::walk::trace_family_each;
+using sw::walk::TraceResult;
+using sw::walk::WalkMesh;
 
 namespace {
 
@@ -59,7 +68,7 @@ std::vector<std::string> split(const std::string& line, char sep) {
 
 }  // namespace
 
-TEST(WalkIo, CsvReadsBackEveryDoubleExactly) {
+TEST(IoPaths, CsvReadsBackEveryDoubleExactly) {
   for (int n : {2, 3, 6}) {
     const Paths p = random_paths(n, 3, 20000, 11 + unsigned(n));  // > 1 MiB: several pieces
     const std::string text = paths_to_text("csv", p.views);
@@ -87,7 +96,7 @@ TEST(WalkIo, CsvReadsBackEveryDoubleExactly) {
   }
 }
 
-TEST(WalkIo, LargeOutputIsHandedOnInBoundedPiecesThatJoinToTheWholeText) {
+TEST(IoPaths, LargeOutputIsHandedOnInBoundedPiecesThatJoinToTheWholeText) {
   const Paths p = random_paths(4, 5, 30000, 3);
   for (const char* format : {"csv", "obj", "vect"}) {
     std::string joined;
@@ -104,7 +113,7 @@ TEST(WalkIo, LargeOutputIsHandedOnInBoundedPiecesThatJoinToTheWholeText) {
   }
 }
 
-TEST(WalkIo, ObjAndVectStructure) {
+TEST(IoPaths, ObjAndVectStructure) {
   const Paths p = random_paths(2, 2, 4, 5);  // R^2: obj pads z = 0
   std::istringstream obj(paths_to_text("obj", p.views));
   std::string line;
@@ -148,7 +157,7 @@ TEST(WalkIo, ObjAndVectStructure) {
 
 // A dimension the format cannot hold is refused before any text is put; through
 // write_paths_output that leaves neither the target changed nor a temporary file.
-TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
+TEST(IoPaths, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
   const Paths p = random_paths(5, 1, 3, 7);
   for (const char* format : {"obj", "vect"}) {
     bool put = false;
@@ -159,7 +168,7 @@ TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
   EXPECT_THROW(write_paths("ply", p.views, [](std::string_view) {}), ArgumentError);
 
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("sw_walk_io_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("sw_io_paths_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path target = dir / "paths.obj";
   std::ofstream(target) << "the user's file\n";
@@ -186,13 +195,16 @@ TEST(WalkIo, RefusedDimensionPutsNothingAndLeavesTheTargetAlone) {
 
 // JSON is serialised through the same pieces (a family's JSON can be 150 MB): the file holds
 // exactly j.dump(2) and a newline, for a document of several MiB.
-TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
+TEST(IoPaths, JsonOutputIsTheDumpWrittenInPieces) {
   const Paths p = random_paths(3, 4, 20000, 9);
   nlohmann::json j;
   j["paths"] = nlohmann::json::array();
   for (const PathView& v : p.views) {
     nlohmann::json one;
-    put_path_and_frames(one, *v.path, *v.faces, nullptr, {});
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& x : *v.points) points.push_back(std::vector<double>(x.data(), x.data() + 3));
+    one["path"] = std::move(points);
+    one["path_faces"] = *v.simplices;
     one["name"] = "a \"quoted\" name\n";
     j["paths"].push_back(std::move(one));
   }
@@ -200,7 +212,7 @@ TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
   ASSERT_GT(want.size(), size_t(4) << 20);
   namespace fs = std::filesystem;
   const fs::path file =
-      fs::temp_directory_path() / ("sw_walk_io_" + std::to_string(::getpid()) + ".json");
+      fs::temp_directory_path() / ("sw_io_paths_" + std::to_string(::getpid()) + ".json");
   fs::remove(file);
   write_json_output(file.string(), j, false);
   std::ifstream in(file, std::ios::binary);
@@ -211,7 +223,7 @@ TEST(WalkIo, JsonOutputIsTheDumpWrittenInPieces) {
   fs::remove(file);
 }
 
-TEST(WalkIo, FamilyStreamedInBatchesIsTheKeptFamilyByteForByte) {
+TEST(IoPaths, FamilyStreamedInBatchesIsTheKeptFamilyByteForByte) {
   const SimplicialComplex mesh = walktest::torus(1.0, 0.4, 60, 30);
   const WalkMesh wm(mesh);
   FamilyOptions fo;
@@ -220,9 +232,10 @@ TEST(WalkIo, FamilyStreamedInBatchesIsTheKeptFamilyByteForByte) {
   const SurfacePoint start{11, Vec3(0.2, 0.3, 0.5)};
   const Vec2 dir(1, 0);
   const FamilyResult kept = trace_family(wm, start, dir, fo);
-  std::vector<const TraceResult*> rs;
-  for (const TraceResult& p : kept.paths) rs.push_back(&p);
-  const std::string whole = paths_to_text("csv", trace_views(rs));
+  std::vector<PathView> views;
+  for (const TraceResult& p : kept.paths)
+    views.push_back({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
+  const std::string whole = paths_to_text("csv", views);
   ASSERT_GT(kept.crossings, 37 * 10);
   for (int threads : {1, 2})
     for (int batch : {1, 5, 37, 100}) {
@@ -236,7 +249,7 @@ TEST(WalkIo, FamilyStreamedInBatchesIsTheKeptFamilyByteForByte) {
             EXPECT_EQ(first, expected_first);  // in order, every member once
             expected_first += int(members.size());
             for (const TraceResult& p : members)
-              csv.add({p.dimension, &p.path, &p.path_faces, p.end.face});
+              csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
           },
           batch);
       csv.finish();

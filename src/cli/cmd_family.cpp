@@ -6,6 +6,7 @@
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 
 #include <fmt/format.h>
 
@@ -76,8 +77,11 @@ std::function<int()> family_setup(CLI::App& sub) {
     cli::resolve_surface_start(*args, wm, at, dir);
     fo.trace = cli::surface_trace_options(*args);
     std::unique_ptr<walk::TangentField> tf;
-    if (fo.trace.mode == walk::FrameMode::kSmooth) tf = std::make_unique<walk::TangentField>(wm);
-    const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get());
+    std::unique_ptr<walk::VertexFrames> vf;
+    if (fo.trace.mode != walk::FrameMode::kFacet) tf = std::make_unique<walk::TangentField>(wm);
+    if (fo.trace.mode == walk::FrameMode::kFrames)
+      vf = std::make_unique<walk::VertexFrames>(wm, *tf);
+    const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get(), vf.get());
     long long points = 0;
     for (const auto& p : fr.paths) {
       if (p.crossings >= args->max_crossings)

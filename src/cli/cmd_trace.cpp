@@ -7,6 +7,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/walk/trace_io.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 
 #include <fmt/format.h>
 
@@ -44,8 +45,9 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool cu
       ->check(CLI::Range(1LL, 2'000'000'000LL))
       ->capture_default_str();
   sub.add_option("--mode", a->mode,
-                 "facet | smooth (view frame follows the facet or the interpolated tangent plane)")
-      ->check(CLI::IsMember({"facet", "smooth"}));
+                 "facet | smooth | frames (view frame follows the facet, the interpolated "
+                 "tangent plane, or the slerp-interpolated vertex frames of the paper's Section 4)")
+      ->check(CLI::IsMember({"facet", "smooth", "frames"}));
   sub.add_option("--strategy", a->strategy,
                  "N-D frame alternative of the paper's Section 3: 1, 2 or 3")
       ->check(CLI::Range(1, 3));
@@ -225,7 +227,9 @@ walk::TraceOptions surface_trace_options(const TraceArgs& args) {
   if (!std::isfinite(args.length) || args.length < 0)
     throw ArgumentError("--length must be finite and >= 0 on a surface");
   o.length = args.length;
-  o.mode = args.mode == "smooth" ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
+  o.mode = args.mode == "smooth"   ? walk::FrameMode::kSmooth
+           : args.mode == "frames" ? walk::FrameMode::kFrames
+                                   : walk::FrameMode::kFacet;
   o.strategy = static_cast<walk::NdStrategy>(args.strategy);
   o.walk.boundary =
       args.boundary == "reflect" ? walk::BoundaryPolicy::kReflect : walk::BoundaryPolicy::kStop;
@@ -250,8 +254,10 @@ int trace_surface(const TraceArgs& args, const SimplicialComplex& mesh) {
   resolve_surface_start(args, wm, at, dir);
   const walk::TraceOptions opt = surface_trace_options(args);
   std::unique_ptr<walk::TangentField> tf;
-  if (opt.mode == walk::FrameMode::kSmooth) tf = std::make_unique<walk::TangentField>(wm);
-  const walk::TraceResult r = walk::trace_geodesic(wm, at, dir, opt, tf.get());
+  std::unique_ptr<walk::VertexFrames> vf;
+  if (opt.mode != walk::FrameMode::kFacet) tf = std::make_unique<walk::TangentField>(wm);
+  if (opt.mode == walk::FrameMode::kFrames) vf = std::make_unique<walk::VertexFrames>(wm, *tf);
+  const walk::TraceResult r = walk::trace_geodesic(wm, at, dir, opt, tf.get(), vf.get());
   if (r.crossings >= args.max_crossings) throw max_crossings_error(args, r.crossings, r.length);
   warn_large_output(args, (long long)r.path.size(), r.dimension);
   if (args.format == "json")

@@ -3,6 +3,7 @@
 /// The one table between the viewer's enumerated settings and their words, shared by the
 /// view-state JSON and the controller scripts (so a saved state and a script agree).
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/walk/frames.hpp>
 
 #include <array>
 #include <optional>
@@ -11,8 +12,8 @@
 
 namespace sw::app {
 
-template <class E>
-using NameTable = std::array<std::pair<E, std::string_view>, 2>;
+template <class E, size_t M = 2>
+using NameTable = std::array<std::pair<E, std::string_view>, M>;
 
 inline constexpr NameTable<render::Orientation> kOrientationNames = {
     {{render::Orientation::kScreen, "screen"}, {render::Orientation::kTreadmill, "treadmill"}}};
@@ -21,20 +22,23 @@ inline constexpr NameTable<render::Shading> kShadingNames = {
 inline constexpr NameTable<render::Projection4D> kProjectionNames = {
     {{render::Projection4D::kPerspective, "perspective"},
      {render::Projection4D::kOrthographic, "orthographic"}}};
-/// Frame mode: false = facet (§3), true = smooth (§4).
-inline constexpr NameTable<bool> kModeNames = {{{false, "facet"}, {true, "smooth"}}};
+/// Frame mode: facet (§3), smooth (§4, interpolated tangent plane), frames (§4, vertex frames).
+inline constexpr NameTable<walk::FrameMode, 3> kModeNames = {
+    {{walk::FrameMode::kFacet, "facet"},
+     {walk::FrameMode::kSmooth, "smooth"},
+     {walk::FrameMode::kFrames, "frames"}}};
 
 /// The word of a value (the table's first entry for a value it lacks).
-template <class E>
-std::string_view name_of(const NameTable<E>& t, E v) {
+template <class E, size_t M>
+std::string_view name_of(const NameTable<E, M>& t, E v) {
   for (const auto& [e, n] : t)
     if (e == v) return n;
   return t[0].second;
 }
 
 /// The value of a word; none for a word the table lacks.
-template <class E>
-std::optional<E> value_of(const NameTable<E>& t, std::string_view word) {
+template <class E, size_t M>
+std::optional<E> value_of(const NameTable<E, M>& t, std::string_view word) {
   for (const auto& [e, n] : t)
     if (n == word) return e;
   return std::nullopt;

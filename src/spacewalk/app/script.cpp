@@ -129,7 +129,7 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
                                     "tubes", "inset",   "ui",    "marker", "xray"};
     if (std::find(std::begin(toggles), std::end(toggles), c.name) != std::end(toggles))
       arg_on_off(c, 0, file);
-    if (c.name == "mode") check_enum(c, file, {"facet", "smooth"});
+    if (c.name == "mode") check_enum(c, file, {"facet", "smooth", "frames"});
     if (c.name == "shading") check_enum(c, file, {"flat", "smooth"});
     if (c.name == "orientation") check_enum(c, file, {"screen", "treadmill"});
     if (c.name == "projection") check_enum(c, file, {"perspective", "orthographic"});

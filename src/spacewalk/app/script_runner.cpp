@@ -17,8 +17,8 @@ namespace sw::app {
 namespace {
 
 /// The table's value of argument i (the parser has checked the word).
-template <class E>
-E pick(const NameTable<E>& t, const ScriptCommand& c, size_t i, const std::string& file) {
+template <class E, size_t M>
+E pick(const NameTable<E, M>& t, const ScriptCommand& c, size_t i, const std::string& file) {
   if (auto e = value_of(t, c.args[i])) return *e;
   throw ParseError(file, c.line, fmt::format("{}: unexpected '{}'", c.name, c.args[i]));
 }
@@ -90,7 +90,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
        }},
       {"mode",
        [](const Call& k) {
-         k.s.settings.smooth_mode = pick(kModeNames, k.c, 0, k.file);
+         k.s.settings.frame_mode = pick(kModeNames, k.c, 0, k.file);
          k.s.apply_settings();
        }},
       {"strategy",

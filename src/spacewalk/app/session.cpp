@@ -1,7 +1,9 @@
 // The viewer's state machine (see session.hpp). Every K is walked by the library walker
 // (walk/walker.hpp); the view frame is the accumulated hinge rotation of §3 and each
-// transition is animated with the walker's own transitions, or along the SO(N) geodesic
-// between the frames before and after the step (θ(t) = tθ, walk/rotation.hpp).
+// transition is animated with the walker's own transitions about their pivots (translate
+// P_edge to the centre, rotate by θ(t) = tθ, translate to P'; Walker::transition_view), or
+// along the SO(N) geodesic between the frames before and after the step (walk/rotation.hpp).
+#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/open.hpp>
@@ -11,6 +13,7 @@
 #include <spacewalk/walk/rolling_ball.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 #include <spacewalk/walk/volume.hpp>
 
 #include <fmt/format.h>
@@ -69,6 +72,7 @@ void Session::build_walker() {
   wm_.reset();
   volume_.reset();
   tangents_.reset();
+  vertex_frames_.reset();
   const SimplicialComplex& c = *mesh_;
   const int K = c.simplex_dimension();
   centroid_ = Vec::Zero(c.ambient_dimension());
@@ -123,12 +127,23 @@ void Session::place_walker(const walk::SimplexPoint& p) {
 void Session::apply_settings() {
   if (!walker_) return;
   walk::WalkerOptions o = walker_->options();
-  o.mode = settings.smooth_mode && wm_ ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
+  // Smooth control is for surfaces, vertex frames for surfaces and curves; else facet.
+  const int k = walker_->simplex_dimension();
+  o.mode = settings.frame_mode;
+  if ((o.mode == walk::FrameMode::kSmooth && k != 2) ||
+      (o.mode == walk::FrameMode::kFrames && k > 2))
+    o.mode = walk::FrameMode::kFacet;
   o.strategy = static_cast<walk::NdStrategy>(std::clamp(settings.strategy, 1, 3));
   o.control = settings.push ? walk::Control::kPush : walk::Control::kWalk;
   if (o.mode == walk::FrameMode::kSmooth && !tangents_) {
     tangents_ = std::make_shared<const walk::TangentField>(*wm_);
     walker_->set_tangents(tangents_.get());
+  }
+  if (o.mode == walk::FrameMode::kFrames && !vertex_frames_) {
+    if (k == 2 && !tangents_) tangents_ = std::make_shared<const walk::TangentField>(*wm_);
+    vertex_frames_ = k == 2 ? std::make_shared<const walk::VertexFrames>(*wm_, *tangents_)
+                            : std::make_shared<const walk::VertexFrames>(*mesh_);
+    walker_->set_vertex_frames(vertex_frames_.get());
   }
   walker_->set_options(o);
 }
@@ -146,10 +161,9 @@ void Session::push_history() {
 
 ViewFrame Session::displayed_frame() const {
   ViewFrame f = walker_ ? walker_->frame() : static_frame_;
-  Mat walker_frame;
-  if (anim_t_ < 1.0 && anim_walker_ && walker_ &&
-      walker_->transition_frame(anim_t_, walker_frame)) {
-    f.rotation = walker_frame;  // P' is translated to the centre at once (§3); the rotation eases
+  ViewFrame walker_view;
+  if (anim_t_ < 1.0 && anim_walker_ && walker_ && walker_->transition_view(anim_t_, walker_view)) {
+    f = walker_view;  // §2, §3: translate P_edge to the centre, rotate about it, translate to P'
   } else if (anim_t_ < 1.0 && anim_from_.dimension() == f.dimension()) {
     try {
       walk::FrameGeodesic g(anim_from_.rotation, f.rotation);
@@ -413,7 +427,7 @@ std::string Session::status() const {
   }
   return fmt::format("{} | K={} N={} | {} | {} {} strategy {}", spec_, mesh_->simplex_dimension(),
                      mesh_->ambient_dimension(), where, settings.push ? "push" : "walk",
-                     settings.smooth_mode ? "smooth" : "facet", settings.strategy);
+                     name_of(kModeNames, settings.frame_mode), settings.strategy);
 }
 
 }  // namespace sw::app

@@ -26,9 +26,10 @@ namespace sw::app {
 
 /// Everything a user can toggle (also the "settings" part of the view-state JSON).
 struct Settings {
-  bool push = false;         ///< push the manifold instead of walking forward on it (§5)
-  bool smooth_mode = false;  ///< smoothly interpolated control (§4) instead of facet-based
-  int strategy = 1;          ///< N-D transition alternative of §3 (1, 2, 3)
+  bool push = false;  ///< push the manifold instead of walking forward on it (§5)
+  /// Control (§3, §4): facet, smooth (surfaces) or vertex frames (surfaces and curves).
+  walk::FrameMode frame_mode = walk::FrameMode::kFacet;
+  int strategy = 1;  ///< N-D transition alternative of §3 (1, 2, 3)
   render::Orientation orientation = render::Orientation::kScreen;
   render::Shading shading = render::Shading::kFlat;
   render::Projection4D projection = render::Projection4D::kPerspective;
@@ -148,6 +149,8 @@ class Session {
   std::shared_ptr<const walk::WalkMesh> wm_;
   std::shared_ptr<const walk::VolumeWalker> volume_;
   std::shared_ptr<const walk::TangentField> tangents_;  ///< built when smooth mode is first used
+  std::shared_ptr<const walk::VertexFrames>
+      vertex_frames_;  ///< built when frames mode is first used
   std::optional<walk::Walker> walker_;
   walk::Walker::State start_;  ///< where reset() goes back to
   std::vector<walk::Walker::State> undo_, redo_;

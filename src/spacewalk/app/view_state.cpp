@@ -66,7 +66,7 @@ json Session::state_json() const {
   j["global_turn"] = mat_json(global_turn_);
   const Settings& s = settings;
   j["settings"] = {{"push", s.push},
-                   {"mode", name_of(kModeNames, s.smooth_mode)},
+                   {"mode", name_of(kModeNames, s.frame_mode)},
                    {"strategy", s.strategy},
                    {"orientation", name_of(kOrientationNames, s.orientation)},
                    {"shading", name_of(kShadingNames, s.shading)},
@@ -109,7 +109,7 @@ void Session::apply_state_json(const json& j) {
       if (!s.contains(k) || !s[k].is_string()) return;
       if (auto e = value_of(table, s[k].get<std::string>())) v = *e;
     };
-    get_word("mode", kModeNames, t.smooth_mode);
+    get_word("mode", kModeNames, t.frame_mode);
     if (s.contains("strategy") && s["strategy"].is_number_integer())
       t.strategy = std::clamp(s["strategy"].get<int>(), 1, 3);
     get_word("orientation", kOrientationNames, t.orientation);

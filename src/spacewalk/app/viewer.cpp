@@ -1,6 +1,7 @@
 // The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
 #include <spacewalk/app/controls.hpp>
 #include <spacewalk/app/haptics_panel.hpp>
+#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/app/spacemouse_input.hpp>
 #include <spacewalk/app/viewer.hpp>
@@ -363,9 +364,15 @@ struct Viewer {
     int orient = st.orientation == render::Orientation::kScreen ? 0 : 1;
     bool changed = false;
     changed |= ImGui::Checkbox("push (P)", &st.push);
-    if (K == 2) {  // smooth control (§4) and the N-D transition choices (§3) are for surfaces
-      ImGui::SameLine();
-      changed |= ImGui::Checkbox("smooth control (F)", &st.smooth_mode);
+    if (K <= 2) {  // control (§3, §4): smooth is for surfaces, vertex frames for K = 1, 2
+      int mode = int(st.frame_mode);
+      ImGui::TextUnformatted("control (F)");
+      for (int m = 0; m < 3; ++m) {
+        if (m == int(walk::FrameMode::kSmooth) && K != 2) continue;
+        ImGui::SameLine();
+        changed |= ImGui::RadioButton(name_of(kModeNames, walk::FrameMode(m)).data(), &mode, m);
+      }
+      st.frame_mode = walk::FrameMode(mode);
     }
     if (ImGui::RadioButton("screen", orient == 0)) orient = 0;
     ImGui::SameLine();
@@ -550,7 +557,10 @@ struct Viewer {
                              : render::Orientation::kScreen;
         break;
       case GLFW_KEY_F:
-        flip(st.smooth_mode);
+        // Cycle facet → smooth → frames (curves skip smooth).
+        st.frame_mode = walk::FrameMode((int(st.frame_mode) + 1) % 3);
+        if (st.frame_mode == walk::FrameMode::kSmooth && s.mesh().simplex_dimension() != 2)
+          st.frame_mode = walk::FrameMode::kFrames;
         s.apply_settings();
         break;
       case GLFW_KEY_1:

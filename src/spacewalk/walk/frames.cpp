@@ -1,5 +1,6 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/frames.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 
 #include <Eigen/Eigenvalues>
 
@@ -297,10 +298,17 @@ void TangentField::plane_at(const SurfacePoint& p, Eigen::Ref<Mat> out) const {
 }
 
 FrameTracker::FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, NdStrategy strategy,
-                           const TangentField* tangents)
-    : wm_(&wm), frame_(std::move(start)), mode_(mode), strategy_(strategy), tangents_(tangents) {
+                           const TangentField* tangents, const VertexFrames* frames)
+    : wm_(&wm),
+      frame_(std::move(start)),
+      mode_(mode),
+      strategy_(strategy),
+      tangents_(tangents),
+      vframes_(frames) {
   if (mode == FrameMode::kSmooth && !tangents)
     throw ArgumentError("smooth mode needs a TangentField");
+  if (mode == FrameMode::kFrames && (!frames || frames->simplex_dimension() != 2))
+    throw ArgumentError("vertex-frame mode needs the surface's VertexFrames");
   if (frame_.rotation.rows() != wm.dimension())
     throw ArgumentError("frame dimension does not match the mesh");
 }
@@ -374,7 +382,10 @@ void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
     FrameTransition t =
         facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
     frame_.rotation = t.after;
-    if (keep_transitions_) transitions_.push_back(std::move(t));
+    if (keep_transitions_) {
+      t.pivot = wm_->point(SurfacePoint{g, at});  // P_edge, on the hinge (§3)
+      transitions_.push_back(std::move(t));
+    }
     keep_orthonormal(frame_.rotation, since_);
   }
   // Smooth mode already followed the tangent plane in reached() at this point (the
@@ -424,6 +435,7 @@ void FrameTracker::vertex_left(Index g, const Vec2& out) {
     const int n = int(r.rows());
     t.path.planes.push_back(RotationPlane{Vec::Unit(n, 0), Vec::Unit(n, 1), phi});
     t.after = frame_.rotation;
+    t.pivot = frame_.origin;  // the vertex
     transitions_.push_back(std::move(t));
   }
   if (keep_frames_) frames_.push_back(frame_.rotation);
@@ -431,6 +443,22 @@ void FrameTracker::vertex_left(Index g, const Vec2& out) {
 
 void FrameTracker::reached(const SurfacePoint& p) {
   set_point(*wm_, p.face, p.bary, frame_.origin);
+  if (mode_ == FrameMode::kFrames) {
+    // §4: the interpolated vertex frame, aligned with the previous view; recomputed, not
+    // accumulated, so no round-off builds up.
+    vframes_->frame_at(p, scratch_);
+    align_view(frame_.rotation, scratch_);
+    if (keep_transitions_) {
+      FrameTransition t;
+      t.before = frame_.rotation;
+      t.after = scratch_;
+      t.path = rotation_between(t.before, t.after);
+      t.pivot = frame_.origin;
+      transitions_.push_back(std::move(t));
+    }
+    frame_.rotation = scratch_;
+    return;
+  }
   if (mode_ != FrameMode::kSmooth) return;
   // The minimal rotation taking the interpolated tangent plane into x–y (Eq. (1) with tangent
   // planes), applied in place: no heap allocation per path point unless transitions are kept.
@@ -445,6 +473,7 @@ void FrameTracker::reached(const SurfacePoint& p) {
   keep_orthonormal(frame_.rotation, since_);
   if (keep_transitions_) {
     t.after = frame_.rotation;
+    t.pivot = frame_.origin;
     transitions_.push_back(std::move(t));
   }
 }

@@ -29,8 +29,11 @@
 
 namespace sw::walk {
 
-/// Which plane the frame keeps in x–y: the facet (§3) or the interpolated tangent plane (§4).
-enum class FrameMode { kFacet, kSmooth };
+class VertexFrames;
+
+/// Which plane the frame keeps in x–y: the facet (§3), the interpolated tangent plane (§4,
+/// minimal rotation), or the slerp-interpolated vertex frame (§4, vertex_frames.hpp).
+enum class FrameMode { kFacet, kSmooth, kFrames };
 /// The N-D alternatives of §3 (numbered as in the paper and the CLI's --strategy).
 enum class NdStrategy { kZWFirst = 1, kHingeFirst = 2, kGeodesic = 3 };
 /// Walk forward (P moves with the controller) or push the manifold (P moves against it), §5.
@@ -40,6 +43,11 @@ enum class Control { kWalk, kPush };
 struct FrameTransition {
   Mat before, after;  ///< frames (rows x, y, z, …)
   Rotation path;      ///< planes in `before`'s view coordinates, applied in order
+  /// The point the rotation turns about, in R^N (§2, §3: "translate P_edge to the origin,
+  /// rotate"): the crossing point on the hinge edge, the vertex for a turn at a vertex, the
+  /// path point for the smooth and vertex-frame modes. Displayed through the view frame
+  /// {frame_at(t), pivot}, the hinge edge stays where it was on screen while the rotation runs.
+  Vec pivot;
   /// The frame at t ∈ [0,1]: every plane angle scaled by t (θ(t) = tθ, §3); t = 1 gives
   /// `after` exactly. For the geodesic strategy this is the SO(N) geodesic.
   Mat frame_at(double t) const;
@@ -103,12 +111,16 @@ class TangentField {
 /// Follows a walk and keeps the view frame (WalkObserver): facet mode applies
 /// facet_transition at every crossing and keeps the screen heading through vertices; smooth mode
 /// applies the minimal rotation taking the interpolated tangent plane at each new path point into
-/// x–y (Eq. (1) with tangent planes). Re-orthonormalises per rotation.hpp's policy.
+/// x–y (Eq. (1) with tangent planes); vertex-frame mode shows the interpolated vertex frame at
+/// each new path point, aligned with the previous view (align_view, vertex_frames.hpp).
+/// Re-orthonormalises per rotation.hpp's policy.
 class FrameTracker : public WalkObserver {
  public:
-  /// \param tangents  required for smooth mode (throws ArgumentError if null)
+  /// \param tangents  required for smooth mode
+  /// \param frames    required for vertex-frame mode (a surface's VertexFrames)
+  /// \throw ArgumentError if the mode's field is missing or the frame's dimension is wrong
   FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, NdStrategy strategy,
-               const TangentField* tangents = nullptr);
+               const TangentField* tangents = nullptr, const VertexFrames* frames = nullptr);
   void crossed(Index f, int i, Index g, int j, const Vec3& at) override;
   void reached(const SurfacePoint& p) override;
   /// Facet mode: after the fan of a vertex, turn the frame about the gaze so the outgoing
@@ -138,6 +150,8 @@ class FrameTracker : public WalkObserver {
   FrameMode mode_;
   NdStrategy strategy_;
   const TangentField* tangents_;
+  const VertexFrames* vframes_;
+  Mat scratch_;  ///< vertex-frame mode: the interpolated frame
   int since_ = 0;
   Vec2 vertex_in_ = Vec2::Zero();  ///< screen direction on entering the current vertex
   bool keep_transitions_ = false, keep_frames_ = false;

@@ -78,7 +78,8 @@ struct Recorder : WalkObserver {
 }  // namespace
 
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                           const TraceOptions& opt, const TangentField* tangents) {
+                           const TraceOptions& opt, const TangentField* tangents,
+                           const VertexFrames* frames) {
   if (start.face < 0 || start.face >= wm.num_faces())
     throw ArgumentError("start face " + std::to_string(start.face) + " out of range (mesh has " +
                         std::to_string(wm.num_faces()) + " faces)");
@@ -101,9 +102,10 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
   std::optional<FrameTracker> tracker;
   if (opt.compute_frame || opt.record_frames) {
     ViewFrame vf{face_frame(wm, st.at.face), r.start_point};
-    tracker.emplace(wm, vf, opt.mode, opt.strategy, tangents);
+    tracker.emplace(wm, vf, opt.mode, opt.strategy, tangents, frames);
     tracker->record_frames(opt.record_frames);
-    if (opt.mode == FrameMode::kSmooth) tracker->reached(st.at);  // start on the tangent plane
+    // Start on the tangent plane / in the vertex frame.
+    if (opt.mode != FrameMode::kFacet) tracker->reached(st.at);
   }
   Recorder rec;
   rec.wm = &wm;
@@ -144,7 +146,8 @@ TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const 
 }
 
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                          const FamilyOptions& opt, const TangentField* tangents) {
+                          const FamilyOptions& opt, const TangentField* tangents,
+                          const VertexFrames* frames) {
   if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
   if (opt.kind == FamilyOptions::Kind::kParallel && !(opt.spacing > 0))
     throw ArgumentError("family: the spacing must be > 0");
@@ -217,11 +220,11 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
       for (int k = k0; k < k1; ++k) {
         const Seed& s = seeds[size_t(k)];
         if (s.ok) {
-          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, opt.trace, tangents);
+          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, opt.trace, tangents, frames);
         } else {  // the offset walk hit the boundary: an empty member that says so
           TraceOptions zero = opt.trace;
           zero.length = 0;
-          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, zero, tangents);
+          fr.paths[size_t(k)] = trace_geodesic(wm, s.at, s.dir, zero, tangents, frames);
           fr.paths[size_t(k)].requested_length = opt.trace.length;
           fr.paths[size_t(k)].stopped = StopReason::kBoundary;
         }

@@ -53,9 +53,11 @@ struct TraceResult {
 ///                   WalkMesh::direction_at_angle)
 /// \param opt        options
 /// \param tangents   required when opt.mode == smooth
-/// \throw ArgumentError on a bad start / direction / length
+/// \param frames     required when opt.mode == frames (the surface's VertexFrames)
+/// \throw ArgumentError on a bad start / direction / length, or a mode without its field
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                           const TraceOptions& opt, const TangentField* tangents = nullptr);
+                           const TraceOptions& opt, const TangentField* tangents = nullptr,
+                           const VertexFrames* frames = nullptr);
 
 /// A family of geodesics from one start (Figures 8–10).
 struct FamilyOptions {
@@ -81,8 +83,10 @@ struct FamilyResult {
 /// for a full turn). Parallel: start points at signed geodesic distance (k − (count−1)/2)·spacing
 /// along the perpendicular, each continuing parallel to the start direction (the perpendicular
 /// walk's end direction turned back by 90°).
+/// \param tangents, frames  as trace_geodesic
 /// \throw ArgumentError on count < 1, spacing <= 0, bad start
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                          const FamilyOptions& opt, const TangentField* tangents = nullptr);
+                          const FamilyOptions& opt, const TangentField* tangents = nullptr,
+                          const VertexFrames* frames = nullptr);
 
 }  // namespace sw::walk

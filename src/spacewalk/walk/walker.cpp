@@ -41,35 +41,39 @@ CurveWalkOptions curve_options(const WalkerOptions& o) {
   CurveWalkOptions c;
   c.mode = o.curve_mode;
   c.record_path = true;
+  c.record_transitions = o.record_transitions;
   return c;
 }
 
 }  // namespace
 
 Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading,
-               WalkerOptions opt, const TangentField* tangents)
-    : k_(2), mesh_(&wm.mesh()), wm_(&wm), tangents_(tangents), opt_(opt) {
+               WalkerOptions opt, const TangentField* tangents, const VertexFrames* frames)
+    : k_(2), mesh_(&wm.mesh()), wm_(&wm), tangents_(tangents), vframes_(frames), opt_(opt) {
   if (start.face < 0 || start.face >= wm.num_faces())
     throw ArgumentError("walker: start face out of range");
   if (!heading.allFinite() || heading.norm() == 0)
     throw ArgumentError("walker: heading must be nonzero");
   if (opt.mode == FrameMode::kSmooth && !tangents)
     throw ArgumentError("walker: smooth mode needs tangent frames");
+  if (opt.mode == FrameMode::kFrames && (!frames || frames->simplex_dimension() != 2))
+    throw ArgumentError("walker: vertex-frame mode needs the surface's vertex frames");
   s_.walk.at = SurfacePoint{start.face, normalized_bary(start.bary)};
   s_.walk.direction = heading.normalized();
   s_.walk.reference = Vec2(1, 0);
   s_.frame = ViewFrame{face_frame(wm, start.face), wm.point(s_.walk.at)};
-  if (opt.mode == FrameMode::kSmooth) {
-    FrameTracker t(wm, s_.frame, opt.mode, opt.strategy, tangents);
-    t.reached(s_.walk.at);
-    s_.frame = t.frame();
-  }
+  start_in_mode();
   reset_holonomy();
 }
 
-Walker::Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt)
-    : k_(1), mesh_(&curve), opt_(opt) {
+Walker::Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt,
+               const VertexFrames* frames)
+    : k_(1), mesh_(&curve), vframes_(frames), opt_(opt) {
   if (curve.simplex_dimension() != 1) throw ArgumentError("walker: the complex is not a curve");
+  if (opt.mode == FrameMode::kSmooth)
+    throw ArgumentError("walker: smooth mode is for surfaces; curves have facet and frames");
+  if (opt.mode == FrameMode::kFrames && (!frames || frames->simplex_dimension() != 1))
+    throw ArgumentError("walker: vertex-frame mode needs the curve's vertex frames");
   s_.curve.emplace(curve, curve_options(opt));
   place(start);
 }
@@ -82,12 +86,48 @@ Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOpti
 void Walker::set_options(const WalkerOptions& o) {
   if (k_ == 2 && o.mode == FrameMode::kSmooth && !tangents_)
     throw ArgumentError("walker: smooth mode needs tangent frames");
+  if (k_ == 1 && o.mode == FrameMode::kSmooth)
+    throw ArgumentError("walker: smooth mode is for surfaces; curves have facet and frames");
+  if (k_ <= 2 && o.mode == FrameMode::kFrames && (!vframes_ || vframes_->simplex_dimension() != k_))
+    throw ArgumentError("walker: vertex-frame mode needs this complex's vertex frames");
+  const bool to_frames = o.mode == FrameMode::kFrames && opt_.mode != FrameMode::kFrames;
   opt_ = o;
+  if (k_ == 1) {
+    if (o.mode == FrameMode::kFrames)
+      curve_vertex_frame();
+    else
+      sync_curve_frame();
+  } else if (k_ == 2 && to_frames) {
+    start_in_mode();
+  }
 }
 
 void Walker::sync_curve_frame() {
   s_.frame.rotation = s_.curve->frame().rotation;
   s_.frame.origin = s_.curve->point();
+}
+
+void Walker::curve_vertex_frame() {
+  vframes_->curve_frame_at(s_.curve->segment(), s_.curve->parameter(), s_.frame.rotation);
+  // Row x along the forward tangent (curve.hpp's convention): a half-turn in x–y if needed.
+  if (s_.frame.rotation.row(0).dot(s_.curve->tangent()) < 0) {
+    s_.frame.rotation.row(0) *= -1.0;
+    s_.frame.rotation.row(1) *= -1.0;
+  }
+  s_.frame.origin = s_.curve->point();
+}
+
+void Walker::start_in_mode() {
+  if (opt_.mode == FrameMode::kSmooth) {  // start in the interpolated tangent plane (§4)
+    FrameTracker t(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
+    t.reached(s_.walk.at);
+    s_.frame = t.frame();
+  } else if (opt_.mode == FrameMode::kFrames) {  // the vertex frame, heading kept (§4)
+    Mat f;
+    vframes_->frame_at(s_.walk.at, f);
+    align_view(s_.frame.rotation, f);
+    s_.frame.rotation = f;
+  }
 }
 
 void Walker::place(const SimplexPoint& p) {
@@ -100,7 +140,10 @@ void Walker::place(const SimplexPoint& p) {
     st.segment = p.simplex;
     st.t = std::clamp(p.bary[1] / p.bary.sum(), 0.0, 1.0);
     s_.curve->reset(st);
-    sync_curve_frame();
+    if (opt_.mode == FrameMode::kFrames)
+      curve_vertex_frame();
+    else
+      sync_curve_frame();
     return;
   }
   if (k_ == 3) {
@@ -117,11 +160,7 @@ void Walker::place(const SimplexPoint& p) {
     throw ArgumentError(fmt::format("face {} is degenerate", p.simplex));
   s_.walk.at = SurfacePoint{p.simplex, normalized_bary(Vec3(p.bary[0], p.bary[1], p.bary[2]))};
   s_.frame = ViewFrame{face_frame(*wm_, p.simplex), wm_->point(s_.walk.at)};
-  if (opt_.mode == FrameMode::kSmooth) {  // start in the interpolated tangent plane (§4)
-    FrameTracker t(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
-    t.reached(s_.walk.at);
-    s_.frame = t.frame();
-  }
+  start_in_mode();
   s_.walk.direction = Vec2(0, 1);
   s_.walk.reference = Vec2(0, 1);
   reset_holonomy();
@@ -193,15 +232,22 @@ StopReason Walker::step(const Vec2& dx) {
   if (!dx.allFinite()) throw ArgumentError("walker: step must be finite");
   if (k_ == 2) return step_surface(dx);
   last_.clear();
+  last_curve_.clear();
+  last_start_ = point();
   const double len = control_sign(opt_.control) * dx.x();
   if (len == 0) {
     path_.clear();
     if (opt_.record_path) path_.push_back(point());
     return StopReason::kLength;
   }
-  const CurveWalkResult r = s_.curve->walk(len);
+  CurveWalkResult r = s_.curve->walk(len);
   if (opt_.record_path) path_ = r.path;
-  sync_curve_frame();
+  if (opt_.mode == FrameMode::kFrames) {
+    curve_vertex_frame();  // continuous: nothing to animate
+  } else {
+    sync_curve_frame();
+    if (opt_.record_transitions) last_curve_ = std::move(r.transitions);
+  }
   s_.stats.walked += std::abs(r.length);
   s_.stats.crossings += r.crossings;
   s_.stats.stopped = r.stopped;
@@ -242,6 +288,8 @@ StopReason Walker::step3(const Vec3& dx_in) {
 StopReason Walker::step_surface(const Vec2& dx_in) {
   last_.clear();
   path_.clear();
+  last_start_.resize(wm_->dimension());
+  wm_->point_into(s_.walk.at, last_start_.data());
   const Vec2 dx = control_sign(opt_.control) * dx_in;
   const double len = dx.norm();
   if (opt_.record_path) {
@@ -251,7 +299,7 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
   if (len == 0) return StopReason::kLength;
   set_direction(dx);
   if (!tracker_ || tracker_->mode() != opt_.mode || tracker_->strategy() != opt_.strategy)
-    tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
+    tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_, vframes_);
   else
     tracker_->restart(s_.frame);
   FrameTracker& tracker = *tracker_;
@@ -280,6 +328,34 @@ bool Walker::transition_frame(double t, Mat& out) const {
   return true;
 }
 
+bool Walker::transition_view(double t, ViewFrame& out) const {
+  const size_t m = k_ == 1 ? last_curve_.size() : last_.size();
+  if (m == 0) return false;
+  // Phases 0, 2, …, 2m: translations (P → pivot_0 → … → pivot_{m−1} → P'); odd phases:
+  // the rotations, each about its pivot (§2, §3).
+  const double phases = double(2 * m + 1);
+  const double x = std::clamp(t, 0.0, 1.0) * phases;
+  const size_t ph = std::min(size_t(x), 2 * m);
+  const double s = std::clamp(x - double(ph), 0.0, 1.0);
+  auto pivot = [&](size_t k) -> Vec {
+    return k_ == 1 ? Vec(mesh_->position(last_curve_[k].vertex)) : last_[k].pivot;
+  };
+  auto before = [&](size_t k) -> const Mat& {
+    return k_ == 1 ? last_curve_[k].before : last_[k].before;
+  };
+  const size_t k = ph / 2;
+  if (ph % 2 == 1) {
+    out.rotation = k_ == 1 ? last_curve_[k].frame_at(s) : last_[k].frame_at(s);
+    out.origin = pivot(k);
+    return true;
+  }
+  const Vec from = k == 0 ? last_start_ : pivot(k - 1);
+  const Vec to = k == m ? frame().origin : pivot(k);
+  out.rotation = k == m ? frame().rotation : before(k);
+  out.origin = from + s * (to - from);
+  return true;
+}
+
 FamilyResult Walker::family(FamilyOptions opt) const {
   if (k_ != 2) return {};
   // Centred on screen up, the direction a drag upwards walks.
@@ -289,7 +365,7 @@ FamilyResult Walker::family(FamilyOptions opt) const {
   if (!(d.norm() > 0)) return {};
   opt.trace.walk.boundary = opt_.boundary;
   opt.trace.walk.non_manifold = opt_.non_manifold;
-  return trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_);
+  return trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_, vframes_);
 }
 
 double Walker::holonomy_angle() const {

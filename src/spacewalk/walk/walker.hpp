@@ -27,6 +27,7 @@
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
 #include <spacewalk/walk/trace.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 #include <spacewalk/walk/volume.hpp>
 
@@ -36,7 +37,8 @@
 namespace sw::walk {
 
 struct WalkerOptions {
-  FrameMode mode = FrameMode::kFacet;  ///< surfaces: facet (§3) or smooth (§4) frames
+  /// Surfaces and curves: facet (§3), smooth (§4, surfaces) or vertex-frame (§4) control.
+  FrameMode mode = FrameMode::kFacet;
   NdStrategy strategy = NdStrategy::kZWFirst;
   BoundaryPolicy boundary = BoundaryPolicy::kStop;
   NonManifoldPolicy non_manifold = NonManifoldPolicy::kLeastBend;
@@ -65,14 +67,18 @@ class Walker {
   /// \param start     start point
   /// \param heading   unit direction in start.face's layout
   /// \param tangents  required for smooth mode (must outlive the walker)
-  /// \throw ArgumentError on a bad start, or smooth mode without tangents
+  /// \param frames    required for vertex-frame mode (the surface's; must outlive the walker)
+  /// \throw ArgumentError on a bad start, or smooth / vertex-frame mode without its field
   Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading, WalkerOptions opt = {},
-         const TangentField* tangents = nullptr);
+         const TangentField* tangents = nullptr, const VertexFrames* frames = nullptr);
   /// A curve walker (the 1D slider of §2: screen x moves along the tangent).
   /// \param curve  a K = 1 complex (must outlive the walker)
   /// \param start  segment and 2 barycentrics (of its local vertices 0, 1)
-  /// \throw ArgumentError if curve is not a curve, or as place()
-  Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt = {});
+  /// \param frames  required for vertex-frame mode (the curve's; must outlive the walker)
+  /// \throw ArgumentError if curve is not a curve, vertex-frame mode without frames, or as
+  ///        place()
+  Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt = {},
+         const VertexFrames* frames = nullptr);
   /// A 3-manifold walker (3-DOF controller, §5); heading screen up.
   /// \param volume  precomputed 3-manifold (must outlive the walker)
   /// \param start   tetrahedron and 4 barycentrics
@@ -117,10 +123,13 @@ class Walker {
   Vec2 screen_direction() const;
   const WalkStats& stats() const { return s_.stats; }
   const WalkerOptions& options() const { return opt_; }
-  /// \throw ArgumentError for smooth mode without tangents
+  /// \throw ArgumentError for smooth mode without tangents, vertex-frame mode without frames
+  ///        (surfaces and curves), smooth mode on a curve
   void set_options(const WalkerOptions& o);
   /// Tangent planes for smooth mode (must outlive the walker).
   void set_tangents(const TangentField* tangents) { tangents_ = tangents; }
+  /// Vertex frames for vertex-frame mode, of this surface or curve (must outlive the walker).
+  void set_vertex_frames(const VertexFrames* frames) { vframes_ = frames; }
 
   /// Holonomy readout (beyond the paper): the signed angle by which the parallel-transported
   /// reference vector has turned since reset_holonomy(), measured in that face's layout;
@@ -135,6 +144,13 @@ class Walker {
   /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions (θ(t) = tθ
   /// per plane, several transitions share t equally). \return false when there were none.
   bool transition_frame(double t, Mat& out) const;
+  /// The whole view frame part way (t ∈ [0,1]) through the last step, as §2 and §3 draw it:
+  /// translate P to the first pivot (P_edge), rotate about it by θ(t) = tθ, translate to
+  /// the next pivot, …, translate to P'. The m rotations and m + 1 translations get equal
+  /// shares of t. During a rotation the origin is its pivot, so the hinge edge (curves: the
+  /// vertex) stays fixed on screen. Surfaces with record_transitions; curves in the facet
+  /// modes (their vertex rotations). \return false when the last step had no transition.
+  bool transition_view(double t, ViewFrame& out) const;
   /// Points passed by the last step (record_path): start, every crossing / event, end.
   const PointArray& last_path() const { return path_; }
 
@@ -149,6 +165,10 @@ class Walker {
 
  private:
   void sync_curve_frame();
+  /// Vertex-frame mode on a curve: the interpolated frame, row x along the travel tangent.
+  void curve_vertex_frame();
+  /// K = 2: bring the start frame into the mode's plane (smooth, vertex frames).
+  void start_in_mode();
   StopReason step_surface(const Vec2& dx);
 
   int k_ = 2;
@@ -156,9 +176,12 @@ class Walker {
   const WalkMesh* wm_ = nullptr;
   const VolumeWalker* volume_ = nullptr;
   const TangentField* tangents_ = nullptr;
+  const VertexFrames* vframes_ = nullptr;
   WalkerOptions opt_;
   State s_;
   std::vector<FrameTransition> last_;
+  std::vector<CurveTransition> last_curve_;  ///< K = 1: the vertex rotations of the last step
+  Vec last_start_;                           ///< P before the last step
   PointArray path_;
   // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.

@@ -13,8 +13,8 @@
 /// steps (default 10), one frame each | | `frames N`                     | let N frames pass
 /// (animations run, one frame each in `walk`)     | | `start FACE B0 B1 [B2 [B3]]`   | put the
 /// walker at a face with barycentrics                      | | `heading DEG`                  |
-/// turn the walking direction on the face by DEG (screen rotates)  | | `mode facet\|smooth` |
-/// facet-based or smoothly interpolated control (§4)               | | `strategy 1\|2\|3` | the N-D
+/// turn the walking direction on the face by DEG (screen rotates)  | | `mode facet\|smooth\|frames`
+/// | facet, smooth or vertex-frame control (§3, §4)               | | `strategy 1\|2\|3` | the N-D
 /// transition alternative of §3                             | | `orientation screen\|treadmill`|
 /// maximal-projection plane on the screen or as the floor (§5)      | | `push on\|off` | push the
 /// manifold instead of walking on it (§5)                  | | `shading flat\|smooth`         |

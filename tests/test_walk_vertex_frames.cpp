@@ -447,3 +447,31 @@ TEST(Transitions, CurveVertexStaysFixedOnScreen) {
     EXPECT_LT(v0.to_view(vertex).norm(), 1e-12);  // the pivot is at the screen centre
   }
 }
+
+TEST(VertexFrames, SwitchingModesKeepsEachModesPlaneOnScreen) {
+  const auto mesh = walktest::klein(2.0, 1.0, 24, 12);
+  const WalkMesh wm(mesh);
+  const TangentField tf(wm);
+  const VertexFrames vf(wm, tf);
+  Walker w(wm, SurfacePoint{7, Vec3(0.2, 0.3, 0.5)}, Vec2(1, 0), WalkerOptions{}, &tf, &vf);
+  auto off_screen = [&] {  // largest hidden view coordinate of the current face's vertices
+    double worst = 0;
+    for (Index v : mesh.simplex(w.position().face)) {
+      const Vec x = w.frame().to_view(mesh.position(v));
+      worst = std::max(worst, x.tail(x.size() - 2).cwiseAbs().maxCoeff());
+    }
+    return worst;
+  };
+  WalkerOptions o;
+  o.mode = FrameMode::kFrames;
+  w.set_options(o);
+  for (int k = 0; k < 20; ++k) w.step(Vec2(0.05, 0.02));
+  Mat f;
+  vf.frame_at(w.position(), f);  // frames mode: the vertex frame's plane is on screen
+  EXPECT_LT(plane_error(w.frame().rotation, f.topRows(2).transpose()), 1e-12);
+  EXPECT_GT(off_screen(), 1e-4);  // … which is not the face's
+  o.mode = FrameMode::kFacet;
+  w.set_options(o);
+  EXPECT_LT(off_screen(), 1e-12);  // facet mode: the face again
+  EXPECT_LT(orthonormality_error(w.frame().rotation), 1e-12);
+}

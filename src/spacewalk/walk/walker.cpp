@@ -90,15 +90,22 @@ void Walker::set_options(const WalkerOptions& o) {
     throw ArgumentError("walker: smooth mode is for surfaces; curves have facet and frames");
   if (k_ <= 2 && o.mode == FrameMode::kFrames && (!vframes_ || vframes_->simplex_dimension() != k_))
     throw ArgumentError("walker: vertex-frame mode needs this complex's vertex frames");
-  const bool to_frames = o.mode == FrameMode::kFrames && opt_.mode != FrameMode::kFrames;
+  const bool changed = o.mode != opt_.mode;
   opt_ = o;
   if (k_ == 1) {
     if (o.mode == FrameMode::kFrames)
       curve_vertex_frame();
     else
       sync_curve_frame();
-  } else if (k_ == 2 && to_frames) {
-    start_in_mode();
+  } else if (k_ == 2 && changed) {
+    if (o.mode == FrameMode::kFacet) {
+      // Back to the maximal projection of the current face, the heading kept on screen.
+      Mat f = face_frame(*wm_, s_.walk.at.face);
+      align_view(s_.frame.rotation, f);
+      s_.frame.rotation = f;
+    } else {
+      start_in_mode();
+    }
   }
 }
 

@@ -30,7 +30,7 @@ inline constexpr std::array kControls = {
             "(3-manifolds); right stick x: heading; A: walk/push"},
     Control{"P", "walk / push the manifold (section 5)"},
     Control{"T", "screen / treadmill orientation (section 5)"},
-    Control{"F", "control: facet -> smooth -> vertex frames (sections 3, 4)"},
+    Control{"F", "control: facet, smooth, vertex frames in turn (sections 3, 4)"},
     Control{"1 2 3", "N-D transition strategy of section 3"},
     Control{"G", "surface on / off"},
     Control{"L", "trail on / off"},

@@ -85,7 +85,8 @@ void BM_FamilyCsv(benchmark::State& state) {
     sw::io::CsvPathStream csv(s.wm->dimension(),
                               [&](std::string_view t) { bytes += (long long)t.size(); });
     const sw::walk::FamilyResult r = sw::walk::trace_family_each(
-        *s.wm, start, dir, opt, nullptr, [&](int, std::span<const sw::walk::TraceResult> batch) {
+        *s.wm, start, dir, opt, nullptr, nullptr,
+        [&](int, std::span<const sw::walk::TraceResult> batch) {
           for (const auto& p : batch)
             csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
         });

@@ -244,7 +244,7 @@ TEST(IoPaths, FamilyStreamedInBatchesIsTheKeptFamilyByteForByte) {
       CsvPathStream csv(wm.dimension(), [&](std::string_view t) { streamed.append(t); });
       int expected_first = 0;
       const FamilyResult r = trace_family_each(
-          wm, start, dir, fo, nullptr,
+          wm, start, dir, fo, nullptr, nullptr,
           [&](int first, std::span<const TraceResult> members) {
             EXPECT_EQ(first, expected_first);  // in order, every member once
             expected_first += int(members.size());

@@ -8,6 +8,7 @@
 #include <spacewalk/io/output.hpp>
 #include <spacewalk/io/paths.hpp>
 #include <spacewalk/walk/result_json.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 
 #include <fmt/format.h>
 
@@ -79,7 +80,10 @@ std::function<int()> family_setup(CLI::App& sub) {
     cli::resolve_surface_start(*args, wm, at, dir);
     fo.trace = cli::surface_trace_options(*args);
     std::unique_ptr<walk::TangentField> tf;
-    if (fo.trace.mode == walk::FrameMode::kSmooth) tf = std::make_unique<walk::TangentField>(wm);
+    std::unique_ptr<walk::VertexFrames> vf;
+    if (fo.trace.mode != walk::FrameMode::kFacet) tf = std::make_unique<walk::TangentField>(wm);
+    if (fo.trace.mode == walk::FrameMode::kFrames)
+      vf = std::make_unique<walk::VertexFrames>(wm, *tf);
     const auto print_stats = [&](const walk::FamilyResult& fr) {
       if (fam->stats)
         std::fprintf(
@@ -95,7 +99,8 @@ std::function<int()> family_setup(CLI::App& sub) {
       io::write_output(args->output, args->force, [&](const io::TextPut& put) {
         io::CsvPathStream csv(wm.dimension(), put);
         fr = walk::trace_family_each(
-            wm, at, dir, fo, tf.get(), [&](int first, std::span<const walk::TraceResult> batch) {
+            wm, at, dir, fo, tf.get(), vf.get(),
+            [&](int first, std::span<const walk::TraceResult> batch) {
               long long points = 0;
               for (const walk::TraceResult& p : batch) {
                 if (p.crossings >= args->max_crossings)
@@ -114,7 +119,7 @@ std::function<int()> family_setup(CLI::App& sub) {
       print_stats(fr);
       return 0;
     }
-    const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get());
+    const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get(), vf.get());
     long long points = 0;
     for (const auto& p : fr.paths) {
       if (p.crossings >= args->max_crossings)

@@ -30,7 +30,8 @@ inline constexpr std::array kControls = {
             "(3-manifolds); right stick x: heading; A: walk/push"},
     Control{"P", "walk / push the manifold (section 5)"},
     Control{"T", "screen / treadmill orientation (section 5)"},
-    Control{"F", "facet / smooth control (section 4)"},
+    Control{"F",
+            "control: facet, smooth, vertex frames in turn (sections 3, 4; curves skip smooth)"},
     Control{"1 2 3",
             "surfaces in R^N, N >= 4: N-D transition strategy (section 3); curves "
             "with Frenet: N-D choice (section 2)"},

@@ -4,6 +4,7 @@
 /// view-state JSON and the controller scripts (so a saved state and a script agree).
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/walk/curve.hpp>
+#include <spacewalk/walk/frames.hpp>
 
 #include <array>
 #include <optional>
@@ -22,8 +23,11 @@ inline constexpr NameTable<render::Shading> kShadingNames = {
 inline constexpr NameTable<render::Projection4D> kProjectionNames = {
     {{render::Projection4D::kPerspective, "perspective"},
      {render::Projection4D::kOrthographic, "orthographic"}}};
-/// Frame mode: false = facet (§3), true = smooth (§4).
-inline constexpr NameTable<bool> kModeNames = {{{false, "facet"}, {true, "smooth"}}};
+/// Frame mode: facet (§3), smooth (§4, interpolated tangent plane), frames (§4, vertex frames).
+inline constexpr NameTable<walk::FrameMode, 3> kModeNames = {
+    {{walk::FrameMode::kFacet, "facet"},
+     {walk::FrameMode::kSmooth, "smooth"},
+     {walk::FrameMode::kFrames, "frames"}}};
 
 /// Curves: how the tangent comes back onto the screen line (§2; the words of `trace
 /// --curve-mode`).

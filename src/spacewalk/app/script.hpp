@@ -10,7 +10,8 @@
 ///  - `step DX DY [DZ]`, `walk ANGLE LENGTH [STEPS]`, `frames N`, `start FACE B0 B1 [B2 [B3]]`,
 ///    `heading DEG`: move and place the walker (DZ: 3-manifolds);
 ///  - positioning choices, each refused with its line where it does not apply
-///    (Session::inapplicable): `mode facet|smooth` (surfaces, §4), `strategy 1|2|3`
+///    (Session::inapplicable): `mode facet|smooth|frames` (§3, §4; smooth: surfaces only),
+///    `strategy 1|2|3`
 ///    (surfaces in R^N, N >= 4, facet mode, §3), `curve-mode 2d-tangent|3d-2d|3d-3d|screen-2d`,
 ///    `frenet on|off`, `nd-choice 1|2|3` (curves in R^N, N >= 3, §2);
 ///  - `orientation screen|treadmill`, `push on|off` (§5), `shading flat|smooth`,

@@ -95,7 +95,12 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       {"mode",
        [](const Call& k) {
          k.need(Choice::kFrameMode);
-         k.s.settings.smooth_mode = pick(kModeNames, k.c, 0, k.file);
+         const walk::FrameMode m = pick(kModeNames, k.c, 0, k.file);
+         if (m == walk::FrameMode::kSmooth && k.s.mesh().simplex_dimension() != 2)
+           throw k.fail(
+               "smooth control follows a tangent plane (§4): surfaces only; curves have facet and "
+               "frames");
+         k.s.settings.frame_mode = m;
          k.s.apply_settings();
        }},
       {"strategy",

@@ -1,7 +1,8 @@
 // The viewer's state machine (see session.hpp). Every K is walked by the library walker
 // (walk/walker.hpp); the view frame is the accumulated hinge rotation of §3 and each
-// transition is animated with the walker's own transitions, or along the SO(N) geodesic
-// between the frames before and after the step (θ(t) = tθ, walk/rotation.hpp).
+// transition is animated with the walker's own transitions about their pivots (translate
+// P_edge to the centre, rotate by θ(t) = tθ, translate to P'; Walker::transition_view), or
+// along the SO(N) geodesic between the frames before and after the step (walk/rotation.hpp).
 #include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
@@ -13,6 +14,7 @@
 #include <spacewalk/walk/rolling_ball.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 #include <spacewalk/walk/volume.hpp>
 
 #include <fmt/format.h>
@@ -71,6 +73,7 @@ void Session::build_walker() {
   wm_.reset();
   volume_.reset();
   tangents_.reset();
+  vertex_frames_.reset();
   const SimplicialComplex& c = *mesh_;
   const int K = c.simplex_dimension();
   centroid_ = Vec::Zero(c.ambient_dimension());
@@ -125,7 +128,12 @@ void Session::place_walker(const walk::SimplexPoint& p) {
 void Session::apply_settings() {
   if (!walker_) return;
   walk::WalkerOptions o = walker_->options();
-  o.mode = settings.smooth_mode && wm_ ? walk::FrameMode::kSmooth : walk::FrameMode::kFacet;
+  // Smooth control is for surfaces, vertex frames for surfaces and curves; else facet.
+  const int k = walker_->simplex_dimension();
+  o.mode = settings.frame_mode;
+  if ((o.mode == walk::FrameMode::kSmooth && k != 2) ||
+      (o.mode == walk::FrameMode::kFrames && k > 2))
+    o.mode = walk::FrameMode::kFacet;
   o.strategy = static_cast<walk::NdStrategy>(std::clamp(settings.strategy, 1, 3));
   o.control = settings.push ? walk::Control::kPush : walk::Control::kWalk;
   o.curve_mode = settings.curve_mode;
@@ -135,6 +143,12 @@ void Session::apply_settings() {
   if (o.mode == walk::FrameMode::kSmooth && !tangents_) {
     tangents_ = std::make_shared<const walk::TangentField>(*wm_);
     walker_->set_tangents(tangents_.get());
+  }
+  if (o.mode == walk::FrameMode::kFrames && !vertex_frames_) {
+    if (k == 2 && !tangents_) tangents_ = std::make_shared<const walk::TangentField>(*wm_);
+    vertex_frames_ = k == 2 ? std::make_shared<const walk::VertexFrames>(*wm_, *tangents_)
+                            : std::make_shared<const walk::VertexFrames>(*mesh_);
+    walker_->set_vertex_frames(vertex_frames_.get());
   }
   walker_->set_options(o);
 }
@@ -146,12 +160,15 @@ std::string Session::inapplicable(Choice c) const {
   if (!walker_) return "this mesh is shown, not walked";
   switch (c) {
     case Choice::kFrameMode:
-      return k == 2 ? "" : "applies to surfaces (K = 2); " + here;
+      return k == 1 || k == 2 ? "" : "applies to curves and surfaces (K = 1, 2); " + here;
     case Choice::kStrategy: {
       const std::string what = "applies to facet mode on surfaces in R^N, N >= 4; ";
       if (k != 2) return what + here;
       if (n < 4) return what + fmt::format("in R^{} all three are the hinge rotation (§3)", n);
-      if (settings.smooth_mode) return what + "smooth mode (§4) turns to the tangent plane";
+      if (settings.frame_mode == walk::FrameMode::kSmooth)
+        return what + "smooth mode (§4) turns to the tangent plane";
+      if (settings.frame_mode == walk::FrameMode::kFrames)
+        return what + "vertex-frame mode (§4) interpolates the vertex frames";
       return "";
     }
     case Choice::kCurveMode:
@@ -164,6 +181,8 @@ std::string Session::inapplicable(Choice c) const {
                                                    "Frenet orientation; ";
       if (k != 1) return what + here;
       if (n < 3) return what + std::string("in the plane the tangent alone fixes the frame (§2)");
+      if (settings.frame_mode == walk::FrameMode::kFrames)
+        return what + std::string("vertex-frame mode (§4) takes the frame from the vertex frames");
       if (c == Choice::kFrenet && settings.curve_mode == walk::CurveMode::kTangent2D)
         return what + std::string("2d-tangent keeps its projection plane fixed (§2)");
       if (c == Choice::kNdChoice && !settings.frenet &&
@@ -188,10 +207,9 @@ void Session::push_history() {
 
 ViewFrame Session::displayed_frame() const {
   ViewFrame f = walker_ ? walker_->frame() : static_frame_;
-  Mat walker_frame;
-  if (anim_t_ < 1.0 && anim_walker_ && walker_ &&
-      walker_->transition_frame(anim_t_, walker_frame)) {
-    f.rotation = walker_frame;  // P' is translated to the centre at once (§3); the rotation eases
+  ViewFrame walker_view;
+  if (anim_t_ < 1.0 && anim_walker_ && walker_ && walker_->transition_view(anim_t_, walker_view)) {
+    f = walker_view;  // §2, §3: translate P_edge to the centre, rotate about it, translate to P'
   } else if (anim_t_ < 1.0 && anim_from_.dimension() == f.dimension()) {
     try {
       walk::FrameGeodesic g(anim_from_.rotation, f.rotation);
@@ -456,7 +474,7 @@ std::string Session::status() const {
   // The positioning choices in force, as far as they apply (inapplicable()).
   std::string choices;
   if (inapplicable(Choice::kFrameMode).empty())
-    choices += settings.smooth_mode ? " smooth" : " facet";
+    choices += fmt::format(" {}", name_of(kModeNames, settings.frame_mode));
   if (inapplicable(Choice::kStrategy).empty())
     choices += fmt::format(" strategy {}", settings.strategy);
   if (inapplicable(Choice::kCurveMode).empty())

@@ -111,8 +111,8 @@ void CurveWalker::set_options(const CurveWalkOptions& opts) {
   } else if (old == CurveMode::kTangent2D && opts_.mode != CurveMode::kTangent2D) {
     // Row 0 was the projected tangent; the 3D modes keep the tangent itself on row 0.
     const Vec r0 = f.row(0).transpose();
-    const Rotation g = hinge_rotation(r0, tangent_, Vec(f.row(1).transpose()));
-    for (const auto& p : g.planes) apply_stage(p, nullptr);
+    const Vec fallback = f.row(1).transpose();
+    hinge_stage(r0, tangent_, fallback, nullptr);
     f.row(0) = tangent_.transpose();
     orthonormalize_rows(f);
   }

@@ -79,14 +79,16 @@ struct Recorder : WalkObserver {
 }  // namespace
 
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                           const TraceOptions& opt, const TangentField* tangents) {
+                           const TraceOptions& opt, const TangentField* tangents,
+                           const VertexFrames* frames) {
   TraceResult r;
-  trace_geodesic(wm, start, direction, opt, tangents, r);
+  trace_geodesic(wm, start, direction, opt, tangents, frames, r);
   return r;
 }
 
 void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                    const TraceOptions& opt, const TangentField* tangents, TraceResult& r) {
+                    const TraceOptions& opt, const TangentField* tangents,
+                    const VertexFrames* frames, TraceResult& r) {
   if (start.face < 0 || start.face >= wm.num_faces())
     throw ArgumentError("start face " + std::to_string(start.face) + " out of range (mesh has " +
                         std::to_string(wm.num_faces()) + " faces)");
@@ -120,9 +122,10 @@ void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& d
   std::optional<FrameTracker> tracker;
   if (opt.compute_frame || opt.record_frames) {
     ViewFrame vf{face_frame(wm, st.at.face), r.start_point};
-    tracker.emplace(wm, vf, opt.mode, opt.strategy, tangents);
+    tracker.emplace(wm, vf, opt.mode, opt.strategy, tangents, frames);
     tracker->record_frames(opt.record_frames);
-    if (opt.mode == FrameMode::kSmooth) tracker->reached(st.at);  // start on the tangent plane
+    // Start on the tangent plane / in the vertex frame.
+    if (opt.mode != FrameMode::kFacet) tracker->reached(st.at);
   }
   Recorder rec;
   rec.wm = &wm;
@@ -167,8 +170,8 @@ namespace {
 /// slot(k); done(b0, b1) after each batch, on the calling thread.
 template <class Slot, class Done>
 FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                         const FamilyOptions& opt, const TangentField* tangents, int batch_size,
-                         Slot slot, Done done) {
+                         const FamilyOptions& opt, const TangentField* tangents,
+                         const VertexFrames* frames, int batch_size, Slot slot, Done done) {
   if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
   if (opt.kind == FamilyOptions::Kind::kParallel && !(opt.spacing > 0))
     throw ArgumentError("family: the spacing must be > 0");
@@ -243,11 +246,11 @@ FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Ve
           const Seed& s = seeds[size_t(k)];
           TraceResult& out = slot(k);
           if (s.ok) {
-            trace_geodesic(wm, s.at, s.dir, opt.trace, tangents, out);
+            trace_geodesic(wm, s.at, s.dir, opt.trace, tangents, frames, out);
           } else {  // the offset walk hit the boundary: an empty member that says so
             TraceOptions zero = opt.trace;
             zero.length = 0;
-            trace_geodesic(wm, s.at, s.dir, zero, tangents, out);
+            trace_geodesic(wm, s.at, s.dir, zero, tangents, frames, out);
             out.requested_length = opt.trace.length;
             out.stopped = StopReason::kBoundary;
           }
@@ -265,10 +268,11 @@ FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Ve
 }  // namespace
 
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                          const FamilyOptions& opt, const TangentField* tangents) {
+                          const FamilyOptions& opt, const TangentField* tangents,
+                          const VertexFrames* frames) {
   std::vector<TraceResult> paths(size_t(std::max(opt.count, 0)));
   FamilyResult fr = family_impl(
-      wm, start, direction, opt, tangents, opt.count,
+      wm, start, direction, opt, tangents, frames, opt.count,
       [&](int k) -> TraceResult& { return paths[size_t(k)]; }, [](int, int) {});
   fr.paths = std::move(paths);
   return fr;
@@ -276,11 +280,11 @@ FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const V
 
 FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                                const FamilyOptions& opt, const TangentField* tangents,
-                               const FamilyBatch& each, int batch) {
+                               const VertexFrames* frames, const FamilyBatch& each, int batch) {
   batch = std::clamp(batch, 1, std::max(opt.count, 1));
   std::vector<TraceResult> pool(static_cast<size_t>(batch));
   return family_impl(
-      wm, start, direction, opt, tangents, batch,
+      wm, start, direction, opt, tangents, frames, batch,
       [&](int k) -> TraceResult& { return pool[size_t(k % batch)]; },
       [&](int b0, int b1) {
         each(b0, std::span<const TraceResult>(pool.data(), size_t(b1 - b0)));

@@ -41,14 +41,17 @@ using TraceResult = WalkResult;
 ///                   WalkMesh::direction_at_angle)
 /// \param opt        options
 /// \param tangents   required when opt.mode == smooth
-/// \throw ArgumentError on a bad start / direction / length
+/// \param frames     required when opt.mode == frames (the surface's VertexFrames)
+/// \throw ArgumentError on a bad start / direction / length, or a mode without its field
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                           const TraceOptions& opt, const TangentField* tangents = nullptr);
+                           const TraceOptions& opt, const TangentField* tangents = nullptr,
+                           const VertexFrames* frames = nullptr);
 /// The same into `out`, reusing its storage (a caller tracing many geodesics one after
 /// another touches no fresh memory for their paths). Every field of `out` is rewritten.
 /// \throw ArgumentError as above
 void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                    const TraceOptions& opt, const TangentField* tangents, TraceResult& out);
+                    const TraceOptions& opt, const TangentField* tangents,
+                    const VertexFrames* frames, TraceResult& out);
 
 /// A family of geodesics from one start (Figures 8–10).
 struct FamilyOptions {
@@ -74,9 +77,11 @@ struct FamilyResult {
 /// for a full turn). Parallel: start points at signed geodesic distance (k − (count−1)/2)·spacing
 /// along the perpendicular, each continuing parallel to the start direction (the perpendicular
 /// walk's end direction turned back by 90°).
+/// \param tangents, frames  as trace_geodesic
 /// \throw ArgumentError on count < 1, spacing <= 0, bad start
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                          const FamilyOptions& opt, const TangentField* tangents = nullptr);
+                          const FamilyOptions& opt, const TangentField* tangents = nullptr,
+                          const VertexFrames* frames = nullptr);
 
 /// Receives members first, first + 1, … of a family, in order (trace_family_each).
 using FamilyBatch = std::function<void(int first, std::span<const TraceResult> members)>;
@@ -90,6 +95,7 @@ using FamilyBatch = std::function<void(int first, std::span<const TraceResult> m
 /// \throw as trace_family, or whatever `each` throws (the batches after it are not traced)
 FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                                const FamilyOptions& opt, const TangentField* tangents,
-                               const FamilyBatch& each, int batch = 256);
+                               const VertexFrames* frames, const FamilyBatch& each,
+                               int batch = 256);
 
 }  // namespace sw::walk

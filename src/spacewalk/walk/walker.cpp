@@ -60,29 +60,32 @@ bool same_curve_options(const CurveWalkOptions& have, const CurveWalkOptions& wa
 }  // namespace
 
 Walker::Walker(const WalkMesh& wm, const SurfacePoint& start, const Vec2& heading,
-               WalkerOptions opt, const TangentField* tangents)
-    : k_(2), mesh_(&wm.mesh()), wm_(&wm), tangents_(tangents), opt_(opt) {
+               WalkerOptions opt, const TangentField* tangents, const VertexFrames* frames)
+    : k_(2), mesh_(&wm.mesh()), wm_(&wm), tangents_(tangents), vframes_(frames), opt_(opt) {
   if (start.face < 0 || start.face >= wm.num_faces())
     throw ArgumentError("walker: start face out of range");
   if (!heading.allFinite() || heading.norm() == 0)
     throw ArgumentError("walker: heading must be nonzero");
   if (opt.mode == FrameMode::kSmooth && !tangents)
     throw ArgumentError("walker: smooth mode needs tangent frames");
+  if (opt.mode == FrameMode::kFrames && (!frames || frames->simplex_dimension() != 2))
+    throw ArgumentError("walker: vertex-frame mode needs the surface's vertex frames");
   s_.walk.at = SurfacePoint{start.face, normalized_bary(start.bary)};
   s_.walk.direction = heading.normalized();
   s_.walk.reference = Vec2(1, 0);
   s_.frame = ViewFrame{face_frame(wm, start.face), wm.point(s_.walk.at)};
-  if (opt.mode == FrameMode::kSmooth) {
-    FrameTracker t(wm, s_.frame, opt.mode, opt.strategy, tangents);
-    t.reached(s_.walk.at);
-    s_.frame = t.frame();
-  }
+  start_in_mode();
   reset_holonomy();
 }
 
-Walker::Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt)
-    : k_(1), mesh_(&curve), opt_(opt) {
+Walker::Walker(const SimplicialComplex& curve, const SimplexPoint& start, WalkerOptions opt,
+               const VertexFrames* frames)
+    : k_(1), mesh_(&curve), vframes_(frames), opt_(opt) {
   if (curve.simplex_dimension() != 1) throw ArgumentError("walker: the complex is not a curve");
+  if (opt.mode == FrameMode::kSmooth)
+    throw ArgumentError("walker: smooth mode is for surfaces; curves have facet and frames");
+  if (opt.mode == FrameMode::kFrames && (!frames || frames->simplex_dimension() != 1))
+    throw ArgumentError("walker: vertex-frame mode needs the curve's vertex frames");
   s_.curve.emplace(curve, curve_options(opt));
   path_ = PointArray(curve.ambient_dimension());
   path_.reserve(kReservedPath);
@@ -100,11 +103,31 @@ Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOpti
 void Walker::set_options(const WalkerOptions& o) {
   if (k_ == 2 && o.mode == FrameMode::kSmooth && !tangents_)
     throw ArgumentError("walker: smooth mode needs tangent frames");
+  if (k_ == 1 && o.mode == FrameMode::kSmooth)
+    throw ArgumentError("walker: smooth mode is for surfaces; curves have facet and frames");
+  if (k_ <= 2 && o.mode == FrameMode::kFrames && (!vframes_ || vframes_->simplex_dimension() != k_))
+    throw ArgumentError("walker: vertex-frame mode needs this complex's vertex frames");
   if (k_ == 1) {
     const CurveWalkOptions c = curve_options(o);
     if (!same_curve_options(s_.curve->options(), c)) s_.curve->set_options(c);  // P stays
   }
+  const bool changed = o.mode != opt_.mode;
   opt_ = o;
+  if (k_ == 1) {
+    if (o.mode == FrameMode::kFrames)
+      curve_vertex_frame();
+    else
+      sync_curve_frame();
+  } else if (k_ == 2 && changed) {
+    if (o.mode == FrameMode::kFacet) {
+      // Back to the maximal projection of the current face, the heading kept on screen.
+      Mat f = face_frame(*wm_, s_.walk.at.face);
+      align_view(s_.frame.rotation, f);
+      s_.frame.rotation = f;
+    } else {
+      start_in_mode();
+    }
+  }
 }
 
 void Walker::restore(const State& s) {
@@ -119,10 +142,33 @@ void Walker::sync_curve_frame() {
   s_.frame.origin = s_.curve->frame().origin;  // the curve walker keeps P there
 }
 
+void Walker::curve_vertex_frame() {
+  vframes_->curve_frame_at(s_.curve->segment(), s_.curve->parameter(), s_.frame.rotation);
+  // Row x along the forward tangent (curve.hpp's convention): a half-turn in x–y if needed.
+  if (s_.frame.rotation.row(0).dot(s_.curve->tangent()) < 0) {
+    s_.frame.rotation.row(0) *= -1.0;
+    s_.frame.rotation.row(1) *= -1.0;
+  }
+  s_.frame.origin = s_.curve->point();
+}
+
+void Walker::start_in_mode() {
+  if (opt_.mode == FrameMode::kSmooth) {  // start in the interpolated tangent plane (§4)
+    FrameTracker t(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
+    t.reached(s_.walk.at);
+    s_.frame = t.frame();
+  } else if (opt_.mode == FrameMode::kFrames) {  // the vertex frame, heading kept (§4)
+    Mat f;
+    vframes_->frame_at(s_.walk.at, f);
+    align_view(s_.frame.rotation, f);
+    s_.frame.rotation = f;
+  }
+}
+
 void Walker::place(const SimplexPoint& p) {
   check_simplex(*mesh_, p);
   last_.clear();
-  curve_last_.clear();
+  last_curve_.clear();
   path_.clear();
   s_.stats = WalkStats{};
   if (k_ == 1) {
@@ -130,7 +176,10 @@ void Walker::place(const SimplexPoint& p) {
     st.segment = p.simplex;
     st.t = std::clamp(p.bary[1] / p.bary.sum(), 0.0, 1.0);
     s_.curve->reset(st);
-    sync_curve_frame();
+    if (opt_.mode == FrameMode::kFrames)
+      curve_vertex_frame();
+    else
+      sync_curve_frame();
     return;
   }
   if (k_ == 3) {
@@ -147,11 +196,7 @@ void Walker::place(const SimplexPoint& p) {
     throw ArgumentError(fmt::format("face {} is degenerate", p.simplex));
   s_.walk.at = SurfacePoint{p.simplex, normalized_bary(Vec3(p.bary[0], p.bary[1], p.bary[2]))};
   s_.frame = ViewFrame{face_frame(*wm_, p.simplex), wm_->point(s_.walk.at)};
-  if (opt_.mode == FrameMode::kSmooth) {  // start in the interpolated tangent plane (§4)
-    FrameTracker t(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
-    t.reached(s_.walk.at);
-    s_.frame = t.frame();
-  }
+  start_in_mode();
   s_.walk.direction = Vec2(0, 1);
   s_.walk.reference = Vec2(0, 1);
   reset_holonomy();
@@ -223,7 +268,8 @@ StopReason Walker::step(const Vec2& dx) {
   if (!dx.allFinite()) throw ArgumentError("walker: step must be finite");
   if (k_ == 2) return step_surface(dx);
   last_.clear();
-  curve_last_.clear();
+  last_curve_.clear();
+  last_start_ = s_.frame.origin;  // P (assigned in place: no allocation)
   const double len = control_sign(opt_.control) * dx.x();
   if (len == 0) {
     path_.clear();
@@ -233,8 +279,12 @@ StopReason Walker::step(const Vec2& dx) {
   CurveWalkResult& r = curve_step_;
   s_.curve->walk(len, r);
   if (opt_.record_path) path_ = r.path.points;  // copied into path_'s storage
-  if (opt_.record_transitions) curve_last_ = s_.curve->last_transitions();
-  sync_curve_frame();
+  if (opt_.mode == FrameMode::kFrames) {
+    curve_vertex_frame();  // continuous: nothing to animate
+  } else {
+    sync_curve_frame();
+    if (opt_.record_transitions) last_curve_ = s_.curve->last_transitions();
+  }
   s_.stats.walked += std::abs(r.length);
   s_.stats.crossings += r.crossings;
   s_.stats.stopped = r.stopped;
@@ -281,6 +331,8 @@ StopReason Walker::step3(const Vec3& dx_in) {
 StopReason Walker::step_surface(const Vec2& dx_in) {
   last_.clear();
   path_.clear();
+  last_start_.resize(wm_->dimension());
+  wm_->point_into(s_.walk.at, last_start_.data());
   const Vec2 dx = control_sign(opt_.control) * dx_in;
   const double len = dx.norm();
   if (opt_.record_path) {
@@ -290,7 +342,7 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
   if (len == 0) return StopReason::kLength;
   set_direction(dx);
   if (!tracker_ || tracker_->mode() != opt_.mode || tracker_->strategy() != opt_.strategy)
-    tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_);
+    tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_, vframes_);
   else
     tracker_->restart(s_.frame);
   FrameTracker& tracker = *tracker_;
@@ -312,16 +364,44 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
 }
 
 bool Walker::transition_frame(double t, Mat& out) const {
-  if (k_ == 1 && !curve_last_.empty()) {
-    const double m = double(curve_last_.size());
-    const size_t k = std::min(curve_last_.size() - 1, size_t(std::max(0.0, t * m)));
-    out = curve_last_[k].frame_at(std::clamp(t * m - double(k), 0.0, 1.0));
+  if (k_ == 1 && !last_curve_.empty()) {
+    const double m = double(last_curve_.size());
+    const size_t k = std::min(last_curve_.size() - 1, size_t(std::max(0.0, t * m)));
+    out = last_curve_[k].frame_at(std::clamp(t * m - double(k), 0.0, 1.0));
     return true;
   }
   if (last_.empty()) return false;
   const double m = double(last_.size());
   const size_t k = std::min(last_.size() - 1, size_t(std::max(0.0, t * m)));
   out = last_[k].frame_at(std::clamp(t * m - double(k), 0.0, 1.0));
+  return true;
+}
+
+bool Walker::transition_view(double t, ViewFrame& out) const {
+  const size_t m = k_ == 1 ? last_curve_.size() : last_.size();
+  if (m == 0) return false;
+  // Phases 0, 2, …, 2m: translations (P → pivot_0 → … → pivot_{m−1} → P'); odd phases:
+  // the rotations, each about its pivot (§2, §3).
+  const double phases = double(2 * m + 1);
+  const double x = std::clamp(t, 0.0, 1.0) * phases;
+  const size_t ph = std::min(size_t(x), 2 * m);
+  const double s = std::clamp(x - double(ph), 0.0, 1.0);
+  auto pivot = [&](size_t k) -> Vec {
+    return k_ == 1 ? Vec(mesh_->position(last_curve_[k].vertex)) : last_[k].pivot;
+  };
+  auto before = [&](size_t k) -> const Mat& {
+    return k_ == 1 ? last_curve_[k].before : last_[k].before;
+  };
+  const size_t k = ph / 2;
+  if (ph % 2 == 1) {
+    out.rotation = k_ == 1 ? last_curve_[k].frame_at(s) : last_[k].frame_at(s);
+    out.origin = pivot(k);
+    return true;
+  }
+  const Vec from = k == 0 ? last_start_ : pivot(k - 1);
+  const Vec to = k == m ? frame().origin : pivot(k);
+  out.rotation = k == m ? frame().rotation : before(k);
+  out.origin = from + s * (to - from);
   return true;
 }
 
@@ -334,7 +414,7 @@ FamilyResult Walker::family(FamilyOptions opt) const {
   if (!(d.norm() > 0)) return {};
   opt.trace.walk.boundary = opt_.boundary;
   opt.trace.walk.non_manifold = opt_.non_manifold;
-  return trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_);
+  return trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_, vframes_);
 }
 
 double Walker::holonomy_angle() const {

@@ -2,7 +2,7 @@
 #include <spacewalk/walk/bulk.hpp>
 
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/walk_lanes.hpp>
+#include <spacewalk/walk/detail/walk_lanes.hpp>
 
 #include <optional>
 

@@ -3,7 +3,7 @@
 #include <spacewalk/core/tolerances.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
-#include <spacewalk/walk/walk_lanes.hpp>
+#include <spacewalk/walk/detail/walk_lanes.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -17,6 +17,7 @@
 /// θ > 2π alike). Boundary vertices stop the walk (reason `boundary`).
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/detail/face_record.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 
 #include <cstdint>
@@ -60,23 +61,8 @@ inline constexpr double kAlongEdge = 1e-13;
 /// (computed on demand).
 class WalkMesh {
  public:
-  /// What the walk's inner loop reads for one face: its layout, and per edge i (opposite
-  /// local vertex i) the neighbour across it and how the neighbour's vertices line up, so a
-  /// crossing touches no other array (no `simplex()` scans, no adjacency lookups).
-  struct Record {
-    double l, x2, y2;  ///< the layout (see above); y2 = 0 marks a degenerate face
-    /// Neighbour across edge i when a plain crossing can enter it (manifold interior edge,
-    /// non-degenerate neighbour), else −1 (boundary, non-manifold, degenerate: the walk's
-    /// general code decides).
-    Index next[3];
-    /// Bits 0–1: neighbor_facet(f, i) (the edge's local index j in the neighbour). Bit 2 set
-    /// when local (i+1)%3 of this face is local (j+1)%3 of the neighbour, i.e. the two
-    /// layouts run the shared edge the same way round: the edge map is a reflection
-    /// (non-orientable surface, or inconsistently oriented input).
-    std::uint8_t across[3];
-    std::uint8_t unused = 0;
-  };
-  static_assert(sizeof(Record) == 40, "one record per face, 40 bytes (memory budget)");
+  /// The engine's per-face record (detail/face_record.hpp; not public API).
+  using Record = detail::FaceRecord;
 
   /// \param mesh  a surface; must outlive the WalkMesh
   /// \throw MeshError if mesh.simplex_dimension() != 2
@@ -93,7 +79,7 @@ class WalkMesh {
   }
   /// True when the face has (relative) zero area: walks entering it stop as `degenerate`.
   bool degenerate(Index f) const { return rec_[size_t(f)].y2 <= 0; }
-  /// The inner-loop record of face f.
+  /// The inner-loop record of face f (for the engine and the frame tracker).
   const Record& record(Index f) const { return rec_[size_t(f)]; }
   /// All records, indexed by face.
   const Record* records() const { return rec_.data(); }

@@ -1,5 +1,5 @@
 #pragma once
-/// \file walk_lanes.hpp
+/// \file detail/walk_lanes.hpp
 /// Internals of the surface walk engine (surface.cpp) shared with the bulk walker (bulk.cpp):
 /// the fast crossing kernel and the resumable general loop. Not public API.
 #include <spacewalk/core/tolerances.hpp>

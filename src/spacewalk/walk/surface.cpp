@@ -1,9 +1,9 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/tolerances.hpp>
+#include <spacewalk/walk/detail/walk_lanes.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/surface.hpp>
-#include <spacewalk/walk/detail/walk_lanes.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -148,6 +148,23 @@ void check_tick(const Vec3& probe, double dt) {
   if (!std::isfinite(dt) || dt <= 0) throw ArgumentError("haptic tick length must be > 0");
 }
 
+void render_contact_force(const Vec3& probe, const Vec3* prev, double dt, bool barrier,
+                          const ForceOptions& o, Contact& c) {
+  Vec3 f = o.stiffness * (c.proxy - probe);
+  if (prev && o.damping > 0) {
+    const double vn = (probe - *prev).dot(c.normal) / dt;
+    f -= o.damping * vn * c.normal;
+  }
+  // A barrier only pushes out (towards −normal): damping must not make it sticky.
+  if (barrier && f.dot(c.normal) > 0) f.setZero();
+  const double mag = f.norm();
+  if (mag > o.max_force) {
+    f *= o.max_force / mag;
+    c.clamped = true;
+  }
+  c.force = f;
+}
+
 const Contact& ForceModel::tick(const Vec3& probe, double dt) {
   check_tick(probe, dt);
   Contact c;
@@ -174,19 +191,8 @@ const Contact& ForceModel::tick(const Vec3& probe, double dt) {
   c.proxy = probe;
   if (c.touching) {
     c.proxy = probe - c.depth * c.normal;
-    Vec3 f = opt_.stiffness * (c.proxy - probe);
-    if (have_prev_ && opt_.damping > 0) {
-      const double vn = (probe - prev_probe_).dot(c.normal) / dt;
-      f -= opt_.damping * vn * c.normal;
-    }
-    // A barrier only pushes out (towards −normal): damping must not make it sticky.
-    if (opt_.constraint == Constraint::kBarrier && f.dot(c.normal) > 0) f.setZero();
-    const double mag = f.norm();
-    if (mag > opt_.max_force) {
-      f *= opt_.max_force / mag;
-      c.clamped = true;
-    }
-    c.force = f;
+    render_contact_force(probe, have_prev_ ? &prev_probe_ : nullptr, dt,
+                         opt_.constraint == Constraint::kBarrier, opt_, c);
   }
   prev_probe_ = probe;
   have_prev_ = true;

@@ -98,6 +98,15 @@ struct Contact {
 ///        tick length is not > 0 (the messages every force model gives)
 void check_tick(const Vec3& probe, double dt);
 
+/// The force a touching contact renders (every force model): the spring k·(proxy − probe),
+/// minus damping b·v_n along c.normal (v_n from the previous probe position, when there is
+/// one), a barrier never pulling the probe in (no force along +c.normal), clamped to
+/// o.max_force; sets c.force and c.clamped.
+/// \param prev  the previous tick's probe position, or nullptr (no damping this tick)
+/// \pre c.touching, c.proxy and the unit c.normal set; dt > 0
+void render_contact_force(const Vec3& probe, const Vec3* prev, double dt, bool barrier,
+                          const ForceOptions& o, Contact& c);
+
 /// What the servo loop drives: a force model on a surface (ForceModel) or on a 3-manifold
 /// (VolumeForceModel, volume_force.hpp). One virtual call per tick, nothing per facet.
 class Model {

@@ -150,21 +150,9 @@ const Contact& VolumeForceModel::tick(const Vec3& probe, double dt) {
       }
     }
   }
-  if (c.touching) {
-    Vec3 f = opt_.stiffness * (c.proxy - probe);
-    if (have_prev_ && opt_.damping > 0) {
-      const double vn = (probe - prev_probe_).dot(c.normal) / dt;
-      f -= opt_.damping * vn * c.normal;
-    }
-    // A barrier only pushes back inside (against the outward normal): never sticky.
-    if (f.dot(c.normal) > 0) f.setZero();
-    const double mag = f.norm();
-    if (mag > opt_.max_force) {
-      f *= opt_.max_force / mag;
-      c.clamped = true;
-    }
-    c.force = f;
-  }
+  // The boundary is a barrier: it only pushes back inside (against the outward normal).
+  if (c.touching)
+    render_contact_force(probe, have_prev_ ? &prev_probe_ : nullptr, dt, true, opt_, c);
   prev_probe_ = probe;
   have_prev_ = true;
   c_ = c;

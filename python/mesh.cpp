@@ -29,6 +29,20 @@ const walk::TangentField& Mesh::tangents() {
   return *tf_;
 }
 
+const walk::VertexFrames& Mesh::vertex_frames() {
+  const walk::TangentField& tf = tangents();
+  std::call_once(vf_once_, [&] { vf_ = std::make_unique<walk::VertexFrames>(walk_mesh(), tf); });
+  return *vf_;
+}
+
+const walk::TangentField* Mesh::tangents_for(walk::FrameMode mode) {
+  return mode == walk::FrameMode::kFacet ? nullptr : &tangents();
+}
+
+const walk::VertexFrames* Mesh::frames_for(walk::FrameMode mode) {
+  return mode == walk::FrameMode::kFrames ? &vertex_frames() : nullptr;
+}
+
 py::array_t<double> vec_array(const Eigen::Ref<const Vec>& v) {
   py::array_t<double> a(v.size());
   std::copy(v.data(), v.data() + v.size(), a.mutable_data());

@@ -5,6 +5,7 @@
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -26,11 +27,17 @@ struct Mesh {
   const walk::WalkMesh& walk_mesh();
   /// Interpolated tangent planes for smooth mode.
   const walk::TangentField& tangents();
+  /// Vertex frames for vertex-frame mode (§4).
+  const walk::VertexFrames& vertex_frames();
+  /// What a walk in `mode` needs besides the WalkMesh (nullptr where it needs nothing).
+  const walk::TangentField* tangents_for(walk::FrameMode mode);
+  const walk::VertexFrames* frames_for(walk::FrameMode mode);
 
  private:
-  std::once_flag wm_once_, tf_once_;
+  std::once_flag wm_once_, tf_once_, vf_once_;
   std::unique_ptr<walk::WalkMesh> wm_;
   std::unique_ptr<walk::TangentField> tf_;
+  std::unique_ptr<walk::VertexFrames> vf_;
 };
 
 using MeshPtr = std::shared_ptr<Mesh>;

@@ -86,10 +86,13 @@ Vec2 resolve_direction(const walk::WalkMesh& wm, const walk::SurfacePoint& at,
 walk::FrameMode parse_mode(const std::string& s) {
   if (s == "facet") return walk::FrameMode::kFacet;
   if (s == "smooth") return walk::FrameMode::kSmooth;
-  throw py::value_error(fmt::format("mode: '{}' is not 'facet' or 'smooth'", s));
+  if (s == "frames") return walk::FrameMode::kFrames;
+  throw py::value_error(fmt::format("mode: '{}' is not 'facet', 'smooth' or 'frames'", s));
 }
 const char* mode_name(walk::FrameMode m) {
-  return m == walk::FrameMode::kSmooth ? "smooth" : "facet";
+  return m == walk::FrameMode::kSmooth   ? "smooth"
+         : m == walk::FrameMode::kFrames ? "frames"
+                                         : "facet";
 }
 walk::NdStrategy parse_strategy(int s) {
   if (s < 1 || s > 3) throw py::value_error(fmt::format("strategy: {} is not 1, 2 or 3", s));
@@ -147,9 +150,10 @@ TracePtr trace(Mesh& m, const py::object& start, const py::object& point,
   const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
   // The view frame is always tracked, as in the CLI's JSON (the result's .frame).
   const walk::TraceOptions opt = trace_options(length, mode, strategy, boundary, frames, true);
-  const walk::TangentField* tf = opt.mode == walk::FrameMode::kSmooth ? &m.tangents() : nullptr;
+  const walk::TangentField* tf = m.tangents_for(opt.mode);
+  const walk::VertexFrames* vf = m.frames_for(opt.mode);
   py::gil_scoped_release nogil;
-  return std::make_shared<walk::TraceResult>(walk::trace_geodesic(wm, at, dir, opt, tf));
+  return std::make_shared<walk::TraceResult>(walk::trace_geodesic(wm, at, dir, opt, tf, vf));
 }
 
 FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
@@ -182,11 +186,11 @@ FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
   const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
   fo.trace = trace_options(length, mode, strategy, boundary, frames, frame);
   fo.trace.record_path = path;
-  const walk::TangentField* tf =
-      fo.trace.mode == walk::FrameMode::kSmooth ? &m.tangents() : nullptr;
+  const walk::TangentField* tf = m.tangents_for(fo.trace.mode);
+  const walk::VertexFrames* vf = m.frames_for(fo.trace.mode);
   // The tracing runs on worker threads without the GIL: other Python threads keep running.
   py::gil_scoped_release nogil;
-  return std::make_shared<walk::FamilyResult>(walk::trace_family(wm, at, dir, fo, tf));
+  return std::make_shared<walk::FamilyResult>(walk::trace_family(wm, at, dir, fo, tf, vf));
 }
 
 std::string family_json(const walk::FamilyResult& fr) {
@@ -199,7 +203,6 @@ std::string family_json(const walk::FamilyResult& fr) {
 struct PyWalker {
   MeshPtr mesh;
   std::optional<walk::Walker> w;
-  bool smooth_ok = false;  // built with the tangent field (mode='smooth')
 };
 
 void set_option(PyWalker& pw, const std::function<void(walk::WalkerOptions&)>& change) {
@@ -342,7 +345,7 @@ Trace one straightest geodesic on a surface (`spacewalk trace`).
 
 start=(face, (b0, b1, b2)) (barycentrics, renormalised) or point=(x1..xN) (the nearest mesh
 point); direction=(v1..vN) (ambient, projected onto the start triangle) or angle=DEG (from the
-triangle's first edge towards its third vertex); length: arc length. mode 'facet' | 'smooth',
+triangle's first edge towards its third vertex); length: arc length. mode 'facet' | 'smooth' | 'frames' (§3, §4),
 strategy 1 | 2 | 3 (N-D frame alternative, paper §3), boundary 'stop' | 'reflect',
 frames=True records the view frame after every crossing. Raises ValueError on bad
 arguments.)doc");
@@ -401,12 +404,9 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
             o.boundary = parse_boundary(boundary);
             o.non_manifold = parse_non_manifold(non_manifold);
             o.control = parse_control(control);
-            const walk::TangentField* tf =
-                o.mode == walk::FrameMode::kSmooth ? &mesh->tangents() : nullptr;
             auto pw = std::make_unique<PyWalker>();
             pw->mesh = mesh;
-            pw->smooth_ok = tf != nullptr;
-            pw->w.emplace(wm, at, h, o, tf);
+            pw->w.emplace(wm, at, h, o, mesh->tangents_for(o.mode), mesh->frames_for(o.mode));
             return pw;
           }),
           py::arg("mesh"), py::arg("start") = py::none(), py::arg("heading") = py::none(),
@@ -473,8 +473,9 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
           "mode", [](const PyWalker& pw) { return mode_name(pw.w->options().mode); },
           [](PyWalker& pw, const std::string& s) {
             const auto v = parse_mode(s);
-            if (v == walk::FrameMode::kSmooth && !pw.smooth_ok)
-              throw py::value_error("mode: build the Walker with mode='smooth' to walk smooth");
+            // Smooth and frames modes need their fields, built on first use (the mesh keeps them).
+            if (const walk::TangentField* tf = pw.mesh->tangents_for(v)) pw.w->set_tangents(tf);
+            if (const walk::VertexFrames* vf = pw.mesh->frames_for(v)) pw.w->set_vertex_frames(vf);
             set_option(pw, [&](walk::WalkerOptions& o) { o.mode = v; });
           })
       .def_property(

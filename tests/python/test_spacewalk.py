@@ -246,6 +246,29 @@ def test_straight_drag_equals_trace():
     assert np.allclose((f.rotation @ (tri - w.point).T)[2], 0, atol=1e-9)
 
 
+def test_frames_mode_on_a_flat_mesh_is_facet_mode():
+    # Vertex frames of a plane are the plane's own frame: the view equals facet mode (§4).
+    m = sw.load("plane")
+    facet = m.trace(start=(10, (0.2, 0.3, 0.5)), angle=17, length=0.3)
+    frames = m.trace(start=(10, (0.2, 0.3, 0.5)), angle=17, length=0.3, mode="frames")
+    assert np.array_equal(frames.path, facet.path)
+    assert np.allclose(frames.frame.rotation, facet.frame.rotation, atol=1e-12, rtol=0)
+    w = sw.Walker(m, start=(10, (0.2, 0.3, 0.5)), angle=17)
+    w.mode = "frames"
+    assert w.mode == "frames"
+    w.step(np.array([0.05, 0.0]))
+    r = w.frame.rotation
+    assert np.allclose(r @ r.T, np.eye(3), atol=1e-12)
+    assert abs(r[2] @ np.array([0.0, 0.0, 1.0])) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_frames_mode_gaze_follows_the_sphere_normal():
+    m = sw.load("sphere")
+    t = m.trace(start=(0, (0.3, 0.3, 0.4)), angle=10, length=2.0, mode="frames")
+    p = t.end["point"] / np.linalg.norm(t.end["point"])
+    assert abs(t.frame.rotation[2] @ p) > 0.999  # the gaze row is (nearly) the normal
+
+
 def test_walker_state_restore():
     w = sw.Walker(sw.load("torus"), TORUS_START, (1, 0))  # start and layout heading
     s = w.state()

@@ -123,3 +123,29 @@ TEST(TraceVolumeCli, OutputFileIsNotOverwrittenWithoutForce) {
   EXPECT_EQ(j["stopped"], "length");
   std::filesystem::remove(path);
 }
+
+// Vertex-frame control (§4) on a curve: the same path as facet control, every frame a
+// rotation with row x along the tangent walked, and frames that change little from one vertex
+// to the next (interpolated, not turned at the vertices).
+TEST(TraceCurveCli, VertexFramesModeKeepsThePathAndFollowsTheTangent) {
+  const auto facet = run("trace torus-knot --start 0:0.5 --length 3 --frames");
+  const auto frames = run("trace torus-knot --start 0:0.5 --length 3 --frames --mode frames");
+  ASSERT_EQ(facet.rc, 0) << facet.out;
+  ASSERT_EQ(frames.rc, 0) << frames.out;
+  const auto a = nlohmann::json::parse(facet.out), b = nlohmann::json::parse(frames.out);
+  EXPECT_EQ(a["path"], b["path"]);
+  const sw::Mat f = to_mat(b["frame"]);
+  EXPECT_LT((f * f.transpose() - sw::Mat::Identity(f.rows(), f.cols())).norm(), 1e-12);
+  EXPECT_NEAR(f.determinant(), 1.0, 1e-12);
+  sw::Vec dir(f.cols());
+  for (int i = 0; i < dir.size(); ++i) dir[i] = b["end"]["direction"][i];
+  EXPECT_GT(f.row(0).dot(dir), 0.999);
+  ASSERT_GT(b["frames"].size(), 100u);
+  double worst = 0;
+  for (size_t i = 1; i < b["frames"].size(); ++i)
+    worst = std::max(worst, (to_mat(b["frames"][i]) - to_mat(b["frames"][i - 1])).norm());
+  EXPECT_LT(worst, 0.1);  // facet control turns by the full vertex angle instead
+  const auto smooth = run("trace torus-knot --start 0:0.5 --length 3 --mode smooth");
+  EXPECT_NE(smooth.rc, 0);
+  EXPECT_NE(smooth.out.find("a curve walks in facet or frames mode"), std::string::npos);
+}

@@ -122,12 +122,15 @@ void check_trace_flags(const TraceArgs& args, int k) {
       throw ArgumentError(fmt::format(
           "--boundary reflect does not apply here: {} is {}; only surface walks reflect", args.mesh,
           kind[k]));
-    for (const char* f : {"--mode", "--strategy"})
-      if (given(f))
-        throw ArgumentError(
-            fmt::format("{} does not apply here: {} is {}; it sets the frame of "
-                        "surface walks",
-                        f, args.mesh, kind[k]));
+    // Curves take --mode facet | frames (vertex frames, §4); smooth follows a tangent plane.
+    if (given("--mode") && (k != 1 || args.mode == "smooth"))
+      throw ArgumentError(fmt::format(
+          "--mode {} does not apply here: {} is {}; {}", args.mode, args.mesh, kind[k],
+          k == 1 ? "a curve walks in facet or frames mode" : "it sets the frame of surface walks"));
+    if (given("--strategy"))
+      throw ArgumentError(fmt::format(
+          "--strategy does not apply here: {} is {}; it sets the frame of surface walks", args.mesh,
+          kind[k]));
   }
   if (args.frames && args.format != "json")
     refuse("--frames",

@@ -5,6 +5,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/locate.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -52,6 +53,32 @@ Index parse_start_spec(const std::string& spec, Index count, const std::string& 
   return static_cast<Index>(s);
 }
 
+/// Vertex-frame control (§4): the frames of the result become the interpolated vertex frames
+/// at the start, at every vertex crossed and at the end, row x along the way walked (the
+/// frames the walker shows in `frames` mode).
+static void use_vertex_frames(const SimplicialComplex& mesh, walk::CurveWalkResult& r) {
+  const walk::VertexFrames vf(mesh);
+  const auto view = [&](Index seg, double u, const Vec& forward, Mat& f) {
+    vf.curve_frame_at(seg, u, f);
+    if (f.row(0).dot(forward) < 0) {  // a half-turn in x–y: row x along the way walked
+      f.row(0) *= -1.0;
+      f.row(1) *= -1.0;
+    }
+  };
+  view(r.start.simplex, r.start.bary[1], r.start_direction, r.start_frame.rotation);
+  view(r.end.simplex, r.end.bary[1], r.end_direction, r.frame.rotation);
+  for (size_t i = 0;
+       i < r.frames.size() && i < r.crossed_vertices.size() && i + 1 < r.path.simplices.size();
+       ++i) {
+    const Index v = r.crossed_vertices[i], seg = r.path.simplices[i + 1];
+    const auto s = mesh.simplex(seg);
+    const double u = s[0] == v ? 0.0 : 1.0;
+    // Leaving v along the new segment: towards its other vertex.
+    const Vec forward = (u == 0.0 ? 1.0 : -1.0) * (mesh.position(s[1]) - mesh.position(s[0]));
+    view(seg, u, forward, r.frames[i]);
+  }
+}
+
 int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   const int n = mesh.ambient_dimension();
   walk::CurveWalkOptions o;
@@ -93,9 +120,10 @@ int trace_curve_command(const TraceArgs& args, const SimplicialComplex& mesh) {
   }
   walk::CurveWalker w(mesh, o);
   w.reset(st);
-  const walk::CurveWalkResult r = w.walk(args.length);
+  walk::CurveWalkResult r = w.walk(args.length);
   if (r.stopped == walk::StopReason::kMaxCrossings)
     throw max_crossings_error(args, r.crossings, r.length);
+  if (args.mode == "frames") use_vertex_frames(mesh, r);
   warn_large_output(args, (long long)r.path.size(), n);
   write_trace_output(args, r);
   return 0;

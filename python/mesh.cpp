@@ -6,6 +6,7 @@
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/shapes/shapes.hpp>
+#include <spacewalk/shapes/shapes_json.hpp>
 
 #include <fmt/format.h>
 
@@ -172,29 +173,8 @@ void save(const Mesh& m, const py::object& path_obj, bool force, const std::stri
   io::write_mesh(m.complex.to_data(), path, w);
 }
 
-py::list shapes_list() {
-  py::list all;
-  for (const auto& s : shapes::list_shapes()) {
-    py::dict j;
-    j["name"] = s.name;
-    j["description"] = s.description;
-    j["dimension"] = s.N;
-    j["simplex_dimension"] = s.K;
-    j["closed"] = s.closed;
-    j["euler_characteristic"] = s.expected_euler;
-    j["orientable"] = s.orientable;
-    py::list params;
-    for (const auto& p : s.params) {
-      py::dict q;
-      q["name"] = p.name;
-      q["default"] = p.default_value;
-      q["doc"] = p.doc;
-      params.append(q);
-    }
-    j["params"] = params;
-    all.append(j);
-  }
-  return all;
+py::object shapes_list() {
+  return json_loads(shapes::shapes_to_json().dump());
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(spacewalk_io PRIVATE stb ZLIB::ZLIB)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/io/field.cpp PROPERTIES
   INCLUDE_DIRECTORIES /usr/include/stb)
-sw_layer(shapes shapes spacewalk_mesh)
+sw_layer(shapes shapes spacewalk_mesh nlohmann_json::nlohmann_json)
 sw_layer(walk walk spacewalk_mesh nlohmann_json::nlohmann_json)
 
 # The umbrella: open_mesh (a file or a built-in shape, so above io and shapes) plus every

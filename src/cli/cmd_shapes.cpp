@@ -2,6 +2,7 @@
 #include "command.hpp"
 
 #include <spacewalk/shapes/shapes.hpp>
+#include <spacewalk/shapes/shapes_json.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,26 +11,6 @@
 #include <memory>
 
 namespace {
-
-nlohmann::json shapes_json() {
-  nlohmann::json all = nlohmann::json::array();
-  for (const auto& s : sw::shapes::list_shapes()) {
-    nlohmann::json j;
-    j["name"] = s.name;
-    j["description"] = s.description;
-    j["dimension"] = s.N;
-    j["simplex_dimension"] = s.K;
-    j["closed"] = s.closed;
-    j["euler_characteristic"] = s.expected_euler;
-    j["orientable"] = s.orientable;
-    nlohmann::json params = nlohmann::json::array();
-    for (const auto& p : s.params)
-      params.push_back({{"name", p.name}, {"default", p.default_value}, {"doc", p.doc}});
-    j["params"] = params;
-    all.push_back(j);
-  }
-  return all;
-}
 
 // Word-wrap `text` to lines of at most `width` columns, each starting with `indent`.
 void print_wrapped(const std::string& text, const std::string& indent, size_t width) {
@@ -85,7 +66,7 @@ SW_COMMAND("shapes", "List the built-in shapes with their parameters and default
                           "closed, euler_characteristic, orientable, params[name, default, doc])");
              return [json]() -> int {
                if (*json)
-                 std::cout << shapes_json().dump(2) << "\n";
+                 std::cout << sw::shapes::shapes_to_json().dump(2) << "\n";
                else
                  print_text();
                return 0;

@@ -32,14 +32,16 @@ double plane_error(const Mat& frame, const Mat& plane) {
   return (p - plane * plane.transpose()).norm();
 }
 
-/// Largest frame change per step of a walk of `length` in steps of h along the heading on
-/// screen (surfaces: the straightest geodesic of the start heading; curves: forward).
+/// Largest frame change per step of a walk of `length` in steps of h: a straight drag along
+/// the start heading's screen direction (surfaces: the straightest geodesic of the start
+/// heading; curves: forward).
 double max_change(Walker& w, double h, double length) {
   double worst = 0;
   const int steps = int(std::lround(length / h));
+  const Vec2 drag = w.simplex_dimension() == 1 ? Vec2(1, 0) : w.screen_direction();
   for (int k = 0; k < steps; ++k) {
     const Mat before = w.frame().rotation;
-    w.step(w.simplex_dimension() == 1 ? Vec2(h, 0) : Vec2(h * w.screen_direction()));
+    w.step(h * drag);
     worst = std::max(worst, (w.frame().rotation - before).norm());
   }
   return worst;

@@ -11,99 +11,156 @@
 namespace sw::walk {
 
 namespace {
-inline double sgn(double x) {
-  return x >= 0 ? 1.0 : -1.0;
+
+/// Largest vertex norm of face f (the coordinate scale of its computed edge normals).
+double coordinate_scale(const WalkMesh& wm, Index f) {
+  const int n = wm.dimension();
+  double r = 0;
+  for (Index v : wm.mesh().simplex(f))
+    r = std::max(r, Eigen::Map<const Vec>(wm.mesh().position_ptr(v), n).norm());
+  return r;
 }
 
-void append(Rotation& r, const Rotation& s) {
-  r.planes.insert(r.planes.end(), s.planes.begin(), s.planes.end());
+/// Height of face f over the edge opposite its local vertex i (twice the area over the edge).
+double height_over(const WalkMesh& wm, Index f, int i) {
+  const Vec2 p = wm.layout(f, (i + 1) % 3), q = wm.layout(f, (i + 2) % 3);
+  const WalkMesh::Record& l = wm.record(f);
+  return l.l * l.y2 / (q - p).norm();
 }
 
-/// Unit vector along (the z, w, … components of) v; false if they vanish.
-bool hidden_part(const Vec& v, Vec& out, double& bz, double& beta) {
-  const int n = int(v.size());
-  bz = v(2);
-  beta = n > 3 ? v.tail(n - 3).norm() : 0.0;
-  if (beta <= tol::kParallel) return false;
-  out = v;
-  out.head(2).setZero();
-  out.normalize();
-  return true;
+/// The tolerance of tol::flat_hinge_tolerance for the hinge between face f (edge opposite
+/// local i) and face g (edge opposite local j): the faces' vertex norms and their heights over
+/// the shared edge.
+double hinge_tolerance(const WalkMesh& wm, Index f, int i, Index g, int j) {
+  const double scale = std::max(coordinate_scale(wm, f), coordinate_scale(wm, g));
+  const double h = std::min(height_over(wm, f, i), height_over(wm, g, j));
+  return tol::flat_hinge_tolerance(scale, h);
 }
 
-/// Strategy 3: the new frame from the old and new winged-edge 3-simplices (Figure 7),
-/// Q acting in span(x, y, z, ŵ): Q ê = ê, Q B̂ = Â, Q Â = Â cos θ − s ẑ sin θ, and on the
-/// orthonormal completion C = (B̂ − Â cos θ)/sin θ, D = (−β ẑ + b_z ŵ)/sin θ: Q C = Â sin θ +
-/// s ẑ cos θ, Q D = s ŵ (det +1). s = sign(b_z), the same choice as strategies 1 and 2.
-Mat geodesic_target(const Mat& r, const Vec& a, const Vec& b) {
-  const int n = int(r.rows());
+/// B̂ (the new facet's inward edge normal, view coordinates of a frame with the old facet in
+/// x–y) split as the paper's Gram–Schmidt does (§3): B̂ = Â cos θ + (z and hidden parts).
+struct HingeSplit {
+  double sin_bend = 0;      ///< |out-of-screen part of B̂| = sin θ
+  double hidden = 0;        ///< |ŵ component| (N >= 4)
+  bool flat = false;        ///< sin θ within round-off: no bend direction exists
+  bool hidden_out = false;  ///< a ŵ component beyond round-off (alternatives 1, 2 rotate z–ŵ)
+  double side = 1;          ///< s = sign(b_z), +1 where b_z is round-off (the tie-break)
+};
+
+/// \param tolerance  returns hinge_tolerance of the hinge; called only when some part of B̂
+///                   is small enough for it to matter (at most tol::kFlatHingeMax)
+template <class Tolerance>
+HingeSplit split_hinge(const Vec& b, Tolerance&& tolerance) {
+  const Eigen::Index n = b.size();
+  HingeSplit h;
+  const double bz = b(2);
+  h.hidden = n > 3 ? b.tail(n - 3).norm() : 0.0;
+  h.sin_bend = std::hypot(bz, h.hidden);
+  const double smallest = std::min({h.sin_bend, std::abs(bz), n > 3 ? h.hidden : 1.0});
+  const double tol = smallest <= tol::kFlatHingeMax ? tolerance() : tol::kFlatHingeMax;
+  h.flat = h.sin_bend <= tol;
+  h.side = bz < -tol ? -1.0 : 1.0;  // tie-break: a vanishing b_z goes to +ẑ (docs/walk.md)
+  h.hidden_out = h.hidden > tol;
+  return h;
+}
+
+/// u ← the unit vector along v's z, w, … components (x and y removed).
+void out_of_screen(const Vec& v, Vec& u) {
+  u = v;
+  u.head(2).setZero();
+  u.normalize();
+}
+
+/// u ← (x − (x·a) a)/|…|: x made orthogonal to the unit a (the drift of a out of x–y is
+/// round-off, so x's direction is kept).
+void orthogonal_to(const Vec& x, const Vec& a, Vec& u) {
+  u = x - x.dot(a) * a;
+  u.normalize();
+}
+
+/// The planes of a facet transition (§3) in view coordinates, written into u, v, angle:
+/// alternative 1 (hinge_first false: z–ŵ, then the hinge) or 2 (the hinge, then z–ŵ). Both
+/// end in the same frame; a flat hinge has none, a fold (B̂ = −Â) half a turn in span(Â, ẑ).
+/// \return the number of planes, 0..2
+int hinge_route(const Vec& a, const Vec& b, const HingeSplit& h, bool hinge_first, Vec& scratch,
+                Vec u[2], Vec v[2], double angle[2]) {
+  const Eigen::Index n = a.size();
   const double c = a.dot(b);
-  const Vec cw = b - c * a;
-  const double s_t = cw.norm();
-  if (s_t <= tol::kParallel && c > 0) return r;
-  const double bz = b(2), s = sgn(bz);
-  const double beta = n > 3 ? b.tail(n - 3).norm() : 0.0;
-  const Vec ez = Vec::Unit(n, 2);
-  Vec cc = s_t > tol::kParallel ? Vec(cw / s_t) : Vec(s * ez);
-  const double sin_t = s_t > tol::kParallel ? s_t : 0.0, cos_t = s_t > tol::kParallel ? c : -1.0;
-  Mat q = Mat::Identity(n, n);
-  const Vec qa = cos_t * a - s * sin_t * ez, qc = sin_t * a + s * cos_t * ez;
-  q += (qa - a) * a.transpose() + (qc - cc) * cc.transpose();
-  if (beta > tol::kParallel && s_t > tol::kParallel) {
-    Vec w = b;
-    w.head(3).setZero();
-    w /= beta;
-    const Vec d = (-beta * ez + bz * w) / s_t;
-    q += (s * w - d) * d.transpose();
+  if (h.flat && c > 0) return 0;  // §3: "no rotation takes place"
+  Vec& side = scratch;            // s ẑ
+  side.setZero(n);
+  side(2) = h.side;
+  const double bend = std::atan2(h.sin_bend, c);  // the hinge angle θ, cos θ = Â·B̂
+  int m = 0;
+  auto hinge_side = [&]() {
+    // Eq. (1) in span(Â, s ẑ): Ĉ = s ẑ (made ⟂ Â) turns towards Â by θ, taking
+    // Â cos θ + Ĉ sin θ onto Â; folded flat (B̂ = −Â) it is half a turn about the edge.
+    orthogonal_to(side, a, u[m]);
+    v[m] = a;
+    angle[m] = h.flat ? M_PI : bend;
+    ++m;
+  };
+  auto z_w = [&](double sign) {
+    // Eq. (1) in the z–ŵ plane: the unit out-of-screen part of ±B̂ onto ±s ẑ.
+    out_of_screen(b, u[m]);
+    if (sign < 0) u[m] = -u[m];
+    const double cz = u[m](2) * side(2) * sign;
+    v[m] = sign * side - cz * u[m];
+    const double sz = v[m].norm();
+    v[m] /= sz;
+    angle[m] = std::atan2(sz, cz);
+    ++m;
+  };
+  if (h.flat) {  // only the fold: B̂ and Â anti-parallel, the bend has no direction of its own
+    hinge_side();
+    return m;
   }
-  Mat out = q * r;
-  orthonormalize_rows(out);
-  return out;
+  if (!hinge_first) {
+    // (1): B̂'s ŵ component removed first (the old facet stays on screen), then the hinge in
+    // span(Â, s ẑ).
+    if (h.hidden_out) z_w(1.0);
+    hinge_side();
+  } else {
+    // (2): the hinge in span(Â, B̂) first (the new facet lands on screen), then the old
+    // facet's image Â cos θ − B̂_out sin θ brought back into x–y–z: its out-of-screen part −B̂_out
+    // onto −s ẑ.
+    out_of_screen(b, v[0]);  // B̂'s out-of-screen direction (v[0] is overwritten by the hinge)
+    const Vec& bout = v[0];
+    orthogonal_to(bout, a, u[0]);
+    v[0] = a;
+    angle[0] = bend;
+    m = 1;
+    if (h.hidden_out) z_w(-1.0);
+  }
+  return m;
 }
-}  // namespace
 
-Mat FrameTransition::frame_at(double t) const {
-  if (t >= 1.0) return after;
-  if (t <= 0.0) return before;
-  Mat f = before;
-  path.apply_left(f, t);
-  return f;
-}
+}  // namespace
 
 FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, int i, Index g,
                                  int j, NdStrategy strategy, bool with_path) {
-  const int n = int(frame.rows());
   FrameTransition t;
   t.before = frame;
   // Â: f's outward edge normal, B̂: g's inward edge normal, both ⟂ the edge (§3, Figure 6).
   const Vec a = frame * wm.lift(f, wm.edge_outward(f, i));
-  Vec b = frame * wm.lift(g, -wm.edge_outward(g, j));
-  const Vec ez = Vec::Unit(n, 2);
-  if (n < 4 || strategy == NdStrategy::kZWFirst) {
-    Vec zw;
-    double bz, beta;
-    if (n >= 4 && hidden_part(b, zw, bz, beta)) {
-      // (1) rotate B̂ in the z–ŵ plane onto ±ẑ: removes its ŵ component, fixes x–y.
-      const Rotation r1 = hinge_rotation(zw, sgn(bz) * ez);
-      b = r1.apply(b);
-      append(t.path, r1);
-    }
-    append(t.path, hinge_rotation(b, a, ez));
-  } else if (strategy == NdStrategy::kHingeFirst) {
-    const double bz = b(2);
-    const Rotation r1 = hinge_rotation(b, a, ez);
-    append(t.path, r1);
-    const Vec a1 = r1.apply(a);  // where the old facet's direction went
-    Vec zw;
-    double az, beta;
-    if (hidden_part(a1, zw, az, beta)) append(t.path, hinge_rotation(zw, -sgn(bz) * ez));
-  } else {
-    t.after = geodesic_target(frame, a, b);
-    if (with_path) t.path = rotation_between(frame, t.after);
+  const Vec b = frame * wm.lift(g, -wm.edge_outward(g, j));
+  const HingeSplit h = split_hinge(b, [&] { return hinge_tolerance(wm, f, i, g, j); });
+  Vec scratch, u[2], v[2];
+  double angle[2];
+  // The target frame, the same for every alternative: the planes of alternative 1.
+  const int m = hinge_route(a, b, h, false, scratch, u, v, angle);
+  t.after = frame;
+  for (int k = 0; k < m; ++k) rotate_plane_left(t.after, u[k], v[k], angle[k]);
+  if (!with_path || m == 0) return t;
+  if (strategy == NdStrategy::kGeodesic && frame.rows() >= 4) {
+    t.path = rotation_between(t.before, t.after);  // (3): one SO(N) geodesic
     return t;
   }
-  t.after = frame;
-  t.path.apply_left(t.after);
+  const int mr = strategy == NdStrategy::kHingeFirst && frame.rows() >= 4
+                     ? hinge_route(a, b, h, true, scratch, u, v, angle)
+                     : m;
+  for (int k = 0; k < mr; ++k) t.path.planes.push_back(RotationPlane{u[k], v[k], angle[k]});
+  t.staged = true;
   return t;
 }
 
@@ -335,19 +392,21 @@ Vec3 lift3(const WalkMesh& wm, Index f, const Vec2& v) {
 /// The facet transition of §3 in R^3 (facet_transition for N = 3: the hinge rotation taking
 /// g's inward edge normal B̂ onto f's outward one Â, Eq. (1)) applied to `frame` in place,
 /// with no heap temporaries: `trace` and `family` run it at every crossing when the output
-/// holds a view frame. \return false for the anti-parallel case (hinge folded
-/// flat), which the general code handles.
-bool facet_transition3(const WalkMesh& wm, Mat& frame, Index f, int i, Index g, int j) {
+/// holds a view frame. \return 1 when it rotated, 0 for a flat hinge (no rotation), −1 for
+/// the anti-parallel case (hinge folded flat), which the general code handles.
+int facet_transition3(const WalkMesh& wm, Mat& frame, Index f, int i, Index g, int j) {
   const Eigen::Map<const Mat3> r(frame.data());
   const Vec3 a = r * lift3(wm, f, wm.edge_outward(f, i));
   const Vec3 b = r * lift3(wm, g, -wm.edge_outward(g, j));
   const double cos_t = b.dot(a);
   const Vec3 w = b - cos_t * a;
   const double sin_t = w.norm();
-  if (sin_t <= tol::kParallel) return cos_t > 0;  // parallel: no rotation (hinge_rotation)
+  // The tolerance is only needed, and computed, for a bend too small to be sure of.
+  if (sin_t <= tol::kFlatHingeMax && sin_t <= hinge_tolerance(wm, f, i, g, j))
+    return cos_t > 0 ? 0 : -1;
   const Vec3 u = w / sin_t;  // named: an expression would be copied to the heap for the Ref
   rotate_plane_left(frame, u, a, std::atan2(sin_t, cos_t));
-  return true;
+  return 1;
 }
 
 /// Smooth mode (§4): rotate `frame` so the interpolated tangent plane at p lies in x–y, with
@@ -390,102 +449,39 @@ void FrameTracker::view_of_lift(Index f, const Vec2& v, Vec& out) {
   out.noalias() = frame_.rotation * w_.lifted;
 }
 
-void FrameTracker::transition_in_place(Index f, int i, Index g, int j) {
+bool FrameTracker::transition_in_place(Index f, int i, Index g, int j) {
   const int n = wm_->dimension();
-  Mat& r = frame_.rotation;
-  Vec &a = w_.a, &b = w_.b, &ez = w_.ez;
+  Vec &a = w_.a, &b = w_.b;
   view_of_lift(f, wm_->edge_outward(f, i), a);
   view_of_lift(g, -wm_->edge_outward(g, j), b);
-  ez.setZero(n);
-  ez(2) = 1.0;
-  // hidden_part(v): the unit vector along v's z, w, … components (x, y removed).
-  auto hidden = [&](const Vec& v, double& vz) {
-    vz = v(2);
-    if (!(v.tail(n - 3).norm() > tol::kParallel)) return false;
-    w_.zw = v;
-    w_.zw.head(2).setZero();
-    w_.zw.normalize();
-    return true;
-  };
-  auto rotate_vector = [](Vec& x, const Vec& u, const Vec& v, double angle) {  // Rotation::apply
-    const double c = std::cos(angle), s = std::sin(angle);
-    const double xu = u.dot(x), xv = v.dot(x);
-    x += ((c - 1.0) * xu - s * xv) * u + ((c - 1.0) * xv + s * xu) * v;
-  };
-  double ang1 = 0, ang2 = 0;
-  bool p1 = false, p2 = false;
-  if (strategy_ == NdStrategy::kZWFirst) {
-    double bz = 0;
-    if (hidden(b, bz)) {
-      // (1) rotate B̂ in the z–ŵ plane onto ±ẑ: removes its ŵ component, fixes x–y.
-      w_.t = sgn(bz) * ez;
-      p1 = hinge_plane(w_.zw, w_.t, w_.empty, w_.u1, w_.v1, ang1);
-      if (p1) rotate_vector(b, w_.u1, w_.v1, ang1);
-    }
-    p2 = hinge_plane(b, a, ez, w_.u2, w_.v2, ang2);
-  } else if (strategy_ == NdStrategy::kHingeFirst) {
-    const double bz = b(2);
-    p1 = hinge_plane(b, a, ez, w_.u1, w_.v1, ang1);
-    if (p1) rotate_vector(a, w_.u1, w_.v1, ang1);  // where the old facet's direction went
-    double az = 0;
-    if (hidden(a, az)) {
-      w_.t = -sgn(bz) * ez;
-      p2 = hinge_plane(w_.zw, w_.t, w_.empty, w_.u2, w_.v2, ang2);
-    }
-  } else {
-    // geodesic_target(r, a, b), into kept storage.
-    const double c = a.dot(b);
-    w_.cw.noalias() = b - c * a;
-    const double s_t = w_.cw.norm();
-    if (s_t <= tol::kParallel && c > 0) return;
-    const double bz = b(2), s = sgn(bz);
-    const double beta = b.tail(n - 3).norm();
-    if (s_t > tol::kParallel)
-      w_.cc = w_.cw / s_t;
-    else
-      w_.cc = s * ez;
-    const double sin_t = s_t > tol::kParallel ? s_t : 0.0, cos_t = s_t > tol::kParallel ? c : -1.0;
-    w_.q.setIdentity(n, n);
-    w_.qa.noalias() = cos_t * a - s * sin_t * ez;
-    w_.qc.noalias() = sin_t * a + s * cos_t * ez;
-    w_.t.noalias() = w_.qa - a;
-    w_.p.noalias() = w_.t * a.transpose();
-    w_.t.noalias() = w_.qc - w_.cc;
-    w_.p.noalias() += w_.t * w_.cc.transpose();
-    w_.q += w_.p;
-    if (beta > tol::kParallel && s_t > tol::kParallel) {
-      w_.w = b;
-      w_.w.head(3).setZero();
-      w_.w /= beta;
-      w_.d.noalias() = (-beta * ez + bz * w_.w) / s_t;
-      w_.t.noalias() = s * w_.w - w_.d;
-      w_.q.noalias() += w_.t * w_.d.transpose();
-    }
-    w_.out.noalias() = w_.q * r;
-    orthonormalize_rows(w_.out);
-    r = w_.out;
-    return;
-  }
-  if (p1) rotate_plane_left(r, w_.u1, w_.v1, ang1);
-  if (p2) rotate_plane_left(r, w_.u2, w_.v2, ang2);
+  for (Vec* x : {&w_.u[0], &w_.u[1], &w_.v[0], &w_.v[1], &w_.side})
+    if (x->size() != n) x->setZero(n);
+  // facet_transition's `after`: the planes of alternative 1 (every alternative ends there).
+  const HingeSplit h = split_hinge(b, [&] { return hinge_tolerance(*wm_, f, i, g, j); });
+  const int m = hinge_route(a, b, h, false, w_.side, w_.u, w_.v, w_.angle);
+  for (int k = 0; k < m; ++k) rotate_plane_left(frame_.rotation, w_.u[k], w_.v[k], w_.angle[k]);
+  return m > 0;
 }
 
 void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
-  if (mode_ == FrameMode::kFacet && !keep_transitions_ && wm_->dimension() == 3 &&
-      facet_transition3(*wm_, frame_.rotation, f, i, g, j)) {
-    keep_orthonormal(frame_.rotation, since_);
-  } else if (mode_ == FrameMode::kFacet && !keep_transitions_ && wm_->dimension() >= 4) {
-    transition_in_place(f, i, g, j);
-    keep_orthonormal(frame_.rotation, since_);
-  } else if (mode_ == FrameMode::kFacet) {
-    FrameTransition t =
-        facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
-    frame_.rotation = t.after;
-    if (keep_transitions_) {
-      t.pivot = wm_->point(SurfacePoint{g, at});  // P_edge, on the hinge (§3)
-      transitions_.push_back(std::move(t));
+  if (mode_ == FrameMode::kFacet) {
+    // A flat hinge leaves the frame as it is, bit for bit (§3: no rotation takes place).
+    int rotated = -1;
+    if (!keep_transitions_ && wm_->dimension() == 3)
+      rotated = facet_transition3(*wm_, frame_.rotation, f, i, g, j);
+    else if (!keep_transitions_)
+      rotated = transition_in_place(f, i, g, j) ? 1 : 0;
+    if (rotated < 0) {
+      FrameTransition t =
+          facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
+      rotated = (t.after.array() != t.before.array()).any() ? 1 : 0;
+      frame_.rotation = t.after;
+      if (keep_transitions_) {
+        t.pivot = wm_->point(SurfacePoint{g, at});  // P_edge, on the hinge (§3)
+        transitions_.push_back(std::move(t));
+      }
     }
-    keep_orthonormal(frame_.rotation, since_);
+    if (rotated > 0) keep_orthonormal(frame_.rotation, since_);
   }
   // Smooth mode already followed the tangent plane in reached() at this point (the
   // interpolated plane is continuous across the edge, so nothing changes here).

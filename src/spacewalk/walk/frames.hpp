@@ -39,20 +39,6 @@ enum class NdStrategy { kZWFirst = 1, kHingeFirst = 2, kGeodesic = 3 };
 /// Walk forward (P moves with the controller) or push the manifold (P moves against it), §5.
 enum class Control { kWalk, kPush };
 
-/// One change of the view frame (rotation part), animatable.
-struct FrameTransition {
-  Mat before, after;  ///< frames (rows x, y, z, …)
-  Rotation path;      ///< planes in `before`'s view coordinates, applied in order
-  /// The point the rotation turns about, in R^N (§2, §3: "translate P_edge to the origin,
-  /// rotate"): the crossing point on the hinge edge, the vertex for a turn at a vertex, the
-  /// path point for the smooth and vertex-frame modes. Displayed through the view frame
-  /// {frame_at(t), pivot}, the hinge edge stays where it was on screen while the rotation runs.
-  Vec pivot;
-  /// The frame at t ∈ [0,1]: every plane angle scaled by t (θ(t) = tθ, §3); t = 1 gives
-  /// `after` exactly. For the geodesic strategy this is the SO(N) geodesic.
-  Mat frame_at(double t) const;
-};
-
 /// The frame transition for crossing from face f (edge opposite local i) into face g (edge
 /// opposite local j), starting from `frame` in which f lies in the x–y plane.
 /// \param with_path  false: skip computing `path` where it is not needed for `after` (the
@@ -147,7 +133,8 @@ class FrameTracker : public WalkObserver {
  private:
   /// facet_transition's `after` for N ≥ 4, computed in the scratch below (no allocation once
   /// it is sized; the same arithmetic, so the same frame).
-  void transition_in_place(Index f, int i, Index g, int j);
+  /// \return false for a flat hinge (the frame untouched)
+  bool transition_in_place(Index f, int i, Index g, int j);
   /// out ← frame · (the ambient lift of layout vector v of face f), as facet_transition.
   void view_of_lift(Index f, const Vec2& v, Vec& out);
 
@@ -164,8 +151,9 @@ class FrameTracker : public WalkObserver {
   std::vector<FrameTransition> transitions_;
   std::vector<Mat> frames_;
   struct Scratch {  // reused by every crossing (sized on the first); not part of the state
-    Mat basis, q, p, out;
-    Vec lifted, a, b, ez, zw, t, u1, v1, u2, v2, cw, cc, qa, qc, w, d, empty;
+    Mat basis;
+    Vec lifted, a, b, side, u[2], v[2];
+    double angle[2] = {0, 0};
   } w_;
 };
 

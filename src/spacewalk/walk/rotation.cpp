@@ -153,6 +153,22 @@ bool hinge_plane(const Eigen::Ref<const Vec>& from, const Eigen::Ref<const Vec>&
   return true;
 }
 
+Mat FrameTransition::frame_at(double t) const {
+  if (t >= 1.0) return after;
+  if (t <= 0.0) return before;
+  Mat f = before;
+  const size_t m = path.planes.size();
+  if (!staged || m < 2) {
+    path.apply_left(f, t);
+    return f;
+  }
+  const double x = t * double(m);
+  const size_t k = std::min(m - 1, size_t(x));
+  for (size_t i = 0; i < k; ++i) left_plane(f, path.planes[i], 1.0);
+  left_plane(f, path.planes[k], x - double(k));
+  return f;
+}
+
 Rotation hinge_rotation(const Vec& from, const Vec& to, const Vec& fallback) {
   if (from.size() != to.size()) throw ArgumentError("hinge_rotation: vector sizes differ");
   check_finite_unit(from, "hinge_rotation");

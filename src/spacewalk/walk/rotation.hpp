@@ -83,6 +83,27 @@ struct Rotation {
   Rotation inverse() const;
 };
 
+/// One change of a walker's view frame (rotation part), animatable: the facet transitions of
+/// surfaces (frames.hpp) and 3-manifolds (volume.hpp), turns at vertices, the smooth and
+/// vertex-frame modes' updates.
+struct FrameTransition {
+  Mat before, after;  ///< frames (rows x, y, z, …)
+  Rotation path;      ///< planes in view coordinates (apply_left), applied in order
+  /// The planes run one after another, each over an equal share of t (§3's alternatives 1
+  /// and 2: "first … then"; a 3-manifold's hinge, then its hidden-axis alignments); false:
+  /// all at once, θ(t) = tθ in every plane (mutually orthogonal planes: the SO(N) geodesic).
+  bool staged = false;
+  /// The point the rotation turns about, in R^N (§2, §3: "translate P_edge to the origin,
+  /// rotate"): the crossing point on the hinge edge or facet, the vertex for a turn at a
+  /// vertex, the path point for the smooth and vertex-frame modes. Displayed through the view
+  /// frame {frame_at(t), pivot}, the hinge stays where it was on screen while the rotation runs.
+  Vec pivot;
+  /// The frame at t ∈ [0,1]: t = 0 gives `before`, t = 1 `after` exactly; in between the
+  /// planes with angle θ(t) = tθ, all at once or, when staged, plane k over
+  /// t ∈ [k/m, (k+1)/m] after the planes before it have turned fully.
+  Mat frame_at(double t) const;
+};
+
 /// The hinge rotation of §3 (Figure 6), Gram–Schmidt form: the rotation in span(from, to)
 /// taking unit `from` onto unit `to`, with Ĉ = (from − to cos θ)/sin θ, cos θ = from·to.
 /// With from = B̂ (new facet, perpendicular to the edge) and to = Â (old facet) this is exactly

@@ -15,7 +15,10 @@ namespace sw::walk {
 
 namespace {
 
-/// |Â − (Â·B̂)B̂| (unit vectors) below which a facet is flat: no bending direction ŵ.
+/// Below this, a unit vector's residual against a subspace is round-off (the previous
+/// bending direction inside x, y, z, w; a direction along an edge; no tangent component).
+/// Whether a facet is flat is decided relative to the tetrahedra's sizes
+/// (VolumeWalker::flat_tolerance).
 constexpr double kBend = 1e-12;
 /// A projected cone at a vertex contains the direction when its normalised smallest
 /// coefficient is above −kVertexCone.
@@ -26,12 +29,29 @@ constexpr size_t kReservedEvents = 64;
 constexpr int kMaxFan = 1 << 16;
 
 /// Rows r ← G r for the hinge rotation from → to (hinge_plane), its plane in w.hu, w.hv.
+/// With `t`, the same rotation is recorded as an animation plane in view coordinates: rows
+/// r ← G r is f ← f Gᵀ = (f Gᵀ fᵀ) f, the plane (f u, f v) turned by −angle.
 /// \return false when it is the identity (f untouched)
 bool rotate_rows_hinge(Mat& f, const Vec& from, const Vec& to, const Vec& fallback,
-                       VolumeScratch& w, double& angle) {
+                       VolumeScratch& w, double& angle, FrameTransition* t = nullptr) {
   if (!hinge_plane(from, to, fallback, w.hu, w.hv, angle)) return false;
+  if (t) t->path.planes.push_back(RotationPlane{f * w.hu, f * w.hv, -angle});
   rotate_plane_ambient(f, w.hu, w.hv, angle);
   return true;
+}
+
+/// A frame change at an edge or vertex hit as the SO(N) geodesic (a jump where the frames
+/// have opposite orientation, which the carried rows never do but round-off could).
+FrameTransition geodesic_transition(const Mat& before, const Mat& after) {
+  FrameTransition t;
+  t.before = before;
+  t.after = after;
+  try {
+    t.path = rotation_between(before, after);
+  } catch (const ArgumentError&) {
+    t.path = Rotation{};
+  }
+  return t;
 }
 
 /// x ← the plane rotation (u towards v by angle) of x, in place (Rotation::apply's sum).
@@ -141,6 +161,21 @@ Vec4 VolumeWalker::rates(Index t, const Vec& d) const {
   return Vec4(-l.sum(), l(0), l(1), l(2));
 }
 
+double VolumeWalker::flat_tolerance(Index t, int f, Index nb, int g) const {
+  // The height of a tetrahedron over its facet f is 1/|∇b_f|; the coordinate scale the
+  // largest vertex norm of the two tetrahedra.
+  auto height = [&](Index u, int k) {
+    Eigen::Map<const Mat3> bi(&binv_[size_t(u) * 9]);
+    const Vec3 grad = k == 0 ? Vec3(-(bi.row(0) + bi.row(1) + bi.row(2)).transpose())
+                             : Vec3(bi.row(k - 1).transpose());
+    return 1.0 / grad.norm();
+  };
+  double scale = 0;
+  for (Index v : c_->simplex(t)) scale = std::max(scale, c_->position(v).norm());
+  scale = std::max(scale, c_->position(c_->simplex(nb)[g]).norm());
+  return tol::flat_hinge_tolerance(scale, std::min(height(t, f), height(nb, g)));
+}
+
 Vec VolumeWalker::outward_normal(Index t, int f) const {
   Vec n;
   outward_normal_into(t, f, n);
@@ -223,14 +258,25 @@ void VolumeWalker::carry_hidden_rows(Mat& f, const Mat& old) const {
 }
 
 void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g, const VolumeWalkOptions& o,
-                               VolumeScratch& w) const {
+                               VolumeScratch& w, FrameTransition* t) const {
   outward_normal_into(s.tet, f, w.a);  // Â: leaves the old tetrahedron
   outward_normal_into(nb, g, w.b);
   w.b = -w.b;  // B̂: enters the new one
   // Eq. (1) one dimension up: the plane of Â and B̂ (both orthogonal to the shared triangle).
   Mat& F = s.frame.rotation;
+  if (t) {
+    t->before = F;
+    t->path.planes.clear();
+    t->staged = true;  // the hinge first, then the hidden axes (as the rows are turned)
+  }
+  // A flat facet (the sine of the bend within round-off) turns nothing (§3); a folded one
+  // (Â = −B̂) is half a turn.
+  const double cos_bend = w.a.dot(w.b);
+  const double sin_bend = (w.a - cos_bend * w.b).norm();
+  const bool flat = sin_bend <= tol::kFlatHingeMax && sin_bend <= flat_tolerance(s.tet, f, nb, g);
   double angle = 0;
-  const bool bent = rotate_rows_hinge(F, w.a, w.b, s.direction, w, angle);
+  const bool bent =
+      !(flat && cos_bend > 0) && rotate_rows_hinge(F, w.a, w.b, s.direction, w, angle, t);
   w.d = s.direction;
   if (bent) rotate_vector(w.d, w.hu, w.hv, angle);
   // Barycentrics: the shared triangle's vertices keep their weights.
@@ -258,16 +304,16 @@ void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g, const Vol
       F.row(i) = w.r.transpose();
     }
   }
-  if (o.align_hidden && N_ >= 4) {
-    w.w.noalias() = w.a - w.a.dot(w.b) * w.b;
-    if (w.w.norm() > kBend) {
+  if (o.align_hidden && N_ >= 4 && !flat) {
+    w.w.noalias() = w.a - cos_bend * w.b;
+    {
       for (int i = 0; i < 3; ++i) w.w -= w.w.dot(F.row(i).transpose()) * F.row(i).transpose();
       w.w.normalize();
       w.r = F.row(3).transpose();
       w.t = w.w;
       if (!(w.r.dot(w.w) >= 0)) w.t = -w.t;
       if (N_ >= 5) w.fb = F.row(4).transpose();
-      rotate_rows_hinge(F, w.r, w.t, N_ >= 5 ? w.fb : w.empty, w, angle);
+      rotate_rows_hinge(F, w.r, w.t, N_ >= 5 ? w.fb : w.empty, w, angle, t);
       if (N_ >= 5 && s.prev_w.size() == N_ && s.prev_w.squaredNorm() > 0) {
         // Fifth axis: the previous winged facet's bending direction, outside x,y,z,w.
         w.x = s.prev_w;
@@ -278,13 +324,14 @@ void VolumeWalker::cross_facet(VolumeState& s, int f, Index nb, int g, const Vol
           w.t = w.x;
           if (!(w.r.dot(w.x) >= 0)) w.t = -w.t;
           if (N_ >= 6) w.fb = F.row(5).transpose();
-          rotate_rows_hinge(F, w.r, w.t, N_ >= 6 ? w.fb : w.empty, w, angle);
+          rotate_rows_hinge(F, w.r, w.t, N_ >= 6 ? w.fb : w.empty, w, angle, t);
         }
       }
       s.prev_w = w.w;
     }
   }
   keep_orthonormal(F, s.rotations_since);
+  if (t) t->after = F;
 }
 
 bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], StopReason* why) const {
@@ -481,7 +528,8 @@ VolumeWalkResult VolumeWalker::advance(VolumeState& s, double length,
 }
 
 void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOptions& o,
-                           VolumeWalkResult& res, VolumeScratch& work) const {
+                           VolumeWalkResult& res, VolumeScratch& work,
+                           std::vector<FrameTransition>* transitions) const {
   if (!std::isfinite(length) || length < 0)
     throw ArgumentError(
         "length: a 3-manifold walk needs a finite length >= 0 (reverse the "
@@ -514,6 +562,7 @@ void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOption
   res.start_direction = s.direction;
   s.frame.origin = res.start_point;
   res.start_frame = s.frame;
+  if (transitions) transitions->clear();
   if (o.record_path) res.path.points.push_back(res.start_point);
   double remaining = length, travelled = 0;
   int stalls = 0;
@@ -567,6 +616,8 @@ void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOption
     }
     bool ok = true;
     StopReason why = StopReason::kLength;
+    FrameTransition* rec = nullptr;  // this event's transition, when they are recorded
+    if (transitions && nz >= 1 && nz <= 3) rec = &transitions->emplace_back();
     if (nz == 1) {
       const Index nb = c_->neighbor(t, fmin);
       if (nb == kBoundary) {
@@ -574,20 +625,31 @@ void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOption
       } else if (nb < 0) {
         ok = false, why = StopReason::kNonManifold;
       } else {
-        cross_facet(s, fmin, nb, c_->neighbor_facet(t, fmin), o, work);
+        cross_facet(s, fmin, nb, c_->neighbor_facet(t, fmin), o, work, rec);
         ++res.crossings;
       }
-    } else if (nz == 2) {
-      ok = edge_hit(s, zeros, &why);
-      if (ok) ++res.edge_hits;
-    } else if (nz == 3) {
-      int lv = 0;
-      for (int i = 0; i < 4; ++i)
-        if (b(i) > 0) lv = i;
-      ok = vertex_hit(s, lv, &why);
-      if (ok) ++res.vertex_hits;
+    } else if (nz == 2 || nz == 3) {
+      const Mat before = rec ? s.frame.rotation : Mat();
+      if (nz == 2) {
+        ok = edge_hit(s, zeros, &why);
+        if (ok) ++res.edge_hits;
+      } else {
+        int lv = 0;
+        for (int i = 0; i < 4; ++i)
+          if (b(i) > 0) lv = i;
+        ok = vertex_hit(s, lv, &why);
+        if (ok) ++res.vertex_hits;
+      }
+      if (rec && ok) *rec = geodesic_transition(before, s.frame.rotation);
     } else {
       ok = false, why = StopReason::kDegenerate;
+    }
+    if (rec) {
+      if (ok) {
+        point_into(s.tet, s.bary, rec->pivot);  // on the shared triangle, edge or vertex
+      } else {
+        transitions->pop_back();  // the walk stopped here: nothing turned
+      }
     }
     if (o.record_path) {
       res.path.simplices.push_back(t);

@@ -43,6 +43,7 @@
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 
 #include <string>
@@ -114,9 +115,16 @@ class VolumeWalker {
   /// The same into `out`, reusing its storage and `work`'s: a step of a similar number of
   /// events as the ones before allocates nothing (facet crossings; an edge or vertex hit
   /// builds its fan or star).
+  /// \param transitions  if non-null, cleared and given one FrameTransition per event, for
+  ///        animation: a facet crossing's hinge (Eq. (1) in the plane of Â and B̂) and then
+  ///        its hidden-axis alignments, staged, pivoting on the crossing point of the shared
+  ///        triangle (every plane is orthogonal to that triangle, so it stays fixed on
+  ///        screen); an edge or vertex hit's frame change as the SO(N) geodesic about the hit
+  ///        point (recording allocates)
   /// \throw ArgumentError for a negative or non-finite length
   void advance(VolumeState& state, double length, const VolumeWalkOptions& opts,
-               VolumeWalkResult& out, VolumeScratch& work) const;
+               VolumeWalkResult& out, VolumeScratch& work,
+               std::vector<FrameTransition>* transitions = nullptr) const;
 
   /// start() + advance().
   VolumeWalkResult walk(const VolumeStart& s, double length,
@@ -136,8 +144,12 @@ class VolumeWalker {
  private:
   Vec4 rates(Index t, const Vec& d) const;  ///< barycentric rate of ambient direction d
   void outward_normal_into(Index t, int f, Vec& n) const;
+  /// tol::flat_hinge_tolerance of the facet shared by tetrahedron t (opposite local f) and nb
+  /// (opposite local g).
+  double flat_tolerance(Index t, int f, Index nb, int g) const;
+  /// \param t  if non-null, receives before and the planes in view coordinates (staged)
   void cross_facet(VolumeState& s, int f, Index nb, int g, const VolumeWalkOptions& o,
-                   VolumeScratch& w) const;
+                   VolumeScratch& w, FrameTransition* t) const;
   /// Edge rule; returns false (and sets *why) when the walk must stop.
   bool edge_hit(VolumeState& s, const int zero[2], StopReason* why) const;
   bool vertex_hit(VolumeState& s, int local_v, StopReason* why) const;

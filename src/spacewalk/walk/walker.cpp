@@ -113,6 +113,7 @@ void Walker::set_options(const WalkerOptions& o) {
   }
   const bool changed = o.mode != opt_.mode;
   opt_ = o;
+  drag_valid_ = false;
   if (k_ == 1) {
     if (o.mode == FrameMode::kFrames)
       curve_vertex_frame();
@@ -132,6 +133,7 @@ void Walker::set_options(const WalkerOptions& o) {
 
 void Walker::restore(const State& s) {
   s_ = s;
+  drag_valid_ = false;
   // A saved curve walker carries the options of its time; the walk goes on with today's.
   if (k_ == 1 && !same_curve_options(s_.curve->options(), curve_options(opt_)))
     s_.curve->set_options(curve_options(opt_));
@@ -167,6 +169,7 @@ void Walker::start_in_mode() {
 
 void Walker::place(const SimplexPoint& p) {
   check_simplex(*mesh_, p);
+  drag_valid_ = false;
   last_.clear();
   last_curve_.clear();
   path_.clear();
@@ -239,20 +242,72 @@ Vec2 Walker::screen_direction() const {
   return d.norm() > 0 ? Vec2(d.normalized()) : d;
 }
 
+namespace {
+
+/// A face whose layout axes' screen images span less than this (|det| of the 2×2 map, unit
+/// axes) is seen edge-on: the heading's screen direction says nothing, and the screen
+/// direction is projected onto the face instead.
+constexpr double kEdgeOnScreen = 1e-9;
+
+/// Columns: the screen images (frame rows x, y) of face f's layout axes, without allocating.
+Eigen::Matrix2d layout_to_screen(const WalkMesh& wm, const Mat& frame, Index f) {
+  const auto s = wm.mesh().simplex(f);
+  const WalkMesh::Record& l = wm.record(f);
+  const int n = wm.dimension();
+  Eigen::Matrix2d m;
+  for (int r = 0; r < 2; ++r) {
+    const double p0 = frame.row(r).dot(Eigen::Map<const Vec>(wm.mesh().position_ptr(s[0]), n));
+    const double p1 = frame.row(r).dot(Eigen::Map<const Vec>(wm.mesh().position_ptr(s[1]), n));
+    const double p2 = frame.row(r).dot(Eigen::Map<const Vec>(wm.mesh().position_ptr(s[2]), n));
+    m(r, 0) = (p1 - p0) / l.l;
+    m(r, 1) = (p2 - p0 - l.x2 * m(r, 0)) / l.y2;
+  }
+  return m;
+}
+
+/// The signed angle from unit-ish a to b in the plane (positive counter-clockwise).
+double angle_from(const Vec2& a, const Vec2& b) {
+  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+}
+
+}  // namespace
+
+void Walker::steer(const Vec2& d) {
+  Vec2& h = s_.walk.direction;
+  const Eigen::Matrix2d m = layout_to_screen(*wm_, s_.frame.rotation, s_.walk.at.face);
+  const double det = m.determinant();
+  if (!(std::abs(det) > kEdgeOnScreen)) drag_valid_ = false;
+  if (!drag_valid_) {
+    // Nothing to turn from: the heading's screen direction in the current frame.
+    const Vec2 shown = m * h;
+    if (!(std::abs(det) > kEdgeOnScreen) || !(shown.norm() > 0)) {
+      const Vec2 p = m.transpose() * d;  // the screen direction projected onto the face
+      if (p.norm() > 0) h = p.normalized();
+      return;  // the next step starts from the screen direction again
+    }
+    drag_ = shown.normalized();
+    drag_valid_ = true;
+  }
+  // The heading turns in the surface by the angle the controller turned on screen since the
+  // last step (mirrored where the layout is seen mirrored): a straight drag keeps it, so the
+  // walk is the straightest geodesic whatever the view frame does between steps.
+  const double phi = angle_from(drag_, d);
+  drag_ = d;
+  if (phi == 0) return;
+  const double a = det < 0 ? -phi : phi, c = std::cos(a), sn = std::sin(a);
+  h = Vec2(c * h.x() - sn * h.y(), sn * h.x() + c * h.y()).normalized();
+}
+
 void Walker::set_direction(const Vec2& screen_dir) {
   if (k_ != 2 || !screen_dir.allFinite() || screen_dir.norm() == 0) return;
-  // Ambient direction Rᵀ (dx, dy, 0, …): the first two frame rows (scratch_ is reused).
-  const Mat& r = s_.frame.rotation;
-  scratch_.resize(r.cols());
-  scratch_.noalias() =
-      screen_dir.x() * r.row(0).transpose() + screen_dir.y() * r.row(1).transpose();
-  const Vec2 d = wm_->project(s_.walk.at.face, scratch_);
-  if (d.norm() > 1e-14) s_.walk.direction = d.normalized();
+  drag_valid_ = false;  // from the heading's screen direction now
+  steer(screen_dir.normalized());
 }
 
 void Walker::turn_heading(double radians) {
   if (k_ == 1) return;
   rotate_rows(k_ == 3 ? s_.volume.frame.rotation : s_.frame.rotation, 0, 1, radians);
+  drag_valid_ = false;
 }
 
 void Walker::set_rotation(const Mat& r) {
@@ -261,6 +316,7 @@ void Walker::set_rotation(const Mat& r) {
     throw ArgumentError(fmt::format("rotation must be {}×{}", n, n));
   if (k_ == 1) return;
   (k_ == 3 ? s_.volume.frame.rotation : s_.frame.rotation) = r;
+  drag_valid_ = false;
 }
 
 StopReason Walker::step(const Vec2& dx) {
@@ -296,10 +352,8 @@ StopReason Walker::step3(const Vec3& dx_in) {
   if (!dx_in.allFinite()) throw ArgumentError("walker: step must be finite");
   last_.clear();
   path_.clear();
-  if (opt_.record_path) {
-    volume_->point_into(s_.volume.tet, s_.volume.bary, scratch_);
-    path_.push_back(scratch_);
-  }
+  volume_->point_into(s_.volume.tet, s_.volume.bary, last_start_);  // P before the step
+  if (opt_.record_path) path_.push_back(last_start_);
   const Vec3 dx = control_sign(opt_.control) * dx_in;
   const double len = dx.norm();
   if (!(len > 0)) return StopReason::kLength;
@@ -318,7 +372,8 @@ StopReason Walker::step3(const Vec3& dx_in) {
   VolumeWalkOptions vo;
   vo.record_path = opt_.record_path;
   VolumeWalkResult& res = volume_step_;
-  volume_->advance(s_.volume, len, vo, res, volume_work_);
+  volume_->advance(s_.volume, len, vo, res, volume_work_,
+                   opt_.record_transitions ? &last_ : nullptr);
   if (opt_.record_path)
     for (size_t i = 1; i < res.path.size(); ++i) path_.push_back(res.path[i]);
   s_.stats.walked += res.length;
@@ -340,7 +395,8 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
     wm_->point_into(s_.walk.at, path_.grow(1));
   }
   if (len == 0) return StopReason::kLength;
-  set_direction(dx);
+  const Vec2 d = dx / len;
+  steer(d);
   if (!tracker_ || tracker_->mode() != opt_.mode || tracker_->strategy() != opt_.strategy)
     tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_, vframes_);
   else

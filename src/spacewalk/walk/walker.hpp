@@ -146,22 +146,25 @@ class Walker {
   double holonomy_angle() const;
   void reset_holonomy();
 
-  /// Frame transitions of the last step (record_transitions, K = 2), for animated playback:
-  /// transitions()[k].frame_at(t).
+  /// Frame transitions of the last step (record_transitions; K = 2: facet hinges, vertex
+  /// turns, the §4 modes' updates; K = 3: one per facet crossing, edge or vertex hit), for
+  /// animated playback: transitions()[k].frame_at(t).
   const std::vector<FrameTransition>& last_transitions() const { return last_; }
   /// Vertex transitions of the last step (record_transitions, K = 1), each staged as its
   /// curve mode, Frenet orientation and N-D choice turn the frame (§2).
   const std::vector<CurveTransition>& last_curve_transitions() const { return last_curve_; }
   /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions (θ(t) = tθ
-  /// per plane, several transitions share t equally; K = 2 facets, K = 1 curve vertices).
+  /// per plane, staged as FrameTransition::frame_at says; several transitions share t
+  /// equally; K = 2 and 3 facets, K = 1 curve vertices).
   /// \return false when there were none.
   bool transition_frame(double t, Mat& out) const;
   /// The whole view frame part way (t ∈ [0,1]) through the last step, as §2 and §3 draw it:
   /// translate P to the first pivot (P_edge), rotate about it by θ(t) = tθ, translate to
   /// the next pivot, …, translate to P'. The m rotations and m + 1 translations get equal
-  /// shares of t. During a rotation the origin is its pivot, so the hinge edge (curves: the
-  /// vertex) stays fixed on screen. Surfaces with record_transitions; curves in the facet
-  /// modes (their vertex rotations). \return false when the last step had no transition.
+  /// shares of t. During a rotation the origin is its pivot, so the hinge edge (3-manifolds:
+  /// the shared triangle; curves: the vertex) stays fixed on screen. Surfaces and 3-manifolds
+  /// with record_transitions; curves in the facet modes (their vertex rotations).
+  /// \return false when the last step had no transition.
   bool transition_view(double t, ViewFrame& out) const;
   /// Points passed by the last step (record_path): start, every crossing / event, end.
   const PointArray& last_path() const { return path_; }
@@ -183,6 +186,10 @@ class Walker {
   /// K = 2: bring the start frame into the mode's plane (smooth, vertex frames).
   void start_in_mode();
   StopReason step_surface(const Vec2& dx);
+  /// K = 2: turn the layout heading by the screen angle from the last step's controller
+  /// direction (else from the heading's screen direction) to the unit `screen_dir`; the
+  /// screen direction projected onto the face when the face is seen edge-on.
+  void steer(const Vec2& screen_dir);
 
   int k_ = 2;
   const SimplicialComplex* mesh_ = nullptr;
@@ -199,6 +206,11 @@ class Walker {
   // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.
   std::optional<FrameTracker> tracker_;
+  // K = 2: the controller direction of the last step, which the heading was walked along;
+  // forgotten (the heading's screen direction is used) when anything but a step moved the
+  // frame, the heading or P. Not part of the state.
+  Vec2 drag_ = Vec2(0, 1);
+  bool drag_valid_ = false;
   Vec scratch_;                   // ambient controller direction
   CurveWalkResult curve_step_;    // K = 1: the last step, its storage reused
   VolumeWalkResult volume_step_;  // K = 3: the same

@@ -4,6 +4,8 @@
 // symmetric, boundary facets stop the walk, and the frame keeps its invariants.
 #include <spacewalk/walk/volume.hpp>
 
+#include <spacewalk/walk/walker.hpp>
+
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/shapes/shapes.hpp>
@@ -576,4 +578,112 @@ TEST(VolumeWalk, BuiltInThreeManifoldsKeepTheFrameInvariants) {
     EXPECT_TRUE(r.frame.rotation.allFinite()) << spec;
     check_frames(w, r);
   }
+}
+
+// §2–§3 drawn one dimension up: each facet crossing is one transition that turns about the
+// crossing point of the shared triangle, the hinge first and then the hidden-axis alignments;
+// every plane is orthogonal to the triangle, so the triangle stays where it is on screen
+// while the rest of the manifold swings.
+TEST(VolumeWalk, FacetCrossingAnimationKeepsTheFacetFixed) {
+  for (const char* spec : {"s3", "flat-3-torus"}) {
+    const auto c = SimplicialComplex::build(shapes::make_shape(spec));
+    const VolumeWalker w(c);
+    Vec dir = Vec::LinSpaced(c.ambient_dimension(), 0.3, -0.9);
+    dir(0) += 0.17;
+    VolumeState s = w.start({0, Vec4(0.3, 0.25, 0.24, 0.21), dir});
+    VolumeWalkOptions o;
+    o.max_crossings = 300;
+    VolumeWalkResult r;
+    VolumeScratch work;
+    std::vector<FrameTransition> tr;
+    w.advance(s, 1e9, o, r, work, &tr);
+    ASSERT_EQ(r.stopped, StopReason::kMaxCrossings) << spec;
+    ASSERT_EQ(tr.size(), size_t(r.crossings + r.edge_hits + r.vertex_hits)) << spec;
+    // The transitions chain from the start frame to the end frame.
+    EXPECT_EQ(tr.front().before, r.start_frame.rotation);
+    EXPECT_EQ(tr.back().after, r.frame.rotation);
+    for (size_t k = 0; k + 1 < tr.size(); ++k) EXPECT_EQ(tr[k].after, tr[k + 1].before) << k;
+    long long checked = 0, staged = 0;
+    double worst_facet = 0, worst_rows = 0, least_swing = 1e9;
+    for (size_t k = 0; k < tr.size(); ++k) {
+      if (r.path.events[k] != PathEvent::kFacet) continue;
+      const FrameTransition& t = tr[k];
+      // The shared triangle: the vertices of the tetrahedra before and after event k.
+      const auto a = c.simplex(r.path.simplices[k]), b = c.simplex(r.path.simplices[k + 1]);
+      std::vector<Index> tri;
+      Index far = -1;
+      for (Index v : b)
+        (std::find(a.begin(), a.end(), v) != a.end() ? tri.push_back(v) : void(far = v));
+      ASSERT_EQ(tri.size(), 3u);
+      EXPECT_LT((t.pivot - r.path[k + 1]).norm(), 1e-14);  // the crossing point
+      const ViewFrame v0{t.before, t.pivot};
+      for (double u = 0.05; u <= 1.0; u += 0.05) {
+        const ViewFrame vu{t.frame_at(u), t.pivot};
+        for (Index v : tri)
+          worst_facet =
+              std::max(worst_facet, (vu.to_view(c.position(v)) - v0.to_view(c.position(v))).norm());
+      }
+      if (t.path.is_identity()) continue;
+      ++checked;
+      least_swing =
+          std::min(least_swing, (ViewFrame{t.frame_at(0.5), t.pivot}.to_view(c.position(far)) -
+                                 v0.to_view(c.position(far)))
+                                    .norm());
+      EXPECT_TRUE(t.staged);
+      const size_t m = t.path.planes.size();
+      if (m < 2) continue;
+      // Staged: after the hinge (the first 1/m of t) the hidden alignments leave rows x, y, z.
+      ++staged;
+      const Mat hinge_done = t.frame_at(1.0 / double(m));
+      for (double u = 1.0 / double(m); u <= 1.0; u += 0.1)
+        worst_rows = std::max(
+            worst_rows, (t.frame_at(u).topRows(3) - hinge_done.topRows(3)).cwiseAbs().maxCoeff());
+    }
+    std::printf("%s: %lld turning crossings, %lld staged; facet moved %.1e, far vertex >= %.1e\n",
+                spec, checked, staged, worst_facet, least_swing);
+    EXPECT_GT(checked, 100) << spec;
+    // R^4: row w is the one hidden axis, already ⟂ the new tetrahedron; R^6: rows w and v
+    // follow each bent facet (volume.hpp), a second and third stage.
+    if (c.ambient_dimension() >= 5) {
+      EXPECT_GT(staged, 50) << spec;
+    }
+    EXPECT_LT(worst_facet, 1e-12) << spec;
+    EXPECT_LT(worst_rows, 1e-12) << spec;
+    EXPECT_GT(least_swing, 1e-4) << spec;  // the rest of the manifold does turn
+  }
+}
+
+// The viewer's animation of a 3-manifold step (Walker::transition_view): while a crossing's
+// rotation runs, the view's origin is on the shared triangle and the triangle stays put.
+TEST(VolumeWalk, WalkerAnimatesAFacetCrossingAboutTheFacet) {
+  const auto c = SimplicialComplex::build(shapes::make_shape("s3"));
+  const VolumeWalker vw(c);
+  WalkerOptions o;
+  o.record_transitions = o.record_path = true;
+  Walker w(vw, SimplexPoint{0, Vec4(0.3, 0.25, 0.24, 0.21)}, o);
+  const ViewFrame start = w.frame();
+  ASSERT_EQ(w.step3(Vec3(0.05, 0.4, 0.1)), StopReason::kLength);
+  const auto& tr = w.last_transitions();
+  ASSERT_GE(tr.size(), 2u);
+  ASSERT_GE(tr.size(), size_t(w.stats().crossings));
+  ViewFrame v;
+  ASSERT_TRUE(w.transition_view(0.0, v));
+  EXPECT_LT((v.origin - start.origin).norm(), 1e-14);
+  EXPECT_EQ(v.rotation, start.rotation);
+  ASSERT_TRUE(w.transition_view(1.0, v));
+  EXPECT_LT((v.origin - w.frame().origin).norm(), 1e-14);
+  EXPECT_EQ(v.rotation, w.frame().rotation);
+  // Phase 1 (of 2m + 1) is the first transition's rotation, about its pivot (which the
+  // test above shows keeps the crossed triangle fixed); phase 2 the translation to the next.
+  const double phases = double(2 * tr.size() + 1);
+  const FrameTransition& t = tr.front();
+  for (double u : {0.2, 0.5, 0.8}) {
+    ASSERT_TRUE(w.transition_view((1.0 + u) / phases, v));
+    EXPECT_LT((v.origin - t.pivot).norm(), 1e-14);
+    EXPECT_LT((v.rotation - t.frame_at(u)).cwiseAbs().maxCoeff(), 1e-15);
+  }
+  ASSERT_TRUE(w.transition_view(2.5 / phases, v));
+  EXPECT_LT((v.origin - 0.5 * (t.pivot + tr[1].pivot)).norm(), 1e-14);
+  EXPECT_EQ(v.rotation, tr[1].before);
+  EXPECT_GT((t.after - t.before).norm(), 1e-4);  // s3 bends at every facet
 }

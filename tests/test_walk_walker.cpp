@@ -5,6 +5,7 @@
 
 #include <spacewalk/shapes/shapes.hpp>
 #include <spacewalk/walk/trace.hpp>
+#include <spacewalk/walk/vertex_frames.hpp>
 #include <spacewalk/walk/walker.hpp>
 
 #include <gtest/gtest.h>
@@ -194,6 +195,75 @@ TEST(Walker, StraightDragThroughIcosahedronVerticesIsTheStraightestGeodesic) {
   // Each vertex has 5 × 60° = 300°: a fan unfolded one way round would turn the screen
   // heading by 30° there; three vertices deep, an error would be far above 1e-9.
   expect_drag_is_trace(wm, start, dir, 4.0, 97, 2);
+}
+
+/// The same straight drag in facet, smooth and vertex-frame control ends where `trace` ends:
+/// §4 changes what the view shows, not the straightest geodesic walked (the heading is kept in
+/// the face layout; only a change of the drag direction turns it).
+TEST(Walker, StraightDragIsTheTraceInEveryModeOnCurvedMeshes) {
+  struct Case {
+    const char* name;
+    SimplicialComplex mesh;
+    double length;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"torus", walktest::torus(2.0, 0.7, 24, 12), 6.0});
+  cases.push_back({"icosphere(1)", walktest::icosphere(1), 2.0});
+  cases.push_back({"icosphere(3)", walktest::icosphere(3), 2.0});
+  cases.push_back({"klein bottle in R^4", walktest::klein(2.0, 1.0, 32, 16), 6.0});
+  for (const Case& c : cases) {
+    walk::WalkMesh wm(c.mesh);
+    const walk::TangentField tf(wm);
+    const walk::VertexFrames vf(wm, tf);
+    const walk::SurfacePoint start{3, Vec3(0.2, 0.3, 0.5)};
+    double dist = 0;
+    const Vec2 at_vertex = towards_vertex(wm, start.face, start.bary, 1, &dist);
+    for (const Vec2& dir : {walk::WalkMesh::direction_at_angle(0.7), at_vertex}) {
+      walk::TraceOptions to;
+      to.length = c.length;
+      const walk::TraceResult tr = walk::trace_geodesic(wm, start, dir, to);
+      ASSERT_EQ(tr.stopped, walk::StopReason::kLength) << c.name;
+      if (dir == at_vertex) {
+        ASSERT_GE(tr.vertex_hits, 1) << c.name;
+      }
+      for (walk::FrameMode mode :
+           {walk::FrameMode::kFacet, walk::FrameMode::kSmooth, walk::FrameMode::kFrames}) {
+        walk::WalkerOptions o;
+        o.mode = mode;
+        walk::Walker w(wm, start, dir, o, &tf, &vf);
+        // The drag points where the start heading is shown: the §4 frames are tilted from the
+        // face, so that is not the layout direction.
+        const int steps = 97;
+        const Vec2 dx = w.screen_direction() * (c.length / steps);
+        for (int k = 0; k < steps; ++k) ASSERT_EQ(w.step(dx), walk::StopReason::kLength);
+        EXPECT_EQ(w.stats().vertex_hits, tr.vertex_hits) << c.name << " mode " << int(mode);
+        EXPECT_LT((w.point() - tr.end_point).norm(), kAgree) << c.name << " mode " << int(mode);
+        EXPECT_LT((w.direction() - tr.end_direction).norm(), kAgree)
+            << c.name << " mode " << int(mode);
+      }
+    }
+  }
+}
+
+// Turning the drag by 90° on screen turns the walk by 90° in the surface, in every mode.
+TEST(Walker, TurningTheDragTurnsTheHeadingByTheSameAngle) {
+  const auto mesh = walktest::icosphere(2);
+  walk::WalkMesh wm(mesh);
+  const walk::TangentField tf(wm);
+  const walk::VertexFrames vf(wm, tf);
+  for (walk::FrameMode mode :
+       {walk::FrameMode::kFacet, walk::FrameMode::kSmooth, walk::FrameMode::kFrames}) {
+    walk::WalkerOptions o;
+    o.mode = mode;
+    walk::Walker w(wm, {3, Vec3(0.2, 0.3, 0.5)}, Vec2(1, 0), o, &tf, &vf);
+    const Vec2 d = w.screen_direction();
+    for (int k = 0; k < 20; ++k) w.step(0.05 * d);
+    const Vec before = w.direction();
+    const Index face = w.position().face;
+    w.step(1e-7 * Vec2(-d.y(), d.x()));  // a quarter turn on screen, then a tiny step
+    ASSERT_EQ(w.position().face, face);
+    EXPECT_LT(std::abs(w.direction().dot(before)), 1e-12) << int(mode);
+  }
 }
 
 TEST(Walker, VertexPassIsAnimatedAsATurnAboutTheGaze) {

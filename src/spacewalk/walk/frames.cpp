@@ -43,7 +43,7 @@ struct HingeSplit {
   double sin_bend = 0;      ///< |out-of-screen part of B̂| = sin θ
   double hidden = 0;        ///< |ŵ component| (N >= 4)
   bool flat = false;        ///< sin θ within round-off: no bend direction exists
-  bool hidden_out = false;  ///< a ŵ component beyond round-off (alternatives 1, 2 rotate z–ŵ)
+  bool hidden_out = false;  ///< a ŵ component to remove (alternatives 1, 2 rotate z–ŵ)
   double side = 1;          ///< s = sign(b_z), +1 where b_z is round-off (the tie-break)
 };
 
@@ -56,11 +56,13 @@ HingeSplit split_hinge(const Vec& b, Tolerance&& tolerance) {
   const double bz = b(2);
   h.hidden = n > 3 ? b.tail(n - 3).norm() : 0.0;
   h.sin_bend = std::hypot(bz, h.hidden);
-  const double smallest = std::min({h.sin_bend, std::abs(bz), n > 3 ? h.hidden : 1.0});
+  const double smallest = std::min(h.sin_bend, std::abs(bz));
   const double tol = smallest <= tol::kFlatHingeMax ? tolerance() : tol::kFlatHingeMax;
   h.flat = h.sin_bend <= tol;
   h.side = bz < -tol ? -1.0 : 1.0;  // tie-break: a vanishing b_z goes to +ẑ (docs/walk.md)
-  h.hidden_out = h.hidden > tol;
+  // Once the bend is real its direction is well defined, and so is the z–ŵ angle
+  // atan2(|ŵ part|, |b_z|) however small: a round-off ŵ part turns by a round-off angle.
+  h.hidden_out = !h.flat && h.hidden > 0;
   return h;
 }
 
@@ -368,6 +370,13 @@ FrameTracker::FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, 
     throw ArgumentError("vertex-frame mode needs the surface's VertexFrames");
   if (frame_.rotation.rows() != wm.dimension())
     throw ArgumentError("frame dimension does not match the mesh");
+  // The crossing scratch, sized once: no crossing allocates (a re-levelling comes only every
+  // kReorthonormalizeEvery rotations, and must not be the first to size its storage).
+  const int n = wm.dimension();
+  w_.basis.setZero(n, 2);
+  w_.plane.setZero(n, 2);
+  for (Vec* x : {&w_.lifted, &w_.a, &w_.b, &w_.side, &w_.u[0], &w_.u[1], &w_.v[0], &w_.v[1]})
+    x->setZero(n);
 }
 
 namespace {
@@ -450,17 +459,25 @@ void FrameTracker::view_of_lift(Index f, const Vec2& v, Vec& out) {
 }
 
 bool FrameTracker::transition_in_place(Index f, int i, Index g, int j) {
-  const int n = wm_->dimension();
   Vec &a = w_.a, &b = w_.b;
   view_of_lift(f, wm_->edge_outward(f, i), a);
   view_of_lift(g, -wm_->edge_outward(g, j), b);
-  for (Vec* x : {&w_.u[0], &w_.u[1], &w_.v[0], &w_.v[1], &w_.side})
-    if (x->size() != n) x->setZero(n);
   // facet_transition's `after`: the planes of alternative 1 (every alternative ends there).
   const HingeSplit h = split_hinge(b, [&] { return hinge_tolerance(*wm_, f, i, g, j); });
   const int m = hinge_route(a, b, h, false, w_.side, w_.u, w_.v, w_.angle);
   for (int k = 0; k < m; ++k) rotate_plane_left(frame_.rotation, w_.u[k], w_.v[k], w_.angle[k]);
   return m > 0;
+}
+
+void FrameTracker::level_facet(Index g) {
+  // Round-off tilts the facet out of x–y by a few ulps per rotation, and the next hinge
+  // inherits the tilt: the minimal rotation taking g's plane back into x–y (a rotation by that
+  // tilt) keeps it at round-off however long the walk.
+  view_of_lift(g, Vec2(1, 0), w_.a);
+  view_of_lift(g, Vec2(0, 1), w_.b);
+  w_.plane.col(0) = w_.a;
+  w_.plane.col(1) = w_.b;
+  rotate_plane_to_xy(frame_.rotation, w_.plane);
 }
 
 void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
@@ -471,17 +488,18 @@ void FrameTracker::crossed(Index f, int i, Index g, int j, const Vec3& at) {
       rotated = facet_transition3(*wm_, frame_.rotation, f, i, g, j);
     else if (!keep_transitions_)
       rotated = transition_in_place(f, i, g, j) ? 1 : 0;
+    FrameTransition t;
     if (rotated < 0) {
-      FrameTransition t =
-          facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
+      t = facet_transition(*wm_, frame_.rotation, f, i, g, j, strategy_, keep_transitions_);
       rotated = (t.after.array() != t.before.array()).any() ? 1 : 0;
       frame_.rotation = t.after;
-      if (keep_transitions_) {
-        t.pivot = wm_->point(SurfacePoint{g, at});  // P_edge, on the hinge (§3)
-        transitions_.push_back(std::move(t));
-      }
     }
-    if (rotated > 0) keep_orthonormal(frame_.rotation, since_);
+    if (rotated > 0 && keep_orthonormal(frame_.rotation, since_)) level_facet(g);
+    if (keep_transitions_) {
+      t.after = frame_.rotation;
+      t.pivot = wm_->point(SurfacePoint{g, at});  // P_edge, on the hinge (§3)
+      transitions_.push_back(std::move(t));
+    }
   }
   // Smooth mode already followed the tangent plane in reached() at this point (the
   // interpolated plane is continuous across the edge, so nothing changes here).

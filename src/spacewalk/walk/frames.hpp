@@ -135,6 +135,8 @@ class FrameTracker : public WalkObserver {
   /// it is sized; the same arithmetic, so the same frame).
   /// \return false for a flat hinge (the frame untouched)
   bool transition_in_place(Index f, int i, Index g, int j);
+  /// After a re-orthonormalisation: turn face g, tilted by round-off, back into x–y.
+  void level_facet(Index g);
   /// out ← frame · (the ambient lift of layout vector v of face f), as facet_transition.
   void view_of_lift(Index f, const Vec2& v, Vec& out);
 
@@ -151,7 +153,7 @@ class FrameTracker : public WalkObserver {
   std::vector<FrameTransition> transitions_;
   std::vector<Mat> frames_;
   struct Scratch {  // reused by every crossing (sized on the first); not part of the state
-    Mat basis;
+    Mat basis, plane;
     Vec lifted, a, b, side, u[2], v[2];
     double angle[2] = {0, 0};
   } w_;

@@ -4,12 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using sw::render::Image;
@@ -309,4 +315,134 @@ TEST(Headless, WalkScriptWritesNumberedFrames) {
   std::ifstream in(dir() / "bad.log");
   std::string log((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(log.find("bad.txt:2:"), std::string::npos) << log;
+}
+
+namespace {
+
+bool arrow_red(const std::uint8_t* p) {  // the force arrow (and the touching probe ring)
+  return p[0] > 200 && p[1] > 40 && p[1] < 110 && p[2] > 20 && p[2] < 90;
+}
+
+/// The last row of a CSV as numbers by column name.
+std::map<std::string, double> last_row(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::map<std::string, double> row;
+  std::stringstream hs(header), ls(last);
+  for (std::string name, value; std::getline(hs, name, ',') && std::getline(ls, value, ',');)
+    row[name] = std::stod(value);
+  return row;
+}
+
+/// Direction (unit, image coordinates: y down) of the longest red stroke in the image, from
+/// its tail to its head (the end with the filled arrowhead), ignoring the interest-point
+/// marker at the centre. Empty when there is none.
+std::optional<std::pair<double, double>> arrow_direction(const Image& img) {
+  const int w = img.width, h = img.height;
+  std::vector<int> label(size_t(w) * h, -1);
+  std::vector<std::vector<std::pair<int, int>>> parts;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (label[size_t(y) * w + x] >= 0 || !arrow_red(img.pixel(x, y))) continue;
+      if (std::hypot(x - w / 2, y - h / 2) < 25) continue;  // the red cross at P
+      std::vector<std::pair<int, int>> part, stack{{x, y}};
+      label[size_t(y) * w + x] = int(parts.size());
+      while (!stack.empty()) {
+        auto [cx, cy] = stack.back();
+        stack.pop_back();
+        part.push_back({cx, cy});
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = cx + dx, ny = cy + dy;
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            int& l = label[size_t(ny) * w + nx];
+            if (l >= 0 || !arrow_red(img.pixel(nx, ny))) continue;
+            l = int(parts.size());
+            stack.push_back({nx, ny});
+          }
+      }
+      parts.push_back(std::move(part));
+    }
+  // The arrow: the most elongated stroke (the probe's ring is round).
+  const std::vector<std::pair<int, int>>* best = nullptr;
+  double best_len = 0, ax = 0, ay = 0, mx = 0, my = 0;
+  for (const auto& part : parts) {
+    if (part.size() < 30) continue;
+    double sx = 0, sy = 0;
+    for (auto [x, y] : part) sx += x, sy += y;
+    sx /= double(part.size()), sy /= double(part.size());
+    double cxx = 0, cxy = 0, cyy = 0;
+    for (auto [x, y] : part) {
+      cxx += (x - sx) * (x - sx), cxy += (x - sx) * (y - sy), cyy += (y - sy) * (y - sy);
+    }
+    const double tr = cxx + cyy, det = cxx * cyy - cxy * cxy;
+    const double l1 = 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+    const double l2 = tr - l1;
+    if (l1 < 9 * std::max(l2, 1.0)) continue;  // not a stroke
+    if (l1 > best_len) {
+      best_len = l1, best = &part, mx = sx, my = sy;
+      const double ex = std::abs(cxy) > 1e-12 ? l1 - cyy : 1.0,
+                   ey = std::abs(cxy) > 1e-12 ? cxy : 0.0;
+      const double n = std::hypot(ex, ey);
+      ax = ex / n, ay = ey / n;
+    }
+  }
+  if (!best) return std::nullopt;
+  // The head is the heavier end: more pixels within 10 px of that extreme.
+  double lo = 1e9, hi = -1e9;
+  for (auto [x, y] : *best) {
+    const double t = (x - mx) * ax + (y - my) * ay;
+    lo = std::min(lo, t), hi = std::max(hi, t);
+  }
+  int at_lo = 0, at_hi = 0;
+  for (auto [x, y] : *best) {
+    const double t = (x - mx) * ax + (y - my) * ay;
+    at_lo += t<lo + 10, at_hi += t> hi - 10;
+  }
+  if (at_lo > at_hi) ax = -ax, ay = -ay;
+  return std::make_pair(ax, ay);
+}
+
+}  // namespace
+
+// §5: the force arrow on screen points where the logged force points (view x right, y up),
+// whatever the force's component along the line of sight (a perspective drawing of the
+// arrow's two ends splays a force towards the eye outwards from the centre).
+TEST(Viewer, HapticForceArrowPointsAlongTheLoggedForce) {
+  if (!have_xvfb())
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  const fs::path d = dir();
+  std::ofstream(d / "arrow.txt") << "frames 40\n";
+  // Pressing into the torus beside P, where its surface slopes: the barrier pushes back along
+  // the tilted normal, mostly towards the eye.
+  for (const char* at : {"0.3 0.0", "0.2 0.2", "-0.25 0.15"}) {
+    std::ofstream(d / "probe.txt")
+        << "0 " << at << " -0.3\n1 " << at << " 0.4\n3 " << at << " 0.4\n";
+    fs::remove(d / "arrow.png");
+    fs::remove(d / "force.csv");
+    const std::string cmd =
+        "xvfb-run -a -s '-screen 0 1280x800x24' " + bin() + " view torus --haptic static --probe " +
+        (d / "probe.txt").string() + " --haptic-log " + (d / "force.csv").string() + " --script " +
+        (d / "arrow.txt").string() + " --screenshot " + (d / "arrow.png").string() +
+        " --exit-after 2 --width 800 --height 600 2>" + (d / "viewer.log").string();
+    ASSERT_EQ(run(cmd), 0) << at << ": viewer failed; log in " << (d / "viewer.log");
+    const auto row = last_row(d / "force.csv");
+    ASSERT_EQ(row.at("touching"), 1) << at;
+    const double fx = row.at("force_x"), fy = row.at("force_y");
+    const double lateral = std::hypot(fx, fy);
+    ASSERT_GT(lateral, 0.5) << at << ": the test needs a sideways force";
+    ASSERT_GT(std::abs(row.at("force_z")), lateral) << at << ": and one mostly along the gaze";
+    const auto dir = arrow_direction(sw::render::read_png(d / "arrow.png"));
+    ASSERT_TRUE(dir) << at << ": no arrow found in " << (d / "arrow.png");
+    // Image y grows downwards; view y upwards.
+    const double angle =
+        std::atan2(fx * dir->second - (-fy) * dir->first, fx * dir->first + (-fy) * dir->second);
+    // (Drawn from the projected ends, the arrow is 5° and 7° off in the last two.)
+    EXPECT_LT(std::abs(angle) * 180 / M_PI, 3.0)
+        << at << ": arrow (" << dir->first << ", " << dir->second << ") on screen, force (" << fx
+        << ", " << fy << ") in the log";
+  }
 }

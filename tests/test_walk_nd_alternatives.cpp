@@ -88,7 +88,7 @@ struct AllAlternatives : WalkObserver {
     const SimplicialComplex& m = wm->mesh();
     plain->crossed(f, i, g, j, at);
     const double bend = bend_of(m, f, g);
-    const bool geometric_flat = bend < 1e-11, geometric_bent = bend > 1e-8;
+    const bool geometric_flat = bend<1e-11, geometric_bent = bend> 1e-8;
     flat += geometric_flat;
     bent += geometric_bent;
     for (size_t k = 0; k < recorded.size(); ++k) {
@@ -102,16 +102,17 @@ struct AllAlternatives : WalkObserver {
       Mat end = tr.before;
       tr.path.apply_left(end);  // the alternative's own route, played to its end
       worst_route = std::max(worst_route, (end - r).cwiseAbs().maxCoeff());
-      worst_agree = std::max(
-          worst_agree, (r - recorded[0]->transitions().back().after).cwiseAbs().maxCoeff());
+      worst_agree = std::max(worst_agree,
+                             (r - recorded[0]->transitions().back().after).cwiseAbs().maxCoeff());
       if (geometric_flat) {
         flat_rotated += !tr.path.is_identity();
         worst_flat_move = std::max(worst_flat_move, (r - tr.before).cwiseAbs().maxCoeff());
       }
       if (geometric_bent && tr.path.is_identity()) ++bent_still;
     }
-    worst_plain = std::max(
-        worst_plain, (plain->frame().rotation - recorded[0]->frame().rotation).cwiseAbs().maxCoeff());
+    worst_plain =
+        std::max(worst_plain,
+                 (plain->frame().rotation - recorded[0]->frame().rotation).cwiseAbs().maxCoeff());
     frames.push_back(recorded[0]->frame().rotation);
     for (auto& t : recorded) t->transitions().clear();
     ++crossings;
@@ -160,8 +161,8 @@ TEST(NdAlternatives, FlatGridsInR4AndR5NeverRotate) {
       const ViewFrame f0{face_frame(wm, start.face), wm.point(start)};
       const Vec2 to_vertex = (wm.layout(start.face, 0) - wm.layout_point(start.face, start.bary));
       for (double deg : {17.0, 71.0, -1.0}) {  // −1: through a vertex of the start face
-        const Vec2 dir = deg < 0 ? Vec2(to_vertex.normalized())
-                                 : WalkMesh::direction_at_angle(deg * M_PI / 180);
+        const Vec2 dir =
+            deg < 0 ? Vec2(to_vertex.normalized()) : WalkMesh::direction_at_angle(deg * M_PI / 180);
         AllAlternatives all(wm, f0);
         WalkState st;
         st.at = start;
@@ -248,7 +249,8 @@ TEST(NdAlternatives, AGridWithOneFoldUnfoldsExactlyInR4AndR5) {
     const Mat& r = all.recorded[0]->frame().rotation;
     const Vec p = wm.point(st.at);
     Vec2 pg = Vec2::Zero();  // P' in grid coordinates
-    for (int k = 0; k < 3; ++k) pg += st.at.bary[k] * grid_coords(mesh.simplex(st.at.face)[k], nu, h);
+    for (int k = 0; k < 3; ++k)
+      pg += st.at.bary[k] * grid_coords(mesh.simplex(st.at.face)[k], nu, h);
     // Screen = Q (grid − P') with Q the start frame's map from grid to screen.
     Eigen::Matrix2d q;
     for (int c = 0; c < 2; ++c) {
@@ -369,7 +371,12 @@ struct BentCrossing {
 
 BentCrossing fold_crossing() {
   BentCrossing c{SimplicialComplex::build(walktest::rotated(folded_grid(4, 4, 0.1, 2, 0.8), 4, 3)),
-                 nullptr, 0, 0, 0, 0, Mat()};
+                 nullptr,
+                 0,
+                 0,
+                 0,
+                 0,
+                 Mat()};
   c.wm = std::make_unique<WalkMesh>(c.mesh);
   for (Index f = 0; f < c.mesh.num_simplices(); ++f)
     for (int i = 0; i < 3; ++i) {
@@ -439,7 +446,8 @@ TEST(NdAlternatives, StagedAnimationTurnsOnePlaneAtATime) {
     EXPECT_LT((rows01(t2.frame_at(t)) - rows01(half2)).cwiseAbs().maxCoeff(), 1e-15) << t;
 
   // Both end in the same frame; (3) is one geodesic, not staged: half way is half the angle.
-  const FrameTransition t3 = facet_transition(*c.wm, c.r, c.f, c.i, c.g, c.j, NdStrategy::kGeodesic);
+  const FrameTransition t3 =
+      facet_transition(*c.wm, c.r, c.f, c.i, c.g, c.j, NdStrategy::kGeodesic);
   EXPECT_FALSE(t3.staged);
   EXPECT_LT((t1.after - t2.after).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT((t1.after - t3.after).cwiseAbs().maxCoeff(), 1e-15);

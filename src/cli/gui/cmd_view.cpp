@@ -40,13 +40,20 @@ SW_COMMAND(
       a.add_option("--haptic-device", o->haptic_device, "haptics: mouse, joystick or spacemouse")
           ->check(CLI::IsMember({"mouse", "joystick", "spacemouse"}))
           ->capture_default_str();
-      sw::cli::add_force_flag(a, o->force, "--screenshot file");
+      a.add_option("--haptic-log", o->haptic_log,
+                   "haptics: CSV of the probe, proxy and force each drawn frame showed (view "
+                   "coordinates), written at exit");
+      sw::cli::add_force_flag(a, o->force, "--screenshot file and --haptic-log");
       auto weld = std::make_shared<sw::cli::WeldOption>();
       sw::cli::add_weld_option(a, *weld);
       return [o, weld]() -> int {
         o->open.build = sw::cli::build_options(*weld);
         // Refused before a window opens, with the reason, rather than after the session.
         if (!o->screenshot.empty()) sw::render::check_image_path(o->screenshot, o->force);
+        if (!o->haptic_log.empty() && o->haptic.empty())
+          throw sw::ArgumentError("--haptic-log records a haptic session: give --haptic too");
+        if (!o->haptic_log.empty() && !o->force && std::filesystem::exists(o->haptic_log))
+          throw sw::FileExistsError(o->haptic_log);
         std::error_code ec;
         if (!std::filesystem::is_directory(o->shot_dir, ec))
           throw sw::IoError(fmt::format("--shots {}: no such folder", o->shot_dir));

@@ -3,6 +3,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/haptics/sdl_haptic.hpp>
 #include <spacewalk/haptics/spacemouse.hpp>
+#include <spacewalk/io/output.hpp>
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -20,6 +21,12 @@ constexpr double kDepthPerNotch = 0.01;
 constexpr double kArrowAtMax = 0.3;
 /// Joystick / 3D-mouse workspace (probe coordinates at full deflection), in object radii.
 constexpr double kWorkspace = 0.3;
+/// Frames a viewer log keeps (about 4.6 hours at 60 frames per second; ~100 bytes each).
+constexpr size_t kMaxLogRows = 1'000'000;
+/// A force component shorter than this on screen (pixels) is not drawn.
+constexpr float kMinArrowPixels = 2.0f;
+/// Radius (pixels) the line-of-sight symbol adds at the force clamp.
+constexpr double kLineOfSightPixels = 12.0;
 
 const char* const kDevices[] = {"mouse", "joystick", "spacemouse"};
 
@@ -256,19 +263,66 @@ void HapticsPanel::overlay(const render::SceneState& sc, const render::ViewOptio
   if (pv) dl->AddCircle(probe, 7.0f, c.touching ? hot : IM_COL32(230, 230, 230, 255), 20, 2.0f);
   if (xv) dl->AddCircleFilled(proxy, 5.0f, IM_COL32(255, 220, 40, 255), 20);
   if (xv && pv && c.touching) dl->AddLine(probe, proxy, IM_COL32(230, 230, 230, 160), 1.0f);
-  const double fmag = c.force.norm();
-  if (xv && fmag > 0) {
-    const Vec3 end = c.proxy + c.force * (kArrowAtMax * radius / fo_.max_force);
-    if (px(end, tip)) {
-      dl->AddLine(proxy, tip, hot, 3.0f);
-      const ImVec2 d(tip.x - proxy.x, tip.y - proxy.y);
-      const float len = std::max(1.0f, std::sqrt(d.x * d.x + d.y * d.y));
-      const ImVec2 u(d.x / len, d.y / len), nrm(-u.y, u.x);
-      dl->AddTriangleFilled(tip, ImVec2(tip.x - 12 * u.x + 6 * nrm.x, tip.y - 12 * u.y + 6 * nrm.y),
-                            ImVec2(tip.x - 12 * u.x - 6 * nrm.x, tip.y - 12 * u.y - 6 * nrm.y),
-                            hot);
+  if (xv && c.force.norm() > 0) {
+    // The arrow in the screen plane through the proxy: the force in camera coordinates (the
+    // orientation's rotation, no perspective divide between the arrow's ends), scaled by the
+    // pixels per view unit at the proxy's depth (isotropic: the projection's x and y scales
+    // differ by the aspect ratio the viewport undoes).
+    const Vec p = sc.frame.origin + r3t * c.proxy;
+    const Vec4 q = render::project_to_volume(sc.frame, cam, p);
+    const double depth = -(cam.view * Vec4(q[0], q[1], q[2], 1.0))[2];
+    if (depth > 0) {
+      const Vec3 f =
+          cam.view.topLeftCorner<3, 3>() * (c.force * (kArrowAtMax * radius / fo_.max_force));
+      const double ppu = 0.5 * double(size.y) * cam.proj(1, 1) / depth;
+      // Along the line of sight (+ towards the eye): ⊙ out of the screen, ⊗ into it, the
+      // symbol growing with that component up to the clamp.
+      const double los = std::abs(f.z()) / (kArrowAtMax * radius);  // 1 at the clamp
+      if (los * kLineOfSightPixels >= kMinArrowPixels) {
+        const float r = float(kMinArrowPixels + los * kLineOfSightPixels);
+        const ImU32 pale = IM_COL32(255, 160, 150, 230);
+        dl->AddCircle(proxy, r + 5.0f, pale, 32, 2.0f);
+        if (f.z() > 0) {
+          dl->AddCircleFilled(proxy, 0.4f * r + 1.0f, pale, 12);
+        } else {
+          const float a = 0.7f * (r + 5.0f);
+          dl->AddLine(ImVec2(proxy.x - a, proxy.y - a), ImVec2(proxy.x + a, proxy.y + a), pale,
+                      2.0f);
+          dl->AddLine(ImVec2(proxy.x - a, proxy.y + a), ImVec2(proxy.x + a, proxy.y - a), pale,
+                      2.0f);
+        }
+      }
+      const ImVec2 d(float(ppu * f.x()), float(-ppu * f.y()));  // screen y grows downwards
+      const float len = std::sqrt(d.x * d.x + d.y * d.y);
+      if (len >= kMinArrowPixels) {
+        tip = ImVec2(proxy.x + d.x, proxy.y + d.y);
+        dl->AddLine(proxy, tip, hot, 3.0f);
+        const ImVec2 u(d.x / len, d.y / len), nrm(-u.y, u.x);
+        const float head = std::min(12.0f, 0.6f * len);
+        dl->AddTriangleFilled(tip,
+                              ImVec2(tip.x - head * u.x + 0.5f * head * nrm.x,
+                                     tip.y - head * u.y + 0.5f * head * nrm.y),
+                              ImVec2(tip.x - head * u.x - 0.5f * head * nrm.x,
+                                     tip.y - head * u.y - 0.5f * head * nrm.y),
+                              hot);
+      }
     }
   }
+  if (!vo_.log.empty() && log_.size() < kMaxLogRows)
+    log_.push_back({drawn_, snap_.t, c.probe, c.proxy, c.force, c.touching});
+  ++drawn_;
+}
+
+void HapticsPanel::write_log() const {
+  if (vo_.log.empty()) return;
+  io::write_output(vo_.log, vo_.force_log, [&](const io::TextPut& put) {
+    put("frame,t,probe_x,probe_y,probe_z,proxy_x,proxy_y,proxy_z,force_x,force_y,force_z,"
+        "touching\n");
+    for (const LogRow& r : log_)
+      put(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.frame, r.t, r.probe.x(),
+                      r.probe.y(), r.probe.z(), r.proxy.x(), r.proxy.y(), r.proxy.z(), r.force.x(),
+                      r.force.y(), r.force.z(), int(r.touching)));
+  });
 }
 
 void HapticsPanel::panel(Session& s, const Say& say) {

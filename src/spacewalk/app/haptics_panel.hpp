@@ -20,6 +20,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 struct GLFWwindow;
 
@@ -31,6 +32,10 @@ struct HapticsViewOptions {
   std::string probe;                   ///< simulated probe script (instead of the device)
   std::string device = "mouse";        ///< mouse, joystick or spacemouse
   double rate = 1000;                  ///< servo rate (Hz)
+  /// CSV of what each drawn frame showed (the newest tick's probe, proxy and force, view
+  /// coordinates of the walking frame: the vector the arrow is drawn from); "" = none.
+  std::string log;
+  bool force_log = false;  ///< the log may replace an existing file
 };
 
 class HapticsPanel {
@@ -57,8 +62,16 @@ class HapticsPanel {
 
   /// Dynamic mode: show the haptic walker's P and frame in the walking view.
   void adjust(render::SceneState& walking) const;
-  /// The probe, proxy, neighbourhood circle and force arrow (ImGui foreground, 2D).
+  /// The probe, proxy, neighbourhood circle and force arrow (ImGui foreground, 2D). The arrow
+  /// lies in the screen plane at the proxy: the force's components along screen x and y, so
+  /// its direction on screen is the force's (a perspective drawing of its ends would not be:
+  /// a force towards the eye would splay outwards); the component along the line of sight is
+  /// a ring at the proxy with a dot (towards the viewer) or a cross (away). Logged (options'
+  /// `log`) as drawn.
   void overlay(const render::SceneState& walking, const render::ViewOptions& view, double radius);
+  /// Write the log of options' `log` (nothing when it is empty).
+  /// \throw FileExistsError, IoError as io::write_output
+  void write_log() const;
   /// The panel window.
   void panel(Session& s, const Say& say);
 
@@ -83,6 +96,14 @@ class HapticsPanel {
   double depth_ = 0, upp_ = 0.001, object_radius_ = 1;
   render::Orientation orientation_ = render::Orientation::kScreen;  // of the running loop
   double pitch_deg_ = 0;                                            // treadmill camera pitch
+  struct LogRow {                                                   // one drawn frame
+    long long frame;
+    double t;
+    Vec3 probe, proxy, force;
+    bool touching;
+  };
+  std::vector<LogRow> log_;
+  long long drawn_ = 0;
 };
 
 }  // namespace sw::app

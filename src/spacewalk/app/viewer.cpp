@@ -954,8 +954,14 @@ int run_viewer(const ViewerOptions& opts) {
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
   v.session = std::make_unique<Session>(opts.mesh, opts.open);
-  v.haptics = std::make_unique<HapticsPanel>(HapticsViewOptions{
-      opts.haptic, opts.haptic_constraint, opts.haptic_probe, opts.haptic_device});
+  HapticsViewOptions hv;
+  hv.mode = opts.haptic;
+  hv.constraint = opts.haptic_constraint;
+  hv.probe = opts.haptic_probe;
+  hv.device = opts.haptic_device;
+  hv.log = opts.haptic_log;
+  hv.force_log = opts.force;
+  v.haptics = std::make_unique<HapticsPanel>(hv);
   v.win =
       std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
   // Software GL (Mesa llvmpipe) pays for every MSAA sample on the CPU: reopen without it.
@@ -1043,7 +1049,14 @@ int run_viewer(const ViewerOptions& opts) {
     v.quit = false;
     v.frame();  // the shot is taken from this last frame
   }
-  return v.failed_shots > 0 ? 1 : 0;
+  int failed_log = 0;
+  try {
+    v.haptics->write_log();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "spacewalk view: %s\n", e.what());
+    failed_log = 1;
+  }
+  return v.failed_shots > 0 || failed_log ? 1 : 0;
 }
 
 }  // namespace sw::app

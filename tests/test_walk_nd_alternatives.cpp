@@ -117,6 +117,17 @@ struct AllAlternatives : WalkObserver {
     for (auto& t : recorded) t->transitions().clear();
     ++crossings;
   }
+  /// Walk `length` from `start` along layout direction `dir`, observed by every tracker.
+  WalkStats walk(const SurfacePoint& start, const Vec2& dir, double length,
+                 const WalkOptions& wo = {}, WalkState* end = nullptr) {
+    WalkState st;
+    st.at = start;
+    st.direction = st.reference = dir;
+    WalkStats stats;
+    sw::walk::walk(*wm, st, length, wo, this, stats);
+    if (end) *end = st;
+    return stats;
+  }
   void reached(const SurfacePoint& p) override {
     plain->reached(p);
     for (auto& t : recorded) t->reached(p);
@@ -164,11 +175,7 @@ TEST(NdAlternatives, FlatGridsInR4AndR5NeverRotate) {
         const Vec2 dir =
             deg < 0 ? Vec2(to_vertex.normalized()) : WalkMesh::direction_at_angle(deg * M_PI / 180);
         AllAlternatives all(wm, f0);
-        WalkState st;
-        st.at = start;
-        st.direction = st.reference = dir;
-        WalkStats stats;
-        sw::walk::walk(wm, st, 0.7, WalkOptions{}, &all, stats);
+        const WalkStats stats = all.walk(start, dir, 0.7);
         ASSERT_EQ(stats.stopped, StopReason::kLength);
         ASSERT_GT(all.crossings, 10);
         EXPECT_EQ(all.flat, all.crossings);  // the oracle agrees that every hinge is flat
@@ -227,10 +234,7 @@ TEST(NdAlternatives, AGridWithOneFoldUnfoldsExactlyInR4AndR5) {
     const Vec2 dir = (grid_to_layout * Vec2(std::cos(0.35), std::sin(0.35))).normalized();
     AllAlternatives all(wm, f0);
     WalkState st;
-    st.at = start;
-    st.direction = st.reference = dir;
-    WalkStats stats;
-    sw::walk::walk(wm, st, 0.8, WalkOptions{}, &all, stats);
+    const WalkStats stats = all.walk(start, dir, 0.8, {}, &st);
     ASSERT_EQ(stats.stopped, StopReason::kLength);
     ASSERT_GT(all.crossings, 8);
     EXPECT_EQ(all.bent, 1);  // one fold crossing, the rest coplanar
@@ -303,11 +307,8 @@ TEST(NdAlternatives, LongWalksOnThePapersSurfacesInR4) {
     WalkOptions wo;
     wo.max_crossings = 10000;
     AllAlternatives all(wm, f0);
-    WalkState st;
-    st.at = start;
-    st.direction = st.reference = WalkMesh::direction_at_angle(lw.angle);
-    WalkStats stats;
-    sw::walk::walk(wm, st, 1e9, wo, &all, stats);
+    const Vec2 dir = WalkMesh::direction_at_angle(lw.angle);
+    const WalkStats stats = all.walk(start, dir, 1e9, wo);
     EXPECT_EQ(stats.stopped, StopReason::kMaxCrossings) << lw.spec;
     EXPECT_EQ(all.crossings, 10000) << lw.spec;
     std::printf("%s: %lld flat and %lld bent crossings of %lld, %lld vertex hits\n",
@@ -338,11 +339,7 @@ TEST(NdAlternatives, LongWalksOnThePapersSurfacesInR4) {
     }
     ASSERT_LT((mesh_q.position(v0) - qm * mesh.position(v0)).norm(), 1e-12);
     AllAlternatives all_q(wm_q, ViewFrame{f0.rotation * qm.transpose(), wm_q.point(start)});
-    WalkState sq;
-    sq.at = start;
-    sq.direction = sq.reference = WalkMesh::direction_at_angle(lw.angle);
-    WalkStats stats_q;
-    sw::walk::walk(wm_q, sq, 1e9, wo, &all_q, stats_q);
+    all_q.walk(start, dir, 1e9, wo);
     // The engine's path is intrinsic; compare frames while the two walks still agree.
     size_t same = 0;
     double worst_cov = 0;

@@ -954,14 +954,13 @@ int run_viewer(const ViewerOptions& opts) {
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
   v.session = std::make_unique<Session>(opts.mesh, opts.open);
-  HapticsViewOptions hv;
-  hv.mode = opts.haptic;
-  hv.constraint = opts.haptic_constraint;
-  hv.probe = opts.haptic_probe;
-  hv.device = opts.haptic_device;
-  hv.log = opts.haptic_log;
-  hv.force_log = opts.force;
-  v.haptics = std::make_unique<HapticsPanel>(hv);
+  v.haptics =
+      std::make_unique<HapticsPanel>(HapticsViewOptions{.mode = opts.haptic,
+                                                        .constraint = opts.haptic_constraint,
+                                                        .probe = opts.haptic_probe,
+                                                        .device = opts.haptic_device,
+                                                        .log = opts.haptic_log,
+                                                        .force_log = opts.force});
   v.win =
       std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
   // Software GL (Mesa llvmpipe) pays for every MSAA sample on the CPU: reopen without it.

@@ -5,21 +5,25 @@
 /// alternatives of §3 (Figure 7), animation of each transition, walk/push and screen/treadmill.
 ///
 /// How the three N-D alternatives differ. All three end in the SAME frame: the new facet in
-/// the x–y plane with the crossed edge fixed and the old facet's normal B̂ → Â (so the
+/// the x–y plane with the crossed edge fixed and the new facet's normal B̂ → Â (so the
 /// controller direction is continuous on screen), and both facets of the crossed edge (the
-/// winged edge's 3-space) inside x–y–z; they rotate only inside the 4-space x, y, z, ŵ spanned
-/// by the five vertices of Figure 7 (ŵ = the Gram–Schmidt residue of B̂ against x̂, ŷ, ẑ).
-/// They differ in the PATH from old frame to new, i.e. what an animation shows:
-///  1. `z_w_first`: rotate B̂ in the z–ŵ plane onto ±ẑ (the old facet stays on screen; the
-///     new facet swings into the projection volume), then the 3D hinge rotation of Eq. (1).
-///  2. `hinge_first`: the hinge rotation of Eq. (1) first (the new facet lands on screen at
-///     once while the old one swings out of the projection volume into ŵ), then a rotation
-///     that fixes the screen plane and brings the old facet back: the paper says "x–w"; the
-///     plane that works is span(ẑ, ŵ′) with ŵ′ the hidden residue of the old facet's image
-///     (a rotation involving x̂ would move the new facet off the screen).
+/// winged edge's 3-space) inside x–y–z; they rotate only inside span(Â, ẑ, ŵ), the 4-space of
+/// the five vertices of Figure 7 with the edge (ŵ = the Gram–Schmidt residue of B̂ against x̂,
+/// ŷ, ẑ). They differ in the PATH from old frame to new, i.e. what an animation shows (staged:
+/// one plane after the other, FrameTransition::staged):
+///  1. `z_w_first`: rotate B̂'s out-of-screen part in the z–ŵ plane onto s ẑ (the old facet
+///     stays on screen; the new facet swings into the projection volume), then the hinge
+///     rotation of Eq. (1) in span(Â, ẑ).
+///  2. `hinge_first`: the hinge rotation of Eq. (1) in span(Â, B̂) first (the new facet lands
+///     on screen at once while the old one swings out of the projection volume into ŵ), then a
+///     rotation that fixes the screen plane and brings the old facet back: the paper says
+///     "x–w"; the plane that works is span(ẑ, ŵ) (a rotation involving x̂ would move the new
+///     facet off the screen).
 ///  3. `geodesic`: the single constant-speed geodesic of SO(N) from the old frame to the new
-///     one (invariant planes of the relative rotation), constructed directly from the old
-///     and new winged-edge 3-simplices.
+///     one (invariant planes of the relative rotation).
+/// Flat hinges (the bend's sine within tol::flat_hinge_tolerance of the two faces) turn
+/// nothing (§3: "no rotation takes place"); s = sign(b_z), +1 where b_z is within that
+/// tolerance (docs/walk.md).
 /// In R^3 there is no ŵ and all three are the hinge rotation.
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/walk/rotation.hpp>
@@ -40,7 +44,9 @@ enum class NdStrategy { kZWFirst = 1, kHingeFirst = 2, kGeodesic = 3 };
 enum class Control { kWalk, kPush };
 
 /// The frame transition for crossing from face f (edge opposite local i) into face g (edge
-/// opposite local j), starting from `frame` in which f lies in the x–y plane.
+/// opposite local j), starting from `frame` in which f lies in the x–y plane: `after` is the
+/// common target of every alternative, `path` the alternative's route to it (empty for a
+/// flat hinge, which leaves `after` equal to `frame`).
 /// \param with_path  false: skip computing `path` where it is not needed for `after` (the
 ///                   geodesic strategy's Schur decomposition), when no animation is wanted
 /// \pre frame orthonormal, f in its x–y plane

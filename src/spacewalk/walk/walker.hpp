@@ -8,11 +8,14 @@
 /// y, z (gaze), w…; origin P). Invariant after every step (facet mode): the current facet
 /// lies in the frame's x–y plane (x–y–z for 3-manifolds; the tangent on x for curves) and P
 /// is at the origin, so drawing the mesh through `frame()` shows the maximal projection.
-/// `step(dx)` moves P by |dx| of arc length along the straightest geodesic in the screen
-/// direction dx; across edges the frame accumulates hinge rotations (Eq. (1)), and at
-/// vertices it turns about the gaze so the heading stays put on screen, so a straight drag is
-/// a straightest geodesic and stays straight on screen. The state is a value: keep copies for
-/// undo (state()/restore()).
+/// `step(dx)` moves P by |dx| of arc length along the straightest geodesic of the heading, a
+/// unit vector in the face layout that the walk carries across edges and vertices; dx turns it
+/// by the angle dx turned on screen since the last step (from where the heading is shown,
+/// after anything else moved the view), so a straight drag is the straightest geodesic in
+/// every mode whatever the view frame does. In facet mode the frame accumulates hinge
+/// rotations across edges (Eq. (1)) and turns about the gaze at vertices, so the heading also
+/// stays where the drag points on screen. The state is a value: keep copies for undo
+/// (state()/restore()).
 ///
 /// Example:
 /// \code
@@ -96,7 +99,8 @@ class Walker {
   const SimplicialComplex& mesh() const { return *mesh_; }
 
   /// Move by the controller displacement dx (screen x, y; arc length |dx|; curves use x
-  /// only). With Control::kPush P moves by −dx. The heading becomes the walked direction.
+  /// only). With Control::kPush P moves by −dx. Surfaces: the heading turns by the screen angle
+  /// from the last step's dx (or from where the heading is shown) to this one, then P walks it.
   /// A step allocates nothing once the first steps have sized the walker's buffers (every K).
   /// \return the stop reason (length unless something stopped the walk)
   /// \throw ArgumentError for a non-finite dx
@@ -108,7 +112,9 @@ class Walker {
   /// \throw ArgumentError for a simplex out of range, the wrong number of barycentrics,
   ///        barycentrics that are not positive, a degenerate simplex
   void place(const SimplexPoint& p);
-  /// Set the heading from a screen direction (projected onto the current face; K = 2).
+  /// Set the heading from a screen direction (K = 2): turned in the face by the screen angle
+  /// from where the heading is shown to screen_dir (projected onto the face when the face is
+  /// seen edge-on); the next step's dx turns from screen_dir.
   void set_direction(const Vec2& screen_dir);
   /// Turn the frame about the gaze by `radians` (the heading on screen; not for curves,
   /// whose tangent stays on screen x).

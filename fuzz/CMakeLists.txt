@@ -30,7 +30,8 @@ endforeach()
 
 # name -> seed selection. Each target gets the files whose name matches SEED_NAME_<t> or
 # whose first 4 KB match SEED_HEAD_<t> (content, for extension-less Geomview files).
-set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc stl build trace pgm nrrd vtk)
+set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc stl build trace pgm nrrd vtk vtk_mesh
+                    vtu msh tetgen)
 set(SEED_NAME_off "\\.off$")
 set(SEED_HEAD_off "(^|\n)[ \t]*(ST)?C?N?4?n?OFF")
 set(SEED_NAME_gv_mesh "^$")
@@ -61,6 +62,15 @@ set(SEED_NAME_nrrd "\\.nrrd$")
 set(SEED_HEAD_nrrd "^NRRD000")
 set(SEED_NAME_vtk "\\.vtk$")
 set(SEED_HEAD_vtk "^# vtk DataFile")
+set(SEED_NAME_vtk_mesh "\\.vtk$")
+set(SEED_HEAD_vtk_mesh "^# vtk DataFile")
+set(SEED_NAME_vtu "\\.vt[up]$")
+set(SEED_HEAD_vtu "<VTKFile")
+set(SEED_NAME_msh "\\.msh$")
+set(SEED_HEAD_msh "^\\$MeshFormat")
+# TetGen inputs are several files joined by NUL bytes: only the committed seeds.
+set(SEED_NAME_tetgen "^$")
+set(SEED_HEAD_tetgen "^$")
 
 # Candidate seed files: the project's test inputs, the hostile corpus, our own small seeds,
 # and the real-world files of ../shared/data (when present).

@@ -19,11 +19,14 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/io/field.hpp>
 #include <spacewalk/io/io.hpp>
+#include <spacewalk/io/tetgen.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/mesh/topology.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace sw::fuzz {
 
@@ -140,14 +143,13 @@ inline void check_swc_round_trip(const SimplicialComplex& c, const std::string& 
   if (back.simplices != d.simplices) fail(who + ": .swc round trip changed simplices");
 }
 
-/// Whole oracle for one reader input.
-/// \param name  file name given to the reader (its extension picks OBJ; includes resolve
-///              relative to it)
-inline void check_reader_input(std::string_view bytes, const std::string& name,
-                               const io::ReadOptions& opts = {}) {
+/// Whole oracle for one reader call: `read` may refuse only with a ParseError; what it
+/// returns must be consistent, build (or be refused by MeshError) and round-trip as .swc.
+template <class Read>
+inline void check_read(const Read& read, const std::string& name) {
   MeshData m;
   try {
-    m = io::read_mesh_from_memory(bytes, name, opts);
+    m = read();
   } catch (const ParseError& e) {
     if (e.message().empty()) fail(name + ": ParseError without a message");
     if (e.line() < 0) fail(name + ": ParseError with a negative line");
@@ -158,6 +160,29 @@ inline void check_reader_input(std::string_view bytes, const std::string& name,
   check_mesh_data(m, name);
   SimplicialComplex c;
   if (check_build(m, name, &c)) check_swc_round_trip(c, name);
+}
+
+/// Whole oracle for one reader input.
+/// \param name  file name given to the reader (its extension picks OBJ; includes resolve
+///              relative to it)
+inline void check_reader_input(std::string_view bytes, const std::string& name,
+                               const io::ReadOptions& opts = {}) {
+  check_read([&] { return io::read_mesh_from_memory(bytes, name, opts); }, name);
+}
+
+/// Oracle for TetGen: the input is the .node text, then (after a NUL byte) the .ele text,
+/// then (after another NUL) a .face text, each part optional.
+inline void check_tetgen_input(std::string_view bytes) {
+  std::string_view part[3];
+  for (int i = 0; i < 3; ++i) {
+    const size_t nul = i < 2 ? bytes.find('\0') : std::string_view::npos;
+    part[i] = bytes.substr(0, nul);
+    bytes = nul == std::string_view::npos ? std::string_view() : bytes.substr(nul + 1);
+  }
+  std::vector<std::pair<io::TetgenCells, io::TetgenText>> cells;
+  if (!part[1].empty()) cells.push_back({io::TetgenCells::kEle, {"fuzz.ele", part[1]}});
+  if (!part[2].empty()) cells.push_back({io::TetgenCells::kFace, {"fuzz.face", part[2]}});
+  check_read([&] { return io::read_tetgen_texts({"fuzz.node", part[0]}, cells, {}); }, "fuzz.node");
 }
 
 /// Largest field (samples) the oracle turns into a mesh and builds.

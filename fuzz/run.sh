@@ -14,7 +14,8 @@ shift 2
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 fz="$build/fuzz"
 targets=("$@")
-[[ ${#targets[@]} -eq 0 ]] && targets=(off gv_mesh skel vect list obj ply medit swc stl build trace pgm nrrd vtk)
+[[ ${#targets[@]} -eq 0 ]] && targets=(off gv_mesh skel vect list obj ply medit swc stl build trace pgm nrrd vtk vtk_mesh vtu msh
+  tetgen)
 
 # Limits: inputs up to 64 KiB; one input may take 10 s; no single allocation above 512 MiB
 # (a reader that reserves from an unchecked header count trips this), 2 GiB RSS in total.

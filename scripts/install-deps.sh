@@ -15,6 +15,8 @@ PKGS=(
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module
   libspnav-dev libsdl2-dev libx11-dev   # 3D mouse (spacenavd; libspnav.a speaks X11 too), force feedback
   libteem-dev zlib1g-dev        # NRRD volumes (scalar fields)
+  libtinyxml2-dev               # VTK XML meshes (.vtu, .vtp)
+  python3-meshio                # round trips of the mesh formats against meshio (ctest)
   fonts-dejavu-core             # titles and labels of rendered figures
 )
 # Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.

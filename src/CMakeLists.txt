@@ -27,9 +27,11 @@ target_include_directories(spacewalk_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 sw_layer(mesh mesh spacewalk_core)
 sw_layer(io io spacewalk_mesh nlohmann_json::nlohmann_json)
-# Scalar fields (io/field.cpp): PNG through stb_image (libstb), NRRD gzip through zlib.
+# Scalar fields (io/field.cpp): PNG through stb_image (libstb), NRRD gzip through zlib;
+# VTK XML meshes (io/vtu.cpp): tinyxml2, zlib-compressed arrays.
 find_package(ZLIB REQUIRED)
-target_link_libraries(spacewalk_io PRIVATE stb ZLIB::ZLIB)
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(spacewalk_io PRIVATE stb ZLIB::ZLIB tinyxml2::tinyxml2)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/io/field.cpp PROPERTIES
   INCLUDE_DIRECTORIES /usr/include/stb)
 sw_layer(shapes shapes spacewalk_mesh nlohmann_json::nlohmann_json)

@@ -36,3 +36,20 @@ if(NOT SPACEWALK_SANITIZE)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
 endif()
+
+# Round trips of the mesh formats against meshio (tests/meshio): spacewalk reads what meshio
+# writes, meshio reads what spacewalk writes. Debian's python3-meshio and python3-pytest for
+# /usr/bin/python3 (scripts/install-deps.sh installs both).
+set(SPACEWALK_MESHIO_PYTHON /usr/bin/python3)
+execute_process(COMMAND ${SPACEWALK_MESHIO_PYTHON} -c "import meshio, pytest, numpy"
+  RESULT_VARIABLE _sw_meshio OUTPUT_QUIET ERROR_QUIET)
+if(_sw_meshio EQUAL 0)
+  add_test(NAME meshio_roundtrip
+    COMMAND ${SPACEWALK_MESHIO_PYTHON} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/meshio)
+  set_tests_properties(meshio_roundtrip PROPERTIES TIMEOUT 900
+    ENVIRONMENT "SPACEWALK_BIN=$<TARGET_FILE:spacewalk_cli>;PYTHONDONTWRITEBYTECODE=1")
+else()
+  message(STATUS "spacewalk: meshio round trips skipped (needs python3-meshio and python3-pytest "
+                 "for ${SPACEWALK_MESHIO_PYTHON})")
+endif()

@@ -47,12 +47,15 @@ std::string reader_name(const std::string& target) {
   if (target == "obj") return "fuzz.obj";
   if (target == "ply") return "fuzz.ply";
   if (target == "swc") return "fuzz.swc";
+  if (target == "vtk_mesh") return "fuzz.vtk";
+  if (target == "vtu") return "fuzz.vtu";
+  if (target == "msh") return "fuzz.msh";
   return "";
 }
 
-const std::vector<std::string> kTargets = {"off",   "gv_mesh", "skel",  "vect", "list",
-                                           "obj",   "ply",     "medit", "swc",  "build",
-                                           "trace", "pgm",     "nrrd",  "vtk"};
+const std::vector<std::string> kTargets = {
+    "off",   "gv_mesh", "skel", "vect", "list", "obj",      "ply", "medit", "swc",
+    "build", "trace",   "pgm",  "nrrd", "vtk",  "vtk_mesh", "vtu", "msh",   "tetgen"};
 
 /// One input through the target's oracle; an OracleFailure becomes a test failure.
 void replay(const std::string& target, const fs::path& file) {
@@ -65,6 +68,10 @@ void replay(const std::string& target, const fs::path& file) {
     }
     if (target == "trace") {
       sw::fuzz::check_trace_input(bytes);
+      return;
+    }
+    if (target == "tetgen") {
+      sw::fuzz::check_tetgen_input(bytes);
       return;
     }
     if (target == "build") {

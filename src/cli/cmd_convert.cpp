@@ -27,11 +27,12 @@ SW_COMMAND(
       sub.add_option("IN", a->in, "input file or shape spec (e.g. torus:res=64)")->required();
       sub.add_option("OUT", a->out,
                      "output file; format from its extension: .off .obj .ply .vect "
-                     ".mesh .swc")
+                     ".mesh .swc .stl .vtk")
           ->required();
       sub.add_option("--format", a->format,
                      "off, noff, obj, ply (binary), ply-ascii, ply-binary, vect, medit, "
-                     "swc (default: from OUT's extension)");
+                     "swc, stl (binary), stl-ascii, stl-binary, vtk (ASCII), vtk-binary "
+                     "(default: from OUT's extension)");
       sw::cli::add_force_flag(sub, a->force, "OUT");
       sw::cli::add_weld_option(sub, a->weld);
       sub.add_flag("--homogeneous", a->homogeneous,
@@ -42,12 +43,15 @@ SW_COMMAND(
         wo.format = sw::io::parse_format(a->format);
         wo.force = a->force;
         // One convention: the extension names the format; --format may refine it (noff for
-        // .off, ply-ascii for .ply) but not contradict it.
+        // .off, ply-ascii for .ply, stl-ascii for .stl, vtk-binary for .vtk) but not contradict
+        // it.
         const sw::io::Format by_ext = sw::io::format_from_extension(a->out);
         auto family = [](sw::io::Format f) {
-          return f == sw::io::Format::kNoff       ? sw::io::Format::kOff
-                 : f == sw::io::Format::kPlyAscii ? sw::io::Format::kPlyBinary
-                                                  : f;
+          return f == sw::io::Format::kNoff        ? sw::io::Format::kOff
+                 : f == sw::io::Format::kPlyAscii  ? sw::io::Format::kPlyBinary
+                 : f == sw::io::Format::kStlAscii  ? sw::io::Format::kStlBinary
+                 : f == sw::io::Format::kVtkBinary ? sw::io::Format::kVtk
+                                                   : f;
         };
         if (wo.format != sw::io::Format::kAuto && by_ext != sw::io::Format::kAuto &&
             family(wo.format) != family(by_ext))
@@ -56,7 +60,7 @@ SW_COMMAND(
         if (wo.format == sw::io::Format::kAuto && by_ext == sw::io::Format::kAuto)
           throw sw::ArgumentError(a->out +
                                   ": cannot tell the output format from its extension (use "
-                                  ".off .obj .ply .vect .mesh .swc, or --format)");
+                                  ".off .obj .ply .vect .mesh .swc .stl .vtk, or --format)");
         std::vector<std::string> warnings;
         sw::io::ReadOptions ro;
         ro.homogeneous_4off = a->homogeneous;

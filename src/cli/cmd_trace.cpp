@@ -58,8 +58,8 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool cu
       ->check(CLI::IsMember({"stop", "reflect"}));
   sub.add_flag("--frames", a->frames, "also output the view frame after every crossing (JSON)");
   sub.add_option("--format", a->format,
-                 "json | csv | obj | vect (default: from the extension of -o, else json)")
-      ->check(CLI::IsMember({"json", "csv", "obj", "vect"}));
+                 "json | csv | obj | vect | vtk (default: from the extension of -o, else json)")
+      ->check(CLI::IsMember({"json", "csv", "obj", "vect", "vtk"}));
   sub.add_option("-o,--output", a->output, "output file (default: standard output)");
   add_force_flag(sub, a->force);
   sub.add_flag("--homogeneous", a->homogeneous, "read 4OFF coordinates as homogeneous");
@@ -79,7 +79,7 @@ void record_given_flags(const CLI::App& sub, TraceArgs& args) {
 }
 
 void resolve_output_format(TraceArgs& args) {
-  static const char* kKnown[] = {"json", "csv", "obj", "vect"};
+  static const char* kKnown[] = {"json", "csv", "obj", "vect", "vtk"};
   std::string ext;
   if (!args.output.empty() && args.output != "-") {
     ext = std::filesystem::path(args.output).extension().string();
@@ -95,7 +95,7 @@ void resolve_output_format(TraceArgs& args) {
       args.format = "json";
     else
       throw ArgumentError(fmt::format(
-          "-o {}: cannot tell the format from the extension '.{}' (use .json .csv .obj .vect, "
+          "-o {}: cannot tell the format from the extension '.{}' (use .json .csv .obj .vect .vtk, "
           "or --format)",
           args.output, ext));
   } else if (known && ext != args.format) {
@@ -134,7 +134,7 @@ void check_trace_flags(const TraceArgs& args, int k) {
   }
   if (args.frames && args.format != "json")
     refuse("--frames",
-           "the view frames are written only in JSON; csv, obj and vect hold the "
+           "the view frames are written only in JSON; csv, obj, vect and vtk hold the "
            "path alone");
 }
 

@@ -42,7 +42,7 @@ struct TraceArgs {
   int strategy = 1;                 ///< --strategy 1|2|3 (N-D frame alternative, §3)
   std::string boundary = "stop";    ///< --boundary stop|reflect
   bool frames = false;              ///< --frames: frame after every crossing
-  std::string format;               ///< --format json|csv|obj|vect ("" = from -o's extension)
+  std::string format;               ///< --format json|csv|obj|vect|vtk ("" = from -o's extension)
   std::string output;               ///< -o FILE ("" = stdout)
   bool force = false;               ///< --force overwrite
   bool homogeneous = false;         ///< --homogeneous (4OFF)
@@ -85,7 +85,7 @@ walk::VolumeStart volume_start(const TraceArgs& args, const walk::VolumeWalker& 
 std::vector<io::PathView> path_views(const std::vector<const walk::WalkResult*>& rs);
 
 /// Write one walk result of any K to args.output (standard output when empty) in
-/// args.format: json (walk::trace_to_json), csv, obj or vect (io::write_paths).
+/// args.format: json (walk::trace_to_json), csv, obj, vect or vtk (io::write_paths).
 /// \throw ArgumentError for a format that cannot hold the path; FileExistsError, IoError as
 ///        io::write_output
 void write_trace_output(const TraceArgs& args, const walk::WalkResult& r);

@@ -488,7 +488,10 @@ ScalarField read_vtk(std::string_view bytes, const std::string& name) {
     };
     if (key == "dataset") {
       if (w.size() != 2 || lower(w[1]) != "structured_points")
-        c.fail("VTK: only DATASET STRUCTURED_POINTS is a scalar field");
+        c.fail(w.size() == 2 && (lower(w[1]) == "unstructured_grid" || lower(w[1]) == "polydata")
+                   ? "VTK: DATASET " + std::string(w[1]) +
+                         " is a mesh, not a scalar field: open it without field:"
+                   : "VTK: only DATASET STRUCTURED_POINTS is a scalar field");
       dataset = true;
     } else if (key == "dimensions") {
       need(3);

@@ -1,12 +1,16 @@
 #include <spacewalk/core/atomic_file.hpp>
 #include <spacewalk/io/common.hpp>
 #include <spacewalk/io/geomview.hpp>
+#include <spacewalk/io/gmsh.hpp>
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/io/medit.hpp>
 #include <spacewalk/io/obj.hpp>
 #include <spacewalk/io/ply.hpp>
 #include <spacewalk/io/stl.hpp>
 #include <spacewalk/io/swc.hpp>
+#include <spacewalk/io/tetgen.hpp>
+#include <spacewalk/io/vtk.hpp>
+#include <spacewalk/io/vtu.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -44,6 +48,10 @@ std::string_view first_token(std::string_view text) {
 
 MeshData dispatch(std::string_view text, const std::string& name, const ReadOptions& opts) {
   if (starts_with_line(text, "ply")) return read_ply(text, name, opts);
+  if (looks_like_vtk_legacy(text)) return read_vtk(text, name, opts);
+  if (looks_like_vtk_xml(text)) return read_vtu(text, name, opts);
+  if (looks_like_gmsh(text)) return read_gmsh(text, name, opts);
+  if (is_tetgen_path(name)) return read_tetgen(name, text, opts);
   if (looks_like_binary_stl(text) || lower_extension(name) == ".stl")
     return read_stl(text, name, opts);
   auto first = first_token(text);
@@ -63,7 +71,7 @@ MeshData dispatch(std::string_view text, const std::string& name, const ReadOpti
   sc.fail(
       "unrecognised file format: first token " + detail::quote(first) +
       " is not a known keyword (OFF/MESH/SKEL/VECT/LIST, ply, OBJ, MeshVersionFormatted, solid, " +
-      std::string(kSwcMagic) + ")");
+      std::string(kSwcMagic) + ", # vtk DataFile, <VTKFile, $MeshFormat)");
 }
 
 }  // namespace
@@ -92,6 +100,8 @@ Format format_from_extension(const std::string& path) {
   if (ext == ".vect") return Format::kVect;
   if (ext == ".mesh") return Format::kMedit;
   if (ext == ".swc") return Format::kSimplex;
+  if (ext == ".stl") return Format::kStlBinary;
+  if (ext == ".vtk") return Format::kVtk;
   return Format::kAuto;
 }
 
@@ -107,8 +117,13 @@ Format parse_format(std::string_view name) {
   if (n == "vect") return Format::kVect;
   if (n == "medit" || n == "mesh") return Format::kMedit;
   if (n == "swc" || n == "simplex") return Format::kSimplex;
+  if (n == "stl" || n == "stl-binary") return Format::kStlBinary;
+  if (n == "stl-ascii") return Format::kStlAscii;
+  if (n == "vtk" || n == "vtk-ascii") return Format::kVtk;
+  if (n == "vtk-binary") return Format::kVtkBinary;
   throw ArgumentError("unknown format '" + std::string(name) +
-                      "' (expected off, noff, obj, ply, ply-ascii, ply-binary, vect, medit, swc)");
+                      "' (expected off, noff, obj, ply, ply-ascii, ply-binary, vect, medit, swc, "
+                      "stl, stl-ascii, stl-binary, vtk, vtk-binary)");
 }
 
 std::string format_name(Format f) {
@@ -131,6 +146,14 @@ std::string format_name(Format f) {
       return "medit";
     case Format::kSimplex:
       return "swc";
+    case Format::kStlBinary:
+      return "stl-binary";
+    case Format::kStlAscii:
+      return "stl-ascii";
+    case Format::kVtk:
+      return "vtk";
+    case Format::kVtkBinary:
+      return "vtk-binary";
   }
   return "?";
 }
@@ -153,6 +176,14 @@ std::string write_mesh_to_string(const MeshData& m, Format format) {
       return write_medit(m);
     case Format::kSimplex:
       return write_swc(m);
+    case Format::kStlBinary:
+      return write_stl(m, true);
+    case Format::kStlAscii:
+      return write_stl(m, false);
+    case Format::kVtk:
+      return write_vtk(m, false);
+    case Format::kVtkBinary:
+      return write_vtk(m, true);
     case Format::kAuto:
       break;
   }
@@ -164,7 +195,7 @@ void write_mesh(const MeshData& m, const std::string& path, const WriteOptions& 
   if (f == Format::kAuto)
     throw IoError(path + ": cannot tell the output format from the extension '" +
                   fs::path(path).extension().string() +
-                  "' (use .off .obj .ply .vect .mesh .swc, or name the format)");
+                  "' (use .off .obj .ply .vect .mesh .swc .stl .vtk, or name the format)");
   std::error_code ec;
   if (!opts.force && fs::exists(fs::symlink_status(path, ec))) throw FileExistsError(path);
   if (fs::is_directory(path, ec)) throw IoError(path + ": is a folder, not a file");

@@ -26,7 +26,7 @@ struct ReadOptions {
 };
 
 /// Read any supported file, choosing the format from its content (keyword / magic line) and,
-/// for OBJ, its extension.
+/// for OBJ, STL and TetGen (.node .ele .face .edge), its extension.
 /// \param path  file to read
 /// \return the mesh; name = path
 /// \throw ParseError "file:line: problem" for unreadable, malformed or unsupported files
@@ -40,7 +40,7 @@ MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
 
 /// Output formats.
 enum class Format {
-  kAuto,       ///< from the extension (.off .obj .ply .vect .mesh .swc)
+  kAuto,       ///< from the extension (.off .obj .ply .vect .mesh .swc .stl .vtk)
   kOff,        ///< Geomview OFF (K=2); 4OFF for N=4, nOFF for other N
   kNoff,       ///< Geomview nOFF with explicit dimension (K=2, any N)
   kObj,        ///< Wavefront kObj, N=3 or 4; faces (K=2) or `l` segments (K=1)
@@ -48,7 +48,11 @@ enum class Format {
   kPlyBinary,  ///< PLY binary_little_endian 1.0, double coordinates
   kVect,       ///< Geomview VECT / 4VECT / nVECT for curves (K=1)
   kMedit,      ///< MEDIT .mesh: Edges / Triangles / Tetrahedra
-  kSimplex     ///< spacewalk's .swc text format: K-simplices in R^N
+  kSimplex,    ///< spacewalk's .swc text format: K-simplices in R^N
+  kStlBinary,  ///< binary STL (float32), triangles in R^3 only
+  kStlAscii,   ///< ASCII STL, triangles in R^3 only
+  kVtk,        ///< VTK legacy ASCII UNSTRUCTURED_GRID (any K, N; vtk.hpp)
+  kVtkBinary   ///< VTK legacy BINARY (big-endian double and int32)
 };
 
 /// Options of write_mesh.
@@ -72,7 +76,8 @@ std::string write_mesh_to_string(const MeshData& m, Format format);
 /// Format for a file name's extension; Auto when unknown.
 Format format_from_extension(const std::string& path);
 /// Format from its CLI name: off, noff, obj, ply (= ply-binary), ply-ascii, ply-binary, vect,
-/// medit, swc. \throw ArgumentError on an unknown name
+/// medit, swc, stl (= stl-binary), stl-ascii, stl-binary, vtk (= vtk-ascii), vtk-binary.
+/// \throw ArgumentError on an unknown name
 Format parse_format(std::string_view name);
 /// CLI name of a format.
 std::string format_name(Format f);

@@ -1,5 +1,6 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/io/paths.hpp>
+#include <spacewalk/io/vtk.hpp>
 
 #include <fmt/format.h>
 
@@ -135,6 +136,86 @@ void vect_text(const std::vector<PathView>& rs, Sink& out) {
   }
 }
 
+/// VTK legacy POLYDATA: one LINES cell per segment (the part of a path inside one simplex),
+/// consecutive segments sharing their point, so each path draws as one polyline in ParaView.
+void vtk_text(const std::vector<PathView>& rs, Sink& out) {
+  const int n = rs.empty() ? 3 : rs.front().dimension;
+  const size_t points = total_points(rs);
+  size_t segments = 0;
+  for (const PathView& r : rs) segments += r.points->size() > 1 ? r.points->size() - 1 : 0;
+  out.text("# vtk DataFile Version 4.2");
+  out.row();
+  out.format("spacewalk geodesic paths: {} in R^{}", rs.size(), n);
+  out.row();
+  out.text("ASCII");
+  out.row();
+  out.text("DATASET POLYDATA");
+  out.row();
+  out.format("POINTS {} double", points);
+  out.row();
+  for (const PathView& r : rs)
+    for (size_t i = 0; i < r.points->size(); ++i) {
+      const double* x = r.points->data() + i * size_t(n);
+      for (int k = 0; k < 3; ++k) {
+        if (k) out.text(" ");
+        if (k < n)
+          out.number(x[k]);
+        else
+          out.text("0");
+      }
+      out.row();
+    }
+  out.format("LINES {} {}", segments, 3 * segments);
+  out.row();
+  size_t base = 0;
+  for (const PathView& r : rs) {
+    for (size_t i = 0; i + 1 < r.points->size(); ++i) {
+      out.format("2 {} {}", base + i, base + i + 1);
+      out.row();
+    }
+    base += r.points->size();
+  }
+  if (segments) {
+    out.format("CELL_DATA {}", segments);
+    out.row();
+    out.text("FIELD FieldData 3");
+    out.row();
+    // path: number of the path; crossing: segments before this one on its path (the facets
+    // crossed so far); face: the simplex the segment lies in.
+    for (int column = 0; column < 3; ++column) {
+      static const char* kNames[] = {"path", "crossing", "face"};
+      out.format("{} 1 {} int", kNames[column], segments);
+      out.row();
+      for (size_t p = 0; p < rs.size(); ++p)
+        for (size_t i = 0; i + 1 < rs[p].points->size(); ++i) {
+          const Index face =
+              i < rs[p].simplices->size() ? (*rs[p].simplices)[i] : rs[p].end_simplex;
+          out.format("{}", column == 0   ? (long long)p
+                           : column == 1 ? (long long)i
+                                         : (long long)face);
+          out.row();
+        }
+    }
+  }
+  if (n != 3 && points) {
+    out.format("POINT_DATA {}", points);
+    out.row();
+    out.text("FIELD FieldData 1");
+    out.row();
+    out.format("{} {} {} double", kVtkCoordinatesArray, n, points);
+    out.row();
+    for (const PathView& r : rs)
+      for (size_t i = 0; i < r.points->size(); ++i) {
+        const double* x = r.points->data() + i * size_t(n);
+        for (int k = 0; k < n; ++k) {
+          if (k) out.text(" ");
+          out.number(x[k]);
+        }
+        out.row();
+      }
+  }
+}
+
 }  // namespace
 
 struct CsvPathStream::Impl {
@@ -168,8 +249,10 @@ void write_paths(const std::string& format, const std::vector<PathView>& paths,
     obj_text(paths, sink);
   else if (format == "vect")
     vect_text(paths, sink);
+  else if (format == "vtk")
+    vtk_text(paths, sink);
   else
-    throw ArgumentError("unknown path format '" + format + "' (json, csv, obj, vect)");
+    throw ArgumentError("unknown path format '" + format + "' (json, csv, obj, vect, vtk)");
   sink.flush();
 }
 

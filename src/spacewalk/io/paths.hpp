@@ -1,8 +1,9 @@
 #pragma once
 /// \file paths.hpp
 /// Paths on a simplicial complex as text files (the `spacewalk trace` / `family` outputs
-/// other than JSON, docs/walk.md): CSV (one row per path point), Wavefront OBJ (polylines)
-/// and Geomview VECT / 4VECT. A path here is points and simplices, whatever walked it.
+/// other than JSON, docs/walk.md): CSV (one row per path point), Wavefront OBJ (polylines),
+/// Geomview VECT / 4VECT and VTK legacy polylines (for ParaView). A path here is points and
+/// simplices, whatever walked it.
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/io/output.hpp>
@@ -28,8 +29,12 @@ struct PathView {
 ///   the segment that starts there; the last point repeats the end simplex);
 /// - obj: Wavefront `v` lines (x y z — zeros added below N = 3 — or x y z w for N = 4) and one
 ///   `l` polyline per path (N ≤ 4);
-/// - vect: Geomview VECT (N = 3) / 4VECT (N = 4), one polyline per path.
-/// \param format  "csv", "obj" or "vect"
+/// - vect: Geomview VECT (N = 3) / 4VECT (N = 4), one polyline per path;
+/// - vtk: VTK legacy ASCII POLYDATA, one LINES cell per segment (consecutive segments share
+///   their point), cell data `path`, `crossing` (the segment's number along its path: facets
+///   crossed before it) and `face` (its simplex); POINTS hold the first 3 coordinates, and for
+///   N != 3 the point data array kVtkCoordinatesArray all N (vtk.hpp).
+/// \param format  "csv", "obj", "vect" or "vtk"
 /// \param paths   the paths, all of the same dimension
 /// \param put     receives the text
 /// \throw ArgumentError for another format, or a dimension the format cannot hold (before

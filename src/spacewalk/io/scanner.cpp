@@ -2,6 +2,7 @@
 
 #include <spacewalk/core/memory.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -158,6 +159,18 @@ void Scanner::skip_line() {
   } else {
     pos_ = n;
   }
+}
+
+void Scanner::skip_bytes(size_t n) {
+  const char* b = text_.data() + pos_;
+  line_ += long(std::count(b, b + n, '\n'));
+  pos_ += n;
+}
+
+void Scanner::begin_binary(std::string_view what) {
+  if (token_on_line())
+    fail("unexpected " + quote(peek()) + " before the binary " + std::string(what));
+  skip_line();
 }
 
 namespace {

@@ -63,6 +63,12 @@ class Scanner {
   bool token_on_line();
   /// Move to the start of the next line.
   void skip_line();
+  /// Step over n bytes of binary data, counting the newline bytes among them (so later lines
+  /// keep their numbers in the file). \pre n <= remaining()
+  void skip_bytes(size_t n);
+  /// Binary data starts after the end of the current line: nothing but blanks may remain on
+  /// it. 	hrow ParseError naming `what` when a token follows
+  void begin_binary(std::string_view what);
 
   /// A finite double. \throw ParseError on a bad token, NaN/Inf or end of file
   double number(std::string_view what);

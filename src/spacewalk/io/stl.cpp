@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/common.hpp>
 #include <spacewalk/io/scanner.hpp>
 #include <spacewalk/io/stl.hpp>
 
@@ -153,6 +154,81 @@ MeshData read_stl(std::string_view bytes, const std::string& name, const ReadOpt
                                  84 + 50 * std::uint64_t(n), bytes.size()));
   }
   return read_ascii(bytes, name, opts);
+}
+
+std::string write_stl(const MeshData& m, bool binary) {
+  detail::check_mesh_for_writing(m);
+  static const char* kWhat[] = {"points", "a curve", "a surface", "a 3-manifold"};
+  if (m.K != 2 || m.N != 3)
+    throw IoError(
+        fmt::format("STL holds triangles in R^3; this mesh is {} in R^{} (use .vtk, "
+                    ".mesh or .swc)",
+                    kWhat[m.K], m.N));
+  const Index ns = m.num_simplices();
+  if (binary && std::uint64_t(ns) > 0xffffffffu)
+    throw IoError("binary STL holds at most 2^32-1 triangles");
+  auto corner = [&](Index s, int c) {
+    const double* p = m.positions.data() + size_t(m.simplices[size_t(s) * 3 + c]) * 3;
+    return Vec3(p[0], p[1], p[2]);
+  };
+  auto normal = [&](Index s) {
+    const Vec3 n = (corner(s, 1) - corner(s, 0)).cross(corner(s, 2) - corner(s, 0));
+    const double len = n.norm();
+    return len > 0 && std::isfinite(len) ? Vec3(n / len) : Vec3::Zero();
+  };
+  std::string out;
+  if (binary) {
+    out.assign(80, ' ');
+    const std::string_view header = "spacewalk binary STL";
+    out.replace(0, header.size(), header);
+    auto put32 = [&](std::uint32_t u) {
+      for (int i = 0; i < 4; ++i) out.push_back(char((u >> (8 * i)) & 0xff));
+    };
+    auto putf = [&](double x) {
+      const float f = static_cast<float>(x);
+      std::uint32_t u;
+      std::memcpy(&u, &f, 4);
+      put32(u);
+    };
+    for (double x : m.positions)
+      if (!std::isfinite(static_cast<float>(x)))
+        throw IoError(
+            fmt::format("coordinate {} does not fit the float32 of binary STL (use "
+                        "--format stl-ascii)",
+                        x));
+    put32(std::uint32_t(ns));
+    out.reserve(84 + size_t(ns) * 50);
+    for (Index s = 0; s < ns; ++s) {
+      const Vec3 n = normal(s);
+      for (int i = 0; i < 3; ++i) putf(n[i]);
+      for (int c = 0; c < 3; ++c) {
+        const Vec3 p = corner(s, c);
+        for (int i = 0; i < 3; ++i) putf(p[i]);
+      }
+      out.append(2, '\0');
+    }
+    return out;
+  }
+  out = "solid spacewalk\n";
+  auto triple = [&](const Vec3& v) {
+    for (int i = 0; i < 3; ++i) {
+      out += ' ';
+      detail::append_double(out, v[i]);
+    }
+    out += '\n';
+  };
+  for (Index s = 0; s < ns; ++s) {
+    out += "facet normal";
+    triple(normal(s));
+    out += " outer loop\n";
+    for (int c = 0; c < 3; ++c) {
+      out += "  vertex";
+      triple(corner(s, c));
+    }
+    out += " endloop\nendfacet\n";
+  }
+  out += "endsolid spacewalk\n";
+  return out;
 }
 
 }  // namespace sw::io

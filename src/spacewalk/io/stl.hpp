@@ -1,6 +1,7 @@
 #pragma once
 /// \file stl.hpp
-/// STL (stereolithography) triangle soups, ASCII and binary, read as surfaces in R^3.
+/// STL (stereolithography) triangle soups, ASCII and binary, read as surfaces in R^3 and
+/// written from them.
 ///
 /// ASCII: `solid NAME`, then per triangle `facet normal nx ny nz` / `outer loop` /
 /// three `vertex x y z` / `endloop` / `endfacet`, and `endsolid`. Binary: an 80-byte header,
@@ -22,5 +23,11 @@ bool looks_like_binary_stl(std::string_view bytes);
 /// Read an ASCII or binary STL.
 /// \throw ParseError "name:line: problem" (line 0 for binary files, with the triangle number)
 MeshData read_stl(std::string_view bytes, const std::string& name, const ReadOptions& opts);
+
+/// STL of a surface in R^3: binary (float32 corners, the header names spacewalk) or ASCII
+/// (`solid spacewalk`, corners as the shortest text that reads back exactly). Each facet's
+/// normal is the unit normal of its corners in order (zero for a degenerate triangle).
+/// \throw IoError for a mesh that is not triangles (K = 2) in R^3, or is inconsistent
+std::string write_stl(const MeshData& m, bool binary);
 
 }  // namespace sw::io

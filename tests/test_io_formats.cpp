@@ -52,7 +52,9 @@ void expect_error(const std::string& text, const std::string& name, long line,
     sw::io::read_mesh_from_memory(text, name);
     ADD_FAILURE() << "no error for " << name;
   } catch (const sw::ParseError& e) {
-    if (line >= 0) EXPECT_EQ(e.line(), line) << e.what();
+    if (line >= 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
 }
@@ -107,13 +109,20 @@ TEST(IoFormats, GmshShellIsTheSameSolidInEveryEncodingAndInVtksOwnFiles) {
   EXPECT_EQ(t.boundary_facets, 204);
   EXPECT_TRUE(t.manifold);
   EXPECT_TRUE(t.orientable);
-  for (const char* f : {"shell-bin.msh", "shell22.msh", "shell22-bin.msh",
-                        "shell-appended-zlib.vtu", "shell-vtk-binary.vtk"}) {
+  // The VTK files hold the doubles of shell.msh: bit for bit. gmsh's binary files hold its
+  // own doubles, which its ASCII files print to 16 digits.
+  const sw::MeshData bin = sw::io::read_mesh(kData + "shell-bin.msh");
+  for (const char* f :
+       {"shell22.msh", "shell-appended-zlib.vtu", "shell-vtk-binary.vtk", "shell22-bin.msh"}) {
     SCOPED_TRACE(f);
     const sw::MeshData m = sw::io::read_mesh(kData + f);
-    EXPECT_EQ(m.positions, ref.positions);  // doubles in every file: bit for bit
+    const bool binary = std::string(f) == "shell22-bin.msh";
+    EXPECT_EQ(m.positions, binary ? bin.positions : ref.positions);
     EXPECT_EQ(m.simplices, ref.simplices);
   }
+  ASSERT_EQ(bin.positions.size(), ref.positions.size());
+  for (size_t i = 0; i < bin.positions.size(); ++i)
+    EXPECT_NEAR(bin.positions[i], ref.positions[i], 1e-15);
 }
 
 TEST(IoFormats, TetgenCubeFillsTheUnitCubeFromZeroAndOneBasedFiles) {
@@ -146,7 +155,8 @@ TEST(IoFormats, TetgenCubeFillsTheUnitCubeFromZeroAndOneBasedFiles) {
 TEST(IoFormats, VtkLegacyLayoutsAndEncodingsGiveTheSameTetrahedra) {
   const std::string points = "POINTS 5 double\n0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\n";
   const std::string v42 = "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n" +
-                          points + "CELLS 3 12\n4 0 1 2 3\n4 1 2 3 4\n2 0 4\nCELL_TYPES 3\n10 10 3\n";
+                          points +
+                          "CELLS 3 13\n4 0 1 2 3\n4 1 2 3 4\n2 0 4\nCELL_TYPES 3\n10 10 3\n";
   const std::string v51 = "# vtk DataFile Version 5.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n" +
                           points +
                           "CELLS 4 10\nOFFSETS vtktypeint64\n0 4 8 10\nCONNECTIVITY "
@@ -154,7 +164,7 @@ TEST(IoFormats, VtkLegacyLayoutsAndEncodingsGiveTheSameTetrahedra) {
   std::string bin = "# vtk DataFile Version 4.2\nt\nBINARY\nDATASET UNSTRUCTURED_GRID\n";
   bin += "POINTS 5 float\n" +
          bytes_of(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1}, true) + "\n";
-  bin += "CELLS 3 12\n" +
+  bin += "CELLS 3 13\n" +
          bytes_of(std::vector<std::int32_t>{4, 0, 1, 2, 3, 4, 1, 2, 3, 4, 2, 0, 4}, true) + "\n";
   bin += "CELL_TYPES 3\n" + bytes_of(std::vector<std::int32_t>{10, 10, 3}, true) + "\n";
   for (const std::string& text : {v42, v51, bin}) {
@@ -193,16 +203,17 @@ TEST(IoFormats, VtkPolydataSplitsStripsPolygonsAndReadsNdCoordinates) {
 
 TEST(IoFormats, VtkRefusalsNameTheLine) {
   const std::string head = "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n";
-  expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\n", "t.vtk", 6,
+  expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\n", "t.vtk", 7,
                "CELLS without CELL_TYPES");
   expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 5\nCELL_TYPES 1\n5\n",
-               "t.vtk", 6, "point index 5 out of range [0, 3)");
+               "t.vtk", 7, "point index 5 out of range [0, 3)");
   expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 1\nCELL_TYPES 1\n5\n",
-               "t.vtk", 6, "repeats point 1");
+               "t.vtk", 7, "repeats point 1");
   expect_error(head + "POINTS 2 double\n0 0 0 1 0 nan\n", "t.vtk", 6, "non-finite");
-  expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n5\n"
-                      "POINT_DATA 2\n",
-               "t.vtk", 9, "POINT_DATA 2 differs from the 3 points");
+  expect_error(head +
+                   "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n5\n"
+                   "POINT_DATA 2\n",
+               "t.vtk", 11, "POINT_DATA 2 differs from the 3 points");
   expect_error("# vtk DataFile Version 4.2\nt\nUTF8\n", "t.vtk", 3, "expected ASCII or BINARY");
   expect_error("# vtk DataFile Version 4.2\nt\nASCII\nDATASET RECTILINEAR_GRID\n", "t.vtk", 4,
                "is not read");
@@ -278,18 +289,21 @@ TEST(IoFormats, VtuRefusalsNameTheElement) {
   expect_error("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\">\n<Unstructured",
                "x.vtu", -1, "malformed XML");
   expect_error("<?xml version=\"1.0\"?>\n<Other/>\n", "x.vtu", 2, "not a VTK XML file");
-  expect_error("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
-               "compressor=\"vtkLZ4DataCompressor\"/>\n",
-               "x.vtu", 2, "is not read");
-  expect_error("<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece "
-               "NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n<DataArray "
-               "type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">AAA$</DataArray>\n",
-               "x.vtu", -1, "malformed XML");
-  expect_error("<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece "
-               "NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n<DataArray "
-               "type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">AAA$</DataArray>\n"
-               "</Points></Piece></UnstructuredGrid></VTKFile>",
-               "x.vtu", 5, "invalid base64 character");
+  expect_error(
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+      "compressor=\"vtkLZ4DataCompressor\"/>\n",
+      "x.vtu", 2, "is not read");
+  expect_error(
+      "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece "
+      "NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n<DataArray "
+      "type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">AAA$</DataArray>\n",
+      "x.vtu", -1, "malformed XML");
+  expect_error(
+      "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece "
+      "NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n<DataArray "
+      "type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">AAA$</DataArray>\n"
+      "</Points></Piece></UnstructuredGrid></VTKFile>",
+      "x.vtu", 5, "invalid base64 character");
 }
 
 // ---- gmsh ----------------------------------------------------------------------------------
@@ -317,31 +331,35 @@ TEST(IoFormats, GmshTagsWithGapsParametricNodesAndQuadraticElements) {
                "unexpected end of file (expected $EndElements)");
   std::string bad = text;
   bad.replace(bad.find("7 10 20 30 40"), 13, "7 10 20 30 41");
-  expect_error(bad, "q.msh", 17, "refers to node 41, which $Nodes does not define");
+  expect_error(bad, "q.msh", 36, "refers to node 41, which $Nodes does not define");
 }
 
 // ---- writers -------------------------------------------------------------------------------
 
 TEST(IoFormats, StlWriterRoundTripsAndRefusesWhatItCannotHold) {
   const sw::MeshData m = sw::shapes::make_shape("torus:res=16x8");
-  const sw::MeshData a =
-      sw::io::read_mesh_from_memory(sw::io::write_mesh_to_string(m, sw::io::Format::kStlAscii),
-                                    "a.stl");
-  EXPECT_EQ(a.positions, m.positions);  // shortest round-trip text, shared corners merged
-  EXPECT_EQ(a.simplices, m.simplices);
+  const sw::MeshData a = sw::io::read_mesh_from_memory(
+      sw::io::write_mesh_to_string(m, sw::io::Format::kStlAscii), "a.stl");
+  // Shared corners are merged again (numbered in order of first use): every corner of every
+  // triangle is the same point, exactly for ASCII, as float32 for binary.
+  auto same_corners = [&](const sw::MeshData& r, bool as_float) {
+    ASSERT_EQ(r.num_vertices(), m.num_vertices());
+    ASSERT_EQ(r.num_simplices(), m.num_simplices());
+    for (size_t c = 0; c < m.simplices.size(); ++c)
+      for (int i = 0; i < 3; ++i) {
+        const double x = m.positions[3 * size_t(m.simplices[c]) + i];
+        ASSERT_EQ(r.positions[3 * size_t(r.simplices[c]) + i], as_float ? double(float(x)) : x);
+      }
+  };
+  same_corners(a, false);
   const std::string bin = sw::io::write_mesh_to_string(m, sw::io::Format::kStlBinary);
   EXPECT_EQ(bin.size(), 84u + 50u * size_t(m.num_simplices()));
   const sw::MeshData b = sw::io::read_mesh_from_memory(bin, "b.stl");
-  EXPECT_EQ(b.simplices, m.simplices);
-  ASSERT_EQ(b.positions.size(), m.positions.size());
-  for (size_t i = 0; i < m.positions.size(); ++i)
-    EXPECT_EQ(b.positions[i], double(float(m.positions[i])));
+  same_corners(b, true);
   const auto t = topology(b);
   EXPECT_EQ(t.euler_characteristic, 0);
   EXPECT_EQ(t.boundary_facets, 0);
-  // Each facet normal is the unit normal of its corners: outward on a torus read this way.
-  for (const char* spec : {"16-cell", "clifford-torus:res=6x6", "trefoil"})
-    try {
+  for (const char* spec : {"16-cell", "clifford-torus:res=6x6", "trefoil"}) try {
       sw::io::write_mesh_to_string(sw::shapes::make_shape(spec), sw::io::Format::kStlBinary);
       ADD_FAILURE() << spec << " written as STL";
     } catch (const sw::IoError& e) {
@@ -357,8 +375,7 @@ TEST(IoFormats, PathsAsVtkPolylinesCarryCrossingAndFace) {
   for (int i = 0; i < 3; ++i) std::copy(a + 4 * i, a + 4 * i + 4, p1.grow(1));
   std::copy(b, b + 4, p2.grow(1));
   const std::vector<sw::Index> f1{7, 8}, f2{};
-  const std::string text =
-      sw::io::paths_to_text("vtk", {{4, &p1, &f1, 9}, {4, &p2, &f2, 3}});
+  const std::string text = sw::io::paths_to_text("vtk", {{4, &p1, &f1, 9}, {4, &p2, &f2, 3}});
   const sw::MeshData m = sw::io::read_mesh_from_memory(text, "p.vtk");
   EXPECT_EQ(m.N, 4);  // all coordinates kept
   EXPECT_EQ(m.K, 1);

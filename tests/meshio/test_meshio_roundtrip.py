@@ -143,7 +143,10 @@ def test_meshio_written_files_read_with_the_same_topology(sources, tmp_path, sou
     swc = tmp_path / "back.swc"
     run("convert", path, swc, "-q")
     pts, cells = read_swc(swc)
-    np.testing.assert_array_equal(pts, mesh.points)
+    if name == "vtu-ascii":  # meshio writes 12 significant digits there
+        np.testing.assert_allclose(pts, mesh.points, rtol=1e-11, atol=1e-12)
+    else:
+        np.testing.assert_array_equal(pts, mesh.points)
     np.testing.assert_array_equal(cells, mesh.cells[0].data)
     # A walk crosses tetrahedra: start in tetrahedron 0, head along its first edge.
     e = mesh.points[mesh.cells[0].data[0][1]] - mesh.points[mesh.cells[0].data[0][0]]
@@ -234,19 +237,57 @@ def test_spacewalk_nd_mesh_keeps_all_coordinates_for_meshio(tmp_path, src, fmt):
     np.testing.assert_array_equal(cells2, cells)
 
 
+def parse_vtk_polydata(path):
+    """The POINTS, LINES and CELL_DATA field arrays of an ASCII legacy POLYDATA file (meshio
+    reads no POLYDATA; ParaView does)."""
+    tok = path.read_text().split("\n", 3)[3].split()
+    assert tok[:2] == ["DATASET", "POLYDATA"]
+    out, at = {}, 2
+    while at < len(tok):
+        kw = tok[at]
+        if kw == "POINTS":
+            n = int(tok[at + 1])
+            out["points"] = np.array(tok[at + 3 : at + 3 + 3 * n], float).reshape(n, 3)
+            at += 3 + 3 * n
+        elif kw == "LINES":
+            n, size = int(tok[at + 1]), int(tok[at + 2])
+            raw = np.array(tok[at + 3 : at + 3 + size], int).reshape(n, 3)
+            assert (raw[:, 0] == 2).all()
+            out["lines"] = raw[:, 1:]
+            at += 3 + size
+        elif kw in ("CELL_DATA", "POINT_DATA"):
+            at += 2
+        elif kw == "FIELD":
+            arrays, at = int(tok[at + 2]), at + 3
+            for _ in range(arrays):
+                name, comps, tuples = tok[at], int(tok[at + 1]), int(tok[at + 2])
+                out[name] = np.array(tok[at + 4 : at + 4 + comps * tuples], float)
+                at += 4 + comps * tuples
+        else:
+            raise AssertionError(f"unexpected {kw}")
+    return out
+
+
 def test_trace_path_as_vtk_polyline_with_cell_data(tmp_path):
+    walk_args = ["trace", "torus", "--start", "0:0.3,0.3,0.4", "--angle", "30", "--length", "5"]
     out = tmp_path / "path.vtk"
-    run("trace", "torus", "--start", "0:0.3,0.3,0.4", "--angle", "30", "--length", "5", "-o", out)
+    run(*walk_args, "-o", out)
     js = tmp_path / "path.json"
-    run("trace", "torus", "--start", "0:0.3,0.3,0.4", "--angle", "30", "--length", "5", "-o", js)
+    run(*walk_args, "-o", js)
     walk = json.loads(js.read_text())
-    got = meshio.read(out)
-    lines = np.concatenate([c.data for c in got.cells if c.type == "line"])
-    # One segment per simplex crossed into, chained point to point.
+    got = parse_vtk_polydata(out)
+    lines = got["lines"]
+    # One segment per simplex the path runs through, chained point to point.
     assert len(lines) == walk["crossings"] + 1
     np.testing.assert_array_equal(lines[1:, 0], lines[:-1, 1])
-    crossing = np.concatenate(got.cell_data["crossing"])
-    np.testing.assert_array_equal(crossing, np.arange(len(lines)))
-    face = np.concatenate(got.cell_data["face"])
-    assert face[0] == walk["start"]["face"] and face[-1] == walk["end"]["face"]
-    np.testing.assert_allclose(got.points[lines[-1, 1]], walk["end"]["point"], atol=0)
+    np.testing.assert_array_equal(got["crossing"], np.arange(len(lines)))
+    np.testing.assert_array_equal(got["path"], np.zeros(len(lines)))
+    assert got["face"][0] == walk["start"]["face"] and got["face"][-1] == walk["end"]["face"]
+    np.testing.assert_allclose(got["points"][lines[-1, 1]], walk["end"]["point"], atol=1e-12)
+    np.testing.assert_allclose(got["points"][0], walk["start"]["point"], atol=1e-12)
+    # spacewalk reads it back as a curve of the same points.
+    back = tmp_path / "back.swc"
+    run("convert", out, back, "-q")
+    pts, cells = read_swc(back)
+    np.testing.assert_array_equal(pts, got["points"])
+    np.testing.assert_array_equal(cells, lines)

@@ -119,8 +119,8 @@ class GmshReader {
   // Binary values at the scanner's position (bounds-checked, byte order from the marker).
   std::uint64_t raw(int size, std::string_view what) {
     if (sc_.remaining() < size_t(size))
-      fail_at(section_line_, fmt::format("binary {}: unexpected end of data (expected {})",
-                                         section_, what));
+      fail_at(section_line_,
+              fmt::format("binary {}: unexpected end of data (expected {})", section_, what));
     const auto* p = reinterpret_cast<const unsigned char*>(bytes_.data() + sc_.pos());
     std::uint64_t v = 0;
     for (int i = 0; i < size; ++i) v |= std::uint64_t(p[big_ ? size - 1 - i : i]) << (8 * i);
@@ -215,8 +215,7 @@ void GmshReader::expect_end(std::string_view section) {
   const std::string end = "$End" + std::string(section);
   const std::string_view t = sc_.next(end);
   if (t != end)
-    fail(fmt::format("expected {}, got {} (more data than the section announced?)", end,
-                     quote(t)));
+    fail(fmt::format("expected {}, got {} (more data than the section announced?)", end, quote(t)));
 }
 
 void GmshReader::skip_section(std::string_view section) {
@@ -258,8 +257,7 @@ void GmshReader::nodes() {
         fail(fmt::format("node block {}: parametric flag {}", b, parametric));
       const long long in_block = count("node", binary_ ? data_size_ + 24 : per_text, st);
       if (in_block > n - (long long)tags_.size())
-        fail(fmt::format("node block {} has {} nodes, more than the {} announced", b, in_block,
-                         n));
+        fail(fmt::format("node block {} has {} nodes, more than the {} announced", b, in_block, n));
       for (long long i = 0; i < in_block; ++i) tags_.push_back(integer("node tag", st));
       const int params = parametric ? int(dim) : 0;
       for (long long i = 0; i < in_block; ++i) {
@@ -280,8 +278,8 @@ void GmshReader::nodes() {
   const bool dense = max_tag <= 4 * (long long)tags_.size() + 1024;
   if (dense) dense_.assign(size_t(max_tag) + 1, -1);
   for (size_t i = 0; i < tags_.size(); ++i) {
-    const bool fresh = dense ? dense_[size_t(tags_[i])] < 0
-                             : sparse_.try_emplace(tags_[i], Index(i)).second;
+    const bool fresh =
+        dense ? dense_[size_t(tags_[i])] < 0 : sparse_.try_emplace(tags_[i], Index(i)).second;
     if (!fresh) fail_at(section_line_, fmt::format("node tag {} defined twice", tags_[i]));
     if (dense) dense_[size_t(tags_[i])] = Index(i);
   }
@@ -311,7 +309,8 @@ void GmshReader::add_element(long long type, const long long* tags, long long el
   if (t.nodes != t.corners) cells_.note_corners_only();
   const Index r = t.dim == 2 && t.corners == 4 ? cells_.add_polygon(v, 4, elements_line_)
                                                : cells_.add(t.dim, v, elements_line_);
-  if (r >= 0) fail(fmt::format("element {} ({}) repeats node {}", element, t.name, tags_[size_t(r)]));
+  if (r >= 0)
+    fail(fmt::format("element {} ({}) repeats node {}", element, t.name, tags_[size_t(r)]));
 }
 
 void GmshReader::elements() {
@@ -323,10 +322,11 @@ void GmshReader::elements() {
     const ElementType t = element_type(type);
     if (!t.name) fail(fmt::format("element {}: unknown gmsh element type {}", element, type));
     if (!t.corners)
-      fail(fmt::format("element {}: gmsh element type {} ({}) is not a simplex; spacewalk reads "
-                       "lines, triangles, quadrangles and tetrahedra (mesh the volume with "
-                       "tetrahedra)",
-                       element, type, t.name));
+      fail(
+          fmt::format("element {}: gmsh element type {} ({}) is not a simplex; spacewalk reads "
+                      "lines, triangles, quadrangles and tetrahedra (mesh the volume with "
+                      "tetrahedra)",
+                      element, type, t.name));
     return t;
   };
   long long ids[128];
@@ -380,9 +380,10 @@ void GmshReader::elements() {
       const long long type = integer("element type", 4);
       const ElementType t = checked_type(type, done);
       if (dim != t.dim)
-        fail(fmt::format("element block {}: entity dimension {} but elements of type {} ({}) "
-                         "have dimension {}",
-                         b, dim, type, t.name, t.dim));
+        fail(
+            fmt::format("element block {}: entity dimension {} but elements of type {} ({}) "
+                        "have dimension {}",
+                        b, dim, type, t.name, t.dim));
       const long long in_block =
           count("element", binary_ ? double(data_size_) * (1 + t.nodes) : 2.0 * (1 + t.nodes), st);
       if (in_block > n - done)
@@ -395,7 +396,8 @@ void GmshReader::elements() {
       }
       done += in_block;
     }
-    if (done != n) fail(fmt::format("$Elements announces {} elements, its blocks hold {}", n, done));
+    if (done != n)
+      fail(fmt::format("$Elements announces {} elements, its blocks hold {}", n, done));
   }
   expect_end("Elements");
 }

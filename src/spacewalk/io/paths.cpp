@@ -77,6 +77,24 @@ void csv_text(const std::vector<PathView>& rs, Sink& out) {
   for (size_t p = 0; p < rs.size(); ++p) csv_rows(p, rs[p], out);
 }
 
+/// Every point of the paths as one row of `width` coordinates (zeros past the dimension),
+/// after `prefix` ("v" for OBJ).
+void point_rows(const std::vector<PathView>& rs, int width, std::string_view prefix, Sink& out) {
+  for (const PathView& r : rs)
+    for (size_t i = 0; i < r.points->size(); ++i) {
+      const double* x = r.points->data() + i * size_t(r.dimension);
+      out.text(prefix);
+      for (int k = 0; k < width; ++k) {
+        if (k || !prefix.empty()) out.text(" ");
+        if (k < r.dimension)
+          out.number(x[k]);
+        else
+          out.text("0");
+      }
+      out.row();
+    }
+}
+
 void obj_text(const std::vector<PathView>& rs, Sink& out) {
   const int n = rs.empty() ? 3 : rs.front().dimension;
   if (n > 4)
@@ -84,19 +102,7 @@ void obj_text(const std::vector<PathView>& rs, Sink& out) {
                         std::to_string(n));
   out.text("# spacewalk geodesic paths");
   out.row();
-  for (const PathView& r : rs)
-    for (size_t i = 0; i < r.points->size(); ++i) {
-      const double* x = r.points->data() + i * size_t(n);
-      out.text("v");
-      for (int k = 0; k < std::max(n, 3); ++k) {
-        out.text(" ");
-        if (k < n)
-          out.number(x[k]);
-        else
-          out.text("0");
-      }
-      out.row();
-    }
+  point_rows(rs, std::max(n, 3), "v", out);
   long long base = 1;
   for (const PathView& r : rs) {
     if (r.points->size() >= 2) {
@@ -121,15 +127,7 @@ void vect_text(const std::vector<PathView>& rs, Sink& out) {
   out.row();
   for (size_t i = 0; i < rs.size(); ++i) out.text("1 ");
   out.row();
-  for (const PathView& r : rs)
-    for (size_t i = 0; i < r.points->size(); ++i) {
-      const double* x = r.points->data() + i * size_t(n);
-      for (int k = 0; k < n; ++k) {
-        if (k) out.text(" ");
-        out.number(x[k]);
-      }
-      out.row();
-    }
+  point_rows(rs, n, "", out);
   for (size_t i = 0; i < rs.size(); ++i) {
     out.text("1 0.8 0.2 1");
     out.row();
@@ -153,18 +151,7 @@ void vtk_text(const std::vector<PathView>& rs, Sink& out) {
   out.row();
   out.format("POINTS {} double", points);
   out.row();
-  for (const PathView& r : rs)
-    for (size_t i = 0; i < r.points->size(); ++i) {
-      const double* x = r.points->data() + i * size_t(n);
-      for (int k = 0; k < 3; ++k) {
-        if (k) out.text(" ");
-        if (k < n)
-          out.number(x[k]);
-        else
-          out.text("0");
-      }
-      out.row();
-    }
+  point_rows(rs, 3, "", out);
   out.format("LINES {} {}", segments, 3 * segments);
   out.row();
   size_t base = 0;
@@ -204,15 +191,7 @@ void vtk_text(const std::vector<PathView>& rs, Sink& out) {
     out.row();
     out.format("{} {} {} double", kVtkCoordinatesArray, n, points);
     out.row();
-    for (const PathView& r : rs)
-      for (size_t i = 0; i < r.points->size(); ++i) {
-        const double* x = r.points->data() + i * size_t(n);
-        for (int k = 0; k < n; ++k) {
-          if (k) out.text(" ");
-          out.number(x[k]);
-        }
-        out.row();
-      }
+    point_rows(rs, n, "", out);
   }
 }
 

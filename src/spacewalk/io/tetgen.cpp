@@ -47,7 +47,8 @@ Nodes read_nodes(const TetgenText& f) {
   if (dim < 1 || dim > detail::kMaxDimension)
     sc.fail(fmt::format("dimension {} out of range [1, {}]", dim, detail::kMaxDimension));
   if (attrs < 0 || attrs > kMaxAttributes) sc.fail(fmt::format("{} point attributes", attrs));
-  if (markers != 0 && markers != 1) sc.fail(fmt::format("boundary marker count {} (0 or 1)", markers));
+  if (markers != 0 && markers != 1)
+    sc.fail(fmt::format("boundary marker count {} (0 or 1)", markers));
   sc.check_count(count, "point", 2.0 * double(1 + dim + attrs + markers), sc.line());
   n.dim = int(dim);
   n.count = count;
@@ -55,14 +56,17 @@ Nodes read_nodes(const TetgenText& f) {
   for (long long i = 0; i < count; ++i) {
     const long long id = sc.integer("point number");
     if (i == 0) {
-      if (id != 0 && id != 1) sc.fail(fmt::format("the first point is number {}; TetGen numbers "
-                                                  "points from 0 or 1",
-                                                  id));
+      if (id != 0 && id != 1)
+        sc.fail(
+            fmt::format("the first point is number {}; TetGen numbers "
+                        "points from 0 or 1",
+                        id));
       n.base = id;
     } else if (id != n.base + i) {
-      sc.fail(fmt::format("point number {} where {} was expected (points are numbered "
-                          "consecutively)",
-                          id, n.base + i));
+      sc.fail(
+          fmt::format("point number {} where {} was expected (points are numbered "
+                      "consecutively)",
+                      id, n.base + i));
     }
     for (long long c = 0; c < dim; ++c) n.positions.push_back(sc.number("point coordinate"));
     for (long long a = 0; a < attrs; ++a) sc.number("point attribute");
@@ -161,7 +165,8 @@ MeshData read_tetgen(const std::string& path, std::string_view text, const ReadO
   } else if (ext == ".edge") {
     add(TetgenCells::kEdge, path);
   } else {
-    for (auto [kind, x] : {std::pair{TetgenCells::kEle, ".ele"}, {TetgenCells::kFace, ".face"},
+    for (auto [kind, x] : {std::pair{TetgenCells::kEle, ".ele"},
+                           {TetgenCells::kFace, ".face"},
                            {TetgenCells::kEdge, ".edge"}}) {
       const std::string p = sibling(x);
       if (p == path || fs::exists(p, ec)) add(kind, p);

@@ -139,7 +139,8 @@ void LegacyReader::header() {
   major_ = version[digits] - '0';
   if (p >= bytes_.size()) sc_.fail_at(1, "VTK file ends after the header line (no title)");
   line_at(p);
-  if (p >= bytes_.size()) sc_.fail_at(2, "VTK file ends after the title (expected ASCII or BINARY)");
+  if (p >= bytes_.size())
+    sc_.fail_at(2, "VTK file ends after the title (expected ASCII or BINARY)");
   std::string mode = lower(line_at(p));
   while (!mode.empty() && std::isspace(static_cast<unsigned char>(mode.back()))) mode.pop_back();
   while (!mode.empty() && std::isspace(static_cast<unsigned char>(mode.front())))
@@ -174,7 +175,8 @@ void LegacyReader::values(long long n, const DataType& t, std::vector<double>* o
   if (out) {
     detail::BinReader br(bytes_, start, true, name(), line);
     out->reserve(out->size() + size_t(n));
-    for (long long i = 0; i < n; ++i) out->push_back(br.scalar(t.size, t.is_float, t.is_signed, what));
+    for (long long i = 0; i < n; ++i)
+      out->push_back(br.scalar(t.size, t.is_float, t.is_signed, what));
   }
   sc_.skip_bytes(bytes);
 }
@@ -337,8 +339,7 @@ void LegacyReader::attribute(const std::string& kw, long long n, bool point_data
 
 MeshData LegacyReader::read(const ReadOptions& opts) {
   header();
-  if (keyword("DATASET") != "dataset")
-    fail("expected DATASET (UNSTRUCTURED_GRID or POLYDATA)");
+  if (keyword("DATASET") != "dataset") fail("expected DATASET (UNSTRUCTURED_GRID or POLYDATA)");
   dataset_line_ = sc_.line();
   dataset_ = lower(sc_.next("dataset type"));
   if (dataset_ == "structured_points")
@@ -370,13 +371,12 @@ MeshData LegacyReader::read(const ReadOptions& opts) {
       const long long n = count("cell type");
       values(n, DataType{4, false, true}, &cell_types_, "CELL_TYPES", line);
       section = 0;
-    } else if (!grid && (kw == "vertices" || kw == "lines" || kw == "polygons" ||
-                         kw == "triangle_strips")) {
-      const int type = kw == "vertices" ? detail::kVtkPolyVertex
-                       : kw == "lines"  ? detail::kVtkPolyLine
-                       : kw == "polygons"
-                           ? detail::kVtkPolygon
-                           : detail::kVtkTriangleStrip;
+    } else if (!grid &&
+               (kw == "vertices" || kw == "lines" || kw == "polygons" || kw == "triangle_strips")) {
+      const int type = kw == "vertices"   ? detail::kVtkPolyVertex
+                       : kw == "lines"    ? detail::kVtkPolyLine
+                       : kw == "polygons" ? detail::kVtkPolygon
+                                          : detail::kVtkTriangleStrip;
       std::string upper = kw;
       for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
       cell_arrays_.push_back(cells(upper, type));
@@ -452,8 +452,8 @@ MeshData LegacyReader::read(const ReadOptions& opts) {
       for (size_t i = size_t(a.offsets[c]); i < size_t(a.offsets[c + 1]); ++i) {
         const double v = a.conn[i];
         if (!(v >= 0 && v < double(num_points_)) || v != std::floor(v))
-          fail_at(a.line, fmt::format("{}: cell {} has point index {} out of range [0, {})",
-                                      a.what, c, v, num_points_));
+          fail_at(a.line, fmt::format("{}: cell {} has point index {} out of range [0, {})", a.what,
+                                      c, v, num_points_));
         ids.push_back(Index(v));
       }
       const std::string problem =
@@ -513,7 +513,8 @@ std::string write_vtk(const MeshData& m, bool binary) {
     }
   };
   for (Index v = 0; v < nv; ++v)
-    for (int i = 0; i < 3; ++i) number(i < m.N ? m.positions[size_t(v) * m.N + i] : 0.0, i == 2 ? '\n' : ' ');
+    for (int i = 0; i < 3; ++i)
+      number(i < m.N ? m.positions[size_t(v) * m.N + i] : 0.0, i == 2 ? '\n' : ' ');
   if (binary) out += '\n';
   out += fmt::format("CELLS {} {}\n", ns, (long long)ns * (k1 + 1));
   for (Index s = 0; s < ns; ++s) {
@@ -528,7 +529,8 @@ std::string write_vtk(const MeshData& m, bool binary) {
     out += fmt::format("POINT_DATA {}\nFIELD FieldData 1\n{} {} {} double\n", nv,
                        kVtkCoordinatesArray, m.N, nv);
     for (Index v = 0; v < nv; ++v)
-      for (int i = 0; i < m.N; ++i) number(m.positions[size_t(v) * m.N + i], i + 1 == m.N ? '\n' : ' ');
+      for (int i = 0; i < m.N; ++i)
+        number(m.positions[size_t(v) * m.N + i], i + 1 == m.N ? '\n' : ' ');
     if (binary) out += '\n';
   }
   return out;

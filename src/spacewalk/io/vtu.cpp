@@ -41,17 +41,13 @@ bool elem_type(std::string_view n, ElemType& t) {
     ElemType type;
   };
   static constexpr Named kTypes[] = {
-      {"Int8", {1, false, true}},      {"UInt8", {1, false, false}},
-      {"Int16", {2, false, true}},     {"UInt16", {2, false, false}},
-      {"Int32", {4, false, true}},     {"UInt32", {4, false, false}},
-      {"Int64", {8, false, true}},     {"UInt64", {8, false, false}},
-      {"Float32", {4, true, true}},    {"Float64", {8, true, true}},
-      {"Char", {1, false, true}},      {"UChar", {1, false, false}},
-      {"Short", {2, false, true}},     {"UShort", {2, false, false}},
-      {"Int", {4, false, true}},       {"UInt", {4, false, false}},
-      {"Long", {8, false, true}},      {"ULong", {8, false, false}},
-      {"Float", {4, true, true}},      {"Double", {8, true, true}},
-      {"vtkIdType", {8, false, true}},
+      {"Int8", {1, false, true}},    {"UInt8", {1, false, false}},  {"Int16", {2, false, true}},
+      {"UInt16", {2, false, false}}, {"Int32", {4, false, true}},   {"UInt32", {4, false, false}},
+      {"Int64", {8, false, true}},   {"UInt64", {8, false, false}}, {"Float32", {4, true, true}},
+      {"Float64", {8, true, true}},  {"Char", {1, false, true}},    {"UChar", {1, false, false}},
+      {"Short", {2, false, true}},   {"UShort", {2, false, false}}, {"Int", {4, false, true}},
+      {"UInt", {4, false, false}},   {"Long", {8, false, true}},    {"ULong", {8, false, false}},
+      {"Float", {4, true, true}},    {"Double", {8, true, true}},   {"vtkIdType", {8, false, true}},
   };
   for (const Named& k : kTypes)
     if (n == k.name) return t = k.type, true;
@@ -110,9 +106,8 @@ class ByteSource {
     taken_ = 0;
     int v[4], got = 0, pad = 0;
     while (got < 4) {
-      if (pos_ >= data_.size()) return why_ = got ? "base64 data ends inside a quantum"
-                                                  : "base64 data ends early",
-                                        false;
+      if (pos_ >= data_.size())
+        return why_ = got ? "base64 data ends inside a quantum" : "base64 data ends early", false;
       const unsigned char c = static_cast<unsigned char>(data_[pos_]);
       if (c == ' ' || c == '\n' || c == '\r' || c == '\t') {
         ++pos_;
@@ -196,7 +191,7 @@ struct Reader {
   std::string binary_bytes(const tinyxml2::XMLElement* e, ByteSource& src) const {
     std::string h;
     auto need = [&](size_t n, const char* what) {
-      if (double(n) > src.available() || !src.read(n, h))
+      if (!src.read(n, h))
         fail(e, fmt::format("DataArray {}: {} ({})", quote(attr(e, "Name")), src.why(), what));
     };
     if (!compressed) {
@@ -266,7 +261,8 @@ struct Reader {
     ElemType t;
     const std::string type = attr(e, "type");
     if (!elem_type(type, t))
-      fail(e, fmt::format("DataArray {}: unsupported type {}", quote(attr(e, "Name")), quote(type)));
+      fail(e,
+           fmt::format("DataArray {}: unsupported type {}", quote(attr(e, "Name")), quote(type)));
     long long comps = 1;
     if (const char* c = e->Attribute("NumberOfComponents"); c && *c) {
       if (!detail::parse_int(c, comps) || comps < 1 || comps > detail::kMaxDimension)
@@ -278,11 +274,12 @@ struct Reader {
     std::vector<double> out;
     if (format == "ascii" || format.empty()) {
       const char* text = e->GetText();
-      detail::Scanner sc(text ? std::string_view(text) : std::string_view(), name,
-                         0, e->GetLineNum());
+      detail::Scanner sc(text ? std::string_view(text) : std::string_view(), name, 0,
+                         e->GetLineNum());
       sc.set_comments(false);
       while (!sc.at_end()) {
-        out.push_back(t.is_float ? sc.number("DataArray value") : double(sc.integer("DataArray value")));
+        out.push_back(t.is_float ? sc.number("DataArray value")
+                                 : double(sc.integer("DataArray value")));
         if (out.size() > size_t(detail::kMaxCount)) sc.fail("too many values");
       }
       return out;
@@ -305,7 +302,8 @@ struct Reader {
       ByteSource src(appended.substr(size_t(off)), appended_base64);
       raw = binary_bytes(e, src);
     } else {
-      fail(e, fmt::format("DataArray {}: unknown format {}", quote(attr(e, "Name")), quote(format)));
+      fail(e,
+           fmt::format("DataArray {}: unknown format {}", quote(attr(e, "Name")), quote(format)));
     }
     if (raw.size() % size_t(t.size))
       fail(e, fmt::format("DataArray {}: {} bytes is not a whole number of {}-byte values",
@@ -321,7 +319,8 @@ struct Reader {
 };
 
 const tinyxml2::XMLElement* child_array(const tinyxml2::XMLElement* parent, const char* name) {
-  for (auto* a = parent->FirstChildElement("DataArray"); a; a = a->NextSiblingElement("DataArray")) {
+  for (auto* a = parent->FirstChildElement("DataArray"); a;
+       a = a->NextSiblingElement("DataArray")) {
     const char* n = a->Attribute("Name");
     if (n && std::strcmp(n, name) == 0) return a;
   }
@@ -365,8 +364,8 @@ void add_cells(const Reader& r, const tinyxml2::XMLElement* block, long long n_c
     for (size_t i = size_t(start); i < size_t(end); ++i) {
       const double v = conn[i];
       if (!(v >= 0 && v < double(n_points)) || v != std::floor(v))
-        r.fail(conn_e, fmt::format("<{}>: cell {} has point index {} out of range [0, {})", kind,
-                                   c, v, n_points));
+        r.fail(conn_e, fmt::format("<{}>: cell {} has point index {} out of range [0, {})", kind, c,
+                                   v, n_points));
       ids.push_back(Index(v) + base);
     }
     int type = fixed_type;
@@ -436,8 +435,8 @@ MeshData read_vtu(std::string_view bytes, const std::string& name, const ReadOpt
   r.header_size = header == "UInt64" ? 8 : 4;
   const std::string compressor = Reader::attr(root, "compressor");
   if (!compressor.empty() && compressor != "vtkZLibDataCompressor")
-    r.fail(root, "compressor " + quote(compressor) +
-                     " is not read (save with zlib compression or none)");
+    r.fail(root,
+           "compressor " + quote(compressor) + " is not read (save with zlib compression or none)");
   r.compressed = !compressor.empty();
   if (const auto* app = root->FirstChildElement("AppendedData")) {
     const std::string enc = Reader::attr(app, "encoding");

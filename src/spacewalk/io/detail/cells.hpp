@@ -34,8 +34,7 @@ class CellCollector {
   /// warning `name:line: skipped n simplices of dimension k (kept dimension K)` for each other
   /// dimension, and one for point cells and for corner-only cells.
   /// \throw ParseError(name, line_if_empty, ...) when no line, triangle or tetrahedron is there
-  void finish(MeshData& m, const std::string& name, const ReadOptions& opts,
-              long line_if_empty) &&;
+  void finish(MeshData& m, const std::string& name, const ReadOptions& opts, long line_if_empty) &&;
 
  private:
   std::array<std::vector<Index>, 4> cells_;

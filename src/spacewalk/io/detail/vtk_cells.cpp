@@ -73,18 +73,14 @@ TypeInfo type_info(int type) {
 
 }  // namespace
 
-std::string add_vtk_cell(int type, const Index* ids, long long n, CellCollector& cells,
-                         long line) {
+std::string add_vtk_cell(int type, const Index* ids, long long n, CellCollector& cells, long line) {
   const TypeInfo info = type_info(type);
   if (!info.name)
-    return fmt::format("unknown VTK cell type {} (spacewalk reads types 1-10 and 21-24, 28)",
-                       type);
+    return fmt::format("unknown VTK cell type {} (spacewalk reads types 1-10 and 21-24, 28)", type);
   if (info.points && n != info.points)
     return fmt::format("a {} (type {}) has {} points, this one {}", info.name, type, info.points,
                        n);
-  auto repeats = [&](Index r) {
-    return fmt::format("the {} repeats point {}", info.name, r);
-  };
+  auto repeats = [&](Index r) { return fmt::format("the {} repeats point {}", info.name, r); };
   Index r = -1;
   switch (type) {
     case kVtkEmptyCell:

@@ -266,8 +266,9 @@ simplices integer (F, K+1). load() reads a file or a built-in shape.)doc")
           "README).")
       .def("save", &save, py::arg("path"), py::arg("force") = false, py::arg("format") = "",
            R"doc(
-Write the mesh. The format comes from the extension (.off .obj .ply .vect .mesh .swc) unless
-`format` names one (off, noff, obj, ply, ply-ascii, ply-binary, vect, medit, swc).
+Write the mesh. The format comes from the extension (.off .obj .ply .vect .mesh .swc .stl .vtk)
+unless `format` names one (off, noff, obj, ply, ply-ascii, ply-binary, vect, medit, swc, stl,
+stl-ascii, stl-binary, vtk, vtk-binary).
 Raises FileExistsError when the file exists and not force; OSError when writing fails or
 the format cannot hold the mesh.)doc")
       .def("__repr__", [](const Mesh& m) {

@@ -291,3 +291,20 @@ def test_trace_path_as_vtk_polyline_with_cell_data(tmp_path):
     pts, cells = read_swc(back)
     np.testing.assert_array_equal(pts, got["points"])
     np.testing.assert_array_equal(cells, lines)
+
+
+def test_convert_never_overwrites_without_force(tmp_path):
+    out = tmp_path / "keep.stl"
+    out.write_text("mine")
+    for fmt in ("stl-binary", "stl-ascii"):
+        r = subprocess.run([BIN, "convert", "torus", out, "--format", fmt], capture_output=True,
+                           text=True)
+        assert r.returncode != 0 and "exists" in r.stderr, r.stderr
+        assert out.read_text() == "mine"
+    run("convert", "torus", out, "-f", "-q")
+    assert out.stat().st_size == 84 + 50 * 11520  # the default torus: 120 x 48 x 2 triangles
+    # A mesh STL cannot hold is refused in one line, before the file is touched.
+    r = subprocess.run([BIN, "convert", "16-cell", tmp_path / "x.stl"], capture_output=True,
+                       text=True)
+    assert r.returncode != 0 and r.stderr.count("\n") == 1 and "STL holds triangles" in r.stderr
+    assert not (tmp_path / "x.stl").exists()

@@ -222,10 +222,15 @@ TEST(IoWrite, RefusesOverwriteUnlessForceAndLeavesNoTemp) {
 
 TEST(IoWrite, FormatNames) {
   for (Format f : {Format::kOff, Format::kNoff, Format::kObj, Format::kPlyAscii, Format::kPlyBinary,
-                   Format::kVect, Format::kMedit, Format::kSimplex})
+                   Format::kVect, Format::kMedit, Format::kSimplex, Format::kStlBinary,
+                   Format::kStlAscii, Format::kVtk, Format::kVtkBinary})
     EXPECT_EQ(sw::io::parse_format(sw::io::format_name(f)), f);
   EXPECT_EQ(sw::io::parse_format("ply"), Format::kPlyBinary);
-  EXPECT_THROW(sw::io::parse_format("stl"), sw::ArgumentError);
+  EXPECT_EQ(sw::io::parse_format("stl"), Format::kStlBinary);
+  EXPECT_EQ(sw::io::parse_format("vtk"), Format::kVtk);
+  EXPECT_THROW(sw::io::parse_format("vtu"), sw::ArgumentError);
+  EXPECT_EQ(sw::io::format_from_extension("x/y.STL"), Format::kStlBinary);
+  EXPECT_EQ(sw::io::format_from_extension("x/y.vtk"), Format::kVtk);
   EXPECT_EQ(sw::io::format_from_extension("x/y.PLY"), Format::kPlyBinary);
   EXPECT_EQ(sw::io::format_from_extension("x/y.swc"), Format::kSimplex);
   EXPECT_EQ(sw::io::format_from_extension("x/y"), Format::kAuto);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace sw::io::detail {
 
@@ -55,6 +56,12 @@ Rgba parse_color(const Scanner& sc, const std::string_view* toks, int n) {
 }
 
 Index repeated_vertex(const Index* poly, int m) {
+  if (m > 32) {  // a long polygon: sorted (O(m log m)); then the smallest repeated index
+    std::vector<Index> v(poly, poly + m);
+    std::sort(v.begin(), v.end());
+    const auto it = std::adjacent_find(v.begin(), v.end());
+    return it == v.end() ? -1 : *it;
+  }
   for (int i = 0; i < m; ++i)
     for (int j = i + 1; j < m; ++j)
       if (poly[i] == poly[j]) return poly[i];

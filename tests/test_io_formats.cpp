@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -22,6 +24,8 @@
 #include <vector>
 
 namespace {
+
+using sw::test::expect_parse_error;
 
 const std::string kData = std::string(SPACEWALK_TEST_DIR) + "/data/formats/";
 
@@ -44,19 +48,6 @@ double volume(const sw::MeshData& m) {
          6;
   }
   return v;
-}
-
-void expect_error(const std::string& text, const std::string& name, long line,
-                  const std::string& words) {
-  try {
-    sw::io::read_mesh_from_memory(text, name);
-    ADD_FAILURE() << "no error for " << name;
-  } catch (const sw::ParseError& e) {
-    if (line >= 0) {
-      EXPECT_EQ(e.line(), line) << e.what();
-    }
-    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-  }
 }
 
 std::string base64(const std::string& b) {
@@ -203,20 +194,23 @@ TEST(IoFormats, VtkPolydataSplitsStripsPolygonsAndReadsNdCoordinates) {
 
 TEST(IoFormats, VtkRefusalsNameTheLine) {
   const std::string head = "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n";
-  expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\n", "t.vtk", 7,
-               "CELLS without CELL_TYPES");
-  expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 5\nCELL_TYPES 1\n5\n",
-               "t.vtk", 7, "point index 5 out of range [0, 3)");
-  expect_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 1\nCELL_TYPES 1\n5\n",
-               "t.vtk", 7, "repeats point 1");
-  expect_error(head + "POINTS 2 double\n0 0 0 1 0 nan\n", "t.vtk", 6, "non-finite");
-  expect_error(head +
-                   "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n5\n"
-                   "POINT_DATA 2\n",
-               "t.vtk", 11, "POINT_DATA 2 differs from the 3 points");
-  expect_error("# vtk DataFile Version 4.2\nt\nUTF8\n", "t.vtk", 3, "expected ASCII or BINARY");
-  expect_error("# vtk DataFile Version 4.2\nt\nASCII\nDATASET RECTILINEAR_GRID\n", "t.vtk", 4,
-               "is not read");
+  expect_parse_error(head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\n", "t.vtk", 7,
+                     "CELLS without CELL_TYPES");
+  expect_parse_error(
+      head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 5\nCELL_TYPES 1\n5\n", "t.vtk",
+      7, "point index 5 out of range [0, 3)");
+  expect_parse_error(
+      head + "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 1\nCELL_TYPES 1\n5\n", "t.vtk",
+      7, "repeats point 1");
+  expect_parse_error(head + "POINTS 2 double\n0 0 0 1 0 nan\n", "t.vtk", 6, "non-finite");
+  expect_parse_error(head +
+                         "POINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n5\n"
+                         "POINT_DATA 2\n",
+                     "t.vtk", 11, "POINT_DATA 2 differs from the 3 points");
+  expect_parse_error("# vtk DataFile Version 4.2\nt\nUTF8\n", "t.vtk", 3,
+                     "expected ASCII or BINARY");
+  expect_parse_error("# vtk DataFile Version 4.2\nt\nASCII\nDATASET RECTILINEAR_GRID\n", "t.vtk", 4,
+                     "is not read");
 }
 
 TEST(IoFormats, VtkStructuredPointsStaysAFieldAndMeshesAreNotFields) {
@@ -225,7 +219,7 @@ TEST(IoFormats, VtkStructuredPointsStaysAFieldAndMeshesAreNotFields) {
       "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 4\nSCALARS f float 1\nLOOKUP_TABLE default\n"
       "0 1 2 3\n";
   EXPECT_EQ(sw::io::read_field_from_memory(field, "f.vtk").values.size(), 4u);
-  expect_error(field, "f.vtk", 4, "open it as field:f.vtk");
+  expect_parse_error(field, "f.vtk", 4, "open it as field:f.vtk");
   const std::string mesh = "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n";
   try {
     sw::io::read_field_from_memory(mesh, "m.vtk");
@@ -286,19 +280,19 @@ TEST(IoFormats, VtuBigEndianUInt64HeadersAndPiecesAreRead) {
 }
 
 TEST(IoFormats, VtuRefusalsNameTheElement) {
-  expect_error("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\">\n<Unstructured",
-               "x.vtu", -1, "malformed XML");
-  expect_error("<?xml version=\"1.0\"?>\n<Other/>\n", "x.vtu", 2, "not a VTK XML file");
-  expect_error(
+  expect_parse_error("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\">\n<Unstructured",
+                     "x.vtu", -1, "malformed XML");
+  expect_parse_error("<?xml version=\"1.0\"?>\n<Other/>\n", "x.vtu", 2, "not a VTK XML file");
+  expect_parse_error(
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
       "compressor=\"vtkLZ4DataCompressor\"/>\n",
       "x.vtu", 2, "is not read");
-  expect_error(
+  expect_parse_error(
       "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece "
       "NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n<DataArray "
       "type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">AAA$</DataArray>\n",
       "x.vtu", -1, "malformed XML");
-  expect_error(
+  expect_parse_error(
       "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece "
       "NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n<DataArray "
       "type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">AAA$</DataArray>\n"
@@ -327,11 +321,11 @@ TEST(IoFormats, GmshTagsWithGapsParametricNodesAndQuadraticElements) {
   EXPECT_EQ(m.positions[12], 0.5);  // node 50, its parameters skipped
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("corner vertices"), std::string::npos);
-  expect_error(text.substr(0, text.find("$EndElements")), "q.msh", -1,
-               "unexpected end of file (expected $EndElements)");
+  expect_parse_error(text.substr(0, text.find("$EndElements")), "q.msh", -1,
+                     "unexpected end of file (expected $EndElements)");
   std::string bad = text;
   bad.replace(bad.find("7 10 20 30 40"), 13, "7 10 20 30 41");
-  expect_error(bad, "q.msh", 36, "refers to node 41, which $Nodes does not define");
+  expect_parse_error(bad, "q.msh", 36, "refers to node 41, which $Nodes does not define");
 }
 
 // ---- writers -------------------------------------------------------------------------------

@@ -7,11 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include "io_support.hpp"
+
 #include <fstream>
 #include <sstream>
 #include <string>
 
 namespace {
+
+using sw::test::expect_parse_error;
 
 const std::string kData = std::string(SPACEWALK_TEST_DIR) + "/data/io/";
 
@@ -20,19 +24,6 @@ std::string slurp(const std::string& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-void expect_error(const std::string& text, const std::string& name, long line,
-                  const std::string& words) {  // line < 0: not checked
-  try {
-    sw::io::read_mesh_from_memory(text, name);
-    ADD_FAILURE() << "no error for " << name;
-  } catch (const sw::ParseError& e) {
-    if (line >= 0) {
-      EXPECT_EQ(e.line(), line) << e.what();
-    }
-    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-  }
 }
 
 }  // namespace
@@ -63,16 +54,17 @@ TEST(IoStl, BinaryIsRecognisedBySizeEvenWithASolidHeader) {
   b.replace(0, 5, "solid");
   EXPECT_EQ(sw::io::read_mesh_from_memory(b, "x.bin").num_simplices(), 4);
   // Truncated: the size no longer matches the count, and the message says what it should be.
-  expect_error(b.substr(0, b.size() - 7), "t.stl", 0, "must be 284 bytes");
+  expect_parse_error(b.substr(0, b.size() - 7), "t.stl", 0, "must be 284 bytes");
 }
 
 TEST(IoStl, DamagedAsciiNamesTheLine) {
   const std::string good = slurp(kData + "tetra.stl");
   std::string bad = good;
   bad.replace(bad.find("vertex 0 1 0"), 12, "vertex 0 x 0");
-  expect_error(bad, "t.stl", 5, "vertex coordinate");
-  expect_error("solid s\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n", "t.stl", -1, "vertex");
-  expect_error("solid s\nendsolid s\n", "t.stl", 0, "no (non-degenerate) triangle");
-  expect_error("solid s\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\n", "t.stl", 4,
-               "vertex coordinate");
+  expect_parse_error(bad, "t.stl", 5, "vertex coordinate");
+  expect_parse_error("solid s\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n", "t.stl", -1,
+                     "vertex");
+  expect_parse_error("solid s\nendsolid s\n", "t.stl", 0, "no (non-degenerate) triangle");
+  expect_parse_error("solid s\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\n", "t.stl", 4,
+                     "vertex coordinate");
 }

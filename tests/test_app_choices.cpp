@@ -3,7 +3,7 @@
 // The choices that end in the same frame differ in the path to it, i.e. in their animation:
 // the end frames agree to round-off (and match the analytic target: the new facet in x–y, or
 // the new tangent on x with the Frenet normal on y), the frames half way differ.
-#include <spacewalk/app/names.hpp>
+#include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>

@@ -2,8 +2,8 @@
 // Session: translation walks by speed · radius · dt along the screen axis (a plane: exact
 // distance and direction), rotation about y turns the x–w plane by rate · dt (the displayed
 // frame changes by exactly that plane rotation), and R^3 objects leave the 4D frame alone.
+#include <spacewalk/app/detail/spacemouse_input.hpp>
 #include <spacewalk/app/session.hpp>
-#include <spacewalk/app/spacemouse_input.hpp>
 #include <spacewalk/render/view.hpp>
 
 #include <gtest/gtest.h>

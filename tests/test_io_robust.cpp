@@ -3,8 +3,8 @@
 // -DSPACEWALK_SANITIZE=ON to check memory errors too). Also checks the fast number parser
 // against std::from_chars on many random decimals.
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/detail/scanner.hpp>
 #include <spacewalk/io/io.hpp>
-#include <spacewalk/io/scanner.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Walking 3-manifolds through the viewer's Session (3-DOF controller, walk/volume.hpp) and
 // drawing the walk headless: the frame invariant of the volume walker — rows x, y, z span the
 // current tetrahedron — is the oracle, plus object pixels in the render.
-#include <spacewalk/app/controls.hpp>
+#include <spacewalk/app/detail/controls.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/context.hpp>
@@ -229,7 +229,7 @@ TEST(RenderLod, DecimatedDrawMeetsTheBudgetAndKeepsSimplexColours) {
   EXPECT_EQ(r.drawn_triangles(true), ns);
 }
 
-// docs/user-guide.md's controls table is a copy of app/controls.hpp (the help overlay).
+// docs/user-guide.md's controls table is a copy of app/detail/controls.hpp (the help overlay).
 TEST(RenderDocs, UserGuideControlsTableMatchesControlsHpp) {
   const fs::path guide = fs::path(SPACEWALK_TEST_DIR) / ".." / "docs" / "user-guide.md";
   std::ifstream in(guide);

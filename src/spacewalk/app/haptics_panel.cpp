@@ -1,4 +1,4 @@
-#include <spacewalk/app/haptics_panel.hpp>
+#include <spacewalk/app/detail/haptics_panel.hpp>
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/haptics/sdl_haptic.hpp>

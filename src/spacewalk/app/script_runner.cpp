@@ -1,7 +1,7 @@
 // The script runner (see session.hpp): one table row per command, each the call a key or
 // panel control of the viewer makes. Names and argument counts are checked when the script
 // is parsed (script.cpp); values in range here, when the command runs.
-#include <spacewalk/app/names.hpp>
+#include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>

@@ -3,7 +3,7 @@
 // transition is animated with the walker's own transitions about their pivots (translate
 // P_edge to the centre, rotate by θ(t) = tθ, translate to P'; Walker::transition_view), or
 // along the SO(N) geodesic between the frames before and after the step (walk/rotation.hpp).
-#include <spacewalk/app/names.hpp>
+#include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/open.hpp>

@@ -1,4 +1,4 @@
-#include <spacewalk/app/spacemouse_input.hpp>
+#include <spacewalk/app/detail/spacemouse_input.hpp>
 
 namespace sw::app {
 

@@ -1,6 +1,6 @@
 // The view state as JSON (see session.hpp): what the viewer copies with Ctrl+C, pastes
 // with Ctrl+V, and `spacewalk walk` writes to DIR/state.json.
-#include <spacewalk/app/names.hpp>
+#include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/scene_io.hpp>

@@ -1,11 +1,11 @@
 // The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
-#include <spacewalk/app/controls.hpp>
-#include <spacewalk/app/haptics_panel.hpp>
-#include <spacewalk/app/names.hpp>
+#include <spacewalk/app/detail/controls.hpp>
+#include <spacewalk/app/detail/haptics_panel.hpp>
+#include <spacewalk/app/detail/names.hpp>
+#include <spacewalk/app/detail/spacemouse_input.hpp>
+#include <spacewalk/app/detail/window.hpp>
 #include <spacewalk/app/session.hpp>
-#include <spacewalk/app/spacemouse_input.hpp>
 #include <spacewalk/app/viewer.hpp>
-#include <spacewalk/app/window.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>

@@ -1,4 +1,4 @@
-#include <spacewalk/app/window.hpp>
+#include <spacewalk/app/detail/window.hpp>
 #include <spacewalk/core/error.hpp>
 
 #include <epoxy/gl.h>

@@ -1,8 +1,8 @@
 #include <spacewalk/haptics/device.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/read_file.hpp>
 #include <spacewalk/haptics/force.hpp>
-#include <spacewalk/io/scanner.hpp>
 
 #include <fmt/format.h>
 
@@ -90,7 +90,7 @@ ProbeScript parse_probe_script(const std::string& text, const std::string& name)
 }
 
 ProbeScript read_probe_script(const std::string& path) {
-  return parse_probe_script(io::detail::read_file(path), path);
+  return parse_probe_script(read_file(path), path);
 }
 
 SimulatedProbe::SimulatedProbe(ProbeScript script, SimulatedProbeOptions opt)

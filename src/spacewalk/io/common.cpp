@@ -1,5 +1,5 @@
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/io/common.hpp>
+#include <spacewalk/io/detail/common.hpp>
 
 #include <algorithm>
 #include <cmath>

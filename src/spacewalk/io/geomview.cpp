@@ -1,7 +1,7 @@
 #include <spacewalk/core/memory.hpp>
-#include <spacewalk/io/common.hpp>
+#include <spacewalk/io/detail/common.hpp>
+#include <spacewalk/io/detail/scanner.hpp>
 #include <spacewalk/io/geomview.hpp>
-#include <spacewalk/io/scanner.hpp>
 
 #include <fmt/format.h>
 

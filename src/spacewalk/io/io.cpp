@@ -1,5 +1,5 @@
 #include <spacewalk/core/atomic_file.hpp>
-#include <spacewalk/io/common.hpp>
+#include <spacewalk/io/detail/common.hpp>
 #include <spacewalk/io/geomview.hpp>
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/io/medit.hpp>

@@ -1,4 +1,4 @@
-#include <spacewalk/io/common.hpp>
+#include <spacewalk/io/detail/common.hpp>
 #include <spacewalk/io/obj.hpp>
 
 #include <spacewalk/core/memory.hpp>

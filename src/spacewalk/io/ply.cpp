@@ -1,5 +1,5 @@
 #include <spacewalk/core/memory.hpp>
-#include <spacewalk/io/common.hpp>
+#include <spacewalk/io/detail/common.hpp>
 #include <spacewalk/io/ply.hpp>
 
 #include <fmt/format.h>

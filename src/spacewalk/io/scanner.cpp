@@ -1,47 +1,11 @@
-#include <spacewalk/io/scanner.hpp>
-
-#include <spacewalk/core/memory.hpp>
+#include <spacewalk/io/detail/scanner.hpp>
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <memory>
-
-#include <sys/stat.h>
 
 namespace sw::io::detail {
-
-std::string read_file(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  // Only regular files: a folder reports a size of LONG_MAX (reserve -> bad_alloc) and a
-  // device or FIFO (`{ < /dev/zero }`) never ends (found by tests/hostile).
-  struct stat st {};
-  if (::fstat(::fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
-    throw ParseError(path, 0, "not a regular file");
-  std::string data;
-  // Read straight into the buffer (one copy); fall back to chunks when the size is unknown.
-  long size = -1;
-  if (std::fseek(f.get(), 0, SEEK_END) == 0) {
-    size = std::ftell(f.get());
-    std::fseek(f.get(), 0, SEEK_SET);
-  }
-  if (size > 0) {
-    // Huge pages before the first touch: fresh 4 KiB pages cost more than the parse here
-    // (core/memory.hpp; 52 MB OFF: 228 -> 14 ms, docs/BENCHMARKS.md).
-    data.reserve(static_cast<size_t>(size));
-    advise_huge_pages(data.data(), data.capacity());
-    data.resize(static_cast<size_t>(size));
-    size_t got = std::fread(data.data(), 1, data.size(), f.get());
-    data.resize(got);
-  }
-  char buf[1 << 16];
-  size_t got;
-  while ((got = std::fread(buf, 1, sizeof buf, f.get())) > 0) data.append(buf, got);
-  if (std::ferror(f.get())) throw ParseError(path, 0, "read error");
-  return data;
-}
 
 bool parse_double(std::string_view tok, double& out) {
   if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);

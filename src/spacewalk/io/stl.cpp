@@ -1,5 +1,5 @@
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/io/scanner.hpp>
+#include <spacewalk/io/detail/scanner.hpp>
 #include <spacewalk/io/stl.hpp>
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file context.hpp
 /// An OpenGL 3.3 core context the renderer draws with. Two implementations: EglContext
-/// (headless, this module) and the GLFW window of the viewer (app/window.hpp). libepoxy
+/// (headless, this module) and the GLFW window of the viewer (app/detail/window.hpp). libepoxy
 /// resolves GL entry points for both, so the same Renderer runs in either.
 #include <memory>
 #include <string>

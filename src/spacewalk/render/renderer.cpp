@@ -1,8 +1,8 @@
 // The GL 3.3 core renderer (see renderer.hpp for what it draws and why it is shaped so).
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/render/font.hpp>
+#include <spacewalk/render/detail/font.hpp>
+#include <spacewalk/render/detail/shaders.hpp>
 #include <spacewalk/render/renderer.hpp>
-#include <spacewalk/render/shaders.hpp>
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>

@@ -1,5 +1,5 @@
 // Built-in curves (K = 1): knots in R^3, curves on S³ ⊂ R^4, planar self-intersecting curves.
-#include <spacewalk/shapes/catalog.hpp>
+#include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 
 #include <cmath>

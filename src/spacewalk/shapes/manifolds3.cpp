@@ -1,6 +1,6 @@
 // Built-in 3-manifolds (K = 3) in R^4 and R^6: triangulated 3-spheres (tesseract boundary,
 // regular polytopes) and flat / spun 3-tori.
-#include <spacewalk/shapes/catalog.hpp>
+#include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 #include <spacewalk/shapes/subdivide.hpp>
 

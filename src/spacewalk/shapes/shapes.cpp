@@ -1,6 +1,6 @@
 // The table of built-in shapes: documentation, defaults and generator of each.
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/shapes/catalog.hpp>
+#include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 
 #include <fmt/format.h>

@@ -1,5 +1,5 @@
 // Built-in surfaces in R^3. Parametrisations are documented in the shape table (shapes.cpp).
-#include <spacewalk/shapes/catalog.hpp>
+#include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 #include <spacewalk/shapes/projective.hpp>
 #include <spacewalk/shapes/subdivide.hpp>

@@ -1,6 +1,6 @@
 // Built-in surfaces in R^4: the paper's §6 examples (spun trefoil, projective plane) and the
 // flat Clifford torus, Klein bottle and Hanson's Fermat surfaces.
-#include <spacewalk/shapes/catalog.hpp>
+#include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 #include <spacewalk/shapes/projective.hpp>
 #include <spacewalk/shapes/subdivide.hpp>

@@ -17,7 +17,7 @@
 /// θ > 2π alike). Boundary vertices stop the walk (reason `boundary`).
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/mesh/complex.hpp>
-#include <spacewalk/walk/detail/face_record.hpp>
+#include <spacewalk/walk/face_record.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 
 #include <cstdint>
@@ -61,8 +61,8 @@ inline constexpr double kAlongEdge = 1e-13;
 /// (computed on demand).
 class WalkMesh {
  public:
-  /// The engine's per-face record (detail/face_record.hpp; not public API).
-  using Record = detail::FaceRecord;
+  /// The engine's per-face record (face_record.hpp), read-only.
+  using Record = FaceRecord;
 
   /// \param mesh  a surface; must outlive the WalkMesh
   /// \throw MeshError if mesh.simplex_dimension() != 2

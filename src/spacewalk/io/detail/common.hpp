@@ -2,7 +2,7 @@
 /// \file common.hpp
 /// Small helpers shared by the readers and writers (internal to io/): colours, fan
 /// triangulation, consistency checks of MeshData before writing.
-#include <spacewalk/io/scanner.hpp>
+#include <spacewalk/io/detail/scanner.hpp>
 #include <spacewalk/mesh/complex.hpp>
 
 #include <array>

@@ -1,12 +1,13 @@
 #pragma once
-/// \file detail/face_record.hpp
+/// \file face_record.hpp
 /// The surface engine's per-face record (WalkMesh::Record): what a plain edge crossing reads,
-/// packed into 40 bytes. Not public API: its layout follows the engine's inner loop.
+/// packed into 40 bytes. WalkMesh hands it out read-only; its layout follows the engine's
+/// inner loop and may change between versions.
 #include <spacewalk/core/linalg.hpp>
 
 #include <cstdint>
 
-namespace sw::walk::detail {
+namespace sw::walk {
 
 /// Layout of face (v0, v1, v2): v0 = (0,0), v1 = (l, 0), v2 = (x2, y2) with y2 > 0; per edge i
 /// (opposite local vertex i) the neighbour across it and how the neighbour's vertices line
@@ -26,4 +27,4 @@ struct FaceRecord {
 };
 static_assert(sizeof(FaceRecord) == 40, "one record per face, 40 bytes (memory budget)");
 
-}  // namespace sw::walk::detail
+}  // namespace sw::walk

@@ -9,6 +9,7 @@
 /// against the bytes that remain BEFORE anything is reserved.
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/read_file.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -22,9 +23,7 @@ inline constexpr long long kMaxCount = (1LL << 31) - 1;
 /// Largest ambient dimension N accepted from a file header (nOFF, nMESH, .swc, PLY, MEDIT).
 inline constexpr int kMaxDimension = 64;
 
-/// Read a whole file into memory.
-/// \throw ParseError(path, 0, ...) when it cannot be opened or read
-std::string read_file(const std::string& path);
+using sw::read_file;  // core/read_file.hpp
 
 /// Parse a floating-point token (accepts a leading '+'; rejects trailing junk).
 /// \return false when the token is not a number

@@ -46,8 +46,14 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/spacewalk/vers
 # Where the CMake package files are installed (cmake/spacewalkConfig.cmake.in).
 set(SPACEWALK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/spacewalk)
 
-# Where tests find ../shared/data (relative to the source tree).
-get_filename_component(SPACEWALK_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+# The test suite reads only the repository (tests/data, tests/hostile). Pointing this at a
+# collection of real meshes with per-folder READMEs (the layout tests/test_io_shared.cpp
+# expects) adds the tests about that collection and uses its files as fuzzing seeds.
+set(SPACEWALK_SHARED_DATA "" CACHE PATH
+  "Optional folder of third-party meshes for the extra tests in tests/test_io_shared.cpp")
+if(SPACEWALK_SHARED_DATA AND NOT IS_DIRECTORY "${SPACEWALK_SHARED_DATA}")
+  message(FATAL_ERROR "SPACEWALK_SHARED_DATA=${SPACEWALK_SHARED_DATA} is not a folder")
+endif()
 
 add_subdirectory(src)
 if(SPACEWALK_FUZZ)

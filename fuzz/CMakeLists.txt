@@ -7,8 +7,9 @@
 # UBSan and the fuzzers link the same instrumented library.)
 # The spacewalk libraries themselves are compiled with coverage instrumentation
 # (-fsanitize=fuzzer-no-link) plus ASan and UBSan so that findings inside io/ and mesh/ are
-# caught where they happen. Seed corpora are assembled at configure time from tests/ and
-# ../shared/data (copied into the build folder, never committed here).
+# caught where they happen. Seed corpora are assembled at configure time from tests/ and,
+# when SPACEWALK_SHARED_DATA names a folder of outside meshes, from there too (copied into the
+# build folder, never committed here).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SPACEWALK_FUZZ needs clang (libFuzzer): configure with "
                       "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
@@ -62,13 +63,14 @@ set(SEED_HEAD_nrrd "^NRRD000")
 set(SEED_NAME_vtk "\\.vtk$")
 set(SEED_HEAD_vtk "^# vtk DataFile")
 
-# Candidate seed files: the project's test inputs, the hostile corpus, our own small seeds,
-# and the real-world files of ../shared/data (when present).
-file(GLOB_RECURSE _cands
-     ${PROJECT_SOURCE_DIR}/tests/data/*
-     ${PROJECT_SOURCE_DIR}/tests/hostile/*
-     ${SPACEWALK_SHARED_DATA}/*)
-list(FILTER _cands EXCLUDE REGEX "(README|EXPECTATIONS)[^/]*$|\\.txt$|\\.json$")
+# Candidate seed files: the project's test inputs (real meshes among them), the hostile
+# corpus, our own small seeds, and the files of SPACEWALK_SHARED_DATA (when given).
+set(_globs ${PROJECT_SOURCE_DIR}/tests/data/* ${PROJECT_SOURCE_DIR}/tests/hostile/*)
+if(SPACEWALK_SHARED_DATA)
+  list(APPEND _globs ${SPACEWALK_SHARED_DATA}/*)
+endif()
+file(GLOB_RECURSE _cands ${_globs})
+list(FILTER _cands EXCLUDE REGEX "(README|EXPECTATIONS|COPYING)[^/]*$|\\.txt$|\\.json$|\\.md$")
 
 set(SW_FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 set(_all_fuzzers)

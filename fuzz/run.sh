@@ -2,8 +2,8 @@
 # Run every spacewalk libFuzzer target for a bounded time. Called by `./dev fuzz S`.
 #   fuzz/run.sh BUILD_DIR SECONDS [TARGET...]
 # First replays the committed regression inputs (fuzz/regressions/<target>/), then fuzzes each
-# target for SECONDS starting from its seed corpus (assembled by CMake from tests/ and
-# ../shared/data) plus what earlier runs found (BUILD_DIR/fuzz/corpus/<t>/work, kept between
+# target for SECONDS starting from its seed corpus (assembled by CMake from tests/ and, when
+# configured, SPACEWALK_SHARED_DATA) plus what earlier runs found (BUILD_DIR/fuzz/corpus/<t>/work, kept between
 # runs). Crashing inputs land in BUILD_DIR/fuzz/artifacts/<t>/; copy them to
 # fuzz/regressions/<t>/ once fixed. Prints a table (executions, corpus size, findings) and
 # writes it to BUILD_DIR/fuzz/summary.md. Exit status: non-zero when any target found anything.

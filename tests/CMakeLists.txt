@@ -1,10 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test executable per module test file (test_<module>*.cpp); GUI tests only with the GUI.
+# The suite reads only files of the repository; test_io_shared.cpp, about an outside collection
+# of meshes, is built only when SPACEWALK_SHARED_DATA names one (top-level CMakeLists.txt).
 file(GLOB TEST_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${TEST_SRC})
   get_filename_component(name ${src} NAME_WE)
   if(name MATCHES "^test_(render|viewer|app)" AND NOT SPACEWALK_BUILD_GUI)
+    continue()
+  endif()
+  if(name STREQUAL "test_io_shared" AND NOT SPACEWALK_SHARED_DATA)
     continue()
   endif()
   add_executable(${name} ${src})
@@ -16,9 +21,11 @@ foreach(src ${TEST_SRC})
     target_link_libraries(${name} PRIVATE spacewalk_haptics)
   endif()
   target_compile_definitions(${name} PRIVATE
-    SPACEWALK_SHARED_DATA="${SPACEWALK_SHARED_DATA}"
     SPACEWALK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     SPACEWALK_BIN="$<TARGET_FILE:spacewalk_cli>")
+  if(name STREQUAL "test_io_shared")
+    target_compile_definitions(${name} PRIVATE SPACEWALK_SHARED_DATA="${SPACEWALK_SHARED_DATA}")
+  endif()
   add_dependencies(${name} spacewalk_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

@@ -69,10 +69,8 @@ TEST_F(CliTest, ConvertsAndRefusesToOverwrite) {
 
 TEST_F(CliTest, FormatOptionAndHomogeneous) {
   const std::string out = path("t.dat");
-  Result r = run("convert --format ply-ascii --homogeneous " + std::string(SPACEWALK_SHARED_DATA) +
-                 "/geomview/geom/trapezoid.4d.off " + out);
-  if (!fs::exists(std::string(SPACEWALK_SHARED_DATA) + "/geomview/geom/trapezoid.4d.off"))
-    GTEST_SKIP() << "shared data not present";
+  Result r = run("convert --format ply-ascii --homogeneous " + std::string(SPACEWALK_TEST_DIR) +
+                 "/data/geomview/trapezoid.4d.off " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   sw::MeshData m = sw::io::read_mesh(out);
   EXPECT_EQ(m.N, 3);

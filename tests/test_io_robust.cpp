@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -43,13 +44,14 @@ int attempt(const std::string& text, const std::string& name) {
 
 std::vector<fs::path> inputs() {
   std::vector<fs::path> files;
-  for (auto& e : fs::directory_iterator(std::string(SPACEWALK_TEST_DIR) + "/data/io"))
-    if (e.path().extension() != ".list") files.push_back(e.path());  // includes need the folder
-  const fs::path shared = SPACEWALK_SHARED_DATA;
-  for (const char* f : {"geomview/geom/xyz.vect", "geomview/geom/tri.4d.vect",
-                        "geomview/geom/trapezoid.4d.off", "geomview/NDview/geom/hypercube.skel",
-                        "cgal/cube-ouvert.off", "geomview/geom/spherical/simplex.off"})
-    if (fs::exists(shared / f)) files.push_back(shared / f);
+  const fs::path data = fs::path(SPACEWALK_TEST_DIR) / "data";
+  // Not the LIST files (their includes need the folder) nor the README.
+  for (auto& e : fs::directory_iterator(data / "io"))
+    if (e.path().extension() != ".list" && e.path().extension() != ".md") files.push_back(e.path());
+  for (const char* f : {"geomview/xyz.vect", "geomview/tri.4d.vect", "geomview/trapezoid.4d.off",
+                        "geomview/hypercube.skel", "cgal/cube-ouvert.off", "geomview/simplex.off"})
+    files.push_back(data / f);
+  std::sort(files.begin(), files.end());  // one order on every file system: the same trials
   return files;
 }
 

@@ -1,16 +1,22 @@
-// Every file in ../shared/data loads with the vertex/simplex counts its README states (polygons
-// fan-triangulated: a polygon of m vertices gives m-2 triangles), builds a SimplicialComplex
-// that validate() accepts (with and without welding), and has the Euler characteristic its
-// topology demands (computed here independently from the raw simplices).
+// An outside collection of real meshes (the folder SPACEWALK_SHARED_DATA names at configure
+// time; this file is built only then): every file loads with the vertex/simplex counts its
+// README states (polygons fan-triangulated: a polygon of m vertices gives m-2 triangles),
+// builds a SimplicialComplex that validate() accepts (with and without welding), has the
+// Euler characteristic its topology demands (computed here independently from the raw
+// simplices), and passes the fuzz oracle (fuzz/fuzz_oracle.hpp) under its real name.
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/mesh/complex.hpp>
 
 #include <gtest/gtest.h>
 
+#include "../fuzz/fuzz_oracle.hpp"
+
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <set>
 #include <string>
@@ -22,7 +28,7 @@ using sw::MeshData;
 namespace {
 
 struct Expect {
-  const char* path;  ///< relative to shared/data
+  const char* path;  ///< relative to SPACEWALK_SHARED_DATA
   int N, K;
   int vertices, simplices;
   std::optional<long> euler;  ///< V - E + F (- T) of the raw, unwelded complex
@@ -93,7 +99,6 @@ std::string label(const Expect& e) {
 }  // namespace
 
 TEST(IoShared, EveryFileIsListedHere) {
-  if (!fs::exists(kShared)) GTEST_SKIP() << "shared data folder " << kShared << " not present";
   std::set<std::string> listed;
   for (auto& e : kFiles) listed.insert(e.path);
   for (auto& entry : fs::recursive_directory_iterator(kShared)) {
@@ -105,7 +110,6 @@ TEST(IoShared, EveryFileIsListedHere) {
 }
 
 TEST(IoShared, CountsDimensionsAndEuler) {
-  if (!fs::exists(kShared)) GTEST_SKIP() << "shared data folder " << kShared << " not present";
   for (const Expect& e : kFiles) {
     SCOPED_TRACE(label(e));
     sw::io::ReadOptions o;
@@ -126,7 +130,6 @@ TEST(IoShared, CountsDimensionsAndEuler) {
 }
 
 TEST(IoShared, BuildsAndValidatesWithAndWithoutWelding) {
-  if (!fs::exists(kShared)) GTEST_SKIP() << "shared data folder " << kShared << " not present";
   for (const Expect& e : kFiles) {
     for (bool weld : {false, true}) {
       SCOPED_TRACE(label(e) + (weld ? " welded" : ""));
@@ -148,7 +151,6 @@ TEST(IoShared, BuildsAndValidatesWithAndWithoutWelding) {
 }
 
 TEST(IoShared, WeldingRevealsTheDocumentedTopology) {
-  if (!fs::exists(kShared)) GTEST_SKIP() << "shared data folder " << kShared << " not present";
   auto welded = [](const char* path) {
     sw::BuildOptions b;
     b.weld = true;
@@ -179,4 +181,24 @@ TEST(IoShared, WeldingRevealsTheDocumentedTopology) {
   auto oc = welded("libigl-tutorial-data/octopus-low.mesh");
   EXPECT_EQ(oc.num_boundary_facets(), 898);
   EXPECT_EQ(oc.num_nonmanifold_facets(), 0);
+}
+
+// The fuzz oracle over every file of the collection, read under its real name (so includes
+// resolve and the content decides the format).
+TEST(IoShared, EveryFilePassesTheFuzzOracle) {
+  size_t n = 0;
+  for (auto& entry : fs::recursive_directory_iterator(kShared)) {
+    const fs::path& f = entry.path();
+    if (!entry.is_regular_file() || f.extension() == ".txt") continue;
+    SCOPED_TRACE(f.string());
+    std::ifstream in(f, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    try {
+      sw::fuzz::check_reader_input(bytes, f.string());
+    } catch (const sw::fuzz::OracleFailure& e) {
+      ADD_FAILURE() << "oracle: " << e.what();
+    }
+    ++n;
+  }
+  EXPECT_GE(n, std::size(kFiles) - 1);  // trapezoid.4d.off is listed twice
 }

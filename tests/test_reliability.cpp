@@ -1,5 +1,5 @@
-// Hostile and degenerate inputs: every file of tests/hostile/ (and the non-manifold
-// files of ../shared/data named in tests/hostile/EXPECTATIONS.tsv) is given to the real
+// Hostile and degenerate inputs: every file of tests/hostile/ (and the real non-manifold
+// files of tests/data/ named in tests/hostile/EXPECTATIONS.tsv) is given to the real
 // `spacewalk info --json` binary. Each must either be refused with a non-zero exit and a
 // `file:line: problem` message containing the expected words, or load (exit 0) with the
 // documented policy visible in the JSON (e.g. non-manifold meshes load and are flagged).
@@ -39,7 +39,7 @@ constexpr bool kUnderAsan = false;
 /// One line of EXPECTATIONS.tsv: file, exit code, line ("-" = not checked; "NAME:LINE" when
 /// the problem is in an included file NAME of tests/hostile), expectation [, extra args].
 struct Case {
-  std::string file;    ///< name in tests/hostile/, or @shared/<path in ../shared/data>
+  std::string file;    ///< name in tests/hostile/, or @data/<path in tests/data>
   int exit = 0;        ///< 0 = loads; 1 = refused
   std::string line;    ///< expected line in the message, "-" when not checked
   std::string expect;  ///< exit 1: words of the message; exit 0: key=value;key=value (JSON)
@@ -100,9 +100,9 @@ RunResult run_cli(const std::string& args, const fs::path& cwd) {
 }
 
 fs::path case_path(const Case& c) {
-  const std::string shared = "@shared/";
-  if (c.file.rfind(shared, 0) == 0)
-    return fs::path(SPACEWALK_SHARED_DATA) / c.file.substr(shared.size());
+  const std::string data = "@data/";
+  if (c.file.rfind(data, 0) == 0)
+    return fs::path(SPACEWALK_TEST_DIR) / "data" / c.file.substr(data.size());
   return kHostileDir / c.file;
 }
 
@@ -111,10 +111,7 @@ class Hostile : public ::testing::TestWithParam<Case> {};
 TEST_P(Hostile, RefusedClearlyOrLoadedWithPolicy) {
   const Case& c = GetParam();
   const fs::path path = case_path(c);
-  if (!fs::exists(path)) {
-    if (c.file.rfind("@shared/", 0) == 0) GTEST_SKIP() << "../shared/data absent: " << path;
-    FAIL() << "missing hostile file " << path;
-  }
+  if (!fs::exists(path)) FAIL() << "missing test file " << path;
   RunResult r = run_cli("info --json " + c.args + " '" + path.string() + "'", kHostileDir);
   SCOPED_TRACE("stderr: " + r.err.substr(0, 2000));
   ASSERT_NE(r.status, 124) << "timed out (hang)";
@@ -168,7 +165,7 @@ INSTANTIATE_TEST_SUITE_P(Corpus, Hostile, ::testing::ValuesIn(load_cases()), cas
 TEST(HostileCorpus, EveryFileHasAnExpectation) {
   std::set<std::string> listed;
   for (const Case& c : load_cases())
-    if (c.file.rfind("@shared/", 0) != 0) listed.insert(c.file);
+    if (c.file.rfind("@data/", 0) != 0) listed.insert(c.file);
   std::set<std::string> present;
   for (const auto& e : fs::directory_iterator(kHostileDir))
     if (e.is_regular_file() && e.path().filename() != "EXPECTATIONS.tsv")

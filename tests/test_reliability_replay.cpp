@@ -1,6 +1,6 @@
 // Replays the fuzzers' inputs through the fuzz oracle (fuzz/fuzz_oracle.hpp) in the ordinary
 // build, so CI checks every committed seed, every past finding (fuzz/regressions/<target>/),
-// the hostile corpus and the real files of ../shared/data even where clang/libFuzzer is not
+// the hostile corpus and the files of tests/data even where clang/libFuzzer is not
 // used: readers refuse only with ParseError, what they accept is consistent, builds validate,
 // topology is self-consistent and the .swc writer round-trips exactly.
 #include <gtest/gtest.h>
@@ -103,7 +103,7 @@ TEST(FuzzReplay, Regressions) {
   if (n == 0) GTEST_SKIP() << "no regression inputs committed yet";
 }
 
-// The hostile corpus and the shared files, read under their real names (so includes resolve
+// The hostile corpus and the test data, read under their real names (so includes resolve
 // and the content decides the format).
 void replay_as_file(const fs::path& f) {
   SCOPED_TRACE(f.string());
@@ -121,12 +121,24 @@ TEST(FuzzReplay, HostileCorpus) {
     if (f.filename() != "EXPECTATIONS.tsv") replay_as_file(f);
 }
 
-TEST(FuzzReplay, SharedData) {
-  auto files = files_in(SPACEWALK_SHARED_DATA);
-  if (files.empty()) GTEST_SKIP() << "../shared/data absent (" << SPACEWALK_SHARED_DATA << ")";
-  for (const auto& f : files)
-    if (f.extension() != ".txt" && f.filename().string().find("README") == std::string::npos)
+// The real and hand-made files of tests/data (sources in each folder's README).
+TEST(FuzzReplay, TestData) {
+  size_t n = 0;
+  for (const auto& f : files_in(fs::path(SPACEWALK_TEST_DIR) / "data")) {
+    if (f.extension() == ".md" || f.filename() == "COPYING") continue;
+    if (f.parent_path().filename() == "fields") {
+      SCOPED_TRACE(f.string());
+      try {
+        sw::fuzz::check_field_input(slurp(f), f.string());
+      } catch (const sw::fuzz::OracleFailure& e) {
+        ADD_FAILURE() << "oracle: " << e.what();
+      }
+    } else {
       replay_as_file(f);
+    }
+    ++n;
+  }
+  EXPECT_GT(n, 25u);
 }
 
 }  // namespace

@@ -154,11 +154,8 @@ TEST(RenderVolume, HeadlessRenderOfAnS3WalkHasObjectPixels) {
 }
 
 TEST(RenderVolume, OctopusTetMeshFromLibiglIsWalkable) {
-#ifndef SPACEWALK_SHARED_DATA
-  GTEST_SKIP() << "SPACEWALK_SHARED_DATA not defined";
-#else
-  const fs::path f = fs::path(SPACEWALK_SHARED_DATA) / "libigl-tutorial-data" / "octopus-low.mesh";
-  if (!fs::exists(f)) GTEST_SKIP() << f << " not present";
+  const fs::path f =
+      fs::path(SPACEWALK_TEST_DIR) / "data" / "libigl-tutorial-data" / "octopus-low.mesh";
   app::Session s(f.string());
   ASSERT_EQ(s.mesh().simplex_dimension(), 3);
   ASSERT_TRUE(s.walkable());
@@ -168,7 +165,6 @@ TEST(RenderVolume, OctopusTetMeshFromLibiglIsWalkable) {
     EXPECT_LT(span_residual(s), 1e-9);
     expect_origin_in_tet(s);
   }
-#endif
 }
 
 // The interaction level of detail keeps every k-th simplex and its per-simplex colour: colour

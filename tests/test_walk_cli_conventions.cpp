@@ -45,7 +45,7 @@ Result run(const std::string& args) {
   return r;
 }
 
-const std::string kGeom = std::string(SPACEWALK_SHARED_DATA) + "/geomview/NDview/geom/";
+const std::string kGeom = std::string(SPACEWALK_TEST_DIR) + "/data/geomview/";
 
 class Conventions : public ::testing::Test {
  protected:
@@ -58,9 +58,6 @@ class Conventions : public ::testing::Test {
     if (!dir_.empty()) fs::remove_all(dir_);
   }
   std::string path(const std::string& f) const { return dir_ + "/" + f; }
-  static void need(const std::string& f) {
-    if (!fs::exists(f)) GTEST_SKIP() << "shared data absent: " << f;
-  }
   std::string dir_;
 };
 
@@ -74,7 +71,6 @@ nlohmann::json info_json(const std::string& args) {
 
 // 6-digit Geomview files: χ and orientability only come out right once the seams weld.
 TEST_F(Conventions, DefaultWeldMakesTheCrosscapRP2AndTheFlatTorusATorus) {
-  need(kGeom + "crosscap");
   const auto raw = info_json(kGeom + "crosscap");
   EXPECT_GT(raw["boundary_facets"].get<long>(), 0);  // unwelded: a disk
   EXPECT_GT(raw["near_coincident_vertices"].get<long>(), 0);
@@ -87,7 +83,6 @@ TEST_F(Conventions, DefaultWeldMakesTheCrosscapRP2AndTheFlatTorusATorus) {
   EXPECT_EQ(cc["boundary_facets"], 0);
   EXPECT_EQ(cc["surface_type"], "RP^2 (projective plane)");
 
-  need(kGeom + "flattorus");
   const auto ft = info_json(kGeom + "flattorus --weld 1e-4");
   EXPECT_EQ(ft["euler_characteristic"], 0);
   EXPECT_EQ(ft["orientable"], true);
@@ -105,7 +100,6 @@ TEST_F(Conventions, DefaultWeldKeepsTheVerticesOfAFineMesh) {
 }
 
 TEST_F(Conventions, TheWeldedCrosscapIsWalkedAsRP2) {
-  need(kGeom + "crosscap");
   const std::string walk =
       "trace " + kGeom + "crosscap --start 100:1,1,1 --angle 30 --length 30 --format json";
   const Result raw = run(walk);
@@ -119,7 +113,6 @@ TEST_F(Conventions, TheWeldedCrosscapIsWalkedAsRP2) {
 }
 
 TEST_F(Conventions, WeldIsOneSpellingOnEveryCommandThatReadsAMesh) {
-  need(kGeom + "crosscap");
   const Result c = run("convert " + kGeom + "crosscap " + path("cc.off") + " --weld");
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(info_json(path("cc.off"))["surface_type"], "RP^2 (projective plane)");

@@ -96,8 +96,7 @@ TEST(TraceVolumeCli, S3AndOctopus) {
   EXPECT_EQ(j["start"]["barycentric"].size(), 4u);
   EXPECT_LT(sw::orthonormality_error(to_mat(j["frame"])), 1e-12);
   const std::string oct =
-      std::string(SPACEWALK_SHARED_DATA) + "/libigl-tutorial-data/octopus-low.mesh";
-  if (!std::filesystem::exists(oct)) GTEST_SKIP() << "shared data absent: " << oct;
+      std::string(SPACEWALK_TEST_DIR) + "/data/libigl-tutorial-data/octopus-low.mesh";
   r = run("trace " + oct + " --start 5:0.25,0.25,0.25,0.25 --direction 0.3,-0.5,0.81 --length 100");
   ASSERT_EQ(r.rc, 0) << r.out;
   j = nlohmann::json::parse(r.out);

@@ -521,8 +521,7 @@ TEST(VolumeWalk, FlatSolidEdgeAndVertexHitsGoStraight) {
 
 TEST(VolumeWalk, OctopusBoundaryStopsTheWalk) {
   const std::string path =
-      std::string(SPACEWALK_SHARED_DATA) + "/libigl-tutorial-data/octopus-low.mesh";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+      std::string(SPACEWALK_TEST_DIR) + "/data/libigl-tutorial-data/octopus-low.mesh";
   auto c = open_mesh(path);
   ASSERT_EQ(c.simplex_dimension(), 3);
   VolumeWalker w(c);

@@ -61,18 +61,21 @@ if(SPACEWALK_FUZZ)
 endif()
 if(SPACEWALK_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
 endif()
-if(SPACEWALK_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
-# The Python module and the examples register their tests with ctest (after enable_testing).
-# An ASan build cannot be loaded into an uninstrumented Python interpreter.
+# The Python module and the examples register their own tests; tests/ comes after them (its
+# install test imports the installed module). An ASan build cannot be loaded into an
+# uninstrumented Python interpreter.
 if(SPACEWALK_BUILD_PYTHON AND NOT SPACEWALK_SANITIZE)
   add_subdirectory(python)
 endif()
 if(SPACEWALK_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(SPACEWALK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(SPACEWALK_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 # ---- The installed CMake package: find_package(spacewalk CONFIG [COMPONENTS GUI]). --------
@@ -84,3 +87,12 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/spacewalkConfigVersion.cmak
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/spacewalkConfig.cmake
   ${CMAKE_BINARY_DIR}/spacewalkConfigVersion.cmake DESTINATION ${SPACEWALK_INSTALL_CMAKEDIR})
+
+# ---- The pkg-config package: pkg-config --cflags --libs spacewalk (the geometry library, as
+# spacewalk::spacewalk). Its prefix is found from where the .pc file lies, so the installed
+# tree can be moved (and `cmake --install --prefix` can choose it late).
+set(SPACEWALK_PKGCONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+file(RELATIVE_PATH SPACEWALK_PC_TO_PREFIX /prefix/${SPACEWALK_PKGCONFIG_DIR} /prefix)
+string(REGEX REPLACE "/$" "" SPACEWALK_PC_TO_PREFIX "${SPACEWALK_PC_TO_PREFIX}")
+configure_file(cmake/spacewalk.pc.in ${CMAKE_BINARY_DIR}/spacewalk.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/spacewalk.pc DESTINATION ${SPACEWALK_PKGCONFIG_DIR})

@@ -29,7 +29,27 @@ if(SPACEWALK_BUILD_GUI)
 endif()
 target_compile_definitions(spacewalk_python PRIVATE VERSION_INFO="${PROJECT_VERSION}")
 
+# `cmake --install` puts the module in the prefix's Python path: PREFIX/lib/python3.X/
+# site-packages (import it with PYTHONPATH=that folder), or Debian's PREFIX/lib/python3.X/
+# dist-packages where the interpreter already searches there (/usr/local). Relative to the
+# prefix, so `cmake --install --prefix` may choose it late.
+if(NOT SPACEWALK_INSTALL_PYTHONDIR)
+  set(_sw_pydir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR})
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c
+    "import sys; print(int('${CMAKE_INSTALL_PREFIX}/${_sw_pydir}/dist-packages' in sys.path))"
+    OUTPUT_VARIABLE _sw_dist OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(_sw_dist STREQUAL "1")
+    set(_sw_pydir ${_sw_pydir}/dist-packages)
+  else()
+    set(_sw_pydir ${_sw_pydir}/site-packages)
+  endif()
+  set(SPACEWALK_INSTALL_PYTHONDIR ${_sw_pydir} CACHE STRING
+    "Where `cmake --install` puts the Python module, relative to the prefix")
+endif()
+install(TARGETS spacewalk_python LIBRARY DESTINATION ${SPACEWALK_INSTALL_PYTHONDIR})
+
 set(SPACEWALK_PYTHON_MODULE ON PARENT_SCOPE)
+set(SPACEWALK_INSTALL_PYTHONDIR ${SPACEWALK_INSTALL_PYTHONDIR} PARENT_SCOPE)
 set(SPACEWALK_PYTHON_DIR ${SPACEWALK_PYTHON_DIR} PARENT_SCOPE)
 set(SPACEWALK_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)
 

@@ -15,9 +15,21 @@ function(sw_layer name dir)
   sw_module_sources(_src ${dir})
   add_library(spacewalk_${name} ${_src})
   add_library(spacewalk::${name} ALIAS spacewalk_${name})
-  set_target_properties(spacewalk_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  sw_library_properties(spacewalk_${name} ${name})
   target_link_libraries(spacewalk_${name} PUBLIC ${ARGN})
 endfunction()
+
+# What every exported library carries: its exported name, C++20 for whoever links it (the
+# headers use std::span and concepts), position-independent code.
+function(sw_library_properties target export_name)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name}
+    POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+endfunction()
+
+# stb (Debian libstb: stb_image, stb_image_write, stb_truetype, stb_easy_font) through its
+# pkg-config file, so its include folder is found rather than written here.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # ---- The geometry layers: no OpenGL below this line. -------------------------------------
 sw_layer(core core Eigen3::Eigen fmt::fmt Threads::Threads)
@@ -29,9 +41,7 @@ sw_layer(mesh mesh spacewalk_core)
 sw_layer(io io spacewalk_mesh nlohmann_json::nlohmann_json)
 # Scalar fields (io/field.cpp): PNG through stb_image (libstb), NRRD gzip through zlib.
 find_package(ZLIB REQUIRED)
-target_link_libraries(spacewalk_io PRIVATE stb ZLIB::ZLIB)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/io/field.cpp PROPERTIES
-  INCLUDE_DIRECTORIES /usr/include/stb)
+target_link_libraries(spacewalk_io PRIVATE PkgConfig::STB ZLIB::ZLIB)
 sw_layer(shapes shapes spacewalk_mesh nlohmann_json::nlohmann_json)
 sw_layer(walk walk spacewalk_mesh nlohmann_json::nlohmann_json)
 
@@ -39,16 +49,18 @@ sw_layer(walk walk spacewalk_mesh nlohmann_json::nlohmann_json)
 # geometry layer, for `target_link_libraries(... spacewalk)`.
 add_library(spacewalk ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/open.cpp)
 add_library(spacewalk::spacewalk ALIAS spacewalk)
-set_target_properties(spacewalk PROPERTIES POSITION_INDEPENDENT_CODE ON)
+sw_library_properties(spacewalk spacewalk)
 target_link_libraries(spacewalk PUBLIC spacewalk_core spacewalk_mesh spacewalk_io spacewalk_shapes
   spacewalk_walk)
 
 # ---- haptics: force model, servo loop, devices (SDL2 force feedback, libspnav); no OpenGL. ----
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)  # the Debian libspnav.a speaks X11 too
+# libspnav has no pkg-config file: found here, linked by name (the installed package's
+# consumers get -lspnav, not this machine's path).
 find_library(SPNAV_LIBRARY spnav REQUIRED)
 sw_layer(haptics haptics spacewalk)
-target_link_libraries(spacewalk_haptics PRIVATE PkgConfig::SDL2 ${SPNAV_LIBRARY} PkgConfig::X11)
+target_link_libraries(spacewalk_haptics PRIVATE PkgConfig::SDL2 spnav PkgConfig::X11)
 
 set(SPACEWALK_EXPORTED_TARGETS spacewalk_core spacewalk_mesh spacewalk_io spacewalk_shapes
   spacewalk_walk spacewalk spacewalk_haptics)
@@ -63,12 +75,12 @@ if(SPACEWALK_BUILD_GUI)
   sw_module_sources(APP_SRC app)
   add_library(spacewalk_render ${RENDER_SRC})
   add_library(spacewalk::render ALIAS spacewalk_render)
-  set_target_properties(spacewalk_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(spacewalk_render PUBLIC spacewalk spacewalk_haptics PkgConfig::EPOXY PkgConfig::EGL stb)
-  target_include_directories(spacewalk_render PUBLIC /usr/include/stb)
+  sw_library_properties(spacewalk_render render)
+  target_link_libraries(spacewalk_render PUBLIC spacewalk spacewalk_haptics PkgConfig::EPOXY PkgConfig::EGL)
+  target_link_libraries(spacewalk_render PRIVATE PkgConfig::STB)
   add_library(spacewalk_app ${APP_SRC})
   add_library(spacewalk::app ALIAS spacewalk_app)
-  set_target_properties(spacewalk_app PROPERTIES EXPORT_NAME app)
+  sw_library_properties(spacewalk_app app)
   target_link_libraries(spacewalk_app PUBLIC spacewalk_render PkgConfig::GLFW PkgConfig::IMGUI)
   set(SPACEWALK_GUI_TARGETS spacewalk_render spacewalk_app)
 endif()
@@ -84,16 +96,29 @@ if(SPACEWALK_BUILD_GUI)
   target_compile_definitions(spacewalk_cli PRIVATE SPACEWALK_HAVE_GUI=1)
 endif()
 
-# ---- Install: headers, libraries, the tool, and the CMake package (cmake/). ---------------
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  FILES_MATCHING PATTERN "*.hpp")
-install(FILES ${CMAKE_BINARY_DIR}/generated/spacewalk/version.hpp
+# ---- Install: public headers, libraries, the tool; the CMake and pkg-config packages are
+# written by the top-level CMakeLists.txt. Public headers are every header outside a detail/
+# folder (scripts/check-layers.py checks that none of them includes a detail/ header); the
+# GUI layers' headers only come with the GUI libraries.
+foreach(dir core mesh io shapes walk haptics)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/${dir}
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spacewalk FILES_MATCHING PATTERN "*.hpp"
+    PATTERN detail EXCLUDE)
+endforeach()
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/spacewalk.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/open.hpp
+  ${CMAKE_BINARY_DIR}/generated/spacewalk/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spacewalk)
 install(TARGETS ${SPACEWALK_EXPORTED_TARGETS} EXPORT spacewalkTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT spacewalkTargets NAMESPACE spacewalk:: FILE spacewalkTargets.cmake
   DESTINATION ${SPACEWALK_INSTALL_CMAKEDIR})
 if(SPACEWALK_BUILD_GUI)
+  foreach(dir render app)
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/spacewalk/${dir}
+      DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spacewalk FILES_MATCHING PATTERN "*.hpp"
+      PATTERN detail EXCLUDE)
+  endforeach()
   install(TARGETS ${SPACEWALK_GUI_TARGETS} EXPORT spacewalkGuiTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT spacewalkGuiTargets NAMESPACE spacewalk:: FILE spacewalkGuiTargets.cmake

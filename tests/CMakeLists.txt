@@ -31,15 +31,23 @@ foreach(src ${TEST_SRC})
 endforeach()
 
 # The installed package: install into a temporary prefix, then build and run a consumer
-# project with find_package(spacewalk CONFIG) against it. Not in an ASan build: the consumer
-# is an ordinary, uninstrumented program.
+# project with find_package(spacewalk CONFIG) and one with pkg-config against it, and import
+# the installed Python module from there. Not in an ASan build: the consumers are ordinary,
+# uninstrumented programs.
 if(NOT SPACEWALK_SANITIZE)
+  find_program(SPACEWALK_PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
+  set(_py_args)
+  if(SPACEWALK_PYTHON_MODULE)
+    set(_py_args -DPYTHON=${SPACEWALK_PYTHON} -DPYTHONDIR=${SPACEWALK_INSTALL_PYTHONDIR})
+  endif()
   add_test(NAME install_consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
             -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+            -DSRC=${PROJECT_SOURCE_DIR}/src -DVERSION=${PROJECT_VERSION}
             -DWITH_GUI=$<IF:$<BOOL:${SPACEWALK_BUILD_GUI}>,ON,OFF>
-            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            -DCXX=${CMAKE_CXX_COMPILER} -DPKG_CONFIG=${SPACEWALK_PKG_CONFIG}
+            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} ${_py_args}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
 endif()

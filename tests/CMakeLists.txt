@@ -30,6 +30,14 @@ foreach(src ${TEST_SRC})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The layer rules (scripts/check-layers.py, also `./dev check-layers`) on the sources, and the
+# checker's own test: each rule reports a tree that breaks it.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME check_layers
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME check_layers_self_test
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py --self-test)
+
 # The installed package: install into a temporary prefix, then build and run a consumer
 # project with find_package(spacewalk CONFIG) and one with pkg-config against it, and import
 # the installed Python module from there. Not in an ASan build: the consumers are ordinary,

@@ -1,5 +1,7 @@
 // 101: load a mesh (a file or a built-in shape) and print its topology.
 //   101_topology [MESH]        e.g. 101_topology torus, 101_topology bunny.off
+#include "example_support.hpp"
+
 #include <spacewalk/io/info_json.hpp>
 #include <spacewalk/open.hpp>
 
@@ -7,12 +9,14 @@
 #include <exception>
 
 int main(int argc, char** argv) try {
-  const sw::SimplicialComplex mesh = sw::open_mesh(argc > 1 ? argv[1] : "torus");
-  const nlohmann::json info = sw::io::info_to_json(mesh);
+  const example::Args args =
+      example::parse_args(argc, argv, "Print the topology of a mesh", "torus", false);
+  const sw::SimplicialComplex mesh = sw::open_mesh(args.mesh);
+  const nlohmann::json info = sw::io::info_to_json(mesh);  // what `spacewalk info --json` says
   std::printf("%s: %d-simplices in R^%d\n", mesh.name().c_str(), mesh.simplex_dimension(),
               mesh.ambient_dimension());
   for (const char* key : {"vertices", "edges", "faces", "euler_characteristic", "components",
-                          "boundary_components", "orientable", "manifold", "genus"})
+                          "boundary_components", "orientable", "manifold", "genus", "surface_type"})
     std::printf("  %-22s %s\n", key, info[key].dump().c_str());
   return 0;
 } catch (const std::exception& e) {

@@ -2,6 +2,8 @@
 // comes back turned by the angle the loop encloses, the vertex's angle deficit 2π − Σθ
 // (Gauss–Bonnet; beyond the paper, docs/walk.md "holonomy").
 //   105_holonomy [MESH]   (default icosphere:subdiv=0; exit 1 when the two disagree)
+#include "example_support.hpp"
+
 #include <spacewalk/open.hpp>
 #include <spacewalk/walk/walker.hpp>
 
@@ -12,7 +14,10 @@
 #include <numbers>
 
 int main(int argc, char** argv) try {
-  const sw::SimplicialComplex mesh = sw::open_mesh(argc > 1 ? argv[1] : "icosphere:subdiv=0");
+  const example::Args args =
+      example::parse_args(argc, argv, "Holonomy of a loop round a vertex against its angle deficit",
+                          "icosphere:subdiv=0", false);
+  const sw::SimplicialComplex mesh = sw::open_mesh(args.mesh);
   const sw::walk::WalkMesh wm(mesh);
   const sw::Index v = mesh.simplex(0)[0];
 

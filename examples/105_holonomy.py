@@ -10,8 +10,10 @@ import sys
 import numpy as np
 
 import spacewalk as sw
+from example_support import parse_args
 
-mesh = sw.load(sys.argv[1] if len(sys.argv) > 1 else "icosphere:subdiv=0")
+args = parse_args(__doc__, "icosphere:subdiv=0", draws=False)
+mesh = sw.load(args.mesh)
 V, S = mesh.vertices, mesh.simplices
 v = S[0][0]
 
@@ -19,7 +21,7 @@ v = S[0][0]
 angles = 0.0
 for tri in S[(S == v).any(axis=1)]:
     a, b = (V[u] - V[v] for u in tri if u != v)
-    angles += math.acos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1, 1))
+    angles += math.acos(np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)), -1, 1))
 deficit = 2 * math.pi - angles
 
 # Start near v in triangle 0 and keep stepping across the screen direction to v, so the walker

@@ -89,6 +89,7 @@ py::array render_image(const MeshPtr& mesh, const py::object& frame, const py::o
   v.projection = projection == "orthographic" ? render::Projection4D::kOrthographic
                                               : render::Projection4D::kPerspective;
   v.eye4d = take(opts, "eye4", v.eye4d);
+  const bool fit = !opts.contains("distance");  // as `spacewalk render` without --distance
   v.distance = take(opts, "distance", v.distance);
   v.fov_deg = take(opts, "fov", v.fov_deg);
   v.orientation = take(opts, "treadmill", false) ? render::Orientation::kTreadmill
@@ -135,6 +136,7 @@ py::array render_image(const MeshPtr& mesh, const py::object& frame, const py::o
     }
     s.face = face;
     if (!lines.empty()) r.set_paths(lines);
+    if (fit) r.fit_view(s, v, d, w, h);  // the whole object, clear of the colour bar and title
     img = r.render_image(s, v, d, w, h);
   }
   py::array_t<std::uint8_t> a({py::ssize_t(img.height), py::ssize_t(img.width), py::ssize_t(4)});

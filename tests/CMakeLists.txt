@@ -30,6 +30,12 @@ foreach(src ${TEST_SRC})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The examples' pictures must be framed (examples/run_pair.cmake runs this on them).
+if(SPACEWALK_BUILD_GUI)
+  add_executable(png_framed png_framed.cpp)
+  target_link_libraries(png_framed PRIVATE spacewalk_render)
+endif()
+
 # The layer rules (scripts/check-layers.py, also `./dev check-layers`) on the sources, and the
 # checker's own test: each rule reports a tree that breaks it.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -18,7 +18,8 @@ struct Args {
   bool force = false;               ///< replace pictures written before
 };
 
-/// Parse the command line; prints help or the error and exits (0 or 2) when it cannot go on.
+/// Parse the command line; prints the help (exit 0) or the usage error (exit 2) and exits when
+/// it cannot go on.
 /// \param about         one line on what the example does (for --help)
 /// \param default_mesh  the mesh when none is given
 /// \param draws         whether the example writes pictures (then --out and --force exist)
@@ -35,7 +36,7 @@ inline Args parse_args(int argc, char** argv, const std::string& about,
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    std::exit(app.exit(e));
+    std::exit(app.exit(e) == 0 ? 0 : 2);  // --help, or a usage error (exit 2, as argparse)
   }
   if (draws) std::filesystem::create_directories(a.out);
   return a;

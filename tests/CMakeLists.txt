@@ -1,10 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test executable per module test file (test_<module>*.cpp); GUI tests only with the GUI.
+# The suite reads only files of the repository; test_io_shared.cpp, about an outside collection
+# of meshes, is built only when SPACEWALK_SHARED_DATA names one (top-level CMakeLists.txt).
 file(GLOB TEST_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${TEST_SRC})
   get_filename_component(name ${src} NAME_WE)
   if(name MATCHES "^test_(render|viewer|app)" AND NOT SPACEWALK_BUILD_GUI)
+    continue()
+  endif()
+  if(name STREQUAL "test_io_shared" AND NOT SPACEWALK_SHARED_DATA)
     continue()
   endif()
   add_executable(${name} ${src})
@@ -16,23 +21,47 @@ foreach(src ${TEST_SRC})
     target_link_libraries(${name} PRIVATE spacewalk_haptics)
   endif()
   target_compile_definitions(${name} PRIVATE
-    SPACEWALK_SHARED_DATA="${SPACEWALK_SHARED_DATA}"
     SPACEWALK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     SPACEWALK_BIN="$<TARGET_FILE:spacewalk_cli>")
+  if(name STREQUAL "test_io_shared")
+    target_compile_definitions(${name} PRIVATE SPACEWALK_SHARED_DATA="${SPACEWALK_SHARED_DATA}")
+  endif()
   add_dependencies(${name} spacewalk_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The examples' pictures must be framed (examples/run_pair.cmake runs this on them).
+if(SPACEWALK_BUILD_GUI)
+  add_executable(png_framed png_framed.cpp)
+  target_link_libraries(png_framed PRIVATE spacewalk_render)
+endif()
+
+# The layer rules (scripts/check-layers.py, also `./dev check-layers`) on the sources, and the
+# checker's own test: each rule reports a tree that breaks it.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME check_layers
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME check_layers_self_test
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py --self-test)
+
 # The installed package: install into a temporary prefix, then build and run a consumer
-# project with find_package(spacewalk CONFIG) against it. Not in an ASan build: the consumer
-# is an ordinary, uninstrumented program.
+# project with find_package(spacewalk CONFIG) and one with pkg-config against it, and import
+# the installed Python module from there. Not in an ASan build: the consumers are ordinary,
+# uninstrumented programs.
 if(NOT SPACEWALK_SANITIZE)
+  find_program(SPACEWALK_PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
+  set(_py_args)
+  if(SPACEWALK_PYTHON_MODULE)
+    set(_py_args -DPYTHON=${SPACEWALK_PYTHON} -DPYTHONDIR=${SPACEWALK_INSTALL_PYTHONDIR})
+  endif()
   add_test(NAME install_consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
             -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+            -DSRC=${PROJECT_SOURCE_DIR}/src -DVERSION=${PROJECT_VERSION}
             -DWITH_GUI=$<IF:$<BOOL:${SPACEWALK_BUILD_GUI}>,ON,OFF>
-            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            -DCXX=${CMAKE_CXX_COMPILER} -DPKG_CONFIG=${SPACEWALK_PKG_CONFIG}
+            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} ${_py_args}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
 endif()

@@ -23,6 +23,7 @@ import pytest
 
 BIN = os.environ.get("SPACEWALK_BIN", "spacewalk")
 DATA = pathlib.Path(__file__).resolve().parent.parent / "data" / "formats"
+OCTOPUS = DATA.parent / "libigl-tutorial-data" / "octopus-low.mesh"
 
 
 def run(*args):
@@ -78,7 +79,7 @@ def tetra_only(mesh):
 
 SOURCES = {
     "cube": lambda: kuhn_cube(),
-    "octopus": lambda: tetra_only(meshio.read(DATA / "octopus-low.mesh")),
+    "octopus": lambda: tetra_only(meshio.read(OCTOPUS)),
     "shell": lambda: tetra_only(meshio.read(DATA / "shell.msh")),
 }
 
@@ -180,7 +181,7 @@ def test_spacewalk_surfaces_read_by_meshio(tmp_path, source, target):
     src = source
     if source == "octopus-boundary":
         # The octopus's 898 boundary triangles: MEDIT without its tetrahedra.
-        m = meshio.read(DATA / "octopus-low.mesh")
+        m = meshio.read(OCTOPUS)
         tris = np.concatenate([c.data for c in m.cells if c.type == "triangle"])
         src = tmp_path / "boundary.mesh"
         meshio.medit.write(src, meshio.Mesh(m.points, [("triangle", tris)]))
@@ -204,7 +205,7 @@ def test_spacewalk_surfaces_read_by_meshio(tmp_path, source, target):
 @pytest.mark.parametrize("target", SW_OUTPUTS_SOLID, ids=[t[1] or t[0][1:] for t in SW_OUTPUTS_SOLID])
 @pytest.mark.parametrize("source", ["octopus", "shell22-bin", "cube-tetgen"])
 def test_spacewalk_solids_read_by_meshio(tmp_path, source, target):
-    src = {"octopus": DATA / "octopus-low.mesh", "shell22-bin": DATA / "shell22-bin.msh",
+    src = {"octopus": OCTOPUS, "shell22-bin": DATA / "shell22-bin.msh",
            "cube-tetgen": DATA / "cube-tetgen.ele"}[source]
     ref = tmp_path / "ref.swc"
     run("convert", src, ref, "-q")

@@ -1,7 +1,7 @@
 // gmsh MSH 2.2 and 4.1 (gmsh.hpp): sections read in order by one Scanner; binary blocks are
 // decoded in place after their text line, and the scanner steps over them.
-#include <spacewalk/io/common.hpp>
 #include <spacewalk/io/detail/cells.hpp>
+#include <spacewalk/io/detail/common.hpp>
 #include <spacewalk/io/gmsh.hpp>
 
 #include <fmt/format.h>

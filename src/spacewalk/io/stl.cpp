@@ -1,6 +1,6 @@
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/io/common.hpp>
-#include <spacewalk/io/scanner.hpp>
+#include <spacewalk/io/detail/common.hpp>
+#include <spacewalk/io/detail/scanner.hpp>
 #include <spacewalk/io/stl.hpp>
 
 #include <fmt/format.h>

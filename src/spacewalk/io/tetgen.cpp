@@ -1,6 +1,6 @@
 // TetGen / Triangle .node + .ele / .face / .edge (tetgen.hpp).
-#include <spacewalk/io/common.hpp>
 #include <spacewalk/io/detail/cells.hpp>
+#include <spacewalk/io/detail/common.hpp>
 #include <spacewalk/io/tetgen.hpp>
 
 #include <fmt/format.h>

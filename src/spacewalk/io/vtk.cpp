@@ -1,7 +1,7 @@
 // VTK legacy meshes (vtk.hpp): a keyword-driven reader over the text, with binary blocks
 // read in place after their keyword line, and the 4.2 writer.
-#include <spacewalk/io/common.hpp>
 #include <spacewalk/io/detail/cells.hpp>
+#include <spacewalk/io/detail/common.hpp>
 #include <spacewalk/io/detail/vtk_cells.hpp>
 #include <spacewalk/io/vtk.hpp>
 

@@ -1,7 +1,7 @@
 // VTK XML meshes (vtu.hpp): the XML through tinyxml2, raw appended data cut off before
 // parsing (it is not text), DataArrays decoded by hand (base64, zlib blocks, byte order).
-#include <spacewalk/io/common.hpp>
 #include <spacewalk/io/detail/cells.hpp>
+#include <spacewalk/io/detail/common.hpp>
 #include <spacewalk/io/detail/vtk_cells.hpp>
 #include <spacewalk/io/vtk.hpp>
 #include <spacewalk/io/vtu.hpp>

@@ -1,6 +1,6 @@
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/io/common.hpp>
 #include <spacewalk/io/detail/cells.hpp>
+#include <spacewalk/io/detail/common.hpp>
 
 #include <fmt/format.h>
 

@@ -7,8 +7,9 @@
 # UBSan and the fuzzers link the same instrumented library.)
 # The spacewalk libraries themselves are compiled with coverage instrumentation
 # (-fsanitize=fuzzer-no-link) plus ASan and UBSan so that findings inside io/ and mesh/ are
-# caught where they happen. Seed corpora are assembled at configure time from tests/ and
-# ../shared/data (copied into the build folder, never committed here).
+# caught where they happen. Seed corpora are assembled at configure time from tests/ and,
+# when SPACEWALK_SHARED_DATA names a folder of outside meshes, from there too (copied into the
+# build folder, never committed here).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SPACEWALK_FUZZ needs clang (libFuzzer): configure with "
                       "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
@@ -30,7 +31,8 @@ endforeach()
 
 # name -> seed selection. Each target gets the files whose name matches SEED_NAME_<t> or
 # whose first 4 KB match SEED_HEAD_<t> (content, for extension-less Geomview files).
-set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc stl build trace pgm nrrd vtk)
+set(SW_FUZZ_TARGETS off gv_mesh skel vect list obj ply medit swc stl build trace pgm nrrd vtk vtk_mesh
+                    vtu msh tetgen)
 set(SEED_NAME_off "\\.off$")
 set(SEED_HEAD_off "(^|\n)[ \t]*(ST)?C?N?4?n?OFF")
 set(SEED_NAME_gv_mesh "^$")
@@ -61,14 +63,24 @@ set(SEED_NAME_nrrd "\\.nrrd$")
 set(SEED_HEAD_nrrd "^NRRD000")
 set(SEED_NAME_vtk "\\.vtk$")
 set(SEED_HEAD_vtk "^# vtk DataFile")
+set(SEED_NAME_vtk_mesh "\\.vtk$")
+set(SEED_HEAD_vtk_mesh "^# vtk DataFile")
+set(SEED_NAME_vtu "\\.vt[up]$")
+set(SEED_HEAD_vtu "<VTKFile")
+set(SEED_NAME_msh "\\.msh$")
+set(SEED_HEAD_msh "^\\$MeshFormat")
+# TetGen inputs are several files joined by NUL bytes: only the committed seeds.
+set(SEED_NAME_tetgen "^$")
+set(SEED_HEAD_tetgen "^$")
 
-# Candidate seed files: the project's test inputs, the hostile corpus, our own small seeds,
-# and the real-world files of ../shared/data (when present).
-file(GLOB_RECURSE _cands
-     ${PROJECT_SOURCE_DIR}/tests/data/*
-     ${PROJECT_SOURCE_DIR}/tests/hostile/*
-     ${SPACEWALK_SHARED_DATA}/*)
-list(FILTER _cands EXCLUDE REGEX "(README|EXPECTATIONS)[^/]*$|\\.txt$|\\.json$")
+# Candidate seed files: the project's test inputs (real meshes among them), the hostile
+# corpus, our own small seeds, and the files of SPACEWALK_SHARED_DATA (when given).
+set(_globs ${PROJECT_SOURCE_DIR}/tests/data/* ${PROJECT_SOURCE_DIR}/tests/hostile/*)
+if(SPACEWALK_SHARED_DATA)
+  list(APPEND _globs ${SPACEWALK_SHARED_DATA}/*)
+endif()
+file(GLOB_RECURSE _cands ${_globs})
+list(FILTER _cands EXCLUDE REGEX "(README|EXPECTATIONS|COPYING)[^/]*$|\\.txt$|\\.json$|\\.md$")
 
 set(SW_FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 set(_all_fuzzers)

@@ -1,7 +1,7 @@
 // Walking 3-manifolds through the viewer's Session (3-DOF controller, walk/volume.hpp) and
 // drawing the walk headless: the frame invariant of the volume walker — rows x, y, z span the
 // current tetrahedron — is the oracle, plus object pixels in the render.
-#include <spacewalk/app/controls.hpp>
+#include <spacewalk/app/detail/controls.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/context.hpp>
@@ -154,11 +154,8 @@ TEST(RenderVolume, HeadlessRenderOfAnS3WalkHasObjectPixels) {
 }
 
 TEST(RenderVolume, OctopusTetMeshFromLibiglIsWalkable) {
-#ifndef SPACEWALK_SHARED_DATA
-  GTEST_SKIP() << "SPACEWALK_SHARED_DATA not defined";
-#else
-  const fs::path f = fs::path(SPACEWALK_SHARED_DATA) / "libigl-tutorial-data" / "octopus-low.mesh";
-  if (!fs::exists(f)) GTEST_SKIP() << f << " not present";
+  const fs::path f =
+      fs::path(SPACEWALK_TEST_DIR) / "data" / "libigl-tutorial-data" / "octopus-low.mesh";
   app::Session s(f.string());
   ASSERT_EQ(s.mesh().simplex_dimension(), 3);
   ASSERT_TRUE(s.walkable());
@@ -168,7 +165,6 @@ TEST(RenderVolume, OctopusTetMeshFromLibiglIsWalkable) {
     EXPECT_LT(span_residual(s), 1e-9);
     expect_origin_in_tet(s);
   }
-#endif
 }
 
 // The interaction level of detail keeps every k-th simplex and its per-simplex colour: colour
@@ -229,7 +225,7 @@ TEST(RenderLod, DecimatedDrawMeetsTheBudgetAndKeepsSimplexColours) {
   EXPECT_EQ(r.drawn_triangles(true), ns);
 }
 
-// docs/user-guide.md's controls table is a copy of app/controls.hpp (the help overlay).
+// docs/user-guide.md's controls table is a copy of app/detail/controls.hpp (the help overlay).
 TEST(RenderDocs, UserGuideControlsTableMatchesControlsHpp) {
   const fs::path guide = fs::path(SPACEWALK_TEST_DIR) / ".." / "docs" / "user-guide.md";
   std::ifstream in(guide);

@@ -8,11 +8,14 @@
 /// y, z (gaze), w…; origin P). Invariant after every step (facet mode): the current facet
 /// lies in the frame's x–y plane (x–y–z for 3-manifolds; the tangent on x for curves) and P
 /// is at the origin, so drawing the mesh through `frame()` shows the maximal projection.
-/// `step(dx)` moves P by |dx| of arc length along the straightest geodesic in the screen
-/// direction dx; across edges the frame accumulates hinge rotations (Eq. (1)), and at
-/// vertices it turns about the gaze so the heading stays put on screen, so a straight drag is
-/// a straightest geodesic and stays straight on screen. The state is a value: keep copies for
-/// undo (state()/restore()).
+/// `step(dx)` moves P by |dx| of arc length along the straightest geodesic of the heading, a
+/// unit vector in the face layout that the walk carries across edges and vertices; dx turns it
+/// by the angle dx turned on screen since the last step (from where the heading is shown,
+/// after anything else moved the view), so a straight drag is the straightest geodesic in
+/// every mode whatever the view frame does. In facet mode the frame accumulates hinge
+/// rotations across edges (Eq. (1)) and turns about the gaze at vertices, so the heading also
+/// stays where the drag points on screen. The state is a value: keep copies for undo
+/// (state()/restore()).
 ///
 /// Example:
 /// \code
@@ -96,7 +99,8 @@ class Walker {
   const SimplicialComplex& mesh() const { return *mesh_; }
 
   /// Move by the controller displacement dx (screen x, y; arc length |dx|; curves use x
-  /// only). With Control::kPush P moves by −dx. The heading becomes the walked direction.
+  /// only). With Control::kPush P moves by −dx. Surfaces: the heading turns by the screen angle
+  /// from the last step's dx (or from where the heading is shown) to this one, then P walks it.
   /// A step allocates nothing once the first steps have sized the walker's buffers (every K).
   /// \return the stop reason (length unless something stopped the walk)
   /// \throw ArgumentError for a non-finite dx
@@ -108,7 +112,9 @@ class Walker {
   /// \throw ArgumentError for a simplex out of range, the wrong number of barycentrics,
   ///        barycentrics that are not positive, a degenerate simplex
   void place(const SimplexPoint& p);
-  /// Set the heading from a screen direction (projected onto the current face; K = 2).
+  /// Set the heading from a screen direction (K = 2): turned in the face by the screen angle
+  /// from where the heading is shown to screen_dir (projected onto the face when the face is
+  /// seen edge-on); the next step's dx turns from screen_dir.
   void set_direction(const Vec2& screen_dir);
   /// Turn the frame about the gaze by `radians` (the heading on screen; not for curves,
   /// whose tangent stays on screen x).
@@ -146,22 +152,25 @@ class Walker {
   double holonomy_angle() const;
   void reset_holonomy();
 
-  /// Frame transitions of the last step (record_transitions, K = 2), for animated playback:
-  /// transitions()[k].frame_at(t).
+  /// Frame transitions of the last step (record_transitions; K = 2: facet hinges, vertex
+  /// turns, the §4 modes' updates; K = 3: one per facet crossing, edge or vertex hit), for
+  /// animated playback: transitions()[k].frame_at(t).
   const std::vector<FrameTransition>& last_transitions() const { return last_; }
   /// Vertex transitions of the last step (record_transitions, K = 1), each staged as its
   /// curve mode, Frenet orientation and N-D choice turn the frame (§2).
   const std::vector<CurveTransition>& last_curve_transitions() const { return last_curve_; }
   /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions (θ(t) = tθ
-  /// per plane, several transitions share t equally; K = 2 facets, K = 1 curve vertices).
+  /// per plane, staged as FrameTransition::frame_at says; several transitions share t
+  /// equally; K = 2 and 3 facets, K = 1 curve vertices).
   /// \return false when there were none.
   bool transition_frame(double t, Mat& out) const;
   /// The whole view frame part way (t ∈ [0,1]) through the last step, as §2 and §3 draw it:
   /// translate P to the first pivot (P_edge), rotate about it by θ(t) = tθ, translate to
   /// the next pivot, …, translate to P'. The m rotations and m + 1 translations get equal
-  /// shares of t. During a rotation the origin is its pivot, so the hinge edge (curves: the
-  /// vertex) stays fixed on screen. Surfaces with record_transitions; curves in the facet
-  /// modes (their vertex rotations). \return false when the last step had no transition.
+  /// shares of t. During a rotation the origin is its pivot, so the hinge edge (3-manifolds:
+  /// the shared triangle; curves: the vertex) stays fixed on screen. Surfaces and 3-manifolds
+  /// with record_transitions; curves in the facet modes (their vertex rotations).
+  /// \return false when the last step had no transition.
   bool transition_view(double t, ViewFrame& out) const;
   /// Points passed by the last step (record_path): start, every crossing / event, end.
   const PointArray& last_path() const { return path_; }
@@ -183,6 +192,10 @@ class Walker {
   /// K = 2: bring the start frame into the mode's plane (smooth, vertex frames).
   void start_in_mode();
   StopReason step_surface(const Vec2& dx);
+  /// K = 2: turn the layout heading by the screen angle from the last step's controller
+  /// direction (else from the heading's screen direction) to the unit `screen_dir`; the
+  /// screen direction projected onto the face when the face is seen edge-on.
+  void steer(const Vec2& screen_dir);
 
   int k_ = 2;
   const SimplicialComplex* mesh_ = nullptr;
@@ -199,6 +212,11 @@ class Walker {
   // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.
   std::optional<FrameTracker> tracker_;
+  // K = 2: the controller direction of the last step, which the heading was walked along;
+  // forgotten (the heading's screen direction is used) when anything but a step moved the
+  // frame, the heading or P. Not part of the state.
+  Vec2 drag_ = Vec2(0, 1);
+  bool drag_valid_ = false;
   Vec scratch_;                   // ambient controller direction
   CurveWalkResult curve_step_;    // K = 1: the last step, its storage reused
   VolumeWalkResult volume_step_;  // K = 3: the same

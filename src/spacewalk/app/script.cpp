@@ -1,6 +1,8 @@
 #include <spacewalk/app/script.hpp>
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/rolling_ball.hpp>
+#include <spacewalk/render/words.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <fmt/format.h>
 
@@ -49,6 +51,7 @@ const std::map<std::string, Arity>& commands() {
       {"rotate4", {2, 2}},
       {"turn", {2, 2}},
       {"family", {1, 4}},
+      {"max-crossings", {1, 1}},
       {"anim", {1, 1}},
       {"speed", {1, 1}},
       {"undo", {0, 0}},
@@ -70,12 +73,14 @@ bool is_number(const std::string& s) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
 }
 
-void check_enum(const ScriptCommand& c, const std::string& file,
-                std::initializer_list<const char*> allowed) {
-  for (auto a : allowed)
-    if (c.args[0] == a) return;
+/// The first argument must be a word of table t (or one of `extra`).
+template <class E, size_t M>
+void check_enum(const ScriptCommand& c, const std::string& file, const NameTable<E, M>& t,
+                std::string_view extra = {}) {
+  if (value_of(t, c.args[0]) || (!extra.empty() && c.args[0] == extra)) return;
   std::string list;
-  for (auto a : allowed) list += std::string(list.empty() ? "" : "|") + a;
+  for (const auto& [e, n] : t) list.append(list.empty() ? "" : "|").append(n);
+  if (!extra.empty()) list.append("|").append(extra);
   throw ParseError(file, c.line, fmt::format("{}: expected {}, got '{}'", c.name, list, c.args[0]));
 }
 
@@ -124,25 +129,26 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
               : fmt::format("{}: expected {} to {} arguments, got {}", c.name, it->second.min,
                             it->second.max, n));
     // Types checked now so a long scripted render fails before it starts.
-    static const char* numeric[] = {"step",     "walk",   "frames",   "start", "heading",
-                                    "strategy", "eye4",   "distance", "turn",  "anim",
-                                    "speed",    "window", "nd-choice"};
+    static const char* numeric[] = {"step",     "walk",   "frames",    "start",        "heading",
+                                    "strategy", "eye4",   "distance",  "turn",         "anim",
+                                    "speed",    "window", "nd-choice", "max-crossings"};
     if (std::find(std::begin(numeric), std::end(numeric), c.name) != std::end(numeric))
       for (size_t i = 0; i < c.args.size(); ++i) arg_number(c, i, file);
     static const char* toggles[] = {"push",  "surface", "trail",  "depth", "wireframe", "tubes",
                                     "inset", "ui",      "marker", "xray",  "frenet"};
     if (std::find(std::begin(toggles), std::end(toggles), c.name) != std::end(toggles))
       arg_on_off(c, 0, file);
-    if (c.name == "mode") check_enum(c, file, {"facet", "smooth", "frames"});
-    if (c.name == "shading") check_enum(c, file, {"flat", "smooth"});
-    if (c.name == "orientation") check_enum(c, file, {"screen", "treadmill"});
-    if (c.name == "projection") check_enum(c, file, {"perspective", "orthographic"});
-    if (c.name == "strategy") check_enum(c, file, {"1", "2", "3"});
-    if (c.name == "nd-choice") check_enum(c, file, {"1", "2", "3"});
-    if (c.name == "curve-mode") check_enum(c, file, {"2d-tangent", "3d-2d", "3d-3d", "screen-2d"});
+    if (c.name == "mode") check_enum(c, file, walk::kModeNames);
+    if (c.name == "shading") check_enum(c, file, render::kShadingNames);
+    if (c.name == "orientation") check_enum(c, file, render::kOrientationNames);
+    if (c.name == "projection") check_enum(c, file, render::kProjectionNames);
+    if (c.name == "strategy") check_enum(c, file, walk::kStrategyNames);
+    if (c.name == "nd-choice" && c.args[0] != "1" && c.args[0] != "2" && c.args[0] != "3")
+      throw ParseError(file, no, fmt::format("nd-choice: expected 1|2|3, got '{}'", c.args[0]));
+    if (c.name == "curve-mode") check_enum(c, file, walk::kCurveModeNames);
     if (c.name == "rotate4") {
       try {
-        walk::parse_axis_pair(c.args[0]);
+        parse_axis_pair(c.args[0]);
       } catch (const ArgumentError& e) {
         throw ParseError(file, no, std::string("rotate4: ") + e.what());
       }
@@ -167,7 +173,7 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
             throw ParseError(file, no, "gamepad: axes and the A button are in -1..1");
     }
     if (c.name == "family") {
-      check_enum(c, file, {"fan", "parallel", "clear"});
+      check_enum(c, file, walk::kFamilyNames, "clear");
       if (c.args[0] == "clear" ? c.args.size() != 1 : c.args.size() != 4)
         throw ParseError(file, no,
                          "family: expected 'fan COUNT SPREAD LENGTH', 'parallel COUNT SPACING "

@@ -1,5 +1,7 @@
-#include <spacewalk/core/error.hpp>
 #include <spacewalk/render/view.hpp>
+
+#include <spacewalk/core/axes.hpp>
+#include <spacewalk/core/error.hpp>
 
 #include <fmt/format.h>
 
@@ -100,50 +102,39 @@ double parse_degrees(const std::string& item, const std::string& text, const cha
   return a * M_PI / 180.0;
 }
 
-int axis_index(char c) {
-  switch (c) {
-    case 'x':
-      return 0;
-    case 'y':
-      return 1;
-    case 'z':
-      return 2;
-    case 'w':
-      return 3;
-    default:
-      return c >= '0' && c <= '9' ? c - '0' : -1;
-  }
-}
-
 }  // namespace
 
 void apply_rotate4(Mat& r, const std::string& spec) {
   const int n = int(r.rows());
   for (const std::string& item : split_items(spec)) {
     const auto colon = item.find(':');
-    if (colon != 2)
+    if (colon == std::string::npos)
       throw ArgumentError(fmt::format(
           "--rotate4 '{}': expected PLANE:DEGREES with a plane of two axes, e.g. xw:30", item));
-    const int i = axis_index(item[0]), j = axis_index(item[1]);
-    if (i < 0 || j < 0)
-      throw ArgumentError(
-          fmt::format("--rotate4 '{}': axes are x, y, z, w or a row number 0-9", item));
-    if (i == j) throw ArgumentError(fmt::format("--rotate4 '{}': the two axes are the same", item));
+    std::pair<int, int> p;
+    try {
+      p = parse_axis_pair(std::string_view(item).substr(0, colon));
+    } catch (const ArgumentError& e) {
+      throw ArgumentError(fmt::format("--rotate4 '{}': {}", item, e.what()));
+    }
+    const auto [i, j] = p;
     if (i >= n || j >= n)
       throw ArgumentError(fmt::format("--rotate4 '{}': the mesh lives in R^{}, so axes go up to {}",
-                                      item, n, n - 1));
-    rotate_rows(r, i, j, parse_degrees(item, item.substr(3), "--rotate4"));
+                                      item, n, axis_name(n - 1)));
+    rotate_rows(r, i, j, parse_degrees(item, item.substr(colon + 1), "--rotate4"));
   }
 }
 
 Mat3 parse_turn(const std::string& spec) {
   Mat3 t = Mat3::Identity();
   for (const std::string& item : split_items(spec)) {
-    const int axis = item.size() > 2 && item[1] == ':' ? axis_index(item[0]) : -1;
+    const auto colon = item.find(':');
+    const int axis =
+        colon == std::string::npos ? -1 : parse_axis(std::string_view(item).substr(0, colon));
     if (axis < 0 || axis > 2)
       throw ArgumentError(
           fmt::format("--turn '{}': expected AXIS:DEGREES with AXIS x, y or z, e.g. x:-30", item));
-    const double a = parse_degrees(item, item.substr(2), "--turn");
+    const double a = parse_degrees(item, item.substr(colon + 1), "--turn");
     t = Eigen::AngleAxisd(a, Vec3::Unit(axis)).toRotationMatrix() * t;
   }
   return t;

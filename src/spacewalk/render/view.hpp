@@ -77,9 +77,10 @@ bool project_to_ndc(const ViewFrame& f, const Camera& cam, const Eigen::Ref<cons
 /// the 4D rolling ball.
 using sw::rotate_rows;
 
-/// Apply `spec`, a comma-separated list of plane rotations "AB:DEG" (axes x, y, z, w or a
-/// digit 0–9 for the frame row; e.g. "xw:30,yw:-15"), in order to the rows of the N×N frame
-/// rotation `r` (rotate_rows). Rotating x toward w brings the hidden fourth axis into view.
+/// Apply `spec`, a comma-separated list of plane rotations "AB:DEG" (AB an axis pair of
+/// core/axes.hpp: x, y, z, w, v, …, e<k> or a digit 0–9 for the frame row; e.g.
+/// "xw:30,yw:-15"), in order to the rows of the N×N frame rotation `r` (rotate_rows).
+/// Rotating x toward w brings the hidden fourth axis into view.
 /// \throw ArgumentError naming the bad item (unknown axis, axis >= N, same axis twice,
 /// angle not a finite number)
 void apply_rotate4(Mat& r, const std::string& spec);

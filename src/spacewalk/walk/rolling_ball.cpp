@@ -1,18 +1,16 @@
 // Hanson's rolling ball, 3D and N-D (see rolling_ball.hpp).
 #include <spacewalk/walk/rolling_ball.hpp>
 
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <string_view>
 
 namespace sw::walk {
 
 namespace {
-
-constexpr std::string_view kAxisNames = "xyzwvutsrqponmlk";
 
 /// M = I + (c − 1)(u uᵀ + h hᵀ) + s (u hᵀ − h uᵀ) for orthonormal u, h (Graphics Gems form).
 Mat plane_roll(const Vec& u, const Vec& h, double c, double s) {
@@ -21,23 +19,6 @@ Mat plane_roll(const Vec& u, const Vec& h, double c, double s) {
   m += (c - 1.0) * (u * u.transpose() + h * h.transpose());
   m += s * (u * h.transpose() - h * u.transpose());
   return m;
-}
-
-int parse_axis(std::string_view s, const std::string& whole) {
-  if (s.size() == 1) {
-    const auto k = kAxisNames.find(s[0]);
-    if (k != std::string_view::npos) return static_cast<int>(k);
-  } else if (s.size() >= 2 && s[0] == 'e') {
-    int k = 0;
-    for (char ch : s.substr(1)) {
-      if (ch < '0' || ch > '9' || k > 1000) k = -1;
-      if (k < 0) break;
-      k = 10 * k + (ch - '0');
-    }
-    if (k >= 0) return k;
-  }
-  throw ArgumentError("axis pair '" + whole +
-                      "': expected two of x y z w v u t s r q p o n m l k (or e<i>,e<j>)");
 }
 
 }  // namespace
@@ -78,26 +59,6 @@ Mat axis_plane_rotation(int n, int a, int b, double radians) {
                         ": needs two different axes below " + std::to_string(n));
   // Rows r_a ← c r_a + s r_b: the plane roll that turns e_b towards e_a on columns.
   return plane_roll(Vec::Unit(n, a), Vec::Unit(n, b), std::cos(radians), std::sin(radians));
-}
-
-std::string axis_name(int k) {
-  if (k >= 0 && k < static_cast<int>(kAxisNames.size())) return std::string(1, kAxisNames[k]);
-  return fmt::format("e{}", k);
-}
-
-std::pair<int, int> parse_axis_pair(const std::string& s) {
-  std::pair<int, int> p;
-  if (const auto comma = s.find(','); comma != std::string::npos) {
-    p = {parse_axis(std::string_view(s).substr(0, comma), s),
-         parse_axis(std::string_view(s).substr(comma + 1), s)};
-  } else if (s.size() == 2) {
-    p = {parse_axis(std::string_view(s).substr(0, 1), s),
-         parse_axis(std::string_view(s).substr(1, 1), s)};
-  } else {
-    parse_axis("", s);  // throws the message
-  }
-  if (p.first == p.second) throw ArgumentError("axis pair '" + s + "': the two axes must differ");
-  return p;
 }
 
 }  // namespace sw::walk

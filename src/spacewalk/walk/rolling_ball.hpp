@@ -14,9 +14,6 @@
 /// (R ← M R) they turn the displayed object.
 #include <spacewalk/core/linalg.hpp>
 
-#include <string>
-#include <utility>
-
 namespace sw::walk {
 
 /// Hanson's 3D rolling ball in screen coordinates with x right, y up and z towards the
@@ -45,13 +42,5 @@ Mat rolling_ball_nd(int n, const Vec& drag, double radius, int hidden);
 /// frame multiplied on the left become cos·r_a + sin·r_b and −sin·r_a + cos·r_b).
 /// \throw ArgumentError unless 0 ≤ a, b < n and a ≠ b
 Mat axis_plane_rotation(int n, int a, int b, double radians);
-
-/// Name of view axis k: x y z w v u t s r q p o n m l k for k = 0..15 (Hanson's x, y, z, w,
-/// then on down the alphabet), "e<k>" beyond.
-std::string axis_name(int k);
-
-/// Parse an axis pair such as "xw", "yv" or "zu" (two axis names of axis_name(), or
-/// "e<i>,e<j>") into indices. \throw ArgumentError for an unknown name or equal axes.
-std::pair<int, int> parse_axis_pair(const std::string& s);
 
 }  // namespace sw::walk

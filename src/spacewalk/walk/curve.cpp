@@ -3,6 +3,7 @@
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/tolerances.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -35,26 +36,11 @@ void perp_to_rows(const Vec& x, const Mat& f, int k, Vec& out) {
 }  // namespace
 
 CurveMode parse_curve_mode(const std::string& s) {
-  if (s == "2d-tangent") return CurveMode::kTangent2D;
-  if (s == "3d-2d") return CurveMode::kTangent3DAdjust2D;
-  if (s == "3d-3d") return CurveMode::kTangent3DAdjust3D;
-  if (s == "screen-2d") return CurveMode::kScreen2D;
-  throw ArgumentError("curve mode: expected 2d-tangent, 3d-2d, 3d-3d or screen-2d, got '" + s +
-                      "'");
+  return parse_word(kCurveModeNames, s, "curve mode");
 }
 
 std::string to_string(CurveMode m) {
-  switch (m) {
-    case CurveMode::kTangent2D:
-      return "2d-tangent";
-    case CurveMode::kTangent3DAdjust2D:
-      return "3d-2d";
-    case CurveMode::kTangent3DAdjust3D:
-      return "3d-3d";
-    case CurveMode::kScreen2D:
-      return "screen-2d";
-  }
-  return "?";
+  return std::string(name_of(kCurveModeNames, m));
 }
 
 Mat CurveTransition::frame_at(double t) const {
@@ -453,6 +439,7 @@ void CurveWalker::walk(double length, CurveWalkResult& res) {
       res.stopped = StopReason::kMaxCrossings;
       break;
     }
+    if (opts_.cancel && res.crossings % kCancelEvery == kCancelEvery - 1) opts_.cancel->check();
     Index ns;
     int nf;
     if (nb >= 0) {

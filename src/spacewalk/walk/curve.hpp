@@ -26,6 +26,7 @@
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/cancel.hpp>
 #include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 
@@ -78,6 +79,8 @@ struct CurveWalkOptions {
   bool record_frames = false;             ///< the frame after every vertex crossing
   bool record_transitions = false;        ///< last_transitions(): one per crossing (animation)
   long long max_crossings = (1LL << 62);  ///< safety stop
+  /// Looked at every kCancelEvery vertices crossed (walk() throws Cancelled when it is set).
+  const Cancel* cancel = nullptr;
 };
 
 /// Where a walk starts: segment `segment` at parameter t ∈ [0,1] from its local vertex 0 to

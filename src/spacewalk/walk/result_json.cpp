@@ -1,5 +1,7 @@
-#include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/result_json.hpp>
+
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/mesh_record.hpp>
 
 #include <string>
 #include <utility>
@@ -72,6 +74,7 @@ nlohmann::json trace_to_json(const WalkResult& r) {
     for (const Mat& f : r.frames) fs.push_back(mat_json(f));
     j["frames"] = std::move(fs);
   }
+  if (r.mesh) j["mesh"] = mesh_record_json(*r.mesh);
   return j;
 }
 
@@ -83,6 +86,7 @@ nlohmann::json family_to_json(const FamilyResult& fr) {
                 {"seconds", fr.seconds},
                 {"threads", fr.threads},
                 {"worker_cpu_seconds", fr.cpu_seconds}};
+  if (fr.mesh) j["mesh"] = mesh_record_json(*fr.mesh);
   return j;
 }
 

@@ -15,13 +15,15 @@ namespace sw::walk {
 /// without a frame) and, when recorded, frames (one N×N per crossing). K = 2 adds
 /// reflections and non_manifold_crossings; K = 1 adds simplex_dimension, branch_choices,
 /// turning_angle, curve_mode, frenet, nd_choice; K = 3 adds simplex_dimension, edge_hits and
-/// events (one letter per path point after the start).
+/// events (one letter per path point after the start). A result that knows its mesh
+/// (r.mesh, set by Walkable) adds "mesh" (mesh_record.hpp).
 /// \param r  a result with simplex_dimension 1, 2 or 3
 /// \throw ArgumentError for another simplex_dimension
 nlohmann::json trace_to_json(const WalkResult& r);
 
 /// The JSON object of a family (`spacewalk family --format json`): {"paths": [trace_to_json of
-/// each member], "stats": {"crossings", "seconds", "threads", "worker_cpu_seconds"}}.
+/// each member], "stats": {"crossings", "seconds", "threads", "worker_cpu_seconds"}}, and
+/// "mesh" when fr.mesh is set.
 nlohmann::json family_to_json(const FamilyResult& fr);
 
 /// JSON array of a vector's coordinates.

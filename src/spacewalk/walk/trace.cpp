@@ -26,13 +26,13 @@ struct Recorder : WalkObserver {
   TraceResult* out = nullptr;
   FrameTracker* frames = nullptr;
   bool record_path = true;
+  const Cancel* cancel = nullptr;
+  long long until_look = kCancelEvery;
   /// The path as surface points; lifted to R^N after the walk (finish()). Lifting reads the
   /// face's vertices: done inside the walk, those cache misses would sit on the walk's own
-  /// chain of dependent loads; afterwards they are independent and overlap (bench_family,
-  /// 1 thread: 15.3 → 14.3 ms). The buffer is the thread's own and keeps its capacity from
-  /// trace to trace instead of growing a fresh one per trace (ten reallocations for 500
-  /// points), and the path is then allocated once, start point included (bench_family on 2
-  /// threads: call 4.5–4.9 → 3.8–3.9 ms; one thread unchanged).
+  /// chain of dependent loads; afterwards they are independent and overlap. The buffer is
+  /// the thread's own and keeps its capacity from trace to trace (no reallocations while a
+  /// path grows), and the path is then allocated once, start point included.
   std::vector<SurfacePoint>& points = scratch();
   static std::vector<SurfacePoint>& scratch() {
     thread_local std::vector<SurfacePoint> buffer;
@@ -44,6 +44,10 @@ struct Recorder : WalkObserver {
   // A path alone needs only the segment ends: the engine keeps its fast loop.
   bool wants_crossings() const override { return frames != nullptr; }
   void reached(const SurfacePoint& p) override {
+    if (cancel && --until_look == 0) {
+      until_look = kCancelEvery;
+      cancel->check();
+    }
     if (record_path) points.push_back(p);
     if (frames) frames->reached(p);
   }
@@ -56,9 +60,9 @@ struct Recorder : WalkObserver {
     out->path.points.push_back(start);
     double* x = out->path.points.grow(points.size());
     out->path.simplices.reserve(out->path.simplices.size() + points.size());
-    // Two-stage prefetch (perf: lifting was 30 % of a family on the 1M torus, waiting on the
-    // simplex and then the vertex rows): the simplex kAhead points ahead, the vertex rows of
-    // the one kAhead/2 ahead, whose simplex is in cache by then.
+    // Two-stage prefetch (lifting a point waits on its simplex and then on the vertex rows):
+    // the simplex kAhead points ahead, the vertex rows of the one kAhead/2 ahead, whose
+    // simplex is in cache by then.
     constexpr size_t kAhead = 16;
     const size_t np = points.size();
     for (size_t q = 0; q < np; ++q) {
@@ -132,13 +136,14 @@ void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& d
   rec.out = &r;
   rec.frames = tracker ? &*tracker : nullptr;
   rec.record_path = opt.record_path;
+  rec.cancel = opt.cancel;
   rec.points.clear();
 
   WalkStats stats;
   const Vec2 start_dir = st.direction;
   // Without path or frame there is nothing to observe; a path alone keeps the engine's fast
   // loop too (Recorder::wants_crossings); only frames need every crossed() event.
-  const bool observe = opt.record_path || rec.frames;
+  const bool observe = opt.record_path || rec.frames || opt.cancel;
   walk(wm, st, opt.length, opt.walk, observe ? &rec : nullptr, stats);
   if (opt.record_path) rec.finish(r.start_point);
   // walk() reports every segment end; keep the arrays consistent if it stopped early.

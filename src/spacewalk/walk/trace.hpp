@@ -4,6 +4,7 @@
 /// out) and families of traces (Figures 8–10 of the paper), traced in parallel.
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/point_array.hpp>
+#include <spacewalk/walk/cancel.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
@@ -26,6 +27,8 @@ struct TraceOptions {
   bool compute_frame = false;
   bool record_frames = false;  ///< the frame after every crossing (--frames)
   bool record_path = true;     ///< path points and faces
+  /// Looked at every kCancelEvery crossings (the walk throws Cancelled when it is set).
+  const Cancel* cancel = nullptr;
 };
 
 /// What a surface trace reports: the walk result of every K (vocabulary.hpp), with
@@ -42,7 +45,8 @@ using TraceResult = WalkResult;
 /// \param opt        options
 /// \param tangents   required when opt.mode == smooth
 /// \param frames     required when opt.mode == frames (the surface's VertexFrames)
-/// \throw ArgumentError on a bad start / direction / length, or a mode without its field
+/// \throw ArgumentError on a bad start / direction / length, or a mode without its field;
+///        Cancelled when opt.cancel is set
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                            const TraceOptions& opt, const TangentField* tangents = nullptr,
                            const VertexFrames* frames = nullptr);
@@ -71,6 +75,8 @@ struct FamilyResult {
   /// to the 1-thread figure when the work itself scales, whatever the machine's load.
   double cpu_seconds = 0;
   int threads = 1;
+  /// The mesh walked (set by Walkable; the JSON's "mesh", mesh_record.hpp), or null.
+  std::shared_ptr<const MeshRecord> mesh;
 };
 
 /// Trace a family. Fan: directions start direction + spread·(k/(count−1) − ½) (or k·360/count

@@ -7,11 +7,14 @@
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace sw::walk {
+
+struct MeshRecord;
 
 /// Why a walk stopped (every K).
 enum class StopReason {
@@ -107,6 +110,8 @@ struct WalkResult {
   std::string curve_mode;
   bool frenet = false;
   int nd_choice = 0;
+  /// The mesh walked (set by Walkable; the JSON's "mesh", mesh_record.hpp), or null.
+  std::shared_ptr<const MeshRecord> mesh;
 };
 
 }  // namespace sw::walk

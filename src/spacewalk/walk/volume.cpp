@@ -565,6 +565,7 @@ void VolumeWalker::advance(VolumeState& s, double length, const VolumeWalkOption
       res.stopped = StopReason::kMaxCrossings;
       break;
     }
+    if (o.cancel && res.crossings % kCancelEvery == kCancelEvery - 1) o.cancel->check();
     bool ok = true;
     StopReason why = StopReason::kLength;
     if (nz == 1) {

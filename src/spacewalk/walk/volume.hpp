@@ -43,6 +43,7 @@
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/walk/cancel.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 
 #include <string>
@@ -62,6 +63,8 @@ struct VolumeWalkOptions {
   bool record_frames = false;  ///< the frame after every event
   bool align_hidden = true;    ///< N >= 4: the w (and fifth-axis) alignment described above
   long long max_crossings = (1LL << 62);
+  /// Looked at every kCancelEvery facets crossed (advance() throws Cancelled when it is set).
+  const Cancel* cancel = nullptr;
 };
 
 /// Start: tetrahedron `tet`, barycentrics (renormalised; each >= 0 up to round-off), and an

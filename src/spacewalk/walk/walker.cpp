@@ -1,5 +1,7 @@
-#include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/walker.hpp>
+
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/walkable.hpp>
 
 #include <fmt/format.h>
 
@@ -47,6 +49,7 @@ CurveWalkOptions curve_options(const WalkerOptions& o) {
   c.nd_choice = o.nd_choice;
   c.record_path = true;
   c.record_transitions = o.record_transitions;
+  c.max_crossings = o.max_crossings;
   return c;
 }
 
@@ -54,7 +57,8 @@ CurveWalkOptions curve_options(const WalkerOptions& o) {
 bool same_curve_options(const CurveWalkOptions& have, const CurveWalkOptions& want) {
   const bool frenet = want.frenet || want.mode == CurveMode::kScreen2D;
   return have.mode == want.mode && have.frenet == frenet && have.nd_choice == want.nd_choice &&
-         have.record_transitions == want.record_transitions;
+         have.record_transitions == want.record_transitions &&
+         have.max_crossings == want.max_crossings;
 }
 
 }  // namespace
@@ -100,7 +104,14 @@ Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOpti
   place(start);
 }
 
+void Walker::fetch_fields(FrameMode m) {
+  if (!walkable_) return;
+  if (k_ == 2 && m != FrameMode::kFacet && !tangents_) tangents_ = &walkable_->tangents();
+  if (k_ <= 2 && m == FrameMode::kFrames && !vframes_) vframes_ = &walkable_->vertex_frames();
+}
+
 void Walker::set_options(const WalkerOptions& o) {
+  fetch_fields(o.mode);
   if (k_ == 2 && o.mode == FrameMode::kSmooth && !tangents_)
     throw ArgumentError("walker: smooth mode needs tangent frames");
   if (k_ == 1 && o.mode == FrameMode::kSmooth)
@@ -266,6 +277,7 @@ void Walker::set_rotation(const Mat& r) {
 StopReason Walker::step(const Vec2& dx) {
   if (k_ == 3) return step3(Vec3(dx.x(), dx.y(), 0));
   if (!dx.allFinite()) throw ArgumentError("walker: step must be finite");
+  check_budget(Vec3(dx.x(), dx.y(), 0));
   if (k_ == 2) return step_surface(dx);
   last_.clear();
   last_curve_.clear();
@@ -294,6 +306,7 @@ StopReason Walker::step(const Vec2& dx) {
 StopReason Walker::step3(const Vec3& dx_in) {
   if (k_ != 3) return step(Vec2(dx_in.x(), dx_in.y()));
   if (!dx_in.allFinite()) throw ArgumentError("walker: step must be finite");
+  check_budget(dx_in);
   last_.clear();
   path_.clear();
   if (opt_.record_path) {
@@ -317,6 +330,7 @@ StopReason Walker::step3(const Vec3& dx_in) {
   s_.volume.direction = amb / amb.norm();
   VolumeWalkOptions vo;
   vo.record_path = opt_.record_path;
+  vo.max_crossings = opt_.max_crossings;
   VolumeWalkResult& res = volume_step_;
   volume_->advance(s_.volume, len, vo, res, volume_work_);
   if (opt_.record_path)
@@ -350,6 +364,7 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
   WalkOptions wo;
   wo.boundary = opt_.boundary;
   wo.non_manifold = opt_.non_manifold;
+  wo.max_crossings = opt_.max_crossings;
   TrackAndRecord obs;
   obs.tracker = &tracker;
   obs.wm = wm_;
@@ -414,7 +429,82 @@ FamilyResult Walker::family(FamilyOptions opt) const {
   if (!(d.norm() > 0)) return {};
   opt.trace.walk.boundary = opt_.boundary;
   opt.trace.walk.non_manifold = opt_.non_manifold;
-  return trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_, vframes_);
+  if (walkable_) {  // the whole family is held to the budget, before and after walking
+    FamilyRequest f;
+    f.trace.start.simplex = s_.walk.at.face;
+    f.trace.start.barycentric = {s_.walk.at.bary[0], s_.walk.at.bary[1], s_.walk.at.bary[2]};
+    const Vec amb = wm_->lift(s_.walk.at.face, d.normalized());
+    f.trace.direction.direction.assign(amb.data(), amb.data() + amb.size());
+    f.trace.length = opt.trace.length;
+    f.trace.max_crossings = opt_.max_crossings;
+    f.trace.settings.boundary = opt_.boundary;
+    f.trace.settings.non_manifold = opt_.non_manifold;
+    f.kind = opt.kind;
+    f.count = opt.count;
+    f.spread_deg = opt.spread_deg;
+    f.spacing = opt.spacing;
+    walkable_->check_budget(f);
+    const long long per_member = opt.trace.walk.max_crossings;
+    opt.trace.walk.max_crossings = std::min(per_member, opt_.max_crossings);
+  }
+  FamilyResult fr = trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_, vframes_);
+  if (walkable_ && fr.crossings >= opt_.max_crossings) {
+    double walked = 0;
+    for (const TraceResult& p : fr.paths) walked += p.length;
+    throw budget_reached(fr.crossings, walked, double(opt.count) * opt.trace.length,
+                         opt_.max_crossings, "this family", walkable_->spell("max-crossings"));
+  }
+  return fr;
+}
+
+void Walker::check_budget(const Vec3& dx, const char* what) const {
+  if (!walkable_) return;
+  const double len = k_ == 1 ? std::abs(dx.x()) : k_ == 2 ? dx.head<2>().norm() : dx.norm();
+  const double estimate = walkable_->crossing_density() * len;
+  if (!(estimate > double(opt_.max_crossings))) return;
+  WalkSettings s;
+  if (k_ == 2) s.boundary = opt_.boundary, s.non_manifold = opt_.non_manifold;
+  if (walkable_->may_stop_early(s) && step_fits(dx)) return;
+  throw over_budget(estimate, opt_.max_crossings, fmt::format("{} of length {:.6g}", what, len),
+                    walkable_->spell("max-crossings"));
+}
+
+bool Walker::step_fits(const Vec3& dx_in) const {
+  const double sign = control_sign(opt_.control);
+  const Mat& r = frame().rotation;
+  if (k_ == 1) {
+    CurveWalker c = *s_.curve;
+    CurveWalkOptions o = c.options();
+    o.record_path = o.record_frames = o.record_transitions = false;
+    o.max_crossings = opt_.max_crossings;
+    c.set_options(o);
+    CurveWalkResult res;
+    c.walk(sign * dx_in.x(), res);
+    return res.stopped != StopReason::kMaxCrossings;
+  }
+  if (k_ == 2) {
+    WalkState st = s_.walk;
+    const Vec amb = sign * (dx_in.x() * r.row(0).transpose() + dx_in.y() * r.row(1).transpose());
+    const Vec2 d = wm_->project(st.at.face, amb);
+    if (d.norm() > 1e-14) st.direction = d.normalized();
+    WalkOptions wo;
+    wo.boundary = opt_.boundary;
+    wo.non_manifold = opt_.non_manifold;
+    wo.max_crossings = opt_.max_crossings;
+    WalkStats stats;
+    walk(*wm_, st, dx_in.head<2>().norm(), wo, nullptr, stats);
+    return stats.stopped != StopReason::kMaxCrossings;
+  }
+  VolumeState st = s_.volume;
+  const Vec3 dx = sign * dx_in;
+  const Eigen::Map<const Mat> q = volume_->basis(st.tet);
+  const Vec amb = q * (q.transpose() * (r.topRows(3).transpose() * dx));
+  if (!(amb.norm() > 0)) return true;
+  st.direction = amb / amb.norm();
+  VolumeWalkOptions vo;
+  vo.record_path = false;
+  vo.max_crossings = opt_.max_crossings;
+  return volume_->advance(st, dx.norm(), vo).stopped != StopReason::kMaxCrossings;
 }
 
 double Walker::holonomy_angle() const {

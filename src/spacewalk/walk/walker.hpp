@@ -23,6 +23,7 @@
 /// \endcode
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/point_array.hpp>
+#include <spacewalk/walk/budget.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
@@ -35,6 +36,8 @@
 #include <vector>
 
 namespace sw::walk {
+
+class Walkable;
 
 struct WalkerOptions {
   /// Surfaces and curves: facet (§3), smooth (§4, surfaces) or vertex-frame (§4) control.
@@ -53,6 +56,9 @@ struct WalkerOptions {
   /// Curves with the Frenet orientation: the N-D choice 1, 2 or 3 of §2 (how the turn inside
   /// the 3-simplex x0..x3 is performed; CurveWalkOptions::nd_choice).
   int nd_choice = 1;
+  /// The crossing budget of one step (budget.hpp): a walker made by a Walkable refuses a
+  /// step whose estimate is over it before walking; every walker stops a step there.
+  long long max_crossings = kDefaultMaxCrossings;
 };
 
 class Walker {
@@ -98,9 +104,18 @@ class Walker {
   /// Move by the controller displacement dx (screen x, y; arc length |dx|; curves use x
   /// only). With Control::kPush P moves by −dx. The heading becomes the walked direction.
   /// A step allocates nothing once the first steps have sized the walker's buffers (every K).
-  /// \return the stop reason (length unless something stopped the walk)
-  /// \throw ArgumentError for a non-finite dx
+  /// \return the stop reason (length unless something stopped the walk; max-crossings when
+  ///         the step met options().max_crossings)
+  /// \throw ArgumentError for a non-finite dx; BudgetError (nothing moves) when the walker
+  ///        was made by a Walkable and the step's estimated crossings are over the budget
   StopReason step(const Vec2& dx);
+  /// Refuse, before walking, a step of controller displacement dx (x, y, and z for a
+  /// 3-manifold) whose crossings are estimated over options().max_crossings (walkers made by
+  /// a Walkable; others pass): the estimate, then, where the walk may stop early, a walk of a
+  /// copy without path or frames. step() checks every step; a script checks a line of steps
+  /// as one walk. `what` names it in the message ("this step", "this walk").
+  /// \throw BudgetError
+  void check_budget(const Vec3& dx, const char* what = "this step") const;
   /// The 3-DOF step (screen x, y and the gaze z): K = 3; other K use x, y.
   StopReason step3(const Vec3& dx);
   /// Place P at a point (K + 1 barycentrics, renormalised); the frame is the maximal
@@ -129,7 +144,8 @@ class Walker {
   Vec2 screen_direction() const;
   const WalkStats& stats() const { return s_.stats; }
   const WalkerOptions& options() const { return opt_; }
-  /// Change the options; P and the frame stay (curves: CurveWalker::set_options).
+  /// Change the options; P and the frame stay (curves: CurveWalker::set_options). A walker
+  /// made by a Walkable fetches the tangent field or vertex frames a mode needs from it.
   /// \throw ArgumentError for smooth mode without tangents, vertex-frame mode without frames
   ///        (surfaces and curves), smooth mode on a curve, a curve N-D choice outside 1..3,
   ///        or frenet with CurveMode::kTangent2D (nothing changes then)
@@ -168,8 +184,9 @@ class Walker {
 
   /// Geodesics from P (K = 2; empty for other K) through trace_family: a fan around the
   /// heading on screen (up) or parallel lines offset sideways, with the walker's policies.
+  /// A walker made by a Walkable holds the whole family to options().max_crossings.
   /// \param opt  kind, count, spread or spacing, trace length (opt.trace.length)
-  /// \throw as trace_family
+  /// \throw as trace_family; BudgetError as Walkable::family
   FamilyResult family(FamilyOptions opt) const;
 
   State state() const { return s_; }
@@ -177,6 +194,12 @@ class Walker {
   void restore(const State& s);
 
  private:
+  friend class Walkable;
+  /// Whether a step of dx, walked without path or frames from a copy of the state, ends
+  /// within the budget.
+  bool step_fits(const Vec3& dx) const;
+  /// The tangent field / vertex frames mode m needs, from the Walkable when there is one.
+  void fetch_fields(FrameMode m);
   void sync_curve_frame();
   /// Vertex-frame mode on a curve: the interpolated frame, row x along the travel tangent.
   void curve_vertex_frame();
@@ -185,6 +208,7 @@ class Walker {
   StopReason step_surface(const Vec2& dx);
 
   int k_ = 2;
+  const Walkable* walkable_ = nullptr;  ///< the Walkable that made this walker, if one did
   const SimplicialComplex* mesh_ = nullptr;
   const WalkMesh* wm_ = nullptr;
   const VolumeWalker* volume_ = nullptr;

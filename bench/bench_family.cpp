@@ -7,9 +7,9 @@
 // worker_cpu_ms (CPU summed over the workers), trace_wall_ms (trace_family's own clock) and
 // free_ms (destroying the result) split the wall time per call.
 // BM_FamilyCsv: what `spacewalk family 'torus:R=1,r=0.4,res=1000x500' --start 0:1,1,1 --angle 0
-// --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F` traces: the members through
-// walk::trace_family_each in batches, each batch turned into CSV text (not timed: the tracing
-// alone is `--stats`' figure); counter ns_per_crossing = that figure.
+// --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F --max-crossings 2000000` traces:
+// the members through walk::trace_family_each in batches, each batch turned into CSV text (not
+// timed: the tracing alone is `--stats`' figure); counter ns_per_crossing = that figure.
 #include "bench_common.hpp"
 
 #include <spacewalk/io/paths.hpp>

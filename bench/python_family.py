@@ -17,7 +17,9 @@ import spacewalk as sw
 
 reps = int(sys.argv[1]) if len(sys.argv) > 1 else 5
 mesh = sw.load("torus:R=1,r=0.4,res=1000x500")
-args = dict(start=(0, (1, 1, 1)), angle=0, fan=2560, length=1.3, threads=1)
+# About 1.15 M crossings: over the default crossing budget of a whole family.
+args = dict(start=(0, (1, 1, 1)), angle=0, fan=2560, length=1.3, threads=1,
+            max_crossings=2_000_000)
 mesh.family(**args)  # builds the walking structure once, as the CLI does before its clock
 py, cpp, py_cpu, cpp_cpu = [], [], [], []
 for _ in range(reps):

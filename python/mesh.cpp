@@ -10,39 +10,23 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
 
 namespace sw::py_bind {
 
-const walk::WalkMesh& Mesh::walk_mesh() {
-  if (complex.simplex_dimension() != 2)
-    throw ArgumentError(fmt::format("{}: walking needs a surface (simplex dimension 2), this is {}",
-                                    complex.name(), complex.simplex_dimension()));
-  std::call_once(wm_once_, [this] { wm_ = std::make_unique<walk::WalkMesh>(complex); });
-  return *wm_;
+std::string python_spelling(std::string_view word) {
+  if (word == "start-point") return "point";
+  std::string s(word);
+  std::replace(s.begin(), s.end(), '-', '_');
+  return s;
 }
 
-const walk::TangentField& Mesh::tangents() {
-  const walk::WalkMesh& wm = walk_mesh();
-  std::call_once(tf_once_, [&] { tf_ = std::make_unique<walk::TangentField>(wm); });
-  return *tf_;
-}
-
-const walk::VertexFrames& Mesh::vertex_frames() {
-  const walk::TangentField& tf = tangents();
-  std::call_once(vf_once_, [&] { vf_ = std::make_unique<walk::VertexFrames>(walk_mesh(), tf); });
-  return *vf_;
-}
-
-const walk::TangentField* Mesh::tangents_for(walk::FrameMode mode) {
-  return mode == walk::FrameMode::kFacet ? nullptr : &tangents();
-}
-
-const walk::VertexFrames* Mesh::frames_for(walk::FrameMode mode) {
-  return mode == walk::FrameMode::kFrames ? &vertex_frames() : nullptr;
-}
+Mesh::Mesh(SimplicialComplex c, const std::string& source)
+    : walkable(std::make_shared<const walk::Walkable>(std::move(c), source, python_spelling)),
+      complex(walkable->mesh()) {}
 
 py::array_t<double> vec_array(const Eigen::Ref<const Vec>& v) {
   py::array_t<double> a(v.size());
@@ -104,16 +88,20 @@ MeshPtr load(const py::object& spec_or_path, const py::object& weld, bool homoge
   OpenOptions oo;
   oo.read.homogeneous_4off = homogeneous;
   oo.build = weld_options(weld);
-  // A name with a folder in it is a path: say so the way Python does for a missing file.
+  // A name with a folder in it is a path (a field: spec names its file after the colon):
+  // say so the way Python does for a missing file.
   std::error_code ec;
-  if (spec.find('/') != std::string::npos && !std::filesystem::exists(spec, ec))
+  if (spec.rfind("field:", 0) != 0 && spec.find('/') != std::string::npos &&
+      !std::filesystem::exists(spec, ec))
     raise_os_error(PyExc_FileNotFoundError, ENOENT, "No such file", spec);
-  auto mesh = std::make_shared<Mesh>();
+  if (std::filesystem::is_directory(spec, ec) && !shapes::is_shape_spec(spec))
+    raise_os_error(PyExc_IsADirectoryError, EISDIR, "Is a directory, not a mesh file", spec);
+  SimplicialComplex c;
   {
     py::gil_scoped_release nogil;
-    mesh->complex = open_mesh(spec, oo);
+    c = open_mesh(spec, oo);
   }
-  return mesh;
+  return std::make_shared<Mesh>(std::move(c), spec);
 }
 
 MeshPtr from_arrays(const py::object& vertices_obj, const py::object& simplices_obj,
@@ -152,9 +140,7 @@ MeshPtr from_arrays(const py::object& vertices_obj, const py::object& simplices_
                                         i / (d.K + 1), i % (d.K + 1), x, nv - 1));
     d.simplices[size_t(i)] = Index(x);
   }
-  auto mesh = std::make_shared<Mesh>();
-  mesh->complex = SimplicialComplex::build(std::move(d), weld_options(weld));
-  return mesh;
+  return std::make_shared<Mesh>(SimplicialComplex::build(std::move(d), weld_options(weld)), name);
 }
 
 py::object json_loads(const std::string& text) {

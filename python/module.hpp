@@ -3,41 +3,25 @@
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/mesh/complex.hpp>
-#include <spacewalk/walk/frames.hpp>
-#include <spacewalk/walk/surface.hpp>
-#include <spacewalk/walk/vertex_frames.hpp>
+#include <spacewalk/walk/walkable.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <memory>
-#include <mutex>
 #include <string>
 
 namespace sw::py_bind {
 
 namespace py = pybind11;
 
-/// A complex and what walking it needs, built on first use (a WalkMesh costs O(F)).
+/// A complex and what walking it needs: the library's Walkable (its walking data built on
+/// first use), naming options the Python way in its messages.
 struct Mesh {
-  SimplicialComplex complex;
-
-  /// The surface precomputation. \throw ArgumentError unless the mesh is a surface
-  const walk::WalkMesh& walk_mesh();
-  /// Interpolated tangent planes for smooth mode.
-  const walk::TangentField& tangents();
-  /// Vertex frames for vertex-frame mode (§4).
-  const walk::VertexFrames& vertex_frames();
-  /// What a walk in `mode` needs besides the WalkMesh (nullptr where it needs nothing).
-  const walk::TangentField* tangents_for(walk::FrameMode mode);
-  const walk::VertexFrames* frames_for(walk::FrameMode mode);
-
- private:
-  std::once_flag wm_once_, tf_once_, vf_once_;
-  std::unique_ptr<walk::WalkMesh> wm_;
-  std::unique_ptr<walk::TangentField> tf_;
-  std::unique_ptr<walk::VertexFrames> vf_;
+  explicit Mesh(SimplicialComplex c, const std::string& source = {});
+  std::shared_ptr<const walk::Walkable> walkable;
+  const SimplicialComplex& complex;  ///< walkable->mesh()
 };
 
 using MeshPtr = std::shared_ptr<Mesh>;
@@ -75,6 +59,9 @@ Vec to_vec(const py::handle& o, const char* name);
 
 /// A Python view frame: rotation (N×N rows x, y, z, w…) and origin.
 py::object frame_object(const ViewFrame& f);
+
+/// The Python spelling of an option word: "start-point" is point=, others with '_' for '-'.
+std::string python_spelling(std::string_view word);
 
 void bind_mesh(py::module_& m);
 void bind_walk(py::module_& m);

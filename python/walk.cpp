@@ -1,17 +1,16 @@
-// Mesh.trace / Mesh.family / Trace / Family / Walker: straightest geodesics on surfaces.
+// Mesh.trace / Mesh.family / Trace / Family / Walker: walks of curves, surfaces and
+// 3-manifolds. Every rule, the crossing budget and the walking are the library's
+// (walk::Walkable); this file turns keywords into its requests and its results into Python.
 #include "module.hpp"
 
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/locate.hpp>
 #include <spacewalk/walk/result_json.hpp>
-#include <spacewalk/walk/trace.hpp>
-#include <spacewalk/walk/walker.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <functional>
-#include <numbers>
 #include <optional>
 
 namespace sw::py_bind {
@@ -21,114 +20,102 @@ namespace {
 using TracePtr = std::shared_ptr<walk::TraceResult>;
 using FamilyPtr = std::shared_ptr<walk::FamilyResult>;
 
-// ---- arguments shared by trace, family and Walker (the CLI's --start / --direction rules) ----
+// ---- keywords into requests -----------------------------------------------------------------
 
-walk::SurfacePoint resolve_point(const walk::WalkMesh& wm, const py::object& start,
-                                 const py::object& point) {
-  walk::SurfacePoint at;
-  if (!start.is_none() && !point.is_none())
-    throw py::value_error("give either start=(face, barycentrics) or point=, not both");
+/// start=(simplex, barycentrics) (a curve also (segment, t)) or point=(x1, ..., xN).
+walk::StartRequest start_request(const py::object& start, const py::object& point) {
+  walk::StartRequest r;
   if (!start.is_none()) {
-    if (!py::isinstance<py::sequence>(start) || py::len(start) != 2)
-      throw py::value_error("start: expected (face, (b0, b1, b2))");
+    if (!py::isinstance<py::sequence>(start) || py::isinstance<py::str>(start) ||
+        py::len(start) != 2)
+      throw py::value_error("start: expected (simplex, barycentrics) (a curve: (segment, t))");
     const auto seq = start.cast<py::sequence>();
-    const long long f = arg_as<long long>(seq[0], "start", "an integer face first");
-    if (f < 0 || f >= wm.num_faces())
-      throw py::value_error(
-          fmt::format("start: triangle {} out of range 0..{}", f, wm.num_faces() - 1));
-    const Vec b = to_vec(seq[1], "start barycentrics");
-    if (b.size() != 3)
-      throw py::value_error(
-          fmt::format("start: a triangle needs 3 barycentrics, got {}", b.size()));
-    if ((b.array() < 0).any()) throw py::value_error("start: barycentrics must be >= 0");
-    at.face = Index(f);
-    at.bary = walk::normalized_bary(Vec3(b[0], b[1], b[2]));
-  } else if (!point.is_none()) {
-    const Vec x = to_vec(point, "point");
-    if (x.size() != wm.dimension())
-      throw py::value_error(fmt::format("point has {} coordinates, the mesh lives in R^{}",
-                                        x.size(), wm.dimension()));
-    at = walk::surface_point(walk::locate(wm.mesh(), x));
-  } else {
-    throw py::value_error("give a start: start=(face, (b0, b1, b2)) or point=(x1, ..., xN)");
+    r.simplex = Index(arg_as<long long>(seq[0], "start", "an integer simplex number first"));
+    const py::object b = seq[1];
+    if (py::isinstance<py::float_>(b) || py::isinstance<py::int_>(b)) {
+      r.barycentric = {b.cast<double>()};
+    } else {
+      const Vec v = to_vec(b, "start barycentrics");
+      r.barycentric.assign(v.data(), v.data() + v.size());
+    }
   }
-  if (wm.degenerate(at.face))
-    throw py::value_error(fmt::format("start: triangle {} is degenerate (zero area)", at.face));
-  return at;
+  if (!point.is_none()) {
+    const Vec x = to_vec(point, "point");
+    r.point.assign(x.data(), x.data() + x.size());
+  }
+  return r;
 }
 
-// Unit direction in the layout of at.face from an ambient direction= or an angle= in degrees.
-Vec2 resolve_direction(const walk::WalkMesh& wm, const walk::SurfacePoint& at,
-                       const py::object& direction, const py::object& angle, bool required) {
-  if (!direction.is_none() && !angle.is_none())
-    throw py::value_error("give either direction= or angle=, not both");
+walk::DirectionRequest direction_request(const py::object& direction, const py::object& angle) {
+  walk::DirectionRequest d;
   if (!direction.is_none()) {
     const Vec v = to_vec(direction, "direction");
-    if (v.size() != wm.dimension())
-      throw py::value_error(fmt::format("direction has {} components, the mesh lives in R^{}",
-                                        v.size(), wm.dimension()));
-    if (v.norm() == 0) throw py::value_error("direction must be a finite nonzero vector");
-    Vec2 d = wm.project(at.face, v);
-    if (d.norm() <= 1e-12 * v.norm())
-      throw py::value_error(fmt::format(
-          "direction is perpendicular to start triangle {}: no component in its plane", at.face));
-    return d.normalized();
+    d.direction.assign(v.data(), v.data() + v.size());
   }
-  if (!angle.is_none()) {
-    const double deg = arg_as<double>(angle, "angle", "a number of degrees");
-    if (!std::isfinite(deg)) throw py::value_error("angle must be finite");
-    return walk::WalkMesh::direction_at_angle(deg * std::numbers::pi / 180.0);
-  }
-  if (required) throw py::value_error("give a direction: direction=(v1, ..., vN) or angle=DEGREES");
-  return Vec2(1, 0);
+  if (!angle.is_none()) d.angle_deg = arg_as<double>(angle, "angle", "a number of degrees");
+  return d;
 }
 
-walk::FrameMode parse_mode(const std::string& s) {
-  if (s == "facet") return walk::FrameMode::kFacet;
-  if (s == "smooth") return walk::FrameMode::kSmooth;
-  if (s == "frames") return walk::FrameMode::kFrames;
-  throw py::value_error(fmt::format("mode: '{}' is not 'facet', 'smooth' or 'frames'", s));
-}
-const char* mode_name(walk::FrameMode m) {
-  return m == walk::FrameMode::kSmooth   ? "smooth"
-         : m == walk::FrameMode::kFrames ? "frames"
-                                         : "facet";
-}
-walk::NdStrategy parse_strategy(int s) {
-  if (s < 1 || s > 3) throw py::value_error(fmt::format("strategy: {} is not 1, 2 or 3", s));
-  return static_cast<walk::NdStrategy>(s);
-}
-walk::BoundaryPolicy parse_boundary(const std::string& s) {
-  if (s == "stop") return walk::BoundaryPolicy::kStop;
-  if (s == "reflect") return walk::BoundaryPolicy::kReflect;
-  throw py::value_error(fmt::format("boundary: '{}' is not 'stop' or 'reflect'", s));
-}
-const char* boundary_name(walk::BoundaryPolicy b) {
-  return b == walk::BoundaryPolicy::kReflect ? "reflect" : "stop";
-}
-walk::Control parse_control(const std::string& s) {
-  if (s == "walk") return walk::Control::kWalk;
-  if (s == "push") return walk::Control::kPush;
-  throw py::value_error(fmt::format("control: '{}' is not 'walk' or 'push'", s));
-}
-walk::NonManifoldPolicy parse_non_manifold(const std::string& s) {
-  if (s == "least-bend") return walk::NonManifoldPolicy::kLeastBend;
-  if (s == "stop") return walk::NonManifoldPolicy::kStop;
-  throw py::value_error(fmt::format("non_manifold: '{}' is not 'least-bend' or 'stop'", s));
+/// A word of table t, or None for "not given".
+template <class E, size_t M>
+std::optional<E> word_or_none(const NameTable<E, M>& t, const py::object& o, const char* what) {
+  if (o.is_none()) return std::nullopt;
+  return parse_word(t, arg_as<std::string>(o, what, "a string"), what);
 }
 
-walk::TraceOptions trace_options(double length, const std::string& mode, int strategy,
-                                 const std::string& boundary, bool frames, bool frame) {
-  if (!std::isfinite(length) || length < 0)
-    throw py::value_error("length must be finite and >= 0 on a surface");
-  walk::TraceOptions o;
-  o.length = length;
-  o.mode = parse_mode(mode);
-  o.strategy = parse_strategy(strategy);
-  o.walk.boundary = parse_boundary(boundary);
-  o.record_frames = frames;
-  o.compute_frame = frame || frames;
-  return o;
+/// The settings keywords shared by trace, family and Walker (None: not given).
+struct SettingsArgs {
+  py::object mode, strategy, boundary, non_manifold, curve_mode, frenet, nd_choice;
+
+  walk::WalkSettings settings() const {
+    walk::WalkSettings s;
+    s.mode = word_or_none(walk::kModeNames, mode, "mode");
+    if (!strategy.is_none()) {
+      const int v = arg_as<int>(strategy, "strategy", "1, 2 or 3");
+      if (v < 1 || v > 3) throw py::value_error(fmt::format("strategy: {} is not 1, 2 or 3", v));
+      s.strategy = static_cast<walk::NdStrategy>(v);
+    }
+    s.boundary = word_or_none(walk::kBoundaryNames, boundary, "boundary");
+    s.non_manifold = word_or_none(walk::kNonManifoldNames, non_manifold, "non_manifold");
+    s.curve_mode = word_or_none(walk::kCurveModeNames, curve_mode, "curve_mode");
+    if (!frenet.is_none()) s.frenet = arg_as<bool>(frenet, "frenet", "a bool");
+    if (!nd_choice.is_none()) s.nd_choice = arg_as<int>(nd_choice, "nd_choice", "1, 2 or 3");
+    return s;
+  }
+};
+
+#define SW_SETTINGS_ARGS                                                  \
+  py::arg("mode") = py::none(), py::arg("strategy") = py::none(),         \
+  py::arg("boundary") = py::none(), py::arg("non_manifold") = py::none(), \
+  py::arg("curve_mode") = py::none(), py::arg("frenet") = py::none(),     \
+  py::arg("nd_choice") = py::none()
+
+/// The library's warnings as Python warnings (UserWarning), with the GIL held.
+void warn_all(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1);
+}
+
+/// Ctrl-C for a walk without the GIL: the library looks at the Cancel every
+/// walk::kCancelEvery crossings, and on this (the calling) thread the look takes the GIL and
+/// asks the interpreter for pending signals; a KeyboardInterrupt then ends the walk.
+struct PythonCancel {
+  walk::Cancel cancel{[] {
+    py::gil_scoped_acquire gil;
+    return PyErr_CheckSignals() != 0;
+  }};
+};
+
+/// Run `walk` without the GIL; a cancelled walk raises the interpreter's pending exception
+/// (KeyboardInterrupt).
+template <class F>
+auto without_gil(const walk::Cancel& cancel, F&& walk) {
+  try {
+    py::gil_scoped_release nogil;
+    return walk();
+  } catch (const walk::Cancelled&) {
+    if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
 }
 
 py::dict point_dict(const walk::SimplexPoint& p, const Vec& point, const Vec& direction) {
@@ -142,59 +129,57 @@ py::dict point_dict(const walk::SimplexPoint& p, const Vec& point, const Vec& di
 
 // ---- Mesh.trace / Mesh.family --------------------------------------------------------------
 
-TracePtr trace(Mesh& m, const py::object& start, const py::object& point,
+TracePtr trace(const Mesh& m, const py::object& start, const py::object& point,
                const py::object& direction, const py::object& angle, double length,
-               const std::string& mode, int strategy, const std::string& boundary, bool frames) {
-  const walk::WalkMesh& wm = m.walk_mesh();
-  const walk::SurfacePoint at = resolve_point(wm, start, point);
-  const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
-  // The view frame is always tracked, as in the CLI's JSON (the result's .frame).
-  const walk::TraceOptions opt = trace_options(length, mode, strategy, boundary, frames, true);
-  const walk::TangentField* tf = m.tangents_for(opt.mode);
-  const walk::VertexFrames* vf = m.frames_for(opt.mode);
-  py::gil_scoped_release nogil;
-  return std::make_shared<walk::TraceResult>(walk::trace_geodesic(wm, at, dir, opt, tf, vf));
+               const SettingsArgs& s, bool frames, long long max_crossings) {
+  walk::TraceRequest t;
+  t.start = start_request(start, point);
+  t.direction = direction_request(direction, angle);
+  t.length = length;
+  t.settings = s.settings();
+  t.frame = true;  // the result's .frame, as in the CLI's JSON
+  t.frames = frames;
+  t.max_crossings = max_crossings;
+  PythonCancel pc;
+  t.cancel = &pc.cancel;
+  std::vector<std::string> warnings;
+  auto r = without_gil(pc.cancel, [&] {
+    return std::make_shared<walk::TraceResult>(m.walkable->trace(t, &warnings));
+  });
+  warn_all(warnings);
+  return r;
 }
 
-FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
+FamilyPtr family(const Mesh& m, const py::object& start, const py::object& point,
                  const py::object& direction, const py::object& angle, double length,
                  std::optional<int> fan, std::optional<int> parallel, double spread,
-                 std::optional<double> spacing, int threads, const std::string& mode, int strategy,
-                 const std::string& boundary, bool frame, bool frames, bool path) {
-  walk::FamilyOptions fo;
+                 std::optional<double> spacing, int threads, const SettingsArgs& s, bool frame,
+                 bool frames, bool path, long long max_crossings) {
   if (fan.has_value() == parallel.has_value())
     throw py::value_error("family: give exactly one of fan=COUNT or parallel=COUNT");
-  if (fan) {
-    if (*fan < 1 || *fan > 1000000) throw py::value_error("fan: COUNT must be in 1..1000000");
-    if (!std::isfinite(spread)) throw py::value_error("spread must be finite");
-    fo.kind = walk::FamilyOptions::Kind::kFan;
-    fo.count = *fan;
-    fo.spread_deg = spread;
-  } else {
-    if (*parallel < 1 || *parallel > 1000000)
-      throw py::value_error("parallel: COUNT must be in 1..1000000");
-    if (!spacing || !(*spacing > 0) || !std::isfinite(*spacing))
-      throw py::value_error("parallel= needs spacing= D > 0");
-    fo.kind = walk::FamilyOptions::Kind::kParallel;
-    fo.count = *parallel;
-    fo.spacing = *spacing;
-  }
-  if (threads < 0 || threads > 1024) throw py::value_error("threads must be in 0..1024");
-  fo.threads = threads;
-  const walk::WalkMesh& wm = m.walk_mesh();
-  const walk::SurfacePoint at = resolve_point(wm, start, point);
-  const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
-  fo.trace = trace_options(length, mode, strategy, boundary, frames, frame);
-  fo.trace.record_path = path;
-  const walk::TangentField* tf = m.tangents_for(fo.trace.mode);
-  const walk::VertexFrames* vf = m.frames_for(fo.trace.mode);
+  walk::FamilyRequest f;
+  f.trace.start = start_request(start, point);
+  f.trace.direction = direction_request(direction, angle);
+  f.trace.length = length;
+  f.trace.settings = s.settings();
+  f.trace.frame = frame;
+  f.trace.frames = frames;
+  f.trace.path = path;
+  f.trace.max_crossings = max_crossings;
+  f.kind = fan ? walk::FamilyOptions::Kind::kFan : walk::FamilyOptions::Kind::kParallel;
+  f.count = fan ? *fan : *parallel;
+  f.spread_deg = spread;
+  f.spacing = spacing.value_or(0.0);
+  f.threads = threads;
+  PythonCancel pc;
+  f.trace.cancel = &pc.cancel;
+  std::vector<std::string> warnings;
   // The tracing runs on worker threads without the GIL: other Python threads keep running.
-  py::gil_scoped_release nogil;
-  return std::make_shared<walk::FamilyResult>(walk::trace_family(wm, at, dir, fo, tf, vf));
-}
-
-std::string family_json(const walk::FamilyResult& fr) {
-  return walk::family_to_json(fr).dump(2);
+  auto r = without_gil(pc.cancel, [&] {
+    return std::make_shared<walk::FamilyResult>(m.walkable->family(f, &warnings));
+  });
+  warn_all(warnings);
+  return r;
 }
 
 // ---- Walker ----------------------------------------------------------------------------------
@@ -222,12 +207,48 @@ py::object stats_dict(const walk::WalkStats& s) {
   return d;
 }
 
+std::unique_ptr<PyWalker> make_walker(const MeshPtr& mesh, const py::object& start,
+                                      const py::object& heading, const py::object& point,
+                                      const py::object& direction, const py::object& angle,
+                                      const SettingsArgs& s, const std::string& control,
+                                      long long max_crossings) {
+  const walk::Walkable& w = *mesh->walkable;
+  walk::StartRequest sr = start_request(start, point);
+  if (!sr.given()) {  // the centre of the first simplex
+    const walk::Origin c = w.default_origin();
+    sr.simplex = c.at.simplex;
+    sr.barycentric.assign(c.at.bary.data(), c.at.bary.data() + c.at.bary.size());
+  }
+  walk::Origin o = w.origin(sr, direction_request(direction, angle), false);
+  if (!heading.is_none()) {
+    if (!direction.is_none() || !angle.is_none())
+      throw py::value_error("give one of heading=, direction= or angle=");
+    if (w.simplex_dimension() != 2)
+      throw py::value_error(
+          "heading: a direction in the start triangle's layout (surfaces); a "
+          "curve has one direction, a 3-manifold takes direction=");
+    const Vec v = to_vec(heading, "heading");
+    if (v.size() != 2 || v.norm() == 0)
+      throw py::value_error("heading: a nonzero 2-vector in the start face's layout");
+    o.layout = Vec2(v[0], v[1]).normalized();
+  }
+  warn_all(o.warnings);
+  walk::WalkerOptions opt = w.walker_options(s.settings());
+  opt.control = parse_word(walk::kControlNames, control, "control");
+  walk::check_budget_value(max_crossings, "max_crossings");
+  opt.max_crossings = max_crossings;
+  auto pw = std::make_unique<PyWalker>();
+  pw->mesh = mesh;
+  pw->w.emplace(w.walker(o, opt));
+  return pw;
+}
+
 }  // namespace
 
 void bind_walk(py::module_& m) {
   py::class_<walk::TraceResult, TracePtr>(m, "Trace", R"doc(
-One straightest geodesic (the keys of `spacewalk trace --format json`). Arrays are read-only
-views of the result's own storage: .path (n, N), .path_faces (n-1,).)doc")
+One walk (the keys of `spacewalk trace --format json`) on a curve, surface or 3-manifold.
+Arrays are read-only views of the result's own storage: .path (n, N), .path_faces (n-1,).)doc")
       .def_property_readonly(
           "path",
           [](py::object self) {
@@ -244,8 +265,11 @@ views of the result's own storage: .path (n, N), .path_faces (n-1,).)doc")
                                    self);
             return a.attr("reshape")(-1);
           },
-          "(n-1,) int32 view: face of segment k (path[k] → path[k+1])")
+          "(n-1,) int32 view: simplex of segment k (path[k] → path[k+1])")
       .def_property_readonly("dimension", [](const walk::TraceResult& r) { return r.dimension; })
+      .def_property_readonly(
+          "simplex_dimension", [](const walk::TraceResult& r) { return r.simplex_dimension; },
+          "K: 1 curve, 2 surface, 3 3-manifold")
       .def_property_readonly("start",
                              [](const walk::TraceResult& r) {
                                return point_dict(r.start, r.start_point, r.start_direction);
@@ -255,19 +279,24 @@ views of the result's own storage: .path (n, N), .path_faces (n-1,).)doc")
           [](const walk::TraceResult& r) {
             return point_dict(r.end, r.end_point, r.end_direction);
           },
-          "{'face', 'barycentric', 'point', 'direction'} where the walk ended")
-      .def_readonly("length", &walk::TraceResult::length, "arc length walked")
+          "{'face', 'barycentric', 'point', 'direction'} where the walk ended (face: the "
+          "simplex)")
+      .def_readonly("length", &walk::TraceResult::length,
+                    "arc length walked (signed on a curve: negative = backwards)")
       .def_readonly("requested_length", &walk::TraceResult::requested_length)
       .def_readonly("crossings", &walk::TraceResult::crossings,
-                    "edges crossed (a vertex fan counts each of its edges)")
+                    "facets crossed (surfaces: edges, a vertex fan counting each; curves: "
+                    "vertices; 3-manifolds: triangles)")
       .def_readonly("vertex_hits", &walk::TraceResult::vertex_hits)
+      .def_readonly("edge_hits", &walk::TraceResult::edge_hits, "3-manifolds")
       .def_readonly("reflections", &walk::TraceResult::reflections)
       .def_readonly("non_manifold_crossings", &walk::TraceResult::non_manifold_crossings)
+      .def_readonly("turning_angle", &walk::TraceResult::turning_angle, "curves")
       .def_property_readonly(
           "stopped", [](const walk::TraceResult& r) { return walk::to_string(r.stopped); },
-          "'length', 'boundary', 'non-manifold' or 'degenerate'")
+          "'length', 'end' (curves), 'boundary', 'non-manifold' or 'degenerate'")
       .def_readonly("holonomy_angle", &walk::TraceResult::holonomy_angle,
-                    "radians, or None unless the walk ends in its start face (for a closed "
+                    "radians, or None unless a surface walk ends in its start face (for a closed "
                     "loop: the enclosed angle deficit, mod 2π)")
       .def_property_readonly(
           "frame",
@@ -301,7 +330,7 @@ views of the result's own storage: .path (n, N), .path_faces (n-1,).)doc")
       });
 
   py::class_<walk::FamilyResult, FamilyPtr>(m, "Family", R"doc(
-A family of geodesics (Mesh.family): .traces (Trace objects), .paths (their (n_i, N) path
+A family of walks (Mesh.family): .traces (Trace objects), .paths (their (n_i, N) path
 views, no per-point Python objects), .crossings, .seconds, .cpu_seconds, .threads.)doc")
       .def_property_readonly("traces",
                              [](const FamilyPtr& f) {
@@ -331,39 +360,75 @@ views, no per-point Python objects), .crossings, .seconds, .cpu_seconds, .thread
           "to_json",
           [](const walk::FamilyResult& f) {
             py::gil_scoped_release nogil;
-            return family_json(f);
+            return walk::family_to_json(f).dump(2);
           },
-          "The JSON text `spacewalk family --format json` writes: {paths: [...], stats: {...}}.");
+          "The JSON text `spacewalk family --format json` writes: {mesh, paths: [...], "
+          "stats: {...}}.");
 
   auto mesh = py::reinterpret_borrow<py::class_<Mesh, MeshPtr>>(m.attr("Mesh"));
-  mesh.def("trace", &trace, py::kw_only(), py::arg("start") = py::none(),
-           py::arg("point") = py::none(), py::arg("direction") = py::none(),
-           py::arg("angle") = py::none(), py::arg("length") = 1.0, py::arg("mode") = "facet",
-           py::arg("strategy") = 1, py::arg("boundary") = "stop", py::arg("frames") = false,
-           R"doc(
-Trace one straightest geodesic on a surface (`spacewalk trace`).
+  mesh.def(
+      "trace",
+      [](const Mesh& me, const py::object& start, const py::object& point,
+         const py::object& direction, const py::object& angle, double length,
+         const py::object& mode, const py::object& strategy, const py::object& boundary,
+         const py::object& non_manifold, const py::object& curve_mode, const py::object& frenet,
+         const py::object& nd_choice, bool frames, long long max_crossings) {
+        return trace(me, start, point, direction, angle, length,
+                     {mode, strategy, boundary, non_manifold, curve_mode, frenet, nd_choice},
+                     frames, max_crossings);
+      },
+      py::kw_only(), py::arg("start") = py::none(), py::arg("point") = py::none(),
+      py::arg("direction") = py::none(), py::arg("angle") = py::none(), py::arg("length") = 1.0,
+      SW_SETTINGS_ARGS, py::arg("frames") = false,
+      py::arg("max_crossings") = walk::kDefaultMaxCrossings,
+      R"doc(
+Walk one straightest geodesic (`spacewalk trace`) on a curve, surface or 3-manifold.
 
-start=(face, (b0, b1, b2)) (barycentrics, renormalised) or point=(x1..xN) (the nearest mesh
-point); direction=(v1..vN) (ambient, projected onto the start triangle) or angle=DEG (from the
-triangle's first edge towards its third vertex); length: arc length. mode 'facet' | 'smooth' | 'frames' (§3, §4),
-strategy 1 | 2 | 3 (N-D frame alternative, paper §3), boundary 'stop' | 'reflect',
-frames=True records the view frame after every crossing. Raises ValueError on bad
-arguments.)doc");
-  mesh.def("family", &family, py::kw_only(), py::arg("start") = py::none(),
-           py::arg("point") = py::none(), py::arg("direction") = py::none(),
-           py::arg("angle") = py::none(), py::arg("length") = 1.0, py::arg("fan") = py::none(),
-           py::arg("parallel") = py::none(), py::arg("spread") = 360.0,
-           py::arg("spacing") = py::none(), py::arg("threads") = 0, py::arg("mode") = "facet",
-           py::arg("strategy") = 1, py::arg("boundary") = "stop", py::arg("frame") = false,
-           py::arg("frames") = false, py::arg("path") = true, R"doc(
-Trace a family of geodesics from one start (`spacewalk family`; paper Figures 8–10), in
-parallel on `threads` threads (0 = all cores) with the GIL released.
+start=(simplex, barycentrics) — a triangle and 3, a tetrahedron and 4, a segment and its
+parameter t (or 2) — renormalised; or point=(x1..xN) (the nearest point of a curve or
+surface, the tetrahedron containing it). direction=(v1..vN): surfaces project it onto the
+start triangle (a warning beyond 5°, refused beyond 45° out of its plane), 3-manifolds onto
+the start tetrahedron, curves take it as the projection plane's up; or angle=DEG (surfaces:
+from the triangle's first edge towards its third vertex). length: arc length (negative walks
+a curve backwards). Settings (None: the default for the mesh): mode 'facet' | 'smooth' |
+'frames' (§3, §4; curves: facet or frames), strategy 1 | 2 | 3 (surfaces, §3), boundary
+'stop' | 'reflect' and non_manifold 'least-bend' | 'stop' (surfaces), curve_mode
+'2d-tangent' | '3d-2d' | '3d-3d' (default) | 'screen-2d', frenet, nd_choice 1 | 2 | 3
+(curves, §2); a setting that does not apply to the mesh raises ValueError. frames=True
+records the view frame after every crossing. max_crossings: the crossing budget — a walk
+estimated to cross more raises BudgetError before walking. Ctrl-C stops a long walk
+(KeyboardInterrupt). Raises ValueError on bad arguments.)doc");
+  mesh.def(
+      "family",
+      [](const Mesh& me, const py::object& start, const py::object& point,
+         const py::object& direction, const py::object& angle, double length,
+         std::optional<int> fan, std::optional<int> parallel, double spread,
+         std::optional<double> spacing, int threads, const py::object& mode,
+         const py::object& strategy, const py::object& boundary, const py::object& non_manifold,
+         bool frame, bool frames, bool path, long long max_crossings) {
+        return family(me, start, point, direction, angle, length, fan, parallel, spread, spacing,
+                      threads,
+                      {mode, strategy, boundary, non_manifold, py::none(), py::none(), py::none()},
+                      frame, frames, path, max_crossings);
+      },
+      py::kw_only(), py::arg("start") = py::none(), py::arg("point") = py::none(),
+      py::arg("direction") = py::none(), py::arg("angle") = py::none(), py::arg("length") = 1.0,
+      py::arg("fan") = py::none(), py::arg("parallel") = py::none(), py::arg("spread") = 360.0,
+      py::arg("spacing") = py::none(), py::arg("threads") = 0, py::arg("mode") = py::none(),
+      py::arg("strategy") = py::none(), py::arg("boundary") = py::none(),
+      py::arg("non_manifold") = py::none(), py::arg("frame") = false, py::arg("frames") = false,
+      py::arg("path") = true, py::arg("max_crossings") = walk::kDefaultMaxCrossings, R"doc(
+Trace a family of geodesics from one start (`spacewalk family`; paper Figures 8–10) on a
+surface or a 3-manifold, in parallel on `threads` threads (0 = all cores) with the GIL
+released.
 
-fan=COUNT: directions spread·(k/(COUNT−1) − ½) around the start direction (spread=360:
-evenly all round); parallel=COUNT with spacing=D: starts at geodesic distance
-(k − (COUNT−1)/2)·D along the perpendicular. Start and direction as in trace().
-frame=True also tracks each path's final view frame (slower per crossing, as the CLI's JSON
-output). Returns a Family.)doc");
+fan=COUNT: directions turned from the start direction towards the start frame's y axis
+(surfaces: in the tangent plane), spread·(k/(COUNT−1) − ½) (spread=360: evenly all round);
+parallel=COUNT with spacing=D: starts at geodesic distance (k − (COUNT−1)/2)·D along that
+axis, each heading the parallel-transported start direction. Start, direction and settings
+as in trace(). frame=True also tracks each path's final view frame (slower per crossing, as
+the CLI's JSON output). max_crossings is the budget of the whole family (BudgetError
+before walking). Returns a Family.)doc");
 
   py::class_<walk::Walker::State>(m, "WalkerState",
                                   "An undo point of a Walker (Walker.state() / restore()).")
@@ -373,57 +438,49 @@ output). Returns a Family.)doc");
       .def_property_readonly("frame", [](const walk::Walker::State& s) { return s.frame; });
 
   py::class_<PyWalker>(m, "Walker", R"doc(
-The interactive surface walker the viewer drives (paper §3–§5): an interest point P, a
-heading, and the view frame that keeps P's face maximally projected (in the x–y plane,
-P at the origin). step(dx) walks |dx| of arc length in screen direction dx.
+The interactive walker the viewer drives (paper §2–§5) on a curve, surface or 3-manifold: an
+interest point P, a heading, and the view frame that keeps P's simplex maximally projected
+(P at the origin). step(dx) walks |dx| of arc length in screen direction dx (a curve: along
+its tangent by dx[0]; a 3-manifold also takes dx[2], along the gaze).
 
-Walker(mesh, start=(face, bary), heading=(hx, hy)) — or point=(x1..xN) instead of start, and
-direction=(v1..vN) (ambient) or angle=DEG instead of the layout heading — and the settings
-mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='walk'.)doc")
-      .def(
-          py::init([](const MeshPtr& mesh, const py::object& start, const py::object& heading,
-                      const py::object& point, const py::object& direction, const py::object& angle,
-                      const std::string& mode, int strategy, const std::string& boundary,
-                      const std::string& non_manifold, const std::string& control) {
-            const walk::WalkMesh& wm = mesh->walk_mesh();
-            const walk::SurfacePoint at = resolve_point(wm, start, point);
-            Vec2 h;
-            if (!heading.is_none()) {
-              if (!direction.is_none() || !angle.is_none())
-                throw py::value_error("give one of heading=, direction= or angle=");
-              const Vec v = to_vec(heading, "heading");
-              if (v.size() != 2 || v.norm() == 0)
-                throw py::value_error("heading: a nonzero 2-vector in the start face's layout");
-              h = Vec2(v[0], v[1]).normalized();
-            } else {
-              h = resolve_direction(wm, at, direction, angle, false);
-            }
-            walk::WalkerOptions o;
-            o.mode = parse_mode(mode);
-            o.strategy = parse_strategy(strategy);
-            o.boundary = parse_boundary(boundary);
-            o.non_manifold = parse_non_manifold(non_manifold);
-            o.control = parse_control(control);
-            auto pw = std::make_unique<PyWalker>();
-            pw->mesh = mesh;
-            pw->w.emplace(wm, at, h, o, mesh->tangents_for(o.mode), mesh->frames_for(o.mode));
-            return pw;
-          }),
-          py::arg("mesh"), py::arg("start") = py::none(), py::arg("heading") = py::none(),
-          py::kw_only(), py::arg("point") = py::none(), py::arg("direction") = py::none(),
-          py::arg("angle") = py::none(), py::arg("mode") = "facet", py::arg("strategy") = 1,
-          py::arg("boundary") = "stop", py::arg("non_manifold") = "least-bend",
-          py::arg("control") = "walk")
+Walker(mesh, start=(simplex, bary), heading=(hx, hy)) — or point=(x1..xN) instead of start,
+and direction=(v1..vN) (ambient) or angle=DEG instead of the layout heading of a surface —
+and the settings of trace() (curves: curve_mode default 'screen-2d'), control='walk' |
+'push', max_crossings (the budget of each step: BudgetError before walking). Without a start,
+the centre of the first simplex.)doc")
+      .def(py::init([](const MeshPtr& mesh, const py::object& start, const py::object& heading,
+                       const py::object& point, const py::object& direction,
+                       const py::object& angle, const py::object& mode, const py::object& strategy,
+                       const py::object& boundary, const py::object& non_manifold,
+                       const py::object& curve_mode, const py::object& frenet,
+                       const py::object& nd_choice, const std::string& control,
+                       long long max_crossings) {
+             return make_walker(
+                 mesh, start, heading, point, direction, angle,
+                 {mode, strategy, boundary, non_manifold, curve_mode, frenet, nd_choice}, control,
+                 max_crossings);
+           }),
+           py::arg("mesh"), py::arg("start") = py::none(), py::arg("heading") = py::none(),
+           py::kw_only(), py::arg("point") = py::none(), py::arg("direction") = py::none(),
+           py::arg("angle") = py::none(), SW_SETTINGS_ARGS, py::arg("control") = "walk",
+           py::arg("max_crossings") = walk::kDefaultMaxCrossings)
       .def(
           "step",
           [](PyWalker& pw, const py::object& dx) {
             const Vec d = to_vec(dx, "dx");
-            if (d.size() != 2) throw py::value_error("dx: a screen displacement (dx, dy)");
-            return walk::to_string(pw.w->step(Vec2(d[0], d[1])));
+            const int k = pw.w->simplex_dimension();
+            if (d.size() != 2 && !(k == 3 && d.size() == 3))
+              throw py::value_error(k == 3 ? "dx: a screen displacement (dx, dy) or (dx, dy, dz)"
+                                           : "dx: a screen displacement (dx, dy)");
+            const walk::StopReason r =
+                d.size() == 3 ? pw.w->step3(Vec3(d[0], d[1], d[2])) : pw.w->step(Vec2(d[0], d[1]));
+            return walk::to_string(r);
           },
           py::arg("dx"),
-          "Walk by the screen displacement dx = (dx, dy) (arc length |dx|); returns why it "
-          "stopped: 'length' (walked all of it), 'boundary', 'non-manifold', 'degenerate'.")
+          "Walk by the screen displacement dx (arc length |dx|); returns why it stopped: "
+          "'length' (walked all of it), 'end' (a curve's end), 'boundary', 'non-manifold', "
+          "'degenerate', 'max-crossings'. A step estimated over max_crossings raises "
+          "BudgetError and moves nothing.")
       .def(
           "set_direction",
           [](PyWalker& pw, const py::object& d) {
@@ -432,16 +489,23 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
               throw py::value_error("screen_dir: a nonzero screen direction (x, y)");
             pw.w->set_direction(Vec2(v[0], v[1]));
           },
-          py::arg("screen_dir"), "Turn the heading to a screen direction.")
+          py::arg("screen_dir"), "Turn the heading to a screen direction (surfaces).")
+      .def(
+          "turn", [](PyWalker& pw, double degrees) { pw.w->turn_heading(degrees * M_PI / 180); },
+          py::arg("degrees"),
+          "Turn the frame about the gaze (the heading on screen; not for curves).")
+      .def_property_readonly("simplex_dimension",
+                             [](const PyWalker& pw) { return pw.w->simplex_dimension(); })
       .def_property_readonly(
           "frame", [](const PyWalker& pw) { return pw.w->frame(); },
-          "the view Frame: P's face in the x–y plane, P at the origin")
+          "the view Frame: P's simplex maximally projected, P at the origin")
       .def_property_readonly(
           "position",
           [](const PyWalker& pw) {
-            return py::make_tuple(pw.w->position().face, vec_array(pw.w->position().bary));
+            const walk::SimplexPoint p = pw.w->where();
+            return py::make_tuple(p.simplex, vec_array(p.bary));
           },
-          "(face, barycentrics) of P")
+          "(simplex, barycentrics) of P")
       .def_property_readonly(
           "point", [](const PyWalker& pw) { return vec_array(pw.w->point()); }, "P in R^N")
       .def_property_readonly(
@@ -462,7 +526,7 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
             return std::isnan(a) ? py::object(py::none()) : py::object(py::float_(a));
           },
           "radians the transported reference turned since reset_holonomy(), or None unless "
-          "P is back in that face")
+          "P is back in that face (surfaces)")
       .def("reset_holonomy", [](PyWalker& pw) { pw.w->reset_holonomy(); })
       .def(
           "state", [](const PyWalker& pw) { return pw.w->state(); }, "an undo point")
@@ -470,35 +534,68 @@ mode='facet', strategy=1, boundary='stop', non_manifold='least-bend', control='w
           "restore", [](PyWalker& pw, const walk::Walker::State& s) { pw.w->restore(s); },
           py::arg("state"))
       .def_property(
-          "mode", [](const PyWalker& pw) { return mode_name(pw.w->options().mode); },
+          "mode",
+          [](const PyWalker& pw) {
+            return std::string(name_of(walk::kModeNames, pw.w->options().mode));
+          },
           [](PyWalker& pw, const std::string& s) {
-            const auto v = parse_mode(s);
-            // Smooth and frames modes need their fields, built on first use (the mesh keeps them).
-            if (const walk::TangentField* tf = pw.mesh->tangents_for(v)) pw.w->set_tangents(tf);
-            if (const walk::VertexFrames* vf = pw.mesh->frames_for(v)) pw.w->set_vertex_frames(vf);
+            const auto v = parse_word(walk::kModeNames, s, "mode");
             set_option(pw, [&](walk::WalkerOptions& o) { o.mode = v; });
           })
       .def_property(
           "strategy", [](const PyWalker& pw) { return int(pw.w->options().strategy); },
           [](PyWalker& pw, int s) {
-            const auto v = parse_strategy(s);
-            set_option(pw, [&](walk::WalkerOptions& o) { o.strategy = v; });
+            if (s < 1 || s > 3)
+              throw py::value_error(fmt::format("strategy: {} is not 1, 2 or 3", s));
+            set_option(pw, [&](walk::WalkerOptions& o) { o.strategy = walk::NdStrategy(s); });
           })
       .def_property(
-          "boundary", [](const PyWalker& pw) { return boundary_name(pw.w->options().boundary); },
+          "boundary",
+          [](const PyWalker& pw) {
+            return std::string(name_of(walk::kBoundaryNames, pw.w->options().boundary));
+          },
           [](PyWalker& pw, const std::string& s) {
-            const auto v = parse_boundary(s);
+            const auto v = parse_word(walk::kBoundaryNames, s, "boundary");
             set_option(pw, [&](walk::WalkerOptions& o) { o.boundary = v; });
           })
       .def_property(
           "control",
           [](const PyWalker& pw) {
-            return pw.w->options().control == walk::Control::kPush ? "push" : "walk";
+            return std::string(name_of(walk::kControlNames, pw.w->options().control));
           },
           [](PyWalker& pw, const std::string& s) {
-            const auto v = parse_control(s);
+            const auto v = parse_word(walk::kControlNames, s, "control");
             set_option(pw, [&](walk::WalkerOptions& o) { o.control = v; });
-          });
+          })
+      .def_property(
+          "curve_mode",
+          [](const PyWalker& pw) {
+            return std::string(name_of(walk::kCurveModeNames, pw.w->options().curve_mode));
+          },
+          [](PyWalker& pw, const std::string& s) {
+            const auto v = parse_word(walk::kCurveModeNames, s, "curve_mode");
+            set_option(pw, [&](walk::WalkerOptions& o) { o.curve_mode = v; });
+          },
+          "curves: how the tangent comes back onto the screen line (§2)")
+      .def_property(
+          "frenet", [](const PyWalker& pw) { return pw.w->options().frenet; },
+          [](PyWalker& pw, bool on) {
+            set_option(pw, [&](walk::WalkerOptions& o) { o.frenet = on; });
+          },
+          "curves: the Frenet orientation (§2)")
+      .def_property(
+          "nd_choice", [](const PyWalker& pw) { return pw.w->options().nd_choice; },
+          [](PyWalker& pw, int c) {
+            set_option(pw, [&](walk::WalkerOptions& o) { o.nd_choice = c; });
+          },
+          "curves with the Frenet orientation: the N-D choice 1, 2 or 3 of §2")
+      .def_property(
+          "max_crossings", [](const PyWalker& pw) { return pw.w->options().max_crossings; },
+          [](PyWalker& pw, long long b) {
+            walk::check_budget_value(b, "max_crossings");
+            set_option(pw, [&](walk::WalkerOptions& o) { o.max_crossings = b; });
+          },
+          "the crossing budget of one step");
 }
 
 }  // namespace sw::py_bind

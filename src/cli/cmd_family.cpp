@@ -1,19 +1,16 @@
 // `spacewalk family MESH --start ... (--fan COUNT [--spread DEG] | --parallel COUNT --spacing D)
-// --length L [--threads T] [--stats]`: families of straightest geodesics (paper Figures 8-10),
-// traced in parallel.
+// --length L [--threads T] [--stats]`: families of straightest geodesics (paper Figures 8-10)
+// on surfaces and 3-manifolds, traced in parallel, held to one crossing budget for the whole
+// family (walk::Walkable::family).
 #include "command.hpp"
-#include "trace_surface.hpp"
+#include "walk_args.hpp"
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/io/output.hpp>
 #include <spacewalk/io/paths.hpp>
 #include <spacewalk/walk/result_json.hpp>
-#include <spacewalk/walk/vertex_frames.hpp>
-
-#include <fmt/format.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
@@ -27,6 +24,71 @@ struct FamilyArgs {
   int threads = 0;
   bool stats = false;
 };
+
+void print_stats(const sw::walk::FamilyResult& fr) {
+  std::fprintf(stderr,
+               "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
+               fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0,
+               fr.seconds, fr.threads, fr.cpu_seconds);
+}
+
+int run_family(sw::cli::TraceArgs& args, const FamilyArgs& fam) {
+  using namespace sw;
+  cli::resolve_output(args);
+  if (fam.fan.has_value() == fam.parallel.has_value())
+    throw ArgumentError("family: give exactly one of --fan COUNT or --parallel COUNT");
+  const std::unique_ptr<walk::Walkable> w = cli::open_walkable(args);
+  walk::FamilyRequest f;
+  f.trace = cli::trace_request(args);
+  f.kind = fam.fan ? walk::FamilyOptions::Kind::kFan : walk::FamilyOptions::Kind::kParallel;
+  f.count = fam.fan ? *fam.fan : *fam.parallel;
+  f.spread_deg = fam.spread;
+  if (fam.spacing) f.spacing = *fam.spacing;
+  f.threads = fam.threads;
+  cli::InterruptibleWalk interrupt;
+  f.trace.cancel = &interrupt.cancel;
+  std::vector<std::string> warnings;
+  const int n = w->dimension();
+  if (args.format == "csv" && !args.output.empty() && args.output != "-") {
+    // Written as it is traced, a batch at a time, the paths never held whole. A family over
+    // the budget fails before the file exists: the atomic write removes its temporary.
+    walk::FamilyResult fr;
+    io::write_output(args.output, args.force, [&](const io::TextPut& put) {
+      io::CsvPathStream csv(n, put);
+      fr = w->family_each(
+          f,
+          [&](int first, std::span<const walk::WalkResult> batch) {
+            // Announced before the first row, from the first batch's points per member.
+            if (first == 0) {
+              long long points = 0;
+              for (const walk::WalkResult& p : batch) points += (long long)p.path.size();
+              cli::warn_large_output(args, points * f.count / (long long)batch.size(), n);
+            }
+            for (const walk::WalkResult& p : batch)
+              csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
+          },
+          256, &warnings);
+      csv.finish();
+    });
+    cli::print_warnings(warnings);
+    if (fam.stats) print_stats(fr);
+    return 0;
+  }
+  const walk::FamilyResult fr = w->family(f, &warnings);
+  cli::print_warnings(warnings);
+  long long points = 0;
+  for (const auto& p : fr.paths) points += (long long)p.path.size();
+  cli::warn_large_output(args, points, n);
+  if (args.format == "json") {
+    io::write_json_output(args.output, walk::family_to_json(fr), args.force);
+  } else {
+    std::vector<const walk::WalkResult*> rs;
+    for (const auto& p : fr.paths) rs.push_back(&p);
+    io::write_paths_output(args.output, args.format, cli::path_views(rs), args.force);
+  }
+  if (fam.stats) print_stats(fr);
+  return 0;
+}
 
 std::function<int()> family_setup(CLI::App& sub) {
   auto args = std::make_shared<sw::cli::TraceArgs>();
@@ -42,104 +104,14 @@ std::function<int()> family_setup(CLI::App& sub) {
       "--stats", fam->stats,
       "print crossings, ns/crossing, seconds, threads and the workers' summed CPU time to stderr");
   return [args, fam, &sub]() -> int {
-    using namespace sw;
-    cli::record_given_flags(sub, *args);
-    cli::resolve_output_format(*args);
-    if (fam->fan.has_value() == fam->parallel.has_value())
-      throw ArgumentError("family: give exactly one of --fan COUNT or --parallel COUNT");
-    walk::FamilyOptions fo;
-    if (fam->fan) {
-      if (*fam->fan < 1 || *fam->fan > 1000000)
-        throw ArgumentError("--fan COUNT must be in 1..1000000");
-      if (!std::isfinite(fam->spread)) throw ArgumentError("--spread must be finite");
-      fo.kind = walk::FamilyOptions::Kind::kFan;
-      fo.count = *fam->fan;
-      fo.spread_deg = fam->spread;
-    } else {
-      if (*fam->parallel < 1 || *fam->parallel > 1000000)
-        throw ArgumentError("--parallel COUNT must be in 1..1000000");
-      if (!fam->spacing || !(*fam->spacing > 0) || !std::isfinite(*fam->spacing))
-        throw ArgumentError("--parallel needs --spacing D > 0");
-      fo.kind = walk::FamilyOptions::Kind::kParallel;
-      fo.count = *fam->parallel;
-      fo.spacing = *fam->spacing;
-    }
-    fo.threads = fam->threads;
-    if (!args->output.empty() && args->output != "-" && !args->force &&
-        std::filesystem::exists(args->output))
-      throw FileExistsError(args->output);
-    const SimplicialComplex mesh = cli::open_trace_mesh(*args);
-    if (mesh.simplex_dimension() != 2)
-      throw ArgumentError(fmt::format(
-          "family: {} is not a surface (simplex dimension {}); families walk triangle meshes",
-          args->mesh, mesh.simplex_dimension()));
-    cli::check_trace_flags(*args, 2);
-    const walk::WalkMesh wm(mesh);
-    walk::SurfacePoint at;
-    Vec2 dir;
-    cli::resolve_surface_start(*args, wm, at, dir);
-    fo.trace = cli::surface_trace_options(*args);
-    std::unique_ptr<walk::TangentField> tf;
-    std::unique_ptr<walk::VertexFrames> vf;
-    if (fo.trace.mode != walk::FrameMode::kFacet) tf = std::make_unique<walk::TangentField>(wm);
-    if (fo.trace.mode == walk::FrameMode::kFrames)
-      vf = std::make_unique<walk::VertexFrames>(wm, *tf);
-    const auto print_stats = [&](const walk::FamilyResult& fr) {
-      if (fam->stats)
-        std::fprintf(
-            stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
-            fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds,
-            fr.threads, fr.cpu_seconds);
-    };
-    if (args->format == "csv" && !args->output.empty() && args->output != "-") {
-      // Written as it is traced, a batch at a time, the paths never held whole (their fresh
-      // pages were most of a large family's cost). A path over --max-crossings fails the
-      // command before the file exists: the atomic write removes its temporary.
-      walk::FamilyResult fr;
-      io::write_output(args->output, args->force, [&](const io::TextPut& put) {
-        io::CsvPathStream csv(wm.dimension(), put);
-        fr = walk::trace_family_each(
-            wm, at, dir, fo, tf.get(), vf.get(),
-            [&](int first, std::span<const walk::TraceResult> batch) {
-              long long points = 0;
-              for (const walk::TraceResult& p : batch) {
-                if (p.crossings >= args->max_crossings)
-                  throw cli::max_crossings_error(*args, p.crossings, p.length);
-                points += (long long)p.path.size();
-              }
-              // Announced before the first row, from the first batch's points per member.
-              if (first == 0)
-                cli::warn_large_output(*args, points * fo.count / (long long)batch.size(),
-                                       wm.dimension());
-              for (const walk::TraceResult& p : batch)
-                csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
-            });
-        csv.finish();
-      });
-      print_stats(fr);
-      return 0;
-    }
-    const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get(), vf.get());
-    long long points = 0;
-    for (const auto& p : fr.paths) {
-      if (p.crossings >= args->max_crossings)
-        throw cli::max_crossings_error(*args, p.crossings, p.length);
-      points += (long long)p.path.size();
-    }
-    cli::warn_large_output(*args, points, wm.dimension());
-    if (args->format == "json") {
-      io::write_json_output(args->output, walk::family_to_json(fr), args->force);
-    } else {
-      std::vector<const walk::WalkResult*> rs;
-      for (const auto& p : fr.paths) rs.push_back(&p);
-      io::write_paths_output(args->output, args->format, cli::path_views(rs), args->force);
-    }
-    print_stats(fr);
-    return 0;
+    sw::cli::record_given_flags(sub, *args);
+    return run_family(*args, *fam);
   };
 }
 
 }  // namespace
 
-SW_COMMAND("family", "Trace a fan or a parallel family of geodesics on a surface (in parallel)", 31,
-           family_setup);
+SW_COMMAND("family",
+           "Trace a fan or a parallel family of geodesics on a surface or a 3-manifold (in "
+           "parallel)",
+           31, family_setup);

@@ -1,13 +1,12 @@
 // `spacewalk haptic MESH --probe SCRIPT -o LOG`: the haptic servo loop (§5) on a surface or a
 // 3-manifold with the simulated probe, wall-clock paced; logs every tick and the loop's timing.
 #include "command.hpp"
-#include "trace_dispatch.hpp"
-#include "trace_surface.hpp"
+#include "walk_args.hpp"
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/haptics/device.hpp>
+#include <spacewalk/haptics/model.hpp>
 #include <spacewalk/haptics/servo.hpp>
-#include <spacewalk/haptics/volume_force.hpp>
 #include <spacewalk/io/output.hpp>
 
 #include <fmt/format.h>
@@ -70,40 +69,23 @@ int run_haptic(const HapticArgs& a) {
   lo.realtime = !a.no_realtime;
   haptics::validate(lo);
 
-  const SimplicialComplex mesh = open_trace_mesh(a.trace);
-  const int k = mesh.simplex_dimension();
-  if (k != 2 && k != 3)
-    throw ArgumentError(fmt::format(
-        "haptic: {} is made of {}-simplices; the haptic walker needs a surface (2-simplices) or "
-        "a 3-manifold (tetrahedra)",
-        a.trace.mesh, k));
-  TraceArgs t = a.trace;
-  std::unique_ptr<walk::WalkMesh> wm;
-  std::unique_ptr<walk::VolumeWalker> vw;
-  std::unique_ptr<haptics::Model> model;
-  if (k == 2) {
-    wm = std::make_unique<walk::WalkMesh>(mesh);
-    if (t.start.empty() && t.start_point.empty()) t.start = "0:1,1,1";
-    if (t.direction.empty() && !t.angle_deg) t.angle_deg = 0.0;
-    walk::SurfacePoint at;
-    Vec2 heading;
-    resolve_surface_start(t, *wm, at, heading);
-    model = std::make_unique<haptics::ForceModel>(*wm, at, heading, fo);
-  } else {
-    // §5, 3-manifolds: the probe's 3D offset is the walk direction, so there is no heading.
-    if (!t.direction.empty() || t.angle_deg)
-      throw ArgumentError(
-          "haptic: --direction and --angle set a surface's heading; on a 3-manifold the probe's "
-          "offset sets the direction");
-    haptics::validate_volume(fo);
-    vw = std::make_unique<walk::VolumeWalker>(mesh);
-    if (t.start.empty() && t.start_point.empty()) t.start = "0:1,1,1,1";
-    const walk::VolumeStart st = volume_start(t, *vw);
-    walk::SimplexPoint p;
-    p.simplex = st.tet;
-    p.bary = st.barycentric;
-    model = std::make_unique<haptics::VolumeForceModel>(*vw, p, fo);
+  const std::unique_ptr<walk::Walkable> w = open_walkable(a.trace);
+  const int k = w->simplex_dimension();
+  walk::StartRequest start;
+  if (!a.trace.start.empty()) start = parse_start(a.trace.start);
+  start.point = a.trace.start_point;
+  walk::DirectionRequest heading;
+  heading.direction = a.trace.direction;
+  heading.angle_deg = a.trace.angle_deg;
+  if (!start.given()) {  // the centre of the first simplex
+    const walk::Origin c = w->default_origin();
+    start.simplex = c.at.simplex;
+    start.barycentric.assign(c.at.bary.data(), c.at.bary.data() + c.at.bary.size());
   }
+  const walk::Origin at = w->origin(start, heading, false);
+  print_warnings(at.warnings);
+  const std::unique_ptr<haptics::Model> model = haptics::make_force_model(*w, at, fo);
+  const int n = w->dimension();
 
   haptics::SimulatedProbe probe(std::move(script));
   haptics::ServoLoop loop(*model, probe, lo);
@@ -113,7 +95,6 @@ int run_haptic(const HapticArgs& a) {
   const haptics::LoopStats st = loop.stats();
   const auto& rec = loop.records();
   const auto& pts = loop.record_points();
-  const int n = mesh.ambient_dimension();
   // The walker's simplex: a face and 3 barycentrics on a surface, a tetrahedron and 4 on a
   // 3-manifold.
   const char* simplex_key = k == 2 ? "face" : "tet";

@@ -4,6 +4,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/suggest.hpp>
 #include <spacewalk/version.hpp>
+#include <spacewalk/walk/cancel.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -57,6 +58,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : 0;
+  } catch (const sw::walk::Cancelled&) {
+    std::fprintf(stderr, "spacewalk: interrupted\n");
+    return 130;  // the shell's code for a command ended by SIGINT
   } catch (const sw::FileExistsError& e) {
     std::fprintf(stderr, "spacewalk: error: %s (use -f/--force to overwrite)\n", e.what());
     return 1;

@@ -43,6 +43,8 @@ MeshData open_field(const std::string& spec) {
     path.resize(comma);
   }
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ArgumentError(spec + ": '" + path + "' is a directory, not a field file");
   if (!std::filesystem::is_regular_file(path, ec))
     throw ArgumentError(spec + ": no such field file '" + path + "'");
   MeshData d = io::field_mesh(io::read_field(path), o);
@@ -54,10 +56,13 @@ MeshData open_field(const std::string& spec) {
 
 MeshData open_mesh_data(const std::string& spec, const io::ReadOptions& read) {
   std::error_code ec;
-  if (spec.rfind("field:", 0) == 0 && !std::filesystem::exists(spec, ec)) return open_field(spec);
+  // Only a regular file wins over a built-in shape: a folder named `torus` hides nothing.
   if (std::filesystem::is_regular_file(spec, ec)) return io::read_mesh(spec, read);
-  if (std::filesystem::exists(spec, ec)) throw ArgumentError(spec + ": not a regular file");
+  if (spec.rfind("field:", 0) == 0) return open_field(spec);
   if (shapes::is_shape_spec(spec)) return shapes::make_shape(spec);
+  if (std::filesystem::is_directory(spec, ec))
+    throw ArgumentError(spec + ": is a directory, not a mesh file");
+  if (std::filesystem::exists(spec, ec)) throw ArgumentError(spec + ": not a regular file");
   const std::string name = spec.substr(0, spec.find(':'));
   std::vector<std::string> known;
   for (const auto& info : shapes::list_shapes()) known.push_back(info.name);

@@ -14,7 +14,8 @@ struct OpenOptions {
   BuildOptions build;    ///< welding
 };
 
-/// Raw data of a file or shape. A path wins when a file of that name exists. The spec
+/// Raw data of a file or shape. A path wins when a regular file of that name exists (a
+/// directory never hides a built-in shape, and is refused as a mesh in one line). The spec
 /// `field:PATH[,scale=S][,step=K]` reads a scalar field (io/field.hpp) and gives its graph: an
 /// image's height surface in R^3 or a volume's tetrahedral 3-manifold in R^4.
 /// \throw ParseError for a bad file, ArgumentError for an unknown name or bad shape spec.

@@ -8,6 +8,7 @@
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/render/scene_io.hpp>
+#include <spacewalk/walk/mesh_record.hpp>
 
 #include <fmt/format.h>
 
@@ -62,6 +63,9 @@ SW_COMMAND(
         sw::OpenOptions oo;
         oo.build = sw::cli::build_options(o->weld);
         sw::SimplicialComplex mesh = sw::open_mesh(o->mesh, oo);
+        // Paths and frames walked on another mesh are refused before anything is drawn.
+        if (!o->paths.empty()) sw::walk::check_walked_on(o->paths, "paths", mesh, o->mesh);
+        if (!o->frame.empty()) sw::walk::check_walked_on(o->frame, "a frame", mesh, o->mesh);
         auto ctx = sw::render::make_headless_context();
         sw::render::Renderer r;
         r.set_mesh(mesh);

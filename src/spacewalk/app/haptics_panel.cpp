@@ -1,8 +1,10 @@
 #include <spacewalk/app/haptics_panel.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/haptics/model.hpp>
 #include <spacewalk/haptics/sdl_haptic.hpp>
 #include <spacewalk/haptics/spacemouse.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -22,18 +24,6 @@ constexpr double kArrowAtMax = 0.3;
 constexpr double kWorkspace = 0.3;
 
 const char* const kDevices[] = {"mouse", "joystick", "spacemouse"};
-
-/// Barycentrics of an ambient point in face f (its projection onto the face's plane).
-Vec3 bary_of(const walk::WalkMesh& wm, Index f, const Vec& p) {
-  const auto s = wm.mesh().simplex(f);
-  const Mat b = wm.face_basis(f);
-  const Vec2 q = b.transpose() * (p - wm.mesh().position(s[0]));
-  const Vec2 a = wm.layout(f, 1), c = wm.layout(f, 2);
-  const double det = a.x() * c.y() - a.y() * c.x();
-  const double l1 = (q.x() * c.y() - q.y() * c.x()) / det,
-               l2 = (a.x() * q.y() - a.y() * q.x()) / det;
-  return walk::normalized_bary(Vec3(1 - l1 - l2, l1, l2));
-}
 
 }  // namespace
 
@@ -58,50 +48,35 @@ HapticsPanel::~HapticsPanel() {
 
 void HapticsPanel::start(Session& s, const Say& say) {
   loop_.reset();
-  const int k = s.walkable() ? s.mesh().simplex_dimension() : 0;
+  const int k = s.has_walker() ? s.mesh().simplex_dimension() : 0;
   if (k != 2 && k != 3) {
     say("haptics: needs a surface or a 3-manifold (this mesh is made of neither triangles nor "
         "tetrahedra)");
     return;
   }
-  if (!mesh_ || mesh_version_ != s.mesh_version()) {
+  if (!walkable_ || mesh_version_ != s.mesh_version()) {
     model_.reset();
-    wm_.reset();
-    vw_.reset();
-    mesh_ = std::make_unique<SimplicialComplex>(s.mesh());
-    if (k == 2)
-      wm_ = std::make_unique<walk::WalkMesh>(*mesh_);
-    else
-      vw_ = std::make_unique<walk::VolumeWalker>(*mesh_);
+    walkable_ = s.shared_walkable();  // kept while the loop runs, whatever the session opens
     mesh_version_ = s.mesh_version();
-    Vec lo = mesh_->position(0), hi = lo;
-    for (Index v = 1; v < mesh_->num_vertices(); ++v) {
-      lo = lo.cwiseMin(mesh_->position(v));
-      hi = hi.cwiseMax(mesh_->position(v));
-    }
-    object_radius_ = std::max(0.5 * (hi - lo).norm(), 1e-12);
+    object_radius_ = bounding_sphere(walkable_->mesh()).radius;
   }
   if (!scaled_) {  // the first start: a neighbourhood of a quarter of the object
     fo_.radius = 0.25 * object_radius_;
     scaled_ = true;
   }
   const render::SceneState sc = s.walking_scene();
-  if (sc.face < 0 || sc.face >= mesh_->num_simplices() || !s.walker()) return;
+  if (sc.face < 0 || sc.face >= walkable_->mesh().num_simplices() || !s.walker()) return;
   centre_face_ = sc.face;
   centre_ = sc.frame.origin;
   fo_.max_force = std::max(fo_.max_force, 1e-9);
-  if (k == 2) {
-    model_ = std::make_unique<haptics::ForceModel>(
-        *wm_, walk::SurfacePoint{sc.face, bary_of(*wm_, sc.face, sc.frame.origin)}, Vec2(1, 0),
-        fo_);
-  } else {
-    if (fo_.constraint == haptics::Constraint::kCage) {
-      say("haptics: a 3-manifold fills the projection volume; its boundary is felt as a barrier "
-          "(cage is for surfaces)");
-      fo_.constraint = haptics::Constraint::kBarrier;
-    }
-    model_ = std::make_unique<haptics::VolumeForceModel>(*vw_, s.walker()->where(), fo_);
+  if (k == 3 && fo_.constraint == haptics::Constraint::kCage) {
+    say("haptics: a 3-manifold fills the projection volume; its boundary is felt as a barrier "
+        "(cage is for surfaces)");
+    fo_.constraint = haptics::Constraint::kBarrier;
   }
+  walk::Origin at;
+  at.at = s.walker()->where();
+  model_ = haptics::make_force_model(*walkable_, at, fo_);
   model_->set_frame(sc.frame);
 
   device_.reset();
@@ -248,7 +223,8 @@ void HapticsPanel::overlay(const render::SceneState& sc, const render::ViewOptio
     }
   } else {
     ImVec2 o, p;  // the drive: from P towards the probe's offset (lateral on a surface)
-    const Vec3 drive = vw_ ? c.probe : Vec3(c.probe.x(), c.probe.y(), 0);
+    const Vec3 drive =
+        walkable_->simplex_dimension() == 3 ? c.probe : Vec3(c.probe.x(), c.probe.y(), 0);
     if (px(Vec3::Zero(), o) && px(drive, p)) dl->AddLine(o, p, IM_COL32(120, 255, 160, 200), 2.0f);
   }
   ImVec2 probe, proxy, tip;
@@ -282,7 +258,8 @@ void HapticsPanel::panel(Session& s, const Say& say) {
   }
   bool on = active();
   bool changed = false;
-  const bool volume = vw_ != nullptr || (s.walkable() && s.mesh().simplex_dimension() == 3);
+  const bool volume = (walkable_ && walkable_->simplex_dimension() == 3) ||
+                      (s.has_walker() && s.mesh().simplex_dimension() == 3);
   if (ImGui::Checkbox(volume ? "feel the boundary" : "feel the surface", &on)) {
     if (on)
       start(s, say);

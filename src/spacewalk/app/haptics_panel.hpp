@@ -1,16 +1,16 @@
 #pragma once
 /// \file haptics_panel.hpp
-/// Haptic walking in the viewer (§5): the servo loop (haptics/servo.hpp) on a copy of the
-/// session's surface, a device (the mouse as a 3D cursor — screen position laterally, wheel
-/// for depth —, a force-feedback joystick, the 3D mouse, or a simulated probe script), the
-/// probe, its proxy and the force arrow drawn over the walking view, and a panel with the
-/// mode, constraint, stiffness, damping, radius, gain, device and the loop's achieved rate.
-/// In treadmill orientation the device's axes go through the drawing's orientation
-/// (render::device_to_view): the surface is a floor the probe presses down on.
-/// Static mode follows the session's P (the loop restarts when P moves); dynamic mode walks
-/// its own walker, whose frame the walking view then shows. On a 3-manifold the probe moves
-/// in 3D inside the projection volume (cursor laterally, wheel along the gaze) and feels the
-/// manifold's boundary (haptics/volume_force.hpp; barrier only).
+/// Haptic walking in the viewer (§5): the servo loop (haptics/servo.hpp) on the session's
+/// walkable surface or 3-manifold (haptics/model.hpp; kept while the loop runs), a device (the
+/// mouse as a 3D cursor — screen position laterally, wheel for depth —, a force-feedback joystick,
+/// the 3D mouse, or a simulated probe script), the probe, its proxy and the force arrow drawn over
+/// the walking view, and a panel with the mode, constraint, stiffness, damping, radius, gain,
+/// device and the loop's achieved rate. In treadmill orientation the device's axes go through the
+/// drawing's orientation (render::device_to_view): the surface is a floor the probe presses down
+/// on. Static mode follows the session's P (the loop restarts when P moves); dynamic mode walks its
+/// own walker, whose frame the walking view then shows. On a 3-manifold the probe moves in 3D
+/// inside the projection volume (cursor laterally, wheel along the gaze) and feels the manifold's
+/// boundary (haptics/volume_force.hpp; barrier only).
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/haptics/device.hpp>
 #include <spacewalk/haptics/servo.hpp>
@@ -66,9 +66,7 @@ class HapticsPanel {
   void restart(Session& s, const Say& say);
   HapticsViewOptions vo_;
   haptics::ForceOptions fo_;
-  std::unique_ptr<SimplicialComplex> mesh_;  // the loop's own copy: the session may reopen
-  std::unique_ptr<walk::WalkMesh> wm_;       // K = 2
-  std::unique_ptr<walk::VolumeWalker> vw_;   // K = 3
+  std::shared_ptr<const walk::Walkable> walkable_;  // the session may open another meanwhile
   std::unique_ptr<haptics::Model> model_;
   std::unique_ptr<haptics::Device> device_;
   haptics::ManualProbe* manual_ = nullptr;  // device_ when it is the mouse or 3D mouse

@@ -19,7 +19,8 @@
 ///    `projection perspective|orthographic`, `eye4 E`, `distance D`, `rotate4 AB DEG`,
 ///    `turn DX DY`: the view;
 ///  - `family fan COUNT SPREAD LENGTH`, `family parallel COUNT SPACING LENGTH`, `family clear`;
-///  - `anim SECONDS`, `speed S`, `undo`, `redo`, `reset`, `screenshot [FILE]`;
+///  - `anim SECONDS`, `speed S`, `max-crossings N` (the crossing budget of a step, a `walk`
+///    line or a family: walk/budget.hpp), `undo`, `redo`, `reset`, `screenshot [FILE]`;
 ///  - viewer only: `window W H`, `iconify`, `restore`, `gamepad LX LY RX RY [LT RT [A]]` or
 ///    `gamepad none`.
 #include <filesystem>

@@ -1,10 +1,11 @@
 // The script runner (see session.hpp): one table row per command, each the call a key or
 // panel control of the viewer makes. Names and argument counts are checked when the script
 // is parsed (script.cpp); values in range here, when the command runs.
-#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
-#include <spacewalk/walk/rolling_ball.hpp>
+#include <spacewalk/render/words.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <fmt/format.h>
 
@@ -69,6 +70,9 @@ int Session::run(const ScriptCommand& c, const std::string& file,
          const double a = k.num(0) * M_PI / 180.0, len = k.num(1);
          const int steps = k.c.args.size() > 2 ? int(k.num(2)) : 10;
          if (len < 0) throw k.fail("LENGTH must be >= 0");
+         Vec whole(2);  // the line is held to the budget as one walk, before its first step
+         whole << std::cos(a) * len, std::sin(a) * len;
+         k.s.check_walk(whole);
          for (int i = 0; i < steps; ++i) {
            Vec d(2);
            d << std::cos(a) * (len / steps), std::sin(a) * (len / steps);
@@ -95,11 +99,10 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       {"mode",
        [](const Call& k) {
          k.need(Choice::kFrameMode);
-         const walk::FrameMode m = pick(kModeNames, k.c, 0, k.file);
-         if (m == walk::FrameMode::kSmooth && k.s.mesh().simplex_dimension() != 2)
-           throw k.fail(
-               "smooth control follows a tangent plane (§4): surfaces only; curves have facet and "
-               "frames");
+         const walk::FrameMode m = pick(walk::kModeNames, k.c, 0, k.file);
+         walk::WalkSettings ws;
+         ws.mode = m;
+         k.s.walkable().check_settings(ws);  // the library's rule: smooth is for surfaces
          k.s.settings.frame_mode = m;
          k.s.apply_settings();
        }},
@@ -112,7 +115,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       {"curve-mode",
        [](const Call& k) {
          k.need(Choice::kCurveMode);
-         const walk::CurveMode m = pick(kCurveModeNames, k.c, 0, k.file);
+         const walk::CurveMode m = pick(walk::kCurveModeNames, k.c, 0, k.file);
          if (m == walk::CurveMode::kTangent2D && k.s.settings.frenet)
            throw k.fail(
                "2d-tangent keeps its projection plane fixed, which the Frenet "
@@ -139,7 +142,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
        }},
       {"orientation",
        [](const Call& k) {
-         k.s.settings.orientation = pick(kOrientationNames, k.c, 0, k.file);
+         k.s.settings.orientation = pick(render::kOrientationNames, k.c, 0, k.file);
          k.frame();
        }},
       {"push",
@@ -149,7 +152,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
        }},
       {"shading",
        [](const Call& k) {
-         k.s.settings.shading = pick(kShadingNames, k.c, 0, k.file);
+         k.s.settings.shading = pick(render::kShadingNames, k.c, 0, k.file);
          k.frame();
        }},
       {"surface", toggle(&Settings::surface)},
@@ -163,7 +166,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       {"xray", toggle(&Settings::xray)},
       {"projection",
        [](const Call& k) {
-         k.s.settings.projection = pick(kProjectionNames, k.c, 0, k.file);
+         k.s.settings.projection = pick(render::kProjectionNames, k.c, 0, k.file);
          k.frame();
        }},
       {"eye4",
@@ -183,7 +186,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       {"rotate4",
        [](const Call& k) {
          // Any named pair of axes (x y z w v u ...) with at least one hidden (§5, N-D ball).
-         const auto [a, b] = walk::parse_axis_pair(k.word(0));
+         const auto [a, b] = parse_axis_pair(k.word(0));
          const int n = k.s.mesh().ambient_dimension();
          if (std::max(a, b) >= n || std::max(a, b) < 3)
            throw k.fail("axes must lie below N = " + std::to_string(n) +
@@ -206,6 +209,14 @@ int Session::run(const ScriptCommand& c, const std::string& file,
            k.s.set_family(k.word(0) == "fan", int(k.num(1)), k.num(2), len);
          }
          k.frame();
+       }},
+      {"max-crossings",
+       [](const Call& k) {
+         const double v = k.num(0);
+         if (v != std::floor(v) || !(v >= 1 && v <= double(walk::kLargestMaxCrossings)))
+           throw k.fail(fmt::format("expected a whole number 1..{}", walk::kLargestMaxCrossings));
+         k.s.settings.max_crossings = static_cast<long long>(v);
+         k.s.apply_settings();
        }},
       {"anim",
        [](const Call& k) {

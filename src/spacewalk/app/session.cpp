@@ -3,11 +3,12 @@
 // transition is animated with the walker's own transitions about their pivots (translate
 // P_edge to the centre, rotate by θ(t) = tθ, translate to P'; Walker::transition_view), or
 // along the SO(N) geodesic between the frames before and after the step (walk/rotation.hpp).
-#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/render/scene_io.hpp>
+#include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/locate.hpp>
@@ -16,6 +17,7 @@
 #include <spacewalk/walk/surface.hpp>
 #include <spacewalk/walk/vertex_frames.hpp>
 #include <spacewalk/walk/volume.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <fmt/format.h>
 
@@ -35,20 +37,15 @@ Session::Session(const std::string& spec, const OpenOptions& open) : open_option
 Session::~Session() = default;
 
 void Session::open(const std::string& spec) {
-  auto m = std::make_unique<SimplicialComplex>(open_mesh(spec, open_options_));
-  if (m->num_simplices() == 0) throw MeshError(fmt::format("{}: the mesh has no simplices", spec));
-  mesh_ = std::move(m);
+  SimplicialComplex m = open_mesh(spec, open_options_);
+  if (m.num_simplices() == 0) throw MeshError(fmt::format("{}: the mesh has no simplices", spec));
+  walkable_ = std::make_shared<const walk::Walkable>(std::move(m), spec);
   spec_ = spec;
   ++mesh_version_;
-  const int n = mesh_->ambient_dimension();
-  Vec lo = mesh_->position(0), hi = lo;
-  for (Index v = 1; v < mesh_->num_vertices(); ++v)
-    lo = lo.cwiseMin(mesh_->position(v)), hi = hi.cwiseMax(mesh_->position(v));
-  center_ = 0.5 * (lo + hi);
-  radius_ = 0;
-  for (Index v = 0; v < mesh_->num_vertices(); ++v)
-    radius_ = std::max(radius_, (mesh_->position(v) - center_).norm());
-  if (!(radius_ > 0)) radius_ = 1;
+  const int n = mesh().ambient_dimension();
+  const BoundingSphere b = bounding_sphere(mesh());
+  center_ = b.center;
+  radius_ = b.radius;
   static_frame_ = ViewFrame::identity(n);
   static_frame_.origin = center_;
   build_walker();
@@ -70,12 +67,7 @@ void Session::open(const std::string& spec) {
 
 void Session::build_walker() {
   walker_.reset();
-  wm_.reset();
-  volume_.reset();
-  tangents_.reset();
-  vertex_frames_.reset();
-  const SimplicialComplex& c = *mesh_;
-  const int K = c.simplex_dimension();
+  const SimplicialComplex& c = mesh();
   centroid_ = Vec::Zero(c.ambient_dimension());
   for (Index v = 0; v < c.num_vertices(); ++v) centroid_ += c.position(v);
   centroid_ /= double(std::max<Index>(c.num_vertices(), 1));
@@ -83,23 +75,7 @@ void Session::build_walker() {
   opt.record_path = true;
   opt.record_transitions = true;
   try {
-    if (K == 2) {
-      wm_ = std::make_shared<const walk::WalkMesh>(c);
-      walker_.emplace(*wm_, walk::SurfacePoint{}, Vec2(0, 1), opt);
-    } else if (K == 1) {
-      walk::SimplexPoint p;
-      p.bary = Vec2(0.5, 0.5);
-      walker_.emplace(c, p, opt);
-    } else if (K == 3) {
-      volume_ = std::make_shared<const walk::VolumeWalker>(c);
-      walk::SimplexPoint p;
-      p.simplex = -1;
-      for (Index t = 0; t < c.num_simplices() && p.simplex < 0; ++t)
-        if (!volume_->degenerate(t)) p.simplex = t;
-      if (p.simplex < 0) throw MeshError("every tetrahedron is degenerate");
-      p.bary = Vec4::Constant(0.25);
-      walker_.emplace(*volume_, p, opt);
-    }
+    walker_.emplace(walkable_->walker(walkable_->default_origin(), opt));
     if (walker_) {
       apply_settings();
       place_walker(walker_->where());
@@ -140,21 +116,12 @@ void Session::apply_settings() {
   // The fixed plane of 2d-tangent has no Frenet turn (the panel and scripts refuse the pair).
   o.frenet = settings.frenet && settings.curve_mode != walk::CurveMode::kTangent2D;
   o.nd_choice = std::clamp(settings.nd_choice, 1, 3);
-  if (o.mode == walk::FrameMode::kSmooth && !tangents_) {
-    tangents_ = std::make_shared<const walk::TangentField>(*wm_);
-    walker_->set_tangents(tangents_.get());
-  }
-  if (o.mode == walk::FrameMode::kFrames && !vertex_frames_) {
-    if (k == 2 && !tangents_) tangents_ = std::make_shared<const walk::TangentField>(*wm_);
-    vertex_frames_ = k == 2 ? std::make_shared<const walk::VertexFrames>(*wm_, *tangents_)
-                            : std::make_shared<const walk::VertexFrames>(*mesh_);
-    walker_->set_vertex_frames(vertex_frames_.get());
-  }
-  walker_->set_options(o);
+  o.max_crossings = settings.max_crossings;
+  walker_->set_options(o);  // builds the tangent field or vertex frames a mode first needs
 }
 
 std::string Session::inapplicable(Choice c) const {
-  const int k = mesh_->simplex_dimension(), n = mesh_->ambient_dimension();
+  const int k = mesh().simplex_dimension(), n = mesh().ambient_dimension();
   static const char* kind[] = {"a point set", "a curve", "a surface", "a 3-manifold"};
   const std::string here = fmt::format("this mesh is {} in R^{}", kind[std::clamp(k, 0, 3)], n);
   if (!walker_) return "this mesh is shown, not walked";
@@ -234,6 +201,10 @@ void Session::restart_animation(const ViewFrame& before) {
 void Session::step(const Vec& dx) {
   if (!walker_) return;
   apply_settings();  // push / mode / strategy as the toggles stand now
+  {                  // refused before the history records the step
+    const auto at = [&](Index i) { return i < dx.size() ? dx[i] : 0.0; };
+    walker_->check_budget(Vec3(at(0), at(1), at(2)));
+  }
   push_history();
   ViewFrame before = walker_->frame();
   anim_walker_ = anim_t_ >= 1.0;  // mid-animation: ease from what is shown instead
@@ -260,13 +231,19 @@ void Session::step(const Vec& dx) {
     restart_animation(before);
 }
 
+void Session::check_walk(const Vec& dx) const {
+  if (!walker_) return;
+  const auto at = [&](Index i) { return i < dx.size() ? dx[i] : 0.0; };
+  walker_->check_budget(Vec3(at(0), at(1), at(2)), "this walk");
+}
+
 void Session::place(Index face, const Vec& bary) {
   if (!walker_) return;
   walk::SimplexPoint sp;
   sp.simplex = face;
   if (bary.size() < 1 || bary.size() > 4)
     throw ArgumentError(
-        fmt::format("a point needs {} barycentrics", mesh_->simplex_dimension() + 1));
+        fmt::format("a point needs {} barycentrics", mesh().simplex_dimension() + 1));
   sp.bary = bary;
   const walk::Walker::State before = walker_->state();
   walker_->place(sp);  // validates (throws before anything is recorded)
@@ -280,13 +257,13 @@ void Session::place(Index face, const Vec& bary) {
 }
 
 void Session::place_near(const Vec& x) {
-  if (!walker_ || !wm_) return;
-  walk::SurfacePoint p = walk::surface_point(walk::locate(wm_->mesh(), x));
+  if (!walker_ || mesh().simplex_dimension() != 2) return;
+  walk::SurfacePoint p = walk::surface_point(walk::locate(mesh(), x));
   place(p.face, p.bary);
 }
 
 void Session::aim(const Vec& dir) {
-  if (!walker_ || dir.size() != mesh_->ambient_dimension()) return;
+  if (!walker_ || dir.size() != mesh().ambient_dimension()) return;
   const Mat& r = walker_->frame().rotation;
   const double a = r.row(0).dot(dir), b = r.row(1).dot(dir);
   if (std::hypot(a, b) <= 0) return;
@@ -335,7 +312,7 @@ void Session::reset() {
 }
 
 void Session::rotate4(int axis, double radians) {
-  const int n = mesh_->ambient_dimension();
+  const int n = mesh().ambient_dimension();
   if (n < 4 || axis < 0 || axis > 2) return;
   if (!view4_.size()) view4_ = Mat::Identity(n, n);
   // A rotation in the (axis, w) plane of view coordinates: applied on the left of the frame.
@@ -346,7 +323,7 @@ void Session::rotate4(int axis, double radians) {
 }
 
 void Session::rotate_axes(int a, int b, double radians) {
-  const int n = mesh_->ambient_dimension();
+  const int n = mesh().ambient_dimension();
   if (n < 4 || a < 0 || b < 0 || a >= n || b >= n || a == b || std::max(a, b) < 3) return;
   if (!view4_.size()) view4_ = Mat::Identity(n, n);
   view4_ = walk::axis_plane_rotation(n, a, b, radians) * view4_;
@@ -354,7 +331,7 @@ void Session::rotate_axes(int a, int b, double radians) {
 }
 
 void Session::roll4(const Vec& drag, double ball_px) {
-  const int n = mesh_->ambient_dimension();
+  const int n = mesh().ambient_dimension();
   const int h = std::clamp(hidden_axis_, 3, n - 1);
   if (n < 4 || drag.size() < 1 || drag.size() > 3 || ball_px <= 0 || !drag.allFinite()) return;
   if (!view4_.size()) view4_ = Mat::Identity(n, n);
@@ -383,7 +360,7 @@ void Session::set_family(bool fan, int count, double p, double length) {
   const walk::FamilyResult r = walker_->family(o);
   for (size_t k = 0; k < r.paths.size(); ++k) {
     render::Polyline pl;
-    pl.dimension = mesh_->ambient_dimension();
+    pl.dimension = mesh().ambient_dimension();
     const PointArray& pts = r.paths[k].path.points;
     pl.points.assign(pts.data(), pts.data() + pts.size() * size_t(pts.dimension()));
     pl.color = render::family_color(k);
@@ -474,15 +451,15 @@ std::string Session::status() const {
   // The positioning choices in force, as far as they apply (inapplicable()).
   std::string choices;
   if (inapplicable(Choice::kFrameMode).empty())
-    choices += fmt::format(" {}", name_of(kModeNames, settings.frame_mode));
+    choices += fmt::format(" {}", name_of(walk::kModeNames, settings.frame_mode));
   if (inapplicable(Choice::kStrategy).empty())
     choices += fmt::format(" strategy {}", settings.strategy);
   if (inapplicable(Choice::kCurveMode).empty())
-    choices += fmt::format(" {}", name_of(kCurveModeNames, settings.curve_mode));
+    choices += fmt::format(" {}", name_of(walk::kCurveModeNames, settings.curve_mode));
   if (inapplicable(Choice::kNdChoice).empty())
     choices += fmt::format(" frenet nd-choice {}", settings.nd_choice);
-  return fmt::format("{} | K={} N={} | {} | {}{}", spec_, mesh_->simplex_dimension(),
-                     mesh_->ambient_dimension(), where, settings.push ? "push" : "walk", choices);
+  return fmt::format("{} | K={} N={} | {} | {}{}", spec_, mesh().simplex_dimension(),
+                     mesh().ambient_dimension(), where, settings.push ? "push" : "walk", choices);
 }
 
 }  // namespace sw::app

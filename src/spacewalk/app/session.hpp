@@ -5,12 +5,14 @@
 /// viewer (viewer.hpp) turns keys, mouse and gamepad into these calls; `spacewalk walk
 /// --script` runs the same calls headless (script.hpp), so both behave identically. The
 /// state machine is session.cpp, the view-state JSON view_state.cpp, the script runner
-/// script_runner.cpp (one table row per command; words of settings in names.hpp).
+/// script_runner.cpp (one table row per command; the words of settings in walk/words.hpp and
+/// render/words.hpp). What is walked, and how, is the library's walk::Walkable.
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/walk/walkable.hpp>
 #include <spacewalk/walk/walker.hpp>
 
 #include <nlohmann/json_fwd.hpp>
@@ -45,6 +47,8 @@ struct Settings {
   double anim_seconds = 0.25;  ///< duration of one transition (0 = instant)
   double speed = 0.25;         ///< keyboard walking speed, object radii per second
   double opacity = 1.0;
+  /// The crossing budget of one step, one `walk` line or one family (walk/budget.hpp).
+  long long max_crossings = walk::kDefaultMaxCrossings;
 };
 
 /// The positioning choices of §2 (curves) and §3 (surfaces) a user can make, each shown
@@ -67,9 +71,14 @@ class Session {
 
   /// Replace the mesh (drop on the window, open from the panel). \throw as open_mesh
   void open(const std::string& spec);
-  const SimplicialComplex& mesh() const { return *mesh_; }
+  const SimplicialComplex& mesh() const { return walkable_->mesh(); }
   const std::string& spec() const { return spec_; }
-  bool walkable() const { return walker_.has_value(); }
+  /// What is walked: the mesh and its walking data (shared: the haptic loop keeps the one it
+  /// started on while the session opens another).
+  const walk::Walkable& walkable() const { return *walkable_; }
+  std::shared_ptr<const walk::Walkable> shared_walkable() const { return walkable_; }
+  /// Whether the mesh is walked (false: shown only, e.g. every simplex degenerate).
+  bool has_walker() const { return walker_.has_value(); }
   /// The library walker the session drives (null when the mesh is shown, not walked).
   const walk::Walker* walker() const { return walker_ ? &*walker_ : nullptr; }
 
@@ -83,7 +92,11 @@ class Session {
 
   // ---- control (each records history for undo)
   /// Walk by dx in screen units (size 2, or 3 for 3-manifolds); push mode negates it.
+  /// \throw BudgetError (nothing moves) for a step over settings.max_crossings
   void step(const Vec& dx);
+  /// Refuse, before the first of them, steps adding up to dx (a script's `walk` line) whose
+  /// crossings are estimated over settings.max_crossings. \throw BudgetError
+  void check_walk(const Vec& dx) const;
   void place(Index face, const Vec& bary);
   /// Place the walker at the point of the surface nearest to ambient x (K = 2).
   void place_near(const Vec& x);
@@ -99,7 +112,7 @@ class Session {
   /// (0 = x, 1 = y, 2 = z) and the hidden axis w, by `radians`.
   void rotate4(int axis, double radians);
   /// Rotate the displayed object in the view plane of axes a, b (turning a towards b) by
-  /// `radians` (`rotate4 AB DEG`; walk::parse_axis_pair names the axes). No-op unless
+  /// `radians` (`rotate4 AB DEG`; parse_axis_pair names the axes). No-op unless
   /// 0 ≤ a, b < N, a ≠ b, and one of them is hidden (≥ 3).
   void rotate_axes(int a, int b, double radians);
   /// N-D rolling ball (§5; walk::rolling_ball_nd): a drag on the screen axes (x, y[, z]) of
@@ -162,13 +175,7 @@ class Session {
 
   std::string spec_;
   OpenOptions open_options_;
-  std::unique_ptr<SimplicialComplex> mesh_;
-  // Precomputation the walker reads (shared: it outlives every walker built on it).
-  std::shared_ptr<const walk::WalkMesh> wm_;
-  std::shared_ptr<const walk::VolumeWalker> volume_;
-  std::shared_ptr<const walk::TangentField> tangents_;  ///< built when smooth mode is first used
-  std::shared_ptr<const walk::VertexFrames>
-      vertex_frames_;  ///< built when frames mode is first used
+  std::shared_ptr<const walk::Walkable> walkable_;  ///< outlives every walker built on it
   std::optional<walk::Walker> walker_;
   walk::Walker::State start_;  ///< where reset() goes back to
   std::vector<walk::Walker::State> undo_, redo_;

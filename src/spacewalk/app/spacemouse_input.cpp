@@ -3,7 +3,7 @@
 namespace sw::app {
 
 void apply_spacemouse(Session& s, const haptics::SpaceMouseCommand& c, double dt, double radius) {
-  if (c.kind != haptics::SpaceMouseCommand::Kind::kMotion || !s.walkable()) return;
+  if (c.kind != haptics::SpaceMouseCommand::Kind::kMotion || !s.has_walker()) return;
   const bool volume = s.mesh().simplex_dimension() == 3;
   const double speed = s.settings.speed * radius * dt;
   Vec dx(volume ? 3 : 2);

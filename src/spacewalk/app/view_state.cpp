@@ -1,9 +1,10 @@
 // The view state as JSON (see session.hpp): what the viewer copies with Ctrl+C, pastes
 // with Ctrl+V, and `spacewalk walk` writes to DIR/state.json.
-#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/scene_io.hpp>
+#include <spacewalk/render/words.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -66,14 +67,14 @@ json Session::state_json() const {
   j["global_turn"] = mat_json(global_turn_);
   const Settings& s = settings;
   j["settings"] = {{"push", s.push},
-                   {"mode", name_of(kModeNames, s.frame_mode)},
+                   {"mode", name_of(walk::kModeNames, s.frame_mode)},
                    {"strategy", s.strategy},
-                   {"curve_mode", name_of(kCurveModeNames, s.curve_mode)},
+                   {"curve_mode", name_of(walk::kCurveModeNames, s.curve_mode)},
                    {"frenet", s.frenet},
                    {"nd_choice", s.nd_choice},
-                   {"orientation", name_of(kOrientationNames, s.orientation)},
-                   {"shading", name_of(kShadingNames, s.shading)},
-                   {"projection", name_of(kProjectionNames, s.projection)},
+                   {"orientation", name_of(render::kOrientationNames, s.orientation)},
+                   {"shading", name_of(render::kShadingNames, s.shading)},
+                   {"projection", name_of(render::kProjectionNames, s.projection)},
                    {"surface", s.surface},
                    {"trail", s.trail},
                    {"depth", s.depth},
@@ -86,7 +87,8 @@ json Session::state_json() const {
                    {"distance", s.distance},
                    {"anim_seconds", s.anim_seconds},
                    {"speed", s.speed},
-                   {"opacity", s.opacity}};
+                   {"opacity", s.opacity},
+                   {"max_crossings", s.max_crossings}};
   return j;
 }
 
@@ -96,7 +98,7 @@ void Session::apply_state_json(const json& j) {
                      "not a spacewalk view state (no \"spacewalk_view_state\" key)");
   if (j.contains("mesh") && j["mesh"].is_string() && j["mesh"].get<std::string>() != spec_)
     open(j["mesh"].get<std::string>());
-  const int n = mesh_->ambient_dimension();
+  const int n = mesh().ambient_dimension();
   auto get_bool = [](const json& o, const char* k, bool& v) {
     if (o.contains(k) && o[k].is_boolean()) v = o[k].get<bool>();
   };
@@ -112,12 +114,12 @@ void Session::apply_state_json(const json& j) {
       if (!s.contains(k) || !s[k].is_string()) return;
       if (auto e = value_of(table, s[k].get<std::string>())) v = *e;
     };
-    get_word("mode", kModeNames, t.frame_mode);
+    get_word("mode", walk::kModeNames, t.frame_mode);
     if (s.contains("strategy") && s["strategy"].is_number_integer())
       t.strategy = std::clamp(s["strategy"].get<int>(), 1, 3);
     walk::CurveMode curve_mode = t.curve_mode;
     bool frenet = t.frenet;
-    get_word("curve_mode", kCurveModeNames, curve_mode);
+    get_word("curve_mode", walk::kCurveModeNames, curve_mode);
     get_bool(s, "frenet", frenet);
     if (frenet && curve_mode == walk::CurveMode::kTangent2D)
       throw ParseError("view state", 0,
@@ -127,9 +129,9 @@ void Session::apply_state_json(const json& j) {
     t.frenet = frenet;
     if (s.contains("nd_choice") && s["nd_choice"].is_number_integer())
       t.nd_choice = std::clamp(s["nd_choice"].get<int>(), 1, 3);
-    get_word("orientation", kOrientationNames, t.orientation);
-    get_word("shading", kShadingNames, t.shading);
-    get_word("projection", kProjectionNames, t.projection);
+    get_word("orientation", render::kOrientationNames, t.orientation);
+    get_word("shading", render::kShadingNames, t.shading);
+    get_word("projection", render::kProjectionNames, t.projection);
     get_bool(s, "surface", t.surface);
     get_bool(s, "trail", t.trail);
     get_bool(s, "depth", t.depth);
@@ -143,6 +145,9 @@ void Session::apply_state_json(const json& j) {
     get_num(s, "anim_seconds", t.anim_seconds, 0.0, 60.0);
     get_num(s, "speed", t.speed, 0.0, 1e6);
     get_num(s, "opacity", t.opacity, 0.0, 1.0);
+    if (s.contains("max_crossings") && s["max_crossings"].is_number_integer())
+      t.max_crossings =
+          std::clamp<long long>(s["max_crossings"].get<long long>(), 1, walk::kLargestMaxCrossings);
     apply_settings();
   }
   if (walker_ && j.contains("face") && j.contains("barycentric")) {

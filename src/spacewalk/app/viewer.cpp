@@ -1,15 +1,18 @@
 // The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
 #include <spacewalk/app/controls.hpp>
 #include <spacewalk/app/haptics_panel.hpp>
-#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/app/spacemouse_input.hpp>
 #include <spacewalk/app/viewer.hpp>
 #include <spacewalk/app/window.hpp>
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
+#include <spacewalk/walk/words.hpp>
 
 // epoxy must come before any GL header (GLFW pulls in GL/gl.h).
 #include <epoxy/gl.h>
@@ -295,14 +298,7 @@ struct Viewer {
   void scanline_strip() {
     const SimplicialComplex& m = session->mesh();
     if (m.simplex_dimension() != 1 || m.num_simplices() == 0) return;
-    if (strip_half_width <= 0) {
-      Vec lo = m.position(0), hi = lo;
-      for (Index v = 1; v < m.num_vertices(); ++v) {
-        lo = lo.cwiseMin(m.position(v));
-        hi = hi.cwiseMax(m.position(v));
-      }
-      strip_half_width = std::max(0.5 * (hi - lo).norm(), 1e-12);
-    }
+    if (strip_half_width <= 0) strip_half_width = bounding_sphere(m).radius;
     const render::SceneState scene = session->walking_scene();
     const ViewFrame& f = scene.frame;
     const ImVec2 size = ImGui::GetIO().DisplaySize;
@@ -377,7 +373,8 @@ struct Viewer {
       for (int m = 0; m < 3; ++m) {
         if (m == int(walk::FrameMode::kSmooth) && K != 2) continue;
         ImGui::SameLine();
-        changed |= ImGui::RadioButton(name_of(kModeNames, walk::FrameMode(m)).data(), &mode, m);
+        changed |=
+            ImGui::RadioButton(name_of(walk::kModeNames, walk::FrameMode(m)).data(), &mode, m);
       }
       st.frame_mode = walk::FrameMode(mode);
     }
@@ -440,7 +437,7 @@ struct Viewer {
     }
     if (const int n = s.mesh().ambient_dimension(); n >= 5) {  // any hidden axis beyond w
       int h = s.hidden_axis();
-      const std::string name = walk::axis_name(h);
+      const std::string name = axis_name(h);
       if (ImGui::SliderInt("N-D ball axis", &h, 3, n - 1, name.c_str())) s.set_hidden_axis(h);
     }
     if (ImGui::Button("screenshot")) screenshot("", true);
@@ -531,8 +528,12 @@ struct Viewer {
 
   void make_family() {
     const double r = renderer->radius();
-    session->set_family(!family_parallel, family_count,
-                        family_parallel ? family_spacing * r : family_spread, family_length * r);
+    try {  // a family over the crossing budget is said, not walked
+      session->set_family(!family_parallel, family_count,
+                          family_parallel ? family_spacing * r : family_spread, family_length * r);
+    } catch (const Error& e) {
+      say(e.what());
+    }
   }
   void open(const std::string& spec) {
     try {
@@ -630,7 +631,7 @@ struct Viewer {
         if (const std::string why = s.inapplicable(Choice::kCurveMode); why.empty()) {
           set_curve_mode(walk::CurveMode((int(st.curve_mode) + 1) % 4));
           s.apply_settings();
-          say("curve mode " + std::string(name_of(kCurveModeNames, st.curve_mode)));
+          say("curve mode " + std::string(name_of(walk::kCurveModeNames, st.curve_mode)));
         } else {
           say("curve mode: " + why);
         }
@@ -862,7 +863,11 @@ struct Viewer {
       touched();
       const double len = session->settings.speed * renderer->radius() * dt;
       Vec step = session->mesh().simplex_dimension() == 3 ? Vec(d * len) : Vec(d.head(2) * len);
-      session->step(step);
+      try {  // a step over the crossing budget (an absurd speed) is said, not walked
+        session->step(step);
+      } catch (const Error& e) {
+        say(e.what());
+      }
     }
   }
 

@@ -1,5 +1,6 @@
 // The GL 3.3 core renderer (see renderer.hpp for what it draws and why it is shaped so).
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/render/font.hpp>
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/render/shaders.hpp>
@@ -448,20 +449,9 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   m.tangents = false;
   m.tangent_ambient.clear();
   const Index nv = c.num_vertices();
-  // Bounding sphere: centre of the bounding box, radius to the farthest vertex.
-  center_ = Vec::Zero(m.N);
-  radius_ = 1.0;
-  if (nv > 0) {
-    Vec lo = c.position(0), hi = c.position(0);
-    for (Index v = 1; v < nv; ++v) {
-      lo = lo.cwiseMin(c.position(v));
-      hi = hi.cwiseMax(c.position(v));
-    }
-    center_ = 0.5 * (lo + hi);
-    double r2 = 0;
-    for (Index v = 0; v < nv; ++v) r2 = std::max(r2, (c.position(v) - center_).squaredNorm());
-    radius_ = r2 > 0 ? std::sqrt(r2) : 1.0;
-  }
+  const BoundingSphere bounds = bounding_sphere(c);
+  center_ = bounds.center;
+  radius_ = bounds.radius;
   if (!m.vao) {
     glGenVertexArrays(1, &m.vao);
     GLuint b[5];

@@ -1,0 +1,22 @@
+#pragma once
+/// \file model.hpp
+/// The haptic force model (§5) of a walkable complex: the surface model (force.hpp) on a
+/// surface, the boundary model (volume_force.hpp) on a 3-manifold, both on the walking data
+/// the Walkable holds (no copy of the mesh).
+#include <spacewalk/haptics/force.hpp>
+#include <spacewalk/walk/walkable.hpp>
+
+#include <memory>
+
+namespace sw::haptics {
+
+/// The force model of `w` with P at `at` (a surface: its layout heading too).
+/// \param w   must outlive the model
+/// \param at  from w.origin() or w.default_origin()
+/// \throw ArgumentError for a complex that is neither a surface nor a 3-manifold, a heading
+///        given on a 3-manifold (the probe's offset sets the direction there), bad options
+///        (validate, validate_volume) or a bad start
+std::unique_ptr<Model> make_force_model(const walk::Walkable& w, const walk::Origin& at,
+                                        const ForceOptions& opt);
+
+}  // namespace sw::haptics

@@ -3,6 +3,7 @@
 #include <spacewalk/io/field.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/kuhn.hpp>
 
 #include <fmt/format.h>
 #include <stb_image.h>
@@ -621,25 +622,14 @@ MeshData field_mesh(const ScalarField& f, const FieldMeshOptions& opts) {
       }
     return m;
   }
-  // Kuhn subdivision: one tetrahedron per permutation π of the axes, the monotone path
-  // corner → corner + e_π0 → + e_π1 → + e_π2; orientation sign(π), so odd ones swap two.
-  static constexpr int kPerm[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1},
-                                      {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
   m.simplices.reserve(static_cast<size_t>(24 * (nx - 1) * (ny - 1) * (nz - 1)));
   for (long long k = 0; k + 1 < nz; ++k)
     for (long long j = 0; j + 1 < ny; ++j)
-      for (long long i = 0; i + 1 < nx; ++i)
-        for (int p = 0; p < 6; ++p) {
-          long long c[3] = {i, j, k};
-          Index t[4];
-          t[0] = v(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[kPerm[p][s]];
-            t[s + 1] = v(c[0], c[1], c[2]);
-          }
-          if (p >= 3) std::swap(t[2], t[3]);
-          m.simplices.insert(m.simplices.end(), t, t + 4);
-        }
+      for (long long i = 0; i + 1 < nx; ++i) {
+        Index c[8];
+        for (int b = 0; b < 8; ++b) c[b] = v(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1));
+        kuhn_tetrahedra(c, m.simplices);
+      }
   return m;
 }
 

@@ -35,11 +35,6 @@ constexpr SkipSection kSkipped[] = {{"Hexahedra", 9},
 
 }  // namespace
 
-bool looks_like_medit(std::string_view text) {
-  Scanner sc(text, "");
-  return !sc.at_end() && sc.next("") == "MeshVersionFormatted";
-}
-
 MeshData read_medit(std::string_view text, const std::string& name, const ReadOptions& opts) {
   Scanner sc(text, name);
   MeshData m;

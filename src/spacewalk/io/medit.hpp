@@ -10,9 +10,6 @@
 
 namespace sw::io {
 
-/// True when the first token (after comments) is MeshVersionFormatted.
-bool looks_like_medit(std::string_view text);
-
 /// The highest-dimensional cells present are kept: Tetrahedra (K=3), else Triangles and
 /// Quadrilaterals (each quad split into (a,b,c),(a,c,d); K=2), else Edges (K=1). Lower
 /// sections are skipped (noted in warnings). Hexahedra/Prisms/Pyramids are skipped.

@@ -92,7 +92,6 @@ class SimplicialComplex {
   /// Local facet index in neighbor(s,f) that is the same facet (valid when neighbor >= 0).
   int neighbor_facet(Index s, int f) const { return neighbor_facet_[size_t(s) * (K_ + 1) + f]; }
   const std::vector<Index>& neighbors() const { return neighbor_; }
-  const std::vector<std::int8_t>& neighbor_facets() const { return neighbor_facet_; }
 
   static bool is_boundary(Index n) { return n == kBoundary; }
   static bool is_nonmanifold(Index n) { return n <= kNonManifoldBase; }
@@ -113,16 +112,9 @@ class SimplicialComplex {
   const std::vector<float>& vertex_colors() const { return vertex_colors_; }
   const std::vector<float>& simplex_colors() const { return simplex_colors_; }
   const std::string& name() const { return name_; }
-  void set_name(std::string n) { name_ = std::move(n); }
 
   /// Back to raw data (for writers).
   MeshData to_data() const;
-
-  /// Local vertex indices of facet f of a simplex (all but f), in increasing local order.
-  static void facet_local_vertices(int K, int f, int* out) {
-    for (int i = 0, j = 0; i <= K; ++i)
-      if (i != f) out[j++] = i;
-  }
 
   /// Bytes held by the walking structure (positions, simplices, adjacency).
   size_t memory_bytes() const;

@@ -4,6 +4,7 @@
 /// twisted seams, poles) are made in the index structure: every identified grid point maps
 /// to one canonical vertex, whose position is evaluated once, so no welding is needed.
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/mesh/kuhn.hpp>
 
 #include <functional>
 
@@ -48,11 +49,6 @@ MeshData grid_curve(int n, bool closed, int N, const std::function<void(double s
 /// \pre every n >= 3
 MeshData periodic_cube_grid(int n0, int n1, int n2, int N,
                             const std::function<void(double, double, double, double*)>& f);
-
-/// The 6 Kuhn tetrahedra of a cube whose corners are c[bits] (bit 0: +x, bit 1: +y,
-/// bit 2: +z), appended to out: one per permutation of the axes, along the main diagonal,
-/// all with the orientation of the axes (x, y, z).
-void kuhn_tetrahedra(const Index c[8], std::vector<Index>& out);
 
 /// Re-parametrise [t0, t1] by arc length of the curve g (N coordinates): returns n+1
 /// parameters whose images are equally spaced in length (trapezoid rule on a fine sampling).

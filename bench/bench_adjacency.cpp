@@ -4,21 +4,10 @@
 // with the timer paused, so the figure is validation + adjacency (+ the page faults of the
 // neighbour arrays, which a real load pays too).
 //
-// Why the 1M row costs more per triangle than the 10M row (measured 15:40, load ~2, this
-// machine class): page faults, not the algorithm. A fresh 4 KiB page costs ~10 us here, a
-// huge page 0.1 ms when the kernel has a free 2 MiB page and 2-3 ms when it must compact
-// memory first (THP defrag = madvise stalls the faulting thread). Every build touches a
-// roughly constant ~1,000-2,900 fresh 4 KiB pages: the ends of the huge-page-advised arrays
-// (malloc's mmap does not align them to 2 MiB) and, at 1M only, the arrays under
-// core/memory.hpp's 4 MiB advice threshold (neighbour facets 3 MB, vertex starts 2 MB).
-// 1M: 2,856 faults, sys 21 ms, user 44 ns per triangle; 10M: 1,006-1,600 faults, sys 27-36
-// ms, user 28 ns per triangle (the user-time gap is not pinned down: this VM exposes no
-// hardware counters; 4 KiB-paged arrays, i.e. TLB misses, are the suspect). And the 10M
-// row runs one or two iterations per repetition: when its ~190 huge-page faults must
-// compact memory, that iteration takes 0.4-0.6 s more system time, and a median over
-// repetitions hides it (mean 513 ms, median 296 ms in one run). The counters
-// user_ns_per_simplex, sys_ms and page_faults (per iteration, getrusage around the timed
-// build only) show which case a row measured.
+// The counters user_ns_per_simplex, sys_ms and page_faults (per iteration, getrusage around
+// the timed build only) tell the algorithm from the page faults of fresh memory, which set the
+// cost per simplex of the smaller grid (docs/BENCHMARKS.md, "Adjacency", says by how much on
+// the machine measured).
 #include <spacewalk/mesh/complex.hpp>
 
 #include <benchmark/benchmark.h>

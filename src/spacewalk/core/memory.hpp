@@ -2,12 +2,13 @@
 /// \file memory.hpp
 /// Large flat arrays backed by transparent huge pages.
 ///
-/// Why: on the VMs spacewalk is measured on, the first touch of a fresh 4 KiB page costs
-/// about 10 µs (a trap through the hypervisor), so filling a fresh 100 MB array takes
-/// ~250 ms while rewriting it takes ~3 ms; the page faults, not the arithmetic, dominated
-/// mesh loading and adjacency building. Advising the range as huge pages (2 MiB) before
-/// the first touch makes it ~20× cheaper (measured in docs/BENCHMARKS.md). The advice is a
-/// hint: where transparent huge pages are off, or on other systems, nothing changes.
+/// Why: the first touch of a fresh 4 KiB page is a page fault (a trap through the
+/// hypervisor on a virtual machine), so filling a fresh large array can cost far more than
+/// rewriting it, and the faults, not the arithmetic, can set the cost of loading a mesh and
+/// building its adjacency. Advising the range as huge pages (2 MiB) before the first touch
+/// takes one fault per 2 MiB instead of per 4 KiB (docs/BENCHMARKS.md, "Load", has the
+/// figures). The advice is a hint: where transparent huge pages are off, or on other
+/// systems, nothing changes.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

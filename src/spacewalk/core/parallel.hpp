@@ -2,11 +2,10 @@
 /// \file parallel.hpp
 /// Run one job on several threads, with worker threads kept alive from call to call.
 ///
-/// Why not a fresh std::thread per call: on the 2-vCPU VM of docs/BENCHMARKS.md creating and
-/// joining the second thread of a family cost 70–80 µs each way (the main thread started its
-/// own share 75 µs late and waited 80 µs after the last member), 3 % of a 256-geodesic family
-/// on the 1M torus and most of a small one. Kept workers sleep on a condition
-/// variable between calls; the caller does not wait for them to wake, it starts as worker 0.
+/// Why not a fresh std::thread per call: creating and joining a thread costs tens of
+/// microseconds each way, a noticeable share of a family of short geodesics
+/// (docs/BENCHMARKS.md, "Families"). Kept workers sleep on a condition variable between
+/// calls; the caller does not wait for them to wake, it starts as worker 0.
 #include <functional>
 
 namespace sw {

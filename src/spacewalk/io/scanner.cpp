@@ -16,7 +16,7 @@ std::string read_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
   // Only regular files: a folder reports a size of LONG_MAX (reserve -> bad_alloc) and a
-  // device or FIFO (`{ < /dev/zero }`) never ends (found by tests/hostile).
+  // device or FIFO (`{ < /dev/zero }`) never ends (tests/hostile has both).
   struct stat st {};
   if (::fstat(::fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
     throw ParseError(path, 0, "not a regular file");
@@ -28,8 +28,8 @@ std::string read_file(const std::string& path) {
     std::fseek(f.get(), 0, SEEK_SET);
   }
   if (size > 0) {
-    // Huge pages before the first touch: fresh 4 KiB pages cost more than the parse here
-    // (core/memory.hpp; 52 MB OFF: 228 -> 14 ms, docs/BENCHMARKS.md).
+    // Huge pages before the first touch: fresh 4 KiB pages can cost more than the parse
+    // (core/memory.hpp; docs/BENCHMARKS.md, "Load").
     data.reserve(static_cast<size_t>(size));
     advise_huge_pages(data.data(), data.capacity());
     data.resize(static_cast<size_t>(size));

@@ -10,7 +10,7 @@
 // No SLP vectorisation in the engine (surface.cpp, bulk.cpp: every file that includes this;
 // g++ only; results unchanged, it only packs scalar ops): it packed the walk's direction
 // {dx, dy} with an unaligned load across the two 16-byte stores of the previous crossing,
-// which the CPU cannot forward (13 % of walk() on that one load).
+// which the CPU cannot forward (a store-forwarding stall on every crossing).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("no-tree-slp-vectorize")
 #endif
@@ -57,8 +57,8 @@ typedef double Pair __attribute__((vector_size(16)));
 /// overlaps the other lanes' work. The lane keeps only the two barycentrics that are not
 /// the entry edge's (that one is 0), in an order relative to the entry edge, and makes every
 /// choice between the two candidate exit edges an index, not a branch: the choice is a coin
-/// toss for the branch predictor (callgrind --branch-sim: 0.6 mispredictions per crossing
-/// when g++ made the ternary `xa ? a : c` a branch, 0.0 as an index).
+/// toss for the branch predictor, which a branch would mispredict about every other
+/// crossing.
 struct FastLane {
   const WalkMesh::Record* recs = nullptr;
   const WalkMesh::Record* r = nullptr;  // current face

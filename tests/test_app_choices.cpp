@@ -3,13 +3,14 @@
 // The choices that end in the same frame differ in the path to it, i.e. in their animation:
 // the end frames agree to round-off (and match the analytic target: the new facet in x–y, or
 // the new tangent on x with the Frenet normal on y), the frames half way differ.
-#include <spacewalk/app/names.hpp>
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/walker.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -245,7 +246,8 @@ TEST(Choices, AWrongValueOrAChoiceThatDoesNotApplyNamesTheLine) {
       {"s3-curve:res=100", "mode frames\ncurve-mode 3d-2d", "vertex-frame mode"},
       {"s3-curve:res=100", "strategy 2", "this mesh is a curve in R^4"},
       {"s3-curve:res=100", "mode smooth",
-       "mode: smooth control follows a tangent plane (§4): surfaces only"},
+       "mode: mode smooth does not apply here: s3-curve:res=100 is a curve; a curve walks in "
+       "facet or frames mode"},
       {"s3-curve:res=100", "curve-mode 3d-3d\nnd-choice 2", "frenet on"},
       {"s3-curve:res=100", "curve-mode 3d-3d\nfrenet on\ncurve-mode 2d-tangent", "frenet off"},
       {"s3-curve:res=100", "curve-mode 2d-tangent\nfrenet on", "2d-tangent"},

@@ -303,7 +303,7 @@ TEST(Fields, VolumeIsATetrahedralThreeBallWalkedStraightWhenFlat) {
   Vec d(4);
   d << 0.5, 0.3, 0.2, 0.5 * 0.1 * 5 + 0.3 * 0.2 * 5 * 1 / 1.5 - 0.2 * 0.3 * 5;
   st.direction = d.normalized();
-  const auto r = w.walk(st, 0.4);
+  const auto r = w.walk(st, 0.8);
   EXPECT_GT(r.crossings, 3);
   const Vec a = r.start_point, b = r.end_point;
   EXPECT_NEAR((b - a).norm(), r.length, 1e-12);

@@ -59,7 +59,7 @@ void expect_origin_in_tet(const app::Session& s) {
 TEST(RenderVolume, SessionWalksS3WithA3DofControllerKeepingTheTetInXYZ) {
   app::Session s("s3");
   ASSERT_EQ(s.mesh().simplex_dimension(), 3);
-  ASSERT_TRUE(s.walkable()) << "3-manifolds must be walkable";
+  ASSERT_TRUE(s.has_walker()) << "3-manifolds must be walkable";
   s.settings.anim_seconds = 0;
   EXPECT_LT(span_residual(s), 1e-9);
   const Vec p0 = s.walking_scene().frame.origin;
@@ -161,7 +161,7 @@ TEST(RenderVolume, OctopusTetMeshFromLibiglIsWalkable) {
   if (!fs::exists(f)) GTEST_SKIP() << f << " not present";
   app::Session s(f.string());
   ASSERT_EQ(s.mesh().simplex_dimension(), 3);
-  ASSERT_TRUE(s.walkable());
+  ASSERT_TRUE(s.has_walker());
   s.settings.anim_seconds = 0;
   for (int i = 0; i < 10; ++i) {
     s.step(Vec3(0.0, 0.02, 0.01));

@@ -26,8 +26,9 @@ struct CliResult {
   std::string out;
 };
 
-CliResult run(const std::string& args) {
-  const std::string cmd = std::string(SPACEWALK_BIN) + " " + args + " 2>&1";
+/// A shell command line, stdout and stderr together.
+CliResult run_line(const std::string& line) {
+  const std::string cmd = "(" + line + ") 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {-1, ""};
   std::string out;
@@ -36,6 +37,10 @@ CliResult run(const std::string& args) {
   while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
   const int st = pclose(p);
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+CliResult run(const std::string& args) {
+  return run_line(std::string(SPACEWALK_BIN) + " " + args);
 }
 
 fs::path scratch(const std::string& name) {
@@ -162,6 +167,32 @@ TEST(WalkState, CurveDragIsTheTrace) {
   const json t = trace("torus-knot", 3, "0.5", sw::Vec(), 2.0);
   EXPECT_LT((vec(s1["point"]) - vec(t["end"]["point"])).norm(), kAgree);
   EXPECT_EQ(s1["face"], t["end"]["face"]);
+}
+
+TEST(WalkState, AWalkLineOverTheBudgetIsRefusedBeforeItsFirstStep) {
+  // `walk 90 1e9 10` is ten steps of 1e8: the line is held to the budget as one walk and
+  // refused before the first step, in 1 GiB of address space (headless EGL included; walked,
+  // it would grow to gigabytes before any step ended).
+  const fs::path d = scratch("budget");
+  std::ofstream(d / "s.txt") << "anim 0\nwalk 90 1e9 10\n";
+  const CliResult r = run_line("sh -c 'ulimit -v 1048576; exec " + std::string(SPACEWALK_BIN) +
+                               " walk torus --script " + (d / "s.txt").string() + " -o " +
+                               (d / "out").string() + " --size 64x48 --no-mp4 -q'");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("s.txt:2: walk: over the crossing budget: this walk of length 1e+09 "
+                       "would make about"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("more than max-crossings 1000000 (raise it, or walk less)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(d / "out" / "frame-0000.png")) << "not a single step was walked";
+  // Raised in the script, the same line walks (a shorter one, to keep the test quick).
+  std::ofstream(d / "t.txt") << "anim 0\nmax-crossings 2000000000\nwalk 90 50 2\n";
+  const CliResult ok = run("walk torus --script " + (d / "t.txt").string() + " -o " +
+                           (d / "out2").string() + " --size 64x48 --no-mp4 -q");
+  EXPECT_EQ(ok.rc, 0) << ok.out;
+  fs::remove_all(d);
 }
 
 TEST(WalkState, AnExistingStateIsNotOverwrittenWithoutForce) {

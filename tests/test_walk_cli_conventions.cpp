@@ -24,11 +24,12 @@ struct Result {
   std::string out, err;
 };
 
-Result run(const std::string& args) {
+/// Run a shell command line; stdout and stderr apart.
+Result run_shell(const std::string& line) {
   char t[] = "/tmp/sw_conv_err_XXXXXX";
   const int fd = mkstemp(t);
   if (fd >= 0) close(fd);
-  const std::string cmd = std::string(SPACEWALK_BIN) + " " + args + " 2>" + t;
+  const std::string cmd = "(" + line + ") 2>" + t;
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -43,6 +44,16 @@ Result run(const std::string& args) {
   r.err = ss.str();
   fs::remove(t);
   return r;
+}
+
+Result run(const std::string& args) {
+  return run_shell(std::string(SPACEWALK_BIN) + " " + args);
+}
+
+/// The command under `ulimit -v kib` (address space in KiB).
+Result run_limited(long kib, const std::string& args) {
+  return run_shell("sh -c 'ulimit -v " + std::to_string(kib) + "; exec " +
+                   std::string(SPACEWALK_BIN) + " " + args + "'");
 }
 
 const std::string kGeom = std::string(SPACEWALK_SHARED_DATA) + "/geomview/NDview/geom/";
@@ -75,6 +86,7 @@ nlohmann::json info_json(const std::string& args) {
 // 6-digit Geomview files: χ and orientability only come out right once the seams weld.
 TEST_F(Conventions, DefaultWeldMakesTheCrosscapRP2AndTheFlatTorusATorus) {
   need(kGeom + "crosscap");
+  if (IsSkipped()) return;
   const auto raw = info_json(kGeom + "crosscap");
   EXPECT_GT(raw["boundary_facets"].get<long>(), 0);  // unwelded: a disk
   EXPECT_GT(raw["near_coincident_vertices"].get<long>(), 0);
@@ -88,6 +100,7 @@ TEST_F(Conventions, DefaultWeldMakesTheCrosscapRP2AndTheFlatTorusATorus) {
   EXPECT_EQ(cc["surface_type"], "RP^2 (projective plane)");
 
   need(kGeom + "flattorus");
+  if (IsSkipped()) return;
   const auto ft = info_json(kGeom + "flattorus --weld 1e-4");
   EXPECT_EQ(ft["euler_characteristic"], 0);
   EXPECT_EQ(ft["orientable"], true);
@@ -106,6 +119,7 @@ TEST_F(Conventions, DefaultWeldKeepsTheVerticesOfAFineMesh) {
 
 TEST_F(Conventions, TheWeldedCrosscapIsWalkedAsRP2) {
   need(kGeom + "crosscap");
+  if (IsSkipped()) return;
   const std::string walk =
       "trace " + kGeom + "crosscap --start 100:1,1,1 --angle 30 --length 30 --format json";
   const Result raw = run(walk);
@@ -120,6 +134,7 @@ TEST_F(Conventions, TheWeldedCrosscapIsWalkedAsRP2) {
 
 TEST_F(Conventions, WeldIsOneSpellingOnEveryCommandThatReadsAMesh) {
   need(kGeom + "crosscap");
+  if (IsSkipped()) return;
   const Result c = run("convert " + kGeom + "crosscap " + path("cc.off") + " --weld");
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(info_json(path("cc.off"))["surface_type"], "RP^2 (projective plane)");
@@ -226,6 +241,48 @@ TEST_F(Conventions, MaxCrossingsStopsAnEndlessWalkWithAnEstimate) {
                 "--format csv")
                 .status,
             0);
+}
+
+TEST_F(Conventions, AFanOfAMillionIsRefusedAsAWholeWithoutMemory) {
+  // Each member is far within the budget; the family is not. Refused before any walking, so
+  // it needs no memory: 512 MiB of address space is far less than the million members' paths
+  // (and than what the walk would allocate before the budget stopped it).
+  const std::string csv = path("million.csv");
+  const Result r = run_limited(
+      524288, "family torus --start 0:1,1,1 --angle 0 --fan 1000000 --length 100 -o " + csv);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("spacewalk: error: over the crossing budget: this family of 1000000 "
+                       "paths of length 100 would make about"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("more than --max-crossings 1000000 (raise it, or walk less)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+TEST_F(Conventions, FamiliesWalkThreeManifolds) {
+  const Result fan =
+      run("family s3 --start 0:1,1,1,1 --direction 1,0.5,0.2,0.1 --fan 6 --length 0.5");
+  ASSERT_EQ(fan.status, 0) << fan.err;
+  const auto j = nlohmann::json::parse(fan.out);
+  ASSERT_EQ(j["paths"].size(), 6u);
+  EXPECT_EQ(j["mesh"]["source"], "s3");
+  EXPECT_EQ(j["paths"][0]["simplex_dimension"], 3);
+  const Result curve = run("family torus-knot --start 0:0.5 --fan 3 --length 1");
+  EXPECT_EQ(curve.status, 1);
+  EXPECT_NE(curve.err.find("a curve has one geodesic through a point"), std::string::npos)
+      << curve.err;
+}
+
+TEST_F(Conventions, ADirectoryHidesNoShapeAndIsOneLine) {
+  fs::create_directories(path("torus"));
+  const Result folder = run("info " + dir_);
+  EXPECT_EQ(folder.status, 1);
+  EXPECT_EQ(folder.err, "spacewalk: error: " + dir_ + ": is a directory, not a mesh file\n");
+  const std::string inside = "cd " + dir_ + " && " + std::string(SPACEWALK_BIN) + " info torus";
+  EXPECT_EQ(std::system((inside + " >/dev/null 2>&1").c_str()), 0)
+      << "a folder named torus beside the command hides nothing";
 }
 
 TEST_F(Conventions, ADirectionOutOfTheFacePlaneIsWarnedOrRefusedWithItsAngle) {

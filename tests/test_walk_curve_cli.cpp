@@ -75,7 +75,7 @@ TEST(TraceCurveCli, BackwardsStopsAtTheOpenEnd) {
 TEST(TraceCurveCli, BadInputIsATypedErrorWithNonZeroExit) {
   for (const char* a :
        {"trace helix --start 0:1.5 --length 1", "trace helix --start 99999:0.5 --length 1",
-        "trace helix --start 0:0.5,0.5 --length 1",
+        "trace helix --start 0:0.5,0.5,0.5 --length 1",
         "trace helix --start 0:0.5 --length 1 --curve-mode 2d-tangent --frenet",
         "trace s3 --start 0:0.25,0.25,0.25 --direction 1,0,0,0 --length 1",
         "trace s3 --start 0:0.25,0.25,0.25,0.25 --length 1",

@@ -1,6 +1,7 @@
 // Hanson's rolling ball (3D and N-D): the formula's matrix is a rotation, rolls the point under
 // the palm as the formula says, agrees with the |d|/R small-angle law to first order; the N-D
 // ball turns exactly the plane of the drag direction and the hidden axis.
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
 
 #include <spacewalk/core/error.hpp>

@@ -45,13 +45,16 @@ void run(const SimplicialComplex& mesh, NdStrategy s, long long target) {
   st.direction = WalkMesh::direction_at_angle(0.737);
   WalkStats stats;
   double worst_orth = 0;
+  long long calls = 0;
   while (stats.crossings < target) {
     sw::walk::walk(wm, st, 50.0, WalkOptions{}, &chk, stats);
+    ++calls;
     ASSERT_EQ(stats.stopped, StopReason::kLength);
     worst_orth = std::max(worst_orth, orthonormality_error(chk.tracker.frame().rotation));
     ASSERT_TRUE(chk.tracker.frame().rotation.allFinite());
   }
-  EXPECT_GE(stats.crossings, target);
+  // Every call walked its whole length: no length is lost or gained across 10^7 crossings.
+  EXPECT_NEAR(stats.walked, 50.0 * double(calls), 1e-9 * 50.0 * double(calls));
   EXPECT_LT(worst_orth, 1e-12);
   EXPECT_LT(chk.worst_bary, 1e-14);
   EXPECT_TRUE(chk.finite);

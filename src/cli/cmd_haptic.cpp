@@ -77,12 +77,7 @@ int run_haptic(const HapticArgs& a) {
   walk::DirectionRequest heading;
   heading.direction = a.trace.direction;
   heading.angle_deg = a.trace.angle_deg;
-  if (!start.given()) {  // the centre of the first simplex
-    const walk::Origin c = w->default_origin();
-    start.simplex = c.at.simplex;
-    start.barycentric.assign(c.at.bary.data(), c.at.bary.data() + c.at.bary.size());
-  }
-  const walk::Origin at = w->origin(start, heading, false);
+  const walk::Origin at = haptics::haptic_origin(*w, start, heading);
   print_warnings(at.warnings);
   const std::unique_ptr<haptics::Model> model = haptics::make_force_model(*w, at, fo);
   const int n = w->dimension();

@@ -210,6 +210,7 @@ namespace {
 
 walk::Cancel* g_interrupt = nullptr;
 struct sigaction g_previous {};
+bool g_installed = false;
 
 extern "C" void on_interrupt(int) {
   if (g_interrupt) g_interrupt->request();
@@ -218,16 +219,20 @@ extern "C" void on_interrupt(int) {
 }  // namespace
 
 InterruptibleWalk::InterruptibleWalk() {
+  sigaction(SIGINT, nullptr, &g_previous);
+  if (g_previous.sa_handler == SIG_IGN) return;  // a background job keeps ignoring it
   g_interrupt = &cancel;
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESETHAND;  // a second Ctrl-C is the default: the process ends
-  sigaction(SIGINT, &sa, &g_previous);
+  sigaction(SIGINT, &sa, nullptr);
+  g_installed = true;
 }
 
 InterruptibleWalk::~InterruptibleWalk() {
-  sigaction(SIGINT, &g_previous, nullptr);
+  if (g_installed) sigaction(SIGINT, &g_previous, nullptr);
+  g_installed = false;
   g_interrupt = nullptr;
 }
 

@@ -2,7 +2,9 @@
 import json
 import math
 import os
+import signal
 import subprocess
+import sys
 import threading
 import time
 
@@ -175,8 +177,10 @@ def test_trace_bad_arguments():
         m.trace(start=TORUS_START, angle=0, length=1, mode="wobbly")
     with pytest.raises(ValueError, match="angle"):
         m.trace(start=TORUS_START, angle="north", length=1)
-    with pytest.raises(ValueError, match="surface"):
-        sw.load("s3").trace(start=TORUS_START, angle=0, length=1)
+    with pytest.raises(ValueError, match="angle is for surfaces"):
+        sw.load("s3").trace(start=(0, (1, 1, 1, 1)), angle=0, length=1)
+    with pytest.raises(ValueError, match="4 barycentrics"):
+        sw.load("s3").trace(start=TORUS_START, direction=(1, 0, 0, 0), length=1)
 
 
 def test_family_equals_cli():
@@ -217,7 +221,8 @@ def test_family_releases_the_gil():
     t = threading.Thread(target=ticker)
     t.start()
     begin = time.perf_counter()
-    fam = m.family(start=TORUS_START, angle=0, length=4000, fan=256, threads=1, path=False)
+    fam = m.family(start=TORUS_START, angle=0, length=4000, fan=256, threads=1, path=False,
+                   max_crossings=10**8)
     end = time.perf_counter()
     stop.append(True)
     t.join()
@@ -320,6 +325,195 @@ def test_walker_bad_arguments():
         w.step((1, 2, 3))
     with pytest.raises(ValueError):
         w.strategy = 7
+
+
+# ---- every K, the rules and the budget: the library's, the same as the CLI's -----------------
+
+FIELD = os.path.join(os.path.dirname(__file__), "..", "data", "fields", "two-blobs.nrrd")
+FIELD_SPEC = "field:" + os.path.normpath(FIELD)
+
+
+def cli_run(*args):
+    return subprocess.run([BIN, *args], capture_output=True, text=True)
+
+
+@pytest.mark.parametrize("spec,start,flags,kw", [
+    ("torus-knot", (3, 0.25), [], {}),
+    ("torus-knot", (3, 0.25), ["--curve-mode", "2d-tangent"], {"curve_mode": "2d-tangent"}),
+    ("torus-knot", (3, 0.25), ["--curve-mode", "3d-2d"], {"curve_mode": "3d-2d"}),
+    ("torus-knot", (3, 0.25), ["--curve-mode", "screen-2d", "--nd-choice", "3"],
+     {"curve_mode": "screen-2d", "nd_choice": 3}),
+    ("torus-knot", (3, 0.25), ["--frenet", "--nd-choice", "2"], {"frenet": True, "nd_choice": 2}),
+    ("torus-knot", (3, 0.25), ["--mode", "frames", "--frames"], {"mode": "frames", "frames": True}),
+    ("s3", (5, (1, 2, 3, 4)), ["--direction", "1,0.5,0.2,0.1", "--frames"],
+     {"direction": (1, 0.5, 0.2, 0.1), "frames": True}),
+    (FIELD_SPEC, (4902, (1, 1, 1, 1)), ["--direction", "1,0.5,0.2,0"],
+     {"direction": (1, 0.5, 0.2, 0)}),
+])
+def test_trace_of_every_k_equals_cli(spec, start, flags, kw):
+    s, b = start
+    bary = ",".join(str(x) for x in (b if isinstance(b, tuple) else (b,)))
+    length = 2.5 if spec == "torus-knot" else 0.8
+    t = sw.load(spec).trace(start=start, length=length, **kw)
+    text = cli_text("trace", spec, "--start", f"{s}:{bary}", "--length", str(length), *flags)
+    assert t.to_json() + "\n" == text  # byte for byte
+    cli = json.loads(text)
+    assert cli["mesh"]["source"] == spec
+    assert t.simplex_dimension == (1 if spec == "torus-knot" else 3)
+
+
+@pytest.mark.parametrize("spec,start,direction,extra", [
+    ("s3", "5:1,2,3,4", (1, 0.5, 0.2, 0.1), {"fan": 6}),
+    ("s3", "5:1,2,3,4", (1, 0.5, 0.2, 0.1), {"parallel": 4, "spacing": 0.05}),
+    (FIELD_SPEC, "4902:1,1,1,1", (1, 0.5, 0.2, 0), {"fan": 5, "spread": 90}),
+])
+def test_family_on_a_3_manifold_equals_cli(spec, start, direction, extra):
+    s, b = start.split(":")
+    bary = tuple(float(x) for x in b.split(","))
+    fam = sw.load(spec).family(start=(int(s), bary), direction=direction, length=0.5, **extra)
+    flags = []
+    for k, v in extra.items():
+        flags += ["--" + k, str(v)]
+    cli = cli_json("family", spec, "--start", start, "--direction",
+                   ",".join(str(x) for x in direction), "--length", "0.5", *flags)
+    mine = json.loads(fam.to_json())
+    assert mine["paths"] == cli["paths"] and mine["mesh"] == cli["mesh"]
+    assert len(fam) == list(extra.values())[0]
+
+
+def test_a_curve_has_no_family_in_either_front_end():
+    with pytest.raises(ValueError) as e:
+        sw.load("torus-knot").family(start=(0, 0.5), length=1, fan=3)
+    r = cli_run("family", "torus-knot", "--start", "0:0.5", "--length", "1", "--fan", "3")
+    assert r.returncode == 1 and str(e.value) in r.stderr
+
+
+def test_walker_on_a_curve_and_a_3_manifold_walks_as_trace():
+    knot = sw.load("torus-knot")
+    w = sw.Walker(knot, start=(3, 0.25), curve_mode="3d-3d")
+    assert w.simplex_dimension == 1 and w.curve_mode == "3d-3d"
+    for _ in range(25):
+        assert w.step((0.1, 0)) == "length"
+    t = knot.trace(start=(3, 0.25), length=2.5)
+    assert np.allclose(w.point, t.end["point"], atol=1e-12, rtol=0)
+    assert np.allclose(w.frame.rotation, t.frame.rotation, atol=1e-9, rtol=0)
+    w.frenet = True
+    w.nd_choice = 3
+    assert w.step((0.3, 0)) == "length" and w.nd_choice == 3
+    s3 = sw.load("s3")
+    v = sw.Walker(s3, start=(5, (1, 2, 3, 4)), direction=(1, 0.5, 0.2, 0.1))
+    assert v.simplex_dimension == 3
+    screen = v.frame.rotation @ v.direction
+    assert abs(screen[2]) < 1e-12 and screen[1] > 0.99  # heading screen up
+    for _ in range(8):
+        v.step((0.0, 0.1, 0.0))
+    t = s3.trace(start=(5, (1, 2, 3, 4)), direction=(1, 0.5, 0.2, 0.1), length=0.8)
+    assert np.allclose(v.point, t.end["point"], atol=1e-9, rtol=0)
+
+
+def test_the_direction_rule_is_the_clis():
+    m = sw.load("torus")
+    with pytest.raises(ValueError, match="out of the plane") as e:
+        m.trace(start=(0, (1, 1, 1)), direction=(1, 0, 0), length=1)
+    r = cli_run("trace", "torus", "--start", "0:1,1,1", "--direction", "1,0,0", "--length", "1")
+    assert r.returncode == 1
+    assert str(e.value).replace("angle DEG", "--angle DEG") in r.stderr.replace("--direction",
+                                                                                "direction")
+    c = sw.load("clifford-torus:res=24x24")
+    with pytest.warns(UserWarning, match="out of the plane"):
+        c.trace(point=(0.7071, 0, 0.7071, 0), direction=(0, 1, 0, 0.5), length=1)
+
+
+def test_settings_that_do_not_apply_are_refused():
+    with pytest.raises(ValueError, match="frenet does not apply here"):
+        sw.load("torus").trace(start=TORUS_START, angle=0, length=1, frenet=True)
+    with pytest.raises(ValueError, match="boundary reflect does not apply here"):
+        sw.load("s3").trace(start=(0, (1, 1, 1, 1)), direction=(1, 0, 0, 0), length=1,
+                            boundary="reflect")
+    with pytest.raises(ValueError, match="curve_mode: 'sideways' is not"):
+        sw.load("torus-knot").trace(start=(0, 0.5), length=1, curve_mode="sideways")
+
+
+def test_over_the_budget_is_one_line_before_walking():
+    m = sw.load("torus")
+    with pytest.raises(sw.BudgetError) as e:
+        m.trace(start=(0, (1, 1, 1)), angle=10, length=1e12)
+    assert isinstance(e.value, ValueError) and e.value.max_crossings == 1_000_000
+    assert e.value.estimate > 1e12
+    r = cli_run("trace", "torus", "--start", "0:1,1,1", "--angle", "10", "--length", "1e12")
+    assert r.returncode == 1
+    assert r.stderr == "spacewalk: error: " + str(e.value).replace("max_crossings",
+                                                                    "--max-crossings") + "\n"
+    w = sw.Walker(m, start=TORUS_START)
+    before = w.position
+    with pytest.raises(sw.BudgetError, match="this step of length 1e\\+09"):
+        w.step((1e9, 0))
+    assert w.position[0] == before[0] and np.array_equal(w.position[1], before[1])
+    with pytest.raises(sw.BudgetError, match="600 paths"):
+        m.family(start=TORUS_START, angle=0, length=2, fan=600, max_crossings=5000)
+    w.max_crossings = 10**10 // 10
+    assert w.max_crossings == 10**9
+
+
+LIMITED = """
+import resource, spacewalk as sw
+resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))   # 1 GiB of address space
+m = sw.load("torus")
+for call in (lambda: m.trace(start=(0, (1, 1, 1)), angle=10, length=1e12),
+             lambda: sw.Walker(m, start=(0, (1, 1, 1)), heading=(1, 0)).step((1e9, 0))):
+    try:
+        call()
+        raise SystemExit("not refused")
+    except sw.BudgetError as e:
+        print(e)
+"""
+
+
+def test_budget_refusals_need_no_memory():
+    r = subprocess.run([sys.executable, "-c", LIMITED], capture_output=True, text=True,
+                       env=dict(os.environ))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.count("over the crossing budget") == 2
+
+
+INTERRUPTED = """
+import os, signal, threading, spacewalk as sw
+m = sw.load("torus")
+threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    m.family(start=(0, (1, 1, 1)), angle=10, length=2e7, fan=1, path=False,
+             max_crossings=2_000_000_000)
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+
+
+def test_a_long_walk_stops_on_ctrl_c():
+    r = subprocess.run([sys.executable, "-c", INTERRUPTED], capture_output=True, text=True,
+                       env=dict(os.environ))
+    assert r.stdout.strip() == "interrupted", (r.stdout, r.stderr)
+
+
+def test_the_cli_stops_on_sigint_and_writes_nothing(tmp_path):
+    out = tmp_path / "long.csv"
+    p = subprocess.Popen([BIN, "family", "torus", "--start", "0:1,1,1", "--angle", "10",
+                          "--length", "2e7", "--fan", "1", "--max-crossings", "2000000000",
+                          "-o", str(out)], stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)  # loaded and walking: the walk needs minutes
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130 and err == "spacewalk: interrupted\n", (p.returncode, err)
+    assert not out.exists() and not list(tmp_path.iterdir())  # no file, no temporary left
+
+
+def test_a_directory_is_no_mesh_and_hides_no_shape(tmp_path, monkeypatch):
+    (tmp_path / "torus").mkdir()
+    (tmp_path / "folder").mkdir()
+    monkeypatch.chdir(tmp_path)
+    assert sw.load("torus").simplex_dimension == 2
+    with pytest.raises(IsADirectoryError):
+        sw.load(tmp_path / "folder")
 
 
 # ---- render ---------------------------------------------------------------------------------

@@ -33,7 +33,7 @@ std::string axis_name(int k) {
 }
 
 int parse_axis(std::string_view s) {
-  if (name_length(s) != s.size()) return -1;
+  if (s.empty() || name_length(s) != s.size()) return -1;
   if (s.size() == 1) {
     const auto k = kAxisNames.find(s[0]);
     return k != std::string_view::npos ? static_cast<int>(k) : s[0] - '0';

@@ -59,8 +59,7 @@ std::vector<std::string> words(const NameTable<E, M>& t) {
 template <class E, size_t M>
 E parse_word(const NameTable<E, M>& t, std::string_view word, std::string_view what) {
   if (auto e = value_of(t, word)) return *e;
-  throw ArgumentError(std::string(what) + ": '" + std::string(word) + "' is not " +
-                      word_list(t));
+  throw ArgumentError(std::string(what) + ": '" + std::string(word) + "' is not " + word_list(t));
 }
 
 }  // namespace sw

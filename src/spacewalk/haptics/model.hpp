@@ -10,6 +10,12 @@
 
 namespace sw::haptics {
 
+/// The haptic walker's P (default: the centre of the first simplex) and, on a surface, its
+/// heading. \throw ArgumentError for a heading given on a 3-manifold (the probe's offset sets
+/// the direction there), or as Walkable::origin
+walk::Origin haptic_origin(const walk::Walkable& w, walk::StartRequest start,
+                           const walk::DirectionRequest& heading);
+
 /// The force model of `w` with P at `at` (a surface: its layout heading too).
 /// \param w   must outlive the model
 /// \param at  from w.origin() or w.default_origin()

@@ -17,14 +17,14 @@ BudgetError over_budget(double estimate, long long budget, const std::string& wh
 
 BudgetError budget_reached(long long crossings, double walked, double requested, long long budget,
                            const std::string& what, const std::string& option) {
-  const double estimate = walked > 0 ? double(crossings) * std::abs(requested) / std::abs(walked)
-                                     : double(crossings);
-  return BudgetError(fmt::format("over the crossing budget: {} reached {} {} after length {:.6g} "
-                                 "of {:.6g}; at that rate it would make about {:.3g} crossings "
-                                 "(raise it, or walk less)",
-                                 what, option, budget, std::abs(walked), std::abs(requested),
-                                 estimate),
-                     estimate, budget);
+  const double estimate =
+      walked > 0 ? double(crossings) * std::abs(requested) / std::abs(walked) : double(crossings);
+  return BudgetError(
+      fmt::format("over the crossing budget: {} reached {} {} after length {:.6g} "
+                  "of {:.6g}; at that rate it would make about {:.3g} crossings "
+                  "(raise it, or walk less)",
+                  what, option, budget, std::abs(walked), std::abs(requested), estimate),
+      estimate, budget);
 }
 
 void check_budget_value(long long budget, const std::string& option) {

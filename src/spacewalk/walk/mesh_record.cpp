@@ -28,7 +28,7 @@ struct RecordReader : json::json_sax_t {
   WalkedOn out;
   int depth = 0;
   std::string last_key;  // the last key at the current depth
-  bool in_mesh = false;   // inside the top-level "mesh" object
+  bool in_mesh = false;  // inside the top-level "mesh" object
   bool done = false;
   MeshRecord m;
 

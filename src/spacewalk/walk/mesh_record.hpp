@@ -38,10 +38,10 @@ struct WalkedOn {
 /// \throw ParseError for a file that cannot be read or is not JSON
 WalkedOn read_walked_on(const std::filesystem::path& file);
 
-/// Refuse a file of paths or a frame (`what`: "paths", "a frame") walked on another mesh than `mesh`
-/// (opened from `source`): another dimension, simplex dimension, vertex or simplex count.
-/// A file without a record passes.
-/// \throw ArgumentError in one line naming both meshes; ParseError as read_walked_on
+/// Refuse a file of paths or a frame (`what`: "paths", "a frame") walked on another mesh than
+/// `mesh` (opened from `source`): another dimension, simplex dimension, vertex or simplex count. A
+/// file without a record passes. \throw ArgumentError in one line naming both meshes; ParseError as
+/// read_walked_on
 void check_walked_on(const std::filesystem::path& file, const char* what,
                      const SimplicialComplex& mesh, const std::string& source);
 

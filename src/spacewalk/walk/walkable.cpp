@@ -45,8 +45,8 @@ const char* Walkable::kind() const {
 
 const WalkMesh& Walkable::walk_mesh() const {
   if (simplex_dimension() != 2)
-    throw ArgumentError(
-        fmt::format("{} is {}: this needs a surface (simplex dimension 2)", record_->source, kind()));
+    throw ArgumentError(fmt::format("{} is {}: this needs a surface (simplex dimension 2)",
+                                    record_->source, kind()));
   std::call_once(data_->wm_once, [this] { data_->wm = std::make_unique<WalkMesh>(mesh_); });
   return *data_->wm;
 }
@@ -96,7 +96,8 @@ void simplex_measures(const SimplicialComplex& c, Index s, double& measure, doub
   const auto share = [&](int f) {
     const Index nb = c.neighbor(s, f);
     if (SimplicialComplex::is_boundary(nb)) return 0.0;
-    if (SimplicialComplex::is_nonmanifold(nb)) return 1.0 / double(c.fan(kNonManifoldBase - nb).size());
+    if (SimplicialComplex::is_nonmanifold(nb))
+      return 1.0 / double(c.fan(kNonManifoldBase - nb).size());
     return 0.5;
   };
   facets = 0;
@@ -157,8 +158,8 @@ bool Walkable::may_stop_early(const WalkSettings& s) const {
       (k != 2 || s.boundary.value_or(BoundaryPolicy::kStop) == BoundaryPolicy::kStop))
     return true;
   if (mesh_.num_nonmanifold_facets() > 0 &&
-      (k == 3 ||
-       (k == 2 && s.non_manifold.value_or(NonManifoldPolicy::kLeastBend) == NonManifoldPolicy::kStop)))
+      (k == 3 || (k == 2 && s.non_manifold.value_or(NonManifoldPolicy::kLeastBend) ==
+                                NonManifoldPolicy::kStop)))
     return true;
   return false;
 }
@@ -342,9 +343,9 @@ WalkResult Walkable::trace(const TraceRequest& t, std::vector<std::string>* warn
 
 Walker Walkable::walker(const Origin& o, WalkerOptions opt) const {
   if (simplex_dimension() == 1 && o.direction.size() > 0)
-    throw ArgumentError(fmt::format(
-        "{}: a curve walker follows the curve's tangent (a step's x walks along it)",
-        spell("direction")));
+    throw ArgumentError(
+        fmt::format("{}: a curve walker follows the curve's tangent (a step's x walks along it)",
+                    spell("direction")));
   std::optional<Walker> w;
   switch (simplex_dimension()) {
     case 1:

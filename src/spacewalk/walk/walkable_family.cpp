@@ -179,7 +179,8 @@ FamilyResult Walkable::volume_family(const FamilyRequest& f, const Origin& o,
   // The start frame: row x the direction, row y its completion in the tetrahedron's 3-space;
   // the fan turns x towards y, parallel members start along ±y.
   const VolumeState start = vw.start(s0);
-  const Vec x = start.frame.rotation.row(0).transpose(), y = start.frame.rotation.row(1).transpose();
+  const Vec x = start.frame.rotation.row(0).transpose(),
+            y = start.frame.rotation.row(1).transpose();
   const int n = f.count;
   struct Seed {
     VolumeStart at;

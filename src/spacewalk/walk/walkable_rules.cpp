@@ -41,9 +41,9 @@ void Walkable::check_settings(const WalkSettings& s) const {
     throw ArgumentError(fmt::format("{} does not apply here: {} is {}; {}", what, m, kind(), why));
   };
   if (k != 1) {
-    for (const auto& [given, word] :
-         {std::pair{s.curve_mode.has_value(), "curve-mode"},
-          std::pair{s.frenet.has_value(), "frenet"}, std::pair{s.nd_choice.has_value(), "nd-choice"}})
+    for (const auto& [given, word] : {std::pair{s.curve_mode.has_value(), "curve-mode"},
+                                      std::pair{s.frenet.has_value(), "frenet"},
+                                      std::pair{s.nd_choice.has_value(), "nd-choice"}})
       if (given) refuse(spell(word), "it is a curve-only option");
   }
   if (k != 2) {
@@ -52,8 +52,9 @@ void Walkable::check_settings(const WalkSettings& s) const {
     if (s.non_manifold.has_value()) refuse(spell("non-manifold"), "it is a surface-walk policy");
     if (s.strategy.has_value()) refuse(spell("strategy"), "it sets the frame of surface walks");
     if (s.mode.has_value() && (k != 1 || *s.mode == FrameMode::kSmooth))
-      refuse(spell("mode") + " " + std::string(name_of(kModeNames, *s.mode)),
-             k == 1 ? "a curve walks in facet or frames mode" : "it sets the frame of surface walks");
+      refuse(
+          spell("mode") + " " + std::string(name_of(kModeNames, *s.mode)),
+          k == 1 ? "a curve walks in facet or frames mode" : "it sets the frame of surface walks");
   }
   if (k == 1) {
     if (s.nd_choice && (*s.nd_choice < 1 || *s.nd_choice > 3))
@@ -103,8 +104,9 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
   if (start.simplex) {
     const Index s = *start.simplex;
     if (s < 0 || s >= mesh_.num_simplices())
-      throw ArgumentError(fmt::format("{}: {} {} out of range (the mesh has {} {}, numbered from 0)",
-                                      st, noun, s, mesh_.num_simplices(), simplex_plural(k)));
+      throw ArgumentError(
+          fmt::format("{}: {} {} out of range (the mesh has {} {}, numbered from 0)", st, noun, s,
+                      mesh_.num_simplices(), simplex_plural(k)));
     const Vec b = to_vec(start.barycentric);
     if (!b.allFinite()) throw ArgumentError(fmt::format("{}: barycentrics must be finite", st));
     o.at.simplex = s;
@@ -116,11 +118,11 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
     } else {
       if (b.size() != k + 1)
         throw ArgumentError(
-            k == 1 ? fmt::format("{}: a segment takes its parameter t (or 2 barycentrics), got {} "
-                                 "numbers",
-                                 st, b.size())
-                   : fmt::format("{}: a {} needs {} barycentrics, got {}", st, noun, k + 1,
-                                 b.size()));
+            k == 1
+                ? fmt::format("{}: a segment takes its parameter t (or 2 barycentrics), got {} "
+                              "numbers",
+                              st, b.size())
+                : fmt::format("{}: a {} needs {} barycentrics, got {}", st, noun, k + 1, b.size()));
       if ((b.array() < 0).any())
         throw ArgumentError(fmt::format("{}: barycentrics must be >= 0", st));
       if (!(b.sum() > 0))
@@ -129,19 +131,19 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
     }
   } else if (!start.point.empty()) {
     if (int(start.point.size()) != n)
-      throw ArgumentError(fmt::format("{} has {} coordinates, the mesh lives in R^{}", sp,
-                                      start.point.size(), n));
+      throw ArgumentError(
+          fmt::format("{} has {} coordinates, the mesh lives in R^{}", sp, start.point.size(), n));
     const Vec x = to_vec(start.point);
     if (!x.allFinite()) throw ArgumentError(fmt::format("{} must be finite", sp));
     try {
       o.at = locate(mesh_, x);
     } catch (const ArgumentError& e) {
-      if (k == 3)
-        throw ArgumentError(fmt::format("{} lies in no tetrahedron of the mesh", sp));
+      if (k == 3) throw ArgumentError(fmt::format("{} lies in no tetrahedron of the mesh", sp));
       throw ArgumentError(fmt::format("{}: {}", sp, e.what()));
     }
   } else {
-    static const char* kHow[] = {"", "a segment and its parameter t", "a triangle and 3 barycentrics",
+    static const char* kHow[] = {"", "a segment and its parameter t",
+                                 "a triangle and 3 barycentrics",
                                  "a tetrahedron and 4 barycentrics"};
     throw ArgumentError(fmt::format("give a start: {} ({}) or {} (x1, ..., xN)", st, kHow[k], sp));
   }
@@ -150,8 +152,8 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
     throw ArgumentError(fmt::format("{}: triangle {} is degenerate (zero area)", st, s));
   if (k == 3 && volume().degenerate(s))
     throw ArgumentError(fmt::format("{}: tetrahedron {} is degenerate (zero volume)", st, s));
-  if (k == 1 && !((mesh_.position(mesh_.simplex(s)[1]) - mesh_.position(mesh_.simplex(s)[0]))
-                      .norm() > 0))
+  if (k == 1 &&
+      !((mesh_.position(mesh_.simplex(s)[1]) - mesh_.position(mesh_.simplex(s)[0])).norm() > 0))
     throw ArgumentError(fmt::format("{}: segment {} has zero length", st, s));
 
   // ---- which way
@@ -162,8 +164,8 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
     throw ArgumentError(fmt::format("give either {} or {}, not both", sd, sa));
   if (!dir.direction.empty()) {
     if (int(dir.direction.size()) != n)
-      throw ArgumentError(fmt::format("{} has {} components, the mesh lives in R^{}", sd,
-                                      dir.direction.size(), n));
+      throw ArgumentError(
+          fmt::format("{} has {} components, the mesh lives in R^{}", sd, dir.direction.size(), n));
     const Vec v = to_vec(dir.direction);
     if (!v.allFinite() || v.norm() == 0)
       throw ArgumentError(fmt::format("{} must be a finite nonzero vector", sd));
@@ -189,8 +191,7 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
     } else if (k == 3) {
       const Eigen::Map<const Mat> q = volume().basis(s);
       if (!((q.transpose() * v).norm() > kNoComponent * v.norm()))
-        throw ArgumentError(
-            fmt::format("{} has no component in start tetrahedron {}", sd, s));
+        throw ArgumentError(fmt::format("{} has no component in start tetrahedron {}", sd, s));
       o.direction = v;
     } else {
       o.direction = v;  // the up of the projection plane (CurveStart::up)
@@ -199,8 +200,7 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
     if (!std::isfinite(*dir.angle_deg)) throw ArgumentError(fmt::format("{} must be finite", sa));
     o.layout = WalkMesh::direction_at_angle(*dir.angle_deg * M_PI / 180.0);
   } else if (need_direction && k == 2) {
-    throw ArgumentError(
-        fmt::format("give a direction: {} (v1, ..., vN) or {} (degrees)", sd, sa));
+    throw ArgumentError(fmt::format("give a direction: {} (v1, ..., vN) or {} (degrees)", sd, sa));
   } else if (need_direction && k == 3) {
     throw ArgumentError(fmt::format("give a direction: {} (v1, ..., vN)", sd));
   }

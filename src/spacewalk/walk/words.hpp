@@ -12,13 +12,11 @@
 namespace sw::walk {
 
 /// Frame mode: facet (§3), smooth (§4, interpolated tangent plane), frames (§4, vertex frames).
-inline constexpr NameTable<FrameMode, 3> kModeNames = {{{FrameMode::kFacet, "facet"},
-                                                        {FrameMode::kSmooth, "smooth"},
-                                                        {FrameMode::kFrames, "frames"}}};
+inline constexpr NameTable<FrameMode, 3> kModeNames = {
+    {{FrameMode::kFacet, "facet"}, {FrameMode::kSmooth, "smooth"}, {FrameMode::kFrames, "frames"}}};
 /// The N-D alternatives of §3, by their numbers in the paper (`--strategy 1|2|3`).
-inline constexpr NameTable<NdStrategy, 3> kStrategyNames = {{{NdStrategy::kZWFirst, "1"},
-                                                             {NdStrategy::kHingeFirst, "2"},
-                                                             {NdStrategy::kGeodesic, "3"}}};
+inline constexpr NameTable<NdStrategy, 3> kStrategyNames = {
+    {{NdStrategy::kZWFirst, "1"}, {NdStrategy::kHingeFirst, "2"}, {NdStrategy::kGeodesic, "3"}}};
 /// What a surface walk does at a boundary edge.
 inline constexpr NameTable<BoundaryPolicy, 2> kBoundaryNames = {
     {{BoundaryPolicy::kStop, "stop"}, {BoundaryPolicy::kReflect, "reflect"}}};

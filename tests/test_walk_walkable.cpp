@@ -169,8 +169,7 @@ TEST(WalkableBudget, AFamilyIsHeldToOneBudgetForAllItsMembers) {
   ASSERT_LT(most, f.trace.max_crossings);
   EXPECT_THROW(w.family(f), BudgetError);
   long long batches = 0;
-  EXPECT_THROW(w.family_each(f, [&](int, std::span<const WalkResult>) { ++batches; }),
-               BudgetError);
+  EXPECT_THROW(w.family_each(f, [&](int, std::span<const WalkResult>) { ++batches; }), BudgetError);
   EXPECT_EQ(batches, 0) << "refused before the first batch";
   const std::string m = error_of([&] { w.family(f); });
   EXPECT_NE(m.find("this family of 600 paths of length 2"), std::string::npos) << m;
@@ -290,20 +289,27 @@ TEST(WalkableRules, StartsAreCheckedForEveryK) {
     r.barycentric = std::move(b);
     return r;
   };
-  EXPECT_NE(error_of([&] { surface.origin(start(99999, {1, 1, 1}), none, false); })
-                .find("start: triangle 99999 out of range"),
+  EXPECT_NE(error_of([&] {
+              surface.origin(start(99999, {1, 1, 1}), none, false);
+            }).find("start: triangle 99999 out of range"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { surface.origin(start(0, {1, 1}), none, false); })
-                .find("a triangle needs 3 barycentrics, got 2"),
+  EXPECT_NE(error_of([&] {
+              surface.origin(start(0, {1, 1}), none, false);
+            }).find("a triangle needs 3 barycentrics, got 2"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { surface.origin(start(0, {1, -1, 1}), none, false); }).find(">= 0"),
+  EXPECT_NE(error_of([&] {
+              surface.origin(start(0, {1, -1, 1}), none, false);
+            }).find(">= 0"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { surface.origin(start(0, {1, NAN, 1}), none, false); }).find("finite"),
+  EXPECT_NE(error_of([&] {
+              surface.origin(start(0, {1, NAN, 1}), none, false);
+            }).find("finite"),
             std::string::npos);
   EXPECT_NE(error_of([&] { curve.origin(start(0, {1.5}), none, false); }).find("in [0, 1]"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { volume.origin(start(0, {1, 1, 1}), none, false); })
-                .find("a tetrahedron needs 4 barycentrics"),
+  EXPECT_NE(error_of([&] {
+              volume.origin(start(0, {1, 1, 1}), none, false);
+            }).find("a tetrahedron needs 4 barycentrics"),
             std::string::npos);
   StartRequest both = start(0, {1, 1, 1});
   both.point = {1, 0, 0};
@@ -353,13 +359,13 @@ TEST(WalkableRules, TheFiveAndFortyFiveDegreeRule) {
 TEST(WalkableRules, SettingsThatDoNotApplyAreRefusedWithTheirNames) {
   const Walkable surface(open_mesh("torus"), "torus");
   const Walkable curve(open_mesh("torus-knot"), "torus-knot");
-  const Walkable volume(open_mesh("s3"), "s3", [](std::string_view w) {
-    return "--" + std::string(w);
-  });
+  const Walkable volume(open_mesh("s3"), "s3",
+                        [](std::string_view w) { return "--" + std::string(w); });
   WalkSettings frenet;
   frenet.frenet = true;
-  EXPECT_NE(error_of([&] { surface.check_settings(frenet); })
-                .find("frenet does not apply here: torus is a surface; it is a curve-only option"),
+  EXPECT_NE(error_of([&] {
+              surface.check_settings(frenet);
+            }).find("frenet does not apply here: torus is a surface; it is a curve-only option"),
             std::string::npos);
   WalkSettings reflect;
   reflect.boundary = BoundaryPolicy::kReflect;
@@ -400,9 +406,8 @@ TEST(WalkableTrace, EachKIsTheEnginesWalk) {
   TraceOptions o;
   o.length = 6.0;
   o.compute_frame = true;
-  const TraceResult direct = trace_geodesic(
-      surface.walk_mesh(), {7, Vec3(0.2, 0.3, 0.5)},
-      WalkMesh::direction_at_angle(33 * M_PI / 180), o);
+  const TraceResult direct = trace_geodesic(surface.walk_mesh(), {7, Vec3(0.2, 0.3, 0.5)},
+                                            WalkMesh::direction_at_angle(33 * M_PI / 180), o);
   const WalkResult r = surface.trace(t);
   EXPECT_EQ(trace_to_json(direct).dump(), [&] {
     nlohmann::json j = trace_to_json(r);

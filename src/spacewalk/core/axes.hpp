@@ -10,15 +10,19 @@
 
 namespace sw {
 
-/// Name of view axis k: x y z w v u t s r q p o n m l k for k = 0..15, "e<k>" beyond.
+/// \param k  an axis index (>= 0)
+/// \return its name: x y z w v u t s r q p o n m l k for k = 0..15, "e<k>" beyond
 std::string axis_name(int k);
 
 /// Parse one axis name (a letter of axis_name(), `e<k>`, or a digit 0–9).
+/// \param s  the name
 /// \return the axis index, or −1 when `s` is not exactly one axis name
 int parse_axis(std::string_view s);
 
 /// Parse an axis pair: two axis names written together ("xw", "yv", "x3", "e4e17") or with
 /// a comma between them ("e2,e17").
+/// \param s  the pair
+/// \return the two axis indices, in order
 /// \throw ArgumentError for an unknown name, a wrong count, or equal axes
 std::pair<int, int> parse_axis_pair(std::string_view s);
 

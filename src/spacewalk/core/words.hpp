@@ -55,6 +55,10 @@ std::vector<std::string> words(const NameTable<E, M>& t) {
 }
 
 /// The value of a word of setting `what`.
+/// \param t     the setting's table
+/// \param word  the word given
+/// \param what  the setting's name in the message
+/// \return the value
 /// \throw ArgumentError "WHAT: 'WORD' is not a, b or c" for a word the table lacks
 template <class E, size_t M>
 E parse_word(const NameTable<E, M>& t, std::string_view word, std::string_view what) {

@@ -11,14 +11,21 @@
 namespace sw::haptics {
 
 /// The haptic walker's P (default: the centre of the first simplex) and, on a surface, its
-/// heading. \throw ArgumentError for a heading given on a 3-manifold (the probe's offset sets
-/// the direction there), or as Walkable::origin
+/// heading.
+/// \param w        the complex
+/// \param start    where (not given: the default)
+/// \param heading  a surface's heading (none on a 3-manifold)
+/// \return the origin for make_force_model
+/// \throw ArgumentError for a heading given on a 3-manifold (the probe's offset sets the
+///        direction there), or as Walkable::origin
 walk::Origin haptic_origin(const walk::Walkable& w, walk::StartRequest start,
                            const walk::DirectionRequest& heading);
 
 /// The force model of `w` with P at `at` (a surface: its layout heading too).
 /// \param w   must outlive the model
-/// \param at  from w.origin() or w.default_origin()
+/// \param at   from haptic_origin() (or Walkable::origin)
+/// \param opt  the force model's options
+/// \return the model
 /// \throw ArgumentError for a complex that is neither a surface nor a 3-manifold, a heading
 ///        given on a 3-manifold (the probe's offset sets the direction there), bad options
 ///        (validate, validate_volume) or a bad start

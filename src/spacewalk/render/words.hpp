@@ -7,10 +7,13 @@
 
 namespace sw::render {
 
+/// Screen or treadmill orientation of the walking view (§5).
 inline constexpr NameTable<Orientation, 2> kOrientationNames = {
     {{Orientation::kScreen, "screen"}, {Orientation::kTreadmill, "treadmill"}}};
+/// Flat or smooth shading.
 inline constexpr NameTable<Shading, 2> kShadingNames = {
     {{Shading::kFlat, "flat"}, {Shading::kSmooth, "smooth"}}};
+/// Perspective or orthographic 4D → 3D projection.
 inline constexpr NameTable<Projection4D, 2> kProjectionNames = {
     {{Projection4D::kPerspective, "perspective"}, {Projection4D::kOrthographic, "orthographic"}}};
 

@@ -22,6 +22,9 @@ inline constexpr long long kLargestMaxCrossings = 2'000'000'000;
 /// the mesh, is at fault). what() is one line with the estimate.
 class BudgetError : public ArgumentError {
  public:
+  /// \param message   the line (over_budget, budget_reached)
+  /// \param estimate  crossings the request would make
+  /// \param budget    the budget it was held to
   BudgetError(const std::string& message, double estimate, long long budget)
       : ArgumentError(message), estimate_(estimate), budget_(budget) {}
   /// Crossings the whole walk would make (estimated).
@@ -40,14 +43,24 @@ class BudgetError : public ArgumentError {
 /// \param what      the request, e.g. "this walk of length 1e+12"
 /// \param option    the budget's name in the caller's front end ("--max-crossings",
 ///                  "max_crossings", "max-crossings")
+/// \return the error to throw
 BudgetError over_budget(double estimate, long long budget, const std::string& what,
                         const std::string& option);
 
-/// The refusal of a walk that met the budget after walking `walked` of `requested` (the
-/// estimate is the rate so far times the whole length).
+/// The refusal of a walk that met the budget (the estimate is the rate so far times the whole
+/// length).
+/// \param crossings  crossings made
+/// \param walked     length walked
+/// \param requested  length asked for
+/// \param budget     the budget
+/// \param what       the request, as over_budget
+/// \param option     the budget's name, as over_budget
+/// \return the error to throw
 BudgetError budget_reached(long long crossings, double walked, double requested, long long budget,
                            const std::string& what, const std::string& option);
 
+/// \param budget  a budget a user gave
+/// \param option  its name in the user's front end
 /// \throw ArgumentError naming `option` unless 1 <= budget <= kLargestMaxCrossings
 void check_budget_value(long long budget, const std::string& option);
 

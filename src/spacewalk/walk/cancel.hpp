@@ -22,6 +22,7 @@ class Cancelled : public Error {
   Cancelled() : Error("interrupted") {}
 };
 
+/// A stop request for walks, safe to set from any thread or a signal handler.
 class Cancel {
  public:
   /// \param poll  called (on the thread that made this Cancel only) at each look; returning
@@ -33,6 +34,7 @@ class Cancel {
 
   /// Ask every walk that looks at this to stop (any thread; async-signal-safe).
   void request() noexcept { requested_.store(true, std::memory_order_relaxed); }
+  /// \return whether a stop was asked for
   bool requested() const noexcept { return requested_.load(std::memory_order_relaxed); }
 
   /// One look: polls (on the poll's thread) and throws when cancelled.

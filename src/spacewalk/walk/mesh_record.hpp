@@ -15,16 +15,20 @@ namespace sw::walk {
 
 /// The mesh a walk was walked on.
 struct MeshRecord {
-  std::string source;  ///< the file or shape spec as given
-  int dimension = 0;   ///< N
-  int simplex_dimension = 0;
-  long long vertices = 0, simplices = 0;
+  std::string source;         ///< the file or shape spec as given
+  int dimension = 0;          ///< N
+  int simplex_dimension = 0;  ///< K
+  long long vertices = 0;     ///< vertex count
+  long long simplices = 0;    ///< K-simplex count
 };
 
-/// The record of a complex opened from `source`.
+/// \param mesh    a complex
+/// \param source  the file or spec it was opened from (empty: mesh.name())
+/// \return its record
 MeshRecord mesh_record(const SimplicialComplex& mesh, const std::string& source);
 
-/// {"source", "dimension", "simplex_dimension", "vertices", "simplices"}.
+/// \param m  a record
+/// \return {"source", "dimension", "simplex_dimension", "vertices", "simplices"}
 nlohmann::json mesh_record_json(const MeshRecord& m);
 
 /// What a trace, family or view-state file says about the mesh it belongs to.
@@ -35,13 +39,18 @@ struct WalkedOn {
 
 /// Read the top-level "mesh" and "dimension" of a JSON file, without building the document
 /// (the file is parsed as a stream and left once the record is read).
+/// \param file  a trace, family or view-state JSON file
+/// \return what it says (nothing for a file without either)
 /// \throw ParseError for a file that cannot be read or is not JSON
 WalkedOn read_walked_on(const std::filesystem::path& file);
 
-/// Refuse a file of paths or a frame (`what`: "paths", "a frame") walked on another mesh than
-/// `mesh` (opened from `source`): another dimension, simplex dimension, vertex or simplex count. A
-/// file without a record passes. \throw ArgumentError in one line naming both meshes; ParseError as
-/// read_walked_on
+/// Refuse a file of paths or a frame walked on another mesh: another dimension, simplex
+/// dimension, vertex or simplex count. A file without a record passes.
+/// \param file    the file of paths or the frame
+/// \param what    how the message names it ("paths", "a frame")
+/// \param mesh    the mesh it is to be drawn on
+/// \param source  that mesh's file or spec
+/// \throw ArgumentError in one line naming both meshes; ParseError as read_walked_on
 void check_walked_on(const std::filesystem::path& file, const char* what,
                      const SimplicialComplex& mesh, const std::string& source);
 

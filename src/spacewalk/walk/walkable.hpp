@@ -63,6 +63,7 @@ struct StartRequest {
   std::vector<double> barycentric;  ///< its K + 1 barycentrics (renormalised; a curve: t alone)
   std::vector<double> point;        ///< or an ambient point (K = 1, 2: the nearest point of
                                     ///< the complex; K = 3: the tetrahedron containing it)
+  /// \return whether a simplex or a point was given
   bool given() const { return simplex.has_value() || !point.empty(); }
 };
 
@@ -73,6 +74,7 @@ struct DirectionRequest {
   /// projected onto the start tetrahedron; K = 1 the "up" of the projection plane (CurveStart).
   std::vector<double> direction;
   std::optional<double> angle_deg;  ///< K = 2: degrees in the start triangle (WalkMesh)
+  /// \return whether a direction or an angle was given
   bool given() const { return !direction.empty() || angle_deg.has_value(); }
 };
 
@@ -80,6 +82,7 @@ struct DirectionRequest {
 /// warned about with its angle (a smooth tangent direction on a coarse mesh leans a few
 /// degrees); beyond kMaxDirectionTiltDeg it is more normal than tangent and refused.
 inline constexpr double kWarnDirectionTiltDeg = 5.0;
+/// Degrees out of the start triangle's plane beyond which a direction is refused.
 inline constexpr double kMaxDirectionTiltDeg = 45.0;
 
 /// The settings of a walk (words: words.hpp). Unset: the default for the mesh's K; set where
@@ -106,10 +109,10 @@ struct Origin {
 
 /// One walk of any K (`spacewalk trace`).
 struct TraceRequest {
-  StartRequest start;
-  DirectionRequest direction;
-  double length = 1.0;  ///< arc length (a curve walks backwards for a negative one)
-  WalkSettings settings;
+  StartRequest start;          ///< where
+  DirectionRequest direction;  ///< which way
+  double length = 1.0;         ///< arc length (a curve walks backwards for a negative one)
+  WalkSettings settings;       ///< unset: the defaults for the mesh's K
   bool frame = true;    ///< K = 2: track the view frame (the JSON's "frame"; K = 1, 3 always)
   bool frames = false;  ///< the view frame after every crossing
   bool path = true;     ///< record the path
@@ -126,105 +129,140 @@ struct TraceRequest {
 struct FamilyRequest {
   /// start, direction, length, settings and the budget (of the whole family)
   TraceRequest trace;
-  FamilyOptions::Kind kind = FamilyOptions::Kind::kFan;
-  int count = 8;            ///< 1..kMaxFamilyCount
-  double spread_deg = 360;  ///< fan
-  double spacing = 0;       ///< parallel (> 0)
-  int threads = 0;          ///< 0 = all cores
+  FamilyOptions::Kind kind = FamilyOptions::Kind::kFan;  ///< fan or parallel
+  int count = 8;                                         ///< 1..kMaxFamilyCount
+  double spread_deg = 360;                               ///< fan
+  double spacing = 0;                                    ///< parallel (> 0)
+  int threads = 0;                                       ///< 0 = all cores
 };
 
 /// The most members a family may have.
 inline constexpr int kMaxFamilyCount = 1'000'000;
 
+/// The walking of one complex for every front end (see the file comment): its data, the rules
+/// of a request, the crossing budget and the walks. Const after construction: every method
+/// may be called from several threads at once.
 class Walkable {
  public:
-  /// \param mesh      the complex (K = 1, 2 or 3; any number of simplices)
-  /// \param source    where it came from (file or spec; default: mesh.name())
+  /// \param mesh      the complex (K = 1, 2 or 3)
+  /// \param source    where it came from (file or spec; default: mesh.name()), as the
+  ///                  results' MeshRecord names it
   /// \param spelling  how option names are written in this front end's messages
+  /// \throw MeshError for a simplex dimension outside 1..3
   explicit Walkable(SimplicialComplex mesh, std::string source = {},
                     Spelling spelling = plain_spelling);
   Walkable(const Walkable&) = delete;
   Walkable& operator=(const Walkable&) = delete;
   ~Walkable();
 
+  /// \return the complex walked
   const SimplicialComplex& mesh() const { return mesh_; }
+  /// \return K: 1 curve, 2 surface, 3 3-manifold
   int simplex_dimension() const { return mesh_.simplex_dimension(); }
+  /// \return N, the ambient dimension
   int dimension() const { return mesh_.ambient_dimension(); }
-  /// The mesh as the results record it (their `mesh`, the JSON's "mesh").
+  /// \return the mesh as the results record it (their `mesh`, the JSON's "mesh")
   const MeshRecord& record() const { return *record_; }
-  /// "a curve", "a surface", "a 3-manifold".
+  /// \return "a curve", "a surface" or "a 3-manifold"
   const char* kind() const;
-  /// An option's name in this front end's messages.
+  /// \param word  an option's word ("start-point", "max-crossings", …)
+  /// \return its name in this front end's messages
   std::string spell(std::string_view word) const { return spelling_(word); }
 
   // ---- the walking data, built once on first use (thread-safe) ---------------------------
-  /// \throw ArgumentError unless K = 2
+  /// \return the surface layout (surface.hpp) \throw ArgumentError unless K = 2
   const WalkMesh& walk_mesh() const;
-  /// Interpolated tangent planes (smooth mode, §4). \throw ArgumentError unless K = 2
+  /// \return the interpolated tangent planes (smooth mode, §4)
+  /// \throw ArgumentError unless K = 2
   const TangentField& tangents() const;
-  /// Vertex frames (frames mode, §4). \throw ArgumentError unless K = 1 or 2
+  /// \return the vertex frames (frames mode, §4) \throw ArgumentError unless K = 1 or 2
   const VertexFrames& vertex_frames() const;
-  /// \throw ArgumentError unless K = 3 (and N >= 3)
+  /// \return the 3-manifold walker \throw ArgumentError unless K = 3 (and N >= 3)
   const VolumeWalker& volume() const;
 
   // ---- the rules --------------------------------------------------------------------------
+  /// Refuse settings given where they do not apply.
+  /// \param s  the settings (unset ones always pass)
   /// \throw ArgumentError naming the first setting that does not apply to this K (or a bad
   ///        value: nd_choice outside 1..3, frenet with 2d-tangent)
   void check_settings(const WalkSettings& s) const;
-  /// The options of an interactive walker with these settings (defaults for unset ones).
+  /// \param s  the settings (unset ones take WalkerOptions' defaults)
+  /// \return the options of an interactive walker with these settings
   /// \throw ArgumentError as check_settings
   WalkerOptions walker_options(const WalkSettings& s) const;
   /// Resolve a start and a direction.
+  /// \param start           a simplex and its barycentrics, or a point
+  /// \param dir             a direction or an angle (may be empty unless need_direction)
   /// \param need_direction  a trace needs one (K = 2, 3); a walker does not
+  /// \return the simplex point and the heading; warnings for a direction walked with a lean
   /// \throw ArgumentError naming the option: both or neither of simplex and point, a simplex
   ///        out of range or degenerate, barycentrics of the wrong count, negative or not
   ///        finite, a point of the wrong size or in no tetrahedron, a direction of the wrong
   ///        size, zero, not finite, perpendicular to or more than kMaxDirectionTiltDeg out of
   ///        the start triangle, an angle off a surface
   Origin origin(const StartRequest& start, const DirectionRequest& dir, bool need_direction) const;
-  /// The walker's default start: the centre of the first non-degenerate simplex, heading
-  /// screen up. \throw MeshError when every simplex is degenerate (or there is none)
+  /// \return the walker's default start: the centre of the first non-degenerate simplex,
+  ///         heading along a surface's first edge
+  /// \throw MeshError when every simplex is degenerate (or there is none)
   Origin default_origin() const;
+  /// \param length  arc length of a walk
   /// \throw ArgumentError for a length that is not finite, or negative off a curve
   void check_length(double length) const;
 
   // ---- the crossing budget ----------------------------------------------------------------
-  /// Crossings per unit of length of a straight walk, by Crofton's formula: a line meets
-  /// facets of total measure F spread through a body of measure V about c·F/V times per unit
-  /// length (K = 1: vertices per length; K = 2: (2/π)·edge length/area; K = 3: ½·triangle
-  /// area/volume), exact in the mean over isotropic lines.
+  /// \return the crossings per unit of length of a straight walk, by Crofton's formula: a
+  ///         line meets facets of total measure F spread through a body of measure V about
+  ///         c·F/V times per unit length (K = 1: vertices per length; K = 2: (2/π)·interior
+  ///         edge length/area; K = 3: ½·interior triangle area/volume), exact in the mean
+  ///         over isotropic lines
   double crossing_density() const;
-  /// Whether a walk with these settings can end before its length: a boundary (where it
-  /// stops), an open curve's end, a degenerate simplex, a non-manifold facet it stops at.
+  /// \param s  the settings of the walk (boundary and non-manifold policies)
+  /// \return whether a walk can end before its length: a boundary it stops at, an open
+  ///         curve's end, a degenerate simplex, a non-manifold facet it stops at
   bool may_stop_early(const WalkSettings& s) const;
-  /// Refuse a request over its budget before walking it: the estimate (crossing_density ×
-  /// length, for a family the sum over the members and the parallel offsets) against the
-  /// budget; where the walk may stop early, a walk without path or frames up to the budget
-  /// decides.
+  /// Refuse a walk over its budget before walking it: the estimate (crossing_density ×
+  /// length) against t.max_crossings; where the walk may stop early, a walk without path or
+  /// frames held to the budget decides.
+  /// \param t  the request
   /// \throw BudgetError, or as origin()
   void check_budget(const TraceRequest& t) const;
+  /// check_budget(TraceRequest) for a whole family: the estimate sums the members' lengths and
+  /// the parallel offsets. \param f  the request \throw BudgetError, or as family()
   void check_budget(const FamilyRequest& f) const;
 
   // ---- walking ----------------------------------------------------------------------------
   /// One walk (the `spacewalk trace` of every K).
+  /// \param t         the request
   /// \param warnings  receives what the user should be told (may be null)
+  /// \return the walk, its `mesh` set
   /// \throw ArgumentError (as origin, check_settings, check_length), BudgetError,
   ///        Cancelled
   WalkResult trace(const TraceRequest& t, std::vector<std::string>* warnings = nullptr) const;
-  /// A family, kept (K = 2, 3; the members in order).
+  /// A family, kept (K = 2, 3).
+  /// \param f         the request
+  /// \param warnings  as trace()
+  /// \return the members in order, the totals, its `mesh` set
   /// \throw ArgumentError for a curve, a count outside 1..kMaxFamilyCount, a spread or
   ///        spacing that is not finite (spacing <= 0), threads outside 0..1024, or as trace()
   FamilyResult family(const FamilyRequest& f, std::vector<std::string>* warnings = nullptr) const;
   /// A family written as it is traced: members in batches, each batch handed to `each` in
   /// order (trace_family_each); memory stays at one batch. The budget holds for the whole
   /// family, checked before walking and after every batch.
+  /// \param f         the request
+  /// \param each      receives the batches, on the calling thread
+  /// \param batch     members per batch
+  /// \param warnings  as trace()
+  /// \return the totals (`paths` empty)
   /// \throw as family(), or whatever `each` throws
   FamilyResult family_each(const FamilyRequest& f, const FamilyBatch& each, int batch = 256,
                            std::vector<std::string>* warnings = nullptr) const;
-  /// An interactive walker at `o` (must outlive it: it reads this object's data, and builds
-  /// the tangent field or the vertex frames when a mode first needs them). Each step is held
+  /// An interactive walker. It reads this object's data (which must outlive it) and builds
+  /// the tangent field or the vertex frames when a mode first needs them; each step is held
   /// to opt.max_crossings (Walker::step). A 3-manifold walker given a direction heads screen
   /// up along it (its part in the start tetrahedron); a surface walker heads o.layout.
+  /// \param o    where (origin() or default_origin())
+  /// \param opt  its options (walker_options())
+  /// \return the walker
   /// \throw ArgumentError as the Walker constructors, or for a direction given to a curve
   ///        walker (it follows the tangent)
   Walker walker(const Origin& o, WalkerOptions opt = {}) const;

@@ -299,11 +299,21 @@ TEST(Fields, VolumeIsATetrahedralThreeBallWalkedStraightWhenFlat) {
   // A linear field's graph is a flat 3-manifold: the volume walker goes straight.
   walk::VolumeWalker w(c);
   walk::VolumeStart st;
-  st.tet = 200;
+  // Start at the centre of the tetrahedron nearest the middle of the box (whatever the
+  // tetrahedra's numbering), so the walk stays inside.
+  Vec mid = Vec::Zero(4);
+  for (Index v = 0; v < c.num_vertices(); ++v) mid += c.position(v) / double(c.num_vertices());
+  double nearest = 1e300;
+  for (Index s = 0; s < c.num_simplices(); ++s) {
+    Vec g = Vec::Zero(4);
+    for (Index v : c.simplex(s)) g += 0.25 * c.position(v);
+    if ((g - mid).norm() < nearest) nearest = (g - mid).norm(), st.tet = s;
+  }
   Vec d(4);
   d << 0.5, 0.3, 0.2, 0.5 * 0.1 * 5 + 0.3 * 0.2 * 5 * 1 / 1.5 - 0.2 * 0.3 * 5;
   st.direction = d.normalized();
-  const auto r = w.walk(st, 0.8);
+  const auto r = w.walk(st, 0.4);
+  EXPECT_EQ(r.stopped, walk::StopReason::kLength);
   EXPECT_GT(r.crossings, 3);
   const Vec a = r.start_point, b = r.end_point;
   EXPECT_NEAR((b - a).norm(), r.length, 1e-12);

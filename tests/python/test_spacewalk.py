@@ -409,6 +409,13 @@ def test_walker_on_a_curve_and_a_3_manifold_walks_as_trace():
         v.step((0.0, 0.1, 0.0))
     t = s3.trace(start=(5, (1, 2, 3, 4)), direction=(1, 0.5, 0.2, 0.1), length=0.8)
     assert np.allclose(v.point, t.end["point"], atol=1e-9, rtol=0)
+    field = sw.load(FIELD_SPEC)  # a field volume: a 3-manifold with boundary in R^4
+    f = sw.Walker(field, start=(4902, (1, 1, 1, 1)), direction=(1, 0.5, 0.2, 0))
+    stops = [f.step((0.0, 0.1)) for _ in range(4)]
+    t = field.trace(start=(4902, (1, 1, 1, 1)), direction=(1, 0.5, 0.2, 0), length=0.4)
+    assert stops[-1] == t.stopped
+    assert np.allclose(f.point, t.end["point"], atol=1e-9, rtol=0)
+    assert f.position[0] == t.end["face"]
 
 
 def test_the_direction_rule_is_the_clis():

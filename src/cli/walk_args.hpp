@@ -32,7 +32,7 @@ struct TraceArgs {
   int strategy = 1;                 ///< --strategy 1|2|3 (N-D frame alternative, §3)
   std::string boundary = "stop";    ///< --boundary stop|reflect
   bool frames = false;              ///< --frames: frame after every crossing
-  std::string format;               ///< --format json|csv|obj|vect ("" = from -o's extension)
+  std::string format;               ///< --format json|csv|obj|vect|vtk ("" = from -o's extension)
   std::string output;               ///< -o FILE ("" = stdout)
   bool force = false;               ///< --force overwrite
   bool homogeneous = false;         ///< --homogeneous (4OFF)

@@ -19,6 +19,7 @@
 #include <spacewalk/core/words.hpp>
 #include <spacewalk/io/field.hpp>
 #include <spacewalk/io/geomview.hpp>
+#include <spacewalk/io/gmsh.hpp>
 #include <spacewalk/io/info_json.hpp>
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/io/medit.hpp>
@@ -28,6 +29,9 @@
 #include <spacewalk/io/ply.hpp>
 #include <spacewalk/io/stl.hpp>
 #include <spacewalk/io/swc.hpp>
+#include <spacewalk/io/tetgen.hpp>
+#include <spacewalk/io/vtk.hpp>
+#include <spacewalk/io/vtu.hpp>
 #include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/mesh/kuhn.hpp>

@@ -31,6 +31,10 @@ void write_file_atomic(const std::filesystem::path& path, bool force,
 
 /// write_file_atomic() of one buffer.
 /// \throw as write_file_atomic()
+/// \param path   destination file
+/// \param force  replace an existing file (or symlink)
+/// \param data   the bytes to write
+/// \pre `path` is not empty
 void write_file_atomic(const std::filesystem::path& path, bool force, std::string_view data);
 
 }  // namespace sw

@@ -16,13 +16,19 @@ class Error : public std::runtime_error {
 /// A file (or text) that cannot be read: names the file and 1-based line (0 = unknown).
 class ParseError : public Error {
  public:
+  /// \param file     the file (or a name for the text) that could not be read
+  /// \param line     1-based line of the problem, 0 when unknown
+  /// \param message  what is wrong, without the file and line
   ParseError(std::string file, long line, std::string message)
       : Error(format(file, line, message)),
         file_(std::move(file)),
         line_(line),
         message_(std::move(message)) {}
+  /// \return the file named at construction
   const std::string& file() const { return file_; }
+  /// \return the 1-based line, 0 when unknown
   long line() const { return line_; }
+  /// \return the problem alone, without file and line (what() has both)
   const std::string& message() const { return message_; }
 
  private:
@@ -56,8 +62,10 @@ class IoError : public Error {
 /// (a command line adds how to allow the overwrite).
 class FileExistsError : public IoError {
  public:
+  /// \param path  the output file that exists
   explicit FileExistsError(std::string path)
       : IoError(path + ": file exists"), path_(std::move(path)) {}
+  /// \return the output file that exists
   const std::string& path() const { return path_; }
 
  private:

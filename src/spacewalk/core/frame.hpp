@@ -16,9 +16,15 @@ struct ViewFrame {
   Mat rotation;  ///< N×N, orthonormal rows (x, y, z, w, …)
   Vec origin;    ///< interest point in R^N
 
+  /// The frame that shows R^n as it is: identity rotation, origin at 0.
+  /// \param n  the ambient dimension N (>= 1)
+  /// \return the identity view frame of R^n
   static ViewFrame identity(int n) { return {Mat::Identity(n, n), Vec::Zero(n)}; }
+  /// \return the ambient dimension N (the origin's size)
   int dimension() const { return static_cast<int>(origin.size()); }
   /// View coordinates of an ambient point.
+  /// \param v  a point of R^N
+  /// \return `rotation * (v - origin)`, its coordinates along the frame's rows
   Vec to_view(const Vec& v) const { return rotation * (v - origin); }
 };
 
@@ -26,6 +32,10 @@ struct ViewFrame {
 /// new row_i = cos a·row_i + sin a·row_j, new row_j = −sin a·row_i + cos a·row_j. Turning
 /// rows x and y this way turns the picture about the gaze (the heading on screen).
 /// \pre 0 <= i, j < r.rows(), i != j
+/// \param r  the frame's rotation (rows are the axes), changed in place
+/// \param i  the first row
+/// \param j  the second row
+/// \param a  the angle in radians, from row i towards row j
 inline void rotate_rows(Mat& r, int i, int j, double a) {
   const double c = std::cos(a), s = std::sin(a);
   for (Eigen::Index k = 0; k < r.cols(); ++k) {

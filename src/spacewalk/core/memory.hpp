@@ -24,6 +24,8 @@ inline constexpr std::size_t kHugePageAdviceMinBytes = std::size_t(4) << 20;
 
 /// Ask the kernel to back [p, p+bytes) with huge pages when it is first touched.
 /// Harmless on memory already touched, and a no-op where unsupported.
+/// \param p      start of the range (nullptr: nothing is done)
+/// \param bytes  length of the range; below kHugePageAdviceMinBytes nothing is done
 inline void advise_huge_pages(const void* p, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   if (bytes < kHugePageAdviceMinBytes || p == nullptr) return;
@@ -39,6 +41,8 @@ inline void advise_huge_pages(const void* p, std::size_t bytes) {
 
 /// v.reserve(n), with the new storage advised as huge pages before anything touches it.
 /// Call it on an empty vector, before the first element is written, for the full effect.
+/// \param v  the vector; unchanged when its capacity is already at least n
+/// \param n  the capacity wanted, in elements
 template <class T>
 void reserve_huge(std::vector<T>& v, std::size_t n) {
   if (n <= v.capacity()) return;
@@ -47,6 +51,9 @@ void reserve_huge(std::vector<T>& v, std::size_t n) {
 }
 
 /// A vector of n copies of `value` on huge pages (see reserve_huge).
+/// \param n      number of elements
+/// \param value  the value of each element
+/// \return the vector of n copies of value
 template <class T>
 std::vector<T> make_huge_vector(std::size_t n, const T& value = T()) {
   std::vector<T> v;

@@ -11,6 +11,9 @@ namespace sw {
 
 /// Edit distance (insertions, deletions, substitutions, adjacent swaps) between a and b,
 /// ignoring ASCII case.
+/// \param a  one word
+/// \param b  the other word
+/// \return the number of edits that turn a into b (0 when they differ in case only)
 inline int edit_distance(const std::string& a, const std::string& b) {
   auto lower = [](unsigned char c) { return std::tolower(c); };
   const size_t n = a.size(), m = b.size();
@@ -30,6 +33,9 @@ inline int edit_distance(const std::string& a, const std::string& b) {
 
 /// The known name closest to `word` when it is close enough to be a typo (at most a third
 /// of its letters wrong, at least one allowed); "" when none is.
+/// \param word   the word a user typed (longer than 64 characters: never a typo)
+/// \param known  the names that word could have meant
+/// \return the nearest of `known` (the first one at a tie), or "" when none is close enough
 inline std::string closest_name(const std::string& word, const std::vector<std::string>& known) {
   if (word.size() > 64) return "";
   const int allowed = std::max<int>(1, int(word.size()) / 3);

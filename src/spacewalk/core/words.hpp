@@ -20,6 +20,9 @@ template <class E, size_t M>
 using NameTable = std::array<std::pair<E, std::string_view>, M>;
 
 /// The word of a value (the table's first entry for a value it lacks).
+/// \param t  the setting's table
+/// \param v  the value
+/// \return the word of v in t
 template <class E, size_t M>
 std::string_view name_of(const NameTable<E, M>& t, E v) {
   for (const auto& [e, n] : t)
@@ -28,6 +31,9 @@ std::string_view name_of(const NameTable<E, M>& t, E v) {
 }
 
 /// The value of a word; none for a word the table lacks.
+/// \param t     the setting's table
+/// \param word  the word, matched exactly (case counts)
+/// \return the value of `word`, or std::nullopt
 template <class E, size_t M>
 std::optional<E> value_of(const NameTable<E, M>& t, std::string_view word) {
   for (const auto& [e, n] : t)
@@ -36,6 +42,8 @@ std::optional<E> value_of(const NameTable<E, M>& t, std::string_view word) {
 }
 
 /// The words of a table as a user reads them: "facet, smooth or frames".
+/// \param t  the setting's table
+/// \return its words joined by ", " and a last " or " (for messages)
 template <class E, size_t M>
 std::string word_list(const NameTable<E, M>& t) {
   std::string s;
@@ -47,6 +55,8 @@ std::string word_list(const NameTable<E, M>& t) {
 }
 
 /// The words of a table, in order (a command line's list of accepted values).
+/// \param t  the setting's table
+/// \return its words, in the table's order
 template <class E, size_t M>
 std::vector<std::string> words(const NameTable<E, M>& t) {
   std::vector<std::string> w;

@@ -14,6 +14,8 @@ struct BoundingSphere {
 };
 
 /// The bounding sphere of c's vertices. O(V N).
+/// \param c  the complex
+/// \return its bounding sphere (centre zeros and radius 1 for a complex without vertices)
 BoundingSphere bounding_sphere(const SimplicialComplex& c);
 
 }  // namespace sw

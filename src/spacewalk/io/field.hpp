@@ -34,10 +34,15 @@ struct ScalarField {
 /// Read a PGM, PNG, NRRD or VTK STRUCTURED_POINTS file.
 /// \throw ParseError "file:line: problem" for a malformed header, a size over
 ///        kMaxFieldSamples, missing or non-finite data, an unsupported variant
+/// \param path  the file
+/// \return the field, named `path`
 ScalarField read_field(const std::string& path);
 
 /// Parse a buffer as if it were the file `name` (tests and fuzzers).
 /// \throw ParseError as read_field
+/// \param bytes  the file's content
+/// \param name   the file name for messages (its extension does not choose the reader)
+/// \return the field, named `name`
 ScalarField read_field_from_memory(std::string_view bytes, const std::string& name);
 
 /// How a field becomes a mesh.
@@ -54,6 +59,10 @@ struct FieldMeshOptions {
 /// \pre f.values.size() matches f.size
 /// \throw ArgumentError for scale not finite, step < 1, fewer than 2 samples on an axis after
 ///        subsampling, or more than kMaxFieldSamples vertices
+/// \param f     the field
+/// \param opts  height scale and subsampling
+/// \return the surface (K = 2, N = 3) of an image or the 3-manifold (K = 3, N = 4) of a volume,
+///         named after the field
 MeshData field_mesh(const ScalarField& f, const FieldMeshOptions& opts = {});
 
 }  // namespace sw::io

@@ -16,10 +16,16 @@
 namespace sw::io {
 
 /// True when the first token is `$MeshFormat` (or MSH 1's `$NOD`, refused by read_gmsh).
+/// \param bytes  the start of a file (or all of it)
+/// \return whether read_gmsh() is the reader for it
 bool looks_like_gmsh(std::string_view bytes);
 
 /// Read a gmsh MSH file.
 /// \throw ParseError "name:line: problem" (binary data: the line of its section and the byte)
+/// \param bytes  the file's content
+/// \param name   the file name for messages
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the mesh of the highest element dimension present, named `name`
 MeshData read_gmsh(std::string_view bytes, const std::string& name, const ReadOptions& opts);
 
 }  // namespace sw::io

@@ -15,10 +15,14 @@ namespace sw::io {
 /// "RP^2 (projective plane)", "Klein bottle", "Möbius strip", "non-orientable surface with k
 /// crosscaps", each with ", b boundary circles" where that is not in the name; null for
 /// non-manifold, disconnected or empty complexes and for 3-manifolds.
+/// \param t  the complex's topology (compute_topology())
+/// \return the type's name as a JSON string, or JSON null when the invariants do not fix it
 nlohmann::json surface_type(const TopologyInfo& t);
 
 /// Vertices the default weld (BuildOptions::weld with default_weld_tolerance()) would merge
 /// in `c`: seams a file printed to a few digits, which would otherwise read as holes.
+/// \param c  the complex, as read (unwelded)
+/// \return how many vertices would be merged away
 long long count_near_coincident(const SimplicialComplex& c);
 
 /// The summary object of `c`, whose topology is `t`.
@@ -33,6 +37,8 @@ nlohmann::json info_to_json(const SimplicialComplex& c, const TopologyInfo& t,
                             long long near_coincident);
 
 /// info_to_json(c, compute_topology(c), count_near_coincident(c)).
+/// \param c  the complex
+/// \return the summary object, as the overload above
 nlohmann::json info_to_json(const SimplicialComplex& c);
 
 }  // namespace sw::io

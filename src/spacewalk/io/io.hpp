@@ -30,11 +30,16 @@ struct ReadOptions {
 /// \param path  file to read
 /// \return the mesh; name = path
 /// \throw ParseError "file:line: problem" for unreadable, malformed or unsupported files
+/// \param opts  4D-coordinate reading and where notes on dropped data go
 MeshData read_mesh(const std::string& path, const ReadOptions& opts = {});
 
 /// Parse a buffer already in memory as if it were the file `name` (used by tests and fuzzers;
 /// Geomview `{ < file }` includes are resolved relative to `name`).
 /// \throw ParseError as read_mesh
+/// \param text  the file's content
+/// \param name  the file name: for messages, includes and the extension-chosen formats
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the mesh; name = `name`
 MeshData read_mesh_from_memory(std::string_view text, const std::string& name,
                                const ReadOptions& opts = {});
 
@@ -57,8 +62,8 @@ enum class Format {
 
 /// Options of write_mesh.
 struct WriteOptions {
-  Format format = Format::kAuto;
-  bool force = false;  ///< overwrite an existing file
+  Format format = Format::kAuto;  ///< the format; kAuto: from the file's extension
+  bool force = false;             ///< overwrite an existing file
 };
 
 /// Write a mesh, choosing the format from the extension when Auto. Refuses to overwrite an
@@ -67,19 +72,31 @@ struct WriteOptions {
 /// \pre m is consistent (positions a multiple of N, indices in range)
 /// \throw IoError when the file exists, the format cannot hold the mesh (e.g. OFF for K=3),
 ///        the extension is unknown, or writing fails
+/// \param m     the mesh
+/// \param path  the destination file
+/// \param opts  format and whether to overwrite
 void write_mesh(const MeshData& m, const std::string& path, const WriteOptions& opts = {});
 
 /// Serialise to a string in the given format (not Auto).
 /// \throw IoError when the format cannot hold the mesh
+/// \param m       the mesh
+/// \param format  the format (not Format::kAuto)
+/// \return the file's content (bytes for the binary formats)
 std::string write_mesh_to_string(const MeshData& m, Format format);
 
 /// Format for a file name's extension; Auto when unknown.
+/// \param path  a file name (the extension counts in any case)
+/// \return the format its extension names (.ply: binary PLY, .stl: binary STL, .vtk: ASCII VTK)
 Format format_from_extension(const std::string& path);
 /// Format from its CLI name: off, noff, obj, ply (= ply-binary), ply-ascii, ply-binary, vect,
 /// medit, swc, stl (= stl-binary), stl-ascii, stl-binary, vtk (= vtk-ascii), vtk-binary.
 /// \throw ArgumentError on an unknown name
+/// \param name  the name a user typed
+/// \return the format
 Format parse_format(std::string_view name);
 /// CLI name of a format.
+/// \param f  a format
+/// \return its CLI name ("auto" for Format::kAuto)
 std::string format_name(Format f);
 
 }  // namespace sw::io

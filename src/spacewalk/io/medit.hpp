@@ -14,10 +14,16 @@ namespace sw::io {
 /// Quadrilaterals (each quad split into (a,b,c),(a,c,d); K=2), else Edges (K=1). Lower
 /// sections are skipped (noted in warnings). Hexahedra/Prisms/Pyramids are skipped.
 /// \throw ParseError "name:line: problem"
+/// \param text  the file's content
+/// \param name  the file name for messages
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the mesh, named `name`
 MeshData read_medit(std::string_view text, const std::string& name, const ReadOptions& opts);
 
 /// MEDIT text: Dimension N, Vertices with reference 0, then Edges/Triangles/Tetrahedra.
 /// \throw IoError for N other than 2 or 3 (MEDIT is planar or spatial; use .swc)
+/// \param m  the mesh (K = 1, 2 or 3)
+/// \return the MEDIT text
 std::string write_medit(const MeshData& m);
 
 }  // namespace sw::io

@@ -28,6 +28,9 @@ void write_output(const std::string& path, bool force,
 /// write_output() of `j` as `j.dump(2)` and a newline, serialised in pieces (not first into
 /// one string: a family's JSON can be 150 MB).
 /// \throw as write_output()
+/// \param path   destination file, or "" / "-" for standard output
+/// \param j      the JSON value
+/// \param force  replace an existing file
 void write_json_output(const std::string& path, const nlohmann::json& j, bool force);
 
 }  // namespace sw::io

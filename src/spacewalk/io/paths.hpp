@@ -17,10 +17,10 @@ namespace sw::io {
 /// One path for the text formats: its points in R^N, the simplex of the segment starting at
 /// each point (one fewer than the points), and the simplex it ends in. Borrows its arrays.
 struct PathView {
-  int dimension = 3;
-  const PointArray* points = nullptr;
-  const std::vector<Index>* simplices = nullptr;
-  Index end_simplex = -1;
+  int dimension = 3;                              ///< N of the points
+  const PointArray* points = nullptr;             ///< the path's points, in walking order
+  const std::vector<Index>* simplices = nullptr;  ///< simplex of the segment from point i to i+1
+  Index end_simplex = -1;                         ///< the simplex holding the last point
 };
 
 /// Write the paths as `format`, handing the text to `put` in pieces of about 1 MiB: the whole
@@ -47,9 +47,13 @@ void write_paths(const std::string& format, const std::vector<PathView>& paths, 
 class CsvPathStream {
  public:
   /// Puts the header (`dimension` coordinates per point).
+  /// \param dimension  N of every path's points
+  /// \param put        receives the text
   CsvPathStream(int dimension, TextPut put);
+  /// Puts nothing: finish() puts the rest.
   ~CsvPathStream();
   /// The rows of the next path (numbered from 0 in the order added).
+  /// \param path  the path, of the stream's dimension
   void add(const PathView& path);
   /// Put what is left; call once, after the last add().
   void finish();
@@ -61,11 +65,18 @@ class CsvPathStream {
 
 /// write_paths() into one string.
 /// \throw ArgumentError as write_paths()
+/// \param format  "csv", "obj", "vect" or "vtk"
+/// \param paths   the paths, all of the same dimension
+/// \return the whole text
 std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths);
 
 /// write_output() of write_paths(): the file (or standard output) is written only when the
 /// format can hold the paths.
 /// \throw as write_paths() and write_output()
+/// \param path    destination file, or "" / "-" for standard output
+/// \param format  "csv", "obj", "vect" or "vtk"
+/// \param paths   the paths, all of the same dimension
+/// \param force   replace an existing file
 void write_paths_output(const std::string& path, const std::string& format,
                         const std::vector<PathView>& paths, bool force);
 

@@ -14,11 +14,19 @@
 namespace sw::io {
 
 /// \throw ParseError "name:line: problem" (binary errors name the header line and byte offset)
+/// Read an ASCII or binary PLY file.
+/// \param data  the file's content
+/// \param name  the file name for messages
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the mesh, named `name`
 MeshData read_ply(std::string_view data, const std::string& name, const ReadOptions& opts);
 
 /// PLY text/bytes: double coordinates named as above; K=2 -> `face` element, K=1 -> `edge`
 /// element; colours as uchar red/green/blue/alpha.
 /// \throw IoError for K=3 (PLY has no standard tetrahedron element; use .swc or .mesh)
+/// \param m       the curve or surface
+/// \param binary  binary_little_endian instead of ascii
+/// \return the PLY file's content
 std::string write_ply(const MeshData& m, bool binary);
 
 }  // namespace sw::io

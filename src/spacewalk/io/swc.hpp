@@ -23,9 +23,17 @@ namespace sw::io {
 inline constexpr std::string_view kSwcMagic = "SPACEWALK-COMPLEX";
 
 /// \throw ParseError "name:line: problem"
+/// Read a .swc file.
+/// \param text  the file's content
+/// \param name  the file name for messages
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the complex, named `name`
 MeshData read_swc(std::string_view text, const std::string& name, const ReadOptions& opts);
 
 /// .swc text with shortest round-trip coordinates (reads back bit-identical).
+/// \param m  the complex (K >= 1)
+/// \return the .swc text
+/// \throw IoError for K < 1 or an inconsistent mesh
 std::string write_swc(const MeshData& m);
 
 }  // namespace sw::io

@@ -28,6 +28,8 @@ struct TetgenText {
 };
 
 /// True when the extension (any case) is .node, .ele, .face or .edge.
+/// \param path  a file name
+/// \return whether read_mesh() reads it as TetGen
 bool is_tetgen_path(const std::string& path);
 
 /// Read the files of a TetGen mesh. Naming `.face` or `.edge` reads that file's cells; naming
@@ -35,10 +37,17 @@ bool is_tetgen_path(const std::string& path);
 /// highest dimension (the others noted in warnings). `.node` must exist.
 /// \param path  one of the files; `text` is its content (the others are read from disk)
 /// \throw ParseError "file:line: problem", naming the file at fault
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the mesh, named `path`
+/// \param text  the content of `path`
 MeshData read_tetgen(const std::string& path, std::string_view text, const ReadOptions& opts);
 
 /// Parse a node file and cell files already in memory (tests, fuzzers).
 /// \throw ParseError as read_tetgen
+/// \param node   the .node file
+/// \param cells  the cell files with their kinds; the highest dimension present is kept
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the mesh, named after the node file
 MeshData read_tetgen_texts(const TetgenText& node,
                            const std::vector<std::pair<TetgenCells, TetgenText>>& cells,
                            const ReadOptions& opts);

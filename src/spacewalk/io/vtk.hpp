@@ -18,10 +18,16 @@ namespace sw::io {
 inline constexpr std::string_view kVtkCoordinatesArray = "spacewalk:coordinates";
 
 /// True when the text begins with the legacy header `# vtk DataFile Version` (any case).
+/// \param bytes  the start of a file (or all of it)
+/// \return whether read_vtk() is the reader for it
 bool looks_like_vtk_legacy(std::string_view bytes);
 
 /// Read a legacy VTK mesh.
 /// \throw ParseError "name:line: problem" (binary data: the line of its keyword and the byte)
+/// \param bytes  the file's content
+/// \param name   the file name for messages
+/// \param opts  4D-coordinate reading and where notes on dropped data go
+/// \return the mesh, named `name`
 MeshData read_vtk(std::string_view bytes, const std::string& name, const ReadOptions& opts);
 
 /// Legacy VTK (file version 4.2, readable by every VTK and meshio): UNSTRUCTURED_GRID of
@@ -29,6 +35,9 @@ MeshData read_vtk(std::string_view bytes, const std::string& name, const ReadOpt
 /// for N != 3 the point data array kVtkCoordinatesArray holds all N. ASCII numbers are the
 /// shortest text that reads back exactly; BINARY is big-endian double and int32.
 /// \throw IoError for K outside 1..3 or an inconsistent mesh
+/// \param m       the mesh
+/// \param binary  BINARY instead of ASCII
+/// \return the VTK file's content
 std::string write_vtk(const MeshData& m, bool binary);
 
 }  // namespace sw::io

@@ -31,6 +31,7 @@ Vec projective_plane_projection(const Vec& p4, double alpha);
 /// D has no zero in the closed unit disk and antipodal points of the unit circle map to the
 /// same point, so this is a smooth immersion of RP² (Bryant 1988, Kusner 1987).
 /// \param p  a unit vector of R^3
+/// \return the point of Boy's surface in R^3
 Vec3 boy_point(const Vec3& p);
 
 }  // namespace sw::shapes

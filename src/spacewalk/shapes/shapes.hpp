@@ -36,24 +36,29 @@ struct ParamInfo {
 
 /// What `spacewalk shapes` prints about a shape.
 struct ShapeInfo {
-  std::string name;
-  std::string description;  ///< the parametrisation / construction, with its analytic data
-  int N = 3;                ///< ambient dimension
-  int K = 2;                ///< simplex dimension (1 curve, 2 surface, 3 3-manifold)
-  bool closed = true;       ///< no boundary
-  std::vector<ParamInfo> params;
-  long long expected_euler = 0;  ///< Euler characteristic at the default parameters
-  bool orientable = true;
+  std::string name;               ///< name in a spec ("torus")
+  std::string description;        ///< the parametrisation / construction, with its analytic data
+  int N = 3;                      ///< ambient dimension
+  int K = 2;                      ///< simplex dimension (1 curve, 2 surface, 3 3-manifold)
+  bool closed = true;             ///< no boundary
+  std::vector<ParamInfo> params;  ///< every key the spec accepts, with its default
+  long long expected_euler = 0;   ///< Euler characteristic at the default parameters
+  bool orientable = true;         ///< whether the shape is orientable
 };
 
 /// All built-in shapes, in display order.
+/// \return the catalogue (one static list)
 const std::vector<ShapeInfo>& list_shapes();
 
 /// The entry of shape `name` (no parameters), or nullptr.
+/// \param name  a shape's name
+/// \return its entry in list_shapes(), or nullptr for an unknown name
 const ShapeInfo* find_shape(const std::string& name);
 
 /// True when `spec` names a built-in shape ("torus" or "torus:R=2,r=0.5,res=64x32"); only
 /// the name is checked, not the parameters.
+/// \param spec  a mesh name from a command line
+/// \return whether the part before ':' is a built-in shape's name
 bool is_shape_spec(const std::string& spec);
 
 /// Generate a shape.

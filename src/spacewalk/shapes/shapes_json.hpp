@@ -8,6 +8,7 @@ namespace sw::shapes {
 
 /// Every built-in shape: name, description, dimension (N), simplex_dimension (K), closed,
 /// euler_characteristic, orientable, params (name, default, doc), in list_shapes() order.
+/// \return a JSON array of one object per shape
 nlohmann::json shapes_to_json();
 
 }  // namespace sw::shapes

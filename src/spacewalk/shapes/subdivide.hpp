@@ -22,6 +22,7 @@ namespace sw::shapes {
 /// A point of the subdivision: (base vertex, weight) pairs with weights summing to 1.
 using Barycentric = std::span<const std::pair<Index, double>>;
 
+/// A base complex, the subdivision level and the map that places the new points.
 struct SubdivisionInput {
   int K = 2;                     ///< simplex dimension of the base complex (1..3)
   int N = 3;                     ///< ambient dimension of the output
@@ -37,6 +38,8 @@ struct SubdivisionInput {
 ///      vertices; when identify is set, position must be invariant under it
 /// \return the subdivided complex (K, N as given); simplices are ordered base simplex by
 ///         base simplex, each with the orientation of its base simplex as given
+/// Subdivide a base complex edgewise.
+/// \param in  the base complex, the level, the identification and the positions
 MeshData edgewise_subdivide(const SubdivisionInput& in);
 
 }  // namespace sw::shapes

@@ -28,8 +28,10 @@ class BudgetError : public ArgumentError {
   BudgetError(const std::string& message, double estimate, long long budget)
       : ArgumentError(message), estimate_(estimate), budget_(budget) {}
   /// Crossings the whole walk would make (estimated).
+  /// \return the estimate
   double estimate() const { return estimate_; }
   /// The budget it was held to.
+  /// \return the budget
   long long budget() const { return budget_; }
 
  private:

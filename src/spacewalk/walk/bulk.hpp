@@ -17,6 +17,9 @@ namespace sw::walk {
 /// \param stats   one per state, accumulated (not reset)
 /// \throw ArgumentError if the spans differ in size, or as walk() for an invalid start (the
 ///        walks before it are done, the others untouched or partly done)
+/// \param wm      the surface
+/// \param length  the length each walk goes (as in walk())
+/// \param opt     the walking options, the same for every walk
 void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
                const WalkOptions& opt, std::span<WalkStats> stats);
 

@@ -19,6 +19,7 @@ inline constexpr long long kCancelEvery = 16384;
 /// A walk stopped by its Cancel.
 class Cancelled : public Error {
  public:
+  /// what() is "interrupted".
   Cancelled() : Error("interrupted") {}
 };
 
@@ -29,7 +30,9 @@ class Cancel {
   ///              true cancels. Python: PyErr_CheckSignals under the GIL.
   explicit Cancel(std::function<bool()> poll = {})
       : poll_(std::move(poll)), poll_thread_(std::this_thread::get_id()) {}
+  /// Not copyable: every walk given it must look at the one flag.
   Cancel(const Cancel&) = delete;
+  /// Not assignable, as it is not copyable.
   Cancel& operator=(const Cancel&) = delete;
 
   /// Ask every walk that looks at this to stop (any thread; async-signal-safe).

@@ -13,7 +13,11 @@ namespace sw::walk {
 /// (opposite local vertex i) the neighbour across it and how the neighbour's vertices line
 /// up, so a crossing touches no other array (no `simplex()` scans, no adjacency lookups).
 struct FaceRecord {
-  double l, x2, y2;  ///< the layout; y2 = 0 marks a degenerate face
+  /// \var l
+  /// length of edge v0 v1 (v1 lies at (l, 0))
+  /// \var x2
+  /// first layout coordinate of v2
+  double l, x2, y2;  ///< y2: height of v2 over edge v0 v1; y2 = 0 marks a degenerate face
   /// Neighbour across edge i when a plain crossing can enter it (manifold interior edge,
   /// non-degenerate neighbour), else −1 (boundary, non-manifold, degenerate: the walk's
   /// general code decides).
@@ -23,7 +27,7 @@ struct FaceRecord {
   /// layouts run the shared edge the same way round: the edge map is a reflection
   /// (non-orientable surface, or inconsistently oriented input).
   std::uint8_t across[3];
-  std::uint8_t unused = 0;
+  std::uint8_t unused = 0;  ///< padding to 40 bytes
 };
 static_assert(sizeof(FaceRecord) == 40, "one record per face, 40 bytes (memory budget)");
 

@@ -50,15 +50,28 @@ enum class Control { kWalk, kPush };
 /// \param with_path  false: skip computing `path` where it is not needed for `after` (the
 ///                   geodesic strategy's Schur decomposition), when no animation is wanted
 /// \pre frame orthonormal, f in its x–y plane
+/// \param wm        the surface
+/// \param frame     the view rotation (N×N, rows x, y, z, …) before the crossing
+/// \param f         the face left
+/// \param i         the local vertex of f opposite the edge crossed
+/// \param g         the face entered
+/// \param j         the local vertex of g opposite that edge
+/// \param strategy  the N-D alternative whose route `path` holds
+/// \return before = frame, after, and the route (see FrameTransition)
 FrameTransition facet_transition(const WalkMesh& wm, const Mat& frame, Index f, int i, Index g,
                                  int j, NdStrategy strategy, bool with_path = true);
 
 /// Maximal-projection frame of a face: rows e_x (first edge), e_y (towards the third vertex),
 /// then the completion (R^3: the normal e_x × e_y; R^N: Gram–Schmidt of the axes, det +1).
+/// \param wm    the surface
+/// \param face  a face
+/// \return the N×N frame (orthonormal rows, det +1) with the face in its x–y plane
 Mat face_frame(const WalkMesh& wm, Index face);
 
 /// Complete an orthonormal N×2 basis (columns) to an N×N frame with those as rows x, y,
 /// det +1.
+/// \param plane  N×2, orthonormal columns
+/// \return N×N, orthonormal rows, the first two the columns of `plane`
 Mat complete_frame(const Mat& plane);
 
 /// TangentField::plane_at accepts a subspace-iteration plane when the Davis–Kahan bound on
@@ -85,13 +98,21 @@ inline constexpr int kPlaneIterationSweeps = 8;
 /// kPlaneIterationTol), the eigenproblem only when they cannot certify their answer.
 class TangentField {
  public:
+  /// Compute every vertex's tangent plane.
+  /// \param wm  the surface (must outlive this object)
   explicit TangentField(const WalkMesh& wm);
   /// Orthonormal basis (N×2) of the vertex's tangent plane.
+  /// \param v  a vertex of the surface
+  /// \return N×2, orthonormal columns
   Mat vertex_plane(Index v) const;
   /// Orthonormal basis (N×2) of the interpolated tangent plane at p.
+  /// \param p  a point of the surface
+  /// \return N×2, orthonormal columns
   Mat plane_at(const SurfacePoint& p) const;
   /// The same, written into `out` (no allocation).
   /// \pre out is N×2 (N = the mesh's dimension)
+  /// \param p    a point of the surface
+  /// \param out  receives the N×2 basis
   void plane_at(const SurfacePoint& p, Eigen::Ref<Mat> out) const;
 
  private:
@@ -111,6 +132,10 @@ class FrameTracker : public WalkObserver {
   /// \param tangents  required for smooth mode
   /// \param frames    required for vertex-frame mode (a surface's VertexFrames)
   /// \throw ArgumentError if the mode's field is missing or the frame's dimension is wrong
+  /// \param wm        the surface (must outlive this object)
+  /// \param start     the view frame at the walk's start (the start face in its x–y plane)
+  /// \param mode      facet, smooth or vertex frames
+  /// \param strategy  the N-D alternative of facet mode
   FrameTracker(const WalkMesh& wm, ViewFrame start, FrameMode mode, NdStrategy strategy,
                const TangentField* tangents = nullptr, const VertexFrames* frames = nullptr);
   void crossed(Index f, int i, Index g, int j, const Vec3& at) override;
@@ -119,21 +144,33 @@ class FrameTracker : public WalkObserver {
   /// direction shows where the incoming one did (the fan's unfolding always runs one way
   /// round, which would turn a straight drag at every cone or saddle vertex); the facet
   /// stays in x–y, so the maximal projection is unchanged.
+  /// \param f   the face the path arrives in
+  /// \param in  the arriving direction, in f's layout
   void vertex_entered(Index f, const Vec2& in) override;
   void vertex_left(Index g, const Vec2& out) override;
 
+  /// \return the view frame now
   const ViewFrame& frame() const { return frame_; }
+  /// \return the mode it follows the walk in
   FrameMode mode() const { return mode_; }
+  /// \return the N-D alternative of facet mode
   NdStrategy strategy() const { return strategy_; }
   /// Start following a new walk from `start` (keeps the storage and the re-orthonormalisation
   /// count, so a long interactive walk re-orthonormalises every kReorthonormalizeEvery
   /// rotations however it is cut into steps); drops kept transitions and frames.
   /// \throw ArgumentError if the dimension differs
+  /// \param start  the view frame at the new walk's start
   void restart(const ViewFrame& start);
   /// Keep every transition (for animation) / the frame after every crossing.
+  /// \param on  keep (true) or stop keeping (false)
   void record_transitions(bool on) { keep_transitions_ = on; }
+  /// Keep the view rotation after every crossing.
+  /// \param on  keep (true) or stop keeping (false)
   void record_frames(bool on) { keep_frames_ = on; }
+  /// \return the transitions kept since the last restart(), in order (the caller may move them
+  ///         out)
   std::vector<FrameTransition>& transitions() { return transitions_; }
+  /// \return the rotations kept since the last restart(), in order (the caller may move them out)
   std::vector<Mat>& frames() { return frames_; }
 
  private:
@@ -166,6 +203,8 @@ class FrameTracker : public WalkObserver {
 };
 
 /// Sign of the controller for walk (+1) or push (−1), §5.
+/// \param c  walk or push
+/// \return +1 or −1
 inline double control_sign(Control c) {
   return c == Control::kWalk ? 1.0 : -1.0;
 }

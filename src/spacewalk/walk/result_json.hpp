@@ -19,16 +19,24 @@ namespace sw::walk {
 /// (r.mesh, set by Walkable) adds "mesh" (mesh_record.hpp).
 /// \param r  a result with simplex_dimension 1, 2 or 3
 /// \throw ArgumentError for another simplex_dimension
+/// \return the object described above
 nlohmann::json trace_to_json(const WalkResult& r);
 
 /// The JSON object of a family (`spacewalk family --format json`): {"paths": [trace_to_json of
 /// each member], "stats": {"crossings", "seconds", "threads", "worker_cpu_seconds"}}, and
 /// "mesh" when fr.mesh is set.
+/// \param fr  the family
+/// \return {"paths", "stats"[, "mesh"]}
+/// \throw ArgumentError as trace_to_json() for a member of another simplex_dimension
 nlohmann::json family_to_json(const FamilyResult& fr);
 
 /// JSON array of a vector's coordinates.
+/// \param v  the vector
+/// \return its coordinates as numbers
 nlohmann::json vec_json(const Eigen::Ref<const Vec>& v);
 /// JSON array of a matrix's rows (each an array).
+/// \param m  the matrix
+/// \return one array per row
 nlohmann::json mat_json(const Mat& m);
 
 }  // namespace sw::walk

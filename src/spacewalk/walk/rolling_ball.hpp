@@ -24,6 +24,7 @@ namespace sw::walk {
 ///        roll written in those coordinates (the axis becomes (dy, −dx, 0)/r)
 /// \pre radius > 0
 /// \throw ArgumentError if radius is not positive or an input is not finite
+/// \return the 3×3 rotation of view coordinates
 Mat3 rolling_ball(double dx, double dy, double radius, bool z_towards_viewer = true);
 
 /// Hanson's N-D rolling ball: rotation of R^n in the plane of the unit drag direction
@@ -41,6 +42,11 @@ Mat rolling_ball_nd(int n, const Vec& drag, double radius, int hidden);
 /// The rotation of R^n turning view axis a towards view axis b by `radians` (rows a, b of a
 /// frame multiplied on the left become cos·r_a + sin·r_b and −sin·r_a + cos·r_b).
 /// \throw ArgumentError unless 0 ≤ a, b < n and a ≠ b
+/// \param n        dimension
+/// \param a        the axis turned
+/// \param b        the axis it is turned towards
+/// \param radians  the angle
+/// \return the n×n rotation
 Mat axis_plane_rotation(int n, int a, int b, double radians);
 
 }  // namespace sw::walk

@@ -47,19 +47,31 @@ using TraceResult = WalkResult;
 /// \param frames     required when opt.mode == frames (the surface's VertexFrames)
 /// \throw ArgumentError on a bad start / direction / length, or a mode without its field;
 ///        Cancelled when opt.cancel is set
+/// \return the walk: its end, path, counts, stop reason and (when asked) frames
 TraceResult trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                            const TraceOptions& opt, const TangentField* tangents = nullptr,
                            const VertexFrames* frames = nullptr);
 /// The same into `out`, reusing its storage (a caller tracing many geodesics one after
 /// another touches no fresh memory for their paths). Every field of `out` is rewritten.
 /// \throw ArgumentError as above
+/// \param wm         precomputed mesh
+/// \param start      start point (barycentrics renormalised)
+/// \param direction  unit direction in start.face's layout
+/// \param opt        options
+/// \param tangents   required when opt.mode == smooth
+/// \param frames     required when opt.mode == frames
+/// \param out        receives the result
 void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                     const TraceOptions& opt, const TangentField* tangents,
                     const VertexFrames* frames, TraceResult& out);
 
 /// A family of geodesics from one start (Figures 8–10).
 struct FamilyOptions {
-  enum class Kind { kFan, kParallel } kind = Kind::kFan;
+  /// The two kinds of family (Figures 8–10).
+  enum class Kind {
+    kFan /**< directions spread round one start */,
+    kParallel               /**< starts along a perpendicular, directions parallel */
+  } kind = Kind::kFan;      ///< fan or parallel lines
   int count = 8;            ///< number of geodesics (>= 1)
   double spread_deg = 360;  ///< fan: total angle covered (360: evenly all round)
   double spacing = 0.1;     ///< parallel: geodesic distance between neighbours
@@ -67,14 +79,15 @@ struct FamilyOptions {
   TraceOptions trace;       ///< per geodesic
 };
 
+/// What trace_family() reports: every member and the totals.
 struct FamilyResult {
-  std::vector<TraceResult> paths;
-  long long crossings = 0;  ///< total over all paths
-  double seconds = 0;       ///< wall-clock time of the tracing (reported, never asserted)
+  std::vector<TraceResult> paths;  ///< the members, in order k = 0 … count − 1
+  long long crossings = 0;         ///< total over all paths
+  double seconds = 0;              ///< wall-clock time of the tracing (reported, never asserted)
   /// CPU time of the tracing summed over the worker threads (CLOCK_THREAD_CPUTIME_ID): equal
   /// to the 1-thread figure when the work itself scales, whatever the machine's load.
   double cpu_seconds = 0;
-  int threads = 1;
+  int threads = 1;  ///< worker threads the tracing used
   /// The mesh walked (set by Walkable; the JSON's "mesh", mesh_record.hpp), or null.
   std::shared_ptr<const MeshRecord> mesh;
 };
@@ -85,6 +98,11 @@ struct FamilyResult {
 /// walk's end direction turned back by 90°).
 /// \param tangents, frames  as trace_geodesic
 /// \throw ArgumentError on count < 1, spacing <= 0, bad start
+/// \param wm         precomputed mesh
+/// \param start      the start point (fan: every member's; parallel: the middle line's)
+/// \param direction  the start direction in start.face's layout (the middle of the fan)
+/// \param opt        kind, count, spread or spacing, threads, the options of each trace
+/// \return the members in order and the totals
 FamilyResult trace_family(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                           const FamilyOptions& opt, const TangentField* tangents = nullptr,
                           const VertexFrames* frames = nullptr);
@@ -99,6 +117,14 @@ using FamilyBatch = std::function<void(int first, std::span<const TraceResult> m
 /// \return the totals (`paths` empty); `seconds` and `cpu_seconds` count the tracing only,
 ///         not `each`
 /// \throw as trace_family, or whatever `each` throws (the batches after it are not traced)
+/// \param wm         precomputed mesh
+/// \param start      as trace_family()
+/// \param direction  as trace_family()
+/// \param opt        as trace_family()
+/// \param tangents   as trace_geodesic()
+/// \param frames     as trace_geodesic()
+/// \param each       receives each batch, in order
+/// \param batch      members per batch (>= 1)
 FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
                                const FamilyOptions& opt, const TangentField* tangents,
                                const VertexFrames* frames, const FamilyBatch& each,

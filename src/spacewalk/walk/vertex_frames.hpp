@@ -66,13 +66,18 @@ class VertexFrames {
   /// \throw ArgumentError if it is not a curve
   explicit VertexFrames(const SimplicialComplex& curve);
 
+  /// \return N, the size of each frame
   int dimension() const { return n_; }
   /// K of the complex the frames belong to (1 or 2).
+  /// \return 1 or 2
   int simplex_dimension() const { return k_; }
   /// Number of breadth-first trees (one per connected component with a simplex).
+  /// \return the number of trees
   Index num_roots() const { return roots_; }
 
   /// The frame of vertex v (rows x, y, z, …). \pre 0 <= v < number of vertices
+  /// \param v  a vertex
+  /// \return its N×N frame
   Mat vertex_frame(Index v) const;
 
   /// The interpolated frame at a surface point (K = 2): face-oriented vertex frames blended
@@ -86,6 +91,9 @@ class VertexFrames {
   /// end frames, each first turned (by π in its x–y plane) so that row x points from local
   /// vertex 0 to local vertex 1. Row x is the interpolated tangent line.
   /// \pre simplex_dimension() == 1
+  /// \param s    a segment of the curve
+  /// \param u    the parameter along it, 0 at local vertex 0, 1 at local vertex 1
+  /// \param out  resized to N×N
   void curve_frame_at(Index s, double u, Mat& out) const;
 
  private:
@@ -104,6 +112,10 @@ class VertexFrames {
 /// quaternion slerp along the shorter arc for N = 3, the SO(N) geodesic (FrameGeodesic)
 /// otherwise. slerp(a, b, 0) = a and slerp(a, b, 1) = b to round-off.
 /// \throw ArgumentError if the frames have opposite orientation
+/// \param a  the frame at t = 0
+/// \param b  the frame at t = 1
+/// \param t  the fraction
+/// \return the interpolated frame (rows orthonormal, det +1)
 Mat slerp_frames(const Mat& a, const Mat& b, double t);
 
 /// The tilt–twist slerp of two frames whose x–y planes are near and alike oriented: the
@@ -111,6 +123,10 @@ Mat slerp_frames(const Mat& a, const Mat& b, double t);
 /// t of the remaining rotation about the plane (see the file comment). Rows orthonormal,
 /// det +1; t = 0 gives a, t = 1 gives b.
 /// \pre a, b orthonormal rows, det +1, the angle between their planes below π/2
+/// \param a  the frame at t = 0
+/// \param b  the frame at t = 1
+/// \param t  the fraction
+/// \return the interpolated frame
 Mat slerp_tilt_twist(const Mat& a, const Mat& b, double t);
 
 /// Turn frame `f` into the view frame that keeps continuity with `previous`: rows x, y turned

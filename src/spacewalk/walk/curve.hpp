@@ -54,12 +54,17 @@ enum class CurveMode {
 };
 
 /// Parse "2d-tangent" | "3d-2d" | "3d-3d" | "screen-2d". \throw ArgumentError otherwise.
+/// \param s  the word
+/// \return the mode
 CurveMode parse_curve_mode(const std::string& s);
+/// The word of a curve mode (parse_curve_mode() reads it back).
+/// \param m  the mode
+/// \return "2d-tangent", "3d-2d", "3d-3d" or "screen-2d"
 std::string to_string(CurveMode m);
 
 /// Options of the curve walker.
 struct CurveWalkOptions {
-  CurveMode mode = CurveMode::kTangent3DAdjust3D;
+  CurveMode mode = CurveMode::kTangent3DAdjust3D;  ///< how the tangent comes back onto the screen line
   /// Frenet choice (§2): after aligning the tangent, use the free rotation about it so that
   /// the discrete Frenet normal (from the two segments at the vertex) lies in the projection
   /// plane span(row0, row1). Where the segments are collinear the previous normal is kept.
@@ -86,8 +91,8 @@ struct CurveWalkOptions {
 /// Where a walk starts: segment `segment` at parameter t ∈ [0,1] from its local vertex 0 to
 /// local vertex 1 ("SEG:t"). The forward orientation is vertex 0 → vertex 1.
 struct CurveStart {
-  Index segment = 0;
-  double t = 0.0;
+  Index segment = 0;  ///< the start segment
+  double t = 0.0;  ///< the parameter on it, 0 at local vertex 0, 1 at local vertex 1
   /// Optional ambient vector whose component orthogonal to the start tangent gives row 1 of
   /// the start frame (so span(T, up) is the projection plane; for N = 2 row 1 is J·T, which
   /// keeps the frame right-handed). Empty: the discrete Frenet
@@ -112,6 +117,8 @@ struct CurveTransition {
   bool geodesic = false;              ///< nd_choice 3: interpolate by FrameGeodesic(before, after)
   /// Frame at t ∈ [0,1]: with m stages, stage k runs over t ∈ [k/m, (k+1)/m] with angle
   /// scaled linearly (θ(t) = tθ per stage); geodesic: constant-speed SO(N) geodesic.
+  /// \param t  the parameter in [0, 1]
+  /// \return the N×N frame, rows orthonormal
   Mat frame_at(double t) const;
 };
 
@@ -134,40 +141,57 @@ class CurveWalker {
   /// \pre c.simplex_dimension() == 1
   /// \throw ArgumentError if the complex is not a curve, if nd_choice is not 1..3, or if
   ///        frenet is asked together with Tangent2D
+  /// \param c     the curve (must outlive the walker)
+  /// \param opts  mode, Frenet and N-D choices, what to record
   CurveWalker(const SimplicialComplex& c, CurveWalkOptions opts = {});
 
   /// Place the walker. \throw ArgumentError for a segment out of range, t outside [0,1]
   /// (beyond round-off), a zero-length start segment, or an `up` with no component
   /// orthogonal to the tangent.
+  /// \param start  the segment, parameter and optional `up` / `plane`
   void reset(const CurveStart& start);
 
   /// Walk `length` (arc length in the mode's metric; negative = backwards) from the current
   /// state. O(vertices crossed × N²).
   /// \throw ArgumentError for a non-finite length
+  /// \param length  the arc length to walk, signed
+  /// \return the walk from the state before the call to the new state
   CurveWalkResult walk(double length);
   /// The same into `out`, reusing its storage: once `out` and the walker have been through
   /// one walk of a similar number of crossings, a walk allocates nothing (an interactive step).
   /// \throw ArgumentError for a non-finite length
+  /// \param length  the arc length to walk, signed
+  /// \param out     receives the result; every field is rewritten
   void walk(double length, CurveWalkResult& out);
 
+  /// \return the view frame now (origin = P)
   const ViewFrame& frame() const { return frame_; }
+  /// \return the segment P lies on
   Index segment() const { return seg_; }
+  /// \return P's parameter on it, from local vertex 0 (0) to local vertex 1 (1)
   double parameter() const { return u_; }
+  /// \return P, the current point, in R^N
   Vec point() const;
   /// Forward unit tangent of the current segment (= frame row 0 in the 3D modes; the
   /// Tangent2D row 0 is its normalised projection instead).
+  /// \return the unit tangent in R^N
   Vec tangent() const;
+  /// \return the options now
   const CurveWalkOptions& options() const { return opts_; }
   /// Change the options mid-walk (a viewer's or a script's choice): P, the orientation and
   /// the frame stay; the new choices act from the next vertex. Switching to Tangent2D fixes
   /// the current projection plane span(row 0, row 1); leaving it turns row 0 (the projected
   /// tangent) onto the tangent in that plane, so the 3D modes start from their invariant.
   /// \throw ArgumentError as the constructor (nothing changes then)
+  /// \param opts  the new options
   void set_options(const CurveWalkOptions& opts);
   /// The rotation at every vertex crossed by the last walk() (record_transitions).
+  /// \return one transition per vertex crossed, in order (empty unless record_transitions)
   const std::vector<CurveTransition>& last_transitions() const { return transitions_; }
 
   /// The mode's metric length of a segment (Euclidean, or projected for Tangent2D).
+  /// \param s  a segment
+  /// \return its length, >= 0
   double metric_length(Index s) const;
 
  private:
@@ -208,6 +232,12 @@ class CurveWalker {
 };
 
 /// Convenience: construct a walker, reset at `start`, walk `length`.
+/// \param c       the curve
+/// \param start   where to start
+/// \param length  the arc length to walk, signed
+/// \param opts    the walker's options
+/// \return the walk
+/// \throw ArgumentError as CurveWalker's constructor, reset() and walk()
 CurveWalkResult walk_curve(const SimplicialComplex& c, const CurveStart& start, double length,
                            const CurveWalkOptions& opts = {});
 

@@ -44,6 +44,11 @@ void plane_rotation(Mat& frame, const Vec& a_hat, const Vec& c_hat, double theta
 /// N-vectors, N = frame.rows()): the two rank-one updates of plane_rotation(), with their
 /// temporaries on the stack for N ≤ kStackDimension, so nothing is allocated (the frame update
 /// runs it at every crossing / path point). Rotation::apply_left uses it.
+/// \param frame  N×N frame (rows x, y, z, …), updated in place
+/// \param u      unit vector in view coordinates
+/// \param v      unit vector in view coordinates, orthogonal to u
+/// \param angle  the angle (radians)
+/// \pre u ⟂ v, both unit, sizes equal frame.rows()
 void rotate_plane_left(Mat& frame, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
                        double angle);
 
@@ -51,13 +56,19 @@ void rotate_plane_left(Mat& frame, const Eigen::Ref<const Vec>& u, const Eigen::
 /// (the object rotated in ambient coordinates, frame ← frame Gᵀ): two rank-one updates with
 /// their temporaries on the stack for N ≤ kStackDimension, as rotate_plane_left.
 /// \pre u ⟂ v, both unit, sizes equal frame.cols()
+/// \param frame  N×N frame (rows x, y, z, …), updated in place
+/// \param u      unit vector in ambient coordinates
+/// \param v      unit vector in ambient coordinates, orthogonal to u
+/// \param angle  the angle (radians)
 void rotate_plane_ambient(Mat& frame, const Eigen::Ref<const Vec>& u,
                           const Eigen::Ref<const Vec>& v, double angle);
 
 /// One plane of a rotation: turns `u` towards `v` (orthonormal) by `angle`.
 struct RotationPlane {
-  Vec u, v;
-  double angle = 0.0;
+  /// \var u
+  /// the vector that turns (unit)
+  Vec u, v;  ///< the vector u turns towards (unit, ⟂ u)
+  double angle = 0.0;  ///< radians, from u towards v
 };
 
 /// A rotation of R^N written as a sequence of plane rotations, applied in order
@@ -65,21 +76,34 @@ struct RotationPlane {
 /// orthogonal so the order does not matter; strategies (1)/(2) of §3 chain two planes that
 /// are not orthogonal, and then the order is the path of the animation.
 struct Rotation {
-  std::vector<RotationPlane> planes;
+  std::vector<RotationPlane> planes;  ///< applied in order, planes[0] first
 
+  /// \return whether there is no plane
   bool is_identity() const { return planes.empty(); }
   /// Sum of |angle| over the planes (a path length in SO(N) when planes are orthogonal).
+  /// \return the sum, in radians
   double total_angle() const;
   /// v rotated by the rotation at parameter t (angles t·θ).
+  /// \param v  a vector in the planes' coordinates
+  /// \param t  the parameter, 1 for the whole rotation
+  /// \return the rotated vector
   Vec apply(const Vec& v, double t = 1.0) const;
   /// The N×N matrix of the rotation at parameter t.
+  /// \param n  N
+  /// \param t  the parameter, 1 for the whole rotation
+  /// \return the N×N matrix G(t)
   Mat matrix(int n, double t = 1.0) const;
   /// frame ← G(t) frame: the planes are in view coordinates of `frame` (object rotated on
   /// screen). O(N²) per plane.
+  /// \param frame  N×N frame, updated in place
+  /// \param t      the parameter, 1 for the whole rotation
   void apply_left(Mat& frame, double t = 1.0) const;
   /// frame ← frame G(t): the planes are in ambient coordinates. O(N²) per plane.
+  /// \param frame  N×N frame, updated in place
+  /// \param t      the parameter, 1 for the whole rotation
   void apply_right(Mat& frame, double t = 1.0) const;
   /// The inverse rotation (planes reversed, angles negated).
+  /// \return the rotation that undoes this one
   Rotation inverse() const;
 };
 
@@ -87,7 +111,9 @@ struct Rotation {
 /// surfaces (frames.hpp) and 3-manifolds (volume.hpp), turns at vertices, the smooth and
 /// vertex-frame modes' updates.
 struct FrameTransition {
-  Mat before, after;  ///< frames (rows x, y, z, …)
+  /// \var before
+  /// the frame before (rows x, y, z, …)
+  Mat before, after;  ///< the frame after (rows x, y, z, …)
   Rotation path;      ///< planes in view coordinates (apply_left), applied in order
   /// The planes run one after another, each over an equal share of t (§3's alternatives 1
   /// and 2: "first … then"; a 3-manifold's hinge, then its hidden-axis alignments); false:
@@ -101,6 +127,8 @@ struct FrameTransition {
   /// The frame at t ∈ [0,1]: t = 0 gives `before`, t = 1 `after` exactly; in between the
   /// planes with angle θ(t) = tθ, all at once or, when staged, plane k over
   /// t ∈ [k/m, (k+1)/m] after the planes before it have turned fully.
+  /// \param t  the parameter in [0, 1]
+  /// \return the N×N frame, rows orthonormal
   Mat frame_at(double t) const;
 };
 
@@ -123,6 +151,10 @@ Rotation hinge_rotation(const Vec& from, const Vec& to, const Vec& fallback = Ve
 /// \param u, v  outputs (resized to N; must not alias the inputs)
 /// \return false when the hinge rotation is the identity (nothing written to v, angle)
 /// \pre from and to unit, of one size; fallback empty or of that size
+/// \param from      unit vector (as hinge_rotation())
+/// \param to        unit vector, same size
+/// \param fallback  as hinge_rotation()
+/// \param angle     output: the angle u turns towards v by
 bool hinge_plane(const Eigen::Ref<const Vec>& from, const Eigen::Ref<const Vec>& to,
                  const Eigen::Ref<const Vec>& fallback, Vec& u, Vec& v, double& angle);
 
@@ -137,6 +169,7 @@ bool hinge_plane(const Eigen::Ref<const Vec>& from, const Eigen::Ref<const Vec>&
 /// \return the rotation (planes in the coordinates of the inputs); also `principal_angles`
 ///         if non-null receives θ_1..θ_k (ascending)
 /// \throw ArgumentError on size mismatch
+/// \param principal_angles  if non-null, receives θ_1..θ_k, ascending
 Rotation minimal_rotation(const Mat& from, const Mat& to, Vec* principal_angles = nullptr);
 
 /// Apply to `frame` the minimal rotation (as minimal_rotation(plane, I_{N×2})) that takes the
@@ -157,6 +190,7 @@ bool rotate_plane_to_xy(Mat& frame, const Eigen::Ref<const Mat>& plane, Rotation
 /// \param to    N×N orthonormal rows
 /// \throw ArgumentError if the frames have opposite orientation (det Q = −1: no geodesic
 ///        inside SO(N)) or sizes differ
+/// \return the planes, mutually orthogonal, in view coordinates of `from` (apply_left)
 Rotation rotation_between(const Mat& from, const Mat& to);
 
 /// Geodesic interpolation between two orthonormal frames (rows): frame_at(0) = from,
@@ -164,16 +198,25 @@ Rotation rotation_between(const Mat& from, const Mat& to);
 /// (angle t·θ_i in every invariant plane of the relative rotation). Alternative (3) of §3.
 class FrameGeodesic {
  public:
+  /// The geodesic between two empty frames (frame_at() gives an empty matrix).
   FrameGeodesic() = default;
   /// \throw ArgumentError as rotation_between()
+  /// \param from  N×N orthonormal rows: the frame at t = 0
+  /// \param to    N×N orthonormal rows: the frame at t = 1
   FrameGeodesic(Mat from, Mat to);
   /// The frame at t ∈ [0,1] (clamped), rows orthonormal.
+  /// \param t  the parameter
+  /// \return the N×N frame
   Mat frame_at(double t) const;
   /// The relative rotation (view coordinates of `from`; apply_left).
+  /// \return the planes of rotation_between(from, to)
   const Rotation& rotation() const { return rot_; }
   /// Geodesic length sqrt(Σ θ_i²) in SO(N) (Frobenius metric / √2).
+  /// \return the length in radians
   double angle() const;
+  /// \return the frame at t = 0
   const Mat& from() const { return from_; }
+  /// \return the frame at t = 1
   const Mat& to() const { return to_; }
 
  private:
@@ -190,6 +233,8 @@ inline constexpr int kReorthonormalizeEvery = 16;
 
 /// Count one rotation applied to `frame`; re-orthonormalise when the count reaches
 /// kReorthonormalizeEvery (then reset it). \return true if it re-orthonormalised.
+/// \param frame            N×N, rows re-orthonormalised in place when due
+/// \param rotations_since  the count, kept by the caller
 bool keep_orthonormal(Mat& frame, int& rotations_since);
 
 /// Complete a partial orthonormal set of rows deterministically: the unit coordinate axis

@@ -59,11 +59,12 @@ inline constexpr double kExitRate = 1e-12;
 /// Consecutive zero-length events (crossings at the same point) allowed before "degenerate".
 inline constexpr int kMaxStalls = 64;
 
+/// Options of VolumeWalker::advance().
 struct VolumeWalkOptions {
   bool record_path = true;     ///< the point of every event (facet, edge, vertex)
   bool record_frames = false;  ///< the frame after every event
   bool align_hidden = true;    ///< N >= 4: the w (and fifth-axis) alignment described above
-  long long max_crossings = (1LL << 62);
+  long long max_crossings = (1LL << 62);  ///< stop (kMaxCrossings) after this many facet crossings
   /// Looked at every kCancelEvery facets crossed (advance() throws Cancelled when it is set).
   const Cancel* cancel = nullptr;
 };
@@ -71,19 +72,19 @@ struct VolumeWalkOptions {
 /// Start: tetrahedron `tet`, barycentrics (renormalised; each >= 0 up to round-off), and an
 /// ambient direction projected onto the tetrahedron's 3-space ("T:b0,b1,b2,b3").
 struct VolumeStart {
-  Index tet = 0;
-  Vec4 barycentric = Vec4::Constant(0.25);
-  Vec direction;
+  Index tet = 0;  ///< the start tetrahedron
+  Vec4 barycentric = Vec4::Constant(0.25);  ///< its barycentrics at the start point
+  Vec direction;  ///< the start direction in R^N (projected onto the tetrahedron's 3-space)
 };
 
 /// The walker's state; advance() continues from it (a viewer steps it repeatedly).
 struct VolumeState {
-  Index tet = 0;
-  Vec4 bary;
+  Index tet = 0;  ///< the tetrahedron P lies in
+  Vec4 bary;  ///< P's barycentrics in it
   Vec direction;  ///< ambient unit vector in the tetrahedron's 3-space
-  ViewFrame frame;
+  ViewFrame frame;  ///< the view frame (origin = P; the tetrahedron in its x–y–z space)
   Vec prev_w;  ///< bending direction of the last winged facet (empty or zero: none yet)
-  int rotations_since = 0;
+  int rotations_since = 0;  ///< rotations since the frame was last re-orthonormalised
 };
 
 /// What happened at a path point (the vocabulary's PathEvent).
@@ -97,22 +98,36 @@ using VolumeEvent = PathEvent;
 using VolumeWalkResult = WalkResult;
 
 /// Vectors advance() reuses from one call to the next (sized on the first), so a warm
-/// interactive step allocates nothing; not part of the walker's state.
+/// interactive step allocates nothing; not part of the walker's state. Its vectors have no
+/// meaning between calls, so they are left out of this reference.
 struct VolumeScratch {
+  /// \cond
   Vec a, b, d, w, x, r, t, fa, fb, hu, hv, empty;
+  /// \endcond
 };
 
+/// The walker of 3-manifolds (K = 3) in R^N (N >= 3): straight lines through tetrahedra,
+/// the frame kept by the facet transitions of §3 and the edge and vertex rules.
 class VolumeWalker {
  public:
   /// Precompute per-tetrahedron bases and barycentric maps: O(T N).
   /// \throw ArgumentError if the complex is not a 3-manifold complex (K = 3, N >= 3)
+  /// \param c  the 3-manifold (must outlive the walker)
   explicit VolumeWalker(const SimplicialComplex& c);
 
   /// \throw ArgumentError: tetrahedron out of range or degenerate, bad barycentrics, a
   ///        direction of the wrong size or with no component in the tetrahedron
+  /// Place a walk.
+  /// \param s  tetrahedron, barycentrics and direction
+  /// \return the state at the start, with its maximal-projection view frame
   VolumeState start(const VolumeStart& s) const;
 
   /// Walk `length` (>= 0; the 3D direction carries the sense) from `state`, updating it.
+  /// \param state   where the walk is; updated to where it ends
+  /// \param length  the length to walk
+  /// \param opts    what to record, the crossing limit, cancellation
+  /// \return the walk from the old state to the new
+  /// \throw ArgumentError for a negative or non-finite length
   VolumeWalkResult advance(VolumeState& state, double length,
                            const VolumeWalkOptions& opts = {}) const;
   /// The same into `out`, reusing its storage and `work`'s: a step of a similar number of
@@ -125,23 +140,47 @@ class VolumeWalker {
   ///        screen); an edge or vertex hit's frame change as the SO(N) geodesic about the hit
   ///        point (recording allocates)
   /// \throw ArgumentError for a negative or non-finite length
+  /// \param state   where the walk is; updated to where it ends
+  /// \param length  the length to walk (>= 0)
+  /// \param opts    what to record, the crossing limit, cancellation
+  /// \param out     receives the result; every field is rewritten
+  /// \param work    the working vectors, kept by the caller
   void advance(VolumeState& state, double length, const VolumeWalkOptions& opts,
                VolumeWalkResult& out, VolumeScratch& work,
                std::vector<FrameTransition>* transitions = nullptr) const;
 
   /// start() + advance().
+  /// \param s       where to start
+  /// \param length  the length to walk (>= 0)
+  /// \param opts    what to record, the crossing limit, cancellation
+  /// \return the walk
+  /// \throw ArgumentError as start() and advance()
   VolumeWalkResult walk(const VolumeStart& s, double length,
                         const VolumeWalkOptions& opts = {}) const;
 
   /// Orthonormal basis (N×3 columns) of tetrahedron t's 3-space.
+  /// \param t  a tetrahedron
+  /// \return a read-only view of the N×3 basis
   Eigen::Map<const Mat> basis(Index t) const;
   /// Point of barycentrics b in tetrahedron t.
+  /// \param t  a tetrahedron
+  /// \param b  barycentrics in it
+  /// \return the point in R^N
   Vec point(Index t, const Vec4& b) const;
   /// The same into `out` (resized to N).
+  /// \param t    a tetrahedron
+  /// \param b    barycentrics in it
+  /// \param out  receives the point
   void point_into(Index t, const Vec4& b, Vec& out) const;
   /// Outward unit normal (ambient, in t's 3-space) of the facet opposite local vertex f.
+  /// \param t  a tetrahedron
+  /// \param f  the local vertex opposite the facet
+  /// \return the unit normal in R^N
   Vec outward_normal(Index t, int f) const;
+  /// \param t  a tetrahedron
+  /// \return whether it has (relative) zero volume: a walk entering it stops as degenerate
   bool degenerate(Index t) const { return degenerate_[t] != 0; }
+  /// \return the 3-manifold walked
   const SimplicialComplex& complex() const { return *c_; }
 
  private:

@@ -55,6 +55,8 @@ namespace sw::walk {
 /// "start" and "point").
 using Spelling = std::string (*)(std::string_view word);
 /// The word itself (scripts, the library's own messages).
+/// \param word  an option's word
+/// \return the word unchanged
 std::string plain_spelling(std::string_view word);
 
 /// Where a walk starts, as a user gives it: a simplex and its barycentrics, or a point.
@@ -151,8 +153,11 @@ class Walkable {
   /// \throw MeshError for a simplex dimension outside 1..3
   explicit Walkable(SimplicialComplex mesh, std::string source = {},
                     Spelling spelling = plain_spelling);
+  /// Not copyable: walkers and results point into its data.
   Walkable(const Walkable&) = delete;
+  /// Not assignable, as it is not copyable.
   Walkable& operator=(const Walkable&) = delete;
+  /// Frees the complex and the walking data; no walker it made may outlive it.
   ~Walkable();
 
   /// \return the complex walked

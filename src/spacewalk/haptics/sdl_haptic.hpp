@@ -16,13 +16,18 @@ namespace sw::haptics {
 /// One SDL constant-force command: direction in SDL_HAPTIC_CARTESIAN encoding (SDL: the
 /// direction the force comes *from*; +x east, +y south = towards the user) and level.
 struct SdlConstantForce {
-  std::int32_t dir_x = 0, dir_y = 0;
+  /// \var dir_x
+  /// SDL's x: +east
+  std::int32_t dir_x = 0, dir_y = 0;  ///< SDL's y: +south, towards the user
   std::int16_t level = 0;  ///< 0..32767
 };
 
 /// Map a view-coordinate force (x right, y up on screen) to an SDL constant force for a
 /// stick whose forward push is screen up. Its level is |(f_x, f_y)| / max_force of full
 /// scale, clamped; a non-finite force or max_force gives level 0.
+/// \param force      the force in view coordinates (z ignored)
+/// \param max_force  the force of full level
+/// \return the SDL command
 SdlConstantForce sdl_constant_force(const Vec3& force, double max_force);
 
 /// A force-feedback joystick opened through SDL2.
@@ -36,6 +41,7 @@ class SdlHapticDevice : public Device {
   /// \return nullptr when there is no usable device
   static std::unique_ptr<SdlHapticDevice> open(double workspace, double max_force,
                                                std::string* why);
+  /// Stops the effect and closes the device.
   ~SdlHapticDevice() override;
   std::string name() const override { return name_; }
   Vec3 position(double t, double dt) override;

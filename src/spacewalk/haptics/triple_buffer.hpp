@@ -7,13 +7,18 @@
 
 namespace sw::haptics {
 
+/// Three slots of T that one thread writes and another reads without waiting (see the file
+/// comment).
 template <class T>
 class TripleBuffer {
  public:
+  /// Three value-initialised slots.
   TripleBuffer() = default;
+  /// \param init  the value of every slot (what front() gives before the first publish())
   explicit TripleBuffer(const T& init) : slots_{init, init, init} {}
 
   /// The producer's slot: fill it, then publish().
+  /// \return the back slot
   T& back() { return slots_[back_]; }
   /// Make the back slot the newest value (producer thread only).
   void publish() { back_ = middle_.exchange(back_ | kFresh, std::memory_order_acq_rel) & kIndex; }
@@ -25,6 +30,7 @@ class TripleBuffer {
     return true;
   }
   /// The consumer's current value.
+  /// \return the value taken by the last update()
   const T& front() const { return slots_[front_]; }
 
  private:

@@ -40,10 +40,22 @@ enum class Mode { kStatic, kDynamic };
 enum class Constraint { kBarrier, kCage };
 
 /// "static" / "dynamic", "barrier" / "cage".
+/// \param m  a mode
+/// \return its word
 const char* to_string(Mode m);
+/// The word of a constraint: "barrier" or "cage".
+/// \param c  a constraint
+/// \return its word
 const char* to_string(Constraint c);
 /// \throw ArgumentError naming the accepted values
+/// The mode of a word: "static" or "dynamic".
+/// \param s  the word
+/// \return the mode
 Mode parse_mode(const std::string& s);
+/// The constraint of a word: "barrier" or "cage".
+/// \param s  the word
+/// \return the constraint
+/// \throw ArgumentError naming the accepted values
 Constraint parse_constraint(const std::string& s);
 
 /// Probe coordinates whose magnitude exceeds this (view units) are rejected as absurd: no
@@ -58,19 +70,20 @@ inline constexpr double kEdgeOnNormal = 1e-12;
 /// Parameters of the force model (view units: lengths in the mesh's units, forces in the
 /// device's units, time in seconds).
 struct ForceOptions {
-  Mode mode = Mode::kStatic;
-  Constraint constraint = Constraint::kBarrier;
-  double stiffness = 800.0;  ///< k: force per unit of penetration (> 0)
-  double damping = 2.0;      ///< b: force per unit of normal speed while in contact (>= 0)
-  double max_force = 8.0;    ///< clamp: the device's maximum force (> 0)
-  double radius = 0.5;       ///< static mode: lateral neighbourhood radius (> 0)
-  double gain = 1.0;         ///< dynamic mode: walk speed per unit lateral displacement (1/s)
-  double dead_zone = 0.01;   ///< dynamic mode: lateral displacement below which P stays
-  int proxy_iterations = 6;  ///< fixed-point corrections of the proxy search (>= 1)
-  walk::WalkerOptions walker;
+  Mode mode = Mode::kStatic;  ///< static (P fixed) or dynamic (the probe drives P)
+  Constraint constraint = Constraint::kBarrier;  ///< barrier (one-sided) or cage (two-sided)
+  double stiffness = 800.0;                      ///< k: force per unit of penetration (> 0)
+  double damping = 2.0;        ///< b: force per unit of normal speed while in contact (>= 0)
+  double max_force = 8.0;      ///< clamp: the device's maximum force (> 0)
+  double radius = 0.5;         ///< static mode: lateral neighbourhood radius (> 0)
+  double gain = 1.0;           ///< dynamic mode: walk speed per unit lateral displacement (1/s)
+  double dead_zone = 0.01;     ///< dynamic mode: lateral displacement below which P stays
+  int proxy_iterations = 6;    ///< fixed-point corrections of the proxy search (>= 1)
+  walk::WalkerOptions walker;  ///< how the model's walker walks (frame mode, policies)
 };
 
 /// \throw ArgumentError naming the first option out of range (or not finite)
+/// \param o  the options
 void validate(const ForceOptions& o);
 
 /// What one tick computed (all vectors in view coordinates of the frame at the tick's end).
@@ -79,7 +92,7 @@ void validate(const ForceOptions& o);
 /// outward normal at a facet), `depth` the penetration (>= 0), `in_range` the probe within the
 /// radius (static) and `at` unused (`where` holds the tetrahedron).
 struct Contact {
-  Vec3 probe = Vec3::Zero();
+  Vec3 probe = Vec3::Zero();    ///< the probe position of the tick
   Vec3 proxy = Vec3::Zero();    ///< god-object: on the surface's tangent plane when touching
   Vec3 surface = Vec3::Zero();  ///< the surface point under the probe (first 3 view coords)
   Vec3 normal = Vec3::UnitZ();  ///< unit surface normal there, oriented along +z (into it)
@@ -96,6 +109,8 @@ struct Contact {
 
 /// \throw ArgumentError when the probe is not finite or beyond kMaxProbeCoordinate, or the
 ///        tick length is not > 0 (the messages every force model gives)
+/// \param probe  the probe position, view coordinates
+/// \param dt     the tick length in seconds
 void check_tick(const Vec3& probe, double dt);
 
 /// The force a touching contact renders (every force model): the spring k·(proxy − probe),
@@ -104,6 +119,11 @@ void check_tick(const Vec3& probe, double dt);
 /// o.max_force; sets c.force and c.clamped.
 /// \param prev  the previous tick's probe position, or nullptr (no damping this tick)
 /// \pre c.touching, c.proxy and the unit c.normal set; dt > 0
+/// \param probe    the probe position of this tick
+/// \param dt       the tick length in seconds
+/// \param barrier  a barrier (one-sided; never pulls) rather than a cage
+/// \param o        stiffness, damping and max_force
+/// \param c        the contact; its force and clamped are set
 void render_contact_force(const Vec3& probe, const Vec3* prev, double dt, bool barrier,
                           const ForceOptions& o, Contact& c);
 
@@ -111,6 +131,7 @@ void render_contact_force(const Vec3& probe, const Vec3* prev, double dt, bool b
 /// (VolumeForceModel, volume_force.hpp). One virtual call per tick, nothing per facet.
 class Model {
  public:
+  /// Models are owned by their callers and may be deleted through this base.
   virtual ~Model() = default;
   /// One servo tick: dynamic mode first moves P, then the force for `probe` is computed.
   /// \param probe  probe position in view coordinates
@@ -120,15 +141,20 @@ class Model {
   /// \return the contact (valid until the next call)
   virtual const Contact& tick(const Vec3& probe, double dt) = 0;
   /// The walker whose P and frame the model uses.
+  /// \return the walker
   virtual const walk::Walker& walker() const = 0;
+  /// \return the options in force
   virtual const ForceOptions& options() const = 0;
   /// Change options between ticks (validated; the walker keeps its state).
   /// \throw ArgumentError on bad options
+  /// \param o  the new options
   virtual void set_options(const ForceOptions& o) = 0;
   /// The last tick's contact.
+  /// \return the contact (a default Contact before the first tick)
   virtual const Contact& last() const = 0;
   /// Use `f` as P's view frame (e.g. the viewer's walking frame).
   /// \throw ArgumentError when f's dimension differs from the mesh's
+  /// \param f  the view frame, origin at P
   virtual void set_frame(const ViewFrame& f) = 0;
   /// Forget the probe's previous position (no damping spike after a jump or a reset).
   virtual void reset_velocity() = 0;
@@ -141,6 +167,7 @@ class ForceModel : public Model {
   /// \param start    P at the start
   /// \param heading  unit direction in start.face's layout
   /// \throw ArgumentError on bad options or start
+  /// \param opt      the force model's options
   ForceModel(const walk::WalkMesh& wm, const walk::SurfacePoint& start, const Vec2& heading,
              const ForceOptions& opt = {});
 
@@ -160,16 +187,24 @@ class ForceModel : public Model {
   /// \return false when the walk stopped early (boundary): no surface under that offset
   bool surface_under(const Vec2& lateral, Vec3& surface, Vec3& normal, walk::SurfacePoint& at);
 
+  /// \return the model's walker
   const walk::Walker& walker() const override { return walker_; }
+  /// The walker the model drives, for changing it between ticks.
+  /// \return the model's walker
   walk::Walker& walker() { return walker_; }
+  /// \return the options in force
   const ForceOptions& options() const override { return opt_; }
   /// Change options between ticks (validated; the walker keeps its state).
+  /// \param o  the new options
+  /// \throw ArgumentError on bad options (nothing changes then)
   void set_options(const ForceOptions& o) override;
+  /// \return the last tick's contact
   const Contact& last() const override { return c_; }
   /// Use `f` as P's view frame (e.g. the viewer's walking frame, so that the probe's view
   /// coordinates are the ones on screen).
   /// \pre f.origin is P and rows x, y span the tangent plane at P (the walker's invariant)
   /// \throw ArgumentError when f's dimension differs from the mesh's
+  /// \param f  the view frame
   void set_frame(const ViewFrame& f) override;
   /// Forget the probe's previous position (no damping spike after a jump or a reset).
   void reset_velocity() override { have_prev_ = false; }

@@ -37,13 +37,17 @@ namespace sw::haptics {
 
 /// \throw ArgumentError naming the first option out of range, or the cage (a 3-manifold has
 ///        no surface to hold the probe to)
+/// \param o  the options
 void validate_volume(const ForceOptions& o);
 
+/// The force model of a 3-manifold (§5 for K = 3): the boundary is the barrier, found by
+/// walking from P towards the probe; with the walker it drives.
 class VolumeForceModel : public Model {
  public:
   /// \param vw     the 3-manifold (must outlive the model)
   /// \param start  P: tetrahedron and 4 barycentrics
   /// \throw ArgumentError on bad options (validate_volume) or start
+  /// \param opt    the force model's options
   VolumeForceModel(const walk::VolumeWalker& vw, const walk::SimplexPoint& start,
                    const ForceOptions& opt = {});
 
@@ -54,14 +58,20 @@ class VolumeForceModel : public Model {
   /// \param[out] point   where the walk ended, view coordinates (l·ô)
   /// \param[out] where   the tetrahedron and barycentrics there
   /// \return the length walked before a boundary, or |offset| when none was met
+  /// \param offset  the view offset from P (direction and length of the walk)
   double walk_towards(const Vec3& offset, Vec3& point, walk::SimplexPoint& where);
 
   const walk::Walker& walker() const override { return walker_; }
+  /// The walker the model drives, for changing it between ticks.
+  /// \return the model's walker
   walk::Walker& walker() { return walker_; }
   const ForceOptions& options() const override { return opt_; }
+  /// \param o  the new options
+  /// \throw ArgumentError as validate_volume() (nothing changes then)
   void set_options(const ForceOptions& o) override;
   const Contact& last() const override { return c_; }
   /// \pre f.origin is P and rows x, y, z span P's tetrahedron (the walker's invariant)
+  /// \param f  the view frame
   void set_frame(const ViewFrame& f) override;
   void reset_velocity() override { have_prev_ = false; }
 

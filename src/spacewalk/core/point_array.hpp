@@ -27,7 +27,8 @@ class PointArray {
   /// \param dimension N of the points (>= 1), fixed for the array's life
   explicit PointArray(int dimension) : dim_(dimension) {}
 
-  /// N (0 for a default-constructed array before its first push_back).
+  /// The dimension of the points.
+  /// \return N (0 for a default-constructed array before its first push_back)
   int dimension() const { return dim_; }
   /// \return the number of points
   size_t size() const { return dim_ > 0 ? data_.size() / size_t(dim_) : 0; }

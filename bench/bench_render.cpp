@@ -44,14 +44,14 @@ void frame_time(benchmark::State& state, const char* spec, bool smooth, bool dep
   sw::render::ViewOptions v;
   double a = 0;
   fb.bind();
-  r.draw(s, v, d, {0, 0, w, h}, w, h);  // warm-up (shader compile, tangent upload)
+  r.draw(s, v, d, {0, 0, w, h});  // warm-up (shader compile, tangent upload)
   glFinish();
   for (auto _ : state) {
     a += 0.01;  // a new frame every iteration, as when walking
     s.frame.rotation = sw::Mat::Identity(n, n);
     s.frame.rotation(0, 0) = std::cos(a), s.frame.rotation(0, 1) = -std::sin(a);
     s.frame.rotation(1, 0) = std::sin(a), s.frame.rotation(1, 1) = std::cos(a);
-    r.draw(s, v, d, {0, 0, w, h}, w, h);
+    r.draw(s, v, d, {0, 0, w, h});
     glFinish();
   }
   state.counters["triangles"] = double(r.drawn_triangles(reduced));

@@ -1,5 +1,5 @@
 # One library per layer; dependencies run one way:
-#   core <- mesh <- {io, shapes, walk} <- haptics <- render <- app ; the CLI uses all but app.
+#   core <- mesh <- {io, shapes, walk} <- {haptics, render} <- app ; the CLI uses all but app.
 # Each layer links only the layers below it (PUBLIC), so a layer that calls into a layer above
 # it fails to link. Each module's sources are globbed so modules can grow without touching
 # this file.
@@ -64,12 +64,12 @@ if(SPACEWALK_BUILD_GUI)
   add_library(spacewalk_render ${RENDER_SRC})
   add_library(spacewalk::render ALIAS spacewalk_render)
   set_target_properties(spacewalk_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(spacewalk_render PUBLIC spacewalk spacewalk_haptics PkgConfig::EPOXY PkgConfig::EGL stb)
+  target_link_libraries(spacewalk_render PUBLIC spacewalk PkgConfig::EPOXY PkgConfig::EGL stb)
   target_include_directories(spacewalk_render PUBLIC /usr/include/stb)
   add_library(spacewalk_app ${APP_SRC})
   add_library(spacewalk::app ALIAS spacewalk_app)
   set_target_properties(spacewalk_app PROPERTIES EXPORT_NAME app)
-  target_link_libraries(spacewalk_app PUBLIC spacewalk_render PkgConfig::GLFW PkgConfig::IMGUI)
+  target_link_libraries(spacewalk_app PUBLIC spacewalk_render spacewalk_haptics PkgConfig::GLFW PkgConfig::IMGUI)
   set(SPACEWALK_GUI_TARGETS spacewalk_render spacewalk_app)
 endif()
 

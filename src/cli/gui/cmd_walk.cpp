@@ -97,11 +97,11 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                    r.set_paths(session.family_paths()), fv = session.family_version();
                  fb.bind();
                  r.draw(session.walking_scene(), session.walking_view(), session.walking_draw(),
-                        {0, 0, w, h}, w, h);
+                        {0, 0, w, h});
                  if (session.settings.inset && w > 300 && h > 200) {
                    const int iw = w * 3 / 10, ih = h * 3 / 10;
                    r.draw(session.global_scene(), session.global_view(), session.global_draw(),
-                          {w - iw - 8, 8, iw, ih}, w, h);
+                          {w - iw - 8, 8, iw, ih});
                  }
                  return fb.read();
                };

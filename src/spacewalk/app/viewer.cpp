@@ -250,17 +250,17 @@ struct Viewer {
       if (!low_fb || low_fb->width() != lw || low_fb->height() != lh)
         low_fb = std::make_unique<render::Framebuffer>(lw, lh, 0);
       low_fb->bind();
-      renderer->draw(walking_scene(), session->walking_view(), d, {0, 0, lw, lh}, lw, lh);
+      renderer->draw(walking_scene(), session->walking_view(), d, {0, 0, lw, lh});
       low_fb->blit_to(0, 0, 0, fw, fh);
       glViewport(0, 0, fw, fh);
     } else {
-      renderer->draw(walking_scene(), session->walking_view(), d, main, fw, fh);
+      renderer->draw(walking_scene(), session->walking_view(), d, main);
     }
     if (session->settings.inset && fw > 300 && fh > 200) {
       auto gd = session->global_draw();
       gd.reduced = reduced_now;
       if (!cache_inset) {
-        renderer->draw(session->global_scene(), session->global_view(), gd, inset, fw, fh);
+        renderer->draw(session->global_scene(), session->global_view(), gd, inset);
         ++inset_redraws;
       } else {
         // Redraw the cached inset only when what it shows changed, and while that keeps
@@ -276,7 +276,7 @@ struct Viewer {
           if (stale) inset_fb = std::make_unique<render::Framebuffer>(inset.width, inset.height, 0);
           inset_fb->bind();
           renderer->draw(session->global_scene(), session->global_view(), gd,
-                         {0, 0, inset.width, inset.height}, inset.width, inset.height);
+                         {0, 0, inset.width, inset.height});
           inset_key = std::move(key);
           inset_drawn_at = now;
           inset_was_reduced_ = reduced_now;

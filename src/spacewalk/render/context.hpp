@@ -45,4 +45,9 @@ std::unique_ptr<Context> make_headless_context();
 /// Human-readable "GL_RENDERER, GL_VERSION" of the current context.
 std::string gl_description();
 
+/// True when the current GL context is a software rasterizer (Mesa llvmpipe / softpipe /
+/// swrast), where the viewer turns MSAA off and relies on the level of detail.
+/// \pre a current GL context
+bool software_gl();
+
 }  // namespace sw::render

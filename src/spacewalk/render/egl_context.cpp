@@ -130,12 +130,6 @@ std::string EglContext::description() const {
   return gl_description() + " via EGL " + platform_;
 }
 
-std::string gl_description() {
-  const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const char* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  return fmt::format("{}, GL {}", r ? r : "?", v ? v : "?");
-}
-
 std::unique_ptr<Context> make_headless_context() {
   return std::make_unique<EglContext>();
 }

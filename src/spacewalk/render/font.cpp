@@ -1,5 +1,5 @@
 // Glyph atlas through stb_truetype (libstb from Debian provides the implementation).
-#include <spacewalk/render/font.hpp>
+#include <spacewalk/render/detail/font.hpp>
 
 #include <stb_truetype.h>
 

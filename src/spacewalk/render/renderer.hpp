@@ -18,6 +18,8 @@
 /// path families as lines or shaded tubes, and the interest-point marker.
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/render/colormap.hpp>
+#include <spacewalk/render/framebuffer.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/view.hpp>
 
@@ -28,13 +30,7 @@
 
 namespace sw::render {
 
-using Rgba = std::array<float, 4>;
-
 enum class Shading { kFlat, kSmooth };
-
-/// Colour maps of the 4D depth: coolwarm (Moreland's perceptual diverging map, the default),
-/// viridis (perceptual sequential), bwr (the plain blue-white-red of the paper's figures).
-enum class ColorMap { kCoolwarm = 0, kViridis = 1, kBlueWhiteRed = 2 };
 
 /// Relative margin auto-fitting leaves around the drawn object (fraction of the half-image).
 inline constexpr double kFitMargin = 0.06;
@@ -42,9 +38,6 @@ inline constexpr double kFitMargin = 0.06;
 /// Paths set_paths() keeps in their own colours; a larger family is coloured by its index
 /// (a palette that repeated would make paths 1 and 13 look alike) and labelled by a bar.
 inline constexpr size_t kDistinctPathColors = 12;
-
-/// Parse a colour map name (coolwarm, viridis, bwr). \throw ArgumentError naming the choices
-ColorMap parse_colormap(const std::string& name);
 
 /// A polyline in R^N (a trail, a traced geodesic).
 struct Polyline {
@@ -121,31 +114,6 @@ struct Viewport {
   int x = 0, y = 0, width = 1, height = 1;
 };
 
-/// Offscreen colour+depth target (multisampled, resolved on read).
-class Framebuffer {
- public:
-  /// \pre a current GL context
-  Framebuffer(int width, int height, int samples = 4);
-  ~Framebuffer();
-  Framebuffer(const Framebuffer&) = delete;
-  Framebuffer& operator=(const Framebuffer&) = delete;
-  void bind();
-  /// Resolve and read back as an Image (row 0 at the top).
-  Image read();
-  /// Resolve and copy the whole target into framebuffer `target` (0 = the window) with its
-  /// lower-left corner at (x, y). \pre `target` is single-sampled (GL forbids blitting into
-  /// a multisampled framebuffer)
-  void blit_to(unsigned target, int x, int y);
-  /// The same, scaled (linear filtering) into the rectangle (x, y, w, h) of `target`.
-  void blit_to(unsigned target, int x, int y, int w, int h);
-  int width() const { return w_; }
-  int height() const { return h_; }
-
- private:
-  unsigned fbo_ = 0, color_ = 0, depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
-  int w_, h_, samples_;
-};
-
 class Renderer {
  public:
   /// Compiles the shaders. \pre a current GL 3.3 core context \throw sw::Error on GL errors
@@ -157,7 +125,6 @@ class Renderer {
   /// Upload the mesh once (positions, colours, edges; tangent planes lazily for smooth
   /// shading). The complex must outlive the renderer or the next set_mesh.
   void set_mesh(const SimplicialComplex& c);
-  bool has_mesh() const;
   /// Triangle budget of the interaction level of detail (DrawOptions::reduced); rebuilds the
   /// decimated index buffer of the current mesh. 0 = no decimation.
   void set_triangle_budget(size_t triangles);
@@ -168,14 +135,11 @@ class Renderer {
   /// recoloured by index, path i of n at viridis((i / (n − 1)) · 0.85) (the light end left
   /// out to stay readable on white), so every path has its own colour.
   void set_paths(const std::vector<Polyline>& paths);
-  /// Number of paths of the last set_paths().
-  size_t path_count() const;
   /// The walker's trail (small; re-uploaded when it changes).
   void set_trail(const Polyline& trail);
 
-  /// Draw into the current framebuffer's viewport `vp` (target_w/h = full framebuffer size).
-  void draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d, const Viewport& vp,
-            int target_w, int target_h);
+  /// Draw into the viewport `vp` of the bound framebuffer.
+  void draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d, const Viewport& vp);
 
   /// Convenience for headless use: draw into an offscreen target and read it back.
   Image render_image(const SceneState& s, const ViewOptions& v, const DrawOptions& d, int width,
@@ -216,16 +180,6 @@ class Renderer {
   bool pick(const SceneState& s, const ViewOptions& v, const Viewport& vp, double px, double py,
             Index& face, Vec& barycentric) const;
 
-  /// Text and 2D overlay helpers (pixel coordinates, origin top-left of the viewport). Text
-  /// is DejaVu Sans (kDefaultFontPath or $SPACEWALK_FONT) about 13·scale pixels high; without
-  /// the font file a bitmap font, after one warning on stderr.
-  void overlay_text(const Viewport& vp, float x, float y, const std::string& text, const Rgba& c,
-                    float scale = 1.0f);
-  /// Width in pixels of overlay_text(…, text, …, scale).
-  float text_width(const std::string& text, float scale = 1.0f);
-  void overlay_rect(const Viewport& vp, float x, float y, float w, float h, const Rgba& c);
-  void flush_overlay(const Viewport& vp);
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -233,19 +187,8 @@ class Renderer {
   double radius_ = 1.0;
 };
 
-/// Default interaction budget: on Mesa llvmpipe (software GL) 100k triangles take ~0.1 s a
-/// frame at 1280×800, 20k keep walking interactive (see docs/BENCHMARKS.md).
+/// Default interaction budget: the triangle count that keeps walking interactive on a
+/// software rasterizer (Mesa llvmpipe); frame times per mesh size are in docs/BENCHMARKS.md.
 inline constexpr size_t kDefaultTriangleBudget = 20000;
-
-/// True when the current GL context is a software rasterizer (Mesa llvmpipe / softpipe /
-/// swrast), where the viewer turns MSAA off and relies on the level of detail.
-/// \pre a current GL context
-bool software_gl();
-
-/// Colour of path i of a family of n > kDistinctPathColors (see Renderer::set_paths).
-Rgba path_index_color(size_t i, size_t n);
-
-/// Colour of a 4D depth t in [0,1] (0 near, 1 far) in map `m` (the shaders' copy).
-Rgba depth_colormap(double t, ColorMap m = ColorMap::kCoolwarm);
 
 }  // namespace sw::render

@@ -1,0 +1,299 @@
+// The draw passes of a frame (renderer.hpp, draw and render_image): the surface (with
+// order-independent transparency for translucent sheets), curves, wireframe, paths and trail,
+// the x-ray pass, then the 2D overlay.
+#include <spacewalk/render/detail/gl_util.hpp>
+#include <spacewalk/render/detail/renderer_impl.hpp>
+#include <spacewalk/render/framebuffer.hpp>
+#include <spacewalk/render/renderer.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sw::render {
+
+using detail::blocks_for;
+using detail::cpu_view4;
+using detail::kMaxGpuBlocks;
+
+void Renderer::Impl::set_frame_uniforms(GLuint prog, const ViewFrame& f, const Camera& cam,
+                                        const Vec& center, int blocks_used, bool identity) {
+  float rot[4][16] = {};
+  float orig[4][4] = {};
+  if (identity) {
+    for (int i = 0; i < 4; ++i) rot[0][i * 4 + i] = 1.0f;
+  } else {
+    const int n = f.dimension();
+    Vec o = f.origin - (center.size() == n ? center : Vec::Zero(n));
+    for (int j = 0; j < blocks_used; ++j)
+      for (int col = 0; col < 4; ++col) {
+        const int k = 4 * j + col;
+        if (k >= n) continue;
+        orig[j][col] = float(o[k]);
+        for (int row = 0; row < std::min(n, 4); ++row)
+          rot[j][col * 4 + row] = float(f.rotation(row, k));
+      }
+  }
+  glUniformMatrix4fv(glGetUniformLocation(prog, "uRot"), 4, GL_FALSE, &rot[0][0]);
+  glUniform4fv(glGetUniformLocation(prog, "uOrig"), 4, &orig[0][0]);
+  glUniform1i(glGetUniformLocation(prog, "uBlocks"), identity ? 1 : blocks_used);
+  glUniform1i(glGetUniformLocation(prog, "uPersp"), cam.perspective4 ? 1 : 0);
+  glUniform1f(glGetUniformLocation(prog, "uEye4"), float(cam.eye4));
+  Eigen::Matrix4f view = cam.view.cast<float>(), proj = cam.proj.cast<float>();
+  glUniformMatrix4fv(glGetUniformLocation(prog, "uView"), 1, GL_FALSE, view.data());
+  glUniformMatrix4fv(glGetUniformLocation(prog, "uProj"), 1, GL_FALSE, proj.data());
+}
+
+void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
+                    const Viewport& vp) {
+  auto& m = *impl_;
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, vp.y, vp.width, vp.height);
+  if (d.clear) {
+    glClearColor(d.background[0], d.background[1], d.background[2], d.background[3]);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  } else {
+    glClear(GL_DEPTH_BUFFER_BIT);
+  }
+  const Camera cam = make_camera(v, radius_, double(vp.width) / std::max(vp.height, 1));
+  const auto [wlo, whi] = depth_range(s.frame, d);
+  const ViewFrame& f = s.frame;
+  const float ps =
+      d.px_scale > 0 ? d.px_scale : std::max(1.0f, float(std::min(vp.width, vp.height)) / 768.0f);
+  // Mesh units per pixel at the interest point: tubes are lifted toward the eye by their own
+  // radius so they ride on the surface instead of cutting through it.
+  const double unit_px = 2.0 * std::max(v.distance, 0.01) * radius_ *
+                         std::tan(std::clamp(v.fov_deg, 1.0, 170.0) * M_PI / 360.0) /
+                         std::max(vp.height, 1);
+  float line_alpha = 1.0f;
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_BLEND);
+  // Alpha composes as coverage (1 − (1−a)(1−b)), not as a colour: over an opaque background
+  // every pixel stays opaque.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_PRIMITIVE_RESTART);
+  glPrimitiveRestartIndex(detail::kRestart);
+  glDisable(GL_CULL_FACE);
+
+  const bool have = m.mesh && f.dimension() == m.N;
+  if (have && m.cpu_path) {  // N > 16: first four view rows on the CPU (documented fallback)
+    auto v4 =
+        cpu_view4(m.mesh->positions().data(), m.mesh->num_vertices(), m.N, f.rotation, f.origin);
+    glBindBuffer(GL_ARRAY_BUFFER, m.pos_vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(v4.size() * 4), v4.data());
+    if (d.shading == Shading::kSmooth) m.upload_tangents();
+    if (m.tangents) {
+      const Index nv = m.mesh->num_vertices();
+      std::vector<float> t(size_t(nv) * 8, 0.0f);
+      const Mat R4 = f.rotation.topRows(std::min(4, m.N));
+      for (Index i = 0; i < nv; ++i)
+        for (int h = 0; h < 2; ++h) {
+          Eigen::Map<const Vec> tv(&m.tangent_ambient[(size_t(i) * 2 + h) * m.N], m.N);
+          Vec r = R4 * tv;
+          for (int k = 0; k < r.size(); ++k) t[size_t(i) * 8 + h * 4 + k] = float(r[k]);
+        }
+      glBindBuffer(GL_ARRAY_BUFFER, m.tan_vbo);
+      glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(t.size() * 4), t.data());
+    }
+  }
+  auto line_pass = [&](detail::LineSet& ls, const Rgba& color, bool vertex_color, float width,
+                       bool tube, bool depth, GLuint ebo_override, GLsizei count,
+                       const void* offset) {
+    if (!count) return;
+    glUseProgram(m.line_prog);
+    bool ident = false;
+    if (ebo_override == 0 && blocks_for(ls.N) > kMaxGpuBlocks && f.dimension() == ls.N) {
+      auto v4 = cpu_view4(ls.ambient.data(), ls.npts, ls.N, f.rotation, f.origin);
+      glBindBuffer(GL_ARRAY_BUFFER, ls.vbo);
+      glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(v4.size() * 4), v4.data());
+      ident = true;
+    } else if (ebo_override) {
+      ident = m.cpu_path;
+    }
+    m.set_frame_uniforms(m.line_prog, f, cam, center_, ebo_override ? m.blocks : ls.blocks, ident);
+    glUniform2f(glGetUniformLocation(m.line_prog, "uViewportSize"), float(vp.width),
+                float(vp.height));
+    glUniform1f(glGetUniformLocation(m.line_prog, "uWidth"), width);
+    glUniform1i(glGetUniformLocation(m.line_prog, "uTube"), tube ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.line_prog, "uDepthColor"), depth ? 1 : 0);
+    glUniform2f(glGetUniformLocation(m.line_prog, "uDepthRange"), float(wlo), float(whi));
+    glUniform4fv(glGetUniformLocation(m.line_prog, "uColor"), 1, color.data());
+    glUniform1i(glGetUniformLocation(m.line_prog, "uVertexColor"), vertex_color ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.line_prog, "uColorMap"), int(d.colormap));
+    glUniform1f(glGetUniformLocation(m.line_prog, "uAlpha"), line_alpha);
+    glUniform1f(glGetUniformLocation(m.line_prog, "uLift"),
+                d.surface && m.K >= 2 ? float(0.5 * width * unit_px) : 0.0f);
+    if (ebo_override) {
+      glBindVertexArray(m.vao);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_override);
+      glDrawElements(GL_LINES, count, GL_UNSIGNED_INT, offset);
+    } else {
+      glBindVertexArray(ls.vao);
+      glDrawElements(GL_LINE_STRIP, count, GL_UNSIGNED_INT, offset);
+    }
+    glBindVertexArray(0);
+  };
+
+  if (have && d.surface && m.K >= 2 && m.tri_count) {
+    const bool smooth = d.shading == Shading::kSmooth && m.K == 2;
+    if (smooth) m.upload_tangents();
+    glUseProgram(m.mesh_prog);
+    m.set_frame_uniforms(m.mesh_prog, f, cam, center_, m.blocks, m.cpu_path);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uSmooth"), smooth && m.tangents ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), d.depth_color ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uColorMap"), int(d.colormap));
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"),
+                d.mesh_colors && m.vertex_colors ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"),
+                d.mesh_colors && m.simplex_colors ? 1 : 0);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimDiv"), m.K == 3 ? 4 : 1);
+    // Near-walker selection (K = 3 walking views) unless per-simplex colours need the
+    // primitive -> simplex map of the full or decimated buffers.
+    const bool near = m.K == 3 && d.near_radius > 0 && !m.simplex_colors && !m.cpu_path;
+    if (near) m.select_near(f, center_, double(d.near_radius) * radius_);
+    const bool lod = !near && d.reduced && m.lod_count > 0;
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimStride"), lod ? m.lod_stride : 1);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColors"), 0);
+    glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
+    glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.surface_color.data());
+    const bool translucent = d.opacity < 1.0f || m.K == 3;
+    glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"),
+                m.K == 3 ? std::min(d.opacity, 0.35f) : d.opacity);
+    glUniform1f(glGetUniformLocation(m.mesh_prog, "uFade"),
+                m.K == 3 && d.near_radius > 0 ? float(d.near_radius * radius_) : 0.0f);
+    if (m.simplex_colors) {
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_BUFFER, m.simplex_tex);
+    }
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 2.0f);
+    glDepthMask(translucent ? GL_FALSE : GL_TRUE);
+    // Translucent sheets: weighted blended OIT into the side targets (the surface is the first
+    // thing drawn, so no depth is needed there), composited once over the target.
+    const bool oit = translucent && d.oit;
+    if (oit) {
+      m.oit.begin(vp);
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 1);
+      glUniform1f(glGetUniformLocation(m.mesh_prog, "uOitDepth"),
+                  float(std::max(v.distance, 0.01) * radius_));
+    }
+    glBindVertexArray(m.vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, near ? m.near_ebo : lod ? m.lod_ebo : m.tri_ebo);
+    glDrawElements(GL_TRIANGLES,
+                   near  ? m.near_count
+                   : lod ? m.lod_count
+                         : m.tri_count,
+                   GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
+    glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 0);
+    if (oit) {
+      m.oit.composite(vp);
+      glUseProgram(m.mesh_prog);
+      glBindVertexArray(m.vao);
+    }
+    if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
+      const GLsizei per = m.K == 3 ? 12 : 3;
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), 0);
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"), 0);
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"), 0);
+      glUniform1f(glGetUniformLocation(m.mesh_prog, "uFade"), 0.0f);
+      glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"), m.K == 3 ? 0.45f : 1.0f);
+      glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.highlight_color.data());
+      glPolygonOffset(0.5f, 1.0f);
+      glDrawElements(GL_TRIANGLES, per, GL_UNSIGNED_INT,
+                     reinterpret_cast<void*>(size_t(s.face) * per * 4));
+    }
+    glBindVertexArray(0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthMask(GL_TRUE);
+  }
+  const bool face_ok = d.highlight_face && s.face >= 0 && have && s.face < m.mesh->num_simplices();
+  auto curve_and_lines = [&] {
+    if (have && m.K == 1 && d.surface)  // curves are drawn as lines
+      line_pass(m.paths, d.curve_color, false, (d.line_px + 2.0f) * ps, true, d.depth_color,
+                m.edge_ebo, m.edge_count, nullptr);
+    if (have && m.K == 1 && face_ok)
+      line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, m.edge_ebo,
+                2, reinterpret_cast<void*>(size_t(s.face) * 8));
+  };
+  auto family_and_trail = [&] {
+    if (d.paths && m.paths.count && m.paths.N == f.dimension())
+      line_pass(m.paths, {1, 1, 1, 1}, true, (d.tubes ? d.tube_px : d.line_px) * ps, d.tubes,
+                d.paths_depth_color, 0, m.paths.count, nullptr);
+    if (d.trail && m.trail.count && m.trail.N == f.dimension())
+      line_pass(m.trail, d.trail_color, false, (d.line_px + 1.5f) * ps, true, false, 0,
+                m.trail.count, nullptr);
+  };
+  curve_and_lines();
+  if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0))
+    line_pass(m.paths, d.wire_color, false, 1.0f * ps, false, false, m.edge_ebo, m.edge_count,
+              nullptr);
+  family_and_trail();
+  // X-ray: what the walker needs to see, drawn again only where something nearer hid it
+  // (depth test GREATER against the finished depth buffer), dimmed.
+  if (d.xray && have && d.surface) {
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    line_alpha = std::clamp(d.xray_alpha, 0.0f, 1.0f);
+    if (m.K >= 2 && face_ok) {
+      const GLsizei per = m.K == 3 ? 12 : 3;
+      glUseProgram(m.mesh_prog);
+      glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"),
+                  line_alpha * (m.K == 3 ? 0.45f : 1.0f));
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(0.5f, 1.0f);
+      glBindVertexArray(m.vao);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
+      glDrawElements(GL_TRIANGLES, per, GL_UNSIGNED_INT,
+                     reinterpret_cast<void*>(size_t(s.face) * per * 4));
+      glBindVertexArray(0);
+      glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    if (m.K == 1) {
+      if (face_ok)
+        line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false,
+                  m.edge_ebo, 2, reinterpret_cast<void*>(size_t(s.face) * 8));
+    }
+    family_and_trail();
+    line_alpha = 1.0f;
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_TRUE);
+  }
+
+  // 2D overlay: marker, colour bar, caption.
+  glDisable(GL_DEPTH_TEST);
+  if (d.marker) m.draw_marker(s, cam, d, vp, ps);
+  if ((d.depth_color || d.paths_depth_color) && d.color_bar && vp.width >= 120 && vp.height >= 120)
+    m.draw_color_bar(d, vp, wlo, whi, title_height(d, vp.height));
+  if (d.paths && d.path_index_bar && !d.paths_depth_color &&
+      m.path_lines.size() > kDistinctPathColors && m.paths.count && m.paths.N == f.dimension() &&
+      vp.width >= 120 && vp.height >= 120)
+    m.draw_path_index_bar(d, vp);
+  if (!d.title.empty()) m.draw_title(d, vp);
+  m.overlay.flush(vp);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+}
+
+Image Renderer::render_image(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
+                             int width, int height) {
+  Framebuffer fb(width, height, 4);
+  fb.bind();
+  draw(s, v, d, {0, 0, width, height});
+  Image img = fb.read();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (d.background[3] < 1.0f) {  // blended colour is premultiplied; PNG stores straight alpha
+    for (size_t i = 0; i < img.rgba.size(); i += 4) {
+      const int a = img.rgba[i + 3];
+      if (a == 0 || a == 255) continue;
+      for (int k = 0; k < 3; ++k)
+        img.rgba[i + k] = std::uint8_t(std::min(255, (img.rgba[i + k] * 255 + a / 2) / a));
+    }
+  } else {
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  }
+  return img;
+}
+
+}  // namespace sw::render

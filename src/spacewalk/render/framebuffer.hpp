@@ -1,0 +1,35 @@
+#pragma once
+/// \file framebuffer.hpp
+/// An offscreen colour + depth target (multisampled, resolved on read) for headless images,
+/// the viewer's inset and its reduced-resolution frames.
+#include <spacewalk/render/image.hpp>
+
+namespace sw::render {
+
+class Framebuffer {
+ public:
+  /// \param samples  MSAA samples, clamped to what the context offers (0 = none)
+  /// \pre a current GL context \throw sw::Error when the target is incomplete
+  Framebuffer(int width, int height, int samples = 4);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+  /// Draw into this target (and set the viewport to all of it).
+  void bind();
+  /// Resolve and read back as an Image (row 0 at the top).
+  Image read();
+  /// Resolve and copy the whole target into framebuffer `target` (0 = the window) with its
+  /// lower-left corner at (x, y). \pre `target` is single-sampled (GL forbids blitting into
+  /// a multisampled framebuffer)
+  void blit_to(unsigned target, int x, int y);
+  /// The same, scaled (linear filtering) into the rectangle (x, y, w, h) of `target`.
+  void blit_to(unsigned target, int x, int y, int w, int h);
+  int width() const { return w_; }
+  int height() const { return h_; }
+
+ private:
+  unsigned fbo_ = 0, color_ = 0, depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
+  int w_, h_, samples_;
+};
+
+}  // namespace sw::render

@@ -8,12 +8,13 @@
 
 #include <cerrno>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #ifdef SPACEWALK_HAVE_GUI
 #include <spacewalk/render/context.hpp>
 #include <spacewalk/render/image.hpp>
-#include <spacewalk/render/renderer.hpp>
+#include <spacewalk/render/picture.hpp>
 #include <spacewalk/render/scene_io.hpp>
 #endif
 
@@ -52,94 +53,57 @@ void collect_paths(const py::handle& o, int n, std::vector<render::Polyline>& ou
   }
 }
 
-template <typename T>
-T take(py::dict& opts, const char* key, T fallback) {
-  if (!opts.contains(key)) return fallback;
-  T v = arg_as<T>(opts[key], key, "a value of the documented type");
-  PyDict_DelItemString(opts.ptr(), key);
-  return v;
+py::array image_array(const render::Image& img);
+
+// A keyword's value as the kind of value its picture option takes (numpy scalars included).
+render::OptionValue option_value(const render::PictureOption& opt, const py::handle& v) {
+  const bool is_bool = py::isinstance<py::bool_>(v) ||
+                       py::str(py::type::of(v).attr("__name__")).cast<std::string>() == "bool_";
+  switch (opt.kind) {
+    case render::OptionKind::kFlag:
+      if (!is_bool) break;
+      return PyObject_IsTrue(v.ptr()) == 1;
+    case render::OptionKind::kInteger:
+    case render::OptionKind::kNumber:
+      if (is_bool || !PyNumber_Check(v.ptr()) || py::isinstance<py::str>(v)) break;
+      return py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
+    case render::OptionKind::kText:
+      if (!py::isinstance<py::str>(v)) break;
+      return v.cast<std::string>();
+  }
+  const char* want = opt.kind == render::OptionKind::kFlag   ? "True or False"
+                     : opt.kind == render::OptionKind::kText ? "a string"
+                                                             : "a number";
+  throw py::value_error(
+      fmt::format("{}: expected {}, got {}", opt.name, want, std::string(py::repr(v))));
 }
 
 py::array render_image(const MeshPtr& mesh, const py::object& frame, const py::object& paths,
                        const py::object& size, Index face, const py::kwargs& kwargs) {
-  const auto wh = arg_as<std::pair<int, int>>(size, "size", "(width, height)");
-  const int w = wh.first, h = wh.second;
-  if (w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw py::value_error(fmt::format("size: ({}, {}) outside 1..16384", w, h));
   const SimplicialComplex& c = mesh->complex;
   const int n = c.ambient_dimension();
-
-  py::dict opts = kwargs;  // every option is taken from it; what is left is unknown
-  render::DrawOptions d;
-  render::ViewOptions v;
-  d.surface = take(opts, "surface", true);
-  d.wireframe = take(opts, "wireframe", false);
-  d.shading = take(opts, "smooth", false) ? render::Shading::kSmooth : render::Shading::kFlat;
-  d.depth_color = take(opts, "depth_color", false);
-  d.paths_depth_color = take(opts, "paths_depth_color", d.depth_color && !d.surface);
-  d.tubes = take(opts, "tubes", false);
-  d.marker = take(opts, "marker", !frame.is_none());
-  d.color_bar = take(opts, "color_bar", true);
-  d.opacity = take(opts, "opacity", 1.0f);
-  d.title = take(opts, "title", std::string());
-  const bool keep_side = take(opts, "keep_side", false);
-  const std::string projection = take(opts, "projection", std::string("perspective"));
-  if (projection != "perspective" && projection != "orthographic")
-    throw py::value_error("projection: 'perspective' or 'orthographic'");
-  v.projection = projection == "orthographic" ? render::Projection4D::kOrthographic
-                                              : render::Projection4D::kPerspective;
-  v.eye4d = take(opts, "eye4", v.eye4d);
-  v.distance = take(opts, "distance", v.distance);
-  v.fov_deg = take(opts, "fov", v.fov_deg);
-  v.orientation = take(opts, "treadmill", false) ? render::Orientation::kTreadmill
-                                                 : render::Orientation::kScreen;
-  if (!(d.opacity >= 0 && d.opacity <= 1)) throw py::value_error("opacity: in 0..1");
-  if (!(v.fov_deg >= 1 && v.fov_deg <= 170)) throw py::value_error("fov: in 1..170 degrees");
-  if (!(v.eye4d >= 0.05) || !(v.distance >= 0.01))
-    throw py::value_error("eye4 >= 0.05 and distance >= 0.01 (object radii)");
-  if (!opts.empty()) {
-    std::string names;
-    for (const auto& kv : opts)
-      names += (names.empty() ? "" : ", ") + py::str(kv.first).cast<std::string>();
-    throw py::value_error(fmt::format(
-        "render: unknown option(s) {} (known: surface, wireframe, smooth, depth_color, "
-        "paths_depth_color, tubes, marker, color_bar, opacity, title, keep_side, projection, "
-        "eye4, distance, fov, treadmill)",
-        names));
+  // Every option goes through the library's table and checks, as `spacewalk render` does.
+  render::PictureOptions o;
+  const auto wh = arg_as<std::pair<long long, long long>>(size, "size", "(width, height)");
+  render::set_picture_option(o, "size", fmt::format("{}x{}", wh.first, wh.second), "size");
+  if (face != -1) render::set_picture_option(o, "face", double(face), "face");
+  for (const auto& kv : kwargs) {
+    const std::string name = py::str(kv.first);
+    const render::PictureOption* opt = render::find_picture_option(name);
+    if (!opt) render::set_picture_option(o, name, false, name);  // refused, naming the known
+    render::set_picture_option(o, name, option_value(*opt, kv.second), name);
   }
   std::vector<render::Polyline> lines;
   if (!paths.is_none()) collect_paths(paths, n, lines);
-
-  render::SceneState s;
-  if (!frame.is_none()) {
-    s.frame = arg_as<ViewFrame>(frame, "frame", "a spacewalk.Frame");
-    if (s.frame.dimension() != n)
-      throw py::value_error(fmt::format("frame is {}x{} but the mesh lives in R^{}",
-                                        s.frame.dimension(), s.frame.dimension(), n));
-  }
+  std::optional<ViewFrame> f;
+  if (!frame.is_none()) f = arg_as<ViewFrame>(frame, "frame", "a spacewalk.Frame");
   render::Image img;
   {
     py::gil_scoped_release nogil;
     auto ctx = render::make_headless_context();
-    render::Renderer r;
-    r.set_mesh(c);
-    if (frame.is_none()) {
-      s.frame = ViewFrame::identity(n);
-      s.frame.origin = r.center();
-      d.near_radius = 0;  // no walker: a 3-manifold is shown whole
-    } else if (!keep_side && n == 3 &&
-               s.frame.rotation.row(2).dot(r.center() - s.frame.origin) < 0) {
-      // As `spacewalk render`: in R^3 look at the object from outside.
-      s.frame.rotation.row(1) *= -1;
-      s.frame.rotation.row(2) *= -1;
-    }
-    s.face = face;
-    if (!lines.empty()) r.set_paths(lines);
-    img = r.render_image(s, v, d, w, h);
+    img = render::render_picture(c, c.name(), o, f ? &*f : nullptr, -1, lines).image;
   }
-  py::array_t<std::uint8_t> a({py::ssize_t(img.height), py::ssize_t(img.width), py::ssize_t(4)});
-  std::copy(img.rgba.begin(), img.rgba.end(), a.mutable_data());
-  return a;
+  return image_array(img);
 }
 
 void write_png(const py::object& path_obj, const py::array& image, bool force) {
@@ -157,11 +121,58 @@ void write_png(const py::object& path_obj, const py::array& image, bool force) {
   render::write_png(path, img, force);
 }
 
+py::array image_array(const render::Image& img) {
+  py::array_t<std::uint8_t> a({py::ssize_t(img.height), py::ssize_t(img.width), py::ssize_t(4)});
+  std::copy(img.rgba.begin(), img.rgba.end(), a.mutable_data());
+  return a;
+}
+
+py::array read_png(const py::object& path_obj) {
+  const std::string path = py::str(py::module_::import("os").attr("fspath")(path_obj));
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    raise_os_error(PyExc_FileNotFoundError, ENOENT, "No such file", path);
+  render::Image img;
+  {
+    py::gil_scoped_release nogil;
+    img = render::read_png(path);
+  }
+  return image_array(img);
+}
+
 #endif
+
+// render()'s docstring: the options of the library's table, each with its help.
+std::string render_doc() {
+  std::string doc = R"doc(
+Render a mesh headless (EGL, no X needed) as an (h, w, 4) uint8 RGBA array, row 0 at the top:
+the same picture as `spacewalk render` with the same options (render/picture.hpp).
+
+frame: a Frame (Trace.frame, Walker.frame; default: the whole object seen from its centre);
+paths: a Trace, a Family, an (n, N) array or a list of these; size: (width, height); face:
+simplex to highlight. A wrong option or value raises ValueError; RuntimeError when no EGL
+context can be made.
+
+Options (keyword: what it does; the flags of `spacewalk render`):
+)doc";
+#ifdef SPACEWALK_HAVE_GUI
+  for (const render::PictureOption& o : render::picture_options()) {
+    if (std::string_view(o.name) == "size" || std::string_view(o.name) == "face") continue;
+    std::string flags;
+    for (const char* f : {o.flag, o.off_flag})
+      if (f) flags += fmt::format("{}{}", flags.empty() ? "" : ", ", f);
+    doc += fmt::format("  {}: {} ({})\n", o.name, o.help, flags);
+  }
+#else
+  doc += "  (this spacewalk was built without the renderer)\n";
+#endif
+  return doc;
+}
 
 }  // namespace
 
 void bind_render(py::module_& m) {
+  static const std::string doc = render_doc();
   m.def(
       "render",
       [](const MeshPtr& mesh, const py::object& frame, const py::object& paths,
@@ -174,16 +185,12 @@ void bind_render(py::module_& m) {
 #endif
       },
       py::arg("mesh"), py::arg("frame") = py::none(), py::arg("paths") = py::none(),
-      py::arg("size") = py::make_tuple(1024, 768), py::arg("face") = -1, R"doc(
-Render a mesh headless (EGL, no X needed) as an (h, w, 4) uint8 RGBA array, row 0 at the top.
-
-frame: a Frame (Trace.frame, Walker.frame; default: the identity frame centred on the
-object, no marker); paths: a Trace, a Family, an (n, N) array or a list of these; size:
-(width, height); face: simplex to highlight. Options (as `spacewalk render`): surface=True,
-wireframe, smooth, depth_color (4D depth w: blue near → red far, with a colour bar),
-paths_depth_color, tubes, marker, color_bar=True, opacity=1, title, keep_side, projection
-('perspective' | 'orthographic'), eye4=4, distance=2.8, fov=40, treadmill. An unknown option
-raises ValueError; RuntimeError when no EGL context can be made.)doc");
+#ifdef SPACEWALK_HAVE_GUI
+      py::arg("size") = py::make_tuple(render::kPictureWidth, render::kPictureHeight),
+#else
+      py::arg("size") = py::make_tuple(1024, 768),
+#endif
+      py::arg("face") = -1, doc.c_str());
   m.def(
       "write_png",
       [](const py::object& path, const py::array& image, bool force) {
@@ -196,6 +203,18 @@ raises ValueError; RuntimeError when no EGL context can be made.)doc");
       py::arg("path"), py::arg("image"), py::arg("force") = false,
       "Write an (h, w, 4) uint8 image (render()'s result) as PNG, through a temporary file in "
       "the same folder. Raises FileExistsError when the file exists and not force.");
+  m.def(
+      "read_png",
+      [](const py::object& path) -> py::array {
+#ifdef SPACEWALK_HAVE_GUI
+        return read_png(path);
+#else
+        throw py::value_error("read_png: this spacewalk was built without the renderer");
+#endif
+      },
+      py::arg("path"),
+      "Read a PNG (an image `spacewalk render` wrote) as an (h, w, 4) uint8 RGBA array, row 0 at "
+      "the top. Raises FileNotFoundError, or OSError when it is not an image.");
 }
 
 }  // namespace sw::py_bind

@@ -345,3 +345,73 @@ def test_render_array():
         sw.render(m, size=(8, 8), wirefram=True)
     with pytest.raises(ValueError, match="R\\^4"):
         sw.render(m, paths=np.zeros((2, 4)), size=(8, 8))
+
+
+def max_level_difference(a, b):
+    assert a.shape == b.shape
+    return int(np.abs(a.astype(int) - b.astype(int)).max())
+
+
+@pytest.mark.skipif(not GUI, reason="built without the renderer")
+@pytest.mark.parametrize(
+    "spec, cli_flags, options",
+    [
+        ("torus", [], {}),
+        ("klein-bottle", [], {}),
+        ("spun-trefoil", [], {}),
+        ("klein-bottle", ["--no-depth-color"], {"depth_color": False}),
+        (
+            "torus",
+            ["--turn", "x:-30,y:35", "--background", "black", "--wireframe"],
+            {"turn": "x:-30,y:35", "background": "black", "wireframe": True},
+        ),
+        (
+            "projective-plane",
+            ["--alpha", "45", "--colormap", "viridis", "--fov", "30"],
+            {"alpha": 45, "colormap": "viridis", "fov": 30.0},
+        ),
+    ],
+)
+def test_render_equals_cli(tmp_path, spec, cli_flags, options):
+    """render(mesh) is the picture of `spacewalk render MESH`: same defaults, same options."""
+    out = tmp_path / "cli.png"
+    cli_text("render", spec, "-q", "--size", "320x240", *cli_flags, "-o", str(out))
+    img = sw.render(sw.load(spec), size=(320, 240), **options)
+    assert max_level_difference(img, sw.read_png(out)) <= 2
+
+
+@pytest.mark.skipif(not GUI, reason="built without the renderer")
+def test_render_shows_the_fourth_dimension_by_default():
+    """In R^4 the first picture is coloured by depth w (blue near, red far); in R^3 it is not."""
+
+    def blue_and_red(img):
+        r, b = img[..., 0].astype(int), img[..., 2].astype(int)
+        return int(((b - r) > 80).sum()), int(((r - b) > 80).sum())
+
+    klein = sw.load("klein-bottle")
+    blue, red = blue_and_red(sw.render(klein, size=(160, 120), color_bar=False))
+    assert blue > 200 and red > 200
+    assert blue_and_red(sw.render(klein, size=(160, 120), depth_color=False)) == (0, 0)
+    assert blue_and_red(sw.render(sw.load("torus"), size=(160, 120))) == (0, 0)
+
+
+@pytest.mark.skipif(not GUI, reason="built without the renderer")
+def test_render_options_are_checked_as_the_cli_checks_them():
+    m = sw.load("torus")
+    with pytest.raises(ValueError, match="fov: 200 is outside 1..170"):
+        sw.render(m, size=(8, 8), fov=200)
+    with pytest.raises(ValueError, match="did you mean colormap"):
+        sw.render(m, size=(8, 8), colourmap="viridis")
+    with pytest.raises(ValueError, match="background"):
+        sw.render(m, size=(8, 8), background="mauve")
+    with pytest.raises(ValueError, match="tubes: expected True or False"):
+        sw.render(m, size=(8, 8), tubes="yes")
+    with pytest.raises(ValueError, match="alpha applies to the built-in projective-plane"):
+        sw.render(m, size=(8, 8), alpha=30)
+    with pytest.raises(ValueError, match="R\\^3"):
+        sw.render(m, size=(8, 8), rotate4="xw:30")
+    with pytest.raises(ValueError, match="face 5000000"):
+        sw.render(m, size=(8, 8), face=5_000_000)
+    fail = subprocess.run([BIN, "render", "torus", "--fov", "200", "-o", "x.png"],
+                          capture_output=True, text=True)
+    assert fail.returncode != 0 and "--fov: 200 is outside 1..170" in fail.stderr

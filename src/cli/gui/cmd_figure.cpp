@@ -46,7 +46,7 @@ sw::Mat3 tilt(double about_x_deg, double about_y_deg) {
       .toRotationMatrix();
 }
 
-using sw::cli::projective_frame;
+using sw::render::projective_frame;
 
 std::vector<Figure> figures() {
   std::vector<Figure> f;
@@ -119,10 +119,11 @@ struct FigureOverrides {
   int count = 0;              ///< family size (0 = the figure's)
   double length = 0;          ///< object radii (0 = the figure's)
   std::vector<double> start;  ///< offset from the centre in object radii (empty = the figure's)
-  sw::cli::LookFlags look;
+  sw::cli::PictureFlags look;
 };
 
-sw::render::Image render_figure(Figure fig, const FigureOverrides& ov, int w, int h) {
+sw::render::Image render_figure(Figure fig, const FigureOverrides& ov,
+                                const sw::render::PictureOptions& look, int w, int h) {
   if (ov.count > 0) fig.count = ov.count;
   if (ov.length > 0) fig.length = ov.length;
   if (!ov.start.empty()) {
@@ -146,13 +147,13 @@ sw::render::Image render_figure(Figure fig, const FigureOverrides& ov, int w, in
   sw::render::SceneState sc;
   sc.frame.rotation = fig.rotation;
   sc.frame.origin = r.center();
-  ov.look.apply_frame(sc.frame, fig.mesh, false);
+  sw::render::apply_look_frame(look, sc.frame, fig.mesh, false);
   sc.face = -1;
   sc.marker_at_origin = false;
   sc.marker_point = s.walking_scene().frame.origin;  // the walker: where the family starts
   sw::render::ViewOptions v;
   v.turn = fig.turn;
-  ov.look.apply_view(v, false);
+  if (!look.turn.empty()) v.turn = sw::render::parse_turn(look.turn);
   v.eye4d = fig.eye4;
   sw::render::DrawOptions d;
   d.surface = fig.surface;
@@ -166,7 +167,7 @@ sw::render::Image render_figure(Figure fig, const FigureOverrides& ov, int w, in
   d.shading = sw::render::Shading::kSmooth;
   d.title = fig.caption;
   d.highlight_face = false;
-  ov.look.apply_draw(d);
+  sw::render::apply_look_draw(look, d);
   r.fit_view(sc, v, d, w, h);  // colour bar: the w range of the surface and paths drawn
   return r.render_image(sc, v, d, w, h);
 }
@@ -193,13 +194,14 @@ SW_COMMAND("figure", "Reproduce the paper's Figures 8-10 as PNGs (headless)", 61
                  ->check(CLI::Range(0.001, 1000.0));
              a.add_option("--start", o->ov.start,
                           "start near centre + radius * (these N numbers), e.g. --start 1 0 0");
-             o->ov.look.add(a, false);  // paths behind the surface stay hidden, as in the paper
+             o->ov.look.add(a, true);
              sw::cli::add_force_flag(a, o->force, "image");
              a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
              return [o]() -> int {
                int w = 0, h = 0;
                sw::render::parse_size(o->size, w, h);
-               o->ov.look.validate();
+               sw::render::PictureOptions look = o->ov.look.options();
+               look.xray = false;  // paths behind the surface stay hidden, as in the paper
                std::vector<std::pair<Figure, fs::path>> jobs;
                for (auto& f : figures()) {
                  if (o->which == "all")
@@ -219,14 +221,14 @@ SW_COMMAND("figure", "Reproduce the paper's Figures 8-10 as PNGs (headless)", 61
                }
                for (auto& [f, p] : jobs) {  // refuse before spending any time rendering
                  sw::render::check_image_path(p, o->force);
-                 if (o->ov.look.transparent &&
+                 if (look.transparent &&
                      sw::render::image_format(p) != sw::render::ImageFormat::kPng)
                    throw sw::ArgumentError(fmt::format(
                        "{}: --transparent needs a .png (JPEG has no alpha channel)", p.string()));
                }
                auto ctx = sw::render::make_headless_context();
                for (auto& [f, p] : jobs) {
-                 sw::render::write_image(p, render_figure(f, o->ov, w, h), o->force);
+                 sw::render::write_image(p, render_figure(f, o->ov, look, w, h), o->force);
                  if (!o->quiet) std::printf("wrote %s (%s)\n", p.c_str(), f.caption);
                }
                return 0;

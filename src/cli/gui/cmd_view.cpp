@@ -40,6 +40,8 @@ SW_COMMAND(
       a.add_option("--haptic-device", o->haptic_device, "haptics: mouse, joystick or spacemouse")
           ->check(CLI::IsMember({"mouse", "joystick", "spacemouse"}))
           ->capture_default_str();
+      a.add_flag("--no-depth-color", o->no_depth_color,
+                 "start without 4D depth colour (default: on in R^4 and beyond)");
       sw::cli::add_force_flag(a, o->force, "--screenshot file");
       auto weld = std::make_shared<sw::cli::WeldOption>();
       sw::cli::add_weld_option(a, *weld);

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 struct WalkArgs {
   std::string mesh, script, out;
   std::string size = "800x600";
-  bool force = false, no_mp4 = false, quiet = false;
+  bool force = false, no_mp4 = false, quiet = false, no_depth_color = false;
   int fps = 30;
   sw::cli::WeldOption weld;
 };
@@ -69,6 +69,8 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                  ->check(CLI::Range(1, 240))
                  ->capture_default_str();
              a.add_flag("--no-mp4", o->no_mp4, "do not run ffmpeg");
+             a.add_flag("--no-depth-color", o->no_depth_color,
+                        "start without 4D depth colour (default: on in R^4 and beyond)");
              sw::cli::add_force_flag(a, o->force, "frames in the folder");
              sw::cli::add_weld_option(a, o->weld);
              a.add_flag("-q,--quiet", o->quiet, "print nothing on success");
@@ -84,6 +86,7 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                sw::OpenOptions open;
                open.build = sw::cli::build_options(o->weld);
                sw::app::Session session(o->mesh, open);
+               if (o->no_depth_color) session.settings.depth = false;
                auto ctx = sw::render::make_headless_context();
                sw::render::Renderer r;
                r.set_mesh(session.mesh());

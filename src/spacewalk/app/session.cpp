@@ -7,6 +7,7 @@
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/open.hpp>
+#include <spacewalk/render/picture.hpp>
 #include <spacewalk/render/scene_io.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
@@ -51,6 +52,7 @@ void Session::open(const std::string& spec) {
   if (!(radius_ > 0)) radius_ = 1;
   static_frame_ = ViewFrame::identity(n);
   static_frame_.origin = center_;
+  settings.depth = render::default_depth_color(n);  // the picture policy (render/picture.hpp)
   build_walker();
   undo_.clear();
   redo_.clear();

@@ -37,6 +37,7 @@ struct Settings {
   render::Orientation orientation = render::Orientation::kScreen;
   render::Shading shading = render::Shading::kFlat;
   render::Projection4D projection = render::Projection4D::kPerspective;
+  /// depth: colour by 4D depth; set by open() to render::default_depth_color(N)
   bool surface = true, trail = true, depth = false, wireframe = false, tubes = false;
   bool inset = true, ui = true, marker = true;
   bool xray = true;       ///< face, trail and paths shown dimmed through the sheets that hide them

@@ -954,6 +954,7 @@ int run_viewer(const ViewerOptions& opts) {
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
   v.session = std::make_unique<Session>(opts.mesh, opts.open);
+  if (opts.no_depth_color) v.session->settings.depth = false;
   v.haptics = std::make_unique<HapticsPanel>(HapticsViewOptions{
       opts.haptic, opts.haptic_constraint, opts.haptic_probe, opts.haptic_device});
   v.win =

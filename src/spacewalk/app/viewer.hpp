@@ -17,8 +17,9 @@ struct ViewerOptions {
   long exit_after = -1;        ///< quit this many frames after the script (-1 = run until closed)
   std::string shot_dir = ".";  ///< where F2/F3/F5 write numbered PNGs
   int width = 1280, height = 800;
-  bool force = false;   ///< --screenshot may overwrite
-  bool hidden = false;  ///< invisible window (benchmarks)
+  bool force = false;           ///< --screenshot may overwrite
+  bool hidden = false;          ///< invisible window (benchmarks)
+  bool no_depth_color = false;  ///< start without depth colour, also in R^4 and beyond
   // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
   std::string haptic, haptic_constraint = "barrier", haptic_probe, haptic_device = "mouse";
   OpenOptions open;  ///< how the mesh is read and built (--weld)

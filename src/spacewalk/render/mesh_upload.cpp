@@ -140,6 +140,10 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   }
 }
 
+const SimplicialComplex* Renderer::mesh() const {
+  return impl_->mesh;
+}
+
 // The tangent plane per vertex is the one smooth control walks with (§4, walk::TangentField),
 // so the shading and the walker's frame agree.
 void Renderer::Impl::upload_tangents() {

@@ -125,6 +125,8 @@ class Renderer {
   /// Upload the mesh once (positions, colours, edges; tangent planes lazily for smooth
   /// shading). The complex must outlive the renderer or the next set_mesh.
   void set_mesh(const SimplicialComplex& c);
+  /// The mesh of the last set_mesh(), or null.
+  const SimplicialComplex* mesh() const;
   /// Triangle budget of the interaction level of detail (DrawOptions::reduced); rebuilds the
   /// decimated index buffer of the current mesh. 0 = no decimation.
   void set_triangle_budget(size_t triangles);

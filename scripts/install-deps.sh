@@ -16,6 +16,7 @@ PKGS=(
   libspnav-dev libsdl2-dev libx11-dev   # 3D mouse (spacenavd; libspnav.a speaks X11 too), force feedback
   libteem-dev zlib1g-dev        # NRRD volumes (scalar fields)
   fonts-dejavu-core             # titles and labels of rendered figures
+  glslang-tools                 # the shaders checked as GLSL 3.30 and GLSL ES 3.00 (WebGL2)
 )
 # Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.
 if [[ "${SPACEWALK_EXTRAS:-0}" == 1 ]]; then

@@ -1,12 +1,17 @@
 #pragma once
 /// \file context.hpp
-/// An OpenGL 3.3 core context the renderer draws with. Two implementations: EglContext
-/// (headless, this module) and the GLFW window of the viewer (app/window.hpp). libepoxy
-/// resolves GL entry points for both, so the same Renderer runs in either.
+/// An OpenGL context the renderer draws with (GL 3.3 core, or OpenGL ES 3.0). Two
+/// implementations on the desktop: EglContext (headless, egl_context.cpp, the one file of
+/// render/ that needs EGL) and the GLFW window of the viewer (app/window.hpp). libepoxy resolves
+/// GL entry points for both, so the same Renderer runs in either.
 #include <memory>
 #include <string>
 
 namespace sw::render {
+
+/// The API of a headless context: desktop OpenGL 3.3 core (what the viewer and the commands
+/// use), or OpenGL ES 3.0, the API WebGL2 exposes, to run the renderer's ES path natively.
+enum class GlApi { kDesktop, kGles3 };
 
 class Context {
  public:
@@ -23,8 +28,8 @@ class Context {
 /// go to framebuffer objects (render/framebuffer.hpp); no window system is touched.
 class EglContext : public Context {
  public:
-  /// \throw sw::Error with the EGL error when no platform gives a GL 3.3 core context
-  EglContext();
+  /// \throw sw::Error with the EGL error when no platform gives a context of `api`
+  explicit EglContext(GlApi api = GlApi::kDesktop);
   ~EglContext() override;
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
@@ -40,7 +45,7 @@ class EglContext : public Context {
 };
 
 /// Create the headless context, or throw with a message that says why.
-std::unique_ptr<Context> make_headless_context();
+std::unique_ptr<Context> make_headless_context(GlApi api = GlApi::kDesktop);
 
 /// Human-readable "GL_RENDERER, GL_VERSION" of the current context.
 std::string gl_description();

@@ -1,6 +1,7 @@
 // The draw passes of a frame (renderer.hpp, draw and render_image): the surface (with
 // order-independent transparency for translucent sheets), curves, wireframe, paths and trail,
-// the x-ray pass, then the 2D overlay.
+// the x-ray pass, then the 2D overlay. Every pass draws corners with glDrawArrays that read
+// their records from data textures (detail/shaders.hpp).
 #include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/renderer_impl.hpp>
 #include <spacewalk/render/framebuffer.hpp>
@@ -43,6 +44,23 @@ void Renderer::Impl::set_frame_uniforms(GLuint prog, const ViewFrame& f, const C
   glUniformMatrix4fv(glGetUniformLocation(prog, "uProj"), 1, GL_FALSE, proj.data());
 }
 
+void Renderer::Impl::bind_mesh_textures() {
+  positions.bind(detail::kUnitPoints);
+  tangent_tex.bind(detail::kUnitTangents);
+  vertex_color_tex.bind(detail::kUnitColors);
+  simplex_color_tex.bind(detail::kUnitSimplex);
+}
+
+void Renderer::Impl::draw_records(GLuint prog, detail::DataTexture& records, GLsizei first,
+                                  GLsizei count, int corners) {
+  if (count <= 0) return;
+  records.bind(detail::kUnitRecords);
+  glUniform1i(glGetUniformLocation(prog, "uFirst"), first);
+  glBindVertexArray(vao);
+  glDrawArrays(GL_TRIANGLES, 0, corners * count);
+  glBindVertexArray(0);
+}
+
 void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
                     const Viewport& vp) {
   auto& m = *impl_;
@@ -56,7 +74,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glClear(GL_DEPTH_BUFFER_BIT);
   }
   const Camera cam = make_camera(v, radius_, double(vp.width) / std::max(vp.height, 1));
-  const auto [wlo, whi] = depth_range(s.frame, d);
+  const std::pair<double, double> range = depth_range(s.frame, d);
+  const double wlo = range.first, whi = range.second;  // captured below (not a binding)
   const ViewFrame& f = s.frame;
   const float ps =
       d.px_scale > 0 ? d.px_scale : std::max(1.0f, float(std::min(vp.width, vp.height)) / 768.0f);
@@ -72,16 +91,12 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   // Alpha composes as coverage (1 − (1−a)(1−b)), not as a colour: over an opaque background
   // every pixel stays opaque.
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glEnable(GL_PRIMITIVE_RESTART);
-  glPrimitiveRestartIndex(detail::kRestart);
   glDisable(GL_CULL_FACE);
 
   const bool have = m.mesh && f.dimension() == m.N;
   if (have && m.cpu_path) {  // N > 16: first four view rows on the CPU (documented fallback)
-    auto v4 =
-        cpu_view4(m.mesh->positions().data(), m.mesh->num_vertices(), m.N, f.rotation, f.origin);
-    glBindBuffer(GL_ARRAY_BUFFER, m.pos_vbo);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(v4.size() * 4), v4.data());
+    m.positions.upload(
+        cpu_view4(m.mesh->positions().data(), m.mesh->num_vertices(), m.N, f.rotation, f.origin));
     if (d.shading == Shading::kSmooth) m.upload_tangents();
     if (m.tangents) {
       const Index nv = m.mesh->num_vertices();
@@ -93,25 +108,27 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
           Vec r = R4 * tv;
           for (int k = 0; k < r.size(); ++k) t[size_t(i) * 8 + h * 4 + k] = float(r[k]);
         }
-      glBindBuffer(GL_ARRAY_BUFFER, m.tan_vbo);
-      glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(t.size() * 4), t.data());
+      m.tangent_tex.upload(t);
     }
   }
+  // A line pass over the mesh's edges (mesh_edges) or over a set of polylines.
   auto line_pass = [&](detail::LineSet& ls, const Rgba& color, bool vertex_color, float width,
-                       bool tube, bool depth, GLuint ebo_override, GLsizei count,
-                       const void* offset) {
-    if (!count) return;
+                       bool tube, bool depth, bool mesh_edges, GLsizei first, GLsizei count) {
+    if (count <= 0) return;
     glUseProgram(m.line_prog);
     bool ident = false;
-    if (ebo_override == 0 && blocks_for(ls.N) > kMaxGpuBlocks && f.dimension() == ls.N) {
-      auto v4 = cpu_view4(ls.ambient.data(), ls.npts, ls.N, f.rotation, f.origin);
-      glBindBuffer(GL_ARRAY_BUFFER, ls.vbo);
-      glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(v4.size() * 4), v4.data());
-      ident = true;
-    } else if (ebo_override) {
+    if (mesh_edges) {
       ident = m.cpu_path;
+      m.positions.bind(detail::kUnitPoints);
+    } else {
+      if (blocks_for(ls.N) > kMaxGpuBlocks && f.dimension() == ls.N) {
+        ls.points.upload(cpu_view4(ls.ambient.data(), ls.npts, ls.N, f.rotation, f.origin));
+        ident = true;
+      }
+      ls.points.bind(detail::kUnitPoints);
+      ls.colors.bind(detail::kUnitColors);
     }
-    m.set_frame_uniforms(m.line_prog, f, cam, center_, ebo_override ? m.blocks : ls.blocks, ident);
+    m.set_frame_uniforms(m.line_prog, f, cam, center_, mesh_edges ? m.blocks : ls.blocks, ident);
     glUniform2f(glGetUniformLocation(m.line_prog, "uViewportSize"), float(vp.width),
                 float(vp.height));
     glUniform1f(glGetUniformLocation(m.line_prog, "uWidth"), width);
@@ -124,15 +141,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glUniform1f(glGetUniformLocation(m.line_prog, "uAlpha"), line_alpha);
     glUniform1f(glGetUniformLocation(m.line_prog, "uLift"),
                 d.surface && m.K >= 2 ? float(0.5 * width * unit_px) : 0.0f);
-    if (ebo_override) {
-      glBindVertexArray(m.vao);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_override);
-      glDrawElements(GL_LINES, count, GL_UNSIGNED_INT, offset);
-    } else {
-      glBindVertexArray(ls.vao);
-      glDrawElements(GL_LINE_STRIP, count, GL_UNSIGNED_INT, offset);
-    }
-    glBindVertexArray(0);
+    m.draw_records(m.line_prog, mesh_edges ? m.edges : ls.segs, first, count, 6);
   };
 
   if (have && d.surface && m.K >= 2 && m.tri_count) {
@@ -140,6 +149,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     if (smooth) m.upload_tangents();
     glUseProgram(m.mesh_prog);
     m.set_frame_uniforms(m.mesh_prog, f, cam, center_, m.blocks, m.cpu_path);
+    m.bind_mesh_textures();
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSmooth"), smooth && m.tangents ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), d.depth_color ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uColorMap"), int(d.colormap));
@@ -147,14 +157,11 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                 d.mesh_colors && m.vertex_colors ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"),
                 d.mesh_colors && m.simplex_colors ? 1 : 0);
-    glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimDiv"), m.K == 3 ? 4 : 1);
-    // Near-walker selection (K = 3 walking views) unless per-simplex colours need the
-    // primitive -> simplex map of the full or decimated buffers.
-    const bool near = m.K == 3 && d.near_radius > 0 && !m.simplex_colors && !m.cpu_path;
+    // Near-walker selection (K = 3 walking views); each record keeps its simplex, so
+    // per-simplex colours hold in the full, decimated and near selections alike.
+    const bool near = m.K == 3 && d.near_radius > 0 && !m.cpu_path;
     if (near) m.select_near(f, center_, double(d.near_radius) * radius_);
     const bool lod = !near && d.reduced && m.lod_count > 0;
-    glUniform1i(glGetUniformLocation(m.mesh_prog, "uPrimStride"), lod ? m.lod_stride : 1);
-    glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColors"), 0);
     glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
     glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.surface_color.data());
     const bool translucent = d.opacity < 1.0f || m.K == 3;
@@ -162,38 +169,32 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                 m.K == 3 ? std::min(d.opacity, 0.35f) : d.opacity);
     glUniform1f(glGetUniformLocation(m.mesh_prog, "uFade"),
                 m.K == 3 && d.near_radius > 0 ? float(d.near_radius * radius_) : 0.0f);
-    if (m.simplex_colors) {
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_BUFFER, m.simplex_tex);
-    }
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
     glDepthMask(translucent ? GL_FALSE : GL_TRUE);
     // Translucent sheets: weighted blended OIT into the side targets (the surface is the first
-    // thing drawn, so no depth is needed there), composited once over the target.
-    const bool oit = translucent && d.oit;
+    // thing drawn, so no depth is needed there), composited once over the target; where the
+    // context cannot render to half floats, blended in drawing order.
+    const bool oit = translucent && d.oit && m.oit.available();
     if (oit) {
       m.oit.begin(vp);
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 1);
       glUniform1f(glGetUniformLocation(m.mesh_prog, "uOitDepth"),
                   float(std::max(v.distance, 0.01) * radius_));
     }
-    glBindVertexArray(m.vao);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, near ? m.near_ebo : lod ? m.lod_ebo : m.tri_ebo);
-    glDrawElements(GL_TRIANGLES,
-                   near  ? m.near_count
-                   : lod ? m.lod_count
-                         : m.tri_count,
-                   GL_UNSIGNED_INT, nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
+    if (near)
+      m.draw_records(m.mesh_prog, m.near_tris, 0, m.near_count, 3);
+    else if (lod)
+      m.draw_records(m.mesh_prog, m.lod_tris, 0, m.lod_count, 3);
+    else
+      m.draw_records(m.mesh_prog, m.tris, 0, m.tri_count, 3);
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 0);
     if (oit) {
       m.oit.composite(vp);
       glUseProgram(m.mesh_prog);
-      glBindVertexArray(m.vao);
     }
     if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
-      const GLsizei per = m.K == 3 ? 12 : 3;
+      const GLsizei per = m.K == 3 ? 4 : 1;
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), 0);
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"), 0);
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uSimplexColor"), 0);
@@ -201,34 +202,31 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"), m.K == 3 ? 0.45f : 1.0f);
       glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.highlight_color.data());
       glPolygonOffset(0.5f, 1.0f);
-      glDrawElements(GL_TRIANGLES, per, GL_UNSIGNED_INT,
-                     reinterpret_cast<void*>(size_t(s.face) * per * 4));
+      m.draw_records(m.mesh_prog, m.tris, GLsizei(s.face) * per, per, 3);
     }
-    glBindVertexArray(0);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);
   }
   const bool face_ok = d.highlight_face && s.face >= 0 && have && s.face < m.mesh->num_simplices();
   auto curve_and_lines = [&] {
     if (have && m.K == 1 && d.surface)  // curves are drawn as lines
-      line_pass(m.paths, d.curve_color, false, (d.line_px + 2.0f) * ps, true, d.depth_color,
-                m.edge_ebo, m.edge_count, nullptr);
+      line_pass(m.paths, d.curve_color, false, (d.line_px + 2.0f) * ps, true, d.depth_color, true,
+                0, m.edge_count);
     if (have && m.K == 1 && face_ok)
-      line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, m.edge_ebo,
-                2, reinterpret_cast<void*>(size_t(s.face) * 8));
+      line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, true,
+                GLsizei(s.face), 1);
   };
   auto family_and_trail = [&] {
     if (d.paths && m.paths.count && m.paths.N == f.dimension())
       line_pass(m.paths, {1, 1, 1, 1}, true, (d.tubes ? d.tube_px : d.line_px) * ps, d.tubes,
-                d.paths_depth_color, 0, m.paths.count, nullptr);
+                d.paths_depth_color, false, 0, m.paths.count);
     if (d.trail && m.trail.count && m.trail.N == f.dimension())
-      line_pass(m.trail, d.trail_color, false, (d.line_px + 1.5f) * ps, true, false, 0,
-                m.trail.count, nullptr);
+      line_pass(m.trail, d.trail_color, false, (d.line_px + 1.5f) * ps, true, false, false, 0,
+                m.trail.count);
   };
   curve_and_lines();
   if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0))
-    line_pass(m.paths, d.wire_color, false, 1.0f * ps, false, false, m.edge_ebo, m.edge_count,
-              nullptr);
+    line_pass(m.paths, d.wire_color, false, 1.0f * ps, false, false, true, 0, m.edge_count);
   family_and_trail();
   // X-ray: what the walker needs to see, drawn again only where something nearer hid it
   // (depth test GREATER against the finished depth buffer), dimmed.
@@ -237,24 +235,19 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glDepthMask(GL_FALSE);
     line_alpha = std::clamp(d.xray_alpha, 0.0f, 1.0f);
     if (m.K >= 2 && face_ok) {
-      const GLsizei per = m.K == 3 ? 12 : 3;
+      const GLsizei per = m.K == 3 ? 4 : 1;
       glUseProgram(m.mesh_prog);
+      m.bind_mesh_textures();  // the line passes used the same units
       glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"),
                   line_alpha * (m.K == 3 ? 0.45f : 1.0f));
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(0.5f, 1.0f);
-      glBindVertexArray(m.vao);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
-      glDrawElements(GL_TRIANGLES, per, GL_UNSIGNED_INT,
-                     reinterpret_cast<void*>(size_t(s.face) * per * 4));
-      glBindVertexArray(0);
+      m.draw_records(m.mesh_prog, m.tris, GLsizei(s.face) * per, per, 3);
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
-    if (m.K == 1) {
-      if (face_ok)
-        line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false,
-                  m.edge_ebo, 2, reinterpret_cast<void*>(size_t(s.face) * 8));
-    }
+    if (m.K == 1 && face_ok)
+      line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, true,
+                GLsizei(s.face), 1);
     family_and_trail();
     line_alpha = 1.0f;
     glDepthFunc(GL_LEQUAL);

@@ -3,7 +3,6 @@
 #include <spacewalk/render/context.hpp>
 
 #include <epoxy/egl.h>
-#include <epoxy/gl.h>
 #include <fmt/format.h>
 
 #include <vector>
@@ -21,8 +20,11 @@ bool has_extension(const char* list, const char* name) {
   return s.find(std::string(" ") + name + " ") != std::string::npos;
 }
 
-// Try to initialise `dpy` and create a 3.3 core context on it; false (dpy terminated) if not.
-bool try_display(EGLDisplay dpy, EGLDisplay& out_dpy, EGLContext& out_ctx, std::string& why) {
+// Try to initialise `dpy` and create a GL 3.3 core (or OpenGL ES 3.0) context on it; false (dpy
+// terminated) if not.
+bool try_display(EGLDisplay dpy, GlApi api, EGLDisplay& out_dpy, EGLContext& out_ctx,
+                 std::string& why) {
+  const bool es = api == GlApi::kGles3;
   if (dpy == EGL_NO_DISPLAY) {
     why += "no display; ";
     return false;
@@ -32,13 +34,13 @@ bool try_display(EGLDisplay dpy, EGLDisplay& out_dpy, EGLContext& out_ctx, std::
     why += fmt::format("eglInitialize failed (0x{:x}); ", eglGetError());
     return false;
   }
-  if (!eglBindAPI(EGL_OPENGL_API)) {
-    why += "no desktop OpenGL API; ";
+  if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) {
+    why += es ? "no OpenGL ES API; " : "no desktop OpenGL API; ";
     eglTerminate(dpy);
     return false;
   }
   const EGLint cfg_attr[] = {EGL_RENDERABLE_TYPE,
-                             EGL_OPENGL_BIT,
+                             es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
                              EGL_RED_SIZE,
                              8,
                              EGL_GREEN_SIZE,
@@ -51,16 +53,18 @@ bool try_display(EGLDisplay dpy, EGLDisplay& out_dpy, EGLContext& out_ctx, std::
   EGLConfig cfg = nullptr;
   EGLint n = 0;
   if (!eglChooseConfig(dpy, cfg_attr, &cfg, 1, &n) || n < 1) cfg = nullptr;  // no-config context
-  const EGLint ctx_attr[] = {EGL_CONTEXT_MAJOR_VERSION,
-                             3,
-                             EGL_CONTEXT_MINOR_VERSION,
-                             3,
-                             EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                             EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                             EGL_NONE};
-  EGLContext ctx = eglCreateContext(dpy, cfg, EGL_NO_CONTEXT, ctx_attr);
+  const EGLint gl_attr[] = {EGL_CONTEXT_MAJOR_VERSION,
+                            3,
+                            EGL_CONTEXT_MINOR_VERSION,
+                            3,
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                            EGL_NONE};
+  const EGLint es_attr[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
+  EGLContext ctx = eglCreateContext(dpy, cfg, EGL_NO_CONTEXT, es ? es_attr : gl_attr);
   if (ctx == EGL_NO_CONTEXT) {
-    why += fmt::format("no GL 3.3 core context (0x{:x}); ", eglGetError());
+    why += fmt::format("no {} context (0x{:x}); ", es ? "OpenGL ES 3.0" : "GL 3.3 core",
+                       eglGetError());
     eglTerminate(dpy);
     return false;
   }
@@ -77,7 +81,7 @@ bool try_display(EGLDisplay dpy, EGLDisplay& out_dpy, EGLContext& out_ctx, std::
 
 }  // namespace
 
-EglContext::EglContext() {
+EglContext::EglContext(GlApi api) {
   const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   EGLDisplay dpy = EGL_NO_DISPLAY;
   EGLContext ctx = EGL_NO_CONTEXT;
@@ -86,8 +90,8 @@ EglContext::EglContext() {
   if (has_extension(client_ext, "EGL_MESA_platform_surfaceless")) {
     why += "surfaceless: ";
     ok = try_display(
-        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), dpy,
-        ctx, why);
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), api,
+        dpy, ctx, why);
     if (ok) platform_ = "surfaceless";
   }
   if (!ok && has_extension(client_ext, "EGL_EXT_platform_device")) {
@@ -96,14 +100,14 @@ EglContext::EglContext() {
     EGLint nd = 0;
     if (eglQueryDevicesEXT(16, devs, &nd))
       for (EGLint i = 0; i < nd && !ok; ++i) {
-        ok = try_display(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devs[i], nullptr), dpy,
-                         ctx, why);
+        ok = try_display(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devs[i], nullptr), api,
+                         dpy, ctx, why);
         if (ok) platform_ = "device";
       }
   }
   if (!ok) {
     why += "default: ";
-    ok = try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY), dpy, ctx, why);
+    ok = try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY), api, dpy, ctx, why);
     if (ok) platform_ = "default";
   }
   if (!ok)
@@ -130,8 +134,8 @@ std::string EglContext::description() const {
   return gl_description() + " via EGL " + platform_;
 }
 
-std::unique_ptr<Context> make_headless_context() {
-  return std::make_unique<EglContext>();
+std::unique_ptr<Context> make_headless_context(GlApi api) {
+  return std::make_unique<EglContext>(api);
 }
 
 }  // namespace sw::render

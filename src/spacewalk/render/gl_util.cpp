@@ -1,10 +1,11 @@
-// GL programs and buffers of the renderer (detail/gl_util.hpp).
+// GL programs and data of the renderer (detail/gl_util.hpp).
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/detail/gl_util.hpp>
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 
 namespace sw::render::detail {
 namespace {
@@ -34,27 +35,50 @@ GLuint compile(GLenum type, const std::string& src, const char* what) {
   return s;
 }
 
+// Texels per row of a data texture: the WebGL2 minimum of GL_MAX_TEXTURE_SIZE, so rows fit
+// every context and only the height grows.
+constexpr int kDataTextureWidth = 2048;
+
 }  // namespace
 
-GLuint link_program(const std::string& vs, const std::string& gs, const std::string& fs,
-                    const char* what) {
+glsl::Dialect current_dialect() {
+#ifdef __EMSCRIPTEN__
+  return glsl::Dialect::kEssl300;
+#else
+  const char* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  return v && std::strncmp(v, "OpenGL ES", 9) == 0 ? glsl::Dialect::kEssl300
+                                                   : glsl::Dialect::kGlsl330;
+#endif
+}
+
+GLuint link_program(const glsl::ProgramSource& program) {
+  const glsl::Dialect d = current_dialect();
   GLuint p = glCreateProgram();
-  GLuint a = compile(GL_VERTEX_SHADER, vs, what), c = compile(GL_FRAGMENT_SHADER, fs, what), b = 0;
+  GLuint a = compile(GL_VERTEX_SHADER, glsl::stage_source(d, program.vertex), program.name);
+  GLuint c = 0;
+  try {
+    c = compile(GL_FRAGMENT_SHADER, glsl::stage_source(d, program.fragment), program.name);
+  } catch (...) {
+    glDeleteShader(a);
+    glDeleteProgram(p);
+    throw;
+  }
   glAttachShader(p, a);
   glAttachShader(p, c);
-  if (!gs.empty()) {
-    b = compile(GL_GEOMETRY_SHADER, gs, what);
-    glAttachShader(p, b);
-  }
   glLinkProgram(p);
   glDeleteShader(a);
   glDeleteShader(c);
-  if (b) glDeleteShader(b);
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok)
-    throw Error(fmt::format("GL program '{}' does not link: {}", what, failure_log(p, true)));
+    throw Error(
+        fmt::format("GL program '{}' does not link: {}", program.name, failure_log(p, true)));
   return p;
+}
+
+void set_sampler(GLuint prog, const char* name, int unit) {
+  glUseProgram(prog);
+  glUniform1i(glGetUniformLocation(prog, name), unit);
 }
 
 std::vector<float> pack_blocks(const double* pts, size_t count, int N, int blocks,
@@ -76,28 +100,57 @@ std::vector<float> cpu_view4(const double* pts, size_t count, int N, const Mat& 
   return out;
 }
 
-void bind_blocks(GLuint vbo, int first_loc, int blocks, size_t offset_floats, int stride_blocks) {
-  if (!stride_blocks) stride_blocks = blocks;
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  for (int j = 0; j < kMaxGpuBlocks; ++j) {
-    if (j < blocks) {
-      glEnableVertexAttribArray(first_loc + j);
-      glVertexAttribPointer(
-          first_loc + j, 4, GL_FLOAT, GL_FALSE, stride_blocks * 16,
-          reinterpret_cast<void*>((offset_floats + size_t(j) * 4) * sizeof(float)));
-    } else {
-      glDisableVertexAttribArray(first_loc + j);
-      glVertexAttrib4f(first_loc + j, 0, 0, 0, 0);
-    }
-  }
+DataTexture::~DataTexture() {
+  if (tex_) glDeleteTextures(1, &tex_);
 }
 
-GLsizei upload_indices(GLuint& ebo, const std::vector<GLuint>& idx, GLenum usage) {
-  if (!ebo) glGenBuffers(1, &ebo);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, ebo);
-  glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), usage);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
-  return GLsizei(idx.size());
+void DataTexture::upload(const void* data, size_t texels) {
+  const bool integer = kind_ == Kind::kInt;
+  const GLenum internal = integer ? GL_RGBA32I : GL_RGBA32F,
+               format = integer ? GL_RGBA_INTEGER : GL_RGBA, type = integer ? GL_INT : GL_FLOAT;
+  const size_t n = std::max<size_t>(texels, 1);
+  const int w = int(std::min<size_t>(n, kDataTextureWidth));
+  const size_t rows = (n + size_t(w) - 1) / size_t(w);
+  if (!tex_) {
+    glGenTextures(1, &tex_);
+    glBindTexture(GL_TEXTURE_2D, tex_);
+    // Data, not images: exact texels (integer and float textures filter nothing in WebGL2).
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  glBindTexture(GL_TEXTURE_2D, tex_);
+  if (w != w_ || rows > size_t(h_)) {
+    GLint max_side = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_side);
+    if (rows > size_t(max_side))
+      throw Error(
+          fmt::format("{} texels of mesh data exceed the largest texture of this GL ({} x {})",
+                      texels, w, max_side));
+    w_ = w, h_ = int(rows);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w_, h_, 0, format, type, nullptr);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  const std::int32_t one[4] = {1, 1, 1, 1};
+  const float onef[4] = {1, 1, 1, 1};
+  const char* bytes = static_cast<const char*>(data);
+  if (texels == 0)
+    bytes = integer ? reinterpret_cast<const char*>(one) : reinterpret_cast<const char*>(onef);
+  const size_t full = n / size_t(w), rest = n % size_t(w);
+  if (full) glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, GLsizei(full), format, type, bytes);
+  if (rest)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, GLint(full), GLsizei(rest), 1, format, type,
+                    bytes + full * size_t(w) * 16);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  texels_ = texels;
+}
+
+void DataTexture::bind(int unit) {
+  if (!tex_) upload(nullptr, 0);
+  glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D, tex_);
+  glActiveTexture(GL_TEXTURE0);
 }
 
 }  // namespace sw::render::detail

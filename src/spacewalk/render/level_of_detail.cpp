@@ -6,37 +6,41 @@
 #include <spacewalk/render/renderer.hpp>
 
 #include <algorithm>
+#include <cstdint>
 
 namespace sw::render {
 
 using detail::kTetFaces;
 
+void detail::append_triangle_records(const SimplicialComplex& mesh, Index s,
+                                     std::vector<std::int32_t>& out) {
+  const auto t = mesh.simplex(s);
+  if (mesh.simplex_dimension() == 2) {
+    out.insert(out.end(),
+               {std::int32_t(t[0]), std::int32_t(t[1]), std::int32_t(t[2]), std::int32_t(s)});
+    return;
+  }
+  for (auto& fv : kTetFaces)
+    out.insert(out.end(), {std::int32_t(t[fv[0]]), std::int32_t(t[fv[1]]), std::int32_t(t[fv[2]]),
+                           std::int32_t(s)});
+}
+
 // Decimated triangles for interaction: every k-th simplex (all its triangles, so K = 3 keeps
-// whole tetrahedra and per-simplex colours stay indexable: simplex = (primitive / div) · k),
-// with k the smallest stride that meets the budget.
+// whole tetrahedra; each record carries its simplex, so per-simplex colours stay right), with
+// k the smallest stride that meets the budget.
 void Renderer::Impl::build_lod() {
   lod_count = 0;
-  lod_stride = 1;
   if (!mesh || K < 2 || budget == 0) return;
   const size_t per_simplex = K == 3 ? 4 : 1;
   const size_t ns = size_t(mesh->num_simplices());
   const size_t total = ns * per_simplex;
   if (total <= budget) return;
   const size_t k = (total + budget - 1) / budget;
-  const int tri_verts = int(per_simplex) * 3;
-  std::vector<GLuint> idx;
-  idx.reserve((ns / k + 1) * size_t(tri_verts));
-  for (size_t s = 0; s < ns; s += k) {
-    auto t = mesh->simplex(Index(s));
-    if (K == 2) {
-      for (int i = 0; i < 3; ++i) idx.push_back(GLuint(t[i]));
-    } else {
-      for (auto& fv : kTetFaces)
-        for (int i : fv) idx.push_back(GLuint(t[i]));
-    }
-  }
-  lod_count = detail::upload_indices(lod_ebo, idx, GL_STATIC_DRAW);
-  lod_stride = int(k);
+  std::vector<std::int32_t> rec;
+  rec.reserve((ns / k + 1) * per_simplex * 4);
+  for (size_t s = 0; s < ns; s += k) detail::append_triangle_records(*mesh, Index(s), rec);
+  lod_tris.upload(rec);
+  lod_count = GLsizei(rec.size() / 4);
 }
 
 void Renderer::Impl::select_near(const ViewFrame& f, const Vec& center, double fade) {
@@ -46,15 +50,14 @@ void Renderer::Impl::select_near(const ViewFrame& f, const Vec& center, double f
   const Mat r4 = f.rotation.topRows(rows);
   const Vec p = f.origin - center;
   const Index nt = mesh->num_simplices();
-  near_idx.clear();
+  near_rec.clear();
   for (Index t = 0; t < nt; ++t) {
     const Eigen::Map<const Vec> c(&tet_center[size_t(t) * N], N);
     if ((r4 * (c - p)).norm() - tet_radius[size_t(t)] >= fade) continue;
-    auto tv = mesh->simplex(t);
-    for (auto& face : kTetFaces)
-      for (int i : face) near_idx.push_back(GLuint(tv[i]));
+    detail::append_triangle_records(*mesh, t, near_rec);
   }
-  near_count = detail::upload_indices(near_ebo, near_idx, GL_STREAM_DRAW);
+  near_tris.upload(near_rec);
+  near_count = GLsizei(near_rec.size() / 4);
 }
 
 void Renderer::set_triangle_budget(size_t triangles) {
@@ -68,7 +71,7 @@ size_t Renderer::triangle_budget() const {
 
 size_t Renderer::drawn_triangles(bool reduced) const {
   const auto& m = *impl_;
-  return size_t(reduced && m.lod_count ? m.lod_count : m.tri_count) / 3;
+  return size_t(reduced && m.lod_count ? m.lod_count : m.tri_count);
 }
 
 }  // namespace sw::render

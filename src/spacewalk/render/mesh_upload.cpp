@@ -1,5 +1,6 @@
-// Uploading the mesh once: positions in vec4 blocks, colours, triangles, edges, per-simplex
-// colours, and the tangent planes of smooth shading on first use (renderer.hpp).
+// Uploading the mesh once into data textures: positions in vec4 blocks, colours, triangle and
+// edge records, per-simplex colours, and the tangent planes of smooth shading on first use
+// (renderer.hpp).
 #include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/renderer_impl.hpp>
 #include <spacewalk/render/renderer.hpp>
@@ -12,7 +13,6 @@
 
 namespace sw::render {
 
-using detail::bind_blocks;
 using detail::blocks_for;
 using detail::kMaxGpuBlocks;
 
@@ -40,51 +40,23 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
     for (Index v = 0; v < nv; ++v) r2 = std::max(r2, (c.position(v) - center_).squaredNorm());
     radius_ = r2 > 0 ? std::sqrt(r2) : 1.0;
   }
-  if (!m.vao) {
-    glGenVertexArrays(1, &m.vao);
-    GLuint b[5];
-    glGenBuffers(5, b);
-    m.pos_vbo = b[0], m.tan_vbo = b[1], m.col_vbo = b[2], m.tri_ebo = b[3], m.edge_ebo = b[4];
-  }
-  glBindVertexArray(m.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.pos_vbo);
-  if (m.cpu_path) {
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(nv) * 16, nullptr, GL_STREAM_DRAW);
-  } else {
-    auto data = detail::pack_blocks(c.positions().data(), nv, m.N, m.blocks, center_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
-                 GL_STATIC_DRAW);
-  }
-  bind_blocks(m.pos_vbo, 0, m.blocks);
-  bind_blocks(m.tan_vbo, 4, 0);
-  bind_blocks(m.tan_vbo, 8, 0);
+  // Positions: filled by the CPU fallback each frame, else once here.
+  if (m.cpu_path)
+    m.positions.upload(std::vector<float>(size_t(nv) * 4, 0.0f));
+  else
+    m.positions.upload(detail::pack_blocks(c.positions().data(), nv, m.N, m.blocks, center_));
   m.vertex_colors = c.vertex_colors().size() == size_t(nv) * 4 && nv > 0;
-  if (m.vertex_colors) {
-    glBindBuffer(GL_ARRAY_BUFFER, m.col_vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(c.vertex_colors().size() * sizeof(float)),
-                 c.vertex_colors().data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(12);
-    glVertexAttribPointer(12, 4, GL_FLOAT, GL_FALSE, 16, nullptr);
-  } else {
-    glDisableVertexAttribArray(12);
-    glVertexAttrib4f(12, 1, 1, 1, 1);
-  }
-  // Triangles: the surface itself (K=2) or the four faces of every tetrahedron (K=3).
+  if (m.vertex_colors) m.vertex_color_tex.upload(c.vertex_colors());
+  // Triangle records: the surface itself (K=2) or the four faces of every tetrahedron (K=3),
+  // each with its simplex.
   const Index ns = c.num_simplices();
-  std::vector<GLuint> tris;
-  if (m.K == 2) {
-    tris.assign(c.simplices().begin(), c.simplices().end());
-  } else if (m.K == 3) {
-    tris.reserve(size_t(ns) * 12);
-    for (Index s = 0; s < ns; ++s) {
-      auto t = c.simplex(s);
-      for (auto& fv : detail::kTetFaces)
-        for (int k : fv) tris.push_back(GLuint(t[k]));
-    }
+  std::vector<std::int32_t> tris;
+  if (m.K >= 2) {
+    tris.reserve(size_t(ns) * (m.K == 3 ? 16 : 4));
+    for (Index s = 0; s < ns; ++s) detail::append_triangle_records(c, s, tris);
   }
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(tris.size() * 4), tris.data(), GL_STATIC_DRAW);
-  m.tri_count = GLsizei(tris.size());
+  m.tris.upload(tris);
+  m.tri_count = GLsizei(tris.size() / 4);
   m.build_lod();
   m.tet_center.clear();
   m.tet_radius.clear();
@@ -103,11 +75,14 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
       m.tet_radius[size_t(t)] = rr;
     }
   }
-  glBindVertexArray(m.vao);
-  // Edges: the curve's segments in order (K=1, so segment s is at 2s), else unique edges.
-  std::vector<GLuint> edges;
+  // Edges: the curve's segments in order (K=1, so segment s is record s), else unique edges.
+  std::vector<std::int32_t> edges;
   if (m.K == 1) {
-    edges.assign(c.simplices().begin(), c.simplices().end());
+    edges.reserve(size_t(ns) * 4);
+    for (Index s = 0; s < ns; ++s) {
+      auto t = c.simplex(s);
+      edges.insert(edges.end(), {std::int32_t(t[0]), std::int32_t(t[1]), 0, 0});
+    }
   } else {
     std::vector<std::uint64_t> keys;
     keys.reserve(size_t(ns) * (m.K == 2 ? 3 : 6));
@@ -121,23 +96,15 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
     }
     std::sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    edges.reserve(keys.size() * 2);
-    for (auto k : keys) edges.push_back(GLuint(k >> 32)), edges.push_back(GLuint(k & 0xFFFFFFFFu));
+    edges.reserve(keys.size() * 4);
+    for (auto k : keys)
+      edges.insert(edges.end(), {std::int32_t(k >> 32), std::int32_t(k & 0xFFFFFFFFu), 0, 0});
   }
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.edge_ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * 4), edges.data(), GL_STATIC_DRAW);
-  m.edge_count = GLsizei(edges.size());
-  glBindVertexArray(0);
-  // Per-simplex colours through a buffer texture indexed by gl_PrimitiveID.
+  m.edges.upload(edges);
+  m.edge_count = GLsizei(edges.size() / 4);
+  // Per-simplex colours, fetched by the simplex index of each triangle record.
   m.simplex_colors = c.simplex_colors().size() == size_t(ns) * 4 && ns > 0 && m.K >= 2;
-  if (m.simplex_colors) {
-    if (!m.simplex_tbo) glGenBuffers(1, &m.simplex_tbo), glGenTextures(1, &m.simplex_tex);
-    glBindBuffer(GL_TEXTURE_BUFFER, m.simplex_tbo);
-    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(c.simplex_colors().size() * sizeof(float)),
-                 c.simplex_colors().data(), GL_STATIC_DRAW);
-    glBindTexture(GL_TEXTURE_BUFFER, m.simplex_tex);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, m.simplex_tbo);
-  }
+  if (m.simplex_colors) m.simplex_color_tex.upload(c.simplex_colors());
 }
 
 const SimplicialComplex* Renderer::mesh() const {
@@ -159,27 +126,20 @@ void Renderer::Impl::upload_tangents() {
         tan[size_t(v) * 2 * N + k] = p(k, 0), tan[size_t(v) * 2 * N + N + k] = p(k, 1);
     }
   }
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, tan_vbo);
   if (cpu_path) {
+    // Rotated on the CPU each frame: U then V, one texel each.
     tangent_ambient = std::move(tan);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(nv) * 32, nullptr, GL_STREAM_DRAW);
-    bind_blocks(tan_vbo, 4, 1, 0, 2);
-    bind_blocks(tan_vbo, 8, 1, 4, 2);
+    tangent_tex.upload(std::vector<float>(size_t(nv) * 8, 0.0f));
   } else {
-    // Layout per vertex: U blocks then V blocks (2·blocks vec4).
+    // Layout per vertex: U blocks then V blocks (2·blocks texels).
     std::vector<float> data(size_t(nv) * blocks * 8, 0.0f);
     for (Index v = 0; v < nv; ++v)
       for (int k = 0; k < N; ++k) {
         data[size_t(v) * blocks * 8 + k] = float(tan[size_t(v) * 2 * N + k]);
         data[size_t(v) * blocks * 8 + blocks * 4 + k] = float(tan[size_t(v) * 2 * N + N + k]);
       }
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
-                 GL_STATIC_DRAW);
-    bind_blocks(tan_vbo, 4, blocks, 0, 2 * blocks);
-    bind_blocks(tan_vbo, 8, blocks, size_t(blocks) * 4, 2 * blocks);
+    tangent_tex.upload(data);
   }
-  glBindVertexArray(0);
   tangents = true;
 }
 

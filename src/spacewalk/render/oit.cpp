@@ -11,7 +11,7 @@
 namespace sw::render::detail {
 
 WeightedOit::WeightedOit() {
-  prog_ = link_program(glsl::kOitVS, "", glsl::kOitFS, "transparency composite");
+  prog_ = link_program(glsl::kOitProgram);
   glGenVertexArrays(1, &vao_);
 }
 
@@ -51,6 +51,18 @@ void WeightedOit::ensure(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(prev));
   if (!ok)
     throw Error(fmt::format("transparency targets {}x{} (RGBA16F + R16F) are incomplete", w_, h_));
+}
+
+bool WeightedOit::available() {
+  if (available_ < 0) {
+    try {
+      ensure(1, 1);
+      available_ = 1;
+    } catch (const Error&) {
+      available_ = 0;
+    }
+  }
+  return available_ == 1;
 }
 
 void WeightedOit::begin(const Viewport& vp) {

@@ -14,7 +14,7 @@
 namespace sw::render::detail {
 
 Overlay::Overlay() {
-  prog_ = link_program(glsl::kOverlayVS, "", glsl::kOverlayFS, "overlay");
+  prog_ = link_program(glsl::kOverlayProgram);
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glBindVertexArray(vao_);

@@ -5,26 +5,27 @@
 #include <spacewalk/render/detail/shaders.hpp>
 #include <spacewalk/render/renderer.hpp>
 
-#include <iterator>
-#include <string>
-
 namespace sw::render {
 
+using namespace detail;
+
 Renderer::Impl::Impl() {
-  const std::string frag_head = std::string("#version 330 core\n") + glsl::kColormap;
-  mesh_prog = detail::link_program(std::string(glsl::kPrelude) + glsl::kMeshVS, glsl::kMeshGS,
-                                   frag_head + glsl::kMeshFS, "mesh");
-  line_prog = detail::link_program(std::string(glsl::kPrelude) + glsl::kLineVS, glsl::kLineGS,
-                                   frag_head + glsl::kLineFS, "lines");
+  mesh_prog = link_program(glsl::kMeshProgram);
+  set_sampler(mesh_prog, "uPoints", kUnitPoints);
+  set_sampler(mesh_prog, "uTangents", kUnitTangents);
+  set_sampler(mesh_prog, "uVertexColors", kUnitColors);
+  set_sampler(mesh_prog, "uSimplexColors", kUnitSimplex);
+  set_sampler(mesh_prog, "uTris", kUnitRecords);
+  line_prog = link_program(glsl::kLineProgram);
+  set_sampler(line_prog, "uPoints", kUnitPoints);
+  set_sampler(line_prog, "uPointColors", kUnitColors);
+  set_sampler(line_prog, "uSegs", kUnitRecords);
+  glUseProgram(0);
+  glGenVertexArrays(1, &vao);
 }
 
 Renderer::Impl::~Impl() {
-  GLuint bufs[] = {pos_vbo,   tan_vbo,   col_vbo,   tri_ebo,   edge_ebo,  simplex_tbo, paths.vbo,
-                   paths.cbo, paths.ebo, trail.vbo, trail.cbo, trail.ebo, lod_ebo,     near_ebo};
-  glDeleteBuffers(GLsizei(std::size(bufs)), bufs);
-  GLuint vaos[] = {vao, paths.vao, trail.vao};
-  glDeleteVertexArrays(GLsizei(std::size(vaos)), vaos);
-  if (simplex_tex) glDeleteTextures(1, &simplex_tex);
+  glDeleteVertexArrays(1, &vao);
   glDeleteProgram(mesh_prog);
   glDeleteProgram(line_prog);
 }

@@ -1,14 +1,18 @@
 #pragma once
 /// \file renderer.hpp
-/// The OpenGL 3.3 core renderer shared by the viewer and the headless commands.
+/// The renderer shared by the viewer, the headless commands and the web page: OpenGL 3.3 core
+/// on the desktop, OpenGL ES 3.0 / WebGL2 in the browser, from the same shader sources
+/// (detail/shaders.hpp lists the rules they follow).
 ///
 /// The mesh is uploaded ONCE: vertex coordinates (relative to the mesh centre, as floats)
-/// go to up to four vec4 attributes, so N ≤ 16 needs no CPU work per frame; each frame only
-/// the first four rows of the walker's N×N view frame (as four mat4 column blocks) and the
-/// origin are sent as uniforms, and the vertex shader computes v = R (V − P), the 4D→3D
-/// projection and the 3D camera (view.hpp has the same maths on the CPU). For N > 16 the
-/// documented fallback transforms the vertices on the CPU each frame (O(V·N)) into one vec4
-/// and draws with an identity frame.
+/// go to a data texture in up to four vec4 blocks per vertex, so N ≤ 16 needs no CPU work per
+/// frame; each frame only the first four rows of the walker's N×N view frame (as four mat4
+/// column blocks) and the origin are sent as uniforms, and the vertex shader computes
+/// v = R (V − P), the 4D→3D projection and the 3D camera (view.hpp has the same maths on the
+/// CPU). Each triangle corner reads its triangle's record (vertices, simplex) from another
+/// data texture, so per-simplex colours, the level of detail and the tetrahedra near the
+/// walker are only different record lists. For N > 16 the documented fallback transforms the
+/// vertices on the CPU each frame (O(V·N)) into one vec4 and draws with an identity frame.
 ///
 /// What is drawn: the surface (flat shading from screen-space derivatives, or
 /// smooth from per-vertex tangent planes carried through the projection's Jacobian),

@@ -1,10 +1,10 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/number_text.hpp>
 #include <spacewalk/render/view.hpp>
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -91,10 +91,7 @@ std::vector<std::string> split_items(const std::string& spec) {
 
 double parse_degrees(const std::string& item, const std::string& text, const char* what) {
   double a = 0;
-  const char* b = text.data();
-  const char* e = b + text.size();
-  auto r = std::from_chars(b, e, a);
-  if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(a))
+  if (!parse_double(text, a) || !std::isfinite(a))
     throw ArgumentError(
         fmt::format("{} '{}': the angle '{}' is not a number of degrees", what, item, text));
   return a * M_PI / 180.0;

@@ -1,25 +1,32 @@
 #pragma once
 /// \file gl_util.hpp
-/// GL programs and buffers of the renderer: compiling and linking the shaders, packing R^N
-/// points into vec4 attribute blocks, binding those blocks, index buffers.
+/// GL programs and data of the renderer: compiling and linking the shaders for the context's
+/// dialect, packing R^N points into vec4 blocks, and the 2D data textures the shaders read
+/// points, tangent planes, colours and triangle and segment records from.
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/render/detail/gl.hpp>
+#include <spacewalk/render/detail/shaders.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace sw::render::detail {
 
-/// Primitive-restart index that separates the polylines of one line strip buffer.
-inline constexpr GLuint kRestart = 0xFFFFFFFFu;
-/// Attribute blocks of four coordinates the vertex shader reads: N <= 16 is transformed on the
-/// GPU, larger N through the CPU fallback (cpu_view4).
+/// vec4 blocks of coordinates the vertex shader reads per point: N <= 16 is transformed on
+/// the GPU, larger N through the CPU fallback (cpu_view4).
 inline constexpr int kMaxGpuBlocks = 4;
 
-/// Compile and link a program from vertex, optional geometry (empty = none) and fragment
-/// sources. \throw sw::Error with the GL log naming `what`
-GLuint link_program(const std::string& vs, const std::string& gs, const std::string& fs,
-                    const char* what);
+/// The dialect of the current context: GLSL ES 3.00 for an OpenGL ES context (and WebGL2),
+/// else GLSL 3.30 core. \pre a current GL context
+glsl::Dialect current_dialect();
+
+/// Compile and link `program` for the current context's dialect.
+/// \throw sw::Error with the GL log naming the program
+GLuint link_program(const glsl::ProgramSource& program);
+
+/// Make `prog` current and point its sampler uniform `name` at texture unit `unit`.
+void set_sampler(GLuint prog, const char* name, int unit);
 
 /// vec4 blocks needed for N coordinates (at least one).
 inline int blocks_for(int n) {
@@ -35,14 +42,31 @@ std::vector<float> pack_blocks(const double* pts, size_t count, int N, int block
 std::vector<float> cpu_view4(const double* pts, size_t count, int N, const Mat& R,
                              const Vec& shift);
 
-/// Point the vec4 attributes first_loc .. first_loc + 3 of the bound VAO at `vbo`: `blocks` of
-/// them enabled (from `offset_floats`, `stride_blocks` vec4s per vertex, 0 = blocks), the rest
-/// disabled and zero.
-void bind_blocks(GLuint vbo, int first_loc, int blocks, size_t offset_floats = 0,
-                 int stride_blocks = 0);
+/// A 2D RGBA32F or RGBA32I texture used as an array of texels, filled row by row (the
+/// shaders' texel() / itexel() read texel i at (i mod width, i div width)): the WebGL2 form of
+/// a buffer texture.
+class DataTexture {
+ public:
+  enum class Kind { kFloat, kInt };
+  explicit DataTexture(Kind kind = Kind::kFloat) : kind_(kind) {}
+  ~DataTexture();
+  DataTexture(const DataTexture&) = delete;
+  DataTexture& operator=(const DataTexture&) = delete;
 
-/// (Re)fill an index buffer, creating it on first use; returns the index count. Bound through
-/// GL_COPY_WRITE_BUFFER so the bound VAO's element binding is left alone.
-GLsizei upload_indices(GLuint& ebo, const std::vector<GLuint>& idx, GLenum usage);
+  /// Store `texels` texels (4 values each) from `data`, growing the texture when needed.
+  /// \throw sw::Error when they exceed the largest texture the context offers
+  void upload(const void* data, size_t texels);
+  void upload(const std::vector<float>& v) { upload(v.data(), v.size() / 4); }
+  void upload(const std::vector<std::int32_t>& v) { upload(v.data(), v.size() / 4); }
+  /// Bind to texture unit `unit` (a 1×1 texel of ones when nothing was uploaded).
+  void bind(int unit);
+  size_t texels() const { return texels_; }
+
+ private:
+  Kind kind_;
+  GLuint tex_ = 0;
+  int w_ = 0, h_ = 0;
+  size_t texels_ = 0;
+};
 
 }  // namespace sw::render::detail

@@ -17,6 +17,9 @@ class WeightedOit {
   WeightedOit(const WeightedOit&) = delete;
   WeightedOit& operator=(const WeightedOit&) = delete;
 
+  /// Whether this context can render to the half-float targets (WebGL2 needs
+  /// EXT_color_buffer_float); checked once.
+  bool available();
   /// Bind and clear the side targets for a viewport of vp's size and set their blending; the
   /// framebuffer bound before is remembered for composite(). \throw sw::Error when the
   /// targets are incomplete
@@ -32,6 +35,7 @@ class WeightedOit {
   GLuint fbo_ = 0, accum_ = 0, weight_ = 0;
   int w_ = 0, h_ = 0;
   GLint target_ = 0;
+  int available_ = -1;  // unknown, 0, 1
 };
 
 }  // namespace sw::render::detail

@@ -5,11 +5,12 @@
 /// (lines.cpp), the draw passes (draw.cpp), the colour bar and other overlay decorations
 /// (legend.cpp).
 #include <spacewalk/render/detail/gl.hpp>
+#include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/oit.hpp>
 #include <spacewalk/render/detail/overlay.hpp>
 #include <spacewalk/render/renderer.hpp>
 
-#include <optional>
+#include <cstdint>
 #include <vector>
 
 namespace sw::render {
@@ -19,10 +20,25 @@ namespace detail {
 /// The four triangles of a tetrahedron, each opposite one local vertex.
 inline constexpr int kTetFaces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
-/// Polylines in one line-strip buffer (primitive restart between them).
+/// Append the triangle records (v0, v1, v2, simplex) of simplex s: the triangle itself
+/// (K = 2) or the four faces of the tetrahedron (K = 3).
+void append_triangle_records(const SimplicialComplex& mesh, Index s,
+                             std::vector<std::int32_t>& out);
+
+/// Texture units of the data textures (the overlay uses 1, the transparency composite 2, 3).
+enum Unit : int {
+  kUnitPoints = 4,    ///< point coordinates (uPoints)
+  kUnitTangents = 5,  ///< tangent planes (uTangents)
+  kUnitColors = 6,    ///< per-point colours (uVertexColors, uPointColors)
+  kUnitSimplex = 7,   ///< per-simplex colours (uSimplexColors)
+  kUnitRecords = 8,   ///< triangle or segment records (uTris, uSegs)
+};
+
+/// Polylines in R^N: their points (vec4 blocks), one colour per point and one record per
+/// segment.
 struct LineSet {
-  GLuint vao = 0, vbo = 0, cbo = 0, ebo = 0;
-  GLsizei count = 0;
+  DataTexture points, colors, segs{DataTexture::Kind::kInt};
+  GLsizei count = 0;  ///< segments
   int N = 0, blocks = 1;
   std::vector<double> ambient;  // for the CPU path (N > 16) and the depth range
   size_t npts = 0;
@@ -36,30 +52,31 @@ struct Renderer::Impl {
   ~Impl();
 
   GLuint mesh_prog = 0, line_prog = 0;
+  GLuint vao = 0;  // no attributes: every stage reads data textures
   detail::WeightedOit oit;
   detail::Overlay overlay;
   // mesh
   const SimplicialComplex* mesh = nullptr;
   int N = 3, K = 2, blocks = 1;
   bool cpu_path = false;
-  GLuint vao = 0, pos_vbo = 0, tan_vbo = 0, col_vbo = 0, tri_ebo = 0, edge_ebo = 0;
-  GLuint simplex_tbo = 0, simplex_tex = 0;
-  GLsizei tri_count = 0, edge_count = 0;  // index counts
+  detail::DataTexture positions, tangent_tex, vertex_color_tex, simplex_color_tex;
+  detail::DataTexture tris{detail::DataTexture::Kind::kInt};   // every triangle: (v0, v1, v2, s)
+  detail::DataTexture edges{detail::DataTexture::Kind::kInt};  // every edge: (a, b, 0, 0)
+  GLsizei tri_count = 0, edge_count = 0;
   bool vertex_colors = false, simplex_colors = false, tangents = false;
   std::vector<double> tangent_ambient;  // CPU path: 2 × N per vertex
   void upload_tangents();
   // interaction level of detail: every lod_stride-th simplex's triangles
-  GLuint lod_ebo = 0;
+  detail::DataTexture lod_tris{detail::DataTexture::Kind::kInt};
   GLsizei lod_count = 0;
-  int lod_stride = 1;
   size_t budget = kDefaultTriangleBudget;
   void build_lod();
   // 3-manifolds near the walker: tetrahedra whose bounding sphere reaches into the fade
   // radius, selected on the CPU per frame (O(T·N)), so the faded-out ones cost no fill.
   std::vector<double> tet_center, tet_radius;  // N per tet, 1 per tet (relative to mesh centre)
-  GLuint near_ebo = 0;
+  detail::DataTexture near_tris{detail::DataTexture::Kind::kInt};
   GLsizei near_count = 0;
-  std::vector<GLuint> near_idx;
+  std::vector<std::int32_t> near_rec;
   void select_near(const ViewFrame& f, const Vec& center, double fade);
   // lines
   detail::LineSet paths, trail;
@@ -68,6 +85,12 @@ struct Renderer::Impl {
 
   void set_frame_uniforms(GLuint prog, const ViewFrame& f, const Camera& cam, const Vec& center,
                           int blocks_used, bool identity);
+  /// Bind the mesh's point, tangent and colour textures to their units.
+  void bind_mesh_textures();
+  /// Draw `count` records of `records` from record `first` with program `prog` (current):
+  /// `corners` = 3 per triangle (mesh program), 6 per segment (line program, two triangles).
+  void draw_records(GLuint prog, detail::DataTexture& records, GLsizei first, GLsizei count,
+                    int corners);
   // the overlay decorations (legend.cpp); ps = the pixel scale of the frame
   void draw_marker(const SceneState& s, const Camera& cam, const DrawOptions& d, const Viewport& vp,
                    float ps);

@@ -1,31 +1,87 @@
 #pragma once
 /// \file shaders.hpp
-/// GLSL 3.30 core sources of the renderer (internal to render/). The view-transform prelude
-/// is shared by every vertex shader so mesh, lines and tubes go through identical maths
-/// (mirrored on the CPU in view.cpp).
+/// GLSL sources of the renderer, one source per stage for every target: they carry no
+/// #version line, and a short prelude is put before them for the context they run in —
+/// desktop OpenGL 3.3 core (the viewer, EGL headless) or OpenGL ES 3.0 / WebGL2 (the browser,
+/// through emscripten). The view transform (kView) is shared by the mesh and line vertex
+/// shaders, so surfaces, curves, paths and tubes go through identical maths (mirrored on the
+/// CPU in view.cpp).
+///
+/// The rules the sources and the renderer's GL calls follow, so that WebGL2 runs them:
+///  - no geometry shaders: a triangle's corners are drawn with glDrawArrays and each corner
+///    fetches its triangle's record (three vertex indices and the simplex index) from a 2D
+///    integer texture by gl_VertexID / 3; a line segment is two triangles (six corners) whose
+///    vertex shader places the corners of a screen-aligned quad itself;
+///  - no buffer textures, no gl_PrimitiveID: per-point and per-simplex data (coordinates in
+///    vec4 blocks, tangent planes, colours, triangle and segment records) live in 2D RGBA32F /
+///    RGBA32I textures of a fixed width, read with texelFetch (detail::DataTexture);
+///  - no vertex attributes but the overlay's, so no divisor or attribute-0 rules apply, no
+///    index buffers (WebGL2 forbids an element buffer ever bound to another target), no
+///    primitive restart;
+///  - float textures are sampled only with texelFetch (not filterable in WebGL2); the
+///    transparency targets (RGBA16F, R16F) need EXT_color_buffer_float, and without it the
+///    renderer blends in drawing order instead (WeightedOit::available);
+///  - no glPolygonMode, wide lines, point sizes, glMapBuffer, double attributes, separate
+///    blend functions per draw buffer, or GLSL beyond ES 3.00: no implicit int → float
+///    conversions, every precision given by the ES prelude (highp float, int and samplers),
+///    integer varyings flat;
+///  - blending uses glBlendFuncSeparate with factors WebGL2 has; read-back is RGBA /
+///    UNSIGNED_BYTE (Framebuffer::read).
+
+#include <array>
+#include <string>
 
 namespace sw::render::glsl {
 
-inline constexpr const char* kPrelude = R"(#version 330 core
+/// The shading language a source is compiled as.
+enum class Dialect {
+  kGlsl330,  ///< desktop OpenGL 3.3 core
+  kEssl300,  ///< OpenGL ES 3.0 and WebGL2
+};
+
+/// The prelude of each dialect: the #version line and, for GLSL ES, the precisions.
+inline constexpr const char* kPrelude330 = "#version 330 core\n";
+inline constexpr const char* kPreludeEs300 =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "precision highp int;\n"
+    "precision highp sampler2D;\n"
+    "precision highp isampler2D;\n";
+
+/// The view transform and the data fetches shared by the mesh and line vertex shaders.
+inline constexpr const char* kView = R"(
 uniform mat4 uRot[4];   // column blocks j of the first four frame rows: v += uRot[j]*(a_j - uOrig[j])
 uniform vec4 uOrig[4];  // interest point P (minus the mesh centre), in blocks of four
-uniform int uBlocks;    // ceil(N/4), 1..4
+uniform int uBlocks;    // ceil(N/4), 1..4: texels per point of uPoints
 uniform int uPersp;     // 1: perspective from the 4D eye at w = -uEye4; 0: orthographic
 uniform float uEye4;
 uniform mat4 uView;     // projection volume -> eye
 uniform mat4 uProj;     // eye -> clip
-vec4 to_view4(vec4 a0, vec4 a1, vec4 a2, vec4 a3) {
-  vec4 v = uRot[0] * (a0 - uOrig[0]);
-  if (uBlocks > 1) v += uRot[1] * (a1 - uOrig[1]);
-  if (uBlocks > 2) v += uRot[2] * (a2 - uOrig[2]);
-  if (uBlocks > 3) v += uRot[3] * (a3 - uOrig[3]);
+uniform sampler2D uPoints;  // the points (minus the mesh centre), uBlocks vec4 texels each
+// Texel i of a data texture, filled row by row.
+vec4 texel(sampler2D t, int i) {
+  int w = textureSize(t, 0).x;
+  return texelFetch(t, ivec2(i % w, i / w), 0);
+}
+ivec4 itexel(isampler2D t, int i) {
+  int w = textureSize(t, 0).x;
+  return texelFetch(t, ivec2(i % w, i / w), 0);
+}
+// v = R (V - P) of point p, the first four rows of the frame.
+vec4 to_view4(int p) {
+  int i = p * uBlocks;
+  vec4 v = uRot[0] * (texel(uPoints, i) - uOrig[0]);
+  if (uBlocks > 1) v += uRot[1] * (texel(uPoints, i + 1) - uOrig[1]);
+  if (uBlocks > 2) v += uRot[2] * (texel(uPoints, i + 2) - uOrig[2]);
+  if (uBlocks > 3) v += uRot[3] * (texel(uPoints, i + 3) - uOrig[3]);
   return v;
 }
-vec4 rot4(vec4 a0, vec4 a1, vec4 a2, vec4 a3) {
-  vec4 v = uRot[0] * a0;
-  if (uBlocks > 1) v += uRot[1] * a1;
-  if (uBlocks > 2) v += uRot[2] * a2;
-  if (uBlocks > 3) v += uRot[3] * a3;
+// R t of a direction stored as uBlocks texels from texel i of t.
+vec4 rot4(sampler2D t, int i) {
+  vec4 v = uRot[0] * texel(t, i);
+  if (uBlocks > 1) v += uRot[1] * texel(t, i + 1);
+  if (uBlocks > 2) v += uRot[2] * texel(t, i + 2);
+  if (uBlocks > 3) v += uRot[3] * texel(t, i + 3);
   return v;
 }
 float denom4(float w) { return max(uEye4 + w, 1e-3 * uEye4); }
@@ -36,9 +92,10 @@ vec3 dproject3(vec4 v, vec4 t) {
   float d = denom4(v.w);
   return (uEye4 / d) * (t.xyz - v.xyz * (t.w / d));
 }
+vec4 to_eye(vec4 v) { return uView * vec4(project3(v), 1.0); }
 )";
 
-// Colour maps of the 4D depth (renderer.hpp, ColorMap; the CPU copy is depth_colormap()):
+// Colour maps of the 4D depth (colormap.hpp, ColorMap; the CPU copy is depth_colormap()):
 // 0 coolwarm (Moreland's perceptual diverging map, blue near -> red far), 1 viridis,
 // 2 the plain blue-white-red of the paper's Figures 9-10.
 inline constexpr const char* kColormap = R"(
@@ -64,89 +121,63 @@ vec3 depth_colormap(float t) {
 }
 )";
 
+// Triangles: corner gl_VertexID % 3 of triangle uFirst + gl_VertexID / 3, whose record is
+// (vertex 0, vertex 1, vertex 2, simplex). Smooth shading: per-corner normals made consistent
+// with their triangle. A tangent plane's normal has no sign (one-sided surfaces, N-D tangent
+// planes from eigenvectors), so each corner's normal is turned to the side of the triangle's
+// own normal before interpolation; otherwise corners of opposite sign interpolate through
+// zero and draw dark seams.
 inline constexpr const char* kMeshVS = R"(
-layout(location = 0) in vec4 aP0;
-layout(location = 1) in vec4 aP1;
-layout(location = 2) in vec4 aP2;
-layout(location = 3) in vec4 aP3;
-layout(location = 4) in vec4 aU0;
-layout(location = 5) in vec4 aU1;
-layout(location = 6) in vec4 aU2;
-layout(location = 7) in vec4 aU3;
-layout(location = 8) in vec4 aV0;
-layout(location = 9) in vec4 aV1;
-layout(location = 10) in vec4 aV2;
-layout(location = 11) in vec4 aV3;
-layout(location = 12) in vec4 aColor;
+uniform isampler2D uTris;       // triangle records
+uniform int uFirst;             // first record drawn
+uniform sampler2D uTangents;    // per vertex: the tangent plane's U then V, uBlocks texels each
+uniform sampler2D uVertexColors;
+uniform sampler2D uSimplexColors;
 uniform int uSmooth;
+uniform int uVertexColor;
+uniform int uSimplexColor;
 out vec3 vEye;
 out vec3 vNormal;
 out vec4 vColor;
+flat out vec4 vSimplexColor;
 out float vDepth;
 out float vDist;
 void main() {
-  vec4 v = to_view4(aP0, aP1, aP2, aP3);
-  vec4 e = uView * vec4(project3(v), 1.0);
+  ivec4 tri = itexel(uTris, uFirst + gl_VertexID / 3);
+  int corner = gl_VertexID % 3;
+  int p = corner == 0 ? tri.x : corner == 1 ? tri.y : tri.z;
+  vec4 v = to_view4(p);
+  vec4 e = to_eye(v);
   vEye = e.xyz;
   gl_Position = uProj * e;
   vDepth = v.w;
   vDist = length(v);
-  vColor = aColor;
+  vColor = uVertexColor == 1 ? texel(uVertexColors, p) : vec4(1.0);
+  vSimplexColor = uSimplexColor == 1 ? texel(uSimplexColors, tri.w) : vec4(1.0);
   vNormal = vec3(0.0, 0.0, 1.0);
   if (uSmooth == 1) {
-    vec3 a = mat3(uView) * dproject3(v, rot4(aU0, aU1, aU2, aU3));
-    vec3 b = mat3(uView) * dproject3(v, rot4(aV0, aV1, aV2, aV3));
-    vNormal = cross(a, b);
+    int t = p * 2 * uBlocks;
+    vec3 a = mat3(uView) * dproject3(v, rot4(uTangents, t));
+    vec3 b = mat3(uView) * dproject3(v, rot4(uTangents, t + uBlocks));
+    vec3 n = cross(a, b);
+    vec3 e0 = to_eye(to_view4(tri.x)).xyz, e1 = to_eye(to_view4(tri.y)).xyz,
+         e2 = to_eye(to_view4(tri.z)).xyz;
+    vNormal = dot(n, cross(e1 - e0, e2 - e0)) < 0.0 ? -n : n;
   }
-}
-)";
-
-// Per-corner normals made consistent with their triangle: a tangent plane's normal has no
-// sign (one-sided surfaces, N-D tangent planes from eigenvectors), so each corner's normal is
-// turned to the side of the triangle's own normal before interpolation; otherwise corners of
-// opposite sign interpolate through zero and draw dark seams.
-inline constexpr const char* kMeshGS = R"(#version 330 core
-layout(triangles) in;
-layout(triangle_strip, max_vertices = 3) out;
-in vec3 vEye[];
-in vec3 vNormal[];
-in vec4 vColor[];
-in float vDepth[];
-in float vDist[];
-out vec3 fEye;
-out vec3 fNormal;
-out vec4 fColor;
-out float fDepth;
-out float fDist;
-void main() {
-  vec3 fn = cross(vEye[1] - vEye[0], vEye[2] - vEye[0]);
-  for (int i = 0; i < 3; ++i) {
-    gl_Position = gl_in[i].gl_Position;
-    gl_PrimitiveID = gl_PrimitiveIDIn;
-    fEye = vEye[i];
-    fNormal = dot(vNormal[i], fn) < 0.0 ? -vNormal[i] : vNormal[i];
-    fColor = vColor[i];
-    fDepth = vDepth[i];
-    fDist = vDist[i];
-    EmitVertex();
-  }
-  EndPrimitive();
 }
 )";
 
 inline constexpr const char* kMeshFS = R"(
-in vec3 fEye;
-in vec3 fNormal;
-in vec4 fColor;
-in float fDepth;
-in float fDist;
+in vec3 vEye;
+in vec3 vNormal;
+in vec4 vColor;
+flat in vec4 vSimplexColor;
+in float vDepth;
+in float vDist;
 uniform int uSmooth;
 uniform int uDepthColor;
 uniform int uVertexColor;
 uniform int uSimplexColor;
-uniform int uPrimDiv;
-uniform int uPrimStride;  // decimated index buffer: simplex = (primitive / div) * stride
-uniform samplerBuffer uSimplexColors;
 uniform vec4 uColor;
 uniform float uOpacity;
 uniform float uFade;       // > 0: fade out beyond this view distance (3-manifolds near the walker)
@@ -156,25 +187,25 @@ uniform float uOitDepth;   // eye distance of the object's centre (the weight's 
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out vec4 oWeight;
 void main() {
-  vec3 n = cross(dFdx(fEye), dFdy(fEye));
-  if (uSmooth == 1 && dot(fNormal, fNormal) > 1e-30) n = fNormal;
+  vec3 n = cross(dFdx(vEye), dFdy(vEye));
+  if (uSmooth == 1 && dot(vNormal, vNormal) > 1e-30) n = vNormal;
   n = dot(n, n) > 1e-30 ? normalize(n) : vec3(0.0, 0.0, 1.0);
   vec4 base = uColor;
-  if (uVertexColor == 1) base = fColor;
-  if (uSimplexColor == 1) base = texelFetch(uSimplexColors, (gl_PrimitiveID / uPrimDiv) * uPrimStride);
+  if (uVertexColor == 1) base = vColor;
+  if (uSimplexColor == 1) base = vSimplexColor;
   if (uDepthColor == 1)
-    base.rgb = depth_colormap((fDepth - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20));
-  vec3 to_eye = normalize(-fEye);
+    base.rgb = depth_colormap((vDepth - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20));
+  vec3 to_eye = normalize(-vEye);
   float diff = abs(dot(n, to_eye));  // two-sided headlight: one-sided surfaces have no back
   float spec = pow(diff, 48.0) * 0.22;
   float a = base.a * uOpacity;
-  if (uFade > 0.0) a *= 1.0 - smoothstep(0.55 * uFade, uFade, fDist);
+  if (uFade > 0.0) a *= 1.0 - smoothstep(0.55 * uFade, uFade, vDist);
   if (a < 0.003) discard;
   vec3 rgb = base.rgb * (0.30 + 0.70 * diff) + vec3(spec);
   if (uOit == 1) {
     // McGuire & Bavoil 2013: premultiplied colour and coverage summed with a weight that
     // falls off with depth; the revealage (product of 1 - a) goes into the alpha channel.
-    float z = length(fEye) / max(uOitDepth, 1e-20);
+    float z = length(vEye) / max(uOitDepth, 1e-20);
     // Bounded so that thousands of layers still fit half floats (max 65504).
     float w = a * clamp(1.0 / (1e-5 + pow(z, 4.0)), 0.05, 20.0);
     oColor = vec4(rgb * w, a);
@@ -188,14 +219,14 @@ void main() {
 
 // Full-screen composite of the transparency pass: mean colour of the weighted layers over
 // what is already drawn, with coverage 1 - revealage.
-inline constexpr const char* kOitVS = R"(#version 330 core
+inline constexpr const char* kOitVS = R"(
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
   gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
 }
 )";
 
-inline constexpr const char* kOitFS = R"(#version 330 core
+inline constexpr const char* kOitFS = R"(
 uniform sampler2D uAccum;
 uniform sampler2D uWeight;
 uniform ivec2 uOrigin;  // the viewport's lower-left corner in the target
@@ -209,58 +240,52 @@ void main() {
 }
 )";
 
+// Lines as screen-aligned quads of a fixed pixel width (core profiles and WebGL2 have no wide
+// lines): corner gl_VertexID % 6 of segment uFirst + gl_VertexID / 6, whose record is its two
+// points (the quad's triangles are corners 0 1 2 and 2 1 3 of p0 − n, p0 + n, p1 − n, p1 + n,
+// overlapping the neighbours by half a width at the joints). The `across` coordinate lets the
+// fragment shader shade them as tubes.
 inline constexpr const char* kLineVS = R"(
-layout(location = 0) in vec4 aP0;
-layout(location = 1) in vec4 aP1;
-layout(location = 2) in vec4 aP2;
-layout(location = 3) in vec4 aP3;
-layout(location = 12) in vec4 aColor;
-uniform float uLift;  // move toward the 3D eye by this much (tubes ride above their surface)
-out vec4 gColor;
-out float gDepth;
-void main() {
-  vec4 v = to_view4(aP0, aP1, aP2, aP3);
-  vec4 e = uView * vec4(project3(v), 1.0);
-  float d = length(e.xyz);
-  if (uLift > 0.0 && d > 1e-20) e.xyz *= max(d - uLift, 0.5 * d) / d;
-  gl_Position = uProj * e;
-  gColor = aColor;
-  gDepth = v.w;
-}
-)";
-
-// Lines become screen-aligned quads of a fixed pixel width (core profile has no wide lines);
-// the `across` coordinate lets the fragment shader shade them as tubes.
-inline constexpr const char* kLineGS = R"(#version 330 core
-layout(lines) in;
-layout(triangle_strip, max_vertices = 4) out;
+uniform isampler2D uSegs;       // segment records (point a, point b)
+uniform int uFirst;             // first record drawn
+uniform sampler2D uPointColors;  // one colour per point
+uniform int uVertexColor;
 uniform vec2 uViewportSize;
 uniform float uWidth;
-in vec4 gColor[];
-in float gDepth[];
+uniform float uLift;  // move toward the 3D eye by this much (tubes ride above their surface)
 out vec4 fColor;
 out float fAcross;
 out float fDepth;
-void emit(vec4 p, vec2 off, float across, int i) {
-  gl_Position = vec4(p.xy + off * p.w / (0.5 * uViewportSize), p.z, p.w);
-  fColor = gColor[i];
-  fAcross = across;
-  fDepth = gDepth[i];
-  EmitVertex();
+vec4 to_clip(vec4 v) {
+  vec4 e = to_eye(v);
+  float d = length(e.xyz);
+  if (uLift > 0.0 && d > 1e-20) e.xyz *= max(d - uLift, 0.5 * d) / d;
+  return uProj * e;
 }
 void main() {
-  vec4 p0 = gl_in[0].gl_Position, p1 = gl_in[1].gl_Position;
-  if (p0.w <= 0.0 || p1.w <= 0.0) return;
+  ivec4 seg = itexel(uSegs, uFirst + gl_VertexID / 6);
+  int k = gl_VertexID % 6;
+  int corner = k < 3 ? k : (k == 3 ? 2 : (k == 4 ? 1 : 3));
+  bool second = corner >= 2;
+  float side = corner == 1 || corner == 3 ? 1.0 : -1.0;
+  vec4 v0 = to_view4(seg.x), v1 = to_view4(seg.y);
+  vec4 p0 = to_clip(v0), p1 = to_clip(v1);
+  int point = second ? seg.y : seg.x;
+  fColor = uVertexColor == 1 ? texel(uPointColors, point) : vec4(1.0);
+  fAcross = side;
+  fDepth = second ? v1.w : v0.w;
+  if (p0.w <= 0.0 || p1.w <= 0.0) {  // behind the camera: no quad
+    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
+    return;
+  }
   vec2 s0 = p0.xy / p0.w * 0.5 * uViewportSize, s1 = p1.xy / p1.w * 0.5 * uViewportSize;
   vec2 d = s1 - s0;
   d = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);
   vec2 n = vec2(-d.y, d.x) * (0.5 * uWidth);
   vec2 e = d * (0.5 * uWidth);  // overlap at joints
-  emit(p0, -n - e, -1.0, 0);
-  emit(p0, n - e, 1.0, 0);
-  emit(p1, -n + e, -1.0, 1);
-  emit(p1, n + e, 1.0, 1);
-  EndPrimitive();
+  vec4 p = second ? p1 : p0;
+  vec2 off = side * n + (second ? e : -e);
+  gl_Position = vec4(p.xy + off * p.w / (0.5 * uViewportSize), p.z, p.w);
 }
 )";
 
@@ -287,7 +312,7 @@ void main() {
 }
 )";
 
-inline constexpr const char* kOverlayVS = R"(#version 330 core
+inline constexpr const char* kOverlayVS = R"(
 layout(location = 0) in vec2 aPos;   // pixels, origin top-left
 layout(location = 1) in vec4 aColor;
 layout(location = 2) in vec2 aUv;    // glyph atlas coordinates; u < 0: solid colour
@@ -301,7 +326,7 @@ void main() {
 }
 )";
 
-inline constexpr const char* kOverlayFS = R"(#version 330 core
+inline constexpr const char* kOverlayFS = R"(
 in vec4 vColor;
 in vec2 vUv;
 uniform sampler2D uGlyphs;
@@ -311,5 +336,29 @@ void main() {
   oColor = vec4(vColor.rgb, vColor.a * cover);
 }
 )";
+
+/// The stages of one program: the pieces of each source, in order (null: no more).
+struct ProgramSource {
+  const char* name;
+  std::array<const char*, 2> vertex, fragment;
+};
+
+/// Every program of the renderer.
+inline constexpr ProgramSource kMeshProgram{"mesh", {kView, kMeshVS}, {kColormap, kMeshFS}};
+inline constexpr ProgramSource kLineProgram{"lines", {kView, kLineVS}, {kColormap, kLineFS}};
+inline constexpr ProgramSource kOverlayProgram{
+    "overlay", {kOverlayVS, nullptr}, {kOverlayFS, nullptr}};
+inline constexpr ProgramSource kOitProgram{
+    "transparency composite", {kOitVS, nullptr}, {kOitFS, nullptr}};
+inline constexpr std::array<const ProgramSource*, 4> kPrograms = {&kMeshProgram, &kLineProgram,
+                                                                  &kOverlayProgram, &kOitProgram};
+
+/// A stage's full source for dialect `d`: the prelude, then the pieces.
+inline std::string stage_source(Dialect d, const std::array<const char*, 2>& pieces) {
+  std::string s = d == Dialect::kEssl300 ? kPreludeEs300 : kPrelude330;
+  for (const char* p : pieces)
+    if (p) s += p;
+  return s;
+}
 
 }  // namespace sw::render::glsl

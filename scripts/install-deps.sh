@@ -17,6 +17,7 @@ PKGS=(
   libteem-dev zlib1g-dev        # NRRD volumes (scalar fields)
   fonts-dejavu-core             # titles and labels of rendered figures
   glslang-tools                 # the shaders checked as GLSL 3.30 and GLSL ES 3.00 (WebGL2)
+  doxygen graphviz              # the API reference (./dev docs)
 )
 # Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.
 if [[ "${SPACEWALK_EXTRAS:-0}" == 1 ]]; then

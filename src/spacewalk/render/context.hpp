@@ -2,8 +2,8 @@
 /// \file context.hpp
 /// An OpenGL context the renderer draws with (GL 3.3 core, or OpenGL ES 3.0). Two
 /// implementations on the desktop: EglContext (headless, egl_context.cpp, the one file of
-/// render/ that needs EGL) and the GLFW window of the viewer (app/window.hpp). libepoxy resolves
-/// GL entry points for both, so the same Renderer runs in either.
+/// render/ that needs EGL) and the GLFW window of the viewer (app/detail/window.hpp). libepoxy
+/// resolves GL entry points for both, so the same Renderer runs in either.
 #include <memory>
 #include <string>
 

@@ -16,14 +16,12 @@ lo, hi = np.array(info["bbox_min"]), np.array(info["bbox_max"])
 centre, radius = (lo + hi) / 2, np.linalg.norm(hi - lo) / 2
 
 # Five geodesics over 150° from the point nearest centre + radius·(0, 0, 0.5, 0.1), the middle
-# one heading along the first axis.
-offset, heading = np.zeros(n), np.zeros(n)
+# one heading along the start triangle's first edge (angle 0).
+offset = np.zeros(n)
 offset[2] = 0.5
 if n > 3:
     offset[3] = 0.1
-heading[0] = 1
-fam = knot.family(point=centre + radius * offset, direction=heading, fan=5, spread=150,
-                  length=3 * radius)
+fam = knot.family(point=centre + radius * offset, angle=0, fan=5, spread=150, length=3 * radius)
 print(f"{len(fam)} geodesics from face {fam.traces[0].start['face']}, "
       f"{fam.crossings} edges crossed")
 

@@ -39,9 +39,11 @@ target_include_directories(spacewalk_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 sw_layer(mesh mesh spacewalk_core)
 sw_layer(io io spacewalk_mesh nlohmann_json::nlohmann_json)
-# Scalar fields (io/field.cpp): PNG through stb_image (libstb), NRRD gzip through zlib.
+# Scalar fields (io/field.cpp): PNG through stb_image (libstb), NRRD gzip through zlib;
+# VTK XML meshes (io/vtu.cpp): tinyxml2, zlib-compressed arrays.
 find_package(ZLIB REQUIRED)
-target_link_libraries(spacewalk_io PRIVATE PkgConfig::STB ZLIB::ZLIB)
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(spacewalk_io PRIVATE PkgConfig::STB ZLIB::ZLIB tinyxml2::tinyxml2)
 sw_layer(shapes shapes spacewalk_mesh nlohmann_json::nlohmann_json)
 sw_layer(walk walk spacewalk_mesh nlohmann_json::nlohmann_json)
 

@@ -1,6 +1,7 @@
 // Uploading the mesh once into data textures: positions in vec4 blocks, colours, triangle and
 // edge records, per-simplex colours, and the tangent planes of smooth shading on first use
 // (renderer.hpp).
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/renderer_impl.hpp>
 #include <spacewalk/render/renderer.hpp>
@@ -26,20 +27,9 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   m.tangents = false;
   m.tangent_ambient.clear();
   const Index nv = c.num_vertices();
-  // Bounding sphere: centre of the bounding box, radius to the farthest vertex.
-  center_ = Vec::Zero(m.N);
-  radius_ = 1.0;
-  if (nv > 0) {
-    Vec lo = c.position(0), hi = c.position(0);
-    for (Index v = 1; v < nv; ++v) {
-      lo = lo.cwiseMin(c.position(v));
-      hi = hi.cwiseMax(c.position(v));
-    }
-    center_ = 0.5 * (lo + hi);
-    double r2 = 0;
-    for (Index v = 0; v < nv; ++v) r2 = std::max(r2, (c.position(v) - center_).squaredNorm());
-    radius_ = r2 > 0 ? std::sqrt(r2) : 1.0;
-  }
+  const BoundingSphere bounds = bounding_sphere(c);
+  center_ = bounds.center;
+  radius_ = bounds.radius;
   // Positions: filled by the CPU fallback each frame, else once here.
   if (m.cpu_path)
     m.positions.upload(std::vector<float>(size_t(nv) * 4, 0.0f));

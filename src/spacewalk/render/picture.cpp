@@ -2,6 +2,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/suggest.hpp>
 #include <spacewalk/render/picture.hpp>
+#include <spacewalk/render/words.hpp>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -196,11 +197,7 @@ void set_picture_option(PictureOptions& o, std::string_view name, const OptionVa
   } else if (n == "keep_side") {
     o.keep_side = flag;
   } else if (n == "projection") {
-    if (text != "perspective" && text != "orthographic")
-      throw ArgumentError(
-          fmt::format("{}: '{}': expected perspective or orthographic", shown, text));
-    o.projection =
-        text == "orthographic" ? Projection4D::kOrthographic : Projection4D::kPerspective;
+    o.projection = parse_word(kProjectionNames, text, shown);
   } else if (n == "eye4") {
     o.eye4 = x;
   } else if (n == "distance") {

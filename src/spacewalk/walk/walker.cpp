@@ -1,5 +1,7 @@
-#include <spacewalk/core/error.hpp>
 #include <spacewalk/walk/walker.hpp>
+
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/walk/walkable.hpp>
 
 #include <fmt/format.h>
 
@@ -47,6 +49,7 @@ CurveWalkOptions curve_options(const WalkerOptions& o) {
   c.nd_choice = o.nd_choice;
   c.record_path = true;
   c.record_transitions = o.record_transitions;
+  c.max_crossings = o.max_crossings;
   return c;
 }
 
@@ -54,7 +57,8 @@ CurveWalkOptions curve_options(const WalkerOptions& o) {
 bool same_curve_options(const CurveWalkOptions& have, const CurveWalkOptions& want) {
   const bool frenet = want.frenet || want.mode == CurveMode::kScreen2D;
   return have.mode == want.mode && have.frenet == frenet && have.nd_choice == want.nd_choice &&
-         have.record_transitions == want.record_transitions;
+         have.record_transitions == want.record_transitions &&
+         have.max_crossings == want.max_crossings;
 }
 
 }  // namespace
@@ -100,7 +104,14 @@ Walker::Walker(const VolumeWalker& volume, const SimplexPoint& start, WalkerOpti
   place(start);
 }
 
+void Walker::fetch_fields(FrameMode m) {
+  if (!walkable_) return;
+  if (k_ == 2 && m != FrameMode::kFacet && !tangents_) tangents_ = &walkable_->tangents();
+  if (k_ <= 2 && m == FrameMode::kFrames && !vframes_) vframes_ = &walkable_->vertex_frames();
+}
+
 void Walker::set_options(const WalkerOptions& o) {
+  fetch_fields(o.mode);
   if (k_ == 2 && o.mode == FrameMode::kSmooth && !tangents_)
     throw ArgumentError("walker: smooth mode needs tangent frames");
   if (k_ == 1 && o.mode == FrameMode::kSmooth)
@@ -113,6 +124,7 @@ void Walker::set_options(const WalkerOptions& o) {
   }
   const bool changed = o.mode != opt_.mode;
   opt_ = o;
+  drag_valid_ = false;
   if (k_ == 1) {
     if (o.mode == FrameMode::kFrames)
       curve_vertex_frame();
@@ -132,6 +144,7 @@ void Walker::set_options(const WalkerOptions& o) {
 
 void Walker::restore(const State& s) {
   s_ = s;
+  drag_valid_ = false;
   // A saved curve walker carries the options of its time; the walk goes on with today's.
   if (k_ == 1 && !same_curve_options(s_.curve->options(), curve_options(opt_)))
     s_.curve->set_options(curve_options(opt_));
@@ -167,6 +180,7 @@ void Walker::start_in_mode() {
 
 void Walker::place(const SimplexPoint& p) {
   check_simplex(*mesh_, p);
+  drag_valid_ = false;
   last_.clear();
   last_curve_.clear();
   path_.clear();
@@ -239,20 +253,72 @@ Vec2 Walker::screen_direction() const {
   return d.norm() > 0 ? Vec2(d.normalized()) : d;
 }
 
+namespace {
+
+/// A face whose layout axes' screen images span less than this (|det| of the 2×2 map, unit
+/// axes) is seen edge-on: the heading's screen direction says nothing, and the screen
+/// direction is projected onto the face instead.
+constexpr double kEdgeOnScreen = 1e-9;
+
+/// Columns: the screen images (frame rows x, y) of face f's layout axes, without allocating.
+Eigen::Matrix2d layout_to_screen(const WalkMesh& wm, const Mat& frame, Index f) {
+  const auto s = wm.mesh().simplex(f);
+  const WalkMesh::Record& l = wm.record(f);
+  const int n = wm.dimension();
+  Eigen::Matrix2d m;
+  for (int r = 0; r < 2; ++r) {
+    const double p0 = frame.row(r).dot(Eigen::Map<const Vec>(wm.mesh().position_ptr(s[0]), n));
+    const double p1 = frame.row(r).dot(Eigen::Map<const Vec>(wm.mesh().position_ptr(s[1]), n));
+    const double p2 = frame.row(r).dot(Eigen::Map<const Vec>(wm.mesh().position_ptr(s[2]), n));
+    m(r, 0) = (p1 - p0) / l.l;
+    m(r, 1) = (p2 - p0 - l.x2 * m(r, 0)) / l.y2;
+  }
+  return m;
+}
+
+/// The signed angle from unit-ish a to b in the plane (positive counter-clockwise).
+double angle_from(const Vec2& a, const Vec2& b) {
+  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+}
+
+}  // namespace
+
+void Walker::steer(const Vec2& d) {
+  Vec2& h = s_.walk.direction;
+  const Eigen::Matrix2d m = layout_to_screen(*wm_, s_.frame.rotation, s_.walk.at.face);
+  const double det = m.determinant();
+  if (!(std::abs(det) > kEdgeOnScreen)) drag_valid_ = false;
+  if (!drag_valid_) {
+    // Nothing to turn from: the heading's screen direction in the current frame.
+    const Vec2 shown = m * h;
+    if (!(std::abs(det) > kEdgeOnScreen) || !(shown.norm() > 0)) {
+      const Vec2 p = m.transpose() * d;  // the screen direction projected onto the face
+      if (p.norm() > 0) h = p.normalized();
+      return;  // the next step starts from the screen direction again
+    }
+    drag_ = shown.normalized();
+    drag_valid_ = true;
+  }
+  // The heading turns in the surface by the angle the controller turned on screen since the
+  // last step (mirrored where the layout is seen mirrored): a straight drag keeps it, so the
+  // walk is the straightest geodesic whatever the view frame does between steps.
+  const double phi = angle_from(drag_, d);
+  drag_ = d;
+  if (phi == 0) return;
+  const double a = det < 0 ? -phi : phi, c = std::cos(a), sn = std::sin(a);
+  h = Vec2(c * h.x() - sn * h.y(), sn * h.x() + c * h.y()).normalized();
+}
+
 void Walker::set_direction(const Vec2& screen_dir) {
   if (k_ != 2 || !screen_dir.allFinite() || screen_dir.norm() == 0) return;
-  // Ambient direction Rᵀ (dx, dy, 0, …): the first two frame rows (scratch_ is reused).
-  const Mat& r = s_.frame.rotation;
-  scratch_.resize(r.cols());
-  scratch_.noalias() =
-      screen_dir.x() * r.row(0).transpose() + screen_dir.y() * r.row(1).transpose();
-  const Vec2 d = wm_->project(s_.walk.at.face, scratch_);
-  if (d.norm() > 1e-14) s_.walk.direction = d.normalized();
+  drag_valid_ = false;  // from the heading's screen direction now
+  steer(screen_dir.normalized());
 }
 
 void Walker::turn_heading(double radians) {
   if (k_ == 1) return;
   rotate_rows(k_ == 3 ? s_.volume.frame.rotation : s_.frame.rotation, 0, 1, radians);
+  drag_valid_ = false;
 }
 
 void Walker::set_rotation(const Mat& r) {
@@ -261,11 +327,13 @@ void Walker::set_rotation(const Mat& r) {
     throw ArgumentError(fmt::format("rotation must be {}×{}", n, n));
   if (k_ == 1) return;
   (k_ == 3 ? s_.volume.frame.rotation : s_.frame.rotation) = r;
+  drag_valid_ = false;
 }
 
 StopReason Walker::step(const Vec2& dx) {
   if (k_ == 3) return step3(Vec3(dx.x(), dx.y(), 0));
   if (!dx.allFinite()) throw ArgumentError("walker: step must be finite");
+  check_budget(Vec3(dx.x(), dx.y(), 0));
   if (k_ == 2) return step_surface(dx);
   last_.clear();
   last_curve_.clear();
@@ -294,12 +362,11 @@ StopReason Walker::step(const Vec2& dx) {
 StopReason Walker::step3(const Vec3& dx_in) {
   if (k_ != 3) return step(Vec2(dx_in.x(), dx_in.y()));
   if (!dx_in.allFinite()) throw ArgumentError("walker: step must be finite");
+  check_budget(dx_in);
   last_.clear();
   path_.clear();
-  if (opt_.record_path) {
-    volume_->point_into(s_.volume.tet, s_.volume.bary, scratch_);
-    path_.push_back(scratch_);
-  }
+  volume_->point_into(s_.volume.tet, s_.volume.bary, last_start_);  // P before the step
+  if (opt_.record_path) path_.push_back(last_start_);
   const Vec3 dx = control_sign(opt_.control) * dx_in;
   const double len = dx.norm();
   if (!(len > 0)) return StopReason::kLength;
@@ -317,8 +384,10 @@ StopReason Walker::step3(const Vec3& dx_in) {
   s_.volume.direction = amb / amb.norm();
   VolumeWalkOptions vo;
   vo.record_path = opt_.record_path;
+  vo.max_crossings = opt_.max_crossings;
   VolumeWalkResult& res = volume_step_;
-  volume_->advance(s_.volume, len, vo, res, volume_work_);
+  volume_->advance(s_.volume, len, vo, res, volume_work_,
+                   opt_.record_transitions ? &last_ : nullptr);
   if (opt_.record_path)
     for (size_t i = 1; i < res.path.size(); ++i) path_.push_back(res.path[i]);
   s_.stats.walked += res.length;
@@ -340,7 +409,8 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
     wm_->point_into(s_.walk.at, path_.grow(1));
   }
   if (len == 0) return StopReason::kLength;
-  set_direction(dx);
+  const Vec2 d = dx / len;
+  steer(d);
   if (!tracker_ || tracker_->mode() != opt_.mode || tracker_->strategy() != opt_.strategy)
     tracker_.emplace(*wm_, s_.frame, opt_.mode, opt_.strategy, tangents_, vframes_);
   else
@@ -350,6 +420,7 @@ StopReason Walker::step_surface(const Vec2& dx_in) {
   WalkOptions wo;
   wo.boundary = opt_.boundary;
   wo.non_manifold = opt_.non_manifold;
+  wo.max_crossings = opt_.max_crossings;
   TrackAndRecord obs;
   obs.tracker = &tracker;
   obs.wm = wm_;
@@ -414,7 +485,82 @@ FamilyResult Walker::family(FamilyOptions opt) const {
   if (!(d.norm() > 0)) return {};
   opt.trace.walk.boundary = opt_.boundary;
   opt.trace.walk.non_manifold = opt_.non_manifold;
-  return trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_, vframes_);
+  if (walkable_) {  // the whole family is held to the budget, before and after walking
+    FamilyRequest f;
+    f.trace.start.simplex = s_.walk.at.face;
+    f.trace.start.barycentric = {s_.walk.at.bary[0], s_.walk.at.bary[1], s_.walk.at.bary[2]};
+    const Vec amb = wm_->lift(s_.walk.at.face, d.normalized());
+    f.trace.direction.direction.assign(amb.data(), amb.data() + amb.size());
+    f.trace.length = opt.trace.length;
+    f.trace.max_crossings = opt_.max_crossings;
+    f.trace.settings.boundary = opt_.boundary;
+    f.trace.settings.non_manifold = opt_.non_manifold;
+    f.kind = opt.kind;
+    f.count = opt.count;
+    f.spread_deg = opt.spread_deg;
+    f.spacing = opt.spacing;
+    walkable_->check_budget(f);
+    const long long per_member = opt.trace.walk.max_crossings;
+    opt.trace.walk.max_crossings = std::min(per_member, opt_.max_crossings);
+  }
+  FamilyResult fr = trace_family(*wm_, s_.walk.at, d.normalized(), opt, tangents_, vframes_);
+  if (walkable_ && fr.crossings >= opt_.max_crossings) {
+    double walked = 0;
+    for (const TraceResult& p : fr.paths) walked += p.length;
+    throw budget_reached(fr.crossings, walked, double(opt.count) * opt.trace.length,
+                         opt_.max_crossings, "this family", walkable_->spell("max-crossings"));
+  }
+  return fr;
+}
+
+void Walker::check_budget(const Vec3& dx, const char* what) const {
+  if (!walkable_) return;
+  const double len = k_ == 1 ? std::abs(dx.x()) : k_ == 2 ? dx.head<2>().norm() : dx.norm();
+  const double estimate = walkable_->crossing_density() * len;
+  if (!(estimate > double(opt_.max_crossings))) return;
+  WalkSettings s;
+  if (k_ == 2) s.boundary = opt_.boundary, s.non_manifold = opt_.non_manifold;
+  if (walkable_->may_stop_early(s) && step_fits(dx)) return;
+  throw over_budget(estimate, opt_.max_crossings, fmt::format("{} of length {:.6g}", what, len),
+                    walkable_->spell("max-crossings"));
+}
+
+bool Walker::step_fits(const Vec3& dx_in) const {
+  const double sign = control_sign(opt_.control);
+  const Mat& r = frame().rotation;
+  if (k_ == 1) {
+    CurveWalker c = *s_.curve;
+    CurveWalkOptions o = c.options();
+    o.record_path = o.record_frames = o.record_transitions = false;
+    o.max_crossings = opt_.max_crossings;
+    c.set_options(o);
+    CurveWalkResult res;
+    c.walk(sign * dx_in.x(), res);
+    return res.stopped != StopReason::kMaxCrossings;
+  }
+  if (k_ == 2) {
+    WalkState st = s_.walk;
+    const Vec amb = sign * (dx_in.x() * r.row(0).transpose() + dx_in.y() * r.row(1).transpose());
+    const Vec2 d = wm_->project(st.at.face, amb);
+    if (d.norm() > 1e-14) st.direction = d.normalized();
+    WalkOptions wo;
+    wo.boundary = opt_.boundary;
+    wo.non_manifold = opt_.non_manifold;
+    wo.max_crossings = opt_.max_crossings;
+    WalkStats stats;
+    walk(*wm_, st, dx_in.head<2>().norm(), wo, nullptr, stats);
+    return stats.stopped != StopReason::kMaxCrossings;
+  }
+  VolumeState st = s_.volume;
+  const Vec3 dx = sign * dx_in;
+  const Eigen::Map<const Mat> q = volume_->basis(st.tet);
+  const Vec amb = q * (q.transpose() * (r.topRows(3).transpose() * dx));
+  if (!(amb.norm() > 0)) return true;
+  st.direction = amb / amb.norm();
+  VolumeWalkOptions vo;
+  vo.record_path = false;
+  vo.max_crossings = opt_.max_crossings;
+  return volume_->advance(st, dx.norm(), vo).stopped != StopReason::kMaxCrossings;
 }
 
 double Walker::holonomy_angle() const {

@@ -18,6 +18,7 @@ PKGS=(
   libtinyxml2-dev               # VTK XML meshes (.vtu, .vtp)
   python3-meshio                # round trips of the mesh formats against meshio (ctest)
   fonts-dejavu-core             # titles and labels of rendered figures
+  glslang-tools                 # the shaders checked as GLSL 3.30 and GLSL ES 3.00 (WebGL2)
   doxygen graphviz              # the API reference (./dev docs)
 )
 # Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.

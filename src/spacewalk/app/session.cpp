@@ -7,6 +7,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/open.hpp>
+#include <spacewalk/render/picture.hpp>
 #include <spacewalk/render/scene_io.hpp>
 #include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/curve.hpp>
@@ -48,6 +49,7 @@ void Session::open(const std::string& spec) {
   radius_ = b.radius;
   static_frame_ = ViewFrame::identity(n);
   static_frame_.origin = center_;
+  settings.depth = render::default_depth_color(n);  // the picture policy (render/picture.hpp)
   build_walker();
   undo_.clear();
   redo_.clear();

@@ -4,8 +4,8 @@
     scripts/check-layers.py [ROOT]     check the tree at ROOT (default: this repository)
     scripts/check-layers.py --self-test
 
-Layers run one way: core <- mesh <- {io, shapes, walk} <- (open.hpp, spacewalk.hpp) <- haptics
-<- render <- app. A layer's file may include its own layer and the layers below it, and
+Layers run one way: core <- mesh <- {io, shapes, walk} <- (open.hpp, spacewalk.hpp) <-
+{haptics, render} <- app. A layer's file may include its own layer and the layers below it, and
 detail/ headers of its own layer only; a public header (one outside detail/, installed) no
 detail/ header at all; nothing below render an OpenGL, EGL, GLFW or ImGui header. The command
 line (src/cli, except src/cli/gui which runs the viewer), the Python module (python/) and the
@@ -29,7 +29,7 @@ ALLOWED = {
     "walk": {"core", "mesh", "walk"},
     "top": set(GEOMETRY) | {"top"},
     "haptics": set(GEOMETRY) | {"top", "haptics"},
-    "render": set(GEOMETRY) | {"top", "haptics", "render"},
+    "render": set(GEOMETRY) | {"top", "render"},
     "app": set(GEOMETRY) | {"top", "haptics", "render", "app"},
     # Front ends: the library, not the viewer (src/cli/gui is the viewer's command).
     "cli": set(GEOMETRY) | {"top", "haptics"},

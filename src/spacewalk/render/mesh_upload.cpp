@@ -1,0 +1,136 @@
+// Uploading the mesh once into data textures: positions in vec4 blocks, colours, triangle and
+// edge records, per-simplex colours, and the tangent planes of smooth shading on first use
+// (renderer.hpp).
+#include <spacewalk/mesh/bounds.hpp>
+#include <spacewalk/render/detail/gl_util.hpp>
+#include <spacewalk/render/detail/renderer_impl.hpp>
+#include <spacewalk/render/renderer.hpp>
+#include <spacewalk/walk/frames.hpp>
+#include <spacewalk/walk/surface.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace sw::render {
+
+using detail::blocks_for;
+using detail::kMaxGpuBlocks;
+
+void Renderer::set_mesh(const SimplicialComplex& c) {
+  auto& m = *impl_;
+  m.mesh = &c;
+  m.N = c.ambient_dimension();
+  m.K = c.simplex_dimension();
+  m.cpu_path = blocks_for(m.N) > kMaxGpuBlocks;
+  m.blocks = m.cpu_path ? 1 : blocks_for(m.N);
+  m.tangents = false;
+  m.tangent_ambient.clear();
+  const Index nv = c.num_vertices();
+  const BoundingSphere bounds = bounding_sphere(c);
+  center_ = bounds.center;
+  radius_ = bounds.radius;
+  // Positions: filled by the CPU fallback each frame, else once here.
+  if (m.cpu_path)
+    m.positions.upload(std::vector<float>(size_t(nv) * 4, 0.0f));
+  else
+    m.positions.upload(detail::pack_blocks(c.positions().data(), nv, m.N, m.blocks, center_));
+  m.vertex_colors = c.vertex_colors().size() == size_t(nv) * 4 && nv > 0;
+  if (m.vertex_colors) m.vertex_color_tex.upload(c.vertex_colors());
+  // Triangle records: the surface itself (K=2) or the four faces of every tetrahedron (K=3),
+  // each with its simplex.
+  const Index ns = c.num_simplices();
+  std::vector<std::int32_t> tris;
+  if (m.K >= 2) {
+    tris.reserve(size_t(ns) * (m.K == 3 ? 16 : 4));
+    for (Index s = 0; s < ns; ++s) detail::append_triangle_records(c, s, tris);
+  }
+  m.tris.upload(tris);
+  m.tri_count = GLsizei(tris.size() / 4);
+  m.build_lod();
+  m.tet_center.clear();
+  m.tet_radius.clear();
+  if (m.K == 3) {
+    m.tet_center.resize(size_t(ns) * m.N);
+    m.tet_radius.resize(size_t(ns));
+    for (Index t = 0; t < ns; ++t) {
+      auto tv = c.simplex(t);
+      Vec cc = Vec::Zero(m.N);
+      for (int i = 0; i < 4; ++i) cc += c.position(tv[i]);
+      cc /= 4.0;
+      double rr = 0;
+      for (int i = 0; i < 4; ++i) rr = std::max(rr, (c.position(tv[i]) - cc).norm());
+      cc -= center_;
+      std::copy(cc.data(), cc.data() + m.N, &m.tet_center[size_t(t) * m.N]);
+      m.tet_radius[size_t(t)] = rr;
+    }
+  }
+  // Edges: the curve's segments in order (K=1, so segment s is record s), else unique edges.
+  std::vector<std::int32_t> edges;
+  if (m.K == 1) {
+    edges.reserve(size_t(ns) * 4);
+    for (Index s = 0; s < ns; ++s) {
+      auto t = c.simplex(s);
+      edges.insert(edges.end(), {std::int32_t(t[0]), std::int32_t(t[1]), 0, 0});
+    }
+  } else {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(size_t(ns) * (m.K == 2 ? 3 : 6));
+    for (Index s = 0; s < ns; ++s) {
+      auto t = c.simplex(s);
+      for (int i = 0; i <= m.K; ++i)
+        for (int j = i + 1; j <= m.K; ++j) {
+          std::uint64_t a = std::uint32_t(t[i]), b = std::uint32_t(t[j]);
+          keys.push_back(a < b ? (a << 32 | b) : (b << 32 | a));
+        }
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    edges.reserve(keys.size() * 4);
+    for (auto k : keys)
+      edges.insert(edges.end(), {std::int32_t(k >> 32), std::int32_t(k & 0xFFFFFFFFu), 0, 0});
+  }
+  m.edges.upload(edges);
+  m.edge_count = GLsizei(edges.size() / 4);
+  // Per-simplex colours, fetched by the simplex index of each triangle record.
+  m.simplex_colors = c.simplex_colors().size() == size_t(ns) * 4 && ns > 0 && m.K >= 2;
+  if (m.simplex_colors) m.simplex_color_tex.upload(c.simplex_colors());
+}
+
+const SimplicialComplex* Renderer::mesh() const {
+  return impl_->mesh;
+}
+
+// The tangent plane per vertex is the one smooth control walks with (§4, walk::TangentField),
+// so the shading and the walker's frame agree.
+void Renderer::Impl::upload_tangents() {
+  if (tangents || !mesh || K != 2) return;
+  const Index nv = mesh->num_vertices();
+  std::vector<double> tan(size_t(nv) * 2 * N, 0.0);
+  {
+    const walk::WalkMesh wm(*mesh);
+    const walk::TangentField field(wm);
+    for (Index v = 0; v < nv; ++v) {
+      const Mat p = field.vertex_plane(v);
+      for (int k = 0; k < N; ++k)
+        tan[size_t(v) * 2 * N + k] = p(k, 0), tan[size_t(v) * 2 * N + N + k] = p(k, 1);
+    }
+  }
+  if (cpu_path) {
+    // Rotated on the CPU each frame: U then V, one texel each.
+    tangent_ambient = std::move(tan);
+    tangent_tex.upload(std::vector<float>(size_t(nv) * 8, 0.0f));
+  } else {
+    // Layout per vertex: U blocks then V blocks (2·blocks texels).
+    std::vector<float> data(size_t(nv) * blocks * 8, 0.0f);
+    for (Index v = 0; v < nv; ++v)
+      for (int k = 0; k < N; ++k) {
+        data[size_t(v) * blocks * 8 + k] = float(tan[size_t(v) * 2 * N + k]);
+        data[size_t(v) * blocks * 8 + blocks * 4 + k] = float(tan[size_t(v) * 2 * N + N + k]);
+      }
+    tangent_tex.upload(data);
+  }
+  tangents = true;
+}
+
+}  // namespace sw::render

@@ -29,6 +29,7 @@
 
 namespace sw::app {
 
+/// One parsed line of a script.
 struct ScriptCommand {
   std::string name;               ///< first word, lower case
   std::vector<std::string> args;  ///< the remaining words
@@ -42,12 +43,28 @@ inline constexpr size_t kMaxScriptCommands = 1'000'000;
 /// Parse a script. Checks the command names and argument counts/types; values in range are
 /// checked when the command runs.
 /// \throw ParseError(file, line, message) for an unknown command or bad arguments
+/// \param text       the script
+/// \param file_name  its name, for messages
+/// \return the commands, in order
 std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file_name);
 /// \throw ParseError / IoError when the file cannot be read
+/// Read and parse a script file.
+/// \param file  the script
+/// \return the commands, in order
 std::vector<ScriptCommand> read_script(const std::filesystem::path& file);
 
 /// Argument helpers that throw ParseError(file, line, ...) with the command's context.
+/// \param c     the command
+/// \param i     the argument's index
+/// \param file  the script's name, for messages
+/// \return argument i as a finite number
 double arg_number(const ScriptCommand& c, size_t i, const std::string& file);
+/// Argument i of a command as on (true) or off (false).
+/// \param c     the command
+/// \param i     the argument's index
+/// \param file  the script's name, for messages
+/// \return true for "on" (or 1, true), false for "off" (or 0, false)
+/// \throw ParseError(file, c.line, ...) for another word or a missing argument
 bool arg_on_off(const ScriptCommand& c, size_t i, const std::string& file);
 
 }  // namespace sw::app

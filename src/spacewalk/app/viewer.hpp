@@ -10,18 +10,28 @@
 
 namespace sw::app {
 
+/// What `spacewalk view` was asked for: the mesh, a script, screenshots, the window, haptics.
 struct ViewerOptions {
-  std::string mesh = "torus";
+  std::string mesh = "torus";  ///< mesh file or shape spec
   std::string script;          ///< controller script run at start (script.hpp)
   std::string screenshot;      ///< write this PNG after the last frame (tests)
   long exit_after = -1;        ///< quit this many frames after the script (-1 = run until closed)
   std::string shot_dir = ".";  ///< where F2/F3/F5 write numbered PNGs
-  int width = 1280, height = 800;
-  bool force = false;           ///< --screenshot and the haptic log may overwrite
-  bool hidden = false;          ///< invisible window (benchmarks)
-  bool no_depth_color = false;  ///< start without depth colour, also in R^4 and beyond
+  /// \var width
+  /// window width in pixels
+  int width = 1280, height = 800;  ///< window height in pixels
+  bool force = false;              ///< --screenshot and the haptic log may overwrite
+  bool hidden = false;             ///< invisible window (benchmarks)
+  bool no_depth_color = false;     ///< start without depth colour, also in R^4 and beyond
   // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
-  std::string haptic, haptic_constraint = "barrier", haptic_probe, haptic_device = "mouse";
+  /// \var haptic
+  /// haptic mode at start: "static", "dynamic", or empty (off)
+  /// \var haptic_constraint
+  /// "barrier" or "cage"
+  /// \var haptic_probe
+  /// a probe script driving a simulated probe (haptics/device.hpp), or empty
+  std::string haptic, haptic_constraint = "barrier", haptic_probe,
+                      haptic_device = "mouse";  ///< the probe device: mouse, joystick or spacemouse
   /// CSV of the probe, proxy and force each drawn frame showed (HapticsViewOptions::log);
   /// written at exit, replacing a file only with `force`.
   std::string haptic_log;
@@ -32,6 +42,7 @@ struct ViewerOptions {
 /// written, or 3 when there is no display (after printing where headless images can be made
 /// instead).
 /// \throw sw::Error for a bad mesh or script
+/// \param opts  the mesh, script, window and haptic settings
 int run_viewer(const ViewerOptions& opts);
 
 /// Exit code when no display is available.

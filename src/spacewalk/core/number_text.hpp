@@ -13,6 +13,9 @@ namespace sw {
 
 /// \return true and the value in `out` when all of `s` is one number (finite or not; callers
 /// check the range), else false
+/// Read a whole string as one floating-point number.
+/// \param s    the text
+/// \param out  set to the value when the text is a number
 inline bool parse_double(std::string_view s, double& out) {
   if (s.empty() || s.front() == '+' || s.front() == ' ' || s.front() == '\t') return false;
 #if defined(__cpp_lib_to_chars) && __cpp_lib_to_chars >= 201611L

@@ -6,25 +6,42 @@
 
 namespace sw::render {
 
+/// An offscreen target the renderer draws into (see the file comment).
 class Framebuffer {
  public:
   /// \param samples  MSAA samples, clamped to what the context offers (0 = none)
   /// \pre a current GL context \throw sw::Error when the target is incomplete
+  /// \param width    in pixels
+  /// \param height   in pixels
   Framebuffer(int width, int height, int samples = 4);
+  /// Deletes the GL objects (the context must still be current).
   ~Framebuffer();
+  /// Not copyable: it owns GL objects.
   Framebuffer(const Framebuffer&) = delete;
+  /// Not assignable, as it is not copyable.
   Framebuffer& operator=(const Framebuffer&) = delete;
   /// Draw into this target (and set the viewport to all of it).
   void bind();
   /// Resolve and read back as an Image (row 0 at the top).
+  /// \return the pixels
   Image read();
   /// Resolve and copy the whole target into framebuffer `target` (0 = the window) with its
   /// lower-left corner at (x, y). \pre `target` is single-sampled (GL forbids blitting into
   /// a multisampled framebuffer)
+  /// \param target  a GL framebuffer name (0: the window)
+  /// \param x       left edge in target's pixels
+  /// \param y       bottom edge in target's pixels
   void blit_to(unsigned target, int x, int y);
   /// The same, scaled (linear filtering) into the rectangle (x, y, w, h) of `target`.
+  /// \param target  a GL framebuffer name (0: the window), single-sampled
+  /// \param x       left edge in target's pixels
+  /// \param y       bottom edge in target's pixels
+  /// \param w       width of the rectangle
+  /// \param h       height of the rectangle
   void blit_to(unsigned target, int x, int y, int w, int h);
+  /// \return the width in pixels
   int width() const { return w_; }
+  /// \return the height in pixels
   int height() const { return h_; }
 
  private:

@@ -20,11 +20,17 @@ namespace sw::render {
 inline constexpr size_t kMaxPathPoints = 10'000'000;
 
 /// \throw ParseError(file, 0, why) on malformed JSON or inconsistent dimensions
+/// Read the paths of a trace, family or polyline-array JSON file.
+/// \param file  the file
+/// \return one polyline per path, in the file's order
 std::vector<Polyline> read_paths_json(const std::filesystem::path& file);
 
 /// \param face  set to the frame's face, or -1 when the file has none
 /// \throw ParseError on malformed JSON, a non-square or non-orthonormal rotation (max
 ///        |R Rᵀ − I| above kFrameFileOrthonormality), or an origin of the wrong length
+/// Read a view frame from a view-state or trace JSON file.
+/// \param file  the file
+/// \return the frame (its rotation re-orthonormalised)
 ViewFrame read_frame_json(const std::filesystem::path& file, Index& face);
 
 /// Orthonormality a frame read from a file must have (JSON with ~17 significant digits
@@ -32,6 +38,8 @@ ViewFrame read_frame_json(const std::filesystem::path& file, Index& face);
 inline constexpr double kFrameFileOrthonormality = 1e-3;
 
 /// Distinct colours for the members of a path family: twelve, then cycled.
+/// \param i  the member's index
+/// \return its colour
 Rgba family_color(size_t i);
 
 }  // namespace sw::render

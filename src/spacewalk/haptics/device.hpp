@@ -37,7 +37,7 @@ struct ProbeScript {
   /// One waypoint: where the target is at time t.
   struct Waypoint {
     double t;  ///< seconds, >= 0, increasing along the script
-    Vec3 x;  ///< the target, view coordinates
+    Vec3 x;    ///< the target, view coordinates
   };
   std::vector<Waypoint> points;  ///< the waypoints, in increasing time
 

@@ -19,7 +19,7 @@ struct SdlConstantForce {
   /// \var dir_x
   /// SDL's x: +east
   std::int32_t dir_x = 0, dir_y = 0;  ///< SDL's y: +south, towards the user
-  std::int16_t level = 0;  ///< 0..32767
+  std::int16_t level = 0;             ///< 0..32767
 };
 
 /// Map a view-coordinate force (x right, y up on screen) to an SDL constant force for a

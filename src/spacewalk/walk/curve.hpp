@@ -64,7 +64,8 @@ std::string to_string(CurveMode m);
 
 /// Options of the curve walker.
 struct CurveWalkOptions {
-  CurveMode mode = CurveMode::kTangent3DAdjust3D;  ///< how the tangent comes back onto the screen line
+  CurveMode mode =
+      CurveMode::kTangent3DAdjust3D;  ///< how the tangent comes back onto the screen line
   /// Frenet choice (§2): after aligning the tangent, use the free rotation about it so that
   /// the discrete Frenet normal (from the two segments at the vertex) lies in the projection
   /// plane span(row0, row1). Where the segments are collinear the previous normal is kept.
@@ -92,7 +93,7 @@ struct CurveWalkOptions {
 /// local vertex 1 ("SEG:t"). The forward orientation is vertex 0 → vertex 1.
 struct CurveStart {
   Index segment = 0;  ///< the start segment
-  double t = 0.0;  ///< the parameter on it, 0 at local vertex 0, 1 at local vertex 1
+  double t = 0.0;     ///< the parameter on it, 0 at local vertex 0, 1 at local vertex 1
   /// Optional ambient vector whose component orthogonal to the start tangent gives row 1 of
   /// the start frame (so span(T, up) is the projection plane; for N = 2 row 1 is J·T, which
   /// keeps the frame right-handed). Empty: the discrete Frenet

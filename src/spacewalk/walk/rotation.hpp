@@ -67,7 +67,7 @@ void rotate_plane_ambient(Mat& frame, const Eigen::Ref<const Vec>& u,
 struct RotationPlane {
   /// \var u
   /// the vector that turns (unit)
-  Vec u, v;  ///< the vector u turns towards (unit, ⟂ u)
+  Vec u, v;            ///< the vector u turns towards (unit, ⟂ u)
   double angle = 0.0;  ///< radians, from u towards v
 };
 

@@ -72,18 +72,18 @@ struct VolumeWalkOptions {
 /// Start: tetrahedron `tet`, barycentrics (renormalised; each >= 0 up to round-off), and an
 /// ambient direction projected onto the tetrahedron's 3-space ("T:b0,b1,b2,b3").
 struct VolumeStart {
-  Index tet = 0;  ///< the start tetrahedron
+  Index tet = 0;                            ///< the start tetrahedron
   Vec4 barycentric = Vec4::Constant(0.25);  ///< its barycentrics at the start point
   Vec direction;  ///< the start direction in R^N (projected onto the tetrahedron's 3-space)
 };
 
 /// The walker's state; advance() continues from it (a viewer steps it repeatedly).
 struct VolumeState {
-  Index tet = 0;  ///< the tetrahedron P lies in
-  Vec4 bary;  ///< P's barycentrics in it
-  Vec direction;  ///< ambient unit vector in the tetrahedron's 3-space
+  Index tet = 0;    ///< the tetrahedron P lies in
+  Vec4 bary;        ///< P's barycentrics in it
+  Vec direction;    ///< ambient unit vector in the tetrahedron's 3-space
   ViewFrame frame;  ///< the view frame (origin = P; the tetrahedron in its x–y–z space)
-  Vec prev_w;  ///< bending direction of the last winged facet (empty or zero: none yet)
+  Vec prev_w;       ///< bending direction of the last winged facet (empty or zero: none yet)
   int rotations_since = 0;  ///< rotations since the frame was last re-orthonormalised
 };
 

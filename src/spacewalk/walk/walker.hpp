@@ -47,11 +47,13 @@ struct WalkerOptions {
   /// Surfaces and curves: facet (§3), smooth (§4, surfaces) or vertex-frame (§4) control.
   FrameMode mode = FrameMode::kFacet;
   NdStrategy strategy = NdStrategy::kZWFirst;  ///< the N-D alternative of §3 (surfaces, N >= 4)
-  BoundaryPolicy boundary = BoundaryPolicy::kStop;  ///< surfaces: stop or reflect at a boundary edge
-  NonManifoldPolicy non_manifold = NonManifoldPolicy::kLeastBend;  ///< surfaces: least-bend or stop at a non-manifold edge
-  Control control = Control::kWalk;  ///< push: P moves against the controller (§5)
-  bool record_transitions = false;   ///< keep last_transitions() for animation
-  bool record_path = false;          ///< keep last_path() (start, every crossing, end)
+  BoundaryPolicy boundary =
+      BoundaryPolicy::kStop;  ///< surfaces: stop or reflect at a boundary edge
+  NonManifoldPolicy non_manifold =
+      NonManifoldPolicy::kLeastBend;  ///< surfaces: least-bend or stop at a non-manifold edge
+  Control control = Control::kWalk;   ///< push: P moves against the controller (§5)
+  bool record_transitions = false;    ///< keep last_transitions() for animation
+  bool record_path = false;           ///< keep last_path() (start, every crossing, end)
   /// Curves: how the tangent is brought back onto the screen line (§2).
   CurveMode curve_mode = CurveMode::kScreen2D;
   /// Curves: turn the discrete Frenet normal into the projection plane after each vertex
@@ -71,9 +73,9 @@ class Walker {
  public:
   /// Undo-friendly state (a value).
   struct State {
-    WalkState walk;  ///< K = 2: point, heading (layout) and transported reference
-    ViewFrame frame;  ///< the view frame (origin = P)
-    WalkStats stats;  ///< counters since the last place()
+    WalkState walk;                    ///< K = 2: point, heading (layout) and transported reference
+    ViewFrame frame;                   ///< the view frame (origin = P)
+    WalkStats stats;                   ///< counters since the last place()
     Index loop_face = 0;               ///< face where the holonomy reference was last reset
     Vec2 loop_reference;               ///< the reference vector at that moment (that face's layout)
     VolumeState volume;                ///< K = 3: point, direction and frame

@@ -243,8 +243,9 @@ class Session {
   /// \throw ParseError(file, line, ...) for out-of-range values
   /// \param c            the command
   /// \param file         the script's name, for messages
-  /// \param screenshot   writes a screenshot to the path it is given
-  /// \param frame_done   called after each frame a command shows
+  /// \param screenshot   writes a screenshot to the file `screenshot FILE` names (given ""
+  ///                     without FILE: the caller picks one); may be empty
+  /// \param frame_done   called after each frame a command shows (may be empty)
   int run(const ScriptCommand& c, const std::string& file,
           const std::function<void(const std::string&)>& screenshot,
           const std::function<void()>& frame_done);

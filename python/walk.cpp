@@ -156,11 +156,9 @@ TracePtr trace(Mesh& m, const py::object& start, const py::object& point,
   return std::make_shared<walk::TraceResult>(walk::trace_geodesic(wm, at, dir, opt, tf, vf));
 }
 
-FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
-                 const py::object& direction, const py::object& angle, double length,
-                 std::optional<int> fan, std::optional<int> parallel, double spread,
-                 std::optional<double> spacing, int threads, const std::string& mode, int strategy,
-                 const std::string& boundary, bool frame, bool frames, bool path) {
+// The fan / parallel / threads arguments of family() and family_arrays().
+walk::FamilyOptions family_options(std::optional<int> fan, std::optional<int> parallel,
+                                   double spread, std::optional<double> spacing, int threads) {
   walk::FamilyOptions fo;
   if (fan.has_value() == parallel.has_value())
     throw py::value_error("family: give exactly one of fan=COUNT or parallel=COUNT");
@@ -181,6 +179,15 @@ FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
   }
   if (threads < 0 || threads > 1024) throw py::value_error("threads must be in 0..1024");
   fo.threads = threads;
+  return fo;
+}
+
+FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
+                 const py::object& direction, const py::object& angle, double length,
+                 std::optional<int> fan, std::optional<int> parallel, double spread,
+                 std::optional<double> spacing, int threads, const std::string& mode, int strategy,
+                 const std::string& boundary, bool frame, bool frames, bool path) {
+  walk::FamilyOptions fo = family_options(fan, parallel, spread, spacing, threads);
   const walk::WalkMesh& wm = m.walk_mesh();
   const walk::SurfacePoint at = resolve_point(wm, start, point);
   const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
@@ -191,6 +198,51 @@ FamilyPtr family(Mesh& m, const py::object& start, const py::object& point,
   // The tracing runs on worker threads without the GIL: other Python threads keep running.
   py::gil_scoped_release nogil;
   return std::make_shared<walk::FamilyResult>(walk::trace_family(wm, at, dir, fo, tf, vf));
+}
+
+// A read-only 1-D NumPy view of n values at `data`, kept alive by `owner`.
+template <typename T>
+py::array readonly_vector(const T* data, py::ssize_t n, py::handle owner) {
+  py::array_t<T> a({n}, {py::ssize_t(sizeof(T))}, const_cast<T*>(data), owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+// Mesh.family_arrays: the paths in bulk (walk::trace_family_paths), handed to NumPy without a
+// copy: every array views the one WalkPaths, which a capsule frees with the last of them.
+py::dict family_arrays(Mesh& m, const py::object& start, const py::object& point,
+                       const py::object& direction, const py::object& angle, double length,
+                       std::optional<int> fan, std::optional<int> parallel, double spread,
+                       std::optional<double> spacing, int threads, const std::string& boundary) {
+  walk::FamilyOptions fo = family_options(fan, parallel, spread, spacing, threads);
+  const walk::WalkMesh& wm = m.walk_mesh();
+  const walk::SurfacePoint at = resolve_point(wm, start, point);
+  const Vec2 dir = resolve_direction(wm, at, direction, angle, true);
+  fo.trace = trace_options(length, "facet", 1, boundary, false, false);
+  auto paths = std::make_unique<walk::WalkPaths>();
+  walk::FamilyResult fr;
+  {
+    py::gil_scoped_release nogil;
+    fr = walk::trace_family_paths(wm, at, dir, fo, *paths);
+  }
+  const walk::WalkPaths* p = paths.get();
+  const py::capsule owner(paths.release(),
+                          [](void* q) { delete static_cast<walk::WalkPaths*>(q); });
+  const PathArrays& a = p->arrays;
+  const auto points = py::ssize_t(a.num_points()), paths_n = py::ssize_t(p->size());
+  py::dict d;
+  d["points"] = readonly_view(a.points.data(), points, a.dimension, owner);
+  d["index"] = readonly_vector(a.offsets.data(), py::ssize_t(a.offsets.size()), owner);
+  d["faces"] = readonly_vector(a.faces.data(), points, owner);
+  d["lengths"] = readonly_vector(p->lengths.data(), paths_n, owner);
+  d["crossings"] = readonly_vector(p->crossings.data(), paths_n, owner);
+  py::list stopped;
+  for (walk::StopReason r : p->stopped) stopped.append(walk::to_string(r));
+  d["stopped"] = stopped;
+  d["seconds"] = fr.seconds;
+  d["cpu_seconds"] = fr.cpu_seconds;
+  d["threads"] = fr.threads;
+  return d;
 }
 
 std::string family_json(const walk::FamilyResult& fr) {
@@ -364,6 +416,19 @@ evenly all round); parallel=COUNT with spacing=D: starts at geodesic distance
 (k − (COUNT−1)/2)·D along the perpendicular. Start and direction as in trace().
 frame=True also tracks each path's final view frame (slower per crossing, as the CLI's JSON
 output). Returns a Family.)doc");
+  mesh.def("family_arrays", &family_arrays, py::kw_only(), py::arg("start") = py::none(),
+           py::arg("point") = py::none(), py::arg("direction") = py::none(),
+           py::arg("angle") = py::none(), py::arg("length") = 1.0, py::arg("fan") = py::none(),
+           py::arg("parallel") = py::none(), py::arg("spread") = 360.0,
+           py::arg("spacing") = py::none(), py::arg("threads") = 0, py::arg("boundary") = "stop",
+           R"doc(
+The paths of family() (the same arguments, without view frames) as flat NumPy arrays, traced
+in bulk and handed over without a copy: the dict numpy.load gives for `spacewalk family ...
+-o F.npz` — 'points' (M, N) float64, 'index' (P+1,) int64 (path k is
+points[index[k]:index[k+1]]), 'faces' (M,) int32 (the face of the segment starting at each
+point; a path's last point: the face it ends in) — plus 'lengths' (P,), 'crossings' (P,),
+'stopped' (P strings), 'seconds', 'cpu_seconds', 'threads'. The arrays are read-only views of
+one buffer the library owns, freed with the last array that views it.)doc");
 
   py::class_<walk::Walker::State>(m, "WalkerState",
                                   "An undo point of a Walker (Walker.state() / restore()).")

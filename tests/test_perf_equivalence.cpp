@@ -26,8 +26,11 @@
 #include "walk_meshes.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 using namespace sw;
@@ -289,4 +292,185 @@ TEST(PerfEquivalence, WalkManyEqualsWalk) {
   std::vector<WalkStats> one_stats(1);
   const SimplicialComplex c = SimplicialComplex::build(shapes::make_shape("torus"));
   EXPECT_THROW(walk_many(WalkMesh(c), two, 1.0, {}, one_stats), ArgumentError);
+}
+
+namespace {
+
+/// The path trace_geodesic() records for s (no view frame) equals path k of `p` bit for bit:
+/// points, segment faces and end face, length, crossings and stop reason.
+void expect_same_path(const WalkMesh& wm, const TraceStart& s, const WalkOptions& opt,
+                      const WalkPaths& p, size_t k, StopReason stopped) {
+  TraceOptions to;
+  to.length = s.length;
+  to.walk = opt;
+  to.record_path = true;
+  to.compute_frame = false;
+  const TraceResult r = trace_geodesic(wm, s.at, s.direction, to);
+  const PathArrays& a = p.arrays;
+  ASSERT_EQ(a.path_size(k), r.path.size());
+  const size_t n = size_t(a.dimension);
+  for (size_t i = 0; i < r.path.size(); ++i)
+    for (size_t j = 0; j < n; ++j) {
+      const double x = a.path_points(k)[i * n + j], y = r.path.points.data()[i * n + j];
+      // Bit for bit, signed zeros included (the CSV writes "-0").
+      ASSERT_EQ(std::signbit(x), std::signbit(y)) << "point " << i << " coordinate " << j;
+      ASSERT_EQ(x, y) << "point " << i << " coordinate " << j;
+    }
+  for (size_t i = 0; i < r.path.simplices.size(); ++i)
+    ASSERT_EQ(a.path_faces(k)[i], r.path.simplices[i]) << "segment " << i;
+  EXPECT_EQ(a.path_faces(k)[a.path_size(k) - 1], r.end.simplex);
+  EXPECT_EQ(p.lengths[k], r.length);
+  EXPECT_EQ(p.crossings[k], r.crossings);
+  EXPECT_EQ(p.stopped[k], stopped);
+}
+
+}  // namespace
+
+// trace_many (the lanes with the paths recorded and lifted in the lane) is trace_geodesic's
+// path bit for bit: closed and bounded surfaces (stop and reflect), non-orientable ones, R^3,
+// R^4 and R^6 (the lift for any N), a flat grid in the plane z = 0 of R^3 (every point has a
+// zero coordinate, where the two-term lift hands over to the three-term sum) with lattice
+// directions through its vertices, zero lengths and starts on a vertex.
+TEST(PerfEquivalence, TraceManyEqualsTraceGeodesic) {
+  struct Case {
+    const char* spec;
+    int rotate;
+    bool reflect;
+  };
+  for (const Case& cs : {Case{"torus:R=1,r=0.4,res=100x50", 0, false}, Case{"mobius", 0, true},
+                         Case{"mobius", 0, false}, Case{"klein-bottle", 0, false},
+                         Case{"clifford-torus:res=40x40", 0, false},
+                         Case{"torus:R=1,r=0.4,res=60x30", 6, false}, Case{"plane", 0, true}}) {
+    MeshData d = shapes::make_shape(cs.spec);
+    if (cs.rotate) d = rotated(std::move(d), cs.rotate, 5);
+    const SimplicialComplex c = SimplicialComplex::build(std::move(d));
+    const WalkMesh wm(c);
+    WalkOptions opt;
+    if (cs.reflect) opt.boundary = BoundaryPolicy::kReflect;
+    const double length = 150 * mean_edge(c);
+    std::mt19937_64 rng(21);
+    std::uniform_int_distribution<Index> face(0, wm.num_faces() - 1);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<TraceStart> starts(71);  // not a multiple of the lane count
+    for (size_t t = 0; t < starts.size(); ++t) {
+      TraceStart& s = starts[t];
+      double a = u(rng), b = u(rng);
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      s.at = SurfacePoint{face(rng), Vec3(1 - a - b, a, b)};
+      s.direction = WalkMesh::direction_at_angle(2 * std::numbers::pi * u(rng));
+      s.length = t % 10 == 9 ? 0.0 : length * (0.5 + u(rng));
+      if (t % 3 == 0)  // aimed at a vertex
+        s.direction =
+            (wm.layout(s.at.face, 0) - wm.layout_point(s.at.face, s.at.bary)).normalized();
+      if (t % 7 == 0) s.at.bary = Vec3(0, 1, 0);  // on a vertex, leaving it
+      if (std::string(cs.spec) == "plane" && t % 2 == 0)
+        s.direction = Vec2(1, t % 4 == 0 ? 1 : 0);  // lattice directions (vertex after vertex)
+    }
+    WalkPaths paths;
+    trace_many(wm, starts, opt, paths);
+    ASSERT_EQ(paths.size(), starts.size());
+    ASSERT_EQ(paths.arrays.dimension, wm.dimension());
+    long long crossings = 0;
+    for (size_t t = 0; t < starts.size(); ++t) {
+      SCOPED_TRACE(testing::Message() << cs.spec << " R^" << wm.dimension() << " trace " << t);
+      TraceOptions to;
+      to.length = starts[t].length;
+      to.walk = opt;
+      to.compute_frame = false;
+      expect_same_path(wm, starts[t], opt, paths, t,
+                       trace_geodesic(wm, starts[t].at, starts[t].direction, to).stopped);
+      crossings += paths.crossings[t];
+    }
+    EXPECT_GT(crossings, 20LL * 71);
+    // Appending to arrays that hold paths: the same paths after them.
+    WalkPaths twice = paths;
+    trace_many(wm, std::span<const TraceStart>(starts).first(5), opt, twice);
+    ASSERT_EQ(twice.size(), starts.size() + 5);
+    for (size_t t = 0; t < 5; ++t)
+      expect_same_path(wm, starts[t], opt, twice, starts.size() + t, paths.stopped[t]);
+  }
+}
+
+TEST(PerfEquivalence, TraceManyRefusesBadStartsBeforeWalking) {
+  const SimplicialComplex c = SimplicialComplex::build(shapes::make_shape("torus"));
+  const WalkMesh wm(c);
+  WalkPaths p;
+  const TraceStart good{SurfacePoint{0, Vec3(1, 1, 1)}, Vec2(1, 0), 1.0};
+  for (TraceStart bad : {TraceStart{SurfacePoint{-1, Vec3(1, 1, 1)}, Vec2(1, 0), 1.0},
+                         TraceStart{SurfacePoint{0, Vec3(1, 1, 1)}, Vec2(0, 0), 1.0},
+                         TraceStart{SurfacePoint{0, Vec3(1, 1, 1)}, Vec2(1, 0), -1.0},
+                         TraceStart{SurfacePoint{0, Vec3(1, 1, 1)}, Vec2(1, 0), NAN},
+                         TraceStart{SurfacePoint{0, Vec3(0, 0, 0)}, Vec2(1, 0), 1.0}}) {
+    const TraceStart both[2] = {good, bad};
+    EXPECT_THROW(trace_many(wm, both, {}, p), ArgumentError);
+    EXPECT_EQ(p.size(), 0u);
+    EXPECT_EQ(p.arrays.num_points(), 0u);
+  }
+  WalkPaths r4;
+  r4.arrays.dimension = 4;
+  EXPECT_THROW(trace_many(wm, std::span<const TraceStart>(&good, 1), {}, r4), ArgumentError);
+}
+
+// The families' bulk paths equal trace_family's members, fan and parallel (with members whose
+// offset walk leaves the surface), on one thread and on two, whole and in batches.
+TEST(PerfEquivalence, FamilyPathsEqualTraceFamily) {
+  const SimplicialComplex c = SimplicialComplex::build(shapes::make_shape("mobius"));
+  const WalkMesh wm(c);
+  for (const auto kind : {FamilyOptions::Kind::kFan, FamilyOptions::Kind::kParallel})
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(testing::Message() << (kind == FamilyOptions::Kind::kFan ? "fan" : "parallel")
+                                      << ", threads " << threads);
+      FamilyOptions fo;
+      fo.kind = kind;
+      fo.count = 150;
+      fo.spread_deg = 120;
+      fo.spacing = 0.02;  // 150 members across a strip of width 2: some start off it
+      fo.threads = threads;
+      fo.trace.length = 3;
+      fo.trace.compute_frame = false;
+      const SurfacePoint start{7, Vec3(0.2, 0.3, 0.5)};
+      const Vec2 dir(1, 0.2);
+      const FamilyResult whole = trace_family(wm, start, dir, fo);
+      WalkPaths paths;
+      const FamilyResult bulk = trace_family_paths(wm, start, dir, fo, paths);
+      EXPECT_EQ(bulk.crossings, whole.crossings);
+      EXPECT_EQ(bulk.threads, threads);
+      ASSERT_EQ(paths.size(), size_t(fo.count));
+      int off = 0;
+      for (int k = 0; k < fo.count; ++k) {
+        const TraceResult& m = whole.paths[size_t(k)];
+        ASSERT_EQ(paths.arrays.path_size(size_t(k)), m.path.size()) << "member " << k;
+        EXPECT_EQ(0, std::memcmp(paths.arrays.path_points(size_t(k)), m.path.points.data(),
+                                 m.path.size() * 3 * sizeof(double)))
+            << "member " << k;
+        EXPECT_TRUE(std::equal(m.path.simplices.begin(), m.path.simplices.end(),
+                               paths.arrays.path_faces(size_t(k))))
+            << "member " << k;
+        EXPECT_EQ(paths.arrays.path_faces(size_t(k))[m.path.size() - 1], m.end.simplex);
+        EXPECT_EQ(paths.stopped[size_t(k)], m.stopped);
+        EXPECT_EQ(paths.lengths[size_t(k)], m.length);
+        off += m.stopped == StopReason::kBoundary && m.crossings == 0;
+      }
+      if (kind == FamilyOptions::Kind::kParallel) {
+        EXPECT_GT(off, 0);
+      }
+      // In batches of 32: the members in order, each batch's arrays the same as the whole's.
+      int next = 0;
+      const FamilyResult each = trace_family_paths_each(
+          wm, start, dir, fo,
+          [&](int first, const WalkPaths& batch) {
+            ASSERT_EQ(first, next);
+            for (size_t k = 0; k < batch.size(); ++k) {
+              const size_t w = size_t(first) + k;
+              ASSERT_EQ(batch.arrays.path_size(k), paths.arrays.path_size(w));
+              EXPECT_EQ(0, std::memcmp(batch.arrays.path_points(k), paths.arrays.path_points(w),
+                                       batch.arrays.path_size(k) * 3 * sizeof(double)));
+              EXPECT_EQ(batch.stopped[k], paths.stopped[w]);
+            }
+            next += int(batch.size());
+          },
+          32);
+      EXPECT_EQ(next, fo.count);
+      EXPECT_EQ(each.crossings, whole.crossings);
+    }
 }

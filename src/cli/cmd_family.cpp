@@ -79,17 +79,19 @@ std::function<int()> family_setup(CLI::App& sub) {
     Vec2 dir;
     cli::resolve_surface_start(*args, wm, at, dir);
     fo.trace = cli::surface_trace_options(*args);
-    std::unique_ptr<walk::TangentField> tf;
-    std::unique_ptr<walk::VertexFrames> vf;
-    if (fo.trace.mode != walk::FrameMode::kFacet) tf = std::make_unique<walk::TangentField>(wm);
-    if (fo.trace.mode == walk::FrameMode::kFrames)
-      vf = std::make_unique<walk::VertexFrames>(wm, *tf);
     const auto print_stats = [&](const walk::FamilyResult& fr) {
       if (fam->stats)
         std::fprintf(
             stderr, "crossings %lld  ns/crossing %.1f  seconds %.6f  threads %d  worker_cpu %.6f\n",
             fr.crossings, fr.crossings ? fr.seconds * 1e9 / double(fr.crossings) : 0.0, fr.seconds,
             fr.threads, fr.cpu_seconds);
+    };
+    // Paths alone (no view frame): traced in bulk (walk::trace_family_paths*, the same paths
+    // bit for bit as trace_family).
+    const auto check_crossings = [&](const walk::WalkPaths& p) {
+      for (size_t k = 0; k < p.size(); ++k)
+        if (p.crossings[k] >= args->max_crossings)
+          throw cli::max_crossings_error(*args, p.crossings[k], p.lengths[k]);
     };
     if (args->format == "csv" && !args->output.empty() && args->output != "-") {
       // Written as it is traced, a batch at a time, the paths never held whole (their fresh
@@ -98,27 +100,37 @@ std::function<int()> family_setup(CLI::App& sub) {
       walk::FamilyResult fr;
       io::write_output(args->output, args->force, [&](const io::TextPut& put) {
         io::CsvPathStream csv(wm.dimension(), put);
-        fr = walk::trace_family_each(
-            wm, at, dir, fo, tf.get(), vf.get(),
-            [&](int first, std::span<const walk::TraceResult> batch) {
-              long long points = 0;
-              for (const walk::TraceResult& p : batch) {
-                if (p.crossings >= args->max_crossings)
-                  throw cli::max_crossings_error(*args, p.crossings, p.length);
-                points += (long long)p.path.size();
-              }
+        fr = walk::trace_family_paths_each(
+            wm, at, dir, fo, [&](int first, const walk::WalkPaths& batch) {
+              check_crossings(batch);
               // Announced before the first row, from the first batch's points per member.
               if (first == 0)
-                cli::warn_large_output(*args, points * fo.count / (long long)batch.size(),
-                                       wm.dimension());
-              for (const walk::TraceResult& p : batch)
-                csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
+                cli::warn_large_output(
+                    *args,
+                    (long long)batch.arrays.num_points() * fo.count / (long long)batch.size(),
+                    wm.dimension());
+              for (size_t k = 0; k < batch.size(); ++k) csv.add(batch.arrays, k);
             });
         csv.finish();
       });
       print_stats(fr);
       return 0;
     }
+    if (args->format == "npz") {
+      walk::WalkPaths paths;
+      const walk::FamilyResult fr = walk::trace_family_paths(wm, at, dir, fo, paths);
+      check_crossings(paths);
+      cli::warn_large_output(*args, (long long)paths.arrays.num_points(), wm.dimension());
+      io::write_output(args->output, args->force,
+                       [&](const io::TextPut& put) { io::write_paths_npz(paths.arrays, put); });
+      print_stats(fr);
+      return 0;
+    }
+    std::unique_ptr<walk::TangentField> tf;
+    std::unique_ptr<walk::VertexFrames> vf;
+    if (fo.trace.mode != walk::FrameMode::kFacet) tf = std::make_unique<walk::TangentField>(wm);
+    if (fo.trace.mode == walk::FrameMode::kFrames)
+      vf = std::make_unique<walk::VertexFrames>(wm, *tf);
     const walk::FamilyResult fr = walk::trace_family(wm, at, dir, fo, tf.get(), vf.get());
     long long points = 0;
     for (const auto& p : fr.paths) {

@@ -21,6 +21,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <unistd.h>  // isatty
+
 namespace sw::cli {
 
 void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool curves) {
@@ -58,8 +60,8 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool cu
       ->check(CLI::IsMember({"stop", "reflect"}));
   sub.add_flag("--frames", a->frames, "also output the view frame after every crossing (JSON)");
   sub.add_option("--format", a->format,
-                 "json | csv | obj | vect (default: from the extension of -o, else json)")
-      ->check(CLI::IsMember({"json", "csv", "obj", "vect"}));
+                 "json | csv | obj | vect | npz (default: from the extension of -o, else json)")
+      ->check(CLI::IsMember({"json", "csv", "obj", "vect", "npz"}));
   sub.add_option("-o,--output", a->output, "output file (default: standard output)");
   add_force_flag(sub, a->force);
   sub.add_flag("--homogeneous", a->homogeneous, "read 4OFF coordinates as homogeneous");
@@ -79,7 +81,7 @@ void record_given_flags(const CLI::App& sub, TraceArgs& args) {
 }
 
 void resolve_output_format(TraceArgs& args) {
-  static const char* kKnown[] = {"json", "csv", "obj", "vect"};
+  static const char* kKnown[] = {"json", "csv", "obj", "vect", "npz"};
   std::string ext;
   if (!args.output.empty() && args.output != "-") {
     ext = std::filesystem::path(args.output).extension().string();
@@ -95,13 +97,16 @@ void resolve_output_format(TraceArgs& args) {
       args.format = "json";
     else
       throw ArgumentError(fmt::format(
-          "-o {}: cannot tell the format from the extension '.{}' (use .json .csv .obj .vect, "
-          "or --format)",
+          "-o {}: cannot tell the format from the extension '.{}' (use .json .csv .obj .vect "
+          ".npz, or --format)",
           args.output, ext));
   } else if (known && ext != args.format) {
     throw ArgumentError(
         fmt::format("--format {} does not match the extension of -o {}", args.format, args.output));
   }
+  if (args.format == "npz" && (args.output.empty() || args.output == "-") && isatty(STDOUT_FILENO))
+    throw ArgumentError(
+        "--format npz is binary (a NumPy archive): give -o FILE.npz, or redirect standard output");
 }
 
 void check_trace_flags(const TraceArgs& args, int k) {
@@ -149,9 +154,11 @@ ArgumentError max_crossings_error(const TraceArgs& args, long long crossings, do
 }
 
 void warn_large_output(const TraceArgs& args, long long points, int n) {
-  // Bytes per coordinate as written: JSON ~ 24 (indented, full precision), text ~ 20.
-  const double bytes = double(points) * n * (args.format == "json" ? 24.0 : 20.0) *
-                       (args.frames && args.format == "json" ? 1.0 + n : 1.0);
+  // Bytes per coordinate as written: JSON ~ 24 (indented, full precision), text ~ 20, npz 8
+  // (and 4 per point for its face).
+  const double per = args.format == "json" ? 24.0 : args.format == "npz" ? 8.0 + 4.0 / n : 20.0;
+  const double bytes =
+      double(points) * n * per * (args.frames && args.format == "json" ? 1.0 + n : 1.0);
   if (bytes > kLargeOutputBytes)
     std::fprintf(
         stderr, "spacewalk: warning: writing about %.0f MB (%lld path points) to %s\n", bytes / 1e6,

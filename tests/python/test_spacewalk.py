@@ -191,6 +191,55 @@ def test_family_equals_cli():
     assert fam.crossings == sum(c["crossings"] for c in cli["paths"])
 
 
+def test_family_npz_is_what_numpy_load_reads(tmp_path):
+    """`family -o F.npz`: numpy.load gives points, index and faces, the CSV's rows exactly."""
+    args = ["family", "torus:res=60x30", "--start", "0:1,1,1", "--angle", "10", "--fan", "40",
+            "--length", "2"]
+    cli_text(*args, "-o", str(tmp_path / "f.npz"))
+    cli_text(*args, "-o", str(tmp_path / "f.csv"))
+    f = np.load(tmp_path / "f.npz")
+    assert sorted(f.files) == ["faces", "index", "points"]
+    rows = np.loadtxt(tmp_path / "f.csv", delimiter=",", skiprows=1)
+    pts, idx, faces = f["points"], f["index"], f["faces"]
+    assert pts.dtype == np.float64 and idx.dtype == np.int64 and faces.dtype == np.int32
+    assert pts.shape == (len(rows), 3) and idx.shape == (41,)
+    assert np.array_equal(pts, rows[:, 3:])
+    assert np.array_equal(faces, rows[:, 2].astype(np.int32))
+    assert np.array_equal(np.diff(idx), np.bincount(rows[:, 0].astype(int)))
+    paths = np.split(pts, idx[1:-1])
+    assert len(paths) == 40 and all(len(p) >= 2 for p in paths)
+
+
+def test_family_arrays_view_library_memory_without_a_copy(tmp_path):
+    m = sw.load("torus:res=60x30")
+    kw = dict(start=(0, (1, 1, 1)), angle=10, fan=40, length=2, threads=2)
+    a = m.family_arrays(**kw)
+    pts = a["points"]
+    # One buffer the library owns, kept alive by a capsule: read-only views, no NumPy copy.
+    assert type(pts.base).__name__ == "PyCapsule"
+    assert all(a[k].base is pts.base for k in ("index", "faces", "lengths", "crossings"))
+    assert not pts.flags.writeable and not pts.flags.owndata
+    with pytest.raises(ValueError):
+        pts[0, 0] = 1.0
+    # The same arrays as the CLI's archive, and as Mesh.family's paths.
+    cli_text("family", "torus:res=60x30", "--start", "0:1,1,1", "--angle", "10", "--fan", "40",
+             "--length", "2", "-o", str(tmp_path / "f.npz"))
+    f = np.load(tmp_path / "f.npz")
+    for k in ("points", "index", "faces"):
+        assert np.array_equal(a[k], f[k])
+    fam = m.family(**kw)
+    for p, q in zip(np.split(pts, a["index"][1:-1]), fam.paths):
+        assert np.array_equal(p, q)
+    assert list(a["crossings"]) == [t.crossings for t in fam.traces]
+    assert a["stopped"] == [t.stopped for t in fam.traces]
+    # The views outlive the dict (and the mesh) that handed them out.
+    keep = a["points"]
+    del a, m, pts
+    import gc
+    gc.collect()
+    assert np.array_equal(keep, f["points"])
+
+
 def test_parallel_family_needs_spacing():
     m = sw.load("torus")
     with pytest.raises(ValueError, match="spacing"):

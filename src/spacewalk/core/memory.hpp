@@ -10,6 +10,10 @@
 /// hint: where transparent huge pages are off, or on other systems, nothing changes.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
@@ -38,12 +42,44 @@ inline void advise_huge_pages(const void* p, std::size_t bytes) {
 
 /// v.reserve(n), with the new storage advised as huge pages before anything touches it.
 /// Call it on an empty vector, before the first element is written, for the full effect.
-template <class T>
-void reserve_huge(std::vector<T>& v, std::size_t n) {
+template <class T, class A>
+void reserve_huge(std::vector<T, A>& v, std::size_t n) {
   if (n <= v.capacity()) return;
   v.reserve(n);
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
+
+/// Room in `v` for at least n elements: on growth, the new storage is advised as huge pages
+/// before the elements are copied into it (then by at least doubling: amortised O(1) growth).
+template <class T, class A>
+void grow_huge(std::vector<T, A>& v, std::size_t n) {
+  if (n <= v.capacity()) return;
+  std::vector<T, A> w;
+  reserve_huge(w, n > 2 * v.capacity() ? n : 2 * v.capacity());
+  w.insert(w.end(), v.begin(), v.end());
+  v.swap(w);
+}
+
+/// An allocator whose resize() leaves new elements of trivial types uninitialised (default-
+/// initialised), for arrays that are written right after they grow: no pass of zeros first.
+template <class T>
+struct UninitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitAllocator<U>;
+  };
+  UninitAllocator() = default;
+  template <class U>
+  UninitAllocator(const UninitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 /// A vector of n copies of `value` on huge pages (see reserve_huge).
 template <class T>

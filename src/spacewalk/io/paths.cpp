@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/io/npz.hpp>
 #include <spacewalk/io/paths.hpp>
 
 #include <fmt/format.h>
@@ -55,20 +56,24 @@ void csv_header(int n, Sink& out) {
   out.row();
 }
 
-/// The rows of path number p.
-void csv_rows(size_t p, const PathView& r, Sink& out) {
-  const PointArray& path = *r.points;
-  const std::vector<Index>& faces = *r.simplices;
-  for (size_t i = 0; i < path.size(); ++i) {
-    const Index face = i < faces.size() ? faces[i] : r.end_simplex;
+/// The rows of path number p: `count` points of R^n at x, faces[i] for i < nfaces, then
+/// end_simplex.
+void csv_rows(size_t p, int n, const double* x, size_t count, const Index* faces, size_t nfaces,
+              Index end_simplex, Sink& out) {
+  for (size_t i = 0; i < count; ++i, x += n) {
+    const Index face = i < nfaces ? faces[i] : end_simplex;
     out.format("{},{},{}", p, i, face);
-    const double* x = path.data() + i * size_t(path.dimension());
-    for (int k = 0; k < path.dimension(); ++k) {
+    for (int k = 0; k < n; ++k) {
       out.text(",");
       out.number(x[k]);
     }
     out.row();
   }
+}
+
+void csv_rows(size_t p, const PathView& r, Sink& out) {
+  csv_rows(p, r.points->dimension(), r.points->data(), r.points->size(), r.simplices->data(),
+           r.simplices->size(), r.end_simplex, out);
 }
 
 void csv_text(const std::vector<PathView>& rs, Sink& out) {
@@ -155,12 +160,66 @@ void CsvPathStream::add(const PathView& path) {
   csv_rows(impl_->next++, path, impl_->sink);
 }
 
+void CsvPathStream::add(const PathArrays& paths, size_t k) {
+  const size_t count = paths.path_size(k);
+  csv_rows(impl_->next++, paths.dimension, paths.path_points(k), count, paths.path_faces(k), count,
+           -1, impl_->sink);
+}
+
 void CsvPathStream::finish() {
   impl_->sink.flush();
 }
 
+namespace {
+
+std::string_view bytes_of(const void* p, size_t n) {
+  return {static_cast<const char*>(p), n};
+}
+
+/// The paths as PathArrays (copied: one trace, or a family kept whole).
+PathArrays to_arrays(const std::vector<PathView>& rs) {
+  PathArrays a;
+  a.dimension = rs.empty() ? 3 : rs.front().dimension;
+  for (const PathView& r : rs) {
+    const size_t count = r.points->size();
+    a.points.insert(a.points.end(), r.points->data(),
+                    r.points->data() + count * size_t(a.dimension));
+    for (size_t i = 0; i < count; ++i)
+      a.faces.push_back(i < r.simplices->size() ? (*r.simplices)[i] : r.end_simplex);
+    a.offsets.push_back(std::int64_t(a.faces.size()));
+  }
+  return a;
+}
+
+}  // namespace
+
+void write_paths_npz(const PathArrays& paths, const TextPut& put, bool zip64) {
+  using T = NpyArray::Type;
+  const std::int64_t points = std::int64_t(paths.num_points());
+  if (paths.points.size() != size_t(points) * size_t(paths.dimension) || paths.offsets.empty() ||
+      paths.offsets.back() != points)
+    throw ArgumentError("npz: the path arrays are inconsistent");
+  write_npz({{"points",
+              T::kFloat64,
+              {points, paths.dimension},
+              {bytes_of(paths.points.data(), paths.points.size() * sizeof(double))}},
+             {"index",
+              T::kInt64,
+              {std::int64_t(paths.offsets.size())},
+              {bytes_of(paths.offsets.data(), paths.offsets.size() * sizeof(std::int64_t))}},
+             {"faces",
+              sizeof(Index) == 4 ? T::kInt32 : T::kInt64,
+              {points},
+              {bytes_of(paths.faces.data(), paths.faces.size() * sizeof(Index))}}},
+            put, zip64);
+}
+
 void write_paths(const std::string& format, const std::vector<PathView>& paths,
                  const TextPut& put) {
+  if (format == "npz") {
+    write_paths_npz(to_arrays(paths), put);
+    return;
+  }
   Sink sink(put);
   if (format == "csv")
     csv_text(paths, sink);
@@ -169,7 +228,7 @@ void write_paths(const std::string& format, const std::vector<PathView>& paths,
   else if (format == "vect")
     vect_text(paths, sink);
   else
-    throw ArgumentError("unknown path format '" + format + "' (json, csv, obj, vect)");
+    throw ArgumentError("unknown path format '" + format + "' (json, csv, obj, vect, npz)");
   sink.flush();
 }
 

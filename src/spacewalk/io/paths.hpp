@@ -1,9 +1,11 @@
 #pragma once
 /// \file paths.hpp
-/// Paths on a simplicial complex as text files (the `spacewalk trace` / `family` outputs
-/// other than JSON, docs/walk.md): CSV (one row per path point), Wavefront OBJ (polylines)
-/// and Geomview VECT / 4VECT. A path here is points and simplices, whatever walked it.
+/// Paths on a simplicial complex as files (the `spacewalk trace` / `family` outputs other than
+/// JSON, docs/walk.md): CSV (one row per path point), Wavefront OBJ (polylines), Geomview
+/// VECT / 4VECT, and NumPy arrays (`.npz`). A path here is points and simplices, whatever
+/// walked it.
 #include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/path_arrays.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/io/output.hpp>
 
@@ -28,13 +30,23 @@ struct PathView {
 ///   the segment that starts there; the last point repeats the end simplex);
 /// - obj: Wavefront `v` lines (x y z — zeros added below N = 3 — or x y z w for N = 4) and one
 ///   `l` polyline per path (N ≤ 4);
-/// - vect: Geomview VECT (N = 3) / 4VECT (N = 4), one polyline per path.
-/// \param format  "csv", "obj" or "vect"
+/// - vect: Geomview VECT (N = 3) / 4VECT (N = 4), one polyline per path;
+/// - npz: write_paths_npz() of the paths (binary).
+/// \param format  "csv", "obj", "vect" or "npz"
 /// \param paths   the paths, all of the same dimension
 /// \param put     receives the text
 /// \throw ArgumentError for another format, or a dimension the format cannot hold (before
 ///        any text is put)
 void write_paths(const std::string& format, const std::vector<PathView>& paths, const TextPut& put);
+
+/// The paths as a NumPy archive (io/npz.hpp) of three arrays, the layout of PathArrays:
+/// `points` float64 (M, N), all paths' points one after another; `index` int64 (P + 1,), path
+/// k is points[index[k]:index[k+1]]; `faces` int32 (M,), the simplex of the segment that
+/// starts at each point (the last point of a path: the simplex it ends in; the CSV `face`
+/// column). Written straight from the arrays, without a copy.
+/// \param zip64  ZIP64 records for every member (write_npz)
+/// \throw ArgumentError when the arrays do not fit together; whatever `put` throws
+void write_paths_npz(const PathArrays& paths, const TextPut& put, bool zip64 = false);
 
 /// The csv of write_paths(), one path at a time (a family written as it is traced, never
 /// held whole): the header, then add() for paths 0, 1, …; the same bytes as write_paths("csv")
@@ -46,6 +58,10 @@ class CsvPathStream {
   ~CsvPathStream();
   /// The rows of the next path (numbered from 0 in the order added).
   void add(const PathView& path);
+  /// The rows of path k of `paths` as the next path (its faces as path_arrays.hpp describes:
+  /// the same rows as a PathView of the same points, segment faces and end simplex).
+  /// \pre k < paths.num_paths(), paths.dimension is the stream's
+  void add(const PathArrays& paths, size_t k);
   /// Put what is left; call once, after the last add().
   void finish();
 

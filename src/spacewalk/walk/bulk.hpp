@@ -1,10 +1,14 @@
 #pragma once
 /// \file bulk.hpp
 /// Bulk walks: many independent surface walks advanced together on one thread, for the
-/// throughput of large batches of traces (the engine itself is walk() in surface.hpp).
+/// throughput of large batches of traces (the engine itself is walk() in surface.hpp), with or
+/// without their paths recorded.
+#include <spacewalk/core/path_arrays.hpp>
 #include <spacewalk/walk/surface.hpp>
+#include <spacewalk/walk/vocabulary.hpp>
 
 #include <span>
+#include <vector>
 
 namespace sw::walk {
 
@@ -19,5 +23,45 @@ namespace sw::walk {
 ///        walks before it are done, the others untouched or partly done)
 void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
                const WalkOptions& opt, std::span<WalkStats> stats);
+
+/// One geodesic of trace_many(): where, which way (a layout direction of at.face, any
+/// length) and how far.
+struct TraceStart {
+  SurfacePoint at;
+  Vec2 direction = Vec2(1, 0);
+  double length = 0;
+};
+
+/// Recorded paths of many walks: their points and faces (path_arrays.hpp) and, per path,
+/// the arc length walked, the edges crossed and why the walk stopped.
+struct WalkPaths {
+  PathArrays arrays;
+  std::vector<double> lengths;
+  std::vector<long long> crossings;
+  std::vector<StopReason> stopped;
+
+  size_t size() const { return lengths.size(); }
+  /// No paths; the storage is kept for the next use.
+  void clear() {
+    arrays.clear();
+    lengths.clear();
+    crossings.clear();
+    stopped.clear();
+  }
+};
+
+/// Trace many straightest geodesics on one thread through walk_many()'s lanes and record
+/// their paths. For every start the path (start point, every segment end), its faces, the
+/// face it ends in, the length walked, the crossings and the stop reason are those of
+/// trace_geodesic(wm, s.at, s.direction, o) with o.length = s.length, o.walk = opt, the path
+/// recorded and no view frame (trace.hpp), bit for bit; the crossings are recorded by the
+/// lanes themselves (no observer call) and lifted to R^N after each walk.
+/// \param starts  the geodesics; their paths are appended to `out` in this order
+/// \param out     paths appended (its dimension is set to wm.dimension() when it has none)
+/// \throw ArgumentError, before any walk, for a start as trace_geodesic() refuses it (face
+///        out of range, a direction that is not finite and nonzero, a length that is not
+///        finite and >= 0), or when `out` holds paths of another dimension
+void trace_many(const WalkMesh& wm, std::span<const TraceStart> starts, const WalkOptions& opt,
+                WalkPaths& out);
 
 }  // namespace sw::walk

@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/parallel.hpp>
 #include <spacewalk/walk/trace.hpp>
 
@@ -166,23 +167,22 @@ void trace_geodesic(const WalkMesh& wm, const SurfacePoint& start, const Vec2& d
 
 namespace {
 
-/// Both family entry points: the members in batches of batch_size, traced in parallel into
-/// slot(k); done(b0, b1) after each batch, on the calling thread.
-template <class Slot, class Done>
-FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
-                         const FamilyOptions& opt, const TangentField* tangents,
-                         const VertexFrames* frames, int batch_size, Slot slot, Done done) {
+/// Where each member of a family starts (trace_family's rule), and whether it exists: a
+/// parallel member whose offset walk met the boundary is an empty walk that says so.
+struct Seed {
+  SurfacePoint at;
+  Vec2 dir;
+  bool ok = true;
+};
+
+std::vector<Seed> family_seeds(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                               const FamilyOptions& opt) {
   if (opt.count < 1) throw ArgumentError("family: COUNT must be >= 1");
   if (opt.kind == FamilyOptions::Kind::kParallel && !(opt.spacing > 0))
     throw ArgumentError("family: the spacing must be > 0");
   if (!direction.allFinite() || direction.norm() == 0)
     throw ArgumentError("family: direction must be nonzero");
   const Vec2 d0 = direction.normalized();
-  struct Seed {
-    SurfacePoint at;
-    Vec2 dir;
-    bool ok = true;
-  };
   std::vector<Seed> seeds(size_t(opt.count));
   const int n = opt.count;
   for (int k = 0; k < n; ++k) {
@@ -207,15 +207,31 @@ FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Ve
       seeds[size_t(k)] = {st.at, st.reference, ws.stopped == StopReason::kLength};
     }
   }
-  int threads =
+  return seeds;
+}
+
+int family_threads(const FamilyOptions& opt) {
+  const int threads =
       opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::clamp(threads, 1, n);
+  return std::clamp(threads, 1, opt.count);
+}
+
+/// Per-worker CPU time, each in its own cache line (no false sharing with the neighbour).
+struct alignas(64) Cpu {
+  double seconds = 0;
+};
+
+/// Both family entry points: the members in batches of batch_size, traced in parallel into
+/// slot(k); done(b0, b1) after each batch, on the calling thread.
+template <class Slot, class Done>
+FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                         const FamilyOptions& opt, const TangentField* tangents,
+                         const VertexFrames* frames, int batch_size, Slot slot, Done done) {
+  const std::vector<Seed> seeds = family_seeds(wm, start, direction, opt);
+  const int n = opt.count;
+  const int threads = family_threads(opt);
   FamilyResult fr;
   fr.threads = threads;
-  // Per-worker CPU time, each in its own cache line (no false sharing with the neighbour).
-  struct alignas(64) Cpu {
-    double seconds = 0;
-  };
   std::vector<Cpu> cpu(static_cast<size_t>(threads));
   const int batch = std::max(1, batch_size);
   for (int b0 = 0; b0 < n; b0 += batch) {
@@ -289,6 +305,107 @@ FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, co
       [&](int b0, int b1) {
         each(b0, std::span<const TraceResult>(pool.data(), size_t(b1 - b0)));
       });
+}
+
+namespace {
+
+/// The members [k0, k1) of a family through trace_many() into `out` (appended).
+void trace_members(const WalkMesh& wm, const std::vector<Seed>& seeds, const FamilyOptions& opt,
+                   int k0, int k1, std::vector<TraceStart>& starts, WalkPaths& out) {
+  starts.clear();
+  for (int k = k0; k < k1; ++k) {
+    const Seed& s = seeds[size_t(k)];
+    starts.push_back({s.at, s.dir, s.ok ? opt.trace.length : 0.0});
+  }
+  const size_t first = out.size();
+  trace_many(wm, starts, opt.trace.walk, out);
+  for (int k = k0; k < k1; ++k)
+    if (!seeds[size_t(k)].ok) out.stopped[first + size_t(k - k0)] = StopReason::kBoundary;
+}
+
+/// Append the paths of `src` to `dst`.
+void append_paths(WalkPaths& dst, const WalkPaths& src) {
+  PathArrays& d = dst.arrays;
+  const PathArrays& s = src.arrays;
+  if (d.dimension == 0 && d.num_points() == 0) d.dimension = s.dimension;
+  const std::int64_t base = std::int64_t(d.num_points());
+  grow_huge(d.points, d.points.size() + s.points.size());
+  grow_huge(d.faces, d.faces.size() + s.faces.size());
+  d.points.insert(d.points.end(), s.points.begin(), s.points.end());
+  d.faces.insert(d.faces.end(), s.faces.begin(), s.faces.end());
+  for (size_t k = 1; k < s.offsets.size(); ++k) d.offsets.push_back(base + s.offsets[k]);
+  dst.lengths.insert(dst.lengths.end(), src.lengths.begin(), src.lengths.end());
+  dst.crossings.insert(dst.crossings.end(), src.crossings.begin(), src.crossings.end());
+  dst.stopped.insert(dst.stopped.end(), src.stopped.begin(), src.stopped.end());
+}
+
+/// The members in batches of batch_size; each batch in runs of consecutive members (one run on
+/// one thread: the lanes stay full and nothing is copied; on several, runs handed out in
+/// order, at least a full set of lanes each), then done(b0, runs, run size) on the calling
+/// thread with the runs' paths in member order.
+template <class Done>
+FamilyResult family_paths_impl(const WalkMesh& wm, const SurfacePoint& start, const Vec2& direction,
+                               const FamilyOptions& opt, int batch_size,
+                               std::vector<WalkPaths>& runs, Done done) {
+  const std::vector<Seed> seeds = family_seeds(wm, start, direction, opt);
+  const int n = opt.count;
+  const int threads = family_threads(opt);
+  FamilyResult fr;
+  fr.threads = threads;
+  std::vector<Cpu> cpu(static_cast<size_t>(threads));
+  const int batch = std::max(1, batch_size);
+  for (int b0 = 0; b0 < n; b0 += batch) {
+    const int b1 = std::min(n, b0 + batch);
+    const int run = threads == 1 ? b1 - b0 : std::max(16, (b1 - b0) / (8 * threads));
+    const int nruns = (b1 - b0 + run - 1) / run;
+    if (runs.size() < size_t(nruns)) runs.resize(size_t(nruns));
+    std::atomic<int> next{0};
+    const auto t0 = std::chrono::steady_clock::now();
+    parallel_run(std::min(threads, nruns), [&](int id) {
+      const double c0 = thread_cpu_seconds();
+      std::vector<TraceStart> starts;
+      for (int r; (r = next.fetch_add(1, std::memory_order_relaxed)) < nruns;) {
+        const int k0 = b0 + r * run;
+        runs[size_t(r)].clear();
+        trace_members(wm, seeds, opt, k0, std::min(b1, k0 + run), starts, runs[size_t(r)]);
+      }
+      cpu[size_t(id)].seconds += thread_cpu_seconds() - c0;
+    });
+    fr.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (int r = 0; r < nruns; ++r)
+      for (long long c : runs[size_t(r)].crossings) fr.crossings += c;
+    done(b0, nruns, run);
+  }
+  for (const Cpu& c : cpu) fr.cpu_seconds += c.seconds;
+  return fr;
+}
+
+}  // namespace
+
+FamilyResult trace_family_paths(const WalkMesh& wm, const SurfacePoint& start,
+                                const Vec2& direction, const FamilyOptions& opt, WalkPaths& out) {
+  out.clear();
+  std::vector<WalkPaths> runs;
+  FamilyResult fr =
+      family_paths_impl(wm, start, direction, opt, opt.count, runs, [&](int, int nruns, int) {
+        if (nruns == 1) {
+          std::swap(out, runs[0]);
+          return;
+        }
+        for (int r = 0; r < nruns; ++r) append_paths(out, runs[size_t(r)]);
+      });
+  if (out.arrays.dimension == 0) out.arrays.dimension = wm.dimension();
+  return fr;
+}
+
+FamilyResult trace_family_paths_each(const WalkMesh& wm, const SurfacePoint& start,
+                                     const Vec2& direction, const FamilyOptions& opt,
+                                     const FamilyPathsBatch& each, int batch) {
+  std::vector<WalkPaths> runs;
+  return family_paths_impl(wm, start, direction, opt, std::clamp(batch, 1, std::max(opt.count, 1)),
+                           runs, [&](int b0, int nruns, int run) {
+                             for (int r = 0; r < nruns; ++r) each(b0 + r * run, runs[size_t(r)]);
+                           });
 }
 
 }  // namespace sw::walk

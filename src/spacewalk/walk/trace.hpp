@@ -4,6 +4,7 @@
 /// out) and families of traces (Figures 8–10 of the paper), traced in parallel.
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/point_array.hpp>
+#include <spacewalk/walk/bulk.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
@@ -97,5 +98,28 @@ FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, co
                                const FamilyOptions& opt, const TangentField* tangents,
                                const VertexFrames* frames, const FamilyBatch& each,
                                int batch = 256);
+
+/// The paths of trace_family() (opt.trace.record_path, no view frame: a path does not depend
+/// on the frame mode) into flat arrays, traced through trace_many()'s lanes: the same points,
+/// faces, lengths, crossings and stop reasons, bit for bit, at the throughput of bulk walks.
+/// Members are traced in order on one thread, or in runs of consecutive members on several.
+/// \param out  the paths, member by member (cleared first)
+/// \return the totals (`paths` empty); `seconds` and `cpu_seconds` count the tracing
+/// \throw ArgumentError as trace_family()
+FamilyResult trace_family_paths(const WalkMesh& wm, const SurfacePoint& start,
+                                const Vec2& direction, const FamilyOptions& opt, WalkPaths& out);
+
+/// Receives members first, first + 1, … of a family as flat arrays, in order
+/// (trace_family_paths_each).
+using FamilyPathsBatch = std::function<void(int first, const WalkPaths& members)>;
+
+/// trace_family_paths() for a family that is written, not kept: the members are traced in
+/// batches of `batch` into arrays reused from batch to batch and handed to `each` in order, on
+/// the calling thread (one or more calls per batch), so memory stays at one batch.
+/// \return the totals; `seconds` and `cpu_seconds` count the tracing only, not `each`
+/// \throw as trace_family, or whatever `each` throws (the batches after it are not traced)
+FamilyResult trace_family_paths_each(const WalkMesh& wm, const SurfacePoint& start,
+                                     const Vec2& direction, const FamilyOptions& opt,
+                                     const FamilyPathsBatch& each, int batch = 256);
 
 }  // namespace sw::walk

@@ -59,7 +59,15 @@ typedef double Pair __attribute__((vector_size(16)));
 /// choice between the two candidate exit edges an index, not a branch: the choice is a coin
 /// toss for the branch predictor (callgrind --branch-sim: 0.6 mispredictions per crossing
 /// when g++ made the ternary `xa ? a : c` a branch, 0.0 as an index).
-struct FastLane {
+///
+/// `Log` records the crossings without an observer call: NoLog (nothing, or `obs` when set),
+/// or a path recorder of the bulk walker (bulk.cpp). A recorder is told each crossing in
+/// `enter`, off the chain of dependent loads: `prefetch(g)` when `leave` has chosen the next
+/// face g, then `crossing(f, g, e, b1, b0)` (left face f, entered face g through its local
+/// edge e, the barycentrics b1 of g's local (e+1)%3 and b0 of (e+2)%3: the point walk() tells
+/// an observer, in the new face's terms).
+template <class Log>
+struct FastLaneT {
   const WalkMesh::Record* recs = nullptr;
   const WalkMesh::Record* r = nullptr;  // current face
   int e = 0;                            // entry edge of r: its barycentric is exactly 0
@@ -73,12 +81,15 @@ struct FastLane {
   // scale (per vector of the pair). Everything else `leave` has already moved to the new face.
   Pair va = {0, 0}, vn = {0, 0}, vk = {0, 0};
   WalkObserver* obs = nullptr;  // told reached() at each crossing (wants_crossings() false)
+  Log* log = nullptr;           // records each crossing instead (Log::kRecords)
+  Index face = 0, left = 0;     // recording: r's index and the face the last crossing left
 
   /// \pre st.at.bary[entry] == 0 (the walk has just crossed edge `entry`)
   void load(const WalkMesh::Record* records, const WalkState& st, int entry, double remaining,
             const WalkStats& stats, long long crossing_limit) {
     recs = records;
     r = recs + st.at.face;
+    face = st.at.face;
     e = entry;
     bw[1] = st.at.bary[kNext3[e]];
     bw[0] = st.at.bary[kPrev3[e]];
@@ -133,7 +144,11 @@ struct FastLane {
     if (g < 0 || n + 1 >= limit) return false;
     const double corr = 2 - (nbo + nbe);
     const double po = nbo * corr, pe = nbe * corr;
-    if (obs) {  // the crossing point, in face r (as the general code reports it)
+    if constexpr (Log::kRecords) {
+      log->prefetch(g);
+      left = face;
+      face = g;
+    } else if (obs) {  // the crossing point, in face r (as the general code reports it)
       SurfacePoint p{Index(r - recs), Vec3::Zero()};
       p.bary[o] = po;
       p.bary[e] = pe;
@@ -171,8 +186,15 @@ struct FastLane {
     const double Gx = gx[e], Gy = gy[e];
     vx = (va * Gx - vn * Gy) * vk;
     vy = (va * Gy + vn * Gx) * vk;
+    if constexpr (Log::kRecords) log->crossing(left, face, e, bw[1], bw[0]);
   }
 };
+
+/// The lanes of walk() and walk_many(): no recorder.
+struct NoLog {
+  static constexpr bool kRecords = false;
+};
+using FastLane = FastLaneT<NoLog>;
 
 /// One walk as a resumable loop: start() validates and settles the start,
 /// segment() is one pass of the general loop (one segment: a crossing, a vertex, a

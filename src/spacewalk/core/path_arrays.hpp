@@ -1,0 +1,45 @@
+#pragma once
+/// \file path_arrays.hpp
+/// Many paths of R^N in three flat arrays, path after path: what a family of walks records in
+/// bulk, what the binary path output (`.npz`) holds and what the Python module hands out as
+/// NumPy arrays without a copy.
+///
+/// Path k is points [offsets[k], offsets[k+1]). faces[i] is the simplex of the segment that
+/// starts at point i; the last point of a path carries the simplex the path ends in (the
+/// `face` column of the CSV output).
+#include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/memory.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sw {
+
+struct PathArrays {
+  /// Points and faces grow without a pass of zeros: they are written right after.
+  template <class T>
+  using Array = std::vector<T, UninitAllocator<T>>;
+
+  int dimension = 0;                     ///< N
+  Array<double> points;                  ///< N per point, point after point
+  std::vector<std::int64_t> offsets{0};  ///< first point of each path, then the total
+  Array<Index> faces;                    ///< one per point
+
+  size_t num_paths() const { return offsets.size() - 1; }
+  size_t num_points() const { return faces.size(); }
+  /// Points of path k. \pre k < num_paths()
+  size_t path_size(size_t k) const { return size_t(offsets[k + 1] - offsets[k]); }
+  const double* path_points(size_t k) const {
+    return points.data() + size_t(offsets[k]) * size_t(dimension);
+  }
+  const Index* path_faces(size_t k) const { return faces.data() + offsets[k]; }
+  /// No paths; the storage is kept for the next use.
+  void clear() {
+    points.clear();
+    offsets.assign(1, 0);
+    faces.clear();
+  }
+};
+
+}  // namespace sw

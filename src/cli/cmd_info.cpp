@@ -103,16 +103,11 @@ SW_COMMAND("info",
                ro.homogeneous_4off = a->homogeneous;
                sw::MeshData data = sw::open_mesh_data(a->mesh, ro);
                if (data.name.empty()) data.name = a->mesh;
-               // Without --weld: how many vertices the default weld would merge, so a file
-               // with seams printed to a few digits is not silently read as having holes.
-               long long near = 0;
-               if (!a->weld.on) {
-                 sw::BuildOptions probe;
-                 probe.weld = true;
-                 near = sw::SimplicialComplex::build(data, probe).num_welded_vertices();
-               }
                const auto c =
                    sw::SimplicialComplex::build(std::move(data), sw::cli::build_options(a->weld));
+               // Without --weld: how many vertices the default weld would merge, so a file
+               // with seams printed to a few digits is not silently read as having holes.
+               const long long near = a->weld.on ? 0 : sw::io::count_near_coincident(c);
                const auto t = sw::compute_topology(c);
                if (a->json)
                  std::cout << sw::io::info_to_json(c, t, near).dump(2) << "\n";

@@ -88,14 +88,7 @@ nlohmann::json info_to_json(const SimplicialComplex& c, const TopologyInfo& t,
 }
 
 long long count_near_coincident(const SimplicialComplex& c) {
-  MeshData data;
-  data.N = c.ambient_dimension();
-  data.K = c.simplex_dimension();
-  data.positions = c.positions();
-  data.simplices = c.simplices();
-  BuildOptions weld;
-  weld.weld = true;
-  return SimplicialComplex::build(std::move(data), weld).num_welded_vertices();
+  return c.num_vertices() > 0 ? count_weld_merges(c, default_weld_tolerance(c)) : 0;
 }
 
 nlohmann::json info_to_json(const SimplicialComplex& c) {

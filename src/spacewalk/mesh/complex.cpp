@@ -12,7 +12,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <unordered_map>
 
 namespace sw {
 namespace {
@@ -40,19 +39,68 @@ inline FacetKey make_key(const Index* simplex, int K, int f) {
   return k;
 }
 
-// Welding: vertices closer than `tol` are merged (union–find over a grid of cell size tol on
-// the first min(N,3) coordinates, comparing full N-D distances). Returns the new index of
-// every old vertex and the number of kept vertices.
-std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
-  const Index nV = d.num_vertices();
-  const int N = d.N;
-  const int G = std::min(N, 3);
-  std::vector<Index> parent(nV);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](Index a) {
+/// Vertex clusters under "closer than tol" (union–find; a cluster is represented by its
+/// smallest index).
+struct Clusters {
+  std::vector<Index> parent;
+  explicit Clusters(Index n) : parent(size_t(n)) { std::iota(parent.begin(), parent.end(), 0); }
+  Index find(Index a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
+  }
+  void unite(Index a, Index b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+/// Join every two vertices closer than `tol` (full N-D distance, d² <= tol²) whose cells of
+/// size tol on the first min(N, 3) coordinates are neighbours (the grid that defines welding:
+/// a pair within tol always is, up to the rounding of the cell index). The pairs are found
+/// without a grid: the vertices are bucket-sorted along a generic direction u of those
+/// coordinates (|Δ(u·x)| <= |Δx| <= tol for every pair, so a pair is a few places apart in
+/// that order) and swept; linear time for vertices spread over space, O(V) memory. Runs of
+/// identical points sweep once.
+void join_close_vertices(const double* pos, Index nV, int N, double tol, Clusters& cl) {
+  if (nV < 2) return;
+  const int G = std::min(N, 3);
+  // Irrational weights: no axis-aligned row or plane of vertices projects onto one point.
+  static constexpr double kU[3] = {0.7745966692414834, 0.5163977794943222, 0.3651483716701107};
+  std::vector<double> key(static_cast<size_t>(nV));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, big = 0;
+  for (Index v = 0; v < nV; ++v) {
+    const double* x = pos + size_t(v) * N;
+    double k = 0, a = 0;
+    for (int i = 0; i < G; ++i) k += kU[i] * x[i], a += std::abs(kU[i] * x[i]);
+    key[size_t(v)] = k;
+    lo = std::min(lo, k), hi = std::max(hi, k), big = std::max(big, a);
+  }
+  // The window: tol, plus the rounding of the projections (a few ulps of their magnitude).
+  const double window = tol * (1 + 1e-12) + 8 * std::numeric_limits<double>::epsilon() * big;
+  // Bucket sort into V buckets of at least the window's width, then each bucket by key.
+  const double width = std::max(window, (hi - lo) / double(nV));
+  std::vector<Index> start(static_cast<size_t>(nV) + 1, 0), order(static_cast<size_t>(nV));
+  {
+    std::vector<Index> bucket(static_cast<size_t>(nV));
+    for (Index v = 0; v < nV; ++v) {
+      const double b = width > 0 ? std::floor((key[size_t(v)] - lo) / width) : 0.0;
+      bucket[size_t(v)] = b >= double(nV - 1) ? nV - 1 : b > 0 ? Index(b) : 0;
+      ++start[size_t(bucket[size_t(v)]) + 1];
+    }
+    for (size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for (Index v = 0; v < nV; ++v) order[size_t(fill[size_t(bucket[size_t(v)])]++)] = v;
+  }
+  auto by_key = [&](Index a, Index b) {
+    return key[size_t(a)] < key[size_t(b)] || (key[size_t(a)] == key[size_t(b)] && a < b);
   };
+  for (Index b = 0; b < nV; ++b)
+    if (start[b + 1] - start[b] > 1)
+      std::sort(order.begin() + start[b], order.begin() + start[b + 1], by_key);
+  std::vector<double> sorted(static_cast<size_t>(nV));
+  for (Index i = 0; i < nV; ++i) sorted[size_t(i)] = key[size_t(order[size_t(i)])];
+  std::vector<double>().swap(key);
+
   struct Cell {
     long long c[3];
   };
@@ -60,81 +108,127 @@ std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
     Cell c{{0, 0, 0}};
     for (int i = 0; i < G; ++i) {
       // Clamped: a huge coordinate over a tiny tol (or tol = 0 when all vertices coincide)
-      // would overflow the cast (UB, found by fuzz_build). Clamping only puts more vertices
-      // in one cell; the full distance test below still decides.
-      const double q = std::floor(d.positions[size_t(v) * N + i] / tol);
+      // would overflow the cast (UB, found by fuzz_build); clamping only joins cells, the
+      // distance still decides.
+      const double q = std::floor(pos[size_t(v) * N + i] / tol);
       c.c[i] = q >= 0x1p62 ? (1LL << 62) : q <= -0x1p62 ? -(1LL << 62) : q == q ? (long long)q : 0;
     }
     return c;
   };
-  auto cell_hash = [](const Cell& c) {
-    return std::uint64_t(c.c[0]) * 73856093ull ^ std::uint64_t(c.c[1]) * 19349663ull ^
-           std::uint64_t(c.c[2]) * 83492791ull;
+  auto neighbours = [&](const Cell& a, const Cell& b) {
+    for (int i = 0; i < G; ++i)
+      if (a.c[i] - b.c[i] > 1 || b.c[i] - a.c[i] > 1) return false;
+    return true;
   };
-  std::unordered_multimap<std::uint64_t, Index> grid;
-  grid.reserve(size_t(nV) * 2);
-  for (Index v = 0; v < nV; ++v) {
-    Cell c = cell_of(v);
-    grid.emplace(cell_hash(c), v);
-  }
+  auto same_point = [&](Index u, Index v) {
+    for (int i = 0; i < N; ++i)
+      if (pos[size_t(u) * N + i] != pos[size_t(v) * N + i]) return false;
+    return true;
+  };
   const double tol2 = tol * tol;
-  for (Index v = 0; v < nV; ++v) {
-    Cell c = cell_of(v);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = (G > 1 ? -1 : 0); dy <= (G > 1 ? 1 : 0); ++dy)
-        for (int dz = (G > 2 ? -1 : 0); dz <= (G > 2 ? 1 : 0); ++dz) {
-          Cell n{{c.c[0] + dx, c.c[1] + dy, c.c[2] + dz}};
-          auto range = grid.equal_range(cell_hash(n));
-          for (auto it = range.first; it != range.second; ++it) {
-            Index u = it->second;
-            if (u <= v) continue;
-            double d2 = 0;
-            for (int i = 0; i < N; ++i) {
-              double t = d.positions[size_t(u) * N + i] - d.positions[size_t(v) * N + i];
-              d2 += t * t;
-            }
-            if (d2 <= tol2) {
-              Index a = find(u), b = find(v);
-              if (a != b) parent[std::max(a, b)] = std::min(a, b);
-            }
-          }
-        }
+  for (Index i = 0; i < nV; ++i) {
+    const Index v = order[size_t(i)];
+    if (i + 1 < nV && same_point(v, order[size_t(i) + 1])) {
+      cl.unite(v, order[size_t(i) + 1]);  // the next one finds the same pairs
+      continue;
+    }
+    for (Index j = i + 1; j < nV && sorted[size_t(j)] - sorted[size_t(i)] <= window; ++j) {
+      const Index u = order[size_t(j)];
+      double d2 = 0;
+      for (int k = 0; k < N; ++k) {
+        const double t = pos[size_t(u) * N + k] - pos[size_t(v) * N + k];
+        d2 += t * t;
+      }
+      if (d2 <= tol2 && neighbours(cell_of(v), cell_of(u))) cl.unite(u, v);
+    }
   }
+}
+
+// Welding: vertices closer than `tol` are merged (join_close_vertices). Returns the new index
+// of every old vertex and the number of kept vertices.
+std::vector<Index> weld_map(const MeshData& d, double tol, Index& kept) {
+  const Index nV = d.num_vertices();
+  Clusters cl(nV);
+  join_close_vertices(d.positions.data(), nV, d.N, tol, cl);
   // Representatives keep their relative order; the smallest index of a cluster represents it.
   std::vector<Index> newidx(nV, -1);
   kept = 0;
   for (Index v = 0; v < nV; ++v)
-    if (find(v) == v) newidx[v] = kept++;
-  for (Index v = 0; v < nV; ++v) newidx[v] = newidx[find(v)];
+    if (cl.find(v) == v) newidx[v] = kept++;
+  for (Index v = 0; v < nV; ++v) newidx[v] = newidx[cl.find(v)];
   return newidx;
+}
+
+/// The sum of the lengths of every simplex's edges (an edge as often as simplices have it), in
+/// the order of the simplices and of their vertex pairs (a < b). kN, kVps: N and K + 1, or 0
+/// for values known at run time only.
+template <int kN, int kVps>
+void edge_length_sum(const std::vector<double>& positions, const std::vector<Index>& simplices,
+                     double& sum, long long& edges, int n_rt = 0, int vps_rt = 0) {
+  const int N = kN > 0 ? kN : n_rt, vps = kVps > 0 ? kVps : vps_rt;
+  for (size_t s = 0; s + size_t(vps) <= simplices.size(); s += size_t(vps))
+    for (int a = 0; a < vps; ++a)
+      for (int b = a + 1; b < vps; ++b) {
+        const double* p = &positions[size_t(simplices[s + size_t(a)]) * size_t(N)];
+        const double* q = &positions[size_t(simplices[s + size_t(b)]) * size_t(N)];
+        double d2 = 0;
+        for (int i = 0; i < N; ++i) d2 += (p[i] - q[i]) * (p[i] - q[i]);
+        sum += std::sqrt(d2);
+        ++edges;
+      }
+}
+
+/// The mean of the simplices' edge lengths (each simplex's edges counted) and the bounding-box
+/// diagonal of all vertices: what default_weld_tolerance() is made of.
+double weld_tolerance(int N, int K, const std::vector<double>& positions,
+                      const std::vector<Index>& simplices) {
+  const Index nV = Index(positions.size() / size_t(N));
+  if (nV == 0) return 0;
+  std::vector<double> lo(size_t(N), std::numeric_limits<double>::infinity()),
+      hi(size_t(N), -std::numeric_limits<double>::infinity());
+  for (Index v = 0; v < nV; ++v)
+    for (int i = 0; i < N; ++i) {
+      lo[size_t(i)] = std::min(lo[size_t(i)], positions[size_t(v) * N + i]);
+      hi[size_t(i)] = std::max(hi[size_t(i)], positions[size_t(v) * N + i]);
+    }
+  Vec extent(N);
+  for (int i = 0; i < N; ++i) extent[i] = hi[size_t(i)] - lo[size_t(i)];
+  double sum = 0;
+  long long edges = 0;
+  switch (N * 4 + K) {  // the common cases unrolled (the same sums in the same order)
+    case 3 * 4 + 2:
+      edge_length_sum<3, 3>(positions, simplices, sum, edges);
+      break;
+    case 4 * 4 + 2:
+      edge_length_sum<4, 3>(positions, simplices, sum, edges);
+      break;
+    case 4 * 4 + 3:
+      edge_length_sum<4, 4>(positions, simplices, sum, edges);
+      break;
+    default:
+      edge_length_sum<0, 0>(positions, simplices, sum, edges, N, K + 1);
+  }
+  const double floor = tol::kWeldRelative * std::max(extent.norm(), 1e-300);
+  return edges ? std::max(floor, tol::kWeldEdgeRelative * sum / double(edges)) : floor;
 }
 
 }  // namespace
 
 double default_weld_tolerance(const MeshData& d) {
-  const Index nV = d.num_vertices();
-  if (nV == 0) return 0;
-  Vec lo = Vec::Constant(d.N, std::numeric_limits<double>::infinity()), hi = -lo;
-  for (Index v = 0; v < nV; ++v)
-    for (int i = 0; i < d.N; ++i) {
-      lo[i] = std::min(lo[i], d.positions[size_t(v) * d.N + i]);
-      hi[i] = std::max(hi[i], d.positions[size_t(v) * d.N + i]);
-    }
-  const int vps = d.K + 1;
-  double sum = 0;
-  long long edges = 0;
-  for (size_t s = 0; s + vps <= d.simplices.size(); s += vps)
-    for (int a = 0; a < vps; ++a)
-      for (int b = a + 1; b < vps; ++b) {
-        const double* p = &d.positions[size_t(d.simplices[s + a]) * d.N];
-        const double* q = &d.positions[size_t(d.simplices[s + b]) * d.N];
-        double d2 = 0;
-        for (int i = 0; i < d.N; ++i) d2 += (p[i] - q[i]) * (p[i] - q[i]);
-        sum += std::sqrt(d2);
-        ++edges;
-      }
-  const double floor = tol::kWeldRelative * std::max((hi - lo).norm(), 1e-300);
-  return edges ? std::max(floor, tol::kWeldEdgeRelative * sum / double(edges)) : floor;
+  return weld_tolerance(d.N, d.K, d.positions, d.simplices);
+}
+
+double default_weld_tolerance(const SimplicialComplex& c) {
+  return weld_tolerance(c.ambient_dimension(), c.simplex_dimension(), c.positions(), c.simplices());
+}
+
+Index count_weld_merges(const SimplicialComplex& c, double tol) {
+  const Index nV = c.num_vertices();
+  Clusters cl(nV);
+  join_close_vertices(c.positions().data(), nV, c.ambient_dimension(), tol, cl);
+  Index kept = 0;
+  for (Index v = 0; v < nV; ++v) kept += cl.find(v) == v;
+  return nV - kept;
 }
 
 SimplicialComplex SimplicialComplex::build(MeshData d, const BuildOptions& opts) {

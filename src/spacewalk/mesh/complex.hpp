@@ -151,4 +151,14 @@ class SimplicialComplex {
 /// \return human-readable problems; empty when the complex is valid.
 std::vector<std::string> validate(const SimplicialComplex& c);
 
+/// default_weld_tolerance() for a complex built without welding (of its data, which the
+/// build left unchanged).
+double default_weld_tolerance(const SimplicialComplex& c);
+
+/// How many vertices welding `c` at distance `tol` would merge away: build() with weld and
+/// this tolerance reports the same as num_welded_vertices(), but nothing is built. O(V) time
+/// and memory for vertices spread over space (they are sorted along a direction, not hashed).
+/// \pre c was built without welding
+Index count_weld_merges(const SimplicialComplex& c, double tol);
+
 }  // namespace sw

@@ -27,20 +27,23 @@ struct UnionFind {
 
 // Orientation sign that simplex s induces on its facet f relative to the sorted facet tuple:
 // (-1)^f times the parity of the permutation sorting the facet's vertices.
-int facet_sign(std::span<const Index> sv, int K, int f) {
+template <int K>
+int facet_sign(const Index* sv, int f) {
   Index t[3];
   int n = 0;
   for (int i = 0; i <= K; ++i)
     if (i != f) t[n++] = sv[i];
   int parity = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
+  for (int i = 0; i < K; ++i)
+    for (int j = i + 1; j < K; ++j)
       if (t[i] > t[j]) parity ^= 1;
   return ((f & 1) ^ parity) ? -1 : 1;
 }
 
-double angle_between(const double* a, const double* b, const double* c, int N) {
-  // interior angle at a of triangle (a, b, c)
+/// Interior angle at a of triangle (a, b, c); kN: N, or 0 for N known at run time only.
+template <int kN>
+double angle_between(const double* a, const double* b, const double* c, int n_rt) {
+  const int N = kN > 0 ? kN : n_rt;
   double uu = 0, vv = 0, uv = 0;
   for (int i = 0; i < N; ++i) {
     const double u = b[i] - a[i], v = c[i] - a[i];
@@ -50,81 +53,209 @@ double angle_between(const double* a, const double* b, const double* c, int N) {
   return std::atan2(cross, uv);
 }
 
+template <int kN>
+void angle_sums(const SimplicialComplex& c, std::vector<double>& angle_sum,
+                std::vector<char>& on_boundary) {
+  const int N = c.ambient_dimension();
+  const Index* t = c.simplices().data();
+  const Index* nb = c.neighbors().data();
+  for (Index s = 0; s < c.num_simplices(); ++s, t += 3, nb += 3)
+    for (int i = 0; i < 3; ++i) {
+      const int j = i == 2 ? 0 : i + 1, k = j == 2 ? 0 : j + 1;
+      angle_sum[t[i]] +=
+          angle_between<kN>(c.position_ptr(t[i]), c.position_ptr(t[j]), c.position_ptr(t[k]), N);
+      if (nb[i] == kBoundary) {
+        on_boundary[t[j]] = 1;
+        on_boundary[t[k]] = 1;
+      }
+    }
+}
+
 }  // namespace
 
 void vertex_angle_sums(const SimplicialComplex& c, std::vector<double>& angle_sum,
                        std::vector<char>& on_boundary) {
-  const int N = c.ambient_dimension();
   angle_sum.assign(c.num_vertices(), 0.0);
   on_boundary.assign(c.num_vertices(), 0);
-  for (Index s = 0; s < c.num_simplices(); ++s) {
-    auto t = c.simplex(s);
-    for (int i = 0; i < 3; ++i) {
-      angle_sum[t[i]] += angle_between(c.position_ptr(t[i]), c.position_ptr(t[(i + 1) % 3]),
-                                       c.position_ptr(t[(i + 2) % 3]), N);
-      if (c.neighbor(s, i) == kBoundary) {
-        on_boundary[t[(i + 1) % 3]] = 1;
-        on_boundary[t[(i + 2) % 3]] = 1;
-      }
-    }
+  switch (c.ambient_dimension()) {  // unrolled for the common N (the same sums)
+    case 3:
+      return angle_sums<3>(c, angle_sum, on_boundary);
+    case 4:
+      return angle_sums<4>(c, angle_sum, on_boundary);
+    default:
+      return angle_sums<0>(c, angle_sum, on_boundary);
   }
 }
 
 namespace {
 
+/// Local index of vertex v in simplex s (or -1).
+inline int local_of(const SimplicialComplex& c, Index s, Index v) {
+  const auto sv = c.simplex(s);
+  for (int i = 0; i < int(sv.size()); ++i)
+    if (sv[i] == v) return i;
+  return -1;
+}
+
 /// Vertices whose corners (simplex, local vertex) fall into more than one class when corners
 /// are joined across every facet containing the vertex (manifold neighbours and the
-/// half-facets of a non-manifold fan alike). O(simplices · K²), 4 bytes per corner.
-Index count_pinched_vertices(const SimplicialComplex& c) {
-  const int K = c.simplex_dimension(), vps = K + 1;
+/// half-facets of a non-manifold fan alike): each class is walked once from its first corner
+/// (a graph search over the adjacency), so a vertex whose second class starts is pinched.
+/// O(simplices · K²), one byte per corner.
+template <int K>
+Index pinched_vertices(const SimplicialComplex& c) {
+  constexpr int vps = K + 1;
   const Index nV = c.num_vertices(), nS = c.num_simplices();
-  if (K < 2 || nS == 0) return 0;
   const size_t corners = size_t(nS) * vps;
-  // Corner ids are 32-bit: simplex counts are capped at 2^31 − 1 by the readers, so only a
-  // K = 3 complex above 2^30 tetrahedra could exceed them; such a mesh is not checked.
-  if (corners > std::numeric_limits<std::uint32_t>::max()) return 0;
-  std::vector<std::uint32_t> parent(corners);
-  std::iota(parent.begin(), parent.end(), std::uint32_t(0));
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto unite = [&](std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  };
-  // Join the corners of simplex s (facet f) with those of simplex n at the same vertices.
-  auto join = [&](Index s, int f, Index n) {
-    const auto sv = c.simplex(s), nv = c.simplex(n);
-    for (int i = 0; i < vps; ++i) {
-      if (i == f) continue;
-      for (int j = 0; j < vps; ++j)
-        if (nv[j] == sv[i])
-          unite(std::uint32_t(size_t(s) * vps + i), std::uint32_t(size_t(n) * vps + j));
+  const Index* simp = c.simplices().data();
+  const Index* nbr = c.neighbors().data();
+  const std::int8_t* nbf = c.neighbor_facets().data();
+  std::vector<char> visited(corners, 0), seen(size_t(nV), 0), pinched(size_t(nV), 0);
+  std::vector<size_t> stack;
+  for (size_t k0 = 0; k0 < corners; ++k0) {
+    if (visited[k0]) continue;
+    const Index v = simp[k0];
+    if (seen[size_t(v)]) pinched[size_t(v)] = 1;
+    seen[size_t(v)] = 1;
+    visited[k0] = 1;
+    stack.assign(1, k0);
+    while (!stack.empty()) {
+      const size_t k = stack.back();
+      stack.pop_back();
+      const size_t s = k / vps;
+      const int j = int(k % vps);
+      for (int f = 0; f < vps; ++f) {  // the facets of s through v: all but the one opposite it
+        if (f == j) continue;
+        const Index n = nbr[s * vps + size_t(f)];
+        if (n >= 0) {
+          // v is in the shared facet: one of the neighbour's locals other than its facet's.
+          const int g = nbf[s * vps + size_t(f)];
+          const Index* nv = simp + size_t(n) * vps;
+          for (int l = 0; l < vps; ++l)
+            if (l != g && nv[l] == v) {
+              const size_t kn = size_t(n) * vps + size_t(l);
+              if (!visited[kn]) visited[kn] = 1, stack.push_back(kn);
+            }
+        } else if (SimplicialComplex::is_nonmanifold(n)) {
+          for (HalfFacet h : c.fan(kNonManifoldBase - n)) {
+            const Index m = Index(h / vps);
+            const int l = local_of(c, m, v);
+            const size_t km = size_t(m) * vps + size_t(l);
+            if (l >= 0 && !visited[km]) visited[km] = 1, stack.push_back(km);
+          }
+        }
+      }
     }
-  };
-  for (Index s = 0; s < nS; ++s)
-    for (int f = 0; f < vps; ++f) {
-      const Index n = c.neighbor(s, f);
-      if (n > s) join(s, f, n);
-    }
-  for (Index fan = 0; fan < c.num_nonmanifold_facets(); ++fan) {
-    const auto hf = c.fan(fan);
-    for (size_t k = 1; k < hf.size(); ++k)
-      join(Index(hf[0] / vps), int(hf[0] % vps), Index(hf[k] / vps));
-  }
-  constexpr std::uint32_t kUnseen = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> root(nV, kUnseen);
-  std::vector<char> pinched(nV, 0);
-  for (size_t k = 0; k < corners; ++k) {
-    const Index v = c.simplices()[k];
-    const std::uint32_t r = find(std::uint32_t(k));
-    if (root[v] == kUnseen)
-      root[v] = r;
-    else if (root[v] != r)
-      pinched[v] = 1;
   }
   return Index(std::count(pinched.begin(), pinched.end(), 1));
+}
+
+Index count_pinched_vertices(const SimplicialComplex& c) {
+  if (c.simplex_dimension() < 2 || c.num_simplices() == 0) return 0;
+  return c.simplex_dimension() == 2 ? pinched_vertices<2>(c) : pinched_vertices<3>(c);
+}
+
+/// The distinct edges of the complex (1-faces of its simplices), grouped by their smaller
+/// vertex, each group sorted by the larger one: the order of the sorted (smaller, larger)
+/// pairs, without sorting them all (a counting sort on the smaller vertex). `other` holds the
+/// larger vertices, group a at [first[a], first[a+1]).
+struct EdgeList {
+  std::vector<size_t> first;
+  std::vector<Index> other;
+  size_t size() const { return other.size(); }
+};
+
+EdgeList distinct_edges(const SimplicialComplex& c) {
+  const int vps = c.verts_per_simplex();
+  const Index nV = c.num_vertices(), nS = c.num_simplices();
+  EdgeList e;
+  e.first.assign(size_t(nV) + 2, 0);
+  const Index* sv = c.simplices().data();
+  for (Index s = 0; s < nS; ++s, sv += vps)
+    for (int i = 0; i < vps; ++i)
+      for (int j = i + 1; j < vps; ++j) ++e.first[size_t(std::min(sv[i], sv[j])) + 2];
+  for (size_t a = 2; a < e.first.size(); ++a) e.first[a] += e.first[a - 1];
+  e.other.resize(e.first.back());
+  sv = c.simplices().data();
+  for (Index s = 0; s < nS; ++s, sv += vps)
+    for (int i = 0; i < vps; ++i)
+      for (int j = i + 1; j < vps; ++j)
+        e.other[e.first[size_t(std::min(sv[i], sv[j])) + 1]++] = std::max(sv[i], sv[j]);
+  // Sort and deduplicate each group in place, compacting the array as it goes.
+  size_t w = 0;
+  for (Index a = 0; a < nV; ++a) {
+    Index* b = e.other.data() + e.first[size_t(a)];
+    Index* end = e.other.data() + e.first[size_t(a) + 1];
+    if (end - b <= 16) {  // a few per vertex on a mesh: insertion sort
+      for (Index* p = b + 1; p < end; ++p)
+        for (Index* q = p; q > b && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
+    } else {
+      std::sort(b, end);
+    }
+    e.first[size_t(a)] = w;
+    for (Index* p = b; p < end; ++p)
+      if (p == b || p[0] != p[-1]) e.other[w++] = *p;
+  }
+  e.first[size_t(nV)] = w;
+  e.first.resize(size_t(nV) + 1);
+  e.other.resize(w);
+  e.other.shrink_to_fit();
+  return e;
+}
+
+/// The stableNorm() of the vector (x0, x1, x2) with Eigen's arithmetic for three coefficients
+/// (one block: the largest magnitude as the scale, then (y0² + y1²) + y2² of the scaled
+/// vector), without its generic machinery (the mean edge length's loop; tests/test_mesh.cpp
+/// holds the two equal bit for bit).
+double stable_norm3(double x0, double x1, double x2) {
+  const double m = std::max({std::abs(x0), std::abs(x1), std::abs(x2)});
+  if (!(m > 0)) return 0;
+  double scale = m, inv = 1 / m;
+  if (inv > std::numeric_limits<double>::max()) {
+    inv = std::numeric_limits<double>::max();
+    scale = 1 / inv;
+  } else if (m > std::numeric_limits<double>::max()) {
+    inv = 1;
+  }
+  const double y0 = x0 * inv, y1 = x1 * inv, y2 = x2 * inv;
+  return scale * std::sqrt((y0 * y0 + y1 * y1) + y2 * y2);
+}
+
+/// Whether the simplices can be oriented consistently across every manifold facet: the
+/// orientations are propagated (breadth first) and a conflict means no.
+template <int K>
+bool orientable(const SimplicialComplex& c) {
+  constexpr int vps = K + 1;
+  const Index nS = c.num_simplices();
+  const Index* simp = c.simplices().data();
+  const Index* nbr = c.neighbors().data();
+  const std::int8_t* nbf = c.neighbor_facets().data();
+  std::vector<signed char> orient(size_t(nS), 0);
+  std::vector<Index> queue;
+  queue.reserve(size_t(nS));
+  for (Index s0 = 0; s0 < nS; ++s0) {
+    if (orient[size_t(s0)]) continue;
+    orient[size_t(s0)] = 1;
+    queue.clear();
+    queue.push_back(s0);
+    for (size_t qi = 0; qi < queue.size(); ++qi) {
+      const Index s = queue[qi];
+      for (int f = 0; f < vps; ++f) {
+        const Index n = nbr[size_t(s) * vps + f];
+        if (n < 0) continue;
+        const int g = nbf[size_t(s) * vps + f];
+        const int want = -orient[size_t(s)] * facet_sign<K>(simp + size_t(s) * vps, f) *
+                         facet_sign<K>(simp + size_t(n) * vps, g);
+        if (!orient[size_t(n)]) {
+          orient[size_t(n)] = static_cast<signed char>(want);
+          queue.push_back(n);
+        } else if (orient[size_t(n)] != want) {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -153,31 +284,32 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
     if (n >= 0) ++manifold_hf;
   const long long facets = r.boundary_facets + manifold_hf / 2 + r.nonmanifold_facets;
 
-  // Distinct edges (also gives the mean edge length).
-  std::vector<std::uint64_t> edges;
-  edges.reserve(size_t(nS) * (vps * (vps - 1) / 2));
-  for (Index s = 0; s < nS; ++s) {
-    auto sv = c.simplex(s);
-    for (int i = 0; i < vps; ++i)
-      for (int j = i + 1; j < vps; ++j) {
-        std::uint64_t a = std::uint32_t(std::min(sv[i], sv[j])),
-                      b = std::uint32_t(std::max(sv[i], sv[j]));
-        edges.push_back(a << 32 | b);
+  // Distinct edges (also gives the mean edge length), in the order of their sorted vertex
+  // pairs: the mean is summed in that order.
+  {
+    const EdgeList edges = distinct_edges(c);
+    r.edges = (long long)edges.size();
+    // Overflow-safe for any finite coordinates: halve before subtracting (|a/2 − b/2| <=
+    // DBL_MAX), stableNorm (no overflowing squares), average the halves; only a true mean
+    // above DBL_MAX gives +inf. One vector for every difference (stableNorm of a plain vector:
+    // the same arithmetic as of the expression, without a temporary each).
+    double half_mean = 0;
+    const double inv_e = edges.size() == 0 ? 0.0 : 1.0 / double(edges.size());
+    Vec d(N);
+    for (Index a = 0; a < nV; ++a)
+      for (size_t k = edges.first[size_t(a)]; k < edges.first[size_t(a) + 1]; ++k) {
+        if (N == 3) {
+          const double *p = c.position_ptr(a), *q = c.position_ptr(edges.other[k]);
+          half_mean += stable_norm3(0.5 * p[0] - 0.5 * q[0], 0.5 * p[1] - 0.5 * q[1],
+                                    0.5 * p[2] - 0.5 * q[2]) *
+                       inv_e;
+          continue;
+        }
+        d.noalias() = 0.5 * c.position(a) - 0.5 * c.position(edges.other[k]);
+        half_mean += d.stableNorm() * inv_e;
       }
+    r.mean_edge_length = 2 * half_mean;
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  r.edges = (long long)edges.size();
-  // Overflow-safe for any finite coordinates: halve before subtracting (|a/2 − b/2| <= DBL_MAX),
-  // stableNorm (no overflowing squares), average the halves; only a true mean above DBL_MAX
-  // gives +inf.
-  double half_mean = 0;
-  const double inv_e = edges.empty() ? 0.0 : 1.0 / double(edges.size());
-  for (std::uint64_t e : edges)
-    half_mean +=
-        (0.5 * c.position(Index(e >> 32)) - 0.5 * c.position(Index(e & 0xffffffffu))).stableNorm() *
-        inv_e;
-  r.mean_edge_length = 2 * half_mean;
 
   if (K == 2) r.faces = nS;  // the triangles are the simplices
   if (K == 3) {
@@ -198,7 +330,7 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
   // Boundary components: boundary facets joined through shared vertices (K=1: each free end).
   if (K == 1) {
     r.boundary_components = r.boundary_facets;
-  } else {
+  } else if (r.boundary_facets > 0) {
     UnionFind bf(nV);
     std::vector<char> on_b(nV, 0);
     for (Index s = 0; s < nS; ++s)
@@ -221,32 +353,7 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
 
   // Orientability: propagate orientations across manifold facets (BFS); a conflict means
   // non-orientable. Non-manifold facets do not constrain it.
-  std::vector<signed char> orient(nS, 0);
-  std::vector<Index> queue;
-  queue.reserve(nS);
-  for (Index s0 = 0; s0 < nS && r.orientable; ++s0) {
-    if (orient[s0]) continue;
-    orient[s0] = 1;
-    queue.clear();
-    queue.push_back(s0);
-    for (size_t qi = 0; qi < queue.size() && r.orientable; ++qi) {
-      const Index s = queue[qi];
-      for (int f = 0; f < vps; ++f) {
-        const Index n = c.neighbor(s, f);
-        if (n < 0) continue;
-        const int g = c.neighbor_facet(s, f);
-        const int want =
-            -orient[s] * facet_sign(c.simplex(s), K, f) * facet_sign(c.simplex(n), K, g);
-        if (!orient[n]) {
-          orient[n] = static_cast<signed char>(want);
-          queue.push_back(n);
-        } else if (orient[n] != want) {
-          r.orientable = false;
-          break;
-        }
-      }
-    }
-  }
+  r.orientable = K == 1 ? orientable<1>(c) : K == 2 ? orientable<2>(c) : orientable<3>(c);
 
   if (K == 2 && r.boundary_facets == 0 && r.manifold && r.components == 1) {
     r.genus = r.orientable ? (2 - r.euler_characteristic) / 2 : 2 - r.euler_characteristic;
@@ -262,19 +369,20 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
     r.gauss_bonnet_expected = 2 * pi * double(r.euler_characteristic);
   }
 
-  r.bbox_min = Vec::Zero(N);
-  r.bbox_max = Vec::Zero(N);
+  // Bounding box of the used vertices (exact: minima and maxima, in any order).
+  std::vector<double> lo(size_t(N), 0.0), hi(size_t(N), 0.0);
   bool first = true;
   for (Index v = 0; v < nV; ++v) {
     if (!used[v]) continue;
-    if (first) {
-      r.bbox_min = r.bbox_max = c.position(v);
-      first = false;
-    } else {
-      r.bbox_min = r.bbox_min.cwiseMin(c.position(v));
-      r.bbox_max = r.bbox_max.cwiseMax(c.position(v));
+    const double* x = c.position_ptr(v);
+    for (int i = 0; i < N; ++i) {
+      lo[size_t(i)] = first ? x[i] : std::min(lo[size_t(i)], x[i]);
+      hi[size_t(i)] = first ? x[i] : std::max(hi[size_t(i)], x[i]);
     }
+    first = false;
   }
+  r.bbox_min = Eigen::Map<const Vec>(lo.data(), N);
+  r.bbox_max = Eigen::Map<const Vec>(hi.data(), N);
   return r;
 }
 

@@ -361,3 +361,71 @@ TEST(HapticsVolumeS3, ClosedManifoldFeelsNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A curved 3-manifold with boundary: the graph of a wavy field over a 14³ grid in R^4 (the
+/// bench's field volume, smaller), so lines from P bend at every facet.
+sw::SimplicialComplex wavy_volume() {
+  sw::io::ScalarField f;
+  f.dimension = 3;
+  f.size = {14, 14, 14};
+  f.values.resize(14 * 14 * 14);
+  for (int k = 0; k < 14; ++k)
+    for (int j = 0; j < 14; ++j)
+      for (int i = 0; i < 14; ++i)
+        f.values[size_t(i + 14 * (j + 14 * k))] = 0.6 * std::sin(0.5 * i) * std::cos(0.4 * (j + k));
+  f.name = "wavy";
+  return sw::SimplicialComplex::build(sw::io::field_mesh(f));
+}
+
+}  // namespace
+
+// The carried development answers the lines from P as the walker does: on a curved volume,
+// along a path of ticks that sweeps the probe through the boundary and back (a Lissajous
+// figure over ±1.2 of the 1-wide volume), in static and dynamic mode, every contact of the
+// development model equals the from-P search's (the walker for every line), and most lines
+// never reach the walker.
+TEST(HapticsVolume, CarriedDevelopmentGivesTheFromPSearchsForces) {
+  Volume v(wavy_volume());
+  SimplexPoint p = v.locate(v.vw.point(v.mesh.num_simplices() / 2, sw::Vec4::Constant(0.25)));
+  for (Mode mode : {Mode::kStatic, Mode::kDynamic}) {
+    ForceOptions o = opts(mode);
+    o.damping = 2;
+    o.gain = 0.5;
+    o.dead_zone = 0.3;
+    VolumeForceModel dev(v.vw, p, o), ref(v.vw, p, o);
+    ref.use_development(false);
+    ASSERT_TRUE(dev.uses_development());
+    int touching = 0;
+    for (int t = 0; t < 4000; ++t) {
+      const double s = t * 2e-3;
+      const Vec3 probe(0.9 * std::sin(3.1 * s), 0.7 * std::sin(2.3 * s + 0.4),
+                       0.8 * std::sin(1.7 * s + 1.1));
+      const auto& a = dev.tick(probe, kDt);
+      const auto& b = ref.tick(probe, kDt);
+      SCOPED_TRACE(testing::Message()
+                   << (mode == Mode::kStatic ? "static" : "dynamic") << " tick " << t);
+      // A probe within round-off of the boundary may touch it in one and not the other, with
+      // a force of round-off either way.
+      if (std::max(a.depth, b.depth) > 1e-9) ASSERT_EQ(a.touching, b.touching);
+      ASSERT_EQ(a.in_range, b.in_range);
+      ASSERT_NEAR((a.force - b.force).norm(), 0, 1e-9 * kK);
+      ASSERT_NEAR((a.proxy - b.proxy).norm(), 0, 1e-10);
+      ASSERT_NEAR(a.depth, b.depth, 1e-10);
+      ASSERT_NEAR((a.surface - b.surface).norm(), 0, 1e-10);
+      // The same point (on a shared facet it may be told in either tetrahedron).
+      ASSERT_NEAR(
+          (v.vw.point(a.where.simplex, a.where.bary) - v.vw.point(b.where.simplex, b.where.bary))
+              .norm(),
+          0, 1e-10);
+      ASSERT_NEAR((dev.walker().point() - ref.walker().point()).norm(), 0, 1e-12);
+      touching += a.touching;
+    }
+    EXPECT_GT(touching, 400);
+    EXPECT_LT(touching, 3600);
+    EXPECT_EQ(ref.lines().developed, 0);
+    EXPECT_GT(dev.lines().developed, 20 * dev.lines().walked)
+        << "developed " << dev.lines().developed << ", walked " << dev.lines().walked;
+  }
+}

@@ -52,6 +52,11 @@ double VolumeForceModel::walk_towards(const Vec3& offset, Vec3& point, walk::Sim
   return walk_from_p(offset, point, where);
 }
 
+void VolumeForceModel::use_development(bool on) {
+  develop_ = on;
+  dev_.clear();
+}
+
 double VolumeForceModel::walk_from_p(const Vec3& offset, Vec3& point, walk::SimplexPoint& where) {
   stopped_ = walk::StopReason::kLength;
   const walk::SimplexPoint p = walker_.where();
@@ -60,12 +65,30 @@ double VolumeForceModel::walk_from_p(const Vec3& offset, Vec3& point, walk::Simp
   point.setZero();
   if (!(len > 0)) return 0;
   const ViewFrame& f = walker_.frame();
+  const Vec3 u = offset / len;
+  const Vec4 pb(p.bary[0], p.bary[1], p.bary[2], p.bary[3]);
+  if (develop_) {
+    dev_.root(*vw_, p.simplex, pb, f.origin, f.rotation);
+    const detail::Development::Line l = dev_.line(u, len);
+    if (l.result != detail::Development::Result::kUnsure) {
+      ++lines_.developed;
+      scratch_.tet = l.tet;
+      scratch_.bary = l.bary;
+      where.simplex = l.tet;
+      where.bary = l.bary;
+      point = l.length * u;
+      if (l.result == detail::Development::Result::kLength) return len;
+      stopped_ = walk::StopReason::kBoundary;
+      add_constraint(point, l.normal);
+      return l.length;
+    }
+  }
+  ++lines_.walked;
   scratch_.tet = p.simplex;
-  scratch_.bary = Vec4(p.bary[0], p.bary[1], p.bary[2], p.bary[3]);
+  scratch_.bary = pb;
   scratch_.frame = f;
   scratch_.prev_w.resize(0);
   scratch_.rotations_since = 0;
-  const Vec3 u = offset / len;
   scratch_.direction.noalias() = f.rotation.topRows(3).transpose() * u;
   scratch_.direction.normalize();
   walk::VolumeWalkOptions wo;
@@ -81,23 +104,25 @@ double VolumeForceModel::walk_from_p(const Vec3& offset, Vec3& point, walk::Simp
   return r.length;
 }
 
+void VolumeForceModel::add_constraint(const Vec3& at, const Vec3& n) {
+  for (int j = 0; j < faces_; ++j)
+    if (1 - normals_[j].dot(n) < kSameNormal && std::abs((at - points_[j]).dot(n)) < kSameNormal)
+      return;
+  if (faces_ == kMaxConstraints) return;
+  normals_[faces_] = n;
+  points_[faces_++] = at;
+}
+
 void VolumeForceModel::collect(const Vec3& at, const Vec3& approach) {
   const Mat& rot = scratch_.frame.rotation;
-  auto add = [&](const Vec3& n) {
-    for (int j = 0; j < faces_; ++j)
-      if (1 - normals_[j].dot(n) < kSameNormal && std::abs((at - points_[j]).dot(n)) < kSameNormal)
-        return;
-    if (faces_ == kMaxConstraints) return;
-    normals_[faces_] = n;
-    points_[faces_++] = at;
-  };
   bool found = false;
   for (int i = 0; i < 4; ++i)
     if (scratch_.bary[i] == 0 && vw_->complex().neighbor(scratch_.tet, i) == kBoundary) {
       const Vec3 n = rot.topRows(3) * vw_->outward_normal(scratch_.tet, i);
-      if (n.norm() > 0) add(n.normalized()), found = true;
+      if (n.norm() > 0) add_constraint(at, n.normalized()), found = true;
     }
-  if (!found) add(approach);  // a boundary edge/vertex reached from an inner tetrahedron
+  if (!found)
+    add_constraint(at, approach);  // a boundary edge/vertex reached from an inner tetrahedron
 }
 
 Vec3 VolumeForceModel::project(const Vec3& probe) const {

@@ -28,7 +28,14 @@
 /// gain · (|o| − dead zone) along o; P moves along the straightest line of the manifold
 /// (Walker::step3) and stops on the boundary; the boundary ahead of P, within |o|, is felt.
 ///
+/// The walks from P are answered from P's neighbourhood developed into P's view space
+/// (haptics/detail/development.hpp), carried from tick to tick: the same lines the walker
+/// would walk, a few dot products per facet, each tetrahedron developed once while P stays in
+/// its tetrahedron; lines through an edge or a vertex of the complex, or within round-off of
+/// one, go to the walker (use_development(false): the walker for every line, the reference).
+///
 /// Cost of a tick: one walk of length |o| (O(facets crossed)) and O(N²) for the frame.
+#include <spacewalk/haptics/detail/development.hpp>
 #include <spacewalk/haptics/force.hpp>
 #include <spacewalk/walk/volume.hpp>
 #include <spacewalk/walk/walker.hpp>
@@ -56,6 +63,16 @@ class VolumeForceModel : public Model {
   /// \return the length walked before a boundary, or |offset| when none was met
   double walk_towards(const Vec3& offset, Vec3& point, walk::SimplexPoint& where);
 
+  /// Answer the lines from P from the carried development (default), or walk each with the
+  /// 3-manifold walker (the search the development is tested against; same forces).
+  void use_development(bool on);
+  bool uses_development() const { return develop_; }
+  /// Lines from P answered so far: from the development, and by the walker.
+  struct Lines {
+    long long developed = 0, walked = 0;
+  };
+  const Lines& lines() const { return lines_; }
+
   const walk::Walker& walker() const override { return walker_; }
   walk::Walker& walker() { return walker_; }
   const ForceOptions& options() const override { return opt_; }
@@ -76,6 +93,8 @@ class VolumeForceModel : public Model {
   double walk_from_p(const Vec3& offset, Vec3& point, walk::SimplexPoint& where);
   /// Add the boundary facets of scratch_'s tetrahedron through its point (at `at`, view).
   void collect(const Vec3& at, const Vec3& approach);
+  /// One constraint: the plane through `at` with outward unit normal n (view coordinates).
+  void add_constraint(const Vec3& at, const Vec3& n);
   /// The probe projected onto the constraint planes (alternating projections).
   Vec3 project(const Vec3& probe) const;
   static constexpr int kMaxConstraints = 6;
@@ -84,6 +103,9 @@ class VolumeForceModel : public Model {
   Vec3 normals_[kMaxConstraints];  // their outward normals, P's view coordinates
   Vec3 points_[kMaxConstraints];   // a point of each facet's plane, P's view coordinates
   walk::StopReason stopped_ = walk::StopReason::kLength;
+  bool develop_ = true;
+  detail::Development dev_;
+  Lines lines_;
 };
 
 }  // namespace sw::haptics

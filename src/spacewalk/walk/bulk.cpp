@@ -3,6 +3,7 @@
 
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/memory.hpp>
+#include <spacewalk/walk/detail/lift.hpp>
 #include <spacewalk/walk/detail/walk_lanes.hpp>
 
 #include <algorithm>
@@ -95,11 +96,9 @@ namespace {
 /// (FastLaneT<PathLog>), the general code through the observer interface; the buffers keep
 /// their capacity from walk to walk. kN: N, or 0 for N known only at run time.
 ///
-/// The points are those of WalkMesh::point_into(): a plain crossing's point is
-/// b_j·v_j + b_k·v_k over the crossed edge's ends, which is point_into's three-term sum
-/// exactly (its third product is a zero, y + ±0 = y for y ≠ 0, and two terms commute); a
-/// point with a coordinate 0 is recomputed with the three terms (a sum of zeros keeps the
-/// sign the three-term order gives it). Lifting in the lane, not after the walk: the new
+/// The points are those of WalkMesh::point_into(): a plain crossing's point is the two-term sum
+/// over the crossed edge's ends (detail::lift_edge_point), or the three-term one where that
+/// cannot tell the sign of a zero. Lifting in the lane, not after the walk: the new
 /// face's vertex indices were prefetched with its record, and its vertices are mostly in
 /// cache, since the neighbouring lanes (neighbouring members of a family) have just passed
 /// the same faces.
@@ -123,13 +122,8 @@ class PathLog final : public WalkObserver {
     double* p = push(f);
     const Index* t = simp_ + 3 * size_t(g);
     const Index v1 = t[detail::kNext3[e]], v0 = t[detail::kPrev3[e]];
-    const double *a = pos_ + size_t(n) * size_t(v1), *c = pos_ + size_t(n) * size_t(v0);
-    double product = 1;
-    for (int i = 0; i < n; ++i) {
-      p[i] = b1 * a[i] + b0 * c[i];
-      product *= p[i];
-    }
-    if (product == 0) [[unlikely]] {  // a coordinate 0 (or an underflow): three terms in f
+    if (!detail::lift_edge_point<kN>(pos_ + size_t(n) * size_t(v1), pos_ + size_t(n) * size_t(v0),
+                                     b1, b0, p, n)) [[unlikely]] {  // three terms, in f
       const Index* tf = simp_ + 3 * size_t(f);
       double b[3];
       for (int i = 0; i < 3; ++i) b[i] = tf[i] == v1 ? b1 : tf[i] == v0 ? b0 : 0.0;

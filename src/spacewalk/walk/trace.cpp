@@ -1,6 +1,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/parallel.hpp>
+#include <spacewalk/walk/detail/lift.hpp>
 #include <spacewalk/walk/trace.hpp>
 
 #include <algorithm>
@@ -67,7 +68,14 @@ struct Recorder : WalkObserver {
       if (q + kAhead / 2 < np)
         for (Index v : m.simplex(points[q + kAhead / 2].face))
           __builtin_prefetch(m.position_ptr(v));
-      wm->point_into(points[q], x);
+      // A crossing point (one barycentric exactly 0) from its edge's two vertices.
+      const SurfacePoint& p = points[q];
+      const int z = p.bary[0] == 0 ? 0 : p.bary[1] == 0 ? 1 : p.bary[2] == 0 ? 2 : 3;
+      const auto s = m.simplex(p.face);
+      if (z == 3 || !detail::lift_edge_point<0>(
+                        m.position_ptr(s[z == 0 ? 1 : 0]), m.position_ptr(s[z == 2 ? 1 : 2]),
+                        p.bary[z == 0 ? 1 : 0], p.bary[z == 2 ? 1 : 2], x, n))
+        wm->point_into(p, x);
       x += n;
       out->path.simplices.push_back(points[q].face);
     }

@@ -6,9 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
+#include <utility>
+#include <vector>
 
 using namespace sw;
 
@@ -273,4 +277,164 @@ TEST(Mesh, ShuffledSimplexOrderGivesTheSameTopology) {
   EXPECT_EQ(got.euler_characteristic, ref.euler_characteristic);
   EXPECT_EQ(got.orientable, ref.orientable);
   EXPECT_EQ(got.edges, ref.edges);
+}
+
+namespace {
+
+/// The distinct edges of c by brute force (a set of sorted pairs), the mean of their lengths
+/// summed in sorted order as Eigen's stableNorm of the half difference: the definition
+/// compute_topology's counting sort and its three-coordinate norm must reproduce bit for bit.
+std::pair<long long, double> edges_by_definition(const SimplicialComplex& c) {
+  std::set<std::pair<Index, Index>> e;
+  for (Index s = 0; s < c.num_simplices(); ++s) {
+    const auto sv = c.simplex(s);
+    for (size_t i = 0; i < sv.size(); ++i)
+      for (size_t j = i + 1; j < sv.size(); ++j)
+        e.insert({std::min(sv[i], sv[j]), std::max(sv[i], sv[j])});
+  }
+  double half = 0;
+  const double inv = e.empty() ? 0.0 : 1.0 / double(e.size());
+  for (const auto& [a, b] : e)
+    half += (0.5 * c.position(a) - 0.5 * c.position(b)).stableNorm() * inv;
+  return {(long long)e.size(), 2 * half};
+}
+
+/// Random simplices over nV random vertices (coordinates of every magnitude), some repeated.
+MeshData random_complex(int N, int K, int nV, int nS, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<Index> vert(0, nV - 1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> mag(-300, 300);
+  MeshData d;
+  d.N = N, d.K = K, d.name = "random";
+  for (int i = 0; i < nV * N; ++i) d.positions.push_back(std::ldexp(u(rng), mag(rng) % 40));
+  for (int s = 0; s < nS; ++s) {
+    std::vector<Index> t;
+    while (int(t.size()) < K + 1) {
+      const Index v = vert(rng);
+      if (std::find(t.begin(), t.end(), v) == t.end()) t.push_back(v);
+    }
+    d.simplices.insert(d.simplices.end(), t.begin(), t.end());
+    if (s % 5 == 0) d.simplices.insert(d.simplices.end(), t.rbegin(), t.rend());  // again
+  }
+  return d;
+}
+
+/// How many vertices the default weld merges: what build() with weld reports.
+Index welded_by_build(const MeshData& d) {
+  BuildOptions o;
+  o.weld = true;
+  return SimplicialComplex::build(d, o).num_welded_vertices();
+}
+
+}  // namespace
+
+// The counts a faster algorithm could get wrong, against their definitions: edges (K = 1, 2, 3,
+// simplices listed twice, non-manifold fans, random vertices of every magnitude) and the mean
+// edge length bit for bit, for N = 3 (the unrolled norm) and N = 5.
+TEST(Mesh, EdgesAndMeanEdgeLengthAreTheirDefinitions) {
+  for (int K = 1; K <= 3; ++K)
+    for (int N : {3, 5}) {
+      if (N < K) continue;
+      const SimplicialComplex c =
+          SimplicialComplex::build(random_complex(N, K, 40, 120, unsigned(10 * K + N)));
+      const auto [edges, mean] = edges_by_definition(c);
+      const TopologyInfo t = compute_topology(c);
+      SCOPED_TRACE(testing::Message() << "K " << K << " N " << N);
+      EXPECT_EQ(t.edges, edges);
+      EXPECT_EQ(t.mean_edge_length, mean);
+      if (K >= 2) {
+        EXPECT_GT(t.nonmanifold_facets, 0) << "the random complex has fans";
+      }
+    }
+  // Coordinates whose squares would overflow and ones near the smallest normal doubles.
+  for (double scale : {1e300, 1e-300, 1.0}) {
+    MeshData d = grid(5, 4, 1);
+    for (double& x : d.positions) x = scale * (x + 0.25);
+    const SimplicialComplex c = SimplicialComplex::build(d);
+    EXPECT_EQ(compute_topology(c).mean_edge_length, edges_by_definition(c).second) << scale;
+  }
+}
+
+// Pinched vertices where the fan around a vertex passes a non-manifold edge: three pages round
+// edge (0, 1), each page two triangles round vertex 0, are one star through the fan (not
+// pinched); a fourth fan of triangles at 0 that touches the rest only there is pinched. A
+// bow-tie's boundary passes through its pinch twice: one boundary component, one component.
+TEST(Mesh, PinchesThroughNonManifoldEdgesAndBoundariesThroughVertices) {
+  std::vector<double> p = {0, 0, 0, 1, 0, 0};
+  std::vector<Index> s;
+  for (int page = 0; page < 3; ++page) {
+    const double a = 2 * std::numbers::pi * page / 3;
+    const Index b = Index(p.size() / 3), e = b + 1;
+    p.insert(p.end(), {0.5, std::cos(a), std::sin(a), 0, 1.5 * std::cos(a), 1.5 * std::sin(a)});
+    s.insert(s.end(), {0, 1, b, 0, b, e});
+  }
+  const auto book = compute_topology(SimplicialComplex::build(make(3, 2, p, s)));
+  EXPECT_EQ(book.nonmanifold_facets, 1);
+  EXPECT_EQ(book.nonmanifold_vertices, 0);
+  const Index f = Index(p.size() / 3);
+  p.insert(p.end(), {-1, 0, 0, -1, -1, 0, 0, -1, -1});
+  s.insert(s.end(), {0, f, f + 1, 0, f + 1, f + 2});
+  const auto pinched = compute_topology(SimplicialComplex::build(make(3, 2, p, s)));
+  EXPECT_EQ(pinched.nonmanifold_vertices, 1);
+  EXPECT_EQ(pinched.components, 1);
+  auto bowtie = compute_topology(SimplicialComplex::build(
+      make(3, 2, {0, 0, 0, 1, 0, 0, 1, 1, 0, -1, 0, 0, -1, -1, 0}, {0, 1, 2, 0, 3, 4})));
+  EXPECT_EQ(bowtie.boundary_facets, 6);
+  EXPECT_EQ(bowtie.boundary_components, 1);
+  EXPECT_EQ(bowtie.components, 1);
+  EXPECT_EQ(bowtie.edges, 6);
+  EXPECT_FALSE(bowtie.genus.has_value());
+  // Non-orientable through a long way round, with a non-manifold edge elsewhere that must not
+  // constrain it: a Klein bottle grid with a flap on one of its edges.
+  MeshData k = grid(8, 6, 2);
+  const Index flap = k.num_vertices();
+  k.positions.insert(k.positions.end(), {0.5, 0.5, 3});
+  k.simplices.insert(k.simplices.end(), {0, 1, flap});
+  const auto kt = compute_topology(SimplicialComplex::build(k));
+  EXPECT_FALSE(kt.orientable);
+  EXPECT_EQ(kt.nonmanifold_facets, 1);
+  EXPECT_EQ(kt.nonmanifold_vertices, 0);
+}
+
+// The near-coincident count (no second build) is what the weld merges: seams jittered within
+// the weld distance, a chain of points each within it of the next (merged transitively), all
+// vertices at one point, a lattice aligned with the axes, and seams far from the origin.
+TEST(Mesh, NearCoincidentVerticesAreWhatTheWeldMerges) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-1, 1);
+  auto check = [&](const MeshData& d, Index expect, const char* what) {
+    const SimplicialComplex c = SimplicialComplex::build(d);
+    EXPECT_EQ(count_weld_merges(c, default_weld_tolerance(c)), expect) << what;
+    EXPECT_EQ(welded_by_build(d), expect) << what;
+  };
+  // A 12×9 grid whose seam column is listed twice, the copy moved by 1e-5 of an edge.
+  MeshData seam = grid(12, 9, 0);
+  const Index nv = seam.num_vertices();
+  for (int j = 0; j <= 9; ++j) {
+    seam.positions.insert(seam.positions.end(),
+                          {12 + 1e-5 * jitter(rng), double(j) + 1e-5 * jitter(rng), 0});
+  }
+  seam.simplices.insert(seam.simplices.end(), {nv, nv + 1, 0});
+  check(seam, 10, "seam");
+  for (double offset : {1e6, -3e7}) {
+    MeshData far = seam;
+    for (size_t i = 0; i < far.positions.size(); i += 3) far.positions[i] += offset;
+    check(far, 10, "seam far from the origin");
+  }
+  // A chain: 30 points 0.4 weld distances apart along a diagonal (each within the distance of
+  // the next, the ends 12 apart) in a mesh of unit edges: one cluster of 30.
+  MeshData chain = grid(6, 6, 0);
+  const double tol = default_weld_tolerance(chain);
+  for (int i = 0; i < 30; ++i)
+    chain.positions.insert(chain.positions.end(),
+                           {3.5 + 0.4 * tol * i / std::sqrt(3.0),
+                            3.5 + 0.4 * tol * i / std::sqrt(3.0), 0.4 * tol * i / std::sqrt(3.0)});
+  ASSERT_NEAR(default_weld_tolerance(chain), tol, 1e-12 * tol);  // unused vertices: no edges
+  check(chain, 29, "chain");
+  // Every vertex at one point (a degenerate file): all but one merge, in linear time.
+  MeshData one = make(3, 1, std::vector<double>(3 * 20000, 2.5), {0, 1});
+  check(one, 19999, "one point");
+  // An axis-aligned lattice: nothing merges.
+  check(grid(40, 30, 0), 0, "lattice");
 }

@@ -1,15 +1,20 @@
 #pragma once
 // Shared fixtures of the benchmarks: meshes built once per process, random walk
 // starts, and percentile helpers. Header-only; each bench_*.cpp is its own executable.
+#include <spacewalk/io/io.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 #include <spacewalk/walk/surface.hpp>
 
 #include "../tests/walk_meshes.hpp"  // rotated(): the same embedding the tests use
 
+#include <stdlib.h>  // mkdtemp
+
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -102,6 +107,40 @@ inline double quantile(std::vector<double>& v, double q) {
 inline std::string torus_spec(long faces) {
   const long m = std::lround(std::sqrt(double(faces)));  // 2·m·(m/2) = m² faces
   return "torus:R=1,r=0.4,res=" + std::to_string(m) + "x" + std::to_string(m / 2);
+}
+
+/// The 1M- and 10M-face tori of the benchmarks (1000×500 as everywhere, and 3162×1581:
+/// 9.998 M faces).
+inline const std::string kTorus1M = "torus:R=1,r=0.4,res=1000x500";
+inline const std::string kTorus10M = torus_spec(10'000'000);
+
+/// A folder of this process's mesh files, removed at exit.
+struct MeshFiles {
+  std::filesystem::path dir;
+  std::map<std::string, std::string> paths;
+  MeshFiles() {
+    char tmpl[] = "/tmp/spacewalk-bench-XXXXXX";
+    dir = mkdtemp(tmpl);
+  }
+  ~MeshFiles() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
+
+/// The file of a shape spec in a format (write_mesh's extension: "ply" = binary PLY, "off",
+/// "obj"), written once per process into a temporary folder, so it is read from the page
+/// cache: meshes of 10M faces for the load, info and render benchmarks without a copy in the
+/// repository.
+inline const std::string& mesh_file(const std::string& spec, const std::string& ext) {
+  static MeshFiles files;
+  const std::string key = spec + "." + ext;
+  auto it = files.paths.find(key);
+  if (it != files.paths.end()) return it->second;
+  const std::string path =
+      (files.dir / ("mesh" + std::to_string(files.paths.size()) + "." + ext)).string();
+  sw::io::write_mesh(sw::shapes::make_shape(spec), path);
+  return files.paths.emplace(key, path).first->second;
 }
 
 }  // namespace swbench

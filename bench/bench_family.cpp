@@ -8,11 +8,14 @@
 // free_ms (destroying the result) split the wall time per call.
 // BM_FamilyCsv: what `spacewalk family 'torus:R=1,r=0.4,res=1000x500' --start 0:1,1,1 --angle 0
 // --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F` traces: the members through
-// walk::trace_family_each in batches, each batch turned into CSV text (not timed: the tracing
-// alone is `--stats`' figure); counter ns_per_crossing = that figure.
+// walk::trace_family_paths_each (walk_many's lanes, paths recorded) in batches, each batch
+// turned into CSV text (not timed: the tracing alone is `--stats`' figure); counter
+// ns_per_crossing = that figure. BM_FamilyNpz: the same family as `-o F.npz`. Both also on the
+// 10M-face torus (3162×1581).
 #include "bench_common.hpp"
 
 #include <spacewalk/io/paths.hpp>
+#include <spacewalk/walk/bulk.hpp>
 #include <spacewalk/walk/trace.hpp>
 
 #include <benchmark/benchmark.h>
@@ -70,13 +73,22 @@ void BM_Family(benchmark::State& state) {
 void BM_FamilySmall(benchmark::State& state) {
   family(state, 16);
 }
-void BM_FamilyCsv(benchmark::State& state) {
-  const swbench::Surface& s = swbench::surface("torus:R=1,r=0.4,res=1000x500");
+/// The CLI's fan of 2500 (length 1.3, one thread) on the 1M torus, or on the 10M one.
+sw::walk::FamilyOptions cli_fan() {
   sw::walk::FamilyOptions opt;
   opt.kind = sw::walk::FamilyOptions::Kind::kFan;
   opt.count = 2500;
   opt.threads = 1;
   opt.trace.length = 1.3;
+  return opt;
+}
+const swbench::Surface& fan_surface(int which) {
+  return swbench::surface(which == 0 ? swbench::kTorus1M : swbench::kTorus10M);
+}
+
+void BM_FamilyCsv(benchmark::State& state) {
+  const swbench::Surface& s = fan_surface(int(state.range(0)));
+  const sw::walk::FamilyOptions opt = cli_fan();
   const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
   const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
   long long crossings = 0, bytes = 0;
@@ -84,11 +96,9 @@ void BM_FamilyCsv(benchmark::State& state) {
   for (auto _ : state) {
     sw::io::CsvPathStream csv(s.wm->dimension(),
                               [&](std::string_view t) { bytes += (long long)t.size(); });
-    const sw::walk::FamilyResult r = sw::walk::trace_family_each(
-        *s.wm, start, dir, opt, nullptr, nullptr,
-        [&](int, std::span<const sw::walk::TraceResult> batch) {
-          for (const auto& p : batch)
-            csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
+    const sw::walk::FamilyResult r = sw::walk::trace_family_paths_each(
+        *s.wm, start, dir, opt, [&](int, const sw::walk::WalkPaths& batch) {
+          for (size_t k = 0; k < batch.size(); ++k) csv.add(batch.arrays, k);
         });
     csv.finish();
     crossings += r.crossings;
@@ -97,8 +107,48 @@ void BM_FamilyCsv(benchmark::State& state) {
   state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
   state.counters["trace_wall_ms"] = 1e3 * traced / double(state.iterations());
   state.counters["MB_text"] = 1e-6 * double(bytes) / double(state.iterations());
+  state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
 }
-BENCHMARK(BM_FamilyCsv)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FamilyCsv)
+    ->DenseRange(0, 1)
+    ->ArgName("10M")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// `spacewalk family … -o F.npz`: the family traced whole into flat arrays
+// (walk::trace_family_paths; ns_per_crossing = `--stats`' figure), then written as .npz
+// (write_ms: into memory, CRC-32 included; the file system is not timed).
+void BM_FamilyNpz(benchmark::State& state) {
+  const swbench::Surface& s = fan_surface(int(state.range(0)));
+  const sw::walk::FamilyOptions opt = cli_fan();
+  const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
+  const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
+  long long crossings = 0, bytes = 0;
+  double traced = 0, written = 0;
+  for (auto _ : state) {
+    sw::walk::WalkPaths paths;
+    const sw::walk::FamilyResult r = sw::walk::trace_family_paths(*s.wm, start, dir, opt, paths);
+    const auto w0 = std::chrono::steady_clock::now();
+    sw::io::write_paths_npz(paths.arrays, [&](std::string_view t) {
+      bytes += (long long)t.size();
+      benchmark::DoNotOptimize(t.data());
+    });
+    written += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    crossings += r.crossings;
+    traced += r.seconds;
+  }
+  const double it = double(state.iterations());
+  state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
+  state.counters["trace_wall_ms"] = 1e3 * traced / it;
+  state.counters["write_ms"] = 1e3 * written / it;
+  state.counters["MB"] = 1e-6 * double(bytes) / it;
+  state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
+}
+BENCHMARK(BM_FamilyNpz)
+    ->DenseRange(0, 1)
+    ->ArgName("10M")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_Family)->Arg(1)->Arg(2)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -1,7 +1,9 @@
 // The haptic tick (§5): walk + proxy search + force, as the servo loop runs it, on the
 // 1M-face torus (R^3) and the spun trefoil (R^4), in static and dynamic mode; the 3-manifold
-// tick (walk from P to the probe through the tetrahedra + boundary force) on S³ and on a
-// field volume in R^4; and the paced loop itself (achieved rate and period jitter at 1 kHz).
+// tick (the line from P to the probe through the tetrahedra + boundary force) on S³ and on a
+// field volume in R^4, with its lines answered from the carried development (the default) or
+// walked from P each (from_p = 1: the reference); and the paced loop itself (achieved rate and
+// period jitter at 1 kHz).
 //
 // Tick benchmarks: each iteration is one ForceModel::tick, timed by hand; the probe follows
 // a Lissajous figure of ±10 mean edge lengths laterally and ±4 in depth (about ten facets
@@ -122,6 +124,7 @@ void BM_HapticTickVolume(benchmark::State& state) {
   o.gain = 1.0;
   o.radius = 20 * vc.edge;
   sw::haptics::VolumeForceModel m(*vc.vw, vc.start, o);
+  m.use_development(state.range(2) == 0);  // 1: every line walked from P (the reference)
   std::vector<double> us;
   us.reserve(1 << 20);
   long long k = 0, touching = 0;
@@ -141,15 +144,18 @@ void BM_HapticTickVolume(benchmark::State& state) {
   state.counters["tets"] = vc.mesh->num_simplices();
   state.counters["walked"] = m.walker().stats().walked;
   state.counters["touching"] = double(touching);
+  state.counters["lines_walked"] = double(m.lines().walked);
+  state.counters["lines_developed"] = double(m.lines().developed);
   state.counters["p50_us"] = swbench::quantile(us, 0.50);
   state.counters["p99_us"] = swbench::quantile(us, 0.99);
   state.counters["max_us"] = us.empty() ? 0 : us.back();
   state.SetLabel(std::string(o.mode == sw::haptics::Mode::kDynamic ? "dynamic " : "static ") +
-                 (state.range(0) == 0 ? "s3:res=12" : "field 48^3"));
+                 (state.range(0) == 0 ? "s3:res=12" : "field 48^3") +
+                 (state.range(2) ? ", from P" : ", carried"));
 }
 BENCHMARK(BM_HapticTickVolume)
-    ->ArgsProduct({{0, 1}, {0, 1}})
-    ->ArgNames({"case", "dynamic"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
+    ->ArgNames({"case", "dynamic", "from_p"})
     ->UseManualTime()
     ->Iterations(20'000)
     ->Unit(benchmark::kMicrosecond);

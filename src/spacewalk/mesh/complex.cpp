@@ -43,7 +43,9 @@ inline FacetKey make_key(const Index* simplex, int K, int f) {
 /// smallest index).
 struct Clusters {
   std::vector<Index> parent;
-  explicit Clusters(Index n) : parent(size_t(n)) { std::iota(parent.begin(), parent.end(), 0); }
+  explicit Clusters(Index n) : parent(make_huge_vector<Index>(size_t(n))) {
+    std::iota(parent.begin(), parent.end(), 0);
+  }
   Index find(Index a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
@@ -66,7 +68,7 @@ void join_close_vertices(const double* pos, Index nV, int N, double tol, Cluster
   const int G = std::min(N, 3);
   // Irrational weights: no axis-aligned row or plane of vertices projects onto one point.
   static constexpr double kU[3] = {0.7745966692414834, 0.5163977794943222, 0.3651483716701107};
-  std::vector<double> key(static_cast<size_t>(nV));
+  std::vector<double> key = make_huge_vector<double>(size_t(nV));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, big = 0;
   for (Index v = 0; v < nV; ++v) {
     const double* x = pos + size_t(v) * N;
@@ -77,28 +79,41 @@ void join_close_vertices(const double* pos, Index nV, int N, double tol, Cluster
   }
   // The window: tol, plus the rounding of the projections (a few ulps of their magnitude).
   const double window = tol * (1 + 1e-12) + 8 * std::numeric_limits<double>::epsilon() * big;
-  // Bucket sort into V buckets of at least the window's width, then each bucket by key.
+  // Bucket sort into V buckets of at least the window's width, then each bucket by key. The
+  // sorted records carry the first coordinates, so the sweep reads them in order, not the
+  // positions at random.
+  struct Rec {
+    double key, x[3];
+    Index v;
+  };
   const double width = std::max(window, (hi - lo) / double(nV));
-  std::vector<Index> start(static_cast<size_t>(nV) + 1, 0), order(static_cast<size_t>(nV));
+  std::vector<Rec> rec = make_huge_vector<Rec>(size_t(nV));
   {
-    std::vector<Index> bucket(static_cast<size_t>(nV));
+    std::vector<Index> start = make_huge_vector<Index>(size_t(nV) + 1, 0),
+                       bucket = make_huge_vector<Index>(size_t(nV));
     for (Index v = 0; v < nV; ++v) {
       const double b = width > 0 ? std::floor((key[size_t(v)] - lo) / width) : 0.0;
       bucket[size_t(v)] = b >= double(nV - 1) ? nV - 1 : b > 0 ? Index(b) : 0;
       ++start[size_t(bucket[size_t(v)]) + 1];
     }
     for (size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
-    std::vector<Index> fill(start.begin(), start.end() - 1);
-    for (Index v = 0; v < nV; ++v) order[size_t(fill[size_t(bucket[size_t(v)])]++)] = v;
+    for (Index v = 0; v < nV; ++v) {
+      Rec& r = rec[size_t(start[size_t(bucket[size_t(v)])]++)];
+      r.key = key[size_t(v)];
+      r.v = v;
+      for (int i = 0; i < 3; ++i) r.x[i] = i < G ? pos[size_t(v) * N + i] : 0.0;
+    }
+    // start[b] is now the end of bucket b: sort each bucket of more than one by key.
+    Index b0 = 0;
+    for (Index b = 0; b < nV; ++b) {
+      const Index b1 = start[size_t(b)];
+      if (b1 - b0 > 1)
+        std::sort(rec.begin() + b0, rec.begin() + b1, [](const Rec& p, const Rec& q) {
+          return p.key < q.key || (p.key == q.key && p.v < q.v);
+        });
+      b0 = b1;
+    }
   }
-  auto by_key = [&](Index a, Index b) {
-    return key[size_t(a)] < key[size_t(b)] || (key[size_t(a)] == key[size_t(b)] && a < b);
-  };
-  for (Index b = 0; b < nV; ++b)
-    if (start[b + 1] - start[b] > 1)
-      std::sort(order.begin() + start[b], order.begin() + start[b + 1], by_key);
-  std::vector<double> sorted(static_cast<size_t>(nV));
-  for (Index i = 0; i < nV; ++i) sorted[size_t(i)] = key[size_t(order[size_t(i)])];
   std::vector<double>().swap(key);
 
   struct Cell {
@@ -120,26 +135,35 @@ void join_close_vertices(const double* pos, Index nV, int N, double tol, Cluster
       if (a.c[i] - b.c[i] > 1 || b.c[i] - a.c[i] > 1) return false;
     return true;
   };
-  auto same_point = [&](Index u, Index v) {
-    for (int i = 0; i < N; ++i)
-      if (pos[size_t(u) * N + i] != pos[size_t(v) * N + i]) return false;
+  auto same_point = [&](const Rec& p, const Rec& q) {
+    for (int i = 0; i < G; ++i)
+      if (p.x[i] != q.x[i]) return false;
+    for (int i = G; i < N; ++i)
+      if (pos[size_t(p.v) * N + i] != pos[size_t(q.v) * N + i]) return false;
     return true;
   };
   const double tol2 = tol * tol;
   for (Index i = 0; i < nV; ++i) {
-    const Index v = order[size_t(i)];
-    if (i + 1 < nV && same_point(v, order[size_t(i) + 1])) {
-      cl.unite(v, order[size_t(i) + 1]);  // the next one finds the same pairs
+    const Rec& p = rec[size_t(i)];
+    if (i + 1 < nV && same_point(p, rec[size_t(i) + 1])) {
+      cl.unite(p.v, rec[size_t(i) + 1].v);  // the next one finds the same pairs
       continue;
     }
-    for (Index j = i + 1; j < nV && sorted[size_t(j)] - sorted[size_t(i)] <= window; ++j) {
-      const Index u = order[size_t(j)];
+    for (Index j = i + 1; j < nV && rec[size_t(j)].key - p.key <= window; ++j) {
+      const Rec& q = rec[size_t(j)];
+      // d² over all N coordinates in order, as the weld defines it; its first G terms, from
+      // the records, already decide most candidates (a sum of squares only grows).
       double d2 = 0;
-      for (int k = 0; k < N; ++k) {
-        const double t = pos[size_t(u) * N + k] - pos[size_t(v) * N + k];
+      for (int k = 0; k < G; ++k) {
+        const double t = q.x[k] - p.x[k];
         d2 += t * t;
       }
-      if (d2 <= tol2 && neighbours(cell_of(v), cell_of(u))) cl.unite(u, v);
+      if (d2 > tol2) continue;
+      for (int k = G; k < N; ++k) {
+        const double t = pos[size_t(q.v) * N + k] - pos[size_t(p.v) * N + k];
+        d2 += t * t;
+      }
+      if (d2 <= tol2 && neighbours(cell_of(p.v), cell_of(q.v))) cl.unite(q.v, p.v);
     }
   }
 }

@@ -1,6 +1,7 @@
 // Topological and metric summary of a complex (what `spacewalk info` reports).
 #include <spacewalk/mesh/topology.hpp>
 
+#include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/parallel.hpp>
 
 #include <algorithm>
@@ -16,7 +17,9 @@ namespace {
 
 struct UnionFind {
   std::vector<Index> p;
-  explicit UnionFind(Index n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  explicit UnionFind(Index n) : p(make_huge_vector<Index>(size_t(n))) {
+    std::iota(p.begin(), p.end(), 0);
+  }
   Index find(Index a) {
     while (p[a] != a) a = p[a] = p[p[a]];
     return a;
@@ -81,8 +84,8 @@ void angle_sums(const SimplicialComplex& c, std::vector<double>& angle_sum,
 
 void vertex_angle_sums(const SimplicialComplex& c, std::vector<double>& angle_sum,
                        std::vector<char>& on_boundary) {
-  angle_sum.assign(c.num_vertices(), 0.0);
-  on_boundary.assign(c.num_vertices(), 0);
+  angle_sum = make_huge_vector<double>(size_t(c.num_vertices()), 0.0);
+  on_boundary = make_huge_vector<char>(size_t(c.num_vertices()), 0);
   switch (c.ambient_dimension()) {  // unrolled for the common N (the same sums)
     case 3:
       return angle_sums<3>(c, angle_sum, on_boundary);
@@ -116,7 +119,9 @@ Index pinched_vertices(const SimplicialComplex& c) {
   const Index* simp = c.simplices().data();
   const Index* nbr = c.neighbors().data();
   const std::int8_t* nbf = c.neighbor_facets().data();
-  std::vector<char> visited(corners, 0), seen(size_t(nV), 0), pinched(size_t(nV), 0);
+  std::vector<char> visited = make_huge_vector<char>(corners, 0),
+                    seen = make_huge_vector<char>(size_t(nV), 0),
+                    pinched = make_huge_vector<char>(size_t(nV), 0);
   std::vector<size_t> stack, cls;
   // Every facet of corner k's simplex through its vertex v: the corners of v across them.
   auto expand = [&](size_t k, Index v) {
@@ -210,7 +215,7 @@ EdgeList distinct_edges(const SimplicialComplex& c) {
   const int vps = c.verts_per_simplex();
   const Index nV = c.num_vertices(), nS = c.num_simplices();
   EdgeList e;
-  e.first.assign(size_t(nV) + 2, 0);
+  e.first = make_huge_vector<size_t>(size_t(nV) + 2, 0);
   const Index* simp = c.simplices().data();
   const Index* nbr = c.neighbors().data();
   // Each edge once or more: every simplex's (K + 1)K/2 of them; on a surface, where edges are
@@ -237,6 +242,7 @@ EdgeList distinct_edges(const SimplicialComplex& c) {
   };
   each([&](Index a, Index) { ++e.first[size_t(a) + 2]; });
   for (size_t a = 2; a < e.first.size(); ++a) e.first[a] += e.first[a - 1];
+  reserve_huge(e.other, e.first.back());
   e.other.resize(e.first.back());
   each([&](Index a, Index b) { e.other[e.first[size_t(a) + 1]++] = b; });
   // Sort and deduplicate each group in place, compacting the array as it goes.
@@ -257,7 +263,6 @@ EdgeList distinct_edges(const SimplicialComplex& c) {
   e.first[size_t(nV)] = w;
   e.first.resize(size_t(nV) + 1);
   e.other.resize(w);
-  e.other.shrink_to_fit();
   return e;
 }
 
@@ -279,8 +284,10 @@ double stable_norm3(double x0, double x1, double x2) {
   return scale * std::sqrt((y0 * y0 + y1 * y1) + y2 * y2);
 }
 
-/// Whether the simplices can be oriented consistently across every manifold facet: the
-/// orientations are propagated (breadth first) and a conflict means no.
+/// Whether the simplices can be oriented consistently across every manifold facet: union–find
+/// over the simplices with each one's orientation relative to its root, the pairs taken in the
+/// order of the simplices (the arrays read in order, not breadth first across the mesh); a
+/// pair already joined with the other relative orientation means no.
 template <int K>
 bool orientable(const SimplicialComplex& c) {
   constexpr int vps = K + 1;
@@ -288,31 +295,39 @@ bool orientable(const SimplicialComplex& c) {
   const Index* simp = c.simplices().data();
   const Index* nbr = c.neighbors().data();
   const std::int8_t* nbf = c.neighbor_facets().data();
-  std::vector<signed char> orient(size_t(nS), 0);
-  std::vector<Index> queue;
-  queue.reserve(size_t(nS));
-  for (Index s0 = 0; s0 < nS; ++s0) {
-    if (orient[size_t(s0)]) continue;
-    orient[size_t(s0)] = 1;
-    queue.clear();
-    queue.push_back(s0);
-    for (size_t qi = 0; qi < queue.size(); ++qi) {
-      const Index s = queue[qi];
-      for (int f = 0; f < vps; ++f) {
-        const Index n = nbr[size_t(s) * vps + f];
-        if (n < 0) continue;
-        const int g = nbf[size_t(s) * vps + f];
-        const int want = -orient[size_t(s)] * facet_sign<K>(simp + size_t(s) * vps, f) *
-                         facet_sign<K>(simp + size_t(n) * vps, g);
-        if (!orient[size_t(n)]) {
-          orient[size_t(n)] = static_cast<signed char>(want);
-          queue.push_back(n);
-        } else if (orient[size_t(n)] != want) {
-          return false;
-        }
+  std::vector<Index> parent = make_huge_vector<Index>(size_t(nS));
+  std::vector<signed char> flip = make_huge_vector<signed char>(size_t(nS), 1);  // vs parent
+  std::iota(parent.begin(), parent.end(), 0);
+  // The root of s, and the orientation of s relative to it (paths halved as they are read).
+  auto find = [&](Index s, int& rel) {
+    rel = 1;
+    while (parent[size_t(s)] != s) {
+      const Index p = parent[size_t(s)];
+      const Index g = parent[size_t(p)];
+      flip[size_t(s)] = static_cast<signed char>(flip[size_t(s)] * flip[size_t(p)]);
+      parent[size_t(s)] = g;
+      rel *= flip[size_t(s)];
+      s = g;
+    }
+    return s;
+  };
+  for (Index s = 0; s < nS; ++s)
+    for (int f = 0; f < vps; ++f) {
+      const Index n = nbr[size_t(s) * vps + f];
+      if (n <= s) continue;  // boundary, non-manifold, or the pair already taken
+      const int g = nbf[size_t(s) * vps + f];
+      // Orientation of n for s's: the two induced on the shared facet must be opposite.
+      const int want =
+          -facet_sign<K>(simp + size_t(s) * vps, f) * facet_sign<K>(simp + size_t(n) * vps, g);
+      int rs, rn;
+      const Index a = find(s, rs), b = find(n, rn);
+      if (a == b) {
+        if (rn != want * rs) return false;
+      } else {  // orient(b) = orient(n) / rn = want · rs / rn · orient(a)
+        parent[size_t(std::max(a, b))] = std::min(a, b);
+        flip[size_t(std::max(a, b))] = static_cast<signed char>(want * rs * rn);
       }
     }
-  }
   return true;
 }
 
@@ -331,7 +346,7 @@ TopologyInfo compute_topology(const SimplicialComplex& c) {
   // The angle sums of Gauss–Bonnet (a third of the work: an atan2 per corner) on a second
   // thread where there is one, the rest on this one; each writes its own results.
   std::vector<double> angle;
-  std::vector<char> onb, used(nV, 0);
+  std::vector<char> onb, used = make_huge_vector<char>(size_t(nV), 0);
   Vec d(N);  // an edge's half difference (N != 3)
   const auto angles = [&] {
     if (K == 2) vertex_angle_sums(c, angle, onb);

@@ -170,16 +170,14 @@ TEST(IoNpz, ArchiveReadsBackByTheSpecificationWithAndWithoutZip64) {
   const std::vector<double> x = {1.5, -0.0, 1e-300, -3.25, 7, 8};
   const std::vector<std::int64_t> i = {0, 2, 3};
   const std::vector<std::int32_t> f = {5, -1, 9};
+  // The points in two pieces: a member is the pieces one after another.
+  const std::vector<NpyArray> arrays = {
+      {"points", NpyArray::Type::kFloat64, {3, 2}, {bytes(x.data(), 16), bytes(x.data() + 2, 32)}},
+      {"index", NpyArray::Type::kInt64, {3}, {bytes(i.data(), 24)}},
+      {"faces", NpyArray::Type::kInt32, {3}, {bytes(f.data(), 12)}},
+      {"empty", NpyArray::Type::kFloat64, {0, 3}, {}}};
   for (bool zip64 : {false, true}) {
-    // The points in two pieces: a member is the pieces one after another.
-    const std::string z = npz_text({{"points",
-                                     NpyArray::Type::kFloat64,
-                                     {3, 2},
-                                     {bytes(x.data(), 16), bytes(x.data() + 2, 32)}},
-                                    {"index", NpyArray::Type::kInt64, {3}, {bytes(i.data(), 24)}},
-                                    {"faces", NpyArray::Type::kInt32, {3}, {bytes(f.data(), 12)}},
-                                    {"empty", NpyArray::Type::kFloat64, {0, 3}, {}}},
-                                   zip64);
+    const std::string z = npz_text(arrays, zip64);
     const auto m = read_zip(z);
     ASSERT_EQ(m.size(), 4u);
     EXPECT_EQ(m.at("points.npy").data, std::string(bytes(x.data(), 48)));
@@ -190,14 +188,7 @@ TEST(IoNpz, ArchiveReadsBackByTheSpecificationWithAndWithoutZip64) {
               "{'descr': '<f8', 'fortran_order': False, 'shape': (3, 2), }");
     EXPECT_EQ(m.at("points.npy").zip64, zip64);
     // The same arrays give the same bytes (a fixed date, no time stamp).
-    EXPECT_EQ(z, npz_text({{"points",
-                            NpyArray::Type::kFloat64,
-                            {3, 2},
-                            {bytes(x.data(), 16), bytes(x.data() + 2, 32)}},
-                           {"index", NpyArray::Type::kInt64, {3}, {bytes(i.data(), 24)}},
-                           {"faces", NpyArray::Type::kInt32, {3}, {bytes(f.data(), 12)}},
-                           {"empty", NpyArray::Type::kFloat64, {0, 3}, {}}},
-                          zip64));
+    EXPECT_EQ(z, npz_text(arrays, zip64));
   }
 }
 

@@ -124,6 +124,19 @@ void write_npz(const std::vector<NpyArray>& arrays, const TextPut& put, bool zip
     members.push_back(std::move(m));
   }
   Bytes b;
+  // The fields a member's local and central headers share, from "version needed" to the
+  // name's length (the sizes 0xffffffff where the ZIP64 extra field holds them).
+  const auto common = [&](const Member& m) {
+    b.u16(m.zip64 ? kVersion64 : kVersion);
+    b.u16(0);  // flags
+    b.u16(0);  // stored
+    b.u16(kTime);
+    b.u16(kDate);
+    b.u32(m.crc);
+    b.u32(m.zip64 ? kMax32 : std::uint32_t(m.size));
+    b.u32(m.zip64 ? kMax32 : std::uint32_t(m.size));
+    b.u16(std::uint16_t(m.name.size()));
+  };
   std::uint64_t offset = 0;
   auto emit = [&](std::string_view t) {
     put(t);
@@ -135,15 +148,7 @@ void write_npz(const std::vector<NpyArray>& arrays, const TextPut& put, bool zip
     m.zip64 = zip64 || m.size >= kMax32 || m.offset >= kMax32;
     b.clear();
     b.u32(kLocalHeader);
-    b.u16(m.zip64 ? kVersion64 : kVersion);
-    b.u16(0);  // flags
-    b.u16(0);  // stored
-    b.u16(kTime);
-    b.u16(kDate);
-    b.u32(m.crc);
-    b.u32(m.zip64 ? kMax32 : std::uint32_t(m.size));
-    b.u32(m.zip64 ? kMax32 : std::uint32_t(m.size));
-    b.u16(std::uint16_t(m.name.size()));
+    common(m);
     b.u16(m.zip64 ? 20 : 0);
     b.text(m.name);
     if (m.zip64) {  // ZIP64 extra field: both sizes
@@ -161,15 +166,7 @@ void write_npz(const std::vector<NpyArray>& arrays, const TextPut& put, bool zip
     b.clear();
     b.u32(kCentralHeader);
     b.u16(kMadeByUnix | (m.zip64 ? kVersion64 : kVersion));
-    b.u16(m.zip64 ? kVersion64 : kVersion);
-    b.u16(0);
-    b.u16(0);
-    b.u16(kTime);
-    b.u16(kDate);
-    b.u32(m.crc);
-    b.u32(m.zip64 ? kMax32 : std::uint32_t(m.size));
-    b.u32(m.zip64 ? kMax32 : std::uint32_t(m.size));
-    b.u16(std::uint16_t(m.name.size()));
+    common(m);
     b.u16(m.zip64 ? 28 : 0);
     b.u16(0);  // comment
     b.u16(0);  // disk

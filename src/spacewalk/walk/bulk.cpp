@@ -23,6 +23,41 @@ namespace {
 // docs/BENCHMARKS.md): each round a lane finishes the crossing it decided last round (its
 // record was prefetched then) and decides the next, so up to sixteen misses overlap.
 constexpr int kLanes = 16;
+
+/// The lanes' loop: fill(k) puts the next walk into slot k (false: none left), advance(k) runs
+/// its general code until it has a plain crossing pending (true) or no walk is left for the
+/// slot. The inner loop visits only the lanes in fast mode, each with a crossing pending
+/// (decided, its record prefetched a round earlier): it finishes that crossing and decides the
+/// next; the rest of a walk (start, vertices, reflections, the end) runs out of line in
+/// `advance`.
+template <class Lane, class Fill, class Advance>
+void drive_lanes(Lane (&lanes)[kLanes], std::optional<WalkRun<true>> (&runs)[kLanes],
+                 const long long (&n0)[kLanes], Fill&& fill, Advance&& advance) {
+  int fast[kLanes];
+  int nfast = 0;
+  for (int k = 0; k < kLanes; ++k)
+    if (fill(k) && advance(k)) fast[nfast++] = k;
+  while (nfast > 0) {
+    for (int i = 0; i < nfast;) {
+      const int k = fast[i];
+      Lane& lane = lanes[k];
+      lane.enter();
+      if (lane.leave()) {
+        ++i;
+        continue;
+      }
+      WalkRun<true>& run = *runs[k];
+      lane.store(run.st, run.remaining, run.stats);
+      if (lane.n > n0[k]) run.zero_run = 0;
+      run.entry = -1;
+      if (advance(k))
+        ++i;
+      else
+        fast[i] = fast[--nfast];
+    }
+  }
+}
+
 }  // namespace
 
 void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
@@ -32,11 +67,6 @@ void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
   std::optional<WalkRun<true>> runs[kLanes];
   FastLane lanes[kLanes];
   long long n0[kLanes] = {};
-  // The lanes in fast mode, each with a crossing pending (decided, its record prefetched):
-  // the inner loop runs over these only; the rest of a walk (start, vertices, reflections,
-  // the end) runs out of line in `advance`.
-  int fast[kLanes];
-  int nfast = 0;
   size_t next = 0;
   // The next walk into slot k; false when there is none.
   auto fill = [&](int k) {
@@ -66,27 +96,7 @@ void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
       run.entry = -1;  // not a plain crossing: the state is untouched, the general code goes on
     }
   };
-  for (int k = 0; k < kLanes; ++k)
-    if (fill(k) && advance(k)) fast[nfast++] = k;
-  while (nfast > 0) {
-    for (int i = 0; i < nfast;) {
-      const int k = fast[i];
-      FastLane& lane = lanes[k];
-      lane.enter();
-      if (lane.leave()) {
-        ++i;
-        continue;
-      }
-      WalkRun<true>& run = *runs[k];
-      lane.store(run.st, run.remaining, run.stats);
-      if (lane.n > n0[k]) run.zero_run = 0;
-      run.entry = -1;
-      if (advance(k))
-        ++i;
-      else
-        fast[i] = fast[--nfast];
-    }
-  }
+  drive_lanes(lanes, runs, n0, fill, advance);
 }
 
 namespace {
@@ -271,8 +281,6 @@ void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const 
     RecLane lanes[kLanes];
     size_t cur[kLanes] = {};
     long long n0[kLanes] = {};
-    int fast[kLanes];
-    int nfast = 0;
     size_t next = base;
     // As walk_many(), each walk with its log as the observer of the general code.
     auto fill = [&](int k) {
@@ -306,27 +314,7 @@ void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const 
         run.entry = -1;
       }
     };
-    for (int k = 0; k < kLanes; ++k)
-      if (fill(k) && advance(k)) fast[nfast++] = k;
-    while (nfast > 0) {
-      for (int i = 0; i < nfast;) {
-        const int k = fast[i];
-        RecLane& lane = lanes[k];
-        lane.enter();
-        if (lane.leave()) {
-          ++i;
-          continue;
-        }
-        WalkRun<true>& run = *runs[k];
-        lane.store(run.st, run.remaining, run.stats);
-        if (lane.n > n0[k]) run.zero_run = 0;
-        run.entry = -1;
-        if (advance(k))
-          ++i;
-        else
-          fast[i] = fast[--nfast];
-      }
-    }
+    drive_lanes(lanes, runs, n0, fill, advance);
   }
 }
 

@@ -224,9 +224,38 @@ int family_threads(const FamilyOptions& opt) {
   return std::clamp(threads, 1, opt.count);
 }
 
-/// Per-worker CPU time, each in its own cache line (no false sharing with the neighbour).
-struct alignas(64) Cpu {
-  double seconds = 0;
+/// The threads, clocks and totals of a family being traced (both entry points).
+class FamilyClock {
+ public:
+  explicit FamilyClock(const FamilyOptions& opt) : cpu_(size_t(family_threads(opt))) {
+    fr_.threads = int(cpu_.size());
+  }
+  int threads() const { return fr_.threads; }
+  /// job(id) for id < workers on parallel_run's threads: the wall time into the result's
+  /// seconds, each worker's thread CPU time into its own slot.
+  template <class Job>
+  void run(int workers, Job&& job) {
+    const auto t0 = std::chrono::steady_clock::now();
+    parallel_run(workers, [&](int id) {
+      const double c0 = thread_cpu_seconds();
+      job(id);
+      cpu_[size_t(id)].seconds += thread_cpu_seconds() - c0;
+    });
+    fr_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  void add_crossings(long long c) { fr_.crossings += c; }
+  FamilyResult result() {
+    for (const Cpu& c : cpu_) fr_.cpu_seconds += c.seconds;
+    return fr_;
+  }
+
+ private:
+  // Per-worker CPU time, each in its own cache line (no false sharing with the neighbour).
+  struct alignas(64) Cpu {
+    double seconds = 0;
+  };
+  std::vector<Cpu> cpu_;
+  FamilyResult fr_;
 };
 
 /// Both family entry points: the members in batches of batch_size, traced in parallel into
@@ -237,10 +266,8 @@ FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Ve
                          const VertexFrames* frames, int batch_size, Slot slot, Done done) {
   const std::vector<Seed> seeds = family_seeds(wm, start, direction, opt);
   const int n = opt.count;
-  const int threads = family_threads(opt);
-  FamilyResult fr;
-  fr.threads = threads;
-  std::vector<Cpu> cpu(static_cast<size_t>(threads));
+  FamilyClock clock(opt);
+  const int threads = clock.threads();
   const int batch = std::max(1, batch_size);
   for (int b0 = 0; b0 < n; b0 += batch) {
     const int b1 = std::min(n, b0 + batch);
@@ -262,9 +289,7 @@ FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Ve
         }
       }
     };
-    const auto t0 = std::chrono::steady_clock::now();
-    parallel_run(std::min(threads, b1 - b0), [&](int id) {
-      const double c0 = thread_cpu_seconds();
+    clock.run(std::min(threads, b1 - b0), [&](int) {
       for (int k0, k1; grab(k0, k1);)
         for (int k = k0; k < k1; ++k) {
           const Seed& s = seeds[size_t(k)];
@@ -279,14 +304,11 @@ FamilyResult family_impl(const WalkMesh& wm, const SurfacePoint& start, const Ve
             out.stopped = StopReason::kBoundary;
           }
         }
-      cpu[size_t(id)].seconds += thread_cpu_seconds() - c0;
     });
-    fr.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    for (int k = b0; k < b1; ++k) fr.crossings += slot(k).crossings;
+    for (int k = b0; k < b1; ++k) clock.add_crossings(slot(k).crossings);
     done(b0, b1);
   }
-  for (const Cpu& c : cpu) fr.cpu_seconds += c.seconds;
-  return fr;
+  return clock.result();
 }
 
 }  // namespace
@@ -357,10 +379,8 @@ FamilyResult family_paths_impl(const WalkMesh& wm, const SurfacePoint& start, co
                                std::vector<WalkPaths>& runs, Done done) {
   const std::vector<Seed> seeds = family_seeds(wm, start, direction, opt);
   const int n = opt.count;
-  const int threads = family_threads(opt);
-  FamilyResult fr;
-  fr.threads = threads;
-  std::vector<Cpu> cpu(static_cast<size_t>(threads));
+  FamilyClock clock(opt);
+  const int threads = clock.threads();
   const int batch = std::max(1, batch_size);
   for (int b0 = 0; b0 < n; b0 += batch) {
     const int b1 = std::min(n, b0 + batch);
@@ -368,24 +388,19 @@ FamilyResult family_paths_impl(const WalkMesh& wm, const SurfacePoint& start, co
     const int nruns = (b1 - b0 + run - 1) / run;
     if (runs.size() < size_t(nruns)) runs.resize(size_t(nruns));
     std::atomic<int> next{0};
-    const auto t0 = std::chrono::steady_clock::now();
-    parallel_run(std::min(threads, nruns), [&](int id) {
-      const double c0 = thread_cpu_seconds();
+    clock.run(std::min(threads, nruns), [&](int) {
       std::vector<TraceStart> starts;
       for (int r; (r = next.fetch_add(1, std::memory_order_relaxed)) < nruns;) {
         const int k0 = b0 + r * run;
         runs[size_t(r)].clear();
         trace_members(wm, seeds, opt, k0, std::min(b1, k0 + run), starts, runs[size_t(r)]);
       }
-      cpu[size_t(id)].seconds += thread_cpu_seconds() - c0;
     });
-    fr.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int r = 0; r < nruns; ++r)
-      for (long long c : runs[size_t(r)].crossings) fr.crossings += c;
+      for (long long c : runs[size_t(r)].crossings) clock.add_crossings(c);
     done(b0, nruns, run);
   }
-  for (const Cpu& c : cpu) fr.cpu_seconds += c.seconds;
-  return fr;
+  return clock.result();
 }
 
 }  // namespace

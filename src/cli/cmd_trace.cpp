@@ -59,9 +59,10 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool cu
   sub.add_option("--boundary", a->boundary, "stop | reflect at boundary edges (surfaces)")
       ->check(CLI::IsMember({"stop", "reflect"}));
   sub.add_flag("--frames", a->frames, "also output the view frame after every crossing (JSON)");
-  sub.add_option("--format", a->format,
-                 "json | csv | obj | vect | npz (default: from the extension of -o, else json)")
-      ->check(CLI::IsMember({"json", "csv", "obj", "vect", "npz"}));
+  sub.add_option(
+         "--format", a->format,
+         "json | csv | obj | vect | vtk | npz (default: from the extension of -o, else json)")
+      ->check(CLI::IsMember({"json", "csv", "obj", "vect", "vtk", "npz"}));
   sub.add_option("-o,--output", a->output, "output file (default: standard output)");
   add_force_flag(sub, a->force);
   sub.add_flag("--homogeneous", a->homogeneous, "read 4OFF coordinates as homogeneous");
@@ -81,7 +82,7 @@ void record_given_flags(const CLI::App& sub, TraceArgs& args) {
 }
 
 void resolve_output_format(TraceArgs& args) {
-  static const char* kKnown[] = {"json", "csv", "obj", "vect", "npz"};
+  static const char* kKnown[] = {"json", "csv", "obj", "vect", "vtk", "npz"};
   std::string ext;
   if (!args.output.empty() && args.output != "-") {
     ext = std::filesystem::path(args.output).extension().string();
@@ -98,7 +99,7 @@ void resolve_output_format(TraceArgs& args) {
     else
       throw ArgumentError(fmt::format(
           "-o {}: cannot tell the format from the extension '.{}' (use .json .csv .obj .vect "
-          ".npz, or --format)",
+          ".vtk .npz, or --format)",
           args.output, ext));
   } else if (known && ext != args.format) {
     throw ArgumentError(
@@ -139,7 +140,7 @@ void check_trace_flags(const TraceArgs& args, int k) {
   }
   if (args.frames && args.format != "json")
     refuse("--frames",
-           "the view frames are written only in JSON; csv, obj and vect hold the "
+           "the view frames are written only in JSON; csv, obj, vect and vtk hold the "
            "path alone");
 }
 

@@ -1,6 +1,7 @@
 #include <spacewalk/haptics/volume_force.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/haptics/detail/development.hpp>
 
 #include <fmt/format.h>
 
@@ -29,9 +30,14 @@ void validate_volume(const ForceOptions& o) {
 
 VolumeForceModel::VolumeForceModel(const walk::VolumeWalker& vw, const walk::SimplexPoint& start,
                                    const ForceOptions& opt)
-    : vw_(&vw), opt_(opt), walker_(vw, start, opt.walker) {
+    : vw_(&vw),
+      opt_(opt),
+      walker_(vw, start, opt.walker),
+      dev_(std::make_unique<detail::Development>()) {
   validate_volume(opt_);
 }
+
+VolumeForceModel::~VolumeForceModel() = default;
 
 void VolumeForceModel::set_options(const ForceOptions& o) {
   validate_volume(o);
@@ -54,7 +60,7 @@ double VolumeForceModel::walk_towards(const Vec3& offset, Vec3& point, walk::Sim
 
 void VolumeForceModel::use_development(bool on) {
   develop_ = on;
-  dev_.clear();
+  dev_->clear();
 }
 
 double VolumeForceModel::walk_from_p(const Vec3& offset, Vec3& point, walk::SimplexPoint& where) {
@@ -68,8 +74,8 @@ double VolumeForceModel::walk_from_p(const Vec3& offset, Vec3& point, walk::Simp
   const Vec3 u = offset / len;
   const Vec4 pb(p.bary[0], p.bary[1], p.bary[2], p.bary[3]);
   if (develop_) {
-    dev_.root(*vw_, p.simplex, pb, f.origin, f.rotation);
-    const detail::Development::Line l = dev_.line(u, len);
+    dev_->root(*vw_, p.simplex, pb, f.origin, f.rotation);
+    const detail::Development::Line l = dev_->line(u, len);
     if (l.result != detail::Development::Result::kUnsure) {
       ++lines_.developed;
       scratch_.tet = l.tet;

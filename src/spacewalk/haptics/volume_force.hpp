@@ -35,12 +35,17 @@
 /// one, go to the walker (use_development(false): the walker for every line, the reference).
 ///
 /// Cost of a tick: one walk of length |o| (O(facets crossed)) and O(N²) for the frame.
-#include <spacewalk/haptics/detail/development.hpp>
 #include <spacewalk/haptics/force.hpp>
 #include <spacewalk/walk/volume.hpp>
 #include <spacewalk/walk/walker.hpp>
 
+#include <memory>
+
 namespace sw::haptics {
+
+namespace detail {
+class Development;
+}
 
 /// \throw ArgumentError naming the first option out of range, or the cage (a 3-manifold has
 ///        no surface to hold the probe to)
@@ -53,6 +58,7 @@ class VolumeForceModel : public Model {
   /// \throw ArgumentError on bad options (validate_volume) or start
   VolumeForceModel(const walk::VolumeWalker& vw, const walk::SimplexPoint& start,
                    const ForceOptions& opt = {});
+  ~VolumeForceModel() override;
 
   const Contact& tick(const Vec3& probe, double dt) override;
 
@@ -104,7 +110,7 @@ class VolumeForceModel : public Model {
   Vec3 points_[kMaxConstraints];   // a point of each facet's plane, P's view coordinates
   walk::StopReason stopped_ = walk::StopReason::kLength;
   bool develop_ = true;
-  detail::Development dev_;
+  std::unique_ptr<detail::Development> dev_;  // the carried development of P's neighbourhood
   Lines lines_;
 };
 

@@ -2,8 +2,8 @@
 /// \file paths.hpp
 /// Paths on a simplicial complex as files (the `spacewalk trace` / `family` outputs other than
 /// JSON, docs/walk.md): CSV (one row per path point), Wavefront OBJ (polylines), Geomview
-/// VECT / 4VECT, and NumPy arrays (`.npz`). A path here is points and simplices, whatever
-/// walked it.
+/// VECT / 4VECT, VTK legacy polylines (for ParaView) and NumPy arrays (`.npz`). A path here
+/// is points and simplices, whatever walked it.
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/path_arrays.hpp>
 #include <spacewalk/core/point_array.hpp>
@@ -31,8 +31,12 @@ struct PathView {
 /// - obj: Wavefront `v` lines (x y z — zeros added below N = 3 — or x y z w for N = 4) and one
 ///   `l` polyline per path (N ≤ 4);
 /// - vect: Geomview VECT (N = 3) / 4VECT (N = 4), one polyline per path;
+/// - vtk: VTK legacy ASCII POLYDATA, one LINES cell per segment (consecutive segments share
+///   their point), cell data `path`, `crossing` (the segment's number along its path: facets
+///   crossed before it) and `face` (its simplex); POINTS hold the first 3 coordinates, and for
+///   N != 3 the point data array kVtkCoordinatesArray all N (vtk.hpp).
 /// - npz: write_paths_npz() of the paths (binary).
-/// \param format  "csv", "obj", "vect" or "npz"
+/// \param format  "csv", "obj", "vect", "vtk" or "npz"
 /// \param paths   the paths, all of the same dimension
 /// \param put     receives the text
 /// \throw ArgumentError for another format, or a dimension the format cannot hold (before

@@ -66,8 +66,18 @@ typedef double Pair __attribute__((vector_size(16)));
 /// face g, then `crossing(f, g, e, b1, b0)` (left face f, entered face g through its local
 /// edge e, the barycentrics b1 of g's local (e+1)%3 and b0 of (e+2)%3: the point walk() tells
 /// an observer, in the new face's terms).
+/// What a recording lane keeps besides the walk (nothing for NoLog: the lanes of walk() and
+/// walk_many() stay as they were, byte for byte).
+template <class Log, bool = Log::kRecords>
+struct LaneLog {};
 template <class Log>
-struct FastLaneT {
+struct LaneLog<Log, true> {
+  Log* log = nullptr;        // told each crossing
+  Index face = 0, left = 0;  // r's index and the face the last crossing left
+};
+
+template <class Log>
+struct FastLaneT : LaneLog<Log> {
   const WalkMesh::Record* recs = nullptr;
   const WalkMesh::Record* r = nullptr;  // current face
   int e = 0;                            // entry edge of r: its barycentric is exactly 0
@@ -81,15 +91,13 @@ struct FastLaneT {
   // scale (per vector of the pair). Everything else `leave` has already moved to the new face.
   Pair va = {0, 0}, vn = {0, 0}, vk = {0, 0};
   WalkObserver* obs = nullptr;  // told reached() at each crossing (wants_crossings() false)
-  Log* log = nullptr;           // records each crossing instead (Log::kRecords)
-  Index face = 0, left = 0;     // recording: r's index and the face the last crossing left
 
   /// \pre st.at.bary[entry] == 0 (the walk has just crossed edge `entry`)
   void load(const WalkMesh::Record* records, const WalkState& st, int entry, double remaining,
             const WalkStats& stats, long long crossing_limit) {
     recs = records;
     r = recs + st.at.face;
-    face = st.at.face;
+    if constexpr (Log::kRecords) this->face = st.at.face;
     e = entry;
     bw[1] = st.at.bary[kNext3[e]];
     bw[0] = st.at.bary[kPrev3[e]];
@@ -145,9 +153,9 @@ struct FastLaneT {
     const double corr = 2 - (nbo + nbe);
     const double po = nbo * corr, pe = nbe * corr;
     if constexpr (Log::kRecords) {
-      log->prefetch(g);
-      left = face;
-      face = g;
+      this->log->prefetch(g);
+      this->left = this->face;
+      this->face = g;
     } else if (obs) {  // the crossing point, in face r (as the general code reports it)
       SurfacePoint p{Index(r - recs), Vec3::Zero()};
       p.bary[o] = po;
@@ -186,7 +194,7 @@ struct FastLaneT {
     const double Gx = gx[e], Gy = gy[e];
     vx = (va * Gx - vn * Gy) * vk;
     vy = (va * Gy + vn * Gx) * vk;
-    if constexpr (Log::kRecords) log->crossing(left, face, e, bw[1], bw[0]);
+    if constexpr (Log::kRecords) this->log->crossing(this->left, this->face, e, bw[1], bw[0]);
   }
 };
 

@@ -7,11 +7,11 @@
 // worker_cpu_ms (CPU summed over the workers), trace_wall_ms (trace_family's own clock) and
 // free_ms (destroying the result) split the wall time per call.
 // BM_FamilyCsv: what `spacewalk family 'torus:R=1,r=0.4,res=1000x500' --start 0:1,1,1 --angle 0
-// --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F` traces: the members through
-// walk::trace_family_paths_each (walk_many's lanes, paths recorded) in batches, each batch
-// turned into CSV text (not timed: the tracing alone is `--stats`' figure); counter
-// ns_per_crossing = that figure. BM_FamilyNpz: the same family as `-o F.npz`. Both also on the
-// 10M-face torus (3162×1581).
+// --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F --max-crossings 2000000` traces:
+// the members through walk::trace_family_paths_each (what Walkable::family_paths_each runs on a
+// surface: walk_many's lanes, paths recorded) in batches, each batch turned into CSV text (not
+// timed: the tracing alone is `--stats`' figure); counter ns_per_crossing = that figure.
+// BM_FamilyNpz: the same family as `-o F.npz`. Both also on the 10M-face torus (3162×1581).
 #include "bench_common.hpp"
 
 #include <spacewalk/io/paths.hpp>

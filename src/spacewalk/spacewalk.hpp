@@ -6,6 +6,7 @@
 /// pkg-config package link. The haptic devices (spacewalk::haptics), the renderer and the
 /// viewer (the GUI component) have their own headers.
 #include <spacewalk/core/atomic_file.hpp>
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
@@ -16,6 +17,7 @@
 #include <spacewalk/core/read_file.hpp>
 #include <spacewalk/core/suggest.hpp>
 #include <spacewalk/core/tolerances.hpp>
+#include <spacewalk/core/words.hpp>
 #include <spacewalk/io/field.hpp>
 #include <spacewalk/io/geomview.hpp>
 #include <spacewalk/io/gmsh.hpp>
@@ -32,7 +34,9 @@
 #include <spacewalk/io/tetgen.hpp>
 #include <spacewalk/io/vtk.hpp>
 #include <spacewalk/io/vtu.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/complex.hpp>
+#include <spacewalk/mesh/kuhn.hpp>
 #include <spacewalk/mesh/topology.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/shapes/grid.hpp>
@@ -42,11 +46,14 @@
 #include <spacewalk/shapes/shapes_json.hpp>
 #include <spacewalk/shapes/subdivide.hpp>
 #include <spacewalk/version.hpp>
+#include <spacewalk/walk/budget.hpp>
 #include <spacewalk/walk/bulk.hpp>
+#include <spacewalk/walk/cancel.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/face_record.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/locate.hpp>
+#include <spacewalk/walk/mesh_record.hpp>
 #include <spacewalk/walk/result_json.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
 #include <spacewalk/walk/rotation.hpp>
@@ -55,4 +62,6 @@
 #include <spacewalk/walk/vertex_frames.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 #include <spacewalk/walk/volume.hpp>
+#include <spacewalk/walk/walkable.hpp>
 #include <spacewalk/walk/walker.hpp>
+#include <spacewalk/walk/words.hpp>

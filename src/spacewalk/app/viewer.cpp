@@ -1,15 +1,18 @@
 // The interactive viewer (see viewer.hpp). Input → Session calls; Session → Renderer.
 #include <spacewalk/app/detail/controls.hpp>
 #include <spacewalk/app/detail/haptics_panel.hpp>
-#include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/detail/spacemouse_input.hpp>
 #include <spacewalk/app/detail/window.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/app/viewer.hpp>
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
+#include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
+#include <spacewalk/walk/words.hpp>
 
 // epoxy must come before any GL header (GLFW pulls in GL/gl.h).
 #include <epoxy/gl.h>
@@ -295,14 +298,7 @@ struct Viewer {
   void scanline_strip() {
     const SimplicialComplex& m = session->mesh();
     if (m.simplex_dimension() != 1 || m.num_simplices() == 0) return;
-    if (strip_half_width <= 0) {
-      Vec lo = m.position(0), hi = lo;
-      for (Index v = 1; v < m.num_vertices(); ++v) {
-        lo = lo.cwiseMin(m.position(v));
-        hi = hi.cwiseMax(m.position(v));
-      }
-      strip_half_width = std::max(0.5 * (hi - lo).norm(), 1e-12);
-    }
+    if (strip_half_width <= 0) strip_half_width = bounding_sphere(m).radius;
     const render::SceneState scene = session->walking_scene();
     const ViewFrame& f = scene.frame;
     const ImVec2 size = ImGui::GetIO().DisplaySize;
@@ -377,7 +373,8 @@ struct Viewer {
       for (int m = 0; m < 3; ++m) {
         if (m == int(walk::FrameMode::kSmooth) && K != 2) continue;
         ImGui::SameLine();
-        changed |= ImGui::RadioButton(name_of(kModeNames, walk::FrameMode(m)).data(), &mode, m);
+        changed |=
+            ImGui::RadioButton(name_of(walk::kModeNames, walk::FrameMode(m)).data(), &mode, m);
       }
       st.frame_mode = walk::FrameMode(mode);
     }
@@ -440,7 +437,7 @@ struct Viewer {
     }
     if (const int n = s.mesh().ambient_dimension(); n >= 5) {  // any hidden axis beyond w
       int h = s.hidden_axis();
-      const std::string name = walk::axis_name(h);
+      const std::string name = axis_name(h);
       if (ImGui::SliderInt("N-D ball axis", &h, 3, n - 1, name.c_str())) s.set_hidden_axis(h);
     }
     if (ImGui::Button("screenshot")) screenshot("", true);
@@ -531,8 +528,12 @@ struct Viewer {
 
   void make_family() {
     const double r = renderer->radius();
-    session->set_family(!family_parallel, family_count,
-                        family_parallel ? family_spacing * r : family_spread, family_length * r);
+    try {  // a family over the crossing budget is said, not walked
+      session->set_family(!family_parallel, family_count,
+                          family_parallel ? family_spacing * r : family_spread, family_length * r);
+    } catch (const Error& e) {
+      say(e.what());
+    }
   }
   void open(const std::string& spec) {
     try {
@@ -630,7 +631,7 @@ struct Viewer {
         if (const std::string why = s.inapplicable(Choice::kCurveMode); why.empty()) {
           set_curve_mode(walk::CurveMode((int(st.curve_mode) + 1) % 4));
           s.apply_settings();
-          say("curve mode " + std::string(name_of(kCurveModeNames, st.curve_mode)));
+          say("curve mode " + std::string(name_of(walk::kCurveModeNames, st.curve_mode)));
         } else {
           say("curve mode: " + why);
         }
@@ -862,7 +863,11 @@ struct Viewer {
       touched();
       const double len = session->settings.speed * renderer->radius() * dt;
       Vec step = session->mesh().simplex_dimension() == 3 ? Vec(d * len) : Vec(d.head(2) * len);
-      session->step(step);
+      try {  // a step over the crossing budget (an absurd speed) is said, not walked
+        session->step(step);
+      } catch (const Error& e) {
+        say(e.what());
+      }
     }
   }
 
@@ -954,8 +959,13 @@ int run_viewer(const ViewerOptions& opts) {
   std::vector<ScriptCommand> script;
   if (!opts.script.empty()) script = read_script(opts.script);  // fail before opening a window
   v.session = std::make_unique<Session>(opts.mesh, opts.open);
-  v.haptics = std::make_unique<HapticsPanel>(HapticsViewOptions{
-      opts.haptic, opts.haptic_constraint, opts.haptic_probe, opts.haptic_device});
+  v.haptics =
+      std::make_unique<HapticsPanel>(HapticsViewOptions{.mode = opts.haptic,
+                                                        .constraint = opts.haptic_constraint,
+                                                        .probe = opts.haptic_probe,
+                                                        .device = opts.haptic_device,
+                                                        .log = opts.haptic_log,
+                                                        .force_log = opts.force});
   v.win =
       std::make_unique<Window>(opts.width, opts.height, "spacewalk: " + opts.mesh, !opts.hidden);
   // Software GL (Mesa llvmpipe) pays for every MSAA sample on the CPU: reopen without it.
@@ -1043,7 +1053,14 @@ int run_viewer(const ViewerOptions& opts) {
     v.quit = false;
     v.frame();  // the shot is taken from this last frame
   }
-  return v.failed_shots > 0 ? 1 : 0;
+  int failed_log = 0;
+  try {
+    v.haptics->write_log();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "spacewalk view: %s\n", e.what());
+    failed_log = 1;
+  }
+  return v.failed_shots > 0 || failed_log ? 1 : 0;
 }
 
 }  // namespace sw::app

@@ -34,6 +34,15 @@ struct PathArrays {
     return points.data() + size_t(offsets[k]) * size_t(dimension);
   }
   const Index* path_faces(size_t k) const { return faces.data() + offsets[k]; }
+  /// Append one path of `count` points (`dimension` coordinates each, dimension set) whose
+  /// segments lie in simplices[0..num_simplices) and which ends in simplex `end` (the faces
+  /// of its points past the simplices).
+  void append(const double* pts, size_t count, const Index* simplices, size_t num_simplices,
+              Index end) {
+    points.insert(points.end(), pts, pts + count * size_t(dimension));
+    for (size_t i = 0; i < count; ++i) faces.push_back(i < num_simplices ? simplices[i] : end);
+    offsets.push_back(std::int64_t(faces.size()));
+  }
   /// No paths; the storage is kept for the next use.
   void clear() {
     points.clear();

@@ -240,14 +240,9 @@ std::string_view bytes_of(const void* p, size_t n) {
 PathArrays to_arrays(const std::vector<PathView>& rs) {
   PathArrays a;
   a.dimension = rs.empty() ? 3 : rs.front().dimension;
-  for (const PathView& r : rs) {
-    const size_t count = r.points->size();
-    a.points.insert(a.points.end(), r.points->data(),
-                    r.points->data() + count * size_t(a.dimension));
-    for (size_t i = 0; i < count; ++i)
-      a.faces.push_back(i < r.simplices->size() ? (*r.simplices)[i] : r.end_simplex);
-    a.offsets.push_back(std::int64_t(a.faces.size()));
-  }
+  for (const PathView& r : rs)
+    a.append(r.points->data(), r.points->size(), r.simplices->data(), r.simplices->size(),
+             r.end_simplex);
   return a;
 }
 

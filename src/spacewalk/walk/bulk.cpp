@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -117,10 +118,13 @@ class PathLog final : public WalkObserver {
  public:
   static constexpr bool kRecords = true;
 
-  explicit PathLog(const SimplicialComplex& m)
+  /// \param cancel  looked at every kCancelEvery points recorded (may be null)
+  PathLog(const SimplicialComplex& m, const Cancel* cancel)
       : simp_(m.simplices().data()),
         pos_(m.positions().data()),
-        n_(kN > 0 ? kN : m.ambient_dimension()) {}
+        n_(kN > 0 ? kN : m.ambient_dimension()),
+        cancel_(cancel),
+        until_look_(cancel ? kCancelEvery : std::numeric_limits<long long>::max()) {}
 
   /// The face of the next crossing (its vertices are read one round later).
   void prefetch(Index g) const { __builtin_prefetch(simp_ + 3 * size_t(g)); }
@@ -156,11 +160,17 @@ class PathLog final : public WalkObserver {
 
  private:
   double* push(Index face) {
+    if (--until_look_ == 0) [[unlikely]]
+      look();
     if (fend_ == fcap_) grow();
     *fend_++ = face;
     double* p = pend_;
     pend_ += kN > 0 ? kN : n_;
     return p;
+  }
+  [[gnu::noinline]] void look() {
+    until_look_ = kCancelEvery;
+    cancel_->check();
   }
   [[gnu::noinline]] void grow() {
     const size_t used = size(), cap = std::max<size_t>(1024, 2 * faces_.size());
@@ -183,6 +193,8 @@ class PathLog final : public WalkObserver {
   std::vector<Index, UninitAllocator<Index>> faces_;
   Index *fend_ = nullptr, *fcap_ = nullptr;
   double* pend_ = nullptr;
+  const Cancel* cancel_;
+  long long until_look_;  // points to record before the next look at cancel_
 };
 
 /// Walks of one chunk of trace_many(): the state each lane advances, the log of its path,
@@ -205,7 +217,7 @@ constexpr size_t kEstimateAfter = 64;
 /// trace_many() for N = kN (0: any N), after its checks.
 template <int kN>
 void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const WalkOptions& opt,
-                  WalkPaths& out) {
+                  WalkPaths& out, const Cancel* cancel) {
   PathArrays& pa = out.arrays;
   const int n = wm.dimension();
   const SimplicialComplex& m = wm.mesh();
@@ -220,7 +232,7 @@ void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const 
   std::vector<PathLog<kN>*> free_logs;
   auto acquire = [&]() {
     if (free_logs.empty()) {
-      logs.push_back(std::make_unique<PathLog<kN>>(m));
+      logs.push_back(std::make_unique<PathLog<kN>>(m, cancel));
       return logs.back().get();
     }
     PathLog<kN>* l = free_logs.back();
@@ -229,6 +241,7 @@ void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const 
     return l;
   };
   size_t emitted = 0;
+  long long unlooked = 0;  // crossings since the last look at `cancel`
   // The path of a finished walk into `out`: the start point as trace_geodesic() lifts it,
   // the segment ends, their faces and the face it ends in.
   auto emit = [&](const Walk<kN>& w) {
@@ -273,6 +286,7 @@ void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const 
       walks[i - base].done = true;
       for (; flushed < end && walks[flushed - base].done; ++flushed) {
         Walk<kN>& w = walks[flushed - base];
+        unlooked += w.stats.crossings;
         emit(w);
         free_logs.push_back(w.log);
       }
@@ -286,6 +300,10 @@ void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const 
     auto fill = [&](int k) {
       runs[k].reset();
       while (next < end) {
+        if (cancel && unlooked >= kCancelEvery) {
+          unlooked = 0;
+          cancel->check();
+        }
         const size_t i = next++;
         Walk<kN>& w = walks[i - base];
         w.log = acquire();
@@ -321,7 +339,7 @@ void trace_many_n(const WalkMesh& wm, std::span<const TraceStart> starts, const 
 }  // namespace
 
 void trace_many(const WalkMesh& wm, std::span<const TraceStart> starts, const WalkOptions& opt,
-                WalkPaths& out) {
+                WalkPaths& out, const Cancel* cancel) {
   for (const TraceStart& s : starts) {  // trace_geodesic()'s checks, before any walk
     if (s.at.face < 0 || s.at.face >= wm.num_faces())
       throw ArgumentError("start face " + std::to_string(s.at.face) + " out of range (mesh has " +
@@ -339,11 +357,11 @@ void trace_many(const WalkMesh& wm, std::span<const TraceStart> starts, const Wa
     throw ArgumentError("trace_many: the paths hold points of R^" + std::to_string(pa.dimension) +
                         ", the mesh lives in R^" + std::to_string(n));
   if (n == 3)
-    trace_many_n<3>(wm, starts, opt, out);
+    trace_many_n<3>(wm, starts, opt, out, cancel);
   else if (n == 4)
-    trace_many_n<4>(wm, starts, opt, out);
+    trace_many_n<4>(wm, starts, opt, out, cancel);
   else
-    trace_many_n<0>(wm, starts, opt, out);
+    trace_many_n<0>(wm, starts, opt, out, cancel);
 }
 
 }  // namespace sw::walk

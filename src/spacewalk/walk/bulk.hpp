@@ -4,6 +4,7 @@
 /// throughput of large batches of traces (the engine itself is walk() in surface.hpp), with or
 /// without their paths recorded.
 #include <spacewalk/core/path_arrays.hpp>
+#include <spacewalk/walk/cancel.hpp>
 #include <spacewalk/walk/surface.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 
@@ -58,10 +59,12 @@ struct WalkPaths {
 /// lanes themselves (no observer call) and lifted to R^N after each walk.
 /// \param starts  the geodesics; their paths are appended to `out` in this order
 /// \param out     paths appended (its dimension is set to wm.dimension() when it has none)
+/// \param cancel  looked at every kCancelEvery crossings of a walk, and before a walk starts
+///                once kCancelEvery crossings have been made since the last look (may be null)
 /// \throw ArgumentError, before any walk, for a start as trace_geodesic() refuses it (face
 ///        out of range, a direction that is not finite and nonzero, a length that is not
-///        finite and >= 0), or when `out` holds paths of another dimension
+///        finite and >= 0), or when `out` holds paths of another dimension; Cancelled
 void trace_many(const WalkMesh& wm, std::span<const TraceStart> starts, const WalkOptions& opt,
-                WalkPaths& out);
+                WalkPaths& out, const Cancel* cancel = nullptr);
 
 }  // namespace sw::walk

@@ -8,11 +8,14 @@
 /// y, z (gaze), w…; origin P). Invariant after every step (facet mode): the current facet
 /// lies in the frame's x–y plane (x–y–z for 3-manifolds; the tangent on x for curves) and P
 /// is at the origin, so drawing the mesh through `frame()` shows the maximal projection.
-/// `step(dx)` moves P by |dx| of arc length along the straightest geodesic in the screen
-/// direction dx; across edges the frame accumulates hinge rotations (Eq. (1)), and at
-/// vertices it turns about the gaze so the heading stays put on screen, so a straight drag is
-/// a straightest geodesic and stays straight on screen. The state is a value: keep copies for
-/// undo (state()/restore()).
+/// `step(dx)` moves P by |dx| of arc length along the straightest geodesic of the heading, a
+/// unit vector in the face layout that the walk carries across edges and vertices; dx turns it
+/// by the angle dx turned on screen since the last step (from where the heading is shown,
+/// after anything else moved the view), so a straight drag is the straightest geodesic in
+/// every mode whatever the view frame does. In facet mode the frame accumulates hinge
+/// rotations across edges (Eq. (1)) and turns about the gaze at vertices, so the heading also
+/// stays where the drag points on screen. The state is a value: keep copies for undo
+/// (state()/restore()).
 ///
 /// Example:
 /// \code
@@ -23,6 +26,7 @@
 /// \endcode
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/point_array.hpp>
+#include <spacewalk/walk/budget.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/surface.hpp>
@@ -35,6 +39,8 @@
 #include <vector>
 
 namespace sw::walk {
+
+class Walkable;
 
 struct WalkerOptions {
   /// Surfaces and curves: facet (§3), smooth (§4, surfaces) or vertex-frame (§4) control.
@@ -53,6 +59,9 @@ struct WalkerOptions {
   /// Curves with the Frenet orientation: the N-D choice 1, 2 or 3 of §2 (how the turn inside
   /// the 3-simplex x0..x3 is performed; CurveWalkOptions::nd_choice).
   int nd_choice = 1;
+  /// The crossing budget of one step (budget.hpp): a walker made by a Walkable refuses a
+  /// step whose estimate is over it before walking; every walker stops a step there.
+  long long max_crossings = kDefaultMaxCrossings;
 };
 
 class Walker {
@@ -96,11 +105,21 @@ class Walker {
   const SimplicialComplex& mesh() const { return *mesh_; }
 
   /// Move by the controller displacement dx (screen x, y; arc length |dx|; curves use x
-  /// only). With Control::kPush P moves by −dx. The heading becomes the walked direction.
+  /// only). With Control::kPush P moves by −dx. Surfaces: the heading turns by the screen angle
+  /// from the last step's dx (or from where the heading is shown) to this one, then P walks it.
   /// A step allocates nothing once the first steps have sized the walker's buffers (every K).
-  /// \return the stop reason (length unless something stopped the walk)
-  /// \throw ArgumentError for a non-finite dx
+  /// \return the stop reason (length unless something stopped the walk; max-crossings when
+  ///         the step met options().max_crossings)
+  /// \throw ArgumentError for a non-finite dx; BudgetError (nothing moves) when the walker
+  ///        was made by a Walkable and the step's estimated crossings are over the budget
   StopReason step(const Vec2& dx);
+  /// Refuse, before walking, a step of controller displacement dx (x, y, and z for a
+  /// 3-manifold) whose crossings are estimated over options().max_crossings (walkers made by
+  /// a Walkable; others pass): the estimate, then, where the walk may stop early, a walk of a
+  /// copy without path or frames. step() checks every step; a script checks a line of steps
+  /// as one walk. `what` names it in the message ("this step", "this walk").
+  /// \throw BudgetError
+  void check_budget(const Vec3& dx, const char* what = "this step") const;
   /// The 3-DOF step (screen x, y and the gaze z): K = 3; other K use x, y.
   StopReason step3(const Vec3& dx);
   /// Place P at a point (K + 1 barycentrics, renormalised); the frame is the maximal
@@ -108,7 +127,9 @@ class Walker {
   /// \throw ArgumentError for a simplex out of range, the wrong number of barycentrics,
   ///        barycentrics that are not positive, a degenerate simplex
   void place(const SimplexPoint& p);
-  /// Set the heading from a screen direction (projected onto the current face; K = 2).
+  /// Set the heading from a screen direction (K = 2): turned in the face by the screen angle
+  /// from where the heading is shown to screen_dir (projected onto the face when the face is
+  /// seen edge-on); the next step's dx turns from screen_dir.
   void set_direction(const Vec2& screen_dir);
   /// Turn the frame about the gaze by `radians` (the heading on screen; not for curves,
   /// whose tangent stays on screen x).
@@ -129,7 +150,8 @@ class Walker {
   Vec2 screen_direction() const;
   const WalkStats& stats() const { return s_.stats; }
   const WalkerOptions& options() const { return opt_; }
-  /// Change the options; P and the frame stay (curves: CurveWalker::set_options).
+  /// Change the options; P and the frame stay (curves: CurveWalker::set_options). A walker
+  /// made by a Walkable fetches the tangent field or vertex frames a mode needs from it.
   /// \throw ArgumentError for smooth mode without tangents, vertex-frame mode without frames
   ///        (surfaces and curves), smooth mode on a curve, a curve N-D choice outside 1..3,
   ///        or frenet with CurveMode::kTangent2D (nothing changes then)
@@ -146,30 +168,34 @@ class Walker {
   double holonomy_angle() const;
   void reset_holonomy();
 
-  /// Frame transitions of the last step (record_transitions, K = 2), for animated playback:
-  /// transitions()[k].frame_at(t).
+  /// Frame transitions of the last step (record_transitions; K = 2: facet hinges, vertex
+  /// turns, the §4 modes' updates; K = 3: one per facet crossing, edge or vertex hit), for
+  /// animated playback: transitions()[k].frame_at(t).
   const std::vector<FrameTransition>& last_transitions() const { return last_; }
   /// Vertex transitions of the last step (record_transitions, K = 1), each staged as its
   /// curve mode, Frenet orientation and N-D choice turn the frame (§2).
   const std::vector<CurveTransition>& last_curve_transitions() const { return last_curve_; }
   /// The frame rotation part way (t ∈ [0,1]) through the last step's transitions (θ(t) = tθ
-  /// per plane, several transitions share t equally; K = 2 facets, K = 1 curve vertices).
+  /// per plane, staged as FrameTransition::frame_at says; several transitions share t
+  /// equally; K = 2 and 3 facets, K = 1 curve vertices).
   /// \return false when there were none.
   bool transition_frame(double t, Mat& out) const;
   /// The whole view frame part way (t ∈ [0,1]) through the last step, as §2 and §3 draw it:
   /// translate P to the first pivot (P_edge), rotate about it by θ(t) = tθ, translate to
   /// the next pivot, …, translate to P'. The m rotations and m + 1 translations get equal
-  /// shares of t. During a rotation the origin is its pivot, so the hinge edge (curves: the
-  /// vertex) stays fixed on screen. Surfaces with record_transitions; curves in the facet
-  /// modes (their vertex rotations). \return false when the last step had no transition.
+  /// shares of t. During a rotation the origin is its pivot, so the hinge edge (3-manifolds:
+  /// the shared triangle; curves: the vertex) stays fixed on screen. Surfaces and 3-manifolds
+  /// with record_transitions; curves in the facet modes (their vertex rotations).
+  /// \return false when the last step had no transition.
   bool transition_view(double t, ViewFrame& out) const;
   /// Points passed by the last step (record_path): start, every crossing / event, end.
   const PointArray& last_path() const { return path_; }
 
   /// Geodesics from P (K = 2; empty for other K) through trace_family: a fan around the
   /// heading on screen (up) or parallel lines offset sideways, with the walker's policies.
+  /// A walker made by a Walkable holds the whole family to options().max_crossings.
   /// \param opt  kind, count, spread or spacing, trace length (opt.trace.length)
-  /// \throw as trace_family
+  /// \throw as trace_family; BudgetError as Walkable::family
   FamilyResult family(FamilyOptions opt) const;
 
   State state() const { return s_; }
@@ -177,14 +203,25 @@ class Walker {
   void restore(const State& s);
 
  private:
+  friend class Walkable;
+  /// Whether a step of dx, walked without path or frames from a copy of the state, ends
+  /// within the budget.
+  bool step_fits(const Vec3& dx) const;
+  /// The tangent field / vertex frames mode m needs, from the Walkable when there is one.
+  void fetch_fields(FrameMode m);
   void sync_curve_frame();
   /// Vertex-frame mode on a curve: the interpolated frame, row x along the travel tangent.
   void curve_vertex_frame();
   /// K = 2: bring the start frame into the mode's plane (smooth, vertex frames).
   void start_in_mode();
   StopReason step_surface(const Vec2& dx);
+  /// K = 2: turn the layout heading by the screen angle from the last step's controller
+  /// direction (else from the heading's screen direction) to the unit `screen_dir`; the
+  /// screen direction projected onto the face when the face is seen edge-on.
+  void steer(const Vec2& screen_dir);
 
   int k_ = 2;
+  const Walkable* walkable_ = nullptr;  ///< the Walkable that made this walker, if one did
   const SimplicialComplex* mesh_ = nullptr;
   const WalkMesh* wm_ = nullptr;
   const VolumeWalker* volume_ = nullptr;
@@ -199,6 +236,11 @@ class Walker {
   // Kept between steps so a step allocates nothing (step latency); not part of the
   // state: restart() reloads the frame from s_ at every step.
   std::optional<FrameTracker> tracker_;
+  // K = 2: the controller direction of the last step, which the heading was walked along;
+  // forgotten (the heading's screen direction is used) when anything but a step moved the
+  // frame, the heading or P. Not part of the state.
+  Vec2 drag_ = Vec2(0, 1);
+  bool drag_valid_ = false;
   Vec scratch_;                   // ambient controller direction
   CurveWalkResult curve_step_;    // K = 1: the last step, its storage reused
   VolumeWalkResult volume_step_;  // K = 3: the same

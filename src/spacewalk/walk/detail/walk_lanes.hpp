@@ -10,7 +10,7 @@
 // No SLP vectorisation in the engine (surface.cpp, bulk.cpp: every file that includes this;
 // g++ only; results unchanged, it only packs scalar ops): it packed the walk's direction
 // {dx, dy} with an unaligned load across the two 16-byte stores of the previous crossing,
-// which the CPU cannot forward (13 % of walk() on that one load).
+// which the CPU cannot forward (a store-forwarding stall on every crossing).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("no-tree-slp-vectorize")
 #endif
@@ -36,6 +36,16 @@ inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
 /// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
 typedef double Pair __attribute__((vector_size(16)));
 
+/// What a recording lane keeps besides the walk (nothing for NoLog: the lanes of walk() and
+/// walk_many() keep their layout).
+template <class Log, bool = Log::kRecords>
+struct LaneLog {};
+template <class Log>
+struct LaneLog<Log, true> {
+  Log* log = nullptr;        // told each crossing
+  Index face = 0, left = 0;  // r's index and the face the last crossing left
+};
+
 /// The common crossing, without an observer or with one that wants only reached() (
 /// it is told each crossing point): manifold interior edge, non-degenerate neighbour, no
 /// vertex within tol::kVertexHit, not the last segment. A lane is entered with
@@ -57,8 +67,8 @@ typedef double Pair __attribute__((vector_size(16)));
 /// overlaps the other lanes' work. The lane keeps only the two barycentrics that are not
 /// the entry edge's (that one is 0), in an order relative to the entry edge, and makes every
 /// choice between the two candidate exit edges an index, not a branch: the choice is a coin
-/// toss for the branch predictor (callgrind --branch-sim: 0.6 mispredictions per crossing
-/// when g++ made the ternary `xa ? a : c` a branch, 0.0 as an index).
+/// toss for the branch predictor, which a branch would mispredict about every other
+/// crossing.
 ///
 /// `Log` records the crossings without an observer call: NoLog (nothing, or `obs` when set),
 /// or a path recorder of the bulk walker (bulk.cpp). A recorder is told each crossing in
@@ -66,16 +76,6 @@ typedef double Pair __attribute__((vector_size(16)));
 /// face g, then `crossing(f, g, e, b1, b0)` (left face f, entered face g through its local
 /// edge e, the barycentrics b1 of g's local (e+1)%3 and b0 of (e+2)%3: the point walk() tells
 /// an observer, in the new face's terms).
-/// What a recording lane keeps besides the walk (nothing for NoLog: the lanes of walk() and
-/// walk_many() stay as they were, byte for byte).
-template <class Log, bool = Log::kRecords>
-struct LaneLog {};
-template <class Log>
-struct LaneLog<Log, true> {
-  Log* log = nullptr;        // told each crossing
-  Index face = 0, left = 0;  // r's index and the face the last crossing left
-};
-
 template <class Log>
 struct FastLaneT : LaneLog<Log> {
   const WalkMesh::Record* recs = nullptr;

@@ -506,7 +506,9 @@ FamilyRequest fan(Index s, std::vector<double> b, double length, double angle, i
 
 /// family_paths() and family_paths_each() (batches of 7) against family(), member by member.
 void expect_paths_are_the_family(const Walkable& w, const FamilyRequest& f) {
-  const FamilyResult whole = w.family(f);
+  FamilyRequest kept = f;  // without the view frame, as the bulk walks: the engine's loop
+  kept.trace.frame = false;
+  const FamilyResult whole = w.family(kept);
   WalkPaths paths;
   const FamilyResult bulk = w.family_paths(f, paths);
   EXPECT_EQ(bulk.crossings, whole.crossings);
@@ -576,10 +578,10 @@ TEST(WalkableFamily, PathsInBulkKeepTheRulesTheBudgetAndCancel) {
   // Cancelled inside a long member (looked at as its crossings are recorded) and across
   // short ones, on one thread and on two.
   int polls = 0;
-  const Cancel cancel([&] { return ++polls >= 2; });
   for (const int threads : {1, 2})
     for (const int count : {1, 4000}) {
       SCOPED_TRACE(testing::Message() << threads << " threads, " << count << " members");
+      const Cancel cancel([&] { return ++polls >= 2; });  // once asked, it stays cancelled
       FamilyRequest g = fan(0, {1, 1, 1}, 4e6 / w.crossing_density() / count, 10, count);
       g.trace.max_crossings = kLargestMaxCrossings;
       g.trace.cancel = &cancel;

@@ -256,6 +256,31 @@ class Walkable {
   /// \throw as family(), or whatever `each` throws
   FamilyResult family_each(const FamilyRequest& f, const FamilyBatch& each, int batch = 256,
                            std::vector<std::string>* warnings = nullptr) const;
+  /// The paths of family() alone, as flat arrays (bulk.hpp's WalkPaths: what `family -o F.npz`
+  /// writes and Python's family_arrays views): on a surface traced in bulk through the engine's
+  /// lanes (trace_family_paths: the same points, faces, lengths, crossings and stop reasons as
+  /// family(), bit for bit, a path being the same in every frame mode); on a 3-manifold the
+  /// members of family() copied in. The same rules and budget as family(); no view frames.
+  /// \param f         the request (f.trace.frame, frames and path are not looked at)
+  /// \param out       the paths, member by member (cleared first)
+  /// \param warnings  as trace()
+  /// \return the totals (`paths` empty, `mesh` set)
+  /// \throw as family()
+  FamilyResult family_paths(const FamilyRequest& f, WalkPaths& out,
+                            std::vector<std::string>* warnings = nullptr) const;
+  /// family_paths() written as it is traced: the members in batches of `batch`, handed to
+  /// `each` in order on the calling thread (one or more calls per batch) in arrays reused from
+  /// batch to batch, so memory stays at one batch. The budget holds for the whole family,
+  /// checked before walking and after every batch.
+  /// \param f         the request (as family_paths)
+  /// \param each      receives the members first, first + 1, … as flat arrays
+  /// \param batch     members per batch
+  /// \param warnings  as trace()
+  /// \return the totals (`paths` empty)
+  /// \throw as family(), or whatever `each` throws
+  FamilyResult family_paths_each(const FamilyRequest& f, const FamilyPathsBatch& each,
+                                 int batch = 256,
+                                 std::vector<std::string>* warnings = nullptr) const;
   /// An interactive walker. It reads this object's data (which must outlive it) and builds
   /// the tangent field or the vertex frames when a mode first needs them; each step is held
   /// to opt.max_crossings (Walker::step). A 3-manifold walker given a direction heads screen
@@ -287,6 +312,12 @@ class Walkable {
   /// The family of either K with the budget held after every batch.
   FamilyResult run_family(const FamilyRequest& f, const FamilyBatch* each, int batch,
                           std::vector<std::string>* warnings) const;
+  /// family_paths (each = null: into `out`) or family_paths_each.
+  FamilyResult run_family_paths(const FamilyRequest& f, WalkPaths* out,
+                                const FamilyPathsBatch* each, int batch,
+                                std::vector<std::string>* warnings) const;
+  /// The rules of a family request and its budget before walking: the resolved start.
+  Origin checked_family_origin(const FamilyRequest& f, std::vector<std::string>* warnings) const;
   std::string trace_what(double length) const;
   std::string family_what(const FamilyRequest& f) const;
 

@@ -150,11 +150,13 @@ TracePtr trace(const Mesh& m, const py::object& start, const py::object& point,
   return r;
 }
 
-FamilyPtr family(const Mesh& m, const py::object& start, const py::object& point,
-                 const py::object& direction, const py::object& angle, double length,
-                 std::optional<int> fan, std::optional<int> parallel, double spread,
-                 std::optional<double> spacing, int threads, const SettingsArgs& s, bool frame,
-                 bool frames, bool path, long long max_crossings) {
+/// The request of family() and family_arrays().
+walk::FamilyRequest family_request(const py::object& start, const py::object& point,
+                                   const py::object& direction, const py::object& angle,
+                                   double length, std::optional<int> fan,
+                                   std::optional<int> parallel, double spread,
+                                   std::optional<double> spacing, int threads,
+                                   const SettingsArgs& s, long long max_crossings) {
   if (fan.has_value() == parallel.has_value())
     throw py::value_error("family: give exactly one of fan=COUNT or parallel=COUNT");
   walk::FamilyRequest f;
@@ -162,15 +164,25 @@ FamilyPtr family(const Mesh& m, const py::object& start, const py::object& point
   f.trace.direction = direction_request(direction, angle);
   f.trace.length = length;
   f.trace.settings = s.settings();
-  f.trace.frame = frame;
-  f.trace.frames = frames;
-  f.trace.path = path;
   f.trace.max_crossings = max_crossings;
   f.kind = fan ? walk::FamilyOptions::Kind::kFan : walk::FamilyOptions::Kind::kParallel;
   f.count = fan ? *fan : *parallel;
   f.spread_deg = spread;
   f.spacing = spacing.value_or(0.0);
   f.threads = threads;
+  return f;
+}
+
+FamilyPtr family(const Mesh& m, const py::object& start, const py::object& point,
+                 const py::object& direction, const py::object& angle, double length,
+                 std::optional<int> fan, std::optional<int> parallel, double spread,
+                 std::optional<double> spacing, int threads, const SettingsArgs& s, bool frame,
+                 bool frames, bool path, long long max_crossings) {
+  walk::FamilyRequest f = family_request(start, point, direction, angle, length, fan, parallel,
+                                         spread, spacing, threads, s, max_crossings);
+  f.trace.frame = frame;
+  f.trace.frames = frames;
+  f.trace.path = path;
   PythonCancel pc;
   f.trace.cancel = &pc.cancel;
   std::vector<std::string> warnings;
@@ -180,6 +192,50 @@ FamilyPtr family(const Mesh& m, const py::object& start, const py::object& point
   });
   warn_all(warnings);
   return r;
+}
+
+// A read-only 1-D NumPy view of n values at `data`, kept alive by `owner`.
+template <typename T>
+py::array readonly_vector(const T* data, py::ssize_t n, py::handle owner) {
+  py::array_t<T> a({n}, {py::ssize_t(sizeof(T))}, const_cast<T*>(data), owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+// Mesh.family_arrays: the paths alone (Walkable::family_paths), handed to NumPy without a
+// copy: every array views the one WalkPaths, which a capsule frees with the last of them.
+py::dict family_arrays(const Mesh& m, const py::object& start, const py::object& point,
+                       const py::object& direction, const py::object& angle, double length,
+                       std::optional<int> fan, std::optional<int> parallel, double spread,
+                       std::optional<double> spacing, int threads, const SettingsArgs& s,
+                       long long max_crossings) {
+  walk::FamilyRequest f = family_request(start, point, direction, angle, length, fan, parallel,
+                                         spread, spacing, threads, s, max_crossings);
+  PythonCancel pc;
+  f.trace.cancel = &pc.cancel;
+  std::vector<std::string> warnings;
+  auto paths = std::make_unique<walk::WalkPaths>();
+  const walk::FamilyResult fr =
+      without_gil(pc.cancel, [&] { return m.walkable->family_paths(f, *paths, &warnings); });
+  warn_all(warnings);
+  const walk::WalkPaths* p = paths.get();
+  const py::capsule owner(paths.release(),
+                          [](void* q) { delete static_cast<walk::WalkPaths*>(q); });
+  const PathArrays& a = p->arrays;
+  const auto points = py::ssize_t(a.num_points()), paths_n = py::ssize_t(p->size());
+  py::dict d;
+  d["points"] = readonly_view(a.points.data(), points, a.dimension, owner);
+  d["index"] = readonly_vector(a.offsets.data(), py::ssize_t(a.offsets.size()), owner);
+  d["faces"] = readonly_vector(a.faces.data(), points, owner);
+  d["lengths"] = readonly_vector(p->lengths.data(), paths_n, owner);
+  d["crossings"] = readonly_vector(p->crossings.data(), paths_n, owner);
+  py::list stopped;
+  for (walk::StopReason r : p->stopped) stopped.append(walk::to_string(r));
+  d["stopped"] = stopped;
+  d["seconds"] = fr.seconds;
+  d["cpu_seconds"] = fr.cpu_seconds;
+  d["threads"] = fr.threads;
+  return d;
 }
 
 // ---- Walker ----------------------------------------------------------------------------------
@@ -429,6 +485,34 @@ axis, each heading the parallel-transported start direction. Start, direction an
 as in trace(). frame=True also tracks each path's final view frame (slower per crossing, as
 the CLI's JSON output). max_crossings is the budget of the whole family (BudgetError
 before walking). Returns a Family.)doc");
+  mesh.def(
+      "family_arrays",
+      [](const Mesh& me, const py::object& start, const py::object& point,
+         const py::object& direction, const py::object& angle, double length,
+         std::optional<int> fan, std::optional<int> parallel, double spread,
+         std::optional<double> spacing, int threads, const py::object& mode,
+         const py::object& strategy, const py::object& boundary, const py::object& non_manifold,
+         long long max_crossings) {
+        return family_arrays(
+            me, start, point, direction, angle, length, fan, parallel, spread, spacing, threads,
+            {mode, strategy, boundary, non_manifold, py::none(), py::none(), py::none()},
+            max_crossings);
+      },
+      py::kw_only(), py::arg("start") = py::none(), py::arg("point") = py::none(),
+      py::arg("direction") = py::none(), py::arg("angle") = py::none(), py::arg("length") = 1.0,
+      py::arg("fan") = py::none(), py::arg("parallel") = py::none(), py::arg("spread") = 360.0,
+      py::arg("spacing") = py::none(), py::arg("threads") = 0, py::arg("mode") = py::none(),
+      py::arg("strategy") = py::none(), py::arg("boundary") = py::none(),
+      py::arg("non_manifold") = py::none(), py::arg("max_crossings") = walk::kDefaultMaxCrossings,
+      R"doc(
+The paths of family() (the same arguments, the same rules and budget, without view frames)
+as flat NumPy arrays, traced in bulk and handed over without a copy: the dict numpy.load
+gives for `spacewalk family ... -o F.npz` — 'points' (M, N) float64, 'index' (P+1,) int64
+(path k is points[index[k]:index[k+1]]), 'faces' (M,) int32 (the simplex of the segment
+starting at each point; a path's last point: the simplex it ends in) — plus 'lengths' (P,),
+'crossings' (P,), 'stopped' (P strings), 'seconds', 'cpu_seconds', 'threads'. The arrays are
+read-only views of one buffer the library owns, freed with the last array that views it.
+Ctrl-C stops it (KeyboardInterrupt).)doc");
 
   py::class_<walk::Walker::State>(m, "WalkerState",
                                   "An undo point of a Walker (Walker.state() / restore()).")

@@ -15,6 +15,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <unistd.h>  // isatty
+
 namespace sw::cli {
 
 std::string cli_spelling(std::string_view word) {
@@ -58,9 +60,10 @@ void add_trace_flags(CLI::App& sub, const std::shared_ptr<TraceArgs>& a, bool cu
   sub.add_option("--boundary", a->boundary, "stop | reflect at boundary edges (surfaces)")
       ->check(CLI::IsMember(words(walk::kBoundaryNames)));
   sub.add_flag("--frames", a->frames, "also output the view frame after every crossing (JSON)");
-  sub.add_option("--format", a->format,
-                 "json | csv | obj | vect | vtk (default: from the extension of -o, else json)")
-      ->check(CLI::IsMember({"json", "csv", "obj", "vect", "vtk"}));
+  sub.add_option(
+         "--format", a->format,
+         "json | csv | obj | vect | vtk | npz (default: from the extension of -o, else json)")
+      ->check(CLI::IsMember({"json", "csv", "obj", "vect", "vtk", "npz"}));
   sub.add_option("-o,--output", a->output, "output file (default: standard output)");
   add_force_flag(sub, a->force);
   sub.add_flag("--homogeneous", a->homogeneous, "read 4OFF coordinates as homogeneous");
@@ -80,7 +83,7 @@ void record_given_flags(const CLI::App& sub, TraceArgs& args) {
 }
 
 void resolve_output(TraceArgs& args) {
-  static const char* kKnown[] = {"json", "csv", "obj", "vect", "vtk"};
+  static const char* kKnown[] = {"json", "csv", "obj", "vect", "vtk", "npz"};
   std::string ext;
   if (!args.output.empty() && args.output != "-") {
     ext = std::filesystem::path(args.output).extension().string();
@@ -97,12 +100,15 @@ void resolve_output(TraceArgs& args) {
     else
       throw ArgumentError(fmt::format(
           "-o {}: cannot tell the format from the extension '.{}' (use .json .csv .obj .vect "
-          ".vtk, or --format)",
+          ".vtk .npz, or --format)",
           args.output, ext));
   } else if (known && ext != args.format) {
     throw ArgumentError(
         fmt::format("--format {} does not match the extension of -o {}", args.format, args.output));
   }
+  if (args.format == "npz" && (args.output.empty() || args.output == "-") && isatty(STDOUT_FILENO))
+    throw ArgumentError(
+        "--format npz is binary (a NumPy archive): give -o FILE.npz, or redirect standard output");
   if (!args.output.empty() && args.output != "-" && !args.force &&
       std::filesystem::exists(args.output))
     throw FileExistsError(args.output);
@@ -159,8 +165,8 @@ walk::TraceRequest trace_request(const TraceArgs& args) {
   auto given = [&](const char* flag) { return args.given.count(flag) > 0; };
   if (args.frames && args.format != "json")
     throw ArgumentError(
-        "--frames does not apply here: the view frames are written only in JSON; csv, obj, vect "
-        "and vtk hold the path alone");
+        "--frames does not apply here: the view frames are written only in JSON; csv, obj, vect, "
+        "vtk and npz hold the path alone");
   walk::TraceRequest t;
   if (!args.start.empty()) t.start = parse_start(args.start);
   t.start.point = args.start_point;
@@ -188,9 +194,11 @@ void print_warnings(const std::vector<std::string>& warnings) {
 }
 
 void warn_large_output(const TraceArgs& args, long long points, int n) {
-  // Bytes per coordinate as written: JSON ~ 24 (indented, full precision), text ~ 20.
-  const double bytes = double(points) * n * (args.format == "json" ? 24.0 : 20.0) *
-                       (args.frames && args.format == "json" ? 1.0 + n : 1.0);
+  // Bytes per coordinate as written: JSON ~ 24 (indented, full precision), text ~ 20, npz 8
+  // (and 4 per point for its face).
+  const double per = args.format == "json" ? 24.0 : args.format == "npz" ? 8.0 + 4.0 / n : 20.0;
+  const double bytes =
+      double(points) * n * per * (args.frames && args.format == "json" ? 1.0 + n : 1.0);
   if (bytes > kLargeOutputBytes)
     std::fprintf(
         stderr, "spacewalk: warning: writing about %.0f MB (%lld path points) to %s\n", bytes / 1e6,

@@ -123,6 +123,8 @@ class SimplicialComplex {
   int neighbor_facet(Index s, int f) const { return neighbor_facet_[size_t(s) * (K_ + 1) + f]; }
   /// \return neighbor(s, f) of every half-facet, at s·(K+1)+f
   const std::vector<Index>& neighbors() const { return neighbor_; }
+  /// neighbor_facet() of every half-facet, in the order of neighbors()
+  const std::vector<std::int8_t>& neighbor_facets() const { return neighbor_facet_; }
 
   /// \param n  a value of neighbor()
   /// \return whether it marks a boundary facet
@@ -189,5 +191,15 @@ class SimplicialComplex {
 /// \return human-readable problems; empty when the complex is valid.
 /// \param c  the complex to check
 std::vector<std::string> validate(const SimplicialComplex& c);
+
+/// default_weld_tolerance() for a complex built without welding (of its data, which the
+/// build left unchanged).
+double default_weld_tolerance(const SimplicialComplex& c);
+
+/// How many vertices welding `c` at distance `tol` would merge away: build() with weld and
+/// this tolerance reports the same as num_welded_vertices(), but nothing is built. O(V) time
+/// and memory for vertices spread over space (they are sorted along a direction, not hashed).
+/// \pre c was built without welding
+Index count_weld_merges(const SimplicialComplex& c, double tol);
 
 }  // namespace sw

@@ -36,6 +36,16 @@ inline void prefetch_record(const WalkMesh::Record* recs, Index g) {
 /// IEEE arithmetic: each lane of the pair computes exactly what the scalar code would.
 typedef double Pair __attribute__((vector_size(16)));
 
+/// What a recording lane keeps besides the walk (nothing for NoLog: the lanes of walk() and
+/// walk_many() keep their layout).
+template <class Log, bool = Log::kRecords>
+struct LaneLog {};
+template <class Log>
+struct LaneLog<Log, true> {
+  Log* log = nullptr;        // told each crossing
+  Index face = 0, left = 0;  // r's index and the face the last crossing left
+};
+
 /// The common crossing, without an observer or with one that wants only reached() (
 /// it is told each crossing point): manifold interior edge, non-degenerate neighbour, no
 /// vertex within tol::kVertexHit, not the last segment. A lane is entered with
@@ -59,7 +69,15 @@ typedef double Pair __attribute__((vector_size(16)));
 /// choice between the two candidate exit edges an index, not a branch: the choice is a coin
 /// toss for the branch predictor, which a branch would mispredict about every other
 /// crossing.
-struct FastLane {
+///
+/// `Log` records the crossings without an observer call: NoLog (nothing, or `obs` when set),
+/// or a path recorder of the bulk walker (bulk.cpp). A recorder is told each crossing in
+/// `enter`, off the chain of dependent loads: `prefetch(g)` when `leave` has chosen the next
+/// face g, then `crossing(f, g, e, b1, b0)` (left face f, entered face g through its local
+/// edge e, the barycentrics b1 of g's local (e+1)%3 and b0 of (e+2)%3: the point walk() tells
+/// an observer, in the new face's terms).
+template <class Log>
+struct FastLaneT : LaneLog<Log> {
   const WalkMesh::Record* recs = nullptr;
   const WalkMesh::Record* r = nullptr;  // current face
   int e = 0;                            // entry edge of r: its barycentric is exactly 0
@@ -79,6 +97,7 @@ struct FastLane {
             const WalkStats& stats, long long crossing_limit) {
     recs = records;
     r = recs + st.at.face;
+    if constexpr (Log::kRecords) this->face = st.at.face;
     e = entry;
     bw[1] = st.at.bary[kNext3[e]];
     bw[0] = st.at.bary[kPrev3[e]];
@@ -133,7 +152,11 @@ struct FastLane {
     if (g < 0 || n + 1 >= limit) return false;
     const double corr = 2 - (nbo + nbe);
     const double po = nbo * corr, pe = nbe * corr;
-    if (obs) {  // the crossing point, in face r (as the general code reports it)
+    if constexpr (Log::kRecords) {
+      this->log->prefetch(g);
+      this->left = this->face;
+      this->face = g;
+    } else if (obs) {  // the crossing point, in face r (as the general code reports it)
       SurfacePoint p{Index(r - recs), Vec3::Zero()};
       p.bary[o] = po;
       p.bary[e] = pe;
@@ -171,8 +194,15 @@ struct FastLane {
     const double Gx = gx[e], Gy = gy[e];
     vx = (va * Gx - vn * Gy) * vk;
     vy = (va * Gy + vn * Gx) * vk;
+    if constexpr (Log::kRecords) this->log->crossing(this->left, this->face, e, bw[1], bw[0]);
   }
 };
+
+/// The lanes of walk() and walk_many(): no recorder.
+struct NoLog {
+  static constexpr bool kRecords = false;
+};
+using FastLane = FastLaneT<NoLog>;
 
 /// One walk as a resumable loop: start() validates and settles the start,
 /// segment() is one pass of the general loop (one segment: a crossing, a vertex, a

@@ -56,6 +56,8 @@ void reserve_huge(std::vector<T, A>& v, std::size_t n) {
 
 /// Room in `v` for at least n elements: on growth, the new storage is advised as huge pages
 /// before the elements are copied into it (then by at least doubling: amortised O(1) growth).
+/// \param v  the vector; its elements are kept, in order
+/// \param n  the capacity wanted, in elements
 template <class T, class A>
 void grow_huge(std::vector<T, A>& v, std::size_t n) {
   if (n <= v.capacity()) return;
@@ -69,17 +71,24 @@ void grow_huge(std::vector<T, A>& v, std::size_t n) {
 /// initialised), for arrays that are written right after they grow: no pass of zeros first.
 template <class T>
 struct UninitAllocator : std::allocator<T> {
+  /// The same allocator for elements of type U (what std::allocator_traits rebinds to).
   template <class U>
   struct rebind {
-    using other = UninitAllocator<U>;
+    using other = UninitAllocator<U>;  ///< UninitAllocator of U
   };
   UninitAllocator() = default;
+  /// From an allocator of another element type (stateless: nothing to copy).
   template <class U>
   UninitAllocator(const UninitAllocator<U>&) noexcept {}
+  /// Default-initialise the element at p: trivial types are left uninitialised.
+  /// \param p  storage for one U
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
     ::new (static_cast<void*>(p)) U;
   }
+  /// Construct the element at p from `args`, as std::allocator does.
+  /// \param p     storage for one U
+  /// \param args  the arguments of U's constructor
   template <class U, class... Args>
   void construct(U* p, Args&&... args) {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);

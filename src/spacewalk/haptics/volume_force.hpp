@@ -76,12 +76,16 @@ class VolumeForceModel : public Model {
 
   /// Answer the lines from P from the carried development (default), or walk each with the
   /// 3-manifold walker (the search the development is tested against; same forces).
+  /// \param on  true for the development, false for the walker
   void use_development(bool on);
+  /// \return whether lines from P are answered from the development
   bool uses_development() const { return develop_; }
   /// Lines from P answered so far: from the development, and by the walker.
   struct Lines {
-    long long developed = 0, walked = 0;
+    long long developed = 0,  ///< answered from the development
+        walked = 0;           ///< answered by walking
   };
+  /// \return the lines from P answered so far, by each way
   const Lines& lines() const { return lines_; }
 
   const walk::Walker& walker() const override { return walker_; }

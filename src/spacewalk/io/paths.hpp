@@ -48,6 +48,8 @@ void write_paths(const std::string& format, const std::vector<PathView>& paths, 
 /// k is points[index[k]:index[k+1]]; `faces` int32 (M,), the simplex of the segment that
 /// starts at each point (the last point of a path: the simplex it ends in; the CSV `face`
 /// column). Written straight from the arrays, without a copy.
+/// \param paths  the paths to write
+/// \param put    receives the archive's bytes, in order
 /// \param zip64  ZIP64 records for every member (write_npz)
 /// \throw ArgumentError when the arrays do not fit together; whatever `put` throws
 void write_paths_npz(const PathArrays& paths, const TextPut& put, bool zip64 = false);
@@ -69,6 +71,8 @@ class CsvPathStream {
   /// The rows of path k of `paths` as the next path (its faces as path_arrays.hpp describes:
   /// the same rows as a PathView of the same points, segment faces and end simplex).
   /// \pre k < paths.num_paths(), paths.dimension is the stream's
+  /// \param paths  the arrays that hold the path
+  /// \param k      which of their paths
   void add(const PathArrays& paths, size_t k);
   /// Put what is left; call once, after the last add().
   void finish();

@@ -123,7 +123,7 @@ class SimplicialComplex {
   int neighbor_facet(Index s, int f) const { return neighbor_facet_[size_t(s) * (K_ + 1) + f]; }
   /// \return neighbor(s, f) of every half-facet, at s·(K+1)+f
   const std::vector<Index>& neighbors() const { return neighbor_; }
-  /// neighbor_facet() of every half-facet, in the order of neighbors()
+  /// \return neighbor_facet() of every half-facet, in the order of neighbors()
   const std::vector<std::int8_t>& neighbor_facets() const { return neighbor_facet_; }
 
   /// \param n  a value of neighbor()
@@ -194,12 +194,17 @@ std::vector<std::string> validate(const SimplicialComplex& c);
 
 /// default_weld_tolerance() for a complex built without welding (of its data, which the
 /// build left unchanged).
+/// \param c  a complex built without welding
+/// \return the weld distance default_weld_tolerance(data) gives for the data it was built of
 double default_weld_tolerance(const SimplicialComplex& c);
 
 /// How many vertices welding `c` at distance `tol` would merge away: build() with weld and
 /// this tolerance reports the same as num_welded_vertices(), but nothing is built. O(V) time
 /// and memory for vertices spread over space (they are sorted along a direction, not hashed).
 /// \pre c was built without welding
+/// \param c    the complex
+/// \param tol  the weld distance
+/// \return the number of vertices welding would merge into others
 Index count_weld_merges(const SimplicialComplex& c, double tol);
 
 }  // namespace sw

@@ -31,19 +31,20 @@ void walk_many(const WalkMesh& wm, std::span<WalkState> states, double length,
 /// One geodesic of trace_many(): where, which way (a layout direction of at.face, any
 /// length) and how far.
 struct TraceStart {
-  SurfacePoint at;
-  Vec2 direction = Vec2(1, 0);
-  double length = 0;
+  SurfacePoint at;              ///< where the geodesic starts
+  Vec2 direction = Vec2(1, 0);  ///< which way, in at.face's layout; any nonzero length
+  double length = 0;            ///< how far it goes (finite, >= 0)
 };
 
 /// Recorded paths of many walks: their points and faces (path_arrays.hpp) and, per path,
 /// the arc length walked, the edges crossed and why the walk stopped.
 struct WalkPaths {
-  PathArrays arrays;
-  std::vector<double> lengths;
-  std::vector<long long> crossings;
-  std::vector<StopReason> stopped;
+  PathArrays arrays;                 ///< the points and faces of every path
+  std::vector<double> lengths;       ///< per path, the arc length walked
+  std::vector<long long> crossings;  ///< per path, the edges crossed
+  std::vector<StopReason> stopped;   ///< per path, why the walk stopped
 
+  /// \return the number of paths
   size_t size() const { return lengths.size(); }
   /// No paths; the storage is kept for the next use.
   void clear() {
@@ -60,7 +61,9 @@ struct WalkPaths {
 /// trace_geodesic(wm, s.at, s.direction, o) with o.length = s.length, o.walk = opt, the path
 /// recorded and no view frame (trace.hpp), bit for bit; the crossings are recorded by the
 /// lanes themselves (no observer call) and lifted to R^N after each walk.
+/// \param wm      the surface
 /// \param starts  the geodesics; their paths are appended to `out` in this order
+/// \param opt     the walking options, the same for every geodesic
 /// \param out     paths appended (its dimension is set to wm.dimension() when it has none)
 /// \param cancel  looked at every kCancelEvery crossings of a walk, and before a walk starts
 ///                once kCancelEvery crossings have been made since the last look (may be null)

@@ -135,6 +135,10 @@ FamilyResult trace_family_each(const WalkMesh& wm, const SurfacePoint& start, co
 /// on the frame mode) into flat arrays, traced through trace_many()'s lanes: the same points,
 /// faces, lengths, crossings and stop reasons, bit for bit, at the throughput of bulk walks.
 /// Members are traced in order on one thread, or in runs of consecutive members on several.
+/// \param wm         precomputed mesh
+/// \param start      as trace_family()
+/// \param direction  as trace_family()
+/// \param opt        as trace_family()
 /// \param out  the paths, member by member (cleared first)
 /// \return the totals (`paths` empty); `seconds` and `cpu_seconds` count the tracing
 /// \throw ArgumentError as trace_family()
@@ -150,6 +154,12 @@ using FamilyPathsBatch = std::function<void(int first, const WalkPaths& members)
 /// the calling thread (one or more calls per batch), so memory stays at one batch.
 /// \return the totals; `seconds` and `cpu_seconds` count the tracing only, not `each`
 /// \throw as trace_family, or whatever `each` throws (the batches after it are not traced)
+/// \param wm         precomputed mesh
+/// \param start      as trace_family()
+/// \param direction  as trace_family()
+/// \param opt        as trace_family()
+/// \param each       receives each batch, in order
+/// \param batch      members per batch (clamped to [1, opt.count])
 FamilyResult trace_family_paths_each(const WalkMesh& wm, const SurfacePoint& start,
                                      const Vec2& direction, const FamilyOptions& opt,
                                      const FamilyPathsBatch& each, int batch = 256);

@@ -1,0 +1,76 @@
+// Held input, read once per frame (viewer_app.hpp): walking keys, the gamepad (a real one
+// through GLFW's mapping database, or a script's) and the 3D mouse.
+#include <spacewalk/app/detail/viewer_app.hpp>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sw::app {
+
+void Viewer::haptics_frame(double dt) {
+  auto tell = [this](const std::string& m) { say(m); };
+  spacemouse.open(tell);
+  const auto sm = spacemouse.poll(*session);
+  if (haptics->active() && opts.haptic_device == "spacemouse")
+    haptics->set_spacemouse(sm.translation);
+  else if (!paused)
+    apply_spacemouse(*session, sm, dt, renderer->radius());
+  haptics->frame(*session, win->handle(), units_per_pixel(), tell);
+}
+
+void Viewer::touched() { last_input = glfwGetTime(); }
+
+void Viewer::poll_controls(double dt) {
+  if (paused) return;
+  ImGuiIO& io = ImGui::GetIO();
+  GLFWwindow* w = win->handle();
+  Vec d = Vec::Zero(3);
+  if (!io.WantCaptureKeyboard) {
+    auto down = [&](int k) { return glfwGetKey(w, k) == GLFW_PRESS; };
+    const bool ctrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
+    if (!ctrl) {
+      if (down(GLFW_KEY_UP) || down(GLFW_KEY_W)) d[1] += 1;
+      if (down(GLFW_KEY_DOWN) || down(GLFW_KEY_S)) d[1] -= 1;
+      if (down(GLFW_KEY_RIGHT) || down(GLFW_KEY_D)) d[0] += 1;
+      if (down(GLFW_KEY_LEFT) || down(GLFW_KEY_A)) d[0] -= 1;
+      if (down(GLFW_KEY_E) || down(GLFW_KEY_PAGE_UP)) d[2] += 1;
+      if (down(GLFW_KEY_Q) || down(GLFW_KEY_PAGE_DOWN)) d[2] -= 1;
+    }
+  }
+  // Gamepad: the first pad GLFW maps, or the script's; a lost pad simply stops contributing.
+  bool have_pad = scripted_pad;
+  GLFWgamepadstate g = pad_state;
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST && !have_pad; ++j)
+    have_pad = glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &g);
+  if (have_pad) {
+    auto ax = [&](int a) {
+      float v = g.axes[a];
+      return std::abs(v) < kDeadZone ? 0.0f : v;
+    };
+    d[0] += ax(GLFW_GAMEPAD_AXIS_LEFT_X);
+    d[1] -= ax(GLFW_GAMEPAD_AXIS_LEFT_Y);
+    d[2] -= ax(GLFW_GAMEPAD_AXIS_RIGHT_Y);
+    // Triggers rest at -1 and go to +1: right trigger = +z (into the screen), left = -z.
+    auto trig = [&](int a) {
+      float v = 0.5f * (g.axes[a] + 1.0f);
+      return v < kDeadZone ? 0.0f : v;
+    };
+    d[2] += trig(GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER) - trig(GLFW_GAMEPAD_AXIS_LEFT_TRIGGER);
+    const float turn = ax(GLFW_GAMEPAD_AXIS_RIGHT_X);
+    if (turn != 0) session->heading(-turn * 90.0 * dt), touched();
+    const bool a_now = g.buttons[GLFW_GAMEPAD_BUTTON_A] == GLFW_PRESS;
+    if (a_now && !pad_a_was) session->settings.push = !session->settings.push;
+    pad_a_was = a_now;
+  } else {
+    pad_a_was = false;  // a pad that comes back with A held does not toggle push
+  }
+  if (d.head(2).norm() > 0 || d[2] != 0) {
+    touched();
+    const double len = session->settings.speed * renderer->radius() * dt;
+    Vec step = session->mesh().simplex_dimension() == 3 ? Vec(d * len) : Vec(d.head(2) * len);
+    session->step(step);
+  }
+}
+
+}  // namespace sw::app

@@ -22,7 +22,6 @@ void Viewer::sync_uploads() {
   }
 }
 
-
 bool Viewer::want_reduced() const {
   if (!shots.empty()) return false;
   const bool active = glfwGetTime() - last_input < kIdleSeconds || session->animating();
@@ -31,13 +30,12 @@ bool Viewer::want_reduced() const {
 /// Everything the global inset depends on; it is redrawn only when this changes.
 std::vector<double> Viewer::inset_inputs(int iw, int ih) const {
   const Session& s = *session;
-  std::vector<double> k{double(iw), double(ih), double(s.mesh_version()),
-                        double(s.trail_version()), double(s.family_version())};
+  std::vector<double> k{double(iw), double(ih), double(s.mesh_version()), double(s.trail_version()),
+                        double(s.family_version())};
   const auto sc = s.global_scene();
   k.push_back(double(sc.face));
   k.insert(k.end(), sc.marker_point.data(), sc.marker_point.data() + sc.marker_point.size());
-  k.insert(k.end(), sc.frame.rotation.data(),
-           sc.frame.rotation.data() + sc.frame.rotation.size());
+  k.insert(k.end(), sc.frame.rotation.data(), sc.frame.rotation.data() + sc.frame.rotation.size());
   const auto v = s.global_view();
   k.insert(k.end(), v.turn.data(), v.turn.data() + 9);
   const Settings& t = s.settings;
@@ -46,7 +44,6 @@ std::vector<double> Viewer::inset_inputs(int iw, int ih) const {
                      double(t.marker)});
   return k;
 }
-
 
 void Viewer::draw_scene(int fw, int fh) {
   sync_uploads();

@@ -32,5 +32,4 @@ double Viewer::units_per_pixel() const {
          std::max(fh, 1);
 }
 
-
 }  // namespace sw::app

@@ -42,8 +42,8 @@ void Viewer::pick(double x, double y) {
                      bary)) {
     try {
       session->place(face, bary);
-      say(fmt::format("start: face {} barycentric ({:.3f}, {:.3f}, {:.3f})", face, bary[0],
-                      bary[1], bary[2]));
+      say(fmt::format("start: face {} barycentric ({:.3f}, {:.3f}, {:.3f})", face, bary[0], bary[1],
+                      bary[2]));
     } catch (const Error& e) {
       say(e.what());
     }

@@ -9,8 +9,8 @@
 namespace sw::app {
 
 void Viewer::screenshot(const std::string& file, bool with_ui) {
-  std::filesystem::path p =
-      file.empty() ? render::next_numbered_path(opts.shot_dir, "spacewalk") : std::filesystem::path(file);
+  std::filesystem::path p = file.empty() ? render::next_numbered_path(opts.shot_dir, "spacewalk")
+                                         : std::filesystem::path(file);
   shots.push_back({p, with_ui, !file.empty() && opts.force});
 }
 
@@ -29,8 +29,7 @@ void Viewer::capture(bool with_ui) {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, tmp.data());
     for (int y = 0; y < fh; ++y)
-      std::memcpy(&img.rgba[size_t(y) * fw * 4], &tmp[size_t(fh - 1 - y) * fw * 4],
-                  size_t(fw) * 4);
+      std::memcpy(&img.rgba[size_t(y) * fw * 4], &tmp[size_t(fh - 1 - y) * fw * 4], size_t(fw) * 4);
     for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
     try {
       render::write_image(it->path, img, it->force);
@@ -43,11 +42,9 @@ void Viewer::capture(bool with_ui) {
   }
 }
 
-
 void Viewer::toggle_recording() {
   recording = !recording;
   say(recording ? "recording frames to " + opts.shot_dir : "recording stopped");
 }
-
 
 }  // namespace sw::app

@@ -233,7 +233,7 @@ TEST(RenderDocs, UserGuideControlsTableMatchesControlsHpp) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
-  for (const auto& c : app::kControls) {
+  for (const auto& c : app::control_rows()) {
     const std::string row = std::string("| ") + c.keys + " | " + c.action + " |";
     EXPECT_NE(text.find(row), std::string::npos) << "missing in the user guide: " << row;
   }

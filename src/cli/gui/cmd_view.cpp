@@ -16,6 +16,7 @@ SW_COMMAND(
     "view", "Interactive viewer: walk a mesh with keyboard, mouse or gamepad (needs a display)", 5,
     ([](CLI::App& a) {
       auto o = std::make_shared<sw::app::ViewerOptions>();
+      a.footer(sw::app::controls_help());
       a.add_option("mesh", o->mesh, "mesh file or built-in shape spec")->capture_default_str();
       a.add_option("--script", o->script,
                    "controller script to run first (see docs/user-guide.md)");
@@ -30,6 +31,10 @@ SW_COMMAND(
       a.add_option("--height", o->height, "window height")
           ->check(CLI::Range(64, 16384))
           ->capture_default_str();
+      a.add_option("--ui-scale", o->ui_scale,
+                   "size of the panels' text and widgets, e.g. 2 on a projector or a 4K screen "
+                   "(default: the monitor's content scale)")
+          ->check(CLI::Range(0.5, 4.0));
       a.add_option("--haptic", o->haptic, "start haptic walking (Sec. 5): static or dynamic")
           ->check(CLI::IsMember({"static", "dynamic"}));
       a.add_option("--constraint", o->haptic_constraint, "haptics: barrier or cage")

@@ -1,16 +1,20 @@
 // Held input, read once per frame (viewer_app.hpp): walking keys, the gamepad (a real one
 // through GLFW's mapping database, or a script's) and the 3D mouse.
 #include <spacewalk/app/detail/viewer_app.hpp>
+
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sw::app {
 
 void Viewer::haptics_frame(double dt) {
   auto tell = [this](const std::string& m) { say(m); };
-  spacemouse.open(tell);
+  // A missing 3D mouse is no news to most: said once on stderr, shown in the devices section.
+  spacemouse.open(
+      [](const std::string& m) { std::fprintf(stderr, "spacewalk view: %s\n", m.c_str()); });
   const auto sm = spacemouse.poll(*session);
   if (haptics->active() && opts.haptic_device == "spacemouse")
     haptics->set_spacemouse(sm.translation);
@@ -19,7 +23,19 @@ void Viewer::haptics_frame(double dt) {
   haptics->frame(*session, win->handle(), units_per_pixel(), tell);
 }
 
-void Viewer::touched() { last_input = glfwGetTime(); }
+void Viewer::touched() {
+  last_input = glfwGetTime();
+}
+
+std::string Viewer::gamepad_status() const {
+  if (scripted_pad) return "gamepad: the script's";
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j)
+    if (glfwJoystickIsGamepad(j)) {
+      const char* name = glfwGetGamepadName(j);
+      return std::string("gamepad: ") + (name ? name : "connected");
+    }
+  return "gamepad: none";
+}
 
 void Viewer::poll_controls(double dt) {
   if (paused) return;
@@ -30,12 +46,9 @@ void Viewer::poll_controls(double dt) {
     auto down = [&](int k) { return glfwGetKey(w, k) == GLFW_PRESS; };
     const bool ctrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
     if (!ctrl) {
-      if (down(GLFW_KEY_UP) || down(GLFW_KEY_W)) d[1] += 1;
-      if (down(GLFW_KEY_DOWN) || down(GLFW_KEY_S)) d[1] -= 1;
-      if (down(GLFW_KEY_RIGHT) || down(GLFW_KEY_D)) d[0] += 1;
-      if (down(GLFW_KEY_LEFT) || down(GLFW_KEY_A)) d[0] -= 1;
-      if (down(GLFW_KEY_E) || down(GLFW_KEY_PAGE_UP)) d[2] += 1;
-      if (down(GLFW_KEY_Q) || down(GLFW_KEY_PAGE_DOWN)) d[2] -= 1;
+      bool held[3][2] = {};  // each direction once, however many of its keys are down
+      for (const HeldKey& h : kHeldKeys) held[h.axis][h.sign > 0] |= down(h.key);
+      for (int a = 0; a < 3; ++a) d[a] += double(held[a][1]) - double(held[a][0]);
     }
   }
   // Gamepad: the first pad GLFW maps, or the script's; a lost pad simply stops contributing.

@@ -1,5 +1,5 @@
 #include <spacewalk/app/detail/haptics_panel.hpp>
-
+#include <spacewalk/app/detail/ui_widgets.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/haptics/sdl_haptic.hpp>
 #include <spacewalk/haptics/spacemouse.hpp>
@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sw::app {
 namespace {
@@ -117,7 +118,9 @@ void HapticsPanel::start(Session& s, const Say& say) {
       device_ = std::move(j);
     } else {
       device_status_ = why + "; using the mouse";
-      if (!sdl_reported_) say("haptics: " + device_status_);
+      // A device message: said once on stderr, shown in the panel's devices section.
+      if (!sdl_reported_)
+        std::fprintf(stderr, "spacewalk view: haptics: %s\n", device_status_.c_str());
       sdl_reported_ = true;
     }
   } else if (vo_.device == "spacemouse") {
@@ -272,42 +275,34 @@ void HapticsPanel::overlay(const render::SceneState& sc, const render::ViewOptio
 }
 
 void HapticsPanel::panel(Session& s, const Say& say) {
-  // Top right: the main panel is top left, the inset bottom right.
-  // Collapsed until used, so it does not cover the depth colour bar (also top right).
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 340, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowCollapsed(!active(), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("haptics (Sec. 5)", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::End();
-    return;
-  }
   bool on = active();
   bool changed = false;
   const bool volume = vw_ != nullptr || (s.walkable() && s.mesh().simplex_dimension() == 3);
-  if (ImGui::Checkbox(volume ? "feel the boundary" : "feel the surface", &on)) {
+  if (ui::checkbox(volume ? "feel the boundary" : "feel the surface", &on)) {
     if (on)
       start(s, say);
     else
       stop(s);
   }
   int mode = fo_.mode == haptics::Mode::kStatic ? 0 : 1;
-  changed |= ImGui::RadioButton("static", &mode, 0);
+  changed |= ui::radio("static", &mode, 0);
   ImGui::SameLine();
-  changed |= ImGui::RadioButton("dynamic", &mode, 1);
+  changed |= ui::radio("dynamic", &mode, 1);
   int cons = fo_.constraint == haptics::Constraint::kBarrier ? 0 : 1;
-  changed |= ImGui::RadioButton("barrier", &cons, 0);
+  changed |= ui::radio("barrier", &cons, 0);
   if (!volume) {  // a 3-manifold fills the volume: only its boundary can be felt
     ImGui::SameLine();
-    changed |= ImGui::RadioButton("cage", &cons, 1);
+    changed |= ui::radio("cage", &cons, 1);
   }
   float k = float(fo_.stiffness), b = float(fo_.damping), r = float(fo_.radius / object_radius_),
         g = float(fo_.gain);
-  changed |= ImGui::SliderFloat("stiffness", &k, 10, 5000, "%.0f", ImGuiSliderFlags_Logarithmic);
-  changed |= ImGui::SliderFloat("damping", &b, 0, 20, "%.2f");
-  changed |= ImGui::SliderFloat("radius (obj. radii)", &r, 0.01f, 1.0f, "%.3f");
-  changed |= ImGui::SliderFloat("gain (1/s)", &g, 0, 5, "%.2f");
+  changed |= ui::slider("stiffness", &k, 10, 5000, "%.0f", true);
+  changed |= ui::slider("damping", &b, 0, 20, "%.2f");
+  changed |= ui::slider("radius", &r, 0.01f, 1.0f, "%.3f radii");
+  changed |= ui::slider("gain", &g, 0, 5, "%.2f / s");
   int dev =
       int(std::find(std::begin(kDevices), std::end(kDevices), vo_.device) - std::begin(kDevices));
-  if (ImGui::Combo("device", &dev, kDevices, IM_ARRAYSIZE(kDevices))) {
+  if (ui::combo("device", &dev, kDevices, IM_ARRAYSIZE(kDevices))) {
     vo_.device = kDevices[dev];
     sdl_reported_ = false;
     changed = true;
@@ -318,15 +313,15 @@ void HapticsPanel::panel(Session& s, const Say& say) {
     fo_.stiffness = k, fo_.damping = b, fo_.radius = r * object_radius_, fo_.gain = g;
     restart(s, say);
   }
-  ImGui::TextWrapped("%s", device_status_.c_str());
   if (active() && snap_.tick >= 0) {
     const auto& c = snap_.contact;
-    ImGui::Text("loop %.0f Hz, tick work p99 %.1f us", snap_.achieved_hz, snap_.work_p99_us);
-    ImGui::Text("%s  depth %+.4f  |F| %.3f%s", c.touching ? "touching" : "free", c.depth,
-                c.force.norm(), c.clamped ? " (clamped)" : "");
-    if (fo_.mode == haptics::Mode::kDynamic) ImGui::Text("speed %.3f units/s", c.speed);
+    ui::wrapped(fmt::format("loop {:.0f} Hz, tick work p99 {:.1f} us", snap_.achieved_hz,
+                            snap_.work_p99_us));
+    ui::wrapped(fmt::format("{}, depth {:+.4f}, |F| {:.3f}{}", c.touching ? "touching" : "free",
+                            c.depth, c.force.norm(), c.clamped ? " (clamped)" : ""));
+    if (fo_.mode == haptics::Mode::kDynamic)
+      ui::wrapped(fmt::format("speed {:.3f} units/s", c.speed));
   }
-  ImGui::End();
 }
 
 }  // namespace sw::app

@@ -1,6 +1,8 @@
-// The keys (viewer_app.hpp, controls.hpp): what each one does.
-#include <spacewalk/app/detail/viewer_app.hpp>
+// The keys (viewer_app.hpp, controls.hpp): which binding a key press is, what each action
+// does, and the help rows built from the tables.
+#include <spacewalk/app/detail/controls.hpp>
 #include <spacewalk/app/detail/names.hpp>
+#include <spacewalk/app/detail/viewer_app.hpp>
 
 #include <fmt/format.h>
 
@@ -8,51 +10,77 @@
 
 namespace sw::app {
 
+const KeyBinding* find_binding(int key, int mods) {
+  mods &= kShift | kCtrl;
+  for (const KeyBinding& b : kKeyBindings)
+    if (b.key == key && b.mods == mods) return &b;
+  if (mods & kShift)  // Shift+G toggles the surface as G does
+    for (const KeyBinding& b : kKeyBindings)
+      if (b.key == key && b.mods == (mods & ~kShift)) return &b;
+  return nullptr;
+}
+
+std::vector<Control> control_rows() {
+  std::vector<Control> rows;
+  for (int axis : {1, 0, 2}) {
+    std::string plus, minus;
+    for (const HeldKey& h : kHeldKeys) {
+      std::string& keys = h.sign > 0 ? plus : minus;
+      if (h.axis == axis) keys += (keys.empty() ? "" : " ") + std::string(h.name);
+    }
+    rows.push_back({plus + " / " + minus, kHeldAxisHelp[size_t(axis)]});
+  }
+  for (const auto& [keys, action] : kPointerControls) rows.push_back({keys, action});
+  for (const ActionHelp& a : kActionHelp) {
+    std::string keys;
+    for (const KeyBinding& b : kKeyBindings)
+      if (b.action == a.action) keys += (keys.empty() ? "" : " / ") + std::string(b.name);
+    rows.push_back({keys, a.text});
+  }
+  return rows;
+}
+
+std::string controls_help() {
+  const std::vector<Control> rows = control_rows();
+  size_t w = 0;
+  for (const Control& c : rows) w = std::max(w, c.keys.size());
+  std::string out = "Controls (also the H overlay):\n";
+  for (const Control& c : rows) out += fmt::format("  {:<{}}  {}\n", c.keys, w, c.action);
+  return out;
+}
+
 void Viewer::on_key(int key, int mods) {
+  const KeyBinding* b = find_binding(key, mods);
+  if (b) act(b->action, b->key);
+}
+
+void Viewer::act(KeyAction a, int key) {
   Session& s = *session;
   Settings& st = s.settings;
-  const bool ctrl = mods & GLFW_MOD_CONTROL;
   auto flip = [](bool& b) { b = !b; };
-  if (ctrl) {
-    if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT))
-      s.redo();
-    else if (key == GLFW_KEY_Z)
-      s.undo();
-    else if (key == GLFW_KEY_Y)
-      s.redo();
-    else if (key == GLFW_KEY_C)
-      glfwSetClipboardString(win->handle(), s.state_string().c_str()), say("view state copied");
-    else if (key == GLFW_KEY_V)
-      paste();
-    return;
-  }
-  switch (key) {
-    case GLFW_KEY_ESCAPE:
+  switch (a) {
+    case KeyAction::kQuit:
       quit = true;
       break;
-    case GLFW_KEY_H:
-    case GLFW_KEY_F1:
+    case KeyAction::kHelp:
       help = !help;
       break;
-    case GLFW_KEY_SLASH:
-      if (mods & GLFW_MOD_SHIFT) help = !help;
-      break;
-    case GLFW_KEY_R:
+    case KeyAction::kReset:
       s.reset();
       break;
-    case GLFW_KEY_SPACE:
+    case KeyAction::kPause:
       paused = !paused;
       say(paused ? "paused" : "running");
       break;
-    case GLFW_KEY_P:
+    case KeyAction::kWalkPush:
       flip(st.push);
       break;
-    case GLFW_KEY_T:
+    case KeyAction::kOrientation:
       st.orientation = st.orientation == render::Orientation::kScreen
                            ? render::Orientation::kTreadmill
                            : render::Orientation::kScreen;
       break;
-    case GLFW_KEY_F:
+    case KeyAction::kFrameMode:
       if (const std::string why = s.inapplicable(Choice::kFrameMode); !why.empty()) {
         say("control mode: " + why);
         break;
@@ -63,9 +91,7 @@ void Viewer::on_key(int key, int mods) {
         st.frame_mode = walk::FrameMode::kFrames;
       s.apply_settings();
       break;
-    case GLFW_KEY_1:
-    case GLFW_KEY_2:
-    case GLFW_KEY_3:
+    case KeyAction::kChoice:
       if (s.inapplicable(Choice::kNdChoice).empty()) {  // curves (§2)
         st.nd_choice = key - GLFW_KEY_0;
         say(fmt::format("N-D choice {}", st.nd_choice));
@@ -77,7 +103,7 @@ void Viewer::on_key(int key, int mods) {
       }
       s.apply_settings();
       break;
-    case GLFW_KEY_K:  // cycle the curve modes of §2
+    case KeyAction::kCurveMode:  // cycle the curve modes of §2
       if (const std::string why = s.inapplicable(Choice::kCurveMode); why.empty()) {
         set_curve_mode(walk::CurveMode((int(st.curve_mode) + 1) % 4));
         s.apply_settings();
@@ -86,7 +112,7 @@ void Viewer::on_key(int key, int mods) {
         say("curve mode: " + why);
       }
       break;
-    case GLFW_KEY_O:
+    case KeyAction::kFrenet:
       if (const std::string why = s.inapplicable(Choice::kFrenet); !why.empty()) {
         say("Frenet orientation: " + why);
       } else if (st.curve_mode == walk::CurveMode::kScreen2D) {
@@ -97,67 +123,77 @@ void Viewer::on_key(int key, int mods) {
         say(st.frenet ? "Frenet orientation on" : "Frenet orientation off");
       }
       break;
-    case GLFW_KEY_0:
+    case KeyAction::kReset4:
       s.reset4();
       break;
-    case GLFW_KEY_G:
+    case KeyAction::kSurface:
       flip(st.surface);
       break;
-    case GLFW_KEY_L:
+    case KeyAction::kTrail:
       flip(st.trail);
       break;
-    case GLFW_KEY_C:
+    case KeyAction::kDepth:
       flip(st.depth);
       break;
-    case GLFW_KEY_X:
+    case KeyAction::kWireframe:
       flip(st.wireframe);
       break;
-    case GLFW_KEY_B:
+    case KeyAction::kTubes:
       flip(st.tubes);
       break;
-    case GLFW_KEY_I:
+    case KeyAction::kInset:
       flip(st.inset);
       break;
-    case GLFW_KEY_M:
-      st.shading = st.shading == render::Shading::kFlat ? render::Shading::kSmooth
-                                                        : render::Shading::kFlat;
+    case KeyAction::kShading:
+      st.shading =
+          st.shading == render::Shading::kFlat ? render::Shading::kSmooth : render::Shading::kFlat;
       break;
-    case GLFW_KEY_N:
+    case KeyAction::kFamily:
       if (s.family_paths().empty())
         make_family();
       else
         s.clear_family();
       break;
-    case GLFW_KEY_TAB:
+    case KeyAction::kPanels:
       flip(st.ui);
       break;
-    case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD:
+    case KeyAction::kFaster:
       st.speed = std::min(st.speed * 1.25, 100.0);
       break;
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT:
+    case KeyAction::kSlower:
       st.speed = std::max(st.speed / 1.25, 1e-4);
       break;
-    case GLFW_KEY_LEFT_BRACKET:
+    case KeyAction::kCloser:
       st.distance = std::max(st.distance / 1.15, 0.02);
       break;
-    case GLFW_KEY_RIGHT_BRACKET:
+    case KeyAction::kFarther:
       st.distance = std::min(st.distance * 1.15, 50.0);
       break;
-    case GLFW_KEY_F2:
+    case KeyAction::kUndo:
+      s.undo();
+      break;
+    case KeyAction::kRedo:
+      s.redo();
+      break;
+    case KeyAction::kCopy:
+      glfwSetClipboardString(win->handle(), s.state_string().c_str());
+      say("view state copied");
+      break;
+    case KeyAction::kPaste:
+      paste();
+      break;
+    case KeyAction::kShotWithUi:
       screenshot("", true);
       break;
-    case GLFW_KEY_F3:
+    case KeyAction::kShotWithoutUi:
       screenshot("", false);
       break;
-    case GLFW_KEY_F5:
+    case KeyAction::kRecord:
       toggle_recording();
       break;
-    default:
+    case KeyAction::kCount:
       break;
   }
 }
-
 
 }  // namespace sw::app

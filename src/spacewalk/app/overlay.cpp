@@ -1,7 +1,7 @@
 // What is drawn over the walking view besides the panel (viewer_app.hpp): the 1D screen of a
-// curve (§2) and the help window.
-#include <spacewalk/app/detail/viewer_app.hpp>
+// curve (§2), the help window and the last message.
 #include <spacewalk/app/detail/controls.hpp>
+#include <spacewalk/app/detail/viewer_app.hpp>
 
 #include <imgui.h>
 
@@ -28,25 +28,33 @@ void Viewer::scanline_strip() {
   const render::SceneState scene = session->walking_scene();
   const ViewFrame& f = scene.frame;
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  float y1 = size.y - 10.0f;
+  const float em = ImGui::GetFontSize();
+  float y1 = size.y - 0.7f * em;
   if (session->settings.inset) {  // above the inset (bottom right), never under it
     int fw, fh;
     win->framebuffer_size(fw, fh);
     render::Viewport main, inset;
     viewports(fw, fh, main, inset);
-    y1 = size.y - float(inset.y + inset.height) * size.y / float(std::max(fh, 1)) - 12.0f;
+    y1 = size.y - float(inset.y + inset.height) * size.y / float(std::max(fh, 1)) - 0.8f * em;
   }
   // Centred on the screen centre, where the interest point is; beside the panel when the
   // panel reaches down to it (a curve's panel is tall), so neither hides the other.
-  const float y0 = y1 - 26.0f;
-  const bool beside = session->settings.ui && panel_bottom > y0 - 20.0f;
+  const float y0 = y1 - 1.75f * em;
+  const bool beside = session->settings.ui && panel_bottom > y0 - 1.5f * em;
   const float x0 = std::min(
-                  beside ? std::max(size.x * 0.08f, panel_right + 10.0f) : size.x * 0.08f,
+                  beside ? std::max(size.x * 0.08f, panel_right + 0.7f * em) : size.x * 0.08f,
                   size.x * 0.5f),
               x1 = size.x - x0;
-  if (y0 < 40.0f || x1 - x0 < 80.0f) return;
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
-  dl->AddRectFilled({x0, y0}, {x1, y1}, IM_COL32(20, 20, 28, 220));
+  if (y0 < 3 * em || x1 - x0 < 6 * em) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();  // under the panels and the help
+  const ImU32 backing = IM_COL32(20, 20, 28, 220);
+  dl->AddRectFilled({x0, y0}, {x1, y1}, backing);
+  // The caption on its own tab of the strip's backing: legible over any surface or background.
+  const char* caption = "1D screen (scanline, section 2)";
+  const ImVec2 cs = ImGui::CalcTextSize(caption);
+  dl->AddRectFilled({x0, y0 - cs.y - 0.4f * em}, {x0 + cs.x + 0.8f * em, y0}, backing, 0.25f * em,
+                    ImDrawFlags_RoundCornersTop);
+  dl->AddText({x0 + 0.4f * em, y0 - cs.y - 0.2f * em}, IM_COL32(235, 235, 235, 255), caption);
   const double scale = (x1 - x0) * 0.5 / strip_half_width;
   const float xc = 0.5f * (x0 + x1);
   auto view = [&](Index v) { return f.rotation * (m.position(v) - f.origin); };
@@ -73,21 +81,44 @@ void Viewer::scanline_strip() {
                       IM_COL32(255, 220, 40, 255));
   }
   dl->AddLine({xc, y0 - 3}, {xc, y1 + 3}, IM_COL32(230, 40, 40, 255), 2.0f);
-  dl->AddText({x0, y0 - 16}, IM_COL32(220, 220, 220, 255), "1D screen (scanline, Sec. 2)");
 }
 
+void Viewer::message_line() {
+  if (glfwGetTime() >= message_until || message.empty()) return;
+  const float em = ImGui::GetFontSize();
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0.5f * size.x, size.y - 0.6f * em), ImGuiCond_Always,
+                          ImVec2(0.5f, 1));
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  ImGui::Begin("##message", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav);
+  ImGui::PushTextWrapPos(std::min(size.x * 0.6f, 40 * em));
+  ImGui::TextUnformatted(message.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::End();
+}
 
 void Viewer::help_window() {
   if (!help) return;
-  ImGui::SetNextWindowPos(ImVec2(360, 10), ImGuiCond_FirstUseEver);
-  ImGui::Begin("help: controls (H / ? / F1)", &help);
-  if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
-    for (auto& c : kControls) {
+  const float em = ImGui::GetFontSize();
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  // Beside the panel, as wide as the text needs up to the window: the actions wrap.
+  const float x = std::min(panel_right + 0.6f * em, 0.5f * size.x);
+  const float w = std::min(size.x - x - 0.6f * em, 46 * em);
+  ImGui::SetNextWindowPos(ImVec2(x, 0.6f * em), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(w, size.y - 1.2f * em), ImGuiCond_Appearing);
+  ImGui::Begin("help: every control (H / ? / F1 closes)", &help);
+  if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
+    ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, 11 * em);
+    ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
+    for (const Control& c : control_rows()) {
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(c.keys);
+      ImGui::TextWrapped("%s", c.keys.c_str());
       ImGui::TableSetColumnIndex(1);
-      ImGui::TextUnformatted(c.action);
+      ImGui::TextWrapped("%s", c.action.c_str());
     }
     ImGui::EndTable();
   }

@@ -1,138 +1,174 @@
-// The settings panel (viewer_app.hpp): only the controls that apply to the mesh (K, N).
-#include <spacewalk/app/detail/viewer_app.hpp>
-#include <spacewalk/app/detail/controls.hpp>
+// The settings panel (viewer_app.hpp): one narrow window of collapsible sections, each with
+// only the controls that apply to the mesh (K, N), every widget sized in ems and measured for
+// fit (ui_widgets.hpp).
 #include <spacewalk/app/detail/names.hpp>
+#include <spacewalk/app/detail/ui_widgets.hpp>
+#include <spacewalk/app/detail/viewer_app.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
 
+#include <fmt/format.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace sw::app {
+namespace {
+
+// A checkbox for a setting, two to a line: `second` puts it beside the previous one.
+bool toggle(const char* label, bool* v, bool second) {
+  if (second) ImGui::SameLine(0, ImGui::GetFontSize());
+  return ui::checkbox(label, v);
+}
+
+// A collapsible section; a script's `sections on|off` opens or closes all of them once.
+bool section(const char* name, int force_open, bool default_open = false) {
+  if (force_open >= 0) ImGui::SetNextItemOpen(force_open == 1, ImGuiCond_Always);
+  return ImGui::CollapsingHeader(name, default_open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+}
+
+}  // namespace
 
 void Viewer::panels() {
   Session& s = *session;
   Settings& st = s.settings;
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("spacewalk");
-  ImGui::TextWrapped("%s", s.status().c_str());
-  ImGui::Text("%.1f ms/frame%s", frame_ms, paused ? "  [paused]" : "");
-  ImGui::Text("%zu triangles%s%s", renderer->drawn_triangles(reduced_now),
-              reduced_now ? " (decimated while moving)" : "",
-              software ? " | software GL: no MSAA" : "");
-  ImGui::Separator();
-  // Only the controls that apply to this mesh: K (curve, surface, 3-manifold) and N.
+  const float em = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(ImVec2(0.6f * em, 0.6f * em), ImGuiCond_FirstUseEver);
+  const bool open_panel = ImGui::Begin("spacewalk", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  panel_right = panel_bottom = 0;
+  if (!open_panel) {  // collapsed to its title bar
+    panel_right = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
+    panel_bottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
+    ImGui::End();
+    return;
+  }
   const int K = s.mesh().simplex_dimension(), N = s.mesh().ambient_dimension();
-  int orient = st.orientation == render::Orientation::kScreen ? 0 : 1;
+  ui::wrapped(s.status());
+  const size_t drawn = renderer->drawn_triangles(reduced_now);
+  const std::string counts =
+      K == 1   ? fmt::format("{} segments", s.mesh().num_simplices())
+      : K == 3 ? fmt::format("{} tetrahedra, {} triangles drawn", s.mesh().num_simplices(), drawn)
+               : fmt::format("{} triangles{}", drawn, reduced_now ? " (fewer while moving)" : "");
+  ui::wrapped(fmt::format("{:.1f} ms/frame{} | {}", frame_ms, paused ? " (paused)" : "", counts));
+  if (ui::button("help (H)")) help = !help;
+  ImGui::SameLine();
+  if (ui::button("reset (R)")) s.reset();
+  ImGui::SameLine();
+  if (ui::button("undo")) s.undo();
+  ImGui::SameLine();
+  if (ui::button("redo")) s.redo();
+
   bool changed = false;
-  changed |= ImGui::Checkbox("push (P)", &st.push);
-  if (K <= 2) {  // control (§3, §4): smooth is for surfaces, vertex frames for K = 1, 2
-    int mode = int(st.frame_mode);
-    ImGui::TextUnformatted("control (F)");
-    for (int m = 0; m < 3; ++m) {
-      if (m == int(walk::FrameMode::kSmooth) && K != 2) continue;
-      ImGui::SameLine();
-      changed |= ImGui::RadioButton(name_of(kModeNames, walk::FrameMode(m)).data(), &mode, m);
+  if (section("walk", sections_open, true)) {
+    changed |= ui::checkbox("push (P)", &st.push);
+    if (s.inapplicable(Choice::kFrameMode).empty()) {  // §3, §4: smooth is for surfaces
+      std::vector<const char*> words;
+      std::vector<walk::FrameMode> modes;
+      for (const auto& [m, w] : kModeNames)
+        if (m != walk::FrameMode::kSmooth || K == 2) modes.push_back(m), words.push_back(w.data());
+      int i = int(std::find(modes.begin(), modes.end(), st.frame_mode) - modes.begin());
+      if (ui::combo("control (F)", &i, words.data(), int(words.size()))) {
+        st.frame_mode = modes[size_t(i)];
+        changed = true;
+      }
     }
-    st.frame_mode = walk::FrameMode(mode);
+    static const char* const kOrientations[] = {"screen", "treadmill"};
+    int orient = st.orientation == render::Orientation::kScreen ? 0 : 1;
+    if (ui::combo("orientation (T)", &orient, kOrientations, 2))
+      st.orientation = orient ? render::Orientation::kTreadmill : render::Orientation::kScreen;
+    if (s.inapplicable(Choice::kStrategy).empty())
+      changed |= ui::slider_int("N-D strategy (1-3)", &st.strategy, 1, 3);
+    changed |= curve_choices(s);
+    float speed = float(st.speed), anim = float(st.anim_seconds);
+    if (ui::slider("speed (+ -)", &speed, 0.01f, 2.0f, "%.2f radii/s", true)) st.speed = speed;
+    if (ui::slider("transition", &anim, 0.0f, 2.0f, "%.2f s")) st.anim_seconds = anim;
   }
-  if (ImGui::RadioButton("screen", orient == 0)) orient = 0;
-  ImGui::SameLine();
-  if (ImGui::RadioButton("treadmill (T)", orient == 1)) orient = 1;
-  st.orientation = orient ? render::Orientation::kTreadmill : render::Orientation::kScreen;
-  if (s.inapplicable(Choice::kStrategy).empty())
-    changed |= ImGui::SliderInt("N-D strategy", &st.strategy, 1, 3);
-  changed |= curve_choices(s);
-  ImGui::Checkbox(K == 1 ? "curve (G)" : "surface (G)", &st.surface);
-  ImGui::SameLine();
-  ImGui::Checkbox("trail (L)", &st.trail);
-  if (N >= 4) {
-    ImGui::SameLine();
-    ImGui::Checkbox("depth (C)", &st.depth);
-  }
-  if (K >= 2) {
-    ImGui::Checkbox("wireframe (X)", &st.wireframe);
-    ImGui::SameLine();
-  }
-  ImGui::Checkbox("tubes (B)", &st.tubes);
-  ImGui::SameLine();
-  ImGui::Checkbox("inset (I)", &st.inset);
-  if (K >= 2) {
-    bool smooth_shade = st.shading == render::Shading::kSmooth;
-    ImGui::Checkbox("smooth shading (M)", &smooth_shade);
-    st.shading = smooth_shade ? render::Shading::kSmooth : render::Shading::kFlat;
-  }
-  if (N >= 4) {
-    if (K >= 2) ImGui::SameLine();
-    bool ortho = st.projection == render::Projection4D::kOrthographic;
-    ImGui::Checkbox("4D orthographic", &ortho);
-    st.projection =
-        ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
-  }
-  ImGui::Checkbox("x-ray: the walker through the sheets", &st.xray);
-  float speed = float(st.speed), anim = float(st.anim_seconds), eye4 = float(st.eye4),
-        dist = float(st.distance), op = float(st.opacity);
-  if (ImGui::SliderFloat("speed", &speed, 0.01f, 2.0f, "%.2f radii/s",
-                         ImGuiSliderFlags_Logarithmic))
-    st.speed = speed;
-  if (ImGui::SliderFloat("transition", &anim, 0.0f, 2.0f, "%.2f s")) st.anim_seconds = anim;
-  if (N >= 4 && ImGui::SliderFloat("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii",
-                                   ImGuiSliderFlags_Logarithmic))
-    st.eye4 = eye4;
-  if (ImGui::SliderFloat("distance", &dist, 0.05f, 10.0f, "%.2f radii",
-                         ImGuiSliderFlags_Logarithmic))
-    st.distance = dist;
-  if (ImGui::SliderFloat("opacity", &op, 0.05f, 1.0f)) st.opacity = op;
   if (changed) s.apply_settings();
-  if (ImGui::Button("undo")) s.undo();
-  ImGui::SameLine();
-  if (ImGui::Button("redo")) s.redo();
-  ImGui::SameLine();
-  if (ImGui::Button("reset (R)")) s.reset();
-  if (N >= 4) {
-    ImGui::SameLine();
-    if (ImGui::Button("reset 4D (0)")) s.reset4();
+
+  if (section("show", sections_open)) {
+    toggle(K == 1 ? "curve (G)" : K == 3 ? "volume (G)" : "surface (G)", &st.surface, false);
+    toggle("trail (L)", &st.trail, true);
+    bool second = false;
+    if (N >= 4) toggle("depth (C)", &st.depth, second), second = !second;
+    if (K >= 2) toggle("wireframe (X)", &st.wireframe, second), second = !second;
+    toggle("tubes (B)", &st.tubes, second), second = !second;
+    toggle("inset (I)", &st.inset, second), second = !second;
+    if (K >= 2) {
+      bool smooth_shade = st.shading == render::Shading::kSmooth;
+      if (toggle("smooth (M)", &smooth_shade, second))
+        st.shading = smooth_shade ? render::Shading::kSmooth : render::Shading::kFlat;
+      second = !second;
+    }
+    toggle("x-ray", &st.xray, second);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the walker, trail and paths through the sheets");
+    if (N >= 4) {
+      bool ortho = st.projection == render::Projection4D::kOrthographic;
+      if (ui::checkbox("4D orthographic", &ortho))
+        st.projection =
+            ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
+    }
+    float eye4 = float(st.eye4), dist = float(st.distance), op = float(st.opacity);
+    if (ui::slider("distance ([ ])", &dist, 0.05f, 10.0f, "%.2f radii", true)) st.distance = dist;
+    if (N >= 4 && ui::slider("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii", true)) st.eye4 = eye4;
+    if (ui::slider("opacity", &op, 0.05f, 1.0f, "%.2f")) st.opacity = op;
+    if (N >= 4 && ui::button("reset 4D (0)")) s.reset4();
+    if (N >= 5) {  // any hidden axis beyond w
+      int h = s.hidden_axis();
+      const std::string name = walk::axis_name(h);
+      if (ui::slider_int("N-D ball axis", &h, 3, N - 1, name.c_str())) s.set_hidden_axis(h);
+    }
   }
-  if (const int n = s.mesh().ambient_dimension(); n >= 5) {  // any hidden axis beyond w
-    int h = s.hidden_axis();
-    const std::string name = walk::axis_name(h);
-    if (ImGui::SliderInt("N-D ball axis", &h, 3, n - 1, name.c_str())) s.set_hidden_axis(h);
-  }
-  if (ImGui::Button("screenshot")) screenshot("", true);
-  ImGui::SameLine();
-  if (ImGui::Button("no UI")) screenshot("", false);
-  ImGui::SameLine();
-  if (ImGui::Button(recording ? "stop rec" : "record")) toggle_recording();
-  if (ImGui::Button("copy view")) glfwSetClipboardString(win->handle(), s.state_string().c_str());
-  ImGui::SameLine();
-  if (ImGui::Button("paste view")) paste();
-  ImGui::SameLine();
-  if (ImGui::Button("help (H)")) help = !help;
-  if (K == 2 && ImGui::CollapsingHeader("geodesic family")) {
-    ImGui::Checkbox("parallel (else fan)", &family_parallel);
-    ImGui::SliderInt("count", &family_count, 1, 64);
+
+  if (K == 2 && section("geodesic family (N)", sections_open)) {
+    ui::checkbox("parallel (else fan)", &family_parallel);
+    ui::slider_int("count", &family_count, 1, 64);
     if (family_parallel)
-      ImGui::SliderFloat("spacing", &family_spacing, 0.005f, 1.0f, "%.3f",
-                         ImGuiSliderFlags_Logarithmic);
+      ui::slider("spacing", &family_spacing, 0.005f, 1.0f, "%.3f radii", true);
     else
-      ImGui::SliderFloat("spread", &family_spread, 1.0f, 360.0f, "%.0f deg");
-    ImGui::SliderFloat("length", &family_length, 0.1f, 50.0f, "%.2f",
-                       ImGuiSliderFlags_Logarithmic);
-    if (ImGui::Button("trace")) make_family();
+      ui::slider("spread", &family_spread, 1.0f, 360.0f, "%.0f deg");
+    ui::slider("length", &family_length, 0.1f, 50.0f, "%.2f radii", true);
+    if (ui::button("trace")) make_family();
     ImGui::SameLine();
-    if (ImGui::Button("clear")) s.clear_family();
+    if (ui::button("clear")) s.clear_family();
   }
-  if (ImGui::CollapsingHeader("open")) {
-    ImGui::InputText("file or shape", open_buf, sizeof open_buf);
-    if (ImGui::Button("open")) open(open_buf);
-    ImGui::TextWrapped(
-        "e.g. torus, spun-trefoil, projective-plane, klein-bottle, a .off/.obj/.ply file, "
-        "or drop a file on the window");
+
+  if (section("haptics (section 5)", sections_open))
+    haptics->panel(*session, [this](const std::string& m) { say(m); });
+
+  if (section("devices", sections_open)) devices_section();
+
+  if (section("save", sections_open)) {
+    if (ui::button("screenshot (F2)")) screenshot("", true);
+    ImGui::SameLine();
+    if (ui::button("no UI (F3)")) screenshot("", false);
+    if (ui::button(recording ? "stop recording (F5)" : "record (F5)")) toggle_recording();
+    if (ui::button("copy view")) glfwSetClipboardString(win->handle(), s.state_string().c_str());
+    ImGui::SameLine();
+    if (ui::button("paste view")) paste();
   }
-  if (glfwGetTime() < message_until) ImGui::TextWrapped("%s", message.c_str());
+
+  if (section("open", sections_open)) {
+    ImGui::SetNextItemWidth(ui::kWrapEms * em);
+    ImGui::InputText("##spec", open_buf, sizeof open_buf);
+    if (ui::button("open")) open(open_buf);
+    ui::wrapped(
+        "a file (.off .obj .ply .stl .vtk .msh ...) or a shape: torus, spun-trefoil, "
+        "projective-plane, klein-bottle, s3, torus-knot, ...; or drop a file on the window");
+  }
   panel_right = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
   panel_bottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
+  panel_width = ImGui::GetWindowSize().x;
   ImGui::End();
+}
+
+void Viewer::devices_section() {
+  ui::wrapped(
+      fmt::format("display: {}{}", win->description(), software ? "; software GL, no MSAA" : ""));
+  ui::wrapped(spacemouse.status());
+  ui::wrapped(gamepad_status());
+  ui::wrapped("haptic device: " + haptics->device_status());
 }
 
 // §2: the curve's positioning choices, each only where it applies (Session::inapplicable).
@@ -140,25 +176,32 @@ bool Viewer::curve_choices(Session& s) {
   Settings& st = s.settings;
   bool changed = false;
   if (s.inapplicable(Choice::kCurveMode).empty()) {
-    static const char* labels[] = {"2D tangent", "3D tangent, 2D adjustment",
-                                   "3D tangent, 3D adjustment", "2D screen (osculating plane)"};
+    const char* words[kCurveModeNames.size()];
+    for (size_t i = 0; i < kCurveModeNames.size(); ++i) words[i] = kCurveModeNames[i].second.data();
     int m = int(st.curve_mode);
-    if (ImGui::Combo("curve mode (K)", &m, labels, IM_ARRAYSIZE(labels))) {
+    if (ui::combo("curve mode (K)", &m, words, int(kCurveModeNames.size()))) {
       set_curve_mode(walk::CurveMode(m));
       changed = true;
+    }
+    if (ImGui::IsItemHovered()) {
+      static const char* const kMeaning[] = {"2D tangent", "3D tangent, 2D adjustment",
+                                             "3D tangent, 3D adjustment",
+                                             "2D screen (the osculating plane on the screen)"};
+      ImGui::SetTooltip("%s (section 2)", kMeaning[std::clamp(m, 0, 3)]);
     }
   }
   if (s.inapplicable(Choice::kFrenet).empty()) {
     const bool implied = st.curve_mode == walk::CurveMode::kScreen2D;
     bool on = st.frenet || implied;
     ImGui::BeginDisabled(implied);  // screen-2d always shows the osculating plane
-    if (ImGui::Checkbox("Frenet orientation (O)", &on)) st.frenet = on, changed = true;
+    if (ui::checkbox("Frenet (O)", &on)) st.frenet = on, changed = true;
     ImGui::EndDisabled();
   }
   if (s.inapplicable(Choice::kNdChoice).empty())
-    changed |= ImGui::SliderInt("N-D choice", &st.nd_choice, 1, 3);
+    changed |= ui::slider_int("N-D choice (1-3)", &st.nd_choice, 1, 3);
   return changed;
 }
+
 // 2d-tangent keeps its projection plane fixed, so choosing it turns the Frenet turn off.
 void Viewer::set_curve_mode(walk::CurveMode m) {
   Settings& st = session->settings;
@@ -174,6 +217,7 @@ void Viewer::make_family() {
   session->set_family(!family_parallel, family_count,
                       family_parallel ? family_spacing * r : family_spread, family_length * r);
 }
+
 void Viewer::paste() {
   const char* t = glfwGetClipboardString(win->handle());
   try {
@@ -183,4 +227,5 @@ void Viewer::paste() {
     say(e.what());
   }
 }
+
 }  // namespace sw::app

@@ -60,6 +60,9 @@ const std::map<std::string, Arity>& commands() {
       {"iconify", {0, 0}},
       {"restore", {0, 0}},
       {"gamepad", {1, 7}},
+      {"key", {1, 1}},
+      {"sections", {1, 1}},
+      {"ui-report", {1, 1}},
   };
   return m;
 }
@@ -80,6 +83,12 @@ void check_enum(const ScriptCommand& c, const std::string& file,
 }
 
 }  // namespace
+
+bool viewer_only(const std::string& command) {
+  for (const char* c : {"window", "iconify", "restore", "gamepad", "key", "sections", "ui-report"})
+    if (command == c) return true;
+  return false;
+}
 
 double arg_number(const ScriptCommand& c, size_t i, const std::string& file) {
   if (i >= c.args.size() || !is_number(c.args[i]))

@@ -21,7 +21,9 @@
 ///  - `family fan COUNT SPREAD LENGTH`, `family parallel COUNT SPACING LENGTH`, `family clear`;
 ///  - `anim SECONDS`, `speed S`, `undo`, `redo`, `reset`, `screenshot [FILE]`;
 ///  - viewer only: `window W H`, `iconify`, `restore`, `gamepad LX LY RX RY [LT RT [A]]` or
-///    `gamepad none`.
+///    `gamepad none`, `key NAME` (a key press by its name in the help: `key H`, `key Ctrl+Z`),
+///    `sections on|off` (open or close every section of the panel), `ui-report FILE` (the
+///    panel's font size and the width each label and value needs and has, as JSON).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -44,6 +46,9 @@ inline constexpr size_t kMaxScriptCommands = 1'000'000;
 std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file_name);
 /// \throw ParseError / IoError when the file cannot be read
 std::vector<ScriptCommand> read_script(const std::filesystem::path& file);
+
+/// Whether a command needs the interactive viewer (a window, input devices, the panel).
+bool viewer_only(const std::string& command);
 
 /// Argument helpers that throw ParseError(file, line, ...) with the command's context.
 double arg_number(const ScriptCommand& c, size_t i, const std::string& file);

@@ -240,7 +240,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
   const Call call{*this, c, file, screenshot, frame_done};
   const auto it = commands.find(c.name);
   if (it == commands.end()) {
-    if (c.name == "window" || c.name == "iconify" || c.name == "restore" || c.name == "gamepad")
+    if (viewer_only(c.name))
       throw call.fail(
           "only the interactive viewer (spacewalk view) has a window and input devices");
     throw call.fail("not implemented");

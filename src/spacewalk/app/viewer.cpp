@@ -1,5 +1,6 @@
 // The interactive viewer (see viewer.hpp): start-up, the frame loop, the GLFW callbacks and the
 // exit line. Input → Session calls; Session → Renderer (the parts: detail/viewer_app.hpp).
+#include <spacewalk/app/detail/ui_widgets.hpp>
 #include <spacewalk/app/detail/viewer_app.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/image.hpp>
@@ -22,9 +23,14 @@ void Viewer::frame() {
   const double dt = std::clamp(now - last_time, 0.0, 0.1);
   frame_ms = 0.9 * frame_ms + 0.1 * (now - last_time) * 1000.0;
   last_time = now;
+  if (content_scale_changed) {  // between frames: the font atlas is rebuilt
+    content_scale_changed = false;
+    if (const float s = wanted_ui_scale(); s != ui_scale) apply_ui_scale(s, false);
+  }
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
+  ui::begin_frame();
   poll_controls(dt);
   if (!paused) session->update(dt);
   haptics_frame(dt);
@@ -37,9 +43,10 @@ void Viewer::frame() {
     draw_scene(fw, fh);
     capture(false);
     if (session->settings.ui) panels();
+    if (!ui_report_path.empty()) write_ui_report();
     help_window();
+    message_line();
     scanline_strip();
-    if (session->settings.ui) haptics->panel(*session, [this](const std::string& m) { say(m); });
     haptics->overlay(walking_scene(), session->walking_view(), renderer->radius());
   }
   ImGui::Render();
@@ -90,6 +97,9 @@ void move_cb(GLFWwindow*, double x, double y) {
 void scroll_cb(GLFWwindow*, double, double dy) {
   if (!g_viewer || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse)) return;
   g_viewer->on_scroll(dy);
+}
+void content_scale_cb(GLFWwindow*, float, float) {
+  if (g_viewer) g_viewer->content_scale_changed = true;
 }
 void drop_cb(GLFWwindow*, int count, const char** paths) {
   if (g_viewer && count > 0) g_viewer->open(paths[0]);
@@ -146,12 +156,13 @@ int run_viewer(const ViewerOptions& opts) {
   glfwSetCursorPosCallback(w, move_cb);
   glfwSetScrollCallback(w, scroll_cb);
   glfwSetDropCallback(w, drop_cb);
+  glfwSetWindowContentScaleCallback(w, content_scale_cb);
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the working folder
-  ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(w, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  v.apply_ui_scale(v.wanted_ui_scale(), true);
   struct ImGuiDown {
     ~ImGuiDown() {
       ImGui_ImplOpenGL3_Shutdown();

@@ -2,8 +2,8 @@
 /// \file viewer.hpp
 /// `spacewalk view [MESH]`: the interactive viewer (GLFW window, OpenGL 3.3 core, Dear ImGui
 /// panels) around a Session: the walking view with the interest point at the centre, the
-/// global-context inset, panels, help overlay, screenshots and recording. Controls are in
-/// controls.hpp.
+/// global-context inset, panels, help overlay, screenshots and recording. The controls are
+/// tables (detail/controls.hpp), listed by controls_help().
 #include <spacewalk/open.hpp>
 
 #include <string>
@@ -17,6 +17,7 @@ struct ViewerOptions {
   long exit_after = -1;        ///< quit this many frames after the script (-1 = run until closed)
   std::string shot_dir = ".";  ///< where F2/F3/F5 write numbered PNGs
   int width = 1280, height = 800;
+  double ui_scale = 0;  ///< size of the panels' text and widgets; 0: the monitor's content scale
   bool force = false;   ///< --screenshot may overwrite
   bool hidden = false;  ///< invisible window (benchmarks)
   // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
@@ -29,6 +30,10 @@ struct ViewerOptions {
 /// instead).
 /// \throw sw::Error for a bad mesh or script
 int run_viewer(const ViewerOptions& opts);
+
+/// Every control of the viewer (keys, pointer, gamepad) as text lines, for `view --help`; the
+/// same rows as the help overlay.
+std::string controls_help();
 
 /// Exit code when no display is available.
 inline constexpr int kNoDisplayExit = 3;

@@ -59,8 +59,10 @@ class HapticsPanel {
   void adjust(render::SceneState& walking) const;
   /// The probe, proxy, neighbourhood circle and force arrow (ImGui foreground, 2D).
   void overlay(const render::SceneState& walking, const render::ViewOptions& view, double radius);
-  /// The panel window.
+  /// The controls, drawn into the current panel section.
   void panel(Session& s, const Say& say);
+  /// What the haptic device is (for the panel's devices section).
+  const std::string& device_status() const { return device_status_; }
 
  private:
   void restart(Session& s, const Say& say);

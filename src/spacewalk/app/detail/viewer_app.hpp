@@ -7,6 +7,7 @@
 /// the window), frame_draw.cpp (the GL part of a frame: uploads, level of detail, the cached
 /// inset), screenshots.cpp, panel.cpp (the settings panel), overlay.cpp (help, the 1D screen
 /// of a curve), window_commands.cpp (the script commands that act on the window).
+#include <spacewalk/app/detail/controls.hpp>
 #include <spacewalk/app/detail/haptics_panel.hpp>
 #include <spacewalk/app/detail/spacemouse_input.hpp>
 #include <spacewalk/app/detail/window.hpp>
@@ -46,6 +47,10 @@ inline constexpr double kInsetPeriod = 0.25;
 /// tetrahedra right in front of the camera when walking a 3-manifold), the walking view is
 /// drawn at this fraction of the window's resolution while moving and scaled up.
 inline constexpr int kReducedScale = 2;
+/// The panels' font size at UI scale 1, in pixels.
+inline constexpr float kFontPixels = 15.0f;
+/// The UI scales a user or a monitor may ask for.
+inline constexpr float kMinUiScale = 0.5f, kMaxUiScale = 4.0f;
 
 struct Viewer {
   ViewerOptions opts;
@@ -78,8 +83,14 @@ struct Viewer {
   bool software = false;        ///< Mesa llvmpipe & co: no MSAA, decimate while interacting
   double strip_half_width = 0;  ///< scanline strip scale (mesh units), set on first use
   float panel_right = 0, panel_bottom = 0;  ///< the main panel's extent this frame (0: hidden)
-  bool cache_inset = false;                 ///< window is single-sampled: the inset can be blitted
-  double last_input = -1e9;                 ///< time of the last walking / dragging input
+  float panel_width = 0;                    ///< the open panel's width (pixels)
+  float ui_scale = 0;                       ///< the scale the fonts and sizes are built for
+  bool content_scale_changed = false;       ///< the window moved to a monitor of another scale
+  std::string ui_report_path;               ///< `ui-report FILE`: write the measurements here
+  bool font_fallback_said = false;
+  int sections_open = -1;    ///< `sections on|off`: open (1) or close (0) every panel section once
+  bool cache_inset = false;  ///< window is single-sampled: the inset can be blitted
+  double last_input = -1e9;  ///< time of the last walking / dragging input
   std::unique_ptr<render::Framebuffer> inset_fb;
   std::unique_ptr<render::Framebuffer> low_fb;  ///< reduced-resolution walking view
   bool low_res = false;
@@ -95,6 +106,15 @@ struct Viewer {
   std::unique_ptr<HapticsPanel> haptics;
   SpaceMouseInput spacemouse;
 
+  // ui_style.cpp
+  /// The UI scale to use: --ui-scale, else the monitor's content scale.
+  float wanted_ui_scale() const;
+  /// Build the panels' font (DejaVu Sans) and sizes for scale `s`. \param first before the
+  /// first frame (the GL backend makes the font texture then)
+  void apply_ui_scale(float s, bool first);
+  /// Write the panel's measurements (ui_widgets.hpp) as JSON to ui_report_path.
+  void write_ui_report();
+
   // viewer.cpp
   /// One frame: events, held input, animation, drawing, panels, screenshots, swap.
   void frame();
@@ -105,6 +125,8 @@ struct Viewer {
 
   // keys.cpp
   void on_key(int key, int mods);
+  /// Carry out a key action (`key`: the key pressed, for the 1 2 3 choices).
+  void act(KeyAction a, int key);
 
   // pointer.cpp
   void on_button(int button, int action, int mods);
@@ -114,6 +136,8 @@ struct Viewer {
   void open(const std::string& spec);
 
   // controllers.cpp
+  /// The gamepad GLFW reads, a script's, or none.
+  std::string gamepad_status() const;
   /// Held keys and the gamepad walk and turn the walker (once per frame).
   void poll_controls(double dt);
   /// The 3D mouse and the haptic loop (once per frame).
@@ -147,6 +171,8 @@ struct Viewer {
 
   // panel.cpp
   void panels();
+  /// Every input and output device and its state (device messages go here, not to toasts).
+  void devices_section();
   bool curve_choices(Session& s);
   void set_curve_mode(walk::CurveMode m);
   void make_family();
@@ -157,6 +183,8 @@ struct Viewer {
   void scanline_strip();
   /// The help window: every control (controls.hpp).
   void help_window();
+  /// The last message, for a few seconds, at the bottom left.
+  void message_line();
 
   // window_commands.cpp
   /// The script commands that act on the window and input devices (script.hpp).

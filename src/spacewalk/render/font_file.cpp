@@ -1,0 +1,12 @@
+#include <spacewalk/render/font_file.hpp>
+
+#include <cstdlib>
+
+namespace sw::render {
+
+std::string font_file() {
+  const char* env = std::getenv("SPACEWALK_FONT");
+  return env && *env ? env : kDejaVuSansPath;
+}
+
+}  // namespace sw::render

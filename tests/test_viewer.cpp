@@ -199,7 +199,7 @@ TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {
   EXPECT_EQ(p1.rgba, p2.rgba) << "nothing moves once the pad is lost";
   std::ifstream log(d / "log");
   std::string all((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(all.find("end: torus | K=2 N=3 | face"), std::string::npos) << all;
+  EXPECT_NE(all.find("end: torus | surface in R^3 | triangle"), std::string::npos) << all;
   EXPECT_NE(all.find("| push facet"), std::string::npos) << "the A button toggles push: " << all;
 
   // An empty mesh: a clear message naming the file, exit 1, no window left behind.

@@ -6,7 +6,10 @@
 #include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/open.hpp>
+#include <spacewalk/render/fit.hpp>
+#include <spacewalk/render/oblique.hpp>
 #include <spacewalk/render/scene_io.hpp>
 #include <spacewalk/walk/curve.hpp>
 #include <spacewalk/walk/frames.hpp>
@@ -57,7 +60,8 @@ void Session::open(const std::string& spec) {
   family_.clear();
   ++family_version_;
   view4_ = Mat();
-  global_turn_ = Mat3::Identity();
+  global_turn_ = first_global_turn();
+  settings.distance = opening_distance();
   trail_ = {};
   trail_.dimension = n;
   if (walker_) {
@@ -155,8 +159,7 @@ void Session::apply_settings() {
 
 std::string Session::inapplicable(Choice c) const {
   const int k = mesh_->simplex_dimension(), n = mesh_->ambient_dimension();
-  static const char* kind[] = {"a point set", "a curve", "a surface", "a 3-manifold"};
-  const std::string here = fmt::format("this mesh is {} in R^{}", kind[std::clamp(k, 0, 3)], n);
+  const std::string here = fmt::format("this mesh is a {} in R^{}", complex_noun(k), n);
   if (!walker_) return "this mesh is shown, not walked";
   switch (c) {
     case Choice::kFrameMode:
@@ -330,8 +333,22 @@ void Session::reset() {
     ++trail_version_;
   }
   view4_ = Mat();
-  global_turn_ = Mat3::Identity();
+  global_turn_ = first_global_turn();
   anim_t_ = 1.0;
+}
+
+Mat3 Session::first_global_turn() const {
+  render::ViewOptions v = walking_view();
+  return render::oblique_turn(*mesh_, static_frame_, v, radius_);
+}
+
+double Session::opening_distance() const {
+  if (!walker_) return settings.distance;
+  render::ViewOptions v = walking_view();
+  v.distance = 1.0;
+  const double fit =
+      render::fit_distance(*mesh_, walking_scene().frame, v, radius_, kOpeningAspect);
+  return std::clamp(kOpeningShare * fit, kMinOpeningDistance, kMaxOpeningDistance);
 }
 
 void Session::rotate4(int axis, double radians) {
@@ -432,9 +449,18 @@ render::ViewOptions Session::walking_view() const {
 
 render::ViewOptions Session::global_view() const {
   render::ViewOptions v = walking_view();
-  v.distance = 2.9;
   v.orientation = render::Orientation::kScreen;
   v.turn = global_turn_;
+  // The whole object framed under any turn of the inset's rolling ball; computed again only
+  // when the 4D view changes.
+  const Mat r = global_scene().frame.rotation;
+  if (!(inset_fit_.rotation.size() == r.size() && inset_fit_.rotation == r &&
+        inset_fit_.eye4 == v.eye4d && inset_fit_.projection == v.projection &&
+        inset_fit_.mesh_version == mesh_version_)) {
+    inset_fit_ = {r, v.eye4d, v.projection, mesh_version_,
+                  render::fit_distance_any_turn(*mesh_, global_scene().frame, v, radius_, 1.0)};
+  }
+  v.distance = inset_fit_.distance;
   return v;
 }
 
@@ -469,7 +495,8 @@ std::string Session::status() const {
     Vec p = walker_->point();
     std::string pt;
     for (int i = 0; i < p.size() && i < 6; ++i) pt += fmt::format("{}{:.3f}", i ? ", " : "", p[i]);
-    where = fmt::format("face {} at ({})", walker_->where().simplex, pt);
+    where = fmt::format("{} {} at ({})", simplex_noun(mesh_->simplex_dimension()),
+                        walker_->where().simplex, pt);
   }
   // The positioning choices in force, as far as they apply (inapplicable()).
   std::string choices;
@@ -481,7 +508,7 @@ std::string Session::status() const {
     choices += fmt::format(" {}", name_of(kCurveModeNames, settings.curve_mode));
   if (inapplicable(Choice::kNdChoice).empty())
     choices += fmt::format(" frenet nd-choice {}", settings.nd_choice);
-  return fmt::format("{} | K={} N={} | {} | {}{}", spec_, mesh_->simplex_dimension(),
+  return fmt::format("{} | {} in R^{} | {} | {}{}", spec_, complex_noun(mesh_->simplex_dimension()),
                      mesh_->ambient_dimension(), where, settings.push ? "push" : "walk", choices);
 }
 

@@ -159,6 +159,12 @@ class Session {
   void push_history();
   void restart_animation(const ViewFrame& before);
   ViewFrame displayed_frame() const;
+  /// The inset's turn at the start: oblique, the object not edge-on (render/oblique.hpp).
+  Mat3 first_global_turn() const;
+  /// The walking view's distance at the start: the walker's neighbourhood fills the view and
+  /// the object it belongs to reaches beyond it (kOpeningShare of the distance that shows it
+  /// whole).
+  double opening_distance() const;
 
   std::string spec_;
   OpenOptions open_options_;
@@ -186,7 +192,22 @@ class Session {
   bool anim_walker_ = false;  ///< animate with the walker's own transitions
   Vec center_;
   double radius_ = 1.0;
+  struct InsetFit {  ///< the inset's camera distance and what it was fitted for
+    Mat rotation;
+    double eye4 = 0;
+    render::Projection4D projection = render::Projection4D::kPerspective;
+    unsigned long mesh_version = ~0ul;
+    double distance = 2.9;
+  };
+  mutable InsetFit inset_fit_;
 };
+
+/// The walking view opens at this share of the distance that shows the whole object.
+inline constexpr double kOpeningShare = 0.6;
+/// The window shape the opening distance is fitted for (width / height).
+inline constexpr double kOpeningAspect = 1.6;
+/// The opening distance stays within these bounds (object radii).
+inline constexpr double kMinOpeningDistance = 0.6, kMaxOpeningDistance = 6.0;
 
 /// Maximum undo history length.
 inline constexpr size_t kMaxHistory = 512;

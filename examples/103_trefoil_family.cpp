@@ -27,15 +27,14 @@ int main(int argc, char** argv) try {
   const double radius = 0.5 * (info.bbox_max - info.bbox_min).norm();
 
   // Five geodesics over 150° from the point nearest centre + radius·(0, 0, 0.5, 0.1), the
-  // middle one heading along the first axis.
-  sw::Vec offset = sw::Vec::Zero(n), heading = sw::Vec::Zero(n);
+  // middle one heading along the start triangle's first edge (angle 0).
+  sw::Vec offset = sw::Vec::Zero(n);
   offset(2) = 0.5;
   if (n > 3) offset(3) = 0.1;
-  heading(0) = 1;
   const sw::walk::WalkMesh wm(knot);
   const sw::walk::SurfacePoint start =
       sw::walk::surface_point(sw::walk::locate(knot, centre + radius * offset));
-  const sw::Vec2 dir = wm.project(start.face, heading).normalized();
+  const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
   sw::walk::FamilyOptions fo;
   fo.count = 5;
   fo.spread_deg = 150;

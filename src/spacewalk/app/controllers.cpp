@@ -1,6 +1,7 @@
 // Held input, read once per frame (viewer_app.hpp): walking keys, the gamepad (a real one
 // through GLFW's mapping database, or a script's) and the 3D mouse.
 #include <spacewalk/app/detail/viewer_app.hpp>
+#include <spacewalk/core/error.hpp>
 
 #include <imgui.h>
 
@@ -82,7 +83,11 @@ void Viewer::poll_controls(double dt) {
     touched();
     const double len = session->settings.speed * renderer->radius() * dt;
     Vec step = session->mesh().simplex_dimension() == 3 ? Vec(d * len) : Vec(d.head(2) * len);
-    session->step(step);
+    try {  // a step over the crossing budget (an absurd speed) is said, not walked
+      session->step(step);
+    } catch (const Error& e) {
+      say(e.what());
+    }
   }
 }
 

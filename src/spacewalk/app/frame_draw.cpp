@@ -10,10 +10,20 @@ void Viewer::sync_uploads() {
   if (mesh_v != session->mesh_version()) {
     renderer->set_mesh(session->mesh());
     mesh_v = session->mesh_version();
-    trail_v = family_v = ~0ul;
+    trail_v = family_v = cut_v = ~0ul;
+  }
+  const render::CutSurface* cut = session->cut_surface();
+  if (cut && !cut_renderer) {
+    cut_renderer = std::make_unique<render::Renderer>();
+    cut_v = trail_v = ~0ul;
+  }
+  if (cut && cut_v != session->cut_version()) {
+    cut_renderer->set_mesh(cut->surface, {renderer->center(), renderer->radius()});
+    cut_v = session->cut_version();
   }
   if (trail_v != session->trail_version()) {
     renderer->set_trail(session->trail());
+    if (cut_renderer) cut_renderer->set_trail(session->trail());
     trail_v = session->trail_version();
   }
   if (family_v != session->family_version()) {
@@ -41,8 +51,34 @@ std::vector<double> Viewer::inset_inputs(int iw, int ih) const {
   const Settings& t = s.settings;
   k.insert(k.end(), {double(t.surface), double(t.trail), double(t.depth), double(t.wireframe),
                      double(t.tubes), double(t.shading), double(t.projection), t.eye4, t.opacity,
-                     double(t.marker)});
+                     double(t.marker), double(int(t.volume_view)), double(s.cut_version())});
   return k;
+}
+
+void Viewer::draw_view(const render::SceneState& sc, const render::ViewOptions& v,
+                       const render::DrawOptions& d, const render::Viewport& vp, int w, int h) {
+  const render::CutSurface* cut = session->cut_surface();
+  if (!cut || !cut_renderer) {
+    renderer->draw(sc, v, d, vp, w, h);
+    return;
+  }
+  // The rest of the volume as a faint haze, then the cut surface opaque over it, with the
+  // trail, the marker and the colour bar of its own depth range. The haze is a translucent
+  // volume, the costly kind of frame: left out while the user walks (d.reduced).
+  render::DrawOptions haze = d;
+  haze.opacity = kHazeOpacity;
+  haze.trail = haze.marker = haze.color_bar = haze.highlight_face = haze.xray = false;
+  haze.reduced = true;
+  if (!d.reduced) renderer->draw(sc, v, haze, vp, w, h);
+  render::DrawOptions c = session->cut_draw();
+  c.clear = false;
+  c.reduced = d.reduced;
+  c.color_bar = d.color_bar;
+  c.background = d.background;
+  c.line_px = d.line_px;
+  render::SceneState cs = sc;
+  cs.face = -1;
+  cut_renderer->draw(cs, v, c, vp, w, h);
 }
 
 void Viewer::draw_scene(int fw, int fh) {
@@ -65,17 +101,17 @@ void Viewer::draw_scene(int fw, int fh) {
     if (!low_fb || low_fb->width() != lw || low_fb->height() != lh)
       low_fb = std::make_unique<render::Framebuffer>(lw, lh, 0);
     low_fb->bind();
-    renderer->draw(walking_scene(), session->walking_view(), d, {0, 0, lw, lh}, lw, lh);
+    draw_view(walking_scene(), session->walking_view(), d, {0, 0, lw, lh}, lw, lh);
     low_fb->blit_to(0, 0, 0, fw, fh);
     glViewport(0, 0, fw, fh);
   } else {
-    renderer->draw(walking_scene(), session->walking_view(), d, main, fw, fh);
+    draw_view(walking_scene(), session->walking_view(), d, main, fw, fh);
   }
   if (session->settings.inset && fw > 300 && fh > 200) {
     auto gd = session->global_draw();
     gd.reduced = reduced_now;
     if (!cache_inset) {
-      renderer->draw(session->global_scene(), session->global_view(), gd, inset, fw, fh);
+      draw_view(session->global_scene(), session->global_view(), gd, inset, fw, fh);
       ++inset_redraws;
     } else {
       // Redraw the cached inset only when what it shows changed, and while that keeps
@@ -90,8 +126,8 @@ void Viewer::draw_scene(int fw, int fh) {
           (changed && (now - inset_drawn_at >= kInsetPeriod || !reduced_now))) {
         if (stale) inset_fb = std::make_unique<render::Framebuffer>(inset.width, inset.height, 0);
         inset_fb->bind();
-        renderer->draw(session->global_scene(), session->global_view(), gd,
-                       {0, 0, inset.width, inset.height}, inset.width, inset.height);
+        draw_view(session->global_scene(), session->global_view(), gd,
+                  {0, 0, inset.width, inset.height}, inset.width, inset.height);
         inset_key = std::move(key);
         inset_drawn_at = now;
         inset_was_reduced = reduced_now;

@@ -1,8 +1,9 @@
 // The keys (viewer_app.hpp, controls.hpp): which binding a key press is, what each action
 // does, and the help rows built from the tables.
 #include <spacewalk/app/detail/controls.hpp>
-#include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/detail/viewer_app.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <fmt/format.h>
 
@@ -107,7 +108,7 @@ void Viewer::act(KeyAction a, int key) {
       if (const std::string why = s.inapplicable(Choice::kCurveMode); why.empty()) {
         set_curve_mode(walk::CurveMode((int(st.curve_mode) + 1) % 4));
         s.apply_settings();
-        say("curve mode " + std::string(name_of(kCurveModeNames, st.curve_mode)));
+        say("curve mode " + std::string(name_of(walk::kCurveModeNames, st.curve_mode)));
       } else {
         say("curve mode: " + why);
       }
@@ -140,6 +141,27 @@ void Viewer::act(KeyAction a, int key) {
       break;
     case KeyAction::kTubes:
       flip(st.tubes);
+      break;
+    case KeyAction::kVolume:
+      if (s.mesh().simplex_dimension() != 3) {
+        say(fmt::format("cut-away and slice: this mesh is a {}; they open 3-manifolds",
+                        complex_noun(s.mesh().simplex_dimension())));
+        break;
+      }
+      st.volume_view = st.volume_view == VolumeView::kWhole ? VolumeView::kCut
+                       : st.volume_view == VolumeView::kCut ? VolumeView::kSlice
+                                                            : VolumeView::kWhole;
+      say(st.volume_view == VolumeView::kWhole ? "the whole volume"
+          : st.volume_view == VolumeView::kCut
+              ? fmt::format("cut-away: radius {:.2f} radii", st.cut_radius)
+              : "slice through the walker, across the gaze");
+      break;
+    case KeyAction::kCutSmaller:
+    case KeyAction::kCutLarger:
+      st.cut_radius =
+          std::clamp(st.cut_radius * (a == KeyAction::kCutLarger ? 1.15 : 1 / 1.15), 0.02, 10.0);
+      if (st.volume_view == VolumeView::kCut)
+        say(fmt::format("cut-away: radius {:.2f} radii", st.cut_radius));
       break;
     case KeyAction::kInset:
       flip(st.inset);

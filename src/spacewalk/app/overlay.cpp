@@ -2,6 +2,7 @@
 // curve (§2), the help window and the last message.
 #include <spacewalk/app/detail/controls.hpp>
 #include <spacewalk/app/detail/viewer_app.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 
 #include <imgui.h>
 
@@ -17,14 +18,7 @@ namespace sw::app {
 void Viewer::scanline_strip() {
   const SimplicialComplex& m = session->mesh();
   if (m.simplex_dimension() != 1 || m.num_simplices() == 0) return;
-  if (strip_half_width <= 0) {
-    Vec lo = m.position(0), hi = lo;
-    for (Index v = 1; v < m.num_vertices(); ++v) {
-      lo = lo.cwiseMin(m.position(v));
-      hi = hi.cwiseMax(m.position(v));
-    }
-    strip_half_width = std::max(0.5 * (hi - lo).norm(), 1e-12);
-  }
+  if (strip_half_width <= 0) strip_half_width = bounding_sphere(m).radius;
   const render::SceneState scene = session->walking_scene();
   const ViewFrame& f = scene.frame;
   const ImVec2 size = ImGui::GetIO().DisplaySize;

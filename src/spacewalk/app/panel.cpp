@@ -1,12 +1,13 @@
 // The settings panel (viewer_app.hpp): one narrow window of collapsible sections, each with
 // only the controls that apply to the mesh (K, N), every widget sized in ems and measured for
 // fit (ui_widgets.hpp).
-#include <spacewalk/app/detail/names.hpp>
 #include <spacewalk/app/detail/ui_widgets.hpp>
 #include <spacewalk/app/detail/viewer_app.hpp>
+#include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
+#include <spacewalk/walk/words.hpp>
 
 #include <fmt/format.h>
 #include <imgui.h>
@@ -66,7 +67,7 @@ void Viewer::panels() {
     if (s.inapplicable(Choice::kFrameMode).empty()) {  // §3, §4: smooth is for surfaces
       std::vector<const char*> words;
       std::vector<walk::FrameMode> modes;
-      for (const auto& [m, w] : kModeNames)
+      for (const auto& [m, w] : walk::kModeNames)
         if (m != walk::FrameMode::kSmooth || K == 2) modes.push_back(m), words.push_back(w.data());
       int i = int(std::find(modes.begin(), modes.end(), st.frame_mode) - modes.begin());
       if (ui::combo("control (F)", &i, words.data(), int(words.size()))) {
@@ -109,6 +110,18 @@ void Viewer::panels() {
         st.projection =
             ortho ? render::Projection4D::kOrthographic : render::Projection4D::kPerspective;
     }
+    if (K == 3) {  // seeing into the volume (render/cutaway.hpp)
+      static const char* const kViews[] = {"whole", "cut-away", "slice"};
+      int view = int(st.volume_view);
+      if (ui::combo("volume (V)", &view, kViews, 3)) st.volume_view = VolumeView(view);
+      if (st.volume_view == VolumeView::kCut) {
+        static const char* const kShapes[] = {"ball", "geodesic ball", "slab"};
+        int shape = int(st.cut_shape);
+        if (ui::combo("cut shape", &shape, kShapes, 3)) st.cut_shape = render::CutShape(shape);
+        float r = float(st.cut_radius);
+        if (ui::slider("cut radius (, .)", &r, 0.02f, 2.0f, "%.2f radii", true)) st.cut_radius = r;
+      }
+    }
     float eye4 = float(st.eye4), dist = float(st.distance), op = float(st.opacity);
     if (ui::slider("distance ([ ])", &dist, 0.05f, 10.0f, "%.2f radii", true)) st.distance = dist;
     if (N >= 4 && ui::slider("4D eye", &eye4, 0.3f, 20.0f, "%.2f radii", true)) st.eye4 = eye4;
@@ -116,7 +129,7 @@ void Viewer::panels() {
     if (N >= 4 && ui::button("reset 4D (0)")) s.reset4();
     if (N >= 5) {  // any hidden axis beyond w
       int h = s.hidden_axis();
-      const std::string name = walk::axis_name(h);
+      const std::string name = axis_name(h);
       if (ui::slider_int("N-D ball axis", &h, 3, N - 1, name.c_str())) s.set_hidden_axis(h);
     }
   }
@@ -176,10 +189,11 @@ bool Viewer::curve_choices(Session& s) {
   Settings& st = s.settings;
   bool changed = false;
   if (s.inapplicable(Choice::kCurveMode).empty()) {
-    const char* words[kCurveModeNames.size()];
-    for (size_t i = 0; i < kCurveModeNames.size(); ++i) words[i] = kCurveModeNames[i].second.data();
+    const char* words[walk::kCurveModeNames.size()];
+    for (size_t i = 0; i < walk::kCurveModeNames.size(); ++i)
+      words[i] = walk::kCurveModeNames[i].second.data();
     int m = int(st.curve_mode);
-    if (ui::combo("curve mode (K)", &m, words, int(kCurveModeNames.size()))) {
+    if (ui::combo("curve mode (K)", &m, words, int(walk::kCurveModeNames.size()))) {
       set_curve_mode(walk::CurveMode(m));
       changed = true;
     }
@@ -214,8 +228,12 @@ void Viewer::set_curve_mode(walk::CurveMode m) {
 
 void Viewer::make_family() {
   const double r = renderer->radius();
-  session->set_family(!family_parallel, family_count,
-                      family_parallel ? family_spacing * r : family_spread, family_length * r);
+  try {  // a family over the crossing budget is said, not walked
+    session->set_family(!family_parallel, family_count,
+                        family_parallel ? family_spacing * r : family_spread, family_length * r);
+  } catch (const Error& e) {
+    say(e.what());
+  }
 }
 
 void Viewer::paste() {

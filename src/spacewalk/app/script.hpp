@@ -19,11 +19,13 @@
 ///    `projection perspective|orthographic`, `eye4 E`, `distance D`, `rotate4 AB DEG`,
 ///    `turn DX DY`: the view;
 ///  - `family fan COUNT SPREAD LENGTH`, `family parallel COUNT SPACING LENGTH`, `family clear`;
-///  - `anim SECONDS`, `speed S`, `undo`, `redo`, `reset`, `screenshot [FILE]`;
+///  - `anim SECONDS`, `speed S`, `max-crossings N` (the crossing budget of a step, a `walk`
+///    line or a family: walk/budget.hpp), `undo`, `redo`, `reset`, `screenshot [FILE]`;
 ///  - viewer only: `window W H`, `iconify`, `restore`, `gamepad LX LY RX RY [LT RT [A]]` or
 ///    `gamepad none`, `key NAME` (a key press by its name in the help: `key H`, `key Ctrl+Z`),
 ///    `sections on|off` (open or close every section of the panel), `ui-report FILE` (the
-///    panel's font size and the width each label and value needs and has, as JSON).
+///    panel's font size, the width each label and value needs and has, and the inset's place,
+///    as JSON).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -1,5 +1,6 @@
 // The panels' look at a UI scale (viewer_app.hpp): DejaVu Sans at kFontPixels × scale, ImGui's
-// dark style with every size scaled, and the panel's measurements as JSON for `ui-report`.
+// dark style with every size scaled, and the panel's measurements (and where the inset is) as
+// JSON for `ui-report`.
 #include <spacewalk/app/detail/ui_widgets.hpp>
 #include <spacewalk/app/detail/viewer_app.hpp>
 #include <spacewalk/core/atomic_file.hpp>
@@ -12,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace sw::app {
@@ -75,12 +76,23 @@ void Viewer::write_ui_report() {
     if (!r.fits()) cut.push_back(r.what);
   }
   const ImVec2 text = ImGui::CalcTextSize("Hg");
+  int fw, fh;
+  win->framebuffer_size(fw, fh);
+  render::Viewport main, inset;
+  viewports(fw, fh, main, inset);
   const nlohmann::json j = {
       {"ui_scale", ui_scale},
       {"font_pixels", ImGui::GetFontSize()},
       {"text_height", text.y},
       {"panel", {{"width", panel_width}, {"right", panel_right}, {"bottom", panel_bottom}}},
       {"display", {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}},
+      // The inset in image pixels, from the top left (a screenshot's coordinates).
+      {"inset",
+       {{"shown", session->settings.inset},
+        {"x", inset.x},
+        {"y", fh - inset.y - inset.height},
+        {"width", inset.width},
+        {"height", inset.height}}},
       {"items", items},
       {"cut", cut}};
   try {

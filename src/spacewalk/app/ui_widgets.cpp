@@ -33,16 +33,16 @@ float item_width() {
 }
 
 void measure_item(const char* what) {
-  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowWidth() -
-                      ImGui::GetStyle().WindowPadding.x;
+  const float right =
+      ImGui::GetWindowPos().x + ImGui::GetWindowWidth() - ImGui::GetStyle().WindowPadding.x;
   const float left = ImGui::GetItemRectMin().x;
   records().push_back({shown(what), ImGui::GetItemRectMax().x - left, right - left});
 }
 
 void measure_inside(const std::string& text, float frame_width) {
   const float pad = ImGui::GetStyle().FramePadding.x;
-  records().push_back({text, ImGui::CalcTextSize(text.c_str(), nullptr, true).x,
-                       frame_width - 2 * pad});
+  records().push_back(
+      {text, ImGui::CalcTextSize(text.c_str(), nullptr, true).x, frame_width - 2 * pad});
 }
 
 bool checkbox(const char* label, bool* v) {
@@ -63,11 +63,10 @@ bool button(const char* label) {
   return r;
 }
 
-bool slider(const char* label, float* v, float lo, float hi, const char* format,
-            bool logarithmic) {
+bool slider(const char* label, float* v, float lo, float hi, const char* format, bool logarithmic) {
   ImGui::SetNextItemWidth(item_width());
-  const bool r = ImGui::SliderFloat(label, v, lo, hi, format,
-                                    logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+  const bool r =
+      ImGui::SliderFloat(label, v, lo, hi, format, logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
   measure_item(label);
   char value[64];
   std::snprintf(value, sizeof value, format, double(*v));

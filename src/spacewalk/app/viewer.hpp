@@ -18,10 +18,13 @@ struct ViewerOptions {
   std::string shot_dir = ".";  ///< where F2/F3/F5 write numbered PNGs
   int width = 1280, height = 800;
   double ui_scale = 0;  ///< size of the panels' text and widgets; 0: the monitor's content scale
-  bool force = false;   ///< --screenshot may overwrite
+  bool force = false;   ///< --screenshot and the haptic log may overwrite
   bool hidden = false;  ///< invisible window (benchmarks)
   // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
   std::string haptic, haptic_constraint = "barrier", haptic_probe, haptic_device = "mouse";
+  /// CSV of the probe, proxy and force each drawn frame showed (HapticsViewOptions::log);
+  /// written at exit, replacing a file only with `force`.
+  std::string haptic_log;
   OpenOptions open;  ///< how the mesh is read and built (--weld)
 };
 

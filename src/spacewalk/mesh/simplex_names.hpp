@@ -2,26 +2,25 @@
 /// \file simplex_names.hpp
 /// The words for a K-simplex and a K-dimensional complex, for messages and status lines:
 /// a curve is made of segments, a surface of triangles, a 3-manifold of tetrahedra.
-#include <algorithm>
-
 namespace sw {
 
-/// "point", "segment", "triangle", "tetrahedron" for K = 0..3 (K is clamped to that range).
+/// "point", "segment", "triangle", "tetrahedron" for K = 0..3; "simplex" for any other K.
 inline const char* simplex_noun(int k) {
   static const char* const kNouns[] = {"point", "segment", "triangle", "tetrahedron"};
-  return kNouns[std::clamp(k, 0, 3)];
+  return k >= 0 && k <= 3 ? kNouns[k] : "simplex";
 }
 
-/// The plural of simplex_noun.
+/// The plural of simplex_noun ("simplices" for K outside 0..3).
 inline const char* simplex_plural(int k) {
   static const char* const kNouns[] = {"points", "segments", "triangles", "tetrahedra"};
-  return kNouns[std::clamp(k, 0, 3)];
+  return k >= 0 && k <= 3 ? kNouns[k] : "simplices";
 }
 
-/// What a complex of K-simplices is: "point set", "curve", "surface", "3-manifold".
+/// What a complex of K-simplices is: "point set", "curve", "surface", "3-manifold" for
+/// K = 0..3; "complex" for any other K.
 inline const char* complex_noun(int k) {
   static const char* const kNouns[] = {"point set", "curve", "surface", "3-manifold"};
-  return kNouns[std::clamp(k, 0, 3)];
+  return k >= 0 && k <= 3 ? kNouns[k] : "complex";
 }
 
 }  // namespace sw

@@ -1,3 +1,4 @@
+// The font file of every label spacewalk draws (font_file.hpp).
 #include <spacewalk/render/font_file.hpp>
 
 #include <cstdlib>

@@ -20,8 +20,9 @@ double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
 // Area of the convex hull of points (Andrew's monotone chain).
 double hull_area(std::vector<Vec2> p) {
   if (p.size() < 3) return 0;
-  std::sort(p.begin(), p.end(),
-            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
   std::vector<Vec2> h(2 * p.size());
   size_t k = 0;
   for (size_t i = 0; i < p.size(); ++i) {

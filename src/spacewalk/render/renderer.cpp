@@ -1,7 +1,10 @@
 // The GL 3.3 core renderer (see renderer.hpp for what it draws and why it is shaped so).
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/bounds.hpp>
+#include <spacewalk/render/bar_labels.hpp>
 #include <spacewalk/render/detail/font.hpp>
 #include <spacewalk/render/detail/shaders.hpp>
+#include <spacewalk/render/font_file.hpp>
 #include <spacewalk/render/renderer.hpp>
 
 #include <epoxy/gl.h>
@@ -439,6 +442,10 @@ bool software_gl() {
 }
 
 void Renderer::set_mesh(const SimplicialComplex& c) {
+  set_mesh(c, bounding_sphere(c));
+}
+
+void Renderer::set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds) {
   auto& m = *impl_;
   m.mesh = &c;
   m.N = c.ambient_dimension();
@@ -448,20 +455,8 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   m.tangents = false;
   m.tangent_ambient.clear();
   const Index nv = c.num_vertices();
-  // Bounding sphere: centre of the bounding box, radius to the farthest vertex.
-  center_ = Vec::Zero(m.N);
-  radius_ = 1.0;
-  if (nv > 0) {
-    Vec lo = c.position(0), hi = c.position(0);
-    for (Index v = 1; v < nv; ++v) {
-      lo = lo.cwiseMin(c.position(v));
-      hi = hi.cwiseMax(c.position(v));
-    }
-    center_ = 0.5 * (lo + hi);
-    double r2 = 0;
-    for (Index v = 0; v < nv; ++v) r2 = std::max(r2, (c.position(v) - center_).squaredNorm());
-    radius_ = r2 > 0 ? std::sqrt(r2) : 1.0;
-  }
+  center_ = bounds.center;
+  radius_ = bounds.radius;
   if (!m.vao) {
     glGenVertexArrays(1, &m.vao);
     GLuint b[5];
@@ -796,8 +791,10 @@ float Renderer::color_bar_width(const SceneState& s, const DrawOptions& d, int w
     return 0.0f;
   const auto [wlo, whi] = depth_range(s.frame, d);
   const float sc = std::max(1.0f, height / 500.0f);
-  const float label_w = std::max(text_width(fmt::format("far {:+.3g}", whi), sc),
-                                 text_width(fmt::format("near {:+.3g}", wlo), sc));
+  const BarLabels l = bar_labels(wlo, whi, radius_);
+  const float label_w =
+      l.constant ? text_width("all at " + l.middle, sc)
+                 : std::max(text_width("far " + l.high, sc), text_width("near " + l.low, sc));
   return std::max(12.0f, width / 50.0f) + label_w + 24 * sc;
 }
 
@@ -1082,17 +1079,19 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   if ((d.depth_color || d.paths_depth_color) && d.color_bar && vp.width >= 120 &&
       vp.height >= 120) {
     const float sc = std::max(1.0f, vp.height / 500.0f);
-    const std::string far = fmt::format("far {:+.3g}", whi),
-                      near = fmt::format("near {:+.3g}", wlo),
-                      mid = fmt::format("{:+.3g}", 0.5 * (wlo + whi));
-    const float label_w = std::max(text_width(far, sc), text_width(near, sc));
+    // Labels rounded to what the range resolves; a constant range is one value.
+    const BarLabels l = bar_labels(wlo, whi, radius_);
+    const std::string far = "far " + l.high, near = "near " + l.low,
+                      mid = l.constant ? "all at " + l.middle : l.middle;
+    const float label_w =
+        l.constant ? text_width(mid, sc) : std::max(text_width(far, sc), text_width(near, sc));
     const float bw = std::max(12.0f, vp.width / 50.0f), bh = vp.height * 0.45f;
     const float bx = vp.width - bw - label_w - 16 * sc,
                 by = std::max(vp.height * 0.12f, title_height(d, vp.height) + 2.2f * 13 * sc);
     const int steps = 64;
     overlay_rect(vp, bx - 1, by - 1, bw + 2, bh + 2, {0.1f, 0.1f, 0.1f, 1});
     for (int i = 0; i < steps; ++i) {  // far at the top, near at the bottom
-      Rgba c = depth_colormap(1.0 - (i + 0.5) / steps, d.colormap);
+      Rgba c = depth_colormap(l.constant ? 0.5 : 1.0 - (i + 0.5) / steps, d.colormap);
       overlay_rect(vp, bx, by + bh * i / steps, bw, bh / steps + 0.5f, c);
     }
     const float th = 13 * sc;  // text height
@@ -1101,10 +1100,11 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     const Rgba ink = dark ? Rgba{0.92f, 0.92f, 0.92f, 1} : Rgba{0.1f, 0.1f, 0.1f, 1};
     overlay_text(vp, bx + bw - text_width("4D depth w", sc), by - 1.6f * th, "4D depth w", ink, sc);
     for (float yy : {by, by + 0.5f * bh, by + bh})  // ticks at far, middle, near
-      overlay_rect(vp, bx + bw, yy - 0.5f * sc, 5 * sc, sc, ink);
-    overlay_text(vp, bx + bw + 7 * sc, by - 0.5f * th, far, ink, sc);
+      if (!l.constant || yy == by + 0.5f * bh)
+        overlay_rect(vp, bx + bw, yy - 0.5f * sc, 5 * sc, sc, ink);
+    if (!l.constant) overlay_text(vp, bx + bw + 7 * sc, by - 0.5f * th, far, ink, sc);
     overlay_text(vp, bx + bw + 7 * sc, by + 0.5f * bh - 0.5f * th, mid, ink, sc);
-    overlay_text(vp, bx + bw + 7 * sc, by + bh - 0.5f * th, near, ink, sc);
+    if (!l.constant) overlay_text(vp, bx + bw + 7 * sc, by + bh - 0.5f * th, near, ink, sc);
   }
   const size_t npaths = m.path_lines.size();
   if (d.paths && d.path_index_bar && !d.paths_depth_color && npaths > kDistinctPathColors &&
@@ -1168,8 +1168,7 @@ void Renderer::overlay_rect(const Viewport&, float x, float y, float w, float h,
 bool Renderer::Impl::ensure_font() {
   if (!font_tried) {
     font_tried = true;
-    const char* env = std::getenv("SPACEWALK_FONT");
-    const std::string path = env && *env ? env : kDefaultFontPath;
+    const std::string path = font_file();
     if (font.load(path)) {
       glGenTextures(1, &glyph_tex);
       glBindTexture(GL_TEXTURE_2D, glyph_tex);

@@ -17,6 +17,7 @@
 /// (K=3) as the translucent faces of the tetrahedra near the walker, the trail polyline,
 /// path families as lines or shaded tubes, and the interest-point marker.
 #include <spacewalk/core/frame.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/view.hpp>
@@ -157,6 +158,10 @@ class Renderer {
   /// Upload the mesh once (positions, colours, edges; tangent planes lazily for smooth
   /// shading). The complex must outlive the renderer or the next set_mesh.
   void set_mesh(const SimplicialComplex& c);
+  /// The same, at the scale of another object: camera and 4D eye distances, fade radii and
+  /// the depth padding are in `bounds`' radius, as for the object `c` is cut from (a cut-away
+  /// or slice drawn with the 3-manifold it opens). \pre bounds.center has c's dimension
+  void set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds);
   bool has_mesh() const;
   /// Triangle budget of the interaction level of detail (DrawOptions::reduced); rebuilds the
   /// decimated index buffer of the current mesh. 0 = no decimation.
@@ -217,8 +222,8 @@ class Renderer {
             Index& face, Vec& barycentric) const;
 
   /// Text and 2D overlay helpers (pixel coordinates, origin top-left of the viewport). Text
-  /// is DejaVu Sans (kDefaultFontPath or $SPACEWALK_FONT) about 13·scale pixels high; without
-  /// the font file a bitmap font, after one warning on stderr.
+  /// is DejaVu Sans (render/font_file.hpp: $SPACEWALK_FONT or Debian's file) about 13·scale pixels
+  /// high; without the font file a bitmap font, after one warning on stderr.
   void overlay_text(const Viewport& vp, float x, float y, const std::string& text, const Rgba& c,
                     float scale = 1.0f);
   /// Width in pixels of overlay_text(…, text, …, scale).

@@ -47,6 +47,8 @@ inline constexpr double kInsetPeriod = 0.25;
 /// tetrahedra right in front of the camera when walking a 3-manifold), the walking view is
 /// drawn at this fraction of the window's resolution while moving and scaled up.
 inline constexpr int kReducedScale = 2;
+/// Opacity of the volume around a cut-away or slice: a faint silhouette of the rest.
+inline constexpr float kHazeOpacity = 0.08f;
 /// The panels' font size at UI scale 1, in pixels.
 inline constexpr float kFontPixels = 15.0f;
 /// The UI scales a user or a monitor may ask for.
@@ -57,6 +59,9 @@ struct Viewer {
   std::unique_ptr<Window> win;
   std::unique_ptr<Session> session;
   std::unique_ptr<render::Renderer> renderer;
+  /// A 3-manifold's cut-away or slice surface (Session::cut_surface), made on first use.
+  std::unique_ptr<render::Renderer> cut_renderer;
+  unsigned long cut_v = ~0ul;
   unsigned long mesh_v = 0, trail_v = 0, family_v = 0;
   bool help = false, paused = false, recording = false, quit = false;
   bool in_script = false;  ///< --exit-after counts the frames after the script
@@ -156,6 +161,9 @@ struct Viewer {
   // frame_draw.cpp
   /// The walking view and the inset into the default framebuffer.
   void draw_scene(int fw, int fh);
+  /// One view: the renderer's, or for a cut 3-manifold the faint volume and the cut over it.
+  void draw_view(const render::SceneState& sc, const render::ViewOptions& v,
+                 const render::DrawOptions& d, const render::Viewport& vp, int w, int h);
   void sync_uploads();
   /// Draw the decimated mesh this frame? Never for screenshots (they are the full mesh).
   bool want_reduced() const;

@@ -10,9 +10,6 @@
 
 namespace sw::render {
 
-/// The font file tried first; the environment variable SPACEWALK_FONT names another.
-inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-
 /// One glyph quad: pixel rectangle (origin top-left, y down) and atlas coordinates.
 struct GlyphQuad {
   float x0, y0, x1, y1;

@@ -1,0 +1,160 @@
+// Cut-away and slice of a 3-manifold (render/cutaway.hpp) on a cube of Kuhn-split cells, where
+// the answers are known: a slice of the unit cube across z has area 1, the cut-away of
+// everything is the cube's boundary (area 6), and every cut-away surface is closed.
+#include <spacewalk/core/error.hpp>
+#include <spacewalk/render/cutaway.hpp>
+#include <spacewalk/shapes/shapes.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+using namespace sw;
+
+namespace {
+
+// [0,1]^3 in n^3 cells, each split into the 6 Kuhn tetrahedra along its main diagonal.
+SimplicialComplex cube(int n) {
+  MeshData d;
+  d.N = 3, d.K = 3;
+  auto id = [n](int i, int j, int k) { return Index((k * (n + 1) + j) * (n + 1) + i); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) d.positions.insert(d.positions.end(), {double(i) / n, double(j) / n, double(k) / n});
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& p : perms) {
+          int c[3] = {i, j, k};
+          d.simplices.push_back(id(c[0], c[1], c[2]));
+          for (int a : p) {
+            ++c[a];
+            d.simplices.push_back(id(c[0], c[1], c[2]));
+          }
+        }
+  return SimplicialComplex::build(std::move(d));
+}
+
+double area(const SimplicialComplex& s) {
+  double a = 0;
+  for (Index t = 0; t < s.num_simplices(); ++t) {
+    const auto v = s.simplex(t);
+    const Vec e1 = s.position(v[1]) - s.position(v[0]), e2 = s.position(v[2]) - s.position(v[0]);
+    a += 0.5 * std::sqrt(std::max(0.0, e1.squaredNorm() * e2.squaredNorm() - std::pow(e1.dot(e2), 2)));
+  }
+  return a;
+}
+
+// Every edge of a closed surface is shared by an even number of its triangles.
+bool closed(const SimplicialComplex& s) {
+  std::map<std::pair<Index, Index>, int> edges;
+  for (Index t = 0; t < s.num_simplices(); ++t) {
+    const auto v = s.simplex(t);
+    for (int i = 0; i < 3; ++i) {
+      Index a = v[size_t(i)], b = v[size_t((i + 1) % 3)];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  for (const auto& [e, n] : edges)
+    if (n % 2) return false;
+  return !edges.empty();
+}
+
+ViewFrame at_centre() {
+  ViewFrame f = ViewFrame::identity(3);
+  f.origin = Vec3(0.5, 0.5, 0.5);
+  return f;
+}
+
+}  // namespace
+
+TEST(Slice, UnitCubeAcrossTheGazeHasAreaOne) {
+  const SimplicialComplex m = cube(4);
+  ViewFrame f = at_centre();
+  f.origin = Vec3(0.5, 0.5, 0.3);  // not on a grid plane: every crossed tetrahedron is cut
+  const render::CutSurface s = render::slice(m, f);
+  EXPECT_EQ(s.surface.simplex_dimension(), 2);
+  EXPECT_NEAR(area(s.surface), 1.0, 1e-9);
+  for (Index v = 0; v < s.surface.num_vertices(); ++v)
+    EXPECT_NEAR(s.surface.position(v)[2], 0.3, 1e-12) << "on the plane z = 0.3";
+  // Corners on shared edges are shared: the slice is one connected sheet, not loose triangles.
+  EXPECT_LT(s.surface.num_vertices(), 3 * s.surface.num_simplices() / 2);
+  EXPECT_EQ(s.source_tet.size(), size_t(s.surface.num_simplices()));
+}
+
+TEST(Slice, TurnedGazeCutsTheDiagonalPlane) {
+  const SimplicialComplex m = cube(6);
+  ViewFrame f = at_centre();
+  // Gaze g = (1, 0, 1)/√2 from P = centre + 0.01 g: the plane x + z = c, c = 1 + 0.01 √2,
+  // a rectangle from (c − 1, y, 1) to (1, y, c − 1): (2 − c) √2 by 1.
+  f.rotation = (Eigen::AngleAxisd(M_PI / 4, Vec3::UnitY()).toRotationMatrix()).transpose();
+  const Vec3 g = f.rotation.row(2).transpose();
+  f.origin = Vec3(0.5, 0.5, 0.5) + 0.01 * g;
+  const double c = 1 + 0.01 * std::sqrt(2.0);
+  const render::CutSurface s = render::slice(m, f);
+  EXPECT_NEAR(area(s.surface), (2 - c) * std::sqrt(2.0), 1e-9);
+}
+
+TEST(CutAway, EverythingKeptShowsTheCubeBoundary) {
+  const SimplicialComplex m = cube(3);
+  const render::CutSurface s = render::cut_away(m, at_centre(), render::CutShape::kBall, 10.0);
+  EXPECT_EQ(s.kept, m.num_simplices());
+  EXPECT_NEAR(area(s.surface), 6.0, 1e-9);
+  EXPECT_TRUE(closed(s.surface));
+}
+
+TEST(CutAway, BallAroundTheWalkerIsClosedAndGrowsWithItsRadius) {
+  const SimplicialComplex m = cube(8);
+  Index prev = 0;
+  for (double r : {0.1, 0.2, 0.3}) {
+    const render::CutSurface s = render::cut_away(m, at_centre(), render::CutShape::kBall, r);
+    EXPECT_TRUE(closed(s.surface)) << r;
+    EXPECT_GT(s.kept, prev) << r;
+    // Every kept tetrahedron's centre is within r of P.
+    for (Index t : s.source_tet) {
+      Vec c = Vec::Zero(3);
+      for (Index v : m.simplex(t)) c += m.position(v);
+      EXPECT_LE((c / 4 - Vec3(0.5, 0.5, 0.5)).norm(), r + 1e-12);
+    }
+    prev = s.kept;
+  }
+}
+
+TEST(CutAway, SlabKeepsALayerAcrossTheGaze) {
+  const SimplicialComplex m = cube(8);
+  const render::CutSurface s = render::cut_away(m, at_centre(), render::CutShape::kSlab, 0.125);
+  EXPECT_TRUE(closed(s.surface));
+  // Whole cells of the two middle layers (|z_centre − 0.5| <= 1/8 catches them all): a 1 × 1
+  // × 1/4 box, area 2 + 4/4 = 3, plus nothing else.
+  EXPECT_NEAR(area(s.surface), 3.0, 1e-9);
+}
+
+TEST(CutAway, GeodesicBallStartsAtTheWalkersTetrahedron) {
+  const SimplicialComplex m = cube(6);
+  const render::CutSurface tiny = render::cut_away(m, at_centre(), render::CutShape::kGeodesic, 0, 5);
+  EXPECT_EQ(tiny.kept, 1) << "only the walker's own tetrahedron";
+  EXPECT_EQ(tiny.surface.num_simplices(), 4);
+  const render::CutSurface s = render::cut_away(m, at_centre(), render::CutShape::kGeodesic, 0.4, 5);
+  EXPECT_GT(s.kept, 1);
+  EXPECT_TRUE(closed(s.surface));
+  EXPECT_THROW(render::cut_away(SimplicialComplex::build(shapes::make_shape("torus")),
+                                ViewFrame::identity(3), render::CutShape::kBall, 1),
+               ArgumentError);
+}
+
+TEST(CutAway, S3InR4) {
+  const SimplicialComplex m = SimplicialComplex::build(shapes::make_shape("s3"));
+  ViewFrame f = ViewFrame::identity(4);
+  f.origin = Vec::Zero(4);
+  for (Index v : m.simplex(0)) f.origin += m.position(v) / 4;
+  const render::CutSurface s = render::cut_away(m, f, render::CutShape::kBall, 0.5, 0);
+  EXPECT_EQ(s.surface.ambient_dimension(), 4);
+  EXPECT_GT(s.kept, 1);
+  EXPECT_LT(s.kept, m.num_simplices());
+  EXPECT_TRUE(closed(s.surface));
+  const render::CutSurface sl = render::slice(m, f);
+  EXPECT_GT(sl.surface.num_simplices(), 0);
+  EXPECT_TRUE(closed(sl.surface)) << "a slice of a closed 3-manifold is a closed surface";
+}

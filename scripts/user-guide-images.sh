@@ -21,11 +21,13 @@ view() {
   echo "wrote $out/$name.png"
 }
 
-view viewer-first-view spun-trefoil "" "anim 0"
+view viewer-first-view spun-trefoil "" "anim 0
+frames 2"
 view viewer-ui-scale2 torus "--ui-scale 2" "anim 0
 sections on"
 view viewer-s3-whole s3 "" "anim 0
-walk 30 0.3 6"
+walk 30 0.3 6
+cut off"
 view viewer-s3-cut s3 "" "anim 0
 walk 30 0.3 6
 cut ball 0.45"

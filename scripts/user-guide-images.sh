@@ -1,6 +1,7 @@
 #!/bin/sh
-# The viewer's pictures in docs/user-guide.md: first views, the UI at scale 2, and a 3-manifold
-# cut open and sliced. Runs the built viewer under a virtual X display.
+# Pictures in docs/user-guide.md: the viewer's first view, its UI at scale 2 and a 3-manifold
+# cut open and sliced (the built viewer under a virtual X display); curves as lines and tubes
+# and s3 cut and sliced by `spacewalk render` (headless).
 #   scripts/user-guide-images.sh [BUILD_DIR]   (default: build)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -34,3 +35,17 @@ cut ball 0.45"
 view viewer-s3-slice s3 "" "anim 0
 walk 30 0.3 6
 slice on"
+
+# render NAME ARGS...: one headless picture (EGL).
+render() {
+  name=$1
+  shift
+  "$bin" render "$@" --size 640x480 -q -f -o "$out/$name.png" 2>"$tmp/$name.log" ||
+    { cat "$tmp/$name.log" >&2; exit 1; }
+  echo "wrote $out/$name.png"
+}
+
+render render-knot-lines torus-knot
+render render-knot-tubes torus-knot --tubes
+render render-s3-cut s3 --cut 0.6
+render render-s3-slice s3 --slice

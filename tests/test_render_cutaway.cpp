@@ -1,11 +1,16 @@
 // Cut-away and slice of a 3-manifold (render/cutaway.hpp) on a cube of Kuhn-split cells, where
 // the answers are known: a slice of the unit cube across z has area 1, the cut-away of
 // everything is the cube's boundary (area 6), and every cut-away surface is closed.
+#include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/kuhn.hpp>
 #include <spacewalk/render/cutaway.hpp>
+#include <spacewalk/render/picture.hpp>
 #include <spacewalk/shapes/shapes.hpp>
 
 #include <gtest/gtest.h>
+
+#include "render_support.hpp"
 
 #include <cmath>
 #include <map>
@@ -14,26 +19,23 @@ using namespace sw;
 
 namespace {
 
-// [0,1]^3 in n^3 cells, each split into the 6 Kuhn tetrahedra along its main diagonal.
+// [0,1]^3 in n^3 cells, each split into the 6 Kuhn tetrahedra (mesh/kuhn.hpp).
 SimplicialComplex cube(int n) {
   MeshData d;
   d.N = 3, d.K = 3;
   auto id = [n](int i, int j, int k) { return Index((k * (n + 1) + j) * (n + 1) + i); };
   for (int k = 0; k <= n; ++k)
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) d.positions.insert(d.positions.end(), {double(i) / n, double(j) / n, double(k) / n});
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+      for (int i = 0; i <= n; ++i)
+        d.positions.insert(d.positions.end(), {double(i) / n, double(j) / n, double(k) / n});
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& p : perms) {
-          int c[3] = {i, j, k};
-          d.simplices.push_back(id(c[0], c[1], c[2]));
-          for (int a : p) {
-            ++c[a];
-            d.simplices.push_back(id(c[0], c[1], c[2]));
-          }
-        }
+      for (int i = 0; i < n; ++i) {
+        Index c[8];
+        for (int bits = 0; bits < 8; ++bits)
+          c[bits] = id(i + (bits & 1), j + (bits >> 1 & 1), k + (bits >> 2 & 1));
+        kuhn_tetrahedra(c, d.simplices);
+      }
   return SimplicialComplex::build(std::move(d));
 }
 
@@ -42,7 +44,8 @@ double area(const SimplicialComplex& s) {
   for (Index t = 0; t < s.num_simplices(); ++t) {
     const auto v = s.simplex(t);
     const Vec e1 = s.position(v[1]) - s.position(v[0]), e2 = s.position(v[2]) - s.position(v[0]);
-    a += 0.5 * std::sqrt(std::max(0.0, e1.squaredNorm() * e2.squaredNorm() - std::pow(e1.dot(e2), 2)));
+    a += 0.5 *
+         std::sqrt(std::max(0.0, e1.squaredNorm() * e2.squaredNorm() - std::pow(e1.dot(e2), 2)));
   }
   return a;
 }
@@ -133,10 +136,12 @@ TEST(CutAway, SlabKeepsALayerAcrossTheGaze) {
 
 TEST(CutAway, GeodesicBallStartsAtTheWalkersTetrahedron) {
   const SimplicialComplex m = cube(6);
-  const render::CutSurface tiny = render::cut_away(m, at_centre(), render::CutShape::kGeodesic, 0, 5);
+  const render::CutSurface tiny =
+      render::cut_away(m, at_centre(), render::CutShape::kGeodesic, 0, 5);
   EXPECT_EQ(tiny.kept, 1) << "only the walker's own tetrahedron";
   EXPECT_EQ(tiny.surface.num_simplices(), 4);
-  const render::CutSurface s = render::cut_away(m, at_centre(), render::CutShape::kGeodesic, 0.4, 5);
+  const render::CutSurface s =
+      render::cut_away(m, at_centre(), render::CutShape::kGeodesic, 0.4, 5);
   EXPECT_GT(s.kept, 1);
   EXPECT_TRUE(closed(s.surface));
   EXPECT_THROW(render::cut_away(SimplicialComplex::build(shapes::make_shape("torus")),
@@ -157,4 +162,73 @@ TEST(CutAway, S3InR4) {
   const render::CutSurface sl = render::slice(m, f);
   EXPECT_GT(sl.surface.num_simplices(), 0);
   EXPECT_TRUE(closed(sl.surface)) << "a slice of a closed 3-manifold is a closed surface";
+}
+
+namespace {
+
+struct Colours {
+  size_t object = 0, red = 0, blue = 0, grey = 0;
+};
+
+// The object's pixels (not the white background, not the colour bar at the right) by hue.
+Colours colours(const render::Image& img) {
+  Colours c;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width * 4 / 5; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      const int R = p[0], G = p[1], B = p[2];
+      if (R > 235 && G > 235 && B > 235) continue;
+      ++c.object;
+      c.red += R > B + 40;
+      c.blue += B > R + 40;
+      // Near and far blended: red and blue alike, less green, neither light nor dark.
+      c.grey += std::abs(R - B) < 20 && R > 70 && R < 200 && G < std::min(R, B) - 8;
+    }
+  return c;
+}
+
+}  // namespace
+
+TEST(CutAwayPicture, S3CutShowsNearAndFarApartNotBlended) {
+  NEED_GL();
+  // Around the walker, in its frame (the walking view's; `render --frame`).
+  const app::Session s("s3");
+  const render::SceneState at = s.walking_scene();
+  render::PictureOptions o;
+  o.width = 640, o.height = 480;
+  render::set_picture_option(o, "cut", 0.45, "--cut");
+  const Colours c = colours(render::render_picture(s.mesh(), "s3", o, &at.frame, at.face).image);
+  ASSERT_GT(c.object, size_t(640 * 480 / 20)) << "the cut-away is in the picture";
+  EXPECT_GT(c.red, c.object / 20) << "far reads red";
+  EXPECT_GT(c.blue, c.object / 20) << "near reads blue";
+  EXPECT_LT(c.grey, c.object * 3 / 10) << "no grey-purple blend over 30 % of the object";
+}
+
+TEST(CutAwayPicture, S3SliceIsASurfaceInDepthColours) {
+  NEED_GL();
+  const SimplicialComplex m = SimplicialComplex::build(shapes::make_shape("s3"));
+  render::PictureOptions o;
+  o.width = 640, o.height = 480;
+  render::set_picture_option(o, "slice", true, "--slice");
+  const Colours c = colours(render::render_picture(m, "s3", o).image);
+  ASSERT_GT(c.object, size_t(640 * 480 / 20));
+  EXPECT_GT(c.red + c.blue, c.object / 4) << "coloured by depth, not grey";
+  EXPECT_LT(c.grey, c.object * 3 / 10);
+}
+
+TEST(CutAwayPicture, OnlyA3ManifoldIsCut) {
+  NEED_GL();
+  const SimplicialComplex m = SimplicialComplex::build(shapes::make_shape("torus:res=16x8"));
+  render::PictureOptions o;
+  render::set_picture_option(o, "cut", 0.5, "--cut");
+  try {
+    render::render_picture(m, "torus", o);
+    FAIL() << "a surface was cut";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("torus: --cut: only a 3-manifold"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(render::set_picture_option(o, "cut", 11.0, "--cut"), ArgumentError);
+  EXPECT_THROW(render::set_picture_option(o, "cut_shape", std::string("cube"), "--cut-shape"),
+               ArgumentError);
 }

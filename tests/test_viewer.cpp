@@ -117,8 +117,8 @@ TEST(Viewer, ScriptedSessionUnderXvfbWalksTogglesAndWritesScreenshots) {
   }
   // The panel (top left) is visible with the UI and absent without it.
   Image ui = sw::render::read_png(d / "ui.png"), noui = sw::render::read_png(d / "noui.png");
-  EXPECT_GT(dark_fraction(ui, 15, 40, 300, 200), 0.5) << "UI panel visible";
-  EXPECT_LT(dark_fraction(noui, 15, 40, 300, 200), 0.1) << "no UI panel";
+  EXPECT_GT(dark_fraction(ui, 15, 40, 270, 200), 0.5) << "UI panel visible";
+  EXPECT_LT(dark_fraction(noui, 15, 40, 270, 200), 0.1) << "no UI panel";
 }
 
 // §2, Figure 1: a walked curve also shows its 1D-screen scanline strip along the bottom: the

@@ -54,11 +54,11 @@ json view(const std::string& spec, const std::string& script, const std::string&
           const std::string& tag, Image* shot = nullptr) {
   const fs::path d = dir();
   const fs::path png = d / (tag + ".png"), rep = d / (tag + ".json"), log = d / (tag + ".log");
-  std::ofstream(d / (tag + ".txt")) << script << "screenshot " << png.string() << "\nui-report "
-                                    << rep.string() << "\n";
-  const int rc = run(kXvfb + bin() + " view " + spec + " --script " + (d / (tag + ".txt")).string() +
-                     " --exit-after 1 --width 1280 --height 800 -f " + flags + " 2>" +
-                     log.string());
+  std::ofstream(d / (tag + ".txt"))
+      << script << "screenshot " << png.string() << "\nui-report " << rep.string() << "\n";
+  const int rc =
+      run(kXvfb + bin() + " view " + spec + " --script " + (d / (tag + ".txt")).string() +
+          " --exit-after 1 --width 1280 --height 800 -f " + flags + " 2>" + log.string());
   EXPECT_EQ(rc, 0) << slurp(log);
   if (rc != 0) return {};
   if (shot) *shot = sw::render::read_png(png);
@@ -76,8 +76,8 @@ TEST(ViewerUi, ScaleTwoDoublesTheTextAndCutsNothing) {
   EXPECT_DOUBLE_EQ(b["font_pixels"].get<double>(), 2 * a["font_pixels"].get<double>());
   EXPECT_NEAR(b["text_height"].get<double>() / a["text_height"].get<double>(), 2.0, 0.1);
   for (const json* r : {&a, &b}) {
-    EXPECT_TRUE((*r)["cut"].empty()) << "cut off at scale " << (*r)["ui_scale"] << ": "
-                                     << (*r)["cut"].dump();
+    EXPECT_TRUE((*r)["cut"].empty())
+        << "cut off at scale " << (*r)["ui_scale"] << ": " << (*r)["cut"].dump();
     EXPECT_GT((*r)["items"].size(), 30u) << "every section's widgets were measured";
   }
   // Narrow: at scale 1 the panel leaves more than three quarters of the window to the view.
@@ -114,7 +114,8 @@ TEST(ViewerUi, InsetShowsTheWholeObject) {
         if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) <= 24)
           continue;
         ++n;
-        bx0 = std::min(bx0, x), bx1 = std::max(bx1, x), by0 = std::min(by0, y), by1 = std::max(by1, y);
+        bx0 = std::min(bx0, x), bx1 = std::max(bx1, x), by0 = std::min(by0, y),
+        by1 = std::max(by1, y);
       }
     const double share = double(n) / (double(w) * h),
                  box = n ? double(bx1 - bx0 + 1) * (by1 - by0 + 1) / (double(w) * h) : 0;

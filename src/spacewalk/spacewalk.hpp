@@ -11,6 +11,7 @@
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/memory.hpp>
+#include <spacewalk/core/number_text.hpp>
 #include <spacewalk/core/parallel.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/core/read_file.hpp>
@@ -35,6 +36,7 @@
 #include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/mesh/kuhn.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/mesh/topology.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/shapes/grid.hpp>

@@ -56,10 +56,10 @@ std::vector<double> Viewer::inset_inputs(int iw, int ih) const {
 }
 
 void Viewer::draw_view(const render::SceneState& sc, const render::ViewOptions& v,
-                       const render::DrawOptions& d, const render::Viewport& vp, int w, int h) {
+                       const render::DrawOptions& d, const render::Viewport& vp) {
   const render::CutSurface* cut = session->cut_surface();
   if (!cut || !cut_renderer) {
-    renderer->draw(sc, v, d, vp, w, h);
+    renderer->draw(sc, v, d, vp);
     return;
   }
   // The rest of the volume as a faint haze, then the cut surface opaque over it, with the
@@ -69,7 +69,7 @@ void Viewer::draw_view(const render::SceneState& sc, const render::ViewOptions& 
   haze.opacity = kHazeOpacity;
   haze.trail = haze.marker = haze.color_bar = haze.highlight_face = haze.xray = false;
   haze.reduced = true;
-  if (!d.reduced) renderer->draw(sc, v, haze, vp, w, h);
+  if (!d.reduced) renderer->draw(sc, v, haze, vp);
   render::DrawOptions c = session->cut_draw();
   c.clear = false;
   c.reduced = d.reduced;
@@ -78,7 +78,7 @@ void Viewer::draw_view(const render::SceneState& sc, const render::ViewOptions& 
   c.line_px = d.line_px;
   render::SceneState cs = sc;
   cs.face = -1;
-  cut_renderer->draw(cs, v, c, vp, w, h);
+  cut_renderer->draw(cs, v, c, vp);
 }
 
 void Viewer::draw_scene(int fw, int fh) {
@@ -101,17 +101,17 @@ void Viewer::draw_scene(int fw, int fh) {
     if (!low_fb || low_fb->width() != lw || low_fb->height() != lh)
       low_fb = std::make_unique<render::Framebuffer>(lw, lh, 0);
     low_fb->bind();
-    draw_view(walking_scene(), session->walking_view(), d, {0, 0, lw, lh}, lw, lh);
+    draw_view(walking_scene(), session->walking_view(), d, {0, 0, lw, lh});
     low_fb->blit_to(0, 0, 0, fw, fh);
     glViewport(0, 0, fw, fh);
   } else {
-    draw_view(walking_scene(), session->walking_view(), d, main, fw, fh);
+    draw_view(walking_scene(), session->walking_view(), d, main);
   }
   if (session->settings.inset && fw > 300 && fh > 200) {
     auto gd = session->global_draw();
     gd.reduced = reduced_now;
     if (!cache_inset) {
-      draw_view(session->global_scene(), session->global_view(), gd, inset, fw, fh);
+      draw_view(session->global_scene(), session->global_view(), gd, inset);
       ++inset_redraws;
     } else {
       // Redraw the cached inset only when what it shows changed, and while that keeps
@@ -127,7 +127,7 @@ void Viewer::draw_scene(int fw, int fh) {
         if (stale) inset_fb = std::make_unique<render::Framebuffer>(inset.width, inset.height, 0);
         inset_fb->bind();
         draw_view(session->global_scene(), session->global_view(), gd,
-                  {0, 0, inset.width, inset.height}, inset.width, inset.height);
+                  {0, 0, inset.width, inset.height});
         inset_key = std::move(key);
         inset_drawn_at = now;
         inset_was_reduced = reduced_now;

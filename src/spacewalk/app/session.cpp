@@ -10,6 +10,7 @@
 #include <spacewalk/open.hpp>
 #include <spacewalk/render/fit.hpp>
 #include <spacewalk/render/oblique.hpp>
+#include <spacewalk/render/picture.hpp>
 #include <spacewalk/render/scene_io.hpp>
 #include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/curve.hpp>
@@ -29,6 +30,14 @@
 
 namespace sw::app {
 namespace {
+
+/// The walking view opens at this share of the distance that shows the whole object ...
+constexpr double kOpeningShare = 0.85;
+/// ... fitted for a window of this shape (width / height) ...
+constexpr double kOpeningAspect = 1.6;
+/// ... and within these bounds (object radii): never closer than the walking distance a
+/// surface seen from close by needs, never so far that the walker is lost.
+constexpr double kMinOpeningDistance = 1.2, kMaxOpeningDistance = 6.0;
 
 constexpr size_t kMaxTrailPoints = 200000;
 
@@ -51,6 +60,7 @@ void Session::open(const std::string& spec) {
   radius_ = b.radius;
   static_frame_ = ViewFrame::identity(n);
   static_frame_.origin = center_;
+  settings.depth = render::default_depth_color(n);  // the picture policy (render/picture.hpp)
   build_walker();
   undo_.clear();
   redo_.clear();
@@ -59,7 +69,6 @@ void Session::open(const std::string& spec) {
   view4_ = Mat();
   global_turn_ = first_global_turn();
   settings.distance = opening_distance();
-  settings.depth = n >= 4;  // the fourth dimension shows from the first picture on
   // A 3-manifold fills the projection volume: it opens cut away around the walker.
   settings.volume_view = mesh().simplex_dimension() == 3 ? VolumeView::kCut : VolumeView::kWhole;
   trail_ = {};

@@ -43,6 +43,7 @@ struct Settings {
   render::Orientation orientation = render::Orientation::kScreen;
   render::Shading shading = render::Shading::kFlat;
   render::Projection4D projection = render::Projection4D::kPerspective;
+  /// depth: colour by 4D depth; set by open() to render::default_depth_color(N)
   bool surface = true, trail = true, depth = false, wireframe = false, tubes = false;
   bool inset = true, ui = true, marker = true;
   bool xray = true;       ///< face, trail and paths shown dimmed through the sheets that hide them
@@ -192,9 +193,9 @@ class Session {
   ViewFrame displayed_frame() const;
   /// The inset's turn at the start: oblique, the object not edge-on (render/oblique.hpp).
   Mat3 first_global_turn() const;
-  /// The walking view's distance at the start: the walker's neighbourhood fills the view and
-  /// the object it belongs to reaches beyond it (kOpeningShare of the distance that shows it
-  /// whole).
+  /// The walking view's distance at the start: the walker's neighbourhood and the object it
+  /// belongs to around it (near the distance that shows the object whole; kOpening* in
+  /// session.cpp).
   double opening_distance() const;
 
   std::string spec_;
@@ -241,12 +242,6 @@ class Session {
 
 /// The trail's colour over a depth-coloured surface: a hue no colour map uses.
 inline constexpr render::Rgba kTrailOnDepthColor{0.05f, 0.62f, 0.22f, 1.0f};
-/// The walking view opens at this share of the distance that shows the whole object.
-inline constexpr double kOpeningShare = 0.6;
-/// The window shape the opening distance is fitted for (width / height).
-inline constexpr double kOpeningAspect = 1.6;
-/// The opening distance stays within these bounds (object radii).
-inline constexpr double kMinOpeningDistance = 0.6, kMaxOpeningDistance = 6.0;
 
 /// Maximum undo history length.
 inline constexpr size_t kMaxHistory = 512;

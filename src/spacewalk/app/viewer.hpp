@@ -20,6 +20,7 @@ struct ViewerOptions {
   double ui_scale = 0;  ///< size of the panels' text and widgets; 0: the monitor's content scale
   bool force = false;   ///< --screenshot and the haptic log may overwrite
   bool hidden = false;  ///< invisible window (benchmarks)
+  bool no_depth_color = false;  ///< start without depth colour, also in R^4 and beyond
   // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
   std::string haptic, haptic_constraint = "barrier", haptic_probe, haptic_device = "mouse";
   /// CSV of the probe, proxy and force each drawn frame showed (HapticsViewOptions::log);

@@ -24,8 +24,8 @@ std::string label(double v, int decimals, double top) {
 
 std::string bar_number(double value, int digits, bool scientific) {
   digits = std::clamp(digits, 0, 17);
-  const std::string s = scientific ? fmt::format("{:+.{}e}", value, digits)
-                                   : fmt::format("{:+.{}f}", value, digits);
+  const std::string s =
+      scientific ? fmt::format("{:+.{}e}", value, digits) : fmt::format("{:+.{}f}", value, digits);
   if (std::stod(s) != 0) return s;
   return scientific ? "0" : fmt::format("{:.{}f}", 0.0, digits);  // no "-0.0", no "+0.0"
 }

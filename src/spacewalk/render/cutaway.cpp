@@ -99,7 +99,8 @@ CutSurface cut_away(const SimplicialComplex& m, const ViewFrame& f, CutShape sha
     // In view coordinates: rows 0..3 of R (the projection's x, y, z, w), or the gaze row.
     const int rows = shape == CutShape::kSlab ? 1 : std::min(4, f.dimension());
     const Mat r = shape == CutShape::kSlab ? Mat(f.rotation.row(2)) : Mat(f.rotation.topRows(rows));
-    for (Index t = 0; t < nt; ++t) keep[size_t(t)] = (r * (centre(m, t) - f.origin)).norm() <= radius;
+    for (Index t = 0; t < nt; ++t)
+      keep[size_t(t)] = (r * (centre(m, t) - f.origin)).norm() <= radius;
   }
   if (start >= 0 && start < nt) keep[size_t(start)] = 1;
   SurfaceBuilder b{m.ambient_dimension(), {}, {}, {}, {}};

@@ -163,7 +163,7 @@ struct Viewer {
   void draw_scene(int fw, int fh);
   /// One view: the renderer's, or for a cut 3-manifold the faint volume and the cut over it.
   void draw_view(const render::SceneState& sc, const render::ViewOptions& v,
-                 const render::DrawOptions& d, const render::Viewport& vp, int w, int h);
+                 const render::DrawOptions& d, const render::Viewport& vp);
   void sync_uploads();
   /// Draw the decimated mesh this frame? Never for screenshots (they are the full mesh).
   bool want_reduced() const;

@@ -117,8 +117,8 @@ TEST(Viewer, ScriptedSessionUnderXvfbWalksTogglesAndWritesScreenshots) {
   }
   // The panel (top left) is visible with the UI and absent without it.
   Image ui = sw::render::read_png(d / "ui.png"), noui = sw::render::read_png(d / "noui.png");
-  EXPECT_GT(dark_fraction(ui, 15, 40, 300, 200), 0.5) << "UI panel visible";
-  EXPECT_LT(dark_fraction(noui, 15, 40, 300, 200), 0.1) << "no UI panel";
+  EXPECT_GT(dark_fraction(ui, 15, 40, 270, 200), 0.5) << "UI panel visible";
+  EXPECT_LT(dark_fraction(noui, 15, 40, 270, 200), 0.1) << "no UI panel";
 }
 
 // §2, Figure 1: a walked curve also shows its 1D-screen scanline strip along the bottom: the
@@ -205,7 +205,7 @@ TEST(Viewer, SurvivesResizeMinimiseLostGamepadEmptyAndHugeMeshes) {
   EXPECT_EQ(p1.rgba, p2.rgba) << "nothing moves once the pad is lost";
   std::ifstream log(d / "log");
   std::string all((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(all.find("end: torus | K=2 N=3 | face"), std::string::npos) << all;
+  EXPECT_NE(all.find("end: torus | surface in R^3 | triangle"), std::string::npos) << all;
   EXPECT_NE(all.find("| push facet"), std::string::npos) << "the A button toggles push: " << all;
 
   // An empty mesh: a clear message naming the file, exit 1, no window left behind.

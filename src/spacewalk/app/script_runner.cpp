@@ -164,6 +164,29 @@ int Session::run(const ScriptCommand& c, const std::string& file,
       {"ui", toggle(&Settings::ui)},
       {"marker", toggle(&Settings::marker)},
       {"xray", toggle(&Settings::xray)},
+      {"cut",
+       [](const Call& k) {
+         if (k.s.mesh().simplex_dimension() != 3) throw k.fail("only a 3-manifold can be cut open");
+         Settings& st = k.s.settings;
+         if (k.word(0) == "off") {
+           if (st.volume_view == VolumeView::kCut) st.volume_view = VolumeView::kWhole;
+         } else {
+           render::parse_cut_shape(k.word(0), st.cut_shape);
+           st.volume_view = VolumeView::kCut;
+         }
+         if (k.c.args.size() == 2) st.cut_radius = k.num(1);
+         k.frame();
+       }},
+      {"slice",
+       [](const Call& k) {
+         if (k.s.mesh().simplex_dimension() != 3) throw k.fail("only a 3-manifold can be sliced");
+         Settings& st = k.s.settings;
+         if (k.on(0))
+           st.volume_view = VolumeView::kSlice;
+         else if (st.volume_view == VolumeView::kSlice)
+           st.volume_view = VolumeView::kWhole;
+         k.frame();
+       }},
       {"projection",
        [](const Call& k) {
          k.s.settings.projection = pick(render::kProjectionNames, k.c, 0, k.file);
@@ -251,7 +274,7 @@ int Session::run(const ScriptCommand& c, const std::string& file,
   const Call call{*this, c, file, screenshot, frame_done};
   const auto it = commands.find(c.name);
   if (it == commands.end()) {
-    if (c.name == "window" || c.name == "iconify" || c.name == "restore" || c.name == "gamepad")
+    if (viewer_only(c.name))
       throw call.fail(
           "only the interactive viewer (spacewalk view) has a window and input devices");
     throw call.fail("not implemented");

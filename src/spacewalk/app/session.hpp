@@ -11,6 +11,7 @@
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/open.hpp>
+#include <spacewalk/render/cutaway.hpp>
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/walk/walkable.hpp>
 #include <spacewalk/walk/walker.hpp>
@@ -27,6 +28,9 @@
 namespace sw::app {
 
 /// Everything a user can toggle (also the "settings" part of the view-state JSON).
+/// What the walking view shows of a 3-manifold.
+enum class VolumeView { kWhole, kCut, kSlice };
+
 struct Settings {
   bool push = false;  ///< push the manifold instead of walking forward on it (§5)
   /// Control (§3, §4): facet, smooth (surfaces) or vertex frames (surfaces and curves).
@@ -48,6 +52,11 @@ struct Settings {
   double anim_seconds = 0.25;  ///< duration of one transition (0 = instant)
   double speed = 0.25;         ///< keyboard walking speed, object radii per second
   double opacity = 1.0;
+  /// 3-manifolds: the whole volume, a cut-away around the walker or the slice through it
+  /// (render/cutaway.hpp), the walking view then showing that surface, opaque.
+  VolumeView volume_view = VolumeView::kWhole;
+  render::CutShape cut_shape = render::CutShape::kBall;
+  double cut_radius = 0.35;  ///< cut-away ball radius or slab half thickness, object radii
   /// The crossing budget of one step, one `walk` line or one family (walk/budget.hpp).
   long long max_crossings = walk::kDefaultMaxCrossings;
 };
@@ -147,6 +156,15 @@ class Session {
   unsigned long trail_version() const { return trail_version_; }
   unsigned long family_version() const { return family_version_; }
   unsigned long mesh_version() const { return mesh_version_; }
+  /// A 3-manifold's cut-away or slice (Settings::volume_view) around the displayed walker: the
+  /// surface the walking view shows instead of the volume; null for the whole volume, for
+  /// other meshes and without a walker. Computed again only when the walker, the frame or
+  /// the settings of the cut change (then cut_version() changes).
+  const render::CutSurface* cut_surface() const;
+  unsigned long cut_version() const { return cut_.version; }
+  /// The drawing of a cut surface: opaque, in the walking view's colours, no highlighted
+  /// simplex (its triangles are not the manifold's simplices).
+  render::DrawOptions cut_draw() const;
 
   // ---- view state as JSON (copy/paste)
   nlohmann::json state_json() const;
@@ -173,6 +191,12 @@ class Session {
   void push_history();
   void restart_animation(const ViewFrame& before);
   ViewFrame displayed_frame() const;
+  /// The inset's turn at the start: oblique, the object not edge-on (render/oblique.hpp).
+  Mat3 first_global_turn() const;
+  /// The walking view's distance at the start: the walker's neighbourhood and the object it
+  /// belongs to around it (near the distance that shows the object whole; kOpening* in
+  /// session.cpp).
+  double opening_distance() const;
 
   std::string spec_;
   OpenOptions open_options_;
@@ -194,7 +218,30 @@ class Session {
   bool anim_walker_ = false;  ///< animate with the walker's own transitions
   Vec center_;
   double radius_ = 1.0;
+  struct InsetFit {  ///< the inset's camera distance and what it was fitted for
+    Mat rotation;
+    double eye4 = 0;
+    render::Projection4D projection = render::Projection4D::kPerspective;
+    unsigned long mesh_version = ~0ul;
+    double distance = 2.9;
+  };
+  mutable InsetFit inset_fit_;
+  struct CutCache {  ///< the cut surface and what it was computed for
+    Vec origin;
+    Mat rotation;
+    VolumeView view = VolumeView::kWhole;
+    render::CutShape shape = render::CutShape::kBall;
+    double radius = -1;
+    Index start = -1;
+    unsigned long mesh_version = ~0ul;
+    render::CutSurface surface;
+    unsigned long version = 0;
+  };
+  mutable CutCache cut_;
 };
+
+/// The trail's colour over a depth-coloured surface: a hue no colour map uses.
+inline constexpr render::Rgba kTrailOnDepthColor{0.05f, 0.62f, 0.22f, 1.0f};
 
 /// Maximum undo history length.
 inline constexpr size_t kMaxHistory = 512;

@@ -11,6 +11,12 @@
 #include <cmath>
 
 namespace sw::render {
+namespace {
+
+/// A halo is this many times as wide as its line (draw.cpp's halo pass).
+constexpr float kHaloWidth = 2.6f;
+
+}  // namespace
 
 using detail::blocks_for;
 using detail::cpu_view4;
@@ -85,6 +91,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                          std::tan(std::clamp(v.fov_deg, 1.0, 170.0) * M_PI / 360.0) /
                          std::max(vp.height, 1);
   float line_alpha = 1.0f;
+  float halo_push = 0.0f;  // > 0: the halo pass, pushed away from the eye by this much
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_BLEND);
@@ -139,8 +146,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glUniform1i(glGetUniformLocation(m.line_prog, "uVertexColor"), vertex_color ? 1 : 0);
     glUniform1i(glGetUniformLocation(m.line_prog, "uColorMap"), int(d.colormap));
     glUniform1f(glGetUniformLocation(m.line_prog, "uAlpha"), line_alpha);
-    glUniform1f(glGetUniformLocation(m.line_prog, "uLift"),
-                d.surface && m.K >= 2 ? float(0.5 * width * unit_px) : 0.0f);
+    glUniform1f(glGetUniformLocation(m.line_prog, "uLift"), halo_push > 0 ? -halo_push
+                                                            : d.surface && m.K >= 2
+                                                                ? float(0.5 * width * unit_px)
+                                                                : 0.0f);
     m.draw_records(m.line_prog, mesh_edges ? m.edges : ls.segs, first, count, 6);
   };
 
@@ -208,18 +217,38 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glDepthMask(GL_TRUE);
   }
   const bool face_ok = d.highlight_face && s.face >= 0 && have && s.face < m.mesh->num_simplices();
+  // Halos, as in a knot diagram: a line first writes only depth, wider than itself and pushed
+  // back by about its width, so that where a nearer line crosses a farther one in the picture
+  // the farther one breaks off on both sides of it and over / under reads at a glance. Only
+  // where no surface is drawn (a curve, or paths alone): a halo would cut into a surface.
+  auto halo_pass = [&](detail::LineSet& ls, float width, bool mesh_edges, GLsizei count) {
+    if (count <= 0) return;
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    halo_push = float(2.0 * width * unit_px);
+    line_pass(ls, {0, 0, 0, 0}, false, width * kHaloWidth, false, false, mesh_edges, 0, count);
+    halo_push = 0.0f;
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  };
+  // A curve: a flat line, or with --tubes a wider, lit tube with a darker rim.
+  const float curve_px = (d.tubes ? d.tube_px : d.line_px + 2.0f) * ps;
+  const float path_px = (d.tubes ? d.tube_px : d.line_px) * ps;
   auto curve_and_lines = [&] {
-    if (have && m.K == 1 && d.surface)  // curves are drawn as lines
-      line_pass(m.paths, d.curve_color, false, (d.line_px + 2.0f) * ps, true, d.depth_color, true,
-                0, m.edge_count);
+    if (have && m.K == 1 && d.surface) {  // curves are drawn as lines
+      halo_pass(m.paths, curve_px, true, m.edge_count);
+      line_pass(m.paths, d.curve_color, false, curve_px, d.tubes, d.depth_color, true, 0,
+                m.edge_count);
+    }
     if (have && m.K == 1 && face_ok)
       line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, true,
                 GLsizei(s.face), 1);
   };
   auto family_and_trail = [&] {
-    if (d.paths && m.paths.count && m.paths.N == f.dimension())
-      line_pass(m.paths, {1, 1, 1, 1}, true, (d.tubes ? d.tube_px : d.line_px) * ps, d.tubes,
-                d.paths_depth_color, false, 0, m.paths.count);
+    if (d.paths && m.paths.count && m.paths.N == f.dimension()) {
+      if (!(have && d.surface && m.K >= 2) && line_alpha == 1.0f)
+        halo_pass(m.paths, path_px, false, m.paths.count);
+      line_pass(m.paths, {1, 1, 1, 1}, true, path_px, d.tubes, d.paths_depth_color, false, 0,
+                m.paths.count);
+    }
     if (d.trail && m.trail.count && m.trail.N == f.dimension())
       line_pass(m.trail, d.trail_color, false, (d.line_px + 1.5f) * ps, true, false, false, 0,
                 m.trail.count);
@@ -258,7 +287,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   glDisable(GL_DEPTH_TEST);
   if (d.marker) m.draw_marker(s, cam, d, vp, ps);
   if ((d.depth_color || d.paths_depth_color) && d.color_bar && vp.width >= 120 && vp.height >= 120)
-    m.draw_color_bar(d, vp, wlo, whi, title_height(d, vp.height));
+    m.draw_color_bar(d, vp, wlo, whi, radius_, title_height(d, vp.height));
   if (d.paths && d.path_index_bar && !d.paths_depth_color &&
       m.path_lines.size() > kDistinctPathColors && m.paths.count && m.paths.N == f.dimension() &&
       vp.width >= 120 && vp.height >= 120)

@@ -1,6 +1,7 @@
 // Framing a picture: the 4D depth range of the colour map and the camera distance that fits
 // the object into the image (renderer.hpp, depth_range, fit_distance, fit_view).
 #include <spacewalk/render/detail/renderer_impl.hpp>
+#include <spacewalk/render/fit.hpp>
 #include <spacewalk/render/renderer.hpp>
 
 #include <algorithm>
@@ -39,24 +40,8 @@ std::pair<double, double> Renderer::depth_range(const ViewFrame& f, const DrawOp
 double Renderer::fit_distance(const SceneState& s, const ViewOptions& v, double aspect,
                               double margin) const {
   const auto& m = *impl_;
-  const Camera cam = make_camera(v, radius_, aspect);
-  const double t = std::tan(std::clamp(v.fov_deg, 1.0, 170.0) * M_PI / 360.0);
-  const double k = 1.0 - std::clamp(margin, 0.0, 0.9);
-  // The view centre moved by shift leaves 1 − |shift| of the half-image on its short side.
-  const double ty = t * k * (1 - std::min(std::abs(v.shift_y), 0.9)),
-               tx = t * std::max(aspect, 1e-6) * k * (1 - std::min(std::abs(v.shift_x), 0.9));
-  const double dist = std::max(v.distance, 0.01) * radius_;
-  // In eye coordinates a point (x, y, z) is inside the frustum at camera distance D' = D + δ
-  // when |x| <= tx (δ − z) and |y| <= ty (δ − z) (the camera looks down −z).
-  double need = -1e300;
-  if (m.mesh && s.frame.dimension() == m.N)
-    for (Index i = 0; i < m.mesh->num_vertices(); ++i) {
-      const Vec4 q = project_to_volume(s.frame, cam, m.mesh->position(i));
-      const Vec4 e = cam.view * Vec4(q[0], q[1], q[2], 1.0);
-      need = std::max(need, e[2] + std::max(std::abs(e[0]) / tx, std::abs(e[1]) / ty));
-    }
-  if (need < -1e299) return v.distance;
-  return std::max(dist + need, 0.05 * radius_) / radius_;
+  if (!m.mesh) return v.distance;
+  return render::fit_distance(*m.mesh, s.frame, v, radius_, aspect, margin);
 }
 
 void Renderer::fit_view(const SceneState& s, ViewOptions& v, const DrawOptions& d, int width,

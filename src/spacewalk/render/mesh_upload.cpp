@@ -18,6 +18,10 @@ using detail::blocks_for;
 using detail::kMaxGpuBlocks;
 
 void Renderer::set_mesh(const SimplicialComplex& c) {
+  set_mesh(c, bounding_sphere(c));
+}
+
+void Renderer::set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds) {
   auto& m = *impl_;
   m.mesh = &c;
   m.N = c.ambient_dimension();
@@ -27,7 +31,6 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
   m.tangents = false;
   m.tangent_ambient.clear();
   const Index nv = c.num_vertices();
-  const BoundingSphere bounds = bounding_sphere(c);
   center_ = bounds.center;
   radius_ = bounds.radius;
   // Positions: filled by the CPU fallback each frame, else once here.

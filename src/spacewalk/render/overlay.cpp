@@ -2,6 +2,7 @@
 #include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/overlay.hpp>
 #include <spacewalk/render/detail/shaders.hpp>
+#include <spacewalk/render/font_file.hpp>
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
@@ -43,8 +44,7 @@ void Overlay::rect(float x, float y, float w, float h, const Rgba& c) {
 bool Overlay::ensure_font() {
   if (!font_tried_) {
     font_tried_ = true;
-    const char* env = std::getenv("SPACEWALK_FONT");
-    const std::string path = env && *env ? env : kDefaultFontPath;
+    const std::string path = font_file();
     if (font_.load(path)) {
       glGenTextures(1, &glyph_tex_);
       glBindTexture(GL_TEXTURE_2D, glyph_tex_);

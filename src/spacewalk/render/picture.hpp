@@ -6,11 +6,12 @@
 ///
 /// The defaults, for an image of the whole object (no walker's frame): the identity frame
 /// centred on the object's bounding box, turned by default_turn() so that no axis points at
-/// the eye; the camera distance fitted so that nothing is clipped and the colour bar and the
-/// title keep clear of the object; every tetrahedron of a 3-manifold drawn; no marker; and,
-/// for N ≥ 4, colour by 4D depth (default_depth_color), so that a first picture of an R^4
-/// object shows its fourth dimension. With a walker's frame: that frame (in R^3 turned so the
-/// eye is outside the object), its face highlighted, the marker at the interest point.
+/// the eye (or, where that sees the object nearly edge-on, the oblique turn that shows most of
+/// it: oblique.hpp); the camera distance fitted so that nothing is clipped and the colour bar and
+/// the title keep clear of the object; every tetrahedron of a 3-manifold drawn; no marker; and, for
+/// N ≥ 4, colour by 4D depth (default_depth_color), so that a first picture of an R^4 object shows
+/// its fourth dimension. With a walker's frame: that frame (in R^3 turned so the eye is outside the
+/// object), its face highlighted, the marker at the interest point.
 ///
 /// Options are named once in picture_options(): the keyword of Python's render(), the flags of
 /// the command line (`--depth-color` / `--no-depth-color`), the kind of value and its range,
@@ -19,6 +20,7 @@
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/render/colormap.hpp>
+#include <spacewalk/render/cutaway.hpp>
 #include <spacewalk/render/image.hpp>
 #include <spacewalk/render/renderer.hpp>
 #include <spacewalk/render/view.hpp>
@@ -45,8 +47,12 @@ struct PictureOptions {
   int width = kPictureWidth, height = kPictureHeight;
   bool surface = true;  ///< draw the simplices (else the paths only)
   bool wireframe = false;
-  bool smooth = false;                    ///< smooth shading from per-vertex tangent planes
-  bool tubes = false;                     ///< paths as shaded tubes
+  bool smooth = false;  ///< smooth shading from per-vertex tangent planes
+  bool tubes = false;   ///< paths as shaded tubes
+  /// 3-manifolds: the cut-away's radius, object radii (cutaway.hpp); unset: no cut-away
+  std::optional<double> cut;
+  CutShape cut_shape = CutShape::kBall;
+  bool slice = false;  ///< 3-manifolds: the slice across the gaze instead of the volume
   std::optional<bool> depth_color;        ///< unset: default_depth_color(N)
   std::optional<bool> paths_depth_color;  ///< unset: with depth colour, when there is no surface
   std::optional<bool> marker;             ///< unset: with a walker's frame only

@@ -21,6 +21,7 @@
 /// (K=3) as the translucent faces of the tetrahedra near the walker, the trail polyline,
 /// path families as lines or shaded tubes, and the interest-point marker.
 #include <spacewalk/core/frame.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/render/colormap.hpp>
 #include <spacewalk/render/framebuffer.hpp>
@@ -129,6 +130,11 @@ class Renderer {
   /// Upload the mesh once (positions, colours, edges; tangent planes lazily for smooth
   /// shading). The complex must outlive the renderer or the next set_mesh.
   void set_mesh(const SimplicialComplex& c);
+  /// The same, at the scale of another object: camera and 4D eye distances, fade radii and
+  /// the depth padding are in `bounds`' radius, as for the object `c` is cut from (a cut-away
+  /// or slice drawn with the 3-manifold it opens). \pre bounds.center has c's dimension
+  void set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds);
+  bool has_mesh() const;
   /// The mesh of the last set_mesh(), or null.
   const SimplicialComplex* mesh() const;
   /// Triangle budget of the interaction level of detail (DrawOptions::reduced); rebuilds the

@@ -2,6 +2,7 @@
 #include <spacewalk/walk/mesh_record.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
 
 #include <fmt/format.h>
 
@@ -12,14 +13,9 @@ namespace {
 
 using json = nlohmann::json;
 
-const char* simplex_noun(int k) {
-  static const char* kNouns[] = {"points", "segments", "triangles", "tetrahedra"};
-  return k >= 0 && k <= 3 ? kNouns[k] : "simplices";
-}
-
 std::string describe(const MeshRecord& m) {
   return fmt::format("{} ({} vertices, {} {} in R^{})", m.source, m.vertices, m.simplices,
-                     simplex_noun(m.simplex_dimension), m.dimension);
+                     simplex_plural(m.simplex_dimension), m.dimension);
 }
 
 /// Streams through a document and keeps the top-level "mesh" and "dimension"; stops once

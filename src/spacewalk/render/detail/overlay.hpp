@@ -2,7 +2,7 @@
 /// \file overlay.hpp
 /// The renderer's 2D overlay: solid rectangles and text in pixel coordinates (origin at the
 /// top left of the viewport), collected during a frame and drawn in one call. Text is DejaVu
-/// Sans (kDefaultFontPath or $SPACEWALK_FONT) about 13·scale pixels high; without the font
+/// Sans (render/font_file.hpp) about 13·scale pixels high; without the font
 /// file a bitmap font (stb_easy_font), after one warning on stderr.
 #include <spacewalk/render/detail/font.hpp>
 #include <spacewalk/render/detail/gl.hpp>

@@ -4,12 +4,12 @@
 #include "../command.hpp"
 #include "render_options.hpp"
 
+#include <spacewalk/app/headless_frames.hpp>
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/io/output.hpp>
 #include <spacewalk/render/context.hpp>
 #include <spacewalk/render/image.hpp>
-#include <spacewalk/render/renderer.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -88,26 +88,9 @@ SW_COMMAND("walk", "Run a controller script headless and write numbered PNG fram
                sw::app::Session session(o->mesh, open);
                if (o->no_depth_color) session.settings.depth = false;
                auto ctx = sw::render::make_headless_context();
-               sw::render::Renderer r;
-               r.set_mesh(session.mesh());
-               unsigned long tv = ~0ul, fv = ~0ul;
-               sw::render::Framebuffer fb(w, h, 4);
+               sw::app::HeadlessFrames frames(session, w, h);
                int frame_no = 0;
-               auto draw = [&]() -> sw::render::Image {
-                 if (tv != session.trail_version())
-                   r.set_trail(session.trail()), tv = session.trail_version();
-                 if (fv != session.family_version())
-                   r.set_paths(session.family_paths()), fv = session.family_version();
-                 fb.bind();
-                 r.draw(session.walking_scene(), session.walking_view(), session.walking_draw(),
-                        {0, 0, w, h});
-                 if (session.settings.inset && w > 300 && h > 200) {
-                   const int iw = w * 3 / 10, ih = h * 3 / 10;
-                   r.draw(session.global_scene(), session.global_view(), session.global_draw(),
-                          {w - iw - 8, 8, iw, ih});
-                 }
-                 return fb.read();
-               };
+               auto draw = [&] { return frames.draw(); };
                auto frame_done = [&] {
                  session.update(1.0 / o->fps);
                  auto img = draw();

@@ -144,6 +144,7 @@ void DataTexture::upload(const void* data, size_t texels) {
                     bytes + full * size_t(w) * 16);
   glBindTexture(GL_TEXTURE_2D, 0);
   texels_ = texels;
+  bytes_ += texels * 16;  // the 1-texel placeholder of an empty texture carries no data
 }
 
 void DataTexture::bind(int unit) {

@@ -20,6 +20,7 @@ using detail::kMaxGpuBlocks;
 void Renderer::set_mesh(const SimplicialComplex& c) {
   auto& m = *impl_;
   m.mesh = &c;
+  ++m.mesh_uploads;
   m.N = c.ambient_dimension();
   m.K = c.simplex_dimension();
   m.cpu_path = blocks_for(m.N) > kMaxGpuBlocks;
@@ -99,6 +100,20 @@ void Renderer::set_mesh(const SimplicialComplex& c) {
 
 const SimplicialComplex* Renderer::mesh() const {
   return impl_->mesh;
+}
+
+Renderer::UploadStats Renderer::upload_stats() const {
+  const auto& m = *impl_;
+  UploadStats u;
+  u.mesh_uploads = m.mesh_uploads;
+  for (const detail::DataTexture* t :
+       {&m.positions, &m.tangent_tex, &m.vertex_color_tex, &m.simplex_color_tex, &m.tris, &m.edges,
+        &m.lod_tris, &m.near_tris})
+    u.mesh_bytes += t->bytes_uploaded();
+  for (const detail::LineSet* ls : {&m.paths, &m.trail})
+    for (const detail::DataTexture* t : {&ls->points, &ls->colors, &ls->segs})
+      u.line_bytes += t->bytes_uploaded();
+  return u;
 }
 
 // The tangent plane per vertex is the one smooth control walks with (§4, walk::TangentField),

@@ -144,6 +144,16 @@ class Renderer {
   /// The walker's trail (small; re-uploaded when it changes).
   void set_trail(const Polyline& trail);
 
+  /// What the renderer has sent to GL since it was made: a frame sends its view as uniforms,
+  /// so after set_mesh() the mesh bytes grow only for 3-manifolds (the tetrahedra near the
+  /// walker), the N > 16 fallback and the first smooth-shaded frame (tangent planes).
+  struct UploadStats {
+    long mesh_uploads = 0;  ///< set_mesh() calls
+    size_t mesh_bytes = 0;  ///< the mesh's data textures: points, tangents, colours, records
+    size_t line_bytes = 0;  ///< the trail and the paths
+  };
+  UploadStats upload_stats() const;
+
   /// Draw into the viewport `vp` of the bound framebuffer.
   void draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d, const Viewport& vp);
 

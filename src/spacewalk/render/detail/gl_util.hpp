@@ -61,12 +61,14 @@ class DataTexture {
   /// Bind to texture unit `unit` (a 1×1 texel of ones when nothing was uploaded).
   void bind(int unit);
   size_t texels() const { return texels_; }
+  /// Bytes of data sent by every upload() so far.
+  size_t bytes_uploaded() const { return bytes_; }
 
  private:
   Kind kind_;
   GLuint tex_ = 0;
   int w_ = 0, h_ = 0;
-  size_t texels_ = 0;
+  size_t texels_ = 0, bytes_ = 0;
 };
 
 }  // namespace sw::render::detail

@@ -57,6 +57,7 @@ struct Renderer::Impl {
   detail::Overlay overlay;
   // mesh
   const SimplicialComplex* mesh = nullptr;
+  long mesh_uploads = 0;
   int N = 3, K = 2, blocks = 1;
   bool cpu_path = false;
   detail::DataTexture positions, tangent_tex, vertex_color_tex, simplex_color_tex;

@@ -1,0 +1,70 @@
+// One frame of headless recording (`spacewalk walk`, app::HeadlessFrames) on the 1M-face
+// torus at 800×600 (the command's default size, 4× MSAA): a walker step, the walking view and
+// the inset drawn, the image read back. PNG encoding is timed apart (BM_EncodePng), as the
+// command writes every frame.
+#include <spacewalk/app/headless_frames.hpp>
+#include <spacewalk/app/session.hpp>
+#include <spacewalk/core/linalg.hpp>
+#include <spacewalk/render/context.hpp>
+#include <spacewalk/render/image.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+
+namespace {
+
+std::unique_ptr<sw::render::Context> g_ctx;
+
+bool have_context(benchmark::State& state) {
+  if (g_ctx) return true;
+  try {
+    g_ctx = sw::render::make_headless_context();
+    return true;
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return false;
+  }
+}
+
+void BM_HeadlessWalkFrame(benchmark::State& state, const char* spec) {
+  if (!have_context(state)) return;
+  sw::app::Session s(spec);
+  s.settings.anim_seconds = 0;
+  sw::app::HeadlessFrames frames(s, 800, 600);
+  frames.draw();  // warm-up: shader compile
+  const auto before = frames.renderer().upload_stats();
+  for (auto _ : state) {
+    s.step(sw::Vec2(0.0, 0.01));  // as a script's `walk` line: one step per frame
+    benchmark::DoNotOptimize(frames.draw());
+  }
+  const auto after = frames.renderer().upload_stats();
+  state.counters["triangles"] = double(frames.renderer().drawn_triangles(false));
+  state.counters["mesh_bytes_per_frame"] =
+      double(after.mesh_bytes - before.mesh_bytes) / double(state.iterations());
+  state.counters["line_bytes_per_frame"] =
+      double(after.line_bytes - before.line_bytes) / double(state.iterations());
+  state.SetLabel(g_ctx->description());
+}
+
+void BM_EncodePng(benchmark::State& state) {
+  if (!have_context(state)) return;
+  sw::app::Session s("torus:res=1000x500");
+  sw::app::HeadlessFrames frames(s, 800, 600);
+  const sw::render::Image img = frames.draw();
+  const auto file = std::filesystem::temp_directory_path() / "bench_render_walk.png";
+  for (auto _ : state) sw::render::write_png(file, img, true);
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+
+// torus res=UxV gives 2·U·V triangles.
+BENCHMARK_CAPTURE(BM_HeadlessWalkFrame, torus_100k, "torus:res=250x200")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeadlessWalkFrame, torus_1M, "torus:res=1000x500")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -1,0 +1,35 @@
+#pragma once
+/// \file headless_frames.hpp
+/// Frames of a session drawn offscreen, as `spacewalk walk` records them: the walking view
+/// over the whole image and, when the inset is on and the image is large enough, the global
+/// view in its top-right corner. The mesh is uploaded once, when the recorder is made; a frame
+/// sends the view (uniforms) and re-uploads only the trail and the family, when they changed.
+#include <spacewalk/app/session.hpp>
+#include <spacewalk/render/framebuffer.hpp>
+#include <spacewalk/render/image.hpp>
+#include <spacewalk/render/renderer.hpp>
+
+namespace sw::app {
+
+class HeadlessFrames {
+ public:
+  /// \param s  the session drawn; it must outlive the recorder and keep its mesh
+  /// \pre a current GL context (render::make_headless_context), width, height >= 1
+  /// \throw sw::Error on GL errors (a mesh too large for the context's textures)
+  HeadlessFrames(const Session& s, int width, int height);
+
+  /// Draw the session's current state and read it back (top row first).
+  render::Image draw();
+
+  /// The renderer (its upload statistics, its mesh).
+  const render::Renderer& renderer() const { return renderer_; }
+
+ private:
+  const Session& session_;
+  int width_, height_;
+  render::Renderer renderer_;
+  render::Framebuffer fb_;
+  unsigned long trail_v_ = ~0ul, family_v_ = ~0ul;
+};
+
+}  // namespace sw::app

@@ -55,7 +55,9 @@ TEST(RenderRecording, TwentyFrameWalkUploadsTheMeshOnceAndDrawsTheSamePictures) 
     moved = moved || img.rgba != first_frame;
     ++n;
   };
-  for (const auto& c : script) s.run(c, "walk.txt", [](const std::string&) {}, frame_done);
+  for (const auto& c : script)
+    s.run(
+        c, "walk.txt", [](const std::string&) {}, frame_done);
   EXPECT_EQ(n, 20);
   EXPECT_TRUE(moved) << "the walk changed nothing on screen";
   EXPECT_EQ(differing, 0) << "frames differ from the per-frame upload path";

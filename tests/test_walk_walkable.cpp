@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -476,6 +477,119 @@ TEST(WalkableFamily, ACurveHasNoFamily) {
   f.trace = at(0, {0.5}, 1);
   EXPECT_NE(error_of([&] { w.family(f); }).find("a curve has one geodesic through a point"),
             std::string::npos);
+}
+
+namespace {
+
+/// Member k of `paths` holds exactly the points, simplices, length, crossings and stop of m.
+void expect_member(const WalkPaths& paths, size_t k, const WalkResult& m) {
+  SCOPED_TRACE(testing::Message() << "member " << k);
+  ASSERT_EQ(paths.arrays.path_size(k), m.path.size());
+  EXPECT_EQ(0, std::memcmp(paths.arrays.path_points(k), m.path.points.data(),
+                           m.path.size() * size_t(m.dimension) * sizeof(double)));
+  const Index* faces = paths.arrays.path_faces(k);
+  for (size_t i = 0; i < m.path.size(); ++i)
+    EXPECT_EQ(faces[i], i < m.path.simplices.size() ? m.path.simplices[i] : m.end.simplex);
+  EXPECT_EQ(paths.lengths[k], m.length);
+  EXPECT_EQ(paths.crossings[k], m.crossings);
+  EXPECT_EQ(paths.stopped[k], m.stopped);
+}
+
+/// A fan of `count` from simplex `s` at barycentrics `b`, heading `angle` degrees.
+FamilyRequest fan(Index s, std::vector<double> b, double length, double angle, int count) {
+  FamilyRequest f;
+  f.trace = at(s, std::move(b), length);
+  f.trace.direction.angle_deg = angle;
+  f.count = count;
+  return f;
+}
+
+/// family_paths() and family_paths_each() (batches of 7) against family(), member by member.
+void expect_paths_are_the_family(const Walkable& w, const FamilyRequest& f) {
+  FamilyRequest kept = f;  // without the view frame, as the bulk walks: the engine's loop
+  kept.trace.frame = false;
+  const FamilyResult whole = w.family(kept);
+  WalkPaths paths;
+  const FamilyResult bulk = w.family_paths(f, paths);
+  EXPECT_EQ(bulk.crossings, whole.crossings);
+  EXPECT_EQ(bulk.mesh, whole.mesh);
+  ASSERT_EQ(paths.size(), whole.paths.size());
+  EXPECT_EQ(paths.arrays.dimension, w.dimension());
+  for (size_t k = 0; k < paths.size(); ++k) expect_member(paths, k, whole.paths[k]);
+  size_t next = 0;
+  w.family_paths_each(
+      f,
+      [&](int first, const WalkPaths& batch) {
+        ASSERT_EQ(size_t(first), next);
+        for (size_t k = 0; k < batch.size(); ++k) expect_member(batch, k, whole.paths[next + k]);
+        next += batch.size();
+      },
+      7);
+  EXPECT_EQ(next, whole.paths.size());
+}
+
+}  // namespace
+
+TEST(WalkableFamily, PathsInBulkAreTheFamilysPathsOnSurfacesAndThreeManifolds) {
+  // A surface (its paths the same in every frame mode: the bulk lanes know none), a surface
+  // with a boundary reflected at, and a 3-manifold (its members copied in).
+  const Walkable torus(open_mesh("torus"), "torus");
+  FamilyRequest f = fan(3, {1, 2, 3}, 4.0, 25, 40);
+  f.threads = 2;
+  for (const FrameMode m : {FrameMode::kFacet, FrameMode::kSmooth, FrameMode::kFrames}) {
+    f.trace.settings.mode = m;
+    expect_paths_are_the_family(torus, f);
+  }
+  const Walkable plane(walktest::plane(10, 10, 0.1), "plane");
+  FamilyRequest p = fan(12, {1, 1, 1}, 3.0, 20, 30);
+  p.trace.settings.boundary = BoundaryPolicy::kReflect;
+  p.kind = FamilyOptions::Kind::kParallel;
+  p.spacing = 0.05;  // the outer members start off the plane: empty, stopped at the boundary
+  expect_paths_are_the_family(plane, p);
+  const Walkable b(box(6, 1.0 / 6), "box");
+  FamilyRequest v;
+  v.trace.start.point = {0.51, 0.47, 0.53};
+  v.trace.direction.direction = {1, 0.4, 0.2};
+  v.trace.length = 0.4;
+  v.count = 20;
+  expect_paths_are_the_family(b, v);
+}
+
+TEST(WalkableFamily, PathsInBulkKeepTheRulesTheBudgetAndCancel) {
+  const Walkable w(open_mesh("torus"), "torus");
+  FamilyRequest f = fan(0, {1, 1, 1}, 2.0, 0, 600);
+  const FamilyResult fine = w.family(f);
+  f.trace.max_crossings = fine.crossings / 2;  // the whole family over, each member under
+  WalkPaths paths;
+  EXPECT_THROW(w.family_paths(f, paths), BudgetError);
+  long long batches = 0;
+  EXPECT_THROW(w.family_paths_each(f, [&](int, const WalkPaths&) { ++batches; }), BudgetError);
+  EXPECT_EQ(batches, 0) << "refused before the first batch";
+  f.trace.max_crossings = kDefaultMaxCrossings;
+  f.trace.direction.angle_deg.reset();
+  EXPECT_THROW(w.family_paths(f, paths), ArgumentError) << "a family needs a direction";
+  f.trace.direction.angle_deg = 0;
+  f.count = 0;
+  EXPECT_THROW(w.family_paths(f, paths), ArgumentError);
+  const Walkable knot(open_mesh("torus-knot"), "torus-knot");
+  FamilyRequest c;
+  c.trace = at(0, {0.5}, 1);
+  EXPECT_THROW(knot.family_paths(c, paths), ArgumentError) << "a curve has no family";
+  // Cancelled inside a long member (looked at as its crossings are recorded) and across
+  // short ones, on one thread and on two.
+  int polls = 0;
+  for (const int threads : {1, 2})
+    for (const int count : {1, 4000}) {
+      SCOPED_TRACE(testing::Message() << threads << " threads, " << count << " members");
+      const Cancel cancel([&] { return ++polls >= 2; });  // once asked, it stays cancelled
+      FamilyRequest g = fan(0, {1, 1, 1}, 4e6 / w.crossing_density() / count, 10, count);
+      g.trace.max_crossings = kLargestMaxCrossings;
+      g.trace.cancel = &cancel;
+      g.threads = threads;
+      polls = 0;
+      EXPECT_THROW(w.family_paths(g, paths), Cancelled);
+      EXPECT_EQ(polls, 2) << "the second look stopped it";
+    }
 }
 
 // ---- the mesh record ------------------------------------------------------------------------

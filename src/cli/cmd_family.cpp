@@ -49,28 +49,37 @@ int run_family(sw::cli::TraceArgs& args, const FamilyArgs& fam) {
   f.trace.cancel = &interrupt.cancel;
   std::vector<std::string> warnings;
   const int n = w->dimension();
+  // The paths alone (CSV, npz) as flat arrays traced in bulk (Walkable::family_paths*).
   if (args.format == "csv" && !args.output.empty() && args.output != "-") {
     // Written as it is traced, a batch at a time, the paths never held whole. A family over
     // the budget fails before the file exists: the atomic write removes its temporary.
     walk::FamilyResult fr;
     io::write_output(args.output, args.force, [&](const io::TextPut& put) {
       io::CsvPathStream csv(n, put);
-      fr = w->family_each(
+      fr = w->family_paths_each(
           f,
-          [&](int first, std::span<const walk::WalkResult> batch) {
+          [&](int first, const walk::WalkPaths& batch) {
             // Announced before the first row, from the first batch's points per member.
-            if (first == 0) {
-              long long points = 0;
-              for (const walk::WalkResult& p : batch) points += (long long)p.path.size();
-              cli::warn_large_output(args, points * f.count / (long long)batch.size(), n);
-            }
-            for (const walk::WalkResult& p : batch)
-              csv.add({p.dimension, &p.path.points, &p.path.simplices, p.end.simplex});
+            if (first == 0)
+              cli::warn_large_output(
+                  args, (long long)batch.arrays.num_points() * f.count / (long long)batch.size(),
+                  n);
+            for (size_t k = 0; k < batch.size(); ++k) csv.add(batch.arrays, k);
           },
           256, &warnings);
       csv.finish();
     });
     cli::print_warnings(warnings);
+    if (fam.stats) print_stats(fr);
+    return 0;
+  }
+  if (args.format == "npz") {
+    walk::WalkPaths paths;
+    const walk::FamilyResult fr = w->family_paths(f, paths, &warnings);
+    cli::print_warnings(warnings);
+    cli::warn_large_output(args, (long long)paths.arrays.num_points(), n);
+    io::write_output(args.output, args.force,
+                     [&](const io::TextPut& put) { io::write_paths_npz(paths.arrays, put); });
     if (fam.stats) print_stats(fr);
     return 0;
   }

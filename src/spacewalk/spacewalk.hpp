@@ -13,6 +13,7 @@
 #include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/number_text.hpp>
 #include <spacewalk/core/parallel.hpp>
+#include <spacewalk/core/path_arrays.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/core/read_file.hpp>
 #include <spacewalk/core/suggest.hpp>
@@ -24,6 +25,7 @@
 #include <spacewalk/io/info_json.hpp>
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/io/medit.hpp>
+#include <spacewalk/io/npz.hpp>
 #include <spacewalk/io/obj.hpp>
 #include <spacewalk/io/output.hpp>
 #include <spacewalk/io/paths.hpp>

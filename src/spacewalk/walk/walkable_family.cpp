@@ -122,29 +122,65 @@ FamilyResult Walkable::family_each(const FamilyRequest& f, const FamilyBatch& ea
   return run_family(f, &each, batch, warnings);
 }
 
-FamilyResult Walkable::run_family(const FamilyRequest& f, const FamilyBatch* each, int batch,
-                                  std::vector<std::string>* warnings) const {
+Origin Walkable::checked_family_origin(const FamilyRequest& f,
+                                       std::vector<std::string>* warnings) const {
   check_family(f);
   check_settings(f.trace.settings);
   check_length(f.trace.length);
-  const Origin o = origin(f.trace.start, f.trace.direction, true);
+  Origin o = origin(f.trace.start, f.trace.direction, true);
   if (warnings) warnings->insert(warnings->end(), o.warnings.begin(), o.warnings.end());
   check_budget_at(f, o);
-  // The whole family is held to the budget: every member stops at it, and the running total
-  // is checked after every batch (a streamed family fails before its next batch is traced).
-  long long total = 0;
-  double walked = 0;
-  const auto over = [&] {
-    return budget_reached(total, walked, double(f.count) * f.trace.length, f.trace.max_crossings,
-                          family_what(f), spell("max-crossings"));
-  };
-  const auto add = [&](std::span<const TraceResult> members) {
-    for (const TraceResult& m : members) {
-      total += m.crossings;
-      walked += std::abs(m.length);
-      if (m.stopped == StopReason::kMaxCrossings || total >= f.trace.max_crossings) throw over();
-    }
-  };
+  return o;
+}
+
+namespace {
+
+/// The whole family held to its budget: every member stops at it, and the running total is
+/// checked after every batch (a streamed family fails before its next batch is traced).
+class FamilyBudget {
+ public:
+  FamilyBudget(const FamilyRequest& f, std::string what, std::string flag)
+      : f_(f), what_(std::move(what)), flag_(std::move(flag)) {}
+  /// \throw BudgetError once the family is over its budget
+  void add(long long crossings, double length, StopReason stopped) {
+    total_ += crossings;
+    walked_ += std::abs(length);
+    if (stopped == StopReason::kMaxCrossings || total_ >= f_.trace.max_crossings)
+      throw budget_reached(total_, walked_, double(f_.count) * f_.trace.length,
+                           f_.trace.max_crossings, what_, flag_);
+  }
+  void add(std::span<const TraceResult> members) {
+    for (const TraceResult& m : members) add(m.crossings, m.length, m.stopped);
+  }
+  void add(const WalkPaths& members) {
+    for (size_t k = 0; k < members.size(); ++k)
+      add(members.crossings[k], members.lengths[k], members.stopped[k]);
+  }
+
+ private:
+  const FamilyRequest& f_;
+  std::string what_, flag_;
+  long long total_ = 0;
+  double walked_ = 0;
+};
+
+/// Append a member's path (points, faces, the simplex it ends in) and totals to `out`.
+void append_member(WalkPaths& out, const WalkResult& m) {
+  if (out.arrays.dimension == 0) out.arrays.dimension = m.dimension;
+  out.arrays.append(m.path.points.data(), m.path.size(), m.path.simplices.data(),
+                    m.path.simplices.size(), m.end.simplex);
+  out.lengths.push_back(m.length);
+  out.crossings.push_back(m.crossings);
+  out.stopped.push_back(m.stopped);
+}
+
+}  // namespace
+
+FamilyResult Walkable::run_family(const FamilyRequest& f, const FamilyBatch* each, int batch,
+                                  std::vector<std::string>* warnings) const {
+  const Origin o = checked_family_origin(f, warnings);
+  FamilyBudget budget(f, family_what(f), spell("max-crossings"));
+  const auto add = [&](std::span<const TraceResult> members) { budget.add(members); };
   const FamilyBatch checked = [&](int first, std::span<const TraceResult> members) {
     add(members);
     (*each)(first, members);
@@ -164,6 +200,56 @@ FamilyResult Walkable::run_family(const FamilyRequest& f, const FamilyBatch* eac
   } else {
     fr = volume_family(f, o, each ? &checked : nullptr, batch);
     if (!each) add(fr.paths);
+  }
+  fr.mesh = record_;
+  return fr;
+}
+
+FamilyResult Walkable::family_paths(const FamilyRequest& f, WalkPaths& out,
+                                    std::vector<std::string>* warnings) const {
+  return run_family_paths(f, &out, nullptr, 0, warnings);
+}
+
+FamilyResult Walkable::family_paths_each(const FamilyRequest& f, const FamilyPathsBatch& each,
+                                         int batch, std::vector<std::string>* warnings) const {
+  return run_family_paths(f, nullptr, &each, batch, warnings);
+}
+
+FamilyResult Walkable::run_family_paths(const FamilyRequest& f, WalkPaths* out,
+                                        const FamilyPathsBatch* each, int batch,
+                                        std::vector<std::string>* warnings) const {
+  FamilyRequest g = f;  // the paths alone
+  g.trace.path = true;
+  g.trace.frame = g.trace.frames = false;
+  const Origin o = checked_family_origin(g, warnings);
+  FamilyBudget budget(g, family_what(g), spell("max-crossings"));
+  if (out) out->clear();
+  FamilyResult fr;
+  if (simplex_dimension() == 2) {
+    const FamilyOptions fo = family_options(g);
+    if (each) {
+      fr = trace_family_paths_each(
+          walk_mesh(), surface_point(o.at), o.layout, fo,
+          [&](int first, const WalkPaths& members) {
+            budget.add(members);
+            (*each)(first, members);
+          },
+          batch);
+    } else {
+      fr = trace_family_paths(walk_mesh(), surface_point(o.at), o.layout, fo, *out);
+      budget.add(*out);
+    }
+  } else {
+    WalkPaths scratch;
+    const FamilyBatch copy = [&](int first, std::span<const WalkResult> members) {
+      WalkPaths& to = each ? scratch : *out;
+      if (each) to.clear();
+      for (const WalkResult& m : members) append_member(to, m);
+      budget.add(members);
+      if (each) (*each)(first, to);
+    };
+    fr = volume_family(g, o, &copy, each ? batch : 256);
+    if (out && out->arrays.dimension == 0) out->arrays.dimension = dimension();
   }
   fr.mesh = record_;
   return fr;

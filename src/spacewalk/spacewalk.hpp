@@ -38,6 +38,7 @@
 #include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/mesh/kuhn.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/mesh/topology.hpp>
 #include <spacewalk/open.hpp>
 #include <spacewalk/shapes/grid.hpp>

@@ -1,6 +1,7 @@
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/render/cutaway.hpp>
 #include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/words.hpp>
 
@@ -45,6 +46,8 @@ const std::map<std::string, Arity>& commands() {
       {"ui", {1, 1}},
       {"marker", {1, 1}},
       {"xray", {1, 1}},
+      {"cut", {1, 2}},
+      {"slice", {1, 1}},
       {"projection", {1, 1}},
       {"eye4", {1, 1}},
       {"distance", {1, 1}},
@@ -63,6 +66,9 @@ const std::map<std::string, Arity>& commands() {
       {"iconify", {0, 0}},
       {"restore", {0, 0}},
       {"gamepad", {1, 7}},
+      {"key", {1, 1}},
+      {"sections", {1, 1}},
+      {"ui-report", {1, 1}},
   };
   return m;
 }
@@ -85,6 +91,12 @@ void check_enum(const ScriptCommand& c, const std::string& file, const NameTable
 }
 
 }  // namespace
+
+bool viewer_only(const std::string& command) {
+  for (const char* c : {"window", "iconify", "restore", "gamepad", "key", "sections", "ui-report"})
+    if (command == c) return true;
+  return false;
+}
 
 double arg_number(const ScriptCommand& c, size_t i, const std::string& file) {
   if (i >= c.args.size() || !is_number(c.args[i]))
@@ -135,9 +147,17 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     if (std::find(std::begin(numeric), std::end(numeric), c.name) != std::end(numeric))
       for (size_t i = 0; i < c.args.size(); ++i) arg_number(c, i, file);
     static const char* toggles[] = {"push",  "surface", "trail",  "depth", "wireframe", "tubes",
-                                    "inset", "ui",      "marker", "xray",  "frenet"};
+                                    "inset", "ui",      "marker", "xray",  "frenet",    "slice"};
     if (std::find(std::begin(toggles), std::end(toggles), c.name) != std::end(toggles))
       arg_on_off(c, 0, file);
+    if (c.name == "cut") {
+      render::CutShape shape;
+      if (c.args[0] != "off" && !render::parse_cut_shape(c.args[0], shape))
+        throw ParseError(file, no,
+                         fmt::format("cut: expected off|ball|geodesic|slab, got '{}'", c.args[0]));
+      if (c.args.size() == 2 && !(arg_number(c, 1, file) >= 0 && arg_number(c, 1, file) <= 10))
+        throw ParseError(file, no, "cut: RADIUS must be 0..10 object radii");
+    }
     if (c.name == "mode") check_enum(c, file, walk::kModeNames);
     if (c.name == "shading") check_enum(c, file, render::kShadingNames);
     if (c.name == "orientation") check_enum(c, file, render::kOrientationNames);

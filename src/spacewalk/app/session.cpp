@@ -6,7 +6,10 @@
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/bounds.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/open.hpp>
+#include <spacewalk/render/fit.hpp>
+#include <spacewalk/render/oblique.hpp>
 #include <spacewalk/render/picture.hpp>
 #include <spacewalk/render/scene_io.hpp>
 #include <spacewalk/render/words.hpp>
@@ -27,6 +30,14 @@
 
 namespace sw::app {
 namespace {
+
+/// The walking view opens at this share of the distance that shows the whole object ...
+constexpr double kOpeningShare = 0.85;
+/// ... fitted for a window of this shape (width / height) ...
+constexpr double kOpeningAspect = 1.6;
+/// ... and within these bounds (object radii): never closer than the walking distance a
+/// surface seen from close by needs, never so far that the walker is lost.
+constexpr double kMinOpeningDistance = 1.2, kMaxOpeningDistance = 6.0;
 
 constexpr size_t kMaxTrailPoints = 200000;
 
@@ -56,7 +67,10 @@ void Session::open(const std::string& spec) {
   family_.clear();
   ++family_version_;
   view4_ = Mat();
-  global_turn_ = Mat3::Identity();
+  global_turn_ = first_global_turn();
+  settings.distance = opening_distance();
+  // A 3-manifold fills the projection volume: it opens cut away around the walker.
+  settings.volume_view = mesh().simplex_dimension() == 3 ? VolumeView::kCut : VolumeView::kWhole;
   trail_ = {};
   trail_.dimension = n;
   if (walker_) {
@@ -124,8 +138,7 @@ void Session::apply_settings() {
 
 std::string Session::inapplicable(Choice c) const {
   const int k = mesh().simplex_dimension(), n = mesh().ambient_dimension();
-  static const char* kind[] = {"a point set", "a curve", "a surface", "a 3-manifold"};
-  const std::string here = fmt::format("this mesh is {} in R^{}", kind[std::clamp(k, 0, 3)], n);
+  const std::string here = fmt::format("this mesh is a {} in R^{}", complex_noun(k), n);
   if (!walker_) return "this mesh is shown, not walked";
   switch (c) {
     case Choice::kFrameMode:
@@ -309,8 +322,22 @@ void Session::reset() {
     ++trail_version_;
   }
   view4_ = Mat();
-  global_turn_ = Mat3::Identity();
+  global_turn_ = first_global_turn();
   anim_t_ = 1.0;
+}
+
+Mat3 Session::first_global_turn() const {
+  render::ViewOptions v = walking_view();
+  return render::oblique_turn(mesh(), static_frame_, v, radius_);
+}
+
+double Session::opening_distance() const {
+  if (!walker_) return settings.distance;
+  render::ViewOptions v = walking_view();
+  v.distance = 1.0;
+  const double fit =
+      render::fit_distance(mesh(), walking_scene().frame, v, radius_, kOpeningAspect);
+  return std::clamp(kOpeningShare * fit, kMinOpeningDistance, kMaxOpeningDistance);
 }
 
 void Session::rotate4(int axis, double radians) {
@@ -411,9 +438,18 @@ render::ViewOptions Session::walking_view() const {
 
 render::ViewOptions Session::global_view() const {
   render::ViewOptions v = walking_view();
-  v.distance = 2.9;
   v.orientation = render::Orientation::kScreen;
   v.turn = global_turn_;
+  // The whole object framed under any turn of the inset's rolling ball; computed again only
+  // when the 4D view changes.
+  const Mat r = global_scene().frame.rotation;
+  if (!(inset_fit_.rotation.size() == r.size() && inset_fit_.rotation == r &&
+        inset_fit_.eye4 == v.eye4d && inset_fit_.projection == v.projection &&
+        inset_fit_.mesh_version == mesh_version_)) {
+    inset_fit_ = {r, v.eye4d, v.projection, mesh_version_,
+                  render::fit_distance_any_turn(mesh(), global_scene().frame, v, radius_, 1.0)};
+  }
+  v.distance = inset_fit_.distance;
   return v;
 }
 
@@ -429,7 +465,41 @@ render::DrawOptions Session::walking_draw() const {
   d.xray = settings.xray;
   d.opacity = float(settings.opacity);
   d.paths_depth_color = settings.depth && !settings.surface;
+  // Over a blue-to-red depth map the orange trail would read as "far": green is in no map.
+  if (settings.depth) d.trail_color = kTrailOnDepthColor;
   if (!walker_) d.near_radius = 0;  // nothing walks: show the whole 3-manifold
+  return d;
+}
+
+const render::CutSurface* Session::cut_surface() const {
+  const VolumeView view = settings.volume_view;
+  if (view == VolumeView::kWhole || !walker_ || mesh().simplex_dimension() != 3) return nullptr;
+  const ViewFrame f = walking_scene().frame;
+  const Index start = walker_->where().simplex;
+  const double r = settings.cut_radius * radius_;
+  CutCache& c = cut_;
+  const bool same =
+      c.mesh_version == mesh_version_ && c.view == view && c.start == start &&
+      c.origin.size() == f.origin.size() && c.origin == f.origin &&
+      c.rotation.size() == f.rotation.size() && c.rotation == f.rotation &&
+      (view == VolumeView::kSlice || (c.shape == settings.cut_shape && c.radius == r));
+  if (!same) {
+    c.surface = view == VolumeView::kSlice
+                    ? render::slice(mesh(), f)
+                    : render::cut_away(mesh(), f, settings.cut_shape, r, start);
+    c.origin = f.origin, c.rotation = f.rotation, c.view = view, c.shape = settings.cut_shape;
+    c.radius = r, c.start = start, c.mesh_version = mesh_version_;
+    ++c.version;
+  }
+  return c.surface.surface.num_simplices() > 0 ? &c.surface : nullptr;
+}
+
+render::DrawOptions Session::cut_draw() const {
+  render::DrawOptions d = walking_draw();
+  d.opacity = 1.0f;
+  d.near_radius = 0;
+  d.highlight_face = false;
+  d.wireframe = false;
   return d;
 }
 
@@ -448,7 +518,8 @@ std::string Session::status() const {
     Vec p = walker_->point();
     std::string pt;
     for (int i = 0; i < p.size() && i < 6; ++i) pt += fmt::format("{}{:.3f}", i ? ", " : "", p[i]);
-    where = fmt::format("face {} at ({})", walker_->where().simplex, pt);
+    where = fmt::format("{} {} at ({})", simplex_noun(mesh().simplex_dimension()),
+                        walker_->where().simplex, pt);
   }
   // The positioning choices in force, as far as they apply (inapplicable()).
   std::string choices;
@@ -460,7 +531,7 @@ std::string Session::status() const {
     choices += fmt::format(" {}", name_of(walk::kCurveModeNames, settings.curve_mode));
   if (inapplicable(Choice::kNdChoice).empty())
     choices += fmt::format(" frenet nd-choice {}", settings.nd_choice);
-  return fmt::format("{} | K={} N={} | {} | {}{}", spec_, mesh().simplex_dimension(),
+  return fmt::format("{} | {} in R^{} | {} | {}{}", spec_, complex_noun(mesh().simplex_dimension()),
                      mesh().ambient_dimension(), where, settings.push ? "push" : "walk", choices);
 }
 

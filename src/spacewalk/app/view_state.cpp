@@ -16,6 +16,27 @@
 namespace sw::app {
 namespace {
 
+// A 3-manifold's view as one word: whole, slice, or the cut-away's shape.
+std::string volume_word(const Settings& s) {
+  switch (s.volume_view) {
+    case VolumeView::kWhole:
+      return "whole";
+    case VolumeView::kSlice:
+      return "slice";
+    case VolumeView::kCut:
+      break;
+  }
+  switch (s.cut_shape) {
+    case render::CutShape::kBall:
+      return "ball";
+    case render::CutShape::kGeodesic:
+      return "geodesic";
+    case render::CutShape::kSlab:
+      return "slab";
+  }
+  return "ball";
+}
+
 using json = nlohmann::json;
 
 json mat_json(const Mat& m) {
@@ -88,6 +109,8 @@ json Session::state_json() const {
                    {"anim_seconds", s.anim_seconds},
                    {"speed", s.speed},
                    {"opacity", s.opacity},
+                   {"volume", volume_word(s)},
+                   {"cut_radius", s.cut_radius},
                    {"max_crossings", s.max_crossings}};
   return j;
 }
@@ -145,6 +168,21 @@ void Session::apply_state_json(const json& j) {
     get_num(s, "anim_seconds", t.anim_seconds, 0.0, 60.0);
     get_num(s, "speed", t.speed, 0.0, 1e6);
     get_num(s, "opacity", t.opacity, 0.0, 1.0);
+    if (s.contains("volume")) {
+      const std::string w = s["volume"].is_string() ? s["volume"].get<std::string>() : "";
+      if (w == "whole") {
+        t.volume_view = VolumeView::kWhole;
+      } else if (w == "slice") {
+        t.volume_view = VolumeView::kSlice;
+      } else if (render::parse_cut_shape(w, t.cut_shape)) {
+        t.volume_view = VolumeView::kCut;
+      } else {
+        throw ParseError(
+            "view state", 0,
+            "volume must be whole, ball, geodesic, slab or slice, not " + s["volume"].dump());
+      }
+    }
+    get_num(s, "cut_radius", t.cut_radius, 0.0, 10.0);
     if (s.contains("max_crossings") && s["max_crossings"].is_number_integer())
       t.max_crossings =
           std::clamp<long long>(s["max_crossings"].get<long long>(), 1, walk::kLargestMaxCrossings);

@@ -2,8 +2,8 @@
 /// \file viewer.hpp
 /// `spacewalk view [MESH]`: the interactive viewer (GLFW window, OpenGL 3.3 core, Dear ImGui
 /// panels) around a Session: the walking view with the interest point at the centre, the
-/// global-context inset, panels, help overlay, screenshots and recording. Controls are in
-/// controls.hpp.
+/// global-context inset, panels, help overlay, screenshots and recording. The controls are
+/// tables (detail/controls.hpp), listed by controls_help().
 #include <spacewalk/open.hpp>
 
 #include <string>
@@ -20,9 +20,10 @@ struct ViewerOptions {
   /// \var width
   /// window width in pixels
   int width = 1280, height = 800;  ///< window height in pixels
-  bool force = false;              ///< --screenshot and the haptic log may overwrite
-  bool hidden = false;             ///< invisible window (benchmarks)
-  bool no_depth_color = false;     ///< start without depth colour, also in R^4 and beyond
+  double ui_scale = 0;  ///< size of the panels' text and widgets; 0: the monitor's content scale
+  bool force = false;   ///< --screenshot and the haptic log may overwrite
+  bool hidden = false;  ///< invisible window (benchmarks)
+  bool no_depth_color = false;  ///< start without depth colour, also in R^4 and beyond
   // Haptic walking (§5, haptics_panel.hpp): on at start when haptic is static or dynamic.
   /// \var haptic
   /// haptic mode at start: "static", "dynamic", or empty (off)
@@ -44,6 +45,10 @@ struct ViewerOptions {
 /// \throw sw::Error for a bad mesh or script
 /// \param opts  the mesh, script, window and haptic settings
 int run_viewer(const ViewerOptions& opts);
+
+/// Every control of the viewer (keys, pointer, gamepad) as text lines, for `view --help`; the
+/// same rows as the help overlay.
+std::string controls_help();
 
 /// Exit code when no display is available.
 inline constexpr int kNoDisplayExit = 3;

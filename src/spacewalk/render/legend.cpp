@@ -1,5 +1,6 @@
 // What the 2D overlay shows over a frame: the interest-point marker, the 4D depth colour bar,
 // the path-index bar of a large family and the title (renderer.hpp), and the room they take.
+#include <spacewalk/render/bar_labels.hpp>
 #include <spacewalk/render/detail/renderer_impl.hpp>
 #include <spacewalk/render/renderer.hpp>
 
@@ -25,8 +26,10 @@ float Renderer::color_bar_width(const SceneState& s, const DrawOptions& d, int w
   const auto [wlo, whi] = depth_range(s.frame, d);
   const float sc = std::max(1.0f, height / 500.0f);
   auto& o = impl_->overlay;
-  const float label_w = std::max(o.text_width(fmt::format("far {:+.3g}", whi), sc),
-                                 o.text_width(fmt::format("near {:+.3g}", wlo), sc));
+  const BarLabels l = bar_labels(wlo, whi, radius_);
+  const float label_w =
+      l.constant ? o.text_width("all at " + l.middle, sc)
+                 : std::max(o.text_width("far " + l.high, sc), o.text_width("near " + l.low, sc));
   return std::max(12.0f, width / 50.0f) + label_w + 24 * sc;
 }
 
@@ -56,29 +59,34 @@ void Renderer::Impl::draw_marker(const SceneState& s, const Camera& cam, const D
 }
 
 void Renderer::Impl::draw_color_bar(const DrawOptions& d, const Viewport& vp, double wlo,
-                                    double whi, float title_h) {
+                                    double whi, double scale, float title_h) {
   const float sc = std::max(1.0f, vp.height / 500.0f);
-  const std::string far = fmt::format("far {:+.3g}", whi), near = fmt::format("near {:+.3g}", wlo),
-                    mid = fmt::format("{:+.3g}", 0.5 * (wlo + whi));
-  const float label_w = std::max(overlay.text_width(far, sc), overlay.text_width(near, sc));
+  // Labels rounded to what the range resolves; a constant range is one value.
+  const BarLabels l = bar_labels(wlo, whi, scale);
+  const std::string far = "far " + l.high, near = "near " + l.low,
+                    mid = l.constant ? "all at " + l.middle : l.middle;
+  const float label_w = l.constant
+                            ? overlay.text_width(mid, sc)
+                            : std::max(overlay.text_width(far, sc), overlay.text_width(near, sc));
   const float bw = std::max(12.0f, vp.width / 50.0f), bh = vp.height * 0.45f;
   const float bx = vp.width - bw - label_w - 16 * sc,
               by = std::max(vp.height * 0.12f, title_h + 2.2f * 13 * sc);
   const int steps = 64;
   overlay.rect(bx - 1, by - 1, bw + 2, bh + 2, {0.1f, 0.1f, 0.1f, 1});
   for (int i = 0; i < steps; ++i) {  // far at the top, near at the bottom
-    Rgba c = depth_colormap(1.0 - (i + 0.5) / steps, d.colormap);
+    Rgba c = depth_colormap(l.constant ? 0.5 : 1.0 - (i + 0.5) / steps, d.colormap);
     overlay.rect(bx, by + bh * i / steps, bw, bh / steps + 0.5f, c);
   }
   const float th = 13 * sc;  // text height
   const Rgba ink = ink_on(d.background);
   overlay.text(bx + bw - overlay.text_width("4D depth w", sc), by - 1.6f * th, "4D depth w", ink,
                sc);
-  for (float yy : {by, by + 0.5f * bh, by + bh})  // ticks at far, middle, near
-    overlay.rect(bx + bw, yy - 0.5f * sc, 5 * sc, sc, ink);
-  overlay.text(bx + bw + 7 * sc, by - 0.5f * th, far, ink, sc);
+  for (int tick = 0; tick < 3; ++tick)  // at far, middle, near; a constant range: middle only
+    if (!l.constant || tick == 1)
+      overlay.rect(bx + bw, by + 0.5f * bh * float(tick) - 0.5f * sc, 5 * sc, sc, ink);
+  if (!l.constant) overlay.text(bx + bw + 7 * sc, by - 0.5f * th, far, ink, sc);
   overlay.text(bx + bw + 7 * sc, by + 0.5f * bh - 0.5f * th, mid, ink, sc);
-  overlay.text(bx + bw + 7 * sc, by + bh - 0.5f * th, near, ink, sc);
+  if (!l.constant) overlay.text(bx + bw + 7 * sc, by + bh - 0.5f * th, near, ink, sc);
 }
 
 void Renderer::Impl::draw_path_index_bar(const DrawOptions& d, const Viewport& vp) {

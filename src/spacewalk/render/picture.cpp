@@ -1,6 +1,8 @@
 // The picture policy and the picture options (picture.hpp).
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/suggest.hpp>
+#include <spacewalk/render/cutaway.hpp>
+#include <spacewalk/render/oblique.hpp>
 #include <spacewalk/render/picture.hpp>
 #include <spacewalk/render/words.hpp>
 
@@ -38,6 +40,16 @@ const std::vector<PictureOption> kOptions = {
      "the paths in their own colours, also without a surface", false},
     {"tubes", "--tubes", nullptr, K::kFlag, 0, 0, "paths as shaded tubes instead of lines", nullptr,
      false},
+    {"cut", "--cut", nullptr, K::kNumber, 0, 10,
+     "3-manifolds: cut away all but the tetrahedra within RADIUS object radii of the walker (or "
+     "of the tetrahedron nearest the centre), drawn as their shaded boundary",
+     nullptr, false},
+    {"cut_shape", "--cut-shape", nullptr, K::kText, 0, 0,
+     "the cut-away: ball (default), geodesic (ball inside the manifold) or slab (across the gaze)",
+     nullptr, false},
+    {"slice", "--slice", nullptr, K::kFlag, 0, 0,
+     "3-manifolds: the slice through the walker (or the centre) across the gaze, as a surface",
+     nullptr, false},
     {"marker", nullptr, "--no-marker", K::kFlag, 0, 0,
      "the interest-point marker (default: with a walker's frame)", "hide the interest-point marker",
      false},
@@ -186,6 +198,14 @@ void set_picture_option(PictureOptions& o, std::string_view name, const OptionVa
     o.paths_depth_color = flag;
   } else if (n == "tubes") {
     o.tubes = flag;
+  } else if (n == "cut") {
+    o.cut = x;
+  } else if (n == "cut_shape") {
+    if (!parse_cut_shape(text, o.cut_shape))
+      throw ArgumentError(
+          fmt::format("{}: expected ball, geodesic or slab, got '{}'", shown, text));
+  } else if (n == "slice") {
+    o.slice = flag;
   } else if (n == "marker") {
     o.marker = flag;
   } else if (n == "color_bar") {
@@ -314,8 +334,8 @@ Picture make_picture(Renderer& r, const PictureOptions& o, const std::string& me
   v.orientation = o.treadmill ? Orientation::kTreadmill : Orientation::kScreen;
   if (!o.turn.empty())
     v.turn = parse_turn(o.turn);
-  else if (whole)
-    v.turn = default_turn();
+  else if (whole && r.mesh())  // default_turn(), unless that sees the object nearly edge-on
+    v.turn = oblique_turn(*r.mesh(), s.frame, v, r.radius());
 
   d.shading = o.smooth ? Shading::kSmooth : Shading::kFlat;
   d.wireframe = o.wireframe;
@@ -340,8 +360,42 @@ PictureResult render_picture(const SimplicialComplex& mesh, const std::string& m
   Renderer r;
   r.set_mesh(mesh);
   if (!paths.empty()) r.set_paths(paths);
-  const Picture p = make_picture(r, o, mesh_spec, frame, frame_face);
+  Picture p = make_picture(r, o, mesh_spec, frame, frame_face);
   PictureResult out;
+  if (o.cut || o.slice) {
+    if (mesh.simplex_dimension() != 3)
+      throw ArgumentError(fmt::format("{}: {}: only a 3-manifold (tetrahedra) can be {}", mesh_spec,
+                                      o.slice ? "--slice" : "--cut",
+                                      o.slice ? "sliced" : "cut open"));
+    // Around the walker, or without one around the tetrahedron nearest the frame's centre.
+    ViewFrame at = p.scene.frame;
+    Index start = frame ? frame_face : -1;
+    if (start < 0) {
+      double best = 1e300;
+      for (Index t = 0; t < mesh.num_simplices(); ++t) {
+        Vec c = Vec::Zero(mesh.ambient_dimension());
+        for (Index v : mesh.simplex(t)) c += mesh.position(v) / 4.0;
+        if (const double d = (c - at.origin).norm(); d < best) best = d, start = t;
+      }
+      at.origin = Vec::Zero(mesh.ambient_dimension());
+      for (Index v : mesh.simplex(start)) at.origin += mesh.position(v) / 4.0;
+    }
+    const CutSurface cut =
+        o.slice ? slice(mesh, at) : cut_away(mesh, at, o.cut_shape, *o.cut * r.radius(), start);
+    if (cut.surface.num_simplices() == 0)
+      throw ArgumentError(fmt::format("{}: the slice misses the manifold", mesh_spec));
+    Renderer c;
+    c.set_mesh(cut.surface, {r.center(), r.radius()});
+    if (!paths.empty()) c.set_paths(paths);
+    p.scene.face = -1;  // the cut's triangles are not the manifold's simplices
+    p.draw.near_radius = 0;
+    // Without a walker the picture is of the cut: centred on it, fitted to it.
+    if (!frame) p.scene.frame.origin = at.origin;
+    if (!o.distance && !frame) c.fit_view(p.scene, p.view, p.draw, p.width, p.height);
+    out.image = c.render_image(p.scene, p.view, p.draw, p.width, p.height);
+    if (with_svg) out.svg = c.paths_svg(p.scene, p.view, p.draw, p.width, p.height);
+    return out;
+  }
   out.image = r.render_image(p.scene, p.view, p.draw, p.width, p.height);
   if (with_svg) out.svg = r.paths_svg(p.scene, p.view, p.draw, p.width, p.height);
   return out;

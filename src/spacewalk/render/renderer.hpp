@@ -21,6 +21,7 @@
 /// (K=3) as the translucent faces of the tetrahedra near the walker, the trail polyline,
 /// path families as lines or shaded tubes, and the interest-point marker.
 #include <spacewalk/core/frame.hpp>
+#include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/complex.hpp>
 #include <spacewalk/render/colormap.hpp>
 #include <spacewalk/render/framebuffer.hpp>
@@ -146,6 +147,11 @@ class Renderer {
   /// shading). The complex must outlive the renderer or the next set_mesh.
   /// \param c  the complex (K = 1, 2 or 3)
   void set_mesh(const SimplicialComplex& c);
+  /// The same, at the scale of another object: camera and 4D eye distances, fade radii and
+  /// the depth padding are in `bounds`' radius, as for the object `c` is cut from (a cut-away
+  /// or slice drawn with the 3-manifold it opens). \pre bounds.center has c's dimension
+  void set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds);
+  bool has_mesh() const;
   /// The mesh of the last set_mesh(), or null.
   /// \return the complex, or nullptr before the first set_mesh()
   const SimplicialComplex* mesh() const;
@@ -167,6 +173,16 @@ class Renderer {
   /// The walker's trail (small; re-uploaded when it changes).
   /// \param trail  the trail, in R^N of the mesh
   void set_trail(const Polyline& trail);
+
+  /// What the renderer has sent to GL since it was made: a frame sends its view as uniforms,
+  /// so after set_mesh() the mesh bytes grow only for 3-manifolds (the tetrahedra near the
+  /// walker), the N > 16 fallback and the first smooth-shaded frame (tangent planes).
+  struct UploadStats {
+    long mesh_uploads = 0;  ///< set_mesh() calls
+    size_t mesh_bytes = 0;  ///< the mesh's data textures: points, tangents, colours, records
+    size_t line_bytes = 0;  ///< the trail and the paths
+  };
+  UploadStats upload_stats() const;
 
   /// Draw into the viewport `vp` of the bound framebuffer.
   /// \param s   the walker's frame, face and marker

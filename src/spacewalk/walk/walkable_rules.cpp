@@ -3,6 +3,7 @@
 #include <spacewalk/walk/walkable.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/walk/locate.hpp>
 #include <spacewalk/walk/words.hpp>
 
@@ -17,16 +18,6 @@ namespace {
 /// Directions shorter than this, relative to the vector given, have no component in the
 /// start simplex.
 constexpr double kNoComponent = 1e-12;
-
-const char* simplex_noun(int k) {
-  static const char* kNouns[] = {"point", "segment", "triangle", "tetrahedron"};
-  return kNouns[std::clamp(k, 0, 3)];
-}
-
-const char* simplex_plural(int k) {
-  static const char* kNouns[] = {"points", "segments", "triangles", "tetrahedra"};
-  return kNouns[std::clamp(k, 0, 3)];
-}
 
 Vec to_vec(const std::vector<double>& v) {
   return Eigen::Map<const Vec>(v.data(), Eigen::Index(v.size()));

@@ -72,8 +72,10 @@ class HapticsPanel {
   /// Write the log of options' `log` (nothing when it is empty).
   /// \throw FileExistsError, IoError as io::write_output
   void write_log() const;
-  /// The panel window.
+  /// The controls, drawn into the current panel section.
   void panel(Session& s, const Say& say);
+  /// What the haptic device is (for the panel's devices section).
+  const std::string& device_status() const { return device_status_; }
 
  private:
   void restart(Session& s, const Say& say);

@@ -57,6 +57,7 @@ struct Renderer::Impl {
   detail::Overlay overlay;
   // mesh
   const SimplicialComplex* mesh = nullptr;
+  long mesh_uploads = 0;
   int N = 3, K = 2, blocks = 1;
   bool cpu_path = false;
   detail::DataTexture positions, tangent_tex, vertex_color_tex, simplex_color_tex;
@@ -94,8 +95,10 @@ struct Renderer::Impl {
   // the overlay decorations (legend.cpp); ps = the pixel scale of the frame
   void draw_marker(const SceneState& s, const Camera& cam, const DrawOptions& d, const Viewport& vp,
                    float ps);
+  /// The depth colour bar over [wlo, whi], labelled in the rounding of bar_labels.hpp for
+  /// data of size `scale` (the object radius).
   void draw_color_bar(const DrawOptions& d, const Viewport& vp, double wlo, double whi,
-                      float title_h);
+                      double scale, float title_h);
   void draw_path_index_bar(const DrawOptions& d, const Viewport& vp);
   void draw_title(const DrawOptions& d, const Viewport& vp);
 };

@@ -252,14 +252,14 @@ uniform sampler2D uPointColors;  // one colour per point
 uniform int uVertexColor;
 uniform vec2 uViewportSize;
 uniform float uWidth;
-uniform float uLift;  // move toward the 3D eye by this much (tubes ride above their surface)
+uniform float uLift;  // toward the 3D eye by this much (tubes ride above their surface); < 0: away
 out vec4 fColor;
 out float fAcross;
 out float fDepth;
 vec4 to_clip(vec4 v) {
   vec4 e = to_eye(v);
   float d = length(e.xyz);
-  if (uLift > 0.0 && d > 1e-20) e.xyz *= max(d - uLift, 0.5 * d) / d;
+  if (uLift != 0.0 && d > 1e-20) e.xyz *= max(d - uLift, 0.5 * d) / d;
   return uProj * e;
 }
 void main() {
@@ -307,6 +307,7 @@ void main() {
   if (uTube == 1) {
     float z = sqrt(max(1.0 - fAcross * fAcross, 0.0));  // cylinder normal facing the eye
     c.rgb = c.rgb * (0.25 + 0.75 * z) + vec3(pow(z, 24.0) * 0.35);
+    if (abs(fAcross) > 0.8) c.rgb *= 0.45;  // a darker rim outlines the tube
   }
   oColor = vec4(c.rgb, c.a * uAlpha);
 }

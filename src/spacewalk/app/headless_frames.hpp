@@ -11,17 +11,22 @@
 
 namespace sw::app {
 
+/// Draws frames of a session offscreen with one renderer that keeps the mesh uploaded.
 class HeadlessFrames {
  public:
-  /// \param s  the session drawn; it must outlive the recorder and keep its mesh
+  /// \param s       the session drawn; it must outlive the recorder and keep its mesh
+  /// \param width   image width in pixels
+  /// \param height  image height in pixels
   /// \pre a current GL context (render::make_headless_context), width, height >= 1
   /// \throw sw::Error on GL errors (a mesh too large for the context's textures)
   HeadlessFrames(const Session& s, int width, int height);
 
   /// Draw the session's current state and read it back (top row first).
+  /// \return the frame, width × height
   render::Image draw();
 
   /// The renderer (its upload statistics, its mesh).
+  /// \return the recorder's renderer
   const render::Renderer& renderer() const { return renderer_; }
 
  private:

@@ -57,6 +57,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
 std::vector<ScriptCommand> read_script(const std::filesystem::path& file);
 
 /// Whether a command needs the interactive viewer (a window, input devices, the panel).
+/// \param command  a script command's name
+/// \return true when only the viewer can run it
 bool viewer_only(const std::string& command);
 
 /// Argument helpers that throw ParseError(file, line, ...) with the command's context.

@@ -27,10 +27,10 @@
 
 namespace sw::app {
 
-/// Everything a user can toggle (also the "settings" part of the view-state JSON).
 /// What the walking view shows of a 3-manifold.
 enum class VolumeView { kWhole, kCut, kSlice };
 
+/// Everything a user can toggle (also the "settings" part of the view-state JSON).
 struct Settings {
   bool push = false;  ///< push the manifold instead of walking forward on it (§5)
   /// Control (§3, §4): facet, smooth (surfaces) or vertex frames (surfaces and curves).
@@ -69,7 +69,7 @@ struct Settings {
   /// 3-manifolds: the whole volume, a cut-away around the walker or the slice through it
   /// (render/cutaway.hpp), the walking view then showing that surface, opaque.
   VolumeView volume_view = VolumeView::kWhole;
-  render::CutShape cut_shape = render::CutShape::kBall;
+  render::CutShape cut_shape = render::CutShape::kBall;  ///< what the cut-away keeps
   double cut_radius = 0.35;  ///< cut-away ball radius or slab half thickness, object radii
   /// The crossing budget of one step, one `walk` line or one family (walk/budget.hpp).
   long long max_crossings = walk::kDefaultMaxCrossings;
@@ -236,10 +236,14 @@ class Session {
   /// surface the walking view shows instead of the volume; null for the whole volume, for
   /// other meshes and without a walker. Computed again only when the walker, the frame or
   /// the settings of the cut change (then cut_version() changes).
+  /// \return the cut surface, or nullptr when none is shown
   const render::CutSurface* cut_surface() const;
+  /// Incremented whenever the cut surface was computed again.
+  /// \return the cut surface's version
   unsigned long cut_version() const { return cut_.version; }
   /// The drawing of a cut surface: opaque, in the walking view's colours, no highlighted
   /// simplex (its triangles are not the manifold's simplices).
+  /// \return the draw options for the cut surface
   render::DrawOptions cut_draw() const;
 
   // ---- view state as JSON (copy/paste)

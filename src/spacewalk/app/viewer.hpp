@@ -48,6 +48,7 @@ int run_viewer(const ViewerOptions& opts);
 
 /// Every control of the viewer (keys, pointer, gamepad) as text lines, for `view --help`; the
 /// same rows as the help overlay.
+/// \return the lines, newline-terminated
 std::string controls_help();
 
 /// Exit code when no display is available.

@@ -21,6 +21,8 @@ enum class CutShape {
 };
 
 /// The words of CutShape ("ball", "geodesic", "slab"). \return false for another word
+/// \param word  the word to read
+/// \param[out] out  the shape, set only when the word is one of them
 bool parse_cut_shape(std::string_view word, CutShape& out);
 
 /// A surface shown in place of a 3-manifold, and where each of its triangles comes from.
@@ -35,7 +37,10 @@ struct CutSurface {
 /// The tetrahedron `start` (P's, when >= 0) is always kept, so the walker is never cut away.
 /// \param m       a 3-manifold (K = 3) in R^N
 /// \param f       the walking view frame (rows: screen x, y, gaze z, w, ...; origin P)
-/// \param radius  in mesh units, >= 0
+/// \param shape   what is kept
+/// \param radius  in mesh units, >= 0 (a negative radius is taken as 0)
+/// \param start   P's tetrahedron, or -1; kGeodesic walks from it (without one, it keeps as kBall)
+/// \return the kept region's boundary and the tetrahedron of each triangle
 /// \throw ArgumentError when m is not made of tetrahedra or f is of another dimension
 CutSurface cut_away(const SimplicialComplex& m, const ViewFrame& f, CutShape shape, double radius,
                     Index start = -1);
@@ -45,6 +50,9 @@ CutSurface cut_away(const SimplicialComplex& m, const ViewFrame& f, CutShape sha
 /// projects to the plane of the screen through P: a 4D perspective keeps z's sign). Each
 /// tetrahedron the hyperplane crosses gives a triangle or a quadrilateral (two triangles),
 /// their corners on its edges where z is 0; corners on a shared edge are one vertex.
+/// \param m  a 3-manifold (K = 3) in R^N
+/// \param f  the walking view frame (rows: screen x, y, gaze z, w, ...; origin P)
+/// \return the slice and the tetrahedron each triangle cuts
 /// \throw ArgumentError when m is not made of tetrahedra or f is of another dimension
 CutSurface slice(const SimplicialComplex& m, const ViewFrame& f);
 

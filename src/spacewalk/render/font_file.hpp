@@ -11,6 +11,7 @@ inline constexpr const char* kDejaVuSansPath = "/usr/share/fonts/truetype/dejavu
 
 /// The font file to use: $SPACEWALK_FONT when set and not empty, else kDejaVuSansPath. The file
 /// is not opened here; a caller that cannot read it falls back to a built-in bitmap font.
+/// \return the font file's path
 std::string font_file();
 
 }  // namespace sw::render

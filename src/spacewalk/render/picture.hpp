@@ -51,13 +51,13 @@ struct PictureOptions {
   /// \var width
   /// image width in pixels
   int width = kPictureWidth, height = kPictureHeight;  ///< image height in pixels
-  bool surface = true;    ///< draw the simplices (else the paths only)
-  bool wireframe = false; ///< the edges of the mesh
+  bool surface = true;                                 ///< draw the simplices (else the paths only)
+  bool wireframe = false;                              ///< the edges of the mesh
   bool smooth = false;  ///< smooth shading from per-vertex tangent planes
   bool tubes = false;   ///< paths as shaded tubes
   /// 3-manifolds: the cut-away's radius, object radii (cutaway.hpp); unset: no cut-away
   std::optional<double> cut;
-  CutShape cut_shape = CutShape::kBall;
+  CutShape cut_shape = CutShape::kBall;  ///< 3-manifolds: what the cut-away keeps
   bool slice = false;  ///< 3-manifolds: the slice across the gaze instead of the volume
   std::optional<bool> depth_color;        ///< unset: default_depth_color(N)
   std::optional<bool> paths_depth_color;  ///< unset: with depth colour, when there is no surface

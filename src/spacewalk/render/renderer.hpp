@@ -150,7 +150,10 @@ class Renderer {
   /// The same, at the scale of another object: camera and 4D eye distances, fade radii and
   /// the depth padding are in `bounds`' radius, as for the object `c` is cut from (a cut-away
   /// or slice drawn with the 3-manifold it opens). \pre bounds.center has c's dimension
+  /// \param c       the complex (K = 1, 2 or 3)
+  /// \param bounds  the bounding sphere whose radius sets the scale
   void set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds);
+  /// \return whether set_mesh() has been called
   bool has_mesh() const;
   /// The mesh of the last set_mesh(), or null.
   /// \return the complex, or nullptr before the first set_mesh()
@@ -182,6 +185,7 @@ class Renderer {
     size_t mesh_bytes = 0;  ///< the mesh's data textures: points, tangents, colours, records
     size_t line_bytes = 0;  ///< the trail and the paths
   };
+  /// \return what has been sent so far
   UploadStats upload_stats() const;
 
   /// Draw into the viewport `vp` of the bound framebuffer.

@@ -1,5 +1,6 @@
 // Shape spec parsing: `NAME:key=value,key=value` with documented keys and defaults.
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/number_text.hpp>
 #include <spacewalk/shapes/params.hpp>
 
 #include <fmt/format.h>
@@ -7,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 namespace sw::shapes {
 namespace {
@@ -18,12 +20,10 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a);
 }
 
-bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  const char* first = s.data();
-  if (*first == '+') ++first;  // from_chars does not accept a leading '+'
-  auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), out);
-  return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
+bool parse_finite(const std::string& s, double& out) {
+  std::string_view v = s;
+  if (!v.empty() && v.front() == '+') v.remove_prefix(1);  // "+0.5" reads as 0.5
+  return sw::parse_double(v, out) && std::isfinite(out);
 }
 
 // Largest single resolution axis: keeps products well inside double/int range before the
@@ -88,7 +88,7 @@ void Params::require(bool ok, const std::string& key, const std::string& why) co
 
 double Params::num(const std::string& key) const {
   double v = 0;
-  if (!parse_double(text(key), v))
+  if (!parse_finite(text(key), v))
     fail(fmt::format("parameter {}={}: not a finite number", key, text(key)));
   return v;
 }

@@ -1,6 +1,7 @@
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/number_text.hpp>
 #include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/words.hpp>
 
@@ -8,7 +9,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -69,8 +69,7 @@ const std::map<std::string, Arity>& commands() {
 
 bool is_number(const std::string& s) {
   double v;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
+  return parse_double(s, v) && std::isfinite(v);
 }
 
 /// The first argument must be a word of table t (or one of `extra`).
@@ -90,7 +89,7 @@ double arg_number(const ScriptCommand& c, size_t i, const std::string& file) {
   if (i >= c.args.size() || !is_number(c.args[i]))
     throw ParseError(file, c.line, fmt::format("{}: argument {} must be a number", c.name, i + 1));
   double v = 0;
-  std::from_chars(c.args[i].data(), c.args[i].data() + c.args[i].size(), v);
+  parse_double(c.args[i], v);
   return v;
 }
 

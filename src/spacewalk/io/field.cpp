@@ -3,11 +3,15 @@
 #include <spacewalk/io/field.hpp>
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/number_text.hpp>
+#include <spacewalk/io/detail/scanner.hpp>
 #include <spacewalk/mesh/kuhn.hpp>
 
 #include <fmt/format.h>
 #include <stb_image.h>
+#if !SPACEWALK_NO_ZLIB
 #include <zlib.h>
+#endif
 
 #include <algorithm>
 #include <bit>
@@ -71,9 +75,9 @@ double decode(const unsigned char* p, Sample t, bool big_endian) {
     case Sample::kI64:
       return double(std::int64_t(u));
     case Sample::kF32:
-      return double(std::bit_cast<float>(std::uint32_t(u)));
+      return double(detail::bit_cast<float>(std::uint32_t(u)));
     case Sample::kF64:
-      return std::bit_cast<double>(u);
+      return detail::bit_cast<double>(u);
   }
   return 0;
 }
@@ -127,11 +131,8 @@ std::string lower(std::string_view v) {
 }
 
 bool parse_double(std::string_view w, double& x) {
-  const char* b = w.data();
-  const char* e = b + w.size();
-  if (b != e && *b == '+') ++b;
-  auto r = std::from_chars(b, e, x);
-  return r.ec == std::errc() && r.ptr == e;
+  if (!w.empty() && w.front() == '+') w.remove_prefix(1);
+  return sw::parse_double(w, x);
 }
 
 bool parse_count(std::string_view w, long long& n) {
@@ -421,6 +422,10 @@ ScalarField read_nrrd(std::string_view bytes, const std::string& name) {
       c.fail(
           fmt::format("NRRD: {} compressed bytes cannot hold {} bytes", data.size(), bytes_needed),
           data_line);
+#if SPACEWALK_NO_ZLIB
+    c.fail("NRRD: gzip data is not read in this build (no zlib): save it with encoding raw",
+           enc_line);
+#else
     std::string out(static_cast<size_t>(bytes_needed), '\0');
     z_stream z{};
     if (inflateInit2(&z, 15 + 32) != Z_OK) c.fail("NRRD: zlib init failed", data_line);
@@ -437,6 +442,7 @@ ScalarField read_nrrd(std::string_view bytes, const std::string& name) {
     if (got < out.size())
       c.fail(fmt::format("NRRD: gzip data ends after {} of {} bytes", got, out.size()), data_line);
     read_binary(f, out, type, big, c, data_line);
+#endif
   } else if (encoding.empty()) {
     c.fail("NRRD: missing 'encoding'", data_line - 1);
   } else {

@@ -1,18 +1,19 @@
 #include <spacewalk/io/detail/scanner.hpp>
 
+#include <spacewalk/core/number_text.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace sw::io::detail {
 
 bool parse_double(std::string_view tok, double& out) {
   if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);
-  if (tok.empty()) return false;
-  auto r = std::from_chars(tok.data(), tok.data() + tok.size(), out);
-  return r.ec == std::errc() && r.ptr == tok.data() + tok.size();
+  return sw::parse_double(tok, out);
 }
 
 bool parse_int(std::string_view tok, long long& out) {
@@ -51,8 +52,17 @@ std::string quote(std::string_view tok) {
 
 void append_double(std::string& out, double x) {
   char buf[32];
+#if defined(__cpp_lib_to_chars)
   auto r = std::to_chars(buf, buf + sizeof buf, x);
   out.append(buf, r.ptr);
+#else  // the shortest %g that reads back as x (to_chars' round trip, not always its spelling)
+  int n = 0;
+  for (int digits = 1; digits <= 17; ++digits) {
+    n = std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x || !std::isfinite(x)) break;
+  }
+  out.append(buf, size_t(n));
+#endif
 }
 
 void append_int(std::string& out, long long x) {
@@ -188,11 +198,13 @@ double Scanner::number(std::string_view what) {
     pos_ = size_t(p - text_.data());
     return v;
   }
+#if defined(__cpp_lib_to_chars)  // else the token path below (number_text.hpp)
   auto r = std::from_chars(b, e, v);
   if (r.ec == std::errc() && (r.ptr == e || is_delim(*r.ptr)) && std::isfinite(v)) {
     pos_ = size_t(r.ptr - text_.data());
     return v;
   }
+#endif
   auto t = next(what);
   if (!parse_double(t, v)) fail("bad number " + quote(t) + " (expected " + std::string(what) + ")");
   if (!std::isfinite(v)) fail("non-finite " + std::string(what) + " " + quote(t));

@@ -498,7 +498,7 @@ std::string write_vtk(const MeshData& m, bool binary) {
   out += fmt::format("POINTS {} double\n", nv);
   auto number = [&](double x, char sep) {
     if (binary) {
-      put_be(out, std::bit_cast<std::uint64_t>(x), 8);
+      put_be(out, detail::bit_cast<std::uint64_t>(x), 8);
     } else {
       detail::append_double(out, x);
       out += sep;

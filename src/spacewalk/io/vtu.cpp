@@ -7,8 +7,10 @@
 #include <spacewalk/io/vtu.hpp>
 
 #include <fmt/format.h>
+#if !SPACEWALK_NO_TINYXML2
 #include <tinyxml2.h>
 #include <zlib.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +20,7 @@
 
 namespace sw::io {
 
+#if !SPACEWALK_NO_TINYXML2
 namespace {
 
 using detail::quote;
@@ -383,6 +386,7 @@ void add_cells(const Reader& r, const tinyxml2::XMLElement* block, long long n_c
 }
 
 }  // namespace
+#endif
 
 bool looks_like_vtk_xml(std::string_view b) {
   if (b.substr(0, 3) == "\xEF\xBB\xBF") b.remove_prefix(3);
@@ -392,6 +396,14 @@ bool looks_like_vtk_xml(std::string_view b) {
   return b.substr(0, 5) == "<?xml" || b.substr(0, 8) == "<VTKFile";
 }
 
+#if SPACEWALK_NO_TINYXML2
+// A build without tinyxml2 and zlib (the web page): the file is named, not misread.
+MeshData read_vtu(std::string_view, const std::string& name, const ReadOptions&) {
+  throw ParseError(name, 1,
+                   "VTK XML (.vtu, .vtp) is not read in this build (no tinyxml2): save it as "
+                   "legacy VTK (.vtk) or convert it with `spacewalk convert`");
+}
+#else
 MeshData read_vtu(std::string_view bytes, const std::string& name, const ReadOptions& opts) {
   Reader r(bytes, name);
   // Appended data is not XML text (raw bytes may hold '<' and '&'): parse the XML up to its
@@ -533,5 +545,6 @@ MeshData read_vtu(std::string_view bytes, const std::string& name, const ReadOpt
   std::move(cells).finish(m, name, opts, g->GetLineNum());
   return m;
 }
+#endif
 
 }  // namespace sw::io

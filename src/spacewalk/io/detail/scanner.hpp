@@ -13,8 +13,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace sw::io::detail {
 
@@ -24,6 +26,15 @@ inline constexpr long long kMaxCount = (1LL << 31) - 1;
 inline constexpr int kMaxDimension = 64;
 
 using sw::read_file;  // core/read_file.hpp
+
+/// std::bit_cast, which the libc++ of emscripten 3.1 lacks: the bytes of `from` as a `To`.
+template <class To, class From>
+To bit_cast(const From& from) {
+  static_assert(sizeof(To) == sizeof(From) && std::is_trivially_copyable_v<From>);
+  To to;
+  std::memcpy(&to, &from, sizeof to);
+  return to;
+}
 
 /// Parse a floating-point token (accepts a leading '+'; rejects trailing junk).
 /// \return false when the token is not a number

@@ -19,6 +19,7 @@ PKGS=(
   python3-meshio                # round trips of the mesh formats against meshio (ctest)
   fonts-dejavu-core             # titles and labels of rendered figures
   doxygen graphviz              # the API reference (./dev docs)
+  emscripten chromium chromium-driver python3-selenium   # the page (./dev web) and its browser tests
 )
 # Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.
 if [[ "${SPACEWALK_EXTRAS:-0}" == 1 ]]; then

@@ -82,3 +82,32 @@ else()
   message(STATUS "spacewalk: meshio round trips skipped (needs python3-meshio and python3-pytest "
                  "for ${SPACEWALK_MESHIO_PYTHON})")
 endif()
+
+# The page (web/, docs/web.md) in headless Chromium through selenium (tests/web/test_page.py),
+# when Debian's emscripten, chromium, chromium-driver and python3-selenium are installed
+# (scripts/install-deps.sh installs them). The fixture web_build builds the page with
+# emscripten into build/web (its own CMake project, as `./dev web` does); each test then opens
+# it in a fresh browser and compares it with the CLI built here.
+find_program(SPACEWALK_EMCMAKE emcmake)
+find_program(SPACEWALK_CHROMIUM chromium)
+find_program(SPACEWALK_CHROMEDRIVER chromedriver)
+execute_process(COMMAND /usr/bin/python3 -c "import selenium"
+  RESULT_VARIABLE _sw_selenium OUTPUT_QUIET ERROR_QUIET)
+if(SPACEWALK_EMCMAKE AND SPACEWALK_CHROMIUM AND SPACEWALK_CHROMEDRIVER AND _sw_selenium EQUAL 0
+   AND NOT SPACEWALK_SANITIZE)
+  set(_web_out ${CMAKE_BINARY_DIR}/web)
+  add_test(NAME web_build
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/web -DBUILD=${CMAKE_BINARY_DIR}/web-build
+            -DOUT=${_web_out} -DEMCMAKE=${SPACEWALK_EMCMAKE} -P ${CMAKE_CURRENT_SOURCE_DIR}/web/build.cmake)
+  set_tests_properties(web_build PROPERTIES FIXTURES_SETUP web TIMEOUT 3600)
+  foreach(t loads drag trace link bad_input)
+    add_test(NAME web_${t}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/test_page.py ${_web_out}
+              $<TARGET_FILE:spacewalk_cli> ${t})
+    set_tests_properties(web_${t} PROPERTIES FIXTURES_REQUIRED web TIMEOUT 600
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+else()
+  message(STATUS "spacewalk: the page's browser tests skipped (need emscripten, chromium, "
+                 "chromium-driver and python3-selenium)")
+endif()

@@ -43,8 +43,8 @@
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/mesh/complex.hpp>
-#include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/cancel.hpp>
+#include <spacewalk/walk/rotation.hpp>
 #include <spacewalk/walk/vocabulary.hpp>
 
 #include <string>

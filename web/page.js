@@ -1,0 +1,296 @@
+// The page (docs/web.md): HTML controls, the pointer, touch and keys, the shareable link in
+// location.hash, and window.spacewalk, the JavaScript API, over the module's Page (the
+// viewer's session). Every API call returns a promise; a failure rejects with the CLI's line.
+"use strict";
+(function () {
+  const $ = (id) => document.getElementById(id);
+  const canvas = $("canvas");
+  let module = null;  // the emscripten module
+  let page = null;    // its Page
+  const steps = [];   // every step walked, [dx, dy] in screen units (the script's `step`)
+
+  function say(text) {
+    const m = $("message");
+    m.textContent = text || "";
+    m.hidden = !text;
+  }
+  // A module answer: "" or a value on success, "error: ..." on failure (thrown as Error).
+  function check(answer) {
+    if (typeof answer === "string" && answer.startsWith("error: ")) throw new Error(answer.slice(7));
+    return answer;
+  }
+  function status() {
+    $("status").textContent = page ? page.status() : "";
+  }
+
+  // ---- the shareable link: location.hash holds the view state (state.json's fields) ------
+  let restoring = false;
+  function linkText() {
+    const s = JSON.parse(check(page.state()));
+    delete s.point;  // derived from face and barycentric
+    delete s.origin;
+    return "#" + encodeURIComponent(JSON.stringify(s));
+  }
+  function updateLink() {
+    if (!page || restoring) return;
+    const h = linkText();
+    if (location.hash !== h) history.replaceState(null, "", h);
+    $("link").href = h;
+  }
+  // The fragment: a view state (JSON, as the link writes it) or a bare shape spec ("#klein").
+  function fromFragment(hash) {
+    const text = decodeURIComponent(hash.replace(/^#/, ""));
+    if (!text) return;
+    restoring = true;
+    try {
+      if (text.trimStart().startsWith("{")) {
+        let s;
+        try {
+          s = JSON.parse(text);
+        } catch (e) {
+          throw new Error("the link's view state is not valid JSON: " + e.message);
+        }
+        check(page.setState(JSON.stringify(s)));
+      } else {
+        check(page.load(text));
+      }
+    } finally {
+      restoring = false;
+    }
+  }
+
+  // A link's fragment, opened: what it shows, or one message (the page keeps its view).
+  function openLink(hash) {
+    try {
+      fromFragment(hash);
+      say("");
+    } catch (e) {
+      say("this link cannot be opened: " + e.message);
+    }
+    changed();
+  }
+
+  // ---- what the controls show ------------------------------------------------------------
+  function syncControls() {
+    const s = JSON.parse(check(page.state()));
+    $("spec").value = s.mesh;
+    $("mode").value = s.settings.mode;
+    $("strategy").value = String(s.settings.strategy);
+    $("depth").checked = s.settings.depth;
+    const k = JSON.parse(page.kind());
+    $("strategy").disabled = !(k.simplex_dimension === 2 && k.dimension >= 4);
+    $("mode").disabled = k.simplex_dimension > 2;
+    status();
+  }
+  function changed() {
+    syncControls();
+    updateLink();
+  }
+  function run(f) {
+    try {
+      const r = f();
+      say("");
+      changed();
+      return r;
+    } catch (e) {
+      say(e.message);
+      throw e;
+    }
+  }
+  function script(line) {
+    return run(() => check(page.script(line)));
+  }
+
+  // ---- the API ---------------------------------------------------------------------------
+  function walk(dx, dy) {
+    check(page.walk(dx, dy));
+    steps.push([dx, dy]);
+  }
+  function loadSpec(spec) {
+    check(page.load(spec));
+    steps.length = 0;
+  }
+  // A file's contents (text or bytes) under its name; images and volumes open as fields.
+  function loadFile(name, data) {
+    const stored = check(page.putFile(name, data));
+    const field = /\.(png|pgm|nrrd|nhdr)$/i.test(stored);
+    loadSpec(field ? "field:" + stored : stored);
+  }
+  function traceRequest(r) {
+    const q = Object.assign({}, r);
+    delete q.start;
+    const start = r.start;
+    if (typeof start === "string") {  // "F:b0,b1,b2", as --start
+      const m = /^\s*(\d+)\s*:(.*)$/.exec(start);
+      if (!m) throw new Error("trace: start must be 'FACE:b0,b1,b2' or {face, barycentric}");
+      q.face = Number(m[1]);
+      q.barycentric = m[2].split(",").map(Number);
+    } else if (start) {
+      q.face = start.face;
+      q.barycentric = start.barycentric;
+    }
+    return JSON.stringify(q);
+  }
+  const promise = (f) => (...a) => api.ready.then(() => run(() => f(...a)));
+  const api = {
+    ready: null,
+    load: promise((spec) => loadSpec(String(spec))),
+    loadText: promise((name, text) => loadFile(String(name), String(text))),
+    loadBytes: promise((name, bytes) => loadFile(String(name), new Uint8Array(bytes))),
+    place: promise((face, bary) => {
+      const v = toVector(bary);
+      try {
+        check(page.place(Number(face), v));
+      } finally {
+        v.delete();
+      }
+    }),
+    heading: promise((deg) => check(page.heading(Number(deg)))),
+    walk: promise((dx, dy) => walk(Number(dx), Number(dy))),
+    script: promise((text) => check(page.script(String(text)))),
+    state: promise(() => JSON.parse(check(page.state()))),
+    setState: promise((s) => check(page.setState(typeof s === "string" ? s : JSON.stringify(s)))),
+    trace: promise((r) => JSON.parse(check(page.trace(traceRequest(r || {}))))),
+    traceText: promise((r) => check(page.trace(traceRequest(r || {})))),
+    steps: () => steps.slice(),
+    link: () => location.href,
+  };
+  function toVector(a) {
+    const v = new module.VectorDouble();
+    for (const x of a) v.push_back(Number(x));
+    return v;
+  }
+  window.spacewalk = api;
+
+  // ---- pointer, touch and keys -----------------------------------------------------------
+  let drag = null;
+  canvas.addEventListener("pointerdown", (e) => {
+    if (!page) return;
+    canvas.setPointerCapture(e.pointerId);
+    canvas.focus();
+    drag = { x: e.clientX, y: e.clientY };
+  });
+  canvas.addEventListener("pointermove", (e) => {
+    if (!drag) return;
+    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    drag.x = e.clientX;
+    drag.y = e.clientY;
+    if (dx === 0 && dy === 0) return;
+    const u = page.unitsPerPixel(canvas.clientHeight);  // screen y points down, the walk's up
+    try {
+      walk(dx * u, -dy * u);
+      say("");
+    } catch (err) {
+      say(err.message);
+    }
+    scheduleLink();
+  });
+  const endDrag = () => {
+    drag = null;
+    if (page) changed();
+  };
+  canvas.addEventListener("pointerup", endDrag);
+  canvas.addEventListener("pointercancel", endDrag);
+  canvas.addEventListener("keydown", (e) => {
+    if (!page) return;
+    const u = 10 * page.unitsPerPixel(canvas.clientHeight);
+    const keys = {
+      ArrowLeft: () => walk(-u, 0), ArrowRight: () => walk(u, 0),
+      ArrowUp: () => walk(0, u), ArrowDown: () => walk(0, -u),
+      q: () => check(page.heading(5)), e: () => check(page.heading(-5)),
+      u: () => check(page.script("undo")), r: () => check(page.script("reset")),
+    };
+    const f = keys[e.key];
+    if (!f) return;
+    e.preventDefault();
+    try {
+      run(f);
+    } catch (err) { /* said */ }
+  });
+  let linkTimer = 0;
+  function scheduleLink() {
+    if (!linkTimer)
+      linkTimer = setTimeout(() => {
+        linkTimer = 0;
+        changed();
+      }, 150);
+  }
+
+  // ---- the controls ----------------------------------------------------------------------
+  function fillShapes() {
+    const shapes = JSON.parse(check(module.Page.shapes()));
+    const sel = $("shape");
+    for (const s of shapes) {
+      const o = document.createElement("option");
+      o.value = s.name;
+      o.textContent = s.name;
+      o.title = s.description + (s.params.length ? "\nparameters: " +
+          s.params.map((p) => `${p.name}=${p.default} (${p.doc})`).join("; ") : "");
+      sel.appendChild(o);
+    }
+    sel.addEventListener("change", () => {
+      $("spec").value = sel.value;
+      ui(() => loadSpec(sel.value));
+    });
+  }
+  function ui(f) {
+    try {
+      run(f);
+    } catch (e) { /* said in the page */ }
+  }
+  function readFile(file) {
+    file.arrayBuffer().then((b) => ui(() => loadFile(file.name, new Uint8Array(b))),
+                            (e) => say(`${file.name}: cannot be read (${e.message})`));
+  }
+  function wireControls() {
+    $("load").addEventListener("click", () => ui(() => loadSpec($("spec").value.trim())));
+    $("spec").addEventListener("keydown", (e) => {
+      if (e.key === "Enter") ui(() => loadSpec($("spec").value.trim()));
+    });
+    $("file").addEventListener("change", (e) => {
+      if (e.target.files.length) readFile(e.target.files[0]);
+      e.target.value = "";
+    });
+    const stage = $("stage");
+    stage.addEventListener("dragover", (e) => {
+      e.preventDefault();
+      $("drop").hidden = false;
+    });
+    stage.addEventListener("dragleave", () => ($("drop").hidden = true));
+    stage.addEventListener("drop", (e) => {
+      e.preventDefault();
+      $("drop").hidden = true;
+      if (e.dataTransfer.files.length) readFile(e.dataTransfer.files[0]);
+    });
+    $("mode").addEventListener("change", () => ui(() => check(page.script("mode " + $("mode").value))));
+    $("strategy").addEventListener("change",
+        () => ui(() => check(page.script("strategy " + $("strategy").value))));
+    $("depth").addEventListener("change",
+        () => ui(() => check(page.script("depth " + ($("depth").checked ? "on" : "off")))));
+    $("fan").addEventListener("click", () => ui(() => check(page.script(
+        `family fan ${Number($("fan-count").value)} 360 ${Number($("fan-length").value)}`))));
+    $("fan-clear").addEventListener("click", () => ui(() => check(page.script("family clear"))));
+    $("undo").addEventListener("click", () => ui(() => check(page.script("undo"))));
+    $("screenshot").addEventListener("click", () => {
+      canvas.toBlob((b) => {
+        const a = document.createElement("a");
+        a.href = URL.createObjectURL(b);
+        a.download = "spacewalk.png";
+        a.click();
+        URL.revokeObjectURL(a.href);
+      }, "image/png");
+    });
+    window.addEventListener("hashchange", () => openLink(location.hash));
+  }
+
+  api.ready = createSpacewalk({ canvas: canvas }).then((m) => {
+    module = m;
+    page = new m.Page();
+    fillShapes();
+    wireControls();
+    check(page.load("torus"));
+    if (location.hash.length > 1) openLink(location.hash);
+    else changed();
+    return api;
+  });
+})();

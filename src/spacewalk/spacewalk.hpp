@@ -11,6 +11,7 @@
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/memory.hpp>
+#include <spacewalk/core/number_text.hpp>
 #include <spacewalk/core/parallel.hpp>
 #include <spacewalk/core/point_array.hpp>
 #include <spacewalk/core/read_file.hpp>

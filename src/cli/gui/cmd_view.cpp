@@ -40,6 +40,8 @@ SW_COMMAND(
       a.add_option("--haptic-device", o->haptic_device, "haptics: mouse, joystick or spacemouse")
           ->check(CLI::IsMember({"mouse", "joystick", "spacemouse"}))
           ->capture_default_str();
+      a.add_flag("--no-depth-color", o->no_depth_color,
+                 "start without 4D depth colour (default: on in R^4 and beyond)");
       a.add_option("--haptic-log", o->haptic_log,
                    "haptics: CSV of the probe, proxy and force each drawn frame showed (view "
                    "coordinates), written at exit");

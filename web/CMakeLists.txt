@@ -38,14 +38,18 @@ if(NOT EXISTS /usr/include/eigen3/Eigen)
 endif()
 
 # The layers the page runs: geometry (core ← mesh ← {io, shapes, walk}, open.cpp), the
-# scene types of render that the session fills, and the session itself (app/session*.cpp,
+# renderer, and the session itself (app/session*.cpp,
 # the view state and the script words), which the viewer and `spacewalk walk` also run.
 set(SW_SOURCES)
 foreach(dir core mesh io shapes walk)
   file(GLOB_RECURSE _s CONFIGURE_DEPENDS ${SW_SRC}/${dir}/*.cpp)
   list(APPEND SW_SOURCES ${_s})
 endforeach()
-list(APPEND SW_SOURCES ${SW_SRC}/open.cpp ${SW_SRC}/render/scene_io.cpp
+# render draws into the page's WebGL2 context (GLSL ES 3.00; render/detail/gl.hpp picks the
+# GLES3 headers); only its EGL context is for the desktop.
+file(GLOB _render CONFIGURE_DEPENDS ${SW_SRC}/render/*.cpp)
+list(FILTER _render EXCLUDE REGEX "/egl_context\\.cpp$")
+list(APPEND SW_SOURCES ${SW_SRC}/open.cpp ${_render}
   ${SW_SRC}/app/session.cpp ${SW_SRC}/app/view_state.cpp ${SW_SRC}/app/script.cpp
   ${SW_SRC}/app/script_runner.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stb_image.c)
 
@@ -63,7 +67,7 @@ target_compile_definitions(spacewalk_web PRIVATE FMT_HEADER_ONLY SPACEWALK_NO_ZL
 set(SW_EXCEPTIONS -fexceptions)
 target_compile_options(spacewalk_web PRIVATE ${SW_EXCEPTIONS} -Wall -Wno-unused-parameter)
 target_link_options(spacewalk_web PRIVATE ${SW_EXCEPTIONS} --bind -sALLOW_MEMORY_GROWTH=1
-  -sMODULARIZE=1 -sEXPORT_NAME=createSpacewalk -sENVIRONMENT=web
+  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMODULARIZE=1 -sEXPORT_NAME=createSpacewalk -sENVIRONMENT=web
   -sDISABLE_EXCEPTION_CATCHING=0)
 
 # The page's static files beside the module.

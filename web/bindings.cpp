@@ -1,15 +1,18 @@
 // The page's module (docs/web.md): the viewer's session (app/session.hpp, on walk::Walkable)
-// bound to JavaScript with embind. Every call returns text, never throws into JavaScript: a
-// failure is the CLI's one line prefixed "error: " (page.js turns it into a rejected promise).
+// and the project's renderer in the canvas's WebGL2 context, bound to JavaScript with embind. Every
+// call returns text, never throws into JavaScript: a failure is the CLI's one line prefixed "error:
+// " (page.js turns it into a rejected promise).
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/bounds.hpp>
+#include <spacewalk/render/renderer.hpp>
 #include <spacewalk/shapes/shapes_json.hpp>
 #include <spacewalk/walk/result_json.hpp>
 #include <spacewalk/walk/walkable.hpp>
 #include <spacewalk/walk/words.hpp>
 
 #include <emscripten/bind.h>
+#include <emscripten/html5.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -164,6 +167,53 @@ class Page {
     return 2.0 * v.distance * radius_ * std::tan(v.fov_deg * M_PI / 360.0) / std::max(height_px, 1);
   }
 
+  /// Make a WebGL2 context on the canvas (a CSS selector) and the renderer in it.
+  std::string attach(const std::string& canvas) {
+    return guarded([&] {
+      EmscriptenWebGLContextAttributes a;
+      emscripten_webgl_init_context_attributes(&a);
+      a.majorVersion = 2;
+      a.minorVersion = 0;
+      a.alpha = false;
+      a.antialias = true;
+      a.preserveDrawingBuffer = true;  // the screenshot button reads the canvas after a frame
+      const EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx =
+          emscripten_webgl_create_context(canvas.c_str(), &a);
+      if (ctx <= 0 || emscripten_webgl_make_context_current(ctx) != EMSCRIPTEN_RESULT_SUCCESS)
+        throw sw::Error("this browser gives the page no WebGL2 context: nothing can be drawn");
+      renderer_ = std::make_unique<sw::render::Renderer>();
+      mesh_v_ = trail_v_ = family_v_ = ~0ul;
+      return std::string();
+    });
+  }
+
+  /// Advance the transitions by dt seconds and draw a frame of width × height pixels, as
+  /// `spacewalk walk` draws one: the walking view and, in a large enough canvas, the inset.
+  /// \return "1" while a transition runs (another frame is wanted), "" when it has ended
+  std::string frame(double dt, int width, int height) {
+    return guarded([&] {
+      if (!session_ || !renderer_) return std::string();
+      const bool more = session_->update(std::max(dt, 0.0));
+      sw::app::Session& s = *session_;
+      if (mesh_v_ != s.mesh_version()) {
+        renderer_->set_mesh(s.mesh());
+        mesh_v_ = s.mesh_version();
+        trail_v_ = family_v_ = ~0ul;
+      }
+      if (trail_v_ != s.trail_version())
+        renderer_->set_trail(s.trail()), trail_v_ = s.trail_version();
+      if (family_v_ != s.family_version())
+        renderer_->set_paths(s.family_paths()), family_v_ = s.family_version();
+      renderer_->draw(s.walking_scene(), s.walking_view(), s.walking_draw(), {0, 0, width, height});
+      if (s.settings.inset && width > 300 && height > 200) {
+        const int iw = width * 3 / 10, ih = height * 3 / 10;
+        renderer_->draw(s.global_scene(), s.global_view(), s.global_draw(),
+                        {width - iw - 8, 8, iw, ih});
+      }
+      return std::string(more ? "1" : "");
+    });
+  }
+
   /// {"dimension": N, "simplex_dimension": K} of the mesh walked.
   std::string kind() const {
     if (!session_) return "{}";
@@ -187,6 +237,8 @@ class Page {
 
   std::unique_ptr<sw::app::Session> session_;
   double radius_ = 1.0;
+  std::unique_ptr<sw::render::Renderer> renderer_;
+  unsigned long mesh_v_ = ~0ul, trail_v_ = ~0ul, family_v_ = ~0ul;  ///< what it has uploaded
 };
 
 }  // namespace
@@ -205,6 +257,8 @@ EMSCRIPTEN_BINDINGS(spacewalk) {
       .function("setState", &Page::set_state)
       .function("trace", &Page::trace)
       .function("unitsPerPixel", &Page::units_per_pixel)
+      .function("attach", &Page::attach)
+      .function("frame", &Page::frame)
       .function("kind", &Page::kind)
       .function("status", &Page::status)
       .class_function("shapes", &Page::shapes);

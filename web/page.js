@@ -85,6 +85,44 @@
   function changed() {
     syncControls();
     updateLink();
+    redraw();
+  }
+
+  // ---- the canvas: the project's renderer draws a frame when something changed ----------
+  let drawing = false, wanted = false, last = 0;
+  const timing = { firstFrameMs: null, frames: 0 };
+  function redraw() {
+    wanted = true;
+    if (!drawing && page) {
+      drawing = true;
+      requestAnimationFrame(tick);
+    }
+  }
+  function tick(now) {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+    const dt = last ? Math.min((now - last) / 1000, 0.1) : 0;
+    last = now;
+    wanted = false;
+    let more = false;
+    try {
+      more = check(page.frame(dt, w, h)) === "1";
+    } catch (e) {
+      say(e.message);
+    }
+    timing.frames++;
+    if (timing.firstFrameMs === null) timing.firstFrameMs = performance.now();
+    if (more || wanted) {
+      requestAnimationFrame(tick);
+    } else {
+      drawing = false;
+      last = 0;
+    }
   }
   function run(f) {
     try {
@@ -147,12 +185,19 @@
     }),
     heading: promise((deg) => check(page.heading(Number(deg)))),
     walk: promise((dx, dy) => walk(Number(dx), Number(dy))),
+    // Steps [[dx, dy], ...] one after another; the milliseconds they took (bench/web_page.py).
+    stepMany: promise((walks) => {
+      const t0 = performance.now();
+      for (const [dx, dy] of walks) walk(Number(dx), Number(dy));
+      return performance.now() - t0;
+    }),
     script: promise((text) => check(page.script(String(text)))),
     state: promise(() => JSON.parse(check(page.state()))),
     setState: promise((s) => check(page.setState(typeof s === "string" ? s : JSON.stringify(s)))),
     trace: promise((r) => JSON.parse(check(page.trace(traceRequest(r || {}))))),
     traceText: promise((r) => check(page.trace(traceRequest(r || {})))),
     steps: () => steps.slice(),
+    timing: () => Object.assign({}, timing),
     link: () => location.href,
   };
   function toVector(a) {
@@ -183,6 +228,7 @@
     } catch (err) {
       say(err.message);
     }
+    redraw();
     scheduleLink();
   });
   const endDrag = () => {
@@ -281,16 +327,19 @@
       }, "image/png");
     });
     window.addEventListener("hashchange", () => openLink(location.hash));
+    window.addEventListener("resize", redraw);
   }
 
   api.ready = createSpacewalk({ canvas: canvas }).then((m) => {
     module = m;
     page = new m.Page();
+    const gl = page.attach("#canvas");
     fillShapes();
     wireControls();
     check(page.load("torus"));
     if (location.hash.length > 1) openLink(location.hash);
     else changed();
+    if (gl) say(gl.slice(7));  // no WebGL2: the API still walks
     return api;
   });
 })();

@@ -127,8 +127,35 @@ def cli_walk_state(bin_, mesh, script_lines, tmp):
 
 # ---- the tests ---------------------------------------------------------------------------
 
+# What the canvas shows once a frame is drawn: distinct colours of a 64×64 sample, the share
+# of pixels unlike the top-left corner (the background), whether the centre is unlike it.
+CANVAS_PIXELS = """
+new Promise((done) => {
+  const wait = () => window.spacewalk.timing().frames > 0 ? done() : requestAnimationFrame(wait);
+  wait();
+}).then(() => {
+  const c = document.getElementById("canvas"), n = 64;
+  const t = document.createElement("canvas");
+  t.width = t.height = n;
+  const g = t.getContext("2d");
+  g.drawImage(c, 0, 0, n, n);
+  const d = g.getImageData(0, 0, n, n).data;
+  const key = (i) => (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
+  const bg = key(0), colours = new Set();
+  let covered = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    colours.add(key(i));
+    if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24)
+      covered++;
+  }
+  const mid = ((n / 2) * n + n / 2) * 4;
+  return {colours: colours.size, covered: covered / (n * n), centre_differs: key(mid) !== bg};
+})"""
+
+
 def test_loads(page, bin_, tmp):
-    """The page becomes ready on the torus with no console error and says where it is."""
+    """The page becomes ready on the torus with no console error, says where it is, and the
+    canvas shows the torus."""
     s = page.value("window.spacewalk.state()")
     assert s["mesh"] == "torus", s
     assert len(s["barycentric"]) == 3 and len(s["point"]) == 3, s
@@ -140,6 +167,12 @@ def test_loads(page, bin_, tmp):
     assert shapes == listed, (shapes, listed)
     errors = page.severe_logs()
     assert not errors, errors
+    # The renderer drew the torus: many colours (shading), and the middle of the canvas,
+    # where the walker's face is, is not the background of the corners.
+    pixels = page.value(CANVAS_PIXELS)
+    assert pixels["colours"] > 50, pixels
+    assert pixels["centre_differs"], pixels
+    assert 0.05 < pixels["covered"] < 0.98, pixels
     page.d.get_screenshot_as_file(os.path.join(tmp, "page.png"))
 
 

@@ -18,19 +18,15 @@ import test_page  # noqa: E402  (the browser and the server of the tests)
 LOADS = 3
 STEPS = 5000
 
-STEP_JS = """
-const n = arguments[0];
-return window.spacewalk.load("torus:R=1,r=0.4,res=1000x500").then(() => {
-  const api = window.spacewalk;
+STEP_JS = """window.spacewalk.load("torus:R=1,r=0.4,res=1000x500").then(() => {
+  const n = arguments[0], walks = [];
   let heading = 0;
-  const walks = [];
   for (let i = 0; i < n; i++) {
     heading += 0.05 * Math.sin(0.7 * i);  // bench_session.cpp turns the same way
     walks.push([0.006 * Math.cos(heading), 0.006 * Math.sin(heading)]);
   }
-  return api.stepMany(walks).then((ms) => ms);
-});
-"""
+  return window.spacewalk.stepMany(walks);
+})"""
 
 
 def main():

@@ -86,8 +86,9 @@ endif()
 # The page (web/, docs/web.md) in headless Chromium through selenium (tests/web/test_page.py),
 # when Debian's emscripten, chromium, chromium-driver and python3-selenium are installed
 # (scripts/install-deps.sh installs them). The fixture web_build builds the page with
-# emscripten into build/web (its own CMake project, as `./dev web` does); each test then opens
-# it in a fresh browser and compares it with the CLI built here.
+# emscripten into build/web (its own CMake project, as `./dev web` does; a first build takes
+# as long as the library's); each test then opens it in a fresh browser and compares it with
+# the CLI built here.
 find_program(SPACEWALK_EMCMAKE emcmake)
 find_program(SPACEWALK_CHROMIUM chromium)
 find_program(SPACEWALK_CHROMEDRIVER chromedriver)
@@ -95,9 +96,12 @@ execute_process(COMMAND /usr/bin/python3 -c "import selenium"
   RESULT_VARIABLE _sw_selenium OUTPUT_QUIET ERROR_QUIET)
 if(SPACEWALK_EMCMAKE AND SPACEWALK_CHROMIUM AND SPACEWALK_CHROMEDRIVER AND _sw_selenium EQUAL 0
    AND NOT SPACEWALK_SANITIZE)
-  set(_web_out ${CMAKE_BINARY_DIR}/web)
+  set(SPACEWALK_WEB_BUILD ${CMAKE_BINARY_DIR}/web-build CACHE PATH
+    "Build folder of the page for the browser tests (an existing ./dev web folder may be named)")
+  set(SPACEWALK_WEB_OUT ${CMAKE_BINARY_DIR}/web CACHE PATH "Where the browser tests build the page")
+  set(_web_out ${SPACEWALK_WEB_OUT})
   add_test(NAME web_build
-    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/web -DBUILD=${CMAKE_BINARY_DIR}/web-build
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/web -DBUILD=${SPACEWALK_WEB_BUILD}
             -DOUT=${_web_out} -DEMCMAKE=${SPACEWALK_EMCMAKE} -P ${CMAKE_CURRENT_SOURCE_DIR}/web/build.cmake)
   set_tests_properties(web_build PROPERTIES FIXTURES_SETUP web TIMEOUT 3600)
   foreach(t loads drag trace link bad_input)

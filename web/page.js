@@ -74,6 +74,8 @@
   function syncControls() {
     const s = JSON.parse(check(page.state()));
     $("spec").value = s.mesh;
+    const name = s.mesh.split(":")[0];  // a built-in shape's name picks it in the list
+    if ([...$("shape").options].some((o) => o.value === name)) $("shape").value = name;
     $("mode").value = s.settings.mode;
     $("strategy").value = String(s.settings.strategy);
     $("depth").checked = s.settings.depth;

@@ -14,6 +14,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -44,7 +46,8 @@ CliResult run(const std::string& args) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("spacewalk-walk-state-" + name);
+  const fs::path d =
+      fs::temp_directory_path() / ("spacewalk-walk-state-" + std::to_string(getpid()) + "-" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace {
 
 struct Run {
@@ -105,7 +107,8 @@ TEST(TraceVolumeCli, S3AndOctopus) {
 }
 
 TEST(TraceVolumeCli, OutputFileIsNotOverwrittenWithoutForce) {
-  const auto path = std::filesystem::temp_directory_path() / "sw_curve_cli_out.json";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("sw_curve_cli_out-" + std::to_string(getpid()) + ".json");
   { std::ofstream(path) << "keep"; }
   auto r = run("trace helix --start 0:0.5 --length 1 -o " + path.string());
   EXPECT_NE(r.rc, 0);

@@ -19,6 +19,9 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <string>
+
+#include <unistd.h>
 
 using namespace sw;
 using namespace sw::walk;
@@ -605,7 +608,8 @@ TEST(WalkableRecord, ResultsKnowTheirMeshAndFilesAreCheckedAgainstIt) {
   EXPECT_EQ(j["mesh"]["simplices"], 256);
   EXPECT_EQ(j["mesh"]["dimension"], 3);
   EXPECT_EQ(j["mesh"]["simplex_dimension"], 2);
-  const auto dir = std::filesystem::temp_directory_path() / "sw_walkable_record";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sw_walkable_record-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "t.json";
   std::ofstream(file) << j.dump(2);
@@ -624,7 +628,8 @@ TEST(WalkableRecord, ResultsKnowTheirMeshAndFilesAreCheckedAgainstIt) {
 }
 
 TEST(WalkableRecord, ADirectoryHidesNoShapeAndIsNoMesh) {
-  const auto dir = std::filesystem::temp_directory_path() / "sw_walkable_dirs";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sw_walkable_dirs-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir / "torus");
   std::filesystem::create_directories(dir / "folder");
   const auto cwd = std::filesystem::current_path();

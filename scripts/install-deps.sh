@@ -20,6 +20,7 @@ PKGS=(
   fonts-dejavu-core             # titles and labels of rendered figures
   glslang-tools                 # the shaders checked as GLSL 3.30 and GLSL ES 3.00 (WebGL2)
   doxygen graphviz              # the API reference (./dev docs)
+  emscripten chromium chromium-driver python3-selenium   # the page (./dev web) and its browser tests
 )
 # Optional extras (MP4 export) are requested with SPACEWALK_EXTRAS=1.
 if [[ "${SPACEWALK_EXTRAS:-0}" == 1 ]]; then

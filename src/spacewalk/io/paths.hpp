@@ -18,10 +18,10 @@ namespace sw::io {
 /// One path for the text formats: its points in R^N, the simplex of the segment starting at
 /// each point (one fewer than the points), and the simplex it ends in. Borrows its arrays.
 struct PathView {
-  int dimension = 3;
-  const PointArray* points = nullptr;
-  const std::vector<Index>* simplices = nullptr;
-  Index end_simplex = -1;
+  int dimension = 3;                              ///< N of the points
+  const PointArray* points = nullptr;             ///< the path's points, in walking order
+  const std::vector<Index>* simplices = nullptr;  ///< simplex of the segment from point i to i+1
+  Index end_simplex = -1;                         ///< the simplex holding the last point
 };
 
 /// Write the paths as `format`, handing the text to `put` in pieces of about 1 MiB: the whole
@@ -48,6 +48,8 @@ void write_paths(const std::string& format, const std::vector<PathView>& paths, 
 /// k is points[index[k]:index[k+1]]; `faces` int32 (M,), the simplex of the segment that
 /// starts at each point (the last point of a path: the simplex it ends in; the CSV `face`
 /// column). Written straight from the arrays, without a copy.
+/// \param paths  the paths to write
+/// \param put    receives the archive's bytes, in order
 /// \param zip64  ZIP64 records for every member (write_npz)
 /// \throw ArgumentError when the arrays do not fit together; whatever `put` throws
 void write_paths_npz(const PathArrays& paths, const TextPut& put, bool zip64 = false);
@@ -58,13 +60,19 @@ void write_paths_npz(const PathArrays& paths, const TextPut& put, bool zip64 = f
 class CsvPathStream {
  public:
   /// Puts the header (`dimension` coordinates per point).
+  /// \param dimension  N of every path's points
+  /// \param put        receives the text
   CsvPathStream(int dimension, TextPut put);
+  /// Puts nothing: finish() puts the rest.
   ~CsvPathStream();
   /// The rows of the next path (numbered from 0 in the order added).
+  /// \param path  the path, of the stream's dimension
   void add(const PathView& path);
   /// The rows of path k of `paths` as the next path (its faces as path_arrays.hpp describes:
   /// the same rows as a PathView of the same points, segment faces and end simplex).
   /// \pre k < paths.num_paths(), paths.dimension is the stream's
+  /// \param paths  the arrays that hold the path
+  /// \param k      which of their paths
   void add(const PathArrays& paths, size_t k);
   /// Put what is left; call once, after the last add().
   void finish();
@@ -76,11 +84,18 @@ class CsvPathStream {
 
 /// write_paths() into one string.
 /// \throw ArgumentError as write_paths()
+/// \param format  "csv", "obj", "vect" or "vtk"
+/// \param paths   the paths, all of the same dimension
+/// \return the whole text
 std::string paths_to_text(const std::string& format, const std::vector<PathView>& paths);
 
 /// write_output() of write_paths(): the file (or standard output) is written only when the
 /// format can hold the paths.
 /// \throw as write_paths() and write_output()
+/// \param path    destination file, or "" / "-" for standard output
+/// \param format  "csv", "obj", "vect" or "vtk"
+/// \param paths   the paths, all of the same dimension
+/// \param force   replace an existing file
 void write_paths_output(const std::string& path, const std::string& format,
                         const std::vector<PathView>& paths, bool force);
 

@@ -153,8 +153,6 @@ class Renderer {
   /// \param c       the complex (K = 1, 2 or 3)
   /// \param bounds  the bounding sphere whose radius sets the scale
   void set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds);
-  /// \return whether set_mesh() has been called
-  bool has_mesh() const;
   /// The mesh of the last set_mesh(), or null.
   /// \return the complex, or nullptr before the first set_mesh()
   const SimplicialComplex* mesh() const;

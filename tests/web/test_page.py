@@ -160,7 +160,7 @@ def test_loads(page, bin_, tmp):
     assert s["mesh"] == "torus", s
     assert len(s["barycentric"]) == 3 and len(s["point"]) == 3, s
     status = page.d.find_element(By.ID, "status").text
-    assert status.startswith("torus | K=2 N=3"), status
+    assert status.startswith("torus | surface in R^3 | triangle "), status
     shapes = page.d.execute_script(
         "return [...document.querySelectorAll('#shape option')].map(o => o.value)")
     listed = [s["name"] for s in json.loads(cli(bin_, "shapes", "--json").stdout)]

@@ -3,9 +3,12 @@
 
 #include <spacewalk/core/error.hpp>
 
+#if !SPACEWALK_NO_ZLIB
 #include <zlib.h>
+#endif
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <limits>
 #include <set>
@@ -60,6 +63,23 @@ class Bytes {
   std::string s_;
 };
 
+#if SPACEWALK_NO_ZLIB
+// A build without zlib (the web page): ZIP's CRC-32 (reflected polynomial 0xEDB88320), by table.
+std::uint32_t crc_of(std::uint32_t crc, std::string_view b) {
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  for (const char ch : b) crc = table[(crc ^ std::uint8_t(ch)) & 0xff] ^ (crc >> 8);
+  return ~crc;
+}
+#else
 std::uint32_t crc_of(std::uint32_t crc, std::string_view b) {
   while (!b.empty()) {  // zlib's length is a uInt
     const size_t n = std::min<size_t>(b.size(), size_t(1) << 30);
@@ -68,6 +88,7 @@ std::uint32_t crc_of(std::uint32_t crc, std::string_view b) {
   }
   return crc;
 }
+#endif
 
 struct Member {
   std::string name, header;

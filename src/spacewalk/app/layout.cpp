@@ -12,16 +12,21 @@ void Viewer::viewports(int fw, int fh, render::Viewport& main, render::Viewport&
   const int iw = std::max(120, fw * 3 / 10), ih = std::max(90, fh * 3 / 10);
   inset = {fw - iw - 10, 10, iw, ih};
 }
-bool Viewer::in_inset(double x, double y) const {
-  if (!session->settings.inset) return false;
+Viewer::FramePoint Viewer::frame_point(double x, double y) const {
   int fw, fh, ww, wh;
   win->framebuffer_size(fw, fh);
   glfwGetWindowSize(win->handle(), &ww, &wh);
-  const double sx = double(fw) / std::max(ww, 1), sy = double(fh) / std::max(wh, 1);
-  render::Viewport m, in;
-  viewports(fw, fh, m, in);
-  const double px = x * sx, py = fh - y * sy;  // GL coordinates
-  return px >= in.x && px < in.x + in.width && py >= in.y && py < in.y + in.height;
+  FramePoint p;
+  p.x = x * double(fw) / std::max(ww, 1);
+  p.y = fh - y * double(fh) / std::max(wh, 1);
+  viewports(fw, fh, p.main, p.inset);
+  return p;
+}
+bool Viewer::in_inset(double x, double y) const {
+  if (!session->settings.inset) return false;
+  const FramePoint p = frame_point(x, y);
+  const render::Viewport& in = p.inset;
+  return p.x >= in.x && p.x < in.x + in.width && p.y >= in.y && p.y < in.y + in.height;
 }
 /// Mesh units per pixel at the interest point in the walking view.
 double Viewer::units_per_pixel() const {

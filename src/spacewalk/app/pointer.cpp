@@ -26,15 +26,10 @@ void Viewer::on_button(int button, int action, int mods) {
 }
 
 void Viewer::pick(double x, double y) {
-  int fw, fh, ww, wh;
-  win->framebuffer_size(fw, fh);
-  glfwGetWindowSize(win->handle(), &ww, &wh);
-  const double sx = double(fw) / std::max(ww, 1), sy = double(fh) / std::max(wh, 1);
-  render::Viewport main, inset;
-  viewports(fw, fh, main, inset);
+  const FramePoint p = frame_point(x, y);
   const bool ins = in_inset(x, y);
-  const render::Viewport& vp = ins ? inset : main;
-  const double px = x * sx - vp.x, py = y * sy - (fh - vp.y - vp.height);  // top-left of vp
+  const render::Viewport& vp = ins ? p.inset : p.main;
+  const double px = p.x - vp.x, py = vp.y + vp.height - p.y;  // from vp's top left, y down
   Index face;
   Vec bary;
   if (renderer->pick(ins ? session->global_scene() : session->walking_scene(),

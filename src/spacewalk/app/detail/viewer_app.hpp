@@ -153,6 +153,13 @@ struct Viewer {
   // layout.cpp
   /// Walking view = the whole framebuffer; inset = the bottom-right corner.
   void viewports(int fw, int fh, render::Viewport& main, render::Viewport& inset) const;
+  /// A window point in framebuffer pixels, y up from the bottom (GL), with both viewports.
+  struct FramePoint {
+    double x = 0, y = 0;           ///< the point
+    render::Viewport main, inset;  ///< the walking view and the inset
+  };
+  /// \param x, y  GLFW window coordinates (y down) \return the point in framebuffer pixels
+  FramePoint frame_point(double x, double y) const;
   /// Whether window point (x, y) (GLFW window coordinates) lies in the inset.
   bool in_inset(double x, double y) const;
   /// Mesh units per pixel at the interest point in the walking view.

@@ -250,6 +250,10 @@ EdgeList distinct_edges(const SimplicialComplex& c) {
   for (Index a = 0; a < nV; ++a) {
     Index* b = e.other.data() + e.first[size_t(a)];
     Index* end = e.other.data() + e.first[size_t(a) + 1];
+    if (b == end) {  // no edge at a (data() may be null: no pointer arithmetic on it)
+      e.first[size_t(a)] = w;
+      continue;
+    }
     if (end - b <= 16) {  // a few per vertex on a mesh: insertion sort
       for (Index* p = b + 1; p < end; ++p)
         for (Index* q = p; q > b && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);

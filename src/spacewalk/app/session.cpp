@@ -39,6 +39,7 @@ constexpr double kOpeningAspect = 1.6;
 /// surface seen from close by needs, never so far that the walker is lost.
 constexpr double kMinOpeningDistance = 1.2, kMaxOpeningDistance = 6.0;
 
+/// The trail keeps between 3/4 of this and this many of its newest points.
 constexpr size_t kMaxTrailPoints = 200000;
 
 }  // namespace
@@ -183,7 +184,7 @@ void Session::restore(const walk::Walker::State& s) {
 void Session::push_history() {
   if (!walker_) return;
   undo_.push_back(walker_->state());
-  if (undo_.size() > kMaxHistory) undo_.erase(undo_.begin());
+  if (undo_.size() > kMaxHistory) undo_.pop_front();
   redo_.clear();
 }
 
@@ -237,9 +238,11 @@ void Session::step(const Vec& dx) {
   for (size_t i = 1; i < p.size(); ++i)
     trail_.points.insert(trail_.points.end(), p[i].data(), p[i].data() + p.dimension());
   const size_t n = size_t(std::max(trail_.dimension, 1));
+  // The oldest quarter goes at once, so a step pays O(points added), not O(trail).
   if (trail_.points.size() / n > kMaxTrailPoints)
-    trail_.points.erase(trail_.points.begin(),
-                        trail_.points.begin() + long(trail_.points.size() - kMaxTrailPoints * n));
+    trail_.points.erase(
+        trail_.points.begin(),
+        trail_.points.begin() + long(trail_.points.size() - kMaxTrailPoints / 4 * 3 * n));
   ++trail_version_;
   // Only a transition that rotates is animated; a plain translation follows at once.
   if (walk::FrameGeodesic(before.rotation, walker_->frame().rotation).angle() > 1e-9)

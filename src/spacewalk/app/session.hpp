@@ -295,8 +295,9 @@ class Session {
   OpenOptions open_options_;
   std::shared_ptr<const walk::Walkable> walkable_;  ///< outlives every walker built on it
   std::optional<walk::Walker> walker_;
-  walk::Walker::State start_;  ///< where reset() goes back to
-  std::vector<walk::Walker::State> undo_, redo_;
+  walk::Walker::State start_;             ///< where reset() goes back to
+  std::deque<walk::Walker::State> undo_;  ///< oldest first; a step drops the oldest in O(1)
+  std::vector<walk::Walker::State> redo_;
   Vec centroid_;
   render::Polyline trail_;
   std::vector<render::Polyline> family_;

@@ -64,11 +64,14 @@ target_include_directories(spacewalk_web PRIVATE ${SW_ROOT}/src ${CMAKE_BINARY_D
 # XML files are refused with one line (io/field.cpp, io/vtu.cpp).
 target_compile_definitions(spacewalk_web PRIVATE FMT_HEADER_ONLY SPACEWALK_NO_ZLIB=1
   SPACEWALK_NO_TINYXML2=1 EIGEN_MPL2_ONLY)
-set(SW_EXCEPTIONS -fexceptions)
+# WebAssembly's own exceptions (emscripten's cache ships libc++ and libc++abi built for them):
+# the JavaScript emulation would leave the module through an invoke_* trampoline at every call
+# that may throw, the walk's inner calls included.
+set(SW_EXCEPTIONS -fwasm-exceptions)
 target_compile_options(spacewalk_web PRIVATE ${SW_EXCEPTIONS} -Wall -Wno-unused-parameter)
 target_link_options(spacewalk_web PRIVATE ${SW_EXCEPTIONS} --bind -sALLOW_MEMORY_GROWTH=1
-  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMODULARIZE=1 -sEXPORT_NAME=createSpacewalk -sENVIRONMENT=web
-  -sDISABLE_EXCEPTION_CATCHING=0)
+  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMODULARIZE=1 -sEXPORT_NAME=createSpacewalk
+  -sENVIRONMENT=web)
 
 # The page's static files beside the module.
 foreach(f index.html page.js page.css)

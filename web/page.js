@@ -92,7 +92,10 @@
 
   // ---- the canvas: the project's renderer draws a frame when something changed ----------
   let drawing = false, wanted = false, last = 0;
-  const timing = { firstFrameMs: null, frames: 0 };
+  // performance.now() (ms since navigation) when the module was instantiated, when the page
+  // was ready (renderer made, torus loaded), when the first frame was drawn; how long that
+  // frame's draw call took (the mesh's upload and the first use of each shader).
+  const timing = { moduleMs: null, readyMs: null, firstFrameMs: null, firstDrawMs: null, frames: 0 };
   function redraw() {
     wanted = true;
     if (!drawing && page) {
@@ -100,7 +103,8 @@
       requestAnimationFrame(tick);
     }
   }
-  function tick(now) {
+  // The canvas's drawing buffer at the size it is shown; [width, height] in pixels.
+  function sizeCanvas() {
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
@@ -108,17 +112,25 @@
       canvas.width = w;
       canvas.height = h;
     }
+    return [w, h];
+  }
+  function tick(now) {
+    const [w, h] = sizeCanvas();
     const dt = last ? Math.min((now - last) / 1000, 0.1) : 0;
     last = now;
     wanted = false;
     let more = false;
+    const t0 = performance.now();
     try {
       more = check(page.frame(dt, w, h)) === "1";
     } catch (e) {
       say(e.message);
     }
     timing.frames++;
-    if (timing.firstFrameMs === null) timing.firstFrameMs = performance.now();
+    if (timing.firstFrameMs === null) {
+      timing.firstFrameMs = performance.now();
+      timing.firstDrawMs = timing.firstFrameMs - t0;
+    }
     if (more || wanted) {
       requestAnimationFrame(tick);
     } else {
@@ -332,7 +344,17 @@
     window.addEventListener("resize", redraw);
   }
 
-  api.ready = createSpacewalk({ canvas: canvas }).then((m) => {
+  const loading = createSpacewalk({ canvas: canvas });  // fetches and compiles in the background
+  // Meanwhile the canvas gets its size and its WebGL2 context (a browser's first context is
+  // slow to make), with the attributes Page.attach asks for, so attach finds it ready and the
+  // first frame reallocates no drawing buffer.
+  sizeCanvas();
+  canvas.getContext("webgl2", {
+    alpha: false, depth: true, stencil: false, antialias: true, premultipliedAlpha: true,
+    preserveDrawingBuffer: true, powerPreference: "default", failIfMajorPerformanceCaveat: false,
+  });
+  api.ready = loading.then((m) => {
+    timing.moduleMs = performance.now();
     module = m;
     page = new m.Page();
     const gl = page.attach("#canvas");
@@ -342,6 +364,7 @@
     if (location.hash.length > 1) openLink(location.hash);
     else changed();
     if (gl) say(gl.slice(7));  // no WebGL2: the API still walks
+    timing.readyMs = performance.now();
     return api;
   });
 })();

@@ -19,22 +19,13 @@
 #include <string>
 #include <vector>
 
+#include "sanitizer.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
 const fs::path kHostileDir = fs::path(SPACEWALK_TEST_DIR) / "hostile";
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SW_UNDER_ASAN 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(SW_UNDER_ASAN)
-constexpr bool kUnderAsan = true;
-#else
-constexpr bool kUnderAsan = false;
-#endif
 
 /// One line of EXPECTATIONS.tsv: file, exit code, line ("-" = not checked; "NAME:LINE" when
 /// the problem is in an included file NAME of tests/hostile), expectation [, extra args].

@@ -16,6 +16,8 @@
 
 #include <unistd.h>
 
+#include "sanitizer.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -178,9 +180,10 @@ TEST(WalkState, AWalkLineOverTheBudgetIsRefusedBeforeItsFirstStep) {
   // it would grow to gigabytes before any step ended).
   const fs::path d = scratch("budget");
   std::ofstream(d / "s.txt") << "anim 0\nwalk 90 1e9 10\n";
-  const CliResult r = run_line("sh -c 'ulimit -v 1048576; exec " + std::string(SPACEWALK_BIN) +
-                               " walk torus --script " + (d / "s.txt").string() + " -o " +
-                               (d / "out").string() + " --size 64x48 --no-mp4 -q'");
+  const CliResult r =
+      run_line(std::string("sh -c '") + (kUnderAsan ? "" : "ulimit -v 1048576; ") + "exec " +
+               std::string(SPACEWALK_BIN) + " walk torus --script " + (d / "s.txt").string() +
+               " -o " + (d / "out").string() + " --size 64x48 --no-mp4 -q'");
   EXPECT_EQ(r.rc, 1) << r.out;
   EXPECT_NE(r.out.find("s.txt:2: walk: over the crossing budget: this walk of length 1e+09 "
                        "would make about"),

@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "sanitizer.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -50,8 +52,9 @@ Result run(const std::string& args) {
   return run_shell(std::string(SPACEWALK_BIN) + " " + args);
 }
 
-/// The command under `ulimit -v kib` (address space in KiB).
+/// The command under `ulimit -v kib` (address space in KiB); unlimited under ASan.
 Result run_limited(long kib, const std::string& args) {
+  if (kUnderAsan) return run(args);
   return run_shell("sh -c 'ulimit -v " + std::to_string(kib) + "; exec " +
                    std::string(SPACEWALK_BIN) + " " + args + "'");
 }

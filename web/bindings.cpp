@@ -167,8 +167,7 @@ class Page {
     return 2.0 * v.distance * radius_ * std::tan(v.fov_deg * M_PI / 360.0) / std::max(height_px, 1);
   }
 
-  /// Make a WebGL2 context on the canvas (a CSS selector) and the renderer in it (page.js
-  /// makes the context first with these attributes, while the module loads).
+  /// Make a WebGL2 context on the canvas (a CSS selector) and the renderer in it.
   std::string attach(const std::string& canvas) {
     return guarded([&] {
       EmscriptenWebGLContextAttributes a;

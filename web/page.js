@@ -344,16 +344,10 @@
     window.addEventListener("resize", redraw);
   }
 
-  const loading = createSpacewalk({ canvas: canvas });  // fetches and compiles in the background
-  // Meanwhile the canvas gets its size and its WebGL2 context (a browser's first context is
-  // slow to make), with the attributes Page.attach asks for, so attach finds it ready and the
-  // first frame reallocates no drawing buffer.
+  // The canvas takes its shown size before its context is made, so the first frame
+  // reallocates no drawing buffer.
   sizeCanvas();
-  canvas.getContext("webgl2", {
-    alpha: false, depth: true, stencil: false, antialias: true, premultipliedAlpha: true,
-    preserveDrawingBuffer: true, powerPreference: "default", failIfMajorPerformanceCaveat: false,
-  });
-  api.ready = loading.then((m) => {
+  api.ready = createSpacewalk({ canvas: canvas }).then((m) => {
     timing.moduleMs = performance.now();
     module = m;
     page = new m.Page();

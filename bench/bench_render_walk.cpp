@@ -1,7 +1,9 @@
 // One frame of headless recording (`spacewalk walk`, app::HeadlessFrames) on the 1M-face
 // torus at 800×600 (the command's default size, 4× MSAA): a walker step, the walking view and
 // the inset drawn, the image read back. PNG encoding is timed apart (BM_EncodePng), as the
-// command writes every frame.
+// command writes every frame. `drawn_per_frame`: the surface triangles a frame sends through
+// the vertex stage (the walking view's chunks inside the view; the inset's surface is drawn
+// once and reused).
 #include <spacewalk/app/headless_frames.hpp>
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/linalg.hpp>
@@ -35,12 +37,15 @@ void BM_HeadlessWalkFrame(benchmark::State& state, const char* spec) {
   sw::app::HeadlessFrames frames(s, 800, 600);
   frames.draw();  // warm-up: shader compile
   const auto before = frames.renderer().upload_stats();
+  double drawn = 0;
   for (auto _ : state) {
     s.step(sw::Vec2(0.0, 0.01));  // as a script's `walk` line: one step per frame
     benchmark::DoNotOptimize(frames.draw());
+    drawn += double(frames.drawn_triangles());
   }
   const auto after = frames.renderer().upload_stats();
   state.counters["triangles"] = double(frames.renderer().drawn_triangles(false));
+  state.counters["drawn_per_frame"] = drawn / double(state.iterations());
   state.counters["mesh_bytes_per_frame"] =
       double(after.mesh_bytes - before.mesh_bytes) / double(state.iterations());
   state.counters["line_bytes_per_frame"] =

@@ -1,6 +1,7 @@
 // Headless recording (`spacewalk walk`, app::HeadlessFrames): the mesh is uploaded once and a
-// frame sends only its view and the trail; the pictures are those of a renderer that is given
-// the mesh afresh before every frame.
+// frame sends only its view and the trail, the inset's surface is drawn once and reused; the
+// pictures are those of a renderer that is given the mesh afresh and draws everything before
+// every frame. Culling the walking view's chunks outside the view changes no pixel.
 #include <spacewalk/app/headless_frames.hpp>
 #include <spacewalk/app/script.hpp>
 #include <spacewalk/app/session.hpp>
@@ -10,6 +11,7 @@
 
 #include "render_support.hpp"
 
+#include <utility>
 #include <vector>
 
 using namespace sw;
@@ -61,10 +63,70 @@ TEST(RenderRecording, TwentyFrameWalkUploadsTheMeshOnceAndDrawsTheSamePictures) 
   EXPECT_EQ(n, 20);
   EXPECT_TRUE(moved) << "the walk changed nothing on screen";
   EXPECT_EQ(differing, 0) << "frames differ from the per-frame upload path";
+  // The global view did not change: its surface was drawn for the first frame alone.
+  EXPECT_EQ(frames.inset_redraws(), 1);
   const auto at_end = frames.renderer().upload_stats();
   EXPECT_EQ(at_end.mesh_uploads, 1);
   EXPECT_EQ(at_end.mesh_bytes, at_start.mesh_bytes) << "mesh data re-sent during the walk";
   // The trail grew by one point per frame: each re-upload is the trail, O(frames), not O(mesh).
   EXPECT_GT(at_end.line_bytes, at_start.line_bytes);
   EXPECT_LT(at_end.line_bytes - at_start.line_bytes, at_start.mesh_bytes / 4);
+}
+
+TEST(RenderRecording, TheInsetIsDrawnAgainWhenItsOptionsChange) {
+  NEED_GL();
+  app::Session s("torus:res=60x30");
+  const int w = 320, h = 240;
+  app::HeadlessFrames frames(s, w, h);
+  frames.draw();
+  s.settings.shading = render::Shading::kSmooth;
+  s.settings.opacity = 0.6;  // translucent: the transparency pass is part of the fixed layer
+  const render::Image img = frames.draw();
+  EXPECT_EQ(frames.inset_redraws(), 2);
+  EXPECT_TRUE(img.rgba == fresh_upload_frame(s, w, h).rgba);
+  s.step(Vec2(0.0, 0.05));
+  const render::Image moved = frames.draw();
+  EXPECT_EQ(frames.inset_redraws(), 2);
+  EXPECT_TRUE(moved.rgba == fresh_upload_frame(s, w, h).rgba);
+}
+
+namespace {
+
+// The walking view of `spec` drawn with and without culling; `drawn` and `total` are the
+// triangles sent with culling and the mesh's.
+void walking_view_culled(const char* spec, double distance, render::Image& culled,
+                         render::Image& full, size_t& drawn, size_t& total) {
+  app::Session s(spec);
+  s.settings.distance = distance;
+  render::Renderer r;
+  r.set_mesh(s.mesh());
+  const int w = 320, h = 240;
+  render::DrawOptions d = s.walking_draw();
+  d.cull = true;
+  culled = r.render_image(s.walking_scene(), s.walking_view(), d, w, h);
+  drawn = r.last_drawn_triangles();
+  d.cull = false;
+  full = r.render_image(s.walking_scene(), s.walking_view(), d, w, h);
+  EXPECT_EQ(r.last_drawn_triangles(), r.drawn_triangles(false));
+  total = r.drawn_triangles(false);
+}
+
+}  // namespace
+
+TEST(RenderRecording, CullingTheWalkingViewChangesNoPixel) {
+  NEED_GL();
+  // A plane and a torus in R^3 seen from close by (most of a torus lies behind the patch in
+  // view, inside the view volume: only a close view culls), and the Clifford torus in R^4
+  // through the 4D perspective (a chunk's ball bounded through e / (e + w)).
+  const std::pair<const char*, double> cases[] = {
+      {"plane:res=200x200", 1.2}, {"torus:res=400x100", 0.3}, {"clifford-torus:res=240x120", 1.2}};
+  for (const auto& [spec, distance] : cases) {
+    SCOPED_TRACE(spec);
+    render::Image culled, full;
+    size_t drawn = 0, total = 0;
+    walking_view_culled(spec, distance, culled, full, drawn, total);
+    EXPECT_LT(drawn, total) << "no chunk was culled";
+    EXPECT_GT(drawn, 0u);
+    EXPECT_TRUE(culled.rgba == full.rgba) << "culling changed the picture";
+  }
 }

@@ -1,7 +1,9 @@
 // The draw passes of a frame (renderer.hpp, draw and render_image): the surface (with
 // order-independent transparency for translucent sheets), curves, wireframe, paths and trail,
 // the x-ray pass, then the 2D overlay. Every pass draws corners with glDrawArrays that read
-// their records from data textures (detail/shaders.hpp).
+// their records from data textures (detail/shaders.hpp); the surface only from the chunks that
+// reach into the view (culling.cpp). Layer::kFixed stops after the surface or curve,
+// Layer::kWalker draws the passes after it.
 #include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/renderer_impl.hpp>
 #include <spacewalk/render/framebuffer.hpp>
@@ -9,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace sw::render {
 namespace {
@@ -73,10 +77,12 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x, vp.y, vp.width, vp.height);
-  if (d.clear) {
+  const bool fixed = d.layer != Layer::kWalker, walker = d.layer != Layer::kFixed;
+  m.last_drawn = 0;
+  if (fixed && d.clear) {  // the walker's layer goes over the fixed one, its depth included
     glClearColor(d.background[0], d.background[1], d.background[2], d.background[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  } else {
+  } else if (fixed) {
     glClear(GL_DEPTH_BUFFER_BIT);
   }
   const Camera cam = make_camera(v, radius_, double(vp.width) / std::max(vp.height, 1));
@@ -169,7 +175,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     // Near-walker selection (K = 3 walking views); each record keeps its simplex, so
     // per-simplex colours hold in the full, decimated and near selections alike.
     const bool near = m.K == 3 && d.near_radius > 0 && !m.cpu_path;
-    if (near) m.select_near(f, center_, double(d.near_radius) * radius_);
+    if (near && fixed) m.select_near(f, center_, double(d.near_radius) * radius_);
     const bool lod = !near && d.reduced && m.lod_count > 0;
     glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
     glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.surface_color.data());
@@ -184,25 +190,33 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     // Translucent sheets: weighted blended OIT into the side targets (the surface is the first
     // thing drawn, so no depth is needed there), composited once over the target; where the
     // context cannot render to half floats, blended in drawing order.
-    const bool oit = translucent && d.oit && m.oit.available();
+    const bool oit = fixed && translucent && d.oit && m.oit.available();
     if (oit) {
       m.oit.begin(vp);
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 1);
       glUniform1f(glGetUniformLocation(m.mesh_prog, "uOitDepth"),
                   float(std::max(v.distance, 0.01) * radius_));
     }
-    if (near)
-      m.draw_records(m.mesh_prog, m.near_tris, 0, m.near_count, 3);
-    else if (lod)
-      m.draw_records(m.mesh_prog, m.lod_tris, 0, m.lod_count, 3);
-    else
-      m.draw_records(m.mesh_prog, m.tris, 0, m.tri_count, 3);
+    if (fixed) {
+      std::vector<std::pair<GLsizei, GLsizei>> ranges{{0, m.tri_count}};
+      if (near)
+        ranges = {{0, m.near_count}};
+      else if (lod)
+        ranges = {{0, m.lod_count}};
+      else if (d.cull && !m.chunk_radius.empty())
+        ranges = m.visible_ranges(f, cam, center_);
+      detail::DataTexture& records = near ? m.near_tris : lod ? m.lod_tris : m.tris;
+      for (const auto& [first, count] : ranges) {
+        m.draw_records(m.mesh_prog, records, first, count, 3);
+        m.last_drawn += size_t(count);
+      }
+    }
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 0);
     if (oit) {
       m.oit.composite(vp);
       glUseProgram(m.mesh_prog);
     }
-    if (d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
+    if (walker && d.highlight_face && s.face >= 0 && s.face < m.mesh->num_simplices()) {
       const GLsizei per = m.K == 3 ? 4 : 1;
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uDepthColor"), 0);
       glUniform1i(glGetUniformLocation(m.mesh_prog, "uVertexColor"), 0);
@@ -211,7 +225,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"), m.K == 3 ? 0.45f : 1.0f);
       glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.highlight_color.data());
       glPolygonOffset(0.5f, 1.0f);
-      m.draw_records(m.mesh_prog, m.tris, GLsizei(s.face) * per, per, 3);
+      m.draw_records(m.mesh_prog, m.tris, m.simplex_slot[size_t(s.face)] * per, per, 3);
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);
@@ -233,12 +247,12 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   const float curve_px = (d.tubes ? d.tube_px : d.line_px + 2.0f) * ps;
   const float path_px = (d.tubes ? d.tube_px : d.line_px) * ps;
   auto curve_and_lines = [&] {
-    if (have && m.K == 1 && d.surface) {  // curves are drawn as lines
+    if (fixed && have && m.K == 1 && d.surface) {  // curves are drawn as lines
       halo_pass(m.paths, curve_px, true, m.edge_count);
       line_pass(m.paths, d.curve_color, false, curve_px, d.tubes, d.depth_color, true, 0,
                 m.edge_count);
     }
-    if (have && m.K == 1 && face_ok)
+    if (walker && have && m.K == 1 && face_ok)
       line_pass(m.paths, d.highlight_color, false, (d.line_px + 4.0f) * ps, true, false, true,
                 GLsizei(s.face), 1);
   };
@@ -254,6 +268,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                 m.trail.count);
   };
   curve_and_lines();
+  if (!walker) {
+    glDisable(GL_SCISSOR_TEST);
+    return;
+  }
   if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0))
     line_pass(m.paths, d.wire_color, false, 1.0f * ps, false, false, true, 0, m.edge_count);
   family_and_trail();
@@ -271,7 +289,7 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                   line_alpha * (m.K == 3 ? 0.45f : 1.0f));
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(0.5f, 1.0f);
-      m.draw_records(m.mesh_prog, m.tris, GLsizei(s.face) * per, per, 3);
+      m.draw_records(m.mesh_prog, m.tris, m.simplex_slot[size_t(s.face)] * per, per, 3);
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
     if (m.K == 1 && face_ok)

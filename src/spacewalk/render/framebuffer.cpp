@@ -82,4 +82,13 @@ void Framebuffer::blit_to(unsigned target, int x, int y, int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
+void Framebuffer::copy_rect_to(Framebuffer& target, int x, int y, int w, int h) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.fbo_);
+  glDisable(GL_SCISSOR_TEST);  // the scissor clips blits too
+  glBlitFramebuffer(x, y, x + w, y + h, x, y, x + w, y + h,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo_);
+}
+
 }  // namespace sw::render

@@ -39,6 +39,17 @@ class Framebuffer {
   /// \param w       width of the rectangle
   /// \param h       height of the rectangle
   void blit_to(unsigned target, int x, int y, int w, int h);
+  /// Copy the colour and depth samples of the rectangle (x, y, w, h) into the same rectangle of
+  /// `target`, unchanged (a layer drawn once and reused, Layer::kFixed).
+  /// \pre target has this target's size and samples
+  /// \param target  the framebuffer copied into
+  /// \param x       left edge in pixels
+  /// \param y       bottom edge in pixels
+  /// \param w       width of the rectangle
+  /// \param h       height of the rectangle
+  void copy_rect_to(Framebuffer& target, int x, int y, int w, int h) const;
+  /// \return the MSAA samples of the target (0: none)
+  int samples() const { return samples_; }
   /// \return the width in pixels
   int width() const { return w_; }
   /// \return the height in pixels

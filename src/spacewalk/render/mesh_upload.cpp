@@ -45,12 +45,19 @@ void Renderer::set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds
   // each with its simplex.
   const Index ns = c.num_simplices();
   std::vector<std::int32_t> tris;
+  m.simplex_slot.clear();
   if (m.K >= 2) {
     tris.reserve(size_t(ns) * (m.K == 3 ? 16 : 4));
-    for (Index s = 0; s < ns; ++s) detail::append_triangle_records(c, s, tris);
+    m.simplex_slot.resize(size_t(ns));
+    const std::vector<Index> order = detail::spatial_order(c, center_, radius_);
+    for (size_t k = 0; k < order.size(); ++k) {
+      m.simplex_slot[size_t(order[k])] = std::int32_t(k);
+      detail::append_triangle_records(c, order[k], tris);
+    }
   }
   m.tris.upload(tris);
   m.tri_count = GLsizei(tris.size() / 4);
+  m.build_chunks(tris, center_, radius_);
   m.build_lod();
   m.tet_center.clear();
   m.tet_radius.clear();

@@ -39,6 +39,15 @@ namespace sw::render {
 /// tangent planes carried through the projection).
 enum class Shading { kFlat, kSmooth };
 
+/// Which part of a frame draw() draws. A view whose camera and options stay the same while the
+/// walker moves (the global inset) keeps its fixed layer and draws only the walker's layer
+/// over a copy of it each frame: the two layers are the passes of kAll, in the same order.
+enum class Layer {
+  kAll,    ///< everything
+  kFixed,  ///< clear, then the surface or curve alone (no current face, lines or overlay)
+  kWalker  ///< the rest, over a target holding the fixed layer (nothing is cleared)
+};
+
 /// Relative margin auto-fitting leaves around the drawn object (fraction of the half-image).
 inline constexpr double kFitMargin = 0.06;
 
@@ -108,8 +117,14 @@ struct DrawOptions {
   /// Alpha < 1 makes a translucent image (render_image returns straight, not premultiplied,
   /// alpha); with alpha 1 every pixel is opaque.
   Rgba background{1.0f, 1.0f, 1.0f, 1.0f};
-  bool clear = true;  ///< clear the viewport first
-  std::string title;  ///< optional caption drawn at the top left
+  bool clear = true;          ///< clear the viewport first
+  std::string title;          ///< optional caption drawn at the top left
+  Layer layer = Layer::kAll;  ///< which passes to draw (Layer)
+  /// Skip the spatial chunks of the surface whose bounding sphere lies wholly outside the
+  /// view volume (the same picture, fewer triangles through the vertex stage).
+  bool cull = true;
+  /// \param o  other options \return whether every option is the same
+  bool operator==(const DrawOptions& o) const = default;
 };
 
 /// What the walker says about this frame.
@@ -166,6 +181,10 @@ class Renderer {
   /// \param reduced  with the level of detail
   /// \return the triangle count
   size_t drawn_triangles(bool reduced) const;
+  /// Surface triangles the last draw() sent through the vertex stage, after the chunks
+  /// outside the view were culled (DrawOptions::cull).
+  /// \return the triangle count
+  size_t last_drawn_triangles() const;
   /// Path families (replaces the previous set). More than kDistinctPathColors paths are
   /// recoloured by index, path i of n at viridis((i / (n − 1)) · 0.85) (the light end left
   /// out to stay readable on white), so every path has its own colour.

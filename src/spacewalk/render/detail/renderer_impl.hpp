@@ -11,6 +11,7 @@
 #include <spacewalk/render/renderer.hpp>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace sw::render {
@@ -24,6 +25,10 @@ inline constexpr int kTetFaces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 
 /// (K = 2) or the four faces of the tetrahedron (K = 3).
 void append_triangle_records(const SimplicialComplex& mesh, Index s,
                              std::vector<std::int32_t>& out);
+
+/// The simplices of `mesh` in Morton order of their centroids' first four coordinates within
+/// the sphere (center, radius): neighbours in the list are neighbours in space.
+std::vector<Index> spatial_order(const SimplicialComplex& mesh, const Vec& center, double radius);
 
 /// Texture units of the data textures (the overlay uses 1, the transparency composite 2, 3).
 enum Unit : int {
@@ -64,6 +69,19 @@ struct Renderer::Impl {
   detail::DataTexture tris{detail::DataTexture::Kind::kInt};   // every triangle: (v0, v1, v2, s)
   detail::DataTexture edges{detail::DataTexture::Kind::kInt};  // every edge: (a, b, 0, 0)
   GLsizei tri_count = 0, edge_count = 0;
+  // Spatial chunks of the triangle records for view culling: the records are stored simplex
+  // by simplex in a spatial order (spatial_order), so runs of kChunkRecords consecutive
+  // records are compact; each run has its bounding sphere in R^N, relative to the mesh centre.
+  static constexpr GLsizei kChunkRecords = 256;
+  std::vector<std::int32_t> simplex_slot;          // simplex -> its place in that order
+  std::vector<double> chunk_center, chunk_radius;  // N per chunk, 1 per chunk
+  // scale: the object radius (the rounding margin)
+  void build_chunks(const std::vector<std::int32_t>& records, const Vec& center, double scale);
+  /// The record ranges (first, count) of the chunks whose sphere reaches into the view
+  /// volume of frame `f` and camera `cam`, neighbours merged.
+  std::vector<std::pair<GLsizei, GLsizei>> visible_ranges(const ViewFrame& f, const Camera& cam,
+                                                          const Vec& center) const;
+  size_t last_drawn = 0;  // surface triangles of the last draw()
   bool vertex_colors = false, simplex_colors = false, tangents = false;
   std::vector<double> tangent_ambient;  // CPU path: 2 × N per vertex
   void upload_tangents();

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 
 namespace sw::render {
 
@@ -49,7 +50,10 @@ void Renderer::set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds
   if (m.K >= 2) {
     tris.reserve(size_t(ns) * (m.K == 3 ? 16 : 4));
     m.simplex_slot.resize(size_t(ns));
-    const std::vector<Index> order = detail::spatial_order(c, center_, radius_);
+    std::vector<Index> order(static_cast<size_t>(ns));
+    std::iota(order.begin(), order.end(), Index(0));
+    const bool culled = size_t(ns) * (m.K == 3 ? 4 : 1) >= size_t(m.kCulledRecords);
+    if (culled) order = detail::spatial_order(c, center_, radius_);
     for (size_t k = 0; k < order.size(); ++k) {
       m.simplex_slot[size_t(order[k])] = std::int32_t(k);
       detail::append_triangle_records(c, order[k], tris);
@@ -57,7 +61,9 @@ void Renderer::set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds
   }
   m.tris.upload(tris);
   m.tri_count = GLsizei(tris.size() / 4);
-  m.build_chunks(tris, center_, radius_);
+  m.chunk_center.clear();
+  m.chunk_radius.clear();
+  if (m.tri_count >= m.kCulledRecords) m.build_chunks(tris, center_, radius_);
   m.build_lod();
   m.tet_center.clear();
   m.tet_radius.clear();

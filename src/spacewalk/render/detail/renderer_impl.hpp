@@ -69,10 +69,11 @@ struct Renderer::Impl {
   detail::DataTexture tris{detail::DataTexture::Kind::kInt};   // every triangle: (v0, v1, v2, s)
   detail::DataTexture edges{detail::DataTexture::Kind::kInt};  // every edge: (a, b, 0, 0)
   GLsizei tri_count = 0, edge_count = 0;
-  // Spatial chunks of the triangle records for view culling: the records are stored simplex
-  // by simplex in a spatial order (spatial_order), so runs of kChunkRecords consecutive
-  // records are compact; each run has its bounding sphere in R^N, relative to the mesh centre.
-  static constexpr GLsizei kChunkRecords = 256;
+  // Spatial chunks of the triangle records for view culling: the records of a mesh of at
+  // least kCulledRecords are stored simplex by simplex in a spatial order (spatial_order), so
+  // runs of kChunkRecords consecutive records are compact; each run has its bounding sphere in
+  // R^N, relative to the mesh centre. A smaller mesh keeps its file order and is drawn whole.
+  static constexpr GLsizei kChunkRecords = 256, kCulledRecords = 64 * kChunkRecords;
   std::vector<std::int32_t> simplex_slot;          // simplex -> its place in that order
   std::vector<double> chunk_center, chunk_radius;  // N per chunk, 1 per chunk
   // scale: the object radius (the rounding margin)

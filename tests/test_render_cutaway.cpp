@@ -4,6 +4,7 @@
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/mesh/kuhn.hpp>
+#include <spacewalk/render/cut_view.hpp>
 #include <spacewalk/render/cutaway.hpp>
 #include <spacewalk/render/picture.hpp>
 #include <spacewalk/shapes/shapes.hpp>
@@ -12,6 +13,7 @@
 
 #include "render_support.hpp"
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -170,14 +172,21 @@ struct Colours {
   size_t object = 0, red = 0, blue = 0, grey = 0;
 };
 
-// The object's pixels (not the white background, not the colour bar at the right) by hue.
+// The object's pixels (not the white background, not the faint silhouette of what a cut-away
+// or slice leaves out, not the colour bar at the right) by hue.
 Colours colours(const render::Image& img) {
+  const render::Rgba ink = render::silhouette_options(render::DrawOptions{}).surface_color;
+  int tint[3];
+  for (int k = 0; k < 3; ++k)
+    tint[k] = int(std::lround(255 * (1 - ink[3] + ink[size_t(k)] * ink[3])));
   Colours c;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width * 4 / 5; ++x) {
       const std::uint8_t* p = img.pixel(x, y);
       const int R = p[0], G = p[1], B = p[2];
       if (R > 235 && G > 235 && B > 235) continue;
+      if (std::abs(R - tint[0]) <= 1 && std::abs(G - tint[1]) <= 1 && std::abs(B - tint[2]) <= 1)
+        continue;
       ++c.object;
       c.red += R > B + 40;
       c.blue += B > R + 40;
@@ -231,4 +240,138 @@ TEST(CutAwayPicture, OnlyA3ManifoldIsCut) {
   EXPECT_THROW(render::set_picture_option(o, "cut", 11.0, "--cut"), ArgumentError);
   EXPECT_THROW(render::set_picture_option(o, "cut_shape", std::string("cube"), "--cut-shape"),
                ArgumentError);
+}
+
+TEST(CutAwayPicture, S3CutWithoutAWalkerShowsNearAndFarToo) {
+  NEED_GL();
+  // `render s3 --cut 0.6`: opened where S^3 leans into w across the screen (picture.cpp).
+  const SimplicialComplex m = SimplicialComplex::build(shapes::make_shape("s3"));
+  render::PictureOptions o;
+  o.width = 640, o.height = 480;
+  render::set_picture_option(o, "cut", 0.6, "--cut");
+  const Colours c = colours(render::render_picture(m, "s3", o).image);
+  ASSERT_GT(c.object, size_t(640 * 480 / 20));
+  EXPECT_GT(c.red, c.object / 20) << "far reads red";
+  EXPECT_GT(c.blue, c.object / 20) << "near reads blue";
+  EXPECT_LT(c.grey, c.object * 3 / 10);
+}
+
+namespace {
+
+// Neighbouring pixels (across and down) of opposite colour families, far red-ish and near
+// blue-ish: a clean picture changes family only along the curves where a sheet ends.
+size_t speckle(const render::Image& img) {
+  auto family = [&](int x, int y) {
+    const std::uint8_t* p = img.pixel(x, y);
+    return p[0] > p[2] + 40 ? 1 : p[2] > p[0] + 40 ? -1 : 0;
+  };
+  size_t flips = 0;
+  for (int y = 0; y + 1 < img.height; ++y)
+    for (int x = 0; x + 1 < img.width * 4 / 5; ++x) {
+      const int f = family(x, y);
+      flips += f * family(x + 1, y) < 0;
+      flips += f * family(x, y + 1) < 0;
+    }
+  return flips;
+}
+
+}  // namespace
+
+TEST(CutAwayPicture, S3SliceShowsTheSheetNearerIn4D) {
+  NEED_GL();
+  // The slice of S^3 is a round 2-sphere; the 3D projection lays its two hemispheres (w below
+  // and above its centre, the middle of its depth range) on one disc, exactly in the plane of
+  // the screen, so their 3D depths tie everywhere. The 4D eye sees the near hemisphere: the
+  // near half of the colour map, with no red and no speckle, the same on every run.
+  const app::Session s("s3");
+  const render::SceneState at = s.walking_scene();
+  for (const char* projection : {"perspective", "orthographic"})
+    for (bool walker : {false, true}) {
+      render::PictureOptions o;
+      o.width = 640, o.height = 480;
+      render::set_picture_option(o, "slice", true, "--slice");
+      render::set_picture_option(o, "projection", std::string(projection), "--projection");
+      auto draw = [&] {
+        return walker ? render::render_picture(s.mesh(), "s3", o, &at.frame, at.face).image
+                      : render::render_picture(s.mesh(), "s3", o).image;
+      };
+      const render::Image img = draw();
+      const Colours c = colours(img);
+      SCOPED_TRACE(std::string(projection) + (walker ? ", walker's frame" : ", whole"));
+      ASSERT_GT(c.object, size_t(640 * 480 / 20));
+      EXPECT_LT(c.red, c.object / 100) << "the far hemisphere is hidden";
+      EXPECT_GT(c.blue, c.object / 4) << "the near one shows";
+      EXPECT_LT(speckle(img), c.object / 200);
+      EXPECT_EQ(draw().rgba, img.rgba) << "deterministic";
+    }
+}
+
+namespace {
+
+// Two unit squares at the same x, y, z (0) in R^4, at w = 0 and w = 1, the far one first or
+// last in the file.
+SimplicialComplex two_sheets(bool far_first) {
+  MeshData d;
+  d.N = 4, d.K = 2;
+  for (double w : far_first ? std::array{1.0, 0.0} : std::array{0.0, 1.0})
+    for (int k = 0; k < 4; ++k)
+      d.positions.insert(d.positions.end(), {double(k & 1), double(k >> 1), 0.0, w});
+  for (Index s = 0; s < 8; s += 4)
+    d.simplices.insert(d.simplices.end(), {s, s + 1, s + 3, s, s + 3, s + 2});
+  return SimplicialComplex::build(std::move(d));
+}
+
+}  // namespace
+
+TEST(CutAwayPicture, CoincidentSheetsShowTheOneNearerIn4D) {
+  NEED_GL();
+  // Orthographic 4D projection: the sheets coincide in 3D; whichever is drawn first, the near
+  // one (w = 0, the blue end) is what shows, in every pixel.
+  for (bool far_first : {false, true}) {
+    const SimplicialComplex m = two_sheets(far_first);
+    render::PictureOptions o;
+    o.width = 320, o.height = 240;
+    render::set_picture_option(o, "projection", std::string("orthographic"), "--projection");
+    render::set_picture_option(o, "turn", std::string("x:0"), "--turn");
+    render::set_picture_option(o, "color_bar", false, "--no-colorbar");
+    const Colours c = colours(render::render_picture(m, "two sheets", o).image);
+    ASSERT_GT(c.object, size_t(320 * 240 / 10)) << far_first;
+    EXPECT_EQ(c.red, 0u) << far_first;
+    EXPECT_GT(c.blue, c.object * 9 / 10) << far_first;
+  }
+}
+
+TEST(CutAwayPicture, TheRestIsAFaintSilhouetteTintedOnce) {
+  NEED_GL();
+  // Around the cut surface, what its projection covers of the rest of S^3 is tinted once:
+  // one colour, however many tetrahedra lie over a pixel (the projection covers each twice).
+  const SimplicialComplex m = SimplicialComplex::build(shapes::make_shape("s3"));
+  render::PictureOptions o;
+  o.width = 640, o.height = 480;
+  render::set_picture_option(o, "cut", 0.3, "--cut");
+  render::set_picture_option(o, "distance", 4.0, "--distance");
+  const render::Image img = render::render_picture(m, "s3", o).image;
+  const render::Rgba ink = render::silhouette_options(render::DrawOptions{}).surface_color;
+  auto tinted = [&](int times) {
+    std::array<int, 3> c{};
+    for (int k = 0; k < 3; ++k) {
+      double v = 1.0;  // the white background
+      for (int i = 0; i < times; ++i) v = v * (1 - ink[3]) + ink[size_t(k)] * ink[3];
+      c[size_t(k)] = int(std::lround(255 * v));
+    }
+    return c;
+  };
+  size_t once = 0, twice = 0;
+  const auto t1 = tinted(1), t2 = tinted(2);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      auto near = [&](const std::array<int, 3>& t) {
+        return std::abs(p[0] - t[0]) <= 1 && std::abs(p[1] - t[1]) <= 1 &&
+               std::abs(p[2] - t[2]) <= 1;
+      };
+      once += near(t1), twice += near(t2);
+    }
+  EXPECT_GT(once, size_t(640 * 480 / 10)) << "the rest of S^3 shows around the cut";
+  EXPECT_LT(twice, once / 1000) << "tinted once, not once per sheet";
 }

@@ -1,6 +1,7 @@
 // The GL part of a frame (viewer_app.hpp): uploads after a change, the level of detail while
 // moving, the reduced-resolution walking view and the cached global inset.
 #include <spacewalk/app/detail/viewer_app.hpp>
+#include <spacewalk/render/cut_view.hpp>
 
 #include <algorithm>
 
@@ -62,23 +63,7 @@ void Viewer::draw_view(const render::SceneState& sc, const render::ViewOptions& 
     renderer->draw(sc, v, d, vp);
     return;
   }
-  // The rest of the volume as a faint haze, then the cut surface opaque over it, with the
-  // trail, the marker and the colour bar of its own depth range. The haze is a translucent
-  // volume, the costly kind of frame: left out while the user walks (d.reduced).
-  render::DrawOptions haze = d;
-  haze.opacity = kHazeOpacity;
-  haze.trail = haze.marker = haze.color_bar = haze.highlight_face = haze.xray = false;
-  haze.reduced = true;
-  if (!d.reduced) renderer->draw(sc, v, haze, vp);
-  render::DrawOptions c = session->cut_draw();
-  c.clear = false;
-  c.reduced = d.reduced;
-  c.color_bar = d.color_bar;
-  c.background = d.background;
-  c.line_px = d.line_px;
-  render::SceneState cs = sc;
-  cs.face = -1;
-  cut_renderer->draw(cs, v, c, vp);
+  render::draw_cut_view(*renderer, *cut_renderer, sc, v, d, vp);
 }
 
 void Viewer::draw_scene(int fw, int fh) {

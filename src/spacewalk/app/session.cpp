@@ -494,15 +494,6 @@ const render::CutSurface* Session::cut_surface() const {
   return c.surface.surface.num_simplices() > 0 ? &c.surface : nullptr;
 }
 
-render::DrawOptions Session::cut_draw() const {
-  render::DrawOptions d = walking_draw();
-  d.opacity = 1.0f;
-  d.near_radius = 0;
-  d.highlight_face = false;
-  d.wireframe = false;
-  return d;
-}
-
 render::DrawOptions Session::global_draw() const {
   render::DrawOptions d = walking_draw();
   d.color_bar = false;

@@ -241,10 +241,6 @@ class Session {
   /// Incremented whenever the cut surface was computed again.
   /// \return the cut surface's version
   unsigned long cut_version() const { return cut_.version; }
-  /// The drawing of a cut surface: opaque, in the walking view's colours, no highlighted
-  /// simplex (its triangles are not the manifold's simplices).
-  /// \return the draw options for the cut surface
-  render::DrawOptions cut_draw() const;
 
   // ---- view state as JSON (copy/paste)
   /// The view state (mesh, walker, frame, settings) as JSON, for copy and paste.

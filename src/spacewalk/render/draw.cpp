@@ -16,6 +16,11 @@ namespace {
 /// A halo is this many times as wide as its line (draw.cpp's halo pass).
 constexpr float kHaloWidth = 2.6f;
 
+/// 4D visibility where 3D depths tie: the far end of the depth range is pushed back by this
+/// many object radii in window depth, some fifty steps of a 24-bit depth buffer at a fitted
+/// camera distance and far below any gap between sheets a picture could show.
+constexpr double kTieDepth = 2e-3;
+
 }  // namespace
 
 using detail::blocks_for;
@@ -67,6 +72,30 @@ void Renderer::Impl::draw_records(GLuint prog, detail::DataTexture& records, GLs
   glBindVertexArray(0);
 }
 
+void Renderer::Impl::draw_silhouette(const ViewFrame& f, const Camera& cam, const Vec& center,
+                                     const DrawOptions& d) {
+  if (cpu_path)
+    positions.upload(
+        cpu_view4(mesh->positions().data(), mesh->num_vertices(), N, f.rotation, f.origin));
+  glUseProgram(mesh_prog);
+  set_frame_uniforms(mesh_prog, f, cam, center, blocks, cpu_path);
+  bind_mesh_textures();
+  glUniform1i(glGetUniformLocation(mesh_prog, "uFlat"), 1);
+  glUniform1f(glGetUniformLocation(mesh_prog, "uTieW"), 0.0f);
+  glUniform4fv(glGetUniformLocation(mesh_prog, "uColor"), 1, d.surface_color.data());
+  glUniform1f(glGetUniformLocation(mesh_prog, "uOpacity"), 1.0f);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  if (K == 3) {
+    select_outline(f, cam);
+    draw_records(mesh_prog, outline_tris, 0, outline_count, 3);
+  } else {
+    draw_records(mesh_prog, tris, 0, tri_count, 3);
+  }
+  glUniform1i(glGetUniformLocation(mesh_prog, "uFlat"), 0);
+  glDepthFunc(GL_LEQUAL);
+}
+
 void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions& d,
                     const Viewport& vp) {
   auto& m = *impl_;
@@ -101,6 +130,11 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
   glDisable(GL_CULL_FACE);
 
   const bool have = m.mesh && f.dimension() == m.N;
+  if (d.silhouette) {
+    if (have && m.K >= 2 && m.tri_count) m.draw_silhouette(f, cam, center_, d);
+    glDisable(GL_SCISSOR_TEST);
+    return;
+  }
   if (have && m.cpu_path) {  // N > 16: first four view rows on the CPU (documented fallback)
     m.positions.upload(
         cpu_view4(m.mesh->positions().data(), m.mesh->num_vertices(), m.N, f.rotation, f.origin));
@@ -172,6 +206,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     if (near) m.select_near(f, center_, double(d.near_radius) * radius_);
     const bool lod = !near && d.reduced && m.lod_count > 0;
     glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
+    // Sheets the 3D projection lays on each other (a slice of a double cover, self-
+    // intersections) tie in 3D depth: the one nearer the 4D eye is in front (detail/shaders.hpp).
+    glUniform1f(glGetUniformLocation(m.mesh_prog, "uTieW"),
+                m.N >= 4 ? float(kTieDepth * radius_) : 0.0f);
     glUniform4fv(glGetUniformLocation(m.mesh_prog, "uColor"), 1, d.surface_color.data());
     const bool translucent = d.opacity < 1.0f || m.K == 3;
     glUniform1f(glGetUniformLocation(m.mesh_prog, "uOpacity"),
@@ -305,7 +343,12 @@ Image Renderer::render_image(const SceneState& s, const ViewOptions& v, const Dr
   draw(s, v, d, {0, 0, width, height});
   Image img = fb.read();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (d.background[3] < 1.0f) {  // blended colour is premultiplied; PNG stores straight alpha
+  detail::finish_image(img, d.background);
+  return img;
+}
+
+void detail::finish_image(Image& img, const Rgba& background) {
+  if (background[3] < 1.0f) {  // blended colour is premultiplied; PNG stores straight alpha
     for (size_t i = 0; i < img.rgba.size(); i += 4) {
       const int a = img.rgba[i + 3];
       if (a == 0 || a == 255) continue;
@@ -315,7 +358,6 @@ Image Renderer::render_image(const SceneState& s, const ViewOptions& v, const Dr
   } else {
     for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
   }
-  return img;
 }
 
 }  // namespace sw::render

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 namespace sw::render {
 
@@ -72,6 +73,40 @@ size_t Renderer::triangle_budget() const {
 size_t Renderer::drawn_triangles(bool reduced) const {
   const auto& m = *impl_;
   return size_t(reduced && m.lod_count ? m.lod_count : m.tri_count);
+}
+
+// The silhouette of a 3-manifold: where its 3D projection covers the screen. A camera ray
+// that meets the projected volume enters it through the image of a boundary face or of a fold,
+// a face whose two tetrahedra the projection turns to opposite orientations, so those faces
+// alone cover what all the tetrahedra cover, at a cost of O(V + T) per frame instead of a fill
+// of every tetrahedron's four faces.
+void Renderer::Impl::select_outline(const ViewFrame& f, const Camera& cam) {
+  outline_rec.clear();
+  const Index nv = mesh->num_vertices(), nt = mesh->num_simplices();
+  std::vector<Vec3> q(static_cast<size_t>(nv));
+  for (Index i = 0; i < nv; ++i)
+    q[size_t(i)] = project_to_volume(f, cam, mesh->position(i)).head<3>();
+  std::vector<signed char> side(static_cast<size_t>(nt));
+  for (Index t = 0; t < nt; ++t) {
+    const auto v = mesh->simplex(t);
+    const Vec3 a = q[size_t(v[0])];
+    const double det = (q[size_t(v[1])] - a).cross(q[size_t(v[2])] - a).dot(q[size_t(v[3])] - a);
+    side[size_t(t)] = det > 0 ? 1 : det < 0 ? -1 : 0;
+  }
+  for (Index t = 0; t < nt; ++t) {
+    const auto v = mesh->simplex(t);
+    for (int k = 0; k < 4; ++k) {
+      const Index u = mesh->neighbor(t, k);
+      if (u >= 0 && (u < t || (side[size_t(t)] == side[size_t(u)] && side[size_t(t)] != 0)))
+        continue;  // shared with an earlier tetrahedron, or no fold there
+      outline_rec.insert(
+          outline_rec.end(),
+          {std::int32_t(v[size_t(kTetFaces[k][0])]), std::int32_t(v[size_t(kTetFaces[k][1])]),
+           std::int32_t(v[size_t(kTetFaces[k][2])]), std::int32_t(t)});
+    }
+  }
+  outline_tris.upload(outline_rec);
+  outline_count = GLsizei(outline_rec.size() / 4);
 }
 
 }  // namespace sw::render

@@ -1,6 +1,7 @@
 // The picture policy and the picture options (picture.hpp).
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/suggest.hpp>
+#include <spacewalk/render/cut_view.hpp>
 #include <spacewalk/render/cutaway.hpp>
 #include <spacewalk/render/oblique.hpp>
 #include <spacewalk/render/picture.hpp>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 namespace sw::render {
 
@@ -41,14 +43,16 @@ const std::vector<PictureOption> kOptions = {
     {"tubes", "--tubes", nullptr, K::kFlag, 0, 0, "paths as shaded tubes instead of lines", nullptr,
      false},
     {"cut", "--cut", nullptr, K::kNumber, 0, 10,
-     "3-manifolds: cut away all but the tetrahedra within RADIUS object radii of the walker (or "
-     "of the tetrahedron nearest the centre), drawn as their shaded boundary",
+     "3-manifolds: cut away all but the tetrahedra within RADIUS object radii of the walker (or, "
+     "without one, of a point where near and far sit side by side), drawn as their shaded "
+     "boundary over a faint silhouette of the rest",
      nullptr, false},
     {"cut_shape", "--cut-shape", nullptr, K::kText, 0, 0,
      "the cut-away: ball (default), geodesic (ball inside the manifold) or slab (across the gaze)",
      nullptr, false},
     {"slice", "--slice", nullptr, K::kFlag, 0, 0,
-     "3-manifolds: the slice through the walker (or the centre) across the gaze, as a surface",
+     "3-manifolds: the slice through the walker (or the centre) across the gaze, as a surface "
+     "over a faint silhouette of the rest",
      nullptr, false},
     {"marker", nullptr, "--no-marker", K::kFlag, 0, 0,
      "the interest-point marker (default: with a walker's frame)", "hide the interest-point marker",
@@ -111,6 +115,67 @@ const char* kind_words(OptionKind k) {
 
 std::string number_text(double x) {
   return fmt::format("{:g}", x);
+}
+
+Vec tet_centre(const SimplicialComplex& m, Index t) {
+  Vec c = Vec::Zero(m.ambient_dimension());
+  for (Index v : m.simplex(t)) c += m.position(v) / 4.0;
+  return c;
+}
+
+// Without a walker a cut-away or slice opens around the tetrahedron nearest to
+// c + d (x - w) / sqrt 2: c the frame's centre, d its distance from the nearest tetrahedron, x
+// the screen's horizontal and w the 4D depth, as directions of R^N. On a manifold around c
+// (s3, the 600-cell) that is where it leans 45 degrees into the fourth dimension across the
+// screen, so that the cut shows near and far side by side instead of a cap of one depth; on
+// one through c (a field volume), and in R^3, it is c's nearest tetrahedron.
+Index open_at(const SimplicialComplex& m, const ViewFrame& f, const ViewOptions& v) {
+  const Index nt = m.num_simplices();
+  std::vector<Vec> centres(static_cast<size_t>(nt));
+  Index start = 0;
+  double best = 1e300;
+  for (Index t = 0; t < nt; ++t) {
+    centres[size_t(t)] = tet_centre(m, t);
+    if (const double d = (centres[size_t(t)] - f.origin).norm(); d < best) best = d, start = t;
+  }
+  const int n = m.ambient_dimension();
+  if (n < 4 || nt == 0) return start;
+  // The screen's x in projection coordinates is the first row of the camera's turn.
+  const Mat4 view = make_camera(v, 1.0, 1.0).view;
+  Vec4 a = Vec4::Zero();
+  a.head<3>() = view.topLeftCorner<3, 3>().row(0).transpose();
+  a[3] = -1.0;  // and toward the 4D eye
+  const Vec target = f.origin + best / std::sqrt(2.0) * f.rotation.topRows(4).transpose() * a;
+  best = 1e300;
+  for (Index t = 0; t < nt; ++t)
+    if (const double d = (centres[size_t(t)] - target).norm(); d < best) best = d, start = t;
+  return start;
+}
+
+// A cut seen whole (no walker) is lopsided about P: the 4D perspective magnifies its near
+// side. After fit_view, centre the cut's extent in the part of the image the colour bar and
+// the title leave free and fill it again, a few rounds of shift and distance (image sizes
+// scale about as 1 / distance).
+void centre_cut(const SimplicialComplex& cut, const SceneState& s, ViewOptions& v, double radius,
+                int width, int height) {
+  const double aspect = double(width) / height, k = 1.0 - kFitMargin;
+  // The free part's centre and half-size in normalised device coordinates: fit_view's shift.
+  const double cx = v.shift_x, cy = v.shift_y, hx = 1 - std::abs(cx), hy = 1 - std::abs(cy);
+  for (int round = 0; round < 4; ++round) {
+    const Camera cam = make_camera(v, radius, aspect);
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (Index i = 0; i < cut.num_vertices(); ++i) {
+      const Vec4 q = project_to_volume(s.frame, cam, cut.position(i));
+      const Vec4 c = cam.proj * cam.view * Vec4(q[0], q[1], q[2], 1.0);
+      if (c[3] <= 1e-12) return;  // behind the camera: leave the fit as it is
+      for (int a = 0; a < 2; ++a)
+        lo[a] = std::min(lo[a], c[a] / c[3]), hi[a] = std::max(hi[a], c[a] / c[3]);
+    }
+    v.shift_x += cx - 0.5 * (lo[0] + hi[0]);
+    v.shift_y += cy - 0.5 * (lo[1] + hi[1]);
+    const double fill = std::max((hi[0] - lo[0]) / (2 * k * hx), (hi[1] - lo[1]) / (2 * k * hy));
+    if (fill > 0) v.distance *= fill;
+  }
 }
 
 }  // namespace
@@ -367,18 +432,12 @@ PictureResult render_picture(const SimplicialComplex& mesh, const std::string& m
       throw ArgumentError(fmt::format("{}: {}: only a 3-manifold (tetrahedra) can be {}", mesh_spec,
                                       o.slice ? "--slice" : "--cut",
                                       o.slice ? "sliced" : "cut open"));
-    // Around the walker, or without one around the tetrahedron nearest the frame's centre.
+    // Around the walker, or without one around the tetrahedron open_at() chooses.
     ViewFrame at = p.scene.frame;
     Index start = frame ? frame_face : -1;
     if (start < 0) {
-      double best = 1e300;
-      for (Index t = 0; t < mesh.num_simplices(); ++t) {
-        Vec c = Vec::Zero(mesh.ambient_dimension());
-        for (Index v : mesh.simplex(t)) c += mesh.position(v) / 4.0;
-        if (const double d = (c - at.origin).norm(); d < best) best = d, start = t;
-      }
-      at.origin = Vec::Zero(mesh.ambient_dimension());
-      for (Index v : mesh.simplex(start)) at.origin += mesh.position(v) / 4.0;
+      start = open_at(mesh, at, p.view);
+      at.origin = tet_centre(mesh, start);
     }
     const CutSurface cut =
         o.slice ? slice(mesh, at) : cut_away(mesh, at, o.cut_shape, *o.cut * r.radius(), start);
@@ -391,8 +450,11 @@ PictureResult render_picture(const SimplicialComplex& mesh, const std::string& m
     p.draw.near_radius = 0;
     // Without a walker the picture is of the cut: centred on it, fitted to it.
     if (!frame) p.scene.frame.origin = at.origin;
-    if (!o.distance && !frame) c.fit_view(p.scene, p.view, p.draw, p.width, p.height);
-    out.image = c.render_image(p.scene, p.view, p.draw, p.width, p.height);
+    if (!o.distance && !frame) {
+      c.fit_view(p.scene, p.view, p.draw, p.width, p.height);
+      centre_cut(cut.surface, p.scene, p.view, r.radius(), p.width, p.height);
+    }
+    out.image = render_cut_view(r, c, p.scene, p.view, p.draw, p.width, p.height);
     if (with_svg) out.svg = c.paths_svg(p.scene, p.view, p.draw, p.width, p.height);
     return out;
   }

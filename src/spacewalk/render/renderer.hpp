@@ -99,6 +99,10 @@ struct DrawOptions {
   /// wireframe, when the mesh is over the budget. The viewer sets it while the user walks or
   /// drags and draws the full mesh when idle.
   bool reduced = false;
+  /// Only the silhouette: every simplex flat in surface_color (its alpha the tint's strength),
+  /// each pixel tinted once however many sheets or tetrahedra cover it, with no shading, lines,
+  /// marker or overlay; what a 3-manifold opened by a cut-away or a slice shows of the rest.
+  bool silhouette = false;
   Rgba surface_color{0.78f, 0.76f, 0.68f, 1.0f};  ///< surfaces and tetrahedra without file colours
   Rgba curve_color{0.14f, 0.20f, 0.34f, 1.0f};    ///< curves (K = 1): dark, to read on light ground
   Rgba highlight_color{1.0f, 0.85f, 0.1f, 1.0f};  ///< the current simplex

@@ -47,8 +47,6 @@ inline constexpr double kInsetPeriod = 0.25;
 /// tetrahedra right in front of the camera when walking a 3-manifold), the walking view is
 /// drawn at this fraction of the window's resolution while moving and scaled up.
 inline constexpr int kReducedScale = 2;
-/// Opacity of the volume around a cut-away or slice: a faint silhouette of the rest.
-inline constexpr float kHazeOpacity = 0.08f;
 /// The panels' font size at UI scale 1, in pixels.
 inline constexpr float kFontPixels = 15.0f;
 /// The UI scales a user or a monitor may ask for.

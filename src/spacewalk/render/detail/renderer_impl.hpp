@@ -44,6 +44,10 @@ struct LineSet {
   size_t npts = 0;
 };
 
+/// A read-back image as a picture: straight alpha over a see-through `background`, every
+/// pixel opaque over an opaque one.
+void finish_image(Image& img, const Rgba& background);
+
 }  // namespace detail
 
 struct Renderer::Impl {
@@ -79,6 +83,11 @@ struct Renderer::Impl {
   GLsizei near_count = 0;
   std::vector<std::int32_t> near_rec;
   void select_near(const ViewFrame& f, const Vec& center, double fade);
+  // 3-manifolds' silhouette: their boundary and fold faces in the current view (per frame)
+  detail::DataTexture outline_tris{detail::DataTexture::Kind::kInt};
+  GLsizei outline_count = 0;
+  std::vector<std::int32_t> outline_rec;
+  void select_outline(const ViewFrame& f, const Camera& cam);
   // lines
   detail::LineSet paths, trail;
   std::vector<Polyline> path_lines;  // as given, for paths_svg
@@ -92,6 +101,9 @@ struct Renderer::Impl {
   /// `corners` = 3 per triangle (mesh program), 6 per segment (line program, two triangles).
   void draw_records(GLuint prog, detail::DataTexture& records, GLsizei first, GLsizei count,
                     int corners);
+  /// The silhouette pass (DrawOptions::silhouette): every triangle flat, each pixel once.
+  void draw_silhouette(const ViewFrame& f, const Camera& cam, const Vec& center,
+                       const DrawOptions& d);
   // the overlay decorations (legend.cpp); ps = the pixel scale of the frame
   void draw_marker(const SceneState& s, const Camera& cam, const DrawOptions& d, const Viewport& vp,
                    float ps);

@@ -136,6 +136,12 @@ uniform sampler2D uSimplexColors;
 uniform int uSmooth;
 uniform int uVertexColor;
 uniform int uSimplexColor;
+// > 0: 4D visibility where 3D depths tie. The window depth is that of the point pushed back
+// along its eye ray by uTieW times its place in the depth range (0 near, 1 far), so of two
+// sheets the 3D projection lays on each other the one nearer the 4D eye is in front.
+uniform float uTieW;
+uniform vec2 uDepthRange;
+uniform int uFlat;  // 1: the silhouette pass, every corner at one window depth
 out vec3 vEye;
 out vec3 vNormal;
 out vec4 vColor;
@@ -150,6 +156,15 @@ void main() {
   vec4 e = to_eye(v);
   vEye = e.xyz;
   gl_Position = uProj * e;
+  if (uTieW > 0.0) {
+    float t = clamp((v.w - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-20), 0.0, 1.0);
+    float d = length(e.xyz);
+    vec4 back = uProj * vec4(e.xyz * ((d + uTieW * t) / max(d, 1e-20)), 1.0);
+    gl_Position.z = back.z / back.w * gl_Position.w;
+  }
+  // One depth for all, exact through interpolation and clipping: with the depth test LESS the first fragment of a pixel passes, the rest
+  // fail, so overlapping sheets tint it once.
+  if (uFlat == 1) gl_Position.z = 0.0;
   vDepth = v.w;
   vDist = length(v);
   vColor = uVertexColor == 1 ? texel(uVertexColors, p) : vec4(1.0);
@@ -184,9 +199,15 @@ uniform float uFade;       // > 0: fade out beyond this view distance (3-manifol
 uniform vec2 uDepthRange;  // w of blue, w of red
 uniform int uOit;          // weighted blended order-independent transparency pass
 uniform float uOitDepth;   // eye distance of the object's centre (the weight's depth unit)
+uniform int uFlat;         // 1: the silhouette pass, one unshaded colour
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out vec4 oWeight;
 void main() {
+  if (uFlat == 1) {
+    oColor = vec4(uColor.rgb, uColor.a * uOpacity);
+    oWeight = vec4(0.0);
+    return;
+  }
   vec3 n = cross(dFdx(vEye), dFdy(vEye));
   if (uSmooth == 1 && dot(vNormal, vNormal) > 1e-30) n = vNormal;
   n = dot(n, n) > 1e-30 ? normalize(n) : vec3(0.0, 0.0, 1.0);

@@ -200,17 +200,23 @@ Colours colours(const render::Image& img) {
 
 TEST(CutAwayPicture, S3CutShowsNearAndFarApartNotBlended) {
   NEED_GL();
-  // Around the walker, in its frame (the walking view's; `render --frame`).
+  // Around the walker, in its frame (the walking view's; `render --frame`), and without one
+  // (`render s3 --cut`: opened where S^3 leans into w across the screen, picture.cpp).
   const app::Session s("s3");
   const render::SceneState at = s.walking_scene();
-  render::PictureOptions o;
-  o.width = 640, o.height = 480;
-  render::set_picture_option(o, "cut", 0.45, "--cut");
-  const Colours c = colours(render::render_picture(s.mesh(), "s3", o, &at.frame, at.face).image);
-  ASSERT_GT(c.object, size_t(640 * 480 / 20)) << "the cut-away is in the picture";
-  EXPECT_GT(c.red, c.object / 20) << "far reads red";
-  EXPECT_GT(c.blue, c.object / 20) << "near reads blue";
-  EXPECT_LT(c.grey, c.object * 3 / 10) << "no grey-purple blend over 30 % of the object";
+  for (bool walker : {true, false}) {
+    render::PictureOptions o;
+    o.width = 640, o.height = 480;
+    render::set_picture_option(o, "cut", walker ? 0.45 : 0.6, "--cut");
+    const Colours c =
+        colours(walker ? render::render_picture(s.mesh(), "s3", o, &at.frame, at.face).image
+                       : render::render_picture(s.mesh(), "s3", o).image);
+    SCOPED_TRACE(walker ? "walker's frame" : "whole");
+    ASSERT_GT(c.object, size_t(640 * 480 / 20)) << "the cut-away is in the picture";
+    EXPECT_GT(c.red, c.object / 20) << "far reads red";
+    EXPECT_GT(c.blue, c.object / 20) << "near reads blue";
+    EXPECT_LT(c.grey, c.object * 3 / 10) << "no grey-purple blend over 30 % of the object";
+  }
 }
 
 TEST(CutAwayPicture, S3SliceIsASurfaceInDepthColours) {
@@ -240,20 +246,6 @@ TEST(CutAwayPicture, OnlyA3ManifoldIsCut) {
   EXPECT_THROW(render::set_picture_option(o, "cut", 11.0, "--cut"), ArgumentError);
   EXPECT_THROW(render::set_picture_option(o, "cut_shape", std::string("cube"), "--cut-shape"),
                ArgumentError);
-}
-
-TEST(CutAwayPicture, S3CutWithoutAWalkerShowsNearAndFarToo) {
-  NEED_GL();
-  // `render s3 --cut 0.6`: opened where S^3 leans into w across the screen (picture.cpp).
-  const SimplicialComplex m = SimplicialComplex::build(shapes::make_shape("s3"));
-  render::PictureOptions o;
-  o.width = 640, o.height = 480;
-  render::set_picture_option(o, "cut", 0.6, "--cut");
-  const Colours c = colours(render::render_picture(m, "s3", o).image);
-  ASSERT_GT(c.object, size_t(640 * 480 / 20));
-  EXPECT_GT(c.red, c.object / 20) << "far reads red";
-  EXPECT_GT(c.blue, c.object / 20) << "near reads blue";
-  EXPECT_LT(c.grey, c.object * 3 / 10);
 }
 
 namespace {

@@ -27,7 +27,8 @@ DrawOptions silhouette_options(const DrawOptions& d);
 DrawOptions cut_surface_options(const DrawOptions& d);
 
 /// Draw the opened 3-manifold into the viewport `vp` of the bound framebuffer: the silhouette
-/// of `whole`, then `cut` over it (file comment).
+/// of `whole`, then `cut` over it (file comment). With DrawOptions::reduced (the viewer while
+/// the user walks) the cut alone, as a fill of the whole view costs most on software GL.
 /// \pre `cut` holds a cut-away or slice of `whole`'s mesh, set at its scale
 ///      (Renderer::set_mesh(c, bounds) with whole's centre and radius)
 /// \param whole  the renderer of the 3-manifold

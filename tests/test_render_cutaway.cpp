@@ -175,10 +175,9 @@ struct Colours {
 // The object's pixels (not the white background, not the faint silhouette of what a cut-away
 // or slice leaves out, not the colour bar at the right) by hue.
 Colours colours(const render::Image& img) {
-  const render::Rgba ink = render::silhouette_options(render::DrawOptions{}).surface_color;
+  const render::Rgba sil = render::silhouette_pixel({1, 1, 1, 1});
   int tint[3];
-  for (int k = 0; k < 3; ++k)
-    tint[k] = int(std::lround(255 * (1 - ink[3] + ink[size_t(k)] * ink[3])));
+  for (int k = 0; k < 3; ++k) tint[k] = int(std::lround(255 * sil[size_t(k)]));
   Colours c;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width * 4 / 5; ++x) {

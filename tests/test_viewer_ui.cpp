@@ -1,12 +1,14 @@
 // The viewer's UI and first views under a virtual X display (xvfb-run): the panel at UI scale
 // 1 and 2 measured by ImGui (the `ui-report` script command), the inset framing the whole
 // object, the status line in the words of K, and `view --help` listing every key.
+#include <spacewalk/render/cut_view.hpp>
 #include <spacewalk/render/image.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -167,12 +169,18 @@ TEST(ViewerUi, S3OpensCutAwayInDepthColoursWithoutGrey) {
   const json r = view("s3", "anim 0\nui off\ninset off\nwalk 30 0.3 4\n", "", "s3cut", &img);
   ASSERT_FALSE(r.empty());
   size_t object = 0, red = 0, blue = 0, grey = 0;
-  // The colour bar (top right) is not the object.
+  // The colour bar (top right) is not the object, nor the faint silhouette of the rest.
+  const sw::render::Rgba sil = sw::render::silhouette_pixel({1, 1, 1, 1});
+  auto silhouette = [&](const std::uint8_t* p) {
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(p[k] - int(std::lround(255 * sil[size_t(k)]))) > 1) return false;
+    return true;
+  };
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width * 4 / 5; ++x) {
       const std::uint8_t* p = img.pixel(x, y);
       const int R = p[0], G = p[1], B = p[2];
-      if (R > 235 && G > 235 && B > 235) continue;  // background
+      if ((R > 235 && G > 235 && B > 235) || silhouette(p)) continue;  // background
       ++object;
       red += R > B + 40;
       blue += B > R + 40;

@@ -17,6 +17,16 @@ DrawOptions silhouette_options(const DrawOptions& d) {
   return o;
 }
 
+Rgba silhouette_pixel(const Rgba& background) {
+  DrawOptions d;
+  d.background = background;
+  const Rgba ink = silhouette_options(d).surface_color;
+  Rgba out{0, 0, 0, 1};
+  for (int k = 0; k < 3; ++k)
+    out[size_t(k)] = background[size_t(k)] * (1 - ink[3]) + ink[size_t(k)] * ink[3];
+  return out;
+}
+
 DrawOptions cut_surface_options(const DrawOptions& d) {
   DrawOptions o = d;
   o.opacity = 1.0f;

@@ -19,6 +19,11 @@ inline constexpr float kSilhouetteAlpha = 0.12f;
 /// \return the options of the silhouette pass
 DrawOptions silhouette_options(const DrawOptions& d);
 
+/// The colour of the silhouette over an opaque background: its tint composited once.
+/// \param background  the background colour (opaque)
+/// \return the silhouette's colour, opaque
+Rgba silhouette_pixel(const Rgba& background);
+
 /// The cut surface's draw options for a view drawn with `d`: opaque, every triangle (no fade
 /// around the walker), no highlighted face (its triangles are not the manifold's simplices),
 /// no wireframe, drawn over the silhouette (no clear).

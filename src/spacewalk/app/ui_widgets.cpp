@@ -95,9 +95,35 @@ bool combo(const char* label, int* current, const char* const items[], int count
 }
 
 void wrapped(const std::string& text) {
-  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + kWrapEms * ImGui::GetFontSize());
-  ImGui::TextUnformatted(text.c_str());
-  ImGui::PopTextWrapPos();
+  const auto measure = [](std::string_view t) {
+    return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+  };
+  for (const std::string& line : break_at_spaces(text, kWrapEms * ImGui::GetFontSize(), measure))
+    ImGui::TextUnformatted(line.c_str());
+}
+
+std::vector<std::string> break_at_spaces(const std::string& text, float width,
+                                         const std::function<float(std::string_view)>& measure) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t start = text.find_first_not_of(' ', i);
+    if (start == std::string::npos) break;
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view word(text.data() + start, end - start);
+    // The spaces before the word stay with it inside a line.
+    std::string joined = line.empty() ? std::string(word) : line + text.substr(i, end - i);
+    if (!line.empty() && measure(joined) > width) {
+      lines.push_back(std::move(line));
+      joined = std::string(word);
+    }
+    line = std::move(joined);
+    i = end;
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(std::move(line));
+  return lines;
 }
 
 }  // namespace sw::app::ui

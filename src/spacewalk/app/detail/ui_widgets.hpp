@@ -6,7 +6,9 @@
 /// measurements of a frame are kept (fit_records) for the `ui-report` script command.
 #include <imgui.h>
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sw::app::ui {
@@ -45,7 +47,18 @@ bool slider(const char* label, float* v, float lo, float hi, const char* format,
 bool slider_int(const char* label, int* v, int lo, int hi, const char* format = "%d");
 /// A combo of item_width() over `count` choices.
 bool combo(const char* label, int* current, const char* const items[], int count);
-/// Text wrapped at kWrapEms (not measured: it wraps instead of being cut).
+/// Text wrapped at kWrapEms (not measured: it wraps instead of being cut), broken only at
+/// spaces (break_at_spaces).
 void wrapped(const std::string& text);
+
+/// The lines of `text` broken at spaces only, each no wider than `width` where its words allow
+/// (a word wider than `width` is a line of its own): ImGui's own wrap also breaks after '.'
+/// and ',', which splits a number such as 1.250 across two lines.
+/// \param text     the text (runs of spaces between words are kept inside a line)
+/// \param width    the room, in the units of `measure`
+/// \param measure  the width of a piece of text
+/// \return the lines, without the spaces at which they were broken
+std::vector<std::string> break_at_spaces(const std::string& text, float width,
+                                         const std::function<float(std::string_view)>& measure);
 
 }  // namespace sw::app::ui

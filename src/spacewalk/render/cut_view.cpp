@@ -40,13 +40,10 @@ DrawOptions cut_surface_options(const DrawOptions& d) {
 
 void draw_cut_view(Renderer& whole, Renderer& cut, const SceneState& s, const ViewOptions& v,
                    const DrawOptions& d, const Viewport& vp) {
-  // While the user walks (reduced), the cut alone: the silhouette's fill of the view is what
-  // costs most on software GL.
-  if (!d.reduced) whole.draw(s, v, silhouette_options(d), vp);
+  whole.draw(s, v, silhouette_options(d), vp);
   SceneState cs = s;
   cs.face = -1;  // the cut's triangles are not the manifold's simplices
   DrawOptions c = cut_surface_options(d);
-  if (d.reduced) c.clear = d.clear;
   cut.draw(cs, v, c, vp);
 }
 

@@ -32,8 +32,8 @@ Rgba silhouette_pixel(const Rgba& background);
 DrawOptions cut_surface_options(const DrawOptions& d);
 
 /// Draw the opened 3-manifold into the viewport `vp` of the bound framebuffer: the silhouette
-/// of `whole`, then `cut` over it (file comment). With DrawOptions::reduced (the viewer while
-/// the user walks) the cut alone, as a fill of the whole view costs most on software GL.
+/// of `whole`, then `cut` over it (file comment), while the user walks as when idle, so the
+/// rest never blinks out of the picture.
 /// \pre `cut` holds a cut-away or slice of `whole`'s mesh, set at its scale
 ///      (Renderer::set_mesh(c, bounds) with whole's centre and radius)
 /// \param whole  the renderer of the 3-manifold

@@ -131,8 +131,9 @@ void join_close_vertices(const double* pos, Index nV, int N, double tol, Cluster
     return c;
   };
   auto neighbours = [&](const Cell& a, const Cell& b) {
+    // Not a - b > 1: the difference of cells clamped at both ends overflows (fuzz_build).
     for (int i = 0; i < G; ++i)
-      if (a.c[i] - b.c[i] > 1 || b.c[i] - a.c[i] > 1) return false;
+      if (a.c[i] > b.c[i] + 1 || b.c[i] > a.c[i] + 1) return false;
     return true;
   };
   auto same_point = [&](const Rec& p, const Rec& q) {

@@ -76,11 +76,14 @@ void Renderer::Impl::draw_records(GLuint prog, detail::DataTexture& records, GLs
   glBindVertexArray(0);
 }
 
+void Renderer::Impl::upload_cpu_view(const ViewFrame& f) {
+  positions.upload(
+      cpu_view4(mesh->positions().data(), mesh->num_vertices(), N, f.rotation, f.origin));
+}
+
 void Renderer::Impl::draw_silhouette(const ViewFrame& f, const Camera& cam, const Vec& center,
                                      const DrawOptions& d) {
-  if (cpu_path)
-    positions.upload(
-        cpu_view4(mesh->positions().data(), mesh->num_vertices(), N, f.rotation, f.origin));
+  if (cpu_path) upload_cpu_view(f);
   glUseProgram(mesh_prog);
   set_frame_uniforms(mesh_prog, f, cam, center, blocks, cpu_path);
   bind_mesh_textures();
@@ -141,9 +144,8 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glDisable(GL_SCISSOR_TEST);
     return;
   }
-  if (have && m.cpu_path) {  // N > 16: first four view rows on the CPU (documented fallback)
-    m.positions.upload(
-        cpu_view4(m.mesh->positions().data(), m.mesh->num_vertices(), m.N, f.rotation, f.origin));
+  if (have && m.cpu_path) {
+    m.upload_cpu_view(f);
     if (d.shading == Shading::kSmooth) m.upload_tangents();
     if (m.tangents) {
       const Index nv = m.mesh->num_vertices();

@@ -120,6 +120,9 @@ struct Renderer::Impl {
   /// `corners` = 3 per triangle (mesh program), 6 per segment (line program, two triangles).
   void draw_records(GLuint prog, detail::DataTexture& records, GLsizei first, GLsizei count,
                     int corners);
+  /// N > 16: the first four view rows of the mesh's vertices in frame `f`, computed on the CPU
+  /// and uploaded (the documented fallback where the shader's view is too small).
+  void upload_cpu_view(const ViewFrame& f);
   /// The silhouette pass (DrawOptions::silhouette): every triangle flat, each pixel once.
   void draw_silhouette(const ViewFrame& f, const Camera& cam, const Vec& center,
                        const DrawOptions& d);

@@ -10,8 +10,10 @@
 // --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F --max-crossings 2000000` traces:
 // the members through walk::trace_family_paths_each (what Walkable::family_paths_each runs on a
 // surface: walk_many's lanes, paths recorded) in batches, each batch turned into CSV text (not
-// timed: the tracing alone is `--stats`' figure); counter ns_per_crossing = that figure.
-// BM_FamilyNpz: the same family as `-o F.npz`. Both also on the 10M-face torus (3162×1581).
+// timed: the tracing alone is `--stats`' figure); counter ns_per_crossing = that figure (wall),
+// cpu_ns_per_crossing the same from the workers' thread CPU (`--stats`' worker_cpu).
+// BM_FamilyNpz: the same family as `-o F.npz`, streamed into the archive the same way;
+// BM_FamilyNpzWhole: traced whole, then written. All also on the 10M-face torus (3162×1581).
 #include "bench_common.hpp"
 
 #include <spacewalk/io/paths.hpp>
@@ -92,7 +94,7 @@ void BM_FamilyCsv(benchmark::State& state) {
   const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
   const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
   long long crossings = 0, bytes = 0;
-  double traced = 0;
+  double traced = 0, cpu = 0;
   for (auto _ : state) {
     sw::io::CsvPathStream csv(s.wm->dimension(),
                               [&](std::string_view t) { bytes += (long long)t.size(); });
@@ -103,8 +105,10 @@ void BM_FamilyCsv(benchmark::State& state) {
     csv.finish();
     crossings += r.crossings;
     traced += r.seconds;
+    cpu += r.cpu_seconds;
   }
   state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
+  state.counters["cpu_ns_per_crossing"] = crossings ? 1e9 * cpu / double(crossings) : 0.0;
   state.counters["trace_wall_ms"] = 1e3 * traced / double(state.iterations());
   state.counters["MB_text"] = 1e-6 * double(bytes) / double(state.iterations());
   state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
@@ -115,16 +119,58 @@ BENCHMARK(BM_FamilyCsv)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// `spacewalk family … -o F.npz`: the family traced whole into flat arrays
-// (walk::trace_family_paths; ns_per_crossing = `--stats`' figure), then written as .npz
-// (write_ms: into memory, CRC-32 included; the file system is not timed).
+// `spacewalk family … -o F.npz`: the members traced in batches into reused arrays and streamed
+// into the archive (io::NpzPathStream: the points put as they come, CRC-32 included; the index
+// and faces kept and put at the end; ns_per_crossing = `--stats`' figure, the tracing alone;
+// write_ms = the rest, into memory: the file system is not timed). BM_FamilyNpzWhole: the
+// family traced whole into fresh arrays (walk::trace_family_paths, what `-o -` and Python's
+// Mesh.family_arrays run), then written as .npz (write_ms).
 void BM_FamilyNpz(benchmark::State& state) {
   const swbench::Surface& s = fan_surface(int(state.range(0)));
   const sw::walk::FamilyOptions opt = cli_fan();
   const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
   const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
   long long crossings = 0, bytes = 0;
-  double traced = 0, written = 0;
+  double traced = 0, total = 0, cpu = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sw::io::NpzPathStream npz(
+        s.wm->dimension(),
+        [&](std::string_view t) {
+          bytes += (long long)t.size();
+          benchmark::DoNotOptimize(t.data());
+        },
+        [](std::uint64_t, std::string_view t) { benchmark::DoNotOptimize(t.data()); });
+    const sw::walk::FamilyResult r = sw::walk::trace_family_paths_each(
+        *s.wm, start, dir, opt,
+        [&](int, const sw::walk::WalkPaths& batch) { npz.add(batch.arrays); });
+    npz.finish();
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    crossings += r.crossings;
+    traced += r.seconds;
+    cpu += r.cpu_seconds;
+  }
+  const double it = double(state.iterations());
+  state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
+  state.counters["cpu_ns_per_crossing"] = crossings ? 1e9 * cpu / double(crossings) : 0.0;
+  state.counters["trace_wall_ms"] = 1e3 * traced / it;
+  state.counters["write_ms"] = 1e3 * (total - traced) / it;
+  state.counters["MB"] = 1e-6 * double(bytes) / it;
+  state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
+}
+BENCHMARK(BM_FamilyNpz)
+    ->DenseRange(0, 1)
+    ->ArgName("10M")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_FamilyNpzWhole(benchmark::State& state) {
+  const swbench::Surface& s = fan_surface(int(state.range(0)));
+  const sw::walk::FamilyOptions opt = cli_fan();
+  const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
+  const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
+  long long crossings = 0, bytes = 0;
+  double traced = 0, written = 0, cpu = 0;
   for (auto _ : state) {
     sw::walk::WalkPaths paths;
     const sw::walk::FamilyResult r = sw::walk::trace_family_paths(*s.wm, start, dir, opt, paths);
@@ -136,15 +182,17 @@ void BM_FamilyNpz(benchmark::State& state) {
     written += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     crossings += r.crossings;
     traced += r.seconds;
+    cpu += r.cpu_seconds;
   }
   const double it = double(state.iterations());
   state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
+  state.counters["cpu_ns_per_crossing"] = crossings ? 1e9 * cpu / double(crossings) : 0.0;
   state.counters["trace_wall_ms"] = 1e3 * traced / it;
   state.counters["write_ms"] = 1e3 * written / it;
   state.counters["MB"] = 1e-6 * double(bytes) / it;
   state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
 }
-BENCHMARK(BM_FamilyNpz)
+BENCHMARK(BM_FamilyNpzWhole)
     ->DenseRange(0, 1)
     ->ArgName("10M")
     ->UseRealTime()

@@ -96,3 +96,26 @@ TEST_F(AtomicFile, NamesAMissingFolderAndAFolderInTheWay) {
   EXPECT_TRUE(fs::is_directory(dir_ / "sub"));
   EXPECT_EQ(entries(), 1);
 }
+
+TEST_F(AtomicFile, RewritesWhatItHasWrittenAndNothingPastIt) {
+  const fs::path p = dir_ / "r.bin";
+  sw::write_file_atomic_rewritable(p, false,
+                                   [](const sw::ByteSink& put, const sw::ByteRewrite& rewrite) {
+                                     put("hello ");
+                                     put("world");
+                                     rewrite(0, "J");
+                                     rewrite(6, "W");
+                                     rewrite(11, "");
+                                   });
+  EXPECT_EQ(slurp(p), "Jello World");
+  // A rewrite past the end fails the write: no file, no temporary.
+  EXPECT_THROW(
+      sw::write_file_atomic_rewritable(dir_ / "s.bin", false,
+                                       [](const sw::ByteSink& put, const sw::ByteRewrite& rewrite) {
+                                         put("abc");
+                                         rewrite(2, "xy");
+                                       }),
+      sw::IoError);
+  EXPECT_FALSE(fs::exists(dir_ / "s.bin"));
+  EXPECT_EQ(entries(), 1);
+}

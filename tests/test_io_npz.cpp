@@ -2,7 +2,8 @@
 // archive is read back here by a reader written from them (local headers, CRC-32 by zlib,
 // central directory, end records, ZIP64 fields), every array's header is the dict numpy
 // writes and its bytes are the bytes given. The paths of a family written as .npz by the CLI
-// are the rows of its CSV, number for number. (tests/python reads the same files with numpy.)
+// are the rows of its CSV, number for number, and an archive streamed batch by batch is the
+// whole one byte for byte. (tests/python reads the same files with numpy.)
 #include "walk_meshes.hpp"
 
 #include <spacewalk/core/error.hpp>
@@ -233,6 +234,66 @@ TEST(IoNpz, PathArraysAreWrittenAsPointsIndexAndFaces) {
   EXPECT_EQ(m.at("faces.npy").data, std::string(bytes(a.faces.data(), 5 * 4)));
 }
 
+// A family streamed batch by batch (NpzPathStream: the points put as they come, their headers
+// rewritten at the end) is the archive of the whole family byte for byte, with and without
+// ZIP64 records: batches of different sizes, an empty batch, an empty path.
+TEST(IoNpz, StreamedArchiveIsTheWholeArchiveByteForByte) {
+  std::vector<PathArrays> batches(4);
+  PathArrays whole;
+  whole.dimension = 4;
+  double x = -2;
+  Index face = 7;
+  for (size_t b = 0; b < batches.size(); ++b) {
+    PathArrays& a = batches[b];
+    a.dimension = 4;
+    const size_t paths = b == 1 ? 0 : b + 2;
+    for (size_t p = 0; p < paths; ++p) {
+      const size_t count = b == 2 && p == 1 ? 0 : 3 + p + b;
+      std::vector<double> pts;
+      std::vector<Index> segs;
+      for (size_t i = 0; i < count; ++i) {
+        for (int k = 0; k < 4; ++k) pts.push_back(x += 0.37);
+        segs.push_back(face++);
+      }
+      const size_t nseg = count ? count - 1 : 0;
+      a.append(pts.data(), count, segs.data(), nseg, face);
+      whole.append(pts.data(), count, segs.data(), nseg, face);
+      ++face;
+    }
+  }
+  ASSERT_EQ(whole.num_paths(), 2u + 4 + 5);
+  for (bool zip64 : {false, true}) {
+    std::string expect;
+    write_paths_npz(
+        whole, [&](std::string_view t) { expect.append(t); }, zip64);
+    std::string z;
+    NpzPathStream s(
+        4, [&](std::string_view t) { z.append(t); },
+        [&](std::uint64_t at, std::string_view t) {
+          ASSERT_LE(at + t.size(), z.size());
+          z.replace(size_t(at), t.size(), t);
+        },
+        zip64);
+    for (const PathArrays& a : batches) s.add(a);
+    s.finish();
+    EXPECT_EQ(z, expect) << "zip64 " << zip64;
+    const auto m = read_zip(z);
+    EXPECT_EQ(dict_of(m.at("points.npy").header),
+              "{'descr': '<f8', 'fortran_order': False, 'shape': (" +
+                  std::to_string(whole.num_points()) + ", 4), }");
+    EXPECT_EQ(m.at("points.npy").data,
+              std::string(bytes(whole.points.data(), whole.points.size() * sizeof(double))));
+    EXPECT_EQ(m.at("points.npy").zip64, zip64);
+  }
+  // Paths of another dimension are refused before anything of them is put.
+  std::string z;
+  NpzPathStream s(
+      3, [&](std::string_view t) { z.append(t); }, [](std::uint64_t, std::string_view) {});
+  const size_t before = z.size();
+  EXPECT_THROW(s.add(batches[0]), ArgumentError);
+  EXPECT_EQ(z.size(), before);
+}
+
 // `spacewalk family … -o F.npz` and `--format csv` of the same family: the archive's points,
 // index and faces are the CSV's rows (the doubles the text spells, its path column, its face
 // column); an existing file is not replaced without --force.
@@ -245,6 +306,10 @@ TEST(IoNpz, FamilyArchiveHoldsTheCsvRows) {
   ASSERT_EQ(run(fam + "-o " + (dir / "f.npz").string()), 0);
   ASSERT_EQ(run(fam + "-o " + (dir / "f.csv").string()), 0);
   EXPECT_NE(run(fam + "-o " + (dir / "f.npz").string() + " 2>/dev/null"), 0);
+  // Streamed into the file as it is traced, kept whole on the way to standard output: the
+  // same bytes.
+  ASSERT_EQ(run(fam + "--format npz > " + (dir / "g.npz").string()), 0);
+  EXPECT_EQ(read_file(dir / "f.npz"), read_file(dir / "g.npz"));
   const auto m = read_zip(read_file(dir / "f.npz"));
   std::istringstream csv(read_file(dir / "f.csv"));
   std::string line;

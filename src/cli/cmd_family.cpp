@@ -5,17 +5,22 @@
 #include "command.hpp"
 #include "walk_args.hpp"
 
+#include <spacewalk/core/atomic_file.hpp>
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/io/output.hpp>
 #include <spacewalk/io/paths.hpp>
 #include <spacewalk/walk/result_json.hpp>
 
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
 
 namespace {
+
+// Bytes of an archive besides the points' data (headers, central directory), with room to spare.
+constexpr double kNpzHeadroom = 4096;
 
 struct FamilyArgs {
   std::optional<int> fan, parallel;
@@ -50,12 +55,12 @@ int run_family(sw::cli::TraceArgs& args, const FamilyArgs& fam) {
   std::vector<std::string> warnings;
   const int n = w->dimension();
   // The paths alone (CSV, npz) as flat arrays traced in bulk (Walkable::family_paths*).
-  if (args.format == "csv" && !args.output.empty() && args.output != "-") {
+  const bool to_file = !args.output.empty() && args.output != "-";
+  if ((args.format == "csv" || args.format == "npz") && to_file) {
     // Written as it is traced, a batch at a time, the paths never held whole. A family over
     // the budget fails before the file exists: the atomic write removes its temporary.
     walk::FamilyResult fr;
-    io::write_output(args.output, args.force, [&](const io::TextPut& put) {
-      io::CsvPathStream csv(n, put);
+    const auto trace = [&](const std::function<void(const walk::WalkPaths&)>& write) {
       fr = w->family_paths_each(
           f,
           [&](int first, const walk::WalkPaths& batch) {
@@ -64,16 +69,35 @@ int run_family(sw::cli::TraceArgs& args, const FamilyArgs& fam) {
               cli::warn_large_output(
                   args, (long long)batch.arrays.num_points() * f.count / (long long)batch.size(),
                   n);
-            for (size_t k = 0; k < batch.size(); ++k) csv.add(batch.arrays, k);
+            write(batch);
           },
           256, &warnings);
-      csv.finish();
-    });
+    };
+    if (args.format == "csv") {
+      io::write_output(args.output, args.force, [&](const io::TextPut& put) {
+        io::CsvPathStream csv(n, put);
+        trace([&](const walk::WalkPaths& batch) {
+          for (size_t k = 0; k < batch.size(); ++k) csv.add(batch.arrays, k);
+        });
+        csv.finish();
+      });
+    } else {
+      // The archive's headers are completed in place at the end. A batch reaches the file only
+      // within the crossing budget, so the points are at most (budget + 2 per member) × N
+      // doubles: ZIP64 records where that could reach 4 GiB.
+      const double most = (double(f.trace.max_crossings) + 2.0 * f.count) * n * 8.0;
+      write_file_atomic_rewritable(
+          args.output, args.force, [&](const ByteSink& put, const ByteRewrite& rewrite) {
+            io::NpzPathStream npz(n, put, rewrite, most + kNpzHeadroom >= 0x1p32);
+            trace([&](const walk::WalkPaths& batch) { npz.add(batch.arrays); });
+            npz.finish();
+          });
+    }
     cli::print_warnings(warnings);
     if (fam.stats) print_stats(fr);
     return 0;
   }
-  if (args.format == "npz") {
+  if (args.format == "npz") {  // to standard output: kept whole, then written in order
     walk::WalkPaths paths;
     const walk::FamilyResult fr = w->family_paths(f, paths, &warnings);
     cli::print_warnings(warnings);

@@ -44,8 +44,9 @@ bool rename_no_replace(const char* from, const char* to) {
 
 }  // namespace
 
-void write_file_atomic(const fs::path& path, bool force,
-                       const std::function<void(const ByteSink&)>& produce) {
+void write_file_atomic_rewritable(
+    const fs::path& path, bool force,
+    const std::function<void(const ByteSink&, const ByteRewrite&)>& produce) {
   const std::string p = path.string();
   if (p.empty()) throw IoError("empty output file name");
   struct stat st;
@@ -66,7 +67,8 @@ void write_file_atomic(const fs::path& path, bool force,
   if (fd < 0) throw IoError(p + ": cannot create a temporary file: " + reason(errno));
   bool open = true;
   try {
-    produce([&](std::string_view bytes) {
+    std::uint64_t written = 0;
+    const ByteSink put = [&](std::string_view bytes) {
       while (!bytes.empty()) {
         const ssize_t w = ::write(fd, bytes.data(), bytes.size());
         if (w < 0) {
@@ -74,8 +76,24 @@ void write_file_atomic(const fs::path& path, bool force,
           throw IoError(p + ": write failed: " + reason(errno));
         }
         bytes.remove_prefix(size_t(w));
+        written += std::uint64_t(w);
       }
-    });
+    };
+    const ByteRewrite rewrite = [&](std::uint64_t offset, std::string_view bytes) {
+      if (offset > written || bytes.size() > written - offset)
+        throw IoError(p + ": a rewrite reaches past the " + std::to_string(written) +
+                      " bytes written");
+      while (!bytes.empty()) {
+        const ssize_t w = ::pwrite(fd, bytes.data(), bytes.size(), off_t(offset));
+        if (w < 0) {
+          if (errno == EINTR) continue;
+          throw IoError(p + ": write failed: " + reason(errno));
+        }
+        bytes.remove_prefix(size_t(w));
+        offset += std::uint64_t(w);
+      }
+    };
+    produce(put, rewrite);
     ::fchmod(fd, 0644);
     open = false;
     if (::close(fd) != 0) throw IoError(p + ": write failed: " + reason(errno));
@@ -91,6 +109,12 @@ void write_file_atomic(const fs::path& path, bool force,
     ::unlink(tmp.data());
     throw;
   }
+}
+
+void write_file_atomic(const fs::path& path, bool force,
+                       const std::function<void(const ByteSink&)>& produce) {
+  write_file_atomic_rewritable(path, force,
+                               [&](const ByteSink& put, const ByteRewrite&) { produce(put); });
 }
 
 void write_file_atomic(const fs::path& path, bool force, std::string_view data) {

@@ -3,6 +3,7 @@
 /// The one way spacewalk writes a file: into a fresh temporary in the destination's folder,
 /// then renamed over the destination, so a reader never sees a half-written file and an
 /// interrupted or failed write leaves the destination as it was.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string_view>
@@ -36,5 +37,22 @@ void write_file_atomic(const std::filesystem::path& path, bool force,
 /// \param data   the bytes to write
 /// \pre `path` is not empty
 void write_file_atomic(const std::filesystem::path& path, bool force, std::string_view data);
+
+/// Writes bytes again over part of what a sink has received: `bytes` at `offset` from the first
+/// byte of the output (offset + bytes.size() at most what was written so far).
+using ByteRewrite = std::function<void(std::uint64_t offset, std::string_view bytes)>;
+
+/// write_file_atomic() for a producer that completes at the end what it wrote first (a size
+/// or a checksum known only then): `produce` gets the sink and a rewrite of the bytes it has
+/// already written, both into the temporary.
+/// \param path     destination file
+/// \param force    replace an existing file (or symlink)
+/// \param produce  called once with the sink and the rewrite; may throw
+/// \pre `path` is not empty
+/// \throw as write_file_atomic(); IoError when a rewrite fails or reaches past the bytes
+///        written
+void write_file_atomic_rewritable(
+    const std::filesystem::path& path, bool force,
+    const std::function<void(const ByteSink&, const ByteRewrite&)>& produce);
 
 }  // namespace sw

@@ -1,4 +1,6 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/memory.hpp>
+#include <spacewalk/io/detail/npz_writer.hpp>
 #include <spacewalk/io/npz.hpp>
 #include <spacewalk/io/paths.hpp>
 #include <spacewalk/io/vtk.hpp>
@@ -6,6 +8,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -246,27 +250,82 @@ PathArrays to_arrays(const std::vector<PathView>& rs) {
   return a;
 }
 
+/// \throw ArgumentError unless the arrays fit together (path_arrays.hpp)
+void check_arrays(const PathArrays& paths) {
+  const std::int64_t points = std::int64_t(paths.num_points());
+  if (paths.points.size() != size_t(points) * size_t(paths.dimension) || paths.offsets.empty() ||
+      paths.offsets.front() != 0 || paths.offsets.back() != points)
+    throw ArgumentError("npz: the path arrays are inconsistent");
+}
+
+NpyArray index_array(const std::vector<std::int64_t>& offsets) {
+  return {"index",
+          NpyArray::Type::kInt64,
+          {std::int64_t(offsets.size())},
+          {bytes_of(offsets.data(), offsets.size() * sizeof(std::int64_t))}};
+}
+
+NpyArray faces_array(const Index* faces, size_t count) {
+  return {"faces",
+          sizeof(Index) == 4 ? NpyArray::Type::kInt32 : NpyArray::Type::kInt64,
+          {std::int64_t(count)},
+          {bytes_of(faces, count * sizeof(Index))}};
+}
+
 }  // namespace
 
 void write_paths_npz(const PathArrays& paths, const TextPut& put, bool zip64) {
-  using T = NpyArray::Type;
-  const std::int64_t points = std::int64_t(paths.num_points());
-  if (paths.points.size() != size_t(points) * size_t(paths.dimension) || paths.offsets.empty() ||
-      paths.offsets.back() != points)
-    throw ArgumentError("npz: the path arrays are inconsistent");
+  check_arrays(paths);
   write_npz({{"points",
-              T::kFloat64,
-              {points, paths.dimension},
+              NpyArray::Type::kFloat64,
+              {std::int64_t(paths.num_points()), paths.dimension},
               {bytes_of(paths.points.data(), paths.points.size() * sizeof(double))}},
-             {"index",
-              T::kInt64,
-              {std::int64_t(paths.offsets.size())},
-              {bytes_of(paths.offsets.data(), paths.offsets.size() * sizeof(std::int64_t))}},
-             {"faces",
-              sizeof(Index) == 4 ? T::kInt32 : T::kInt64,
-              {points},
-              {bytes_of(paths.faces.data(), paths.faces.size() * sizeof(Index))}}},
+             index_array(paths.offsets),
+             faces_array(paths.faces.data(), paths.faces.size())},
             put, zip64);
+}
+
+struct NpzPathStream::Impl {
+  Impl(int n, TextPut put, ByteRewrite r, bool zip64)
+      : dimension(n), writer(std::move(put), zip64), rewrite(std::move(r)) {}
+  int dimension;
+  detail::NpzWriter writer;
+  ByteRewrite rewrite;
+  std::int64_t points = 0;
+  std::vector<std::int64_t> offsets{0};
+  PathArrays::Array<Index> faces;
+  bool finished = false;
+};
+
+NpzPathStream::NpzPathStream(int dimension, TextPut put, ByteRewrite rewrite, bool zip64)
+    : impl_(std::make_unique<Impl>(dimension, std::move(put), std::move(rewrite), zip64)) {
+  impl_->writer.begin_streamed("points", NpyArray::Type::kFloat64, {0, dimension});
+}
+
+NpzPathStream::~NpzPathStream() = default;
+
+void NpzPathStream::add(const PathArrays& paths) {
+  Impl& s = *impl_;
+  check_arrays(paths);
+  if (paths.num_paths() > 0 && paths.dimension != s.dimension)
+    throw ArgumentError("npz: paths of dimension " + std::to_string(paths.dimension) +
+                        " added to a stream of dimension " + std::to_string(s.dimension));
+  s.writer.stream(bytes_of(paths.points.data(), paths.points.size() * sizeof(double)));
+  for (size_t k = 1; k < paths.offsets.size(); ++k)
+    s.offsets.push_back(s.points + paths.offsets[k]);
+  s.points += std::int64_t(paths.num_points());
+  grow_huge(s.faces, s.faces.size() + paths.faces.size());
+  s.faces.insert(s.faces.end(), paths.faces.begin(), paths.faces.end());
+}
+
+void NpzPathStream::finish() {
+  Impl& s = *impl_;
+  if (s.finished) return;
+  s.finished = true;
+  s.writer.end_streamed(s.points, s.rewrite);
+  s.writer.add(index_array(s.offsets));
+  s.writer.add(faces_array(s.faces.data(), s.faces.size()));
+  s.writer.finish();
 }
 
 void write_paths(const std::string& format, const std::vector<PathView>& paths,

@@ -4,6 +4,7 @@
 /// JSON, docs/walk.md): CSV (one row per path point), Wavefront OBJ (polylines), Geomview
 /// VECT / 4VECT, VTK legacy polylines (for ParaView) and NumPy arrays (`.npz`). A path here
 /// is points and simplices, whatever walked it.
+#include <spacewalk/core/atomic_file.hpp>
 #include <spacewalk/core/linalg.hpp>
 #include <spacewalk/core/path_arrays.hpp>
 #include <spacewalk/core/point_array.hpp>
@@ -75,6 +76,38 @@ class CsvPathStream {
   /// \param k      which of their paths
   void add(const PathArrays& paths, size_t k);
   /// Put what is left; call once, after the last add().
+  void finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// write_paths_npz() of paths that come a batch at a time (a family written as it is traced):
+/// the points are put as they come, never held whole; the index and the faces (8 bytes a
+/// path and 4 a point, against 8N a point) are kept and put after them, and the headers
+/// whose shape, sizes and CRC-32 are known only at the end are completed through `rewrite`
+/// (so the archive goes to a file, not a pipe). The same bytes as write_paths_npz() of all
+/// the paths with the same `zip64`.
+class NpzPathStream {
+ public:
+  /// Puts the points' headers (completed by finish()).
+  /// \param dimension  N of every path's points
+  /// \param put        receives the archive's bytes, in order
+  /// \param rewrite    writes bytes again at an offset of what `put` has received
+  /// \param zip64      ZIP64 records for every member (write_npz); without them the points
+  ///                   must stay below 4 GiB
+  NpzPathStream(int dimension, TextPut put, ByteRewrite rewrite, bool zip64 = false);
+  /// Puts nothing: finish() puts the rest.
+  ~NpzPathStream();
+  /// Every path of `paths`, after those added before.
+  /// \param paths  the paths, of the stream's dimension
+  /// \throw ArgumentError when the arrays do not fit together or hold another dimension, or
+  ///        the points reach 4 GiB without zip64 (nothing of them put); whatever `put` throws
+  void add(const PathArrays& paths);
+  /// Put the index, the faces and the central directory and complete the points' headers;
+  /// call once, after the last add().
+  /// \throw whatever `put` or `rewrite` throws
   void finish();
 
  private:

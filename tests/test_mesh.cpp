@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <set>
 #include <utility>
@@ -437,4 +438,59 @@ TEST(Mesh, NearCoincidentVerticesAreWhatTheWeldMerges) {
   check(one, 19999, "one point");
   // An axis-aligned lattice: nothing merges.
   check(grid(40, 30, 0), 0, "lattice");
+}
+
+// The near-coincident count against its definition, pair by pair: clusters of the pairs whose
+// distance over all N coordinates is at most tol and whose cells of size tol on the first
+// min(N, 3) coordinates are neighbours, by brute force over every pair. Points in pairs and
+// triples at about tol (half of them within it) among scattered ones, in R^2, R^3 and R^4.
+TEST(Mesh, NearCoincidentCountIsItsDefinitionPairByPair) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1), around(0.5, 1.5);
+  std::normal_distribution<double> normal;
+  const double tol = 0.01;
+  for (int n : {2, 3, 4}) {
+    std::vector<double> pos;
+    for (int k = 0; k < 600; ++k) {
+      std::vector<double> x(static_cast<size_t>(n));
+      for (double& xi : x) xi = unit(rng);
+      pos.insert(pos.end(), x.begin(), x.end());
+      for (int c = 0; c < k % 3; ++c) {  // companions at about tol, in a random direction
+        std::vector<double> d(static_cast<size_t>(n));
+        double len = 0;
+        for (double& di : d) di = normal(rng), len += di * di;
+        const double r = tol * around(rng) / std::sqrt(len);
+        for (int i = 0; i < n; ++i) pos.push_back(x[size_t(i)] + r * d[size_t(i)]);
+      }
+    }
+    const Index nv = Index(pos.size() / size_t(n));
+    std::vector<Index> parent(static_cast<size_t>(nv));
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto find = [&](Index a) {
+      while (parent[size_t(a)] != a) a = parent[size_t(a)];
+      return a;
+    };
+    const int g = std::min(n, 3);
+    Index pairs = 0;
+    for (Index a = 0; a < nv; ++a)
+      for (Index b = a + 1; b < nv; ++b) {
+        double d2 = 0;
+        bool near_cells = true;
+        for (int i = 0; i < n; ++i) {
+          const double p = pos[size_t(a) * n + i], q = pos[size_t(b) * n + i];
+          d2 += (q - p) * (q - p);
+          if (i < g && std::abs(std::floor(p / tol) - std::floor(q / tol)) > 1) near_cells = false;
+        }
+        if (d2 <= tol * tol && near_cells) {
+          ++pairs;
+          const Index ra = find(a), rb = find(b);
+          if (ra != rb) parent[size_t(std::max(ra, rb))] = std::min(ra, rb);
+        }
+      }
+    Index merged = 0;
+    for (Index v = 0; v < nv; ++v) merged += find(v) != v;
+    ASSERT_GT(pairs, 100) << n;  // the case is not vacuous
+    const SimplicialComplex c = SimplicialComplex::build(make(n, 1, pos, {0, 1}));
+    EXPECT_EQ(count_weld_merges(c, tol), merged) << "N = " << n;
+  }
 }

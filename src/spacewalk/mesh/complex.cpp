@@ -59,57 +59,108 @@ struct Clusters {
 /// Join every two vertices closer than `tol` (full N-D distance, d² <= tol²) whose cells of
 /// size tol on the first min(N, 3) coordinates are neighbours (the grid that defines welding:
 /// a pair within tol always is, up to the rounding of the cell index). The pairs are found
-/// without a grid: the vertices are bucket-sorted along a generic direction u of those
-/// coordinates (|Δ(u·x)| <= |Δx| <= tol for every pair, so a pair is a few places apart in
-/// that order) and swept; linear time for vertices spread over space, O(V) memory. Runs of
-/// identical points sweep once.
+/// on a coarser grid of the projections onto two generic directions u and w of those
+/// coordinates (|Δ(u·x)|, |Δ(w·x)| <= |Δx| <= tol for every pair, so a pair lies in the same
+/// or neighbouring cells of size tol): rows along u bucket-sorted, each row sorted by its
+/// column along w and swept together with the next row. A vertex meets the few vertices of
+/// its 3 × 2 cells, not every vertex within tol along one direction (on a surface, O(√V) of
+/// them): linear time for vertices spread over space, O(V) memory. Runs of identical points
+/// sweep once.
 void join_close_vertices(const double* pos, Index nV, int N, double tol, Clusters& cl) {
   if (nV < 2) return;
   const int G = std::min(N, 3);
-  // Irrational weights: no axis-aligned row or plane of vertices projects onto one point.
+  // Irrational weights, u and w orthonormal: no axis-aligned row or plane of vertices
+  // projects onto one point.
   static constexpr double kU[3] = {0.7745966692414834, 0.5163977794943222, 0.3651483716701107};
+  static constexpr double kW[3] = {0.08846151249326571, -0.660136362391501, 0.745918590635681};
   std::vector<double> key = make_huge_vector<double>(size_t(nV));
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo, big = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, lo_w = lo, hi_w = -lo, big = 0;
   for (Index v = 0; v < nV; ++v) {
     const double* x = pos + size_t(v) * N;
-    double k = 0, a = 0;
-    for (int i = 0; i < G; ++i) k += kU[i] * x[i], a += std::abs(kU[i] * x[i]);
+    double k = 0, kw = 0, a = 0, aw = 0;
+    for (int i = 0; i < G; ++i) {
+      k += kU[i] * x[i], a += std::abs(kU[i] * x[i]);
+      kw += kW[i] * x[i], aw += std::abs(kW[i] * x[i]);
+    }
     key[size_t(v)] = k;
-    lo = std::min(lo, k), hi = std::max(hi, k), big = std::max(big, a);
+    lo = std::min(lo, k), hi = std::max(hi, k), big = std::max({big, a, aw});
+    lo_w = std::min(lo_w, kw), hi_w = std::max(hi_w, kw);
   }
-  // The window: tol, plus the rounding of the projections (a few ulps of their magnitude).
-  const double window = tol * (1 + 1e-12) + 8 * std::numeric_limits<double>::epsilon() * big;
-  // Bucket sort into V buckets of at least the window's width, then each bucket by key. The
-  // sorted records carry the first coordinates, so the sweep reads them in order, not the
-  // positions at random.
+  // The window: tol, plus the rounding of the projections (a few ulps of their magnitude);
+  // cells wider by the rounding of their index, so a pair's indices differ by at most one.
+  const double ulps = 8 * std::numeric_limits<double>::epsilon() * big;
+  const double window = tol * (1 + 1e-12) + ulps;
+  const double cell = window * (1 + 1e-6) + ulps;
+  // Rows: V buckets along u of at least a cell's width; the records carry the first
+  // coordinates and the column, so the sweep reads them in order, not the positions at random.
   struct Rec {
-    double key, x[3];
-    Index v;
+    double x[3];
+    long long column;
+    Index v, bucket;
   };
-  const double width = std::max(window, (hi - lo) / double(nV));
-  std::vector<Rec> rec = make_huge_vector<Rec>(size_t(nV));
+  const double width = std::max(cell, (hi - lo) / double(nV));
+  // The indices as truncations (floor for the quotients >= 0 they are, one instruction),
+  // clamped before the cast.
+  const auto bucket_of = [&](double k) {
+    const double b = width > 0 ? (k - lo) / width : 0.0;
+    return b >= double(nV - 1) ? nV - 1 : b > 0 ? Index(b) : 0;
+  };
+  const auto column_of = [&](const double* x) {
+    double kw = 0;
+    for (int i = 0; i < G; ++i) kw += kW[i] * x[i];
+    const double c = cell > 0 ? (kw - lo_w) / cell : 0.0;
+    return c >= 0x1p62 ? (1LL << 62) : c > 0 ? (long long)c : 0LL;
+  };
+  std::vector<Rec, UninitAllocator<Rec>> rec;  // every record written below
+  reserve_huge(rec, size_t(nV));
+  rec.resize(size_t(nV));
+  std::vector<Index> end = make_huge_vector<Index>(size_t(nV) + 1, 0);  // of each row
   {
-    std::vector<Index> start = make_huge_vector<Index>(size_t(nV) + 1, 0),
-                       bucket = make_huge_vector<Index>(size_t(nV));
-    for (Index v = 0; v < nV; ++v) {
-      const double b = width > 0 ? std::floor((key[size_t(v)] - lo) / width) : 0.0;
-      bucket[size_t(v)] = b >= double(nV - 1) ? nV - 1 : b > 0 ? Index(b) : 0;
-      ++start[size_t(bucket[size_t(v)]) + 1];
-    }
+    std::vector<Index>& start = end;
+    for (Index v = 0; v < nV; ++v) ++start[size_t(bucket_of(key[size_t(v)])) + 1];
     for (size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+    // Two passes, each writing where the cache holds it: first into runs of 2^shift rows (at
+    // most kRuns runs, so each run's next record is a cache line already loaded), then each
+    // run on its own (a few hundred kB) into its rows. Scattering straight into the rows of a
+    // large mesh missed the cache at almost every record (neighbouring vertices land far
+    // apart).
+    constexpr Index kRuns = 2048;
+    int shift = 0;
+    while ((nV >> shift) > kRuns) ++shift;
+    const Index runs = ((nV - 1) >> shift) + 1;
+    std::vector<Index> fill(static_cast<size_t>(runs));
+    for (Index g = 0; g < runs; ++g) fill[size_t(g)] = start[size_t(g) << shift];
     for (Index v = 0; v < nV; ++v) {
-      Rec& r = rec[size_t(start[size_t(bucket[size_t(v)])]++)];
-      r.key = key[size_t(v)];
+      const Index b = bucket_of(key[size_t(v)]);
+      Rec& r = rec[size_t(fill[size_t(b >> shift)]++)];
+      const double* x = pos + size_t(v) * N;
       r.v = v;
-      for (int i = 0; i < 3; ++i) r.x[i] = i < G ? pos[size_t(v) * N + i] : 0.0;
+      r.bucket = b;
+      r.column = column_of(x);
+      for (int i = 0; i < 3; ++i) r.x[i] = i < G ? x[i] : 0.0;
     }
-    // start[b] is now the end of bucket b: sort each bucket of more than one by key.
+    std::vector<Rec, UninitAllocator<Rec>> run;
+    for (Index g = 0; g < runs; ++g) {  // run g's rows' starts are moved only here
+      const Index r0 = start[size_t(g) << shift],
+                  r1 = start[std::min(size_t(nV), size_t(g + 1) << shift)];
+      if (r1 - r0 == 1) {
+        ++start[size_t(rec[size_t(r0)].bucket)];
+        continue;
+      }
+      run.assign(rec.begin() + r0, rec.begin() + r1);
+      for (const Rec& r : run) rec[size_t(start[size_t(r.bucket)]++)] = r;
+    }
+    // start[b] is now the end of row b: sort each row of more than one by column, then by
+    // the coordinates (identical points next to each other).
     Index b0 = 0;
     for (Index b = 0; b < nV; ++b) {
       const Index b1 = start[size_t(b)];
       if (b1 - b0 > 1)
         std::sort(rec.begin() + b0, rec.begin() + b1, [](const Rec& p, const Rec& q) {
-          return p.key < q.key || (p.key == q.key && p.v < q.v);
+          if (p.column != q.column) return p.column < q.column;
+          for (int i = 0; i < 3; ++i)
+            if (p.x[i] != q.x[i]) return p.x[i] < q.x[i];
+          return p.v < q.v;
         });
       b0 = b1;
     }
@@ -144,28 +195,41 @@ void join_close_vertices(const double* pos, Index nV, int N, double tol, Cluster
     return true;
   };
   const double tol2 = tol * tol;
-  for (Index i = 0; i < nV; ++i) {
-    const Rec& p = rec[size_t(i)];
-    if (i + 1 < nV && same_point(p, rec[size_t(i) + 1])) {
-      cl.unite(p.v, rec[size_t(i) + 1].v);  // the next one finds the same pairs
-      continue;
+  // A candidate pair: d² over all N coordinates in order, as the weld defines it; its first G
+  // terms, from the records, already decide most (a sum of squares only grows).
+  const auto pair = [&](const Rec& p, const Rec& q) {
+    double d2 = 0;
+    for (int k = 0; k < G; ++k) {
+      const double t = q.x[k] - p.x[k];
+      d2 += t * t;
     }
-    for (Index j = i + 1; j < nV && rec[size_t(j)].key - p.key <= window; ++j) {
-      const Rec& q = rec[size_t(j)];
-      // d² over all N coordinates in order, as the weld defines it; its first G terms, from
-      // the records, already decide most candidates (a sum of squares only grows).
-      double d2 = 0;
-      for (int k = 0; k < G; ++k) {
-        const double t = q.x[k] - p.x[k];
-        d2 += t * t;
-      }
-      if (d2 > tol2) continue;
-      for (int k = G; k < N; ++k) {
-        const double t = pos[size_t(q.v) * N + k] - pos[size_t(p.v) * N + k];
-        d2 += t * t;
-      }
-      if (d2 <= tol2 && neighbours(cell_of(p.v), cell_of(q.v))) cl.unite(q.v, p.v);
+    if (d2 > tol2) return;
+    for (int k = G; k < N; ++k) {
+      const double t = pos[size_t(q.v) * N + k] - pos[size_t(p.v) * N + k];
+      d2 += t * t;
     }
+    if (d2 <= tol2 && neighbours(cell_of(p.v), cell_of(q.v))) cl.unite(q.v, p.v);
+  };
+  // Each vertex against the rest of its row in its column and the next, and the next row in
+  // the three columns around its own: every pair of neighbouring cells once.
+  Index b0 = 0;
+  for (Index b = 0; b < nV; ++b) {
+    const Index b1 = end[size_t(b)];
+    const Index n1 = b + 1 < nV ? end[size_t(b) + 1] : b1;  // the next row: [b1, n1)
+    Index below = b1;  // its first record in a column >= the current one's − 1
+    for (Index i = b0; i < b1; ++i) {
+      const Rec& p = rec[size_t(i)];
+      if (i + 1 < b1 && same_point(p, rec[size_t(i) + 1])) {
+        cl.unite(p.v, rec[size_t(i) + 1].v);  // the next one finds the same pairs
+        continue;
+      }
+      for (Index j = i + 1; j < b1 && rec[size_t(j)].column <= p.column + 1; ++j)
+        pair(p, rec[size_t(j)]);
+      while (below < n1 && rec[size_t(below)].column < p.column - 1) ++below;
+      for (Index j = below; j < n1 && rec[size_t(j)].column <= p.column + 1; ++j)
+        pair(p, rec[size_t(j)]);
+    }
+    b0 = b1;
   }
 }
 

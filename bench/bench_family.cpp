@@ -9,9 +9,9 @@
 // BM_FamilyCsv: what `spacewalk family 'torus:R=1,r=0.4,res=1000x500' --start 0:1,1,1 --angle 0
 // --fan 2500 --length 1.3 --threads 1 --stats --format csv -o F --max-crossings 2000000` traces:
 // the members through walk::trace_family_paths_each (what Walkable::family_paths_each runs on a
-// surface: walk_many's lanes, paths recorded) in batches, each batch turned into CSV text (not
-// timed: the tracing alone is `--stats`' figure); counter ns_per_crossing = that figure (wall),
-// cpu_ns_per_crossing the same from the workers' thread CPU (`--stats`' worker_cpu).
+// surface: walk_many's lanes, paths recorded) in batches, each batch turned into CSV text;
+// counter ns_per_crossing = `--stats`' figure (the tracing alone, wall), cpu_ns_per_crossing the
+// same from the workers' thread CPU (`--stats`' worker_cpu), write_ms the rest of each call.
 // BM_FamilyNpz: the same family as `-o F.npz`, streamed into the archive the same way;
 // BM_FamilyNpzWhole: traced whole, then written. All also on the 10M-face torus (3162×1581).
 #include "bench_common.hpp"
@@ -88,36 +88,61 @@ const swbench::Surface& fan_surface(int which) {
   return swbench::surface(which == 0 ? swbench::kTorus1M : swbench::kTorus10M);
 }
 
-void BM_FamilyCsv(benchmark::State& state) {
-  const swbench::Surface& s = fan_surface(int(state.range(0)));
+/// One row of the CLI's fan: the surface and the fan, and the totals of the row's iterations.
+struct FanRow {
+  explicit FanRow(const benchmark::State& state) : s(fan_surface(int(state.range(0)))) {}
+  const swbench::Surface& s;
   const sw::walk::FamilyOptions opt = cli_fan();
   const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
   const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
   long long crossings = 0, bytes = 0;
-  double traced = 0, cpu = 0;
-  for (auto _ : state) {
-    sw::io::CsvPathStream csv(s.wm->dimension(),
-                              [&](std::string_view t) { bytes += (long long)t.size(); });
-    const sw::walk::FamilyResult r = sw::walk::trace_family_paths_each(
-        *s.wm, start, dir, opt, [&](int, const sw::walk::WalkPaths& batch) {
-          for (size_t k = 0; k < batch.size(); ++k) csv.add(batch.arrays, k);
-        });
-    csv.finish();
+  double traced = 0, cpu = 0, total = 0;
+  sw::io::TextPut count_bytes() {
+    return [this](std::string_view t) {
+      bytes += (long long)t.size();
+      benchmark::DoNotOptimize(t.data());
+    };
+  }
+  void add(const sw::walk::FamilyResult& r) {
     crossings += r.crossings;
     traced += r.seconds;
     cpu += r.cpu_seconds;
   }
-  state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
-  state.counters["cpu_ns_per_crossing"] = crossings ? 1e9 * cpu / double(crossings) : 0.0;
-  state.counters["trace_wall_ms"] = 1e3 * traced / double(state.iterations());
-  state.counters["MB_text"] = 1e-6 * double(bytes) / double(state.iterations());
-  state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
+  /// ns_per_crossing (`--stats`' wall figure), cpu_ns_per_crossing (the workers' thread CPU),
+  /// trace_wall_ms, write_ms (the rest of each call) and the output's megabytes as `mb`.
+  void report(benchmark::State& state, const char* mb) const {
+    const double it = double(state.iterations());
+    state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
+    state.counters["cpu_ns_per_crossing"] = crossings ? 1e9 * cpu / double(crossings) : 0.0;
+    state.counters["trace_wall_ms"] = 1e3 * traced / it;
+    state.counters["write_ms"] = 1e3 * (total - traced) / it;
+    state.counters[mb] = 1e-6 * double(bytes) / it;
+    state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
+  }
+};
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
-BENCHMARK(BM_FamilyCsv)
-    ->DenseRange(0, 1)
-    ->ArgName("10M")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+void fan_rows(benchmark::internal::Benchmark* b) {
+  b->DenseRange(0, 1)->ArgName("10M")->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
+void BM_FamilyCsv(benchmark::State& state) {
+  FanRow f(state);
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sw::io::CsvPathStream csv(f.s.wm->dimension(), f.count_bytes());
+    f.add(sw::walk::trace_family_paths_each(*f.s.wm, f.start, f.dir, f.opt,
+                                            [&](int, const sw::walk::WalkPaths& batch) {
+                                              for (size_t k = 0; k < batch.size(); ++k)
+                                                csv.add(batch.arrays, k);
+                                            }));
+    csv.finish();
+    f.total += seconds_since(t0);
+  }
+  f.report(state, "MB_text");
+}
+BENCHMARK(BM_FamilyCsv)->Apply(fan_rows);
 
 // `spacewalk family … -o F.npz`: the members traced in batches into reused arrays and streamed
 // into the archive (io::NpzPathStream: the points put as they come, CRC-32 included; the index
@@ -126,77 +151,34 @@ BENCHMARK(BM_FamilyCsv)
 // family traced whole into fresh arrays (walk::trace_family_paths, what `-o -` and Python's
 // Mesh.family_arrays run), then written as .npz (write_ms).
 void BM_FamilyNpz(benchmark::State& state) {
-  const swbench::Surface& s = fan_surface(int(state.range(0)));
-  const sw::walk::FamilyOptions opt = cli_fan();
-  const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
-  const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
-  long long crossings = 0, bytes = 0;
-  double traced = 0, total = 0, cpu = 0;
+  FanRow f(state);
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     sw::io::NpzPathStream npz(
-        s.wm->dimension(),
-        [&](std::string_view t) {
-          bytes += (long long)t.size();
-          benchmark::DoNotOptimize(t.data());
-        },
+        f.s.wm->dimension(), f.count_bytes(),
         [](std::uint64_t, std::string_view t) { benchmark::DoNotOptimize(t.data()); });
-    const sw::walk::FamilyResult r = sw::walk::trace_family_paths_each(
-        *s.wm, start, dir, opt,
-        [&](int, const sw::walk::WalkPaths& batch) { npz.add(batch.arrays); });
+    f.add(sw::walk::trace_family_paths_each(
+        *f.s.wm, f.start, f.dir, f.opt,
+        [&](int, const sw::walk::WalkPaths& batch) { npz.add(batch.arrays); }));
     npz.finish();
-    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    crossings += r.crossings;
-    traced += r.seconds;
-    cpu += r.cpu_seconds;
+    f.total += seconds_since(t0);
   }
-  const double it = double(state.iterations());
-  state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
-  state.counters["cpu_ns_per_crossing"] = crossings ? 1e9 * cpu / double(crossings) : 0.0;
-  state.counters["trace_wall_ms"] = 1e3 * traced / it;
-  state.counters["write_ms"] = 1e3 * (total - traced) / it;
-  state.counters["MB"] = 1e-6 * double(bytes) / it;
-  state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
+  f.report(state, "MB");
 }
-BENCHMARK(BM_FamilyNpz)
-    ->DenseRange(0, 1)
-    ->ArgName("10M")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FamilyNpz)->Apply(fan_rows);
 
 void BM_FamilyNpzWhole(benchmark::State& state) {
-  const swbench::Surface& s = fan_surface(int(state.range(0)));
-  const sw::walk::FamilyOptions opt = cli_fan();
-  const sw::walk::SurfacePoint start{0, sw::Vec3::Constant(1.0 / 3)};
-  const sw::Vec2 dir = sw::walk::WalkMesh::direction_at_angle(0);
-  long long crossings = 0, bytes = 0;
-  double traced = 0, written = 0, cpu = 0;
+  FanRow f(state);
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     sw::walk::WalkPaths paths;
-    const sw::walk::FamilyResult r = sw::walk::trace_family_paths(*s.wm, start, dir, opt, paths);
-    const auto w0 = std::chrono::steady_clock::now();
-    sw::io::write_paths_npz(paths.arrays, [&](std::string_view t) {
-      bytes += (long long)t.size();
-      benchmark::DoNotOptimize(t.data());
-    });
-    written += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    crossings += r.crossings;
-    traced += r.seconds;
-    cpu += r.cpu_seconds;
+    f.add(sw::walk::trace_family_paths(*f.s.wm, f.start, f.dir, f.opt, paths));
+    sw::io::write_paths_npz(paths.arrays, f.count_bytes());
+    f.total += seconds_since(t0);
   }
-  const double it = double(state.iterations());
-  state.counters["ns_per_crossing"] = crossings ? 1e9 * traced / double(crossings) : 0.0;
-  state.counters["cpu_ns_per_crossing"] = crossings ? 1e9 * cpu / double(crossings) : 0.0;
-  state.counters["trace_wall_ms"] = 1e3 * traced / it;
-  state.counters["write_ms"] = 1e3 * written / it;
-  state.counters["MB"] = 1e-6 * double(bytes) / it;
-  state.SetLabel(state.range(0) == 0 ? "1M torus" : "10M torus");
+  f.report(state, "MB");
 }
-BENCHMARK(BM_FamilyNpzWhole)
-    ->DenseRange(0, 1)
-    ->ArgName("10M")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FamilyNpzWhole)->Apply(fan_rows);
 
 BENCHMARK(BM_Family)->Arg(1)->Arg(2)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -102,6 +102,7 @@ void walking_view_culled(const char* spec, double distance, render::Image& culle
   r.set_mesh(s.mesh());
   const int w = 320, h = 240;
   render::DrawOptions d = s.walking_draw();
+  d.detail_px = 0;  // every triangle: what culling alone leaves out
   d.cull = true;
   culled = r.render_image(s.walking_scene(), s.walking_view(), d, w, h);
   drawn = r.last_drawn_triangles();

@@ -1,9 +1,10 @@
 // The draw passes of a frame (renderer.hpp, draw and render_image): the surface (with
 // order-independent transparency for translucent sheets), curves, wireframe, paths and trail,
 // the x-ray pass, then the 2D overlay. Every pass draws corners with glDrawArrays that read
-// their records from data textures (detail/shaders.hpp); the surface only from the chunks that
-// reach into the view (culling.cpp). Layer::kFixed stops after the surface or curve,
-// Layer::kWalker draws the passes after it.
+// their records from data textures (detail/shaders.hpp), but a flat surface without
+// per-simplex colours, which is drawn through the element array of its vertices; the surface
+// only from the chunks that reach into the view (culling.cpp). Layer::kFixed stops after the
+// surface or curve, Layer::kWalker draws the passes after it.
 #include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/renderer_impl.hpp>
 #include <spacewalk/render/framebuffer.hpp>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -76,6 +78,17 @@ void Renderer::Impl::draw_records(GLuint prog, detail::DataTexture& records, GLs
   glBindVertexArray(0);
 }
 
+void Renderer::Impl::draw_indexed(GLuint buffer, GLsizei first, GLsizei count) {
+  if (count <= 0) return;
+  glUniform1i(glGetUniformLocation(mesh_prog, "uIndexed"), 1);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
+  glDrawElements(GL_TRIANGLES, 3 * count, GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(size_t(first) * 3 * sizeof(std::uint32_t)));
+  glBindVertexArray(0);
+  glUniform1i(glGetUniformLocation(mesh_prog, "uIndexed"), 0);
+}
+
 void Renderer::Impl::upload_cpu_view(const ViewFrame& f) {
   positions.upload(
       cpu_view4(mesh->positions().data(), mesh->num_vertices(), N, f.rotation, f.origin));
@@ -97,7 +110,7 @@ void Renderer::Impl::draw_silhouette(const ViewFrame& f, const Camera& cam, cons
     select_outline(f, cam);
     draw_records(mesh_prog, outline_tris, 0, outline_count, 3);
   } else {
-    draw_records(mesh_prog, tris, 0, tri_count, 3);
+    draw_indexed(tri_index, 0, tri_count);
   }
   glUniform1i(glGetUniformLocation(mesh_prog, "uFlat"), 0);
   glDepthFunc(GL_LEQUAL);
@@ -213,6 +226,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     const bool near = m.K == 3 && d.near_radius > 0 && !m.cpu_path;
     if (near && fixed) m.select_near(f, center_, double(d.near_radius) * radius_);
     const bool lod = !near && d.reduced && m.lod_count > 0;
+    // A corner needs its triangle's record only for smooth shading (the triangle's side) and
+    // per-simplex colours; otherwise the vertices are drawn through the element array.
+    const bool indexed =
+        m.K == 2 && !(smooth && m.tangents) && !(d.mesh_colors && m.simplex_colors);
     glUniform2f(glGetUniformLocation(m.mesh_prog, "uDepthRange"), float(wlo), float(whi));
     // Sheets the 3D projection lays on each other (a slice of a double cover, self-
     // intersections) tie in 3D depth: the one nearer the 4D eye is in front (detail/shaders.hpp).
@@ -238,16 +255,26 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
                   float(std::max(v.distance, 0.01) * radius_));
     }
     if (fixed) {
-      std::vector<std::pair<GLsizei, GLsizei>> ranges{{0, m.tri_count}};
+      Impl::SurfaceRanges ranges;
       if (near)
-        ranges = {{0, m.near_count}};
+        ranges.fine = {{0, m.near_count}};
       else if (lod)
-        ranges = {{0, m.lod_count}};
-      else if (d.cull && !m.chunk_radius.empty())
-        ranges = m.visible_ranges(f, cam, center_);
+        ranges.fine = {{0, m.lod_count}};
+      else
+        ranges = m.surface_ranges(f, cam, center_, vp, d.detail_px, d.cull);
       detail::DataTexture& records = near ? m.near_tris : lod ? m.lod_tris : m.tris;
-      for (const auto& [first, count] : ranges) {
-        m.draw_records(m.mesh_prog, records, first, count, 3);
+      for (const auto& [first, count] : ranges.fine) {
+        if (indexed && !lod)
+          m.draw_indexed(m.tri_index, first, count);
+        else
+          m.draw_records(m.mesh_prog, records, first, count, 3);
+        m.last_drawn += size_t(count);
+      }
+      for (const auto& [first, count] : ranges.coarse) {
+        if (indexed)
+          m.draw_indexed(m.coarse_index, first, count);
+        else
+          m.draw_records(m.mesh_prog, m.coarse_tris, first, count, 3);
         m.last_drawn += size_t(count);
       }
     }
@@ -312,8 +339,10 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
     glDisable(GL_SCISSOR_TEST);
     return;
   }
-  if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0))
+  if (have && d.wireframe && m.K >= 2 && !(d.reduced && m.lod_count > 0)) {
+    m.upload_edges();
     line_pass(m.paths, d.wire_color, false, 1.0f * ps, false, false, true, 0, m.edge_count);
+  }
   family_and_trail();
   // X-ray: what the walker needs to see, drawn again only where something nearer hid it
   // (depth test GREATER against the finished depth buffer), dimmed.

@@ -1,11 +1,13 @@
-// Which simplices a frame draws: the decimated index buffer of the interaction level of detail
-// and the tetrahedra near the walker of a 3-manifold (renderer.hpp, DrawOptions::reduced and
-// near_radius).
+// Which simplices a frame draws: the decimated index buffer of the interaction level of detail,
+// the coarse versions of the far surface and the tetrahedra near the walker of a 3-manifold
+// (renderer.hpp, DrawOptions::reduced, detail_px and near_radius).
 #include <spacewalk/render/detail/gl_util.hpp>
 #include <spacewalk/render/detail/renderer_impl.hpp>
 #include <spacewalk/render/renderer.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +44,171 @@ void Renderer::Impl::build_lod() {
   for (size_t s = 0; s < ns; s += k) detail::append_triangle_records(*mesh, Index(s), rec);
   lod_tris.upload(rec);
   lod_count = GLsizei(rec.size() / 4);
+}
+
+// Vertex clustering (Rossignac & Borrel 1993) per group of chunks: the group's vertices fall
+// into cells of a grid of side h in their first four coordinates; each cell's vertices move
+// to the one nearest the cell's mean, or to a vertex of the cell that stays (shared with
+// another group or on the mesh's boundary), and the triangles that keep three distinct
+// corners are the coarse version. Each record keeps its simplex, so per-simplex colours hold.
+// On a smooth surface a vertex mostly slides along it: the version keeps how far a vertex
+// moved and how far it left the planes of its triangles, which is what moves a silhouette.
+void Renderer::Impl::build_coarse(const std::vector<std::int32_t>& records) {
+  coarse.clear();
+  group_center.clear();
+  group_radius.clear();
+  std::vector<std::int32_t> out;
+  const size_t nchunks = chunk_radius.size();
+  if (K == 2 && nchunks > size_t(kGroupChunks)) {
+    const size_t nrec = records.size() / 4, nv = size_t(mesh->num_vertices());
+    const size_t group_records = size_t(kGroupChunks) * kChunkRecords;
+    const size_t ngroups = (nrec + group_records - 1) / group_records;
+    const int dims = std::min(4, N);
+    const double* pos = mesh->positions().data();
+    auto at = [&](std::int32_t v) { return Eigen::Map<const Vec>(pos + size_t(v) * N, N); };
+    // The vertices that stay at every level.
+    std::vector<std::int32_t> owner(nv, -1);
+    std::vector<std::uint8_t> stays(nv, 0);
+    for (size_t r = 0; r < nrec; ++r) {
+      const std::int32_t g = std::int32_t(r / group_records);
+      const auto s = Index(records[r * 4 + 3]);
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t v = records[r * 4 + k];
+        if (owner[size_t(v)] < 0)
+          owner[size_t(v)] = g;
+        else if (owner[size_t(v)] != g)
+          stays[size_t(v)] = 1;
+        if (mesh->neighbor(s, k) < 0)  // the facet opposite local vertex k is on the boundary
+          stays[size_t(records[r * 4 + (k + 1) % 3])] =
+              stays[size_t(records[r * 4 + (k + 2) % 3])] = 1;
+      }
+    }
+    std::vector<std::int32_t> rep(nv), seen(nv, -1);
+    std::vector<std::int32_t> verts;
+    struct Cell {
+      std::uint64_t key;
+      std::int32_t v;
+    };
+    std::vector<Cell> cells;
+    std::vector<std::array<std::int32_t, 4>> tris;  // sorted corners, then the record
+    group_center.assign(ngroups * size_t(N), 0.0);
+    group_radius.assign(ngroups, 0.0);
+    for (size_t g = 0; g < ngroups; ++g) {
+      const size_t r0 = g * group_records, r1 = std::min(nrec, r0 + group_records);
+      // Its ball: around the mean of its chunks' centres, holding each chunk's ball.
+      const size_t c0 = g * kGroupChunks, c1 = std::min(nchunks, c0 + kGroupChunks);
+      Eigen::Map<Vec> gc(&group_center[g * N], N);
+      for (size_t c = c0; c < c1; ++c) gc += Eigen::Map<const Vec>(&chunk_center[c * N], N);
+      gc /= double(c1 - c0);
+      for (size_t c = c0; c < c1; ++c)
+        group_radius[g] =
+            std::max(group_radius[g], (Eigen::Map<const Vec>(&chunk_center[c * N], N) - gc).norm() +
+                                          chunk_radius[c]);
+      verts.clear();
+      double edge = 0;
+      Vec lo = Vec::Constant(dims, 1e300);
+      for (size_t r = r0; r < r1; ++r)
+        for (int k = 0; k < 3; ++k) {
+          const std::int32_t v = records[r * 4 + k];
+          edge += (at(v) - at(records[r * 4 + (k + 1) % 3])).norm();
+          if (seen[size_t(v)] == std::int32_t(g)) continue;
+          seen[size_t(v)] = std::int32_t(g);
+          verts.push_back(v);
+          lo = lo.cwiseMin(at(v).head(dims));
+        }
+      edge /= double(3 * (r1 - r0));
+      for (int l = 0; l < kDetailLevels; ++l) {
+        const double h = edge * double(2 << l);
+        CoarseRange cr;
+        cr.first = GLsizei(out.size() / 4);
+        if (!(h > 0) || !std::isfinite(h)) {
+          cr.error = cr.off = HUGE_VAL;  // never drawn instead of the group
+          coarse.push_back(cr);
+          continue;
+        }
+        cells.clear();
+        for (const std::int32_t v : verts) {
+          std::uint64_t key = 0;
+          for (int k = 0; k < dims; ++k)
+            key =
+                key << 16 | std::min<std::uint64_t>(0xFFFF, std::uint64_t((at(v)[k] - lo[k]) / h));
+          cells.push_back({key, v});
+        }
+        std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
+          return a.key != b.key ? a.key < b.key : a.v < b.v;
+        });
+        for (size_t i = 0; i < cells.size();) {
+          size_t j = i;
+          Vec mean = Vec::Zero(N);
+          std::int32_t keep = -1;
+          for (; j < cells.size() && cells[j].key == cells[i].key; ++j) {
+            mean += at(cells[j].v);
+            if (keep < 0 && stays[size_t(cells[j].v)]) keep = cells[j].v;
+          }
+          mean /= double(j - i);
+          if (keep < 0) {
+            double best = 1e300;
+            for (size_t k = i; k < j; ++k) {
+              const double d = (at(cells[k].v) - mean).squaredNorm();
+              if (d < best) best = d, keep = cells[k].v;
+            }
+          }
+          for (size_t k = i; k < j; ++k) {
+            const std::int32_t v = cells[k].v;
+            rep[size_t(v)] = stays[size_t(v)] ? v : keep;
+            cr.error = std::max(cr.error, (at(v) - at(rep[size_t(v)])).norm());
+          }
+          i = j;
+        }
+        // How far a moved vertex leaves the surface: its distance in R^N from the plane of
+        // each triangle it was a corner of.
+        for (size_t r = r0; r < r1; ++r) {
+          const Vec a = at(records[r * 4]);
+          Vec u1 = at(records[r * 4 + 1]) - a, u2 = at(records[r * 4 + 2]) - a;
+          const double n1 = u1.norm();
+          if (!(n1 > 0)) continue;
+          u1 /= n1;
+          u2 -= u2.dot(u1) * u1;
+          const double n2 = u2.norm();
+          if (!(n2 > 1e-12 * n1)) continue;
+          u2 /= n2;
+          for (int k = 0; k < 3; ++k) {
+            const Vec d = at(rep[size_t(records[r * 4 + k])]) - a;
+            const double t1 = d.dot(u1), t2 = d.dot(u2);
+            cr.off =
+                std::max(cr.off, std::sqrt(std::max(0.0, d.squaredNorm() - t1 * t1 - t2 * t2)));
+          }
+        }
+        tris.clear();
+        for (size_t r = r0; r < r1; ++r) {
+          const std::int32_t a = rep[size_t(records[r * 4])], b = rep[size_t(records[r * 4 + 1])],
+                             c = rep[size_t(records[r * 4 + 2])];
+          if (a == b || b == c || a == c) continue;
+          std::array<std::int32_t, 4> t{a, b, c, std::int32_t(r)};
+          std::sort(t.begin(), t.begin() + 3);
+          tris.push_back(t);
+        }
+        // One triangle per corner set (the clusters fold some onto each other), in record order.
+        std::sort(tris.begin(), tris.end());
+        tris.erase(std::unique(tris.begin(), tris.end(),
+                               [](const auto& x, const auto& y) {
+                                 return x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
+                               }),
+                   tris.end());
+        std::sort(tris.begin(), tris.end(),
+                  [](const auto& x, const auto& y) { return x[3] < y[3]; });
+        for (const auto& t : tris) {
+          const size_t r = size_t(t[3]);
+          out.insert(out.end(), {rep[size_t(records[r * 4])], rep[size_t(records[r * 4 + 1])],
+                                 rep[size_t(records[r * 4 + 2])], records[r * 4 + 3]});
+        }
+        cr.count = GLsizei(out.size() / 4) - cr.first;
+        coarse.push_back(cr);
+      }
+    }
+  }
+  coarse_tris.upload(out);
+  index_bytes += upload_index(coarse_index, out);
 }
 
 void Renderer::Impl::select_near(const ViewFrame& f, const Vec& center, double fade) {

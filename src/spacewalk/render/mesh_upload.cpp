@@ -61,9 +61,11 @@ void Renderer::set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds
   }
   m.tris.upload(tris);
   m.tri_count = GLsizei(tris.size() / 4);
+  if (m.K == 2) m.index_bytes += m.upload_index(m.tri_index, tris);
   m.chunk_center.clear();
   m.chunk_radius.clear();
   if (m.tri_count >= m.kCulledRecords) m.build_chunks(tris, center_, radius_);
+  m.build_coarse(tris);
   m.build_lod();
   m.tet_center.clear();
   m.tet_radius.clear();
@@ -82,33 +84,9 @@ void Renderer::set_mesh(const SimplicialComplex& c, const BoundingSphere& bounds
       m.tet_radius[size_t(t)] = rr;
     }
   }
-  // Edges: the curve's segments in order (K=1, so segment s is record s), else unique edges.
-  std::vector<std::int32_t> edges;
-  if (m.K == 1) {
-    edges.reserve(size_t(ns) * 4);
-    for (Index s = 0; s < ns; ++s) {
-      auto t = c.simplex(s);
-      edges.insert(edges.end(), {std::int32_t(t[0]), std::int32_t(t[1]), 0, 0});
-    }
-  } else {
-    std::vector<std::uint64_t> keys;
-    keys.reserve(size_t(ns) * (m.K == 2 ? 3 : 6));
-    for (Index s = 0; s < ns; ++s) {
-      auto t = c.simplex(s);
-      for (int i = 0; i <= m.K; ++i)
-        for (int j = i + 1; j <= m.K; ++j) {
-          std::uint64_t a = std::uint32_t(t[i]), b = std::uint32_t(t[j]);
-          keys.push_back(a < b ? (a << 32 | b) : (b << 32 | a));
-        }
-    }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    edges.reserve(keys.size() * 4);
-    for (auto k : keys)
-      edges.insert(edges.end(), {std::int32_t(k >> 32), std::int32_t(k & 0xFFFFFFFFu), 0, 0});
-  }
-  m.edges.upload(edges);
-  m.edge_count = GLsizei(edges.size() / 4);
+  m.edges_ready = false;
+  m.edge_count = 0;
+  if (m.K == 1) m.upload_edges();
   // Per-simplex colours, fetched by the simplex index of each triangle record.
   m.simplex_colors = c.simplex_colors().size() == size_t(ns) * 4 && ns > 0 && m.K >= 2;
   if (m.simplex_colors) m.simplex_color_tex.upload(c.simplex_colors());
@@ -124,12 +102,60 @@ Renderer::UploadStats Renderer::upload_stats() const {
   u.mesh_uploads = m.mesh_uploads;
   for (const detail::DataTexture* t :
        {&m.positions, &m.tangent_tex, &m.vertex_color_tex, &m.simplex_color_tex, &m.tris, &m.edges,
-        &m.lod_tris, &m.near_tris})
+        &m.lod_tris, &m.near_tris, &m.coarse_tris})
     u.mesh_bytes += t->bytes_uploaded();
+  u.mesh_bytes += m.index_bytes;
   for (const detail::LineSet* ls : {&m.paths, &m.trail})
     for (const detail::DataTexture* t : {&ls->points, &ls->colors, &ls->segs})
       u.line_bytes += t->bytes_uploaded();
   return u;
+}
+
+size_t Renderer::Impl::upload_index(GLuint& buffer, const std::vector<std::int32_t>& records) {
+  const size_t n = records.size() / 4;
+  std::vector<std::uint32_t> index(n * 3);
+  for (size_t r = 0; r < n; ++r)
+    for (int k = 0; k < 3; ++k) index[r * 3 + k] = std::uint32_t(records[r * 4 + k]);
+  if (!buffer) glGenBuffers(1, &buffer);
+  glBindVertexArray(vao);  // the element array binding is the vertex array's state
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(index.size() * sizeof(std::uint32_t)),
+               index.empty() ? nullptr : index.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  return index.size() * sizeof(std::uint32_t);
+}
+
+// The curve's segments in order (K = 1, so segment s is record s), else the unique edges.
+void Renderer::Impl::upload_edges() {
+  if (edges_ready || !mesh) return;
+  const Index ns = mesh->num_simplices();
+  std::vector<std::int32_t> rec;
+  if (K == 1) {
+    rec.reserve(size_t(ns) * 4);
+    for (Index s = 0; s < ns; ++s) {
+      auto t = mesh->simplex(s);
+      rec.insert(rec.end(), {std::int32_t(t[0]), std::int32_t(t[1]), 0, 0});
+    }
+  } else {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(size_t(ns) * (K == 2 ? 3 : 6));
+    for (Index s = 0; s < ns; ++s) {
+      auto t = mesh->simplex(s);
+      for (int i = 0; i <= K; ++i)
+        for (int j = i + 1; j <= K; ++j) {
+          std::uint64_t a = std::uint32_t(t[i]), b = std::uint32_t(t[j]);
+          keys.push_back(a < b ? (a << 32 | b) : (b << 32 | a));
+        }
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    rec.reserve(keys.size() * 4);
+    for (auto k : keys)
+      rec.insert(rec.end(), {std::int32_t(k >> 32), std::int32_t(k & 0xFFFFFFFFu), 0, 0});
+  }
+  edges.upload(rec);
+  edge_count = GLsizei(rec.size() / 4);
+  edges_ready = true;
 }
 
 // The tangent plane per vertex is the one smooth control walks with (§4, walk::TangentField),

@@ -97,6 +97,10 @@ const std::vector<PictureOption> kOptions = {
      nullptr, true},
     {"colormap", "--colormap", nullptr, K::kText, 0, 0,
      "4D depth colours: coolwarm (default), viridis or bwr", nullptr, true},
+    {"detail", "--detail", nullptr, K::kNumber, 0, 100,
+     "far surface drawn coarser where no vertex moves by more than PX pixels (default 1; 0: "
+     "every triangle)",
+     nullptr, true},
 };
 
 const char* kind_words(OptionKind k) {
@@ -313,6 +317,8 @@ void set_picture_option(PictureOptions& o, std::string_view name, const OptionVa
     o.transparent = flag;
   } else if (n == "colormap") {
     o.colormap = parsed([&] { return parse_colormap(text); });
+  } else if (n == "detail") {
+    o.detail = x;
   }
 }
 
@@ -349,6 +355,7 @@ void apply_look_draw(const PictureOptions& o, DrawOptions& d) {
   d.background = o.transparent ? Rgba{0, 0, 0, 0} : o.background;
   d.colormap = o.colormap;
   d.xray = o.xray;
+  d.detail_px = float(o.detail);
 }
 
 void check_picture_paths(const std::vector<Polyline>& paths, int n, const std::string& source) {

@@ -25,6 +25,8 @@ Renderer::Impl::Impl() {
 }
 
 Renderer::Impl::~Impl() {
+  for (GLuint b : {tri_index, coarse_index})
+    if (b) glDeleteBuffers(1, &b);
   glDeleteVertexArrays(1, &vao);
   glDeleteProgram(mesh_prog);
   glDeleteProgram(line_prog);

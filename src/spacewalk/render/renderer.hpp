@@ -127,6 +127,11 @@ struct DrawOptions {
   /// Skip the spatial chunks of the surface whose bounding sphere lies wholly outside the
   /// view volume (the same picture, fewer triangles through the vertex stage).
   bool cull = true;
+  /// Level of detail of the far surface (K = 2, large meshes): a group of chunks is drawn
+  /// from a coarser version of itself (its vertices clustered, its border kept) wherever no
+  /// vertex moves by more than this many pixels, so the surface near the walker and large on
+  /// screen keeps every triangle; 0 draws every triangle.
+  float detail_px = 1.0f;
   /// \param o  other options \return whether every option is the same
   bool operator==(const DrawOptions& o) const = default;
 };
@@ -186,7 +191,8 @@ class Renderer {
   /// \return the triangle count
   size_t drawn_triangles(bool reduced) const;
   /// Surface triangles the last draw() sent through the vertex stage, after the chunks
-  /// outside the view were culled (DrawOptions::cull).
+  /// outside the view were culled (DrawOptions::cull) and the far ones drawn coarser
+  /// (DrawOptions::detail_px).
   /// \return the triangle count
   size_t last_drawn_triangles() const;
   /// Path families (replaces the previous set). More than kDistinctPathColors paths are
@@ -200,10 +206,11 @@ class Renderer {
 
   /// What the renderer has sent to GL since it was made: a frame sends its view as uniforms,
   /// so after set_mesh() the mesh bytes grow only for 3-manifolds (the tetrahedra near the
-  /// walker), the N > 16 fallback and the first smooth-shaded frame (tangent planes).
+  /// walker), the N > 16 fallback, the first smooth-shaded frame (tangent planes) and the
+  /// first wireframe (the edges).
   struct UploadStats {
     long mesh_uploads = 0;  ///< set_mesh() calls
-    size_t mesh_bytes = 0;  ///< the mesh's data textures: points, tangents, colours, records
+    size_t mesh_bytes = 0;  ///< the mesh's data: points, tangents, colours, records, indices
     size_t line_bytes = 0;  ///< the trail and the paths
   };
   /// \return what has been sent so far

@@ -73,6 +73,20 @@ struct Renderer::Impl {
   detail::DataTexture tris{detail::DataTexture::Kind::kInt};   // every triangle: (v0, v1, v2, s)
   detail::DataTexture edges{detail::DataTexture::Kind::kInt};  // every edge: (a, b, 0, 0)
   GLsizei tri_count = 0, edge_count = 0;
+  /// Upload the edges on first use (a wireframe; a curve's segments at set_mesh): sorting the
+  /// unique edges of a large surface costs more than the rest of its upload.
+  void upload_edges();
+  bool edges_ready = false;
+  // The triangle records' vertices as an element array, in the records' order: an indexed
+  // draw lets the vertex stage shade a vertex once for the triangles around it instead of
+  // once per corner (flat shading without per-simplex colours needs no more than the vertex).
+  GLuint tri_index = 0;
+  size_t index_bytes = 0;
+  /// Draw records [first, first + count) through `buffer`, the element array of their
+  /// vertices (mesh program current).
+  void draw_indexed(GLuint buffer, GLsizei first, GLsizei count);
+  /// Upload `index` into element array `buffer` (made when 0); \return its bytes
+  size_t upload_index(GLuint& buffer, const std::vector<std::int32_t>& records);
   // Spatial chunks of the triangle records for view culling: the records of a mesh of at
   // least kCulledRecords are stored simplex by simplex in a spatial order (spatial_order), so
   // runs of kChunkRecords consecutive records are compact; each run has its bounding sphere in
@@ -87,6 +101,33 @@ struct Renderer::Impl {
   std::vector<std::pair<GLsizei, GLsizei>> visible_ranges(const ViewFrame& f, const Camera& cam,
                                                           const Vec& center) const;
   size_t last_drawn = 0;  // surface triangles of the last draw()
+  // Level of detail of the far surface (K = 2, meshes with chunks): each group of
+  // kGroupChunks consecutive chunks has kDetailLevels coarser versions, its vertices clustered
+  // in cells of 2, 4, … mean edge lengths while those it shares with other groups or the
+  // mesh's boundary stay where they are (so groups of any level meet without cracks); a
+  // version is drawn where no vertex leaves the surface by more than DrawOptions::detail_px
+  // pixels nor slides along it by more than kSlide times that.
+  static constexpr GLsizei kGroupChunks = 16;
+  static constexpr int kDetailLevels = 2;
+  static constexpr double kSlide = 3.0;
+  struct CoarseRange {
+    GLsizei first = 0, count = 0;  // its records in coarse_tris
+    double error = 0;              // the largest distance a vertex moved (mesh units, R^N)
+    double off = 0;  // the largest distance of a moved vertex from its triangles' planes
+  };
+  std::vector<CoarseRange> coarse;                 // group g, level l at g · kDetailLevels + l
+  std::vector<double> group_center, group_radius;  // N per group, 1 per group
+  detail::DataTexture coarse_tris{detail::DataTexture::Kind::kInt};
+  GLuint coarse_index = 0;  // coarse_tris' vertices as an element array
+  void build_coarse(const std::vector<std::int32_t>& records);
+  /// What the surface pass draws of a view: record ranges (first, count) of `tris` and of
+  /// `coarse_tris`, the chunks outside the view volume left out when `cull`, a coarse
+  /// version for a group wherever one is within `detail_px` pixels in viewport `vp`.
+  struct SurfaceRanges {
+    std::vector<std::pair<GLsizei, GLsizei>> fine, coarse;
+  };
+  SurfaceRanges surface_ranges(const ViewFrame& f, const Camera& cam, const Vec& center,
+                               const Viewport& vp, double detail_px, bool cull) const;
   bool vertex_colors = false, simplex_colors = false, tangents = false;
   std::vector<double> tangent_ambient;  // CPU path: 2 × N per vertex
   void upload_tangents();

@@ -15,9 +15,9 @@
 ///  - no buffer textures, no gl_PrimitiveID: per-point and per-simplex data (coordinates in
 ///    vec4 blocks, tangent planes, colours, triangle and segment records) live in 2D RGBA32F /
 ///    RGBA32I textures of a fixed width, read with texelFetch (detail::DataTexture);
-///  - no vertex attributes but the overlay's, so no divisor or attribute-0 rules apply, no
-///    index buffers (WebGL2 forbids an element buffer ever bound to another target), no
-///    primitive restart;
+///  - no vertex attributes but the overlay's, so no divisor or attribute-0 rules apply; one
+///    element array (a flat surface's vertices, gl_VertexID then being the vertex), bound to
+///    no other target, as WebGL2 demands; no primitive restart;
 ///  - float textures are sampled only with texelFetch (not filterable in WebGL2); the
 ///    transparency targets (RGBA16F, R16F) need EXT_color_buffer_float, and without it the
 ///    renderer blends in drawing order instead (WeightedOit::available);
@@ -122,14 +122,16 @@ vec3 depth_colormap(float t) {
 )";
 
 // Triangles: corner gl_VertexID % 3 of triangle uFirst + gl_VertexID / 3, whose record is
-// (vertex 0, vertex 1, vertex 2, simplex). Smooth shading: per-corner normals made consistent
-// with their triangle. A tangent plane's normal has no sign (one-sided surfaces, N-D tangent
-// planes from eigenvectors), so each corner's normal is turned to the side of the triangle's
-// own normal before interpolation; otherwise corners of opposite sign interpolate through
-// zero and draw dark seams.
+// (vertex 0, vertex 1, vertex 2, simplex); or, drawn through the element array, the vertex
+// gl_VertexID itself, shaded once for the triangles that share it within the draw's window. Smooth
+// shading: per-corner normals made consistent with their triangle. A tangent plane's normal has no
+// sign (one-sided surfaces, N-D tangent planes from eigenvectors), so each corner's normal is
+// turned to the side of the triangle's own normal before interpolation; otherwise corners of
+// opposite sign interpolate through zero and draw dark seams.
 inline constexpr const char* kMeshVS = R"(
 uniform isampler2D uTris;       // triangle records
 uniform int uFirst;             // first record drawn
+uniform int uIndexed;           // 1: an indexed draw, gl_VertexID is the vertex (no record read)
 uniform sampler2D uTangents;    // per vertex: the tangent plane's U then V, uBlocks texels each
 uniform sampler2D uVertexColors;
 uniform sampler2D uSimplexColors;
@@ -149,9 +151,13 @@ flat out vec4 vSimplexColor;
 out float vDepth;
 out float vDist;
 void main() {
-  ivec4 tri = itexel(uTris, uFirst + gl_VertexID / 3);
-  int corner = gl_VertexID % 3;
-  int p = corner == 0 ? tri.x : corner == 1 ? tri.y : tri.z;
+  int p = gl_VertexID;
+  ivec4 tri = ivec4(0);
+  if (uIndexed == 0) {
+    tri = itexel(uTris, uFirst + gl_VertexID / 3);
+    int corner = gl_VertexID % 3;
+    p = corner == 0 ? tri.x : corner == 1 ? tri.y : tri.z;
+  }
   vec4 v = to_view4(p);
   vec4 e = to_eye(v);
   vEye = e.xyz;

@@ -1,6 +1,6 @@
-// One frame of headless recording (`spacewalk walk`, app::HeadlessFrames) on the 1M-face
-// torus at 800×600 (the command's default size, 4× MSAA): a walker step, the walking view and
-// the inset drawn, the image read back. PNG encoding is timed apart (BM_EncodePng), as the
+// One frame of headless recording (`spacewalk walk`, app::HeadlessFrames) on the 100k-, 1M-
+// and 10M-face tori at 800×600 (the command's default size, 4× MSAA): a walker step, the walking
+// view and the inset drawn, the image read back. PNG encoding is timed apart (BM_EncodePng), as the
 // command writes every frame. `drawn_per_frame`: the surface triangles a frame sends through
 // the vertex stage (the walking view's chunks inside the view; the inset's surface is drawn
 // once and reused).
@@ -70,6 +70,9 @@ BENCHMARK_CAPTURE(BM_HeadlessWalkFrame, torus_100k, "torus:res=250x200")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeadlessWalkFrame, torus_1M, "torus:res=1000x500")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeadlessWalkFrame, torus_10M, "torus:res=3162x1581")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->UseRealTime();

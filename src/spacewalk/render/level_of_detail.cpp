@@ -65,7 +65,12 @@ void Renderer::Impl::build_coarse(const std::vector<std::int32_t>& records) {
     const size_t ngroups = (nrec + group_records - 1) / group_records;
     const int dims = std::min(4, N);
     const double* pos = mesh->positions().data();
-    auto at = [&](std::int32_t v) { return Eigen::Map<const Vec>(pos + size_t(v) * N, N); };
+    auto at = [&](std::int32_t v) { return pos + size_t(v) * N; };
+    auto dist2 = [&](const double* x, const double* y) {
+      double d = 0;
+      for (int k = 0; k < N; ++k) d += (x[k] - y[k]) * (x[k] - y[k]);
+      return d;
+    };
     // The vertices that stay at every level.
     std::vector<std::int32_t> owner(nv, -1);
     std::vector<std::uint8_t> stays(nv, 0);
@@ -78,18 +83,20 @@ void Renderer::Impl::build_coarse(const std::vector<std::int32_t>& records) {
           owner[size_t(v)] = g;
         else if (owner[size_t(v)] != g)
           stays[size_t(v)] = 1;
-        if (mesh->neighbor(s, k) < 0)  // the facet opposite local vertex k is on the boundary
-          stays[size_t(records[r * 4 + (k + 1) % 3])] =
-              stays[size_t(records[r * 4 + (k + 2) % 3])] = 1;
+        if (mesh->neighbor(s, k) < 0) {  // the facet opposite local vertex k: the boundary
+          stays[size_t(records[r * 4 + (k + 1) % 3])] = 1;
+          stays[size_t(records[r * 4 + (k + 2) % 3])] = 1;
+        }
       }
     }
-    std::vector<std::int32_t> rep(nv), seen(nv, -1);
-    std::vector<std::int32_t> verts;
+    std::vector<std::int32_t> rep(nv), seen(nv, -1), verts;
     struct Cell {
       std::uint64_t key;
       std::int32_t v;
     };
     std::vector<Cell> cells;
+    const size_t n = static_cast<size_t>(N);
+    std::vector<double> mean(n), u1(n), u2(n);
     std::vector<std::array<std::int32_t, 4>> tris;  // sorted corners, then the record
     group_center.assign(ngroups * size_t(N), 0.0);
     group_radius.assign(ngroups, 0.0);
@@ -97,24 +104,22 @@ void Renderer::Impl::build_coarse(const std::vector<std::int32_t>& records) {
       const size_t r0 = g * group_records, r1 = std::min(nrec, r0 + group_records);
       // Its ball: around the mean of its chunks' centres, holding each chunk's ball.
       const size_t c0 = g * kGroupChunks, c1 = std::min(nchunks, c0 + kGroupChunks);
-      Eigen::Map<Vec> gc(&group_center[g * N], N);
-      for (size_t c = c0; c < c1; ++c) gc += Eigen::Map<const Vec>(&chunk_center[c * N], N);
-      gc /= double(c1 - c0);
+      double* gc = &group_center[g * N];
+      for (size_t c = c0; c < c1; ++c)
+        for (int k = 0; k < N; ++k) gc[k] += chunk_center[c * N + k] / double(c1 - c0);
       for (size_t c = c0; c < c1; ++c)
         group_radius[g] =
-            std::max(group_radius[g], (Eigen::Map<const Vec>(&chunk_center[c * N], N) - gc).norm() +
-                                          chunk_radius[c]);
+            std::max(group_radius[g], std::sqrt(dist2(&chunk_center[c * N], gc)) + chunk_radius[c]);
       verts.clear();
-      double edge = 0;
-      Vec lo = Vec::Constant(dims, 1e300);
+      double edge = 0, lo[4] = {1e300, 1e300, 1e300, 1e300};
       for (size_t r = r0; r < r1; ++r)
         for (int k = 0; k < 3; ++k) {
           const std::int32_t v = records[r * 4 + k];
-          edge += (at(v) - at(records[r * 4 + (k + 1) % 3])).norm();
+          edge += std::sqrt(dist2(at(v), at(records[r * 4 + (k + 1) % 3])));
           if (seen[size_t(v)] == std::int32_t(g)) continue;
           seen[size_t(v)] = std::int32_t(g);
           verts.push_back(v);
-          lo = lo.cwiseMin(at(v).head(dims));
+          for (int d = 0; d < dims; ++d) lo[d] = std::min(lo[d], at(v)[d]);
         }
       edge /= double(3 * (r1 - r0));
       for (int l = 0; l < kDetailLevels; ++l) {
@@ -134,57 +139,69 @@ void Renderer::Impl::build_coarse(const std::vector<std::int32_t>& records) {
                 key << 16 | std::min<std::uint64_t>(0xFFFF, std::uint64_t((at(v)[k] - lo[k]) / h));
           cells.push_back({key, v});
         }
-        std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
-          return a.key != b.key ? a.key < b.key : a.v < b.v;
+        std::sort(cells.begin(), cells.end(), [](const Cell& x, const Cell& y) {
+          return x.key != y.key ? x.key < y.key : x.v < y.v;
         });
         for (size_t i = 0; i < cells.size();) {
           size_t j = i;
-          Vec mean = Vec::Zero(N);
+          std::fill(mean.begin(), mean.end(), 0.0);
           std::int32_t keep = -1;
           for (; j < cells.size() && cells[j].key == cells[i].key; ++j) {
-            mean += at(cells[j].v);
+            for (int k = 0; k < N; ++k) mean[size_t(k)] += at(cells[j].v)[k];
             if (keep < 0 && stays[size_t(cells[j].v)]) keep = cells[j].v;
           }
-          mean /= double(j - i);
+          for (double& m : mean) m /= double(j - i);
           if (keep < 0) {
             double best = 1e300;
             for (size_t k = i; k < j; ++k) {
-              const double d = (at(cells[k].v) - mean).squaredNorm();
+              const double d = dist2(at(cells[k].v), mean.data());
               if (d < best) best = d, keep = cells[k].v;
             }
           }
           for (size_t k = i; k < j; ++k) {
             const std::int32_t v = cells[k].v;
             rep[size_t(v)] = stays[size_t(v)] ? v : keep;
-            cr.error = std::max(cr.error, (at(v) - at(rep[size_t(v)])).norm());
+            cr.error = std::max(cr.error, dist2(at(v), at(rep[size_t(v)])));
           }
           i = j;
         }
+        cr.error = std::sqrt(cr.error);
         // How far a moved vertex leaves the surface: its distance in R^N from the plane of
         // each triangle it was a corner of.
         for (size_t r = r0; r < r1; ++r) {
-          const Vec a = at(records[r * 4]);
-          Vec u1 = at(records[r * 4 + 1]) - a, u2 = at(records[r * 4 + 2]) - a;
-          const double n1 = u1.norm();
+          const std::int32_t* t = &records[r * 4];
+          if (rep[size_t(t[0])] == t[0] && rep[size_t(t[1])] == t[1] && rep[size_t(t[2])] == t[2])
+            continue;  // nothing of it moved
+          const double* a = at(t[0]);
+          double n1 = 0, n12 = 0, n2 = 0;
+          for (int k = 0; k < N; ++k) {
+            u1[size_t(k)] = at(t[1])[k] - a[k], u2[size_t(k)] = at(t[2])[k] - a[k];
+            n1 += u1[size_t(k)] * u1[size_t(k)];
+          }
           if (!(n1 > 0)) continue;
-          u1 /= n1;
-          u2 -= u2.dot(u1) * u1;
-          const double n2 = u2.norm();
+          n1 = std::sqrt(n1);
+          for (int k = 0; k < N; ++k) u1[size_t(k)] /= n1, n12 += u2[size_t(k)] * u1[size_t(k)];
+          for (int k = 0; k < N; ++k)
+            u2[size_t(k)] -= n12 * u1[size_t(k)], n2 += u2[size_t(k)] * u2[size_t(k)];
+          n2 = std::sqrt(n2);
           if (!(n2 > 1e-12 * n1)) continue;
-          u2 /= n2;
-          for (int k = 0; k < 3; ++k) {
-            const Vec d = at(rep[size_t(records[r * 4 + k])]) - a;
-            const double t1 = d.dot(u1), t2 = d.dot(u2);
-            cr.off =
-                std::max(cr.off, std::sqrt(std::max(0.0, d.squaredNorm() - t1 * t1 - t2 * t2)));
+          for (double& x : u2) x /= n2;
+          for (int c = 0; c < 3; ++c) {
+            const double* x = at(rep[size_t(t[c])]);
+            double dd = 0, t1 = 0, t2 = 0;
+            for (int k = 0; k < N; ++k) {
+              const double d = x[k] - a[k];
+              dd += d * d, t1 += d * u1[size_t(k)], t2 += d * u2[size_t(k)];
+            }
+            cr.off = std::max(cr.off, std::sqrt(std::max(0.0, dd - t1 * t1 - t2 * t2)));
           }
         }
         tris.clear();
         for (size_t r = r0; r < r1; ++r) {
-          const std::int32_t a = rep[size_t(records[r * 4])], b = rep[size_t(records[r * 4 + 1])],
-                             c = rep[size_t(records[r * 4 + 2])];
-          if (a == b || b == c || a == c) continue;
-          std::array<std::int32_t, 4> t{a, b, c, std::int32_t(r)};
+          std::array<std::int32_t, 4> t{rep[size_t(records[r * 4])],
+                                        rep[size_t(records[r * 4 + 1])],
+                                        rep[size_t(records[r * 4 + 2])], std::int32_t(r)};
+          if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
           std::sort(t.begin(), t.begin() + 3);
           tris.push_back(t);
         }

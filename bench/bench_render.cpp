@@ -7,6 +7,7 @@
 // Mesa llvmpipe (software); on a GPU the same benchmark measures the hardware (EGL device
 // platform).
 #include "bench_common.hpp"
+#include "render_context.hpp"
 
 #include <spacewalk/io/io.hpp>
 #include <spacewalk/render/context.hpp>
@@ -23,18 +24,7 @@
 
 namespace {
 
-std::unique_ptr<sw::render::Context> g_ctx;
-
-bool have_context(benchmark::State& state) {
-  if (g_ctx) return true;
-  try {
-    g_ctx = sw::render::make_headless_context();
-    return true;
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return false;
-  }
-}
+using swbench::have_context;
 
 // samples: MSAA of the target (the viewer uses 0 on software GL); reduced: draw the
 // interaction level of detail (decimated to sw::render::kDefaultTriangleBudget triangles);
@@ -74,7 +64,7 @@ void frame_time(benchmark::State& state, const char* spec, bool smooth, bool dep
   state.counters["drawn_per_frame"] = drawn / double(state.iterations());
   state.counters["fps"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(g_ctx->description());
+  state.SetLabel(swbench::render_context()->description());
 }
 
 const std::string& picture_spec(int which) {

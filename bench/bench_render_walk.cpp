@@ -12,23 +12,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include "render_context.hpp"
+
 #include <filesystem>
 #include <memory>
 
 namespace {
 
-std::unique_ptr<sw::render::Context> g_ctx;
-
-bool have_context(benchmark::State& state) {
-  if (g_ctx) return true;
-  try {
-    g_ctx = sw::render::make_headless_context();
-    return true;
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return false;
-  }
-}
+using swbench::have_context;
 
 void BM_HeadlessWalkFrame(benchmark::State& state, const char* spec) {
   if (!have_context(state)) return;
@@ -50,7 +41,7 @@ void BM_HeadlessWalkFrame(benchmark::State& state, const char* spec) {
       double(after.mesh_bytes - before.mesh_bytes) / double(state.iterations());
   state.counters["line_bytes_per_frame"] =
       double(after.line_bytes - before.line_bytes) / double(state.iterations());
-  state.SetLabel(g_ctx->description());
+  state.SetLabel(swbench::render_context()->description());
 }
 
 void BM_EncodePng(benchmark::State& state) {

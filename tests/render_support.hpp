@@ -3,9 +3,11 @@
 // the reason) where this machine has no headless OpenGL.
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/render/context.hpp>
+#include <spacewalk/render/image.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -28,6 +30,19 @@ inline sw::render::Context* context() {
     }
   }
   return ctx.get();
+}
+
+/// A pixel of the default white background (every channel above 250).
+inline bool is_background(const std::uint8_t* p) {
+  return p[0] > 250 && p[1] > 250 && p[2] > 250;
+}
+
+/// Pixels of `img` that are not background.
+inline size_t count_object(const sw::render::Image& img) {
+  size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) n += !is_background(img.pixel(x, y));
+  return n;
 }
 
 }  // namespace rendertest

@@ -26,16 +26,8 @@ namespace {
 
 using rendertest::context;
 
-bool is_background(const std::uint8_t* p) {
-  return p[0] > 250 && p[1] > 250 && p[2] > 250;
-}
-
-size_t count_object(const Image& img) {
-  size_t n = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) n += !is_background(img.pixel(x, y));
-  return n;
-}
+using rendertest::count_object;
+using rendertest::is_background;
 
 fs::path temp_dir() {
   fs::path d = fs::temp_directory_path() / ("sw_render_test_" + std::to_string(::getpid()));

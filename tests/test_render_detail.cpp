@@ -20,16 +20,7 @@ using namespace sw::render;
 
 namespace {
 
-bool is_background(const std::uint8_t* p) {
-  return p[0] > 250 && p[1] > 250 && p[2] > 250;
-}
-
-size_t count_object(const Image& img) {
-  size_t n = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) n += !is_background(img.pixel(x, y));
-  return n;
-}
+using rendertest::count_object;
 
 // Pixels whose colour differs by more than `tol` in some channel, and the mean absolute
 // difference per channel over the whole image.

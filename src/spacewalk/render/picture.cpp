@@ -98,8 +98,8 @@ const std::vector<PictureOption> kOptions = {
     {"colormap", "--colormap", nullptr, K::kText, 0, 0,
      "4D depth colours: coolwarm (default), viridis or bwr", nullptr, true},
     {"detail", "--detail", nullptr, K::kNumber, 0, 100,
-     "far surface drawn coarser where no vertex moves by more than PX pixels (default 1; 0: "
-     "every triangle)",
+     "far surface of a large mesh drawn coarser where no vertex leaves it by more than PX "
+     "pixels (default 1; 0: every triangle)",
      nullptr, true},
 };
 

@@ -78,7 +78,7 @@ struct PictureOptions {
   Rgba background{1, 1, 1, 1};  ///< background colour (parse_background())
   bool transparent = false;     ///< transparent background (PNG alpha)
   ColorMap colormap = ColorMap::kCoolwarm;  ///< the depth colour map
-  /// Far surface coarser where no vertex moves by more than this many pixels (0: every
+  /// Far surface coarser where no vertex leaves it by more than this many pixels (0: every
   /// triangle; DrawOptions::detail_px)
   double detail = 1.0;
   Index face = -1;  ///< simplex to highlight; -1: the frame's face

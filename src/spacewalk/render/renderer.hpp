@@ -129,8 +129,8 @@ struct DrawOptions {
   bool cull = true;
   /// Level of detail of the far surface (K = 2, large meshes): a group of chunks is drawn
   /// from a coarser version of itself (its vertices clustered, its border kept) wherever no
-  /// vertex moves by more than this many pixels, so the surface near the walker and large on
-  /// screen keeps every triangle; 0 draws every triangle.
+  /// vertex leaves the surface by more than this many pixels (nor slides along it by more
+  /// than three times that); the surface near the walker keeps every triangle; 0: all.
   float detail_px = 1.0f;
   /// \param o  other options \return whether every option is the same
   bool operator==(const DrawOptions& o) const = default;

@@ -39,6 +39,9 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# No fused multiply–add: the page (web/) rounds every product, so the command line must too
+# for both to compute the same bits (core/math.hpp).
+add_compile_options(-ffp-contract=off)
 
 # Source of the version string printed by `spacewalk --version`.
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/spacewalk/version.hpp @ONLY)

@@ -11,8 +11,10 @@ detail/ header at all; nothing below render an OpenGL, EGL, GLFW or ImGui header
 line (src/cli, except src/cli/gui which runs the viewer), the Python module (python/) and the
 examples use the library through its public headers, never app. spacewalk.hpp includes every
 public header of the geometry layers. Linking already refuses a call upwards between the
-layers' CMake targets; this also catches header-only uses. Prints one line per violation
-(file:line: problem) and exits 1 when there is any.
+layers' CMake targets; this also catches header-only uses. The geometry layers (and the
+session the page shares, app/session*.cpp and app/script*.cpp) take their elementary functions
+from sw::math (core/math.hpp), not std::, so the command line and the page compute the same
+bits. Prints one line per violation (file:line: problem) and exits 1 when there is any.
 """
 import os
 import re
@@ -42,6 +44,13 @@ GL_HEADER = re.compile(r"^(epoxy/|GL/|GLES\d*/|EGL/|GLFW/|imgui|KHR/)")
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 TOP_HEADERS = {"open.hpp", "spacewalk.hpp"}
 SOURCE_EXT = (".cpp", ".hpp", ".h", ".cc")
+# Elementary functions whose last bit differs between C libraries (sqrt, fabs, floor and fmod
+# are exact everywhere), and std::complex's own functions.
+PLATFORM_MATH = re.compile(
+    r"\bstd::(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|exp2|expm1|log|log2|log10|"
+    r"log1p|pow|hypot|cbrt|polar|arg|norm)\s*\(")
+SAME_BITS = re.compile(r"^src/spacewalk/((core|mesh|io|shapes|walk)/|open\.cpp$|"
+                       r"app/(session|script)[^/]*\.cpp$)")
 
 
 def layer_of_file(rel):
@@ -94,8 +103,14 @@ def check(root):
             continue
         in_detail = "/detail/" in rel
         public_header = rel.startswith("src/spacewalk/") and rel.endswith(".hpp") and not in_detail
+        same_bits = SAME_BITS.match(rel) and not rel.endswith("core/math.cpp")
         with open(os.path.join(root, rel), encoding="utf-8", errors="replace") as fh:
             for n, line in enumerate(fh, 1):
+                code = line.split("//")[0]
+                if same_bits and PLATFORM_MATH.search(code):
+                    f = PLATFORM_MATH.search(code).group(1)
+                    problems.append(f"{rel}:{n}: std::{f} differs between C libraries in the last "
+                                    f"bit; use sw::math (core/math.hpp)")
                 m = INCLUDE.match(line)
                 if not m:
                     continue
@@ -171,6 +186,8 @@ def self_test():
         "example uses a detail header": ("examples/x.cpp",
                                          "#include <spacewalk/io/detail/scan.hpp>\n"),
         "umbrella incomplete": ("src/spacewalk/walk/new.hpp", "#include <vector>\n"),
+        "platform libm in a geometry layer": ("src/spacewalk/shapes/x.cpp",
+                                              "double f(double a) { return std::sin(a); }\n"),
     }
     # What the report must say for each (the broken file, or the umbrella that misses it).
     expect = {what: rel + ":" for what, (rel, _) in broken.items()}
@@ -206,7 +223,7 @@ def main(argv):
     for p in problems:
         print(p)
     if problems:
-        print(f"check-layers: {len(problems)} include(s) break the layer rules "
+        print(f"check-layers: {len(problems)} line(s) break the layer rules "
               f"(docs/codingstyle.md)", file=sys.stderr)
         return 1
     print(f"check-layers: the includes of {sum(1 for r in sources(root) if layer_of_file(r))} "

@@ -104,7 +104,7 @@ if(SPACEWALK_EMCMAKE AND SPACEWALK_CHROMIUM AND SPACEWALK_CHROMEDRIVER AND _sw_s
     COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/web -DBUILD=${SPACEWALK_WEB_BUILD}
             -DOUT=${_web_out} -DEMCMAKE=${SPACEWALK_EMCMAKE} -P ${CMAKE_CURRENT_SOURCE_DIR}/web/build.cmake)
   set_tests_properties(web_build PROPERTIES FIXTURES_SETUP web TIMEOUT 3600)
-  foreach(t loads drag trace link bad_input)
+  foreach(t loads drag trace link link_to_file bad_input)
     add_test(NAME web_${t}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/test_page.py ${_web_out}
               $<TARGET_FILE:spacewalk_cli> ${t})

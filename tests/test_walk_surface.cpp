@@ -5,6 +5,7 @@
 #include "walk_meshes.hpp"
 
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/locate.hpp>
 #include <spacewalk/walk/trace.hpp>
 
@@ -694,7 +695,7 @@ TEST(WalkFamily, EachMemberIsItsOwnTraceExactly) {
       long long hits = 0, reflections = 0;
       for (int k = 0; k < fo.count; ++k) {
         const double a = 2 * M_PI * k / fo.count;
-        const double co = std::cos(a), si = std::sin(a);
+        const double co = sw::math::cos(a), si = sw::math::sin(a);  // as trace_family turns
         const Vec2 dir(co * d0.x() - si * d0.y(), si * d0.x() + co * d0.y());
         const TraceResult want = trace_geodesic(wm, cases[c].start, dir, fo.trace);
         const TraceResult& got = fr.paths[size_t(k)];

@@ -33,6 +33,9 @@ foreach(dir nlohmann fmt stb)
   endif()
   file(CREATE_LINK /usr/include/${dir} ${SW_THIRD}/${dir} SYMBOLIC)
 endforeach()
+# Eigen's SSE path includes <mmintrin.h> (MMX), which emscripten's SSE headers do not provide
+# and Eigen does not use: an empty one here keeps clang's x86-only header out.
+file(WRITE ${SW_THIRD}/mmintrin.h "#pragma once\n")
 if(NOT EXISTS /usr/include/eigen3/Eigen)
   message(FATAL_ERROR "/usr/include/eigen3 is missing (libeigen3-dev)")
 endif()
@@ -68,7 +71,12 @@ target_compile_definitions(spacewalk_web PRIVATE FMT_HEADER_ONLY SPACEWALK_NO_ZL
 # the JavaScript emulation would leave the module through an invoke_* trampoline at every call
 # that may throw, the walk's inner calls included.
 set(SW_EXCEPTIONS -fwasm-exceptions)
-target_compile_options(spacewalk_web PRIVATE ${SW_EXCEPTIONS} -Wall -Wno-unused-parameter)
+# The same arithmetic as the native build (core/math.hpp): no contraction, and Eigen's SSE2
+# code path (emscripten maps SSE2 onto WebAssembly SIMD), so sums run in the same order. Eigen
+# writes x86 inline asm for GCC before 6.3 (pmin/pmax) and from 6.0 (GEBP register hints);
+# clang's GCC version 5.13 falls in neither, and WebAssembly has no x86 asm.
+target_compile_options(spacewalk_web PRIVATE ${SW_EXCEPTIONS} -Wall -Wno-unused-parameter
+  -ffp-contract=off -msimd128 -msse2 -fgnuc-version=5.13)
 target_link_options(spacewalk_web PRIVATE ${SW_EXCEPTIONS} --bind -sALLOW_MEMORY_GROWTH=1
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMODULARIZE=1 -sEXPORT_NAME=createSpacewalk
   -sENVIRONMENT=web)

@@ -32,7 +32,7 @@
     return "#" + encodeURIComponent(JSON.stringify(s));
   }
   function updateLink() {
-    if (!page || restoring) return;
+    if (!page || restoring || pending) return;
     const h = linkText();
     if (location.hash !== h) history.replaceState(null, "", h);
     $("link").href = h;
@@ -59,12 +59,80 @@
     }
   }
 
-  // A link's fragment, opened: what it shows, or one message (the page keeps its view).
-  function openLink(hash) {
+  // ---- files of your own, kept in this browser (IndexedDB) so that a link to one reopens ---
+  const stored = new Set();  // names written into the module's files in this page
+  let pending = null;        // a link's fragment waiting for the file it shows
+  function filesDb() {
+    return new Promise((resolve, reject) => {
+      const r = indexedDB.open("spacewalk-files", 1);
+      r.onupgradeneeded = () => r.result.createObjectStore("files");
+      r.onsuccess = () => resolve(r.result);
+      r.onerror = () => reject(r.error);
+    });
+  }
+  function keepFile(name, data) {
+    const bytes = typeof data === "string" ? new TextEncoder().encode(data) : data;
+    return filesDb().then((db) => new Promise((resolve) => {
+      const t = db.transaction("files", "readwrite");
+      t.objectStore("files").put(bytes, name);
+      t.oncomplete = t.onerror = t.onabort = () => {  // a full quota only loses the link
+        db.close();
+        resolve();
+      };
+    }), () => {});
+  }
+  function keptFile(name) {
+    return filesDb().then((db) => new Promise((resolve) => {
+      const r = db.transaction("files").objectStore("files").get(name);
+      r.onsuccess = () => {
+        db.close();
+        resolve(r.result || null);
+      };
+      r.onerror = () => {
+        db.close();
+        resolve(null);
+      };
+    }), () => null);
+  }
+  // The file a mesh spec opens, or null for a built-in shape: "field:NAME[,scale=S][,step=K]"
+  // or a name with an extension and no parameters.
+  function fileOf(mesh) {
+    if (typeof mesh !== "string") return null;
+    if (mesh.startsWith("field:")) return mesh.slice(6).replace(/(,(scale|step)=[^,]*)+$/, "");
+    return !mesh.includes(":") && /\.[A-Za-z0-9]+$/.test(mesh) ? mesh : null;
+  }
+  function fragmentMesh(hash) {
+    const text = decodeURIComponent(hash.replace(/^#/, ""));
+    if (!text.trimStart().startsWith("{")) return text;
     try {
+      return JSON.parse(text).mesh;
+    } catch (e) {
+      return null;  // fromFragment says why
+    }
+  }
+
+  // A link's fragment, opened: what it shows, or one message (the page keeps its view). A link
+  // to a file of your own opens it from this browser's store, or waits until it is opened.
+  async function openLink(hash) {
+    try {
+      const file = fileOf(fragmentMesh(hash));
+      if (file && !stored.has(file)) {
+        const bytes = await keptFile(file);
+        if (!bytes) {
+          pending = hash;
+          say(`this link shows ${file}, a file of your own: open it (Open a file… or drop it ` +
+              "on the canvas) and the view is restored");
+          changed();  // the address bar keeps the link meanwhile (updateLink)
+          return;
+        }
+        check(page.putFile(file, bytes));
+        stored.add(file);
+      }
+      pending = null;
       fromFragment(hash);
       say("");
     } catch (e) {
+      pending = null;
       say("this link cannot be opened: " + e.message);
     }
     changed();
@@ -161,12 +229,17 @@
   function loadSpec(spec) {
     check(page.load(spec));
     steps.length = 0;
+    pending = null;  // another mesh: the waiting link is given up
   }
   // A file's contents (text or bytes) under its name; images and volumes open as fields.
   function loadFile(name, data) {
-    const stored = check(page.putFile(name, data));
-    const field = /\.(png|pgm|nrrd|nhdr)$/i.test(stored);
-    loadSpec(field ? "field:" + stored : stored);
+    const base = check(page.putFile(name, data));
+    const field = /\.(png|pgm|nrrd|nhdr)$/i.test(base);
+    const waiting = pending && fileOf(fragmentMesh(pending)) === base ? pending : null;
+    loadSpec(field ? "field:" + base : base);
+    stored.add(base);
+    if (waiting) fromFragment(waiting);  // the link that waited for this file
+    return keepFile(base, data);
   }
   function traceRequest(r) {
     const q = Object.assign({}, r);
@@ -355,10 +428,11 @@
     fillShapes();
     wireControls();
     check(page.load("torus"));
-    if (location.hash.length > 1) openLink(location.hash);
-    else changed();
-    if (gl) say(gl.slice(7));  // no WebGL2: the API still walks
-    timing.readyMs = performance.now();
-    return api;
+    const opened = location.hash.length > 1 ? openLink(location.hash) : Promise.resolve(changed());
+    return opened.then(() => {
+      if (gl) say(gl.slice(7));  // no WebGL2: the API still walks
+      timing.readyMs = performance.now();
+      return api;
+    });
   });
 })();

@@ -10,6 +10,7 @@
 #include <spacewalk/core/error.hpp>
 #include <spacewalk/core/frame.hpp>
 #include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/number_text.hpp>
 #include <spacewalk/core/parallel.hpp>

@@ -9,7 +9,6 @@ import functools
 import http.server
 import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
@@ -204,35 +203,22 @@ def test_drag(page, bin_, tmp):
     assert not page.severe_logs(), page.severe_logs()
 
 
-NUMBER = re.compile(r"-?\d+(\.\d+)?([eE][-+]?\d+)?")
-
-
-def assert_same_json(a, b, where="trace"):
-    """Equal keys, words, whole numbers and structure; real numbers to STATE_TOLERANCE."""
-    if isinstance(a, dict):
-        assert isinstance(b, dict) and list(a) == list(b), f"{where}: keys {list(a)} vs {list(b)}"
-        for k in a:
-            assert_same_json(a[k], b[k], f"{where}.{k}")
-    elif isinstance(a, list):
-        assert isinstance(b, list) and len(a) == len(b), f"{where}: {len(a)} vs {len(b)} items"
-        for i, (x, y) in enumerate(zip(a, b)):
-            assert_same_json(x, y, f"{where}[{i}]")
-    elif isinstance(a, float) or isinstance(b, float):
-        assert abs(a - b) <= STATE_TOLERANCE, f"{where}: {a} vs {b}"
-    else:
-        assert a == b, f"{where}: {a!r} vs {b!r}"
+def first_difference(a, b):
+    for n, (x, y) in enumerate(zip(a.splitlines(), b.splitlines()), 1):
+        if x != y:
+            return f"line {n}: {x.strip()!r} vs {y.strip()!r}"
+    return f"lengths {len(a)} vs {len(b)}"
 
 
 def test_trace(page, bin_, tmp):
-    """trace() is `spacewalk trace`'s JSON: the same text around the numbers, byte for byte,
-    the same words and whole numbers (crossings, faces, stop reason, mesh record), the real
-    numbers to 1e-9, on a surface in R^3 and in R^4. Not the bytes of every number: the
-    browser's arithmetic differs from the native one in the last bit now and then (musl's
-    libm, Eigen without SIMD sums an R^4 dot product in another order), and a walk that
-    passes a triangle's corner within such a bit may cut it on one side and not the other
-    (docs/web.md); these walks pass none so closely."""
-    for mesh, start, angle, length in [("torus", "0:0.3,0.3,0.4", 30, 1.2),
-                                       ("klein-bottle", "101:0.6,0.25,0.15", -12.7, 2.5)]:
+    """trace() is `spacewalk trace`'s JSON byte for byte: the page and the CLI build the same
+    meshes and walk them with the same arithmetic (core/math.hpp, Eigen's SSE2 path in both),
+    on surfaces in R^3 and R^4 whose shapes use sin, cos, atan2, pow and complex division, and
+    on a long torus walk that passes close enough to triangle corners to tell a bit apart."""
+    cases = [("torus", "0:0.3,0.3,0.4", 30, 40), ("klein-bottle", "101:0.6,0.25,0.15", -12.7, 2.5),
+             ("boy", "7:0.2,0.5,0.3", 64, 3), ("fermat", "0:0.3,0.3,0.4", 10, 1.5),
+             ("spun-trefoil", "0:0.3,0.3,0.4", 30, 20), ("projective-plane", "5:0.4,0.4,0.2", 5, 4)]
+    for mesh, start, angle, length in cases:
         page.value("window.spacewalk.load(arguments[0])", mesh)
         text = page.value("window.spacewalk.traceText({start: arguments[0], angle: arguments[1],"
                           " length: arguments[2]})", start, angle, length)
@@ -241,14 +227,12 @@ def test_trace(page, bin_, tmp):
             str(length), "-o", out, "--force")
         with open(out) as f:
             expected = f.read()
-        assert NUMBER.sub("0", text) == NUMBER.sub("0", expected), \
-            f"{mesh}: the page's trace is not laid out as the CLI's"
         want = json.loads(expected)
-        assert want["crossings"] > 20, want["crossings"]
-        assert_same_json(json.loads(text), want, mesh)
+        assert want["crossings"] > 5, (mesh, want["crossings"])
+        assert text == expected, f"{mesh}: {first_difference(text, expected)}"
         obj = page.value("window.spacewalk.trace({start: arguments[0], angle: arguments[1],"
                          " length: arguments[2]})", start, angle, length)
-        assert_same_json(obj, want, mesh)
+        assert obj == want, mesh
 
 
 def test_link(page, bin_, tmp):
@@ -273,6 +257,43 @@ def test_link(page, bin_, tmp):
     page.open(url.split("#")[0] + "#sphere")
     assert page.value("window.spacewalk.state()")["mesh"] == "sphere"
     assert not page.message()
+    assert not page.severe_logs(), page.severe_logs()
+
+
+OCTAHEDRON = ("OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+              "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n")
+FORGET_FILES = ("new Promise((ok) => { const q = indexedDB.deleteDatabase('spacewalk-files');"
+                " q.onsuccess = q.onerror = q.onblocked = () => ok(true); })")
+
+
+def test_link_to_file(page, bin_, tmp):
+    """A link to a file of your own reopens in the browser that opened the file; a browser that
+    never saw it names the file, keeps the link, and restores the view once the file is opened."""
+    page.value("window.spacewalk.loadText('octa.off', arguments[0])", OCTAHEDRON)
+    page.value("window.spacewalk.place(2, [0.5, 0.3, 0.2])")
+    page.value("window.spacewalk.heading(35)")
+    for _ in range(4):
+        page.value("window.spacewalk.walk(0.05, 0.01)")
+    want = page.value("window.spacewalk.state()")
+    url = page.d.current_url
+    assert json.loads(urllib.parse.unquote(urllib.parse.urlparse(url).fragment))["mesh"] == \
+        "octa.off"
+    page.d.get("about:blank")
+    page.open(url)
+    assert_same_view(page.value("window.spacewalk.state()"), want)
+    assert not page.message(), page.message()
+    # Forget the file, as a colleague's browser would not have it.
+    page.value(FORGET_FILES)
+    page.d.get("about:blank")
+    page.open(url)
+    m = page.message()
+    assert "octa.off" in m and "open it" in m, m
+    assert page.value("window.spacewalk.state()")["mesh"] == "torus"
+    assert page.d.current_url == url, "the waiting link left the address bar"
+    page.value("window.spacewalk.loadText('octa.off', arguments[0])", OCTAHEDRON)
+    assert_same_view(page.value("window.spacewalk.state()"), want)
+    assert not page.message(), page.message()
+    assert page.d.current_url != url or page.value("window.spacewalk.link()") == url
     assert not page.severe_logs(), page.severe_logs()
 
 
@@ -316,7 +337,7 @@ def test_bad_input(page, bin_, tmp):
 
 
 TESTS = {f.__name__[len("test_"):]: f for f in
-         (test_loads, test_drag, test_trace, test_link, test_bad_input)}
+         (test_loads, test_drag, test_trace, test_link, test_link_to_file, test_bad_input)}
 
 
 def main():

@@ -4,6 +4,7 @@
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/axes.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/render/words.hpp>
 #include <spacewalk/walk/words.hpp>
 
@@ -71,11 +72,11 @@ int Session::run(const ScriptCommand& c, const std::string& file,
          const int steps = k.c.args.size() > 2 ? int(k.num(2)) : 10;
          if (len < 0) throw k.fail("LENGTH must be >= 0");
          Vec whole(2);  // the line is held to the budget as one walk, before its first step
-         whole << std::cos(a) * len, std::sin(a) * len;
+         whole << sw::math::cos(a) * len, sw::math::sin(a) * len;
          k.s.check_walk(whole);
          for (int i = 0; i < steps; ++i) {
            Vec d(2);
-           d << std::cos(a) * (len / steps), std::sin(a) * (len / steps);
+           d << sw::math::cos(a) * (len / steps), sw::math::sin(a) * (len / steps);
            k.s.step(d);
            k.frame();
          }

@@ -5,6 +5,7 @@
 // along the SO(N) geodesic between the frames before and after the step (walk/rotation.hpp).
 #include <spacewalk/app/session.hpp>
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/mesh/bounds.hpp>
 #include <spacewalk/mesh/simplex_names.hpp>
 #include <spacewalk/open.hpp>
@@ -284,8 +285,8 @@ void Session::aim(const Vec& dir) {
   if (!walker_ || dir.size() != mesh().ambient_dimension()) return;
   const Mat& r = walker_->frame().rotation;
   const double a = r.row(0).dot(dir), b = r.row(1).dot(dir);
-  if (std::hypot(a, b) <= 0) return;
-  heading(std::atan2(-a, b) * 180.0 /
+  if (sw::math::hypot(a, b) <= 0) return;
+  heading(sw::math::atan2(-a, b) * 180.0 /
           M_PI);  // rotate_rows(0, 1, θ) takes row 1 to -sinθ row0 + cosθ row1
   anim_t_ = 1.0;
 }

@@ -2,6 +2,7 @@
 /// \file frame.hpp
 /// The view frame of the paper (§3): where the whole object is placed for display.
 #include <spacewalk/core/linalg.hpp>
+#include <spacewalk/core/math.hpp>
 
 #include <cmath>
 
@@ -37,7 +38,7 @@ struct ViewFrame {
 /// \param j  the second row
 /// \param a  the angle in radians, from row i towards row j
 inline void rotate_rows(Mat& r, int i, int j, double a) {
-  const double c = std::cos(a), s = std::sin(a);
+  const double c = sw::math::cos(a), s = sw::math::sin(a);
   for (Eigen::Index k = 0; k < r.cols(); ++k) {
     const double ri = r(i, k), rj = r(j, k);
     r(i, k) = c * ri + s * rj;

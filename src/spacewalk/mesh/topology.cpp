@@ -1,4 +1,5 @@
 // Topological and metric summary of a complex (what `spacewalk info` reports).
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/mesh/topology.hpp>
 
 #include <spacewalk/core/memory.hpp>
@@ -48,7 +49,7 @@ int facet_sign(const Index* sv, int f) {
 /// The interior angle between u and v, atan2(|u × v|, u·v), from |u|², |v|² and u·v.
 inline double corner_angle(double uu, double vv, double uv) {
   const double cross = std::sqrt(std::max(0.0, uu * vv - uv * uv));
-  return std::atan2(cross, uv);
+  return sw::math::atan2(cross, uv);
 }
 
 template <int kN>

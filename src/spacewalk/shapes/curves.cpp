@@ -1,4 +1,5 @@
 // Built-in curves (K = 1): knots in R^3, curves on S³ ⊂ R^4, planar self-intersecting curves.
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 
@@ -29,8 +30,8 @@ MeshData trefoil(const Params& p) {
   const int n = curve_res(p, 3);
   return grid_curve(n, true, 3, [&](double s, double* o) {
     const double t = 2 * kPi * closed_param(s, n);
-    o[0] = std::sin(t) + 2 * std::sin(2 * t), o[1] = std::cos(t) - 2 * std::cos(2 * t),
-    o[2] = -std::sin(3 * t);
+    o[0] = sw::math::sin(t) + 2 * sw::math::sin(2 * t),
+    o[1] = sw::math::cos(t) - 2 * sw::math::cos(2 * t), o[2] = -sw::math::sin(3 * t);
   });
 }
 
@@ -42,8 +43,9 @@ MeshData torus_knot(const Params& p) {
   p.require(R > r, "R", "must be > r");
   const int n = curve_res(p, 3);
   return grid_curve(n, true, 3, [&](double s, double* o) {
-    const double t = 2 * kPi * closed_param(s, n), rho = R + r * std::cos(Q * t);
-    o[0] = rho * std::cos(P * t), o[1] = rho * std::sin(P * t), o[2] = r * std::sin(Q * t);
+    const double t = 2 * kPi * closed_param(s, n), rho = R + r * sw::math::cos(Q * t);
+    o[0] = rho * sw::math::cos(P * t), o[1] = rho * sw::math::sin(P * t),
+    o[2] = r * sw::math::sin(Q * t);
   });
 }
 
@@ -54,7 +56,7 @@ MeshData helix(const Params& p) {
   const int n = curve_res(p, 1);
   return grid_curve(n, false, 3, [&](double s, double* o) {
     const double t = 2 * kPi * turns * s;
-    o[0] = r * std::cos(t), o[1] = r * std::sin(t), o[2] = pitch * turns * s;
+    o[0] = r * sw::math::cos(t), o[1] = r * sw::math::sin(t), o[2] = pitch * turns * s;
   });
 }
 
@@ -65,8 +67,8 @@ MeshData s3_curve(const Params& p) {
   const double k = 1 / std::sqrt(2.0);
   return grid_curve(n, true, 4, [&](double s, double* o) {
     const double t = 2 * kPi * closed_param(s, n);
-    o[0] = k * std::cos(P * t), o[1] = k * std::sin(P * t), o[2] = k * std::cos(Q * t),
-    o[3] = k * std::sin(Q * t);
+    o[0] = k * sw::math::cos(P * t), o[1] = k * sw::math::sin(P * t),
+    o[2] = k * sw::math::cos(Q * t), o[3] = k * sw::math::sin(Q * t);
   });
 }
 
@@ -86,8 +88,10 @@ MeshData hopf_fiber(const Params& p) {
       // (z1, z2) = (e^{it} cos(θ/2), e^{i(t-φ)} sin(θ/2)): Hopf map 2 z1 z̄2, |z1|²-|z2|²
       // gives the base point (sin θ cos φ, sin θ sin φ, cos θ).
       const double t = 2 * kPi * s;
-      o[0] = std::cos(theta / 2) * std::cos(t), o[1] = std::cos(theta / 2) * std::sin(t);
-      o[2] = std::sin(theta / 2) * std::cos(t - ph), o[3] = std::sin(theta / 2) * std::sin(t - ph);
+      o[0] = sw::math::cos(theta / 2) * sw::math::cos(t),
+      o[1] = sw::math::cos(theta / 2) * sw::math::sin(t);
+      o[2] = sw::math::sin(theta / 2) * sw::math::cos(t - ph),
+      o[3] = sw::math::sin(theta / 2) * sw::math::sin(t - ph);
     });
     const Index off = d.num_vertices();
     d.positions.insert(d.positions.end(), c.positions.begin(), c.positions.end());
@@ -102,7 +106,7 @@ MeshData figure8_curve(const Params& p) {
   const int n = curve_res(p, 3);
   return grid_curve(n, true, 2, [&](double s, double* o) {
     const double t = 2 * kPi * closed_param(s, n);
-    o[0] = a * std::sin(t), o[1] = a * std::sin(t) * std::cos(t);
+    o[0] = a * sw::math::sin(t), o[1] = a * sw::math::sin(t) * sw::math::cos(t);
   });
 }
 
@@ -117,8 +121,8 @@ MeshData trochoid(const Params& p) {
   return grid_curve(n, true, 2, [&](double s, double* o) {
     const double t = 2 * kPi * turns * closed_param(s, n);
     const double k = double(R - r) / double(r);
-    o[0] = (R - r) * std::cos(t) + dd * std::cos(k * t);
-    o[1] = (R - r) * std::sin(t) - dd * std::sin(k * t);
+    o[0] = (R - r) * sw::math::cos(t) + dd * sw::math::cos(k * t);
+    o[1] = (R - r) * sw::math::sin(t) - dd * sw::math::sin(k * t);
   });
 }
 

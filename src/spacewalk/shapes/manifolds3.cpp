@@ -1,5 +1,6 @@
 // Built-in 3-manifolds (K = 3) in R^4 and R^6: triangulated 3-spheres (tesseract boundary,
 // regular polytopes) and flat / spun 3-tori.
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 #include <spacewalk/shapes/subdivide.hpp>
@@ -191,12 +192,12 @@ MeshData flat_3_torus(const Params& p) {
   auto res = p.res(3, {3, 3, 3});
   p.check_budget(6.0 * res[0] * res[1] * res[2]);
   const double k = 1 / std::sqrt(3.0);
-  return periodic_cube_grid(res[0], res[1], res[2], 6,
-                            [&](double a, double b, double c, double* o) {
-                              const double u[3] = {2 * kPi * a, 2 * kPi * b, 2 * kPi * c};
-                              for (int i = 0; i < 3; ++i)
-                                o[2 * i] = k * std::cos(u[i]), o[2 * i + 1] = k * std::sin(u[i]);
-                            });
+  return periodic_cube_grid(
+      res[0], res[1], res[2], 6, [&](double a, double b, double c, double* o) {
+        const double u[3] = {2 * kPi * a, 2 * kPi * b, 2 * kPi * c};
+        for (int i = 0; i < 3; ++i)
+          o[2 * i] = k * sw::math::cos(u[i]), o[2 * i + 1] = k * sw::math::sin(u[i]);
+      });
 }
 
 MeshData spun_3_torus(const Params& p) {
@@ -209,9 +210,10 @@ MeshData spun_3_torus(const Params& p) {
   return periodic_cube_grid(
       res[0], res[1], res[2], 4, [&](double a, double b, double c, double* o) {
         const double u = 2 * kPi * a, v = 2 * kPi * b, th = 2 * kPi * c;
-        const double rho = R + r * std::cos(v);
-        const double x = rho * std::cos(u), y = r * std::sin(v), z = dd + rho * std::sin(u);
-        o[0] = x, o[1] = y, o[2] = z * std::cos(th), o[3] = z * std::sin(th);
+        const double rho = R + r * sw::math::cos(v);
+        const double x = rho * sw::math::cos(u), y = r * sw::math::sin(v),
+                     z = dd + rho * sw::math::sin(u);
+        o[0] = x, o[1] = y, o[2] = z * sw::math::cos(th), o[3] = z * sw::math::sin(th);
       });
 }
 

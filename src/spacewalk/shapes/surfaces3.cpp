@@ -1,4 +1,5 @@
 // Built-in surfaces in R^3. Parametrisations are documented in the shape table (shapes.cpp).
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 #include <spacewalk/shapes/projective.hpp>
@@ -75,11 +76,11 @@ MeshData torus(const Params& p) {
   p.require(r > 0, "r", "must be > 0");
   p.require(R > r, "R", "must be > r (a ring torus; R <= r would pinch at the axis)");
   auto res = grid_res(p, 3, 3);
-  return grid_surface({res[0], res[1], Seam::kPeriodic, true, false, false}, 3,
-                      [&](double s, double t, double* o) {
-                        const double u = 2 * kPi * s, v = 2 * kPi * t, rho = R + r * std::cos(v);
-                        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u), o[2] = r * std::sin(v);
-                      });
+  return grid_surface(
+      {res[0], res[1], Seam::kPeriodic, true, false, false}, 3, [&](double s, double t, double* o) {
+        const double u = 2 * kPi * s, v = 2 * kPi * t, rho = R + r * sw::math::cos(v);
+        o[0] = rho * sw::math::cos(u), o[1] = rho * sw::math::sin(u), o[2] = r * sw::math::sin(v);
+      });
 }
 
 MeshData sphere(const Params& p) {
@@ -89,9 +90,9 @@ MeshData sphere(const Params& p) {
   return grid_surface({res[0], res[1], Seam::kPeriodic, false, true, true, /*flip=*/true}, 3,
                       [&](double s, double t, double* o) {
                         const double phi = 2 * kPi * s, theta = kPi * t;
-                        o[0] = r * std::sin(theta) * std::cos(phi);
-                        o[1] = r * std::sin(theta) * std::sin(phi);
-                        o[2] = r * std::cos(theta);
+                        o[0] = r * sw::math::sin(theta) * sw::math::cos(phi);
+                        o[1] = r * sw::math::sin(theta) * sw::math::sin(phi);
+                        o[2] = r * sw::math::cos(theta);
                         if (t == 0.0 || t == 1.0) o[0] = o[1] = 0.0;  // exact poles
                       });
 }
@@ -129,7 +130,8 @@ MeshData cylinder(const Params& p) {
   return grid_surface({res[0], res[1], Seam::kPeriodic, false, false, false}, 3,
                       [&](double s, double t, double* o) {
                         const double u = 2 * kPi * s;
-                        o[0] = r * std::cos(u), o[1] = r * std::sin(u), o[2] = h * (t - 0.5);
+                        o[0] = r * sw::math::cos(u), o[1] = r * sw::math::sin(u),
+                        o[2] = h * (t - 0.5);
                       });
 }
 
@@ -141,7 +143,8 @@ MeshData cone(const Params& p) {
   return grid_surface({res[0], res[1], Seam::kPeriodic, false, true, false, /*flip=*/true}, 3,
                       [&](double s, double t, double* o) {
                         const double u = 2 * kPi * s;
-                        o[0] = r * t * std::cos(u), o[1] = r * t * std::sin(u), o[2] = h * (1 - t);
+                        o[0] = r * t * sw::math::cos(u), o[1] = r * t * sw::math::sin(u),
+                        o[2] = h * (1 - t);
                       });
 }
 
@@ -172,10 +175,10 @@ MeshData klein_figure8(const Params& p) {
   return grid_surface({res[0], res[1], Seam::kTwisted, true, false, false}, 3,
                       [&](double s, double t, double* o) {
                         const double u = 2 * kPi * s, v = 2 * kPi * t;
-                        const double c = std::cos(u / 2), sn = std::sin(u / 2);
-                        const double rho = r + c * std::sin(v) - sn * std::sin(2 * v);
-                        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u);
-                        o[2] = sn * std::sin(v) + c * std::sin(2 * v);
+                        const double c = sw::math::cos(u / 2), sn = sw::math::sin(u / 2);
+                        const double rho = r + c * sw::math::sin(v) - sn * sw::math::sin(2 * v);
+                        o[0] = rho * sw::math::cos(u), o[1] = rho * sw::math::sin(u);
+                        o[2] = sn * sw::math::sin(v) + c * sw::math::sin(2 * v);
                       });
 }
 
@@ -206,12 +209,13 @@ MeshData mobius(const Params& p) {
   p.require(R > 0, "R", "must be > 0");
   p.require(w > 0 && w < R, "w", "must be in (0, R)");
   auto res = grid_res(p, 3, 1);
-  return grid_surface(
-      {res[0], res[1], Seam::kTwisted, false, false, false}, 3, [&](double s, double t, double* o) {
-        const double u = 2 * kPi * s, v = w * (2 * t - 1);
-        const double rho = R + v * std::cos(u / 2);
-        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u), o[2] = v * std::sin(u / 2);
-      });
+  return grid_surface({res[0], res[1], Seam::kTwisted, false, false, false}, 3,
+                      [&](double s, double t, double* o) {
+                        const double u = 2 * kPi * s, v = w * (2 * t - 1);
+                        const double rho = R + v * sw::math::cos(u / 2);
+                        o[0] = rho * sw::math::cos(u), o[1] = rho * sw::math::sin(u),
+                        o[2] = v * sw::math::sin(u / 2);
+                      });
 }
 
 }  // namespace sw::shapes::gen

@@ -1,5 +1,6 @@
 // Built-in surfaces in R^4: the paper's §6 examples (spun trefoil, projective plane) and the
 // flat Clifford torus, Klein bottle and Hanson's Fermat surfaces.
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/shapes/detail/catalog.hpp>
 #include <spacewalk/shapes/grid.hpp>
 #include <spacewalk/shapes/projective.hpp>
@@ -38,8 +39,8 @@ MeshData clifford_torus(const Params& p) {
   return grid_surface({res[0], res[1], Seam::kPeriodic, true, false, false}, 4,
                       [&](double s, double t, double* o) {
                         const double u = 2 * kPi * s, v = 2 * kPi * t;
-                        o[0] = k * std::cos(u), o[1] = k * std::sin(u), o[2] = k * std::cos(v),
-                        o[3] = k * std::sin(v);
+                        o[0] = k * sw::math::cos(u), o[1] = k * sw::math::sin(u),
+                        o[2] = k * sw::math::cos(v), o[3] = k * sw::math::sin(v);
                       });
 }
 
@@ -51,9 +52,10 @@ MeshData klein_bottle(const Params& p) {
   // u = 2π identified with u = 0 and v -> -v: the twisted seam of the grid.
   return grid_surface(
       {res[0], res[1], Seam::kTwisted, true, false, false}, 4, [&](double s, double t, double* o) {
-        const double u = 2 * kPi * s, v = 2 * kPi * t, rho = a + b * std::cos(v);
-        o[0] = rho * std::cos(u), o[1] = rho * std::sin(u);
-        o[2] = b * std::sin(v) * std::cos(u / 2), o[3] = b * std::sin(v) * std::sin(u / 2);
+        const double u = 2 * kPi * s, v = 2 * kPi * t, rho = a + b * sw::math::cos(v);
+        o[0] = rho * sw::math::cos(u), o[1] = rho * sw::math::sin(u);
+        o[2] = b * sw::math::sin(v) * sw::math::cos(u / 2),
+        o[3] = b * sw::math::sin(v) * sw::math::sin(u / 2);
       });
 }
 
@@ -76,7 +78,7 @@ MeshData spun_trefoil(const Params& p) {
                         if (j == 0 || j == res[1]) abc[2] = 0.0;  // the poles lie on the spin plane
                         const double theta = 2 * kPi * s;
                         o[0] = abc[0], o[1] = abc[1];
-                        o[2] = abc[2] * std::cos(theta), o[3] = abc[2] * std::sin(theta);
+                        o[2] = abc[2] * sw::math::cos(theta), o[3] = abc[2] * sw::math::sin(theta);
                       });
 }
 
@@ -113,9 +115,22 @@ MeshData fermat(const Params& p) {
   std::vector<Index> id(per_patch * n * n, -1);
   MeshData d;
   d.N = 4, d.K = 2;
-  auto root = [&](C c, int k) {  // ω^k · c^(2/n), principal branch (Re c >= 0 on the patch)
-    const C unit = std::polar(1.0, 2 * kPi * k / n);
-    return std::abs(c) == 0.0 ? C(0) : unit * std::pow(c, 2.0 / n);
+  // ω^k · c^(2/n), principal branch (Re c >= 0 on the patch), in polar form through sw::math
+  // so that every platform builds the same vertices.
+  auto root = [&](C c, int k) {
+    if (c == C(0)) return C(0);
+    const double r = sw::math::pow(sw::math::hypot(c.real(), c.imag()), 2.0 / n);
+    const double t = 2.0 / n * sw::math::atan2(c.imag(), c.real()) + 2 * kPi * k / n;
+    return C(r * sw::math::cos(t), r * sw::math::sin(t));
+  };
+  // cos and sin of x + iy: (cos x cosh y, −sin x sinh y) and (sin x cosh y, cos x sinh y).
+  auto ccos = [](C z) {
+    return C(sw::math::cos(z.real()) * sw::math::cosh(z.imag()),
+             -sw::math::sin(z.real()) * sw::math::sinh(z.imag()));
+  };
+  auto csin = [](C z) {
+    return C(sw::math::sin(z.real()) * sw::math::cosh(z.imag()),
+             sw::math::cos(z.real()) * sw::math::sinh(z.imag()));
   };
   auto vertex = [&](G g) -> Index {
     const G c = canonical(g);
@@ -123,15 +138,17 @@ MeshData fermat(const Params& p) {
     if (slot < 0) {
       slot = d.num_vertices();
       const C xi(0.5 * kPi * c.i / nx, ymax * (2.0 * c.j / ny - 1.0));
-      const C z1 = root(std::cos(xi), c.k1), z2 = root(std::sin(xi), c.k2);
+      const C z1 = root(ccos(xi), c.k1), z2 = root(csin(xi), c.k2);
       d.positions.insert(d.positions.end(), {z1.real(), z1.imag(), z2.real(), z2.imag()});
     }
     return slot;
   };
   auto dist2 = [&](Index a, Index b) {
     double s = 0;
-    for (int q = 0; q < 4; ++q)
-      s += std::pow(d.positions[4 * size_t(a) + q] - d.positions[4 * size_t(b) + q], 2);
+    for (int q = 0; q < 4; ++q) {
+      const double e = d.positions[4 * size_t(a) + q] - d.positions[4 * size_t(b) + q];
+      s += e * e;
+    }
     return s;
   };
   d.simplices.reserve(size_t(n) * n * nx * ny * 6);

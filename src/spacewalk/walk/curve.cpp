@@ -1,4 +1,5 @@
 // Curve walker (Hanson & Ma §2). See curve.hpp for the frame convention and the modes.
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/curve.hpp>
 
 #include <spacewalk/core/error.hpp>
@@ -275,7 +276,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
     double turn = 0;
     if (w_.t.norm() > kCollinear) {
       w_.t.normalize();
-      turn = std::atan2(w_.t.dot(w_.r1), w_.t.dot(w_.r2));
+      turn = sw::math::atan2(w_.t.dot(w_.r1), w_.t.dot(w_.r2));
       hinge_stage(w_.r2, w_.t, w_.r1, st);
       f.row(0) = w_.t.transpose();  // snap: the projected tangent is on the screen line
     }
@@ -286,7 +287,7 @@ double CurveWalker::transition(const Vec& a, const Vec& b, double sigma, Index v
   // Signed turning angle, measured in the projection plane before the vertex.
   const double sin_t = (b - b.dot(a) * a).norm();
   const double turn =
-      std::atan2(sin_t, std::clamp(a.dot(b), -1.0, 1.0)) * (b.dot(w_.r1) < 0 ? -1 : 1);
+      sw::math::atan2(sin_t, std::clamp(a.dot(b), -1.0, 1.0)) * (b.dot(w_.r1) < 0 ? -1 : 1);
 
   auto align_3d = [&] {  // "3D tangent, 3D adjustment": the plane of (P, P_edge, P')
     w_.r2 = f.row(1).transpose();

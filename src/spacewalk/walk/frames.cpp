@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/frames.hpp>
 #include <spacewalk/walk/vertex_frames.hpp>
 
@@ -55,7 +56,7 @@ HingeSplit split_hinge(const Vec& b, Tolerance&& tolerance) {
   HingeSplit h;
   const double bz = b(2);
   h.hidden = n > 3 ? b.tail(n - 3).norm() : 0.0;
-  h.sin_bend = std::hypot(bz, h.hidden);
+  h.sin_bend = sw::math::hypot(bz, h.hidden);
   const double smallest = std::min(h.sin_bend, std::abs(bz));
   const double tol = smallest <= tol::kFlatHingeMax ? tolerance() : tol::kFlatHingeMax;
   h.flat = h.sin_bend <= tol;
@@ -92,7 +93,7 @@ int hinge_route(const Vec& a, const Vec& b, const HingeSplit& h, bool hinge_firs
   Vec& side = scratch;            // s ẑ
   side.setZero(n);
   side(2) = h.side;
-  const double bend = std::atan2(h.sin_bend, c);  // the hinge angle θ, cos θ = Â·B̂
+  const double bend = sw::math::atan2(h.sin_bend, c);  // the hinge angle θ, cos θ = Â·B̂
   int m = 0;
   auto hinge_side = [&]() {
     // Eq. (1) in span(Â, s ẑ): Ĉ = s ẑ (made ⟂ Â) turns towards Â by θ, taking
@@ -110,7 +111,7 @@ int hinge_route(const Vec& a, const Vec& b, const HingeSplit& h, bool hinge_firs
     v[m] = sign * side - cz * u[m];
     const double sz = v[m].norm();
     v[m] /= sz;
-    angle[m] = std::atan2(sz, cz);
+    angle[m] = sw::math::atan2(sz, cz);
     ++m;
   };
   if (h.flat) {  // only the fold: B̂ and Â anti-parallel, the bend has no direction of its own
@@ -288,7 +289,7 @@ bool plane_by_iteration(const double* const t[3], const Vec3& b, int n, Eigen::R
     }
     const Eigen::Matrix2d h = x.transpose() * ax;
     const double tr_h = h(0, 0) + h(1, 1);
-    const double disc = std::hypot(h(0, 0) - h(1, 1), h(0, 1) + h(1, 0));
+    const double disc = sw::math::hypot(h(0, 0) - h(1, 1), h(0, 1) + h(1, 0));
     const double sep = 0.5 * (tr_h - disc) - (tr_a - tr_h);
     const double resid = (ax - x * h).norm();
     if (sep > 0 && resid <= kPlaneIterationTol * sep) {
@@ -414,7 +415,7 @@ int facet_transition3(const WalkMesh& wm, Mat& frame, Index f, int i, Index g, i
   if (sin_t <= tol::kFlatHingeMax && sin_t <= hinge_tolerance(wm, f, i, g, j))
     return cos_t > 0 ? 0 : -1;
   const Vec3 u = w / sin_t;  // named: an expression would be copied to the heap for the Ref
-  rotate_plane_left(frame, u, a, std::atan2(sin_t, cos_t));
+  rotate_plane_left(frame, u, a, sw::math::atan2(sin_t, cos_t));
   return 1;
 }
 
@@ -537,7 +538,7 @@ void FrameTracker::vertex_left(Index g, const Vec2& out) {
   if (keep_transitions_) t.before = frame_.rotation;
   // Rows x, y turn by φ in their own plane: screen coordinates turn by +φ, the gaze stays.
   Mat& r = frame_.rotation;
-  const double c = std::cos(phi), s = std::sin(phi);
+  const double c = sw::math::cos(phi), s = sw::math::sin(phi);
   for (Eigen::Index k = 0; k < r.cols(); ++k) {
     const double x = r(0, k), y = r(1, k);
     r(0, k) = c * x - s * y;

@@ -1,4 +1,5 @@
 // Hanson's rolling ball, 3D and N-D (see rolling_ball.hpp).
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/rolling_ball.hpp>
 
 #include <spacewalk/core/axes.hpp>
@@ -46,7 +47,7 @@ Mat rolling_ball_nd(int n, const Vec& drag, double radius, int hidden) {
   if (!drag.allFinite()) throw ArgumentError("rolling ball: drag must be finite");
   const double r = drag.norm();
   if (r == 0) return Mat::Identity(n, n);
-  const double big_d = std::hypot(radius, r);
+  const double big_d = sw::math::hypot(radius, r);
   Vec u = Vec::Zero(n);
   u.head(k) = drag / r;
   const Vec h = Vec::Unit(n, hidden);
@@ -58,7 +59,8 @@ Mat axis_plane_rotation(int n, int a, int b, double radians) {
     throw ArgumentError("rotation plane " + axis_name(a) + axis_name(b) +
                         ": needs two different axes below " + std::to_string(n));
   // Rows r_a ← c r_a + s r_b: the plane roll that turns e_b towards e_a on columns.
-  return plane_roll(Vec::Unit(n, a), Vec::Unit(n, b), std::cos(radians), std::sin(radians));
+  return plane_roll(Vec::Unit(n, a), Vec::Unit(n, b), sw::math::cos(radians),
+                    sw::math::sin(radians));
 }
 
 }  // namespace sw::walk

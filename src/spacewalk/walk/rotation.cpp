@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/rotation.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -18,7 +19,7 @@ template <int MaxN>
 void left_plane_n(Mat& r, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
                   double th) {
   using Row = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, MaxN>;
-  const double c1 = std::cos(th) - 1.0, s = std::sin(th);
+  const double c1 = sw::math::cos(th) - 1.0, s = sw::math::sin(th);
   Row ru(r.cols()), rv(r.cols());
   ru.noalias() = u.transpose() * r;
   rv.noalias() = v.transpose() * r;
@@ -32,7 +33,7 @@ void left_plane(Mat& r, const RotationPlane& p, double t) {
 
 // R G for one plane.
 void right_plane(Mat& r, const RotationPlane& p, double t) {
-  const double th = t * p.angle, c1 = std::cos(th) - 1.0, s = std::sin(th);
+  const double th = t * p.angle, c1 = sw::math::cos(th) - 1.0, s = sw::math::sin(th);
   const Vec ru = r * p.u, rv = r * p.v;
   r.noalias() += (c1 * ru + s * rv) * p.u.transpose();
   r.noalias() += (c1 * rv - s * ru) * p.v.transpose();
@@ -61,7 +62,7 @@ template <int MaxN>
 void ambient_plane_n(Mat& f, const Eigen::Ref<const Vec>& u, const Eigen::Ref<const Vec>& v,
                      double th) {
   using Col = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxN, 1>;
-  const double c1 = std::cos(th) - 1.0, s = std::sin(th);
+  const double c1 = sw::math::cos(th) - 1.0, s = sw::math::sin(th);
   Col cu(f.rows()), cv(f.rows());
   cu.noalias() = f * u;
   cv.noalias() = f * v;
@@ -93,7 +94,7 @@ double Rotation::total_angle() const {
 Vec Rotation::apply(const Vec& x, double t) const {
   Vec y = x;
   for (const auto& p : planes) {
-    const double th = t * p.angle, c = std::cos(th), s = std::sin(th);
+    const double th = t * p.angle, c = sw::math::cos(th), s = sw::math::sin(th);
     const double xu = p.u.dot(y), xv = p.v.dot(y);
     y += ((c - 1.0) * xu - s * xv) * p.u + ((c - 1.0) * xv + s * xu) * p.v;
   }
@@ -149,7 +150,7 @@ bool hinge_plane(const Eigen::Ref<const Vec>& from, const Eigen::Ref<const Vec>&
   // Ĉ towards Â, taking from = Â cos θ + Ĉ sin θ onto Â.
   u /= sin_t;
   v = to;
-  angle = std::atan2(sin_t, cos_t);
+  angle = sw::math::atan2(sin_t, cos_t);
   return true;
 }
 
@@ -193,7 +194,7 @@ Rotation minimal_rotation(const Mat& from, const Mat& to, Vec* principal_angles)
     const double c = ui.dot(vi);
     Vec w = vi - c * ui;
     const double s = w.norm();
-    const double th = std::atan2(s, c);
+    const double th = sw::math::atan2(s, c);
     if (principal_angles) (*principal_angles)(i) = th;
     if (s <= tol::kParallel) continue;
     r.planes.push_back({ui, w / s, th});  // turns u_i towards v_i by θ_i: u_i → v_i
@@ -229,7 +230,7 @@ bool plane_to_xy(Mat& frame, const Eigen::Ref<const Mat>& y, Rotation* record) {
     const double s = wi.norm();
     if (s <= tol::kParallel) continue;
     wi /= s;
-    angle[planes++] = std::atan2(s, c);
+    angle[planes++] = sw::math::atan2(s, c);
   }
   if (planes == 0) return false;
   for (int k = 0; k < planes; ++k) {
@@ -266,7 +267,7 @@ Rotation rotation_between(const Mat& from, const Mat& to) {
   for (int i = 0; i < n;) {
     if (i + 1 < n && t(i + 1, i) != 0.0) {
       // Q u1 = T(i,i) u1 + T(i+1,i) u2: u1 turns towards u2 by φ.
-      const double phi = std::atan2(t(i + 1, i) - t(i, i + 1), t(i, i) + t(i + 1, i + 1));
+      const double phi = sw::math::atan2(t(i + 1, i) - t(i, i + 1), t(i, i) + t(i + 1, i + 1));
       if (std::abs(phi) > tol::kParallel) r.planes.push_back({u.col(i), u.col(i + 1), phi});
       i += 2;
     } else {

@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/tolerances.hpp>
 #include <spacewalk/walk/detail/walk_lanes.hpp>
@@ -32,7 +33,7 @@ const char* to_string(StopReason r) {
 }
 
 double signed_angle(const Vec2& a, const Vec2& b) {
-  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  return sw::math::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
 }
 
 namespace {
@@ -40,7 +41,7 @@ inline double cross2(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 inline Vec2 rotate2(const Vec2& v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
+  const double c = sw::math::cos(a), s = sw::math::sin(a);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 }  // namespace
@@ -159,12 +160,12 @@ Vec2 WalkMesh::project(Index f, const Vec& ambient) const {
 }
 
 Vec2 WalkMesh::direction_at_angle(double radians) {
-  return {std::cos(radians), std::sin(radians)};
+  return {sw::math::cos(radians), sw::math::sin(radians)};
 }
 
 double WalkMesh::corner_angle(Index f, int i) const {
   const Vec2 p = layout(f, i), a = layout(f, (i + 1) % 3) - p, b = layout(f, (i + 2) % 3) - p;
-  return std::atan2(std::abs(cross2(a, b)), a.dot(b));
+  return sw::math::atan2(std::abs(cross2(a, b)), a.dot(b));
 }
 
 Vec2 WalkMesh::edge_outward(Index f, int i) const {
@@ -242,7 +243,8 @@ FanEnd fan_advance(const WalkMesh& wm, Index face, int lv, int s1, int s2, doubl
       const Vec2 p = wm.layout(face, lv);
       const Vec2 e1 = (wm.layout(face, s1) - p).normalized(),
                  e2 = (wm.layout(face, s2) - p).normalized();
-      r.dir = ((std::sin(alpha - ang) * e1 + std::sin(ang) * e2) / std::sin(alpha)).normalized();
+      r.dir = ((sw::math::sin(alpha - ang) * e1 + sw::math::sin(ang) * e2) / sw::math::sin(alpha))
+                  .normalized();
       r.ok = true;
       r.face = face;
       r.lv = lv;
@@ -321,7 +323,7 @@ bool vertex_rule(const WalkMesh& wm, WalkState& st, int lv, WalkObserver* obs, W
   const Vec2 e1 = (wm.layout(f, s1) - p).normalized();
   const Vec2 u = -st.direction;  // backward ray, inside the corner
   const double alpha = wm.corner_angle(f, lv);
-  const double phi = std::clamp(std::atan2(std::abs(cross2(e1, u)), e1.dot(u)), 0.0, alpha);
+  const double phi = std::clamp(sw::math::atan2(std::abs(cross2(e1, u)), e1.dot(u)), 0.0, alpha);
   const double ref_angle = signed_angle(st.direction, st.reference);
   if (obs) obs->vertex_entered(f, st.direction);
   FanEnd fe = fan_advance(wm, f, lv, s1, s2, phi, theta / 2, obs, stats);

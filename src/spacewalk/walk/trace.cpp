@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/core/memory.hpp>
 #include <spacewalk/core/parallel.hpp>
 #include <spacewalk/walk/detail/lift.hpp>
@@ -204,7 +205,7 @@ std::vector<Seed> family_seeds(const WalkMesh& wm, const SurfacePoint& start, co
       const double a =
           full ? 2 * M_PI * k / n
                : (n == 1 ? 0.0 : opt.spread_deg * M_PI / 180.0 * (double(k) / (n - 1) - 0.5));
-      const double c = std::cos(a), s = std::sin(a);
+      const double c = sw::math::cos(a), s = sw::math::sin(a);
       seeds[size_t(k)] = {start, Vec2(c * d0.x() - s * d0.y(), s * d0.x() + c * d0.y())};
     } else {
       const double off = (k - (n - 1) / 2.0) * opt.spacing;

@@ -1,4 +1,5 @@
 #include <spacewalk/core/error.hpp>
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/vertex_frames.hpp>
 
 #include <Eigen/Geometry>
@@ -112,7 +113,7 @@ void align_view(const Mat& previous, Mat& f) {
     m.col(1) *= -1.0;
   }
   // The rotation R(φ) nearest to m (R f_xy ≈ previous_xy): φ = atan2(m10 − m01, m00 + m11).
-  const double phi = std::atan2(m(1, 0) - m(0, 1), m(0, 0) + m(1, 1));
+  const double phi = sw::math::atan2(m(1, 0) - m(0, 1), m(0, 0) + m(1, 1));
   rotate_rows(f, 0, 1, -phi);  // new x = cos φ x − sin φ y, new y = sin φ x + cos φ y
 }
 

@@ -1,4 +1,5 @@
 // 3-manifold walker (Hanson & Ma §3 remark, §5). See volume.hpp for the rules.
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/volume.hpp>
 
 #include <spacewalk/core/error.hpp>
@@ -56,7 +57,7 @@ FrameTransition geodesic_transition(const Mat& before, const Mat& after) {
 
 /// x ← the plane rotation (u towards v by angle) of x, in place (Rotation::apply's sum).
 void rotate_vector(Vec& x, const Vec& u, const Vec& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+  const double c = sw::math::cos(angle), s = sw::math::sin(angle);
   const double xu = u.dot(x), xv = v.dot(x);
   x += ((c - 1.0) * xu - s * xv) * u + ((c - 1.0) * xv + s * xu) * v;
 }
@@ -358,7 +359,7 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], StopReason* why) 
   for (int it = 0; it < kMaxFan; ++it) {
     const Vec ra = perp(c_->position(va) - vp), rb = perp(c_->position(vb) - vp);
     Vec rp = rb - rb.dot(ra) * ra;
-    const double ang = std::atan2(rp.norm(), std::clamp(ra.dot(rb), -1.0, 1.0));
+    const double ang = sw::math::atan2(rp.norm(), std::clamp(ra.dot(rb), -1.0, 1.0));
     fan.push_back({cur, ra, rp.normalized(), ang});
     // Cross the facet (p, q, vb): it is opposite va.
     auto sc = c_->simplex(cur);
@@ -397,7 +398,7 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], StopReason* why) 
   const Vec u0 = dperp / m;
   const Vec inc = -u0;  // the ray back into the incoming wedge
   const double phi0 =
-      std::clamp(std::atan2(inc.dot(fan[0].rperp), inc.dot(fan[0].ra)), 0.0, fan[0].angle);
+      std::clamp(sw::math::atan2(inc.dot(fan[0].rperp), inc.dot(fan[0].ra)), 0.0, fan[0].angle);
   // Polthier–Schmies in the cross-section: Θ/2 of dihedral angle on each side.
   double phi = phi0 + 0.5 * theta;
   if (phi >= theta) phi -= theta;
@@ -406,7 +407,7 @@ bool VolumeWalker::edge_hit(VolumeState& s, const int zero[2], StopReason* why) 
   while (k + 1 < fan.size() && phi > cum + fan[k].angle) cum += fan[k++].angle;
   const double psi = std::clamp(phi - cum, 0.0, fan[k].angle);
   const Wedge& w = fan[k];
-  const Vec u1 = std::cos(psi) * w.ra + std::sin(psi) * w.rperp;
+  const Vec u1 = sw::math::cos(psi) * w.ra + sw::math::sin(psi) * w.rperp;
   // Carry rows 0..2: (ê, u0, v0) in the old tetrahedron → (ê, u1, v1) in the new one, with
   // v = the velocity turned by +90° in the cross-section orientation given by the fan order.
   const Vec v0 = u0.dot(fan[0].ra) * fan[0].rperp - u0.dot(fan[0].rperp) * fan[0].ra;

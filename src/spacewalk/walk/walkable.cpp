@@ -1,5 +1,6 @@
 // The walking data of a complex, the budget, and the walks of every K (see walkable.hpp; the
 // rules of a request are in walkable_rules.cpp, the families in walkable_family.cpp).
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/walkable.hpp>
 
 #include <spacewalk/core/error.hpp>
@@ -369,7 +370,7 @@ Walker Walkable::walker(const Origin& o, WalkerOptions opt) const {
         Vec u = d - c * y;  // in the plane of y and d, orthogonal to y
         if (u.norm() > 1e-15) {
           u.normalize();
-          rotate_plane_ambient(r, y, u, std::acos(c));
+          rotate_plane_ambient(r, y, u, sw::math::acos(c));
         } else if (c < 0) {
           rotate_rows(r, 1, 2, M_PI);  // straight down: a half-turn about x
         }

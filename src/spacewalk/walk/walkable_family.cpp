@@ -1,5 +1,6 @@
 // Families of walks (Figures 8–10) on surfaces and 3-manifolds, held to one crossing budget
 // for the whole family (see walkable.hpp).
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/walkable.hpp>
 
 #include <spacewalk/core/error.hpp>
@@ -277,7 +278,7 @@ FamilyResult Walkable::volume_family(const FamilyRequest& f, const Origin& o,
     if (f.kind == FamilyOptions::Kind::kFan) {
       const double a = fan_angle(k, n, f.spread_deg);
       sd.at = s0;
-      sd.at.direction = std::cos(a) * x + std::sin(a) * y;
+      sd.at.direction = sw::math::cos(a) * x + sw::math::sin(a) * y;
       return sd;
     }
     // Walk the offset along ±y; the frame's rows follow the walk (hinge rotations), so its

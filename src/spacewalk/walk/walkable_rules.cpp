@@ -1,5 +1,6 @@
 // The rules of a walk request, for every front end (see walkable.hpp): which settings apply to
 // which K, the start, the direction (the 5°/45° rule) and the length.
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/walkable.hpp>
 
 #include <spacewalk/core/error.hpp>
@@ -168,7 +169,7 @@ Origin Walkable::origin(const StartRequest& start, const DirectionRequest& dir,
             "{} is perpendicular to start triangle {}: no component in its plane", sd, s));
       // The projected length of a unit vector is the cosine of its angle to the plane; a
       // direction far out of the plane is a mistake, not a heading.
-      const double tilt = std::acos(std::clamp(d.norm() / v.norm(), 0.0, 1.0)) * 180 / M_PI;
+      const double tilt = sw::math::acos(std::clamp(d.norm() / v.norm(), 0.0, 1.0)) * 180 / M_PI;
       if (tilt > kMaxDirectionTiltDeg)
         throw ArgumentError(fmt::format(
             "{} is {:.1f}° out of the plane of start triangle {} (at most {:g}° is accepted): "

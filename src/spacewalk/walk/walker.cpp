@@ -1,3 +1,4 @@
+#include <spacewalk/core/math.hpp>
 #include <spacewalk/walk/walker.hpp>
 
 #include <spacewalk/core/error.hpp>
@@ -278,7 +279,7 @@ Eigen::Matrix2d layout_to_screen(const WalkMesh& wm, const Mat& frame, Index f) 
 
 /// The signed angle from unit-ish a to b in the plane (positive counter-clockwise).
 double angle_from(const Vec2& a, const Vec2& b) {
-  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  return sw::math::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
 }
 
 }  // namespace
@@ -305,7 +306,7 @@ void Walker::steer(const Vec2& d) {
   const double phi = angle_from(drag_, d);
   drag_ = d;
   if (phi == 0) return;
-  const double a = det < 0 ? -phi : phi, c = std::cos(a), sn = std::sin(a);
+  const double a = det < 0 ? -phi : phi, c = sw::math::cos(a), sn = sw::math::sin(a);
   h = Vec2(c * h.x() - sn * h.y(), sn * h.x() + c * h.y()).normalized();
 }
 

@@ -37,23 +37,24 @@
     if (location.hash !== h) history.replaceState(null, "", h);
     $("link").href = h;
   }
-  // The fragment: a view state (JSON, as the link writes it) or a bare shape spec ("#klein").
-  function fromFragment(hash) {
+  // The fragment: a view state (JSON, as the link writes it) or a bare shape spec ("#klein");
+  // {state} or {spec}, null when empty.
+  function readFragment(hash) {
     const text = decodeURIComponent(hash.replace(/^#/, ""));
-    if (!text) return;
+    if (!text) return null;
+    if (!text.trimStart().startsWith("{")) return { spec: text };
+    try {
+      return { state: JSON.parse(text) };
+    } catch (e) {
+      throw new Error("the link's view state is not valid JSON: " + e.message);
+    }
+  }
+  function fromFragment(hash) {
+    const f = readFragment(hash);
+    if (!f) return;
     restoring = true;
     try {
-      if (text.trimStart().startsWith("{")) {
-        let s;
-        try {
-          s = JSON.parse(text);
-        } catch (e) {
-          throw new Error("the link's view state is not valid JSON: " + e.message);
-        }
-        check(page.setState(JSON.stringify(s)));
-      } else {
-        check(page.load(text));
-      }
+      check(f.state ? page.setState(JSON.stringify(f.state)) : page.load(f.spec));
     } finally {
       restoring = false;
     }
@@ -102,10 +103,9 @@
     return !mesh.includes(":") && /\.[A-Za-z0-9]+$/.test(mesh) ? mesh : null;
   }
   function fragmentMesh(hash) {
-    const text = decodeURIComponent(hash.replace(/^#/, ""));
-    if (!text.trimStart().startsWith("{")) return text;
     try {
-      return JSON.parse(text).mesh;
+      const f = readFragment(hash);
+      return f && (f.state ? f.state.mesh : f.spec);
     } catch (e) {
       return null;  // fromFragment says why
     }

@@ -80,13 +80,11 @@ void Renderer::Impl::draw_records(GLuint prog, detail::DataTexture& records, GLs
 
 void Renderer::Impl::draw_indexed(GLuint buffer, GLsizei first, GLsizei count) {
   if (count <= 0) return;
-  glUniform1i(glGetUniformLocation(mesh_prog, "uIndexed"), 1);
   glBindVertexArray(vao);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
   glDrawElements(GL_TRIANGLES, 3 * count, GL_UNSIGNED_INT,
                  reinterpret_cast<const void*>(size_t(first) * 3 * sizeof(std::uint32_t)));
   glBindVertexArray(0);
-  glUniform1i(glGetUniformLocation(mesh_prog, "uIndexed"), 0);
 }
 
 void Renderer::Impl::upload_cpu_view(const ViewFrame& f) {
@@ -110,7 +108,9 @@ void Renderer::Impl::draw_silhouette(const ViewFrame& f, const Camera& cam, cons
     select_outline(f, cam);
     draw_records(mesh_prog, outline_tris, 0, outline_count, 3);
   } else {
+    glUniform1i(glGetUniformLocation(mesh_prog, "uIndexed"), 1);
     draw_indexed(tri_index, 0, tri_count);
+    glUniform1i(glGetUniformLocation(mesh_prog, "uIndexed"), 0);
   }
   glUniform1i(glGetUniformLocation(mesh_prog, "uFlat"), 0);
   glDepthFunc(GL_LEQUAL);
@@ -263,20 +263,24 @@ void Renderer::draw(const SceneState& s, const ViewOptions& v, const DrawOptions
       else
         ranges = m.surface_ranges(f, cam, center_, vp, d.detail_px, d.cull);
       detail::DataTexture& records = near ? m.near_tris : lod ? m.lod_tris : m.tris;
+      // Set once for every range (the decimated buffer has records only, and no coarse ranges).
+      const bool by_vertex = indexed && !lod;
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uIndexed"), by_vertex ? 1 : 0);
       for (const auto& [first, count] : ranges.fine) {
-        if (indexed && !lod)
+        if (by_vertex)
           m.draw_indexed(m.tri_index, first, count);
         else
           m.draw_records(m.mesh_prog, records, first, count, 3);
         m.last_drawn += size_t(count);
       }
       for (const auto& [first, count] : ranges.coarse) {
-        if (indexed)
+        if (by_vertex)
           m.draw_indexed(m.coarse_index, first, count);
         else
           m.draw_records(m.mesh_prog, m.coarse_tris, first, count, 3);
         m.last_drawn += size_t(count);
       }
+      glUniform1i(glGetUniformLocation(m.mesh_prog, "uIndexed"), 0);
     }
     glUniform1i(glGetUniformLocation(m.mesh_prog, "uOit"), 0);
     if (oit) {

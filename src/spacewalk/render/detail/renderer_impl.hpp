@@ -83,7 +83,7 @@ struct Renderer::Impl {
   GLuint tri_index = 0;
   size_t index_bytes = 0;
   /// Draw records [first, first + count) through `buffer`, the element array of their
-  /// vertices (mesh program current).
+  /// vertices (mesh program current, its uIndexed set to 1 by the caller).
   void draw_indexed(GLuint buffer, GLsizei first, GLsizei count);
   /// Upload `index` into element array `buffer` (made when 0); \return its bytes
   size_t upload_index(GLuint& buffer, const std::vector<std::int32_t>& records);
